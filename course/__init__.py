@@ -1,0 +1,56 @@
+"""curves-course: the chapter *Three Dimensional Curves*, derived in SymPy and evaluated in NumPy.
+
+One module per section of the chapter:
+
+========================  ===========================================================
+``course.natural``        7.3, 7.3.1  natural cubic splines (eq. 7.1-7.2)
+``course.hermite``        7.3.2       Hermite splines (eq. 7.3-7.10)
+``course.bezier``         7.4         Bézier curves and surfaces (eq. 7.11-7.15)
+``course.bspline``        7.5         B-spline curves (eq. 7.16-7.17)
+``course.fractals``       7.6         fractals
+========================  ===========================================================
+
+Conventions used everywhere
+---------------------------
+* Points are rows: an array of shape ``(n+1, dim)`` with ``dim`` 2 or 3 holds P_0 ... P_n.
+  An evaluator given ``m`` parameters returns ``(m, dim)``; given a scalar, ``(dim,)``.
+* The chapter's λ is ``lam`` in code and ``sympy.Symbol('lambda')`` in derivations;
+  γ is ``gam``.
+* The chapter's d is the B-spline *order*: degree d-1, with 2 <= d <= n+1. Signatures say
+  ``order=``.
+* Knot spans are half-open [λ_i, λ_{i+1}); the last non-empty span is closed; 0/0 := 0 in
+  the Cox-de Boor recursion (eq. 7.17).
+
+``import course`` is fast: SymPy, matplotlib and ipywidgets are imported only by the
+functions that need them. The submodules load on first attribute access
+(``course.bezier.BezierCurve``) or by ``from course.bezier import BezierCurve``.
+"""
+
+import importlib
+
+__version__ = "0.1.0"
+
+#: The mathematics, one module per section of the chapter.
+SECTION_MODULES = {
+    "natural": "7.3, 7.3.1 Natural splines",
+    "hermite": "7.3.2 Hermite splines",
+    "bezier": "7.4 Bézier curves and surfaces",
+    "bspline": "7.5 B-spline curves",
+    "fractals": "7.6 Fractals",
+}
+
+_LAZY = set(SECTION_MODULES) | {"plotting", "widgets", "grading"}
+
+__all__ = sorted(_LAZY) + ["__version__"]
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        module = importlib.import_module(f"{__name__}.{name}")
+        globals()[name] = module
+        return module
+    raise AttributeError(f"module 'course' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | _LAZY)
