@@ -24,6 +24,8 @@ class Case:
         The largest acceptable ratio course/reference.
     target_seconds : float or None
         An absolute target for the course's median, for cases without a reference.
+    target_extra_seconds : float or None
+        A target for course median minus reference median (e.g. import time).
     repeats : int
         Timed runs (after one warm-up run of each side).
     """
@@ -34,6 +36,7 @@ class Case:
     reference_name: str = "-"
     target: float = None
     target_seconds: float = None
+    target_extra_seconds: float = None
     repeats: int = 7
     note: str = ""
 
@@ -55,19 +58,22 @@ def run_case(case):
     reference_s = median_time(case.reference, case.repeats) if case.reference else None
     ratio = course_s / reference_s if reference_s else None
     if case.target is not None and ratio is not None:
-        met = ratio <= case.target
+        met, target, kind = ratio <= case.target, case.target, "ratio"
+    elif case.target_extra_seconds is not None and reference_s is not None:
+        met = course_s - reference_s <= case.target_extra_seconds
+        target, kind = case.target_extra_seconds, "extra seconds"
     elif case.target_seconds is not None:
-        met = course_s <= case.target_seconds
+        met, target, kind = course_s <= case.target_seconds, case.target_seconds, "seconds"
     else:
-        met = None
+        met, target, kind = None, None, "-"
     return {
         "case": case.name,
         "course_s": course_s,
         "reference": case.reference_name,
         "reference_s": reference_s,
         "ratio": ratio,
-        "target": case.target if case.target is not None else case.target_seconds,
-        "target_kind": "ratio" if case.target is not None else "seconds",
+        "target": target,
+        "target_kind": kind,
         "met": met,
         "note": case.note,
     }

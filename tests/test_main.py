@@ -1,0 +1,49 @@
+"""``python -m course`` and the promise that ``import course`` is light."""
+
+import json
+import subprocess
+import sys
+
+import course
+from course.__main__ import main, notebook_title, table_of_contents
+
+
+def test_table_of_contents_lists_every_section_module(capsys):
+    assert main([]) == 0
+    out = capsys.readouterr().out
+    for name in course.SECTION_MODULES:
+        assert f"course.{name}" in out
+    for package in ("numpy", "sympy", "matplotlib", "ipywidgets"):
+        assert package in out
+    assert "Lessons" in out and "Exercises" in out
+
+
+def test_table_of_contents_reads_notebook_titles(tmp_path):
+    (tmp_path / "notebooks").mkdir()
+    notebook = {"cells": [{"cell_type": "markdown", "source": ["# 7.4 Bézier curves\n", "text"]}]}
+    path = tmp_path / "notebooks" / "04-bezier-curves.ipynb"
+    path.write_text(json.dumps(notebook))
+    assert notebook_title(path) == "7.4 Bézier curves"
+    lines = table_of_contents(tmp_path)
+    assert any("04-bezier-curves.ipynb" in line and "7.4 Bézier curves" in line for line in lines)
+
+
+def test_unknown_command_is_an_error():
+    result = subprocess.run([sys.executable, "-m", "course", "no-such-command"],
+                            capture_output=True, text=True)
+    assert result.returncode == 2
+    assert "unknown command 'no-such-command'" in result.stderr
+
+
+def test_import_course_does_not_import_heavy_packages():
+    code = ("import sys, course; heavy = [m for m in ('sympy', 'matplotlib', 'ipywidgets', 'scipy')"
+            " if m in sys.modules]; print(heavy)")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "[]"
+
+
+def test_section_modules_load_lazily_without_heavy_imports():
+    code = ("import sys, course; from course import bspline, bezier, natural, hermite, fractals; "
+            "print([m for m in ('sympy', 'matplotlib', 'ipywidgets', 'scipy') if m in sys.modules])")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "[]"
