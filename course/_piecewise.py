@@ -50,10 +50,14 @@ class PiecewisePolynomial:
         # division replace the binary search; spans() then corrects the round-off.
         self._uniform = bool(np.allclose(steps, steps[0], rtol=1e-9, atol=0.0))
         self._step = float(steps[0])
+        # Breaks exactly 0, 1, ..., n (the chapter's unit segments): floor(λ) is exact.
+        self._unit = bool(np.array_equal(breaks, np.arange(n_spans + 1, dtype=np.float64)))
 
     def spans(self, x):
         """Return the span index of every parameter in ``x`` (1-D float array)."""
-        if self._uniform:
+        if self._unit:
+            index = x.astype(np.intp)
+        elif self._uniform:
             index = ((x - self.breaks[0]) * (1.0 / self._step)).astype(np.intp)
             np.clip(index, 0, self.n_spans - 1, out=index)
             # Division round-off can land one span off next to a break: step back or on.

@@ -18,6 +18,8 @@ def as_float_array(value, name):
     """Return ``value`` as a float64 array, or raise TypeError if it is not numeric."""
     if isinstance(value, (str, bytes)):
         raise TypeError(f"{name} must be numeric, got the string {value!r}")
+    if value is None:
+        raise TypeError(f"{name} must be numeric, got None")
     try:
         array = np.asarray(value)
     except (ValueError, TypeError) as exc:  # ragged nested lists
@@ -115,15 +117,22 @@ def as_parameters(values, domain, name="lam"):
         The input's shape, ``()`` for a scalar, to shape the result with.
     """
     array = as_float_array(values, name)
-    check_finite(array, name)
+    flat = array.reshape(-1)
+    if not flat.size:
+        return flat, array.shape
+    # min and max carry NaN and infinities, so two passes check everything.
+    smallest, largest = flat.min(), flat.max()
+    if not (np.isfinite(smallest) and np.isfinite(largest)):
+        raise ValueError(f"{name} must be finite: found NaN or infinite values")
     lo, hi = float(domain[0]), float(domain[1])
     slack = DOMAIN_SLACK * max(hi - lo, 1.0)
-    if array.size and (array.min() < lo - slack or array.max() > hi + slack):
-        bad = array[(array < lo - slack) | (array > hi + slack)].flat[0]
+    if smallest < lo - slack or largest > hi + slack:
+        bad = flat[(flat < lo - slack) | (flat > hi + slack)][0]
         raise ValueError(
             f"{name} must lie in the curve's domain [{lo:g}, {hi:g}]; got {bad:g}"
         )
-    flat = np.clip(array.reshape(-1), lo, hi)
+    if smallest < lo or largest > hi:
+        flat = np.clip(flat, lo, hi)
     return flat, array.shape
 
 
