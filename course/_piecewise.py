@@ -6,10 +6,16 @@ all end up, span by span, as a polynomial in the *local* variable ``s = λ - λ_
     P(λ) = c_{j,0} + c_{j,1} s + ... + c_{j,k} s^k      for λ_j <= λ < λ_{j+1}
 
 Each module derives the coefficients c_{j,p} from its own SymPy derivation; this module
-only evaluates them, quickly: the span of every parameter is found with ``searchsorted``
-(or one division when the breaks are equally spaced), the coefficients are gathered with
-1-D ``np.take`` from a dimension-major layout, Horner's rule does the rest, and the
-parameters are processed in chunks so that the temporaries stay in the CPU cache.
+only evaluates them, quickly:
+
+* the span of every parameter is found by :class:`SpanLocator` (one truncation for the
+  breaks 0, 1, ..., n; otherwise a table of equal-width buckets and a compare-and-step
+  pass, which gives exactly what a binary search would, several times faster);
+* the coefficients are kept as one contiguous row per (coordinate, power) and gathered
+  with ``np.take(..., mode="wrap", out=...)`` (every index is in range already, so the
+  bounds check is skipped and nothing is allocated);
+* Horner's rule does the rest, over chunks of parameters small enough that the
+  temporaries stay in the CPU cache.
 
 Conventions: spans are half-open ``[λ_j, λ_{j+1})`` and the last one is closed, so that
 the end of the domain belongs to the last span.
@@ -19,6 +25,63 @@ import numpy as np
 
 #: Parameters per chunk: about 64k doubles (512 KiB) keeps every temporary in L2 cache.
 CHUNK = 1 << 16
+
+
+class SpanLocator:
+    """Find the span ``j`` with ``breaks[j] <= x < breaks[j+1]`` (the last span closed).
+
+    For breaks exactly 0, 1, ..., n the span is ``floor(x)``. Otherwise the domain is cut
+    into equal buckets; a parameter in bucket g lies in a span at or after ``first[g]``
+    (computed with the very same floating-point formula, which is monotone, so no
+    round-off can put it past the right span) and at most ``most`` spans further on, the
+    largest number of breaks in one bucket; that many compare-and-step passes end the
+    search. Breaks so uneven that one bucket holds more than ``MOST`` of them use
+    ``np.searchsorted``.
+
+    Parameters
+    ----------
+    breaks : numpy.ndarray, shape (n_spans + 1,)
+        Strictly increasing span ends.
+    """
+
+    MOST = 6
+
+    def __init__(self, breaks):
+        self.breaks = breaks
+        self.n_spans = breaks.shape[0] - 1
+        self.unit = bool(np.array_equal(breaks, np.arange(self.n_spans + 1, dtype=np.float64)))
+        if self.unit:
+            return
+        self.origin = breaks[0]
+        self.buckets = 4 * self.n_spans
+        self.scale = self.buckets / (breaks[-1] - breaks[0])
+        counts = np.bincount(self._bucket(breaks[:-1]), minlength=self.buckets + 1)
+        self.most = int(counts.max())
+        self.first = np.zeros(self.buckets + 1, dtype=np.intp)
+        np.cumsum(counts[:-1], out=self.first[1:])
+        self.first -= 1
+        np.maximum(self.first, 0, out=self.first)
+        # ends[j] is where span j ends; +inf after the last, so a step never runs off.
+        self.ends = np.concatenate([breaks[1:], [np.inf]])
+
+    def _bucket(self, x):
+        bucket = ((x - self.origin) * self.scale).astype(np.intp)
+        np.clip(bucket, 0, self.buckets, out=bucket)
+        return bucket
+
+    def __call__(self, x):
+        """Return the span index of every parameter of the 1-D float array ``x``."""
+        if self.unit:
+            span = x.astype(np.intp)  # truncation is the floor for x >= 0
+        elif self.most <= self.MOST:
+            span = np.take(self.first, self._bucket(x), mode="wrap")
+            for _ in range(self.most):
+                span += x >= np.take(self.ends, span, mode="wrap")
+        else:
+            span = np.searchsorted(self.breaks, x, side="right")
+            span -= 1
+        np.clip(span, 0, self.n_spans - 1, out=span)  # the last span is closed
+        return span
 
 
 class PiecewisePolynomial:
@@ -32,7 +95,7 @@ class PiecewisePolynomial:
         ``coefficients[j, p]`` multiplies ``(λ - breaks[j])**p`` on span j.
     """
 
-    def __init__(self, breaks, coefficients):
+    def __init__(self, breaks, coefficients, locator=None):
         breaks = np.ascontiguousarray(breaks, dtype=np.float64)
         coefficients = np.asarray(coefficients, dtype=np.float64)
         n_spans, n_coef, dim = coefficients.shape
@@ -40,59 +103,34 @@ class PiecewisePolynomial:
             raise ValueError("breaks must have one more entry than there are spans")
         self.breaks = breaks
         self.coefficients = coefficients
-        self.dim = dim
-        self.n_coef = n_coef
-        self.n_spans = n_spans
-        # Dimension-major and flat, so np.take gathers one contiguous row per dimension.
-        self._flat = [np.ascontiguousarray(coefficients[:, :, k]).reshape(-1) for k in range(dim)]
-        steps = np.diff(breaks)
-        # Equally spaced breaks (uniform knots, the chapter's unit segments) let one
-        # division replace the binary search; spans() then corrects the round-off.
-        self._uniform = bool(np.allclose(steps, steps[0], rtol=1e-9, atol=0.0))
-        self._step = float(steps[0])
-        # Breaks exactly 0, 1, ..., n (the chapter's unit segments): floor(λ) is exact.
-        self._unit = bool(np.array_equal(breaks, np.arange(n_spans + 1, dtype=np.float64)))
+        self.dim, self.n_coef, self.n_spans = dim, n_coef, n_spans
+        # One contiguous row per (coordinate, power): rows[k, p, j].
+        self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
+        self.spans = locator if locator is not None else SpanLocator(breaks)
 
-    def spans(self, x):
-        """Return the span index of every parameter in ``x`` (1-D float array)."""
-        if self._unit:
-            index = x.astype(np.intp)
-        elif self._uniform:
-            index = ((x - self.breaks[0]) * (1.0 / self._step)).astype(np.intp)
-            np.clip(index, 0, self.n_spans - 1, out=index)
-            # Division round-off can land one span off next to a break: step back or on.
-            index -= x < self.breaks[index]
-            index += x >= self.breaks[index + 1]
-        else:
-            index = np.searchsorted(self.breaks, x, side="right") - 1
-        # The last span is closed: its right end (and anything clipped there) belongs to it.
-        np.clip(index, 0, self.n_spans - 1, out=index)
-        return index
-
-    def __call__(self, x, out=None):
+    def __call__(self, x):
         """Evaluate at the 1-D float array ``x``; return shape ``(len(x), dim)``."""
         x = np.asarray(x, dtype=np.float64).reshape(-1)
-        m = x.shape[0]
-        result = np.empty((self.dim, m)) if out is None else out
+        result = np.empty((self.dim, x.shape[0]))
         top = self.n_coef - 1
-        for start in range(0, m, CHUNK):
+        for start in range(0, x.shape[0], CHUNK):
             xs = x[start:start + CHUNK]
-            index = self.spans(xs)
-            s = xs - self.breaks[index]
-            base = index * self.n_coef
-            gather = [base + p for p in range(self.n_coef)]
+            span = self.spans(xs)
+            s = xs - np.take(self.breaks, span, mode="wrap")
+            scratch = np.empty_like(s)
             for k in range(self.dim):
-                flat = self._flat[k]
-                acc = np.take(flat, gather[top])
+                rows = self._rows[k]
+                acc = result[k, start:start + CHUNK]
+                np.take(rows[top], span, out=acc, mode="wrap")
                 for p in range(top - 1, -1, -1):
                     acc *= s
-                    acc += np.take(flat, gather[p])
-                result[k, start:start + CHUNK] = acc
+                    np.take(rows[p], span, out=scratch, mode="wrap")
+                    acc += scratch
         return result.T
 
     def derivative(self):
         """Return the derivative as a new PiecewisePolynomial (one degree lower)."""
         if self.n_coef == 1:
-            return PiecewisePolynomial(self.breaks, np.zeros_like(self.coefficients))
+            return PiecewisePolynomial(self.breaks, np.zeros_like(self.coefficients), self.spans)
         powers = np.arange(1, self.n_coef, dtype=np.float64)[None, :, None]
-        return PiecewisePolynomial(self.breaks, self.coefficients[:, 1:, :] * powers)
+        return PiecewisePolynomial(self.breaks, self.coefficients[:, 1:, :] * powers, self.spans)

@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from course._piecewise import CHUNK, PiecewisePolynomial
+from course._piecewise import CHUNK, PiecewisePolynomial, SpanLocator
 
 
 def naive(breaks, coefficients, x):
@@ -74,3 +74,27 @@ def test_derivative_lowers_the_degree():
 def test_mismatched_breaks_are_refused():
     with pytest.raises(ValueError, match="breaks"):
         PiecewisePolynomial(np.array([0.0, 1.0]), np.zeros((2, 4, 3)))
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.floats(1e-3, 1e3), min_size=1, max_size=60),
+    st.lists(st.floats(0, 1), min_size=1, max_size=50),
+)
+def test_span_search_equals_searchsorted(steps, fractions):
+    breaks = np.concatenate([[0.0], np.cumsum(steps)])
+    assume(np.all(np.diff(breaks) > 0))
+    locator = SpanLocator(breaks)
+    x = np.concatenate([breaks, np.clip(np.array(fractions) * breaks[-1], 0, breaks[-1])])
+    expected = np.clip(np.searchsorted(breaks, x, side="right") - 1, 0, len(breaks) - 2)
+    np.testing.assert_array_equal(locator(x), expected)
+
+
+def test_span_search_on_unit_and_uneven_breaks():
+    unit = SpanLocator(np.arange(6.0))
+    assert unit.unit
+    np.testing.assert_array_equal(unit(np.array([0.0, 0.999, 1.0, 4.5, 5.0])), [0, 0, 1, 4, 4])
+    uneven = np.concatenate([[0.0], np.cumsum(2.0 ** -np.arange(30))])
+    locator = SpanLocator(uneven)
+    assert locator.most > locator.MOST  # the binary-search fallback
+    np.testing.assert_array_equal(locator(uneven), np.r_[np.arange(30), 29])
