@@ -1,0 +1,320 @@
+"""Invariant, self-squaring fractals (section 7.6.1): the Mandelbrot and Julia sets.
+
+Both come from the one non-linear map z -> z**2 + c. The Julia set of c collects the starting
+points z whose orbits stay bounded; the Mandelbrot set collects the parameters c for which the
+orbit of z = 0 stays bounded. The *escape-time* picture counts, for every pixel, how many
+iterations the orbit takes to leave the disc |z| <= 2 (after which it is known to run off to
+infinity), with ``max_iter`` for the orbits that never leave within the budget.
+
+How the NumPy code keeps up with C
+----------------------------------
+* Real and imaginary parts are separate float arrays and every operation is written in the
+  order of the plain C loop (``benchmarks/mandelbrot_ref.c``): ``x2 = x*x``, ``y2 = y*y``,
+  test ``x2 + y2 > 4``, ``y = 2*x*y + cy``, ``x = x2 - y2 + cx``. IEEE arithmetic then gives
+  the C counts pixel for pixel (NumPy's complex multiply rounds differently on a few pixels).
+* The image is cut into tiles of about ``_TILE_PIXELS`` pixels so that the working arrays stay
+  in cache, and in each tile only the points still alive are iterated: the arrays are
+  compacted as points escape.
+* The test |z|**2 > 4 reuses the squares the step needs anyway, and costs one sum and one
+  maximum per step; only when some point escaped are the escaped points looked up.
+* An escaped point is not removed at once (copying every array for a few points is slow): it
+  is parked at z = 0 with its result already written, and the arrays are compacted when the
+  parked points make up an eighth of the live ones.
+* Pixels inside the main cardioid and the period-2 bulb of the Mandelbrot set never escape; a
+  closed-form test finds them, so they cost nothing (they are most of the interior).
+* An orbit that repeats a value *exactly* (in floating point) is periodic and will never
+  escape; comparing every ``_BLOCK`` steps with a value saved at checks 1, 2, 4, 8, ...
+  (Brent's cycle detection) retires such points early. Both shortcuts give exactly the counts
+  of the C loop, which tests every step.
+"""
+
+import numpy as np
+
+from course._validation import as_int
+from course.fractals._checks import as_interval, check_budget, human_bytes
+
+#: Iterations between two checks for exactly periodic orbits.
+_BLOCK = 8
+#: Pixels per tile (64 rows of a 1000-pixel image): measured fastest here; smaller tiles pay
+#: NumPy's per-call overhead once the live set is small, larger ones fall out of cache.
+_TILE_PIXELS = 65536
+#: How far inside (in the closed-form test's units) a pixel must be to be declared interior
+#: without iterating; pixels closer to the cardioid or bulb boundary are iterated.
+_INTERIOR_MARGIN = 1e-12
+#: Bytes per pixel that a call holds at once (coordinates, output, one tile of work arrays).
+_BYTES_PER_PIXEL = 8 + 8
+
+
+def pixel_coordinates(xlim, ylim, width, height):
+    """The real and imaginary coordinates of the pixel centres of an escape-time image.
+
+    Parameters
+    ----------
+    xlim, ylim : (float, float)
+        The window [x_min, x_max] x [y_min, y_max] in the complex plane.
+    width, height : int
+        Pixels along x (columns) and along y (rows).
+
+    Returns
+    -------
+    x : numpy.ndarray, shape (width,)
+        ``numpy.linspace(x_min, x_max, width)``.
+    y : numpy.ndarray, shape (height,)
+        ``numpy.linspace(y_min, y_max, height)``; row ``i`` of an image is at ``y[i]``, so
+        draw it with ``imshow(..., origin="lower")``.
+    """
+    x_min, x_max = as_interval(xlim, "xlim")
+    y_min, y_max = as_interval(ylim, "ylim")
+    width = as_int(width, "width", minimum=1)
+    height = as_int(height, "height", minimum=1)
+    return np.linspace(x_min, x_max, width), np.linspace(y_min, y_max, height)
+
+
+def _check_image(call, width, height, smooth, max_bytes):
+    pixels = width * height
+    check_budget(
+        call,
+        f"{width} x {height} = {pixels:,} pixels "
+        f"({human_bytes(pixels * (8 if smooth else 4))} of {'smooth ' if smooth else ''}counts)",
+        pixels * _BYTES_PER_PIXEL,
+        max_bytes,
+    )
+
+
+def _as_flag(value, name):
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_iter=256,
+               smooth=False, max_bytes=None):
+    """Escape-time counts of the Mandelbrot set, an invariant self-squaring fractal (7.6.1).
+
+    Parameters
+    ----------
+    xlim, ylim : (float, float)
+        The window of parameters c = x + iy. The whole set lies in [-2, 0.5] x [-1.15, 1.15].
+    width, height : int
+        Image size in pixels; see :func:`pixel_coordinates` for where the pixels are.
+    max_iter : int
+        The most iterations per pixel (>= 1); pixels that never escape get this count.
+    smooth : bool
+        If True return the fractional ("normalised") count described in the Notes, as floats.
+    max_bytes : int, optional
+        Memory budget for this call; default ``course.fractals.MEMORY_BUDGET``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (height, width)
+        int32 counts (float64 if ``smooth``). Row ``i``, column ``j`` is the pixel
+        c = x[j] + i y[i]; draw with ``imshow(counts, origin="lower", extent=(*xlim, *ylim))``.
+
+    Raises
+    ------
+    ValueError
+        For an empty or reversed window, sizes below 1, ``max_iter < 1``, or an image above
+        the memory budget (the message states the size).
+    TypeError
+        For non-numeric arguments.
+
+    Notes
+    -----
+    Section 7.6.1 names self-squaring fractals as the first example of *invariant* fractals,
+    the ones made by a non-linear transformation. Here the transformation is
+    :math:`z_{n+1} = z_n^2 + c` from :math:`z_0 = 0`. Once :math:`|z_n| > 2` the orbit runs
+    off to infinity, so the count is the first n with :math:`|z_n|^2 > 4` (``max_iter`` if
+    there is none). The boundary of the set has the chapter's *infinite detail*: however far
+    one zooms into it, both escaping and bounded parameters stay in view.
+
+    The smooth count replaces the integer n by
+    :math:`\\mu = n + 1 - \\log_2 \\log_2 |z_n|`, which varies continuously across the bands of
+    equal n (it lies in (n - 0.4, n + 1)); non-escaping pixels keep ``max_iter``.
+
+    The counts equal, pixel for pixel, those of the plain C loop in
+    ``benchmarks/mandelbrot_ref.c`` (see the module docstring for how the NumPy code is
+    organised to be fast without changing a single rounding).
+
+    Examples
+    --------
+    >>> counts = mandelbrot((-2, 0.6), (-1.3, 1.3), 5, 5, max_iter=50)
+    >>> int(counts[2, 3])  # c = -0.05: inside the main cardioid
+    50
+    >>> int(counts[0, 0])  # c = -2 - 1.3i escapes after one step
+    1
+    """
+    x, y = pixel_coordinates(xlim, ylim, width, height)
+    max_iter = as_int(max_iter, "max_iter", minimum=1)
+    smooth = _as_flag(smooth, "smooth")
+    _check_image(f"mandelbrot(width={width}, height={height})", x.size, y.size, smooth, max_bytes)
+    return _escape_image(x, y, max_iter, smooth, julia_c=None)
+
+
+def julia(c, xlim=(-1.6, 1.6), ylim=(-1.6, 1.6), width=800, height=800, max_iter=256,
+          smooth=False, max_bytes=None):
+    """Escape-time counts of the Julia set of z -> z**2 + c, an invariant self-squaring fractal.
+
+    Parameters
+    ----------
+    c : complex or float
+        The fixed parameter of the map (e.g. ``-0.8 + 0.156j``).
+    xlim, ylim : (float, float)
+        The window of starting points z_0 = x + iy.
+    width, height : int
+        Image size in pixels; see :func:`pixel_coordinates`.
+    max_iter : int
+        The most iterations per pixel (>= 1).
+    smooth : bool
+        If True return the fractional count of :func:`mandelbrot`'s Notes.
+    max_bytes : int, optional
+        Memory budget for this call; default ``course.fractals.MEMORY_BUDGET``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (height, width)
+        int32 counts (float64 if ``smooth``); a starting point with |z_0| > 2 counts 0.
+
+    Notes
+    -----
+    The same self-squaring map as the Mandelbrot set (section 7.6.1, invariant fractals), but
+    with c fixed and the starting point varying: the filled Julia set is the set of z_0 whose
+    orbit stays bounded, and the Julia set is its boundary. It is invariant under the map
+    itself: z in the set if and only if z**2 + c is. For c = 0 it is the closed unit disc
+    (|z_0| < 1 shrinks to 0, |z_0| > 1 runs off). The Mandelbrot set is the set of c whose
+    Julia set is connected.
+
+    Examples
+    --------
+    >>> counts = julia(0, (-1.5, 1.5), (-1.5, 1.5), 3, 3, max_iter=40)
+    >>> counts.tolist()  # only z_0 = 0 stays bounded; the corners start outside |z| = 2
+    [[0, 1, 0], [1, 40, 1], [0, 1, 0]]
+    """
+    c = _as_complex(c, "c")
+    x, y = pixel_coordinates(xlim, ylim, width, height)
+    max_iter = as_int(max_iter, "max_iter", minimum=1)
+    smooth = _as_flag(smooth, "smooth")
+    _check_image(f"julia(width={width}, height={height})", x.size, y.size, smooth, max_bytes)
+    return _escape_image(x, y, max_iter, smooth, julia_c=c)
+
+
+def _as_complex(value, name):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, complex, np.number)
+    ):
+        raise TypeError(f"{name} must be a complex number such as -0.8+0.156j, got {value!r}")
+    value = complex(value)
+    if not (np.isfinite(value.real) and np.isfinite(value.imag)):
+        raise ValueError(f"{name} must be finite, got {value}")
+    return value
+
+
+def _escape_image(x, y, max_iter, smooth, julia_c):
+    width, height = x.size, y.size
+    out = np.empty(height * width, dtype=np.float64 if smooth else np.int32)
+    rows_per_tile = max(1, _TILE_PIXELS // width)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for row0 in range(0, height, rows_per_tile):
+            row1 = min(height, row0 + rows_per_tile)
+            px = np.tile(x, row1 - row0)
+            py = np.repeat(y[row0:row1], width)
+            tile = out[row0 * width:row1 * width]
+            if julia_c is None:
+                interior = _known_interior(px, py)
+                tile[interior] = max_iter
+                rest = np.flatnonzero(~interior)
+                cx, cy = px[rest], py[rest]
+                # z_1 = 0*0 + c = c exactly, as in C: start from there with one step done.
+                tile[rest] = _iterate(cx.copy(), cy.copy(), cx, cy, 1, max_iter, smooth)
+            else:
+                tile[:] = _iterate(px, py, julia_c.real, julia_c.imag, 0, max_iter, smooth)
+    return out.reshape(height, width)
+
+
+def _known_interior(cx, cy):
+    """Pixels inside the main cardioid or the period-2 bulb (with a safety margin)."""
+    xq = cx - 0.25
+    y2 = cy * cy
+    q = xq * xq + y2
+    cardioid = q * (q + xq) < 0.25 * y2 - _INTERIOR_MARGIN
+    xb = cx + 1.0
+    bulb = xb * xb + y2 < 0.0625 - _INTERIOR_MARGIN
+    return cardioid | bulb
+
+
+def _iterate(x, y, cx, cy, done, max_iter, smooth):
+    """Escape counts of the points (x, y) = z_done, which passed the tests on z_0..z_{done-1}.
+
+    ``cx``, ``cy`` are per-point arrays (Mandelbrot) or scalars (Julia). Returns one count
+    per point (the smooth count if ``smooth``), ``max_iter`` for those that never escape.
+
+    Bookkeeping: ``index`` maps each live point to its slot in ``result``. A point that
+    escapes or turns out periodic is retired: its slot is pointed at a scratch slot past the
+    end and its z (and c, for the Mandelbrot set) set to 0, so it stays quietly at rest until
+    the next compaction drops it. Compaction runs only when such dead points make up an
+    eighth of the live set, so a handful of escapes does not copy every array.
+    """
+    n = x.size
+    result = np.full(n + 1, max_iter, dtype=np.float64 if smooth else np.int32)
+    scratch = n
+    index = np.arange(n)
+    per_point_c = isinstance(cx, np.ndarray)
+    x2, y2, t, s = (np.empty_like(x) for _ in range(4))
+    x_ref, y_ref = x.copy(), y.copy()
+    checks = 0
+    dead = 0
+
+    def retire(which):
+        index[which] = scratch
+        x[which] = 0.0
+        y[which] = 0.0
+        if per_point_c:
+            cx[which] = 0.0
+            cy[which] = 0.0
+
+    while done < max_iter and index.size:
+        np.multiply(x, x, out=x2)
+        np.multiply(y, y, out=y2)
+        np.add(x2, y2, out=s)
+        if s.max() > 4.0:  # the C loop's test on z_done (no NaN can be live: |z| <= 2 so far)
+            escaped = np.flatnonzero(s > 4.0)
+            _record(result, index[escaped], done, x[escaped], y[escaped], smooth)
+            dead += escaped.size
+            if dead * 8 >= index.size:
+                keep = np.flatnonzero((s <= 4.0) & (index != scratch))
+                x, y, x2, y2, index, x_ref, y_ref = (
+                    a[keep] for a in (x, y, x2, y2, index, x_ref, y_ref)
+                )
+                if per_point_c:
+                    cx, cy = cx[keep], cy[keep]
+                t, s = t[:keep.size], s[:keep.size]
+                dead = 0
+                if not index.size:
+                    break
+            else:
+                retire(escaped)
+                x2[escaped] = 0.0
+                y2[escaped] = 0.0
+        # z_{done+1} = z_done**2 + c, in the C loop's order of operations
+        np.add(x, x, out=t)          # 2*x, exact
+        np.multiply(t, y, out=t)     # (2*x)*y
+        np.add(t, cy, out=y)
+        np.subtract(x2, y2, out=x)
+        np.add(x, cx, out=x)
+        done += 1
+        if done % _BLOCK == 0:
+            checks += 1
+            periodic = (x == x_ref) & (y == y_ref)
+            if periodic.any():  # an exactly repeating orbit never escapes: count max_iter
+                retire(np.flatnonzero(periodic))
+                dead = np.count_nonzero(index == scratch)
+            if checks & (checks - 1) == 0:  # a power of two: move the reference (Brent)
+                np.copyto(x_ref, x)
+                np.copyto(y_ref, y)
+    return result[:n]
+
+
+def _record(result, index, counts, x, y, smooth):
+    if smooth:
+        result[index] = counts + 1.0 - np.log2(np.log2(np.hypot(x, y)))
+    else:
+        result[index] = counts
