@@ -18,7 +18,11 @@ import course
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 #: Sub-commands added by later parts of the course: name -> (help, "module:function").
-COMMANDS = {}
+COMMANDS = {
+    "build-exercises": ("write exercises/ from solutions/ (--check: fail if they differ)",
+                        "course.grading.cli:main_build_exercises"),
+    "grade": ("grade student notebooks in fresh kernels", "course.grading.cli:main_grade"),
+}
 
 _VERSIONED = ["numpy", "sympy", "matplotlib", "ipywidgets", "scipy", "jupyterlab", "ipympl"]
 
@@ -77,8 +81,16 @@ def main(argv=None):
                         help=f"a sub-command ({known}); without one, print the table of contents")
     if argv and argv[0] in COMMANDS:
         module_name, function_name = COMMANDS[argv[0]][1].split(":")
-        function = getattr(importlib.import_module(module_name), function_name)
-        return function(argv[1:])
+        try:
+            function = getattr(importlib.import_module(module_name), function_name)
+            return function(argv[1:])
+        except ModuleNotFoundError as exc:
+            if exc.name is None or exc.name.split(".")[0] == "course":
+                raise
+            print(f"python -m course {argv[0]} needs the package {exc.name!r}, which is not "
+                  f"installed; install it with: python -m pip install -e \".[grade]\"",
+                  file=sys.stderr)
+            return 2
     args = parser.parse_args(argv)
     if args.command is not None:
         parser.error(f"unknown command {args.command!r} (available: {known})")

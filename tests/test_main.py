@@ -47,3 +47,29 @@ def test_section_modules_load_lazily_without_heavy_imports():
             "print([m for m in ('sympy', 'matplotlib', 'ipywidgets', 'scipy') if m in sys.modules])")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert result.stdout.strip() == "[]"
+
+
+def test_a_missing_optional_package_is_named(monkeypatch, capsys):
+    import course.__main__ as entry
+
+    monkeypatch.setitem(entry.COMMANDS, "needs-missing", ("test", "course.no_such_module_xyz:main"))
+    # A module of the course that is missing is a bug and must raise ...
+    try:
+        entry.main(["needs-missing"])
+    except ModuleNotFoundError:
+        pass
+    else:
+        raise AssertionError("a missing course module must not be reported as a missing extra")
+    # ... while a missing third-party package is named with the install command.
+    monkeypatch.setitem(entry.COMMANDS, "needs-missing", ("test", "nbclient_not_installed_xyz:main"))
+    assert entry.main(["needs-missing"]) == 2
+    assert "nbclient_not_installed_xyz" in capsys.readouterr().err
+
+
+def test_grading_commands_are_registered():
+    result = subprocess.run([sys.executable, "-m", "course", "build-exercises", "--help"],
+                            capture_output=True, text=True)
+    assert result.returncode == 0 and "--check" in result.stdout
+    result = subprocess.run([sys.executable, "-m", "course", "grade", "--help"],
+                            capture_output=True, text=True)
+    assert result.returncode == 0 and "--jobs" in result.stdout

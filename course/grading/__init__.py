@@ -1,0 +1,23 @@
+"""Graded exercises with instant feedback, and a grader an instructor can trust.
+
+``from course.grading import check`` is all an exercise notebook needs. The parts:
+
+========================================  =================================================
+:mod:`course.grading.items`               items, the registry, :class:`Notebook` declarations
+:mod:`course.grading.catalogue`           the items of every exercise notebook
+:mod:`course.grading.compare`             tolerant comparisons and their hints
+:mod:`course.grading.sandbox`             runs answers with a time limit (the harness)
+:mod:`course.grading.feedback`            ``check``
+:mod:`course.grading.notebooks`           nbgrader metadata, build-exercises, the validator
+:mod:`course.grading.grader`              runs a notebook in a fresh kernel and scores it
+:mod:`course.grading.cli`                 ``python -m course grade`` / ``build-exercises``
+========================================  =================================================
+
+The layer sits above the mathematics (``course.hermite``, ``course.bezier`` ...), which
+provides every reference; it never reads a solution notebook.
+"""
+
+from course.grading.feedback import check
+from course.grading.items import Result, get_item
+
+__all__ = ["Result", "check", "get_item"]

@@ -1,0 +1,604 @@
+"""Exercise items: what each one asks for, where its reference comes from, how it is judged.
+
+An *item* is one graded question. It belongs to one exercise notebook, has an id that is
+also its nbgrader ``grade_id``, a number of points, and the *name* under which the
+student's answer lives in the notebook (a distinct name per item, so answers never
+clobber each other). Items are declared in ``course/grading/catalogue/<notebook>.py``
+through a :class:`Notebook`, one call per item::
+
+    nb = Notebook("hermite")
+    nb.value("hermite-matrix", 2, expected=lambda: hermite.hermite_matrix(),
+             covers=("7.8.5",))
+    nb.function("hermite-segment", 3, name="hermite_segment",
+                reference=_segment, cases=_segment_cases,
+                forbidden=["course.hermite:HermiteSpline"])
+    nb.choice("hermite-kind", 1, answer="interpolating",
+              options=("interpolating", "approximating"))
+    nb.manual("hermite-explain", 2, covers=("7.8.5",))
+
+References are callables evaluated on first use in the process that scores (the grader's
+own, freshly imported ``course``); they are never read from a notebook.
+
+Judging turns the harness's outcome (:func:`course.grading.sandbox.run_request`) into a
+:class:`Result`. Every item is all-or-nothing; split a question into several items for
+partial credit.
+"""
+
+import functools
+import re
+import zlib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from course.grading import compare
+from course.grading.sandbox import DEFAULT_TIME_LIMIT, decode, encode
+
+__all__ = [
+    "ChoiceItem",
+    "FunctionItem",
+    "Item",
+    "ManualItem",
+    "Notebook",
+    "Result",
+    "ValueItem",
+    "all_items",
+    "case",
+    "get_item",
+    "items_for",
+    "notebook_names",
+]
+
+#: Item ids are nbgrader grade_ids: lower-case letters, digits, hyphens, underscores.
+ID_PATTERN = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
+
+#: The text of an exercise stub in a markdown answer cell (nbgrader's ``text_stub``).
+TEXT_STUB = "YOUR ANSWER HERE"
+
+NOT_ATTEMPTED = "not attempted yet"
+
+
+def _format_points(value):
+    value = float(value)
+    return str(int(value)) if value.is_integer() else f"{value:g}"
+
+
+@dataclass
+class Result:
+    """The verdict on one item: what ``check`` prints and what the grader records.
+
+    Attributes
+    ----------
+    item_id : str
+    points : float
+        Points earned.
+    max_points : float
+    status : str
+        ``passed``, ``failed``, ``not-attempted``, ``missing``, ``timeout``,
+        ``library``, ``manual`` (needs an instructor), ``error``.
+    message : str
+        The hint (empty when passed).
+    """
+
+    item_id: str
+    points: float
+    max_points: float
+    status: str
+    message: str = ""
+
+    @property
+    def passed(self):
+        return self.status == "passed"
+
+    @property
+    def line(self):
+        """The one line ``check`` prints: ``✔ id: n/n points`` or ``✘ id: hint``."""
+        if self.passed:
+            return (f"✔ {self.item_id}: {_format_points(self.points)}/"
+                    f"{_format_points(self.max_points)} points")
+        return f"✘ {self.item_id}: {self.message}"
+
+    def as_dict(self):
+        return {"item": self.item_id, "points": self.points, "max_points": self.max_points,
+                "status": self.status, "feedback": self.message}
+
+    def _ipython_display_(self):
+        # ``check`` has already printed the line; showing the object again would repeat it.
+        pass
+
+
+@dataclass(frozen=True)
+class Case:
+    """One input of a function exercise: positional and keyword arguments."""
+
+    args: tuple
+    kwargs: dict = field(default_factory=dict)
+
+
+def case(*args, **kwargs):
+    """Return a :class:`Case` (use in an item's ``cases`` function)."""
+    return Case(tuple(args), dict(kwargs))
+
+
+class _Raised:
+    """A reference that raised: the student's function should raise the same type."""
+
+    def __init__(self, exc):
+        self.type = type(exc)
+        self.names = {cls.__name__ for cls in type(exc).__mro__}
+
+    def __repr__(self):
+        return self.type.__name__
+
+
+class Item:
+    """Base of every item. Subclasses define :meth:`request` and :meth:`judge`.
+
+    Parameters
+    ----------
+    item_id : str
+        Unique id, also the nbgrader ``grade_id`` of the item's check cell.
+    points : int or float
+    notebook : str
+        The exercise notebook's stem (``solutions/<notebook>.ipynb``).
+    name : str, optional
+        The notebook name that holds the answer; default ``answer_<id>`` with hyphens
+        turned into underscores.
+    covers : tuple of str
+        Sample questions (``"7.8.5"``) and objectives (``"7.0.3"``) the item covers.
+    hint : str, optional
+        Advice added to the message of a wrong answer (not to "not attempted").
+    forbidden : sequence of str
+        Library objects the answer must not call, as ``"module:qualname"``.
+    time_limit : float
+        Seconds the answer may run for all its inputs together.
+    """
+
+    kind = "item"
+    auto = True
+
+    def __init__(self, item_id, points, notebook, *, name=None, covers=(), hint=None,
+                 forbidden=(), time_limit=DEFAULT_TIME_LIMIT):
+        if not isinstance(item_id, str) or not ID_PATTERN.match(item_id):
+            raise ValueError(f"item id {item_id!r} must be lower-case letters, digits, "
+                             "hyphens and underscores (an nbgrader grade_id)")
+        if not isinstance(points, (int, float)) or isinstance(points, bool) or points <= 0:
+            raise ValueError(f"item {item_id!r}: points must be a positive number")
+        self.id = item_id
+        self.points = points
+        self.notebook = notebook
+        self.name = name or "answer_" + item_id.replace("-", "_")
+        if not self.name.isidentifier():
+            raise ValueError(f"item {item_id!r}: answer name {self.name!r} is not a "
+                             "Python identifier")
+        self.covers = tuple(covers)
+        self.hint = hint
+        self.forbidden = tuple(forbidden)
+        self.time_limit = float(time_limit)
+
+    def __repr__(self):
+        return f"<{type(self).__name__} {self.id} ({self.points} points, {self.notebook})>"
+
+    # -- results ---------------------------------------------------------------------
+
+    def result(self, status, message=""):
+        points = self.points if status == "passed" else 0
+        return Result(self.id, points, self.points, status, message)
+
+    def wrong(self, message):
+        if self.hint:
+            message = f"{message}. {self.hint}"
+        return self.result("failed", message)
+
+    def _common(self, outcome):
+        """Judge the outcomes every kind shares; None when the entries must be looked at."""
+        status = outcome.get("status")
+        if status == "missing":
+            return self.result("missing", f"no answer: `{self.name}` is not defined in the "
+                                          "notebook (was its cell deleted or renamed?)")
+        if status == "empty":
+            return self.result("not-attempted", NOT_ATTEMPTED)
+        if status == "harness_error":
+            return self.result("error", "the grader could not run your answer: "
+                                        + outcome.get("message", ""))
+        if status == "not_callable":
+            return self.result("failed", f"expected `{self.name}` to be a function, got "
+                                         f"{outcome.get('type')}")
+        if status != "ran":
+            return self.result("error", f"no answer collected ({status})")
+        if outcome.get("library"):
+            return self._library(outcome["library"][0])
+        return None
+
+    def _library(self, spec):
+        shown = spec.replace(":", ".")
+        return self.result("library", f"your answer calls {shown}, the library's own "
+                                      "implementation; write the algorithm yourself "
+                                      "(and use the library afterwards to test it)")
+
+    def _entry_problem(self, entry, outcome, where=""):
+        """A result for an entry that is not a value, or None."""
+        if "not_implemented" in entry:
+            return self.result("not-attempted", NOT_ATTEMPTED)
+        if "library" in entry:
+            return self._library(entry["library"])
+        if "error" in entry:
+            text = f"{entry['error']}: {entry['message']}" if entry["message"] else \
+                entry["error"]
+            return self.wrong(f"{where}your answer raised {text}")
+        return None
+
+    def _lost(self, outcome, where=""):
+        limit = outcome.get("time_limit", self.time_limit)
+        if outcome.get("timed_out"):
+            return self.result("timeout", f"stopped after {limit:g} s{where}: "
+                                          "does it loop forever?")
+        if outcome.get("crashed"):
+            return self.result("failed", f"your answer ended the process{where}")
+        return self.result("error", f"no result{where}")
+
+
+class ValueItem(Item):
+    """An answer that is a value: a matrix, a number, a SymPy expression, a tuple.
+
+    The student's answer is a function of no arguments that returns the value (so the
+    exercise stub raises only when called) or the value itself.
+
+    Parameters
+    ----------
+    expected : callable
+        ``expected()`` returns the reference, computed from ``course``.
+    rtol, atol : float
+        Tolerances for numbers.
+    compare : callable, optional
+        ``compare(expected, got) -> hint or None`` instead of
+        :func:`course.grading.compare.compare_values`.
+    symbols : tuple of sympy.Symbol, optional
+        Symbols the student may use by another name or with assumptions.
+    """
+
+    kind = "value"
+
+    def __init__(self, item_id, points, notebook, *, expected, rtol=compare.RTOL,
+                 atol=compare.ATOL, compare=None, symbols=None, **kw):
+        super().__init__(item_id, points, notebook, **kw)
+        self._expected = expected
+        self.rtol = rtol
+        self.atol = atol
+        self._compare = compare
+        self.symbols = symbols
+
+    @functools.cached_property
+    def expected(self):
+        return self._expected()
+
+    def request(self):
+        return {"mode": "value", "forbidden": list(self.forbidden),
+                "time_limit": self.time_limit}
+
+    def compare(self, expected, got):
+        if self._compare is not None:
+            return self._compare(expected, got)
+        symbols = self.symbols() if callable(self.symbols) else self.symbols
+        return compare.compare_values(expected, got, rtol=self.rtol, atol=self.atol,
+                                      symbols=symbols)
+
+    def judge(self, outcome):
+        verdict = self._common(outcome)
+        if verdict is not None:
+            return verdict
+        entries = outcome.get("entries", [])
+        if not entries:
+            return self._lost(outcome)
+        problem = self._entry_problem(entries[0], outcome)
+        if problem is not None:
+            return problem
+        got = decode(entries[0]["value"])
+        if got is None or got is Ellipsis:
+            return self.result("not-attempted", NOT_ATTEMPTED)
+        hint = self.compare(self.expected, got)
+        if hint:
+            return self.wrong(hint)
+        return self.result("passed")
+
+
+class ChoiceItem(ValueItem):
+    """A multiple choice (one option, or a set for "all that apply") or a classification.
+
+    Parameters
+    ----------
+    answer : str, set of str, or dict
+        The right option(s), or ``{thing: class}`` for a classification.
+    options : sequence of str, optional
+        The options offered; an answer outside them gets a hint listing them.
+    """
+
+    kind = "choice"
+
+    def __init__(self, item_id, points, notebook, *, answer, options=None, **kw):
+        if options is not None:
+            allowed = {compare._normalise(o) for o in options}
+            values = answer.values() if isinstance(answer, dict) else (
+                answer if isinstance(answer, (set, frozenset)) else [answer])
+            bad = [v for v in values if compare._normalise(v) not in allowed]
+            if bad:
+                raise ValueError(f"item {item_id!r}: answer {bad[0]!r} is not an option")
+        super().__init__(item_id, points, notebook, expected=lambda: answer, **kw)
+        self.options = tuple(options) if options is not None else None
+
+    def compare(self, expected, got):
+        if isinstance(got, (list, tuple)) and isinstance(expected, (set, frozenset)):
+            got = set(got)
+        return compare.compare_choice(expected, got, self.options)
+
+
+class FunctionItem(Item):
+    """A function the student writes: de Casteljau, Cox–de Boor, a Julia iteration.
+
+    Parameters
+    ----------
+    name : str
+        The function's name in the notebook (required: it is in the exercise text).
+    reference : callable, optional
+        The course's result for the same arguments. A reference that raises means the
+        student's function must raise an exception of the same type.
+    cases : callable
+        ``cases(rng) -> list`` of :func:`case` (or plain argument tuples). Put the
+        chapter's edge cases first and small ones before large ones: the hint quotes the
+        first input that fails. ``rng`` is a NumPy Generator seeded from the item id.
+    compare : callable, optional
+        ``compare(expected, got) -> hint or None``; by default
+        :func:`~course.grading.compare.compare_values` with ``reveal=True``.
+    validate : callable, optional
+        ``validate(case, got) -> hint or None``: a property the result must have (for
+        random constructions that cannot be compared with a reference value).
+    """
+
+    kind = "function"
+
+    def __init__(self, item_id, points, notebook, *, name, cases, reference=None,
+                 compare=None, validate=None, rtol=compare.RTOL, atol=compare.ATOL, **kw):
+        super().__init__(item_id, points, notebook, name=name, **kw)
+        if reference is None and validate is None:
+            raise ValueError(f"item {item_id!r}: give a reference or a validate function")
+        self._cases = cases
+        self.reference = reference
+        self._compare = compare
+        self.validate = validate
+        self.rtol = rtol
+        self.atol = atol
+
+    @functools.cached_property
+    def cases(self):
+        rng = np.random.default_rng(zlib.crc32(self.id.encode()))
+        out = []
+        for c in self._cases(rng):
+            out.append(c if isinstance(c, Case) else Case(tuple(c)))
+        return out
+
+    @functools.cached_property
+    def expected(self):
+        if self.reference is None:
+            return [None] * len(self.cases)
+        values = []
+        for c in self.cases:
+            try:
+                values.append(self.reference(*_copy(c.args), **_copy(c.kwargs)))
+            except Exception as exc:
+                values.append(_Raised(exc))
+        return values
+
+    def request(self):
+        cases = [{"args": encode(list(c.args)), "kwargs": encode(dict(c.kwargs))}
+                 for c in self.cases]
+        return {"mode": "function", "cases": cases, "forbidden": list(self.forbidden),
+                "time_limit": self.time_limit}
+
+    def call_text(self, c):
+        parts = [compare.describe(a, 80) for a in c.args]
+        parts += [f"{k}={compare.describe(v, 80)}" for k, v in c.kwargs.items()]
+        return f"{self.name}({', '.join(parts)})"
+
+    def compare(self, expected, got):
+        if self._compare is not None:
+            return self._compare(expected, got)
+        return compare.compare_values(expected, got, rtol=self.rtol, atol=self.atol,
+                                      reveal=True)
+
+    def judge(self, outcome):
+        verdict = self._common(outcome)
+        if verdict is not None:
+            return verdict
+        entries = outcome.get("entries", [])
+        for index, (c, expected) in enumerate(zip(self.cases, self.expected)):
+            where = f" on input {self.call_text(c)}"
+            if index >= len(entries):
+                return self._lost(outcome, where)
+            entry = entries[index]
+            if "not_implemented" in entry and index == 0:
+                return self.result("not-attempted", NOT_ATTEMPTED)
+            if "error" in entry and isinstance(expected, _Raised):
+                if entry["error"] in expected.names:
+                    continue
+                return self.wrong(f"{where.strip()}: expected {expected!r}, your function "
+                                  f"raised {entry['error']}")
+            problem = self._entry_problem(entry, outcome, where.strip() + ": ")
+            if problem is not None:
+                return problem
+            got = decode(entry["value"])
+            if isinstance(expected, _Raised):
+                return self.wrong(f"{where.strip()}: expected {expected!r} (this input "
+                                  f"breaks a rule of the chapter), your function returned "
+                                  f"{compare.describe(got, 80)}")
+            hint = self.compare(expected, got) if self.reference is not None else None
+            if not hint and self.validate is not None:
+                hint = self.validate(c, got)
+            if hint:
+                return self.wrong(f"{where.strip()}: {hint}")
+        return self.result("passed")
+
+
+def _copy(value):
+    import copy
+
+    return copy.deepcopy(value)
+
+
+class ManualItem(Item):
+    """A free-text answer in a markdown cell, graded by the instructor.
+
+    The answer cell is a markdown cell whose nbgrader ``grade_id`` is the item id, with
+    ``solution`` and ``grade`` true; its model answer sits between ``### BEGIN
+    SOLUTION`` and ``### END SOLUTION`` in the solution notebook.
+    """
+
+    kind = "manual"
+    auto = False
+
+    def request(self):
+        return None
+
+    def judge_text(self, text, score=None):
+        """Judge the text of the answer cell, with an instructor's score if there is one.
+
+        ``text`` is None when the cell was not found. ``score`` is a number or
+        ``{"points": n, "feedback": "..."}``.
+        """
+        if text is None:
+            return self.result("missing", f"no answer cell with grade_id {self.id!r} "
+                                          "(was it deleted?)")
+        body = text.strip()
+        if not body or body == TEXT_STUB:
+            return self.result("not-attempted", NOT_ATTEMPTED)
+        if score is None:
+            return Result(self.id, 0, self.points, "manual", "manual: needs grading")
+        feedback = ""
+        if isinstance(score, dict):
+            feedback = str(score.get("feedback", ""))
+            score = score.get("points")
+        if not isinstance(score, (int, float)) or isinstance(score, bool) or not (
+                0 <= score <= self.points):
+            return Result(self.id, 0, self.points, "error",
+                          f"manual score {score!r} is not a number from 0 to {self.points}")
+        status = "passed" if score == self.points else "failed"
+        return Result(self.id, float(score), self.points, status,
+                      feedback or "graded by the instructor")
+
+    def judge(self, outcome):
+        return Result(self.id, 0, self.points, "manual",
+                      "written answer: your instructor grades it")
+
+
+# --------------------------------------------------------------------------- registry
+
+
+_REGISTRY = {}
+_CATALOGUE_LOADED = False
+
+
+#: Environment variable naming extra catalogues (module names or ``.py`` files, separated
+#: by ``os.pathsep``): an instructor's own items, or the test fixtures' items.
+EXTRA_CATALOGUES = "COURSE_GRADING_CATALOGUES"
+
+
+def _load_catalogue():
+    global _CATALOGUE_LOADED
+    if _CATALOGUE_LOADED:
+        return
+    _CATALOGUE_LOADED = True
+    import importlib
+    import importlib.util
+    import os
+
+    import course.grading.catalogue  # noqa: F401  (registers the items)
+
+    for entry in filter(None, os.environ.get(EXTRA_CATALOGUES, "").split(os.pathsep)):
+        if entry.endswith(".py"):
+            name = "course_grading_extra_" + str(abs(hash(entry)))
+            spec = importlib.util.spec_from_file_location(name, entry)
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
+        else:
+            importlib.import_module(entry)
+
+
+def register(item):
+    """Add an item to the registry; ids are unique, answer names unique per notebook."""
+    if item.id in _REGISTRY:
+        raise ValueError(f"duplicate item id {item.id!r}")
+    for other in _REGISTRY.values():
+        if other.notebook == item.notebook and other.name == item.name:
+            raise ValueError(f"items {other.id!r} and {item.id!r} both use the answer name "
+                             f"{item.name!r} in notebook {item.notebook!r}")
+    _REGISTRY[item.id] = item
+    return item
+
+
+def unregister(notebook):
+    """Remove every item of a notebook (for tests that declare their own items)."""
+    for item_id in [i for i, item in _REGISTRY.items() if item.notebook == notebook]:
+        del _REGISTRY[item_id]
+
+
+def get_item(item_id):
+    """Return the registered item, or raise KeyError naming the id."""
+    _load_catalogue()
+    try:
+        return _REGISTRY[item_id]
+    except KeyError:
+        raise KeyError(f"unknown exercise id {item_id!r}") from None
+
+
+def all_items():
+    _load_catalogue()
+    return list(_REGISTRY.values())
+
+
+def items_for(notebook):
+    """Return the items of one exercise notebook, in declaration order."""
+    return [item for item in all_items() if item.notebook == notebook]
+
+
+def notebook_names():
+    return sorted({item.notebook for item in all_items()})
+
+
+class Notebook:
+    """Declares the items of one exercise notebook: one method call per item.
+
+    Parameters
+    ----------
+    name : str
+        The notebook's stem: ``solutions/<name>.ipynb`` and ``exercises/<name>.ipynb``.
+    """
+
+    def __init__(self, name):
+        self.name = name
+
+    def value(self, item_id, points, *, expected, **kw):
+        """A value answer (matrix, number, tuple, SymPy expression); see :class:`ValueItem`."""
+        return register(ValueItem(item_id, points, self.name, expected=expected, **kw))
+
+    def expression(self, item_id, points, *, expected, symbols=None, **kw):
+        """A SymPy answer in λ (and γ): compared by simplifying the difference."""
+        if symbols is None:
+            def symbols():
+                import sympy
+
+                return (sympy.Symbol("lambda"), sympy.Symbol("gamma"))
+        return register(ValueItem(item_id, points, self.name, expected=expected,
+                                  symbols=symbols, **kw))
+
+    def function(self, item_id, points, *, name, cases, reference=None, **kw):
+        """A function the student writes; see :class:`FunctionItem`."""
+        return register(FunctionItem(item_id, points, self.name, name=name, cases=cases,
+                                     reference=reference, **kw))
+
+    def choice(self, item_id, points, *, answer, options=None, **kw):
+        """A multiple choice, or a classification when ``answer`` is a dict."""
+        return register(ChoiceItem(item_id, points, self.name, answer=answer,
+                                   options=options, **kw))
+
+    def manual(self, item_id, points, **kw):
+        """A free-text answer graded by the instructor; see :class:`ManualItem`."""
+        return register(ManualItem(item_id, points, self.name, **kw))
