@@ -1,0 +1,84 @@
+"""Benchmarks of the B-spline curve (section 7.5) against SciPy's ``BSpline.__call__``.
+
+Targets (issue 7): an order-4 (cubic) curve with open-uniform knots in 3-D, at 10 / 100 /
+1000 / 10000 control points and 1e6 parameters (``np.linspace`` over the domain), takes at
+most 0.7 times as long as ``BSpline(t=knots, c=points, k=3)`` on the same inputs, at
+every size. The first build of the evaluator for an order (SymPy derivation of eq. 7.17
+on a generic span + lambdify) takes under 0.5 s; a cached rebuild under 1 ms.
+
+The "first build" case clears, before every run, the two ``functools.lru_cache`` caches of
+``course.bspline`` that hold the derivation (``span_basis_coefficients`` and
+``_span_basis_evaluator``) and SymPy's own expression cache
+(``sympy.core.cache.clear_cache``), then builds a 10-point order-6 curve. The SymPy
+import itself is not part of it (it happens once per process, in the warm-up run).
+"""
+
+import numpy as np
+
+from benchmarks.harness import Case
+
+
+def _cold_build(points, order):
+    """Build a curve after clearing every cache that holds the order's derivation."""
+    from sympy.core.cache import clear_cache
+
+    from course import bspline
+
+    def run():
+        bspline.span_basis_coefficients.cache_clear()
+        bspline._span_basis_evaluator.cache_clear()
+        clear_cache()
+        return bspline.BSplineCurve(points, order)
+
+    return run
+
+
+def cases(quick):
+    """Return the B-spline cases; ``quick`` shrinks them to CI size."""
+    from scipy.interpolate import BSpline
+
+    from course.bspline import BSplineCurve
+
+    sizes, n_params = ((10, 1000), 10**4) if quick else ((10, 100, 1000, 10000), 10**6)
+    rng = np.random.default_rng(7)
+    result = []
+    for n_points in sizes:
+        points = rng.standard_normal((n_points, 3))
+        ours = BSplineCurve(points, order=4, knots="open-uniform")
+        reference = BSpline(ours.knots, points, 3)
+        lam = np.linspace(*ours.domain, n_params)
+        result.append(
+            Case(
+                name=f"B-spline order 4, open-uniform, 3D, {n_points} ctrl, "
+                f"{_power(n_params)} params",
+                course=lambda ours=ours, lam=lam: ours(lam),
+                reference=lambda reference=reference, lam=lam: reference(lam),
+                reference_name="scipy BSpline.__call__",
+                target=0.7,
+            )
+        )
+    small = rng.standard_normal((10, 3))
+    result.append(
+        Case(
+            name="first B-spline derivation build, order 6",
+            course=_cold_build(small, 6),
+            target_seconds=0.5,
+            repeats=3 if quick else 5,
+            note="SymPy derivation + lambdify, caches cleared before each run",
+        )
+    )
+    result.append(
+        Case(
+            name="cached rebuild, B-spline order 6, 10 ctrl",
+            course=lambda: BSplineCurve(small, 6),
+            target_seconds=1e-3,
+            repeats=50,
+            note="whole construction with the derivation served from cache",
+        )
+    )
+    return result
+
+
+def _power(count):
+    """Write a power of ten as the table does: 10000 -> "1e4"."""
+    return f"{count:.0e}".replace("e+0", "e").replace("e+", "e")
