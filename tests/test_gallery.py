@@ -1,0 +1,91 @@
+"""course.gallery: every registered figure renders to a PNG that is not blank."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.image as mpimg  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from course import gallery  # noqa: E402
+from course.gallery import GALLERY, GalleryError, main_gallery, register, render_gallery  # noqa: E402
+
+
+@pytest.fixture
+def scratch_registry(monkeypatch):
+    """A private copy of the registry, so tests can add entries without leaking them."""
+    monkeypatch.setattr(gallery, "GALLERY", list(GALLERY))
+    return gallery.GALLERY
+
+
+def test_main_gallery_writes_every_registered_figure_and_none_is_blank(tmp_path, capsys):
+    assert main_gallery(["--out", str(tmp_path), "--dpi", "60"]) == 0
+    names = [entry.name for entry in gallery.GALLERY]  # after widgets, if any, registered
+    assert len(names) == len(set(names)) >= 20
+    written = sorted(path.stem for path in tmp_path.glob("*.png"))
+    assert written == sorted(names)
+    for path in tmp_path.glob("*.png"):
+        image = mpimg.imread(path)
+        rgb = image[..., :3].reshape(-1, 3)
+        colours = np.unique(np.round(rgb * 255).astype(np.uint8), axis=0)
+        assert rgb.std() > 0.01, f"{path.name} is blank"
+        assert len(colours) > 8, f"{path.name} has only {len(colours)} colours"
+        assert min(image.shape[:2]) > 100, f"{path.name} is tiny"
+    out = capsys.readouterr().out
+    assert out.count(".png") == len(names)
+    assert plt.get_fignums() == []  # every figure was closed
+
+
+def test_render_gallery_renders_only_the_names_asked(tmp_path):
+    paths = render_gallery(tmp_path, names=["control-graph", "cantor"])
+    assert [p.name for p in paths] == ["control-graph.png", "cantor.png"]
+    with pytest.raises(ValueError, match="names"):
+        render_gallery(tmp_path, names=["no-such-figure"])
+
+
+def test_register_adds_replaces_and_accepts_objects_with_a_figure(tmp_path, scratch_registry):
+    class Explorer:  # the shape of a widgets explorer: it holds its figure
+        def __init__(self):
+            self.figure, ax = plt.subplots()
+            ax.plot([0, 1], [0, 1])
+
+    register("test-explorer", "An explorer")(Explorer)
+    register("test-explorer", "Replaced")(Explorer)
+    assert [e.name for e in scratch_registry].count("test-explorer") == 1
+    assert scratch_registry[-1].title == "Replaced"
+    paths = render_gallery(tmp_path, names=["test-explorer"])
+    assert paths[0].exists()
+    with pytest.raises(ValueError, match="name"):
+        register("Bad Name!")
+
+
+def test_failures_are_collected_and_reported(tmp_path, scratch_registry, capsys):
+    @register("test-broken")
+    def broken():
+        plt.figure()
+        raise RuntimeError("boom")
+
+    @register("test-not-a-figure")
+    def not_a_figure():
+        return 42
+
+    with pytest.raises(GalleryError) as caught:
+        render_gallery(tmp_path, names=["control-graph", "test-broken", "test-not-a-figure"])
+    names = [name for name, _ in caught.value.failures]
+    assert names == ["test-broken", "test-not-a-figure"]
+    assert "boom" in str(caught.value) and "Figure" in str(caught.value)
+    assert [p.name for p in caught.value.paths] == ["control-graph.png"]
+    assert plt.get_fignums() == []  # the broken entry's figure was closed too
+    status = main_gallery(["--out", str(tmp_path), "--only", "test-broken"])
+    assert status == 1
+    assert "boom" in capsys.readouterr().err
+
+
+def test_main_gallery_lists_and_rejects_unknown_names(tmp_path, capsys):
+    assert main_gallery(["--list"]) == 0
+    listed = capsys.readouterr().out
+    assert all(entry.name in listed for entry in gallery.GALLERY)
+    with pytest.raises(SystemExit):
+        main_gallery(["--out", str(tmp_path), "--only", "no-such-figure"])

@@ -1,0 +1,766 @@
+"""course.plotting: every figure shows the model's own numbers, on the axes it was given."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+from math import comb  # noqa: E402
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+from scipy.interpolate import BSpline  # noqa: E402
+from scipy.spatial import ConvexHull  # noqa: E402
+
+from course import plotting  # noqa: E402
+from course.bezier import BezierCurve, BezierSurface  # noqa: E402
+from course.bspline import BSplineCurve  # noqa: E402
+from course.hermite import HermiteSpline, cardinal_tangents  # noqa: E402
+from course.natural import NaturalSpline  # noqa: E402
+from course.plotting import (  # noqa: E402
+    convex_hull,
+    convex_hull_3d,
+    plot_basis,
+    plot_box_counting,
+    plot_control_graph,
+    plot_convex_hull,
+    plot_curve,
+    plot_de_casteljau,
+    plot_escape_time,
+    plot_fractal,
+    plot_fractal_circles,
+    plot_fractal_intervals,
+    plot_fractal_points,
+    plot_fractal_polyline,
+    plot_fractal_segments,
+    plot_fractal_triangles,
+    plot_height_field,
+    plot_highlight,
+    plot_surface,
+)
+
+POINTS_2D = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0], [7.0, 3.0]])
+POINTS_3D = np.array([[2.0, 0.0, 0.0], [0.0, 2.0, 0.8], [-2.0, 0.0, 1.6], [0.0, -2.0, 2.4],
+                      [2.0, 0.0, 3.2]])
+
+
+@pytest.fixture(autouse=True)
+def _no_show_and_close(monkeypatch):
+    """plt.show must never be called, and each test starts and ends without figures."""
+    def refuse(*args, **kwargs):
+        raise AssertionError("plotting called plt.show()")
+
+    monkeypatch.setattr(plt, "show", refuse)
+    plt.close("all")
+    yield
+    plt.close("all")
+
+
+def axes(dim=2):
+    fig = plt.figure()
+    return fig.add_subplot(projection="3d") if dim == 3 else fig.add_subplot()
+
+
+def line_points(line):
+    """Read a line back independently of course.plotting.line_points."""
+    if hasattr(line, "get_data_3d"):
+        return np.column_stack(line.get_data_3d())
+    return np.column_stack(line.get_data())
+
+
+def test_line_points_reads_back_set_line_points():
+    line2 = axes().plot([0, 1], [0, 1])[0]
+    plotting.set_line_points(line2, POINTS_2D)
+    np.testing.assert_allclose(plotting.line_points(line2), POINTS_2D)
+    line3 = axes(3).plot([0, 1], [0, 1], [0, 1])[0]
+    plotting.set_line_points(line3, POINTS_3D)
+    np.testing.assert_allclose(plotting.line_points(line3), POINTS_3D)
+    np.testing.assert_allclose(line_points(line3), POINTS_3D)
+
+
+def make_curve(kind, points):
+    if kind == "natural":
+        return NaturalSpline(points)
+    if kind == "hermite":
+        return HermiteSpline(points, cardinal_tangents(points))
+    if kind == "bezier":
+        return BezierCurve(points)
+    return BSplineCurve(points, order=4)
+
+
+def domain_of(curve):
+    if isinstance(curve, BezierCurve):
+        return 0.0, 1.0
+    return curve.domain
+
+
+CURVE_KINDS = ["natural", "hermite", "bezier", "bspline"]
+
+
+# --------------------------------------------------------------------------- plot_curve
+
+@pytest.mark.parametrize("kind", CURVE_KINDS)
+@pytest.mark.parametrize("points", [POINTS_2D, POINTS_3D], ids=["2d", "3d"])
+def test_plot_curve_draws_the_model_on_the_given_axes(kind, points):
+    curve = make_curve(kind, points)
+    ax = axes(points.shape[1])
+    figures = plt.get_fignums()
+    artists = plot_curve(curve, ax=ax, samples=123)
+    assert plt.get_fignums() == figures
+    assert artists.ax is ax and artists.curve.axes is ax
+    lo, hi = domain_of(curve)
+    lam = np.linspace(lo, hi, 123)
+    np.testing.assert_allclose(artists.lam, lam)
+    np.testing.assert_allclose(line_points(artists.curve), curve(lam), atol=1e-12)
+    np.testing.assert_allclose(line_points(artists.points), points)
+    np.testing.assert_allclose(line_points(artists.graph), points)
+    assert len(artists.labels) == len(points)
+    assert [t.get_text() for t in artists.labels] == [f"$P_{{{i}}}$" for i in range(len(points))]
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_plot_curve_without_ax_makes_one_figure_of_the_right_kind(dim):
+    points = POINTS_2D if dim == 2 else POINTS_3D
+    artists = plot_curve(BSplineCurve(points, order=3))
+    assert len(plt.get_fignums()) == 1
+    assert (artists.ax.name == "3d") == (dim == 3)
+    if dim == 2:
+        assert artists.ax.get_aspect() == 1.0  # equal aspect for geometry
+
+
+def test_plot_curve_draws_2d_points_in_the_plane_z0_of_a_3d_axes():
+    curve = BezierCurve(POINTS_2D)
+    artists = plot_curve(curve, ax=axes(3), samples=50)
+    drawn = line_points(artists.curve)
+    np.testing.assert_allclose(drawn[:, :2], curve(np.linspace(0, 1, 50)))
+    np.testing.assert_array_equal(drawn[:, 2], 0.0)
+
+
+def test_hermite_tangent_arrows_are_the_tangents_scaled():
+    tangents = cardinal_tangents(POINTS_2D)
+    artists = plot_curve(HermiteSpline(POINTS_2D, tangents), ax=axes(), tangent_scale=0.5)
+    quiver = artists.tangents
+    np.testing.assert_allclose(quiver.get_offsets(), POINTS_2D)
+    np.testing.assert_allclose(np.column_stack([quiver.U, quiver.V]), 0.5 * tangents)
+    assert plot_curve(BezierCurve(POINTS_2D), ax=axes()).tangents is None
+
+
+def test_hermite_tangents_in_3d():
+    tangents = cardinal_tangents(POINTS_3D)
+    artists = plot_curve(HermiteSpline(POINTS_3D, tangents), ax=axes(3))
+    shafts = np.asarray(artists.tangents._segments3d)[:len(POINTS_3D)]  # then arrow heads
+    ends = np.sort(shafts, axis=1)
+    expected = np.sort(np.stack([POINTS_3D, POINTS_3D + tangents / 3], axis=1), axis=1)
+    np.testing.assert_allclose(ends, expected, atol=1e-12)
+
+
+def test_plot_curve_accepts_any_callable_with_a_domain():
+    class Circle:
+        domain = (0.0, 2 * np.pi)
+
+        def __call__(self, lam):
+            return np.column_stack([np.cos(lam), np.sin(lam)])
+
+    artists = plot_curve(Circle(), ax=axes(), samples=64)
+    lam = np.linspace(0, 2 * np.pi, 64)
+    np.testing.assert_allclose(line_points(artists.curve), Circle()(lam))
+    assert artists.points is None and artists.graph is None
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_curve_update_moves_the_same_artists(dim):
+    points = POINTS_2D if dim == 2 else POINTS_3D
+    artists = plot_curve(BSplineCurve(points, order=4), ax=axes(dim), samples=80)
+    line = artists.curve
+    moved = points.copy()
+    moved[2] += 1.5
+    new = BSplineCurve(moved, order=4)
+    artists.update(new)
+    assert artists.curve is line
+    np.testing.assert_allclose(line_points(line), new(np.linspace(*new.domain, 80)))
+    np.testing.assert_allclose(line_points(artists.points), moved)
+    np.testing.assert_allclose(line_points(artists.graph), moved)
+
+
+def test_hermite_update_moves_the_arrows():
+    tangents = cardinal_tangents(POINTS_2D)
+    artists = plot_curve(HermiteSpline(POINTS_2D, tangents), ax=axes())
+    artists.update(HermiteSpline(POINTS_2D, 2 * tangents))
+    np.testing.assert_allclose(np.column_stack([artists.tangents.U, artists.tangents.V]),
+                               2 * tangents / 3)
+
+
+def test_plot_curve_options_hide_the_control_graph():
+    artists = plot_curve(BezierCurve(POINTS_2D), ax=axes(), control_graph=False, labels=False)
+    assert not artists.graph.get_visible() and artists.points.get_visible()
+    assert artists.labels == []
+
+
+@pytest.mark.parametrize("bad, error, word", [
+    (5, TypeError, "curve"),
+    ("bezier", TypeError, "curve"),
+    (lambda lam: lam, TypeError, "domain"),
+])
+def test_plot_curve_refuses_what_is_not_a_curve(bad, error, word):
+    with pytest.raises(error, match=word):
+        plot_curve(bad, ax=axes())
+
+
+def test_plot_curve_bad_arguments_name_themselves():
+    curve = BezierCurve(POINTS_3D)
+    with pytest.raises(ValueError, match="ax"):
+        plot_curve(curve, ax=axes(2))
+    with pytest.raises(TypeError, match="ax"):
+        plot_curve(curve, ax="axes")
+    with pytest.raises(ValueError, match="samples"):
+        plot_curve(curve, samples=1)
+    with pytest.raises(TypeError, match="samples"):
+        plot_curve(curve, samples=2.5)
+    with pytest.raises(TypeError, match="tangents"):
+        plot_curve(curve, ax=axes(3), tangents=True)
+
+    class Flat:
+        domain = (0.0, 1.0)
+
+        def __call__(self, lam):
+            return np.asarray(lam)
+
+    with pytest.raises(ValueError, match="rows"):
+        plot_curve(Flat(), ax=axes())
+
+
+# --------------------------------------------------------------------------- control graph
+
+@pytest.mark.parametrize("points", [POINTS_2D, POINTS_3D], ids=["2d", "3d"])
+def test_plot_control_graph(points):
+    ax = axes(points.shape[1])
+    figures = plt.get_fignums()
+    artists = plot_control_graph(points, ax=ax)
+    assert plt.get_fignums() == figures
+    np.testing.assert_allclose(line_points(artists.graph), points)
+    np.testing.assert_allclose(line_points(artists.points), points)
+    assert artists.graph.get_linestyle() != artists.points.get_linestyle()
+    moved = points + 1.0
+    artists.update(moved)
+    np.testing.assert_allclose(line_points(artists.graph), moved)
+    if points.shape[1] == 2:
+        np.testing.assert_allclose([t.xy for t in artists.labels], moved)
+
+
+@pytest.mark.parametrize("bad, error", [
+    (np.zeros((4, 4)), ValueError),
+    (np.zeros(5), ValueError),
+    ([[0, 0], [1, np.nan]], ValueError),
+    ([["a", "b"]], TypeError),
+    ("points", TypeError),
+])
+def test_plot_control_graph_bad_points(bad, error):
+    with pytest.raises(error, match="points"):
+        plot_control_graph(bad, ax=axes())
+
+
+def test_many_points_are_not_labelled_by_default():
+    points = np.column_stack([np.arange(20.0), np.sin(np.arange(20.0))])
+    assert plot_control_graph(points, ax=axes()).labels == []
+    assert len(plot_control_graph(points, ax=axes(), labels=True).labels) == 20
+
+
+# --------------------------------------------------------------------------- highlight
+
+def test_highlight_draws_the_spans_a_control_point_moves():
+    points = np.vstack([POINTS_2D, [[8.5, 1.0], [10.0, 2.5]]])
+    curve = BSplineCurve(points, order=4)
+    ax = axes()
+    plot_curve(curve, ax=ax)
+    spans = curve.segments_affected_by(2)
+    artists = plot_highlight(curve, spans, ax=ax, samples=30)
+    assert len(artists.bands) == len(spans)
+    for band, j in zip(artists.bands, spans):
+        lam = np.linspace(curve.knots[j], curve.knots[j + 1], 30)
+        np.testing.assert_allclose(line_points(band), curve(lam))
+    artists.update(curve, curve.segments_affected_by(0))
+    assert len(artists.bands) == len(curve.segments_affected_by(0))
+
+
+def test_highlight_accepts_parameter_pairs_and_refuses_bad_spans():
+    curve = BezierCurve(POINTS_2D)
+    artists = plot_highlight(curve, [(0.2, 0.4)], ax=axes(), samples=10)
+    np.testing.assert_allclose(line_points(artists.bands[0]), curve(np.linspace(0.2, 0.4, 10)))
+    with pytest.raises(TypeError, match="knots"):
+        plot_highlight(curve, [1], ax=axes())
+    bspline = BSplineCurve(POINTS_2D, order=4)
+    with pytest.raises(ValueError, match="spans"):
+        plot_highlight(bspline, [0], ax=axes())  # an empty span at the clamped start
+    with pytest.raises(ValueError, match="spans"):
+        plot_highlight(curve, [(0.5, 0.1)], ax=axes())
+
+
+# --------------------------------------------------------------------------- basis
+
+def bernstein(i, n, lam):
+    return comb(n, i) * lam**i * (1 - lam) ** (n - i)
+
+
+@pytest.mark.parametrize("n", [1, 3, 6])
+def test_plot_basis_draws_the_bernstein_polynomials(n):
+    curve = BezierCurve(np.column_stack([np.arange(n + 1.0), np.ones(n + 1)]))
+    ax = axes()
+    figures = plt.get_fignums()
+    artists = plot_basis(curve, ax=ax, samples=101)
+    assert plt.get_fignums() == figures
+    assert len(artists.lines) == n + 1
+    lam = np.linspace(0, 1, 101)
+    for i, line in enumerate(artists.lines):
+        x, y = line.get_data()
+        np.testing.assert_allclose(x, lam)
+        np.testing.assert_allclose(y, bernstein(i, n, lam), atol=1e-13)
+        assert line.get_label() == f"$BZ_{{{i},{n}}}$"
+    np.testing.assert_allclose(artists.sum.get_ydata(), 1.0)
+    assert artists.knots is None
+
+
+@pytest.mark.parametrize("order, knots", [
+    (2, "open-uniform"), (3, "uniform"), (4, "open-uniform"),
+    (4, [0, 0, 0, 0, 1, 1, 2, 3, 3, 3, 3]),
+])
+def test_plot_basis_draws_the_bspline_basis_and_marks_the_knots(order, knots):
+    points = np.column_stack([np.arange(7.0), np.zeros(7)])
+    curve = BSplineCurve(points, order=order, knots=knots)
+    artists = plot_basis(curve, ax=axes(), samples=201)
+    assert len(artists.lines) == len(points)
+    lam = np.linspace(*curve.domain, 201)
+    for i, line in enumerate(artists.lines):
+        # SciPy: the curve with coefficient 1 at P_i and 0 elsewhere is B_{i,d} itself.
+        expected = BSpline(curve.knots, np.eye(len(points))[i], order - 1)(lam)
+        np.testing.assert_allclose(line.get_ydata(), expected, atol=1e-12)
+        assert line.get_label() == f"$B_{{{i},{order}}}$"
+    np.testing.assert_allclose(artists.sum.get_ydata(), 1.0, atol=1e-12)
+    lo, hi = curve.domain
+    inside = curve.knots[(curve.knots >= lo) & (curve.knots <= hi)]
+    np.testing.assert_allclose(artists.knots.get_xdata(), inside)
+    repeated = {float(v) for v, c in zip(*np.unique(inside, return_counts=True)) if c > 1}
+    assert len(artists.multiplicity) == len(repeated)
+
+
+def test_plot_basis_draws_the_hermite_blending_functions():
+    lam = np.linspace(0, 1, 50)
+    expected = [2 * lam**3 - 3 * lam**2 + 1, -2 * lam**3 + 3 * lam**2,
+                lam**3 - 2 * lam**2 + lam, lam**3 - lam**2]  # the rows of M_H (eq. 7.10)
+    for source in ("hermite", HermiteSpline(POINTS_2D, cardinal_tangents(POINTS_2D))):
+        artists = plot_basis(source, ax=axes(), samples=50)
+        assert len(artists.lines) == 4 and artists.sum is None
+        for line, values in zip(artists.lines, expected):
+            np.testing.assert_allclose(line.get_ydata(), values, atol=1e-13)
+
+
+def test_basis_update_follows_the_number_of_functions_and_the_order():
+    points = np.column_stack([np.arange(6.0), np.zeros(6)])
+    ax = axes()
+    artists = plot_basis(BSplineCurve(points, order=3), ax=ax, highlight=1)
+    more = BSplineCurve(np.vstack([points, [[6.0, 0.0], [7.0, 0.0]]]), order=4)
+    artists.update(more)
+    assert len(artists.lines) == 8
+    assert sum(line in ax.lines for line in artists.lines) == 8
+    assert artists.lines[0].get_label() == "$B_{0,4}$"
+    np.testing.assert_allclose(artists.knots.get_xdata(), more.knots)
+    fewer = BezierCurve(points[:3])
+    artists.update(fewer, highlight=None)
+    assert len(artists.lines) == 3 and artists.knots is None and artists.fill is None
+    assert len([line for line in ax.lines if line.get_label().startswith("$B")]) == 3
+
+
+def test_plot_basis_bad_input():
+    with pytest.raises(TypeError, match="curve_or_basis"):
+        plot_basis(NaturalSpline(POINTS_2D), ax=axes())
+    with pytest.raises(TypeError, match="curve_or_basis"):
+        plot_basis("bernstein", ax=axes())
+    with pytest.raises(ValueError, match="highlight"):
+        plot_basis(BezierCurve(POINTS_2D), ax=axes(), highlight=6)
+    with pytest.raises(ValueError, match="ax"):
+        plot_basis(BezierCurve(POINTS_2D), ax=axes(3))
+
+
+# --------------------------------------------------------------------------- de Casteljau
+
+def naive_levels(points, lam):
+    levels = [np.asarray(points, float)]
+    while len(levels[-1]) > 1:
+        p = levels[-1]
+        levels.append(np.array([(1 - lam) * p[i] + lam * p[i + 1] for i in range(len(p) - 1)]))
+    return levels
+
+
+@pytest.mark.parametrize("points", [POINTS_2D, POINTS_3D], ids=["2d", "3d"])
+@pytest.mark.parametrize("lam", [0.0, 0.3, 1.0])
+def test_plot_de_casteljau_draws_every_level(points, lam):
+    curve = BezierCurve(points)
+    ax = axes(points.shape[1])
+    figures = plt.get_fignums()
+    artists = plot_de_casteljau(curve, lam, ax=ax)
+    assert plt.get_fignums() == figures
+    n = len(points) - 1
+    assert len(artists.levels) == n
+    expected = naive_levels(points, lam)
+    for line, level in zip(artists.levels, expected[1:]):
+        np.testing.assert_allclose(line_points(line), level, atol=1e-12)
+    np.testing.assert_allclose(line_points(artists.point)[0], curve(lam), atol=1e-12)
+    np.testing.assert_allclose(line_points(artists.graph), points)
+    np.testing.assert_allclose(line_points(artists.traced)[-1], curve(lam), atol=1e-12)
+
+
+def test_de_casteljau_update():
+    curve = BezierCurve(POINTS_2D)
+    artists = plot_de_casteljau(curve, 0.2, ax=axes())
+    artists.update(curve, 0.8)
+    for line, level in zip(artists.levels, naive_levels(POINTS_2D, 0.8)[1:]):
+        np.testing.assert_allclose(line_points(line), level, atol=1e-12)
+    ax = artists.ax
+    artists.update(BezierCurve(POINTS_2D[:4]), 0.5)  # a point removed: degree 3
+    assert len(artists.levels) == 3
+    for line, level in zip(artists.levels, naive_levels(POINTS_2D[:4], 0.5)[1:]):
+        np.testing.assert_allclose(line_points(line), level, atol=1e-12)
+        assert line in ax.lines
+    assert len(artists.labels) == 4
+    construction = [line for line in ax.lines if line.get_marker() == "o"]
+    assert len(construction) == 1 + 3  # the control points and the three levels
+
+
+def test_de_casteljau_of_degree_zero_is_just_the_point():
+    artists = plot_de_casteljau(BezierCurve([[1.0, 2.0]]), 0.5, ax=axes())
+    assert artists.levels == []
+    np.testing.assert_allclose(line_points(artists.point), [[1.0, 2.0]])
+
+
+@pytest.mark.parametrize("lam, error", [(-0.1, ValueError), (1.5, ValueError),
+                                        (np.nan, ValueError), ([0.2, 0.3], TypeError),
+                                        ("half", TypeError)])
+def test_plot_de_casteljau_refuses_lam_outside_the_domain(lam, error):
+    with pytest.raises(error, match="lam"):
+        plot_de_casteljau(BezierCurve(POINTS_2D), lam, ax=axes())
+
+
+def test_plot_de_casteljau_needs_a_bezier_curve():
+    with pytest.raises(TypeError, match="BezierCurve"):
+        plot_de_casteljau(BSplineCurve(POINTS_2D), 0.5, ax=axes())
+
+
+# --------------------------------------------------------------------------- convex hull
+
+def assert_convex_and_containing(points, hull):
+    corners = points[hull]
+    edges = np.roll(corners, -1, axis=0) - corners
+    to_next = np.roll(edges, -1, axis=0)
+    turns = edges[:, 0] * to_next[:, 1] - edges[:, 1] * to_next[:, 0]
+    assert np.all(turns > 0)  # counter-clockwise and strictly convex
+    for a, edge in zip(corners, edges):
+        rel = points - a
+        assert np.all(edge[0] * rel[:, 1] - edge[1] * rel[:, 0] >= -1e-9)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(3, 60))
+def test_convex_hull_matches_scipy(seed, n):
+    points = np.random.default_rng(seed).normal(size=(n, 2))
+    hull = convex_hull(points)
+    assert set(hull) == set(ConvexHull(points).vertices)
+    assert_convex_and_containing(points, hull)
+
+
+def test_convex_hull_degenerate_cases():
+    np.testing.assert_array_equal(convex_hull([[1.0, 1.0]]), [0])
+    assert set(convex_hull([[0, 0], [1, 1], [2, 2], [3, 3]])) == {0, 3}
+    assert len(convex_hull([[0, 0], [0, 0], [1, 0]])) == 2
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0], [0.5, 0.5]])
+    assert set(convex_hull(square)) == {0, 1, 2, 3}  # collinear and inner points dropped
+    with pytest.raises(ValueError, match="points"):
+        convex_hull(np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="points"):
+        convex_hull(np.zeros((0, 2)))
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(4, 30))
+def test_convex_hull_3d_matches_scipy(seed, n):
+    points = np.random.default_rng(seed).normal(size=(n, 3))
+    faces = convex_hull_3d(points)
+    reference = ConvexHull(points)
+    assert set(np.concatenate(faces)) == set(reference.vertices)
+    assert len(faces) == len(reference.simplices)  # general position: all triangles
+    for face in faces:
+        a, b, c = points[face[:3]]
+        normal = np.cross(b - a, c - a)
+        side = (points - a) @ normal
+        assert np.all(side <= 1e-9) or np.all(side >= -1e-9)
+
+
+def test_convex_hull_3d_merges_coplanar_points_and_limits_size():
+    cube = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    faces = convex_hull_3d(np.vstack([cube, [[0.5, 0.5, 0.5]]]))
+    assert len(faces) == 6 and all(len(face) == 4 for face in faces)
+    with pytest.raises(ValueError, match="points"):
+        convex_hull_3d(np.random.default_rng(0).normal(size=(81, 3)))
+
+
+def test_plot_convex_hull_2d_and_3d():
+    rng = np.random.default_rng(3)
+    points = rng.normal(size=(30, 2))
+    ax = axes()
+    figures = plt.get_fignums()
+    artists = plot_convex_hull(points, ax=ax)
+    assert plt.get_fignums() == figures
+    drawn = artists.patch.get_xy()
+    np.testing.assert_allclose(drawn[:-1], points[convex_hull(points)])  # closed polygon
+    moved = points * 2
+    artists.update(moved)
+    np.testing.assert_allclose(artists.patch.get_xy()[:-1], moved[convex_hull(moved)])
+
+    artists3 = plot_convex_hull(POINTS_3D, ax=axes(3))
+    assert len(artists3.vertices) == len(ConvexHull(POINTS_3D).simplices)
+    curve = BezierCurve(POINTS_2D)
+    from_curve = plot_convex_hull(curve, ax=axes())
+    assert set(from_curve.vertices) == set(ConvexHull(POINTS_2D).vertices)
+
+
+# --------------------------------------------------------------------------- surface
+
+def test_plot_surface_draws_the_mesh_and_the_control_net():
+    rng = np.random.default_rng(1)
+    u, v = np.meshgrid(np.arange(4.0), np.arange(3.0), indexing="ij")
+    grid = np.stack([u, v, rng.normal(size=u.shape)], axis=-1)
+    surface = BezierSurface(grid)
+    ax = axes(3)
+    figures = plt.get_fignums()
+    artists = plot_surface(surface, ax=ax, samples=(12, 9))
+    assert plt.get_fignums() == figures
+    for drawn, expected in zip(artists.mesh, surface.mesh(12, 9)):
+        np.testing.assert_allclose(drawn, expected)
+    # Every vertex of the drawn polygons is a mesh point (stride 1 draws every quad), and
+    # there is one quad per mesh cell. (_faces: the 3-D polygons matplotlib projects.)
+    faces = np.ma.getdata(artists.surface._faces)
+    assert faces.shape[0] == 11 * 8
+    mesh_points = np.column_stack([m.ravel() for m in surface.mesh(12, 9)])
+    vertices = faces.reshape(-1, 3)
+    distance = np.abs(vertices[:, None, :] - mesh_points[None, :, :]).max(axis=2).min(axis=1)
+    assert distance.max() < 1e-12
+    rows_and_columns = [*grid, *grid.transpose(1, 0, 2)]
+    assert len(artists.net._segments3d) == len(rows_and_columns)
+    for segment, expected in zip(artists.net._segments3d, rows_and_columns):
+        np.testing.assert_allclose(segment, expected)
+    np.testing.assert_allclose(line_points(artists.points), grid.reshape(-1, 3))
+
+    grid2 = grid.copy()
+    grid2[1, 1, 2] += 3.0
+    moved = BezierSurface(grid2)
+    artists.update(moved)
+    np.testing.assert_allclose(artists.mesh[2], moved.mesh(12, 9)[2])
+    np.testing.assert_allclose(line_points(artists.points), grid2.reshape(-1, 3))
+    assert artists.surface in ax.collections
+
+
+def test_plot_surface_makes_a_3d_axes_and_refuses_bad_input():
+    grid = np.random.default_rng(0).normal(size=(3, 3, 3))
+    artists = plot_surface(BezierSurface(grid))
+    assert artists.ax.name == "3d"
+    with pytest.raises(ValueError, match="ax"):
+        plot_surface(BezierSurface(grid), ax=axes(2))
+    with pytest.raises(TypeError, match="surface"):
+        plot_surface(BezierCurve(POINTS_3D), ax=axes(3))
+    with pytest.raises(ValueError, match="samples"):
+        plot_surface(BezierSurface(grid), ax=axes(3), samples=5)
+    with pytest.raises(ValueError, match="samples"):
+        plot_surface(BezierSurface(grid), ax=axes(3), samples=(1, 5))
+    with pytest.raises(ValueError, match="surface"):
+        plot_surface(BezierSurface(grid[:, :, :2]), ax=axes(3))
+
+
+# --------------------------------------------------------------------------- fractals
+
+def test_fractal_points_and_polylines_show_the_generators_output():
+    from course.fractals import barnsley_fern, koch_curve, koch_snowflake
+
+    ax = axes()
+    figures = plt.get_fignums()
+    fern = barnsley_fern(5000, seed=1)
+    artists = plot_fractal_points(fern, ax=ax)
+    np.testing.assert_allclose(line_points(artists.artist), fern)
+    artists.update(barnsley_fern(2000, seed=2))
+    np.testing.assert_allclose(line_points(artists.artist), barnsley_fern(2000, seed=2))
+
+    koch = koch_curve(3)
+    polyline = plot_fractal_polyline(koch, ax=axes())
+    np.testing.assert_allclose(line_points(polyline.artist), koch)
+    assert polyline.fill is None
+    snowflake = plot_fractal_polyline(koch_snowflake(2), ax=axes())
+    assert snowflake.fill is not None  # the returned polyline is closed: shade it
+    snowflake.update(koch_snowflake(3))
+    np.testing.assert_allclose(line_points(snowflake.artist), koch_snowflake(3))
+    closed = plot_fractal_polyline(koch, ax=axes(), closed=True)
+    np.testing.assert_allclose(line_points(closed.artist)[-1], koch[0])
+    assert len(plt.get_fignums()) == len(figures) + 3
+
+
+def test_fractal_segments_triangles_intervals_circles():
+    from course.fractals import apollonian_gasket, cantor_set, fractal_tree, sierpinski_triangle
+
+    tree = fractal_tree(5, jitter=0.2, seed=3)
+    artists = plot_fractal_segments(tree, ax=axes())
+    np.testing.assert_allclose(np.array(artists.artist.get_segments()), tree)
+    widths = artists.artist.get_linewidths()
+    levels = [widths[2**k - 1:2**(k + 1) - 1] for k in range(6)]
+    assert all(max(deeper) <= min(upper) for upper, deeper in zip(levels, levels[1:]))
+    assert widths[0] == max(widths)  # the trunk is the widest
+    artists.update(fractal_tree(3))
+    assert len(artists.artist.get_segments()) == len(fractal_tree(3))
+
+    triangles = sierpinski_triangle(3)
+    drawn = plot_fractal_triangles(triangles, ax=axes())
+    paths = drawn.artist.get_paths()
+    assert len(paths) == 27
+    np.testing.assert_allclose(paths[5].vertices[:3], triangles[5])
+
+    levels = [cantor_set(k) for k in range(4)]
+    cantor = plot_fractal_intervals(levels, ax=axes())
+    segments = np.array(cantor.artist.get_segments())
+    np.testing.assert_allclose(segments[:, :, 0], np.concatenate(levels))
+    np.testing.assert_allclose(segments[-8:, 0, 1], -3.0)  # depth 3 on row 3
+
+    circles = apollonian_gasket(2)
+    gasket = plot_fractal_circles(circles, ax=axes())
+    np.testing.assert_allclose(gasket.artist.get_offsets(), circles[:, :2])
+    gasket.update(apollonian_gasket(1))
+    assert len(gasket.artist.get_offsets()) == len(apollonian_gasket(1))
+
+
+def test_height_fields_profile_terrain_surface_and_image():
+    from course.fractals import diamond_square, midpoint_displacement
+
+    heights = midpoint_displacement(6, roughness=0.5, seed=4)
+    profile = plot_height_field(heights, ax=axes())
+    np.testing.assert_allclose(profile.artist.get_ydata(), heights)
+    np.testing.assert_allclose(profile.artist.get_xdata(), np.linspace(0, 1, len(heights)))
+    other = midpoint_displacement(6, roughness=0.5, seed=5)
+    profile.update(other)
+    np.testing.assert_allclose(profile.artist.get_ydata(), other)
+
+    terrain = diamond_square(4, roughness=0.5, seed=4)
+    image = plot_height_field(terrain, ax=axes())
+    assert image.kind == "terrain"
+    np.testing.assert_allclose(image.artist.get_array(), terrain)
+    surface = plot_height_field(terrain)
+    assert surface.ax.name == "3d"
+    surface.update(diamond_square(4, roughness=0.5, seed=6))
+    assert surface.artist in surface.ax.collections
+    with pytest.raises(ValueError, match="heights"):
+        plot_height_field(np.zeros((2, 2, 2)), ax=axes())
+    with pytest.raises(ValueError, match="view"):
+        plot_height_field(terrain, ax=axes(), view="side")
+
+
+def test_escape_time_image_shows_the_counts_with_the_set_masked():
+    from course.fractals import mandelbrot
+
+    xlim, ylim = (-2.0, 0.6), (-1.3, 1.3)
+    counts = mandelbrot(xlim, ylim, 40, 30, max_iter=50)
+    ax = axes()
+    figures = plt.get_fignums()
+    artists = plot_escape_time(counts, xlim, ylim, ax=ax, max_iter=50)
+    assert plt.get_fignums() == figures
+    data = artists.artist.get_array()
+    np.testing.assert_array_equal(data.mask, counts >= 50)
+    np.testing.assert_allclose(data.data[~data.mask], counts[counts < 50])
+    # Pixel centres sit at linspace(*xlim, width), as the generator computed them.
+    x0, x1, y0, y1 = artists.artist.get_extent()
+    dx = (xlim[1] - xlim[0]) / 39
+    assert np.isclose(x0, xlim[0] - dx / 2) and np.isclose(x1, xlim[1] + dx / 2)
+    assert ax.get_xlim() == pytest.approx(xlim)
+    zoom = ((-0.8, -0.7), (0.05, 0.15))
+    artists.update(mandelbrot(*zoom, 40, 30, max_iter=50), xlim=zoom[0], ylim=zoom[1])
+    assert ax.get_xlim() == pytest.approx(zoom[0])
+    with pytest.raises(ValueError, match="counts"):
+        plot_escape_time(np.zeros(5), ax=axes())
+    with pytest.raises(ValueError, match="xlim"):
+        plot_escape_time(counts, (1.0, 0.0), ylim, ax=axes())
+
+
+def test_plot_fractal_dispatches_on_kind_and_shape():
+    from course.fractals import fractal_tree, koch_curve, sierpinski_triangle
+
+    assert plot_fractal(koch_curve(2), ax=axes()).kind == "polyline"
+    assert plot_fractal(fractal_tree(3), ax=axes()).kind == "segments"
+    assert plot_fractal(sierpinski_triangle(2), ax=axes()).artist.get_paths()
+    assert plot_fractal(np.arange(9.0), ax=axes()).kind == "profile"
+    assert plot_fractal(np.ones((5, 5)), kind="escape", ax=axes()).kind == "escape"
+    with pytest.raises(ValueError, match="kind"):
+        plot_fractal(koch_curve(1), kind="spiral", ax=axes())
+    with pytest.raises(ValueError, match="kind"):
+        plot_fractal(np.ones((5, 5)), ax=axes())
+
+
+def test_plot_box_counting_fits_the_slope():
+    scales = 0.5 ** np.arange(2, 8)
+    counts = 3.0 * scales ** -1.5
+    data, fit = plot_box_counting(scales, counts, ax=axes())
+    np.testing.assert_allclose(data.get_xdata(), np.log(1 / scales))
+    slope = np.diff(fit.get_ydata()) / np.diff(fit.get_xdata())
+    np.testing.assert_allclose(slope, 1.5)
+    from course.fractals import box_counting_dimension, koch_curve
+
+    result = box_counting_dimension(koch_curve(6))
+    data, fit = plot_box_counting(result, ax=axes())
+    np.testing.assert_allclose(np.exp(data.get_ydata()), result.counts)
+    with pytest.raises(ValueError, match="scales"):
+        plot_box_counting([0.5], [2.0], ax=axes())
+
+
+# --------------------------------------------------------------------------- style, imports
+
+def test_style_is_a_copy_with_overrides():
+    kwargs = plotting.style("curve", linewidth=9)
+    assert kwargs["linewidth"] == 9
+    assert plotting.ROLE_STYLES["curve"]["linewidth"] != 9
+    with pytest.raises(ValueError, match="role"):
+        plotting.style("sparkles")
+
+
+def test_every_role_colour_is_from_the_palette():
+    palette = {c.lower() for c in plotting.OKABE_ITO.values()}
+    for role in ("curve", "control_points", "construction", "point", "highlight", "tangent"):
+        assert plotting.ROLE_STYLES[role]["color"].lower() in palette
+    assert plotting.ROLE_STYLES["hull"]["facecolor"].lower() in palette
+
+
+def test_import_course_does_not_import_matplotlib():
+    code = ("import sys, course, course.plotting; "
+            "assert 'matplotlib' not in sys.modules, 'matplotlib imported'")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_plot_curve_samples_a_chord_parametrized_spline_over_its_knots():
+    curve = NaturalSpline(POINTS_2D, parametrization="chord")
+    artists = plot_curve(curve, ax=axes(), samples=77)
+    np.testing.assert_allclose(artists.lam, np.linspace(curve.knots[0], curve.knots[-1], 77))
+    np.testing.assert_allclose(line_points(artists.curve)[[0, -1]], POINTS_2D[[0, -1]],
+                               atol=1e-12)
+
+
+def test_3d_hull_update_and_bad_hull_input():
+    artists = plot_convex_hull(POINTS_3D, ax=axes(3))
+    moved = POINTS_3D * [1.0, 1.0, 3.0]
+    artists.update(moved)
+    assert len(artists.vertices) == len(ConvexHull(moved).simplices)
+    with pytest.raises(TypeError, match="points"):
+        plot_convex_hull(lambda lam: lam, ax=axes())
+    with pytest.raises(ValueError, match="points"):
+        plot_convex_hull(np.zeros((3, 4)), ax=axes())
+
+
+def test_plot_fractal_guesses_levels_of_intervals():
+    from course.fractals import cantor_set
+
+    artists = plot_fractal([cantor_set(k) for k in range(3)], ax=axes())
+    assert artists.kind == "intervals"
+    assert len(artists.artist.get_segments()) == 1 + 2 + 4
