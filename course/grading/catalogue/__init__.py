@@ -4,12 +4,55 @@ Importing this package registers every item (``course.grading.items.get_item`` d
 first use). Each module declares its notebook's items through
 :class:`course.grading.items.Notebook`; references are lambdas over ``course`` so that
 nothing is computed until an item is checked.
+
+=====================  ======================  ==========================
+module                 notebook                sections of the chapter
+=====================  ======================  ==========================
+``definitions``        ``01-definitions``      7.2, 7.2.1
+``natural_splines``    ``02-natural-splines``  7.3, 7.3.1
+``hermite``            ``03-hermite``          7.3.2
+``bezier_curves``      ``04-bezier-curves``    7.4, 7.4.1, 7.4.2
+``bezier_surfaces``    ``05-bezier-surfaces``  7.4.3
+``bspline``            ``06-bsplines``         7.5, 7.5.1, 7.5.2
+``fractals``           ``07-fractals``         7.6, 7.6.1
+``review``             ``08-review``           the whole chapter
+=====================  ======================  ==========================
+
+Every item names the sample questions (``"7.8.5"``) and objectives (``"7.0.3"``, the
+five bullets of section 7.0 in order) it covers in ``covers=``.
 """
 
 from course.grading.catalogue import (  # noqa: F401  (imported for their registrations)
     bezier_curves,
+    bezier_surfaces,
     bspline,
     definitions,
     fractals,
     hermite,
+    natural_splines,
+    review,
 )
+
+#: The objectives of section 7.0, in the chapter's order (ids ``7.0.1`` ... ``7.0.5``).
+OBJECTIVES = {
+    "7.0.1": "interpolating curves",
+    "7.0.2": "approximation curves",
+    "7.0.3": "Bézier curves",
+    "7.0.4": "B-spline curves",
+    "7.0.5": "fractals",
+}
+
+#: The sample questions of section 7.8 (ids ``7.8.1`` ... ``7.8.11``), in short.
+SAMPLE_QUESTIONS = {
+    "7.8.1": "define a spline, with an example",
+    "7.8.2": "control point, interpolating curve, approximation curve, control graph",
+    "7.8.3": "blending functions",
+    "7.8.4": "spline interpolation; the natural spline",
+    "7.8.5": "the Hermite spline",
+    "7.8.6": "the Bézier curve and its properties",
+    "7.8.7": "the Bézier surface",
+    "7.8.8": "B-spline curves and their properties",
+    "7.8.9": "what fractals are and why they are needed",
+    "7.8.10": "the properties of fractals",
+    "7.8.11": "the types of fractals",
+}

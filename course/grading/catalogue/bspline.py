@@ -1,26 +1,30 @@
-"""Items of ``bspline.ipynb`` (section 7.5, eq. 7.16-7.17)."""
+"""Items of ``06-bsplines.ipynb`` (sections 7.5, 7.5.1, 7.5.2, eq. 7.16-7.17)."""
 
 import numpy as np
 
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("bspline")
+nb = Notebook("06-bsplines")
+
+#: The clamped cubic knots of PITFALLS' worked example: 7 control points, order 4.
+CLAMPED = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
+
+
+def _curve(n_control, order, knots="open-uniform"):
+    knots = knots if isinstance(knots, str) else np.asarray(knots, dtype=float)
+    return course.bspline.BSplineCurve(np.zeros((n_control, 2)), order=order, knots=knots)
 
 
 def _basis_reference(i, order, knots, lam):
-    n_control = len(knots) - order
-    curve = course.bspline.BSplineCurve(np.zeros((n_control, 2)), order=order,
-                                        knots=np.asarray(knots, dtype=float))
-    return float(curve.basis(lam)[i])
+    return float(_curve(len(knots) - order, order, knots).basis(lam)[i])
 
 
 def _basis_cases(rng):
-    clamped = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
     cases = [
-        case(0, 4, clamped, 0.0),          # the domain's start: B_0 = 1
-        case(3, 4, clamped, 1.0),          # an interior knot: the closed base case counts twice
-        case(6, 4, clamped, 4.0),          # the domain's end: the last span is closed
+        case(0, 4, CLAMPED, 0.0),          # the domain's start: B_0 = 1
+        case(3, 4, CLAMPED, 1.0),          # an interior knot: the closed base case counts twice
+        case(6, 4, CLAMPED, 4.0),          # the domain's end: the last span is closed
         case(2, 2, [0.0, 1.0, 2.0, 3.0, 4.0, 5.0], 2.5),
     ]
     for order in (3, 4, 5):
@@ -36,5 +40,113 @@ nb.function(
     reference=_basis_reference, cases=_basis_cases,
     forbidden=["course.bspline:cox_de_boor", "course.bspline:BSplineCurve"],
     hint="Mind the half-open spans and the closed last span",
+    covers=("7.8.8", "7.8.3", "7.0.4"),
+)
+
+
+def _knot_cases(rng):
+    return [case(2, 2), case(4, 4), case(7, 4), case(6, 3), case(5, 2), case(10, 5),
+            case(3, 5)]   # order d = 5 > n+1 = 3 breaks the rule 2 <= d <= n+1
+
+
+nb.function(
+    "bspline-knot-vector", 2, name="open_uniform_knots",
+    reference=lambda n_control, order: course.bspline.knot_vector(n_control, order),
+    cases=_knot_cases,
+    forbidden=["course.bspline:knot_vector", "course.bspline:BSplineCurve"],
+    hint="n+1+d knots: d equal ones at each end and the integers in between",
     covers=("7.8.8", "7.0.4"),
 )
+
+
+def _domain_cases(rng):
+    return [case(CLAMPED, 4), case([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0], 3),
+            case([0.0, 0.0, 1.0, 2.0, 2.0], 2), case([0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3),
+            case([0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0], 4)]
+
+
+nb.function(
+    "bspline-domain", 2, name="bspline_domain",
+    reference=lambda knots, order: _curve(len(knots) - order, order, knots).domain,
+    cases=_domain_cases,
+    forbidden=["course.bspline:BSplineCurve"],
+    hint="With n+1 control points and order d the domain runs from λ_{d-1} to λ_{n+1}",
+    covers=("7.8.8", "7.0.4"),
+)
+
+
+def _point_cases(rng):
+    square = np.array([[0.0, 0.0], [0.0, 2.0], [2.0, 2.0], [2.0, 0.0]])
+    cases = [case(square, 4, [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0], 0.5),
+             case(np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]]), 2,
+                  [0.0, 0.0, 1.0, 2.0, 2.0], 1.0),
+             case(np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 0.0], [2.0, 2.0, 1.0],
+                            [3.0, 0.0, 1.0], [4.0, 1.0, 0.0], [5.0, 0.0, 2.0],
+                            [6.0, 1.0, 1.0]]), 4, CLAMPED, 4.0)]
+    for n_points, order in ((6, 3), (8, 4), (9, 5)):
+        points = rng.uniform(-5, 5, size=(n_points, 3))
+        knots = course.bspline.knot_vector(n_points, order, "uniform").tolist()
+        low, high = knots[order - 1], knots[n_points]
+        cases.append(case(points, order, knots, float(rng.uniform(low, high))))
+    return cases
+
+
+nb.function(
+    "bspline-curve-point", 3, name="bspline_point",
+    reference=lambda points, order, knots, lam: course.bspline.BSplineCurve(
+        points, order=order, knots=np.asarray(knots, dtype=float))(lam),
+    cases=_point_cases,
+    forbidden=["course.bspline:BSplineCurve", "course.bspline:cox_de_boor"],
+    hint="Eq. 7.16: one blending function per control point, all of the same order d",
+    covers=("7.8.8", "7.0.4", "7.0.2"),
+)
+
+
+def _counts():
+    curve = _curve(7, 4)
+    return (curve.degree, curve.order - 2, len(curve.control_points), curve.order,
+            max(len(curve.segments_affected_by(i)) for i in range(7)), len(curve.knots))
+
+
+nb.value(
+    "bspline-property-counts", 3, expected=_counts,
+    hint="Properties (a)-(d) of 7.5.2, and n+1+d knots",
+    covers=("7.8.8", "7.0.4"),
+)
+
+
+def _affected_cases(rng):
+    return [case(0, 7, 4), case(6, 7, 4), case(3, 7, 4), case(2, 5, 2), case(4, 10, 3),
+            case(5, 6, 6)]
+
+
+nb.function(
+    "bspline-sections-affected", 2, name="sections_affected",
+    reference=lambda i, n_control, order: _curve(n_control, order).segments_affected_by(i),
+    cases=_affected_cases,
+    forbidden=["course.bspline:BSplineCurve"],
+    hint="B_{i,d} is non-zero on [λ_i, λ_{i+d}); keep only the spans of positive width "
+         "inside the domain",
+    covers=("7.8.8", "7.0.4"),
+)
+
+SPECIAL_OPTIONS = ("the Bézier curve of the same control points",
+                   "the natural spline through the same points",
+                   "the control graph itself",
+                   "a curve of degree n+1")
+
+nb.choice(
+    "bspline-bezier-case", 1, answer=SPECIAL_OPTIONS[0], options=SPECIAL_OPTIONS,
+    hint="Try it: compare BSplineCurve(P, order=len(P)) with BezierCurve(P)",
+    covers=("7.8.8", "7.0.3", "7.0.4"),
+)
+
+ENDPOINT_OPTIONS = ("P_0", "P_1", "P_5", "P_6", "none of them", "all of them")
+
+nb.choice(
+    "bspline-endpoints", 1, answer={"P_0", "P_6"}, options=ENDPOINT_OPTIONS,
+    hint="With open-uniform knots only B_{0,d} is non-zero at the start of the domain",
+    covers=("7.8.8", "7.0.2", "7.0.4"),
+)
+
+nb.manual("bspline-explain", 3, covers=("7.8.8", "7.0.4"))

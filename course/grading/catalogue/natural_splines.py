@@ -1,0 +1,101 @@
+"""Items of ``02-natural-splines.ipynb`` (sections 7.3, 7.3.1, eq. 7.1-7.2)."""
+
+import numpy as np
+
+import course
+from course.grading.items import Notebook, case
+
+nb = Notebook("02-natural-splines")
+
+#: The data values of the worked example (one coordinate of four points).
+EXAMPLE_VALUES = (1, 3, 2, 0)
+
+
+def _equation_count():
+    system = course.natural.natural_spline_equations(5)
+    n = len(system.segments)
+    interior = 4 * (n - 1)
+    return (n, len(system.unknowns), interior, len(system.equations) - interior)
+
+
+nb.value(
+    "natural-equation-count", 2, expected=_equation_count,
+    hint="Count segments first; each interior point gives four conditions",
+    covers=("7.8.4", "7.0.1"),
+)
+
+nb.value(
+    "natural-coefficients", 3,
+    expected=lambda: course.natural.solve_natural_spline_symbolically(list(EXAMPLE_VALUES)),
+    forbidden=["course.natural:solve_natural_spline_symbolically",
+               "course.natural:NaturalSpline"],
+    hint="Row i holds a_0, a_1, a_2, a_3 of segment i (eq. 7.1)",
+    covers=("7.8.4", "7.0.1"),
+)
+
+
+def _second_derivatives(points):
+    spline = course.natural.NaturalSpline(points)
+    inner = 2.0 * spline.coefficients[:, 2, :]        # a_2 = M_i / 2 at unit spacing
+    return np.vstack([inner, np.zeros((1, spline.dim))])   # M_n = 0 (natural end)
+
+
+def _spline_cases(rng):
+    cases = [case(np.array([[0.0, 0.0], [1.0, 1.0]])),           # one segment: a line
+             case(np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])),
+             case(np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 1.0], [3.0, 1.0, 2.0],
+                            [4.0, 0.0, 0.0]]))]
+    for n_points, dim in ((5, 2), (7, 3), (12, 2)):
+        cases.append(case(rng.uniform(-5, 5, size=(n_points, dim))))
+    return cases
+
+
+nb.function(
+    "natural-second-derivatives", 3, name="second_derivatives",
+    reference=_second_derivatives, cases=_spline_cases,
+    forbidden=["course.natural:NaturalSpline",
+               "course.natural:solve_natural_spline_symbolically"],
+    hint="Remember M_0 = M_n = 0, and check the right-hand side of the tridiagonal system",
+    covers=("7.8.4", "7.0.1"),
+)
+
+
+def _point_cases(rng):
+    square = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 1.0], [4.0, 0.0]])
+    cases = [case(square, 0.0), case(square, 3.0), case(square, 1.0), case(square, 1.5),
+             case(np.array([[0.0, 0.0], [2.0, 2.0]]), 0.25)]
+    for n_points, dim in ((5, 2), (6, 3), (9, 3)):
+        points = rng.uniform(-5, 5, size=(n_points, dim))
+        cases.append(case(points, float(rng.uniform(0, n_points - 1))))
+    return cases
+
+
+nb.function(
+    "natural-spline-point", 3, name="natural_spline_point",
+    reference=lambda points, u: course.natural.NaturalSpline(points)(u),
+    cases=_point_cases,
+    forbidden=["course.natural:NaturalSpline",
+               "course.natural:solve_natural_spline_symbolically"],
+    hint="Segment i covers i <= u <= i+1 with λ = u - i; u = n belongs to the last segment",
+    covers=("7.8.4", "7.0.1"),
+)
+
+LOCAL_OPTIONS = ("only segments 1 and 2", "segments 0 to 3", "every segment")
+
+nb.choice(
+    "natural-local-control", 1, answer="every segment", options=LOCAL_OPTIONS,
+    hint="Try it: move one point of a NaturalSpline and compare the coefficients",
+    covers=("7.8.4",),
+)
+
+END_OPTIONS = ("the first derivative is 0 at P_0 and P_n",
+               "the second derivative is 0 at P_0 and P_n",
+               "the curve is closed (P_n joins P_0 smoothly)",
+               "the third derivative is continuous at P_1 and P_{n-1}")
+
+nb.choice(
+    "natural-end-condition", 1, answer=END_OPTIONS[1], options=END_OPTIONS,
+    covers=("7.8.4",),
+)
+
+nb.manual("natural-explain", 3, covers=("7.8.4", "7.0.1"))

@@ -1,0 +1,634 @@
+"""Plausible wrong answers to every auto-graded exercise item, kept apart from the tests.
+
+``WRONG[item_id]`` is a list of answers as a student would hand them to ``check``: a
+function of no arguments for a value question, the function itself for a function
+question. Each one is a mistake a student could make (a sign error, a transposed matrix,
+an off-by-one in the knots, the closed base case of eq. 7.17, the wrong fractal type ...);
+``tests/test_exercises.py`` asserts that every one of them scores less than full marks.
+"""
+
+from math import comb, log
+
+import numpy as np
+import sympy
+
+LAM = sympy.Symbol("lambda")
+
+
+def _as_float(points):
+    return np.asarray(points, dtype=float)
+
+
+# ------------------------------------------------------------------ 01-definitions
+
+def _length_closed(points):                       # closes the polygon back to P_0
+    p = _as_float(points)
+    return float(np.linalg.norm(np.diff(np.vstack([p, p[:1]]), axis=0), axis=1).sum())
+
+
+def _length_squared(points):                      # sums squared leg lengths
+    return float((np.diff(_as_float(points), axis=0) ** 2).sum())
+
+
+def _length_end_to_end(points):                   # the chord, not the graph
+    p = _as_float(points)
+    return float(np.linalg.norm(p[-1] - p[0]))
+
+
+CLASSES = ("natural spline", "Hermite spline", "Bézier curve", "B-spline curve")
+
+# ------------------------------------------------------------------ 02-natural-splines
+
+
+def _natural_matrix(values, clamp=False):
+    """Solve the 4n conditions, optionally with zero *first* derivatives at the ends."""
+    n = len(values) - 1
+    a = sympy.symbols(f"a0:{4 * n}")
+    seg = [sum(a[4 * i + k] * LAM**k for k in range(4)) for i in range(n)]
+    eqs = []
+    for i in range(n):
+        eqs += [seg[i].subs(LAM, 0) - values[i], seg[i].subs(LAM, 1) - values[i + 1]]
+    for i in range(n - 1):
+        for k in (1, 2):
+            eqs.append(sympy.diff(seg[i], LAM, k).subs(LAM, 1)
+                       - sympy.diff(seg[i + 1], LAM, k).subs(LAM, 0))
+    k = 1 if clamp else 2
+    eqs += [sympy.diff(seg[0], LAM, k).subs(LAM, 0), sympy.diff(seg[-1], LAM, k).subs(LAM, 1)]
+    sol = sympy.solve(eqs, a)
+    return sympy.Matrix(n, 4, [sol[s] for s in a])
+
+
+def _moments(points, diagonal=4.0, scale=6.0):
+    p = _as_float(points)
+    n = len(p) - 1
+    m = np.zeros_like(p)
+    if n >= 2:
+        system = diagonal * np.eye(n - 1) + np.eye(n - 1, k=1) + np.eye(n - 1, k=-1)
+        m[1:-1] = np.linalg.solve(system, scale * (p[2:] - 2 * p[1:-1] + p[:-2]))
+    return m
+
+
+def _moments_rhs_3(points):                       # 3 instead of 6 on the right
+    return _moments(points, scale=3.0)
+
+
+def _moments_diag_2(points):                      # 2 instead of 4 on the diagonal
+    return _moments(points, diagonal=2.0)
+
+
+def _moments_interior_only(points):               # drops the two zero end rows
+    return _moments(points)[1:-1]
+
+
+def _natural_point(points, u, coefficient_error=None):
+    p = _as_float(points)
+    n = len(p) - 1
+    m = _moments(p)
+    i = min(int(np.floor(u)), n - 1)
+    t = u - i
+    a0, a2, a3 = p[i], m[i] / 2, (m[i + 1] - m[i]) / 6
+    a1 = p[i + 1] - p[i] - (2 * m[i] + m[i + 1]) / 6
+    if coefficient_error == "a1":
+        a1 = p[i + 1] - p[i] - (m[i] + 2 * m[i + 1]) / 6
+    return a0 + a1 * t + a2 * t**2 + a3 * t**3
+
+
+def _natural_point_swapped_a1(points, u):
+    return _natural_point(points, u, "a1")
+
+
+def _natural_point_no_clamp(points, u):           # u = n falls off the last segment
+    p = _as_float(points)
+    i = int(np.floor(u))
+    if i >= len(p) - 1:
+        return p[-1] * 0.0
+    return _natural_point(p, u)
+
+
+def _natural_point_linear(points, u):             # linear interpolation instead
+    p = _as_float(points)
+    i = min(int(np.floor(u)), len(p) - 2)
+    t = u - i
+    return (1 - t) * p[i] + t * p[i + 1]
+
+
+# ------------------------------------------------------------------ 03-hermite
+
+M_H = sympy.Matrix([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]])
+BOUNDARY = sympy.Matrix([[0, 0, 0, 1], [1, 1, 1, 1], [0, 0, 1, 0], [3, 2, 1, 0]])
+
+
+def _segment_swapped_tangents(p0, p1, t0, t1, lam):
+    h = (2 * lam**3 - 3 * lam**2 + 1, -2 * lam**3 + 3 * lam**2,
+         lam**3 - 2 * lam**2 + lam, lam**3 - lam**2)
+    return h[0] * _as_float(p0) + h[1] * _as_float(p1) + h[2] * _as_float(t1) + h[3] * _as_float(t0)
+
+
+def _segment_sign_error(p0, p1, t0, t1, lam):     # H_3 = λ² - λ³
+    h = (2 * lam**3 - 3 * lam**2 + 1, -2 * lam**3 + 3 * lam**2,
+         lam**3 - 2 * lam**2 + lam, lam**2 - lam**3)
+    return sum(w * _as_float(v) for w, v in zip(h, (p0, p1, t0, t1)))
+
+
+def _segment_ascending(p0, p1, t0, t1, lam):      # M_H applied to [1, λ, λ², λ³]
+    row = np.array([1, lam, lam**2, lam**3])
+    weights = row @ np.array(M_H.tolist(), dtype=float)
+    return sum(w * _as_float(v) for w, v in zip(weights, (p0, p1, t0, t1)))
+
+
+def _tangents_full_chord(points):                 # forgets the factor 1/2
+    p = _as_float(points)
+    t = np.empty_like(p)
+    t[1:-1] = p[2:] - p[:-2]
+    t[0], t[-1] = p[1] - p[0], p[-1] - p[-2]
+    return t
+
+
+def _tangents_zero_ends(points):                  # zero tangents at the ends
+    p = _as_float(points)
+    t = np.zeros_like(p)
+    t[1:-1] = 0.5 * (p[2:] - p[:-2])
+    return t
+
+
+def _tangents_forward(points):                    # one-sided differences everywhere
+    p = _as_float(points)
+    t = np.empty_like(p)
+    t[:-1] = p[1:] - p[:-1]
+    t[-1] = p[-1] - p[-2]
+    return t
+
+
+# ------------------------------------------------------------------ 04-bezier-curves
+
+
+def _bernstein_swapped(i, n, lam):                # (1-λ) and λ exchanged in eq. 7.14
+    if i == n:
+        return lam**n
+    if i == 0:
+        return (1 - lam) ** n
+    return (lam * _bernstein_swapped(i, n - 1, lam)
+            + (1 - lam) * _bernstein_swapped(i - 1, n - 1, lam))
+
+
+def _bernstein_no_binomial(i, n, lam):
+    return lam**i * (1 - lam) ** (n - i)
+
+
+def _bernstein_reversed(i, n, lam):               # B_{i,n}(1-λ)
+    return comb(n, i) * (1 - lam) ** i * lam ** (n - i)
+
+
+def _casteljau_reversed(points, lam):
+    level = _as_float(points)
+    while len(level) > 1:
+        level = lam * level[:-1] + (1 - lam) * level[1:]
+    return level[0]
+
+
+def _casteljau_one_level(points, lam):            # stops after one level
+    level = _as_float(points)
+    level = (1 - lam) * level[:-1] + lam * level[1:]
+    return level.mean(axis=0)
+
+
+def _casteljau_polyline(points, lam):             # walks the control graph instead
+    p = _as_float(points)
+    n = len(p) - 1
+    s = lam * n
+    i = min(int(s), n - 1)
+    return (1 - (s - i)) * p[i] + (s - i) * p[i + 1]
+
+
+BEZIER_M = sympy.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]])
+# (M_B is symmetric, so a transposed answer would be right; forgetting the binomials is not.)
+BEZIER_NO_BINOMIAL = sympy.Matrix(4, 4, lambda r, i: sympy.expand(
+    LAM**i * (1 - LAM) ** (3 - i)).coeff(LAM, 3 - r))
+
+
+def _end_tangents_no_degree(points):              # forgets the factor n
+    p = _as_float(points)
+    return np.array([p[1] - p[0], p[-1] - p[-2]])
+
+
+def _end_tangents_reversed(points):               # P_0 - P_1 (sign error)
+    p = _as_float(points)
+    n = len(p) - 1
+    return np.array([n * (p[0] - p[1]), n * (p[-2] - p[-1])])
+
+
+def _end_tangents_chord(points):                  # the chord P_n - P_0 at both ends
+    p = _as_float(points)
+    return np.array([p[-1] - p[0], p[-1] - p[0]])
+
+
+def _levels(points, lam):
+    levels = [_as_float(points)]
+    while len(levels[-1]) > 1:
+        level = levels[-1]
+        levels.append((1 - lam) * level[:-1] + lam * level[1:])
+    return levels
+
+
+def _split_right_not_reversed(points, lam):
+    levels = _levels(points, lam)
+    return (np.array([lv[0] for lv in levels]), np.array([lv[-1] for lv in levels]))
+
+
+def _split_swapped(points, lam):
+    levels = _levels(points, lam)
+    return (np.array([lv[-1] for lv in reversed(levels)]), np.array([lv[0] for lv in levels]))
+
+
+def _split_as_array(points, lam):                 # one array instead of a tuple
+    levels = _levels(points, lam)
+    return np.array([[lv[0] for lv in levels], [lv[-1] for lv in reversed(levels)]])
+
+
+# ------------------------------------------------------------------ 05-bezier-surfaces
+
+GRID = np.array([
+    [[0.0, 0.0, 0.0], [1.0, 0.0, 1.0], [2.0, 0.0, 1.0], [3.0, 0.0, 0.0]],
+    [[0.0, 1.0, 1.0], [1.0, 1.0, 3.0], [2.0, 1.0, 3.0], [3.0, 1.0, 1.0]],
+    [[0.0, 2.0, 0.0], [1.0, 2.0, 1.0], [2.0, 2.0, 2.0], [3.0, 2.0, 0.5]],
+])
+
+
+def _bern(n, t):
+    return np.array([comb(n, k) * t**k * (1 - t) ** (n - k) for k in range(n + 1)])
+
+
+def _surface_swapped(grid, lam, gam):             # λ with j, γ with i
+    g = _as_float(grid)
+    m, n = g.shape[0] - 1, g.shape[1] - 1
+    return np.einsum("i,j,ijk->k", _bern(m, gam), _bern(n, lam), g)
+
+
+def _surface_sum_not_product(grid, lam, gam):     # B_i(λ) + B_j(γ), halved
+    g = _as_float(grid)
+    m, n = g.shape[0] - 1, g.shape[1] - 1
+    w = 0.5 * (_bern(m, lam)[:, None] / (n + 1) + _bern(n, gam)[None, :] / (m + 1))
+    return np.einsum("ij,ijk->k", w, g)
+
+
+def _surface_bilinear(grid, lam, gam):            # only the four corners
+    g = _as_float(grid)
+    return ((1 - lam) * (1 - gam) * g[0, 0] + (1 - lam) * gam * g[0, -1]
+            + lam * (1 - gam) * g[-1, 0] + lam * gam * g[-1, -1])
+
+
+WEIGHTS = np.outer(_bern(2, 0.5), _bern(3, 0.25))
+
+
+def _isocurve_wrong_axis(grid, gam):              # collapses the columns instead
+    g = _as_float(grid)
+    m = g.shape[0] - 1
+    return np.einsum("i,ijk->jk", _bern(m, gam), g)
+
+
+def _isocurve_first_column(grid, gam):            # ignores γ
+    return _as_float(grid)[:, 0]
+
+
+def _isocurve_reversed_weights(grid, gam):        # B_j(1-γ)
+    g = _as_float(grid)
+    return np.einsum("j,ijk->ik", _bern(g.shape[1] - 1, 1 - gam), g)
+
+
+# ------------------------------------------------------------------ 06-bsplines
+
+
+def _cox(i, order, knots, lam, base="half-open"):
+    knots = [float(k) for k in knots]
+    if order == 1:
+        if base == "closed":
+            return 1.0 if knots[i] <= lam <= knots[i + 1] else 0.0
+        if base == "half-open-everywhere":
+            return 1.0 if knots[i] <= lam < knots[i + 1] else 0.0
+        last = max(j for j in range(len(knots) - 1) if knots[j] < knots[j + 1])
+        if knots[i] <= lam < knots[i + 1]:
+            return 1.0
+        return 1.0 if i == last and lam == knots[i + 1] else 0.0
+    value = 0.0
+    if knots[i + order - 1] > knots[i]:
+        value += (lam - knots[i]) / (knots[i + order - 1] - knots[i]) * _cox(
+            i, order - 1, knots, lam, base)
+    if knots[i + order] > knots[i + 1]:
+        value += (knots[i + order] - lam) / (knots[i + order] - knots[i + 1]) * _cox(
+            i + 1, order - 1, knots, lam, base)
+    return value
+
+
+def _cox_closed(i, order, knots, lam):            # the chapter's closed base case
+    return _cox(i, order, knots, lam, "closed")
+
+
+def _cox_half_open_end(i, order, knots, lam):     # the domain's end gets 0
+    return _cox(i, order, knots, lam, "half-open-everywhere")
+
+
+def _cox_degree_as_order(i, order, knots, lam):   # takes d for the degree (SciPy's k)
+    return _cox(i, order + 1, knots, lam) if i + order + 1 < len(knots) else 0.0
+
+
+def _knots_short_ends(n_control, order):          # d-1 repeated ends (degree, not order)
+    if not 2 <= order <= n_control:
+        raise ValueError("order")
+    end = n_control - order + 1
+    return np.concatenate([np.zeros(order - 1), np.arange(1.0, end + 1),
+                           np.full(order - 1, float(end + 1))])
+
+
+def _knots_no_check(n_control, order):            # never raises
+    end = max(n_control - order + 1, 1)
+    return np.concatenate([np.zeros(order), np.arange(1.0, end), np.full(order, float(end))])
+
+
+def _knots_normalised(n_control, order):          # scaled to [0, 1]
+    if not 2 <= order <= n_control:
+        raise ValueError("order")
+    end = n_control - order + 1
+    return np.concatenate([np.zeros(order), np.arange(1.0, end), np.full(order, float(end))]) / end
+
+
+def _domain_off_by_one(knots, order):
+    n_control = len(knots) - order
+    return (float(knots[order]), float(knots[n_control + 1]))
+
+
+def _domain_whole(knots, order):
+    return (float(knots[0]), float(knots[-1]))
+
+
+def _point_closed(points, order, knots, lam):
+    p = _as_float(points)
+    return np.array([_cox_closed(i, order, knots, lam) for i in range(len(p))]) @ p
+
+
+def _point_degree(points, order, knots, lam):     # order - 1 used as the order
+    p = _as_float(points)
+    return np.array([_cox(i, order - 1, knots, lam) if order > 1 else 0.0
+                     for i in range(len(p))]) @ p
+
+
+def _point_control_average(points, order, knots, lam):
+    return _as_float(points).mean(axis=0)
+
+
+def _affected_all_spans(i, n_control, order):     # forgets the domain
+    return list(range(i, i + order))
+
+
+def _affected_one_short(i, n_control, order):
+    n = n_control - 1
+    return [j for j in range(i, i + order - 1) if order - 1 <= j <= n]
+
+
+def _affected_centered(i, n_control, order):      # spans around i, clipped
+    n = n_control - 1
+    return [j for j in range(i - order // 2, i + order // 2 + 1) if order - 1 <= j <= n]
+
+
+# ------------------------------------------------------------------ 07-fractals
+
+
+def _midpoint_fixed_spread(depth, roughness, seed):   # never shrinks the spread
+    rng = np.random.default_rng(seed)
+    h = np.zeros(2)
+    for _ in range(depth):
+        mid = 0.5 * (h[:-1] + h[1:]) + rng.normal(0.0, roughness, h.size - 1)
+        out = np.empty(2 * h.size - 1)
+        out[0::2], out[1::2] = h, mid
+        h = out
+    return h
+
+
+def _midpoint_no_mean(depth, roughness, seed):        # displaces from 0, not the mean
+    rng = np.random.default_rng(seed)
+    h = np.zeros(2)
+    for level in range(1, depth + 1):
+        mid = rng.normal(0.0, roughness**level, h.size - 1)
+        out = np.empty(2 * h.size - 1)
+        out[0::2], out[1::2] = h, mid
+        h = out
+    return h
+
+
+def _midpoint_off_by_one_level(depth, roughness, seed):   # spread r**(k-1)
+    rng = np.random.default_rng(seed)
+    h = np.zeros(2)
+    for level in range(depth):
+        mid = 0.5 * (h[:-1] + h[1:]) + rng.normal(0.0, roughness**level, h.size - 1)
+        out = np.empty(2 * h.size - 1)
+        out[0::2], out[1::2] = h, mid
+        h = out
+    return h
+
+
+def _escape_one_based(z0, c, max_iter):                 # counts from 1
+    z = complex(z0)
+    for k in range(1, max_iter + 1):
+        if abs(z) > 2:
+            return k
+        z = z * z + c
+    return max_iter
+
+
+def _escape_radius_one(z0, c, max_iter):                # escape radius 1
+    z = complex(z0)
+    for k in range(max_iter):
+        if abs(z) > 1:
+            return k
+        z = z * z + c
+    return max_iter
+
+
+def _escape_mandelbrot(z0, c, max_iter):                # swaps the roles of z0 and c
+    z = 0j
+    for k in range(max_iter):
+        if abs(z) > 2:
+            return k
+        z = z * z + complex(z0)
+    return max_iter
+
+
+# ------------------------------------------------------------------ 08-review
+
+
+def _to_bezier_no_third(p0, p1, t0, t1):                # tangents not divided by 3
+    p0, p1, t0, t1 = (_as_float(v) for v in (p0, p1, t0, t1))
+    return np.array([p0, p0 + t0, p1 - t1, p1])
+
+
+def _to_bezier_sign(p0, p1, t0, t1):                    # + T_1 / 3 at the end
+    p0, p1, t0, t1 = (_as_float(v) for v in (p0, p1, t0, t1))
+    return np.array([p0, p0 + t0 / 3, p1 + t1 / 3, p1])
+
+
+def _to_bezier_geometry(p0, p1, t0, t1):                # the geometry vector itself
+    return np.array([_as_float(v) for v in (p0, p1, t0, t1)])
+
+
+WRONG = {
+    # 01-definitions
+    "definitions-classify-curves": [
+        lambda: {"natural spline": "interpolating", "Hermite spline": "interpolating",
+                 "Bézier curve": "interpolating", "B-spline curve": "approximating"},
+        lambda: {name: "interpolating" for name in CLASSES},
+        lambda: {"natural spline": "approximating", "Hermite spline": "interpolating",
+                 "Bézier curve": "approximating", "B-spline curve": "approximating"},
+    ],
+    "definitions-spline-continuity": [
+        lambda: {"the position", "the first derivative"},
+        lambda: {"the position", "the first derivative", "the second derivative",
+                 "the third derivative"},
+        lambda: "the second derivative",
+    ],
+    "definitions-control-graph": [_length_closed, _length_squared, _length_end_to_end],
+    "definitions-blending-weights": [
+        lambda: np.array([comb(3, i) * 0.75**i * 0.25 ** (3 - i) for i in range(4)]),
+        lambda: np.array([0.25**i * 0.75 ** (3 - i) for i in range(4)]),
+        lambda: np.array([comb(3, i) * 0.25**i * 0.75 ** (3 - i) for i in range(3)]),
+    ],
+    "definitions-blending-partition": [
+        lambda: {"Bernstein polynomials B_{i,n} (eq. 7.12)"},
+        lambda: {"Bernstein polynomials B_{i,n} (eq. 7.12)",
+                 "Hermite blending functions H_0 ... H_3 (eq. 7.10)",
+                 "B-spline blending functions B_{i,d} on the domain (eq. 7.17)"},
+    ],
+    # 02-natural-splines
+    "natural-equation-count": [
+        lambda: (6, 24, 20, 4),          # counts points, not segments
+        lambda: (5, 20, 12, 8),          # three conditions per interior point
+        lambda: (5, 20, 16),
+    ],
+    "natural-coefficients": [
+        lambda: _natural_matrix([1, 3, 2, 0]).T,
+        lambda: _natural_matrix([1, 3, 2, 0], clamp=True),
+        lambda: _natural_matrix([1, 3, 2, 0])[:, ::-1],          # a_3 ... a_0
+    ],
+    "natural-second-derivatives": [_moments_rhs_3, _moments_diag_2, _moments_interior_only],
+    "natural-spline-point": [_natural_point_swapped_a1, _natural_point_no_clamp,
+                             _natural_point_linear],
+    "natural-local-control": [lambda: "only segments 1 and 2", lambda: "segments 0 to 3"],
+    "natural-end-condition": [lambda: "the first derivative is 0 at P_0 and P_n",
+                              lambda: "the curve is closed (P_n joins P_0 smoothly)"],
+    # 03-hermite
+    "hermite-matrix": [lambda: M_H.T, lambda: BOUNDARY, lambda: M_H[::-1, :]],
+    "hermite-blending": [
+        lambda: tuple(sympy.Matrix([[1, LAM, LAM**2, LAM**3]]) * M_H),
+        lambda: (2 * LAM**3 - 3 * LAM**2 + 1, -2 * LAM**3 + 3 * LAM**2,
+                 LAM**3 - LAM**2, LAM**3 - 2 * LAM**2 + LAM),       # H_2, H_3 swapped
+        lambda: tuple(sympy.Matrix([[LAM**3, LAM**2, LAM, 1]]) * M_H.T),
+    ],
+    "hermite-segment": [_segment_swapped_tangents, _segment_sign_error, _segment_ascending],
+    "hermite-catmull-rom": [_tangents_full_chord, _tangents_zero_ends, _tangents_forward],
+    "hermite-local-control": [lambda: "only segment 2", lambda: "every segment",
+                              lambda: "segments 1, 2 and 3"],
+    "hermite-continuity": [lambda: "C2", lambda: "C0 only"],
+    # 04-bezier-curves
+    "bezier-bernstein-1-3": [lambda: 3 * LAM**2 * (1 - LAM), lambda: LAM * (1 - LAM) ** 2,
+                             lambda: 3 * LAM * (1 - LAM)],
+    "bezier-bernstein-recursive": [_bernstein_swapped, _bernstein_no_binomial,
+                                   _bernstein_reversed],
+    "bezier-de-casteljau": [_casteljau_reversed, _casteljau_one_level, _casteljau_polyline],
+    "bezier-matrix": [lambda: BEZIER_NO_BINOMIAL, lambda: BEZIER_M[::-1, :], lambda: -BEZIER_M],
+    "bezier-end-tangents": [_end_tangents_no_degree, _end_tangents_reversed,
+                            _end_tangents_chord],
+    "bezier-properties": [
+        lambda: {"its degree is one less than the number of control points",
+                 "it passes through the first and the last control point",
+                 "it passes through every control point",
+                 "it lies inside the convex hull of its control points"},
+        lambda: {"its degree is one less than the number of control points",
+                 "it passes through the first and the last control point",
+                 "its end tangents lie along the first and the last leg of the control graph",
+                 "it lies inside the convex hull of its control points",
+                 "moving one control point changes only a part of the curve near that point"},
+        lambda: {"it passes through the first and the last control point"},
+    ],
+    "bezier-split": [_split_right_not_reversed, _split_swapped, _split_as_array],
+    # 05-bezier-surfaces
+    "surface-point": [_surface_swapped, _surface_sum_not_product, _surface_bilinear],
+    "surface-corners": [
+        lambda: {"P_{0,0}", "P_{m,n}"},
+        lambda: {"every control point on the border of the grid"},
+        lambda: {"P_{0,0}", "P_{0,n}", "P_{m,0}", "P_{m,n}", "P_{1,1}"},
+    ],
+    "surface-boundary-curve": [lambda: GRID[0], lambda: GRID[:, -1], lambda: GRID[0, :3]],
+    "surface-weights": [lambda: WEIGHTS.T, lambda: np.outer(_bern(2, 0.25), _bern(3, 0.5)),
+                        lambda: np.add.outer(_bern(2, 0.5), _bern(3, 0.25))],
+    "surface-isocurve": [_isocurve_wrong_axis, _isocurve_first_column,
+                         _isocurve_reversed_weights],
+    # 06-bsplines
+    "bspline-cox-de-boor": [_cox_closed, _cox_half_open_end, _cox_degree_as_order],
+    "bspline-knot-vector": [_knots_short_ends, _knots_no_check, _knots_normalised],
+    "bspline-domain": [_domain_off_by_one, _domain_whole],
+    "bspline-curve-point": [_point_closed, _point_degree, _point_control_average],
+    "bspline-property-counts": [lambda: (4, 3, 7, 4, 4, 11),     # order taken for the degree
+                                lambda: (3, 2, 7, 4, 4, 10),     # n + d knots
+                                lambda: (3, 2, 7, 3, 3, 11)],
+    "bspline-sections-affected": [_affected_all_spans, _affected_one_short,
+                                  _affected_centered],
+    "bspline-bezier-case": [lambda: "the natural spline through the same points",
+                            lambda: "a curve of degree n+1"],
+    "bspline-endpoints": [lambda: {"P_0", "P_1", "P_5", "P_6"}, lambda: "none of them",
+                          lambda: {"all of them"}],
+    # 07-fractals
+    "fractals-why": [lambda: "fractals are smooth, so they are easier to shade than polygons",
+                     lambda: "a fractal is the exact solution of the physical equations of "
+                             "clouds and rivers"],
+    "fractals-properties": [lambda: {"self-similarity"},
+                            lambda: {"self-similarity", "infinite detail", "smoothness"}],
+    "fractals-type-fern": [lambda: "self-similar", lambda: "statistically self-affine",
+                           lambda: "invariant"],
+    "fractals-classify": [
+        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-similar",
+                 "tree with randomly jittered branches": "self-similar",
+                 "fractional Brownian motion terrain": "statistically self-affine",
+                 "Julia set": "invariant", "Apollonian gasket": "invariant"},
+        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-affine",
+                 "tree with randomly jittered branches": "statistically self-similar",
+                 "fractional Brownian motion terrain": "statistically self-similar",
+                 "Julia set": "invariant", "Apollonian gasket": "invariant"},
+        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-similar",
+                 "tree with randomly jittered branches": "statistically self-similar",
+                 "fractional Brownian motion terrain": "statistically self-affine",
+                 "Julia set": "invariant", "Apollonian gasket": "self-similar"},
+    ],
+    "fractals-invariant-kind": [
+        lambda: {"Mandelbrot set": "self-squaring", "Julia set": "self-inverse",
+                 "Apollonian gasket": "self-inverse"},
+        lambda: {"Mandelbrot set": "self-inverse", "Julia set": "self-inverse",
+                 "Apollonian gasket": "self-squaring"},
+    ],
+    "fractals-dimensions": [
+        lambda: (log(3) / log(4), log(2) / log(3), log(3) / log(2)),   # log s / log N
+        lambda: (4 / 3, 3 / 2, 2 / 3),                                 # N s^-1 ratios
+        lambda: (log(4) / log(3), log(3) / log(2)),
+    ],
+    "fractals-midpoint": [_midpoint_fixed_spread, _midpoint_no_mean,
+                          _midpoint_off_by_one_level],
+    "fractals-julia-escape": [_escape_one_based, _escape_radius_one, _escape_mandelbrot],
+    # 08-review
+    "review-hermite-to-bezier": [_to_bezier_no_third, _to_bezier_sign, _to_bezier_geometry],
+    "review-continuity": [
+        lambda: {"natural spline": "C2", "Hermite spline with given tangents": "C2",
+                 "cubic B-spline with simple knots": "C2",
+                 "two cubic Bézier curves joined end to start": "C0"},
+        lambda: {"natural spline": "C2", "Hermite spline with given tangents": "C1",
+                 "cubic B-spline with simple knots": "C1",
+                 "two cubic Bézier curves joined end to start": "C1"},
+    ],
+    "review-local-control": [lambda: {"B-spline curve"},
+                             lambda: {"Hermite spline", "Bézier curve", "B-spline curve"}],
+    "review-degrees": [lambda: (6, 3, 3), lambda: (5, 3, 3), lambda: (5, 4, 2)],
+    "review-blending-match": [
+        lambda: {"nCi λ^i (1-λ)^(n-i)": "B-spline curve", "2λ³ - 3λ² + 1": "Hermite spline",
+                 "the Cox-de Boor recursion": "Bézier curve",
+                 "a 4n x 4n linear system fixes the coefficients": "natural spline"},
+        lambda: {"nCi λ^i (1-λ)^(n-i)": "Bézier curve", "2λ³ - 3λ² + 1": "natural spline",
+                 "the Cox-de Boor recursion": "B-spline curve",
+                 "a 4n x 4n linear system fixes the coefficients": "Hermite spline"},
+    ],
+}
