@@ -1,0 +1,118 @@
+"""Interactive explorers: one per idea the chapter wants seen.
+
+===================================  ========================================================
+explorer                             what the student sees
+===================================  ========================================================
+:func:`interpolating_vs_approximating`  7.2.1: the same points, a natural spline and a
+                                     Bézier curve side by side
+:func:`natural_spline_explorer`      7.3.1: move one point, the whole curve moves
+:func:`hermite_explorer`             7.3.2: tangent direction and length, blending functions,
+                                     Catmull-Rom on a toggle
+:func:`bezier_explorer`              7.4: de Casteljau at λ, convex hull, degree follows the
+                                     points
+:func:`bspline_explorer`             7.5: order d, knots, the spans one point moves
+:func:`basis_explorer`               Bernstein vs B-spline bases, partition of unity
+:func:`bezier_surface_explorer`      7.4.3: a patch and its control net
+:func:`koch_explorer`, :func:`sierpinski_explorer`   self-similar, by depth
+:func:`fern_explorer`                self-affine, by number of points
+:func:`mountain_explorer`            midpoint-displacement roughness
+:func:`tree_explorer`                tree angle and jitter
+:func:`julia_explorer`               Julia set for c
+:func:`mandelbrot_explorer`          zoom and pan: infinite detail
+===================================  ========================================================
+
+Every explorer is an object holding its widgets and its figure as attributes::
+
+    explorer = bspline_explorer()
+    explorer.order.value = 3            # the callbacks run at once
+    explorer.artists.basis.lines        # now the order-3 basis
+
+Show it by ending a cell with it (or ``display(explorer.widget)``). Under
+``%matplotlib widget`` (ipympl) control points can be dragged with the mouse; under the
+inline backend the same explorer works with its sliders. The figure is built once and then
+only its artists move (see :mod:`course.widgets._base`); errors raised while handling a
+change are shown in ``explorer.status``.
+
+Layering: this package uses :mod:`course.plotting` and the mathematics, never the
+grading; nothing below it imports it.
+"""
+
+from course.widgets._base import Explorer, PointsExplorer, backend_mode
+from course.widgets._drag import PointDragger, nearest_point, to_display
+from course.widgets.approximating import (
+    BasisExplorer,
+    BezierExplorer,
+    BSplineExplorer,
+    basis_explorer,
+    bezier_explorer,
+    bspline_explorer,
+    parse_knots,
+)
+from course.widgets.splines import (
+    HermiteExplorer,
+    InterpolatingVsApproximating,
+    NaturalSplineExplorer,
+    hermite_explorer,
+    interpolating_vs_approximating,
+    natural_spline_explorer,
+)
+from course.widgets.fractals import (
+    FernExplorer,
+    JuliaExplorer,
+    KochExplorer,
+    MandelbrotExplorer,
+    MountainExplorer,
+    SierpinskiExplorer,
+    TreeExplorer,
+    fern_explorer,
+    julia_explorer,
+    koch_explorer,
+    mandelbrot_explorer,
+    mountain_explorer,
+    sierpinski_explorer,
+    tree_explorer,
+)
+from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
+
+#: Every explorer factory, by name (the gallery renders each in its starting state).
+EXPLORERS = {
+    "interpolating_vs_approximating": interpolating_vs_approximating,
+    "natural_spline_explorer": natural_spline_explorer,
+    "hermite_explorer": hermite_explorer,
+    "bezier_explorer": bezier_explorer,
+    "bspline_explorer": bspline_explorer,
+    "basis_explorer": basis_explorer,
+    "bezier_surface_explorer": bezier_surface_explorer,
+    "koch_explorer": koch_explorer,
+    "sierpinski_explorer": sierpinski_explorer,
+    "fern_explorer": fern_explorer,
+    "mountain_explorer": mountain_explorer,
+    "tree_explorer": tree_explorer,
+    "julia_explorer": julia_explorer,
+    "mandelbrot_explorer": mandelbrot_explorer,
+}
+
+__all__ = [
+    "EXPLORERS", "Explorer", "PointsExplorer", "PointDragger", "backend_mode", "example_grid",
+    "nearest_point", "parse_knots", "to_display",
+    "BasisExplorer", "BezierExplorer", "BezierSurfaceExplorer", "BSplineExplorer",
+    "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating", "JuliaExplorer",
+    "KochExplorer", "MandelbrotExplorer", "MountainExplorer", "NaturalSplineExplorer",
+    "SierpinskiExplorer", "TreeExplorer",
+    *EXPLORERS,
+]
+
+
+def _register_gallery():
+    """Add every explorer, in its starting state (static backend), to the gallery."""
+    from course.gallery import register
+
+    for name, factory in EXPLORERS.items():
+        slug = "explorer-" + name.replace("_explorer", "").replace("_", "-")
+        title = (factory.__doc__ or name).strip().splitlines()[0]
+        register(slug, title)(lambda factory=factory: factory(backend="static"))
+    register("explorer-bezier-surface-vase", "7.4.3 Bézier surface explorer: a quarter vase")(
+        lambda: bezier_surface_explorer(example="vase", backend="static"))
+
+
+_register_gallery()

@@ -1,0 +1,140 @@
+"""Drag control points with the mouse: a small interactor after matplotlib's poly_editor.
+
+The shape is that of matplotlib's ``galleries/examples/event_handling/poly_editor.py``:
+pure geometry helpers at module level (testable without a screen), one object that holds
+the state (``_ind``, the index of the point being dragged), hit tests in display
+coordinates (pixels, so "near" means the same on every zoom), and an early return in each
+handler. Unlike the example it uses no globals, keeps its connection ids so that
+:meth:`PointDragger.disconnect` can undo it, and redraws with ``canvas.draw_idle()``,
+which is what ipympl (``%matplotlib widget``, no blitting) wants.
+
+Under the inline backend no mouse events ever arrive; the explorers then move points with
+sliders instead, and the dragger simply stays idle.
+"""
+
+import numpy as np
+
+__all__ = ["PointDragger", "nearest_point", "to_display"]
+
+#: How close (in pixels) a press must be to a point to pick it up; poly_editor uses 10.
+TOLERANCE = 10.0
+
+
+def to_display(ax, points):
+    """Return the display (pixel) coordinates of data ``points`` (rows, 2 or more columns)."""
+    points = np.asarray(points, dtype=float).reshape(-1, np.shape(points)[-1])
+    return ax.transData.transform(points[:, :2])
+
+
+def nearest_point(display_points, xy, tolerance=TOLERANCE):
+    """Index of the point nearest ``xy`` if it lies within ``tolerance``, else None.
+
+    Parameters
+    ----------
+    display_points : array_like, shape (m, 2)
+        Points in display coordinates (pixels).
+    xy : (float, float)
+        The mouse position in display coordinates (``event.x, event.y``).
+    tolerance : float
+        The largest distance, in pixels, at which a point still counts as hit.
+
+    Returns
+    -------
+    int or None
+        The nearest point's index; ties go to the lowest index. None when there are no
+        points or the nearest is farther than ``tolerance``.
+    """
+    points = np.asarray(display_points, dtype=float).reshape(-1, 2)
+    if points.size == 0:
+        return None
+    distances = np.hypot(points[:, 0] - float(xy[0]), points[:, 1] - float(xy[1]))
+    distances[~np.isfinite(distances)] = np.inf
+    index = int(np.argmin(distances))
+    return index if distances[index] <= tolerance else None
+
+
+class PointDragger:
+    """Let the mouse pick up and move points drawn on a 2-D axes.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        The axes the points are drawn on.
+    get_points : callable
+        ``get_points()`` returns the current points, shape (m, 2), in data coordinates.
+    on_move : callable
+        ``on_move(index, xy)`` is called on every mouse motion while point ``index`` is
+        held, with ``xy`` the mouse position in data coordinates; it moves the model.
+    on_pick : callable, optional
+        ``on_pick(index)`` when a point is picked up (e.g. to select it in a slider).
+    tolerance : float
+        Hit radius in pixels.
+
+    Attributes
+    ----------
+    cids : list of int
+        The canvas connection ids (press, motion, release).
+    moves : int
+        How many motion events moved a point (for tests and curiosity).
+
+    Notes
+    -----
+    A press with the left button within ``tolerance`` pixels of a point picks it up; a
+    press anywhere else does nothing. While the toolbar is in pan or zoom mode the
+    dragger stays out of the way.
+    """
+
+    def __init__(self, ax, get_points, on_move, on_pick=None, tolerance=TOLERANCE):
+        self.ax = ax
+        self.canvas = ax.figure.canvas
+        self.get_points = get_points
+        self.on_move = on_move
+        self.on_pick = on_pick
+        self.tolerance = float(tolerance)
+        self.moves = 0
+        self._ind = None
+        self.cids = [
+            self.canvas.mpl_connect("button_press_event", self.on_press),
+            self.canvas.mpl_connect("motion_notify_event", self.on_motion),
+            self.canvas.mpl_connect("button_release_event", self.on_release),
+        ]
+
+    @property
+    def dragging(self):
+        """The index of the point being dragged, or None."""
+        return self._ind
+
+    def _toolbar_busy(self):
+        toolbar = getattr(self.canvas, "toolbar", None)
+        return bool(getattr(toolbar, "mode", ""))
+
+    def on_press(self, event):
+        """Pick up the point under the mouse, if any."""
+        if event.inaxes is not self.ax or event.button != 1 or self._toolbar_busy():
+            return
+        index = nearest_point(to_display(self.ax, self.get_points()), (event.x, event.y),
+                              self.tolerance)
+        if index is None:
+            return
+        self._ind = index
+        if self.on_pick is not None:
+            self.on_pick(index)
+
+    def on_motion(self, event):
+        """Move the held point to the mouse."""
+        if self._ind is None or event.inaxes is not self.ax or event.xdata is None:
+            return
+        self.on_move(self._ind, np.array([event.xdata, event.ydata], dtype=float))
+        self.moves += 1
+        self.canvas.draw_idle()
+
+    def on_release(self, event):
+        """Let go of the point."""
+        self._ind = None
+
+    def disconnect(self):
+        """Stop listening to the mouse (the points stay where they are)."""
+        for cid in self.cids:
+            self.canvas.mpl_disconnect(cid)
+        self.cids = []
+        self._ind = None

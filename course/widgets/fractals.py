@@ -1,0 +1,510 @@
+"""Explorers of section 7.6: move a slider, regenerate the fractal, keep the figure.
+
+Generators that take long (the fern with many points, Julia and Mandelbrot images) use
+sliders with ``continuous_update=False``: they recompute once, when the slider is let go.
+Each explorer counts its recomputations in ``computations``.
+"""
+
+import numpy as np
+
+from course.widgets._base import Explorer
+
+__all__ = [
+    "FernExplorer", "JuliaExplorer", "KochExplorer", "MandelbrotExplorer", "MountainExplorer",
+    "SierpinskiExplorer", "TreeExplorer", "fern_explorer", "julia_explorer", "koch_explorer",
+    "mandelbrot_explorer", "mountain_explorer", "sierpinski_explorer", "tree_explorer",
+]
+
+
+class _FractalExplorer(Explorer):
+    """One axes, one fractal artist; ``_generate()`` returns the data for the widgets."""
+
+    def _setup(self, controls, title):
+        import ipywidgets as widgets
+
+        self.computations = 0
+        self.readout = widgets.HTML()
+        for control in controls:
+            self._observe(control, lambda change: self._refresh())
+        self.controls = list(controls) + [self.readout]
+        self.ax = self.figure.add_subplot()
+        self.ax.set_title(title, fontsize=10)
+
+    def _compute(self):
+        self.computations += 1
+        return self._generate()
+
+    def _refresh(self):
+        self.artists.fractal.update(self._compute())
+        self._describe()
+        self.redraw()
+
+    def _describe(self):
+        """Hook: fill the readout."""
+
+
+# --------------------------------------------------------------------------- self-similar
+
+
+class KochExplorer(_FractalExplorer):
+    """The Koch curve or snowflake at a chosen depth (self-similar, 7.6.1).
+
+    Attributes
+    ----------
+    depth : ipywidgets.IntSlider
+    snowflake : ipywidgets.Checkbox
+        Three Koch curves round a triangle instead of one.
+    data : numpy.ndarray
+        The polyline drawn.
+    """
+
+    title = "7.6.1 Self-similar: the Koch curve, each quarter a copy of the whole"
+
+    def __init__(self, depth=4, snowflake=True, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_fractal_polyline
+
+        super().__init__(figsize=(6.4, 5.6), backend=backend)
+        self.depth = widgets.IntSlider(value=depth, min=0, max=8, description="depth")
+        self.snowflake = widgets.Checkbox(value=bool(snowflake), description="snowflake")
+        self._setup([self.depth], "Koch: replace every segment by four, a third as long")
+        self._observe(self.snowflake, lambda change: self._new_kind())
+        self.controls.insert(1, self.snowflake)
+        self.data = self._compute()
+        self.artists.fractal = plot_fractal_polyline(self.data, ax=self.ax, linewidth=1.0)
+        self.ax.set_axis_off()
+        self._describe()
+        self._finish()
+
+    def _generate(self):
+        from course.fractals import koch_curve, koch_snowflake
+
+        maker = koch_snowflake if self.snowflake.value else koch_curve
+        self.data = maker(self.depth.value)
+        return self.data
+
+    def _new_kind(self):
+        """Curve and snowflake differ in kind (open / filled): redraw on the same axes."""
+        from course.plotting import plot_fractal_polyline
+
+        old = self.artists.fractal
+        data = self._compute()
+        old.artist.remove()
+        if old.fill is not None:
+            old.fill.remove()
+        self.artists.fractal = plot_fractal_polyline(data, ax=self.ax, linewidth=1.0)
+        self._describe()
+        self.redraw()
+
+    def _describe(self):
+        d = self.depth.value
+        copies = 3 * 4**d if self.snowflake.value else 4**d
+        self.readout.value = (f"{copies:,} segments of length 3<sup>−{d}</sup>: length grows "
+                              f"as (4/3)<sup>{d}</sup> = {(4 / 3) ** d:.3f} per side; dimension "
+                              f"log 4 / log 3 = {np.log(4) / np.log(3):.4f}")
+
+
+def koch_explorer(depth=4, snowflake=True, backend=None):
+    """Explore the Koch curve's depth (self-similar, 7.6.1). Returns a :class:`KochExplorer`."""
+    return KochExplorer(depth, snowflake, backend=backend)
+
+
+class SierpinskiExplorer(_FractalExplorer):
+    """The Sierpinski triangle at a chosen depth: 3**depth triangles (self-similar).
+
+    Attributes
+    ----------
+    depth : ipywidgets.IntSlider
+    data : numpy.ndarray, shape (3**depth, 3, 2)
+    """
+
+    title = "7.6.1 Self-similar: the Sierpinski triangle, three half-size copies of itself"
+
+    def __init__(self, depth=5, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_fractal_triangles
+
+        super().__init__(figsize=(6.0, 5.4), backend=backend)
+        self.depth = widgets.IntSlider(value=depth, min=0, max=9, description="depth")
+        self._setup([self.depth], "remove the middle triangle, again and again")
+        self.artists.fractal = plot_fractal_triangles(self._compute(), ax=self.ax)
+        self.ax.set_axis_off()
+        self._describe()
+        self._finish()
+
+    def _generate(self):
+        from course.fractals import sierpinski_triangle
+
+        self.data = sierpinski_triangle(self.depth.value)
+        return self.data
+
+    def _describe(self):
+        d = self.depth.value
+        self.readout.value = (f"{3 ** d:,} triangles covering (3/4)<sup>{d}</sup> = "
+                              f"{0.75 ** d:.4f} of the first; dimension log 3 / log 2 = "
+                              f"{np.log(3) / np.log(2):.4f}")
+
+
+def sierpinski_explorer(depth=5, backend=None):
+    """Explore the Sierpinski triangle's depth. Returns a :class:`SierpinskiExplorer`."""
+    return SierpinskiExplorer(depth, backend=backend)
+
+
+# --------------------------------------------------------------------------- self-affine
+
+
+#: Point counts offered by the fern explorer.
+FERN_POINTS = (1_000, 3_000, 10_000, 30_000, 100_000, 300_000, 1_000_000)
+
+
+class FernExplorer(_FractalExplorer):
+    """Barnsley's fern with a chosen number of points (self-affine, 7.6.1).
+
+    Attributes
+    ----------
+    n_points : ipywidgets.SelectionSlider
+        How many points of the chaos game to draw (recomputed on release).
+    seed : ipywidgets.IntSlider
+    data : numpy.ndarray, shape (n_points, 2)
+    """
+
+    title = "7.6.1 Self-affine: four affine maps, applied at random, draw a fern"
+
+    def __init__(self, n_points=30_000, seed=0, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_fractal_points
+
+        super().__init__(figsize=(4.8, 6.4), backend=backend)
+        options = sorted(set(FERN_POINTS) | {int(n_points)})
+        self.n_points = widgets.SelectionSlider(options=options, value=int(n_points),
+                                                description="points", continuous_update=False)
+        self.seed = widgets.IntSlider(value=seed, min=0, max=99, description="seed",
+                                      continuous_update=False)
+        self._setup([self.n_points, self.seed], "more points, more detail")
+        self.artists.fractal = plot_fractal_points(self._compute(), ax=self.ax, size=0.5)
+        self.ax.set_axis_off()
+        self._describe()
+        self._finish()
+
+    def _generate(self):
+        from course.fractals import barnsley_fern
+
+        self.data = barnsley_fern(self.n_points.value, seed=self.seed.value)
+        return self.data
+
+    def _refresh(self):
+        self.artists.fractal.artist.set_markersize(
+            float(np.clip(60.0 / np.sqrt(self.n_points.value), 0.3, 4)))
+        super()._refresh()
+
+    def _describe(self):
+        self.readout.value = f"{len(self.data):,} points of the attractor"
+
+
+def fern_explorer(n_points=30_000, seed=0, backend=None):
+    """Explore Barnsley's fern and its number of points. Returns a :class:`FernExplorer`."""
+    return FernExplorer(n_points, seed, backend=backend)
+
+
+# --------------------------------------------------------------------------- statistical
+
+
+class MountainExplorer(_FractalExplorer):
+    """A midpoint-displacement mountain profile (statistically self-similar).
+
+    Attributes
+    ----------
+    roughness : ipywidgets.FloatSlider
+        r in (0, 1]: the factor by which the random displacement shrinks per halving.
+    depth, seed : ipywidgets.IntSlider
+    data : numpy.ndarray, shape (2**depth + 1,)
+    """
+
+    title = "7.6.1 Statistically self-similar: a mountain by midpoint displacement"
+
+    def __init__(self, roughness=0.5, depth=9, seed=0, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_height_field
+
+        super().__init__(figsize=(7.4, 3.8), backend=backend)
+        self.roughness = widgets.FloatSlider(value=roughness, min=0.05, max=1.0, step=0.05,
+                                             description="roughness r")
+        self.depth = widgets.IntSlider(value=depth, min=1, max=12, description="depth")
+        self.seed = widgets.IntSlider(value=seed, min=0, max=99, description="seed")
+        self._setup([self.roughness, self.depth, self.seed],
+                    "each halving adds bumps r times smaller")
+        self.artists.fractal = plot_height_field(self._compute(), ax=self.ax)
+        self._describe()
+        self._finish()
+
+    def _generate(self):
+        from course.fractals import midpoint_displacement
+
+        self.data = midpoint_displacement(self.depth.value, roughness=self.roughness.value,
+                                          seed=self.seed.value)
+        return self.data
+
+    def _describe(self):
+        self.readout.value = (f"{len(self.data):,} heights; r = {self.roughness.value:.2f}: "
+                              "small r, smooth ridges; r near 1, jagged peaks")
+
+
+def mountain_explorer(roughness=0.5, depth=9, seed=0, backend=None):
+    """Explore midpoint-displacement roughness. Returns a :class:`MountainExplorer`."""
+    return MountainExplorer(roughness, depth, seed, backend=backend)
+
+
+class TreeExplorer(_FractalExplorer):
+    """A binary fractal tree: branching angle, length ratio and random jitter.
+
+    Attributes
+    ----------
+    angle, ratio, jitter : ipywidgets.FloatSlider
+        jitter = 0 is the exactly self-similar tree; jitter > 0 the statistical one the
+        chapter uses for trees.
+    depth, seed : ipywidgets.IntSlider
+    data : numpy.ndarray, shape (2**(depth+1) - 1, 2, 2)
+    """
+
+    title = "7.6.1 Trees: exactly (jitter 0) or statistically self-similar"
+
+    def __init__(self, angle=25.0, jitter=0.0, depth=9, ratio=0.7, seed=0, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_fractal_segments
+
+        super().__init__(figsize=(6.0, 5.6), backend=backend)
+        self.angle = widgets.FloatSlider(value=angle, min=5.0, max=90.0, step=1.0,
+                                         description="angle (°)")
+        self.jitter = widgets.FloatSlider(value=jitter, min=0.0, max=0.5, step=0.01,
+                                          description="jitter")
+        self.ratio = widgets.FloatSlider(value=ratio, min=0.4, max=0.85, step=0.01,
+                                         description="ratio")
+        self.depth = widgets.IntSlider(value=depth, min=1, max=12, description="depth",
+                                       continuous_update=False)
+        self.seed = widgets.IntSlider(value=seed, min=0, max=99, description="seed")
+        self._setup([self.angle, self.jitter, self.ratio, self.depth, self.seed],
+                    "every branch carries a smaller tree")
+        self.artists.fractal = plot_fractal_segments(self._compute(), ax=self.ax)
+        self.ax.set_axis_off()
+        self._describe()
+        self._finish()
+
+    def _generate(self):
+        from course.fractals import fractal_tree
+
+        self.data = fractal_tree(self.depth.value, angle=self.angle.value,
+                                 ratio=self.ratio.value, jitter=self.jitter.value,
+                                 seed=self.seed.value)
+        return self.data
+
+    def _describe(self):
+        kind = "exactly" if self.jitter.value == 0 else "statistically"
+        self.readout.value = f"{len(self.data):,} branches; {kind} self-similar"
+
+
+def tree_explorer(angle=25.0, jitter=0.0, depth=9, ratio=0.7, seed=0, backend=None):
+    """Explore a fractal tree's angle and jitter. Returns a :class:`TreeExplorer`."""
+    return TreeExplorer(angle, jitter, depth, ratio, seed, backend=backend)
+
+
+# --------------------------------------------------------------------------- self-squaring
+
+
+class JuliaExplorer(_FractalExplorer):
+    """The Julia set of z -> z**2 + c for a chosen c (invariant, self-squaring).
+
+    Attributes
+    ----------
+    c_re, c_im : ipywidgets.FloatSlider
+        Re c and Im c (recomputed on release).
+    max_iter : ipywidgets.IntSlider
+    c : complex
+        The current parameter.
+    """
+
+    title = "7.6.1 Self-squaring: the Julia set of z ↦ z² + c"
+    WINDOW = ((-1.6, 1.6), (-1.1, 1.1))
+
+    def __init__(self, c=-0.8 + 0.156j, max_iter=200, width=480, height=330, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_escape_time
+
+        super().__init__(figsize=(6.6, 5.0), backend=backend)
+        c = complex(c)
+        self.size = (int(width), int(height))
+        self.c_re = widgets.FloatSlider(value=c.real, min=-1.5, max=1.0, step=0.005,
+                                        description="Re c", continuous_update=False,
+                                        readout_format=".3f")
+        self.c_im = widgets.FloatSlider(value=c.imag, min=-1.0, max=1.0, step=0.005,
+                                        description="Im c", continuous_update=False,
+                                        readout_format=".3f")
+        self.max_iter = widgets.IntSlider(value=max_iter, min=20, max=2000, step=10,
+                                          description="max_iter", continuous_update=False)
+        self._setup([self.c_re, self.c_im, self.max_iter], "")
+        self.artists.fractal = plot_escape_time(self._compute(), *self.WINDOW, ax=self.ax,
+                                                max_iter=self.max_iter.value)
+        self.ax.set_xlabel(r"$\mathrm{Re}\,z$")
+        self.ax.set_ylabel(r"$\mathrm{Im}\,z$")
+        self._describe()
+        self._finish()
+
+    @property
+    def c(self):
+        return complex(self.c_re.value, self.c_im.value)
+
+    def _generate(self):
+        from course.fractals import julia
+
+        return julia(self.c, *self.WINDOW, width=self.size[0], height=self.size[1],
+                     max_iter=self.max_iter.value, smooth=True)
+
+    def _refresh(self):
+        self.artists.fractal.update(self._compute(), max_iter=self.max_iter.value)
+        self._describe()
+        self.redraw()
+
+    def _describe(self):
+        c = self.c
+        self.ax.set_title(f"$c = {c.real:.3f} {'+' if c.imag >= 0 else '-'} "
+                          f"{abs(c.imag):.3f}i$", fontsize=10)
+        self.readout.value = ("black: starting points whose orbit stays bounded; the set is "
+                              "connected exactly when c lies in the Mandelbrot set")
+
+
+def julia_explorer(c=-0.8 + 0.156j, max_iter=200, backend=None):
+    """Explore the Julia set as c moves. Returns a :class:`JuliaExplorer`."""
+    return JuliaExplorer(c, max_iter, backend=backend)
+
+
+class MandelbrotExplorer(Explorer):
+    """The Mandelbrot set, zoomed and panned: infinite detail (7.6).
+
+    Attributes
+    ----------
+    zoom : ipywidgets.FloatLogSlider
+        Magnification, 1 to 1e12 (recomputed once, on release).
+    center_x, center_y : ipywidgets.FloatText
+        The centre c of the view.
+    max_iter : ipywidgets.IntSlider
+        Iteration limit; deep zooms need more.
+    zoom_in, zoom_out, reset : ipywidgets.Button
+    pan : dict of ipywidgets.Button
+        ``"left"``, ``"right"``, ``"up"``, ``"down"``: a quarter of the view.
+    computations : int
+        Escape-time images computed so far: exactly one per change of view.
+    counts : numpy.ndarray
+        The image shown.
+
+    Notes
+    -----
+    Under ``%matplotlib widget`` a double click recentres the view on the point clicked.
+    """
+
+    title = "7.6 Mandelbrot set: zoom in, and there is always more structure"
+    HALF_WIDTH = 1.5  # half the width of the view at zoom 1
+
+    def __init__(self, center=(-0.6, 0.0), zoom=1.0, max_iter=256, width=440, height=360,
+                 backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_escape_time
+
+        super().__init__(figsize=(6.4, 5.4), backend=backend)
+        self.size = (int(width), int(height))
+        self.computations = 0
+        self.zoom = widgets.FloatLogSlider(value=float(zoom), base=10, min=0, max=12, step=0.05,
+                                           description="zoom", continuous_update=False,
+                                           readout_format=".3g")
+        self.center_x = widgets.FloatText(value=float(center[0]), description="Re c")
+        self.center_y = widgets.FloatText(value=float(center[1]), description="Im c")
+        self.max_iter = widgets.IntSlider(value=int(max_iter), min=50, max=5000, step=50,
+                                          description="max_iter", continuous_update=False)
+        self.zoom_in = widgets.Button(description="zoom in ×4")
+        self.zoom_out = widgets.Button(description="zoom out ÷4")
+        self.reset = widgets.Button(description="reset")
+        self.pan = {name: widgets.Button(description=label) for name, label in
+                    (("left", "←"), ("right", "→"), ("up", "↑"), ("down", "↓"))}
+        self.readout = widgets.HTML()
+        for control in (self.zoom, self.center_x, self.center_y, self.max_iter):
+            self._observe(control, lambda change: self._refresh())
+        self.zoom_in.on_click(lambda b: self._run(self.set_view, None, self.zoom.value * 4))
+        self.zoom_out.on_click(lambda b: self._run(self.set_view, None, self.zoom.value / 4))
+        self.reset.on_click(lambda b: self._run(self.set_view, center, zoom))
+        steps = {"left": (-1, 0), "right": (1, 0), "up": (0, 1), "down": (0, -1)}
+        for name, button in self.pan.items():
+            button.on_click(lambda b, step=steps[name]: self._run(self.pan_by, *step))
+        self.controls = [self.zoom, widgets.HBox([self.center_x, self.center_y]), self.max_iter,
+                         widgets.HBox([self.zoom_in, self.zoom_out, self.reset,
+                                       *self.pan.values()]), self.readout]
+        self.ax = self.figure.add_subplot()
+        xlim, ylim = self.window()
+        self.artists.image = plot_escape_time(self._compute(), xlim, ylim, ax=self.ax,
+                                              max_iter=self.max_iter.value)
+        self._describe()
+        self._cid = self.figure.canvas.mpl_connect("button_press_event", self._on_click)
+        self._finish()
+
+    def window(self):
+        """The view ``(xlim, ylim)`` for the current centre and zoom."""
+        half_x = self.HALF_WIDTH / self.zoom.value
+        half_y = half_x * self.size[1] / self.size[0]
+        x, y = self.center_x.value, self.center_y.value
+        return (x - half_x, x + half_x), (y - half_y, y + half_y)
+
+    def _compute(self):
+        from course.fractals import mandelbrot
+
+        self.computations += 1
+        xlim, ylim = self.window()
+        self.counts = mandelbrot(xlim, ylim, width=self.size[0], height=self.size[1],
+                                 max_iter=self.max_iter.value, smooth=True)
+        return self.counts
+
+    def _refresh(self):
+        counts = self._compute()
+        xlim, ylim = self.window()
+        self.artists.image.update(counts, xlim=xlim, ylim=ylim, max_iter=self.max_iter.value)
+        self._describe()
+        self.redraw()
+
+    def set_view(self, center=None, zoom=None):
+        """Move to ``center`` (x, y) and/or ``zoom`` with a single recomputation."""
+        with self.muted():
+            if center is not None:
+                self.center_x.value, self.center_y.value = map(float, center)
+            if zoom is not None:
+                self.zoom.value = float(np.clip(zoom, 1.0, 1e12))
+        self._refresh()
+
+    def pan_by(self, dx, dy):
+        """Shift the view by (dx, dy) quarters of its width and height."""
+        (x0, x1), (y0, y1) = self.window()
+        self.set_view((self.center_x.value + dx * (x1 - x0) / 4,
+                       self.center_y.value + dy * (y1 - y0) / 4))
+
+    def _on_click(self, event):
+        if event.inaxes is not self.ax or not getattr(event, "dblclick", False):
+            return
+        self._run(self.set_view, (event.xdata, event.ydata), None)
+
+    def _describe(self):
+        (x0, x1), _ = self.window()
+        inside = float(np.mean(self.counts >= self.max_iter.value))
+        self.readout.value = (f"view width {x1 - x0:.3g}; {inside:.1%} of the pixels never "
+                              f"escape (black); {self.computations} images computed")
+        self.ax.set_title(f"zoom {self.zoom.value:.3g}×", fontsize=10)
+
+    def close(self):
+        self.figure.canvas.mpl_disconnect(self._cid)
+        super().close()
+
+
+def mandelbrot_explorer(center=(-0.6, 0.0), zoom=1.0, max_iter=256, backend=None):
+    """Explore the Mandelbrot set's infinite detail. Returns a :class:`MandelbrotExplorer`."""
+    return MandelbrotExplorer(center, zoom, max_iter, backend=backend)
