@@ -24,9 +24,15 @@ COMMANDS = {
     "grade": ("grade student notebooks in fresh kernels", "course.grading.cli:main_grade"),
     "strip-outputs": ("clear outputs except # NBVAL_CHECK_OUTPUT cells (--execute first)",
                       "course.notebook_tools:main_strip_outputs"),
+    "slides": ("reveal.js decks from the lessons ([NOTEBOOK...] --out --execute --reveal-prefix)",
+               "course.slides:main_slides"),
     "gallery": ("render every figure and explorer to PNG (--out DIR)",
                 "course.gallery:main_gallery"),
 }
+
+#: The pyproject extra that brings what a sub-command needs beyond the run-time install.
+COMMAND_EXTRAS = {"grade": "grade", "build-exercises": "grade", "strip-outputs": "grade",
+                  "slides": "slides"}
 
 _VERSIONED = ["numpy", "sympy", "matplotlib", "ipywidgets", "scipy", "jupyterlab", "ipympl"]
 
@@ -91,8 +97,9 @@ def main(argv=None):
         except ModuleNotFoundError as exc:
             if exc.name is None or exc.name.split(".")[0] == "course":
                 raise
+            extra = COMMAND_EXTRAS.get(argv[0], "grade")
             print(f"python -m course {argv[0]} needs the package {exc.name!r}, which is not "
-                  f"installed; install it with: python -m pip install -e \".[grade]\"",
+                  f"installed; install it with: python -m pip install -e \".[{extra}]\"",
                   file=sys.stderr)
             return 2
     args = parser.parse_args(argv)
