@@ -70,7 +70,15 @@ def main(argv=None):
     parser.add_argument("--quick", action="store_true", help="small inputs only (for CI)")
     parser.add_argument("--json", metavar="FILE", help="also write the table as JSON")
     parser.add_argument("--only", metavar="TEXT", help="run only cases whose name contains TEXT")
+    parser.add_argument("--scaling", action="store_true",
+                        help="print the scaling tables (ns per point as the inputs grow) instead")
     args = parser.parse_args(argv)
+    if args.scaling:
+        from benchmarks.scaling import scaling_tables
+
+        print(f"Machine: {machine()}")
+        print("\n".join(scaling_tables(args.quick)))
+        return 0
 
     rows = []
     for name in case_modules():

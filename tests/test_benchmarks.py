@@ -26,3 +26,12 @@ def test_quick_run_times_every_case(tmp_path):
     assert [row["case"] for row in rows] == expected
     assert all(row["course_s"] > 0 for row in rows)
     assert "| case | course |" in result.stdout
+
+
+def test_quick_scaling_tables_run():
+    result = subprocess.run([sys.executable, "-m", "benchmarks", "--scaling", "--quick"],
+                            cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    rows = [line for line in result.stdout.splitlines() if line.startswith("| ") and "×" in line
+            and "course" not in line]
+    assert len(rows) == 2 * 2 + 2  # B-spline 2 sizes x 2 counts, Bézier degree 3 x 2 counts
