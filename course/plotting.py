@@ -740,7 +740,18 @@ class HighlightArtists:
     label: str = "highlighted spans"
 
     def update(self, curve, intervals):
-        """Redraw the bands for ``curve`` over new ``intervals``."""
+        """Show the bands for ``curve`` over new ``intervals`` (span indices or pairs).
+
+        When the number of bands is unchanged they are moved in place; only a change in
+        their number re-plots them (which also rebuilds the legend, a third of an
+        explorer's update time).
+        """
+        pairs = _as_intervals(curve, intervals)
+        if len(pairs) == len(self.bands):
+            for band, (a, b) in zip(self.bands, pairs):
+                set_line_points(band, np.asarray(curve(np.linspace(a, b, self.samples)), dtype=float))
+            self.intervals = pairs
+            return self
         for band in self.bands:
             band.remove()
         fresh = plot_highlight(curve, intervals, ax=self.ax, samples=self.samples,

@@ -286,6 +286,22 @@ def test_highlight_draws_the_spans_a_control_point_moves():
     assert len(artists.bands) == len(curve.segments_affected_by(0))
 
 
+def test_highlight_update_moves_the_same_bands_when_their_number_stays():
+    points = np.vstack([POINTS_2D, [[8.5, 1.0], [10.0, 2.5]]])
+    curve = BSplineCurve(points, order=4)
+    ax = axes()
+    artists = plot_highlight(curve, curve.segments_affected_by(3), ax=ax, samples=20)
+    bands = list(artists.bands)
+    moved = BSplineCurve(points + [0.0, 1.0], order=4)
+    spans = moved.segments_affected_by(4)
+    assert len(spans) == len(bands)
+    artists.update(moved, spans)
+    assert artists.bands == bands and len(ax.lines) == len(bands)  # same artists, no new ones
+    for band, j in zip(artists.bands, spans):
+        lam = np.linspace(moved.knots[j], moved.knots[j + 1], 20)
+        np.testing.assert_allclose(line_points(band), moved(lam))
+
+
 def test_highlight_accepts_parameter_pairs_and_refuses_bad_spans():
     curve = BezierCurve(POINTS_2D)
     artists = plot_highlight(curve, [(0.2, 0.4)], ax=axes(), samples=10)

@@ -267,19 +267,8 @@ class BSplineExplorer(_CurveExplorer):
         self._highlight(curve)
 
     def _highlight(self, curve):
-        """Show the spans P_i moves: the bands move in place when their number is unchanged
-        (re-plotting them would rebuild the legend, a third of an update's time)."""
-        from course.plotting import set_line_points
-
-        highlight = self.artists.highlight
-        spans = curve.segments_affected_by(self.index.value)
-        intervals = [(float(curve.knots[j]), float(curve.knots[j + 1])) for j in spans]
-        if len(intervals) != len(highlight.bands):
-            highlight.update(curve, spans)
-            return
-        for band, (a, b) in zip(highlight.bands, intervals):
-            set_line_points(band, curve(np.linspace(a, b, highlight.samples)))
-        highlight.intervals = intervals
+        """Show the spans P_i moves (property d of 7.5.2)."""
+        self.artists.highlight.update(curve, curve.segments_affected_by(self.index.value))
 
     def _selected(self, i):
         self._highlight(self.curve)
