@@ -321,6 +321,16 @@ def _legend(ax, **kwargs):
         ax.legend(**options)
 
 
+def _relabel_legend(ax, old, new):
+    """Change one entry's text in place: an existing legend does not follow set_label."""
+    legend = ax.get_legend()
+    if legend is None:
+        return
+    for text in legend.get_texts():
+        if text.get_text() == old:
+            text.set_text(new)
+
+
 def _refresh_legend(ax):
     """Rebuild an existing legend so that it lists artists added since."""
     if ax.get_legend() is not None:
@@ -1167,7 +1177,9 @@ class DeCasteljauArtists:
         if self.curve is not None:
             set_line_points(self.curve, curve(np.linspace(0.0, 1.0, self.samples)))
             set_line_points(self.traced, curve(np.linspace(0.0, lam, self.samples)))
-        self.point.set_label(_point_legend(lam))
+        old, new = self.point.get_label(), _point_legend(lam)
+        self.point.set_label(new)
+        _relabel_legend(self.ax, old, new)
         return self
 
 

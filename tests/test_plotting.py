@@ -445,6 +445,18 @@ def test_de_casteljau_update():
     assert len(construction) == 1 + 3  # the control points and the three levels
 
 
+def test_de_casteljau_legend_follows_lam():
+    curve = BezierCurve(POINTS_2D)
+    artists = plot_de_casteljau(curve, 0.25, ax=axes())
+    legend = artists.ax.get_legend()
+    assert legend is not None
+    before = [text.get_text() for text in legend.get_texts()]
+    assert any("0.25" in text for text in before)
+    artists.update(curve, 0.75)
+    after = [text.get_text() for text in artists.ax.get_legend().get_texts()]
+    assert any("0.75" in text for text in after) and not any("0.25" in text for text in after)
+
+
 def test_de_casteljau_of_degree_zero_is_just_the_point():
     artists = plot_de_casteljau(BezierCurve([[1.0, 2.0]]), 0.5, ax=axes())
     assert artists.levels == []

@@ -681,3 +681,102 @@ def test_display_carries_a_static_picture_for_slides_and_viewers(monkeypatch):
     (data, raw), = shown
     assert raw and "application/vnd.jupyter.widget-view+json" in data
     assert base64.b64decode(data["image/png"]).startswith(b"\x89PNG")
+
+
+# --------------------------------------------------------------------------- browser sliders
+
+
+def browser_snap(slider, value):
+    """What a browser's slider (noUiSlider) shows for ``value``: the nearest grid value.
+
+    The grid is ``min, min + step, ...`` up to ``max``; this walks it, independently of
+    the formula in :class:`course.widgets._base.SnapEchoes`.
+    """
+    grid = slider.min + slider.step * np.arange(int((slider.max - slider.min) / slider.step) + 1)
+    return float(grid[np.argmin(np.abs(grid - value))])
+
+
+def echo(slider, value):
+    """Do what the front end does on receiving ``value``: send back its snapped value."""
+    slider.value = browser_snap(slider, value)
+
+
+def test_a_slider_echo_on_display_does_not_move_the_selected_point():
+    explorer = bezier_explorer(samples=SAMPLES, backend="static")
+    before, redraws = explorer.points.copy(), explorer.redraws
+    x0 = explorer.x.value
+    assert browser_snap(explorer.x, x0) != x0  # P_0 = (0, 0) lies off the sliders' grid
+    echo(explorer.x, x0)
+    echo(explorer.y, explorer.y.value)
+    assert np.array_equal(explorer.points, before) and explorer.redraws == redraws
+    # The student's smallest move, one step from where the handle stands, is a move.
+    explorer.x.value = browser_snap(explorer.x, x0) + explorer.x.step
+    assert np.isclose(explorer.points[0, 0], browser_snap(explorer.x, x0) + explorer.x.step)
+    assert np.array_equal(explorer.points[1:], before[1:])
+
+
+def test_late_echoes_of_a_drag_do_not_pull_the_point_back():
+    explorer = bezier_explorer(samples=SAMPLES, backend="static")
+    explorer.index.value = 2
+    path = explorer.points[2] + np.linspace(0.1, 1.3, 7)[:, None] * [1.0, 0.6]
+    sent = []
+    for xy in path:  # what the mouse does; the kernel sends each position to the sliders
+        explorer._drag_to(2, xy)
+        sent.append((explorer.x.value, explorer.y.value))
+    for x, y in sent:  # the browser's echoes arrive afterwards, in order
+        echo(explorer.x, x)
+        echo(explorer.y, y)
+    assert np.allclose(explorer.points[2], path[-1], atol=1e-12)
+    assert np.allclose(explorer.curve.control_points, explorer.points)
+
+
+def test_an_echo_of_a_tangent_angle_keeps_catmull_rom_on():
+    explorer = hermite_explorer(samples=SAMPLES, backend="static")
+    explorer.index.value = 2
+    tangents = explorer.tangents.copy()
+    assert explorer.catmull_rom.value
+    assert browser_snap(explorer.angle, explorer.angle.value) != explorer.angle.value
+    echo(explorer.angle, explorer.angle.value)
+    echo(explorer.length, explorer.length.value)
+    assert explorer.catmull_rom.value and np.array_equal(explorer.tangents, tangents)
+
+
+def test_a_drag_ends_where_the_button_is_released():
+    from matplotlib.backend_bases import MouseEvent
+
+    explorer = bezier_explorer(samples=SAMPLES, backend="static")
+    ax, dragger = explorer.ax, explorer.draggers[0]
+
+    def mouse(name, xy):
+        x, y = ax.transData.transform(xy)
+        explorer.figure.canvas.callbacks.process(name, MouseEvent(name, explorer.figure.canvas,
+                                                                  x, y, button=1))
+
+    start = explorer.points[1].copy()
+    # A click a few pixels beside a point selects it and leaves it where it was.
+    x, y = ax.transData.transform(start) + [4.0, -3.0]
+    for name in ("button_press_event", "button_release_event"):
+        explorer.figure.canvas.callbacks.process(name, MouseEvent(name, explorer.figure.canvas,
+                                                                  x, y, button=1))
+    assert explorer.index.value == 1 and np.array_equal(explorer.points[1], start)
+    assert dragger.moves == 0
+    mouse("button_press_event", start)
+    mouse("motion_notify_event", start + [0.3, 0.2])
+    # ipympl throttles motion events: the last motion before the release can be lost.
+    mouse("button_release_event", start + [0.8, 0.5])
+    assert np.allclose(explorer.points[1], start + [0.8, 0.5])
+    assert dragger.moves == 2 and dragger.dragging is None
+    assert np.isclose(explorer.x.value, start[0] + 0.8)
+    # A release where the last motion was moves nothing more.
+    mouse("button_press_event", explorer.points[1])
+    mouse("motion_notify_event", start + [1.0, 0.5])
+    mouse("button_release_event", start + [1.0, 0.5])
+    assert dragger.moves == 3 and np.allclose(explorer.points[1], start + [1.0, 0.5])
+    # A release outside the axes leaves the point at the last motion inside.
+    mouse("button_press_event", explorer.points[1])
+    mouse("motion_notify_event", start + [1.1, 0.4])
+    x_out, y_out = ax.transAxes.transform((1.2, 0.5))
+    explorer.figure.canvas.callbacks.process(
+        "button_release_event", MouseEvent("button_release_event", explorer.figure.canvas,
+                                           x_out, y_out, button=1))
+    assert np.allclose(explorer.points[1], start + [1.1, 0.4]) and dragger.dragging is None

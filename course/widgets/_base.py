@@ -27,7 +27,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-__all__ = ["Explorer", "PointsExplorer", "backend_mode", "new_figure"]
+__all__ = ["Explorer", "PointsExplorer", "SnapEchoes", "backend_mode", "new_figure"]
 
 _INLINE = ("module://matplotlib_inline.backend_inline", "inline")
 _IPYMPL = ("module://ipympl.backend_nbagg", "ipympl", "widget")
@@ -198,8 +198,23 @@ class Explorer:
     # ------------------------------------------------------------------ callbacks
 
     def _observe(self, widget, handler, names="value"):
-        """Run ``handler(change)`` when ``widget`` changes, with errors shown, not lost."""
-        widget.observe(lambda change: self._run(handler, change), names=names)
+        """Run ``handler(change)`` when ``widget`` changes, with errors shown, not lost.
+
+        A float slider's value that is only the browser rounding what the kernel set
+        (see :class:`SnapEchoes`) runs nothing.
+        """
+        echoes = SnapEchoes(widget) if SnapEchoes.applies(widget, names) else None
+
+        def run(change):
+            if echoes is not None:
+                if self._muted:  # the explorer itself is setting the slider
+                    echoes.sent(change["new"])
+                    return
+                if echoes.is_echo(change["old"], change["new"]):
+                    return
+            self._run(handler, change)
+
+        widget.observe(run, names=names)
 
     def _run(self, handler, *args):
         if self._muted:
@@ -235,6 +250,69 @@ class Explorer:
     def muted(self):
         """A context in which setting widget values runs no handler (to sync sliders)."""
         return Explorer._Mute(self)
+
+
+class SnapEchoes:
+    """The values a browser's float slider sends back after the kernel set it off its grid.
+
+    A slider in the browser (noUiSlider, in every ipywidgets front end) can only stand on
+    the grid ``min + j * step``. Given a value off that grid (a coordinate a drag
+    produced, a point typed in a cell, a tangent's angle), it snaps to the nearest grid
+    value, and a slider with ``continuous_update=True`` sends that value back, once per
+    value received. Taken as a move, the echo shifts a control point by up to half a
+    step the moment the explorer is shown; during a drag, late echoes of earlier motions
+    pull the point back to where it was. The student cannot cause either: from the
+    snapped position the smallest move is a whole step.
+
+    So a change is an echo when its value is the old value snapped to the grid, or the
+    snap of a value the explorer set and whose echo has not come back yet (echoes
+    arrive in the order the values were sent).
+
+    Parameters
+    ----------
+    slider : ipywidgets.FloatSlider
+    """
+
+    def __init__(self, slider, pending=256):
+        from collections import deque
+
+        self.slider = slider
+        self.pending = deque(maxlen=pending)
+
+    @staticmethod
+    def applies(widget, names):
+        from ipywidgets import FloatSlider
+
+        return isinstance(widget, FloatSlider) and names == "value"
+
+    def snap(self, value):
+        """``value`` on the slider's grid, as the browser shows it."""
+        step = self.slider.step
+        if not step:
+            return float(value)
+        lo = self.slider.min
+        return lo + round((float(value) - lo) / step) * step
+
+    def _same(self, a, b):
+        return abs(a - b) <= 1e-6 * (self.slider.step or 0.0)
+
+    def sent(self, value):
+        """The kernel set ``value``: expect the snapped value back if it is off the grid."""
+        snapped = self.snap(value)
+        if not self._same(snapped, float(value)):
+            self.pending.append(snapped)
+
+    def is_echo(self, old, new):
+        """True if the change ``old -> new`` is a browser's echo (and consume it)."""
+        new = float(new)
+        if not self.slider.step:
+            return False
+        for j, value in enumerate(self.pending):
+            if self._same(new, value):
+                for _ in range(j + 1):
+                    self.pending.popleft()
+                return True
+        return new != float(old) and self._same(new, self.snap(old))
 
 
 def _fit_range(slider, value):

@@ -75,13 +75,16 @@ class PointDragger:
     cids : list of int
         The canvas connection ids (press, motion, release).
     moves : int
-        How many motion events moved a point (for tests and curiosity).
+        How many mouse events moved a point (for tests and curiosity): motions, and a
+        release away from the last motion.
 
     Notes
     -----
     A press with the left button within ``tolerance`` pixels of a point picks it up; a
     press anywhere else does nothing. While the toolbar is in pan or zoom mode the
-    dragger stays out of the way.
+    dragger stays out of the way. The point is left where the button is released:
+    ipympl sends at most one motion event per 33 ms, so after a quick drag the last
+    motion that arrives can lie short of the release.
     """
 
     def __init__(self, ax, get_points, on_move, on_pick=None, tolerance=TOLERANCE):
@@ -93,6 +96,7 @@ class PointDragger:
         self.tolerance = float(tolerance)
         self.moves = 0
         self._ind = None
+        self._last = None
         self.cids = [
             self.canvas.mpl_connect("button_press_event", self.on_press),
             self.canvas.mpl_connect("motion_notify_event", self.on_motion),
@@ -117,6 +121,7 @@ class PointDragger:
         if index is None:
             return
         self._ind = index
+        self._last = (event.x, event.y)  # a click (no motion) leaves the point alone
         if self.on_pick is not None:
             self.on_pick(index)
 
@@ -124,13 +129,20 @@ class PointDragger:
         """Move the held point to the mouse."""
         if self._ind is None or event.inaxes is not self.ax or event.xdata is None:
             return
-        self.on_move(self._ind, np.array([event.xdata, event.ydata], dtype=float))
-        self.moves += 1
-        self.canvas.draw_idle()
+        self._move_to(event)
 
     def on_release(self, event):
-        """Let go of the point."""
+        """Let go of the point, at the mouse if the last motion was elsewhere."""
+        if (self._ind is not None and event.inaxes is self.ax and event.xdata is not None
+                and not np.allclose(self._last, (event.x, event.y))):
+            self._move_to(event)
         self._ind = None
+
+    def _move_to(self, event):
+        self.on_move(self._ind, np.array([event.xdata, event.ydata], dtype=float))
+        self._last = (event.x, event.y)
+        self.moves += 1
+        self.canvas.draw_idle()
 
     def disconnect(self):
         """Stop listening to the mouse (the points stay where they are)."""

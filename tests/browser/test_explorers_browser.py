@@ -1,0 +1,357 @@
+"""The explorers where students use them: Voilà serves the notebooks, Chromium drives them.
+
+Setting ``.value`` in Python proves the callbacks; it cannot prove that the front end
+renders the widgets, re-renders the figure, or passes the mouse on. These tests do what a
+student does (keys on a slider handle, a mouse drag on the canvas, a slider dragged with
+many small moves) and read the answer back through the page: the picture the browser
+shows, the slider readouts, the explorer's own readout, and, on the test page made for
+the drag (``notebooks/bezier-ipympl-drag.ipynb``), a hidden widget in which the kernel
+reports the control points.
+
+* ``lessons/04-bezier-curves.ipynb``: the lesson itself, inline backend.
+* ``pages/bezier-ipympl-drag.ipynb``: the same explorer under ``%matplotlib widget``,
+  in a browser with a device pixel ratio of 2 (the figure is drawn at twice its dpi).
+* ``lessons/09-fractals.ipynb``: the lesson itself, for the Mandelbrot explorer.
+
+Screenshots go to ``COURSE_SCREENSHOT_DIR`` (see ``conftest.py``).
+"""
+
+import io
+import json
+import re
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from tests.browser.conftest import FONT_AWESOME_CDN, is_blank
+
+#: Bounded waits (milliseconds for Playwright, seconds for :func:`wait_until`).
+LOAD_TIMEOUT_MS = 120_000  # Voilà runs every cell before the page finishes loading
+RENDER_TIMEOUT_MS = 60_000
+UPDATE_TIMEOUT = 30.0
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+def wait_until(page, probe, timeout=UPDATE_TIMEOUT, what="the condition", interval_ms=100):
+    """Poll ``probe()`` until it returns a true value; fail after ``timeout`` seconds."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value = probe()
+        if value:
+            return value
+        if time.monotonic() > deadline:
+            raise AssertionError(f"timed out after {timeout:.0f} s waiting for {what}; last "
+                                 f"value {value!r}")
+        page.wait_for_timeout(interval_ms)
+
+
+def pixels(png_bytes):
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png_bytes)).convert("RGB"), dtype=np.int16)
+
+
+def changed_pixels(before, after):
+    """How many pixels differ clearly (by more than 24 in some channel) between two PNGs."""
+    a, b = pixels(before), pixels(after)
+    if a.shape != b.shape:
+        return a.shape[0] * a.shape[1]
+    return int(np.count_nonzero(np.abs(a - b).max(axis=2) > 24))
+
+
+def settled_screenshot(page, locator, timeout=UPDATE_TIMEOUT):
+    """A screenshot of ``locator`` once two in a row, 250 ms apart, are the same."""
+    last = locator.screenshot()
+
+    def same_again():
+        nonlocal last
+        page.wait_for_timeout(250)
+        shot = locator.screenshot()
+        same = shot == last
+        last = shot
+        return shot if same else None
+
+    return wait_until(page, same_again, timeout, "the picture to settle")
+
+
+def number(text):
+    """A slider readout or a number in text: '−0.00900' (a Unicode minus), '1.12e+03'."""
+    return float(text.strip().replace("\u2212", "-"))
+
+
+class Console:
+    """What a page reported: JavaScript errors, failed and remote requests."""
+
+    def __init__(self, page, base_url):
+        self.errors, self.failed, self.remote = [], [], []
+        page.on("pageerror", lambda exc: self.errors.append(f"uncaught: {exc}"))
+        page.on("console", lambda message: self.errors.append(message.text)
+                if message.type == "error" else None)
+        page.on("requestfailed", lambda request: self.failed.append(request.url))
+        local = (base_url, base_url.replace("http://", "ws://"), "data:", "blob:")
+        page.on("request", lambda request: None if request.url.startswith(local)
+                or request.url.startswith(FONT_AWESOME_CDN)  # answered by the test
+                else self.remote.append(request.url))
+
+    def check(self):
+        assert not self.errors, f"JavaScript errors in the console: {self.errors}"
+        assert not self.failed, f"requests failed: {self.failed}"
+        assert not self.remote, f"the page reached for the network: {self.remote}"
+
+
+@pytest.fixture(scope="module")
+def open_notebook(browser, voila_url):
+    """``open_notebook(path, **context_options)`` -> (page, console), closed at the end."""
+    contexts = []
+
+    def open_(path, **options):
+        context = browser.new_context(viewport={"width": 1280, "height": 1000}, **options)
+        contexts.append(context)
+        # Voilà's template links Font Awesome from a CDN; answer with an empty stylesheet.
+        context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
+            status=200, content_type="text/css", body="/* icons not needed by the tests */"))
+        page = context.new_page()
+        page.set_default_timeout(RENDER_TIMEOUT_MS)
+        console = Console(page, voila_url)
+        response = page.goto(f"{voila_url}/voila/render/{path}", wait_until="load",
+                             timeout=LOAD_TIMEOUT_MS)
+        assert response.ok, f"Voilà answered {response.status} for {path}"
+        return page, console
+
+    yield open_
+    for context in contexts:
+        context.close()
+
+
+def explorer_box(page, title):
+    """The explorer's outer box: the VBox whose title line starts with ``title``."""
+    box = page.locator(".widget-vbox").filter(has=page.get_by_text(title)).first
+    box.wait_for(state="visible", timeout=RENDER_TIMEOUT_MS)
+    return box
+
+
+def slider(box, label):
+    """The slider labelled exactly ``label`` inside ``box``."""
+    return box.locator(".widget-slider").filter(
+        has=box.page.locator(".widget-label", has_text=re.compile(rf"^\s*{re.escape(label)}\s*$")))
+
+
+def readout(slider_locator):
+    return slider_locator.locator(".widget-readout").text_content()
+
+
+def inline_figure(box):
+    """The PNG an inline explorer shows (the <img> in its Output widget)."""
+    image = box.locator(".widget-output img")
+    image.wait_for(state="visible", timeout=RENDER_TIMEOUT_MS)
+    assert image.count() == 1, f"expected one figure in the explorer, found {image.count()}"
+    return image
+
+
+def press(page, slider_locator, key, times):
+    handle = slider_locator.locator(".noUi-handle")
+    handle.focus()
+    for _ in range(times):
+        page.keyboard.press(key)
+
+
+def src_changed(image, before):
+    return lambda: image.get_attribute("src") != before
+
+
+# --------------------------------------------------------------------------- Bézier, inline
+
+
+@pytest.fixture(scope="module")
+def bezier_lesson(open_notebook, screenshot_dir):
+    page, console = open_notebook("lessons/04-bezier-curves.ipynb")
+    box = explorer_box(page, "7.4 Bézier curve: de Casteljau")
+    image = inline_figure(box)
+    page.screenshot(path=str(screenshot_dir / "bezier-inline-lesson.png"), full_page=True)
+    return page, console, box, image
+
+
+def test_bezier_lesson_renders_its_sliders_and_figure_without_javascript_errors(
+        bezier_lesson, screenshot_dir):
+    page, console, box, image = bezier_lesson
+    for label in ("i (P_i)", "x_i", "y_i", "λ"):
+        control = slider(box, label)
+        assert control.count() == 1, f"no slider labelled {label!r}"
+        assert control.locator(".noUi-handle").is_visible(), f"slider {label!r} has no handle"
+        assert readout(control).strip(), f"slider {label!r} shows no value"
+    assert 0.0 <= number(readout(slider(box, "λ"))) <= 1.0
+    shot = image.screenshot()
+    (screenshot_dir / "bezier-inline-start.png").write_bytes(shot)
+    assert not is_blank(shot), "the explorer's figure rendered blank"
+    assert image.get_attribute("src").startswith("data:image/png;base64,")
+    console.check()
+
+
+def test_bezier_lambda_slider_moved_with_the_keyboard_redraws_the_figure(
+        bezier_lesson, screenshot_dir):
+    page, console, box, image = bezier_lesson
+    lam = slider(box, "λ")
+    lam_before, src_before = number(readout(lam)), image.get_attribute("src")
+    shot_before = settled_screenshot(page, image)
+    steps = 4 if lam_before <= 0.9 else -4
+    press(page, lam, "ArrowRight" if steps > 0 else "ArrowLeft", abs(steps))
+    expected = round(lam_before + 0.005 * steps, 3)  # the slider's step is 0.005
+    wait_until(page, lambda: np.isclose(number(readout(lam)), expected), what=f"λ = {expected}")
+    wait_until(page, src_changed(image, src_before), what="a new picture after λ moved")
+    shot_after = settled_screenshot(page, image)
+    (screenshot_dir / "bezier-inline-lambda.png").write_bytes(shot_after)
+    assert changed_pixels(shot_before, shot_after) > 30, "λ moved but the figure looks the same"
+    console.check()
+
+
+def test_bezier_control_point_sliders_move_the_curve(bezier_lesson, screenshot_dir):
+    page, console, box, image = bezier_lesson
+    index, x, y = slider(box, "i (P_i)"), slider(box, "x_i"), slider(box, "y_i")
+
+    # Select another point: the sliders show its coordinates, the figure its ring.
+    i_before, x_of_first = int(number(readout(index))), readout(x)
+    src = image.get_attribute("src")
+    press(page, index, "ArrowLeft" if i_before > 0 else "ArrowRight", 1)
+    wait_until(page, lambda: int(number(readout(index))) != i_before, what="another P_i")
+    wait_until(page, src_changed(image, src), what="a new picture after selecting P_i")
+    wait_until(page, lambda: readout(x) != x_of_first, what="x_i to show the new point")
+
+    for coordinate, label in ((x, "x_i"), (y, "y_i")):
+        shot_before = settled_screenshot(page, image)
+        value_before, src = number(readout(coordinate)), image.get_attribute("src")
+        press(page, coordinate, "ArrowRight", 8)
+        wait_until(page, lambda c=coordinate, v=value_before: number(readout(c)) > v,
+                   what=f"{label} to increase")
+        wait_until(page, src_changed(image, src), what=f"a new picture after {label} moved")
+        shot_after = settled_screenshot(page, image)
+        (screenshot_dir / f"bezier-inline-{label}.png").write_bytes(shot_after)
+        assert changed_pixels(shot_before, shot_after) > 30, \
+            f"{label} moved the point but the figure looks the same"
+    console.check()
+
+
+# --------------------------------------------------------------------------- Bézier, ipympl
+
+
+def probe_state(page):
+    text = page.locator(".course-probe").text_content()
+    return json.loads(text) if text else None
+
+
+def test_ipympl_drag_leaves_the_control_point_where_the_mouse_was_released(
+        open_notebook, screenshot_dir):
+    page, console = open_notebook("pages/bezier-ipympl-drag.ipynb", device_scale_factor=2)
+    canvas = page.locator(".jupyter-matplotlib-canvas-div")
+    canvas.wait_for(state="visible", timeout=RENDER_TIMEOUT_MS)
+    start = wait_until(page, lambda: probe_state(page), what="the kernel's report")
+    assert start["mode"] == "ipympl"
+    assert start["prefix"] == sys.prefix, "the kernel does not run the environment under test"
+    canvas.scroll_into_view_if_needed()
+    before = settled_screenshot(page, canvas)
+    (screenshot_dir / "bezier-ipympl-before-drag.png").write_bytes(before)
+    assert not is_blank(before), "the ipympl canvas rendered blank"
+
+    # Where P_2 is on the page: the kernel gives fractions of the figure, the browser the
+    # canvas's box in CSS pixels (the figure is drawn at dpi x device pixel ratio).
+    rect = canvas.bounding_box()
+    i = 2
+    fx, fy = start["fractions"][i]
+    x0, y0 = rect["x"] + fx * rect["width"], rect["y"] + fy * rect["height"]
+    x1, y1 = x0 + 60.0, y0 + 45.0
+    left, top, right, bottom = start["axes"]
+    tx, ty = (x1 - rect["x"]) / rect["width"], (y1 - rect["y"]) / rect["height"]
+    assert left + 0.02 < tx < right - 0.02 and top + 0.02 < ty < bottom - 0.02, \
+        "the drag's target must lie inside the axes"
+
+    # The last few pixels quickly, as a hand does: ipympl passes on at most one motion
+    # per 33 ms, so the motion to (x1, y1) arrives after the release, or not at all.
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    page.mouse.move(x1 - 6.0, y1 - 4.5, steps=20)
+    page.mouse.move(x1, y1)
+    page.mouse.up()
+    end = wait_until(page, lambda: (s := probe_state(page)) and s["releases"] >= 1 and s,
+                     what="the kernel to see the mouse released")
+
+    assert end["error"] is None, end["error"]
+    assert end["index"] == i, "pressing on P_2 did not select it"
+    assert end["moves"] >= 2, "the point jumped instead of following the mouse"
+    # In pixels: the point is where the mouse was released (1.5 px: event rounding).
+    gx, gy = end["fractions"][i]
+    assert abs(gx - tx) * rect["width"] <= 1.5 and abs(gy - ty) * rect["height"] <= 1.5, \
+        f"P_2 is at {gx * rect['width']:.1f}, {gy * rect['height']:.1f} px, the mouse was " \
+        f"released at {tx * rect['width']:.1f}, {ty * rect['height']:.1f} px"
+    # In data coordinates, through the axes' own scale (a linear map on each axis).
+    (ox, oy), (ux, uy) = start["origin"], start["unit"]
+    expected = [(tx - ox) / (ux - ox), (ty - oy) / (uy - oy)]
+    tolerance = [1.5 / rect["width"] / abs(ux - ox), 1.5 / rect["height"] / abs(uy - oy)]
+    moved = np.asarray(end["points"][i])
+    assert np.all(np.abs(moved - expected) <= tolerance), (moved, expected)
+    others = np.delete(np.asarray(end["points"]), i, axis=0)
+    assert np.array_equal(others, np.delete(np.asarray(start["points"]), i, axis=0)), \
+        "the drag moved other control points"
+
+    page.mouse.move(0, 0)  # away, so that ipympl's toolbar fades out of the picture
+    after = settled_screenshot(page, canvas)
+    (screenshot_dir / "bezier-ipympl-after-drag.png").write_bytes(after)
+    assert changed_pixels(before, after) > 100, "P_2 moved but the canvas looks the same"
+    console.check()
+
+
+# --------------------------------------------------------------------------- Mandelbrot
+
+
+def computations(readout_locator):
+    match = re.search(r"(\d+) images computed", readout_locator.text_content())
+    assert match, f"no count in the readout {readout_locator.text_content()!r}"
+    return int(match.group(1))
+
+
+def test_mandelbrot_zoom_drag_recomputes_exactly_once(open_notebook, screenshot_dir):
+    page, console = open_notebook("lessons/09-fractals.ipynb")
+    box = explorer_box(page, "7.6 Mandelbrot set")
+    image = inline_figure(box)
+    text = box.locator(".widget-html").filter(has_text="images computed")
+    zoom = slider(box, "zoom")
+    count, zoom_before, src = computations(text), readout(zoom), image.get_attribute("src")
+    before = settled_screenshot(page, image)
+    (screenshot_dir / "mandelbrot-before-zoom.png").write_bytes(before)
+    zoom.scroll_into_view_if_needed()  # the mouse works in the viewport's coordinates
+
+    # Drag the handle a quarter of the track to the right in 40 small moves, and look
+    # halfway: the readout follows the handle, nothing is computed until release.
+    handle = zoom.locator(".noUi-handle").bounding_box()
+    track = zoom.locator(".noUi-target").bounding_box()
+    x, y = handle["x"] + handle["width"] / 2, handle["y"] + handle["height"] / 2
+    distance = 0.25 * track["width"]
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + distance / 2, y, steps=20)
+    wait_until(page, lambda: readout(zoom) != zoom_before, what="the zoom readout to follow")
+    page.wait_for_timeout(500)  # time for a (wrong) update to reach the kernel and come back
+    assert computations(text) == count, "the Mandelbrot set was recomputed during the drag"
+    assert image.get_attribute("src") == src, "the figure changed during the drag"
+    page.mouse.move(x + distance, y, steps=20)
+    page.mouse.up()
+
+    wait_until(page, lambda: computations(text) > count, what="the recomputation")
+    wait_until(page, src_changed(image, src), what="the new picture")
+    zoom_dragged = readout(zoom)
+    assert number(zoom_dragged) > number(zoom_before)
+    # Every message the drag sent reaches the kernel before the click's, so once the
+    # click's image is counted, every image the drag caused is counted too.
+    box.get_by_role("button", name="zoom in ×4").click()
+    wait_until(page, lambda: readout(zoom) != zoom_dragged, what="the zoom-in to show")
+    wait_until(page, lambda: computations(text) >= count + 2, what="the zoom-in's image")
+    page.wait_for_timeout(500)  # time for anything trailing behind to arrive
+    assert computations(text) == count + 2, \
+        f"{computations(text) - count} images for one drag and one click (expected 2)"
+    assert np.isclose(number(readout(zoom)), 4 * number(zoom_dragged), rtol=0.01)
+    after = settled_screenshot(page, image)
+    (screenshot_dir / "mandelbrot-after-zoom.png").write_bytes(after)
+    assert changed_pixels(before, after) > 1000, "zoomed in but the picture looks the same"
+    console.check()
