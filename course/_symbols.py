@@ -1,7 +1,8 @@
 """The chapter's parameter symbols, created on first use so that ``import course`` stays fast.
 
-λ (``lam`` in code) is the curve parameter of eq. 7.1-7.17; γ (``gam``) is the second
-parameter of a Bézier surface (eq. 7.15).
+λ (``lam`` in code) is the curve parameter of eq. 7.1-7.17. (γ, the second parameter of a
+Bézier surface in eq. 7.15, is ``gam`` in code and ``sympy.Symbol('gamma')`` where a
+lesson or exercise works with it symbolically.)
 """
 
 from functools import lru_cache
@@ -13,14 +14,6 @@ def lam_symbol():
     import sympy
 
     return sympy.Symbol("lambda")
-
-
-@lru_cache(maxsize=None)
-def gam_symbol():
-    """Return ``sympy.Symbol('gamma')``, the second surface parameter γ of eq. 7.15."""
-    import sympy
-
-    return sympy.Symbol("gamma")
 
 
 def lambdify_vectorised(args, expr):
