@@ -2117,6 +2117,9 @@ def _update_heights(artists, data, options):
         base = float(heights.min() - 0.1 * (np.ptp(heights) or 1.0))
         artists.artist.set_data(x, heights)
         artists.fill.set_verts([_profile_fill_verts(x, heights, base)])
+        # The lower limit pinned last time switched y autoscaling off; without this the top
+        # of the axes would stay where the first profile put it.
+        ax.set_autoscaley_on(True)
         _rescale(ax)
         ax.set_ylim(base, None)
         return

@@ -688,6 +688,17 @@ def test_height_fields_profile_terrain_surface_and_image():
         plot_height_field(terrain, ax=axes(), view="side")
 
 
+def test_profile_update_rescales_to_taller_heights():
+    from course.fractals import midpoint_displacement
+
+    low = midpoint_displacement(6, roughness=0.3, seed=1)
+    high = 50 * midpoint_displacement(6, roughness=1.0, seed=1)
+    profile = plot_height_field(low, ax=axes())
+    profile.update(high)
+    bottom, top = profile.ax.get_ylim()
+    assert bottom <= high.min() and top >= high.max()
+
+
 def test_escape_time_image_shows_the_counts_with_the_set_masked():
     from course.fractals import mandelbrot
 

@@ -30,6 +30,7 @@ from course.gallery import EXAMPLE_POINTS_3D  # noqa: E402
 from course.plotting import line_points  # noqa: E402
 from course.widgets import (  # noqa: E402
     EXPLORERS,
+    apollonian_explorer,
     backend_mode,
     basis_explorer,
     bezier_explorer,
@@ -45,6 +46,7 @@ from course.widgets import (  # noqa: E402
     natural_spline_explorer,
     parse_knots,
     sierpinski_explorer,
+    terrain_explorer,
     tree_explorer,
 )
 
@@ -526,6 +528,103 @@ def test_tree_angle_and_jitter():
     assert len(explorer.artists.fractal.artist.get_segments()) == 2**4 - 1
 
 
+def test_terrain_image_and_fbm_profile_follow_every_slider():
+    explorer = terrain_explorer(backend="static")
+    sliders = (explorer.roughness, explorer.depth, explorer.hurst, explorer.seed)
+    assert not any(slider.continuous_update for slider in sliders)
+    image, line = explorer.artists.terrain.artist, explorer.artists.profile.artist
+    assert list(explorer.ax_terrain.images) == [image]  # a top view, not a 3-D surface
+
+    def shows_terrain():
+        expected = course.fractals.diamond_square(explorer.depth.value,
+                                                  roughness=explorer.roughness.value,
+                                                  seed=explorer.seed.value)
+        drawn = np.asarray(image.get_array())
+        assert drawn.shape == (2**explorer.depth.value + 1,) * 2
+        assert np.array_equal(drawn, expected)
+        assert np.allclose(image.get_clim(), (expected.min(), expected.max()))
+
+    def shows_profile():
+        expected = course.fractals.fractional_brownian_motion(explorer.n,
+                                                              hurst=explorer.hurst.value,
+                                                              seed=explorer.seed.value)
+        assert np.array_equal(line.get_ydata(), expected)
+        low, high = explorer.ax_profile.get_ylim()
+        assert low <= expected.min() and expected.max() <= high  # the whole path is in view
+
+    for roughness in sweep(explorer.roughness, 4):
+        explorer.roughness.value = roughness
+        for depth in sweep(explorer.depth, 9):
+            explorer.depth.value = depth
+            shows_terrain()
+    profile = explorer.path
+    assert f"{-np.log2(explorer.roughness.value):.2f}" in explorer.readout.value
+    for hurst in sweep(explorer.hurst, 5):
+        before, changed = explorer.computations, hurst != explorer.hurst.value
+        explorer.hurst.value = hurst
+        assert explorer.computations == before + changed  # the profile only
+        shows_profile()
+        assert f"H = {hurst:.2f}" in explorer.ax_profile.get_title()
+    assert not np.array_equal(explorer.path, profile)
+    for seed in sweep(explorer.seed, 3):
+        before, changed = explorer.computations, seed != explorer.seed.value
+        explorer.seed.value = seed
+        assert explorer.computations == before + 2 * changed  # one seed, both panels
+        shows_terrain()
+        shows_profile()
+    assert explorer.artists.terrain.artist is image and explorer.artists.profile.artist is line
+    assert explorer.error is None
+
+
+def test_inversion_shape_draws_exactly_a_grid():
+    lo, hi, lines = (0.5, -0.5), (1.5, 0.5), 5
+    shape = widgets.fractals.inversion_shape(lo, hi, lines)
+    xs, ys = np.linspace(lo[0], hi[0], lines), np.linspace(lo[1], hi[1], lines)
+    on_column = np.isclose(shape[:, :1], xs).any(axis=1)
+    on_row = np.isclose(shape[:, 1:], ys).any(axis=1)
+    assert np.all(on_column | on_row)
+    steps = np.hypot(*np.diff(shape, axis=0).T)
+    assert steps.max() <= 0.011 and steps.min() > 0  # dense, no repeated vertex
+    for x in xs:  # every line of the grid is drawn from end to end
+        assert np.allclose(np.ptp(shape[np.isclose(shape[:, 0], x), 1]), hi[1] - lo[1])
+    for y in ys:
+        assert np.allclose(np.ptp(shape[np.isclose(shape[:, 1], y), 0]), hi[0] - lo[0])
+
+
+def test_apollonian_circles_are_the_gasket_and_the_inversion_is_exact():
+    explorer = apollonian_explorer(backend="static")
+    assert not explorer.depth.continuous_update and not explorer.radius.continuous_update
+    circles = explorer.artists.gasket.artist
+    for depth in sweep(explorer.depth, 9):
+        explorer.depth.value = depth
+        expected = course.fractals.apollonian_gasket(depth)
+        assert len(circles.get_offsets()) == len(expected) == 2 * 3**depth + 2
+        assert np.allclose(circles.get_offsets(), expected[:, :2])
+        assert np.allclose(circles.get_widths(), 2 * np.abs(expected[:, 2]))  # diameters
+        assert np.allclose(circles.get_heights(), 2 * np.abs(expected[:, 2]))
+        assert f"{len(expected):,} circles" in explorer.ax_gasket.get_title()
+    center = np.asarray(explorer.CENTER)
+    shape = line_points(explorer.artists.shape.artist)
+    assert np.array_equal(shape, explorer.shape)
+    for radius in sweep(explorer.radius, 5):
+        explorer.radius.value = radius
+        image = line_points(explorer.artists.image.artist)
+        assert np.allclose(image, course.fractals.invert_in_circle(shape, center, radius))
+        # Naively, in complex numbers: p' = c + R**2 / conj(p - c).
+        z, c = shape @ [1, 1j], complex(*center)
+        naive = c + radius**2 / np.conj(z - c)
+        assert np.allclose(image, np.column_stack([naive.real, naive.imag]))
+        circle = line_points(explorer.artists.circle.artist)
+        assert np.allclose(np.hypot(*(circle - center).T), radius)
+        low, high = np.array([explorer.ax_inversion.get_xlim(), explorer.ax_inversion.get_ylim()]).T
+        assert np.all(image.min(axis=0) >= low) and np.all(image.max(axis=0) <= high)
+    assert explorer.artists.gasket.artist is circles and explorer.error is None
+    # An error while handling a change is shown, not lost: a shape through the centre.
+    explorer.shape = np.vstack([explorer.shape, center])
+    explorer.radius.value = 1.0
+    assert "ValueError" in explorer.error and "centre of inversion" in explorer.status.value
+
+
 def test_julia_c_recomputes_once_per_change():
     explorer = julia_explorer(backend="static")
     assert not explorer.c_re.continuous_update and not explorer.c_im.continuous_update
@@ -585,7 +684,8 @@ def test_no_new_figure_is_created_per_update(monkeypatch):
     explorers = [natural_spline_explorer(samples=SAMPLES, backend="static"),
                  bspline_explorer(samples=SAMPLES, backend="static"),
                  bezier_explorer(samples=SAMPLES, backend="static"),
-                 koch_explorer(backend="static")]
+                 koch_explorer(backend="static"), terrain_explorer(backend="static"),
+                 apollonian_explorer(backend="static")]
     made = []
     original = matplotlib.figure.Figure.__init__
 
@@ -595,13 +695,15 @@ def test_no_new_figure_is_created_per_update(monkeypatch):
 
     monkeypatch.setattr(matplotlib.figure.Figure, "__init__", counting)
     before = plt.get_fignums()
-    natural, bspline, bezier, koch = explorers
+    natural, bspline, bezier, koch, terrain, apollonian = explorers
     natural.y.value = 1.0
     bspline.order.value = 3
     bspline.index.value = 4
     bezier.lam.value = 0.2
     bezier.add.click()
     koch.snowflake.value = False
+    terrain.depth.value, terrain.hurst.value, terrain.seed.value = 5, 0.8, 4
+    apollonian.depth.value, apollonian.radius.value = 3, 0.5
     assert made == [] and plt.get_fignums() == before
     assert all(e.redraws >= 1 for e in explorers)
 

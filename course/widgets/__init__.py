@@ -17,8 +17,12 @@ explorer                             what the student sees
 :func:`fern_explorer`                self-affine, by number of points
 :func:`mountain_explorer`            midpoint-displacement roughness
 :func:`tree_explorer`                tree angle and jitter
+:func:`terrain_explorer`             statistically self-affine: diamond-square terrain
+                                     roughness, fBm Hurst exponent
 :func:`julia_explorer`               Julia set for c
 :func:`mandelbrot_explorer`          zoom and pan: infinite detail
+:func:`apollonian_explorer`          self-inverse: Apollonian gasket by depth, inversion
+                                     in a circle of radius R
 ===================================  ========================================================
 
 Every explorer is an object holding its widgets and its figure as attributes::
@@ -57,19 +61,23 @@ from course.widgets.splines import (
     natural_spline_explorer,
 )
 from course.widgets.fractals import (
+    ApollonianExplorer,
     FernExplorer,
     JuliaExplorer,
     KochExplorer,
     MandelbrotExplorer,
     MountainExplorer,
     SierpinskiExplorer,
+    TerrainExplorer,
     TreeExplorer,
+    apollonian_explorer,
     fern_explorer,
     julia_explorer,
     koch_explorer,
     mandelbrot_explorer,
     mountain_explorer,
     sierpinski_explorer,
+    terrain_explorer,
     tree_explorer,
 )
 from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
@@ -88,17 +96,19 @@ EXPLORERS = {
     "fern_explorer": fern_explorer,
     "mountain_explorer": mountain_explorer,
     "tree_explorer": tree_explorer,
+    "terrain_explorer": terrain_explorer,
     "julia_explorer": julia_explorer,
     "mandelbrot_explorer": mandelbrot_explorer,
+    "apollonian_explorer": apollonian_explorer,
 }
 
 __all__ = [
     "EXPLORERS", "Explorer", "PointsExplorer", "PointDragger", "backend_mode", "example_grid",
     "nearest_point", "parse_knots", "to_display",
-    "BasisExplorer", "BezierExplorer", "BezierSurfaceExplorer", "BSplineExplorer",
-    "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating", "JuliaExplorer",
-    "KochExplorer", "MandelbrotExplorer", "MountainExplorer", "NaturalSplineExplorer",
-    "SierpinskiExplorer", "TreeExplorer",
+    "ApollonianExplorer", "BasisExplorer", "BezierExplorer", "BezierSurfaceExplorer",
+    "BSplineExplorer", "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating",
+    "JuliaExplorer", "KochExplorer", "MandelbrotExplorer", "MountainExplorer",
+    "NaturalSplineExplorer", "SierpinskiExplorer", "TerrainExplorer", "TreeExplorer",
     *EXPLORERS,
 ]
 

@@ -10,9 +10,11 @@ import numpy as np
 from course.widgets._base import Explorer
 
 __all__ = [
-    "FernExplorer", "JuliaExplorer", "KochExplorer", "MandelbrotExplorer", "MountainExplorer",
-    "SierpinskiExplorer", "TreeExplorer", "fern_explorer", "julia_explorer", "koch_explorer",
-    "mandelbrot_explorer", "mountain_explorer", "sierpinski_explorer", "tree_explorer",
+    "ApollonianExplorer", "FernExplorer", "JuliaExplorer", "KochExplorer", "MandelbrotExplorer",
+    "MountainExplorer", "SierpinskiExplorer", "TerrainExplorer", "TreeExplorer",
+    "apollonian_explorer", "fern_explorer", "inversion_shape", "julia_explorer", "koch_explorer",
+    "mandelbrot_explorer", "mountain_explorer", "sierpinski_explorer", "terrain_explorer",
+    "tree_explorer",
 ]
 
 
@@ -312,6 +314,108 @@ def tree_explorer(angle=25.0, jitter=0.0, depth=9, ratio=0.7, seed=0, backend=No
     return TreeExplorer(angle, jitter, depth, ratio, seed, backend=backend)
 
 
+class TerrainExplorer(Explorer):
+    """A diamond-square terrain and an fBm profile (statistically self-affine, 7.6.1).
+
+    Attributes
+    ----------
+    roughness : ipywidgets.FloatSlider
+        r in (0, 1] of :func:`course.fractals.diamond_square`: the spread of the random
+        displacement shrinks by r per level. Like every slider here, recomputed on release.
+    depth : ipywidgets.IntSlider
+        Subdivision levels of the terrain: (2**depth + 1)**2 heights.
+    hurst : ipywidgets.FloatSlider
+        The Hurst exponent H in (0, 1) of the fractional Brownian motion profile.
+    seed : ipywidgets.IntSlider
+        One seed for both panels.
+    n : int
+        Number of increments of the fBm profile.
+    data : numpy.ndarray, shape (2**depth + 1, 2**depth + 1)
+        The terrain shown (left panel, top view).
+    path : numpy.ndarray, shape (n + 1,)
+        The fBm profile shown (right panel).
+    computations : int
+        Terrains plus profiles computed so far: a change recomputes only the panel it
+        concerns (the seed both).
+    """
+
+    title = "7.6.1 Statistically self-affine: diamond-square terrain, fractional Brownian motion"
+
+    def __init__(self, roughness=0.55, depth=7, hurst=0.3, seed=0, n=2048, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import plot_height_field
+
+        super().__init__(figsize=(9.0, 3.8), backend=backend)
+        self.n = int(n)
+        self.computations = 0
+        # Two panels and a colour bar take ~0.3 s a picture inline: recompute on release.
+        self.roughness = widgets.FloatSlider(value=roughness, min=0.05, max=1.0, step=0.05,
+                                             description="roughness r", continuous_update=False)
+        self.depth = widgets.IntSlider(value=depth, min=1, max=9, description="depth",
+                                       continuous_update=False)
+        self.hurst = widgets.FloatSlider(value=hurst, min=0.05, max=0.95, step=0.05,
+                                         description="Hurst H", continuous_update=False)
+        self.seed = widgets.IntSlider(value=seed, min=0, max=99, description="seed",
+                                      continuous_update=False)
+        self.readout = widgets.HTML()
+        for control in (self.roughness, self.depth):
+            self._observe(control, lambda change: self._refresh(terrain=True))
+        self._observe(self.hurst, lambda change: self._refresh(profile=True))
+        self._observe(self.seed, lambda change: self._refresh(terrain=True, profile=True))
+        self.controls = [self.roughness, self.depth, self.hurst, self.seed, self.readout]
+        self.ax_terrain = self.figure.add_subplot(1, 2, 1)
+        self.ax_profile = self.figure.add_subplot(1, 2, 2)
+        self.artists.terrain = plot_height_field(self._terrain(), ax=self.ax_terrain,
+                                                 view="image")
+        self.artists.profile = plot_height_field(self._profile(), ax=self.ax_profile)
+        self.ax_profile.set_xlabel("$t$")
+        self.ax_profile.set_ylabel("$B(t)$")
+        self._describe()
+        self._finish()
+
+    def _terrain(self):
+        from course.fractals import diamond_square
+
+        self.computations += 1
+        self.data = diamond_square(self.depth.value, roughness=self.roughness.value,
+                                   seed=self.seed.value)
+        return self.data
+
+    def _profile(self):
+        from course.fractals import fractional_brownian_motion
+
+        self.computations += 1
+        self.path = fractional_brownian_motion(self.n, hurst=self.hurst.value,
+                                               seed=self.seed.value)
+        return self.path
+
+    def _refresh(self, terrain=False, profile=False):
+        if terrain:
+            self.artists.terrain.update(self._terrain())
+        if profile:
+            self.artists.profile.update(self._profile())
+        self._describe()
+        self.redraw()
+
+    def _describe(self):
+        r, h = self.roughness.value, self.hurst.value
+        side = len(self.data)
+        self.ax_terrain.set_title(f"diamond-square, {side}×{side} heights, r = {r:.2f}",
+                                  fontsize=10)
+        self.ax_profile.set_title(f"fBm, H = {h:.2f}: graph dimension 2 − H = {2 - h:.2f}",
+                                  fontsize=10)
+        self.readout.value = (f"halve the ground and the terrain's heights shrink by r, i.e. "
+                              f"H = −log<sub>2</sub> r = {-np.log2(r):.2f}; stretch the fBm "
+                              f"time by a and its heights stretch by a<sup>{h:.2f}</sup>: "
+                              "different scalings in width and height")
+
+
+def terrain_explorer(roughness=0.55, depth=7, hurst=0.3, seed=0, backend=None):
+    """Explore terrain roughness and the Hurst exponent. Returns a :class:`TerrainExplorer`."""
+    return TerrainExplorer(roughness, depth, hurst, seed, backend=backend)
+
+
 # --------------------------------------------------------------------------- self-squaring
 
 
@@ -508,3 +612,148 @@ class MandelbrotExplorer(Explorer):
 def mandelbrot_explorer(center=(-0.6, 0.0), zoom=1.0, max_iter=256, backend=None):
     """Explore the Mandelbrot set's infinite detail. Returns a :class:`MandelbrotExplorer`."""
     return MandelbrotExplorer(center, zoom, max_iter, backend=backend)
+
+
+# --------------------------------------------------------------------------- self-inverse
+
+
+def inversion_shape(lo=(0.5, -0.5), hi=(1.5, 0.5), lines=5, density=100):
+    """A square grid of ``lines`` x ``lines`` lines as one polyline, for the inversion demo.
+
+    The rows are walked back and forth, then the columns; every joining piece runs along
+    the grid's border, so the polyline draws exactly the grid (and its image under an
+    inversion is one continuous curve). About ``density`` points per unit of length.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m, 2)
+    """
+    (x0, y0), (x1, y1) = lo, hi
+    xs, ys = np.linspace(x0, x1, lines), np.linspace(y0, y1, lines)
+    corners = []
+    for j, y in enumerate(ys):  # rows, alternately left to right and right to left
+        ends = (x0, x1) if j % 2 == 0 else (x1, x0)
+        corners += [(ends[0], y), (ends[1], y)]
+    columns = xs[::-1] if corners[-1][0] == x1 else xs
+    for j, x in enumerate(columns):  # then the columns, from the corner the rows ended at
+        ends = (y1, y0) if j % 2 == 0 else (y0, y1)
+        corners += [(x, ends[0]), (x, ends[1])]
+    corners = np.array(corners, dtype=float)
+    pieces = []
+    for start, end in zip(corners[:-1], corners[1:]):
+        length = np.hypot(*(end - start))
+        if length == 0:  # the rows end where the columns start
+            continue
+        count = max(2, int(np.ceil(density * length)))
+        pieces.append(start + np.linspace(0.0, 1.0, count, endpoint=False)[:, None] * (end - start))
+    pieces.append(corners[-1:])
+    return np.vstack(pieces)
+
+
+class ApollonianExplorer(Explorer):
+    """The Apollonian gasket by depth, and inversion in a circle (invariant, self-inverse).
+
+    Attributes
+    ----------
+    depth : ipywidgets.IntSlider
+        Rounds of inversions: 2 * 3**depth + 2 circles (recomputed on release).
+    radius : ipywidgets.FloatSlider
+        The radius R of the circle of inversion (centre ``CENTER``) in the right panel
+        (recomputed on release).
+    data : numpy.ndarray, shape (2 * 3**depth + 2, 3)
+        The gasket's circles (x, y, r) drawn on the left.
+    shape : numpy.ndarray, shape (m, 2)
+        The grid inverted on the right (:func:`inversion_shape`).
+    image : numpy.ndarray, shape (m, 2)
+        Its image under inversion in the circle of radius R about ``CENTER``.
+    computations : int
+        Gaskets plus inversions computed so far.
+    """
+
+    title = "7.6.1 Invariant, self-inverse: the Apollonian gasket and inversion in a circle"
+    CENTER = (0.0, 0.0)
+
+    def __init__(self, depth=5, radius=1.0, backend=None):
+        import ipywidgets as widgets
+
+        from course.plotting import (
+            plot_fractal_circles,
+            plot_fractal_points,
+            plot_fractal_polyline,
+        )
+
+        super().__init__(figsize=(9.0, 4.4), backend=backend)
+        self.computations = 0
+        self.shape = inversion_shape()
+        # Thousands of circles, two panels: ~0.3 s a picture inline, so recompute on release.
+        self.depth = widgets.IntSlider(value=depth, min=0, max=8, description="depth",
+                                       continuous_update=False)
+        self.radius = widgets.FloatSlider(value=radius, min=0.3, max=1.5, step=0.05,
+                                          description="radius R", continuous_update=False)
+        self.readout = widgets.HTML()
+        self._observe(self.depth, lambda change: self._refresh_gasket())
+        self._observe(self.radius, lambda change: self._refresh_inversion())
+        self.controls = [self.depth, self.radius, self.readout]
+        self.ax_gasket = self.figure.add_subplot(1, 2, 1)
+        self.ax_inversion = self.figure.add_subplot(1, 2, 2)
+        self.artists.gasket = plot_fractal_circles(self._gasket(), ax=self.ax_gasket)
+        self.ax_gasket.set_axis_off()
+        ax = self.ax_inversion
+        self.artists.shape = plot_fractal_polyline(self.shape, ax=ax, fill=False,
+                                                   linewidth=1.2, label="shape")
+        self.artists.image = plot_fractal_polyline(self._inversion(), ax=ax, fill=False,
+                                                   color="#D55E00", linewidth=1.2,
+                                                   label="its image")
+        self.artists.circle = plot_fractal_polyline(self._circle(), ax=ax, fill=False,
+                                                    color="0.45", linestyle="--",
+                                                    linewidth=1.0, label="circle of inversion")
+        self.artists.center = plot_fractal_points(np.array([self.CENTER]), ax=ax, size=5,
+                                                  color="black")
+        ax.legend(loc="upper left", fontsize=8)
+        self._describe()
+        self._finish()
+
+    def _gasket(self):
+        from course.fractals import apollonian_gasket
+
+        self.computations += 1
+        self.data = apollonian_gasket(self.depth.value)
+        return self.data
+
+    def _inversion(self):
+        from course.fractals import invert_in_circle
+
+        self.computations += 1
+        self.image = invert_in_circle(self.shape, self.CENTER, self.radius.value)
+        return self.image
+
+    def _circle(self, samples=241):
+        angles = np.linspace(0.0, 2.0 * np.pi, samples)
+        return np.asarray(self.CENTER) + self.radius.value * np.column_stack(
+            (np.cos(angles), np.sin(angles)))
+
+    def _refresh_gasket(self):
+        self.artists.gasket.update(self._gasket())
+        self._describe()
+        self.redraw()
+
+    def _refresh_inversion(self):
+        self.artists.image.update(self._inversion())
+        self.artists.circle.update(self._circle())
+        self._describe()
+        self.redraw()
+
+    def _describe(self):
+        d, radius = self.depth.value, self.radius.value
+        self.ax_gasket.set_title(f"depth {d}: {len(self.data):,} circles", fontsize=10)
+        self.ax_inversion.set_title(f"inversion in the circle of radius R = {radius:.2f}",
+                                    fontsize=10)
+        self.readout.value = ("each of the four generating inversions maps the gasket onto "
+                              "itself (dimension ≈ 1.3057); an inversion sends p to the point "
+                              "at distance R²/|p − c| on the same ray: lines become circles "
+                              "through c, and the points on the circle stay put")
+
+
+def apollonian_explorer(depth=5, radius=1.0, backend=None):
+    """Explore the Apollonian gasket and inversion. Returns an :class:`ApollonianExplorer`."""
+    return ApollonianExplorer(depth, radius, backend=backend)
