@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from benchmarks.harness import Case
+from benchmarks.harness import Case, power_of_ten
 
 
 def _cold_build(points, lam):
@@ -98,7 +98,7 @@ def cases(quick):
             reference_name = "bezier Curve.evaluate_multi"
         result.append(
             Case(
-                name=f"Bézier curve degree {degree}, 3D, {_power(n_params)} params",
+                name=f"Bézier curve degree {degree}, 3D, {power_of_ten(n_params)} params",
                 course=lambda ours=ours: ours(lam),
                 reference=reference,
                 reference_name=reference_name,
@@ -141,8 +141,3 @@ def cases(quick):
         )
     )
     return result
-
-
-def _power(count):
-    """Write a power of ten as the table does: 10000 -> "1e4"."""
-    return f"{count:.0e}".replace("e+0", "e").replace("e+", "e")

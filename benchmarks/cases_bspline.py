@@ -15,7 +15,7 @@ import itself is not part of it (it happens once per process, in the warm-up run
 
 import numpy as np
 
-from benchmarks.harness import Case
+from benchmarks.harness import Case, power_of_ten
 
 
 def _cold_build(points, order):
@@ -50,7 +50,7 @@ def cases(quick):
         result.append(
             Case(
                 name=f"B-spline order 4, open-uniform, 3D, {n_points} ctrl, "
-                f"{_power(n_params)} params",
+                f"{power_of_ten(n_params)} params",
                 course=lambda ours=ours, lam=lam: ours(lam),
                 reference=lambda reference=reference, lam=lam: reference(lam),
                 reference_name="scipy BSpline.__call__",
@@ -77,8 +77,3 @@ def cases(quick):
         )
     )
     return result
-
-
-def _power(count):
-    """Write a power of ten as the table does: 10000 -> "1e4"."""
-    return f"{count:.0e}".replace("e+0", "e").replace("e+", "e")

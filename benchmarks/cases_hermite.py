@@ -6,7 +6,7 @@ times as long as ``scipy.interpolate.CubicHermiteSpline.__call__`` on the same i
 
 import numpy as np
 
-from benchmarks.harness import Case
+from benchmarks.harness import Case, power_of_ten
 
 
 def cases(quick):
@@ -22,7 +22,7 @@ def cases(quick):
     ours = HermiteSpline(points, tangents)
     reference = CubicHermiteSpline(np.arange(n_segments + 1), points, tangents)
     u = np.linspace(0.0, n_segments, n_params)
-    name = f"Hermite spline, 3D, {_power(n_segments)} segments, {_power(n_params)} evaluations"
+    name = f"Hermite spline, 3D, {power_of_ten(n_segments)} segments, {power_of_ten(n_params)} evaluations"
     return [
         Case(
             name=name,
@@ -32,8 +32,3 @@ def cases(quick):
             target=1.5,
         )
     ]
-
-
-def _power(count):
-    """Write a power of ten as the table does: 10000 -> "1e4"."""
-    return f"{count:.0e}".replace("e+0", "e").replace("e+", "e")

@@ -8,7 +8,7 @@ knots. Both sides get the same knots (``NaturalSpline.knots``) and the same para
 
 import numpy as np
 
-from benchmarks.harness import Case
+from benchmarks.harness import Case, power_of_ten
 
 
 def cases(quick):
@@ -23,7 +23,7 @@ def cases(quick):
     knots = uniform.knots.copy()
     result = [
         Case(
-            name=f"natural spline build, 3D, {_power(n_points)} points",
+            name=f"natural spline build, 3D, {power_of_ten(n_points)} points",
             course=lambda: NaturalSpline(points),
             reference=lambda: CubicSpline(knots, points, bc_type="natural"),
             reference_name='scipy CubicSpline(bc_type="natural")',
@@ -36,8 +36,8 @@ def cases(quick):
         u = np.linspace(*ours.domain, n_params)
         result.append(
             Case(
-                name=f"natural spline eval {parametrization}, 3D, {_power(n_points)} points, "
-                f"{_power(n_params)} evaluations",
+                name=f"natural spline eval {parametrization}, 3D, {power_of_ten(n_points)} points, "
+                f"{power_of_ten(n_params)} evaluations",
                 course=lambda ours=ours, u=u: ours(u),
                 reference=lambda reference=reference, u=u: reference(u),
                 reference_name="scipy CubicSpline.__call__",
@@ -45,8 +45,3 @@ def cases(quick):
             )
         )
     return result
-
-
-def _power(count):
-    """Write a power of ten as the table does: 10000 -> "1e4"."""
-    return f"{count:.0e}".replace("e+0", "e").replace("e+", "e")

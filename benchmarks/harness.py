@@ -41,6 +41,11 @@ class Case:
     note: str = ""
 
 
+def power_of_ten(count):
+    """Write a count as the table does: 10000 -> "1e4"."""
+    return f"{count:.0e}".replace("e+0", "e").replace("e+", "e")
+
+
 def median_time(function, repeats):
     """Run ``function`` once to warm up, then ``repeats`` times; return the median seconds."""
     function()

@@ -30,6 +30,8 @@ from typing import Callable
 
 import numpy as np
 
+from course.plotting import EXAMPLE_POINTS, EXAMPLE_POINTS_3D, EXAMPLE_POINTS_BSPLINE
+
 __all__ = ["GALLERY", "GalleryEntry", "GalleryError", "main_gallery", "register",
            "render_gallery"]
 
@@ -228,15 +230,6 @@ def main_gallery(argv=None):
 
 # --------------------------------------------------------------------------- example data
 
-#: A wave of six points: the course's running 2-D example.
-EXAMPLE_POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0],
-                           [7.0, 3.0]])
-
-#: Five points climbing a loose helix: the running 3-D example.
-EXAMPLE_POINTS_3D = np.array([[2.0, 0.0, 0.0], [0.0, 2.0, 0.8], [-2.0, 0.0, 1.6],
-                              [0.0, -2.0, 2.4], [2.0, 0.0, 3.2], [0.5, 1.8, 4.0]])
-
-
 def _figure(title, ncols=1, size=(6.8, 4.6), projection=None, nrows=1):
     """A new figure with ``nrows x ncols`` axes and a heading; returns ``(fig, axes)``."""
     import matplotlib.pyplot as plt
@@ -357,7 +350,7 @@ def _bspline_curve():
     from course.bspline import BSplineCurve
     from course.plotting import plot_curve, plot_highlight
 
-    points = np.vstack([EXAMPLE_POINTS, [[8.5, 1.0], [10.0, 2.5]]])
+    points = EXAMPLE_POINTS_BSPLINE
     curve = BSplineCurve(points, order=4)
     fig, (ax,) = _figure(r"7.5 Cubic B-spline ($d = 4$): $P_2$ moves at most $d$ spans (7.5.2 d)",
                          size=(8.0, 4.0))

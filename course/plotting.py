@@ -50,6 +50,19 @@ import numpy as np
 
 from course._validation import as_float_array, as_int, as_points, check_finite
 
+# --------------------------------------------------------------------------- example data
+
+#: A wave of six points: the course's running 2-D example (gallery and explorers).
+EXAMPLE_POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0],
+                           [7.0, 3.0]])
+
+#: Eight points for B-spline figures: enough spans to see local control.
+EXAMPLE_POINTS_BSPLINE = np.vstack([EXAMPLE_POINTS, [[8.5, 1.0], [10.0, 2.5]]])
+
+#: Five points climbing a loose helix: the running 3-D example.
+EXAMPLE_POINTS_3D = np.array([[2.0, 0.0, 0.0], [0.0, 2.0, 0.8], [-2.0, 0.0, 1.6],
+                              [0.0, -2.0, 2.4], [2.0, 0.0, 3.2], [0.5, 1.8, 4.0]])
+
 __all__ = [
     "BASIS_COLORS",
     "basis_style",

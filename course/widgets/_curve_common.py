@@ -1,25 +1,17 @@
 """Shared pieces of the curve explorers: the example points and the selection ring."""
 
-import numpy as np
-
 from course._validation import as_points
+from course.plotting import EXAMPLE_POINTS, EXAMPLE_POINTS_BSPLINE  # noqa: F401 (re-exported)
 from course.widgets._base import PointsExplorer
-
-EXAMPLE_POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0],
-                           [7.0, 3.0]])
-#: Eight points for the B-spline explorer: enough spans to see local control.
-EXAMPLE_POINTS_BSPLINE = np.vstack([EXAMPLE_POINTS, [[8.5, 1.0], [10.0, 2.5]]])
 
 
 def _editable(points, default, min_points=2):
     points = default if points is None else points
     return as_points(points, "points", min_points=min_points).copy()
 
-
 def _axes(figure, dim, slot=111):
     kwargs = {"projection": "3d"} if dim == 3 else {}
     return figure.add_subplot(slot, **kwargs)
-
 
 class _Selection:
     """A ring around the selected control point, on one or more axes."""
@@ -43,7 +35,6 @@ class _Selection:
         point = self.explorer.points[self.explorer.index.value][None, :]
         for line in self.lines:
             set_line_points(line, point if hasattr(line, "set_data_3d") else point[:, :2])
-
 
 class _CurveExplorer(PointsExplorer):
     """Shared steps: the selection ring follows the selected point."""
