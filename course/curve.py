@@ -1,0 +1,250 @@
+"""The one interface every curve of the course stands on.
+
+Every curve kind of the chapter (the natural spline of 7.3.1, the Hermite spline of 7.3.2,
+the Bézier curve of 7.4 and the B-spline of 7.5), and every kind added beyond it, is a
+:class:`Curve`:
+
+* ``c(lam, nu=0)`` is the nu-th derivative d^nu P / dλ^nu at the parameters ``lam``
+  (nu = 0 is the point itself). A scalar gives shape ``(dim,)``; an array of shape ``s``
+  gives ``s + (dim,)``;
+* ``c.derivative(nu=1)`` is that derivative as a curve of its own;
+* ``c.domain`` is the closed parameter interval ``(lam_min, lam_max)``; parameters outside
+  it are refused with a clear error (round-off at the ends is clipped);
+* ``c.dim`` is 2 or 3, ``c.degree`` the polynomial degree, and ``c.control_points`` the
+  points that define it (a read-only array of rows), where the curve has them.
+
+Parameter checking and result shaping are written once, here; a subclass only says how to
+evaluate checked, flat parameters (:meth:`Curve._evaluate`).
+
+:class:`PiecewiseCurve` is a curve given span by span by power coefficients in the local
+variable ``s = λ - λ_j``; the natural, Hermite and B-spline curves are piecewise curves.
+
+Conventions: spans are half-open ``[λ_j, λ_{j+1})`` and the last one is closed, so that
+the end of the domain belongs to the last span.
+"""
+
+import numpy as np
+
+from course._piecewise import PiecewisePolynomial
+from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
+
+
+def read_only(array):
+    """Return ``array`` as a float64 array that cannot be written to."""
+    array = np.array(array, dtype=np.float64)
+    array.setflags(write=False)
+    return array
+
+
+class Curve:
+    """The base of every curve: evaluation, derivatives, domain and dimension.
+
+    Parameters
+    ----------
+    dim : int
+        2 or 3, the number of coordinates of a point.
+    domain : tuple of float
+        The closed parameter interval ``(lam_min, lam_max)``.
+    degree : int
+        The polynomial degree of the curve (on every span, for a piecewise curve).
+    control_points : array_like, shape (n+1, dim), optional
+        The points that define the curve, where it has them.
+
+    Notes
+    -----
+    A subclass sets :attr:`section` (the chapter section it teaches, for ``repr``) and
+    implements :meth:`_evaluate`; it may override :meth:`derivative` to return a curve of
+    a more telling kind (the derivative of a Bézier curve is a Bézier curve, eq. 7.11).
+    """
+
+    #: The chapter section the curve kind comes from, named in ``repr``.
+    section = "beyond the chapter"
+
+    def __init__(self, dim, domain, degree, control_points=None):
+        self._dim = as_int(dim, "dim", minimum=2, maximum=3, rule="points have 2 or 3 coordinates")
+        lo, hi = (float(v) for v in domain)
+        if not lo < hi:
+            raise ValueError(f"domain must be an interval (lam_min, lam_max) with lam_min < "
+                             f"lam_max; got ({lo:g}, {hi:g})")
+        self._domain = (lo, hi)
+        self._degree = as_int(degree, "degree", minimum=0)
+        self._control_points = None if control_points is None else read_only(control_points)
+
+    @property
+    def dim(self):
+        """The number of coordinates of a point, 2 or 3."""
+        return self._dim
+
+    @property
+    def domain(self):
+        """The closed parameter interval ``(lam_min, lam_max)``."""
+        return self._domain
+
+    @property
+    def degree(self):
+        """The polynomial degree (per span for a piecewise curve)."""
+        return self._degree
+
+    @property
+    def control_points(self):
+        """The defining points as read-only rows, shape ``(n+1, dim)``; None if there are none."""
+        return self._control_points
+
+    def __call__(self, lam, nu=0):
+        """Evaluate the nu-th derivative d^nu P / dλ^nu at ``lam``.
+
+        Parameters
+        ----------
+        lam : float or array_like
+            Parameters in :attr:`domain`.
+        nu : int, optional
+            The order of the derivative, ``nu >= 0``; 0 (the default) gives the point.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(dim,)`` for a scalar ``lam``, ``lam.shape + (dim,)`` otherwise.
+
+        Raises
+        ------
+        ValueError
+            If a parameter lies outside the domain by more than round-off, is NaN or
+            infinite, or if ``nu`` is negative.
+        TypeError
+            If ``lam`` is not numeric or ``nu`` is not an integer.
+        """
+        nu = self._check_nu(nu)
+        flat, shape = as_parameters(lam, self._domain, "lam")
+        return shape_result(self._evaluate(flat, nu), shape)
+
+    def _evaluate(self, lam, nu):
+        """Return the nu-th derivative at the checked 1-D array ``lam``, shape ``(m, dim)``."""
+        raise NotImplementedError(f"{type(self).__name__} must implement _evaluate(lam, nu)")
+
+    @staticmethod
+    def _check_nu(nu):
+        return as_int(nu, "nu", minimum=0, rule="nu is the order of the derivative, nu >= 0")
+
+    def derivative(self, nu=1):
+        """Return the nu-th derivative d^nu P / dλ^nu as a :class:`Curve`.
+
+        Parameters
+        ----------
+        nu : int, optional
+            ``nu >= 0``; 0 returns the curve itself.
+        """
+        nu = self._check_nu(nu)
+        if nu == 0:
+            return self
+        return DerivativeCurve(self, nu)
+
+    def __repr__(self):
+        lo, hi = self._domain
+        return (f"{type(self).__name__}(dim={self._dim}, degree={self._degree}, "
+                f"domain=[{lo:g}, {hi:g}])  # section {self.section}")
+
+
+class DerivativeCurve(Curve):
+    """The nu-th derivative of a curve, evaluated through the curve itself.
+
+    Returned by :meth:`Curve.derivative` for curve kinds whose derivative is not a curve of
+    their own kind; not usually built directly.
+    """
+
+    def __init__(self, curve, nu):
+        super().__init__(curve.dim, curve.domain, max(curve.degree - nu, 0))
+        self.curve = curve
+        self.nu = nu
+        self.section = curve.section
+
+    def _evaluate(self, lam, nu):
+        return self.curve._evaluate(lam, self.nu + nu)
+
+    def __repr__(self):
+        return f"DerivativeCurve(nu={self.nu}, of {self.curve!r})"
+
+
+class PiecewiseCurve(Curve):
+    """A curve given span by span by power coefficients in the local variable.
+
+    .. math::
+
+        P(λ) = \\sum_{p=0}^{k} c_{j,p} (λ - λ_j)^p, \\qquad λ_j \\le λ < λ_{j+1},
+
+    with the last span closed, so that the end of the domain belongs to it.
+
+    Parameters
+    ----------
+    breaks : array_like, shape (n_spans + 1,)
+        Strictly increasing span ends λ_0 < λ_1 < ... ; the domain is
+        ``(breaks[0], breaks[-1])``.
+    coefficients : array_like, shape (n_spans, k + 1, dim)
+        ``coefficients[j, p]`` multiplies ``(λ - breaks[j])**p`` on span j.
+    control_points : array_like, optional
+        The points the coefficients were made from, if any.
+
+    Examples
+    --------
+    A parabola P(λ) = (λ, λ²) on [0, 2], as two spans:
+
+    >>> c = PiecewiseCurve([0, 1, 2], [[[0, 0], [1, 0], [0, 1]], [[1, 1], [1, 2], [0, 1]]])
+    >>> bool(np.allclose(c(1.5), [1.5, 2.25])), bool(np.allclose(c(1.5, nu=1), [1, 3]))
+    (True, True)
+    """
+
+    def __init__(self, breaks, coefficients, control_points=None):
+        breaks = check_finite(as_float_array(breaks, "breaks"), "breaks")
+        coefficients = check_finite(as_float_array(coefficients, "coefficients"),
+                                    "coefficients")
+        if breaks.ndim != 1 or breaks.shape[0] < 2 or np.any(np.diff(breaks) <= 0):
+            raise ValueError("breaks must be a strictly increasing 1-D array of at least 2 "
+                             "span ends")
+        if coefficients.ndim != 3 or coefficients.shape[0] != breaks.shape[0] - 1:
+            raise ValueError(
+                "coefficients must have shape (n_spans, k + 1, dim) with one row of powers "
+                f"per span; got {coefficients.shape} for {breaks.shape[0] - 1} spans")
+        super().__init__(coefficients.shape[2], (breaks[0], breaks[-1]),
+                         coefficients.shape[1] - 1, control_points)
+        self._set_pieces(PiecewisePolynomial(breaks, coefficients))
+
+    def _set_pieces(self, pieces):
+        self._pieces = [pieces]  # _pieces[nu] is the nu-th derivative, filled on demand
+
+    @classmethod
+    def _from_pieces(cls, pieces, control_points=None):
+        curve = cls.__new__(cls)
+        Curve.__init__(curve, pieces.dim, (pieces.breaks[0], pieces.breaks[-1]),
+                       pieces.n_coef - 1, control_points)
+        curve._set_pieces(pieces)
+        return curve
+
+    @property
+    def breaks(self):
+        """The span ends λ_0 < λ_1 < ... (read-only)."""
+        return _read_only_view(self._pieces[0].breaks)
+
+    @property
+    def coefficients(self):
+        """``coefficients[j, p]`` multiplies ``(λ - breaks[j])**p`` on span j (read-only)."""
+        return _read_only_view(self._pieces[0].coefficients)
+
+    def _derivative_pieces(self, nu):
+        while len(self._pieces) <= nu:
+            self._pieces.append(self._pieces[-1].derivative())
+        return self._pieces[nu]
+
+    def _evaluate(self, lam, nu):
+        return self._derivative_pieces(nu)(lam)
+
+    def derivative(self, nu=1):
+        """Return the nu-th derivative as a :class:`PiecewiseCurve` (degree lowered by nu)."""
+        nu = self._check_nu(nu)
+        if nu == 0:
+            return self
+        return PiecewiseCurve._from_pieces(self._derivative_pieces(nu))
+
+
+def _read_only_view(array):
+    view = array.view()
+    view.setflags(write=False)
+    return view
