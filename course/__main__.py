@@ -28,6 +28,8 @@ COMMANDS = {
                "course.slides:main_slides"),
     "gallery": ("render every figure and explorer to PNG (--out DIR)",
                 "course.gallery:main_gallery"),
+    "lab": ("open the lessons in JupyterLab; saved lessons keep their explorers' pictures",
+            "course.saved_notebooks:main_lab"),
 }
 
 #: The pyproject extra that brings what a sub-command needs beyond the run-time install.

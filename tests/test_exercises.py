@@ -223,8 +223,11 @@ def test_nbgrader_generate_assignment_makes_our_stubs(tmp_path):
     try:
         import nbgrader  # noqa: F401
     except ImportError:
-        pytest.fail("nbgrader is not installed: install the `nbgrader` extra "
-                    "(python -m pip install -e \".[nbgrader]\"); .ci/run installs it")
+        why = ("nbgrader is not installed: it is an instructor's tool, not part of the test "
+               "extras; install it with python -m pip install -e \".[nbgrader]\"")
+        if os.environ.get("COURSE_REQUIRE_NBGRADER") == "1":
+            pytest.fail(why + " (COURSE_REQUIRE_NBGRADER=1 requires it, as in CI)")
+        pytest.skip(why)
     name = "04-bezier-curves"
     source = tmp_path / "source" / "ps1"
     source.mkdir(parents=True)

@@ -27,6 +27,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+
 __all__ = ["Explorer", "PointsExplorer", "SnapEchoes", "backend_mode", "new_figure"]
 
 _INLINE = ("module://matplotlib_inline.backend_inline", "inline")
@@ -77,13 +78,23 @@ def new_figure(mode, figsize):
     return figure
 
 
-def _png_output(figure):
-    """The figure as one nbformat ``display_data`` output (a base64 PNG)."""
+def _png_bytes(figure):
+    """The figure as the bytes of a PNG."""
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=figure.dpi, facecolor="white")
-    data = base64.b64encode(buffer.getvalue()).decode("ascii")
+    return buffer.getvalue()
+
+
+def _png_output(figure, png=None):
+    """The figure (or the PNG bytes ``png`` of it) as one nbformat ``display_data`` output."""
+    data = base64.b64encode(_png_bytes(figure) if png is None else png).decode("ascii")
     return {"output_type": "display_data", "metadata": {},
             "data": {"image/png": data, "text/plain": f"<{type(figure).__name__}>"}}
+
+
+#: Under ipympl a snapshot costs a PNG of its own, so it is refreshed only once the figure
+#: has been still for this long (seconds); inline, every redraw makes that PNG anyway.
+SNAPSHOT_INTERVAL = 1.0
 
 
 class Explorer:
@@ -125,6 +136,8 @@ class Explorer:
         self.redraws = 0
         self._muted = 0
         self._widget = None
+        self._snapshot_id = None  # the widget model id the saved picture is filed under
+        self._snapshot_timer = None
 
     # ------------------------------------------------------------------ display
 
@@ -132,9 +145,39 @@ class Explorer:
         """Show the current state: ``draw_idle`` on a live canvas, a new PNG inline."""
         self.redraws += 1
         if self.mode == "inline":
-            self.output.outputs = (_png_output(self.figure),)
+            png = _png_bytes(self.figure)
+            self.output.outputs = (_png_output(self.figure, png),)
+            self._refresh_snapshot(png)
         else:
             self.figure.canvas.draw_idle()
+            if self._snapshot_id is not None:
+                self._schedule_snapshot()
+
+    def _schedule_snapshot(self):
+        """Refresh the snapshot once the figure has been still for SNAPSHOT_INTERVAL."""
+        if self._snapshot_timer is None:
+            timer = self.figure.canvas.new_timer(interval=int(SNAPSHOT_INTERVAL * 1000))
+            timer.single_shot = True
+            timer.add_callback(self._refresh_snapshot)
+            self._snapshot_timer = timer
+        self._snapshot_timer.stop()
+        self._snapshot_timer.start()
+
+    def _refresh_snapshot(self, png=None):
+        """Keep the latest picture for the saved notebook (:mod:`course.saved_notebooks`).
+
+        Nothing happens before the explorer is displayed in a notebook, and a picture that
+        cannot be written (a read-only runtime folder) costs the student nothing but the
+        saved picture's freshness.
+        """
+        if self._snapshot_id is None:
+            return
+        from course.saved_notebooks import write_snapshot
+
+        try:
+            write_snapshot(self._snapshot_id, _png_bytes(self.figure) if png is None else png)
+        except OSError:
+            self._snapshot_id = None
 
     def _finish(self):
         """Call at the end of ``__init__``: lay the figure out once, show the first picture.
@@ -177,14 +220,20 @@ class Explorer:
 
         A front end with a widget manager (JupyterLab, Voilà) renders the live view; a
         static copy of the notebook (nbconvert's HTML and slides, a notebook viewer)
-        shows the picture instead.
+        shows the picture instead. From then on every redraw also keeps the latest
+        picture where the Jupyter server finds it when the notebook is saved, so that the
+        lesson opened again without a kernel shows the figure, not a missing widget
+        (:mod:`course.saved_notebooks`).
         """
         from IPython.display import display
 
         bundle = self.widget._repr_mimebundle_()
         data = dict(bundle[0] if isinstance(bundle, tuple) else bundle)
-        data["image/png"] = _png_output(self.figure)["data"]["image/png"]
+        png = _png_bytes(self.figure)
+        data["image/png"] = _png_output(self.figure, png)["data"]["image/png"]
         display(data, raw=True)
+        self._snapshot_id = self.widget.model_id
+        self._refresh_snapshot(png)
 
     def close(self):
         """Disconnect the mouse and release the figure."""

@@ -1,0 +1,264 @@
+"""What a saved lesson shows when it is opened again without a kernel: the explorer's picture.
+
+A live explorer is a widget. Its output in the notebook holds only the id of a widget
+model that lives in the kernel, so a lesson saved and opened again later (the kernel gone)
+would show "Error displaying widget: model not found" in JupyterLab and Notebook 7.
+
+So the output of every explorer carries a PNG of its figure beside the widget view (see
+:mod:`course.widgets._base`), and as the student moves it, the explorer keeps the latest
+picture in a small file of its own, named by its widget model's id, in Jupyter's runtime
+folder (:func:`snapshot_path`). When the notebook is saved, the Jupyter server runs
+:func:`pre_save_hook`, which rewrites the file on disk (the notebook open in the browser is
+not touched): each output that holds both a widget view and a picture becomes a one-line
+hint and the latest picture. Opened again, the lesson shows the last figure; running the
+cell makes the explorer live again.
+
+The picture cannot travel through the notebook itself: JupyterLab only lets a cell's
+output change in answer to that cell's own execution, and an explorer redraws in answer
+to a slider, long after its cell ran. The kernel and the Jupyter server share the runtime
+folder, so the file is the channel.
+
+The hook is registered by this module as a Jupyter server extension, enabled by the file
+``etc/jupyter/jupyter_server_config.d/curves-course.json`` in the environment, which the
+server behind JupyterLab and Notebook 7 alike reads (both save through it). An editable
+install (``pip install -e``) cannot install such a file (setuptools leaves ``data_files``
+out of editable installs), so ``python -m course lab`` writes it
+(:func:`install_server_config`) before it starts JupyterLab on the lessons; once written,
+a plain ``jupyter lab`` or ``jupyter notebook`` in the same environment uses it too.
+
+This module imports nothing heavy: the Jupyter server imports it at start-up.
+"""
+
+import argparse
+import base64
+import contextlib
+import json
+import os
+import pathlib
+import re
+import sys
+import tempfile
+import time
+
+#: The widget view's MIME type (ipywidgets).
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+
+#: What the saved picture says, above it.
+HINT = "*A saved picture: run the cell to make the explorer live again (Shift+Enter).*"
+
+#: Snapshots older than this (seconds) are removed when a new one is written.
+SNAPSHOT_MAX_AGE = 7 * 24 * 3600
+
+_MODEL_ID = re.compile(r"^[A-Za-z0-9_-]{1,128}$")
+
+
+def snapshot_folder():
+    """The folder of the explorers' latest pictures: ``curves-course`` in Jupyter's runtime
+    folder, which a kernel and the server that started it agree on."""
+    from jupyter_core.paths import jupyter_runtime_dir
+
+    return pathlib.Path(jupyter_runtime_dir()) / "curves-course-snapshots"
+
+
+def snapshot_path(model_id, folder=None):
+    """Where the latest picture of the widget ``model_id`` is kept.
+
+    Raises
+    ------
+    ValueError
+        If ``model_id`` is not a widget model id (letters, digits, ``-`` and ``_``).
+    """
+    if not isinstance(model_id, str) or not _MODEL_ID.match(model_id):
+        raise ValueError(f"model_id must be a widget model id, got {model_id!r}")
+    return pathlib.Path(folder or snapshot_folder()) / f"{model_id}.png"
+
+
+def write_snapshot(model_id, png, folder=None):
+    """Keep ``png`` (the bytes of a PNG) as the latest picture of widget ``model_id``.
+
+    The file is replaced in one step (a reader never sees half of it).
+    """
+    if not isinstance(png, (bytes, bytearray)):
+        raise TypeError(f"png must be the bytes of a PNG, got {type(png).__name__}")
+    path = snapshot_path(model_id, folder)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".part")
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(png)
+        os.replace(temporary, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(temporary)
+        raise
+    return path
+
+
+def prune_snapshots(folder=None, max_age=SNAPSHOT_MAX_AGE, now=None):
+    """Remove pictures older than ``max_age`` seconds; return how many were removed."""
+    folder = pathlib.Path(folder or snapshot_folder())
+    now = time.time() if now is None else now
+    removed = 0
+    for path in folder.glob("*.png"):
+        try:
+            if now - path.stat().st_mtime > max_age:
+                path.unlink()
+                removed += 1
+        except OSError:
+            continue
+    return removed
+
+
+def _frozen_outputs(png_base64):
+    hint = {"output_type": "display_data", "metadata": {},
+            "data": {"text/markdown": HINT, "text/plain": HINT}}
+    picture = {"output_type": "display_data", "metadata": {},
+               "data": {"image/png": png_base64, "text/plain": "<saved picture of an explorer>"}}
+    return [hint, picture]
+
+
+def _latest_picture(data, folder):
+    """The newest picture of a widget output: its snapshot file, else the one it carries."""
+    view = data.get(WIDGET_MIME)
+    model_id = view.get("model_id") if isinstance(view, dict) else None
+    if isinstance(model_id, str) and _MODEL_ID.match(model_id):
+        try:
+            png = snapshot_path(model_id, folder).read_bytes()
+        except OSError:
+            pass
+        else:
+            if png.startswith(b"\x89PNG"):
+                return base64.b64encode(png).decode("ascii")
+    picture = data.get("image/png")
+    return picture if isinstance(picture, str) and picture else None
+
+
+def freeze_explorers(notebook, folder=None):
+    """Turn every widget output that carries a picture into a hint and its latest picture.
+
+    A widget output without a picture (a plain widget the student made) and every other
+    output are left exactly as they are.
+
+    Parameters
+    ----------
+    notebook : dict
+        A notebook in nbformat 4 form (the ``content`` of a Jupyter contents model),
+        changed in place.
+    folder : str or pathlib.Path, optional
+        Where the latest pictures are (default :func:`snapshot_folder`).
+
+    Returns
+    -------
+    int
+        How many outputs were frozen.
+    """
+    frozen = 0
+    for cell in notebook.get("cells", []) or []:
+        if not isinstance(cell, dict) or cell.get("cell_type") != "code":
+            continue
+        kept = []
+        for output in cell.get("outputs") or []:
+            data = output.get("data") if isinstance(output, dict) else None
+            picture = (_latest_picture(data, folder)
+                       if isinstance(data, dict) and WIDGET_MIME in data else None)
+            if picture is None:
+                kept.append(output)
+            else:
+                kept.extend(_frozen_outputs(picture))
+                frozen += 1
+        if "outputs" in cell:
+            cell["outputs"] = kept
+    return frozen
+
+
+def pre_save_hook(model, **kwargs):
+    """A Jupyter server pre-save hook: freeze the explorers of a notebook being saved.
+
+    Only notebooks are changed; any other file, or a model without content, passes
+    through untouched.
+    """
+    if model.get("type") == "notebook" and isinstance(model.get("content"), dict):
+        freeze_explorers(model["content"])
+
+
+#: The server configuration that switches the hook on: this module is a Jupyter server
+#: extension (see :func:`_load_jupyter_server_extension`).
+SERVER_CONFIG = {"ServerApp": {"jpserver_extensions": {__name__: True}}}
+
+
+def _jupyter_server_extension_points():
+    """Tell the Jupyter server that this module is a server extension."""
+    return [{"module": __name__}]
+
+
+def _load_jupyter_server_extension(serverapp):
+    """Register :func:`pre_save_hook` with the server's contents manager."""
+    serverapp.contents_manager.register_pre_save_hook(pre_save_hook)
+    with contextlib.suppress(OSError, ImportError):
+        prune_snapshots()
+    serverapp.log.info("curves-course: saved lessons keep their explorers' pictures")
+
+
+def server_config_path(prefix=None):
+    """Where :func:`install_server_config` writes the configuration, under ``prefix``.
+
+    Parameters
+    ----------
+    prefix : str or pathlib.Path, optional
+        The environment's root; default ``sys.prefix`` (the virtual environment).
+    """
+    root = pathlib.Path(sys.prefix if prefix is None else prefix)
+    return root / "etc" / "jupyter" / "jupyter_server_config.d" / "curves-course.json"
+
+
+def install_server_config(prefix=None):
+    """Enable the server extension that freezes explorers on save, in this environment.
+
+    Returns the path written, or None if it already held this configuration.
+
+    Raises
+    ------
+    PermissionError
+        If the environment cannot be written to (a system-wide Python): use a virtual
+        environment, as the README says.
+    """
+    path = server_config_path(prefix)
+    text = json.dumps(SERVER_CONFIG, indent=2) + "\n"
+    try:
+        if path.read_text(encoding="utf-8") == text:
+            return None
+    except OSError:
+        pass
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def main_lab(argv=None):
+    """Entry point of ``python -m course lab``: configure Jupyter, then open the lessons."""
+    parser = argparse.ArgumentParser(
+        prog="python -m course lab",
+        description="Open the lessons in JupyterLab, with saved lessons keeping their "
+                    "explorers' pictures. Arguments after the options go to jupyter lab.")
+    parser.add_argument("--install-only", action="store_true",
+                        help="only write the Jupyter configuration (for Notebook 7: then run "
+                             "jupyter notebook)")
+    args, rest = parser.parse_known_args(argv)
+    written = install_server_config()
+    if written is not None:
+        print(f"wrote {written}: saved lessons keep their explorers' pictures",
+              file=sys.stderr)
+    if args.install_only:
+        return 0
+    if not rest:
+        lessons = pathlib.Path(__file__).resolve().parent.parent / "notebooks"
+        rest = [str(lessons)] if lessons.is_dir() else []
+    command = [sys.executable, "-m", "jupyterlab", *rest]
+    try:
+        import jupyterlab  # noqa: F401
+    except ImportError:
+        print("python -m course lab needs JupyterLab; install it with: "
+              'python -m pip install -e ".[lab]"', file=sys.stderr)
+        return 2
+    os.execv(sys.executable, command)
+    return 0  # not reached: execv replaces this process
