@@ -8,10 +8,21 @@ shows, the slider readouts, the explorer's own readout, and, on the test page ma
 the drag (``notebooks/bezier-ipympl-drag.ipynb``), a hidden widget in which the kernel
 reports the control points.
 
-* ``lessons/04-bezier-curves.ipynb``: the lesson itself, inline backend.
+* the first lesson that calls ``bezier_explorer(`` (today 04): inline backend;
 * ``pages/bezier-ipympl-drag.ipynb``: the same explorer under ``%matplotlib widget``,
-  in a browser with a device pixel ratio of 2 (the figure is drawn at twice its dpi).
-* ``lessons/09-fractals.ipynb``: the lesson itself, for the Mandelbrot explorer.
+  in a browser with a device pixel ratio of 2 (the figure is drawn at twice its dpi);
+* the lesson that calls ``mandelbrot_explorer(``: the Mandelbrot explorer.
+
+Lessons are found by what they contain, not by their number, so renumbering the course
+does not break the tests.
+
+**No races.** An inline explorer's ``<img>`` is *replaced* on every update (its Output
+widget gets a new output), so a locator of the image can go stale between being found
+and being used ("Element is not attached to the DOM"). The tests therefore hold on to the
+Output widget's own element (``.widget-output``), which stays for the life of the page,
+read the current picture's ``src`` through it in one JavaScript call, photograph the
+container, and wait for conditions by polling with a deadline, never by sleeping a fixed
+time. ``python -m tests.browser.stress`` runs this file three times under CPU load.
 
 Screenshots go to ``COURSE_SCREENSHOT_DIR`` (see ``conftest.py``).
 """
@@ -25,7 +36,7 @@ import time
 import numpy as np
 import pytest
 
-from tests.browser.conftest import FONT_AWESOME_CDN, is_blank
+from tests.browser.conftest import FONT_AWESOME_CDN, ROOT, is_blank
 
 #: Bounded waits (milliseconds for Playwright, seconds for :func:`wait_until`).
 LOAD_TIMEOUT_MS = 120_000  # Voilà runs every cell before the page finishes loading
@@ -64,12 +75,16 @@ def changed_pixels(before, after):
 
 
 def settled_screenshot(page, locator, timeout=UPDATE_TIMEOUT):
-    """A screenshot of ``locator`` once two in a row, 250 ms apart, are the same."""
+    """A screenshot of ``locator`` once two in a row, 250 ms apart, are the same.
+
+    ``locator`` must be an element that stays in the page (an Output widget's container,
+    a canvas), never the ``<img>`` that each update replaces.
+    """
     last = locator.screenshot()
 
     def same_again():
         nonlocal last
-        page.wait_for_timeout(250)
+        page.wait_for_timeout(250)  # the polling interval of a bounded wait
         shot = locator.screenshot()
         same = shot == last
         last = shot
@@ -144,12 +159,30 @@ def readout(slider_locator):
     return slider_locator.locator(".widget-readout").text_content()
 
 
+#: The current picture of an Output widget, read in one step inside the page: the
+#: ``src`` of its only ``<img>``, or null while it has none or more than one.
+_FIGURE_SRC = """area => {
+    const images = area.querySelectorAll('img');
+    return images.length === 1 ? images[0].getAttribute('src') : null;
+}"""
+
+
 def inline_figure(box):
-    """The PNG an inline explorer shows (the <img> in its Output widget)."""
-    image = box.locator(".widget-output img")
-    image.wait_for(state="visible", timeout=RENDER_TIMEOUT_MS)
-    assert image.count() == 1, f"expected one figure in the explorer, found {image.count()}"
-    return image
+    """The Output widget an inline explorer shows its PNG in (its container, which stays).
+
+    Waits (bounded) until the container holds exactly one picture.
+    """
+    area = box.locator(".widget-output")
+    area.first.wait_for(state="visible", timeout=RENDER_TIMEOUT_MS)
+    assert area.count() == 1, f"expected one output area in the explorer, found {area.count()}"
+    wait_until(box.page, lambda: figure_src(area), timeout=RENDER_TIMEOUT_MS / 1000,
+               what="exactly one figure in the explorer's output")
+    return area
+
+
+def figure_src(area):
+    """The ``src`` of the picture in ``area`` now (None between two pictures)."""
+    return area.evaluate(_FIGURE_SRC)
 
 
 def press(page, slider_locator, key, times):
@@ -159,8 +192,19 @@ def press(page, slider_locator, key, times):
         page.keyboard.press(key)
 
 
-def src_changed(image, before):
-    return lambda: image.get_attribute("src") != before
+def src_changed(area, before):
+    return lambda: (src := figure_src(area)) is not None and src != before
+
+
+def lesson_calling(name):
+    """The path (as Voilà serves it) of the first lesson whose code calls ``name(``."""
+    import nbformat
+
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        cells = nbformat.read(path, as_version=4).cells
+        if any(cell.cell_type == "code" and f"{name}(" in cell.source for cell in cells):
+            return f"lessons/{path.name}"
+    raise AssertionError(f"no lesson in notebooks/ calls {name}()")
 
 
 # --------------------------------------------------------------------------- Bézier, inline
@@ -168,7 +212,7 @@ def src_changed(image, before):
 
 @pytest.fixture(scope="module")
 def bezier_lesson(open_notebook, screenshot_dir):
-    page, console = open_notebook("lessons/04-bezier-curves.ipynb")
+    page, console = open_notebook(lesson_calling("bezier_explorer"))
     box = explorer_box(page, "7.4 Bézier curve: de Casteljau")
     image = inline_figure(box)
     page.screenshot(path=str(screenshot_dir / "bezier-inline-lesson.png"), full_page=True)
@@ -184,10 +228,10 @@ def test_bezier_lesson_renders_its_sliders_and_figure_without_javascript_errors(
         assert control.locator(".noUi-handle").is_visible(), f"slider {label!r} has no handle"
         assert readout(control).strip(), f"slider {label!r} shows no value"
     assert 0.0 <= number(readout(slider(box, "λ"))) <= 1.0
-    shot = image.screenshot()
+    shot = settled_screenshot(page, image)
     (screenshot_dir / "bezier-inline-start.png").write_bytes(shot)
     assert not is_blank(shot), "the explorer's figure rendered blank"
-    assert image.get_attribute("src").startswith("data:image/png;base64,")
+    assert figure_src(image).startswith("data:image/png;base64,")
     console.check()
 
 
@@ -195,7 +239,7 @@ def test_bezier_lambda_slider_moved_with_the_keyboard_redraws_the_figure(
         bezier_lesson, screenshot_dir):
     page, console, box, image = bezier_lesson
     lam = slider(box, "λ")
-    lam_before, src_before = number(readout(lam)), image.get_attribute("src")
+    lam_before, src_before = number(readout(lam)), figure_src(image)
     shot_before = settled_screenshot(page, image)
     steps = 4 if lam_before <= 0.9 else -4
     press(page, lam, "ArrowRight" if steps > 0 else "ArrowLeft", abs(steps))
@@ -214,7 +258,7 @@ def test_bezier_control_point_sliders_move_the_curve(bezier_lesson, screenshot_d
 
     # Select another point: the sliders show its coordinates, the figure its ring.
     i_before, x_of_first = int(number(readout(index))), readout(x)
-    src = image.get_attribute("src")
+    src = figure_src(image)
     press(page, index, "ArrowLeft" if i_before > 0 else "ArrowRight", 1)
     wait_until(page, lambda: int(number(readout(index))) != i_before, what="another P_i")
     wait_until(page, src_changed(image, src), what="a new picture after selecting P_i")
@@ -222,7 +266,7 @@ def test_bezier_control_point_sliders_move_the_curve(bezier_lesson, screenshot_d
 
     for coordinate, label in ((x, "x_i"), (y, "y_i")):
         shot_before = settled_screenshot(page, image)
-        value_before, src = number(readout(coordinate)), image.get_attribute("src")
+        value_before, src = number(readout(coordinate)), figure_src(image)
         press(page, coordinate, "ArrowRight", 8)
         wait_until(page, lambda c=coordinate, v=value_before: number(readout(c)) > v,
                    what=f"{label} to increase")
@@ -311,19 +355,27 @@ def computations(readout_locator):
     return int(match.group(1))
 
 
+def view_width(readout_locator):
+    """The width of the view the explorer last computed, from its readout."""
+    match = re.search(r"view width ([-+0-9.e\u2212]+)", readout_locator.text_content())
+    assert match, f"no view width in the readout {readout_locator.text_content()!r}"
+    return number(match.group(1))
+
+
 def test_mandelbrot_zoom_drag_recomputes_exactly_once(open_notebook, screenshot_dir):
-    page, console = open_notebook("lessons/09-fractals.ipynb")
+    page, console = open_notebook(lesson_calling("mandelbrot_explorer"))
     box = explorer_box(page, "7.6 Mandelbrot set")
     image = inline_figure(box)
     text = box.locator(".widget-html").filter(has_text="images computed")
     zoom = slider(box, "zoom")
-    count, zoom_before, src = computations(text), readout(zoom), image.get_attribute("src")
+    count, zoom_before, src = computations(text), readout(zoom), figure_src(image)
+    width_before = view_width(text)
     before = settled_screenshot(page, image)
     (screenshot_dir / "mandelbrot-before-zoom.png").write_bytes(before)
     zoom.scroll_into_view_if_needed()  # the mouse works in the viewport's coordinates
 
     # Drag the handle a quarter of the track to the right in 40 small moves, and look
-    # halfway: the readout follows the handle, nothing is computed until release.
+    # halfway: the readout follows the handle, the picture stays.
     handle = zoom.locator(".noUi-handle").bounding_box()
     track = zoom.locator(".noUi-target").bounding_box()
     x, y = handle["x"] + handle["width"] / 2, handle["y"] + handle["height"] / 2
@@ -332,9 +384,8 @@ def test_mandelbrot_zoom_drag_recomputes_exactly_once(open_notebook, screenshot_
     page.mouse.down()
     page.mouse.move(x + distance / 2, y, steps=20)
     wait_until(page, lambda: readout(zoom) != zoom_before, what="the zoom readout to follow")
-    page.wait_for_timeout(500)  # time for a (wrong) update to reach the kernel and come back
     assert computations(text) == count, "the Mandelbrot set was recomputed during the drag"
-    assert image.get_attribute("src") == src, "the figure changed during the drag"
+    assert figure_src(image) == src, "the figure changed during the drag"
     page.mouse.move(x + distance, y, steps=20)
     page.mouse.up()
 
@@ -342,12 +393,13 @@ def test_mandelbrot_zoom_drag_recomputes_exactly_once(open_notebook, screenshot_
     wait_until(page, src_changed(image, src), what="the new picture")
     zoom_dragged = readout(zoom)
     assert number(zoom_dragged) > number(zoom_before)
-    # Every message the drag sent reaches the kernel before the click's, so once the
-    # click's image is counted, every image the drag caused is counted too.
+    # The kernel handles messages in order, so once the readout shows the view of the
+    # click below (its width a quarter of the dragged one), every image the drag caused
+    # (during the drag or on release) has been counted: a barrier, not a sleep.
     box.get_by_role("button", name="zoom in ×4").click()
-    wait_until(page, lambda: readout(zoom) != zoom_dragged, what="the zoom-in to show")
-    wait_until(page, lambda: computations(text) >= count + 2, what="the zoom-in's image")
-    page.wait_for_timeout(500)  # time for anything trailing behind to arrive
+    width_dragged = width_before * number(zoom_before) / number(zoom_dragged)
+    wait_until(page, lambda: np.isclose(view_width(text), width_dragged / 4, rtol=0.02),
+               what="the readout to show the zoom-in's view")
     assert computations(text) == count + 2, \
         f"{computations(text) - count} images for one drag and one click (expected 2)"
     assert np.isclose(number(readout(zoom)), 4 * number(zoom_dragged), rtol=0.01)
