@@ -117,8 +117,10 @@ def test_a_reopened_lesson_shows_the_explorers_picture_not_a_missing_widget(
         browser, tmp_path, screenshot_dir):
     try:
         import jupyterlab  # noqa: F401
+        import notebook  # noqa: F401  (Notebook 7)
     except ImportError:
-        unavailable("JupyterLab is not installed (python -m pip install -e '.[lab]')")
+        unavailable("JupyterLab or Notebook 7 is not installed (python -m pip install -e "
+                    "'.[lab]')")
     from course.saved_notebooks import install_server_config
 
     install_server_config()  # what `python -m course lab` does first
@@ -207,5 +209,17 @@ def test_a_reopened_lesson_shows_the_explorers_picture_not_a_missing_widget(
         assert "model not found" not in text and "Error displaying widget" not in text
         assert not [line for line in console if "model not found" in line.lower()], console
         (screenshot_dir / "reopened-lesson.png").write_bytes(
+            page.locator(".jp-Notebook").screenshot())
+        page.close()
+
+        # The same file in Notebook 7, which saves and renders through the same server.
+        page = context.new_page()
+        page.goto(f"{url}/notebooks/reopen.ipynb?token={token}", timeout=PAGE_TIMEOUT * 1000)
+        cell_outputs = page.locator(".jp-Notebook .jp-Cell").nth(1).locator(".jp-OutputArea")
+        cell_outputs.locator(".jp-RenderedImage img").first.wait_for(
+            state="visible", timeout=PAGE_TIMEOUT * 1000)
+        assert "make the explorer live" in cell_outputs.inner_text()
+        assert "model not found" not in page.locator(".jp-Notebook").inner_text()
+        (screenshot_dir / "reopened-lesson-notebook7.png").write_bytes(
             page.locator(".jp-Notebook").screenshot())
         context.close()
