@@ -24,7 +24,7 @@ import pytest
 
 from course.grading.catalogue import OBJECTIVES, SAMPLE_QUESTIONS
 from course.grading.feedback import evaluate
-from course.grading.items import all_items, get_item, items_for
+from course.grading.registry import all_items, get_item, items_for
 from course.grading.notebooks import validate_metadata
 from course.grading.sandbox import _resolve
 

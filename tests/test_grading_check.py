@@ -10,7 +10,9 @@ import sympy
 import course
 from course.grading import check
 from course.grading import sandbox
-from course.grading.items import Notebook, get_item, unregister
+from course.grading.feedback import evaluate
+from course.grading.items import Notebook
+from course.grading.registry import get_item
 from course.grading.notebooks import nbgrader_metadata
 
 LAM = sympy.Symbol("lambda")
@@ -163,32 +165,27 @@ def test_check_raises_for_nbgrader_when_asked(monkeypatch, capsys):
 
 def test_raising_reference_means_the_student_must_raise():
     nb = Notebook("test-raising")
-    try:
-        nb.function("test-raising-inverse", 1, name="inverse",
-                    reference=lambda x: 1 / x if x else (_ for _ in ()).throw(
-                        ZeroDivisionError("0")),
-                    cases=lambda rng: [(2.0,), (0.0,)])
-        assert check("test-raising-inverse", lambda x: 1 / x).passed
-        result = check("test-raising-inverse", lambda x: 1 / x if x else 0.0)
-        assert "expected ZeroDivisionError" in result.message
-    finally:
-        unregister("test-raising")
+    item = nb.function("test-raising-inverse", 1, name="inverse",
+                       reference=lambda x: 1 / x if x else (_ for _ in ()).throw(
+                           ZeroDivisionError("0")),
+                       cases=lambda rng: [(2.0,), (0.0,)])
+    assert evaluate(item, lambda x: 1 / x).passed
+    result = evaluate(item, lambda x: 1 / x if x else 0.0)
+    assert "expected ZeroDivisionError" in result.message
 
 
-def test_registry_rejects_duplicates_and_bad_ids():
+def test_notebook_rejects_duplicates_and_bad_ids():
     nb = Notebook("test-registry")
-    try:
-        nb.choice("test-registry-a", 1, answer="x", options=("x", "y"))
-        with pytest.raises(ValueError, match="duplicate item id"):
-            nb.choice("test-registry-a", 1, answer="x")
-        with pytest.raises(ValueError, match="answer name"):
-            nb.choice("test-registry-b", 1, answer="x", name="answer_test_registry_a")
-        with pytest.raises(ValueError, match="grade_id"):
-            nb.choice("Bad id!", 1, answer="x")
-        with pytest.raises(ValueError, match="not an option"):
-            nb.choice("test-registry-c", 1, answer="z", options=("x", "y"))
-    finally:
-        unregister("test-registry")
+    nb.choice("test-registry-a", 1, answer="x", options=("x", "y"))
+    with pytest.raises(ValueError, match="duplicate item id"):
+        nb.choice("test-registry-a", 1, answer="x")
+    with pytest.raises(ValueError, match="answer name"):
+        nb.choice("test-registry-b", 1, answer="x", name="answer_test_registry_a")
+    with pytest.raises(ValueError, match="grade_id"):
+        nb.choice("Bad id!", 1, answer="x")
+    with pytest.raises(ValueError, match="not an option"):
+        nb.choice("test-registry-c", 1, answer="z", options=("x", "y"))
+    assert [item.id for item in nb.items] == ["test-registry-a"]
     with pytest.raises(ValueError, match="points go only on grade cells"):
         nbgrader_metadata("x", points=1)
 

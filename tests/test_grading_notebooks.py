@@ -1,7 +1,6 @@
 """build-exercises (solutions -> exercises) and the nbgrader metadata validator."""
 
 import pathlib
-import runpy
 import shutil
 
 import nbformat
@@ -19,13 +18,11 @@ SOLUTION = FIXTURES / "solutions" / "fixture.ipynb"
 
 @pytest.fixture(autouse=True)
 def _fixture_catalogue(monkeypatch):
-    """Register the fixtures' items (notebook ``fixture``) next to the catalogue."""
-    import course.grading.items as items
+    """Load the fixtures' items (notebook ``fixture``) next to the catalogue."""
+    from course.grading import registry
 
-    monkeypatch.setenv(items.EXTRA_CATALOGUES, str(FIXTURES / "fixture_items.py"))
-    items.all_items()
-    if "fixture-bernstein" not in items._REGISTRY:
-        runpy.run_path(str(FIXTURES / "fixture_items.py"))
+    monkeypatch.setenv(registry.EXTRA_CATALOGUES, str(FIXTURES / "fixture_items.py"))
+    assert registry.get_item("fixture-bernstein").notebook == "fixture"
 
 
 def test_regions_become_indented_stubs():

@@ -3,8 +3,9 @@
 ``from course.grading import check`` is all an exercise notebook needs. The parts:
 
 ========================================  =================================================
-:mod:`course.grading.items`               items, the registry, :class:`Notebook` declarations
-:mod:`course.grading.catalogue`           the items of every exercise notebook
+:mod:`course.grading.items`               the item classes, ``case`` and :class:`Notebook`
+:mod:`course.grading.catalogue`           the items of every notebook, one module each
+:mod:`course.grading.registry`            loads the catalogues; items by id
 :mod:`course.grading.compare`             tolerant comparisons and their hints
 :mod:`course.grading.sandbox`             runs answers with a time limit (the harness)
 :mod:`course.grading.feedback`            ``check``
@@ -18,6 +19,7 @@ provides every reference; it never reads a solution notebook.
 """
 
 from course.grading.feedback import check
-from course.grading.items import Result, get_item
+from course.grading.items import Result
+from course.grading.registry import all_items, get_item
 
-__all__ = ["Result", "check", "get_item"]
+__all__ = ["Result", "all_items", "check", "get_item"]

@@ -11,7 +11,8 @@ set the environment variable ``COURSE_CHECK_RAISES=1``: ``check`` then raises
 
 import os
 
-from course.grading.items import ManualItem, Result, get_item
+from course.grading.items import ManualItem, Result
+from course.grading.registry import get_item
 from course.grading.sandbox import run_request
 
 __all__ = ["check", "evaluate"]

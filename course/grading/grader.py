@@ -34,7 +34,8 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
-from course.grading.items import Result, items_for, all_items
+from course.grading.items import Result
+from course.grading.registry import all_items, items_for
 
 __all__ = ["CELL_TIMEOUT", "NotebookReport", "grade_notebook", "read_notebook"]
 

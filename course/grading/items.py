@@ -1,20 +1,23 @@
 """Exercise items: what each one asks for, where its reference comes from, how it is judged.
 
-An *item* is one graded question. It belongs to one exercise notebook, has an id that is
-also its nbgrader ``grade_id``, a number of points, and the *name* under which the
-student's answer lives in the notebook (a distinct name per item, so answers never
-clobber each other). Items are declared in ``course/grading/catalogue/<notebook>.py``
-through a :class:`Notebook`, one call per item::
+An *item* is one graded question. It belongs to one notebook, has an id that is also its
+nbgrader ``grade_id``, a number of points, and the *name* under which the student's
+answer lives in the notebook (a distinct name per item, so answers never clobber each
+other). A catalogue module (``course/grading/catalogue/<notebook>.py``) declares its
+notebook's items on a plain :class:`Notebook`, one call per item, bound to ``NOTEBOOK``::
 
-    nb = Notebook("hermite")
-    nb.value("hermite-matrix", 2, expected=lambda: hermite.hermite_matrix(),
-             covers=("7.8.5",))
-    nb.function("hermite-segment", 3, name="hermite_segment",
-                reference=_segment, cases=_segment_cases,
-                forbidden=["course.hermite:HermiteSpline"])
-    nb.choice("hermite-kind", 1, answer="interpolating",
-              options=("interpolating", "approximating"))
-    nb.manual("hermite-explain", 2, covers=("7.8.5",))
+    NOTEBOOK = Notebook("03-hermite")
+    NOTEBOOK.value("hermite-matrix", 2, expected=lambda: hermite.hermite_matrix(),
+                   covers=("7.8.5",))
+    NOTEBOOK.function("hermite-segment", 3, name="hermite_segment",
+                      reference=_segment, cases=_segment_cases,
+                      forbidden=["course.hermite:HermiteSpline"])
+    NOTEBOOK.choice("hermite-kind", 1, answer="interpolating",
+                    options=("interpolating", "approximating"))
+    NOTEBOOK.manual("hermite-explain", 2, covers=("7.8.5",))
+
+This module holds no global state: declaring a notebook registers nothing. Which
+notebooks are graded, and the lookup by id, are :mod:`course.grading.registry`'s.
 
 References are callables evaluated on first use in the process that scores (the grader's
 own, freshly imported ``course``); they are never read from a notebook.
@@ -42,11 +45,7 @@ __all__ = [
     "Notebook",
     "Result",
     "ValueItem",
-    "all_items",
     "case",
-    "get_item",
-    "items_for",
-    "notebook_names",
 ]
 
 #: Item ids are nbgrader grade_ids: lower-case letters, digits, hyphens, underscores.
@@ -156,6 +155,8 @@ class Item:
 
     kind = "item"
     auto = True
+    #: ``"exercise"`` or ``"lesson"``: set by the :class:`Notebook` that holds the item.
+    notebook_kind = "exercise"
 
     def __init__(self, item_id, points, notebook, *, name=None, covers=(), hint=None,
                  forbidden=(), time_limit=DEFAULT_TIME_LIMIT):
@@ -489,95 +490,66 @@ class ManualItem(Item):
                       "written answer: your instructor grades it")
 
 
-# --------------------------------------------------------------------------- registry
-
-
-_REGISTRY = {}
-_CATALOGUE_LOADED = False
-
-
-#: Environment variable naming extra catalogues (module names or ``.py`` files, separated
-#: by ``os.pathsep``): an instructor's own items, or the test fixtures' items.
-EXTRA_CATALOGUES = "COURSE_GRADING_CATALOGUES"
-
-
-def _load_catalogue():
-    global _CATALOGUE_LOADED
-    if _CATALOGUE_LOADED:
-        return
-    _CATALOGUE_LOADED = True
-    import importlib
-    import importlib.util
-    import os
-
-    import course.grading.catalogue  # noqa: F401  (registers the items)
-
-    for entry in filter(None, os.environ.get(EXTRA_CATALOGUES, "").split(os.pathsep)):
-        if entry.endswith(".py"):
-            name = "course_grading_extra_" + str(abs(hash(entry)))
-            spec = importlib.util.spec_from_file_location(name, entry)
-            module = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(module)
-        else:
-            importlib.import_module(entry)
-
-
-def register(item):
-    """Add an item to the registry; ids are unique, answer names unique per notebook."""
-    if item.id in _REGISTRY:
-        raise ValueError(f"duplicate item id {item.id!r}")
-    for other in _REGISTRY.values():
-        if other.notebook == item.notebook and other.name == item.name:
-            raise ValueError(f"items {other.id!r} and {item.id!r} both use the answer name "
-                             f"{item.name!r} in notebook {item.notebook!r}")
-    _REGISTRY[item.id] = item
-    return item
-
-
-def unregister(notebook):
-    """Remove every item of a notebook (for tests that declare their own items)."""
-    for item_id in [i for i, item in _REGISTRY.items() if item.notebook == notebook]:
-        del _REGISTRY[item_id]
-
-
-def get_item(item_id):
-    """Return the registered item, or raise KeyError naming the id."""
-    _load_catalogue()
-    try:
-        return _REGISTRY[item_id]
-    except KeyError:
-        raise KeyError(f"unknown exercise id {item_id!r}") from None
-
-
-def all_items():
-    _load_catalogue()
-    return list(_REGISTRY.values())
-
-
-def items_for(notebook):
-    """Return the items of one exercise notebook, in declaration order."""
-    return [item for item in all_items() if item.notebook == notebook]
-
-
-def notebook_names():
-    return sorted({item.notebook for item in all_items()})
+# --------------------------------------------------------------------------- notebooks
 
 
 class Notebook:
-    """Declares the items of one exercise notebook: one method call per item.
+    """The items of one notebook, declared one method call per item.
+
+    A plain object: declaring items changes nothing outside it. A catalogue module binds
+    one to the name ``NOTEBOOK`` and :mod:`course.grading.registry` collects it.
 
     Parameters
     ----------
     name : str
-        The notebook's stem: ``solutions/<name>.ipynb`` and ``exercises/<name>.ipynb``.
+        The notebook's stem: ``solutions/<name>.ipynb`` and ``exercises/<name>.ipynb``
+        for an exercise, ``notebooks/<name>.ipynb`` for a lesson.
+    kind : {"exercise", "lesson"}
+        Whether the items are graded in an exercise notebook or tried in a lesson.
+
+    Raises
+    ------
+    ValueError
+        When an item repeats an id or an answer name already declared in this notebook.
     """
 
-    def __init__(self, name):
+    KINDS = ("exercise", "lesson")
+
+    def __init__(self, name, *, kind="exercise"):
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"notebook name must be a non-empty string, got {name!r}")
+        if kind not in self.KINDS:
+            raise ValueError(f"notebook {name!r}: kind must be one of {self.KINDS}, "
+                             f"got {kind!r}")
         self.name = name
+        self.kind = kind
+        self.items = []
+
+    def __repr__(self):
+        return f"<Notebook {self.name} ({self.kind}, {len(self.items)} items)>"
+
+    def add(self, item):
+        """Add a constructed item; ids and answer names are unique within the notebook."""
+        if not isinstance(item, Item):
+            raise TypeError(f"notebook {self.name!r}: add() takes an Item, got "
+                            f"{type(item).__name__}")
+        if item.notebook != self.name:
+            raise ValueError(f"item {item.id!r} belongs to notebook {item.notebook!r}, "
+                             f"not {self.name!r}")
+        for other in self.items:
+            if other.id == item.id:
+                raise ValueError(f"duplicate item id {item.id!r} in notebook "
+                                 f"{self.name!r}")
+            if other.name == item.name:
+                raise ValueError(f"items {other.id!r} and {item.id!r} both use the answer "
+                                 f"name {item.name!r} in notebook {self.name!r}")
+        item.notebook_kind = self.kind
+        self.items.append(item)
+        return item
 
     def value(self, item_id, points, *, expected, **kw):
         """A value answer (matrix, number, tuple, SymPy expression); see :class:`ValueItem`."""
-        return register(ValueItem(item_id, points, self.name, expected=expected, **kw))
+        return self.add(ValueItem(item_id, points, self.name, expected=expected, **kw))
 
     def expression(self, item_id, points, *, expected, symbols=None, **kw):
         """A SymPy answer in λ (and γ): compared by simplifying the difference."""
@@ -586,19 +558,19 @@ class Notebook:
                 import sympy
 
                 return (sympy.Symbol("lambda"), sympy.Symbol("gamma"))
-        return register(ValueItem(item_id, points, self.name, expected=expected,
+        return self.add(ValueItem(item_id, points, self.name, expected=expected,
                                   symbols=symbols, **kw))
 
     def function(self, item_id, points, *, name, cases, reference=None, **kw):
         """A function the student writes; see :class:`FunctionItem`."""
-        return register(FunctionItem(item_id, points, self.name, name=name, cases=cases,
+        return self.add(FunctionItem(item_id, points, self.name, name=name, cases=cases,
                                      reference=reference, **kw))
 
     def choice(self, item_id, points, *, answer, options=None, **kw):
         """A multiple choice, or a classification when ``answer`` is a dict."""
-        return register(ChoiceItem(item_id, points, self.name, answer=answer,
+        return self.add(ChoiceItem(item_id, points, self.name, answer=answer,
                                    options=options, **kw))
 
     def manual(self, item_id, points, **kw):
         """A free-text answer graded by the instructor; see :class:`ManualItem`."""
-        return register(ManualItem(item_id, points, self.name, **kw))
+        return self.add(ManualItem(item_id, points, self.name, **kw))

@@ -297,7 +297,7 @@ def _top_level_region(source):
 
 
 def _against_catalogue(notebook_name, grade_cells, solution_sources):
-    from course.grading.items import items_for
+    from course.grading.registry import items_for
 
     problems = []
     items = {item.id: item for item in items_for(notebook_name)}

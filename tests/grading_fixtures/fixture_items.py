@@ -9,9 +9,9 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("fixture")
+NOTEBOOK = Notebook("fixture")
 
-nb.expression(
+NOTEBOOK.expression(
     "fixture-bernstein", 1,
     expected=lambda: course.bezier.bernstein(1, 3),
     forbidden=["course.bezier:bernstein", "course.bezier:bernstein_recursive"],
@@ -26,10 +26,10 @@ def _cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "fixture-de-casteljau", 3, name="de_casteljau",
     reference=lambda points, lam: course.bezier.BezierCurve(points)(lam),
     cases=_cases, forbidden=["course.bezier:BezierCurve"], time_limit=3,
 )
 
-nb.manual("fixture-explain", 2)
+NOTEBOOK.manual("fixture-explain", 2)

@@ -1,9 +1,10 @@
 """The items of every exercise notebook, one module per notebook.
 
-Importing this package registers every item (``course.grading.items.get_item`` does it on
-first use). Each module declares its notebook's items through
-:class:`course.grading.items.Notebook`; references are lambdas over ``course`` so that
-nothing is computed until an item is checked.
+Each module binds its notebook's items to ``NOTEBOOK``, a plain
+:class:`course.grading.items.Notebook`; importing a module (or this package) registers
+nothing. :mod:`course.grading.registry` lists the modules it loads (``CATALOGUES``):
+adding a catalogue is a new module here plus one line there. References are lambdas over
+``course`` so that nothing is computed until an item is checked.
 
 =====================  ======================  ==========================
 module                 notebook                sections of the chapter
@@ -21,17 +22,6 @@ module                 notebook                sections of the chapter
 Every item names the sample questions (``"7.8.5"``) and objectives (``"7.0.3"``, the
 five bullets of section 7.0 in order) it covers in ``covers=``.
 """
-
-from course.grading.catalogue import (  # noqa: F401  (imported for their registrations)
-    bezier_curves,
-    bezier_surfaces,
-    bspline,
-    definitions,
-    fractals,
-    hermite,
-    natural_splines,
-    review,
-)
 
 #: The objectives of section 7.0, in the chapter's order (ids ``7.0.1`` ... ``7.0.5``).
 OBJECTIVES = {

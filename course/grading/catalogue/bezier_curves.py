@@ -5,9 +5,9 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("04-bezier-curves")
+NOTEBOOK = Notebook("04-bezier-curves")
 
-nb.expression(
+NOTEBOOK.expression(
     "bezier-bernstein-1-3", 1,
     expected=lambda: course.bezier.bernstein(1, 3),
     forbidden=["course.bezier:bernstein", "course.bezier:bernstein_recursive"],
@@ -27,7 +27,7 @@ def _bernstein_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "bezier-bernstein-recursive", 2, name="bernstein_value",
     reference=_bernstein_value, cases=_bernstein_cases,
     forbidden=["course.bezier:bernstein", "course.bezier:bernstein_recursive",
@@ -47,7 +47,7 @@ def _de_casteljau_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "bezier-de-casteljau", 3, name="de_casteljau",
     reference=lambda points, lam: course.bezier.BezierCurve(points)(lam),
     cases=_de_casteljau_cases,
@@ -55,7 +55,7 @@ nb.function(
     covers=("7.8.6", "7.0.3", "7.0.2"),
 )
 
-nb.value(
+NOTEBOOK.value(
     "bezier-matrix", 2,
     expected=lambda: course.bezier.bezier_matrix(3),
     forbidden=["course.bezier:bezier_matrix"],
@@ -79,7 +79,7 @@ def _tangent_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "bezier-end-tangents", 2, name="end_tangents",
     reference=_end_tangents, cases=_tangent_cases,
     forbidden=["course.bezier:BezierCurve"],
@@ -96,7 +96,7 @@ PROPERTY_OPTIONS = (
     "moving one control point changes only a part of the curve near that point",
 )
 
-nb.choice(
+NOTEBOOK.choice(
     "bezier-properties", 2,
     answer={PROPERTY_OPTIONS[0], PROPERTY_OPTIONS[1], PROPERTY_OPTIONS[3],
             PROPERTY_OPTIONS[4]},
@@ -121,7 +121,7 @@ def _split_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "bezier-split", 3, name="split_curve",
     reference=_split, cases=_split_cases,
     forbidden=["course.bezier:BezierCurve"],
@@ -130,4 +130,4 @@ nb.function(
     covers=("7.8.6", "7.0.3"),
 )
 
-nb.manual("bezier-explain", 3, covers=("7.8.6", "7.0.3"))
+NOTEBOOK.manual("bezier-explain", 3, covers=("7.8.6", "7.0.3"))

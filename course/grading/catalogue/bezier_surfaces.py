@@ -5,7 +5,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("05-bezier-surfaces")
+NOTEBOOK = Notebook("05-bezier-surfaces")
 
 #: The 3 x 4 grid of control points P_{i,j} (i = 0..2, j = 0..3) the notebook prints.
 GRID = np.array([
@@ -24,7 +24,7 @@ def _surface_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "surface-point", 3, name="surface_point",
     reference=lambda grid, lam, gam: course.bezier.BezierSurface(grid)(lam, gam),
     cases=_surface_cases,
@@ -36,7 +36,7 @@ nb.function(
 CORNER_OPTIONS = ("P_{0,0}", "P_{0,n}", "P_{m,0}", "P_{m,n}", "P_{1,1}",
                   "every control point on the border of the grid")
 
-nb.choice(
+NOTEBOOK.choice(
     "surface-corners", 1, answer={"P_{0,0}", "P_{0,n}", "P_{m,0}", "P_{m,n}"},
     options=CORNER_OPTIONS,
     hint="Along each border the surface is a Bézier curve: which of its points does it "
@@ -44,7 +44,7 @@ nb.choice(
     covers=("7.8.7", "7.0.3"),
 )
 
-nb.value(
+NOTEBOOK.value(
     "surface-boundary-curve", 2,
     expected=lambda: GRID[:, 0].copy(),
     hint="At γ = 0 only the weights B_{0,n}(γ) survive; the result has one point per i",
@@ -58,7 +58,7 @@ def _weights():
     return np.outer(b_lam, b_gam)
 
 
-nb.value(
+NOTEBOOK.value(
     "surface-weights", 2, expected=_weights,
     forbidden=["course.bezier:BezierSurface"],
     hint="Entry [i, j] is B_{i,2}(λ) B_{j,3}(γ) at λ = 0.5, γ = 0.25",
@@ -77,7 +77,7 @@ def _isocurve_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "surface-isocurve", 3, name="isocurve_control_points",
     reference=_isocurve, cases=_isocurve_cases,
     forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
@@ -85,4 +85,4 @@ nb.function(
     covers=("7.8.7", "7.0.3"),
 )
 
-nb.manual("surface-explain", 2, covers=("7.8.7",))
+NOTEBOOK.manual("surface-explain", 2, covers=("7.8.7",))

@@ -5,7 +5,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("06-bsplines")
+NOTEBOOK = Notebook("06-bsplines")
 
 #: The clamped cubic knots of PITFALLS' worked example: 7 control points, order 4.
 CLAMPED = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
@@ -35,7 +35,7 @@ def _basis_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "bspline-cox-de-boor", 3, name="cox_de_boor_value",
     reference=_basis_reference, cases=_basis_cases,
     forbidden=["course.bspline:cox_de_boor", "course.bspline:BSplineCurve"],
@@ -49,7 +49,7 @@ def _knot_cases(rng):
             case(3, 5)]   # order d = 5 > n+1 = 3 breaks the rule 2 <= d <= n+1
 
 
-nb.function(
+NOTEBOOK.function(
     "bspline-knot-vector", 2, name="open_uniform_knots",
     reference=lambda n_control, order: course.bspline.knot_vector(n_control, order),
     cases=_knot_cases,
@@ -65,7 +65,7 @@ def _domain_cases(rng):
             case([0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0], 4)]
 
 
-nb.function(
+NOTEBOOK.function(
     "bspline-domain", 2, name="bspline_domain",
     reference=lambda knots, order: _curve(len(knots) - order, order, knots).domain,
     cases=_domain_cases,
@@ -91,7 +91,7 @@ def _point_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "bspline-curve-point", 3, name="bspline_point",
     reference=lambda points, order, knots, lam: course.bspline.BSplineCurve(
         points, order=order, knots=np.asarray(knots, dtype=float))(lam),
@@ -108,7 +108,7 @@ def _counts():
             max(len(curve.segments_affected_by(i)) for i in range(7)), len(curve.knots))
 
 
-nb.value(
+NOTEBOOK.value(
     "bspline-property-counts", 3, expected=_counts,
     hint="Properties (a)-(d) of 7.5.2, and n+1+d knots",
     covers=("7.8.8", "7.0.4"),
@@ -120,7 +120,7 @@ def _affected_cases(rng):
             case(5, 6, 6)]
 
 
-nb.function(
+NOTEBOOK.function(
     "bspline-sections-affected", 2, name="sections_affected",
     reference=lambda i, n_control, order: _curve(n_control, order).segments_affected_by(i),
     cases=_affected_cases,
@@ -135,7 +135,7 @@ SPECIAL_OPTIONS = ("the Bézier curve of the same control points",
                    "the control graph itself",
                    "a curve of degree n+1")
 
-nb.choice(
+NOTEBOOK.choice(
     "bspline-bezier-case", 1, answer=SPECIAL_OPTIONS[0], options=SPECIAL_OPTIONS,
     hint="Try it: compare BSplineCurve(P, order=len(P)) with BezierCurve(P)",
     covers=("7.8.8", "7.0.3", "7.0.4"),
@@ -143,10 +143,10 @@ nb.choice(
 
 ENDPOINT_OPTIONS = ("P_0", "P_1", "P_5", "P_6", "none of them", "all of them")
 
-nb.choice(
+NOTEBOOK.choice(
     "bspline-endpoints", 1, answer={"P_0", "P_6"}, options=ENDPOINT_OPTIONS,
     hint="With open-uniform knots only B_{0,d} is non-zero at the start of the domain",
     covers=("7.8.8", "7.0.2", "7.0.4"),
 )
 
-nb.manual("bspline-explain", 3, covers=("7.8.8", "7.0.4"))
+NOTEBOOK.manual("bspline-explain", 3, covers=("7.8.8", "7.0.4"))

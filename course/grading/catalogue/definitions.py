@@ -5,9 +5,9 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("01-definitions")
+NOTEBOOK = Notebook("01-definitions")
 
-nb.choice(
+NOTEBOOK.choice(
     "definitions-classify-curves", 2,
     answer={"natural spline": "interpolating", "Hermite spline": "interpolating",
             "Bézier curve": "approximating", "B-spline curve": "approximating"},
@@ -19,7 +19,7 @@ nb.choice(
 CONTINUITY_OPTIONS = ("the position", "the first derivative", "the second derivative",
                       "the third derivative")
 
-nb.choice(
+NOTEBOOK.choice(
     "definitions-spline-continuity", 1,
     answer={"the position", "the first derivative", "the second derivative"},
     options=CONTINUITY_OPTIONS,
@@ -27,7 +27,7 @@ nb.choice(
     covers=("7.8.1",),
 )
 
-nb.manual("definitions-spline", 2, covers=("7.8.1",))
+NOTEBOOK.manual("definitions-spline", 2, covers=("7.8.1",))
 
 
 def _polyline_length(points):
@@ -45,14 +45,14 @@ def _graph_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "definitions-control-graph", 2, name="control_graph_length",
     reference=_polyline_length, cases=_graph_cases,
     hint="The control graph joins consecutive control points only",
     covers=("7.8.2",),
 )
 
-nb.value(
+NOTEBOOK.value(
     "definitions-blending-weights", 2,
     expected=lambda: course.bezier.BezierCurve(np.zeros((4, 2))).basis(0.25),
     forbidden=["course.bezier:BezierCurve", "course.bezier:bernstein"],
@@ -65,7 +65,7 @@ PARTITION_OPTIONS = ("Bernstein polynomials B_{i,n} (eq. 7.12)",
                      "B-spline blending functions B_{i,d} on the domain (eq. 7.17)",
                      "the monomials 1, λ, λ², λ³ (eq. 7.5)")
 
-nb.choice(
+NOTEBOOK.choice(
     "definitions-blending-partition", 2,
     answer={PARTITION_OPTIONS[0], PARTITION_OPTIONS[2]},
     options=PARTITION_OPTIONS,
@@ -73,5 +73,5 @@ nb.choice(
     covers=("7.8.3",),
 )
 
-nb.manual("definitions-terms", 2, covers=("7.8.2", "7.0.1", "7.0.2"))
-nb.manual("definitions-blending", 2, covers=("7.8.3",))
+NOTEBOOK.manual("definitions-terms", 2, covers=("7.8.2", "7.0.1", "7.0.2"))
+NOTEBOOK.manual("definitions-blending", 2, covers=("7.8.3",))

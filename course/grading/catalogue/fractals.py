@@ -3,7 +3,7 @@
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("07-fractals")
+NOTEBOOK = Notebook("07-fractals")
 
 FRACTAL_TYPES = ("self-similar", "statistically self-similar", "self-affine",
                  "statistically self-affine", "invariant")
@@ -16,26 +16,26 @@ WHY_OPTIONS = (
     "fractals replace the projection of 3D objects onto the 2D screen",
 )
 
-nb.choice(
+NOTEBOOK.choice(
     "fractals-why", 1, answer=WHY_OPTIONS[0], options=WHY_OPTIONS,
     covers=("7.8.9", "7.0.5"),
 )
 
-nb.manual("fractals-why-explain", 2, covers=("7.8.9", "7.0.5"))
+NOTEBOOK.manual("fractals-why-explain", 2, covers=("7.8.9", "7.0.5"))
 
-nb.choice(
+NOTEBOOK.choice(
     "fractals-properties", 1, answer={"self-similarity", "infinite detail"},
     options=("self-similarity", "infinite detail", "smoothness", "a closed-form equation"),
     covers=("7.8.10", "7.0.5"),
 )
 
-nb.choice(
+NOTEBOOK.choice(
     "fractals-type-fern", 1, answer="self-affine", options=FRACTAL_TYPES,
     hint="Look at how differently the four maps of the fern scale x and y",
     covers=("7.8.11", "7.0.5"),
 )
 
-nb.choice(
+NOTEBOOK.choice(
     "fractals-classify", 3,
     answer={"Koch snowflake": "self-similar",
             "Sierpinski triangle": "self-similar",
@@ -49,7 +49,7 @@ nb.choice(
     covers=("7.8.11", "7.0.5"),
 )
 
-nb.choice(
+NOTEBOOK.choice(
     "fractals-invariant-kind", 1,
     answer={"Mandelbrot set": "self-squaring", "Julia set": "self-squaring",
             "Apollonian gasket": "self-inverse"},
@@ -64,7 +64,7 @@ def _dimensions():
     return (dim(4, 1 / 3), dim(3, 1 / 2), dim(2, 1 / 3))
 
 
-nb.value(
+NOTEBOOK.value(
     "fractals-dimensions", 2, expected=_dimensions,
     forbidden=["course.fractals:similarity_dimension"],
     hint="N copies scaled by s: log N / log(1/s)",
@@ -77,7 +77,7 @@ def _midpoint_cases(rng):
             case(6, 0.5, 2024), case(9, 0.8, 5)]
 
 
-nb.function(
+NOTEBOOK.function(
     "fractals-midpoint", 3, name="midpoint_displacement",
     reference=lambda depth, roughness, seed: course.fractals.midpoint_displacement(
         depth, roughness, seed=seed),
@@ -111,7 +111,7 @@ def _escape_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "fractals-julia-escape", 3, name="escape_count",
     reference=_escape, cases=_escape_cases,
     forbidden=["course.fractals:julia", "course.fractals:mandelbrot"],
@@ -120,5 +120,5 @@ nb.function(
     covers=("7.8.11", "7.0.5"),
 )
 
-nb.manual("fractals-types-explain", 3, covers=("7.8.11", "7.8.10", "7.0.5"))
+NOTEBOOK.manual("fractals-types-explain", 3, covers=("7.8.11", "7.8.10", "7.0.5"))
 

@@ -5,9 +5,9 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("03-hermite")
+NOTEBOOK = Notebook("03-hermite")
 
-nb.value(
+NOTEBOOK.value(
     "hermite-matrix", 2,
     expected=lambda: course.hermite.hermite_matrix(),
     forbidden=["course.hermite:hermite_matrix"],
@@ -15,7 +15,7 @@ nb.value(
     covers=("7.8.5", "7.0.1"),
 )
 
-nb.expression(
+NOTEBOOK.expression(
     "hermite-blending", 2,
     expected=lambda: course.hermite.hermite_blending(),
     forbidden=["course.hermite:hermite_blending", "course.hermite:hermite_matrix"],
@@ -39,7 +39,7 @@ def _segment_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "hermite-segment", 3, name="hermite_segment",
     reference=_segment_reference, cases=_segment_cases,
     forbidden=["course.hermite:HermiteSpline", "course.hermite:hermite_blending"],
@@ -57,7 +57,7 @@ def _tangent_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "hermite-catmull-rom", 2, name="catmull_rom_tangents",
     reference=lambda points: course.hermite.cardinal_tangents(points),
     cases=_tangent_cases,
@@ -70,7 +70,7 @@ nb.function(
 LOCAL_OPTIONS = ("only segment 2", "segments 1 and 2 only", "segments 1, 2 and 3",
                  "every segment")
 
-nb.choice(
+NOTEBOOK.choice(
     "hermite-local-control", 1, answer="segments 1 and 2 only", options=LOCAL_OPTIONS,
     hint="Which segments have P_2 as one of their two end points?",
     covers=("7.8.5",),
@@ -78,11 +78,11 @@ nb.choice(
 
 CONTINUITY_OPTIONS = ("C0 only", "C1, and in general not C2", "C2")
 
-nb.choice(
+NOTEBOOK.choice(
     "hermite-continuity", 1, answer="C1, and in general not C2",
     options=CONTINUITY_OPTIONS,
     hint="Neighbouring segments share a point and a tangent; what do they not share?",
     covers=("7.8.5",),
 )
 
-nb.manual("hermite-explain", 3, covers=("7.8.5", "7.0.1"))
+NOTEBOOK.manual("hermite-explain", 3, covers=("7.8.5", "7.0.1"))

@@ -5,7 +5,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("02-natural-splines")
+NOTEBOOK = Notebook("02-natural-splines")
 
 #: The data values of the worked example (one coordinate of four points).
 EXAMPLE_VALUES = (1, 3, 2, 0)
@@ -18,13 +18,13 @@ def _equation_count():
     return (n, len(system.unknowns), interior, len(system.equations) - interior)
 
 
-nb.value(
+NOTEBOOK.value(
     "natural-equation-count", 2, expected=_equation_count,
     hint="Count segments first; each interior point gives four conditions",
     covers=("7.8.4", "7.0.1"),
 )
 
-nb.value(
+NOTEBOOK.value(
     "natural-coefficients", 3,
     expected=lambda: course.natural.solve_natural_spline_symbolically(list(EXAMPLE_VALUES)),
     forbidden=["course.natural:solve_natural_spline_symbolically",
@@ -50,7 +50,7 @@ def _spline_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "natural-second-derivatives", 3, name="second_derivatives",
     reference=_second_derivatives, cases=_spline_cases,
     forbidden=["course.natural:NaturalSpline",
@@ -70,7 +70,7 @@ def _point_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "natural-spline-point", 3, name="natural_spline_point",
     reference=lambda points, u: course.natural.NaturalSpline(points)(u),
     cases=_point_cases,
@@ -82,7 +82,7 @@ nb.function(
 
 LOCAL_OPTIONS = ("only segments 1 and 2", "segments 0 to 3", "every segment")
 
-nb.choice(
+NOTEBOOK.choice(
     "natural-local-control", 1, answer="every segment", options=LOCAL_OPTIONS,
     hint="Try it: move one point of a NaturalSpline and compare the coefficients",
     covers=("7.8.4",),
@@ -93,9 +93,9 @@ END_OPTIONS = ("the first derivative is 0 at P_0 and P_n",
                "the curve is closed (P_n joins P_0 smoothly)",
                "the third derivative is continuous at P_1 and P_{n-1}")
 
-nb.choice(
+NOTEBOOK.choice(
     "natural-end-condition", 1, answer=END_OPTIONS[1], options=END_OPTIONS,
     covers=("7.8.4",),
 )
 
-nb.manual("natural-explain", 3, covers=("7.8.4", "7.0.1"))
+NOTEBOOK.manual("natural-explain", 3, covers=("7.8.4", "7.0.1"))

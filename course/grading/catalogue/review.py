@@ -5,7 +5,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-nb = Notebook("08-review")
+NOTEBOOK = Notebook("08-review")
 
 
 def _hermite_to_bezier(p0, p1, t0, t1):
@@ -29,7 +29,7 @@ def _conversion_cases(rng):
     return cases
 
 
-nb.function(
+NOTEBOOK.function(
     "review-hermite-to-bezier", 3, name="hermite_to_bezier",
     reference=_hermite_to_bezier, cases=_conversion_cases,
     forbidden=["course.hermite:HermiteSpline"],
@@ -39,7 +39,7 @@ nb.function(
 
 CONTINUITY = ("C0", "C1", "C2")
 
-nb.choice(
+NOTEBOOK.choice(
     "review-continuity", 2,
     answer={"natural spline": "C2", "Hermite spline with given tangents": "C1",
             "cubic B-spline with simple knots": "C2",
@@ -51,7 +51,7 @@ nb.choice(
 
 FAMILIES = ("natural spline", "Hermite spline", "Bézier curve", "B-spline curve")
 
-nb.choice(
+NOTEBOOK.choice(
     "review-local-control", 1, answer={"Hermite spline", "B-spline curve"},
     options=FAMILIES,
     hint="Sections 7.3.1, 7.3.2 and 7.5 each say it in their last paragraph",
@@ -66,13 +66,13 @@ def _degrees():
             course.bspline.BSplineCurve(points, order=3).degree)
 
 
-nb.value(
+NOTEBOOK.value(
     "review-degrees", 2, expected=_degrees,
     hint="The chapter's d is the order, degree + 1",
     covers=("7.0.3", "7.0.4", "7.8.6", "7.8.8"),
 )
 
-nb.choice(
+NOTEBOOK.choice(
     "review-blending-match", 2,
     answer={"nCi λ^i (1-λ)^(n-i)": "Bézier curve",
             "2λ³ - 3λ² + 1": "Hermite spline",
@@ -82,4 +82,4 @@ nb.choice(
     covers=("7.8.3", "7.0.1", "7.0.2"),
 )
 
-nb.manual("review-compare", 3, covers=("7.0.1", "7.0.2", "7.8.2"))
+NOTEBOOK.manual("review-compare", 3, covers=("7.0.1", "7.0.2", "7.8.2"))
