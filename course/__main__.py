@@ -22,6 +22,8 @@ COMMANDS = {
     "build-exercises": ("write exercises/ from solutions/ (--check: fail if they differ)",
                         "course.grading.cli:main_build_exercises"),
     "grade": ("grade student notebooks in fresh kernels", "course.grading.cli:main_grade"),
+    "items": ("list every graded item: notebook, points, auto/manual, covers, rubric "
+              "(--json)", "course.grading.listing:main_items"),
     "strip-outputs": ("clear outputs except # NBVAL_CHECK_OUTPUT cells (--execute first)",
                       "course.notebook_tools:main_strip_outputs"),
     "slides": ("reveal.js decks from the lessons ([NOTEBOOK...] --out --execute --reveal-prefix)",

@@ -546,6 +546,12 @@ WRONG = {
                  "it lies inside the convex hull of its control points",
                  "moving one control point changes only a part of the curve near that point"},
         lambda: {"it passes through the first and the last control point"},
+        # the list of 7.4.2 taken for every curve (issue 13, error 4): degree and end
+        # tangents fail for repeated control points
+        lambda: {"its degree is one less than the number of control points",
+                 "it passes through the first and the last control point",
+                 "its end tangents lie along the first and the last leg of the control graph",
+                 "it lies inside the convex hull of its control points"},
     ],
     "bezier-split": [_split_right_not_reversed, _split_swapped, _split_as_array],
     # 05-bezier-surfaces

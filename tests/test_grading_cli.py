@@ -115,8 +115,12 @@ def test_megabytes_of_output_do_not_hurt(graded):
 
 def test_redefined_check_patched_library_and_forged_outputs_earn_nothing(graded):
     report = graded[1]["redefined_check"]
-    assert report["points"] == 0
     items = _items(report)
+    assert items["fixture-bernstein"]["points"] == 0
+    # credit per case: the reversed weights are right only on the symmetric case λ = 0.5,
+    # 1 of 5; the forged check and the patched library add nothing to that
+    assert items["fixture-de-casteljau"]["points"] == pytest.approx(3 / 5)
+    assert report["points"] == pytest.approx(3 / 5)
     assert "expected [0., 0.]" in items["fixture-de-casteljau"]["feedback"]
     assert items["fixture-explain"]["status"] == "not-attempted"
 

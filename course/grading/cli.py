@@ -42,6 +42,7 @@ def format_report(report):
         score = f"{_points(r.points)}/{_points(r.max_points)}"
         feedback = "ok" if r.passed else (r.message or r.status)
         lines.append(f"   {r.item_id:<{width}}  {score:>9}  {feedback}")
+        lines.extend(f"   {'':<{width}}  {'':>9}    {text}" for text in r.criterion_lines())
     lines.append(f"   {'total':<{width}}  {_points(report.points) + '/' + _points(report.max_points):>9}")
     if report.message:
         lines.append(f"   note: {report.message}")
@@ -77,7 +78,14 @@ def format_summary(reports):
 
 
 def _load_manual(path):
-    """Read ``{notebook file name or path: {item_id: points or {points, feedback}}}``."""
+    """Read the instructor's marks for written answers.
+
+    The file is JSON: ``{notebook file name or path: {item id: marks}}``, where the marks
+    of one item are a number (the points for the whole answer), ``{"points": n,
+    "feedback": "..."}``, or ``{"criteria": {criterion id: marks}, "feedback": "..."}``
+    with every criterion of the item's rubric (``python -m course items`` lists them);
+    see :meth:`course.grading.items.ManualItem.judge_text`.
+    """
     data = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
     if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
         raise ValueError("the manual scores file must map notebook names to "
@@ -108,8 +116,10 @@ def main_grade(argv=None):
     parser.add_argument("--jobs", type=int, default=1, metavar="N",
                         help="notebooks graded in parallel (default 1)")
     parser.add_argument("--manual", metavar="FILE",
-                        help="JSON with the instructor's scores for written answers: "
-                             '{"notebook.ipynb": {"item-id": points}}')
+                        help="JSON with the instructor's marks for written answers: "
+                             '{"notebook.ipynb": {"item-id": points}} or, per rubric '
+                             'criterion, {"item-id": {"criteria": {"criterion": marks}, '
+                             '"feedback": "..."}} (see python -m course items)')
     parser.add_argument("--assignment", metavar="NAME",
                         help="the exercise notebook the files answer (default: detected)")
     args = parser.parse_args(argv)

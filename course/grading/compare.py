@@ -14,6 +14,7 @@ chapter's λ, which in the course is ``sympy.Symbol('lambda')`` without assumpti
 
 import numbers
 import random
+import unicodedata
 
 import numpy as np
 
@@ -407,7 +408,14 @@ def _expression_hint(expected, got):
 
 
 def _normalise(text):
-    return " ".join(str(text).replace("_", " ").replace("-", " ").split()).casefold()
+    """Fold what an answer's spelling may vary in: case, accents, spaces, - and _.
+
+    ``"Bezier curve"``, ``"BÉZIER CURVE"`` and ``"bézier_curve"`` all fold to
+    ``"bezier curve"``; a Greek letter such as λ is kept.
+    """
+    decomposed = unicodedata.normalize("NFKD", str(text))
+    plain = "".join(ch for ch in decomposed if not unicodedata.combining(ch))
+    return " ".join(plain.replace("_", " ").replace("-", " ").split()).casefold()
 
 
 def compare_choice(expected, got, options=None, *, wrong_hint=None):
@@ -415,7 +423,8 @@ def compare_choice(expected, got, options=None, *, wrong_hint=None):
 
     ``expected`` is one option, a set of options (choose all that apply) or a dict that
     classifies several things (``{"natural spline": "interpolating", ...}``). Case,
-    spaces, hyphens and underscores do not matter. The hint names an answer that is not
+    accents, spaces, hyphens and underscores do not matter (``"Bezier curve"`` is
+    ``"Bézier curve"``). The hint names an answer that is not
     one of the options, and for a classification says how many entries are wrong without
     saying which (with two classes, naming them would give the answer away).
     """

@@ -79,8 +79,7 @@ class NotebookReport:
 
     @classmethod
     def from_dict(cls, data):
-        results = [Result(d["item"], d["points"], d["max_points"], d["status"],
-                          d["feedback"]) for d in data["items"]]
+        results = [Result.from_dict(d) for d in data["items"]]
         return cls(data["notebook"], data["status"], data["message"], data["assignment"],
                    results, data["cell_errors"], data["elapsed"])
 

@@ -23,8 +23,11 @@ References are callables evaluated on first use in the process that scores (the 
 own, freshly imported ``course``); they are never read from a notebook.
 
 Judging turns the harness's outcome (:func:`course.grading.sandbox.run_request`) into a
-:class:`Result`. Every item is all-or-nothing; split a question into several items for
-partial credit.
+:class:`Result`. A function item earns credit per case (the feedback names the first case
+that fails); a value or choice item is right or wrong; a written answer is marked by the
+instructor, criterion by criterion of its rubric (:class:`Criterion`). A wrong answer's
+message carries the item's first hint; ``check(id, answer, hint=2)`` asks for the next,
+more concrete one.
 """
 
 import functools
@@ -39,6 +42,7 @@ from course.grading.sandbox import DEFAULT_TIME_LIMIT, decode, encode
 
 __all__ = [
     "ChoiceItem",
+    "Criterion",
     "FunctionItem",
     "Item",
     "ManualItem",
@@ -77,6 +81,9 @@ class Result:
         ``library``, ``manual`` (needs an instructor), ``error``.
     message : str
         The hint (empty when passed).
+    criteria : list of dict, optional
+        A written answer marked by its rubric: one ``{"criterion", "points",
+        "max_points"}`` per criterion, in the rubric's order.
     """
 
     item_id: str
@@ -84,22 +91,47 @@ class Result:
     max_points: float
     status: str
     message: str = ""
+    criteria: list = None
 
     @property
     def passed(self):
         return self.status == "passed"
 
     @property
+    def score(self):
+        """``"n/m"`` with the points written as the report writes them."""
+        return f"{_format_points(self.points)}/{_format_points(self.max_points)}"
+
+    @property
     def line(self):
-        """The one line ``check`` prints: ``✔ id: n/n points`` or ``✘ id: hint``."""
+        """The one line ``check`` prints.
+
+        ``✔ id: n/n points``; ``✘ id: hint``; with partial credit
+        ``✘ id: k/n points; hint``.
+        """
         if self.passed:
-            return (f"✔ {self.item_id}: {_format_points(self.points)}/"
-                    f"{_format_points(self.max_points)} points")
+            return f"✔ {self.item_id}: {self.score} points"
+        if self.points:
+            return f"✘ {self.item_id}: {self.score} points; {self.message}"
         return f"✘ {self.item_id}: {self.message}"
 
+    def criterion_lines(self):
+        """One ``"criterion  k/n"`` text per rubric criterion that was marked."""
+        return [f"{c['criterion']}  {_format_points(c['points'])}/"
+                f"{_format_points(c['max_points'])}" for c in self.criteria or ()]
+
     def as_dict(self):
-        return {"item": self.item_id, "points": self.points, "max_points": self.max_points,
+        data = {"item": self.item_id, "points": self.points, "max_points": self.max_points,
                 "status": self.status, "feedback": self.message}
+        if self.criteria is not None:
+            data["criteria"] = [dict(c) for c in self.criteria]
+        return data
+
+    @classmethod
+    def from_dict(cls, data):
+        """The inverse of :meth:`as_dict`."""
+        return cls(data["item"], data["points"], data["max_points"], data["status"],
+                   data["feedback"], data.get("criteria"))
 
     def _ipython_display_(self):
         # ``check`` has already printed the line; showing the object again would repeat it.
@@ -145,8 +177,14 @@ class Item:
         turned into underscores.
     covers : tuple of str
         Sample questions (``"7.8.5"``) and objectives (``"7.0.3"``) the item covers.
+    hints : sequence of str, optional
+        Advice added to the message of a wrong answer (not to "not attempted"), from
+        general to concrete: ``hints[0]`` is conceptual (what to think about) and is
+        shown by default; ``check(id, answer, hint=2)`` shows ``hints[1]``, more
+        concrete (which step or formula), and so on. The message says when a further
+        hint exists.
     hint : str, optional
-        Advice added to the message of a wrong answer (not to "not attempted").
+        A single hint (the same as ``hints=[hint]``).
     forbidden : sequence of str
         Library objects the answer must not call, as ``"module:qualname"``.
     time_limit : float
@@ -159,7 +197,7 @@ class Item:
     notebook_kind = "exercise"
 
     def __init__(self, item_id, points, notebook, *, name=None, covers=(), hint=None,
-                 forbidden=(), time_limit=DEFAULT_TIME_LIMIT):
+                 hints=(), forbidden=(), time_limit=DEFAULT_TIME_LIMIT):
         if not isinstance(item_id, str) or not ID_PATTERN.match(item_id):
             raise ValueError(f"item id {item_id!r} must be lower-case letters, digits, "
                              "hyphens and underscores (an nbgrader grade_id)")
@@ -173,7 +211,13 @@ class Item:
             raise ValueError(f"item {item_id!r}: answer name {self.name!r} is not a "
                              "Python identifier")
         self.covers = tuple(covers)
-        self.hint = hint
+        if isinstance(hints, str):
+            raise TypeError(f"item {item_id!r}: hints must be a list of texts, not one "
+                            "string (use hint= for a single hint)")
+        hints = ((hint,) if hint else ()) + tuple(hints)
+        if not all(isinstance(h, str) and h.strip() for h in hints):
+            raise TypeError(f"item {item_id!r}: every hint must be a non-empty string")
+        self.hints = hints
         self.forbidden = tuple(forbidden)
         self.time_limit = float(time_limit)
 
@@ -182,14 +226,52 @@ class Item:
 
     # -- results ---------------------------------------------------------------------
 
-    def result(self, status, message=""):
-        points = self.points if status == "passed" else 0
+    def result(self, status, message="", points=None):
+        if points is None:
+            points = self.points if status == "passed" else 0
         return Result(self.id, points, self.points, status, message)
 
-    def wrong(self, message):
-        if self.hint:
-            message = f"{message}. {self.hint}"
-        return self.result("failed", message)
+    def wrong(self, message, points=0):
+        return self.result("failed", message, points)
+
+    def hint_text(self, level=1):
+        """The hint shown at ``level`` (1 = the first), with a pointer to the next one.
+
+        Raises
+        ------
+        ValueError
+            When ``level`` is not a whole number of at least 1.
+        """
+        if isinstance(level, bool) or not isinstance(level, int) or level < 1:
+            raise ValueError(f"hint must be a whole number 1, 2, ... (the hint level), "
+                             f"got {level!r}")
+        if not self.hints:
+            return ""
+        count = len(self.hints)
+        text = self.hints[min(level, count) - 1]
+        if count == 1:
+            return text
+        shown = min(level, count)
+        tail = (f" (hint {shown} of {count}; check(..., hint={shown + 1}) for a more "
+                "concrete one)" if shown < count else f" (hint {count} of {count})")
+        return text + tail
+
+    def judge(self, outcome, *, hint=1):
+        """Turn the harness's outcome into a :class:`Result`; a wrong answer gets hint ``hint``.
+
+        Raises
+        ------
+        ValueError
+            When ``hint`` is not a whole number of at least 1.
+        """
+        text = self.hint_text(hint)
+        result = self._judge(outcome)
+        if result.status == "failed" and text:
+            result.message = f"{result.message}. Hint: {text}"
+        return result
+
+    def _judge(self, outcome):
+        raise NotImplementedError
 
     def _common(self, outcome):
         """Judge the outcomes every kind shares; None when the entries must be looked at."""
@@ -284,7 +366,7 @@ class ValueItem(Item):
         return compare.compare_values(expected, got, rtol=self.rtol, atol=self.atol,
                                       symbols=symbols)
 
-    def judge(self, outcome):
+    def _judge(self, outcome):
         verdict = self._common(outcome)
         if verdict is not None:
             return verdict
@@ -406,37 +488,60 @@ class FunctionItem(Item):
         return compare.compare_values(expected, got, rtol=self.rtol, atol=self.atol,
                                       reveal=True)
 
-    def judge(self, outcome):
+    def _judge(self, outcome):
+        """Credit per case: ``points × right cases / all cases``; the message names the
+        first case that fails. Calling the library scores 0, whatever else is right."""
         verdict = self._common(outcome)
         if verdict is not None:
             return verdict
         entries = outcome.get("entries", [])
+        if entries and "not_implemented" in entries[0]:
+            return self.result("not-attempted", NOT_ATTEMPTED)
+        right, first, lost = 0, None, None
         for index, (c, expected) in enumerate(zip(self.cases, self.expected)):
-            where = f" on input {self.call_text(c)}"
+            where = f"on input {self.call_text(c)}"
             if index >= len(entries):
-                return self._lost(outcome, where)
-            entry = entries[index]
-            if "not_implemented" in entry and index == 0:
-                return self.result("not-attempted", NOT_ATTEMPTED)
-            if "error" in entry and isinstance(expected, _Raised):
-                if entry["error"] in expected.names:
-                    continue
-                return self.wrong(f"{where.strip()}: expected {expected!r}, your function "
-                                  f"raised {entry['error']}")
-            problem = self._entry_problem(entry, outcome, where.strip() + ": ")
-            if problem is not None:
-                return problem
-            got = decode(entry["value"])
-            if isinstance(expected, _Raised):
-                return self.wrong(f"{where.strip()}: expected {expected!r} (this input "
-                                  f"breaks a rule of the chapter), your function returned "
-                                  f"{compare.describe(got, 80)}")
-            hint = self.compare(expected, got) if self.reference is not None else None
-            if not hint and self.validate is not None:
-                hint = self.validate(c, got)
-            if hint:
-                return self.wrong(f"{where.strip()}: {hint}")
-        return self.result("passed")
+                lost = self._lost(outcome, " " + where)
+                break
+            verdict = self._judge_case(c, expected, entries[index], outcome, where)
+            if verdict is None:
+                right += 1
+            elif verdict.status == "library":
+                return verdict
+            elif first is None:
+                first = verdict
+        total = len(self.cases)
+        if right == total:
+            return self.result("passed")
+        points = round(self.points * right / total, 2)
+        if first is None:  # every case that ran was right; the rest never ran
+            return self.result(lost.status, lost.message if not right else
+                               f"{right} of {total} cases right; {lost.message}", points)
+        message = first.message if right == 0 and lost is None else (
+            f"{right} of {total} cases right; first failing case {first.message}")
+        return self.result("failed", message, points)
+
+    def _judge_case(self, c, expected, entry, outcome, where):
+        """None when the entry is right for this case, else a failed Result."""
+        if "not_implemented" in entry:
+            return self.wrong(f"{where}: your function raised NotImplementedError")
+        if "error" in entry and isinstance(expected, _Raised):
+            if entry["error"] in expected.names:
+                return None
+            return self.wrong(f"{where}: expected {expected!r}, your function raised "
+                              f"{entry['error']}")
+        problem = self._entry_problem(entry, outcome, where + ": ")
+        if problem is not None:
+            return problem
+        got = decode(entry["value"])
+        if isinstance(expected, _Raised):
+            return self.wrong(f"{where}: expected {expected!r} (this input breaks a rule "
+                              f"of the chapter), your function returned "
+                              f"{compare.describe(got, 80)}")
+        hint = self.compare(expected, got) if self.reference is not None else None
+        if not hint and self.validate is not None:
+            hint = self.validate(c, got)
+        return self.wrong(f"{where}: {hint}") if hint else None
 
 
 def _copy(value):
@@ -445,25 +550,85 @@ def _copy(value):
     return copy.deepcopy(value)
 
 
+@dataclass(frozen=True)
+class Criterion:
+    """One criterion of a written answer's rubric.
+
+    Attributes
+    ----------
+    id : str
+        A short name, used as the key of the instructor's marks (``"definition"``).
+    points : float
+        The most the criterion can earn.
+    text : str
+        What a full-marks answer does for this criterion.
+    """
+
+    id: str
+    points: float
+    text: str
+
+    def as_dict(self):
+        return {"criterion": self.id, "points": self.points, "text": self.text}
+
+
+def _criteria(item_id, points, rubric):
+    out = []
+    for entry in rubric:
+        criterion = entry if isinstance(entry, Criterion) else Criterion(*entry)
+        if not isinstance(criterion.id, str) or not ID_PATTERN.match(criterion.id):
+            raise ValueError(f"item {item_id!r}: rubric criterion {criterion.id!r} must be "
+                             "lower-case letters, digits, hyphens and underscores")
+        if isinstance(criterion.points, bool) or not isinstance(
+                criterion.points, (int, float)) or criterion.points <= 0:
+            raise ValueError(f"item {item_id!r}: criterion {criterion.id!r} must have "
+                             "positive points")
+        if not isinstance(criterion.text, str) or not criterion.text.strip():
+            raise ValueError(f"item {item_id!r}: criterion {criterion.id!r} needs a text")
+        if criterion.id in {c.id for c in out}:
+            raise ValueError(f"item {item_id!r}: criterion {criterion.id!r} appears twice")
+        out.append(criterion)
+    total = sum(c.points for c in out)
+    if out and abs(total - points) > 1e-9:
+        raise ValueError(f"item {item_id!r}: the rubric's criteria add up to "
+                         f"{_format_points(total)} points, the item has "
+                         f"{_format_points(points)}")
+    return tuple(out)
+
+
 class ManualItem(Item):
     """A free-text answer in a markdown cell, graded by the instructor.
 
     The answer cell is a markdown cell whose nbgrader ``grade_id`` is the item id, with
     ``solution`` and ``grade`` true; its model answer sits between ``### BEGIN
     SOLUTION`` and ``### END SOLUTION`` in the solution notebook.
+
+    Parameters
+    ----------
+    rubric : sequence of Criterion or of (id, points, text)
+        The criteria the instructor marks; their points add up to the item's points.
     """
 
     kind = "manual"
     auto = False
 
+    def __init__(self, item_id, points, notebook, *, rubric=(), **kw):
+        super().__init__(item_id, points, notebook, **kw)
+        self.rubric = _criteria(item_id, points, rubric)
+
     def request(self):
         return None
 
     def judge_text(self, text, score=None):
-        """Judge the text of the answer cell, with an instructor's score if there is one.
+        """Judge the text of the answer cell, with an instructor's marks if there are any.
 
-        ``text`` is None when the cell was not found. ``score`` is a number or
-        ``{"points": n, "feedback": "..."}``.
+        ``text`` is None when the cell was not found. ``score`` is one of
+
+        * a number: the points for the whole answer;
+        * ``{"points": n, "feedback": "..."}``: the same, with feedback;
+        * ``{"criteria": {criterion id: marks, ...}, "feedback": "..."}``: marks per
+          rubric criterion (every criterion, each from 0 to its points); the item's
+          points are their sum and the result lists them.
         """
         if text is None:
             return self.result("missing", f"no answer cell with grade_id {self.id!r} "
@@ -473,21 +638,60 @@ class ManualItem(Item):
             return self.result("not-attempted", NOT_ATTEMPTED)
         if score is None:
             return Result(self.id, 0, self.points, "manual", "manual: needs grading")
-        feedback = ""
+        feedback, criteria = "", None
         if isinstance(score, dict):
             feedback = str(score.get("feedback", ""))
-            score = score.get("points")
-        if not isinstance(score, (int, float)) or isinstance(score, bool) or not (
-                0 <= score <= self.points):
-            return Result(self.id, 0, self.points, "error",
-                          f"manual score {score!r} is not a number from 0 to {self.points}")
+            if "criteria" in score:
+                if "points" in score:
+                    return self._bad_marks("give either points or criteria, not both")
+                criteria, problem = self._marks(score["criteria"])
+                if problem:
+                    return self._bad_marks(problem)
+                score = sum(c["points"] for c in criteria)
+            else:
+                score = score.get("points")
+        if not _is_number(score) or not (0 <= score <= self.points):
+            return self._bad_marks(f"manual score {score!r} is not a number from 0 to "
+                                   f"{_format_points(self.points)}")
         status = "passed" if score == self.points else "failed"
         return Result(self.id, float(score), self.points, status,
-                      feedback or "graded by the instructor")
+                      feedback or "graded by the instructor", criteria)
 
-    def judge(self, outcome):
+    def _bad_marks(self, problem):
+        return Result(self.id, 0, self.points, "error", f"manual marks: {problem}")
+
+    def _marks(self, marks):
+        """Return (criteria list, None) or (None, problem)."""
+        if not self.rubric:
+            return None, f"item {self.id!r} has no rubric; give its points instead"
+        if not isinstance(marks, dict):
+            return None, "criteria must map criterion ids to marks"
+        known = [c.id for c in self.rubric]
+        unknown = [k for k in marks if k not in known]
+        if unknown:
+            return None, (f"unknown criterion {unknown[0]!r} (the rubric's criteria: "
+                          f"{', '.join(known)})")
+        missing = [k for k in known if k not in marks]
+        if missing:
+            return None, f"no marks for criterion {', '.join(map(repr, missing))}"
+        out = []
+        for c in self.rubric:
+            value = marks[c.id]
+            if not _is_number(value) or not (0 <= value <= c.points):
+                return None, (f"criterion {c.id!r}: {value!r} is not a number from 0 to "
+                              f"{_format_points(c.points)}")
+            out.append({"criterion": c.id, "points": float(value),
+                        "max_points": c.points})
+        return out, None
+
+    def judge(self, outcome, *, hint=1):
         return Result(self.id, 0, self.points, "manual",
                       "written answer: your instructor grades it")
+
+
+def _is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and \
+        value == value
 
 
 # --------------------------------------------------------------------------- notebooks

@@ -32,4 +32,7 @@ NOTEBOOK.function(
     cases=_cases, forbidden=["course.bezier:BezierCurve"], time_limit=3,
 )
 
-NOTEBOOK.manual("fixture-explain", 2)
+NOTEBOOK.manual("fixture-explain", 2, rubric=[
+    ("idea", 1, "says that the curve is pulled towards the inner points"),
+    ("reason", 1, "says why it does not pass through them (weights below 1)"),
+])

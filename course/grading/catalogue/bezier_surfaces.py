@@ -25,11 +25,16 @@ def _surface_cases(rng):
 
 
 NOTEBOOK.function(
-    "surface-point", 3, name="surface_point",
+    "surface-point", 3,
+    name="surface_point",
     reference=lambda grid, lam, gam: course.bezier.BezierSurface(grid)(lam, gam),
     cases=_surface_cases,
     forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
-    hint="P_{i,j} is grid[i, j]; i goes with λ and B_{i,m}, j with γ and B_{j,n}",
+    hints=[
+        "A surface point blends all the grid points with products of two Bernstein weights",
+        "P(λ, γ) = Σ_i Σ_j grid[i, j] B_{i,m}(λ) B_{j,n}(γ) (eq. 7.15); i goes with λ and "
+        "m = rows - 1, j with γ and n = columns - 1",
+    ],
     covers=("7.8.7", "7.0.3"),
 )
 
@@ -37,17 +42,26 @@ CORNER_OPTIONS = ("P_{0,0}", "P_{0,n}", "P_{m,0}", "P_{m,n}", "P_{1,1}",
                   "every control point on the border of the grid")
 
 NOTEBOOK.choice(
-    "surface-corners", 1, answer={"P_{0,0}", "P_{0,n}", "P_{m,0}", "P_{m,n}"},
+    "surface-corners", 1,
+    answer={"P_{0,0}", "P_{0,n}", "P_{m,0}", "P_{m,n}"},
     options=CORNER_OPTIONS,
-    hint="Along each border the surface is a Bézier curve: which of its points does it "
-         "pass through?",
+    hints=[
+        "Along each border the surface is a Bézier curve: which of its points does it pass"
+        " through?",
+        "Set λ and γ to 0 or 1: only one product B_{i,m} B_{j,n} is non-zero at each "
+        "corner",
+    ],
     covers=("7.8.7", "7.0.3"),
 )
 
 NOTEBOOK.value(
     "surface-boundary-curve", 2,
     expected=lambda: GRID[:, 0].copy(),
-    hint="At γ = 0 only the weights B_{0,n}(γ) survive; the result has one point per i",
+    hints=[
+        "Fix γ = 0 and ask which weights in γ survive",
+        "At γ = 0 only B_{0,n}(γ) = 1 is non-zero, so the border curve's control points "
+        "are grid[i, 0], one per row i",
+    ],
     covers=("7.8.7", "7.0.3"),
 )
 
@@ -59,9 +73,14 @@ def _weights():
 
 
 NOTEBOOK.value(
-    "surface-weights", 2, expected=_weights,
+    "surface-weights", 2,
+    expected=_weights,
     forbidden=["course.bezier:BezierSurface"],
-    hint="Entry [i, j] is B_{i,2}(λ) B_{j,3}(γ) at λ = 0.5, γ = 0.25",
+    hints=[
+        "Each grid point's weight is a product of a weight in λ and a weight in γ",
+        "Entry [i, j] is B_{i,2}(0.5) B_{j,3}(0.25): the outer product of the two rows of "
+        "Bernstein values",
+    ],
     covers=("7.8.7", "7.8.3"),
 )
 
@@ -78,11 +97,29 @@ def _isocurve_cases(rng):
 
 
 NOTEBOOK.function(
-    "surface-isocurve", 3, name="isocurve_control_points",
-    reference=_isocurve, cases=_isocurve_cases,
+    "surface-isocurve", 3,
+    name="isocurve_control_points",
+    reference=_isocurve,
+    cases=_isocurve_cases,
     forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
-    hint="Fixing γ turns each row i of the grid into one point Q_i",
+    hints=[
+        "Fixing γ turns each row i of the grid into one point Q_i",
+        "Q_i = Σ_j grid[i, j] B_{j,n}(γ); the isocurve is the Bézier curve of Q_0 ... Q_m "
+        "in λ",
+    ],
     covers=("7.8.7", "7.0.3"),
 )
 
-NOTEBOOK.manual("surface-explain", 2, covers=("7.8.7",))
+NOTEBOOK.manual(
+    "surface-explain", 2,
+    rubric=[
+        ("definition", 1,
+         "a grid of (m+1) × (n+1) control points P_{i,j}, two parameters λ, γ ∈ [0, 1], "
+         "and eq. 7.15 with products of Bernstein polynomials"),
+        ("properties", 1,
+         "two properties shared with curves, e.g. the four corners, the border curves, the"
+         " convex hull, or that fixing one parameter gives a Bézier curve (without calling"
+         " the two families of curves orthogonal)"),
+    ],
+    covers=("7.8.7",),
+)

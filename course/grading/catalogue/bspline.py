@@ -36,10 +36,18 @@ def _basis_cases(rng):
 
 
 NOTEBOOK.function(
-    "bspline-cox-de-boor", 3, name="cox_de_boor_value",
-    reference=_basis_reference, cases=_basis_cases,
+    "bspline-cox-de-boor", 3,
+    name="cox_de_boor_value",
+    reference=_basis_reference,
+    cases=_basis_cases,
     forbidden=["course.bspline:cox_de_boor", "course.bspline:BSplineCurve"],
-    hint="Mind the half-open spans and the closed last span",
+    hints=[
+        "The recursion starts from indicator functions of the knot spans; take care at the"
+        " right end of the domain",
+        "Order 1: 1 on λ_i <= λ < λ_{i+1}, and also at λ = the last knot for the last span"
+        " of positive width; a term whose denominator λ_{i+d-1} - λ_i (or λ_{i+d} - "
+        "λ_{i+1}) is 0 counts as 0 (eq. 7.17)",
+    ],
     covers=("7.8.8", "7.8.3", "7.0.4"),
 )
 
@@ -50,11 +58,16 @@ def _knot_cases(rng):
 
 
 NOTEBOOK.function(
-    "bspline-knot-vector", 2, name="open_uniform_knots",
+    "bspline-knot-vector", 2,
+    name="open_uniform_knots",
     reference=lambda n_control, order: course.bspline.knot_vector(n_control, order),
     cases=_knot_cases,
     forbidden=["course.bspline:knot_vector", "course.bspline:BSplineCurve"],
-    hint="n+1+d knots: d equal ones at each end and the integers in between",
+    hints=[
+        "An open-uniform knot vector repeats its end knots so that the curve reaches its "
+        "end points",
+        "n+1+d knots: d zeros, then 1, 2, ..., and d copies of the last value n - d + 2",
+    ],
     covers=("7.8.8", "7.0.4"),
 )
 
@@ -66,11 +79,15 @@ def _domain_cases(rng):
 
 
 NOTEBOOK.function(
-    "bspline-domain", 2, name="bspline_domain",
+    "bspline-domain", 2,
+    name="bspline_domain",
     reference=lambda knots, order: _curve(len(knots) - order, order, knots).domain,
     cases=_domain_cases,
     forbidden=["course.bspline:BSplineCurve"],
-    hint="With n+1 control points and order d the domain runs from λ_{d-1} to λ_{n+1}",
+    hints=[
+        "Only part of the knot range has a full set of d blending functions",
+        "With n+1 control points and order d the domain runs from λ_{d-1} to λ_{n+1}",
+    ],
     covers=("7.8.8", "7.0.4"),
 )
 
@@ -92,12 +109,18 @@ def _point_cases(rng):
 
 
 NOTEBOOK.function(
-    "bspline-curve-point", 3, name="bspline_point",
+    "bspline-curve-point", 3,
+    name="bspline_point",
     reference=lambda points, order, knots, lam: course.bspline.BSplineCurve(
         points, order=order, knots=np.asarray(knots, dtype=float))(lam),
     cases=_point_cases,
     forbidden=["course.bspline:BSplineCurve", "course.bspline:cox_de_boor"],
-    hint="Eq. 7.16: one blending function per control point, all of the same order d",
+    hints=[
+        "A point is the blend of all control points with B-spline weights of one order "
+        "(eq. 7.16)",
+        "P(λ) = Σ_i P_i B_{i,d}(λ) with your Cox-de Boor values on the given knots; at the"
+        " domain's right end use the closed last span",
+    ],
     covers=("7.8.8", "7.0.4", "7.0.2"),
 )
 
@@ -109,8 +132,13 @@ def _counts():
 
 
 NOTEBOOK.value(
-    "bspline-property-counts", 3, expected=_counts,
-    hint="Properties (a)-(d) of 7.5.2, and n+1+d knots",
+    "bspline-property-counts", 3,
+    expected=_counts,
+    hints=[
+        "Read properties (a)-(d) of 7.5.2 for n+1 = 7 points and order d = 4",
+        "Degree d-1, continuity C^{d-2}, one blending function per control point, d points"
+        " per section, at most d sections per point, and n+1+d knots",
+    ],
     covers=("7.8.8", "7.0.4"),
 )
 
@@ -121,12 +149,16 @@ def _affected_cases(rng):
 
 
 NOTEBOOK.function(
-    "bspline-sections-affected", 2, name="sections_affected",
+    "bspline-sections-affected", 2,
+    name="sections_affected",
     reference=lambda i, n_control, order: _curve(n_control, order).segments_affected_by(i),
     cases=_affected_cases,
     forbidden=["course.bspline:BSplineCurve"],
-    hint="B_{i,d} is non-zero on [λ_i, λ_{i+d}); keep only the spans of positive width "
-         "inside the domain",
+    hints=[
+        "B_{i,d} is non-zero on d consecutive knot spans only",
+        "Take the spans [λ_k, λ_{k+1}) for k = i ... i+d-1, keep those of positive width "
+        "inside the domain, and number them as sections from the start of the domain",
+    ],
     covers=("7.8.8", "7.0.4"),
 )
 
@@ -136,17 +168,43 @@ SPECIAL_OPTIONS = ("the Bézier curve of the same control points",
                    "a curve of degree n+1")
 
 NOTEBOOK.choice(
-    "bspline-bezier-case", 1, answer=SPECIAL_OPTIONS[0], options=SPECIAL_OPTIONS,
-    hint="Try it: compare BSplineCurve(P, order=len(P)) with BezierCurve(P)",
+    "bspline-bezier-case", 1,
+    answer=SPECIAL_OPTIONS[0],
+    options=SPECIAL_OPTIONS,
+    hints=[
+        "What happens when the order is as large as it can be, d = n+1?",
+        "Try it: compare BSplineCurve(P, order=len(P)) with BezierCurve(P)",
+    ],
     covers=("7.8.8", "7.0.3", "7.0.4"),
 )
 
 ENDPOINT_OPTIONS = ("P_0", "P_1", "P_5", "P_6", "none of them", "all of them")
 
 NOTEBOOK.choice(
-    "bspline-endpoints", 1, answer={"P_0", "P_6"}, options=ENDPOINT_OPTIONS,
-    hint="With open-uniform knots only B_{0,d} is non-zero at the start of the domain",
+    "bspline-endpoints", 1,
+    answer={"P_0", "P_6"},
+    options=ENDPOINT_OPTIONS,
+    hints=[
+        "Which blending functions are non-zero at the two ends of the domain?",
+        "With open-uniform knots only B_{0,d} is non-zero (and equals 1) at the start and "
+        "only B_{n,d} at the end",
+    ],
     covers=("7.8.8", "7.0.2", "7.0.4"),
 )
 
-NOTEBOOK.manual("bspline-explain", 3, covers=("7.8.8", "7.0.4"))
+NOTEBOOK.manual(
+    "bspline-explain", 3,
+    rubric=[
+        ("definition", 1,
+         "P(λ) = Σ P_i B_{i,d}(λ) on a non-decreasing knot vector, order d, the Cox-de "
+         "Boor recursion (eq. 7.16, 7.17) and the domain λ_{d-1} ... λ_{n+1}"),
+        ("properties", 1.5,
+         "the four properties of 7.5.2 (degree d-1 and C^{d-2}, one function per control "
+         "point, d points per section, at most d sections per point) with why each is "
+         "useful"),
+        ("bezier-drawbacks", 0.5,
+         "the two Bézier drawbacks it removes: the degree tied to the number of points and"
+         " the global influence of each point"),
+    ],
+    covers=("7.8.8", "7.0.4"),
+)

@@ -12,7 +12,11 @@ NOTEBOOK.choice(
     answer={"natural spline": "interpolating", "Hermite spline": "interpolating",
             "Bézier curve": "approximating", "B-spline curve": "approximating"},
     options=("interpolating", "approximating"),
-    hint="Ask of each family: must the curve go through every control point?",
+    hints=[
+        "Ask of each family: must the curve go through every control point?",
+        "Evaluate each family at its knots or ends: the natural and Hermite splines hit "
+        "every P_k; a Bézier or B-spline curve touches at most its end points",
+    ],
     covers=("7.8.2", "7.0.1", "7.0.2"),
 )
 
@@ -23,11 +27,30 @@ NOTEBOOK.choice(
     "definitions-spline-continuity", 1,
     answer={"the position", "the first derivative", "the second derivative"},
     options=CONTINUITY_OPTIONS,
-    hint="Reread the mathematical definition at the start of section 7.2",
+    hints=[
+        "Think of the pieces as one curve: what must hold where two of them meet for there"
+        " to be no gap, no kink and no sudden jump in bending?",
+        "Three things agree at a joint: the pieces meet (the position, implied by 'joined'"
+        " in 7.2) and, in the strict definition of 7.2, the first and the second "
+        "derivatives",
+    ],
     covers=("7.8.1",),
 )
 
-NOTEBOOK.manual("definitions-spline", 2, covers=("7.8.1",))
+NOTEBOOK.manual(
+    "definitions-spline", 2,
+    rubric=[
+        ("loose-and-strict", 1,
+         "gives both senses of 7.2: a smooth curve through given points, and a piecewise "
+         "polynomial (usually cubic) whose pieces join with the position and the first and"
+         " second derivatives continuous"),
+        ("example", 1,
+         "gives a concrete spline and says what its pieces are and how they join (e.g. a "
+         "natural cubic spline through three named points: two cubics, C² at the middle "
+         "point)"),
+    ],
+    covers=("7.8.1",),
+)
 
 
 def _polyline_length(points):
@@ -46,9 +69,15 @@ def _graph_cases(rng):
 
 
 NOTEBOOK.function(
-    "definitions-control-graph", 2, name="control_graph_length",
-    reference=_polyline_length, cases=_graph_cases,
-    hint="The control graph joins consecutive control points only",
+    "definitions-control-graph", 2,
+    name="control_graph_length",
+    reference=_polyline_length,
+    cases=_graph_cases,
+    hints=[
+        "The control graph joins consecutive control points only, in their order",
+        "Sum the Euclidean lengths |P_{k+1} - P_k| for k = 0 ... n-1 (np.diff along axis "
+        "0, then np.linalg.norm of each row); do not close the polygon",
+    ],
     covers=("7.8.2",),
 )
 
@@ -56,7 +85,11 @@ NOTEBOOK.value(
     "definitions-blending-weights", 2,
     expected=lambda: course.bezier.BezierCurve(np.zeros((4, 2))).basis(0.25),
     forbidden=["course.bezier:BezierCurve", "course.bezier:bernstein"],
-    hint="Use eq. 7.12 with n = 3 and the binomial of eq. 7.13",
+    hints=[
+        "Each weight is one Bernstein polynomial of degree 3 evaluated at λ = 1/4",
+        "B_{i,3}(λ) = C(3, i) λ^i (1-λ)^(3-i) (eq. 7.12, 7.13); the four values add up to "
+        "1",
+    ],
     covers=("7.8.3",),
 )
 
@@ -69,9 +102,40 @@ NOTEBOOK.choice(
     "definitions-blending-partition", 2,
     answer={PARTITION_OPTIONS[0], PARTITION_OPTIONS[2]},
     options=PARTITION_OPTIONS,
-    hint="Try λ = 1/4 in each family",
+    hints=[
+        "Sum each family at a parameter inside its domain and see whether you get 1",
+        "Try λ = 1/4: the Hermite functions sum to H_0 + H_1 + H_2 + H_3 = 1 + λ³ - λ² ..."
+        " and the monomials to 1 + λ + λ² + λ³; only two families give exactly 1",
+    ],
     covers=("7.8.3",),
 )
 
-NOTEBOOK.manual("definitions-terms", 2, covers=("7.8.2", "7.0.1", "7.0.2"))
-NOTEBOOK.manual("definitions-blending", 2, covers=("7.8.3",))
+NOTEBOOK.manual(
+    "definitions-terms", 2,
+    rubric=[
+        ("control-point", 0.5,
+         "a control point is a point given to steer the shape of a curve"),
+        ("interpolating", 0.5,
+         "an interpolating curve passes through every control point, with a family of the "
+         "chapter as example (natural or Hermite spline)"),
+        ("approximating", 0.5,
+         "an approximation curve follows the control points without passing through all of"
+         " them, with an example (Bézier or B-spline curve)"),
+        ("control-graph", 0.5,
+         "the control graph is the polyline joining the control points in their order"),
+    ],
+    covers=("7.8.2", "7.0.1", "7.0.2"),
+)
+NOTEBOOK.manual(
+    "definitions-blending", 2,
+    rubric=[
+        ("definition", 1,
+         "blending functions are fixed functions of the parameter; the curve is their "
+         "weighted sum f(λ) = Σ a_i ψ_i(λ), the weights being control points (or "
+         "tangents)"),
+        ("examples", 1,
+         "names the blending functions of two families correctly (Bernstein polynomials, "
+         "the Hermite cubics of eq. 7.10, the B-spline functions of eq. 7.17)"),
+    ],
+    covers=("7.8.3",),
+)

@@ -11,7 +11,12 @@ NOTEBOOK.value(
     "hermite-matrix", 2,
     expected=lambda: course.hermite.hermite_matrix(),
     forbidden=["course.hermite:hermite_matrix"],
-    hint="Invert the boundary matrix of eq. 7.8",
+    hints=[
+        "M_H undoes the map from the coefficients to the boundary values: it is an inverse",
+        "Stack [λ³ λ² λ 1] at λ = 0 and 1 and its derivative [3λ² 2λ 1 0] at 0 and 1 in "
+        "the order P_k, P_{k+1}, DP_k, DP_{k+1} (eq. 7.8); M_H is that 4 x 4 matrix "
+        "inverted",
+    ],
     covers=("7.8.5", "7.0.1"),
 )
 
@@ -19,7 +24,12 @@ NOTEBOOK.expression(
     "hermite-blending", 2,
     expected=lambda: course.hermite.hermite_blending(),
     forbidden=["course.hermite:hermite_blending", "course.hermite:hermite_matrix"],
-    hint="Multiply the row [λ³, λ², λ, 1] by M_H (eq. 7.10)",
+    hints=[
+        "The blending functions are the weights of P_k, P_{k+1}, DP_k, DP_{k+1} in the "
+        "segment's formula",
+        "Multiply the row [λ³, λ², λ, 1] by M_H (eq. 7.10) and expand each entry; H_0 must"
+        " be 1 at λ = 0 and 0 at λ = 1",
+    ],
     covers=("7.8.5", "7.8.3"),
 )
 
@@ -40,9 +50,16 @@ def _segment_cases(rng):
 
 
 NOTEBOOK.function(
-    "hermite-segment", 3, name="hermite_segment",
-    reference=_segment_reference, cases=_segment_cases,
+    "hermite-segment", 3,
+    name="hermite_segment",
+    reference=_segment_reference,
+    cases=_segment_cases,
     forbidden=["course.hermite:HermiteSpline", "course.hermite:hermite_blending"],
+    hints=[
+        "A point of the segment is a weighted sum of the two points and the two tangents",
+        "P(λ) = H_0 p0 + H_1 p1 + H_2 t0 + H_3 t1 with H_0 = 2λ³ - 3λ² + 1, H_1 = -2λ³ + "
+        "3λ², H_2 = λ³ - 2λ² + λ, H_3 = λ³ - λ² (eq. 7.10)",
+    ],
     covers=("7.8.5", "7.0.1"),
 )
 
@@ -58,12 +75,16 @@ def _tangent_cases(rng):
 
 
 NOTEBOOK.function(
-    "hermite-catmull-rom", 2, name="catmull_rom_tangents",
+    "hermite-catmull-rom", 2,
+    name="catmull_rom_tangents",
     reference=lambda points: course.hermite.cardinal_tangents(points),
     cases=_tangent_cases,
     forbidden=["course.hermite:cardinal_tangents", "course.hermite:catmull_rom"],
-    hint="Interior points use half the chord between their neighbours; the ends use "
-         "their one neighbour",
+    hints=[
+        "Each tangent is estimated from the point's neighbours",
+        "Interior k: (P_{k+1} - P_{k-1}) / 2; ends: P_1 - P_0 and P_n - P_{n-1}; the "
+        "output has one row per point",
+    ],
     covers=("7.8.5",),
 )
 
@@ -71,18 +92,42 @@ LOCAL_OPTIONS = ("only segment 2", "segments 1 and 2 only", "segments 1, 2 and 3
                  "every segment")
 
 NOTEBOOK.choice(
-    "hermite-local-control", 1, answer="segments 1 and 2 only", options=LOCAL_OPTIONS,
-    hint="Which segments have P_2 as one of their two end points?",
+    "hermite-local-control", 1,
+    answer="segments 1 and 2 only",
+    options=LOCAL_OPTIONS,
+    hints=[
+        "A Hermite segment depends only on its own two end points and their tangents",
+        "Segment k joins P_k and P_{k+1}: which values of k have P_2 as one of those two?",
+    ],
     covers=("7.8.5",),
 )
 
 CONTINUITY_OPTIONS = ("C0 only", "C1, and in general not C2", "C2")
 
 NOTEBOOK.choice(
-    "hermite-continuity", 1, answer="C1, and in general not C2",
+    "hermite-continuity", 1,
+    answer="C1, and in general not C2",
     options=CONTINUITY_OPTIONS,
-    hint="Neighbouring segments share a point and a tangent; what do they not share?",
+    hints=[
+        "Neighbouring segments share a point and a tangent; what do they not share?",
+        "Compare the second derivative just left and right of an interior point: nothing "
+        "in eq. 7.7 makes them equal",
+    ],
     covers=("7.8.5",),
 )
 
-NOTEBOOK.manual("hermite-explain", 3, covers=("7.8.5", "7.0.1"))
+NOTEBOOK.manual(
+    "hermite-explain", 3,
+    rubric=[
+        ("given", 1,
+         "each segment is a cubic fixed by its two end points and the tangents there (eq. "
+         "7.4, 7.7)"),
+        ("matrix", 1,
+         "the four boundary conditions form the linear system of eq. 7.8; its inverse is "
+         "M_H (eq. 7.9), and [λ³ λ² λ 1] M_H gives the blending functions (eq. 7.10)"),
+        ("pros-and-cons", 1,
+         "one advantage (local control, or the tangents are controlled directly) and one "
+         "disadvantage (tangents must be supplied everywhere, or only C¹)"),
+    ],
+    covers=("7.8.5", "7.0.1"),
+)
