@@ -38,6 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from course.grading import compare
+from course.grading.results import Result, format_points
 from course.grading.sandbox import DEFAULT_TIME_LIMIT, decode, encode
 
 __all__ = [
@@ -59,83 +60,6 @@ ID_PATTERN = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
 TEXT_STUB = "YOUR ANSWER HERE"
 
 NOT_ATTEMPTED = "not attempted yet"
-
-
-def _format_points(value):
-    value = float(value)
-    return str(int(value)) if value.is_integer() else f"{value:g}"
-
-
-@dataclass
-class Result:
-    """The verdict on one item: what ``check`` prints and what the grader records.
-
-    Attributes
-    ----------
-    item_id : str
-    points : float
-        Points earned.
-    max_points : float
-    status : str
-        ``passed``, ``failed``, ``not-attempted``, ``missing``, ``timeout``,
-        ``library``, ``manual`` (needs an instructor), ``error``.
-    message : str
-        The hint (empty when passed).
-    criteria : list of dict, optional
-        A written answer marked by its rubric: one ``{"criterion", "points",
-        "max_points"}`` per criterion, in the rubric's order.
-    """
-
-    item_id: str
-    points: float
-    max_points: float
-    status: str
-    message: str = ""
-    criteria: list = None
-
-    @property
-    def passed(self):
-        return self.status == "passed"
-
-    @property
-    def score(self):
-        """``"n/m"`` with the points written as the report writes them."""
-        return f"{_format_points(self.points)}/{_format_points(self.max_points)}"
-
-    @property
-    def line(self):
-        """The one line ``check`` prints.
-
-        ``✔ id: n/n points``; ``✘ id: hint``; with partial credit
-        ``✘ id: k/n points; hint``.
-        """
-        if self.passed:
-            return f"✔ {self.item_id}: {self.score} points"
-        if self.points:
-            return f"✘ {self.item_id}: {self.score} points; {self.message}"
-        return f"✘ {self.item_id}: {self.message}"
-
-    def criterion_lines(self):
-        """One ``"criterion  k/n"`` text per rubric criterion that was marked."""
-        return [f"{c['criterion']}  {_format_points(c['points'])}/"
-                f"{_format_points(c['max_points'])}" for c in self.criteria or ()]
-
-    def as_dict(self):
-        data = {"item": self.item_id, "points": self.points, "max_points": self.max_points,
-                "status": self.status, "feedback": self.message}
-        if self.criteria is not None:
-            data["criteria"] = [dict(c) for c in self.criteria]
-        return data
-
-    @classmethod
-    def from_dict(cls, data):
-        """The inverse of :meth:`as_dict`."""
-        return cls(data["item"], data["points"], data["max_points"], data["status"],
-                   data["feedback"], data.get("criteria"))
-
-    def _ipython_display_(self):
-        # ``check`` has already printed the line; showing the object again would repeat it.
-        pass
 
 
 @dataclass(frozen=True)
@@ -591,8 +515,8 @@ def _criteria(item_id, points, rubric):
     total = sum(c.points for c in out)
     if out and abs(total - points) > 1e-9:
         raise ValueError(f"item {item_id!r}: the rubric's criteria add up to "
-                         f"{_format_points(total)} points, the item has "
-                         f"{_format_points(points)}")
+                         f"{format_points(total)} points, the item has "
+                         f"{format_points(points)}")
     return tuple(out)
 
 
@@ -652,7 +576,7 @@ class ManualItem(Item):
                 score = score.get("points")
         if not _is_number(score) or not (0 <= score <= self.points):
             return self._bad_marks(f"manual score {score!r} is not a number from 0 to "
-                                   f"{_format_points(self.points)}")
+                                   f"{format_points(self.points)}")
         status = "passed" if score == self.points else "failed"
         return Result(self.id, float(score), self.points, status,
                       feedback or "graded by the instructor", criteria)
@@ -679,7 +603,7 @@ class ManualItem(Item):
             value = marks[c.id]
             if not _is_number(value) or not (0 <= value <= c.points):
                 return None, (f"criterion {c.id!r}: {value!r} is not a number from 0 to "
-                              f"{_format_points(c.points)}")
+                              f"{format_points(c.points)}")
             out.append({"criterion": c.id, "points": float(value),
                         "max_points": c.points})
         return out, None

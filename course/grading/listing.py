@@ -23,7 +23,7 @@ import textwrap
 
 from course.grading import registry
 from course.grading.catalogue import OBJECTIVES, SAMPLE_QUESTIONS
-from course.grading.items import _format_points
+from course.grading.results import format_points
 
 __all__ = ["describe_item", "format_items", "items_table", "main_items"]
 
@@ -71,20 +71,20 @@ def format_items(table):
         by_notebook.setdefault(d["notebook"], []).append(d)
     for nb in table["notebooks"]:
         lines.append(f"{nb['name']} ({nb['kind']}): {nb['items']} items, "
-                     f"{_format_points(nb['points'])} points "
-                     f"({_format_points(nb['auto_points'])} auto, "
-                     f"{_format_points(nb['manual_points'])} manual)")
+                     f"{format_points(nb['points'])} points "
+                     f"({format_points(nb['auto_points'])} auto, "
+                     f"{format_points(nb['manual_points'])} manual)")
         for d in by_notebook[nb["name"]]:
             covers = ", ".join(d["sample_questions"] + d["objectives"]) or "-"
-            lines.append(f"  {d['id']:<{width}}  {_format_points(d['points']):>3}  "
+            lines.append(f"  {d['id']:<{width}}  {format_points(d['points']):>3}  "
                          f"{d['kind']:<6}  {d['type']:<8}  covers {covers}")
             for c in d.get("rubric", ()):
-                head = f"{'':<{width}}       - {c['criterion']} ({_format_points(c['points'])}): "
+                head = f"{'':<{width}}       - {c['criterion']} ({format_points(c['points'])}): "
                 wrapped = textwrap.wrap(c["text"], width=max(40, 100 - len(head)))
                 lines.append("  " + head + (wrapped[0] if wrapped else ""))
                 lines.extend("  " + " " * len(head) + more for more in wrapped[1:])
         lines.append("")
-    lines.append(f"{len(table['items'])} items, {_format_points(table['total_points'])} "
+    lines.append(f"{len(table['items'])} items, {format_points(table['total_points'])} "
                  f"points in {len(table['notebooks'])} notebooks")
     return "\n".join(lines)
 
