@@ -91,7 +91,8 @@ def test_hints_escalate_with_the_hint_argument():
                                "Return x * x; abs(x) is right only for 0 and 1."])
     first = evaluate(item, lambda x: abs(x))
     assert "Hint: Think about what squaring" in first.message
-    assert "check(..., hint=2)" in first.message and "x * x" not in first.message
+    assert 'check("test-partial-square", ..., hint=2)' in first.message
+    assert "x * x" not in first.message
     second = evaluate(item, lambda x: abs(x), hint=2)
     assert "Return x * x" in second.message and "Think about" not in second.message
     assert "(hint 2 of 2)" in second.message

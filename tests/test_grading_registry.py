@@ -155,7 +155,7 @@ def test_missing_module_in_a_new_process_fails_twice_the_same_way():
      "NOTEBOOK.choice('hermite-matrix', 1, answer='a', options=('a', 'b'))\n",
      "duplicate item id 'hermite-matrix': in notebooks '03-hermite' and 'dup'"),
     ("from course.grading.items import Notebook\nNOTEBOOK = Notebook('03-hermite')\n",
-     "notebook '03-hermite' is declared by two catalogues"),
+     "exercise notebook '03-hermite' is declared by two catalogues"),
 ])
 def test_broken_extra_file_gives_the_same_clear_error(fresh, tmp_path, text, reason):
     path = _write(tmp_path, "broken.py", text)
@@ -276,3 +276,20 @@ def test_items_module_has_no_global_state():
     nb = Notebook("scratch")
     nb.choice("scratch-choice", 1, answer="a", options=("a", "b"))
     assert [item.id for item in registry.all_items()] == before
+
+
+def test_a_lesson_may_share_its_stem_with_an_exercise(fresh, tmp_path):
+    """Lesson items of notebooks/02-natural-splines do not join the exercise's grade."""
+    _write(tmp_path, "lesson_natural.py",
+           "from course.grading.items import Notebook\n"
+           "NOTEBOOK = Notebook('02-natural-splines', kind='lesson')\n"
+           "NOTEBOOK.choice('lesson-natural-try', 1, answer='a', options=('a', 'b'))\n")
+    fresh.syspath_prepend(str(tmp_path))
+    fresh.setattr(registry, "CATALOGUES", registry.CATALOGUES + ("lesson_natural",))
+    exercise = registry.items_for("02-natural-splines")
+    assert exercise and all(item.notebook_kind == "exercise" for item in exercise)
+    assert "lesson-natural-try" not in {item.id for item in exercise}
+    lesson = registry.items_for("02-natural-splines", kind="lesson")
+    assert [item.id for item in lesson] == ["lesson-natural-try"]
+    assert registry.get_item("lesson-natural-try").notebook_kind == "lesson"
+    assert "02-natural-splines" in registry.notebook_names("lesson")

@@ -176,8 +176,8 @@ class Item:
         if count == 1:
             return text
         shown = min(level, count)
-        tail = (f" (hint {shown} of {count}; check(..., hint={shown + 1}) for a more "
-                "concrete one)" if shown < count else f" (hint {count} of {count})")
+        tail = (f" (hint {shown} of {count}; check(\"{self.id}\", ..., hint={shown + 1}) "
+                "for a more concrete one)" if shown < count else f" (hint {count} of {count})")
         return text + tail
 
     def judge(self, outcome, *, hint=1):

@@ -28,6 +28,10 @@ from course.grading.results import format_points
 __all__ = ["describe_item", "format_items", "items_table", "main_items"]
 
 
+#: How the text listing names each type of item.
+_TYPE_NAMES = {"manual": "written"}
+
+
 def describe_item(item):
     """Return the JSON-ready description of one item."""
     data = {
@@ -52,7 +56,7 @@ def items_table(items=None):
     described = [describe_item(item) for item in items]
     notebooks = {}
     for d in described:
-        nb = notebooks.setdefault(d["notebook"], {
+        nb = notebooks.setdefault((d["notebook_kind"], d["notebook"]), {
             "name": d["notebook"], "kind": d["notebook_kind"], "items": 0, "points": 0,
             "auto_points": 0, "manual_points": 0})
         nb["items"] += 1
@@ -68,24 +72,26 @@ def format_items(table):
     width = max([len(d["id"]) for d in table["items"]] + [4])
     by_notebook = {}
     for d in table["items"]:
-        by_notebook.setdefault(d["notebook"], []).append(d)
+        by_notebook.setdefault((d["notebook_kind"], d["notebook"]), []).append(d)
     for nb in table["notebooks"]:
         lines.append(f"{nb['name']} ({nb['kind']}): {nb['items']} items, "
                      f"{format_points(nb['points'])} points "
                      f"({format_points(nb['auto_points'])} auto, "
                      f"{format_points(nb['manual_points'])} manual)")
-        for d in by_notebook[nb["name"]]:
+        for d in by_notebook[(nb["kind"], nb["name"])]:
             covers = ", ".join(d["sample_questions"] + d["objectives"]) or "-"
             lines.append(f"  {d['id']:<{width}}  {format_points(d['points']):>3}  "
-                         f"{d['kind']:<6}  {d['type']:<8}  covers {covers}")
+                         f"{d['kind']:<6}  {_TYPE_NAMES.get(d['type'], d['type']):<8}  "
+                         f"covers {covers}")
             for c in d.get("rubric", ()):
                 head = f"{'':<{width}}       - {c['criterion']} ({format_points(c['points'])}): "
                 wrapped = textwrap.wrap(c["text"], width=max(40, 100 - len(head)))
                 lines.append("  " + head + (wrapped[0] if wrapped else ""))
                 lines.extend("  " + " " * len(head) + more for more in wrapped[1:])
         lines.append("")
+    count = len(table["notebooks"])
     lines.append(f"{len(table['items'])} items, {format_points(table['total_points'])} "
-                 f"points in {len(table['notebooks'])} notebooks")
+                 f"points in {count} notebook{'' if count == 1 else 's'}")
     return "\n".join(lines)
 
 

@@ -26,8 +26,11 @@ Adding a catalogue
        NOTEBOOK = Notebook("02-natural-splines", kind="lesson")  # or an exercise stem
        NOTEBOOK.function("lesson-thomas", 2, name="thomas", reference=..., cases=...)
 
-   Use ``kind="lesson"`` for "your turn" items in ``notebooks/``, the default
-   ``kind="exercise"`` for ``solutions/``.
+   Use ``kind="lesson"`` for "your turn" items in ``notebooks/<name>.ipynb``, the
+   default ``kind="exercise"`` for ``solutions/<name>.ipynb``. A lesson and an exercise
+   may share a stem; :func:`items_for` (what ``grade`` scores) returns exercise items
+   unless asked for ``kind="lesson"``. Item ids are unique across all catalogues: give
+   lesson items their own prefix (``"lesson-natural-thomas"``).
 2. Add one line to :data:`CATALOGUES` below: ``"course.grading.catalogue.<module>",``.
 
 That is all; ``tests/test_exercises.py`` and ``tests/test_grading_registry.py`` check the
@@ -127,14 +130,16 @@ def build(notebooks):
     Raises
     ------
     CatalogueError
-        When two notebooks declare the same item id, or two catalogues the same notebook.
+        When two notebooks declare the same item id, or two catalogues the same notebook
+        (a lesson and an exercise may share a stem: ``notebooks/02-natural-splines`` and
+        ``solutions/02-natural-splines``).
     """
-    items, seen = {}, {}
+    items, seen = {}, set()
     for notebook in notebooks:
-        if notebook.name in seen:
-            raise CatalogueError(f"notebook {notebook.name!r} is declared by two "
-                                 "catalogues")
-        seen[notebook.name] = notebook
+        if (notebook.kind, notebook.name) in seen:
+            raise CatalogueError(f"{notebook.kind} notebook {notebook.name!r} is declared "
+                                 "by two catalogues")
+        seen.add((notebook.kind, notebook.name))
         for item in notebook.items:
             if not isinstance(item, Item):
                 raise CatalogueError(f"notebook {notebook.name!r} holds {item!r}, "
@@ -190,11 +195,16 @@ def notebooks():
     return list(_load()[2])
 
 
-def items_for(notebook):
-    """Return the items of one notebook (its stem), in declaration order."""
-    return [item for item in all_items() if item.notebook == notebook]
+def items_for(notebook, kind="exercise"):
+    """Return the items of one notebook (its stem), in declaration order.
+
+    ``kind`` is ``"exercise"`` (the default: what ``grade`` scores) or ``"lesson"``.
+    """
+    return [item for item in all_items()
+            if item.notebook == notebook and item.notebook_kind == kind]
 
 
-def notebook_names():
-    """Return the sorted stems of every notebook that has items."""
-    return sorted({item.notebook for item in all_items()})
+def notebook_names(kind=None):
+    """Return the sorted stems of the notebooks that have items (of one kind, if given)."""
+    return sorted({item.notebook for item in all_items()
+                   if kind is None or item.notebook_kind == kind})
