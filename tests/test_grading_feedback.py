@@ -360,3 +360,13 @@ def test_issue_13_error_7_the_continuity_hints_lead_to_the_position():
     assert "the position" in item.expected
     assert all("7.2" not in h or "position" in h for h in item.hints)
     assert "position" in item.hints[1]
+
+
+def test_issue_13_error_1_midpoint_displacement_is_statistically_self_affine():
+    cells = _solution("07-fractals").cells
+    answer = next(" ".join(c.source.split()) for c in cells
+                  if c.metadata.get("nbgrader", {}).get("grade_id") == "fractals-types-explain")
+    similar = answer[answer.index("(2) statistically self-similar"):answer.index("(3)")]
+    affine = answer[answer.index("(4) statistically self-affine"):answer.index("(5)")]
+    assert "midpoint" not in similar and "Brownian" not in similar
+    assert "midpoint" in affine and "Brownian" in affine
