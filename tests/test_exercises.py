@@ -39,8 +39,9 @@ NOTEBOOKS = ["01-definitions", "02-natural-splines", "03-hermite", "04-bezier-cu
 
 
 def _course_items():
-    """The catalogue's items (not those other test files register for themselves)."""
-    return [item for item in all_items() if item.notebook in NOTEBOOKS]
+    """The exercise catalogue's items (not lesson items, nor test files' own items)."""
+    return [item for item in all_items()
+            if item.notebook in NOTEBOOKS and item.notebook_kind == "exercise"]
 
 
 def _auto_items():
