@@ -34,7 +34,8 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
-from course.grading.items import Result, items_for, all_items
+from course.grading.items import Result
+from course.grading.registry import all_items, items_for
 
 __all__ = ["CELL_TIMEOUT", "NotebookReport", "grade_notebook", "read_notebook"]
 
@@ -78,8 +79,7 @@ class NotebookReport:
 
     @classmethod
     def from_dict(cls, data):
-        results = [Result(d["item"], d["points"], d["max_points"], d["status"],
-                          d["feedback"]) for d in data["items"]]
+        results = [Result.from_dict(d) for d in data["items"]]
         return cls(data["notebook"], data["status"], data["message"], data["assignment"],
                    results, data["cell_errors"], data["elapsed"])
 

@@ -1,27 +1,33 @@
 """Exercise items: what each one asks for, where its reference comes from, how it is judged.
 
-An *item* is one graded question. It belongs to one exercise notebook, has an id that is
-also its nbgrader ``grade_id``, a number of points, and the *name* under which the
-student's answer lives in the notebook (a distinct name per item, so answers never
-clobber each other). Items are declared in ``course/grading/catalogue/<notebook>.py``
-through a :class:`Notebook`, one call per item::
+An *item* is one graded question. It belongs to one notebook, has an id that is also its
+nbgrader ``grade_id``, a number of points, and the *name* under which the student's
+answer lives in the notebook (a distinct name per item, so answers never clobber each
+other). A catalogue module (``course/grading/catalogue/<notebook>.py``) declares its
+notebook's items on a plain :class:`Notebook`, one call per item, bound to ``NOTEBOOK``::
 
-    nb = Notebook("hermite")
-    nb.value("hermite-matrix", 2, expected=lambda: hermite.hermite_matrix(),
-             covers=("7.8.5",))
-    nb.function("hermite-segment", 3, name="hermite_segment",
-                reference=_segment, cases=_segment_cases,
-                forbidden=["course.hermite:HermiteSpline"])
-    nb.choice("hermite-kind", 1, answer="interpolating",
-              options=("interpolating", "approximating"))
-    nb.manual("hermite-explain", 2, covers=("7.8.5",))
+    NOTEBOOK = Notebook("03-hermite")
+    NOTEBOOK.value("hermite-matrix", 2, expected=lambda: hermite.hermite_matrix(),
+                   covers=("7.8.5",))
+    NOTEBOOK.function("hermite-segment", 3, name="hermite_segment",
+                      reference=_segment, cases=_segment_cases,
+                      forbidden=["course.hermite:HermiteSpline"])
+    NOTEBOOK.choice("hermite-kind", 1, answer="interpolating",
+                    options=("interpolating", "approximating"))
+    NOTEBOOK.manual("hermite-explain", 2, covers=("7.8.5",))
+
+This module holds no global state: declaring a notebook registers nothing. Which
+notebooks are graded, and the lookup by id, are :mod:`course.grading.registry`'s.
 
 References are callables evaluated on first use in the process that scores (the grader's
 own, freshly imported ``course``); they are never read from a notebook.
 
 Judging turns the harness's outcome (:func:`course.grading.sandbox.run_request`) into a
-:class:`Result`. Every item is all-or-nothing; split a question into several items for
-partial credit.
+:class:`Result`. A function item earns credit per case (the feedback names the first case
+that fails); a value or choice item is right or wrong; a written answer is marked by the
+instructor, criterion by criterion of its rubric (:class:`Criterion`). A wrong answer's
+message carries the item's first hint; ``check(id, answer, hint=2)`` asks for the next,
+more concrete one.
 """
 
 import functools
@@ -32,21 +38,19 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from course.grading import compare
+from course.grading.results import Result, format_points
 from course.grading.sandbox import DEFAULT_TIME_LIMIT, decode, encode
 
 __all__ = [
     "ChoiceItem",
+    "Criterion",
     "FunctionItem",
     "Item",
     "ManualItem",
     "Notebook",
     "Result",
     "ValueItem",
-    "all_items",
     "case",
-    "get_item",
-    "items_for",
-    "notebook_names",
 ]
 
 #: Item ids are nbgrader grade_ids: lower-case letters, digits, hyphens, underscores.
@@ -56,55 +60,6 @@ ID_PATTERN = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
 TEXT_STUB = "YOUR ANSWER HERE"
 
 NOT_ATTEMPTED = "not attempted yet"
-
-
-def _format_points(value):
-    value = float(value)
-    return str(int(value)) if value.is_integer() else f"{value:g}"
-
-
-@dataclass
-class Result:
-    """The verdict on one item: what ``check`` prints and what the grader records.
-
-    Attributes
-    ----------
-    item_id : str
-    points : float
-        Points earned.
-    max_points : float
-    status : str
-        ``passed``, ``failed``, ``not-attempted``, ``missing``, ``timeout``,
-        ``library``, ``manual`` (needs an instructor), ``error``.
-    message : str
-        The hint (empty when passed).
-    """
-
-    item_id: str
-    points: float
-    max_points: float
-    status: str
-    message: str = ""
-
-    @property
-    def passed(self):
-        return self.status == "passed"
-
-    @property
-    def line(self):
-        """The one line ``check`` prints: ``✔ id: n/n points`` or ``✘ id: hint``."""
-        if self.passed:
-            return (f"✔ {self.item_id}: {_format_points(self.points)}/"
-                    f"{_format_points(self.max_points)} points")
-        return f"✘ {self.item_id}: {self.message}"
-
-    def as_dict(self):
-        return {"item": self.item_id, "points": self.points, "max_points": self.max_points,
-                "status": self.status, "feedback": self.message}
-
-    def _ipython_display_(self):
-        # ``check`` has already printed the line; showing the object again would repeat it.
-        pass
 
 
 @dataclass(frozen=True)
@@ -146,8 +101,14 @@ class Item:
         turned into underscores.
     covers : tuple of str
         Sample questions (``"7.8.5"``) and objectives (``"7.0.3"``) the item covers.
+    hints : sequence of str, optional
+        Advice added to the message of a wrong answer (not to "not attempted"), from
+        general to concrete: ``hints[0]`` is conceptual (what to think about) and is
+        shown by default; ``check(id, answer, hint=2)`` shows ``hints[1]``, more
+        concrete (which step or formula), and so on. The message says when a further
+        hint exists.
     hint : str, optional
-        Advice added to the message of a wrong answer (not to "not attempted").
+        A single hint (the same as ``hints=[hint]``).
     forbidden : sequence of str
         Library objects the answer must not call, as ``"module:qualname"``.
     time_limit : float
@@ -156,9 +117,11 @@ class Item:
 
     kind = "item"
     auto = True
+    #: ``"exercise"`` or ``"lesson"``: set by the :class:`Notebook` that holds the item.
+    notebook_kind = "exercise"
 
     def __init__(self, item_id, points, notebook, *, name=None, covers=(), hint=None,
-                 forbidden=(), time_limit=DEFAULT_TIME_LIMIT):
+                 hints=(), forbidden=(), time_limit=DEFAULT_TIME_LIMIT):
         if not isinstance(item_id, str) or not ID_PATTERN.match(item_id):
             raise ValueError(f"item id {item_id!r} must be lower-case letters, digits, "
                              "hyphens and underscores (an nbgrader grade_id)")
@@ -172,7 +135,13 @@ class Item:
             raise ValueError(f"item {item_id!r}: answer name {self.name!r} is not a "
                              "Python identifier")
         self.covers = tuple(covers)
-        self.hint = hint
+        if isinstance(hints, str):
+            raise TypeError(f"item {item_id!r}: hints must be a list of texts, not one "
+                            "string (use hint= for a single hint)")
+        hints = ((hint,) if hint else ()) + tuple(hints)
+        if not all(isinstance(h, str) and h.strip() for h in hints):
+            raise TypeError(f"item {item_id!r}: every hint must be a non-empty string")
+        self.hints = hints
         self.forbidden = tuple(forbidden)
         self.time_limit = float(time_limit)
 
@@ -181,14 +150,52 @@ class Item:
 
     # -- results ---------------------------------------------------------------------
 
-    def result(self, status, message=""):
-        points = self.points if status == "passed" else 0
+    def result(self, status, message="", points=None):
+        if points is None:
+            points = self.points if status == "passed" else 0
         return Result(self.id, points, self.points, status, message)
 
-    def wrong(self, message):
-        if self.hint:
-            message = f"{message}. {self.hint}"
-        return self.result("failed", message)
+    def wrong(self, message, points=0):
+        return self.result("failed", message, points)
+
+    def hint_text(self, level=1):
+        """The hint shown at ``level`` (1 = the first), with a pointer to the next one.
+
+        Raises
+        ------
+        ValueError
+            When ``level`` is not a whole number of at least 1.
+        """
+        if isinstance(level, bool) or not isinstance(level, int) or level < 1:
+            raise ValueError(f"hint must be a whole number 1, 2, ... (the hint level), "
+                             f"got {level!r}")
+        if not self.hints:
+            return ""
+        count = len(self.hints)
+        text = self.hints[min(level, count) - 1]
+        if count == 1:
+            return text
+        shown = min(level, count)
+        tail = (f" (hint {shown} of {count}; check(\"{self.id}\", ..., hint={shown + 1}) "
+                "for a more concrete one)" if shown < count else f" (hint {count} of {count})")
+        return text + tail
+
+    def judge(self, outcome, *, hint=1):
+        """Turn the harness's outcome into a :class:`Result`; a wrong answer gets hint ``hint``.
+
+        Raises
+        ------
+        ValueError
+            When ``hint`` is not a whole number of at least 1.
+        """
+        text = self.hint_text(hint)
+        result = self._judge(outcome)
+        if result.status == "failed" and text:
+            result.message = f"{result.message}. Hint: {text}"
+        return result
+
+    def _judge(self, outcome):
+        raise NotImplementedError
 
     def _common(self, outcome):
         """Judge the outcomes every kind shares; None when the entries must be looked at."""
@@ -283,7 +290,7 @@ class ValueItem(Item):
         return compare.compare_values(expected, got, rtol=self.rtol, atol=self.atol,
                                       symbols=symbols)
 
-    def judge(self, outcome):
+    def _judge(self, outcome):
         verdict = self._common(outcome)
         if verdict is not None:
             return verdict
@@ -405,37 +412,60 @@ class FunctionItem(Item):
         return compare.compare_values(expected, got, rtol=self.rtol, atol=self.atol,
                                       reveal=True)
 
-    def judge(self, outcome):
+    def _judge(self, outcome):
+        """Credit per case: ``points × right cases / all cases``; the message names the
+        first case that fails. Calling the library scores 0, whatever else is right."""
         verdict = self._common(outcome)
         if verdict is not None:
             return verdict
         entries = outcome.get("entries", [])
+        if entries and "not_implemented" in entries[0]:
+            return self.result("not-attempted", NOT_ATTEMPTED)
+        right, first, lost = 0, None, None
         for index, (c, expected) in enumerate(zip(self.cases, self.expected)):
-            where = f" on input {self.call_text(c)}"
+            where = f"on input {self.call_text(c)}"
             if index >= len(entries):
-                return self._lost(outcome, where)
-            entry = entries[index]
-            if "not_implemented" in entry and index == 0:
-                return self.result("not-attempted", NOT_ATTEMPTED)
-            if "error" in entry and isinstance(expected, _Raised):
-                if entry["error"] in expected.names:
-                    continue
-                return self.wrong(f"{where.strip()}: expected {expected!r}, your function "
-                                  f"raised {entry['error']}")
-            problem = self._entry_problem(entry, outcome, where.strip() + ": ")
-            if problem is not None:
-                return problem
-            got = decode(entry["value"])
-            if isinstance(expected, _Raised):
-                return self.wrong(f"{where.strip()}: expected {expected!r} (this input "
-                                  f"breaks a rule of the chapter), your function returned "
-                                  f"{compare.describe(got, 80)}")
-            hint = self.compare(expected, got) if self.reference is not None else None
-            if not hint and self.validate is not None:
-                hint = self.validate(c, got)
-            if hint:
-                return self.wrong(f"{where.strip()}: {hint}")
-        return self.result("passed")
+                lost = self._lost(outcome, " " + where)
+                break
+            verdict = self._judge_case(c, expected, entries[index], outcome, where)
+            if verdict is None:
+                right += 1
+            elif verdict.status == "library":
+                return verdict
+            elif first is None:
+                first = verdict
+        total = len(self.cases)
+        if right == total:
+            return self.result("passed")
+        points = round(self.points * right / total, 2)
+        if first is None:  # every case that ran was right; the rest never ran
+            return self.result(lost.status, lost.message if not right else
+                               f"{right} of {total} cases right; {lost.message}", points)
+        message = first.message if right == 0 and lost is None else (
+            f"{right} of {total} cases right; first failing case {first.message}")
+        return self.result("failed", message, points)
+
+    def _judge_case(self, c, expected, entry, outcome, where):
+        """None when the entry is right for this case, else a failed Result."""
+        if "not_implemented" in entry:
+            return self.wrong(f"{where}: your function raised NotImplementedError")
+        if "error" in entry and isinstance(expected, _Raised):
+            if entry["error"] in expected.names:
+                return None
+            return self.wrong(f"{where}: expected {expected!r}, your function raised "
+                              f"{entry['error']}")
+        problem = self._entry_problem(entry, outcome, where + ": ")
+        if problem is not None:
+            return problem
+        got = decode(entry["value"])
+        if isinstance(expected, _Raised):
+            return self.wrong(f"{where}: expected {expected!r} (this input breaks a rule "
+                              f"of the chapter), your function returned "
+                              f"{compare.describe(got, 80)}")
+        hint = self.compare(expected, got) if self.reference is not None else None
+        if not hint and self.validate is not None:
+            hint = self.validate(c, got)
+        return self.wrong(f"{where}: {hint}") if hint else None
 
 
 def _copy(value):
@@ -444,25 +474,85 @@ def _copy(value):
     return copy.deepcopy(value)
 
 
+@dataclass(frozen=True)
+class Criterion:
+    """One criterion of a written answer's rubric.
+
+    Attributes
+    ----------
+    id : str
+        A short name, used as the key of the instructor's marks (``"definition"``).
+    points : float
+        The most the criterion can earn.
+    text : str
+        What a full-marks answer does for this criterion.
+    """
+
+    id: str
+    points: float
+    text: str
+
+    def as_dict(self):
+        return {"criterion": self.id, "points": self.points, "text": self.text}
+
+
+def _criteria(item_id, points, rubric):
+    out = []
+    for entry in rubric:
+        criterion = entry if isinstance(entry, Criterion) else Criterion(*entry)
+        if not isinstance(criterion.id, str) or not ID_PATTERN.match(criterion.id):
+            raise ValueError(f"item {item_id!r}: rubric criterion {criterion.id!r} must be "
+                             "lower-case letters, digits, hyphens and underscores")
+        if isinstance(criterion.points, bool) or not isinstance(
+                criterion.points, (int, float)) or criterion.points <= 0:
+            raise ValueError(f"item {item_id!r}: criterion {criterion.id!r} must have "
+                             "positive points")
+        if not isinstance(criterion.text, str) or not criterion.text.strip():
+            raise ValueError(f"item {item_id!r}: criterion {criterion.id!r} needs a text")
+        if criterion.id in {c.id for c in out}:
+            raise ValueError(f"item {item_id!r}: criterion {criterion.id!r} appears twice")
+        out.append(criterion)
+    total = sum(c.points for c in out)
+    if out and abs(total - points) > 1e-9:
+        raise ValueError(f"item {item_id!r}: the rubric's criteria add up to "
+                         f"{format_points(total)} points, the item has "
+                         f"{format_points(points)}")
+    return tuple(out)
+
+
 class ManualItem(Item):
     """A free-text answer in a markdown cell, graded by the instructor.
 
     The answer cell is a markdown cell whose nbgrader ``grade_id`` is the item id, with
     ``solution`` and ``grade`` true; its model answer sits between ``### BEGIN
     SOLUTION`` and ``### END SOLUTION`` in the solution notebook.
+
+    Parameters
+    ----------
+    rubric : sequence of Criterion or of (id, points, text)
+        The criteria the instructor marks; their points add up to the item's points.
     """
 
     kind = "manual"
     auto = False
 
+    def __init__(self, item_id, points, notebook, *, rubric=(), **kw):
+        super().__init__(item_id, points, notebook, **kw)
+        self.rubric = _criteria(item_id, points, rubric)
+
     def request(self):
         return None
 
     def judge_text(self, text, score=None):
-        """Judge the text of the answer cell, with an instructor's score if there is one.
+        """Judge the text of the answer cell, with an instructor's marks if there are any.
 
-        ``text`` is None when the cell was not found. ``score`` is a number or
-        ``{"points": n, "feedback": "..."}``.
+        ``text`` is None when the cell was not found. ``score`` is one of
+
+        * a number: the points for the whole answer;
+        * ``{"points": n, "feedback": "..."}``: the same, with feedback;
+        * ``{"criteria": {criterion id: marks, ...}, "feedback": "..."}``: marks per
+          rubric criterion (every criterion, each from 0 to its points); the item's
+          points are their sum and the result lists them.
         """
         if text is None:
             return self.result("missing", f"no answer cell with grade_id {self.id!r} "
@@ -472,112 +562,122 @@ class ManualItem(Item):
             return self.result("not-attempted", NOT_ATTEMPTED)
         if score is None:
             return Result(self.id, 0, self.points, "manual", "manual: needs grading")
-        feedback = ""
+        feedback, criteria = "", None
         if isinstance(score, dict):
             feedback = str(score.get("feedback", ""))
-            score = score.get("points")
-        if not isinstance(score, (int, float)) or isinstance(score, bool) or not (
-                0 <= score <= self.points):
-            return Result(self.id, 0, self.points, "error",
-                          f"manual score {score!r} is not a number from 0 to {self.points}")
+            if "criteria" in score:
+                if "points" in score:
+                    return self._bad_marks("give either points or criteria, not both")
+                criteria, problem = self._marks(score["criteria"])
+                if problem:
+                    return self._bad_marks(problem)
+                score = sum(c["points"] for c in criteria)
+            else:
+                score = score.get("points")
+        if not _is_number(score) or not (0 <= score <= self.points):
+            return self._bad_marks(f"manual score {score!r} is not a number from 0 to "
+                                   f"{format_points(self.points)}")
         status = "passed" if score == self.points else "failed"
         return Result(self.id, float(score), self.points, status,
-                      feedback or "graded by the instructor")
+                      feedback or "graded by the instructor", criteria)
 
-    def judge(self, outcome):
+    def _bad_marks(self, problem):
+        return Result(self.id, 0, self.points, "error", f"manual marks: {problem}")
+
+    def _marks(self, marks):
+        """Return (criteria list, None) or (None, problem)."""
+        if not self.rubric:
+            return None, f"item {self.id!r} has no rubric; give its points instead"
+        if not isinstance(marks, dict):
+            return None, "criteria must map criterion ids to marks"
+        known = [c.id for c in self.rubric]
+        unknown = [k for k in marks if k not in known]
+        if unknown:
+            return None, (f"unknown criterion {unknown[0]!r} (the rubric's criteria: "
+                          f"{', '.join(known)})")
+        missing = [k for k in known if k not in marks]
+        if missing:
+            return None, f"no marks for criterion {', '.join(map(repr, missing))}"
+        out = []
+        for c in self.rubric:
+            value = marks[c.id]
+            if not _is_number(value) or not (0 <= value <= c.points):
+                return None, (f"criterion {c.id!r}: {value!r} is not a number from 0 to "
+                              f"{format_points(c.points)}")
+            out.append({"criterion": c.id, "points": float(value),
+                        "max_points": c.points})
+        return out, None
+
+    def judge(self, outcome, *, hint=1):
         return Result(self.id, 0, self.points, "manual",
                       "written answer: your instructor grades it")
 
 
-# --------------------------------------------------------------------------- registry
+def _is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and \
+        value == value
 
 
-_REGISTRY = {}
-_CATALOGUE_LOADED = False
-
-
-#: Environment variable naming extra catalogues (module names or ``.py`` files, separated
-#: by ``os.pathsep``): an instructor's own items, or the test fixtures' items.
-EXTRA_CATALOGUES = "COURSE_GRADING_CATALOGUES"
-
-
-def _load_catalogue():
-    global _CATALOGUE_LOADED
-    if _CATALOGUE_LOADED:
-        return
-    _CATALOGUE_LOADED = True
-    import importlib
-    import importlib.util
-    import os
-
-    import course.grading.catalogue  # noqa: F401  (registers the items)
-
-    for entry in filter(None, os.environ.get(EXTRA_CATALOGUES, "").split(os.pathsep)):
-        if entry.endswith(".py"):
-            name = "course_grading_extra_" + str(abs(hash(entry)))
-            spec = importlib.util.spec_from_file_location(name, entry)
-            module = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(module)
-        else:
-            importlib.import_module(entry)
-
-
-def register(item):
-    """Add an item to the registry; ids are unique, answer names unique per notebook."""
-    if item.id in _REGISTRY:
-        raise ValueError(f"duplicate item id {item.id!r}")
-    for other in _REGISTRY.values():
-        if other.notebook == item.notebook and other.name == item.name:
-            raise ValueError(f"items {other.id!r} and {item.id!r} both use the answer name "
-                             f"{item.name!r} in notebook {item.notebook!r}")
-    _REGISTRY[item.id] = item
-    return item
-
-
-def unregister(notebook):
-    """Remove every item of a notebook (for tests that declare their own items)."""
-    for item_id in [i for i, item in _REGISTRY.items() if item.notebook == notebook]:
-        del _REGISTRY[item_id]
-
-
-def get_item(item_id):
-    """Return the registered item, or raise KeyError naming the id."""
-    _load_catalogue()
-    try:
-        return _REGISTRY[item_id]
-    except KeyError:
-        raise KeyError(f"unknown exercise id {item_id!r}") from None
-
-
-def all_items():
-    _load_catalogue()
-    return list(_REGISTRY.values())
-
-
-def items_for(notebook):
-    """Return the items of one exercise notebook, in declaration order."""
-    return [item for item in all_items() if item.notebook == notebook]
-
-
-def notebook_names():
-    return sorted({item.notebook for item in all_items()})
+# --------------------------------------------------------------------------- notebooks
 
 
 class Notebook:
-    """Declares the items of one exercise notebook: one method call per item.
+    """The items of one notebook, declared one method call per item.
+
+    A plain object: declaring items changes nothing outside it. A catalogue module binds
+    one to the name ``NOTEBOOK`` and :mod:`course.grading.registry` collects it.
 
     Parameters
     ----------
     name : str
-        The notebook's stem: ``solutions/<name>.ipynb`` and ``exercises/<name>.ipynb``.
+        The notebook's stem: ``solutions/<name>.ipynb`` and ``exercises/<name>.ipynb``
+        for an exercise, ``notebooks/<name>.ipynb`` for a lesson.
+    kind : {"exercise", "lesson"}
+        Whether the items are graded in an exercise notebook or tried in a lesson.
+
+    Raises
+    ------
+    ValueError
+        When an item repeats an id or an answer name already declared in this notebook.
     """
 
-    def __init__(self, name):
+    KINDS = ("exercise", "lesson")
+
+    def __init__(self, name, *, kind="exercise"):
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"notebook name must be a non-empty string, got {name!r}")
+        if kind not in self.KINDS:
+            raise ValueError(f"notebook {name!r}: kind must be one of {self.KINDS}, "
+                             f"got {kind!r}")
         self.name = name
+        self.kind = kind
+        self.items = []
+
+    def __repr__(self):
+        return f"<Notebook {self.name} ({self.kind}, {len(self.items)} items)>"
+
+    def add(self, item):
+        """Add a constructed item; ids and answer names are unique within the notebook."""
+        if not isinstance(item, Item):
+            raise TypeError(f"notebook {self.name!r}: add() takes an Item, got "
+                            f"{type(item).__name__}")
+        if item.notebook != self.name:
+            raise ValueError(f"item {item.id!r} belongs to notebook {item.notebook!r}, "
+                             f"not {self.name!r}")
+        for other in self.items:
+            if other.id == item.id:
+                raise ValueError(f"duplicate item id {item.id!r} in notebook "
+                                 f"{self.name!r}")
+            if other.name == item.name:
+                raise ValueError(f"items {other.id!r} and {item.id!r} both use the answer "
+                                 f"name {item.name!r} in notebook {self.name!r}")
+        item.notebook_kind = self.kind
+        self.items.append(item)
+        return item
 
     def value(self, item_id, points, *, expected, **kw):
         """A value answer (matrix, number, tuple, SymPy expression); see :class:`ValueItem`."""
-        return register(ValueItem(item_id, points, self.name, expected=expected, **kw))
+        return self.add(ValueItem(item_id, points, self.name, expected=expected, **kw))
 
     def expression(self, item_id, points, *, expected, symbols=None, **kw):
         """A SymPy answer in λ (and γ): compared by simplifying the difference."""
@@ -586,19 +686,19 @@ class Notebook:
                 import sympy
 
                 return (sympy.Symbol("lambda"), sympy.Symbol("gamma"))
-        return register(ValueItem(item_id, points, self.name, expected=expected,
+        return self.add(ValueItem(item_id, points, self.name, expected=expected,
                                   symbols=symbols, **kw))
 
     def function(self, item_id, points, *, name, cases, reference=None, **kw):
         """A function the student writes; see :class:`FunctionItem`."""
-        return register(FunctionItem(item_id, points, self.name, name=name, cases=cases,
+        return self.add(FunctionItem(item_id, points, self.name, name=name, cases=cases,
                                      reference=reference, **kw))
 
     def choice(self, item_id, points, *, answer, options=None, **kw):
         """A multiple choice, or a classification when ``answer`` is a dict."""
-        return register(ChoiceItem(item_id, points, self.name, answer=answer,
+        return self.add(ChoiceItem(item_id, points, self.name, answer=answer,
                                    options=options, **kw))
 
     def manual(self, item_id, points, **kw):
         """A free-text answer graded by the instructor; see :class:`ManualItem`."""
-        return register(ManualItem(item_id, points, self.name, **kw))
+        return self.add(ManualItem(item_id, points, self.name, **kw))
