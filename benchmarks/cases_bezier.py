@@ -7,6 +7,8 @@ Targets (issue 7):
   ``bezier`` package on the same inputs (its nodes as columns, Fortran order); the error
   at degree 40 against a 50-digit evaluation stays within 2e-15 of max |P| (measured here
   and written into the first case's note).
+* A call on 100 parameters (degree 3 and 10) takes at most twice as long as SciPy's
+  ``BSpline`` on the same curve (issue 12); the ``bezier`` package is shown beside it.
 * A Bézier surface with a 10 x 10 control grid on a 1000 x 1000 grid of (λ, γ) (``lam[:,
   None]`` against ``gam[None, :]``) takes at most as long as a NumPy tensor product of two
   Bernstein matrices: ``Bu`` (1000 x 10) and ``Bv`` from the binomial formula, then
@@ -72,6 +74,40 @@ def _degree_40_error(n_params):
     return worst / np.abs(points).max()
 
 
+def small_call_cases(rng, bezier):
+    """Bézier calls on 100 parameters beside SciPy's ``BSpline`` and the ``bezier`` package.
+
+    The target (issue 12) is at most 2x SciPy ``BSpline`` on the same curve (a Bézier
+    curve of degree n is the B-spline of order n+1 on the knots 0 (n+1 times), 1 (n+1
+    times)); the ``bezier`` package's time is shown beside it without a target.
+    """
+    from scipy.interpolate import BSpline
+
+    from benchmarks.cases_bspline import LOOP, repeated
+    from course.bezier import BezierCurve
+
+    lam = np.linspace(0.0, 1.0, 100)
+    result = []
+    for degree in (3, 10):
+        points = rng.uniform(-1, 1, (degree + 1, 3))
+        ours = BezierCurve(points)
+        knots = np.r_[np.zeros(degree + 1), np.ones(degree + 1)]
+        scipy_curve = BSpline(knots, points, degree)
+        name = f"Bézier curve degree {degree}, 3D, 100 params (small call)"
+        course = repeated(lambda ours=ours: ours(lam))
+        result.append(Case(name=name, course=course,
+                           reference=repeated(lambda c=scipy_curve: c(lam)),
+                           reference_name="scipy BSpline.__call__ (same curve)", target=2.0,
+                           note=f"medians of {LOOP} calls per run"))
+        if bezier is not None:
+            package = bezier.Curve(np.asfortranarray(points.T), degree)
+            result.append(Case(name=name, course=course,
+                               reference=repeated(lambda c=package: c.evaluate_multi(lam)),
+                               reference_name="bezier Curve.evaluate_multi",
+                               note=f"medians of {LOOP} calls per run; no target"))
+    return result
+
+
 def cases(quick):
     """Return the Bézier cases; ``quick`` shrinks them to CI size."""
     from course.bezier import BezierCurve, BezierSurface
@@ -107,6 +143,7 @@ def cases(quick):
                 if degree == 3 else "",
             )
         )
+    result += small_call_cases(rng, bezier)
     grid = rng.uniform(-1, 1, (10, 10, 3))
     surface = BezierSurface(grid)
     u = np.linspace(0.0, 1.0, n_grid)

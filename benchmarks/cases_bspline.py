@@ -3,7 +3,8 @@
 Targets (issue 7): an order-4 (cubic) curve with open-uniform knots in 3-D, at 10 / 100 /
 1000 / 10000 control points and 1e6 parameters (``np.linspace`` over the domain), takes at
 most 0.7 times as long as ``BSpline(t=knots, c=points, k=3)`` on the same inputs, at
-every size. The first build of the evaluator for an order (SymPy derivation of eq. 7.17
+every size. A small call (100 parameters, or one float) takes at most twice as long as
+SciPy's on the same inputs (issue 12). The first build of the evaluator for an order (SymPy derivation of eq. 7.17
 on a generic span + lambdify) takes under 0.5 s; a cached rebuild under 1 ms.
 
 The "first build" case clears, before every run, the two ``functools.lru_cache`` caches of
@@ -16,6 +17,9 @@ import itself is not part of it (it happens once per process, in the warm-up run
 import numpy as np
 
 from benchmarks.harness import Case, power_of_ten
+
+#: Calls per timed run in the small-call cases.
+LOOP = 100
 
 
 def _cold_build(points, order):
@@ -31,6 +35,42 @@ def _cold_build(points, order):
         return bspline.BSplineCurve(points, order)
 
     return run
+
+
+def repeated(function, calls=LOOP):
+    """Run ``function`` ``calls`` times per timed run, so that microseconds are measurable."""
+
+    def run():
+        for _ in range(calls):
+            function()
+
+    return run
+
+
+def small_call_cases(rng):
+    """Small calls (100 parameters, and one float at a time): at most 2x SciPy's time.
+
+    The same size in quick and full runs: small calls are what these cases measure.
+    """
+    from scipy.interpolate import BSpline
+
+    from course.bspline import BSplineCurve
+
+    points = rng.standard_normal((10, 3))
+    ours = BSplineCurve(points, order=4, knots="open-uniform")
+    reference = BSpline(ours.knots, points, 3)
+    lam = np.linspace(*ours.domain, 100)
+    return [
+        Case(
+            name=f"B-spline order 4, open-uniform, 3D, 10 ctrl, {what} (small call)",
+            course=repeated(lambda x=x: ours(x)),
+            reference=repeated(lambda x=x: reference(x)),
+            reference_name="scipy BSpline.__call__",
+            target=2.0,
+            note=f"medians of {LOOP} calls per run",
+        )
+        for what, x in (("100 params", lam), ("1 float param", float(lam[37])))
+    ]
 
 
 def cases(quick):
@@ -57,6 +97,7 @@ def cases(quick):
                 target=0.7,
             )
         )
+    result += small_call_cases(rng)
     small = rng.standard_normal((10, 3))
     result.append(
         Case(

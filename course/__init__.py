@@ -5,10 +5,17 @@ One module per section of the chapter:
 ========================  ===========================================================
 ``course.natural``        7.3, 7.3.1  natural cubic splines (eq. 7.1-7.2)
 ``course.hermite``        7.3.2       Hermite splines (eq. 7.3-7.10)
-``course.bezier``         7.4         Bézier curves and surfaces (eq. 7.11-7.15)
+``course.bezier``         7.4         Bézier curves (eq. 7.11-7.14); re-exports the surface
+``course.bezier_surface`` 7.4.3       Bézier surfaces (eq. 7.15)
 ``course.bspline``        7.5         B-spline curves (eq. 7.16-7.17)
 ``course.fractals``       7.6         fractals
 ========================  ===========================================================
+
+Every curve is a :class:`course.curve.Curve`: ``c(lam, nu=0)`` (the point or its nu-th
+derivative), ``c.derivative(nu)``, ``c.domain``, ``c.dim``, ``c.degree`` and
+``c.control_points``. ``course.curve`` also holds :class:`~course.curve.PiecewiseCurve`
+(the natural, Hermite and B-spline curves are piecewise curves); ``course._bernstein``
+the Bernstein basis shared by the Bézier curve and surface.
 
 Conventions used everywhere
 ---------------------------

@@ -15,7 +15,10 @@ only evaluates them, quickly:
   with ``np.take(..., mode="wrap", out=...)`` (every index is in range already, so the
   bounds check is skipped and nothing is allocated);
 * Horner's rule does the rest, over chunks of parameters small enough that the
-  temporaries stay in the CPU cache.
+  temporaries stay in the CPU cache;
+* a call on at most :data:`SMALL` parameters takes a shorter path instead (a binary
+  search, one gather of every parameter's coefficients and one batched product), since
+  there the number of NumPy calls, not the arithmetic, sets the cost.
 
 Conventions: spans are half-open ``[λ_j, λ_{j+1})`` and the last one is closed, so that
 the end of the domain belongs to the last span.
@@ -25,6 +28,10 @@ import numpy as np
 
 #: Parameters per chunk: about 64k doubles (512 KiB) keeps every temporary in L2 cache.
 CHUNK = 1 << 16
+
+#: Up to this many parameters a call takes the small-call path: a handful of NumPy calls
+#: whatever the degree (each costs about a microsecond, however few values it handles).
+SMALL = 256
 
 
 class SpanLocator:
@@ -107,10 +114,17 @@ class PiecewisePolynomial:
         # One contiguous row per (coordinate, power): rows[k, p, j].
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
         self.spans = locator if locator is not None else SpanLocator(breaks)
+        # For the small-call path: the interior breaks (searchsorted on them is the span
+        # index itself, the last span closed) and the powers 0 ... k.
+        self._inner = np.ascontiguousarray(breaks[1:-1])
+        self._by_span = np.ascontiguousarray(coefficients)
+        self._exponents = np.arange(n_coef, dtype=np.float64)
 
     def __call__(self, x):
         """Evaluate at the 1-D float array ``x``; return shape ``(len(x), dim)``."""
         x = np.asarray(x, dtype=np.float64).reshape(-1)
+        if x.shape[0] <= SMALL:
+            return self._small(x)
         result = np.empty((self.dim, x.shape[0]))
         top = self.n_coef - 1
         for start in range(0, x.shape[0], CHUNK):
@@ -127,6 +141,18 @@ class PiecewisePolynomial:
                     np.take(rows[p], span, out=scratch, mode="wrap")
                     acc += scratch
         return result.T
+
+    def _small(self, x):
+        """The same values for few parameters, in five NumPy calls whatever the degree.
+
+        One binary search for the spans, one gather of the ``(m, k+1, dim)`` coefficients,
+        the powers s^0 ... s^k of the local variable and one batched product, instead of
+        the per-coordinate, per-power passes that pay off on long arrays.
+        """
+        span = np.searchsorted(self._inner, x, side="right")
+        s = x - self.breaks[span]
+        powers = s[:, None] ** self._exponents
+        return np.matmul(powers[:, None, :], self._by_span[span])[:, 0]
 
     def derivative(self):
         """Return the derivative as a new PiecewisePolynomial (one degree lower)."""

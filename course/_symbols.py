@@ -16,33 +16,52 @@ def lam_symbol():
     return sympy.Symbol("lambda")
 
 
-def lambdify_vectorised(args, expr):
-    """Lambdify ``expr`` for NumPy so that it always returns an array of its input's shape.
+def lambdify_into(args, exprs, cse=True):
+    """Lambdify expressions for NumPy so that each result is *written into* a given array.
 
-    ``sympy.lambdify`` returns a Python scalar for a constant expression (a degree-0
-    basis function, the derivative of a low-degree curve); this wrapper broadcasts such a
-    result to the shape of the first argument.
+    ``sympy.lambdify`` returns a bare Python number for a constant expression (a degree-0
+    basis function, the derivative of a low-degree curve) and an array for any other; the
+    course never uses such a result directly but writes it, with NumPy broadcasting, into
+    an array of the right shape. This is the one place that does it, for every module that
+    lambdifies (Hermite blending functions, Bézier nested form, B-spline span basis).
 
     Parameters
     ----------
     args : sequence of sympy.Symbol
         The arguments of the generated function.
-    expr : sympy.Expr
-        The expression to evaluate.
+    exprs : sequence of sympy.Expr
+        The expressions; expression i is written into ``out[i]``.
+    cse : bool or callable, optional
+        Passed to ``sympy.lambdify`` (common subexpressions).
 
     Returns
     -------
     callable
-        ``f(*arrays) -> numpy.ndarray``.
+        ``f(*values, out, factor=None) -> out``: ``out[i]`` receives expression i at the
+        values, broadcast to ``out[i].shape``, times ``factor`` when one is given (one
+        fused NumPy multiplication instead of a copy and a product).
+
+    Examples
+    --------
+    >>> import numpy as np, sympy
+    >>> x = sympy.Symbol("x")
+    >>> f = lambdify_into([x], [x**2, sympy.Integer(3)])
+    >>> f(np.array([1.0, 2.0]), out=np.empty((2, 2))).tolist()
+    [[1.0, 4.0], [3.0, 3.0]]
     """
     import numpy as np
     import sympy
 
-    raw = sympy.lambdify(args, expr, modules="numpy", cse=True)
+    exprs = list(exprs)
+    raw = sympy.lambdify(args, exprs, modules="numpy", cse=cse)
 
-    def evaluate(*values):
-        result = raw(*values)
-        return np.broadcast_to(np.asarray(result, dtype=float), np.shape(values[0])).copy()
+    def evaluate(*values, out, factor=None):
+        for row, value in zip(out, raw(*values)):
+            if factor is None:
+                np.copyto(row, value)
+            else:
+                np.multiply(value, factor, out=row)
+        return out
 
-    evaluate.__doc__ = f"Evaluate {expr} at the given {tuple(args)}."
+    evaluate.__doc__ = f"Evaluate {len(exprs)} expressions at the given {tuple(args)} into out."
     return evaluate

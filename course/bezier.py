@@ -1,4 +1,4 @@
-"""Bézier curves and surfaces (section 7.4, eq. 7.11-7.15).
+"""Bézier curves (section 7.4, eq. 7.11-7.14); surfaces (eq. 7.15) re-exported.
 
 A Bézier curve of degree n blends its n+1 control points P_0 ... P_n with the Bernstein
 polynomials (eq. 7.11-7.13)::
@@ -12,9 +12,15 @@ The module holds both halves of each idea, so that a reader sees the formula bec
 
 * SymPy derivations, cached: :func:`bernstein` (eq. 7.12 with the binomial of eq. 7.13),
   :func:`bernstein_recursive` (eq. 7.14) and :func:`bezier_matrix` (the power-basis matrix,
-  in the row-vector convention ``[λ^3 λ^2 λ 1]`` of the Hermite form, eq. 7.5).
-* Numeric classes: :class:`BezierCurve` (evaluation, Bernstein basis, de Casteljau
-  construction, hodograph, splitting, degree elevation) and :class:`BezierSurface`.
+  in the row-vector convention ``[λ^3 λ^2 λ 1]`` of the Hermite form, eq. 7.5). They live
+  in :mod:`course._bernstein`, which the surface shares, and are re-exported here; the
+  nested form the curve is evaluated with is derived here.
+* :class:`BezierCurve`, a :class:`course.curve.Curve`: evaluation of the curve and its
+  derivatives (``curve(lam, nu)``), Bernstein basis, de Casteljau construction,
+  hodograph (``curve.derivative(nu)``, again a Bézier curve), splitting, degree
+  elevation.
+* :class:`BezierSurface` (section 7.4.3) lives in :mod:`course.bezier_surface` and is
+  re-exported here.
 
 How the curve is evaluated quickly
 ----------------------------------
@@ -50,24 +56,35 @@ import functools
 
 import numpy as np
 
-from course._symbols import lam_symbol
-from course._validation import (
-    as_float_array,
-    as_int,
-    as_parameters,
-    as_points,
-    check_finite,
-    shape_result,
+from course._bernstein import (
+    MAX_DEGREE,
+    _bernstein,
+    _bernstein_matrix,
+    _bernstein_recursive,
+    _bezier_matrix,
+    _binomials,
+    _homogeneous_coefficients,
+    bernstein,
+    bernstein_recursive,
+    bezier_matrix,
 )
+from course._symbols import lambdify_into
+from course._validation import as_float_array, as_parameters, as_points, shape_result
+from course.bezier_surface import BezierSurface
+from course.curve import Curve
+
+__all__ = [
+    "MAX_DEGREE",
+    "BezierCurve",
+    "BezierSurface",
+    "bernstein",
+    "bernstein_recursive",
+    "bezier_matrix",
+]
 
 #: Parameters per chunk. 16k doubles (128 KiB) per temporary keep the work in the L2
 #: cache and small enough for malloc to recycle the lambdified kernel's temporaries.
 CHUNK = 1 << 14
-
-#: The highest degree accepted. The nested form of a higher degree is too deep for
-#: Python's parser, and a single curve of such a degree is of no practical use: join
-#: several curves instead (a B-spline, section 7.5, does this).
-MAX_DEGREE = 100
 
 #: From this degree on, the rounding of 1 - λ (which enters each term n times) is
 #: corrected; below it, that error is no larger than the other roundings. At degree 20 the
@@ -78,210 +95,8 @@ _UNIT_INTERVAL = (0.0, 1.0)
 
 
 # ---------------------------------------------------------------------------------------
-# SymPy derivations (eq. 7.12-7.14)
+# The nested form, derived from eq. 7.12 (the Bernstein basis is in course._bernstein)
 # ---------------------------------------------------------------------------------------
-
-
-def _check_index(i, n):
-    """Validate the index pair of B_{i,n}; return them as ints."""
-    n = as_int(n, "n", minimum=0, rule="the degree n of B_{i,n} is a non-negative integer")
-    i = as_int(i, "i", minimum=0, rule="B_{i,n} is defined for 0 <= i <= n")
-    if i > n:
-        raise ValueError(
-            f"i must be at most n (B_{{i,n}} is defined for 0 <= i <= n); got i={i}, n={n}"
-        )
-    return i, n
-
-
-def bernstein(i, n):
-    r"""The Bernstein blending function B_{i,n}(λ) of eq. 7.12, as a SymPy expression.
-
-    Parameters
-    ----------
-    i : int
-        Index of the control point it weights, 0 <= i <= n.
-    n : int
-        Degree of the curve (one less than the number of control points).
-
-    Returns
-    -------
-    sympy.Expr
-        ``nCi * λ**i * (1 - λ)**(n - i)`` in ``sympy.Symbol('lambda')``.
-
-    Raises
-    ------
-    TypeError
-        If ``i`` or ``n`` is not an integer.
-    ValueError
-        If ``n < 0`` or ``i`` is outside ``0 <= i <= n``.
-
-    Notes
-    -----
-    .. math::
-
-        B_{i,n}(\lambda) = {}^nC_i\, \lambda^i (1-\lambda)^{n-i},
-        \qquad {}^nC_i = \frac{n!}{i!\,(n-i)!}
-
-    The binomial is computed from the factorials of eq. 7.13. The expression is cached.
-
-    Examples
-    --------
-    >>> import sympy
-    >>> lam = sympy.Symbol('lambda')
-    >>> sympy.expand(bernstein(1, 3) - 3 * lam * (1 - lam)**2)
-    0
-    """
-    return _bernstein(*_check_index(i, n))
-
-
-@functools.lru_cache(maxsize=None)
-def _bernstein(i, n):
-    import sympy
-
-    lam = lam_symbol()
-    binomial = sympy.factorial(n) / (sympy.factorial(i) * sympy.factorial(n - i))  # eq. 7.13
-    return binomial * lam**i * (1 - lam) ** (n - i)
-
-
-def bernstein_recursive(i, n):
-    r"""B_{i,n}(λ) built by the recursion of eq. 7.14, as a SymPy expression (unexpanded).
-
-    Parameters
-    ----------
-    i : int
-        Index, 0 <= i <= n.
-    n : int
-        Degree, n >= 0.
-
-    Returns
-    -------
-    sympy.Expr
-        The blending function, nested as the recursion builds it; ``sympy.expand`` of its
-        difference with :func:`bernstein` is 0.
-
-    Raises
-    ------
-    TypeError
-        If ``i`` or ``n`` is not an integer.
-    ValueError
-        If ``n < 0`` or ``i`` is outside ``0 <= i <= n``.
-
-    Notes
-    -----
-    .. math::
-
-        B_{i,n}(\lambda) = (1-\lambda)\, B_{i,n-1}(\lambda)
-                          + \lambda\, B_{i-1,n-1}(\lambda), \qquad 1 <= i < n,
-
-    with the end cases :math:`B_{n,n} = \lambda^n` and :math:`B_{0,n} = (1-\lambda)^n`
-    (so :math:`B_{0,0} = 1`). Each term of the sum passes the weight of one neighbour
-    down a level, as one step of de Casteljau's construction does. Every (i, n) is
-    built once and cached, so the cost is O(n^2), not exponential.
-
-    **Note on the chapter.** The recursion is printed correctly in eq. 7.14: the factor
-    (1-λ) goes with B_{i,n-1} and λ with B_{i-1,n-1}, and the range ``n > i >= 1`` is
-    exactly the interior; the two end cases printed beneath it cover i = n and i = 0.
-    The tests check the printed form against eq. 7.12 for every i <= n <= 8. (Equivalently
-    one may run the interior formula for all 0 <= i <= n with B_{-1,n-1} = B_{n,n-1} = 0.)
-
-    Examples
-    --------
-    >>> import sympy
-    >>> sympy.expand(bernstein_recursive(2, 4) - bernstein(2, 4))
-    0
-    """
-    return _bernstein_recursive(*_check_index(i, n))
-
-
-@functools.lru_cache(maxsize=None)
-def _bernstein_recursive(i, n):
-    lam = lam_symbol()
-    if i == n:
-        return lam**n
-    if i == 0:
-        return (1 - lam) ** n
-    return (1 - lam) * _bernstein_recursive(i, n - 1) + lam * _bernstein_recursive(i - 1, n - 1)
-
-
-def bezier_matrix(n):
-    r"""The power-basis matrix M of a degree-n Bézier curve, computed by SymPy.
-
-    Parameters
-    ----------
-    n : int
-        Degree, n >= 0.
-
-    Returns
-    -------
-    sympy.ImmutableMatrix
-        Shape ``(n+1, n+1)``, integer entries, such that
-
-        ``P(λ) = [λ^n ... λ^2 λ 1] · M · [P_0 ... P_n]^T``,
-
-        the same row vector of descending powers as the Hermite form of eq. 7.5 and 7.10.
-        Column i holds the power coefficients of B_{i,n}; row r those of λ^(n-r).
-
-    Raises
-    ------
-    TypeError
-        If ``n`` is not an integer.
-    ValueError
-        If ``n < 0``.
-
-    Notes
-    -----
-    Expanding eq. 7.12 with the binomial theorem gives
-
-    .. math::
-
-        B_{i,n}(\lambda) = \sum_{k=i}^{n} (-1)^{k-i} {}^nC_k\, {}^kC_i\, \lambda^k,
-
-    so M is upper-left triangular in this ordering; the code does not use this formula but
-    reads the coefficients off ``sympy.Poly(bernstein(i, n))``. For n = 3 it is the
-    matrix usually printed beside M_H of eq. 7.9.
-
-    Examples
-    --------
-    >>> bezier_matrix(1)
-    Matrix([
-    [-1, 1],
-    [ 1, 0]])
-    """
-    n = as_int(n, "n", minimum=0, rule="the degree n of a Bézier curve is a non-negative integer")
-    return _bezier_matrix(n)
-
-
-@functools.lru_cache(maxsize=None)
-def _bezier_matrix(n):
-    import sympy
-
-    lam = lam_symbol()
-    columns = []
-    for i in range(n + 1):
-        ascending = sympy.Poly(_bernstein(i, n), lam).all_coeffs()[::-1]
-        ascending += [0] * (n + 1 - len(ascending))
-        columns.append(ascending[::-1])  # descending powers λ^n ... λ^0
-    return sympy.ImmutableMatrix(columns).T
-
-
-@functools.lru_cache(maxsize=None)
-def _homogeneous_coefficients(n):
-    """The c_i with B_{i,n}(λ) = c_i λ^i μ^(n-i), μ = 1 - λ, read off :func:`bernstein`.
-
-    Returns a tuple of SymPy Integers. The derivation checks that each B_{i,n} is a single
-    monomial of degree n in (λ, μ); that is what lets the curve be written in t = λ/μ.
-    """
-    import sympy
-
-    lam = lam_symbol()
-    mu = sympy.Symbol("mu")
-    coefficients = []
-    for i in range(n + 1):
-        poly = sympy.Poly(_bernstein(i, n).subs(1 - lam, mu), lam, mu)
-        if len(poly.terms()) != 1 or poly.monoms()[0] != (i, n - i):
-            raise AssertionError(f"B_{{{i},{n}}} is not the monomial c λ^{i} μ^{n - i}")
-        coefficients.append(poly.coeffs()[0])
-    return tuple(coefficients)
 
 
 @functools.lru_cache(maxsize=None)
@@ -308,23 +123,15 @@ def _nested_form(n):
 
 @functools.lru_cache(maxsize=None)
 def _nested_evaluator(n):
-    """``f(t, a_0, ..., a_n)``: the lambdified :func:`_nested_form`.
+    """``f(t, a_0, ..., a_n, out=(1, dim, k), factor=...)``: the lambdified :func:`_nested_form`.
 
     Each a_i is a ``(dim, 1)`` column c_i P_i, so one call evaluates every coordinate at
-    the ``(k,)`` values of t, giving ``(dim, k)``. For n = 0 it returns the column a_0
-    itself; the caller writes the result through ``out=`` of a NumPy multiplication,
-    which broadcasts it to ``(dim, k)`` (the guard against ``lambdify``'s constant case).
+    the ``(k,)`` values of t and writes ``factor`` times the ``(dim, k)`` result into
+    ``out[0]`` (:func:`course._symbols.lambdify_into`; for n = 0 the expression is the
+    column a_0 itself, which that broadcasts).
     """
-    import sympy
-
     t, a, _, expression = _nested_form(n)
-    return sympy.lambdify((t, *a), expression, modules="numpy")
-
-
-@functools.lru_cache(maxsize=None)
-def _binomials(n):
-    """The c_i = nCi of :func:`_homogeneous_coefficients` as a float array (n+1,)."""
-    return np.array([float(c) for c in _homogeneous_coefficients(n)])
+    return lambdify_into((t, *a), [expression], cse=False)
 
 
 _CACHES = (
@@ -389,7 +196,7 @@ def _evaluate_half(kernel, n, x, reflect, columns, out):
         rho *= n
         rho += 1.0
         factor *= rho
-    np.multiply(kernel(t, *columns), factor, out=out)
+    kernel(t, *columns, out=out[None], factor=factor)
 
 
 def _evaluate_curve(points, lam):
@@ -419,25 +226,6 @@ def _evaluate_curve(points, lam):
     return result
 
 
-def _bernstein_matrix(n, lam):
-    """The Bernstein basis (eq. 7.12) at the 1-D parameters ``lam``: shape (m, n+1).
-
-    Row j holds B_{0,n}(λ_j) ... B_{n,n}(λ_j), built from running products of λ and
-    1 - λ with the binomials of :func:`bernstein`.
-    """
-    mu = 1.0 - lam
-    lam_powers = np.empty((n + 1, lam.shape[0]))
-    mu_powers = np.empty((n + 1, lam.shape[0]))
-    lam_powers[0] = 1.0
-    mu_powers[0] = 1.0
-    for i in range(1, n + 1):
-        np.multiply(lam_powers[i - 1], lam, out=lam_powers[i])
-        np.multiply(mu_powers[i - 1], mu, out=mu_powers[i])
-    lam_powers *= mu_powers[::-1]
-    lam_powers *= _binomials(n)[:, None]
-    return lam_powers.T
-
-
 def _single_parameter(lam, name="lam"):
     """Check a single parameter in [0, 1] (de Casteljau and splitting take one λ)."""
     array = as_float_array(lam, name)
@@ -455,8 +243,11 @@ def _single_parameter(lam, name="lam"):
 # ---------------------------------------------------------------------------------------
 
 
-class BezierCurve:
+class BezierCurve(Curve):
     r"""A Bézier curve of degree n through its first and last control points (eq. 7.11).
+
+    A :class:`course.curve.Curve` on the domain [0, 1]: ``curve(lam, nu=0)`` gives P(λ)
+    or its nu-th derivative, ``curve.derivative(nu)`` the hodograph as a Bézier curve.
 
     .. math::
 
@@ -474,7 +265,9 @@ class BezierCurve:
     Attributes
     ----------
     control_points : numpy.ndarray, shape (n+1, dim)
-        A private copy of the control points.
+        A private, read-only copy of the control points.
+    domain : tuple of float
+        (0.0, 1.0), the parameter interval of eq. 7.11.
     degree : int
         n, one less than the number of control points (property a of 7.4.2).
     dim : int
@@ -517,6 +310,8 @@ class BezierCurve:
     ([0.0, 0.0], [4.0, 0.0])
     """
 
+    section = "7.4"
+
     def __init__(self, control_points):
         points = as_points(
             control_points,
@@ -531,39 +326,21 @@ class BezierCurve:
                 "number of points less one, so join several curves instead (or use a "
                 "B-spline, section 7.5)"
             )
-        self.control_points = points
-        self.degree = points.shape[0] - 1
-        self.dim = points.shape[1]
+        super().__init__(points.shape[1], _UNIT_INTERVAL, points.shape[0] - 1, points)
+        # _hodographs[nu]: the control points of the nu-th derivative (eq. 7.11 differenced).
+        self._hodographs = [self.control_points]
 
-    #: The parameter interval of eq. 7.11, the same attribute as the other curve classes.
-    domain = (0.0, 1.0)
+    def _hodograph_points(self, nu):
+        while len(self._hodographs) <= nu:
+            previous = self._hodographs[-1]
+            if previous.shape[0] == 1:  # degree 0: the derivative is the zero curve
+                self._hodographs.append(np.zeros_like(previous))
+            else:
+                self._hodographs.append((previous.shape[0] - 1) * np.diff(previous, axis=0))
+        return self._hodographs[nu]
 
-    def __repr__(self):
-        return f"BezierCurve(degree={self.degree}, dim={self.dim})"
-
-    def __call__(self, lam):
-        """Evaluate P(λ) of eq. 7.11.
-
-        Parameters
-        ----------
-        lam : float or array_like
-            Parameters in [0, 1].
-
-        Returns
-        -------
-        numpy.ndarray
-            Shape ``lam.shape + (dim,)``: ``(dim,)`` for a scalar, ``(m, dim)`` for m
-            parameters.
-
-        Raises
-        ------
-        TypeError
-            If ``lam`` is not numeric.
-        ValueError
-            If ``lam`` is NaN, infinite or outside [0, 1] by more than round-off.
-        """
-        flat, shape = as_parameters(lam, _UNIT_INTERVAL, "lam")
-        return shape_result(_evaluate_curve(self.control_points, flat).T, shape)
+    def _evaluate(self, lam, nu):
+        return _evaluate_curve(self._hodograph_points(nu), lam).T
 
     def basis(self, lam):
         """The Bernstein blending functions B_{0,n} ... B_{n,n} (eq. 7.12) at ``lam``.
@@ -630,14 +407,20 @@ class BezierCurve:
             levels.append((1.0 - lam) * previous[:-1] + lam * previous[1:])
         return levels[-1][0].copy(), levels
 
-    def derivative(self):
-        r"""The hodograph P'(λ), a Bézier curve of degree n-1.
+    def derivative(self, nu=1):
+        r"""The hodograph: the nu-th derivative d^nu P / dλ^nu, a Bézier curve of degree n-nu.
+
+        Parameters
+        ----------
+        nu : int, optional
+            ``nu >= 0``; 0 returns the curve itself.
 
         Returns
         -------
         BezierCurve
-            Control points n (P_{i+1} - P_i), i = 0 ... n-1. For degree 0 the derivative
-            is the constant zero: a degree-0 curve at the origin.
+            For nu = 1 the control points n (P_{i+1} - P_i), i = 0 ... n-1; each further
+            derivative differences those again. Beyond the degree the derivative is the
+            constant zero: a degree-0 curve at the origin.
 
         Notes
         -----
@@ -651,9 +434,10 @@ class BezierCurve:
         and in particular P'(0) = n (P_1 - P_0) and P'(1) = n (P_n - P_{n-1}): the end
         tangents lie along the first and last legs of the polygon (property c of 7.4.2).
         """
-        if self.degree == 0:
-            return BezierCurve(np.zeros((1, self.dim)))
-        return BezierCurve(self.degree * np.diff(self.control_points, axis=0))
+        nu = self._check_nu(nu)
+        if nu == 0:
+            return self
+        return BezierCurve(self._hodograph_points(nu))
 
     def split(self, lam):
         """Cut the curve at ``lam`` into two Bézier curves of the same degree.
@@ -716,171 +500,3 @@ class BezierCurve:
         points = self.control_points
         interior = weights * points[:-1] + (1.0 - weights) * points[1:]
         return BezierCurve(np.vstack([points[:1], interior, points[-1:]]))
-
-
-# ---------------------------------------------------------------------------------------
-# Surfaces
-# ---------------------------------------------------------------------------------------
-
-
-class BezierSurface:
-    r"""A tensor-product Bézier surface (eq. 7.15).
-
-    .. math::
-
-        P(\lambda, \gamma) = \sum_{i=0}^{m} \sum_{j=0}^{n}
-        P_{i,j}\, B_{i,m}(\lambda)\, B_{j,n}(\gamma),
-        \qquad 0 \le \lambda, \gamma \le 1
-
-    Parameters
-    ----------
-    control_grid : array_like, shape (m+1, n+1, dim)
-        ``control_grid[i, j]`` is P_{i,j}; dim 2 or 3. Row i varies with γ, column j
-        with λ. At least one point each way and at most ``MAX_DEGREE + 1``.
-
-    Attributes
-    ----------
-    control_grid : numpy.ndarray, shape (m+1, n+1, dim)
-        A private copy.
-    degree : tuple of int
-        (m, n): the degree in λ and in γ.
-    dim : int
-        2 or 3.
-
-    Raises
-    ------
-    TypeError
-        If the grid is not numeric.
-    ValueError
-        If it is not 3-D with 2 or 3 coordinates, is empty or too large, or holds NaN or
-        infinite values.
-
-    Notes
-    -----
-    Each fixed γ gives a Bézier curve in λ whose control points are the curves of the
-    rows evaluated at γ; the surface has the curves' properties in each direction (it
-    passes through the four corner points and lies in the convex hull of the grid).
-
-    When ``lam`` and ``gam`` form a grid (shapes ``(a, 1)`` and ``(1, b)`` or ``(b,)``),
-    the evaluation uses that structure: the rows are evaluated once at the b values of
-    γ, then one matrix product with the (a, m+1) Bernstein matrix of λ finishes all
-    a x b points.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> grid = np.random.default_rng(0).random((3, 4, 3))
-    >>> surface = BezierSurface(grid)
-    >>> corners = surface([[0], [1]], [[0, 1]])
-    >>> bool(np.allclose(corners, grid[[0, -1]][:, [0, -1]]))
-    True
-    """
-
-    def __init__(self, control_grid):
-        grid = as_float_array(control_grid, "control_grid")
-        if grid.ndim != 3 or grid.shape[2] not in (2, 3):
-            raise ValueError(
-                "control_grid must be a 3-D array of shape (m+1, n+1, dim) with dim 2 or 3 "
-                f"(eq. 7.15: an (m+1) x (n+1) grid of points); got shape {grid.shape}"
-            )
-        if grid.shape[0] < 1 or grid.shape[1] < 1:
-            raise ValueError(
-                "control_grid needs at least one point each way (m, n >= 0); got shape "
-                f"{grid.shape}"
-            )
-        if max(grid.shape[:2]) > MAX_DEGREE + 1:
-            raise ValueError(
-                f"control_grid: at most {MAX_DEGREE + 1} points each way (degree "
-                f"{MAX_DEGREE}); got shape {grid.shape}"
-            )
-        check_finite(grid, "control_grid")
-        self.control_grid = np.array(grid, dtype=np.float64, order="C")
-        self.degree = (grid.shape[0] - 1, grid.shape[1] - 1)
-        self.dim = grid.shape[2]
-
-    def __repr__(self):
-        return f"BezierSurface(degree={self.degree}, dim={self.dim})"
-
-    def __call__(self, lam, gam):
-        """Evaluate P(λ, γ) of eq. 7.15, broadcasting ``lam`` against ``gam`` like NumPy.
-
-        Parameters
-        ----------
-        lam, gam : float or array_like
-            Parameters in [0, 1], of shapes that broadcast together.
-
-        Returns
-        -------
-        numpy.ndarray
-            Shape ``np.broadcast_shapes(lam.shape, gam.shape) + (dim,)``.
-
-        Raises
-        ------
-        TypeError
-            If ``lam`` or ``gam`` is not numeric.
-        ValueError
-            If they do not broadcast, or a value is NaN, infinite or outside [0, 1].
-        """
-        lam_flat, lam_shape = as_parameters(lam, _UNIT_INTERVAL, "lam")
-        gam_flat, gam_shape = as_parameters(gam, _UNIT_INTERVAL, "gam")
-        try:
-            shape = np.broadcast_shapes(lam_shape, gam_shape)
-        except ValueError:
-            raise ValueError(
-                f"lam and gam must broadcast together like NumPy arrays; got shapes "
-                f"{lam_shape} and {gam_shape}"
-            ) from None
-        grid_like = len(shape) == 2 and lam_shape == (shape[0], 1)
-        if grid_like and gam_shape in ((1, shape[1]), (shape[1],)):
-            return self._grid(lam_flat, gam_flat)
-        lam_all = np.broadcast_to(lam_flat.reshape(lam_shape), shape).reshape(-1)
-        gam_all = np.broadcast_to(gam_flat.reshape(gam_shape), shape).reshape(-1)
-        return self._scattered(lam_all, gam_all).reshape(shape + (self.dim,))
-
-    def _grid(self, lam, gam):
-        """P(lam[a], gam[b]) for every pair: shape (len(lam), len(gam), dim)."""
-        (m, n), dim = self.degree, self.dim
-        # Rows first: each row i is a degree-n curve in γ; rows[i, b] is it at gam[b].
-        rows = np.matmul(_bernstein_matrix(n, gam), self.control_grid)  # (m+1, b, dim)
-        # Then one product with the λ basis finishes every (a, b) pair at once.
-        flat = _bernstein_matrix(m, lam) @ rows.reshape(m + 1, -1)
-        return flat.reshape(lam.shape[0], gam.shape[0], dim)
-
-    def _scattered(self, lam, gam):
-        """P(lam[p], gam[p]) for paired 1-D parameters: shape (len(lam), dim)."""
-        (m, n), dim = self.degree, self.dim
-        by_row = self.control_grid.reshape(m + 1, (n + 1) * dim)
-        result = np.empty((lam.shape[0], dim))
-        for start in range(0, lam.shape[0], CHUNK):
-            stop = start + CHUNK
-            weighted = (_bernstein_matrix(m, lam[start:stop]) @ by_row).reshape(-1, n + 1, dim)
-            np.einsum("pj,pjk->pk", _bernstein_matrix(n, gam[start:stop]), weighted,
-                      out=result[start:stop])
-        return result
-
-    def mesh(self, nu=30, nv=30):
-        """Coordinate arrays on an nu x nv grid of (λ, γ), ready for ``plot_surface``.
-
-        Parameters
-        ----------
-        nu, nv : int
-            Numbers of equally spaced values of λ and of γ on [0, 1], at least 2.
-
-        Returns
-        -------
-        tuple of numpy.ndarray
-            ``(X, Y, Z)``, each of shape ``(nu, nv)``, for a 3-D surface; ``(X, Y)`` for a
-            planar (dim 2) one, e.g. for ``pcolormesh``. Entry [a, b] is the point at
-            λ = a/(nu-1), γ = b/(nv-1).
-
-        Raises
-        ------
-        TypeError
-            If ``nu`` or ``nv`` is not an integer.
-        ValueError
-            If ``nu`` or ``nv`` is less than 2.
-        """
-        nu = as_int(nu, "nu", minimum=2, rule="a mesh needs both ends of λ in [0, 1]")
-        nv = as_int(nv, "nv", minimum=2, rule="a mesh needs both ends of γ in [0, 1]")
-        points = self._grid(np.linspace(0.0, 1.0, nu), np.linspace(0.0, 1.0, nv))
-        return tuple(points[:, :, k] for k in range(self.dim))

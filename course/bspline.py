@@ -29,7 +29,7 @@ span, as polynomials in the local variable s = λ - λ_j whose coefficients are 
 functions of the knot offsets t_k = λ_{j+k} - λ_j. That d x d coefficient matrix is
 lambdified (with common subexpressions shared) and evaluated for all spans of a curve at
 once, which gives each span's power coefficients; the shared
-:class:`course._piecewise.PiecewisePolynomial` then evaluates them with Horner's rule.
+:class:`course.curve.PiecewiseCurve` then evaluates them with Horner's rule.
 The cost per parameter does not depend on the number of control points.
 :func:`cox_de_boor` is the same recursion with the actual knot values, as an exact SymPy
 ``Piecewise`` for display and for the tests.
@@ -40,8 +40,7 @@ import numbers
 
 import numpy as np
 
-from course._piecewise import PiecewisePolynomial
-from course._symbols import lam_symbol
+from course._symbols import lam_symbol, lambdify_into
 from course._validation import (
     as_float_array,
     as_int,
@@ -50,6 +49,7 @@ from course._validation import (
     check_finite,
     shape_result,
 )
+from course.curve import Curve, PiecewiseCurve, read_only
 
 #: The knot-vector kinds that :func:`knot_vector` builds.
 KINDS = ("uniform", "open-uniform")
@@ -275,12 +275,10 @@ def _span_basis_evaluator(order):
     offsets, steps, basis = _recursion_on_span(order, name_steps=True)
     entries = [c for row in basis for c in row]
     # The recursion's own named steps serve as the common subexpressions.
-    raw = sympy.lambdify(offsets, entries, modules="numpy", cse=lambda exprs: (steps, exprs))
+    raw = lambdify_into(offsets, entries, cse=lambda exprs: (steps, exprs))
 
     def evaluate(offset_values):
-        out = np.empty((order * order, offset_values.shape[1]))
-        for row, value in zip(out, raw(*offset_values)):
-            row[...] = value  # broadcasts the bare scalars lambdify gives for constants
+        out = raw(*offset_values, out=np.empty((order * order, offset_values.shape[1])))
         return out.T.reshape(-1, order, order)
 
     return evaluate
@@ -427,8 +425,13 @@ def _on_span(i, order, k, knots):
 # ------------------------------------------------------------------------- the curve
 
 
-class BSplineCurve:
+class BSplineCurve(PiecewiseCurve):
     """A B-spline curve P(λ) = Σ P_i B_{i,d}(λ) of order d = degree + 1 (eq. 7.16).
+
+    A :class:`course.curve.PiecewiseCurve`: ``curve(lam, nu=0)`` evaluates P or its nu-th
+    derivative with respect to λ; ``curve.derivative(nu)`` is again a B-spline (of order
+    d - nu). Parameters in the domain [λ_{d-1}, λ_{n+1}]; round-off beyond an end is
+    clipped, anything further out is refused.
 
     Parameters
     ----------
@@ -478,7 +481,7 @@ class BSplineCurve:
 
     where C(t) is :func:`span_basis_coefficients` at this span's knot offsets t. The
     construction evaluates C for all spans at once and stores the curve's power
-    coefficients; evaluation (:class:`course._piecewise.PiecewisePolynomial`) finds each
+    coefficients; evaluation (:class:`course.curve.PiecewiseCurve`) finds each
     parameter's span and applies Horner's rule, at a cost per parameter that does not
     grow with the number of control points. Only d control points enter a
     span (property c of 7.5.2), so P_i moves at most d spans (property d).
@@ -499,6 +502,8 @@ class BSplineCurve:
     True
     """
 
+    section = "7.5"
+
     def __init__(self, control_points, order=4, knots="open-uniform"):
         points = as_points(control_points, "control_points", min_points=2,
                            rule="a B-spline has 2 <= d <= n+1, so at least 2 control points")
@@ -514,47 +519,27 @@ class BSplineCurve:
 
     def _build(self, points, order, knots):
         n_points = len(points)
-        self.control_points = points
         self.order = order
-        self.degree = order - 1
-        self.knots = knots
-        self.domain = (float(knots[order - 1]), float(knots[n_points]))
+        self.knots = read_only(knots)
         candidates = np.arange(order - 1, n_points)
         spans = candidates[knots[candidates] < knots[candidates + 1]]
         self.spans = spans
-        self.breaks = np.append(knots[spans], knots[n_points])
+        self.spans.setflags(write=False)
         rows = np.array([k for k in range(-(order - 2), order) if k], dtype=np.intp)
         offsets = knots[spans[None, :] + rows[:, None]] - knots[spans][None, :]
         # _basis[q, b, p]: coefficient of s**p in B_{spans[q]-d+1+b, d} on span q.
         self._basis = _span_basis_evaluator(order)(offsets)
         self._first = spans - (order - 1)  # index of the first control point of each span
         window = points[self._first[:, None] + np.arange(order)]  # (n_spans, d, dim)
-        self.coefficients = np.einsum("qbp,qbk->qpk", self._basis, window)
-        self._piecewise = PiecewisePolynomial(self.breaks, self.coefficients)
+        PiecewiseCurve.__init__(self, np.append(knots[spans], knots[n_points]),
+                                np.einsum("qbp,qbk->qpk", self._basis, window),
+                                control_points=points)
         # Powers-major copies, so basis() gathers contiguous rows.
         self._basis_by_power = [np.ascontiguousarray(self._basis[:, :, p]) for p in range(order)]
 
-    def __repr__(self):
-        n_points, dim = self.control_points.shape
-        return (f"BSplineCurve({n_points} control points in {dim}D, order={self.order}, "
-                f"domain={self.domain})")
-
-    def __call__(self, lam):
-        """Evaluate P(λ) (eq. 7.16).
-
-        Parameters
-        ----------
-        lam : float or array_like
-            Parameters in the domain [λ_{d-1}, λ_{n+1}]; round-off beyond an end is
-            clipped, anything further out is refused.
-
-        Returns
-        -------
-        numpy.ndarray
-            ``lam.shape + (dim,)``: ``(dim,)`` for a scalar, ``(m, dim)`` for m values.
-        """
-        flat, shape = as_parameters(lam, self.domain, "lam")
-        return shape_result(self._piecewise(flat), shape)
+    def _repr_fields(self):
+        return [f"{len(self.control_points)} control points", f"order={self.order}"] + \
+            Curve._repr_fields(self)
 
     def basis(self, lam):
         """Return the n+1 blending functions B_{0,d} ... B_{n,d} at ``lam`` (eq. 7.17).
@@ -571,7 +556,7 @@ class BSplineCurve:
             (partition of unity) and ``basis(lam) @ control_points == self(lam)``.
         """
         flat, shape = as_parameters(lam, self.domain, "lam")
-        index = self._piecewise.spans(flat)
+        index = self._pieces[0].spans(flat)
         s = (flat - self.breaks[index])[:, None]
         top = self.order - 1
         values = np.take(self._basis_by_power[top], index, axis=0)
@@ -585,23 +570,24 @@ class BSplineCurve:
         out.reshape(-1)[rows + columns] = values
         return shape_result(out, shape)
 
-    def derivative(self):
-        """Return dP/dλ as a BSplineCurve of order d-1 on the same domain.
+    def derivative(self, nu=1):
+        """Return d^nu P / dλ^nu as a BSplineCurve of order d-nu on the same domain.
+
+        Parameters
+        ----------
+        nu : int, optional
+            ``nu >= 0``; 0 returns the curve itself.
 
         Returns
         -------
-        BSplineCurve
-            Control points Q_0 ... Q_{n-1} and knots λ_1 ... λ_{n+d-1}. For an order-2
-            curve the result has order 1, which the public constructor refuses (the
-            chapter's d >= 2) but which is allowed here: a piecewise constant curve,
-            right-continuous at knots (half-open spans), whose ``__call__`` and
-            ``basis`` work as usual.
-
-        Raises
-        ------
-        ValueError
-            For an order-1 curve: it is piecewise constant, so its derivative is 0
-            between knots and undefined at them.
+        BSplineCurve or course.curve.PiecewiseCurve
+            For nu < d, a B-spline of order d-nu: one step gives control points
+            Q_0 ... Q_{n-1} and knots λ_1 ... λ_{n+d-1}. For nu = d-1 the result has order
+            1, which the public constructor refuses (the chapter's d >= 2) but which is
+            allowed here: a piecewise constant curve, right-continuous at knots
+            (half-open spans), whose ``__call__`` and ``basis`` work as usual. For
+            nu >= d the derivative is 0 between the knots, and the result is the zero
+            piecewise curve.
 
         Notes
         -----
@@ -614,11 +600,15 @@ class BSplineCurve:
 
         with Q_i := 0 when λ_{i+d} = λ_{i+1} (then B_{i+1,d-1} is identically zero).
         """
-        if self.order == 1:
-            raise ValueError(
-                "derivative: an order-1 B-spline (degree 0) is piecewise constant; its "
-                "derivative is 0 between knots and undefined at them"
-            )
+        nu = self._check_nu(nu)
+        if nu >= self.order:
+            return PiecewiseCurve.derivative(self, nu)
+        curve = self
+        for _ in range(nu):
+            curve = curve._first_derivative()
+        return curve
+
+    def _first_derivative(self):
         d, n = self.order, len(self.control_points) - 1
         width = self.knots[d:n + d] - self.knots[1:n + 1]
         safe = np.where(width > 0, width, 1.0)

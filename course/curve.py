@@ -14,7 +14,10 @@ the Bézier curve of 7.4 and the B-spline of 7.5), and every kind added beyond i
   points that define it (a read-only array of rows), where the curve has them.
 
 Parameter checking and result shaping are written once, here; a subclass only says how to
-evaluate checked, flat parameters (:meth:`Curve._evaluate`).
+evaluate checked, flat parameters (:meth:`Curve._evaluate`). Calls on few parameters are
+cheap: a float or a 1-D float64 array inside the domain is checked with two comparisons,
+and the evaluators switch to a few-NumPy-calls path for up to
+:data:`course._piecewise.SMALL` parameters.
 
 :class:`PiecewiseCurve` is a curve given span by span by power coefficients in the local
 variable ``s = λ - λ_j``; the natural, Hermite and B-spline curves are piecewise curves.
@@ -27,6 +30,10 @@ import numpy as np
 
 from course._piecewise import PiecewisePolynomial
 from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
+
+
+#: Parameter types whose in-domain check is a plain comparison (see :meth:`Curve.__call__`).
+_SCALARS = (float, int, np.float64)
 
 
 def read_only(array):
@@ -113,12 +120,27 @@ class Curve:
         TypeError
             If ``lam`` is not numeric or ``nu`` is not an integer.
         """
-        nu = self._check_nu(nu)
+        if nu.__class__ is not int or nu < 0:  # bool is not int here, so True is refused
+            nu = self._check_nu(nu)
+        lo, hi = self._domain
+        # Small calls skip the general checks when the cheap ones already pass: a float
+        # (or a 1-D float64 array) inside the domain. NaN fails both comparisons, so it,
+        # and everything else, takes the checked path with its clear errors.
+        kind = lam.__class__
+        if kind in _SCALARS:
+            if lo <= lam <= hi:
+                return self._evaluate(np.array([lam], dtype=np.float64), nu)[0]
+        elif kind is np.ndarray and lam.ndim == 1 and lam.dtype == np.float64 and lam.size:
+            if lo <= lam.min() and lam.max() <= hi:
+                return self._evaluate(lam, nu)
         flat, shape = as_parameters(lam, self._domain, "lam")
         return shape_result(self._evaluate(flat, nu), shape)
 
     def _evaluate(self, lam, nu):
-        """Return the nu-th derivative at the checked 1-D array ``lam``, shape ``(m, dim)``."""
+        """Return the nu-th derivative at the checked 1-D array ``lam``, shape ``(m, dim)``.
+
+        ``lam`` may be the caller's own array: read it, never write to it.
+        """
         raise NotImplementedError(f"{type(self).__name__} must implement _evaluate(lam, nu)")
 
     @staticmethod
@@ -138,10 +160,14 @@ class Curve:
             return self
         return DerivativeCurve(self, nu)
 
-    def __repr__(self):
+    def _repr_fields(self):
+        """The ``name=value`` parts of ``repr``; a subclass may put its own first."""
         lo, hi = self._domain
-        return (f"{type(self).__name__}(dim={self._dim}, degree={self._degree}, "
-                f"domain=[{lo:g}, {hi:g}])  # section {self.section}")
+        return [f"dim={self._dim}", f"degree={self._degree}", f"domain=[{lo:g}, {hi:g}]"]
+
+    def __repr__(self):
+        return (f"{type(self).__name__}({', '.join(self._repr_fields())})"
+                f"  # section {self.section}")
 
 
 class DerivativeCurve(Curve):
@@ -237,11 +263,20 @@ class PiecewiseCurve(Curve):
         return self._derivative_pieces(nu)(lam)
 
     def derivative(self, nu=1):
-        """Return the nu-th derivative as a :class:`PiecewiseCurve` (degree lowered by nu)."""
+        """Return the nu-th derivative as a :class:`PiecewiseCurve` (degree lowered by nu).
+
+        Its coefficients are those of this curve differentiated term by term, on the same
+        breaks; beyond the degree it is the zero curve. Its ``section`` is this curve's.
+        """
         nu = self._check_nu(nu)
         if nu == 0:
             return self
-        return PiecewiseCurve._from_pieces(self._derivative_pieces(nu))
+        curve = PiecewiseCurve._from_pieces(self._derivative_pieces(nu))
+        curve.section = self.section
+        return curve
+
+    def _repr_fields(self):
+        return [f"{self._pieces[0].n_spans} spans"] + super()._repr_fields()
 
 
 def _read_only_view(array):

@@ -17,12 +17,15 @@ Conventions
 -----------
 * Points and tangents are rows, shape ``(n+1, dim)`` with ``dim`` 2 or 3. An evaluator
   given ``m`` parameters returns ``(m, dim)``; given a scalar, ``(dim,)``.
-* Segment k runs over the global parameter ``u ∈ [k, k+1]`` with local parameter
-  ``λ = u - k``, so the spline's domain is ``[0, n]``. Because every segment has unit
-  length in u, ``dP/du = dP/dλ`` and the tangents DP_k are derivatives with respect to
-  either. (This is also SciPy's ``CubicHermiteSpline(np.arange(n+1), points, tangents)``.)
-* Segments are half-open ``[k, k+1)`` and the last one is closed, so ``u = n`` belongs to
-  segment n-1.
+* Global and local λ. The chapter's λ in eq. 7.4-7.10 is local to one segment, over
+  [0, 1]. A :class:`HermiteSpline` is a :class:`course.curve.Curve` called with one global
+  parameter ``lam`` over ``[0, n]``: segment k covers ``[k, k+1]`` and its local parameter
+  is ``lam - k``. Because every segment has unit length, the derivatives with respect to
+  the global and the local parameter agree, and the tangents DP_k are derivatives with
+  respect to either. (This is also SciPy's
+  ``CubicHermiteSpline(np.arange(n+1), points, tangents)``.)
+* Segments are half-open ``[k, k+1)`` and the last one is closed, so ``lam = n`` belongs
+  to segment n-1.
 * The geometry vector is ordered ``[P_k, P_{k+1}, DP_k, DP_{k+1}]`` and the power row
   ``[λ³, λ², λ, 1]``, as in the chapter; another ordering gives a different-looking M_H.
 
@@ -39,12 +42,11 @@ from functools import lru_cache
 
 import numpy as np
 
-from course._piecewise import PiecewisePolynomial
-from course._symbols import lam_symbol, lambdify_vectorised
+from course._symbols import lam_symbol, lambdify_into
 from course._validation import as_parameters, as_points, shape_result
+from course.curve import Curve, PiecewiseCurve, read_only
 
 __all__ = [
-    "HermiteDerivative",
     "HermiteSpline",
     "cardinal_tangents",
     "catmull_rom",
@@ -174,7 +176,7 @@ def _hermite_matrix_ascending():
     """Return M_H as a read-only float array with its rows in ascending powers [a0..a3].
 
     ``coefficients[k, p]`` of :class:`HermiteSpline` multiplies ``s**p`` (the layout of
-    PiecewisePolynomial), while eq. 7.9 produces ``[a3, a2, a1, a0]``; reversing the rows
+    PiecewiseCurve), while eq. 7.9 produces ``[a3, a2, a1, a0]``; reversing the rows
     of M_H once turns the one into the other.
     """
     matrix = np.array(hermite_matrix().tolist(), dtype=np.float64)[::-1].copy()
@@ -184,22 +186,20 @@ def _hermite_matrix_ascending():
 
 @lru_cache(maxsize=None)
 def _blending_functions():
-    """Return the lambdified blending functions of eq. 7.10, one NumPy callable each."""
-    lam = lam_symbol()
-    return tuple(lambdify_vectorised([lam], expr) for expr in hermite_blending())
-
-
-def _evaluate(poly, u, domain):
-    """Check ``u`` against ``domain``, evaluate ``poly`` and shape the result."""
-    flat, shape = as_parameters(u, domain, name="u")
-    return shape_result(poly(flat), shape)
+    """Return the lambdified blending functions of eq. 7.10: ``f(lam, out=(4, m))``."""
+    return lambdify_into([lam_symbol()], hermite_blending())
 
 
 # ------------------------------------------------------------------------------ splines
 
 
-class HermiteSpline:
+class HermiteSpline(PiecewiseCurve):
     """A piecewise cubic Hermite spline through given points with given tangents (eq. 7.10).
+
+    A :class:`course.curve.PiecewiseCurve`: ``spline(lam, nu=0)`` gives the point or its
+    nu-th derivative with respect to λ, ``spline.derivative(nu)`` that derivative as a
+    curve (P' is piecewise quadratic and continuous, the spline being C1; P'' is
+    piecewise linear and generally jumps at the points).
 
     Parameters
     ----------
@@ -210,14 +210,16 @@ class HermiteSpline:
 
     Attributes
     ----------
-    points, tangents : numpy.ndarray, shape (n+1, dim)
-        Float copies of the input.
+    points, control_points : numpy.ndarray, shape (n+1, dim)
+        The same read-only copy of the points.
+    tangents : numpy.ndarray, shape (n+1, dim)
+        A read-only copy of the tangents.
     n : int
         The number of segments (one fewer than the points).
     domain : tuple of float
         ``(0.0, float(n))``.
     coefficients : numpy.ndarray, shape (n, 4, dim)
-        ``coefficients[k, p]`` multiplies ``s**p`` on segment k, ``s = u - k``: that is
+        ``coefficients[k, p]`` multiplies ``s**p`` on segment k, ``s = lam - k``: that is
         ``[a_0, a_1, a_2, a_3]`` of eq. 7.4, the reverse of the chapter's vector in eq. 7.5.
 
     Raises
@@ -230,19 +232,19 @@ class HermiteSpline:
 
     Notes
     -----
-    Segment k is eq. 7.10 with the local parameter λ = u - k:
+    Segment k is eq. 7.10 in the local parameter s = λ - k of the global λ ∈ [0, n]:
 
     .. math::
 
-        P(u) = [λ^3\\ λ^2\\ λ\\ 1]\\, M_H\\, [P_k\\ P_{k+1}\\ DP_k\\ DP_{k+1}]^T,
-        \\qquad k \\le u \\le k + 1.
+        P(λ) = [s^3\\ s^2\\ s\\ 1]\\, M_H\\, [P_k\\ P_{k+1}\\ DP_k\\ DP_{k+1}]^T,
+        \\qquad k \\le λ \\le k + 1.
 
-    The coefficients ``M_H G_k`` (eq. 7.9) are computed once per segment when the spline
-    is built, with M_H derived by SymPy; evaluation is Horner's rule on the segment each
-    parameter falls in. Each segment depends on its own two points and tangents only
-    (local control): moving P_k or DP_k changes segments k-1 and k and nothing else.
-    Neighbouring segments share a point and a tangent, so the spline is C1; its second
-    derivative generally jumps at the points.
+    Every segment has unit length in λ, so derivatives with respect to the global and the
+    local parameter agree. The coefficients ``M_H G_k`` (eq. 7.9) are computed once per
+    segment when the spline is built, with M_H derived by SymPy; evaluation is Horner's
+    rule on the segment each parameter falls in. Each segment depends on its own two
+    points and tangents only (local control): moving P_k or DP_k changes segments k-1
+    and k and nothing else.
 
     Examples
     --------
@@ -253,52 +255,31 @@ class HermiteSpline:
     (0.0, 2.0)
     >>> bool(np.allclose(spline([0.0, 1.0, 2.0]), points))
     True
-    >>> bool(np.allclose(spline.derivative()([0.0, 1.0, 2.0]), tangents))
+    >>> bool(np.allclose(spline([0.0, 1.0, 2.0], nu=1), tangents))
     True
     """
 
+    section = "7.3.2"
+
     def __init__(self, points, tangents):
-        self.points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
-        self.tangents = as_points(tangents, "tangents", min_points=1)
-        if self.tangents.shape != self.points.shape:
+        points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
+        tangents = as_points(tangents, "tangents", min_points=1)
+        if tangents.shape != points.shape:
             raise ValueError(
                 "tangents must have the same shape as points, one tangent DP_k per point P_k "
-                f"(eq. 7.7); got tangents {self.tangents.shape} for points {self.points.shape}"
+                f"(eq. 7.7); got tangents {tangents.shape} for points {points.shape}"
             )
-        self.n = self.points.shape[0] - 1
-        self.domain = (0.0, float(self.n))
+        self.n = points.shape[0] - 1
+        self.tangents = read_only(tangents)
         # Geometry vectors G_k = [P_k, P_{k+1}, DP_k, DP_{k+1}] of every segment, (n, 4, dim).
-        geometry = np.stack(
-            [self.points[:-1], self.points[1:], self.tangents[:-1], self.tangents[1:]], axis=1
-        )
-        self.coefficients = _hermite_matrix_ascending() @ geometry
-        self._poly = PiecewisePolynomial(np.arange(self.n + 1, dtype=np.float64), self.coefficients)
+        geometry = np.stack([points[:-1], points[1:], tangents[:-1], tangents[1:]], axis=1)
+        super().__init__(np.arange(self.n + 1, dtype=np.float64),
+                         _hermite_matrix_ascending() @ geometry, control_points=points)
 
-    def __call__(self, u):
-        """Evaluate the spline at ``u`` in ``[0, n]``.
-
-        Parameters
-        ----------
-        u : float or array_like
-            Global parameters; segment k covers ``[k, k+1]``.
-
-        Returns
-        -------
-        numpy.ndarray
-            Shape ``(dim,)`` for a scalar, ``u.shape + (dim,)`` otherwise.
-
-        Raises
-        ------
-        ValueError
-            If a parameter lies outside ``[0, n]`` by more than round-off, or is NaN/inf.
-        TypeError
-            If ``u`` is not numeric.
-        """
-        return _evaluate(self._poly, u, self.domain)
-
-    def derivative(self):
-        """Return the first derivative P'(u) as a callable :class:`HermiteDerivative`."""
-        return HermiteDerivative(self._poly.derivative(), self.domain, order=1)
+    @property
+    def points(self):
+        """The points P_0 ... P_n the spline passes through (read-only rows)."""
+        return self.control_points
 
     @staticmethod
     def blending(lam):
@@ -318,51 +299,14 @@ class HermiteSpline:
         Notes
         -----
         These are the lambdified :func:`hermite_blending`; on segment k the spline equals
-        ``blending(u - k) @ [P_k, P_{k+1}, DP_k, DP_{k+1}]``.
+        ``blending(lam - k) @ [P_k, P_{k+1}, DP_k, DP_{k+1}]``.
         """
         flat, shape = as_parameters(lam, (0.0, 1.0), name="lam")
-        values = np.column_stack([function(flat) for function in _blending_functions()])
-        return shape_result(values, shape)
+        values = _blending_functions()(flat, out=np.empty((4, flat.shape[0])))
+        return shape_result(values.T, shape)
 
-    def __repr__(self):
-        return f"HermiteSpline(n={self.n}, dim={self.points.shape[1]}, domain={self.domain})"
-
-
-class HermiteDerivative:
-    """A derivative of a :class:`HermiteSpline`, evaluated like the spline itself.
-
-    Returned by :meth:`HermiteSpline.derivative`; not usually built directly.
-
-    Parameters
-    ----------
-    poly : course._piecewise.PiecewisePolynomial
-        The derivative's coefficients in the local variable ``s = u - k``.
-    domain : tuple of float
-        The spline's domain ``(0, n)``.
-    order : int
-        Which derivative this is (1 for P', 2 for P'').
-
-    Notes
-    -----
-    P' is piecewise quadratic and continuous (the spline is C1); P'' is piecewise linear
-    and generally jumps at the points.
-    """
-
-    def __init__(self, poly, domain, order):
-        self._poly = poly
-        self.domain = domain
-        self.order = order
-
-    def __call__(self, u):
-        """Evaluate at ``u`` in the spline's domain; shapes as :meth:`HermiteSpline.__call__`."""
-        return _evaluate(self._poly, u, self.domain)
-
-    def derivative(self):
-        """Return the next derivative."""
-        return HermiteDerivative(self._poly.derivative(), self.domain, self.order + 1)
-
-    def __repr__(self):
-        return f"HermiteDerivative(order={self.order}, domain={self.domain})"
+    def _repr_fields(self):
+        return [f"n={self.n} segments"] + Curve._repr_fields(self)
 
 
 # ----------------------------------------------------------------------------- tangents

@@ -24,13 +24,17 @@ Conventions
 -----------
 * Points are rows, shape ``(n+1, dim)`` with dim 2 or 3. Evaluating at m parameters gives
   ``(m, dim)``; at a scalar, ``(dim,)``.
-* The curve's global parameter is ``u`` in ``[knots[0], knots[-1]]``; segment i is
-  ``knots[i] <= u <= knots[i+1]`` and its local parameter is the chapter's
-  ``λ = (u - knots[i]) / (knots[i+1] - knots[i])``. Spans are half-open except the last,
-  which is closed. With the default ``"uniform"`` parametrization the knots are 0, 1, ...,
-  n, so u = i + λ on segment i, as in the chapter.
-* Derivatives are taken with respect to u (for uniform knots that is the same as with
-  respect to λ).
+* Global and local λ. The chapter's λ in eq. 7.1 is *local*: it runs over [0, 1] on each
+  segment. A :class:`NaturalSpline` is a :class:`course.curve.Curve` and is called with
+  one *global* parameter ``lam`` in ``[knots[0], knots[-1]]``: segment i is
+  ``knots[i] <= lam <= knots[i+1]``, and there the chapter's local parameter is
+  ``t = (lam - knots[i]) / (knots[i+1] - knots[i])`` (written t in this module's numeric
+  part to keep the two apart; the SymPy equations keep the chapter's λ). Spans are
+  half-open except the last, which is closed. With the default ``"uniform"``
+  parametrization the knots are 0, 1, ..., n, so lam = i + t on segment i, as in the
+  chapter.
+* ``spline(lam, nu)`` and ``spline.derivative(nu)`` differentiate with respect to the
+  global λ (for uniform knots that is the same as with respect to the local one).
 """
 
 import dataclasses
@@ -39,9 +43,9 @@ import numbers
 
 import numpy as np
 
-from course._piecewise import PiecewisePolynomial
 from course._symbols import lam_symbol
-from course._validation import as_int, as_parameters, as_points, shape_result
+from course._validation import as_int, as_points
+from course.curve import Curve, PiecewiseCurve, read_only
 
 #: The ways of placing the knots u_0 < u_1 < ... < u_n at the points.
 PARAMETRIZATIONS = ("uniform", "chord", "centripetal")
@@ -257,7 +261,8 @@ def solve_natural_spline_symbolically(values, knots=None):
     -------
     sympy.Matrix, shape (n, 4)
         Row i holds a_{i,0} ... a_{i,3} of segment i (eq. 7.1), the same numbers as
-        ``NaturalSpline(points, ...).coefficients[i, :, component]``.
+        ``NaturalSpline(points, ...).segment_coefficients[i, :, component]`` (for the
+        same knots).
 
     Raises
     ------
@@ -280,7 +285,7 @@ def solve_natural_spline_symbolically(values, knots=None):
     Matrix([
     [0, 3/2,    0, -1/2],
     [1,   0, -3/2,  1/2]])
-    >>> numeric = NaturalSpline([[0, 0], [1, 1], [2, 0]]).coefficients[:, :, 1]
+    >>> numeric = NaturalSpline([[0, 0], [1, 1], [2, 0]]).segment_coefficients[:, :, 1]
     >>> bool(np.allclose(np.array(exact, dtype=float), numeric))
     True
     """
@@ -324,34 +329,40 @@ def _symbolic_values(values):
 # ---------------------------------------------------------------------------------------
 
 
-class NaturalSpline:
+class NaturalSpline(PiecewiseCurve):
     """The natural cubic spline through every point (section 7.3.1, eq. 7.1-7.2).
+
+    A :class:`course.curve.PiecewiseCurve`: ``spline(lam, nu=0)`` evaluates the curve or
+    its nu-th derivative with respect to the *global* parameter λ.
 
     Parameters
     ----------
     points : array_like, shape (n+1, dim)
         The points P_0 ... P_n as rows, dim 2 or 3, n >= 1.
     parametrization : {"uniform", "chord", "centripetal"}
-        Where the knots u_0 < ... < u_n (the parameter at each point) go: "uniform" puts
-        them at 0, 1, ..., n (the chapter's choice: λ runs over [0, 1] on every segment);
-        "chord" spaces them by the distances |P_{i+1} - P_i|; "centripetal" by the
-        square roots of those distances.
+        Where the knots λ_0 < ... < λ_n (the global parameter at each point) go:
+        "uniform" puts them at 0, 1, ..., n (the chapter's choice: the local parameter
+        runs over [0, 1] on every segment at unit speed); "chord" spaces them by the
+        distances |P_{i+1} - P_i|; "centripetal" by the square roots of those distances.
 
     Attributes
     ----------
-    points : numpy.ndarray, shape (n+1, dim)
-        A read-only copy of the points.
+    points, control_points : numpy.ndarray, shape (n+1, dim)
+        The same read-only copy of the points (the spline passes through them; they are
+        its control points in the sense of :class:`course.curve.Curve`).
     n : int
         The number of segments.
-    dim : int
-        2 or 3.
     parametrization : str
     knots : numpy.ndarray, shape (n+1,)
-        The parameter u_i at each point (read-only).
+        The global parameter λ_i at each point (read-only); also :attr:`breaks`.
+    segment_coefficients : numpy.ndarray, shape (n, 4, dim)
+        ``segment_coefficients[i, k]`` is a_k of segment i in eq. 7.1, the coefficient of
+        t^k in the chapter's *local* parameter t = (λ - λ_i) / (λ_{i+1} - λ_i) ∈ [0, 1]
+        (read-only).
     coefficients : numpy.ndarray, shape (n, 4, dim)
-        ``coefficients[i, k]`` is a_k of segment i in eq. 7.1, the coefficient of λ^k
-        with the chapter's local λ = (u - u_i) / (u_{i+1} - u_i) ∈ [0, 1] (read-only).
-        For uniform knots λ = u - i.
+        As for every piecewise curve: the coefficient of (λ - λ_i)^k in the *global* λ,
+        a_k / h_i^k with h_i = λ_{i+1} - λ_i (read-only). For the uniform
+        parametrization h_i = 1, so both arrays hold the same numbers.
     domain : tuple of float
         ``(knots[0], knots[-1])``.
 
@@ -366,9 +377,16 @@ class NaturalSpline:
 
     Notes
     -----
-    With h_i = u_{i+1} - u_i and M_i the second derivative (with respect to u) at P_i, the
-    conditions of :func:`natural_spline_equations` reduce to M_0 = M_n = 0 and, at every
-    interior point,
+    *Global and local λ.* The chapter writes each segment in its own parameter running
+    over [0, 1] (eq. 7.1). The spline as a whole uses one global parameter ``lam`` over
+    ``[knots[0], knots[-1]]``; on segment i the chapter's local parameter is
+    t = (λ - λ_i) / h_i. With uniform knots λ = i + t, so derivatives with respect to
+    the global and the local parameter agree; otherwise d/dλ = (1 / h_i) d/dt on segment
+    i, and ``spline(lam, nu)`` always means d^nu P / dλ^nu in the global λ.
+
+    With M_i the second derivative (with respect to λ) at P_i, the conditions of
+    :func:`natural_spline_equations` reduce to M_0 = M_n = 0 and, at every interior
+    point,
 
     .. math::
 
@@ -384,102 +402,46 @@ class NaturalSpline:
         a_2 = \\frac{h_i^2}{2} M_i, \\quad a_3 = \\frac{h_i^2}{6} (M_{i+1} - M_i).
 
     The spline has no local control (section 7.3.1): moving one point changes every M_i
-    and so every segment.
+    and so every segment. The third derivative is constant on each segment and jumps at
+    the interior points; the fourth and higher are 0.
 
     Examples
     --------
     >>> spline = NaturalSpline([[0, 0], [1, 2], [3, 1], [4, 0]])
     >>> bool(np.allclose(spline(spline.knots), spline.points))
     True
-    >>> bool(np.allclose(spline.derivative(2)(spline.domain), 0))
+    >>> bool(np.allclose(spline(spline.domain, nu=2), 0))
     True
-    >>> a = spline.coefficients[1]           # segment 1, a_0 ... a_3 as rows
-    >>> lam = 0.25
-    >>> bool(np.allclose(spline(1 + lam), a[0] + a[1] * lam + a[2] * lam**2 + a[3] * lam**3))
+    >>> a = spline.segment_coefficients[1]   # segment 1, a_0 ... a_3 as rows
+    >>> t = 0.25
+    >>> bool(np.allclose(spline(1 + t), a[0] + a[1] * t + a[2] * t**2 + a[3] * t**3))
     True
     """
+
+    section = "7.3.1"
 
     def __init__(self, points, parametrization="uniform"):
-        self.points = _read_only(as_points(points, "points", min_points=2, rule=_TOO_FEW))
+        points = as_points(points, "points", min_points=2, rule=_TOO_FEW)
         self.parametrization = _check_parametrization(parametrization)
-        self.n, self.dim = self.points.shape[0] - 1, self.points.shape[1]
-        self.knots = _read_only(_knots(self.points, self.parametrization))
-        self._uniform = self.parametrization == "uniform"
-        planar = _natural_coefficients(self.points, self.knots, self._uniform)
-        self.coefficients = _read_only(planar).transpose(2, 1, 0)
-        self._curve = PiecewisePolynomial(self.knots, _local_coefficients(planar, self.knots))
+        self.n = points.shape[0] - 1
+        knots = _knots(points, self.parametrization)
+        planar = _natural_coefficients(points, knots, self.parametrization == "uniform")
+        super().__init__(knots, _local_coefficients(planar, knots), control_points=points)
+        self.segment_coefficients = read_only(planar.transpose(2, 1, 0))
 
     @property
-    def domain(self):
-        """The parameter interval ``(knots[0], knots[-1])``."""
-        return float(self.knots[0]), float(self.knots[-1])
+    def points(self):
+        """The points P_0 ... P_n the spline passes through (read-only rows)."""
+        return self.control_points
 
-    def __call__(self, u):
-        """Evaluate the curve at ``u`` in ``[knots[0], knots[-1]]``.
+    @property
+    def knots(self):
+        """The global parameter λ_i at each point P_i (read-only); the same as ``breaks``."""
+        return self.breaks
 
-        Returns shape ``(dim,)`` for a scalar and ``u.shape + (dim,)`` for an array.
-        """
-        flat, shape = as_parameters(u, self.domain, "u")
-        return shape_result(self._curve(flat), shape)
-
-    def derivative(self, k=1):
-        """Return the k-th derivative with respect to u as a callable curve.
-
-        Parameters
-        ----------
-        k : int, 0 <= k <= 3
-            The order of the derivative; k = 0 gives the curve itself. A cubic's fourth
-            derivative is 0, so k stops at 3 (the third derivative is constant on each
-            segment and jumps at the interior points).
-
-        Returns
-        -------
-        SplineDerivative
-            Call it like the spline: ``spline.derivative(2)(u)``.
-        """
-        rule = "a cubic spline has derivatives of order 1, 2 and 3; k=0 is the curve"
-        k = as_int(k, "k", minimum=0, maximum=3, rule=rule)
-        return SplineDerivative(self, k)
-
-    def __repr__(self):
-        return (
-            f"NaturalSpline(n={self.n} segments, dim={self.dim}, "
-            f"parametrization={self.parametrization!r}, "
-            f"domain=[{self.domain[0]:g}, {self.domain[1]:g}])"
-        )
-
-
-class SplineDerivative:
-    """The k-th derivative (with respect to u) of a :class:`NaturalSpline`, as a curve.
-
-    Attributes
-    ----------
-    spline : NaturalSpline
-    k : int
-    domain : tuple of float
-    """
-
-    def __init__(self, spline, k):
-        self.spline = spline
-        self.k = k
-        self.domain = spline.domain
-        curve = spline._curve
-        for _ in range(k):
-            curve = curve.derivative()
-        self._curve = curve
-
-    def __call__(self, u):
-        """Evaluate d^k P / du^k at ``u``; shapes as for :meth:`NaturalSpline.__call__`."""
-        flat, shape = as_parameters(u, self.domain, "u")
-        return shape_result(self._curve(flat), shape)
-
-    def __repr__(self):
-        return f"SplineDerivative(k={self.k}, of {self.spline!r})"
-
-
-def _read_only(array):
-    array.setflags(write=False)
-    return array
+    def _repr_fields(self):
+        return [f"n={self.n} segments", f"parametrization={self.parametrization!r}"] + \
+            Curve._repr_fields(self)
 
 
 def _check_parametrization(parametrization):
@@ -567,7 +529,7 @@ def _natural_coefficients(points, knots, uniform):
 def _local_coefficients(planar, knots):
     """Rescale eq. 7.1's a_p (in λ = s / h_i) to powers of s = u - u_i: c_p = a_p / h_i^p.
 
-    Returns shape (n, 4, dim), the layout of :class:`course._piecewise.PiecewisePolynomial`.
+    Returns shape (n, 4, dim), the layout of :class:`course.curve.PiecewiseCurve`.
     """
     scale = (1.0 / np.diff(knots))[None, None, :] ** np.arange(4.0)[None, :, None]
     return (planar * scale).transpose(2, 1, 0)

@@ -14,6 +14,7 @@ from scipy.optimize import linprog
 
 from course import bspline
 from course.bspline import BSplineCurve, cox_de_boor, knot_vector
+from course.curve import PiecewiseCurve
 
 LAM = sympy.Symbol("lambda")
 PITFALL_KNOTS = [0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4]
@@ -247,16 +248,20 @@ def test_large_open_uniform_cubic_matches_scipy(n_points):
     np.testing.assert_allclose(curve(lam), BSpline(curve.knots, points, 3)(lam), rtol=0, atol=1e-12)
 
 
-def test_order_2_derivative_is_piecewise_constant_and_order_1_has_none():
+def test_order_2_derivative_is_piecewise_constant_and_then_zero():
     points = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0]])
     curve = BSplineCurve(points, order=2, knots="uniform")
     slope = curve.derivative()
-    assert slope.order == 1 and slope.degree == 0
+    assert isinstance(slope, BSplineCurve) and slope.order == 1 and slope.degree == 0
     lam = sample(curve)
     np.testing.assert_allclose(slope(lam), BSpline(curve.knots, points, 1).derivative()(lam), atol=1e-12)
     np.testing.assert_allclose(slope(1.5), points[1] - points[0])
-    with pytest.raises(ValueError, match="derivative"):
-        slope.derivative()
+    # Between the knots a piecewise constant curve has derivative 0; beyond the degree the
+    # derivative is the zero piecewise curve (as SciPy's BSpline(x, nu) gives).
+    for zero in (slope.derivative(), curve.derivative(2)):
+        assert not isinstance(zero, BSplineCurve) and isinstance(zero, PiecewiseCurve)
+        np.testing.assert_array_equal(zero(lam), np.zeros((len(lam), 2)))
+    np.testing.assert_array_equal(curve(lam, nu=2), np.zeros((len(lam), 2)))
 
 
 def test_shapes_of_results():

@@ -188,6 +188,8 @@ def test_matches_scipy_cubic_hermite_spline(data, fracs):
     np.testing.assert_allclose(spline.derivative()(u), reference(u, 1), rtol=0, atol=1e-10)
     second = spline.derivative().derivative()
     np.testing.assert_allclose(second(u), reference(u, 2), rtol=0, atol=1e-9)
+    for nu in (1, 2, 3):
+        np.testing.assert_allclose(spline(u, nu=nu), reference(u, nu), rtol=0, atol=1e-9)
 
 
 def test_attributes():
@@ -202,8 +204,9 @@ def test_attributes():
     # Coefficients are ascending local powers: c_0 = P_k, c_1 = DP_k (eq. 7.4 at λ = 0).
     np.testing.assert_array_equal(spline.coefficients[:, 0], points[:-1])
     np.testing.assert_array_equal(spline.coefficients[:, 1], tangents[:-1])
-    assert spline.derivative().order == 1
-    assert spline.derivative().derivative().order == 2
+    assert spline.derivative().degree == 2
+    assert spline.derivative().derivative().degree == 1
+    assert spline.derivative(2).degree == 1
 
 
 def test_result_shapes():
@@ -392,15 +395,18 @@ BAD_INPUTS = {
                         TypeError, "points"),
     "complex tangents": (lambda: HermiteSpline(GOOD_POINTS, np.ones((3, 2)) * 1j),
                          TypeError, "tangents"),
-    "u above the domain": (lambda: SPLINE(2.1), ValueError, "u"),
-    "u below the domain": (lambda: SPLINE([0.5, -0.001]), ValueError, "u"),
-    "u NaN": (lambda: SPLINE(np.nan), ValueError, "u"),
-    "u infinite": (lambda: SPLINE([np.inf]), ValueError, "u"),
-    "u a string": (lambda: SPLINE("1.0"), TypeError, "u"),
-    "u complex": (lambda: SPLINE(1 + 0j), TypeError, "u"),
-    "u None": (lambda: SPLINE(None), TypeError, "u"),
-    "derivative u outside": (lambda: SPLINE.derivative()(3.0), ValueError, "u"),
-    "derivative u a string": (lambda: SPLINE.derivative()("a"), TypeError, "u"),
+    "lam above the domain": (lambda: SPLINE(2.1), ValueError, "lam"),
+    "lam below the domain": (lambda: SPLINE([0.5, -0.001]), ValueError, "lam"),
+    "lam NaN": (lambda: SPLINE(np.nan), ValueError, "lam"),
+    "lam infinite": (lambda: SPLINE([np.inf]), ValueError, "lam"),
+    "lam a string": (lambda: SPLINE("1.0"), TypeError, "lam"),
+    "lam complex": (lambda: SPLINE(1 + 0j), TypeError, "lam"),
+    "lam None": (lambda: SPLINE(None), TypeError, "lam"),
+    "derivative lam outside": (lambda: SPLINE.derivative()(3.0), ValueError, "lam"),
+    "derivative lam a string": (lambda: SPLINE.derivative()("a"), TypeError, "lam"),
+    "nu negative": (lambda: SPLINE(0.5, nu=-1), ValueError, "nu"),
+    "nu a float": (lambda: SPLINE(0.5, nu=1.5), TypeError, "nu"),
+    "derivative nu negative": (lambda: SPLINE.derivative(-2), ValueError, "nu"),
     "blending lam above 1": (lambda: HermiteSpline.blending(1.5), ValueError, "lam"),
     "blending lam a string": (lambda: HermiteSpline.blending("x"), TypeError, "lam"),
     "tension negative": (lambda: cardinal_tangents(GOOD_POINTS, -0.1), ValueError, "tension"),

@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from scipy.interpolate import CubicSpline
 
+from course.curve import PiecewiseCurve
 from course.natural import (
     PARAMETRIZATIONS,
     NaturalSpline,
@@ -162,7 +163,7 @@ def test_equations_with_knots_give_the_nonuniform_coefficients(parametrization):
     spline = NaturalSpline(points, parametrization)
     for component in range(3):
         exact = solve_natural_spline_symbolically(points[:, component], knots=list(spline.knots))
-        numeric = spline.coefficients[:, :, component]
+        numeric = spline.segment_coefficients[:, :, component]
         np.testing.assert_allclose(np.array(exact, dtype=float), numeric, atol=1e-10)
 
 
@@ -183,10 +184,11 @@ def assert_matches_scipy(points, parametrization):
     scale = scale_of(points)
     step = float(np.diff(spline.knots).min())
     for k in range(4):
-        ours = spline(u) if k == 0 else spline.derivative(k)(u)
         theirs = reference(u, k)
         tolerance = 1e-10 * max(np.abs(theirs).max(), scale / step**k)
-        np.testing.assert_allclose(ours, theirs, rtol=0, atol=tolerance, err_msg=f"derivative {k}")
+        for ours in (spline(u, nu=k), spline.derivative(k)(u)):
+            np.testing.assert_allclose(ours, theirs, rtol=0, atol=tolerance,
+                                       err_msg=f"derivative {k}")
 
 
 @SETTINGS
@@ -209,7 +211,7 @@ def test_matches_scipy_with_very_uneven_chords():
     x = np.concatenate([[0], np.cumsum(steps)])
     points = np.column_stack([x, x**2])
     spline = NaturalSpline(points, "chord")
-    assert spline._curve.spans.most > spline._curve.spans.MOST
+    assert spline._pieces[0].spans.most > spline._pieces[0].spans.MOST
     assert_matches_scipy(points, "chord")
 
 
@@ -247,7 +249,7 @@ def test_c2_at_interior_points(data):
     points, parametrization = data
     spline = NaturalSpline(points, parametrization)
     h = np.diff(spline.knots)
-    a = spline.coefficients
+    a = spline.segment_coefficients
     poly = np.polynomial.polynomial
 
     def limit(segment, lam, order):
@@ -270,7 +272,8 @@ def test_natural_end_conditions(data):
     h = np.diff(spline.knots)
     ends = spline.derivative(2)(np.array(spline.domain))
     np.testing.assert_allclose(ends, 0.0, atol=1e-10 * scale_of(points) / h.min() ** 2)
-    np.testing.assert_allclose(spline.coefficients[0, 2], 0.0, atol=1e-10 * scale_of(points))
+    np.testing.assert_allclose(spline.segment_coefficients[0, 2], 0.0,
+                               atol=1e-10 * scale_of(points))
 
 
 @SETTINGS
@@ -292,12 +295,16 @@ def test_no_local_control(data, draw):
 def test_coefficients_are_eq_7_1_in_local_lambda(data, lams):
     points, parametrization = data
     spline = NaturalSpline(points, parametrization)
-    assert spline.coefficients.shape == (spline.n, 4, spline.dim)
+    assert spline.segment_coefficients.shape == (spline.n, 4, spline.dim)
     lams = np.array(lams)
     for i in range(spline.n):
-        u = spline.knots[i] + lams * (spline.knots[i + 1] - spline.knots[i])
-        expected = np.array([horner(spline.coefficients[i], lam) for lam in lams])
+        h = spline.knots[i + 1] - spline.knots[i]
+        u = spline.knots[i] + lams * h
+        expected = np.array([horner(spline.segment_coefficients[i], lam) for lam in lams])
         np.testing.assert_allclose(spline(u), expected, rtol=0, atol=1e-10 * scale_of(points))
+        # The piecewise-curve coefficients are the same polynomial in the global λ - λ_i.
+        in_global = np.array([horner(spline.coefficients[i], lam * h) for lam in lams])
+        np.testing.assert_allclose(in_global, expected, rtol=0, atol=1e-10 * scale_of(points))
 
 
 def test_uniform_knots_and_local_lambda():
@@ -324,10 +331,13 @@ def test_shapes_and_derivative_objects():
     assert spline([]).shape == (0, 3)
     np.testing.assert_array_equal(spline.derivative(0)([0.2, 2.9]), spline([0.2, 2.9]))
     third = spline.derivative(3)
-    assert third.k == 3 and third.domain == spline.domain
+    assert isinstance(third, PiecewiseCurve) and third.degree == 0
+    assert third.domain == spline.domain
     # The third derivative is constant on each segment: 6 a_3 (uniform knots).
     np.testing.assert_allclose(third([0.1, 0.9]), 6 * spline.coefficients[[0, 0], 3], atol=1e-12)
-    assert "NaturalSpline" in repr(spline) and "k=3" in repr(third)
+    # A cubic's fourth derivative is 0.
+    np.testing.assert_array_equal(spline([0.1, 2.5], nu=4), np.zeros((2, 3)))
+    assert "NaturalSpline" in repr(spline) and "section 7.3.1" in repr(third)
 
 
 def test_two_points_give_the_straight_segment():
@@ -340,7 +350,8 @@ def test_attributes_are_read_only_and_input_is_copied():
     spline = NaturalSpline(points)
     points[1, 1] = 10.0
     assert spline(1.0)[1] == 1.0
-    for array in (spline.points, spline.knots, spline.coefficients):
+    for array in (spline.points, spline.knots, spline.coefficients, spline.segment_coefficients,
+                  spline.control_points):
         with pytest.raises(ValueError):
             array[0] = 1.0
 
@@ -428,20 +439,21 @@ def test_bad_parametrization(parametrization, error):
 def test_bad_parameters(u, error, words):
     spline = NaturalSpline([[0, 0], [1, 2], [3, 1], [4, 0]])
     for curve in (spline, spline.derivative(2)):
-        with pytest.raises(error, match="u") as info:
+        with pytest.raises(error, match="lam") as info:
             curve(u)
         assert words in str(info.value)
 
 
 @pytest.mark.parametrize(
-    "k, error",
-    [(4, ValueError), (-1, ValueError), (1.5, TypeError), ("1", TypeError), (True, TypeError),
-     (None, TypeError)],
+    "nu, error",
+    [(-1, ValueError), (1.5, TypeError), ("1", TypeError), (True, TypeError), (None, TypeError)],
 )
-def test_bad_derivative_order(k, error):
+def test_bad_derivative_order(nu, error):
     spline = NaturalSpline([[0, 0], [1, 2], [3, 1]])
-    with pytest.raises(error, match="k"):
-        spline.derivative(k)
+    with pytest.raises(error, match="nu"):
+        spline.derivative(nu)
+    with pytest.raises(error, match="nu"):
+        spline(0.5, nu=nu)
 
 
 @pytest.mark.parametrize(

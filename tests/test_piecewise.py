@@ -5,7 +5,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from course._piecewise import CHUNK, PiecewisePolynomial, SpanLocator
+from course._piecewise import CHUNK, SMALL, PiecewisePolynomial, SpanLocator
 
 
 def naive(breaks, coefficients, x):
@@ -40,7 +40,12 @@ def test_matches_naive_evaluation(n_spans, n_coef, dim, uniform, seed):
     # Parameters on every break (where span choice matters) and between them.
     x = np.r_[breaks, rng.uniform(breaks[0], breaks[-1], 50)]
     curve = PiecewisePolynomial(breaks, coefficients)
-    np.testing.assert_allclose(curve(x), naive(breaks, coefficients, x), rtol=1e-12, atol=1e-12)
+    expected = naive(breaks, coefficients, x)
+    np.testing.assert_allclose(curve(x), expected, rtol=1e-12, atol=1e-12)  # small-call path
+    # The same parameters repeated past SMALL take the long-array path.
+    long = np.tile(x, SMALL // len(x) + 1)
+    assert len(long) > SMALL
+    np.testing.assert_allclose(curve(long)[:len(x)], expected, rtol=1e-12, atol=1e-12)
 
 
 def test_breaks_belong_to_the_span_they_start_and_the_end_to_the_last():
@@ -50,6 +55,8 @@ def test_breaks_belong_to_the_span_they_start_and_the_end_to_the_last():
     coefficients[:, 0, :] = np.arange(10)[:, None]
     curve = PiecewisePolynomial(breaks, coefficients)
     assert curve(breaks)[:, 0].tolist() == list(range(10)) + [9]
+    long = np.tile(breaks, SMALL // len(breaks) + 1)  # the long-array path
+    assert curve(long)[:len(breaks), 0].tolist() == list(range(10)) + [9]
 
 
 def test_more_parameters_than_one_chunk():

@@ -1,0 +1,235 @@
+"""Bézier surfaces (section 7.4.3, eq. 7.15): tensor products of two Bernstein families.
+
+A Bézier surface blends an (m+1) x (n+1) grid of control points P_{i,j} with the products
+B_{i,m}(λ) B_{j,n}(γ) of the Bernstein polynomials of :mod:`course._bernstein` (the
+curve's blending functions, eq. 7.12). Its partial derivatives are again Bézier surfaces,
+of the differenced grid (:meth:`BezierSurface.partial`).
+
+Conventions: λ is ``lam`` and γ is ``gam``, both on the closed interval [0, 1];
+``control_grid[i, j]`` is P_{i,j}, the first index going with λ. ``BezierSurface`` is also
+importable from :mod:`course.bezier`.
+"""
+
+import numpy as np
+
+from course._bernstein import MAX_DEGREE, _bernstein_matrix
+from course._validation import as_float_array, as_int, as_parameters, check_finite
+
+#: Parameters per chunk for scattered (λ, γ) pairs: 16k keeps the temporaries in cache.
+CHUNK = 1 << 14
+
+_UNIT_INTERVAL = (0.0, 1.0)
+
+
+class BezierSurface:
+    r"""A tensor-product Bézier surface (eq. 7.15).
+
+    .. math::
+
+        P(\lambda, \gamma) = \sum_{i=0}^{m} \sum_{j=0}^{n}
+        P_{i,j}\, B_{i,m}(\lambda)\, B_{j,n}(\gamma),
+        \qquad 0 \le \lambda, \gamma \le 1
+
+    Parameters
+    ----------
+    control_grid : array_like, shape (m+1, n+1, dim)
+        ``control_grid[i, j]`` is P_{i,j}; dim 2 or 3. Row i varies with γ, column j
+        with λ. At least one point each way and at most ``MAX_DEGREE + 1``.
+
+    Attributes
+    ----------
+    control_grid : numpy.ndarray, shape (m+1, n+1, dim)
+        A private copy.
+    degree : tuple of int
+        (m, n): the degree in λ and in γ.
+    dim : int
+        2 or 3.
+
+    Raises
+    ------
+    TypeError
+        If the grid is not numeric.
+    ValueError
+        If it is not 3-D with 2 or 3 coordinates, is empty or too large, or holds NaN or
+        infinite values.
+
+    Notes
+    -----
+    Each fixed γ gives a Bézier curve in λ whose control points are the curves of the
+    rows evaluated at γ; the surface has the curves' properties in each direction (it
+    passes through the four corner points and lies in the convex hull of the grid).
+
+    When ``lam`` and ``gam`` form a grid (shapes ``(a, 1)`` and ``(1, b)`` or ``(b,)``),
+    the evaluation uses that structure: the rows are evaluated once at the b values of
+    γ, then one matrix product with the (a, m+1) Bernstein matrix of λ finishes all
+    a x b points.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> grid = np.random.default_rng(0).random((3, 4, 3))
+    >>> surface = BezierSurface(grid)
+    >>> corners = surface([[0], [1]], [[0, 1]])
+    >>> bool(np.allclose(corners, grid[[0, -1]][:, [0, -1]]))
+    True
+    """
+
+    def __init__(self, control_grid):
+        grid = as_float_array(control_grid, "control_grid")
+        if grid.ndim != 3 or grid.shape[2] not in (2, 3):
+            raise ValueError(
+                "control_grid must be a 3-D array of shape (m+1, n+1, dim) with dim 2 or 3 "
+                f"(eq. 7.15: an (m+1) x (n+1) grid of points); got shape {grid.shape}"
+            )
+        if grid.shape[0] < 1 or grid.shape[1] < 1:
+            raise ValueError(
+                "control_grid needs at least one point each way (m, n >= 0); got shape "
+                f"{grid.shape}"
+            )
+        if max(grid.shape[:2]) > MAX_DEGREE + 1:
+            raise ValueError(
+                f"control_grid: at most {MAX_DEGREE + 1} points each way (degree "
+                f"{MAX_DEGREE}); got shape {grid.shape}"
+            )
+        check_finite(grid, "control_grid")
+        self.control_grid = np.array(grid, dtype=np.float64, order="C")
+        self.degree = (grid.shape[0] - 1, grid.shape[1] - 1)
+        self.dim = grid.shape[2]
+
+    #: The chapter section of the surface, named in ``repr``.
+    section = "7.4.3"
+
+    def __repr__(self):
+        return f"BezierSurface(degree={self.degree}, dim={self.dim})  # section {self.section}"
+
+    def partial(self, d_lam=1, d_gam=0):
+        r"""The partial derivative ∂^(a+b) P / ∂λ^a ∂γ^b, itself a Bézier surface.
+
+        Parameters
+        ----------
+        d_lam, d_gam : int, optional
+            The orders a and b of the derivative in λ and in γ, both ``>= 0``; the default
+            is ∂P/∂λ. ``partial(0, 0)`` is the surface itself.
+
+        Returns
+        -------
+        BezierSurface
+            Of degree (m-a, n-b), called like any surface: ``surface.partial(1, 0)(lam,
+            gam)``. Beyond the degree in either direction it is the zero surface (a single
+            control point at the origin).
+
+        Raises
+        ------
+        TypeError
+            If an order is not an integer.
+        ValueError
+            If an order is negative.
+
+        Notes
+        -----
+        The curve's hodograph (eq. 7.11 differentiated) applies in each direction of
+        eq. 7.15: with the forward difference Δ_i P_{i,j} = P_{i+1,j} - P_{i,j},
+
+        .. math::
+
+            \frac{\partial P}{\partial \lambda} = m \sum_{i=0}^{m-1} \sum_{j=0}^{n}
+            \Delta_i P_{i,j}\, B_{i,m-1}(\lambda)\, B_{j,n}(\gamma),
+
+        and likewise in γ along the second index; repeating gives the higher orders.
+        """
+        rule = "the order of a partial derivative is a whole number >= 0"
+        d_lam = as_int(d_lam, "d_lam", minimum=0, rule=rule)
+        d_gam = as_int(d_gam, "d_gam", minimum=0, rule=rule)
+        grid = self.control_grid
+        for axis, order in ((0, d_lam), (1, d_gam)):
+            for _ in range(order):
+                size = grid.shape[axis]
+                if size == 1:  # degree 0 in this direction: the derivative is 0
+                    grid = np.zeros_like(grid)
+                    break
+                grid = (size - 1) * np.diff(grid, axis=axis)
+        return BezierSurface(grid)
+
+    def __call__(self, lam, gam):
+        """Evaluate P(λ, γ) of eq. 7.15, broadcasting ``lam`` against ``gam`` like NumPy.
+
+        Parameters
+        ----------
+        lam, gam : float or array_like
+            Parameters in [0, 1], of shapes that broadcast together.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``np.broadcast_shapes(lam.shape, gam.shape) + (dim,)``.
+
+        Raises
+        ------
+        TypeError
+            If ``lam`` or ``gam`` is not numeric.
+        ValueError
+            If they do not broadcast, or a value is NaN, infinite or outside [0, 1].
+        """
+        lam_flat, lam_shape = as_parameters(lam, _UNIT_INTERVAL, "lam")
+        gam_flat, gam_shape = as_parameters(gam, _UNIT_INTERVAL, "gam")
+        try:
+            shape = np.broadcast_shapes(lam_shape, gam_shape)
+        except ValueError:
+            raise ValueError(
+                f"lam and gam must broadcast together like NumPy arrays; got shapes "
+                f"{lam_shape} and {gam_shape}"
+            ) from None
+        grid_like = len(shape) == 2 and lam_shape == (shape[0], 1)
+        if grid_like and gam_shape in ((1, shape[1]), (shape[1],)):
+            return self._grid(lam_flat, gam_flat)
+        lam_all = np.broadcast_to(lam_flat.reshape(lam_shape), shape).reshape(-1)
+        gam_all = np.broadcast_to(gam_flat.reshape(gam_shape), shape).reshape(-1)
+        return self._scattered(lam_all, gam_all).reshape(shape + (self.dim,))
+
+    def _grid(self, lam, gam):
+        """P(lam[a], gam[b]) for every pair: shape (len(lam), len(gam), dim)."""
+        (m, n), dim = self.degree, self.dim
+        # Rows first: each row i is a degree-n curve in γ; rows[i, b] is it at gam[b].
+        rows = np.matmul(_bernstein_matrix(n, gam), self.control_grid)  # (m+1, b, dim)
+        # Then one product with the λ basis finishes every (a, b) pair at once.
+        flat = _bernstein_matrix(m, lam) @ rows.reshape(m + 1, -1)
+        return flat.reshape(lam.shape[0], gam.shape[0], dim)
+
+    def _scattered(self, lam, gam):
+        """P(lam[p], gam[p]) for paired 1-D parameters: shape (len(lam), dim)."""
+        (m, n), dim = self.degree, self.dim
+        by_row = self.control_grid.reshape(m + 1, (n + 1) * dim)
+        result = np.empty((lam.shape[0], dim))
+        for start in range(0, lam.shape[0], CHUNK):
+            stop = start + CHUNK
+            weighted = (_bernstein_matrix(m, lam[start:stop]) @ by_row).reshape(-1, n + 1, dim)
+            np.einsum("pj,pjk->pk", _bernstein_matrix(n, gam[start:stop]), weighted,
+                      out=result[start:stop])
+        return result
+
+    def mesh(self, nu=30, nv=30):
+        """Coordinate arrays on an nu x nv grid of (λ, γ), ready for ``plot_surface``.
+
+        Parameters
+        ----------
+        nu, nv : int
+            Numbers of equally spaced values of λ and of γ on [0, 1], at least 2.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``(X, Y, Z)``, each of shape ``(nu, nv)``, for a 3-D surface; ``(X, Y)`` for a
+            planar (dim 2) one, e.g. for ``pcolormesh``. Entry [a, b] is the point at
+            λ = a/(nu-1), γ = b/(nv-1).
+
+        Raises
+        ------
+        TypeError
+            If ``nu`` or ``nv`` is not an integer.
+        ValueError
+            If ``nu`` or ``nv`` is less than 2.
+        """
+        nu = as_int(nu, "nu", minimum=2, rule="a mesh needs both ends of λ in [0, 1]")
+        nv = as_int(nv, "nv", minimum=2, rule="a mesh needs both ends of γ in [0, 1]")
+        points = self._grid(np.linspace(0.0, 1.0, nu), np.linspace(0.0, 1.0, nv))
+        return tuple(points[:, :, k] for k in range(self.dim))
