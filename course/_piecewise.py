@@ -24,6 +24,8 @@ Conventions: spans are half-open ``[λ_j, λ_{j+1})`` and the last one is closed
 the end of the domain belongs to the last span.
 """
 
+import bisect
+
 import numpy as np
 
 #: Parameters per chunk: about 64k doubles (512 KiB) keeps every temporary in L2 cache.
@@ -119,6 +121,7 @@ class PiecewisePolynomial:
         self._inner = np.ascontiguousarray(breaks[1:-1])
         self._by_span = np.ascontiguousarray(coefficients)
         self._exponents = np.arange(n_coef, dtype=np.float64)
+        self._inner_list, self._breaks_list = self._inner.tolist(), breaks.tolist()
 
     def __call__(self, x):
         """Evaluate at the 1-D float array ``x``; return shape ``(len(x), dim)``."""
@@ -150,9 +153,18 @@ class PiecewisePolynomial:
         the per-coordinate, per-power passes that pay off on long arrays.
         """
         span = np.searchsorted(self._inner, x, side="right")
-        s = x - self.breaks[span]
+        s = x - self.breaks.take(span)
         powers = s[:, None] ** self._exponents
-        return np.matmul(powers[:, None, :], self._by_span[span])[:, 0]
+        return np.matmul(powers[:, None, :], self._by_span.take(span, axis=0))[:, 0]
+
+    def at(self, x):
+        """The value at one float ``x``, shape ``(dim,)``: a bisection and one dot product."""
+        span = bisect.bisect_right(self._inner_list, x)
+        s = x - self._breaks_list[span]
+        powers = [1.0]
+        for _ in range(self.n_coef - 1):
+            powers.append(powers[-1] * s)
+        return np.dot(powers, self._by_span[span])
 
     def derivative(self):
         """Return the derivative as a new PiecewisePolynomial (one degree lower)."""

@@ -40,7 +40,10 @@ the ``bezier`` package uses: dividing by μ^n first leaves two array operations 
 degree and coordinate. The a_i are ``(dim, 1)`` columns, so one call of the lambdified
 function serves every coordinate, and the parameters go through in chunks that keep the
 temporaries in the CPU cache. At degree 40 the result stays within 2e-15 max|P| of a
-50-digit evaluation.
+50-digit evaluation. A call on few parameters (up to ``course._piecewise.SMALL``) forms
+the Bernstein weights λ^i (1-λ)^(n-i) directly, as two arrays of powers, and finishes with
+one matrix product: a handful of NumPy calls whatever the degree (a single float is done
+without arrays), just as accurate.
 
 Conventions
 -----------
@@ -69,6 +72,7 @@ from course._bernstein import (
     bezier_matrix,
 )
 from course._symbols import lambdify_into
+from course._piecewise import SMALL
 from course._validation import as_float_array, as_parameters, as_points, shape_result
 from course.bezier_surface import BezierSurface
 from course.curve import Curve
@@ -226,6 +230,51 @@ def _evaluate_curve(points, lam):
     return result
 
 
+@functools.lru_cache(maxsize=None)
+def _exponents(n):
+    """The powers (0, 1, ..., n) and (n, ..., 1, 0) as floats, for :func:`_evaluate_few`."""
+    up = np.arange(n + 1, dtype=np.float64)
+    down = up[::-1].copy()
+    up.setflags(write=False)
+    down.setflags(write=False)
+    return up, down
+
+
+def _evaluate_few(weighted, x):
+    """P(λ) at few parameters ``x`` (in [0, 1]) in a constant number of NumPy calls: (m, dim).
+
+    ``weighted`` holds the rows c_i P_i (c_i = nCi). For few parameters the cost is the
+    number of NumPy calls, not the arithmetic, so the Bernstein weights of eq. 7.12 are
+    formed directly, λ^i μ^(n-i) with μ = 1 - λ as one array of powers each, and one
+    matrix product with the c_i P_i finishes. Every weight is a product of two correctly
+    rounded powers of positive numbers, so nothing cancels; from degree
+    ``_COMPENSATE_FROM`` on, the rounding of μ (exact for λ >= 1/2) is corrected to first
+    order, as in :func:`_evaluate_half`.
+    """
+    n = weighted.shape[0] - 1
+    up, down = _exponents(n)
+    mu = 1.0 - x
+    basis = x[:, None] ** up
+    basis *= mu[:, None] ** down
+    if n >= _COMPENSATE_FROM:
+        # 1 - x = mu + e exactly; e = 0 where x >= 1/2, and mu > 1/2 where it is not.
+        rho = (1.0 - mu) - x
+        rho /= np.maximum(mu, 0.5)
+        basis *= 1.0 + rho[:, None] * down
+    return basis @ weighted
+
+
+def _evaluate_one(weighted, x):
+    """P(λ) at one float ``x`` in [0, 1], shape (dim,): :func:`_evaluate_few` without arrays."""
+    n = weighted.shape[0] - 1
+    mu = 1.0 - x
+    weights = [x**i * mu ** (n - i) for i in range(n + 1)]
+    if n >= _COMPENSATE_FROM:
+        rho = ((1.0 - mu) - x) / max(mu, 0.5)
+        weights = [w * (1.0 + rho * (n - i)) for i, w in enumerate(weights)]
+    return np.dot(weights, weighted)
+
+
 def _single_parameter(lam, name="lam"):
     """Check a single parameter in [0, 1] (de Casteljau and splitting take one λ)."""
     array = as_float_array(lam, name)
@@ -329,6 +378,7 @@ class BezierCurve(Curve):
         super().__init__(points.shape[1], _UNIT_INTERVAL, points.shape[0] - 1, points)
         # _hodographs[nu]: the control points of the nu-th derivative (eq. 7.11 differenced).
         self._hodographs = [self.control_points]
+        self._weighted = {}
 
     def _hodograph_points(self, nu):
         while len(self._hodographs) <= nu:
@@ -340,7 +390,21 @@ class BezierCurve(Curve):
         return self._hodographs[nu]
 
     def _evaluate(self, lam, nu):
+        if lam.shape[0] <= SMALL:
+            return _evaluate_few(self._weighted_points(nu), lam)
         return _evaluate_curve(self._hodograph_points(nu), lam).T
+
+    def _evaluate_one(self, lam, nu):
+        return _evaluate_one(self._weighted_points(nu), lam)
+
+    def _weighted_points(self, nu):
+        """The rows c_i P_i of the nu-th hodograph, for :func:`_evaluate_few` (cached)."""
+        weighted = self._weighted.get(nu)
+        if weighted is None:
+            points = self._hodograph_points(nu)
+            weighted = _binomials(points.shape[0] - 1)[:, None] * points
+            self._weighted[nu] = weighted
+        return weighted
 
     def basis(self, lam):
         """The Bernstein blending functions B_{0,n} ... B_{n,n} (eq. 7.12) at ``lam``.

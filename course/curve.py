@@ -28,12 +28,15 @@ the end of the domain belongs to the last span.
 
 import numpy as np
 
-from course._piecewise import PiecewisePolynomial
+from course._piecewise import SMALL, PiecewisePolynomial
 from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
 
 
 #: Parameter types whose in-domain check is a plain comparison (see :meth:`Curve.__call__`).
 _SCALARS = (float, int, np.float64)
+
+# The reductions themselves, without the method wrappers (which cost as much again).
+_smallest, _largest = np.minimum.reduce, np.maximum.reduce
 
 
 def read_only(array):
@@ -129,9 +132,9 @@ class Curve:
         kind = lam.__class__
         if kind in _SCALARS:
             if lo <= lam <= hi:
-                return self._evaluate(np.array([lam], dtype=np.float64), nu)[0]
+                return self._evaluate_one(float(lam), nu)
         elif kind is np.ndarray and lam.ndim == 1 and lam.dtype == np.float64 and lam.size:
-            if lo <= lam.min() and lam.max() <= hi:
+            if lo <= _smallest(lam) and _largest(lam) <= hi:
                 return self._evaluate(lam, nu)
         flat, shape = as_parameters(lam, self._domain, "lam")
         return shape_result(self._evaluate(flat, nu), shape)
@@ -142,6 +145,13 @@ class Curve:
         ``lam`` may be the caller's own array: read it, never write to it.
         """
         raise NotImplementedError(f"{type(self).__name__} must implement _evaluate(lam, nu)")
+
+    def _evaluate_one(self, lam, nu):
+        """Return the nu-th derivative at the checked float ``lam``, shape ``(dim,)``.
+
+        A subclass may do this without arrays, for point-by-point loops.
+        """
+        return self._evaluate(np.array([lam]), nu)[0]
 
     @staticmethod
     def _check_nu(nu):
@@ -185,6 +195,9 @@ class DerivativeCurve(Curve):
 
     def _evaluate(self, lam, nu):
         return self.curve._evaluate(lam, self.nu + nu)
+
+    def _evaluate_one(self, lam, nu):
+        return self.curve._evaluate_one(lam, self.nu + nu)
 
     def __repr__(self):
         return f"DerivativeCurve(nu={self.nu}, of {self.curve!r})"
@@ -260,7 +273,11 @@ class PiecewiseCurve(Curve):
         return self._pieces[nu]
 
     def _evaluate(self, lam, nu):
-        return self._derivative_pieces(nu)(lam)
+        pieces = self._pieces[nu] if nu < len(self._pieces) else self._derivative_pieces(nu)
+        return pieces._small(lam) if lam.shape[0] <= SMALL else pieces(lam)
+
+    def _evaluate_one(self, lam, nu):
+        return self._derivative_pieces(nu).at(lam)
 
     def derivative(self, nu=1):
         """Return the nu-th derivative as a :class:`PiecewiseCurve` (degree lowered by nu).

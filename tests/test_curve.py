@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import BPoly, BSpline, CubicHermiteSpline, CubicSpline
 
+from course._piecewise import SMALL
 from course.bezier import BezierCurve, BezierSurface
 from course.bspline import BSplineCurve
 from course.curve import Curve, DerivativeCurve, PiecewiseCurve
@@ -157,6 +158,46 @@ def test_bad_parameters_are_refused_naming_lam(name, case):
         with pytest.raises(error, match=words) as info:
             target(value, nu=nu)
         assert str(info.value).startswith("lam ")
+
+
+@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("kind", [float, np.float64, np.array])
+def test_the_cheap_checks_of_small_calls_refuse_what_the_full_ones_do(name, kind):
+    # Floats and 1-D float64 arrays skip the general checks when inside the domain; NaN,
+    # infinities and values outside must still get the clear errors.
+    curve, _, _ = CASES[name]
+    lo, hi = curve.domain
+    wrap = (lambda v: np.array([lo, v])) if kind is np.array else kind
+    for value, words in ((np.nan, "finite"), (-np.inf, "finite"), (hi + 1.0, "domain"),
+                         (lo - 1e-3 * (hi - lo), "domain")):
+        with pytest.raises(ValueError, match=words):
+            curve(wrap(value))
+
+
+@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("nu", [0, 1, 2, 3])
+def test_one_float_few_and_many_parameters_give_the_same_values(name, nu):
+    # A float, a short array (the small-call path) and a long one (the long-array path).
+    curve, _, _ = CASES[name]
+    lo, hi = curve.domain
+    many = np.linspace(lo, hi, 3 * SMALL + 1)
+    few = many[::7].copy()
+    assert len(few) <= SMALL < len(many)
+    long_values = curve(many, nu=nu)[::7]
+    scale = _scale(long_values)
+    np.testing.assert_allclose(curve(few, nu=nu), long_values, rtol=0, atol=1e-13 * scale)
+    one_by_one = np.array([curve(float(x), nu=nu) for x in few])
+    np.testing.assert_allclose(one_by_one, long_values, rtol=0, atol=1e-13 * scale)
+    assert curve(int(lo), nu=nu).shape == curve(np.float64(hi), nu=nu).shape == (curve.dim,)
+
+
+def test_a_call_leaves_the_callers_array_alone():
+    for name in NAMES:
+        curve, _, _ = CASES[name]
+        lam = np.linspace(*curve.domain, 50)
+        before = lam.copy()
+        curve(lam, nu=1)
+        np.testing.assert_array_equal(lam, before)
 
 
 BAD_ORDERS = [(-1, ValueError, "at least 0"), (1.5, TypeError, "integer"),
