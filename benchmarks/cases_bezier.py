@@ -83,7 +83,7 @@ def small_call_cases(rng, bezier):
     """
     from scipy.interpolate import BSpline
 
-    from benchmarks.cases_bspline import LOOP, repeated
+    from benchmarks.cases_bspline import LOOP, REPEATS, repeated
     from course.bezier import BezierCurve
 
     lam = np.linspace(0.0, 1.0, 100)
@@ -98,13 +98,13 @@ def small_call_cases(rng, bezier):
         result.append(Case(name=name, course=course,
                            reference=repeated(lambda c=scipy_curve: c(lam)),
                            reference_name="scipy BSpline.__call__ (same curve)", target=2.0,
-                           note=f"medians of {LOOP} calls per run"))
+                           repeats=REPEATS, note=f"{LOOP} calls per run"))
         if bezier is not None:
             package = bezier.Curve(np.asfortranarray(points.T), degree)
             result.append(Case(name=name, course=course,
                                reference=repeated(lambda c=package: c.evaluate_multi(lam)),
                                reference_name="bezier Curve.evaluate_multi",
-                               note=f"medians of {LOOP} calls per run; no target"))
+                               repeats=REPEATS, note=f"{LOOP} calls per run; no target"))
     return result
 
 

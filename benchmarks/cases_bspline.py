@@ -18,8 +18,9 @@ import numpy as np
 
 from benchmarks.harness import Case, power_of_ten
 
-#: Calls per timed run in the small-call cases.
-LOOP = 100
+#: Calls per timed run in the small-call cases, and timed runs (more than the default:
+#: runs of a millisecond are easily disturbed on a shared machine).
+LOOP, REPEATS = 100, 25
 
 
 def _cold_build(points, order):
@@ -67,7 +68,8 @@ def small_call_cases(rng):
             reference=repeated(lambda x=x: reference(x)),
             reference_name="scipy BSpline.__call__",
             target=2.0,
-            note=f"medians of {LOOP} calls per run",
+            repeats=REPEATS,
+            note=f"{LOOP} calls per run",
         )
         for what, x in (("100 params", lam), ("1 float param", float(lam[37])))
     ]

@@ -117,10 +117,9 @@ class PiecewisePolynomial:
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
         self.spans = locator if locator is not None else SpanLocator(breaks)
         # For the small-call path: the interior breaks (searchsorted on them is the span
-        # index itself, the last span closed) and the powers 0 ... k.
+        # index itself, the last span closed), also as lists for a single float.
         self._inner = np.ascontiguousarray(breaks[1:-1])
         self._by_span = np.ascontiguousarray(coefficients)
-        self._exponents = np.arange(n_coef, dtype=np.float64)
         self._inner_list, self._breaks_list = self._inner.tolist(), breaks.tolist()
 
     def __call__(self, x):
@@ -146,16 +145,22 @@ class PiecewisePolynomial:
         return result.T
 
     def _small(self, x):
-        """The same values for few parameters, in five NumPy calls whatever the degree.
+        """The same values for few parameters, in a few NumPy calls.
 
         One binary search for the spans, one gather of the ``(m, k+1, dim)`` coefficients,
         the powers s^0 ... s^k of the local variable and one batched product, instead of
         the per-coordinate, per-power passes that pay off on long arrays.
         """
-        span = np.searchsorted(self._inner, x, side="right")
+        span = self._inner.searchsorted(x, side="right")
         s = x - self.breaks.take(span)
-        powers = s[:, None] ** self._exponents
-        return np.matmul(powers[:, None, :], self._by_span.take(span, axis=0))[:, 0]
+        # powers[i, 0] = (1, s_i, s_i^2, ...): a product per power is cheaper than ** here.
+        powers = np.empty((x.shape[0], 1, self.n_coef))
+        powers[:, 0, 0] = 1.0
+        if self.n_coef > 1:
+            powers[:, 0, 1] = s
+        for p in range(2, self.n_coef):
+            np.multiply(powers[:, 0, p - 1], s, out=powers[:, 0, p])
+        return np.matmul(powers, self._by_span.take(span, axis=0))[:, 0]
 
     def at(self, x):
         """The value at one float ``x``, shape ``(dim,)``: a bisection and one dot product."""
