@@ -15,16 +15,25 @@ only evaluates them, quickly:
   with ``np.take(..., mode="wrap", out=...)`` (every index is in range already, so the
   bounds check is skipped and nothing is allocated);
 * Horner's rule does the rest, over chunks of parameters small enough that the
-  temporaries stay in the CPU cache.
+  temporaries stay in the CPU cache;
+* a call on at most :data:`SMALL` parameters takes a shorter path instead (a binary
+  search, one gather of every parameter's coefficients and one batched product), since
+  there the number of NumPy calls, not the arithmetic, sets the cost.
 
 Conventions: spans are half-open ``[λ_j, λ_{j+1})`` and the last one is closed, so that
 the end of the domain belongs to the last span.
 """
 
+import bisect
+
 import numpy as np
 
 #: Parameters per chunk: about 64k doubles (512 KiB) keeps every temporary in L2 cache.
 CHUNK = 1 << 16
+
+#: Up to this many parameters a call takes the small-call path: a handful of NumPy calls
+#: whatever the degree (each costs about a microsecond, however few values it handles).
+SMALL = 256
 
 
 class SpanLocator:
@@ -107,10 +116,17 @@ class PiecewisePolynomial:
         # One contiguous row per (coordinate, power): rows[k, p, j].
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
         self.spans = locator if locator is not None else SpanLocator(breaks)
+        # For the small-call path: the interior breaks (searchsorted on them is the span
+        # index itself, the last span closed), also as lists for a single float.
+        self._inner = np.ascontiguousarray(breaks[1:-1])
+        self._by_span = np.ascontiguousarray(coefficients)
+        self._inner_list, self._breaks_list = self._inner.tolist(), breaks.tolist()
 
     def __call__(self, x):
         """Evaluate at the 1-D float array ``x``; return shape ``(len(x), dim)``."""
         x = np.asarray(x, dtype=np.float64).reshape(-1)
+        if x.shape[0] <= SMALL:
+            return self._small(x)
         result = np.empty((self.dim, x.shape[0]))
         top = self.n_coef - 1
         for start in range(0, x.shape[0], CHUNK):
@@ -127,6 +143,33 @@ class PiecewisePolynomial:
                     np.take(rows[p], span, out=scratch, mode="wrap")
                     acc += scratch
         return result.T
+
+    def _small(self, x):
+        """The same values for few parameters, in a few NumPy calls.
+
+        One binary search for the spans, one gather of the ``(m, k+1, dim)`` coefficients,
+        the powers s^0 ... s^k of the local variable and one batched product, instead of
+        the per-coordinate, per-power passes that pay off on long arrays.
+        """
+        span = self._inner.searchsorted(x, side="right")
+        s = x - self.breaks.take(span)
+        # powers[i, 0] = (1, s_i, s_i^2, ...): a product per power is cheaper than ** here.
+        powers = np.empty((x.shape[0], 1, self.n_coef))
+        powers[:, 0, 0] = 1.0
+        if self.n_coef > 1:
+            powers[:, 0, 1] = s
+        for p in range(2, self.n_coef):
+            np.multiply(powers[:, 0, p - 1], s, out=powers[:, 0, p])
+        return np.matmul(powers, self._by_span.take(span, axis=0))[:, 0]
+
+    def at(self, x):
+        """The value at one float ``x``, shape ``(dim,)``: a bisection and one dot product."""
+        span = bisect.bisect_right(self._inner_list, x)
+        s = x - self._breaks_list[span]
+        powers = [1.0]
+        for _ in range(self.n_coef - 1):
+            powers.append(powers[-1] * s)
+        return np.dot(powers, self._by_span[span])
 
     def derivative(self):
         """Return the derivative as a new PiecewisePolynomial (one degree lower)."""
