@@ -22,10 +22,24 @@ def _canonical(name):
     return re.sub(r"[-_.]+", "-", name).lower()
 
 
+def _requirements():
+    """Requirement strings with their extra markers, read from pyproject.toml itself (the
+    installed metadata may be older than the file) where ``tomllib`` exists (3.11+)."""
+    try:
+        import tomllib
+    except ImportError:  # Python 3.10: the installed metadata says the same after install
+        return importlib.metadata.requires("curves-course") or []
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    requirements = list(project["dependencies"])
+    for extra, listed in project["optional-dependencies"].items():
+        requirements += [f'{requirement}; extra == "{extra}"' for requirement in listed]
+    return requirements
+
+
 def declared_floors():
     """``{package: minimum}`` over the run-time dependencies and the README's extras."""
     floors = {}
-    for requirement in importlib.metadata.requires("curves-course") or []:
+    for requirement in _requirements():
         match = _REQUIREMENT.match(requirement)
         assert match, f"requirement without a >= lower bound: {requirement!r}"
         name, version, marker = match.groups()
