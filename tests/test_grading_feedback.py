@@ -370,3 +370,31 @@ def test_issue_13_error_1_midpoint_displacement_is_statistically_self_affine():
     affine = answer[answer.index("(4) statistically self-affine"):answer.index("(5)")]
     assert "midpoint" not in similar and "Brownian" not in similar
     assert "midpoint" in affine and "Brownian" in affine
+
+
+def test_a_timeout_after_some_cases_keeps_their_credit_and_says_so():
+    import time as _time
+
+    item = _square_item(points=4, time_limit=1)
+
+    def slow_on_two(x):
+        if x == 2.0:
+            while True:
+                _time.sleep(0.05)
+        return x * x
+
+    result = evaluate(item, slow_on_two)
+    assert result.status == "timeout" and result.points == 2
+    assert result.message.startswith("2 of 4 cases right; stopped after 1 s on input "
+                                     "square(2.0)")
+
+    def wrong_then_slow(x):
+        if x == 2.0:
+            while True:
+                _time.sleep(0.05)
+        return 0.0 if x == 1.0 else x * x
+
+    result = evaluate(item, wrong_then_slow)
+    assert result.status == "failed" and result.points == 1
+    assert "first failing case on input square(1.0)" in result.message
+    assert "then stopped after 1 s on input square(2.0)" in result.message

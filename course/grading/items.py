@@ -443,6 +443,8 @@ class FunctionItem(Item):
                                f"{right} of {total} cases right; {lost.message}", points)
         message = first.message if right == 0 and lost is None else (
             f"{right} of {total} cases right; first failing case {first.message}")
+        if lost is not None:
+            message += f"; then {lost.message}"
         return self.result("failed", message, points)
 
     def _judge_case(self, c, expected, entry, outcome, where):
