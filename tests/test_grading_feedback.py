@@ -23,6 +23,11 @@ EXERCISE_NOTEBOOKS = ["01-definitions", "02-natural-splines", "03-hermite",
                       "07-fractals", "08-review"]
 
 
+def _exercise_item(item):
+    """An item of an exercise notebook (lessons may share a stem with an exercise)."""
+    return item.notebook in EXERCISE_NOTEBOOKS and item.notebook_kind == "exercise"
+
+
 def _square_item(points=2, **kw):
     nb = Notebook("test-partial")
     return nb.function("test-partial-square", points, name="square",
@@ -117,7 +122,7 @@ def test_check_passes_the_hint_level_for_a_catalogue_item(capsys):
 
 def test_every_auto_item_has_a_conceptual_and_a_concrete_hint():
     for item in registry.all_items():
-        if item.auto and item.notebook in EXERCISE_NOTEBOOKS:
+        if item.auto and _exercise_item(item):
             assert len(item.hints) >= 2, item.id
             assert len(set(item.hints)) == len(item.hints), item.id
 
@@ -152,7 +157,7 @@ def test_choice_option_accents_and_case_do_not_matter():
 
 def test_every_written_answer_has_a_rubric_that_adds_up():
     manual = [item for item in registry.all_items()
-              if not item.auto and item.notebook in EXERCISE_NOTEBOOKS]
+              if not item.auto and _exercise_item(item)]
     assert len(manual) >= 11
     for item in manual:
         assert len(item.rubric) >= 2, item.id
