@@ -285,7 +285,9 @@ def test_a_lesson_may_share_its_stem_with_an_exercise(fresh, tmp_path):
            "NOTEBOOK = Notebook('02-natural-splines', kind='lesson')\n"
            "NOTEBOOK.choice('lesson-natural-try', 1, answer='a', options=('a', 'b'))\n")
     fresh.syspath_prepend(str(tmp_path))
-    fresh.setattr(registry, "CATALOGUES", registry.CATALOGUES + ("lesson_natural",))
+    # just the exercise and this lesson (the course's own lesson 02 uses the stem too)
+    fresh.setattr(registry, "CATALOGUES", ("course.grading.catalogue.natural_splines",
+                                           "lesson_natural"))
     exercise = registry.items_for("02-natural-splines")
     assert exercise and all(item.notebook_kind == "exercise" for item in exercise)
     assert "lesson-natural-try" not in {item.id for item in exercise}
