@@ -23,6 +23,11 @@ EXERCISE_NOTEBOOKS = ["01-definitions", "02-natural-splines", "03-hermite",
                       "07-fractals", "08-review"]
 
 
+def _exercise_item(item):
+    """An item of an exercise notebook (lessons may share a stem with an exercise)."""
+    return item.notebook in EXERCISE_NOTEBOOKS and item.notebook_kind == "exercise"
+
+
 def _square_item(points=2, **kw):
     nb = Notebook("test-partial")
     return nb.function("test-partial-square", points, name="square",
@@ -117,7 +122,7 @@ def test_check_passes_the_hint_level_for_a_catalogue_item(capsys):
 
 def test_every_auto_item_has_a_conceptual_and_a_concrete_hint():
     for item in registry.all_items():
-        if item.auto and item.notebook in EXERCISE_NOTEBOOKS:
+        if item.auto and _exercise_item(item):
             assert len(item.hints) >= 2, item.id
             assert len(set(item.hints)) == len(item.hints), item.id
 
@@ -152,7 +157,7 @@ def test_choice_option_accents_and_case_do_not_matter():
 
 def test_every_written_answer_has_a_rubric_that_adds_up():
     manual = [item for item in registry.all_items()
-              if not item.auto and item.notebook in EXERCISE_NOTEBOOKS]
+              if not item.auto and _exercise_item(item)]
     assert len(manual) >= 11
     for item in manual:
         assert len(item.rubric) >= 2, item.id
@@ -370,3 +375,31 @@ def test_issue_13_error_1_midpoint_displacement_is_statistically_self_affine():
     affine = answer[answer.index("(4) statistically self-affine"):answer.index("(5)")]
     assert "midpoint" not in similar and "Brownian" not in similar
     assert "midpoint" in affine and "Brownian" in affine
+
+
+def test_a_timeout_after_some_cases_keeps_their_credit_and_says_so():
+    import time as _time
+
+    item = _square_item(points=4, time_limit=1)
+
+    def slow_on_two(x):
+        if x == 2.0:
+            while True:
+                _time.sleep(0.05)
+        return x * x
+
+    result = evaluate(item, slow_on_two)
+    assert result.status == "timeout" and result.points == 2
+    assert result.message.startswith("2 of 4 cases right; stopped after 1 s on input "
+                                     "square(2.0)")
+
+    def wrong_then_slow(x):
+        if x == 2.0:
+            while True:
+                _time.sleep(0.05)
+        return 0.0 if x == 1.0 else x * x
+
+    result = evaluate(item, wrong_then_slow)
+    assert result.status == "failed" and result.points == 1
+    assert "first failing case on input square(1.0)" in result.message
+    assert "then stopped after 1 s on input square(2.0)" in result.message
