@@ -56,7 +56,7 @@ def line_dim(line):
 
 def cases(quick):
     """Return the explorer cases; the figures are the same size in ``quick`` runs."""
-    from course.gallery import EXAMPLE_POINTS_3D
+    from course.examples import EXAMPLE_POINTS_3D
     from course.widgets import bezier_explorer, bspline_explorer, natural_spline_explorer
 
     bspline = bspline_explorer(samples=SAMPLES, backend="static")

@@ -15,13 +15,12 @@ artists object of :mod:`course.plotting`) joins it with the :func:`register` dec
     def _bezier_explorer():
         return bezier_explorer()
 
-:func:`render_gallery` imports :mod:`course.widgets` first (when it exists), so that
-explorers registered there are rendered too.
+Every explorer of :mod:`course.widgets` (its :data:`~course.widgets.EXPLORERS`) is an entry
+too, in its starting state. The tie runs one way: the gallery is the higher layer and
+imports the widgets and the plotting functions; neither of them imports the gallery.
 """
 
 import argparse
-import importlib
-import importlib.util
 import pathlib
 import re
 import sys
@@ -30,13 +29,10 @@ from typing import Callable
 
 import numpy as np
 
-from course.plotting import EXAMPLE_POINTS, EXAMPLE_POINTS_3D, EXAMPLE_POINTS_BSPLINE
+from course.examples import EXAMPLE_POINTS, EXAMPLE_POINTS_3D, EXAMPLE_POINTS_BSPLINE
 
 __all__ = ["GALLERY", "GalleryEntry", "GalleryError", "main_gallery", "register",
            "render_gallery"]
-
-#: Modules imported before rendering, so that the entries they register are included.
-EXTENSIONS = ("course.widgets",)
 
 _NAME = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
 
@@ -105,12 +101,6 @@ def register(name, title=None):
     return decorator
 
 
-def _load_extensions():
-    for module in EXTENSIONS:
-        if importlib.util.find_spec(module) is not None:
-            importlib.import_module(module)
-
-
 def _figure_of(result, name):
     from matplotlib.figure import Figure
 
@@ -160,7 +150,6 @@ def render_gallery(out_dir, names=None, dpi=100):
     """
     import matplotlib.pyplot as plt
 
-    _load_extensions()
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     entries = list(GALLERY)
@@ -209,7 +198,6 @@ def main_gallery(argv=None):
 
     matplotlib.use("Agg")  # headless: the gallery never opens a window
     if args.list:
-        _load_extensions()
         for entry in GALLERY:
             print(f"{entry.name:<28} {entry.title}")
         return 0
@@ -249,7 +237,7 @@ def _visual_language():
     """One swatch per role of ROLE_STYLES, so the palette can be reviewed at a glance."""
     from matplotlib.patches import Rectangle
 
-    from course import plotting
+    from course.plotting import styles as plotting
 
     fig, (ax,) = _figure("One colour and style per role", size=(7.0, 4.4))
     lines = ["curve", "control_graph", "construction", "highlight", "sum", "profile", "fit"]
@@ -626,3 +614,20 @@ def _box_counting():
     plot_box_counting(sierpinski, ax=axes[1])
     axes[1].set_title(f"Sierpinski (log 3 / log 2 = {np.log(3) / np.log(2):.3f})", fontsize=11)
     return fig
+
+
+# --------------------------------------------------------------------------- explorers
+
+def _register_explorers():
+    """Add every explorer of :mod:`course.widgets`, in its starting state (static backend)."""
+    from course.widgets import EXPLORERS, bezier_surface_explorer
+
+    for name, factory in EXPLORERS.items():
+        slug = "explorer-" + name.replace("_explorer", "").replace("_", "-")
+        title = (factory.__doc__ or name).strip().splitlines()[0]
+        register(slug, title)(lambda factory=factory: factory(backend="static"))
+    register("explorer-bezier-surface-vase", "7.4.3 Bézier surface explorer: a quarter vase")(
+        lambda: bezier_surface_explorer(example="vase", backend="static"))
+
+
+_register_explorers()

@@ -89,3 +89,44 @@ def test_main_gallery_lists_and_rejects_unknown_names(tmp_path, capsys):
     assert all(entry.name in listed for entry in gallery.GALLERY)
     with pytest.raises(SystemExit):
         main_gallery(["--out", str(tmp_path), "--only", "no-such-figure"])
+
+
+def _imported_modules(path):
+    import ast
+
+    modules = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            modules.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            modules.add(node.module)
+            modules.update(f"{node.module}.{alias.name}" for alias in node.names)
+    return modules
+
+
+def test_widgets_and_plotting_never_import_the_gallery():
+    """The tie runs one way: the gallery imports widgets and plotting, never the reverse."""
+    import pathlib
+
+    import course
+
+    root = pathlib.Path(course.__file__).parent
+    files = sorted((root / "widgets").glob("*.py")) + sorted((root / "plotting").glob("*.py"))
+    assert len(files) > 10
+    for path in files:
+        imported = _imported_modules(path)
+        assert not any(name.startswith("course.gallery") for name in imported), path.name
+    assert "course.widgets" in _imported_modules(root / "gallery.py")
+
+
+def test_a_fresh_gallery_lists_every_explorer_without_importing_widgets_first():
+    import subprocess
+    import sys
+
+    code = ("import course.gallery as g, course.widgets as w; "
+            "names = {e.name for e in g.GALLERY}; "
+            "assert all('explorer-' + n.replace('_explorer', '').replace('_', '-') in names "
+            "for n in w.EXPLORERS), names; print(len(names))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert int(result.stdout) >= 20 + len(__import__("course.widgets").widgets.EXPLORERS)

@@ -21,9 +21,8 @@ from course.bezier import BezierCurve, BezierSurface  # noqa: E402
 from course.bspline import BSplineCurve  # noqa: E402
 from course.hermite import HermiteSpline, cardinal_tangents  # noqa: E402
 from course.natural import NaturalSpline  # noqa: E402
+from course.hull import convex_hull, convex_hull_3d  # noqa: E402
 from course.plotting import (  # noqa: E402
-    convex_hull,
-    convex_hull_3d,
     plot_basis,
     plot_box_counting,
     plot_control_graph,
@@ -725,18 +724,38 @@ def test_escape_time_image_shows_the_counts_with_the_set_masked():
         plot_escape_time(counts, (1.0, 0.0), ylim, ax=axes())
 
 
-def test_plot_fractal_dispatches_on_kind_and_shape():
+def test_plot_fractal_draws_the_kind_it_is_told():
     from course.fractals import fractal_tree, koch_curve, sierpinski_triangle
 
-    assert plot_fractal(koch_curve(2), ax=axes()).kind == "polyline"
-    assert plot_fractal(fractal_tree(3), ax=axes()).kind == "segments"
-    assert plot_fractal(sierpinski_triangle(2), ax=axes()).artist.get_paths()
-    assert plot_fractal(np.arange(9.0), ax=axes()).kind == "profile"
+    assert plot_fractal(koch_curve(2), "polyline", ax=axes()).kind == "polyline"
+    assert plot_fractal(fractal_tree(3), "segments", ax=axes()).kind == "segments"
+    assert len(plot_fractal(sierpinski_triangle(2), "triangles", ax=axes()).artist.get_paths()) == 9
+    assert plot_fractal(np.arange(9.0), "profile", ax=axes()).kind == "profile"
+    assert plot_fractal(np.ones((5, 5)), "terrain", ax=axes()).kind == "terrain"
     assert plot_fractal(np.ones((5, 5)), kind="escape", ax=axes()).kind == "escape"
     with pytest.raises(ValueError, match="kind"):
         plot_fractal(koch_curve(1), kind="spiral", ax=axes())
     with pytest.raises(ValueError, match="kind"):
-        plot_fractal(np.ones((5, 5)), ax=axes())
+        plot_fractal(np.ones((5, 5)), None, ax=axes())
+    with pytest.raises(TypeError):
+        plot_fractal(koch_curve(1), ax=axes())  # the kind is never guessed
+    with pytest.raises(ValueError, match="profile"):
+        plot_fractal(np.ones((5, 5)), "profile", ax=axes())
+    with pytest.raises(ValueError, match="terrain"):
+        plot_fractal(np.arange(9.0), "terrain", ax=axes())
+
+
+def test_chaos_game_points_are_drawn_as_points_not_joined():
+    """Issue 12: plot_fractal(chaos_game(5000)) used to join the random points by a line."""
+    from course.fractals import chaos_game
+
+    points = chaos_game(5000, seed=2)
+    artists = plot_fractal(points, "points", ax=axes())
+    assert artists.artist.get_linestyle() in ("None", "none", "")
+    assert artists.artist.get_marker() not in (None, "None", "none", "")
+    np.testing.assert_allclose(line_points(artists.artist), points)
+    joined = plot_fractal(points, "polyline", ax=axes())  # said explicitly: a polyline
+    assert joined.artist.get_linestyle() == "-"
 
 
 def test_plot_box_counting_fits_the_slope():
@@ -797,9 +816,36 @@ def test_3d_hull_update_and_bad_hull_input():
         plot_convex_hull(np.zeros((3, 4)), ax=axes())
 
 
-def test_plot_fractal_guesses_levels_of_intervals():
+def test_plot_fractal_draws_levels_of_intervals():
     from course.fractals import cantor_set
 
-    artists = plot_fractal([cantor_set(k) for k in range(3)], ax=axes())
+    artists = plot_fractal([cantor_set(k) for k in range(3)], "intervals", ax=axes())
     assert artists.kind == "intervals"
     assert len(artists.artist.get_segments()) == 1 + 2 + 4
+
+
+def test_every_public_name_imports_from_course_plotting_and_modules_stay_small():
+    import pathlib
+
+    names = plotting.__all__
+    assert {"plot_curve", "plot_basis", "plot_de_casteljau", "plot_convex_hull", "plot_surface",
+            "plot_fractal", "plot_escape_time", "plot_height_field", "style", "ROLE_STYLES",
+            "line_points", "set_line_points", "FRACTAL_KINDS"} <= set(names)
+    for name in names:
+        assert getattr(plotting, name) is not None, name
+    package = pathlib.Path(plotting.__file__).parent
+    modules = sorted(package.glob("*.py"))
+    assert len(modules) >= 8  # style, axes, curves, basis, constructions, surfaces, fractals
+    for path in modules:
+        assert len(path.read_text().splitlines()) < 800, path.name
+    assert not (package.parent / "plotting.py").exists()
+
+
+def test_hulls_and_example_points_live_outside_plotting():
+    from course import examples, hull
+
+    assert hull.convex_hull is convex_hull
+    assert not hasattr(plotting, "convex_hull") and not hasattr(plotting, "EXAMPLE_POINTS")
+    assert examples.EXAMPLE_POINTS.shape == (6, 2) and examples.EXAMPLE_POINTS_3D.shape[1] == 3
+    with pytest.raises(ValueError):
+        examples.EXAMPLE_POINTS[0, 0] = 9.0  # shared data are read-only

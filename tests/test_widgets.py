@@ -26,7 +26,7 @@ from scipy.spatial import ConvexHull  # noqa: E402
 
 import course.fractals  # noqa: E402
 from course import widgets  # noqa: E402
-from course.gallery import EXAMPLE_POINTS_3D  # noqa: E402
+from course.examples import EXAMPLE_POINTS_3D  # noqa: E402
 from course.plotting import line_points  # noqa: E402
 from course.widgets import (  # noqa: E402
     EXPLORERS,

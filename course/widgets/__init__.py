@@ -38,7 +38,8 @@ only its artists move (see :mod:`course.widgets._base`); errors raised while han
 change are shown in ``explorer.status``.
 
 Layering: this package uses :mod:`course.plotting` and the mathematics, never the
-grading; nothing below it imports it.
+grading or the gallery; nothing below it imports it, and :mod:`course.gallery` (the layer
+above) imports it to render every explorer.
 """
 
 from course.widgets._base import Explorer, PointsExplorer, backend_mode
@@ -82,7 +83,8 @@ from course.widgets.fractals import (
 )
 from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
 
-#: Every explorer factory, by name (the gallery renders each in its starting state).
+#: Every explorer factory, by name (:mod:`course.gallery` renders each in its starting state;
+#: this package never imports the gallery).
 EXPLORERS = {
     "interpolating_vs_approximating": interpolating_vs_approximating,
     "natural_spline_explorer": natural_spline_explorer,
@@ -111,18 +113,3 @@ __all__ = [
     "NaturalSplineExplorer", "SierpinskiExplorer", "TerrainExplorer", "TreeExplorer",
     *EXPLORERS,
 ]
-
-
-def _register_gallery():
-    """Add every explorer, in its starting state (static backend), to the gallery."""
-    from course.gallery import register
-
-    for name, factory in EXPLORERS.items():
-        slug = "explorer-" + name.replace("_explorer", "").replace("_", "-")
-        title = (factory.__doc__ or name).strip().splitlines()[0]
-        register(slug, title)(lambda factory=factory: factory(backend="static"))
-    register("explorer-bezier-surface-vase", "7.4.3 Bézier surface explorer: a quarter vase")(
-        lambda: bezier_surface_explorer(example="vase", backend="static"))
-
-
-_register_gallery()

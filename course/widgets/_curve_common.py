@@ -1,7 +1,6 @@
 """Shared pieces of the curve explorers: the example points and the selection ring."""
 
 from course._validation import as_points
-from course.plotting import EXAMPLE_POINTS, EXAMPLE_POINTS_BSPLINE  # noqa: F401 (re-exported)
 from course.widgets._base import PointsExplorer
 
 

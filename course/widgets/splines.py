@@ -9,8 +9,8 @@ shows. Control points are moved with the point selector ``index`` and the slider
 import numpy as np
 
 from course._validation import as_points
+from course.examples import EXAMPLE_POINTS
 from course.widgets._curve_common import (
-    EXAMPLE_POINTS,
     _axes,
     _CurveExplorer,
     _editable,

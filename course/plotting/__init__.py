@@ -1,0 +1,113 @@
+"""Figures for the course: one function per picture, one visual language.
+
+Every function here takes an optional matplotlib ``ax``, draws on it (creating a figure
+only when ``ax`` is None), never calls ``plt.show()`` and returns the artists it made as a
+small dataclass with named fields (``.curve``, ``.points``, ``.graph`` ...). The
+explorers of :mod:`course.widgets` build a figure once with these functions and then only
+call the returned object's ``update(...)`` method, which moves the existing artists.
+
+The visual language
+-------------------
+Each *role* in a figure has one fixed colour and line style, taken from the Okabe-Ito
+palette (distinguishable with every common colour-vision deficiency). The styles live in
+:data:`ROLE_STYLES`; :func:`style` returns a copy with overrides, so that widgets and
+notebooks draw extra artists in the same language:
+
+===================  ==============================================================
+role                 drawn as
+===================  ==============================================================
+``curve``            the curve P(λ): a thick blue line
+``control_points``   the control points P_i: vermillion dots with a white rim
+``control_graph``    the control graph (control polygon, 7.2.1): a grey dashed line
+``construction``     de Casteljau construction lines: thin bluish-green lines
+``point``            the evaluated point P(λ): a yellow dot with a black rim
+``highlight``        a highlighted span of a curve: a broad translucent orange band
+``hull``             the convex hull (7.4.2 d): a pale sky-blue region
+``tangent``          Hermite tangents DP_k: reddish-purple arrows
+``knots``            knot values λ_i: black ticks on the λ axis, dotted guides
+``sum``              the partition of unity Σ B = 1: a black dash-dotted line
+===================  ==============================================================
+
+Blending functions take their colours, in order, from :data:`BASIS_COLORS`; surfaces,
+height fields and escape-time images use the perceptually uniform colour maps named in
+:data:`ROLE_STYLES`. Geometry is drawn with equal aspect; axes and legends use the
+chapter's symbols (λ, P_i, B_{i,d}, BZ_{i,n}).
+
+Conventions
+-----------
+Points are rows, shape ``(n+1, dim)`` with ``dim`` 2 or 3, as everywhere in the course.
+A 3-D curve, point set or surface needs a 3-D axes (``projection="3d"``); one is created
+when ``ax`` is None. 2-D data drawn on a 3-D axes lies in the plane z = 0.
+
+Modules
+-------
+==============================  ==============================================================
+:mod:`~course.plotting.styles`  the palette, :data:`ROLE_STYLES`, :func:`style`
+:mod:`~course.plotting.axes`    creating and tidying axes, lines, legends, point labels
+:mod:`~course.plotting.curves`  curves, control graphs, tangents, highlighted spans
+:mod:`~course.plotting.basis`   blending functions (Bernstein, B-spline, Hermite)
+``constructions``               de Casteljau's construction and the convex hull
+:mod:`~course.plotting.surfaces`  Bézier surfaces and their control nets
+:mod:`~course.plotting.fractals`  points, polylines, segments, ..., escape-time images
+:mod:`~course.plotting.heights`   mountain profiles and terrains
+==============================  ==============================================================
+
+Every public name is importable from ``course.plotting`` itself. The convex hulls
+themselves are computed by :mod:`course.hull`, and the example point sets live in
+:mod:`course.examples`.
+
+``import course`` does not import this package; importing it imports NumPy only, and
+matplotlib is imported inside the functions that draw.
+"""
+
+from course.plotting.axes import line_points, set_line_points
+from course.plotting.basis import BasisArtists, plot_basis
+from course.plotting.constructions import (DeCasteljauArtists, HullArtists, plot_convex_hull,
+                                           plot_de_casteljau)
+from course.plotting.curves import (ControlGraphArtists, CurveArtists, HighlightArtists,
+                                    curve_domain, plot_control_graph, plot_curve,
+                                    plot_highlight)
+from course.plotting.fractals import (FRACTAL_KINDS, FractalArtists, plot_box_counting, plot_escape_time,
+                                      plot_fractal, plot_fractal_circles, plot_fractal_intervals,
+                                      plot_fractal_points, plot_fractal_polyline,
+                                      plot_fractal_segments, plot_fractal_triangles)
+from course.plotting.heights import plot_height_field
+from course.plotting.styles import BASIS_COLORS, OKABE_ITO, ROLE_STYLES, basis_style, style
+from course.plotting.surfaces import SurfaceArtists, plot_surface
+
+__all__ = [
+    "BASIS_COLORS",
+    "FRACTAL_KINDS",
+    "basis_style",
+    "OKABE_ITO",
+    "ROLE_STYLES",
+    "BasisArtists",
+    "ControlGraphArtists",
+    "CurveArtists",
+    "DeCasteljauArtists",
+    "FractalArtists",
+    "HighlightArtists",
+    "HullArtists",
+    "SurfaceArtists",
+    "curve_domain",
+    "plot_basis",
+    "plot_box_counting",
+    "plot_control_graph",
+    "plot_convex_hull",
+    "plot_curve",
+    "plot_de_casteljau",
+    "plot_escape_time",
+    "plot_fractal",
+    "plot_fractal_circles",
+    "plot_fractal_intervals",
+    "plot_fractal_points",
+    "plot_fractal_polyline",
+    "plot_fractal_segments",
+    "plot_fractal_triangles",
+    "plot_height_field",
+    "plot_highlight",
+    "plot_surface",
+    "line_points",
+    "set_line_points",
+    "style",
+]

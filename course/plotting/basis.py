@@ -1,0 +1,253 @@
+"""Blending functions: Bernstein (eq. 7.12), B-spline (eq. 7.17) and Hermite (eq. 7.10)."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from course._validation import as_int
+from course.plotting.axes import _check_ax, _is_3d, _new_axes, _tidy
+from course.plotting.curves import _as_samples, curve_domain
+from course.plotting.styles import _SIZE_BASIS, ROLE_STYLES, _line_style, basis_style, style
+
+def _is_bspline(obj):
+    return hasattr(obj, "order") and getattr(obj, "knots", None) is not None and hasattr(obj, "basis")
+
+
+def _is_bezier(obj):
+    return (hasattr(obj, "degree") and hasattr(obj, "basis") and hasattr(obj, "control_points")
+            and getattr(obj, "knots", None) is None)
+
+
+def _is_hermite(obj):
+    if isinstance(obj, str):
+        return obj.lower() == "hermite"
+    return getattr(obj, "tangents", None) is not None and hasattr(obj, "blending")
+
+
+def _hermite_blending(lam):
+    from course.hermite import HermiteSpline
+
+    return HermiteSpline.blending(lam)
+
+
+def _basis_model(curve_or_basis, samples):
+    """``(lam, values (m, k), labels, symbol, knots or None, kind)`` for a basis."""
+    obj = curve_or_basis
+    if _is_hermite(obj):
+        lam = np.linspace(0.0, 1.0, samples)
+        values = _hermite_blending(lam)
+        labels = [r"$H_0(\lambda)$ of $P_k$", r"$H_1(\lambda)$ of $P_{k+1}$",
+                  r"$H_2(\lambda)$ of $DP_k$", r"$H_3(\lambda)$ of $DP_{k+1}$"]
+        return lam, values, labels, "H_j", None, "hermite"
+    if _is_bspline(obj):
+        lo, hi = curve_domain(obj)
+        lam = np.linspace(lo, hi, samples)
+        values = np.asarray(obj.basis(lam), dtype=float)
+        d = int(obj.order)
+        labels = [f"$B_{{{i},{d}}}$" for i in range(values.shape[1])]
+        return lam, values, labels, f"B_{{i,{d}}}", np.asarray(obj.knots, float), "bspline"
+    if _is_bezier(obj):
+        lam = np.linspace(0.0, 1.0, samples)
+        values = np.asarray(obj.basis(lam), dtype=float)
+        n = values.shape[1] - 1
+        labels = [f"$BZ_{{{i},{n}}}$" for i in range(n + 1)]
+        return lam, values, labels, f"BZ_{{i,{n}}}", None, "bernstein"
+    raise TypeError("curve_or_basis must be a BezierCurve (Bernstein basis, eq. 7.12), a "
+                    "BSplineCurve (B-spline basis, eq. 7.17), a HermiteSpline or the string "
+                    f"'hermite' (eq. 7.10); got {type(obj).__name__}")
+
+
+@dataclass
+class BasisArtists:
+    """What :func:`plot_basis` drew.
+
+    Attributes
+    ----------
+    lines : list of Line2D
+        One line per blending function, in order (n+1 of them for n+1 control points).
+    knots : Line2D or None
+        Ticks at the knot values λ_i (B-splines only); ``knot_values`` holds the values.
+    guides : LineCollection or None
+        Dotted vertical lines at the distinct knots.
+    multiplicity : list of Text
+        "×m" labels at repeated knots.
+    sum : Line2D or None
+        The sum of the functions (partition of unity).
+    fill : PolyCollection or None
+        The shaded area under the highlighted function.
+    lam : numpy.ndarray
+        The parameters of the samples.
+    kind : str
+        ``"bernstein"``, ``"bspline"`` or ``"hermite"``.
+    ax : Axes
+    """
+
+    lines: list
+    knots: object
+    guides: object
+    multiplicity: list
+    sum: object
+    fill: object
+    lam: np.ndarray
+    kind: str
+    ax: object
+    knot_values: np.ndarray = None
+    symbol: str = ""
+    highlight: int = None
+    partition_of_unity: bool = True
+    legend: bool = True
+
+    def update(self, curve_or_basis, highlight="keep"):
+        """Redraw for a new basis: lines are reused, added or removed as the count changes."""
+        if highlight != "keep":
+            self.highlight = highlight
+        lam, values, labels, symbol, knots, kind = _basis_model(curve_or_basis, len(self.lam))
+        self.lam, self.kind, self.symbol = lam, kind, symbol
+        ax = self.ax
+        for line in self.lines[values.shape[1]:]:
+            line.remove()
+        self.lines = self.lines[:values.shape[1]]
+        for i in range(values.shape[1]):
+            if i < len(self.lines):
+                self.lines[i].set_data(lam, values[:, i])
+                self.lines[i].set_label(labels[i])
+            else:
+                self.lines.append(_basis_line(ax, lam, values[:, i], i, labels[i]))
+        self._redraw_decorations(values, knots)
+        ax.set_ylabel(_basis_ylabel(symbol))
+        ax.set_xlim(lam[0], lam[-1])
+        if self.legend:
+            _basis_legend(ax, len(self.lines))
+        return self
+
+    def _redraw_decorations(self, values, knots):
+        ax = self.ax
+        for artist in [self.knots, self.guides, self.sum, self.fill] + list(self.multiplicity):
+            if artist is not None:
+                artist.remove()
+        self.knots, self.guides, self.multiplicity = _draw_knots(ax, knots, self.lam)
+        self.knot_values = knots
+        self.sum = None
+        if self.partition_of_unity and self.kind != "hermite":
+            self.sum = ax.plot(self.lam, values.sum(axis=1),
+                               **_line_style("sum", label=rf"$\Sigma_i\, {self.symbol} = 1$"))[0]
+        self.fill = None
+        if self.highlight is not None:
+            i = as_int(self.highlight, "highlight", minimum=0, maximum=values.shape[1] - 1,
+                       rule="the index of a blending function")
+            color, _ = basis_style(i)
+            self.fill = ax.fill_between(self.lam, 0.0, values[:, i], color=color,
+                                        **style("basis_highlight"))
+            for k, line in enumerate(self.lines):
+                line.set_linewidth(3.4 if k == i else ROLE_STYLES["basis"]["linewidth"])
+                line.set_alpha(1.0 if k == i else 0.55)
+        else:
+            for line in self.lines:
+                line.set_linewidth(ROLE_STYLES["basis"]["linewidth"])
+                line.set_alpha(1.0)
+
+
+def _basis_ylabel(symbol):
+    return rf"blending functions ${symbol}(\lambda)$"
+
+
+def _basis_line(ax, lam, values, i, label):
+    color, dash = basis_style(i)
+    return ax.plot(lam, values, color=color, linestyle=dash, label=label, **style("basis"))[0]
+
+
+def _draw_knots(ax, knots, lam):
+    """Ticks at the knots on the λ axis, dotted guides and ×m at repeated knots."""
+    if knots is None:
+        return None, None, []
+    from matplotlib.collections import LineCollection
+
+    lo, hi = lam[0], lam[-1]
+    inside = knots[(knots >= lo - 1e-12) & (knots <= hi + 1e-12)]
+    values, counts = np.unique(inside, return_counts=True)
+    transform = ax.get_xaxis_transform()  # x in data, y in axes fraction
+    ticks = ax.plot(inside, np.zeros_like(inside), transform=transform,
+                    **_line_style("knots", label=r"knots $\lambda_i$"))[0]
+    guides = LineCollection([[(v, 0.0), (v, 1.0)] for v in values], transform=transform,
+                            **style("knot_guides"))
+    ax.add_collection(guides, autolim=False)
+    texts = [ax.text(v, 1.01, f"×{c}", transform=transform, fontsize=9, ha="center",
+                     va="bottom", color="0.25")
+             for v, c in zip(values, counts) if c > 1]
+    return ticks, guides, texts
+
+
+def _basis_legend(ax, n_functions):
+    handles, labels = ax.get_legend_handles_labels()
+    if not handles:
+        return
+    ncol = 1 if n_functions <= 5 else 2 if n_functions <= 12 else 3
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, ncol=ncol,
+              frameon=False, fontsize="small", handlelength=1.8)
+
+
+def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, highlight=None,
+               legend=True):
+    """Draw the blending functions of a curve: Bernstein, B-spline or Hermite.
+
+    Parameters
+    ----------
+    curve_or_basis : BezierCurve, BSplineCurve, HermiteSpline or "hermite"
+        A Bézier curve gives its Bernstein polynomials BZ_{i,n} (eq. 7.12); a B-spline its
+        functions B_{i,d} (eq. 7.17) over its domain, with the knots marked; a Hermite
+        spline (or the string ``"hermite"``) the four blending functions of eq. 7.10 on
+        one segment, 0 <= λ <= 1.
+    ax : matplotlib Axes, optional
+        A 2-D axes; a new figure when None.
+    samples : int
+        Number of λ values.
+    partition_of_unity : bool
+        Also draw the sum of the functions (1 everywhere for Bernstein and B-spline bases).
+    highlight : int, optional
+        Index of one function to emphasise and shade (e.g. the one of a dragged point).
+    legend : bool
+        Add a legend naming every function.
+
+    Returns
+    -------
+    BasisArtists
+        ``.lines`` (one per function), ``.knots``, ``.sum``, ...; ``update(new_curve)``.
+
+    Raises
+    ------
+    TypeError
+        If ``curve_or_basis`` has no basis, or ``ax`` is not an Axes.
+    ValueError
+        If ``ax`` is a 3-D axes, ``samples < 2`` or ``highlight`` is out of range.
+
+    Notes
+    -----
+    The curve is the weighted sum of these functions, ``P(λ) = Σ P_i B_i(λ)``, so the
+    value of function i at λ is how strongly P_i pulls the curve there (7.2.1). For
+    Bernstein and B-spline bases the functions are non-negative and sum to 1, which is why
+    the curve lies in the convex hull of its control points (7.4.2 d).
+    """
+    samples = _as_samples(samples)
+    lam, values, labels, symbol, knots, kind = _basis_model(curve_or_basis, samples)
+    if highlight is not None:
+        as_int(highlight, "highlight", minimum=0, maximum=values.shape[1] - 1,
+               rule="the index of a blending function")
+    if ax is None:
+        ax = _new_axes(2, _SIZE_BASIS)
+    _check_ax(ax)
+    if _is_3d(ax):
+        raise ValueError("ax must be a 2-D axes for blending functions; got a 3-D axes")
+    _tidy(ax)
+    lines = [_basis_line(ax, lam, values[:, i], i, labels[i]) for i in range(values.shape[1])]
+    artists = BasisArtists(lines=lines, knots=None, guides=None, multiplicity=[], sum=None,
+                           fill=None, lam=lam, kind=kind, ax=ax, symbol=symbol, highlight=highlight,
+                           partition_of_unity=partition_of_unity, legend=legend)
+    artists._redraw_decorations(values, knots)
+    ax.set_xlim(lam[0], lam[-1])
+    top = 1.08 if kind != "hermite" else max(1.08, float(values.max()) + 0.08)
+    ax.set_ylim(min(-0.04, float(values.min()) - 0.04), top)
+    ax.set_xlabel(r"$\lambda$")
+    ax.set_ylabel(_basis_ylabel(symbol))
+    if legend:
+        _basis_legend(ax, len(lines))
+    return artists

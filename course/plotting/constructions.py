@@ -1,0 +1,311 @@
+"""Bézier constructions: de Casteljau's levels (eq. 7.14) and the convex hull (7.4.2 d)."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from course._validation import as_float_array, as_points, check_finite
+from course.hull import convex_hull, convex_hull_3d
+from course.plotting.axes import (_axes_for, _geometry_axes, _is_3d, _legend, _move_labels, _pad3,
+                                  _plot_points, _refresh_legend, _relabel_legend, _rescale,
+                                  set_line_points)
+from course.plotting.curves import _as_samples, _control_points, _draw_control, _want_labels
+from course.plotting.styles import _C, _line_style, style
+
+def _check_lam(lam):
+    if isinstance(lam, (str, bytes)) or np.ndim(lam) != 0:
+        raise TypeError(f"lam must be one number in [0, 1]; got {lam!r}")
+    value = float(as_float_array(lam, "lam"))
+    check_finite(np.asarray(value), "lam")
+    if not 0.0 <= value <= 1.0:
+        raise ValueError(f"lam must lie in [0, 1], the domain of a Bézier curve (eq. 7.11); "
+                         f"got {value:g}")
+    return value
+
+
+def _naive_levels(points, lam):
+    """Every level of de Casteljau's construction: level r has n+1-r points."""
+    levels = [points]
+    while len(levels[-1]) > 1:
+        previous = levels[-1]
+        levels.append((1.0 - lam) * previous[:-1] + lam * previous[1:])
+    return levels
+
+
+def _casteljau_levels(curve, lam):
+    """Levels 0 .. n of the construction, from the curve's own ``de_casteljau``."""
+    points = np.asarray(curve.control_points, dtype=float)
+    n = len(points) - 1
+    result = curve.de_casteljau(lam) if hasattr(curve, "de_casteljau") else None
+    levels = None
+    if isinstance(result, tuple) and len(result) == 2 and not isinstance(result[1], np.ndarray):
+        result = result[1]          # (point, levels)
+    if isinstance(result, (list, tuple)):
+        levels = [np.asarray(level, dtype=float).reshape(-1, points.shape[1]) for level in result]
+        if len(levels) == n:        # without level 0
+            levels = [points] + levels
+    if levels is None or [len(level) for level in levels] != list(range(n + 1, 0, -1)):
+        levels = _naive_levels(points, lam)
+    return levels
+
+
+@dataclass
+class DeCasteljauArtists:
+    """What :func:`plot_de_casteljau` drew.
+
+    Attributes
+    ----------
+    levels : list of Line2D or Line3D
+        ``levels[r-1]`` is level r = 1 .. n of the construction (n+1-r points joined by
+        the construction lines); the last one is the single point P(λ).
+    point : Line2D or Line3D
+        The point P(λ) (the same object as ``levels[-1]``; for degree 0, where there are no
+        levels, the only control point).
+    curve, traced : Line2D or Line3D or None
+        The whole curve, faint, and its part for parameters 0 .. λ.
+    points, graph : Line2D or Line3D
+        Level 0: the control points and the control graph.
+    labels : list of Text
+    lam : float
+    ax : Axes
+    """
+
+    levels: list
+    point: object
+    curve: object
+    traced: object
+    points: object
+    graph: object
+    labels: list
+    lam: float
+    ax: object
+    samples: int = 300
+
+    def update(self, curve, lam):
+        """Redraw the construction for ``curve`` at parameter ``lam`` (any degree)."""
+        lam = _check_lam(lam)
+        levels = _casteljau_levels(curve, lam)
+        self.lam = lam
+        if len(levels) - 1 != len(self.levels):  # the degree changed: new construction lines
+            for line in set(self.levels) | {self.point}:
+                line.remove()
+            self.levels, self.point = _draw_levels(self.ax, levels, lam)
+        else:
+            for line, level in zip(self.levels, levels[1:]):
+                set_line_points(line, level)
+            set_line_points(self.point, levels[-1])
+        set_line_points(self.points, levels[0])
+        set_line_points(self.graph, levels[0])
+        if self.labels:
+            self.labels = _move_labels(self.ax, self.labels, levels[0])
+        if self.curve is not None:
+            set_line_points(self.curve, curve(np.linspace(0.0, 1.0, self.samples)))
+            set_line_points(self.traced, curve(np.linspace(0.0, lam, self.samples)))
+        old, new = self.point.get_label(), _point_legend(lam)
+        self.point.set_label(new)
+        _relabel_legend(self.ax, old, new)
+        return self
+
+
+def _draw_levels(ax, levels, lam):
+    """Lines of levels 1 .. n (the last is the point P(λ)); for degree 0 only the point."""
+    n = len(levels) - 1
+    colors = _level_colors(max(n - 1, 1))
+    lines = []
+    for r, level in enumerate(levels[1:-1], start=1):
+        lines.append(_plot_points(ax, level, **_line_style(
+            "construction", color=colors[r - 1], label="construction lines" if r == 1 else None)))
+    point = _plot_points(ax, levels[-1], **_line_style("point", label=_point_legend(lam)))
+    if n >= 1:
+        lines.append(point)
+    return lines, point
+
+
+def _point_legend(lam):
+    return rf"$P(\lambda)$, $\lambda = {lam:.2f}$"
+
+
+def _level_colors(n):
+    """Construction colours from bluish green (level 1) darkening towards level n-1."""
+    from matplotlib.colors import to_rgb
+
+    base = np.array(to_rgb(_C["bluish_green"]))
+    return [tuple(base * (1.0 - 0.45 * (r - 1) / max(n - 1, 1))) for r in range(1, n + 1)]
+
+
+def plot_de_casteljau(curve, lam, ax=None, show_curve=True, labels=None, legend=True,
+                      samples=300):
+    """Draw de Casteljau's construction of a Bézier curve at one parameter λ.
+
+    Parameters
+    ----------
+    curve : BezierCurve
+        The curve (its control points are level 0).
+    lam : float
+        The parameter, 0 <= λ <= 1.
+    ax : matplotlib Axes, optional
+        Where to draw (3-D for a 3-D curve); a new figure when None.
+    show_curve : bool
+        Draw the whole curve faintly and its part 0 .. λ solid, so that the point is seen
+        tracing the curve.
+    labels : bool, optional
+        Label P_0 ... P_n (default: at most 12 points).
+    legend : bool
+        Add a legend.
+    samples : int
+        Samples of the curve.
+
+    Returns
+    -------
+    DeCasteljauArtists
+        ``.levels`` (n lines, level 1 .. n), ``.point``, ``.curve``, ``.traced``, ...;
+        ``update(curve, lam)``.
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a Bézier curve or ``lam`` is not one number.
+    ValueError
+        If ``lam`` is outside [0, 1].
+
+    Notes
+    -----
+    Level r of the construction holds the points
+    ``P_i^r = (1 - λ) P_i^{r-1} + λ P_{i+1}^{r-1}``, i = 0 .. n-r, each dividing a
+    construction line of the level before in the ratio λ : 1 - λ. The last level is one
+    point, P(λ). This is the recursion of eq. 7.14 read on the points instead of the
+    blending functions.
+    """
+    from course.bezier import BezierCurve
+
+    if not isinstance(curve, BezierCurve):
+        raise TypeError(f"curve must be a BezierCurve (with control_points); got "
+                        f"{type(curve).__name__}")
+    lam = _check_lam(lam)
+    samples = _as_samples(samples)
+    levels = _casteljau_levels(curve, lam)
+    n = len(levels) - 1
+    dim = levels[0].shape[1]
+    ax = _axes_for(ax, dim)
+    whole = traced = None
+    if show_curve:
+        whole = _plot_points(ax, np.asarray(curve(np.linspace(0.0, 1.0, samples))),
+                             **_line_style("curve", alpha=0.3, label=None))
+        traced = _plot_points(ax, np.asarray(curve(np.linspace(0.0, lam, samples))),
+                              **_line_style("curve", label=r"$P(\lambda)$"))
+    control = _draw_control(ax, levels[0], _want_labels(labels, n + 1))
+    lines, point = _draw_levels(ax, levels, lam)
+    _geometry_axes(ax, dim)
+    if legend:
+        _legend(ax)
+    return DeCasteljauArtists(levels=lines, point=point, curve=whole, traced=traced,
+                              points=control.points, graph=control.graph,
+                              labels=control.labels, lam=lam, ax=ax, samples=samples)
+
+
+# --------------------------------------------------------------------------- convex hull
+
+
+@dataclass
+class HullArtists:
+    """What :func:`plot_convex_hull` drew.
+
+    Attributes
+    ----------
+    patch : Polygon (2-D) or Poly3DCollection (3-D)
+        The shaded hull.
+    vertices : numpy.ndarray or list
+        Hull corner indices (2-D) or faces (3-D), as :func:`convex_hull` /
+        :func:`convex_hull_3d` return them.
+    ax : Axes
+    """
+
+    patch: object
+    vertices: object
+    ax: object
+
+    def update(self, points):
+        """Reshape the hull for new ``points``."""
+        points = _hull_points(points)
+        if _is_3d(self.ax):
+            self.vertices = _hull_faces(points)
+            points3 = _pad3(points, self.ax)
+            self.patch.set_verts([points3[face] for face in self.vertices])
+        else:
+            self.vertices = convex_hull(points)
+            self.patch.set_xy(points[self.vertices])
+        return self
+
+
+def _hull_points(points):
+    """The points of a hull: an array, or the control points of a curve."""
+    if callable(points):
+        control = _control_points(points)
+        if control is None:
+            raise TypeError(f"points must be an (N, dim) array or a curve with control points; "
+                            f"got {type(points).__name__}")
+        points = control
+    return as_points(points, "points")
+
+
+def _hull_faces(points):
+    if points.shape[1] == 3:
+        return convex_hull_3d(points)
+    return [convex_hull(points)]
+
+
+def plot_convex_hull(points, ax=None, label="convex hull", **patch_kwargs):
+    """Shade the convex hull of points (7.4.2 d: a Bézier curve lies inside it).
+
+    Parameters
+    ----------
+    points : array_like, shape (N, dim), or a curve with control points
+        The points, ``dim`` 2 or 3.
+    ax : matplotlib Axes, optional
+        Where to draw (3-D axes for 3-D points); a new figure when None.
+    label : str
+        Legend entry.
+    **patch_kwargs
+        Overrides of the ``hull`` role's style.
+
+    Returns
+    -------
+    HullArtists
+        ``.patch`` and ``.vertices``; ``update(points)``.
+
+    Raises
+    ------
+    ValueError, TypeError
+        If the points are not an ``(N, 2)`` or ``(N, 3)`` array of finite numbers, or more
+        than 80 points in 3-D.
+
+    Notes
+    -----
+    The 2-D hull is Andrew's monotone chain (:func:`convex_hull`); the 3-D hull is a brute
+    force over triples (:func:`convex_hull_3d`), fine for control points. Both are
+    written here because SciPy is not a run-time dependency of the course.
+    """
+    points = _hull_points(points)
+    dim = points.shape[1]
+    ax = _axes_for(ax, dim)
+    kwargs = style("hull", label=label)
+    kwargs.update(patch_kwargs)
+    if dim == 3 or _is_3d(ax):
+        from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+        points3 = _pad3(points, ax)
+        faces = _hull_faces(points)
+        patch = Poly3DCollection([points3[face] for face in faces], **kwargs)
+        ax.add_collection3d(patch)
+        vertices = faces
+    else:
+        from matplotlib.patches import Polygon
+
+        vertices = convex_hull(points)
+        patch = Polygon(points[vertices], closed=True, **kwargs)
+        ax.add_patch(patch)
+    ax.update_datalim(points[:, :2])
+    _rescale(ax)
+    _geometry_axes(ax, dim)
+    _refresh_legend(ax)
+    return HullArtists(patch=patch, vertices=vertices, ax=ax)

@@ -1,0 +1,455 @@
+"""Curves, their control points and control graphs, tangents and highlighted spans.
+
+Every curve is a :class:`course.curve.Curve`: it is sampled over its ``domain`` and its
+``control_points`` are drawn, so a curve kind the plotting code has never heard of plots
+without new code.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from course._validation import as_float_array, as_int, as_points
+from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _is_3d, _legend,
+                                  _move_labels, _pad3, _plot_points, _refresh_legend, _rescale,
+                                  set_line_points)
+from course.plotting.styles import _line_style, style
+
+_CURVE_CLASSES = "NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve"
+
+
+def curve_domain(curve):
+    """Return the parameter interval ``(lo, hi)`` of a course curve or a callable.
+
+    Every curve class of the course has a ``domain`` attribute (for a B-spline
+    ``(λ_{d-1}, λ_{n+1})``, eq. 7.16); a natural spline without one runs over its
+    ``knots``; a Bézier curve over [0, 1] (eq. 7.11). Any other callable needs a
+    ``domain`` attribute.
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not callable or has no domain.
+    ValueError
+        If the domain is not two finite numbers with lo < hi.
+    """
+    if not callable(curve) or isinstance(curve, type):
+        raise TypeError(f"curve must be a curve of the course ({_CURVE_CLASSES}) or a callable "
+                        f"with a domain attribute; got {type(curve).__name__}")
+    domain = getattr(curve, "domain", None)
+    if domain is None and getattr(curve, "knots", None) is not None and hasattr(curve, "points"):
+        knots = np.asarray(curve.knots, dtype=float)
+        domain = (knots[0], knots[-1])
+    if domain is None and hasattr(curve, "control_points") and hasattr(curve, "degree"):
+        domain = (0.0, 1.0)
+    if domain is None:
+        raise TypeError(f"curve must have a domain attribute (lo, hi) so that it can be sampled; "
+                        f"{type(curve).__name__} has none")
+    try:
+        lo, hi = (float(value) for value in domain)
+    except (TypeError, ValueError):
+        raise ValueError(f"curve.domain must be two numbers (lo, hi); got {domain!r}") from None
+    if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+        raise ValueError(f"curve.domain must be finite with lo < hi; got {domain!r}")
+    return lo, hi
+
+
+def _control_points(curve):
+    """The control points of a curve (B-spline, Bézier) or its data points (natural,
+    Hermite), or None for a bare callable."""
+    for name in ("control_points", "points"):
+        points = getattr(curve, name, None)
+        if points is not None:
+            return np.asarray(points, dtype=float)
+    return None
+
+
+def _sample(curve, samples):
+    """``(lam, points)``: the curve at ``samples`` equally spaced parameters of its domain."""
+    lo, hi = curve_domain(curve)
+    lam = np.linspace(lo, hi, samples)
+    points = np.asarray(curve(lam), dtype=float)
+    if points.ndim != 2 or points.shape[0] != samples or points.shape[1] not in (2, 3):
+        raise ValueError(f"curve must return points as rows, shape (m, 2) or (m, 3) for m "
+                         f"parameters; got shape {points.shape} for m={samples}")
+    return lam, points
+
+
+def _as_samples(samples, minimum=2):
+    return as_int(samples, "samples", minimum=minimum,
+                  rule="a curve is drawn as a polyline through its samples")
+
+
+@dataclass
+class ControlGraphArtists:
+    """What :func:`plot_control_graph` drew.
+
+    Attributes
+    ----------
+    points : Line2D or Line3D
+        The control points P_i as markers.
+    graph : Line2D or Line3D
+        The control graph, the polyline P_0 P_1 ... P_n.
+    labels : list of Text
+        The labels P_0 ... P_n (empty when not drawn).
+    ax : Axes
+    """
+
+    points: object
+    graph: object
+    labels: list
+    ax: object
+
+    def update(self, points):
+        """Move the control points, graph and labels to ``points`` (shape ``(n+1, dim)``)."""
+        points = as_points(points, "points")
+        set_line_points(self.points, points)
+        set_line_points(self.graph, points)
+        if self.labels:
+            self.labels = _move_labels(self.ax, self.labels, points)
+        return self
+
+
+def _draw_control(ax, points, labels, legend_labels=True):
+    graph = _plot_points(ax, points, **_line_style(
+        "control_graph", label="control graph" if legend_labels else None))
+    markers = _plot_points(ax, points, **_line_style(
+        "control_points", label="control points $P_i$" if legend_labels else None))
+    texts = _draw_labels(ax, points) if labels else []
+    return ControlGraphArtists(points=markers, graph=graph, labels=texts, ax=ax)
+
+
+def _want_labels(labels, n_points):
+    return n_points <= 12 if labels is None else bool(labels)
+
+
+def plot_control_graph(points, ax=None, labels=None, legend=True):
+    """Draw control points and their control graph (the control polygon of 7.2.1).
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, dim)
+        The control points P_0 ... P_n as rows, ``dim`` 2 or 3.
+    ax : matplotlib Axes, optional
+        Where to draw (3-D axes for 3-D points); a new figure when None.
+    labels : bool, optional
+        Write P_0 ... P_n beside the points; by default when there are at most 12.
+    legend : bool
+        Add a legend.
+
+    Returns
+    -------
+    ControlGraphArtists
+        ``.points`` (markers), ``.graph`` (polyline), ``.labels``; ``update(points)``
+        moves them.
+
+    Raises
+    ------
+    ValueError, TypeError
+        If ``points`` is not an ``(n+1, 2)`` or ``(n+1, 3)`` array of finite numbers, or
+        ``ax`` is not an Axes (or is 2-D for 3-D points).
+
+    Notes
+    -----
+    The control graph joins the points in their order, P_0 P_1, P_1 P_2, ..., to show the
+    designer the order in which the curve visits (or approaches) them.
+    """
+    points = as_points(points, "points")
+    ax = _axes_for(ax, points.shape[1])
+    artists = _draw_control(ax, points, _want_labels(labels, len(points)))
+    _geometry_axes(ax, points.shape[1])
+    if legend:
+        _legend(ax)
+    return artists
+
+
+@dataclass
+class CurveArtists:
+    """What :func:`plot_curve` drew.
+
+    Attributes
+    ----------
+    curve : Line2D or Line3D
+        The sampled curve P(λ).
+    points, graph : Line2D or Line3D or None
+        The control points P_i and the control graph (None when not drawn).
+    labels : list of Text
+        The labels P_0 ... P_n.
+    tangents : Quiver or Line3DCollection or None
+        The tangent arrows DP_k of a Hermite spline.
+    lam : numpy.ndarray
+        The parameters at which the curve was sampled.
+    ax : Axes
+    tangent_scale : float
+        Arrows are drawn as ``tangent_scale * DP_k``.
+    """
+
+    curve: object
+    points: object
+    graph: object
+    labels: list
+    tangents: object
+    lam: np.ndarray
+    ax: object
+    tangent_scale: float = 1.0 / 3.0
+
+    def update(self, curve, rescale=False):
+        """Redraw for a new (or changed) ``curve``, reusing the artists.
+
+        The number of samples stays the same; the domain is taken from the new curve.
+        With ``rescale`` the axes limits follow the data.
+        """
+        lam, points = _sample(curve, len(self.lam))
+        self.lam = lam
+        set_line_points(self.curve, points)
+        control = _control_points(curve)
+        if control is not None and self.points is not None:
+            set_line_points(self.points, control)
+            set_line_points(self.graph, control)
+            if self.labels:
+                self.labels = _move_labels(self.ax, self.labels, control)
+        if self.tangents is not None:
+            self.tangents = _update_tangents(self.ax, self.tangents, curve, self.tangent_scale)
+        if rescale:
+            _rescale(self.ax)
+        return self
+
+
+def _draw_tangents(ax, points, tangents, scale):
+    points = _pad3(points, ax)
+    vectors = _pad3(tangents, ax) * scale
+    kwargs = style("tangent")
+    if _is_3d(ax):
+        return ax.quiver(points[:, 0], points[:, 1], points[:, 2],
+                         vectors[:, 0], vectors[:, 1], vectors[:, 2],
+                         arrow_length_ratio=0.18, linewidth=1.8, **kwargs)
+    return ax.quiver(points[:, 0], points[:, 1], vectors[:, 0], vectors[:, 1],
+                     angles="xy", scale_units="xy", scale=1.0, width=0.006,
+                     headwidth=4.0, headlength=5.0, headaxislength=4.5,
+                     label=_tangent_label(scale),
+                     **kwargs)
+
+
+def _tangent_label(scale):
+    if np.isclose(scale, 1.0 / 3.0):
+        return r"tangents $DP_k / 3$"
+    return r"tangents $DP_k$" if scale == 1 else rf"tangents ${scale:.3g}\,DP_k$"
+
+
+def _update_tangents(ax, quiver, curve, scale):
+    points = np.asarray(curve.points, dtype=float)
+    tangents = np.asarray(curve.tangents, dtype=float)
+    if _is_3d(ax) or len(quiver.get_offsets()) != len(points):
+        quiver.remove()
+        return _draw_tangents(ax, points, tangents, scale)
+    quiver.set_offsets(points[:, :2])
+    quiver.set_UVC(scale * tangents[:, 0], scale * tangents[:, 1])
+    return quiver
+
+
+def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=True,
+               labels=None, tangents=None, tangent_scale=1.0 / 3.0, label=None, legend=True,
+               **line_kwargs):
+    """Draw a curve of the course with its control points and control graph.
+
+    Parameters
+    ----------
+    curve : NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve or callable
+        The curve. A natural or Hermite spline passes through its points, which are drawn
+        as its "control points"; any callable ``curve(lam) -> (m, dim)`` with a ``domain``
+        attribute works too (without control points).
+    ax : matplotlib Axes, optional
+        Where to draw; when None a new figure is made, with a 3-D axes for a 3-D curve.
+    samples : int
+        Number of equally spaced parameters of ``curve.domain`` at which to sample.
+    control_graph : bool
+        Draw the control graph (7.2.1) through the control points.
+    control_points : bool
+        Draw the control points P_i.
+    labels : bool, optional
+        Write P_0 ... P_n beside the points (default: when there are at most 12).
+    tangents : bool, optional
+        Draw the tangent arrows DP_k of a Hermite spline (default: when the curve has
+        ``tangents``).
+    tangent_scale : float
+        The arrows are drawn as ``tangent_scale * DP_k``. The default 1/3 makes the arrow
+        tip the matching cubic Bézier control point (P_k + DP_k / 3), which keeps arrows
+        the size of the curve.
+    label : str, optional
+        Legend entry of the curve (default ``P(λ)``).
+    legend : bool
+        Add a legend.
+    **line_kwargs
+        Overrides of the ``curve`` role's style.
+
+    Returns
+    -------
+    CurveArtists
+        ``.curve``, ``.points``, ``.graph``, ``.labels``, ``.tangents``, ``.lam``; call
+        ``update(new_curve)`` to move them.
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a curve (not callable, or without a domain), or ``ax`` is not an
+        Axes.
+    ValueError
+        If ``samples < 2``, ``ax`` is 2-D for a 3-D curve, or the curve returns an array
+        that is not ``(m, 2)`` or ``(m, 3)``.
+
+    Notes
+    -----
+    The curve is drawn as the polyline through ``P(λ_j)`` at ``samples`` equally spaced
+    λ_j of the domain: [0, 1] for a Bézier curve (eq. 7.11), [λ_{d-1}, λ_{n+1}] for a
+    B-spline (eq. 7.16), [0, n] for a Hermite or uniformly parametrized natural spline.
+    """
+    samples = _as_samples(samples)
+    lam, points = _sample(curve, samples)
+    dim = points.shape[1]
+    ax = _axes_for(ax, dim)
+    kwargs = _line_style("curve", label=label if label is not None else r"$P(\lambda)$")
+    kwargs.update(line_kwargs)
+    line = _plot_points(ax, points, **kwargs)
+
+    control = _control_points(curve) if (control_graph or control_points) else None
+    marker = graph = None
+    texts = []
+    if control is not None:
+        graph = _plot_points(ax, control, **_line_style("control_graph", label="control graph"))
+        graph.set_visible(bool(control_graph))
+        if not control_graph:
+            graph.set_label(None)
+        marker = _plot_points(ax, control, **_line_style("control_points",
+                                                          label="control points $P_i$"))
+        marker.set_visible(bool(control_points))
+        if not control_points:
+            marker.set_label(None)
+        if control_points and _want_labels(labels, len(control)):
+            texts = _draw_labels(ax, control)
+
+    arrows = None
+    has_tangents = getattr(curve, "tangents", None) is not None and hasattr(curve, "points")
+    if (has_tangents if tangents is None else tangents):
+        if not has_tangents:
+            raise TypeError("tangents=True needs a Hermite spline (a curve with points and "
+                            f"tangents DP_k); got {type(curve).__name__}")
+        arrows = _draw_tangents(ax, np.asarray(curve.points, float),
+                                np.asarray(curve.tangents, float), tangent_scale)
+
+    _geometry_axes(ax, dim)
+    if legend:
+        _legend(ax)
+    return CurveArtists(curve=line, points=marker, graph=graph, labels=texts, tangents=arrows,
+                        lam=lam, ax=ax, tangent_scale=tangent_scale)
+
+
+# --------------------------------------------------------------------------- highlight
+
+@dataclass
+class HighlightArtists:
+    """What :func:`plot_highlight` drew: one broad band per highlighted span.
+
+    Attributes
+    ----------
+    bands : list of Line2D or Line3D
+        One line per parameter interval, in the ``highlight`` role.
+    intervals : list of (float, float)
+        The parameter intervals drawn.
+    ax : Axes
+    """
+
+    bands: list
+    intervals: list
+    ax: object
+    samples: int = 60
+    label: str = "highlighted spans"
+
+    def update(self, curve, intervals):
+        """Show the bands for ``curve`` over new ``intervals`` (span indices or pairs).
+
+        When the number of bands is unchanged they are moved in place; only a change in
+        their number re-plots them (which also rebuilds the legend, a third of an
+        explorer's update time).
+        """
+        pairs = _as_intervals(curve, intervals)
+        if len(pairs) == len(self.bands):
+            for band, (a, b) in zip(self.bands, pairs):
+                set_line_points(band, np.asarray(curve(np.linspace(a, b, self.samples)), dtype=float))
+            self.intervals = pairs
+            return self
+        for band in self.bands:
+            band.remove()
+        fresh = plot_highlight(curve, intervals, ax=self.ax, samples=self.samples,
+                               label=self.label)
+        self.bands, self.intervals = fresh.bands, fresh.intervals
+        return self
+
+
+def _as_intervals(curve, spans):
+    """Turn span indices or (lo, hi) pairs into parameter intervals inside the domain."""
+    lo, hi = curve_domain(curve)
+    knots = getattr(curve, "knots", None)
+    intervals = []
+    for span in spans:
+        if np.ndim(span) == 0:
+            if knots is None:
+                raise TypeError("spans given as indices need a curve with knots (a B-spline "
+                                "or natural spline); pass (lo, hi) parameter pairs instead")
+            knots = np.asarray(knots, dtype=float)
+            j = as_int(span, "spans")
+            if not (0 <= j < len(knots) - 1 and knots[j] < knots[j + 1]
+                    and lo <= knots[j] and knots[j + 1] <= hi):
+                raise ValueError(f"spans must be indices j of non-empty knot spans "
+                                 f"[λ_j, λ_(j+1)) inside the domain [{lo:g}, {hi:g}]; got {j}")
+            intervals.append((float(knots[j]), float(knots[j + 1])))
+        else:
+            pair = as_float_array(span, "spans")
+            if pair.shape != (2,) or not pair[0] <= pair[1]:
+                raise ValueError(f"spans must hold (lo, hi) parameter pairs with lo <= hi; "
+                                 f"got {span!r}")
+            a, b = np.clip(pair, lo, hi)
+            intervals.append((float(a), float(b)))
+    return intervals
+
+
+def plot_highlight(curve, spans, ax=None, samples=60, label="highlighted spans"):
+    """Highlight pieces of a curve, e.g. the knot spans one control point moves (7.5.2 d).
+
+    Parameters
+    ----------
+    curve : a curve of the course or a callable with a domain
+        The curve to highlight.
+    spans : sequence
+        Either knot-span indices j, meaning [λ_j, λ_{j+1}) (what
+        ``BSplineCurve.segments_affected_by(i)`` returns; for a natural spline, segment j
+        between its points j and j+1), or ``(lo, hi)`` parameter intervals.
+    ax : matplotlib Axes, optional
+        Where to draw (usually the axes of :func:`plot_curve`).
+    samples : int
+        Samples per highlighted interval.
+    label : str
+        Legend entry.
+
+    Returns
+    -------
+    HighlightArtists
+        ``.bands`` (one line per interval) and ``.intervals``; ``update(curve, spans)``.
+
+    Raises
+    ------
+    ValueError, TypeError
+        If a span index is out of range or not an integer, a pair is not (lo, hi) with
+        lo <= hi, or ``curve`` is not a curve.
+    """
+    samples = _as_samples(samples)
+    intervals = _as_intervals(curve, spans)
+    dim = _sample(curve, 2)[1].shape[1]
+    ax = _axes_for(ax, dim)
+    bands = []
+    for k, (a, b) in enumerate(intervals):
+        points = np.asarray(curve(np.linspace(a, b, samples)), dtype=float)
+        bands.append(_plot_points(ax, points, **_line_style(
+            "highlight", label=label if k == 0 else None)))
+    _refresh_legend(ax)
+    return HighlightArtists(bands=bands, intervals=intervals, ax=ax, samples=samples,
+                            label=label)
