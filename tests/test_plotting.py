@@ -148,13 +148,30 @@ def test_hermite_tangent_arrows_are_the_tangents_scaled():
     assert plot_curve(BezierCurve(POINTS_2D), ax=axes()).tangents is None
 
 
+def projected(ax, points):
+    """Points (m, 3) as the 3-D axes shows them: projected with the public proj3d API."""
+    from mpl_toolkits.mplot3d import proj3d
+
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    x, y, _ = proj3d.proj_transform(points[:, 0], points[:, 1], points[:, 2], ax.get_proj())
+    return np.column_stack([x, y])
+
+
+def drawn_2d(ax, collection):
+    """What a 3-D collection put on the canvas: after a draw, its projected 2-D segments."""
+    ax.figure.canvas.draw()
+    return [np.asarray(segment) for segment in collection.get_segments()]
+
+
 def test_hermite_tangents_in_3d():
     tangents = cardinal_tangents(POINTS_3D)
-    artists = plot_curve(HermiteSpline(POINTS_3D, tangents), ax=axes(3))
-    shafts = np.asarray(artists.tangents._segments3d)[:len(POINTS_3D)]  # then arrow heads
-    ends = np.sort(shafts, axis=1)
-    expected = np.sort(np.stack([POINTS_3D, POINTS_3D + tangents / 3], axis=1), axis=1)
-    np.testing.assert_allclose(ends, expected, atol=1e-12)
+    ax = axes(3)
+    artists = plot_curve(HermiteSpline(POINTS_3D, tangents), ax=ax)
+    shafts = drawn_2d(ax, artists.tangents)[:len(POINTS_3D)]  # then the arrow heads
+    for shaft, start, tip in zip(shafts, projected(ax, POINTS_3D),
+                                 projected(ax, POINTS_3D + tangents / 3)):
+        ends = sorted(map(tuple, shaft))
+        np.testing.assert_allclose(ends, sorted([tuple(start), tuple(tip)]), atol=1e-9)
 
 
 def test_plot_curve_accepts_any_callable_with_a_domain():
@@ -565,18 +582,20 @@ def test_plot_surface_draws_the_mesh_and_the_control_net():
     assert plt.get_fignums() == figures
     for drawn, expected in zip(artists.mesh, surface.mesh(12, 9)):
         np.testing.assert_allclose(drawn, expected)
-    # Every vertex of the drawn polygons is a mesh point (stride 1 draws every quad), and
-    # there is one quad per mesh cell. (_faces: the 3-D polygons matplotlib projects.)
-    faces = np.ma.getdata(artists.surface._faces)
-    assert faces.shape[0] == 11 * 8
-    mesh_points = np.column_stack([m.ravel() for m in surface.mesh(12, 9)])
-    vertices = faces.reshape(-1, 3)
-    distance = np.abs(vertices[:, None, :] - mesh_points[None, :, :]).max(axis=2).min(axis=1)
-    assert distance.max() < 1e-12
+    # What is on the canvas (public API: the projected paths after a draw): one quad per
+    # mesh cell (stride 1 draws every quad), and every corner is a projected mesh point.
+    ax.figure.canvas.draw()
+    paths = artists.surface.get_paths()
+    assert len(paths) == 11 * 8
+    mesh_points = projected(ax, np.column_stack([m.ravel() for m in surface.mesh(12, 9)]))
+    corners = np.concatenate([path.vertices[:4] for path in paths])
+    distance = np.abs(corners[:, None, :] - mesh_points[None, :, :]).max(axis=2).min(axis=1)
+    assert distance.max() < 1e-9
     rows_and_columns = [*grid, *grid.transpose(1, 0, 2)]
-    assert len(artists.net._segments3d) == len(rows_and_columns)
-    for segment, expected in zip(artists.net._segments3d, rows_and_columns):
-        np.testing.assert_allclose(segment, expected)
+    net = drawn_2d(ax, artists.net)
+    assert len(net) == len(rows_and_columns)
+    for segment, expected in zip(net, rows_and_columns):
+        np.testing.assert_allclose(segment, projected(ax, expected), atol=1e-9)
     np.testing.assert_allclose(line_points(artists.points), grid.reshape(-1, 3))
 
     grid2 = grid.copy()

@@ -136,7 +136,8 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
 
         net = Line3DCollection(_net_segments(grid), label="control net",
                                **style("control_net"))
-        ax.add_collection3d(net)
+        ax.add_collection3d(net, autolim=False)  # the surface sets the limits; ragged
+        # rows and columns (m != n) would break the autolimit of matplotlib 3.9
         markers = _plot_points(ax, grid.reshape(-1, 3), **_line_style(
             "control_points", markersize=6, label=r"control points $P_{i,j}$"))
     ax.set_xlabel("$x$")
