@@ -117,7 +117,7 @@ def _figure_of(result, name):
                     f"a .figure attribute; got {type(result).__name__}")
 
 
-def render_gallery(out_dir, names=None, dpi=100):
+def render_gallery(out_dir, names=None, dpi=200):
     """Render every registered figure to ``out_dir/<name>.png``.
 
     Parameters
@@ -150,6 +150,8 @@ def render_gallery(out_dir, names=None, dpi=100):
     """
     import matplotlib.pyplot as plt
 
+    from course.plotting.axes import fit_figure_height
+
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     entries = list(GALLERY)
@@ -166,6 +168,7 @@ def render_gallery(out_dir, names=None, dpi=100):
         before = set(plt.get_fignums())
         try:
             figure = _figure_of(entry.function(), entry.name)
+            fit_figure_height(figure)  # equal-aspect panels: the height of their data
             path = out / f"{entry.name}.png"
             figure.savefig(path, dpi=dpi, facecolor="white", bbox_inches="tight")
             paths.append(path)
@@ -190,7 +193,7 @@ def main_gallery(argv=None):
                         help="folder for the PNG files (default: ./gallery)")
     parser.add_argument("--only", action="append", metavar="NAME",
                         help="render only this figure (repeatable)")
-    parser.add_argument("--dpi", type=int, default=100, help="resolution (default 100)")
+    parser.add_argument("--dpi", type=int, default=200, help="resolution (default 200)")
     parser.add_argument("--list", action="store_true", help="list the figures and exit")
     args = parser.parse_args(sys.argv[1:] if argv is None else list(argv))
 
@@ -222,11 +225,14 @@ def _figure(title, ncols=1, size=(6.8, 4.6), projection=None, nrows=1):
     """A new figure with ``nrows x ncols`` axes and a heading; returns ``(fig, axes)``."""
     import matplotlib.pyplot as plt
 
+    from course.plotting.styles import use_course_style
+
+    use_course_style()
     # "compressed" is the constrained layout for equal-aspect axes: no empty bands.
     fig = plt.figure(figsize=size, layout="compressed")
     kwargs = {"projection": projection} if projection else {}
     axes = [fig.add_subplot(nrows, ncols, k + 1, **kwargs) for k in range(nrows * ncols)]
-    fig.suptitle(title, fontsize=13, fontweight="bold")
+    fig.suptitle(title)
     return fig, axes
 
 
@@ -245,17 +251,17 @@ def _visual_language():
     y = 0.0
     for role in lines:
         ax.plot([0, 1], [y, y], **plotting._line_style(role))
-        ax.text(1.15, y, role, va="center", fontsize=10)
+        ax.text(1.15, y, role, va="center", fontsize=12)
         y -= 1
     for role in markers:
         ax.plot([0.5], [y], **plotting._line_style(role, clip_on=True))
-        ax.text(1.15, y, role, va="center", fontsize=10)
+        ax.text(1.15, y, role, va="center", fontsize=12)
         y -= 1
     ax.add_patch(Rectangle((0, y - 0.3), 1, 0.6, **plotting.style("hull")))
-    ax.text(1.15, y, "hull", va="center", fontsize=10)
+    ax.text(1.15, y, "hull", va="center", fontsize=12)
     for k, color in enumerate(plotting.BASIS_COLORS):
         ax.plot([3.0, 4.0], [-k, -k], color=color, linewidth=2.2)
-        ax.text(4.15, -k, f"basis {k}", va="center", fontsize=10)
+        ax.text(4.15, -k, f"basis {k}", va="center", fontsize=12)
     ax.set_xlim(-0.2, 5.2)
     ax.set_ylim(y - 0.8, 0.8)
     ax.set_axis_off()
@@ -300,9 +306,9 @@ def _interpolating_vs_approximating():
     fig, axes = _figure("Interpolating (7.3.1) and approximating (7.4) curves", ncols=2,
                         size=(11.0, 3.8))
     plot_curve(NaturalSpline(EXAMPLE_POINTS), ax=axes[0], legend=False)
-    axes[0].set_title("natural spline: passes through every $P_i$", fontsize=11)
+    axes[0].set_title("natural spline: passes through every $P_i$")
     plot_curve(BezierCurve(EXAMPLE_POINTS), ax=axes[1])
-    axes[1].set_title("Bézier curve: only through $P_0$ and $P_n$", fontsize=11)
+    axes[1].set_title("Bézier curve: only through $P_0$ and $P_n$")
     return fig
 
 
@@ -327,9 +333,9 @@ def _de_casteljau():
                         size=(11.0, 4.0))
     curve = BezierCurve(EXAMPLE_POINTS[:5])
     plot_de_casteljau(curve, 0.35, ax=axes[0], legend=False)
-    axes[0].set_title(r"$\lambda = 0.35$", fontsize=11)
+    axes[0].set_title(r"$\lambda = 0.35$")
     plot_de_casteljau(curve, 0.7, ax=axes[1])
-    axes[1].set_title(r"$\lambda = 0.70$", fontsize=11)
+    axes[1].set_title(r"$\lambda = 0.70$")
     return fig
 
 
@@ -356,9 +362,9 @@ def _curve_3d():
     fig, axes = _figure("Curves in space: natural spline and cubic B-spline", ncols=2,
                         size=(10.0, 4.8), projection="3d")
     plot_curve(NaturalSpline(EXAMPLE_POINTS_3D), ax=axes[0], legend=False)
-    axes[0].set_title("natural spline", fontsize=11)
+    axes[0].set_title("natural spline")
     plot_curve(BSplineCurve(EXAMPLE_POINTS_3D, order=4), ax=axes[1])
-    axes[1].set_title("B-spline, $d = 4$", fontsize=11)
+    axes[1].set_title("B-spline, $d = 4$")
     return fig
 
 
@@ -381,10 +387,9 @@ def _basis_bspline():
     fig, axes = _figure(r"B-spline blending functions $B_{i,4}$ (eq. 7.17)", nrows=2,
                         size=(8.0, 6.2))
     plot_basis(BSplineCurve(points, order=4, knots="open-uniform"), ax=axes[0], highlight=3)
-    axes[0].set_title("open-uniform knots: the ends repeated $d$ times", fontsize=11)
+    axes[0].set_title("open-uniform knots: the ends repeated $d$ times")
     plot_basis(BSplineCurve(points, order=4, knots="uniform"), ax=axes[1])
-    axes[1].set_title(r"uniform knots: the domain is $[\lambda_{d-1}, \lambda_{n+1}]$",
-                      fontsize=11)
+    axes[1].set_title(r"uniform knots: the domain is $[\lambda_{d-1}, \lambda_{n+1}]$")
     return fig
 
 
@@ -445,10 +450,10 @@ def _koch():
     for row, depth in enumerate((0, 1, 2, 3, 5)):
         points = koch_curve(depth) + [0.0, -0.42 * row]
         plot_fractal_polyline(points, ax=axes[0], linewidth=1.3)
-        axes[0].text(-0.04, -0.42 * row, f"depth {depth}", ha="right", va="bottom", fontsize=9)
+        axes[0].text(-0.04, -0.42 * row, f"depth {depth}", ha="right", va="bottom", fontsize=11)
     axes[0].set_axis_off()
     plot_fractal_polyline(koch_snowflake(6), ax=axes[1], linewidth=0.8)
-    axes[1].set_title("snowflake, depth 6: finite area, infinitely long border", fontsize=11)
+    axes[1].set_title("snowflake, depth 6: finite area, infinitely long border")
     axes[1].set_axis_off()
     return fig
 
@@ -461,9 +466,9 @@ def _sierpinski():
     fig, axes = _figure("Sierpinski triangle: three half-size copies of itself", ncols=2,
                         size=(10.0, 4.6))
     plot_fractal_triangles(sierpinski_triangle(7), ax=axes[0])
-    axes[0].set_title("removing middle triangles, depth 7", fontsize=11)
+    axes[0].set_title("removing middle triangles, depth 7")
     plot_fractal_points(chaos_game(60_000, seed=1), ax=axes[1], size=0.6)
-    axes[1].set_title("the chaos game, 60 000 points", fontsize=11)
+    axes[1].set_title("the chaos game, 60 000 points")
     for ax in axes:
         ax.set_axis_off()
     return fig
@@ -503,8 +508,8 @@ def _fractal_tree():
     plot_fractal_segments(fractal_tree(10, angle=24.0, ratio=0.72, jitter=0.0), ax=axes[0])
     plot_fractal_segments(fractal_tree(10, angle=24.0, ratio=0.72, jitter=0.15, seed=5),
                           ax=axes[1])
-    axes[0].set_title("jitter = 0", fontsize=11)
-    axes[1].set_title("jitter = 0.15", fontsize=11)
+    axes[0].set_title("jitter = 0")
+    axes[1].set_title("jitter = 0.15")
     for ax in axes:
         ax.set_axis_off()
     return fig
@@ -515,12 +520,28 @@ def _mountain_profiles():
     from course.fractals import fractional_brownian_motion, midpoint_displacement
     from course.plotting import plot_height_field
 
-    fig, axes = _figure("Fractal mountain profiles", nrows=3, size=(8.0, 6.6))
-    for ax, roughness in zip(axes[:2], (0.45, 0.7)):
-        plot_height_field(midpoint_displacement(10, roughness=roughness, seed=11), ax=ax)
-        ax.set_title(f"midpoint displacement, roughness {roughness}", fontsize=11)
-    plot_height_field(fractional_brownian_motion(1024, hurst=0.3, seed=11), ax=axes[2])
-    axes[2].set_title("fractional Brownian motion, Hurst exponent 0.3", fontsize=11)
+    # One height scale for all three, and each named by both r and H (r = 2^-H): the two
+    # rough profiles (H = 0.3) look alike whichever way they were made.
+    rows = [(midpoint_displacement(10, roughness=2**-0.8, seed=11),
+             r"midpoint displacement, $r = 2^{-0.8} = 0.57$ ($H = 0.8$)"),
+            (midpoint_displacement(10, roughness=2**-0.3, seed=11),
+             r"midpoint displacement, $r = 2^{-0.3} = 0.81$ ($H = 0.3$)"),
+            (fractional_brownian_motion(1024, hurst=0.3, seed=11),
+             r"fractional Brownian motion, $H = 0.3$ ($r = 2^{-H} = 0.81$)")]
+    fig, axes = _figure(r"Mountain profiles on one height scale: roughness $r = 2^{-H}$, "
+                        "Hurst exponent $H$", nrows=3, size=(8.6, 7.0))
+    low = min(float(h.min()) for h, _ in rows)
+    high = max(float(h.max()) for h, _ in rows)
+    base = low - 0.06 * (high - low)
+    for ax, (heights, title) in zip(axes, rows):
+        plot_height_field(heights, ax=ax, base=base)
+        ax.set_title(title, loc="left")
+    for ax in axes:
+        ax.sharey(axes[0])
+        ax.set_ylim(base, high + 0.06 * (high - low))
+    for ax in axes[:-1]:
+        ax.set_xlabel("")
+        ax.tick_params(labelbottom=False)
     return fig
 
 
@@ -542,7 +563,7 @@ def _terrain():
     ax3.set_zlabel("")  # the colour bar on the right names the height
     ax2 = fig.add_subplot(grid[1])
     plot_height_field(heights, ax=ax2, view="image")
-    ax2.set_title("seen from above", fontsize=11)
+    ax2.set_title("seen from above")
     return fig
 
 
@@ -562,10 +583,10 @@ def _mandelbrot():
     (x0, x1), (y0, y1) = zoom
     axes[0].add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False,
                                 edgecolor=OKABE_ITO["sky_blue"], linewidth=2.0))
-    axes[0].set_title("the Mandelbrot set (black)", fontsize=11)
+    axes[0].set_title("the Mandelbrot set (black)")
     plot_escape_time(mandelbrot(*zoom, width=560, height=420, max_iter=600, smooth=True),
                      *zoom, ax=axes[1], max_iter=600)
-    axes[1].set_title("zoomed 28x into the blue box: more structure", fontsize=11)
+    axes[1].set_title("zoomed 28x into the blue box: more structure")
     return fig
 
 
@@ -608,11 +629,11 @@ def _box_counting():
                         ncols=2, size=(10.0, 4.0))
     koch = box_counting_dimension(koch_curve(7))
     plot_box_counting(koch, ax=axes[0])
-    axes[0].set_title(f"Koch curve (log 4 / log 3 = {np.log(4) / np.log(3):.3f})", fontsize=11)
+    axes[0].set_title(f"Koch curve (log 4 / log 3 = {np.log(4) / np.log(3):.3f})")
     corners = sierpinski_triangle(8).reshape(-1, 2)
     sierpinski = box_counting_dimension(corners)
     plot_box_counting(sierpinski, ax=axes[1])
-    axes[1].set_title(f"Sierpinski (log 3 / log 2 = {np.log(3) / np.log(2):.3f})", fontsize=11)
+    axes[1].set_title(f"Sierpinski (log 3 / log 2 = {np.log(3) / np.log(2):.3f})")
     return fig
 
 

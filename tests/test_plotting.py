@@ -803,11 +803,41 @@ def test_style_is_a_copy_with_overrides():
         plotting.style("sparkles")
 
 
-def test_every_role_colour_is_from_the_palette():
+def _palette_or_tint_or_grey(color):
+    """True if ``color`` is an Okabe-Ito colour, one of them mixed with white, or a grey."""
+    from matplotlib.colors import to_rgb
+
+    rgb = np.array(to_rgb(color))
+    if np.ptp(rgb) < 1e-9:
+        return True  # a neutral grey
+    for base in plotting.OKABE_ITO.values():
+        base = np.array(to_rgb(base))
+        if np.allclose(base, 1.0):
+            continue
+        share = np.dot(1.0 - rgb, 1.0 - base) / np.dot(1.0 - base, 1.0 - base)
+        if 0.0 < share <= 1.0 and np.allclose(1.0 - share * (1.0 - base), rgb, atol=2.5 / 255):
+            return True
+    return False
+
+
+def test_every_role_colour_is_from_the_palette_a_tint_of_it_or_grey():
     palette = {c.lower() for c in plotting.OKABE_ITO.values()}
-    for role in ("curve", "control_points", "construction", "point", "highlight", "tangent"):
+    for role in ("curve", "control_points", "construction", "point", "tangent"):
         assert plotting.ROLE_STYLES[role]["color"].lower() in palette
-    assert plotting.ROLE_STYLES["hull"]["facecolor"].lower() in palette
+    for role, spec in plotting.ROLE_STYLES.items():
+        for key in ("color", "facecolor", "edgecolor", "markeredgecolor"):
+            value = spec.get(key)
+            if isinstance(value, str) and value.startswith("#") and len(value) == 7:
+                assert _palette_or_tint_or_grey(value), (role, key, value)
+    assert not _palette_or_tint_or_grey("#123456")  # the check can fail
+    # Nothing is faded by alpha but the shading layers (basis fill, hill shading, surface).
+    faded = {role for role, spec in plotting.ROLE_STYLES.items() if "alpha" in spec}
+    assert faded <= {"basis_highlight", "surface"}
+    # The neutral roles are grey and distinct from each other and from the basis colours.
+    neutral = [plotting.ROLE_STYLES[r]["color"] for r in ("cursor", "knots", "sum")]
+    assert len(set(neutral)) == 3 and all(_palette_or_tint_or_grey(c) for c in neutral)
+    assert not set(neutral) & set(plotting.BASIS_COLORS)
+    assert "#000000" not in {c.upper() for c in plotting.BASIS_COLORS}
 
 
 def test_import_course_does_not_import_matplotlib():
@@ -868,3 +898,137 @@ def test_hulls_and_example_points_live_outside_plotting():
     assert examples.EXAMPLE_POINTS.shape == (6, 2) and examples.EXAMPLE_POINTS_3D.shape[1] == 3
     with pytest.raises(ValueError):
         examples.EXAMPLE_POINTS[0, 0] = 9.0  # shared data are read-only
+
+
+# --------------------------------------------------------------------------- visual language
+
+def _relative_luminance(color):
+    from matplotlib.colors import to_rgb
+
+    rgb = np.array(to_rgb(color))
+    linear = np.where(rgb <= 0.03928, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    return float(linear @ [0.2126, 0.7152, 0.0722])
+
+
+def _contrast_on_white(color):
+    return 1.05 / (_relative_luminance(color) + 0.05)
+
+
+def test_de_casteljau_levels_have_their_own_hue_thinning_and_the_tangent_stands_out():
+    points = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1], [7, 3.0]])
+    curve = BezierCurve(points)
+    lam = 0.4
+    artists = plot_de_casteljau(curve, lam, ax=axes())
+    construction, tangent = artists.levels[:-2], artists.levels[-2]
+    colours = [line.get_color() for line in construction]
+    assert len(set(colours)) == len(colours) == 3  # levels 1..3 of degree 5, one hue each
+    widths = [line.get_linewidth() for line in construction]
+    assert widths == sorted(widths, reverse=True) and widths[0] > widths[-1]
+    assert tangent.get_color() == plotting.ROLE_STYLES["tangent"]["color"]
+    assert tangent.get_linewidth() > max(widths)
+    # The emphasised segment is the tangent: P(λ) on it, along dP/dλ (central difference).
+    a, b = line_points(tangent)
+    h = 1e-6
+    velocity = (curve(lam + h) - curve(lam - h)) / (2 * h)
+    direction = (b - a) / np.linalg.norm(b - a)
+    assert abs(direction[0] * velocity[1] - direction[1] * velocity[0]) < 1e-6 * np.linalg.norm(velocity)
+    np.testing.assert_allclose(a + lam * (b - a), curve(lam), atol=1e-12)
+    assert artists.curve.get_alpha() in (None, 1.0)  # the untraced part: a tint, not alpha
+
+
+def test_basis_functions_are_named_on_the_curves_and_the_others_are_grey():
+    points = np.column_stack([np.arange(8.0), np.zeros(8)])
+    ax = axes()
+    artists = plot_basis(BSplineCurve(points, order=4), ax=ax, highlight=3)
+    assert ax.get_legend() is None  # no eight-entry legend
+    assert [t.get_text() for t in artists.names] == [f"$B_{{{i},4}}$" for i in range(8)]
+    for i, (line, name) in enumerate(zip(artists.lines, artists.names)):
+        x, y = name.xy
+        assert np.isclose(y, np.max(line.get_ydata()))  # at the function's peak
+        if i == 3:
+            assert line.get_color() == plotting.BASIS_COLORS[3]
+        else:  # grey, not faded
+            assert line.get_color() == plotting.ROLE_STYLES["basis_muted"]["color"]
+            assert line.get_alpha() in (None, 1.0)
+    assert artists.sum_name is not None and "= 1" in artists.sum_name.get_text()
+    knots, total = artists.knots.get_color(), artists.sum.get_color()
+    assert knots != total and knots not in plotting.BASIS_COLORS
+    assert all(c.upper() != "#000000" for c in (knots, total))
+    artists.update(BSplineCurve(points, order=4), highlight=None)  # all in colour again
+    assert [line.get_color() for line in artists.lines] == \
+        [plotting.basis_style(i)[0] for i in range(8)]
+
+
+def test_3d_curves_have_a_floor_shadow_drop_lines_and_a_box_in_their_proportions():
+    curve = BSplineCurve(POINTS_3D, order=4)
+    ax = axes(3)
+    artists = plot_curve(curve, ax=ax, samples=60)
+    shadow = line_points(artists.shadow)
+    drawn = line_points(artists.curve)
+    np.testing.assert_allclose(shadow[:, :2], drawn[:, :2])
+    np.testing.assert_allclose(shadow[:, 2], min(drawn[:, 2].min(), POINTS_3D[:, 2].min()))
+    assert len(drawn_2d(ax, artists.drops)) == len(POINTS_3D)
+    limits = np.array([ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d()])
+    extents = limits[:, 1] - limits[:, 0]
+    box = np.asarray(ax.get_box_aspect())
+    np.testing.assert_allclose(box / box.max(), extents / extents.max(), rtol=1e-6)
+    lo, hi = POINTS_3D.min(axis=0), POINTS_3D.max(axis=0)
+    assert np.all(limits[:, 0] <= lo) and np.all(limits[:, 1] >= hi)
+    assert np.all(extents <= 1.35 * np.maximum(hi - lo, 0.2 * (hi - lo).max()))  # tight
+    moved = POINTS_3D - [0.0, 0.0, 1.0]
+    artists.update(BSplineCurve(moved, order=4))
+    assert np.isclose(line_points(artists.shadow)[0, 2], moved[:, 2].min())
+
+
+def test_point_labels_clear_the_marker_and_the_selection_ring():
+    ax = axes()
+    artists = plot_control_graph(POINTS_2D, ax=ax)
+    fig = ax.figure
+    fig.canvas.draw()
+    ring = plotting.ROLE_STYLES["selection"]["markersize"] / 2 * fig.dpi / 72  # radius, px
+    renderer = fig.canvas.get_renderer()
+    for text, point in zip(artists.labels, POINTS_2D):
+        box = text.get_window_extent(renderer)
+        cx, cy = ax.transData.transform(point)
+        nearest_x = min(max(cx, box.x0), box.x1)
+        nearest_y = min(max(cy, box.y0), box.y1)
+        assert np.hypot(nearest_x - cx, nearest_y - cy) >= ring, text.get_text()
+
+
+def test_course_type_sizes_and_saved_resolution():
+    plot_curve(BezierCurve(POINTS_2D), ax=axes())
+    rc = matplotlib.rcParams
+    assert rc["font.size"] == 13 and rc["legend.fontsize"] == 11 and rc["savefig.dpi"] == 200
+
+
+def test_figure_height_follows_the_data_aspect():
+    from course.plotting.axes import fit_figure_height
+
+    wide = POINTS_2D * [1.0, 0.3]  # a flat wave: far wider than tall
+    fig = plt.figure(figsize=(7.0, 6.0), layout="constrained")
+    ax = fig.add_subplot()
+    plot_curve(BezierCurve(wide), ax=ax, legend=False)
+    height = fit_figure_height(fig, min_height=1.0)
+    assert height < 3.0  # the empty bands above and below are gone
+    fig.draw_without_rendering()
+    given, shown = ax.get_position(original=True), ax.get_position(original=False)
+    assert shown.height >= 0.95 * given.height and shown.width >= 0.95 * given.width
+
+
+def test_tree_twigs_stay_dark_and_the_terrain_map_is_uniform_without_sea():
+    from matplotlib.colors import to_hex
+
+    from course.fractals import fractal_tree
+    from course.plotting.styles import colormap
+
+    artists = plot_fractal_segments(fractal_tree(9), ax=axes())
+    colours = artists.artist.to_rgba(artists.artist.get_array())
+    assert min(_contrast_on_white(to_hex(c)) for c in colours) >= 4.5
+    earth = colormap(plotting.ROLE_STYLES["terrain"]["cmap"])
+    rgb = earth(np.linspace(0, 1, 64))[:, :3]
+    # CIE L* (lightness) rises evenly: perceptually uniform in lightness.
+    y = np.array([_relative_luminance(to_hex(c)) for c in rgb])
+    lightness = np.where(y > 0.008856, 116 * np.cbrt(y) - 16, 903.3 * y)
+    steps = np.diff(lightness)
+    assert np.all(steps > 0) and steps.max() < 2.0 * steps.min()
+    assert np.all(rgb[:, 2] <= np.maximum(rgb[:, 0], rgb[:, 1]) + 1e-9)  # never blue: no sea

@@ -533,7 +533,8 @@ def test_terrain_image_and_fbm_profile_follow_every_slider():
     sliders = (explorer.roughness, explorer.depth, explorer.hurst, explorer.seed)
     assert not any(slider.continuous_update for slider in sliders)
     image, line = explorer.artists.terrain.artist, explorer.artists.profile.artist
-    assert list(explorer.ax_terrain.images) == [image]  # a top view, not a 3-D surface
+    relief = explorer.artists.terrain.fill  # the hill shading laid over the heights
+    assert list(explorer.ax_terrain.images) == [image, relief]  # a top view, not 3-D
 
     def shows_terrain():
         expected = course.fractals.diamond_square(explorer.depth.value,
@@ -543,6 +544,9 @@ def test_terrain_image_and_fbm_profile_follow_every_slider():
         assert drawn.shape == (2**explorer.depth.value + 1,) * 2
         assert np.array_equal(drawn, expected)
         assert np.allclose(image.get_clim(), (expected.min(), expected.max()))
+        shading = np.asarray(relief.get_array())  # hill-shaded colours, lit from the NW
+        assert shading.shape == drawn.shape + (3,)
+        assert 0.0 <= shading.min() < shading.max() <= 1.0
 
     def shows_profile():
         expected = course.fractals.fractional_brownian_motion(explorer.n,

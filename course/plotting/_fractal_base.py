@@ -22,7 +22,8 @@ class FractalArtists:
         ``"circles"``, ``"profile"``, ``"terrain"`` or ``"escape"``.
     ax : Axes
     fill : Artist or None
-        A filled region drawn with the main artist (profile, closed polyline).
+        A filled region drawn with the main artist (profile, closed polyline), or the hill
+        shading laid over a terrain image.
     options : dict
         The drawing options, reused by ``update``.
     """

@@ -6,7 +6,12 @@ functions.
 
 import numpy as np
 
-from course.plotting.styles import _C, _SIZE_2D, _SIZE_3D
+from course.plotting.styles import _SIZE_2D, _SIZE_3D, use_course_style
+
+#: The margin around the data, as a share of its extent on each axis: tight, with room for
+#: the markers and their labels.
+MARGIN = 0.08
+
 
 def _is_3d(ax):
     return getattr(ax, "name", "") == "3d"
@@ -24,6 +29,7 @@ def _check_ax(ax):
 def _new_axes(dim=2, size=None):
     import matplotlib.pyplot as plt
 
+    use_course_style()
     if dim == 3:
         fig = plt.figure(figsize=size or _SIZE_3D, layout="constrained")
         return fig.add_subplot(projection="3d")
@@ -37,6 +43,7 @@ def _axes_for(ax, dim, size=None):
         ax = _new_axes(dim, size)
     else:
         _check_ax(ax)
+        use_course_style()
         if dim == 3 and not _is_3d(ax):
             raise ValueError("ax is a 2-D axes but the points are 3-D; pass a 3-D axes "
                              "(fig.add_subplot(projection='3d')) or ax=None")
@@ -61,16 +68,87 @@ def _tidy(ax):
 
 
 def _geometry_axes(ax, dim):
-    """Equal aspect and x, y (, z) labels for a geometric figure."""
+    """Equal aspect and x, y (, z) labels for a geometric figure.
+
+    In 2-D the limits hug the data with a :data:`MARGIN` of 8 % and the axes box takes the
+    data's aspect (``adjustable="box"``; :func:`fit_figure_height` then sizes the figure to
+    it). In 3-D the box takes the data's proportions (``set_box_aspect``), so that one unit
+    is as long on every axis without a cube of empty space around a flat curve.
+    """
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     if _is_3d(ax):
         ax.set_zlabel("$z$")
-        if dim == 3:
-            ax.set_aspect("equal", adjustable="datalim")
+        fit_3d_box(ax)
     else:
-        ax.margins(0.08)  # room for the P_i labels at the edges
+        ax.margins(MARGIN + 0.04)  # the data, and the P_i labels 16 pt beside the points
         ax.set_aspect("equal", adjustable="box")
+
+
+def fit_3d_box(ax, lo=None, hi=None, margin=MARGIN):
+    """Limits that hug the 3-D data (or ``lo``, ``hi``) and a box in their proportions.
+
+    The box aspect equals the extents, so the scale is the same along x, y and z; a flat
+    extent is given a little height so that the box never collapses.
+    """
+    if lo is None or hi is None:  # the data limits matplotlib collected as things were drawn
+        xy, zz = ax.xy_dataLim, ax.zz_dataLim
+        lo = (xy.x0, xy.y0, zz.x0)
+        hi = (xy.x1, xy.y1, zz.x1)
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    extent = np.maximum(hi - lo, 0.0)
+    floor = 0.2 * float(extent.max() or 1.0)
+    grow = np.maximum(floor - extent, 0.0) / 2
+    lo, hi = lo - grow, hi + grow
+    extent = hi - lo
+    lo, hi = lo - margin * extent, hi + margin * extent
+    ax.set_xlim3d(lo[0], hi[0])
+    ax.set_ylim3d(lo[1], hi[1])
+    ax.set_zlim3d(lo[2], hi[2])
+    ax.set_box_aspect(tuple(hi - lo), zoom=0.92)
+    return lo, hi
+
+
+def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=8):
+    """Set the figure's height from the aspect of its equal-aspect axes (no empty bands).
+
+    An equal-aspect 2-D axes (``adjustable="box"``) only fills the height its data's aspect
+    allows; the rest of the figure stays empty. This runs the figure's layout, measures
+    the spare height of every such axes, and takes the smallest off the figure (or adds
+    the missing height), a few times until it settles. Figures without such axes, or
+    without a layout engine, are left alone.
+
+    Returns
+    -------
+    float
+        The new height in inches.
+    """
+    axes = [ax for ax in figure.axes if not _is_3d(ax) and ax.get_aspect() != "auto"
+            and ax.get_adjustable() == "box" and ax.get_visible()]
+    width, height = figure.get_size_inches()
+    others = [ax for ax in figure.axes if _is_3d(ax) or ax.get_label() == "<colorbar>"]
+    if not axes or others or figure.get_layout_engine() is None:
+        return float(height)  # 3-D boxes and colour bars keep the size they were given
+    max_height = max_height or 2.0 * height
+    for _ in range(rounds):
+        figure.draw_without_rendering()
+        spare = []
+        for ax in axes:
+            given = ax.get_position(original=True)
+            (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+            needed = given.width * width * abs((y1 - y0) / (x1 - x0)) * ax.get_aspect()
+            spare.append(given.height * height - needed)
+        change = min(spare)
+        if 0.0 <= change < 0.03 * height:  # a little spare height is fine; too little is not
+            break
+        # Damped: the tick labels (and so the width left to the axes) change with the height.
+        step = 0.85 * change if change > 0 else change - 0.01 * height
+        new = float(np.clip(height - step, min_height, max_height))
+        if new == height:
+            break
+        height = new
+        figure.set_size_inches(width, height)
+    return float(height)
 
 
 def _pad3(points, ax):
@@ -119,7 +197,7 @@ def _legend(ax, **kwargs):
     handles, labels = ax.get_legend_handles_labels()
     if handles:
         options = dict(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
-                       frameon=False, fontsize="small", handlelength=2.2)
+                       frameon=False, fontsize=11, handlelength=2.2)
         options.update(kwargs)
         ax.legend(**options)
 
@@ -147,37 +225,93 @@ def _rescale(ax):
 
 
 
+#: How far a point's label sits from the point, in typographic points, measured to the
+#: label's nearest edge (it is aligned away from the point): beyond the marker and the
+#: selection ring (18 pt across) of the explorers.
+LABEL_OFFSET = 12.5
+
+
+def _alignment(d):
+    """Text alignment that puts a label's near edge (not its centre) at the offset."""
+    ha = "left" if d[0] > 0.38 else "right" if d[0] < -0.38 else "center"
+    va = "bottom" if d[1] > 0.38 else "top" if d[1] < -0.38 else "center"
+    return ha, va
+
+
 def _label_offsets(points):
-    """Unit directions (per point) pointing away from the centroid, for P_i labels."""
+    """Unit directions (per point) for the P_i labels: outside the control graph's corner.
+
+    A point's label goes opposite to the mean of the unit vectors towards its neighbours in
+    the control graph (for an end point, away from its one neighbour), so that it sits off
+    the polygon and, usually, off the curve. Where that is undefined (a straight run), it
+    goes away from the centroid.
+    """
+    points = np.asarray(points, dtype=float)
+    count = len(points)
     centre = points.mean(axis=0)
-    away = points - centre
-    norms = np.linalg.norm(away, axis=1, keepdims=True)
-    default = np.zeros_like(away)
-    default[:, 1] = 1.0
-    return np.where(norms > 1e-12, away / np.where(norms > 0, norms, 1.0), default)
+    directions = np.zeros_like(points)
+    for i in range(count):
+        toward = []
+        for j in (i - 1, i + 1):
+            if 0 <= j < count:
+                step = points[j] - points[i]
+                length = np.linalg.norm(step)
+                if length > 1e-12:
+                    toward.append(step / length)
+        away = -np.sum(toward, axis=0) if toward else np.zeros(points.shape[1])
+        if len(toward) == 1 and points.shape[1] == 2:
+            # An end point: the curve leaves it along its one leg, in either direction, so
+            # the label goes beside the leg, on the side away from the centroid (and a
+            # little back), not in line with it.
+            normal = np.array([-toward[0][1], toward[0][0]])
+            side = normal if normal @ (points[i] - centre) >= 0 else -normal
+            away = side - 0.5 * toward[0]
+        if np.linalg.norm(away) < 0.3:  # a straight run: go off to the side of the centroid
+            away = away + (points[i] - centre)
+            if len(toward) == 2 and points.shape[1] == 2:
+                normal = np.array([-toward[0][1], toward[0][0]])
+                away = normal if normal @ (points[i] - centre) >= 0 else -normal
+        norm = np.linalg.norm(away)
+        directions[i] = away / norm if norm > 1e-12 else np.eye(points.shape[1])[1]
+    return directions
 
 
 def _point_label(i, symbol="P"):
     return f"${symbol}_{{{i}}}$"
 
 
+def _label_3d_position(p, span):
+    """Where a 3-D label is anchored: the point itself (the offset is added on screen)."""
+    return p
+
+
+def _screen_offset(ax, dx=7.0, dy=6.0):
+    """A transform that shifts projected 3-D text by (dx, dy) points: beside its marker."""
+    from matplotlib.transforms import offset_copy
+
+    return offset_copy(ax.transData, fig=ax.figure, x=dx, y=dy, units="points")
+
+
 def _draw_labels(ax, points, symbol="P"):
-    """Label every point P_0 ... P_n beside it, away from the centroid."""
+    """Label every point P_0 ... P_n beside it, off the control graph's corner."""
     labels = []
     points3 = _pad3(points, ax)
-    directions = _label_offsets(points3)
     if _is_3d(ax):
         span = np.ptp(points3, axis=0).max() or 1.0
-        for i, (p, d) in enumerate(zip(points3, directions)):
-            q = p + 0.05 * span * d
-            labels.append(ax.text(q[0], q[1], q[2], _point_label(i, symbol), fontsize=11,
-                                  color=_C["vermillion"], ha="center", va="center"))
+        for i, p in enumerate(points3):
+            q = _label_3d_position(p, span)
+            labels.append(ax.text(q[0], q[1], q[2], _point_label(i, symbol), fontsize=12,
+                                  color="#8A3A00", ha="left", va="bottom", zorder=8,
+                                  transform=_screen_offset(ax)))
         return labels
+    directions = _label_offsets(points)
     for i, (p, d) in enumerate(zip(points, directions)):
+        ha, va = _alignment(d)
         labels.append(ax.annotate(
-            _point_label(i, symbol), xy=(p[0], p[1]), xytext=(11 * d[0], 11 * d[1]),
-            textcoords="offset points", ha="center", va="center", fontsize=11,
-            color="#8A3A00", zorder=6,
+            _point_label(i, symbol), xy=(p[0], p[1]),
+            xytext=(LABEL_OFFSET * d[0], LABEL_OFFSET * d[1]),
+            textcoords="offset points", ha=ha, va=va, fontsize=12,
+            color="#8A3A00", zorder=8,
         ))
     return labels
 
@@ -189,15 +323,17 @@ def _move_labels(ax, labels, points):
             text.remove()
         return _draw_labels(ax, points)
     points3 = _pad3(points, ax)
-    directions = _label_offsets(points3)
     if _is_3d(ax):
         span = np.ptp(points3, axis=0).max() or 1.0
-        for text, p, d in zip(labels, points3, directions):
-            q = p + 0.05 * span * d
+        for text, p in zip(labels, points3):
+            q = _label_3d_position(p, span)
             text.set_position((q[0], q[1]))
             text.set_3d_properties(q[2], zdir=None)
     else:
-        for text, p, d in zip(labels, points, directions):
+        for text, p, d in zip(labels, points, _label_offsets(points)):
             text.xy = (p[0], p[1])
-            text.set_position((11 * d[0], 11 * d[1]))
+            text.set_position((LABEL_OFFSET * d[0], LABEL_OFFSET * d[1]))
+            ha, va = _alignment(d)
+            text.set_horizontalalignment(ha)
+            text.set_verticalalignment(va)
     return labels

@@ -7,7 +7,7 @@ import numpy as np
 from course._validation import as_int
 from course.plotting.axes import _check_ax, _is_3d, _new_axes, _tidy
 from course.plotting.curves import _as_samples, curve_domain
-from course.plotting.styles import _SIZE_BASIS, ROLE_STYLES, _line_style, basis_style, style
+from course.plotting.styles import _SIZE_BASIS, NEUTRALS, ROLE_STYLES, _line_style, basis_style, style
 
 def _is_bspline(obj):
     return hasattr(obj, "order") and getattr(obj, "knots", None) is not None and hasattr(obj, "basis")
@@ -96,6 +96,8 @@ class BasisArtists:
     highlight: int = None
     partition_of_unity: bool = True
     legend: bool = True
+    names: list = None
+    sum_name: object = None
 
     def update(self, curve_or_basis, highlight="keep"):
         """Redraw for a new basis: lines are reused, added or removed as the count changes."""
@@ -115,23 +117,51 @@ class BasisArtists:
                 self.lines.append(_basis_line(ax, lam, values[:, i], i, labels[i]))
         self._redraw_decorations(values, knots)
         ax.set_ylabel(_basis_ylabel(symbol))
+        ax.set_xlabel(_basis_xlabel(knots))
         ax.set_xlim(lam[0], lam[-1])
         if self.legend:
-            _basis_legend(ax, len(self.lines))
+            self._name_functions(values, labels)
         return self
+
+    def _name_functions(self, values, labels):
+        """Write each function's name on it, at its extreme, in its colour (no legend)."""
+        for text in self.names or []:
+            text.remove()
+        muted = ROLE_STYLES["basis_muted"]["color"]
+        self.names = [_name_on_curve(self.ax, self.lam, values[:, i], labels[i],
+                                     NEUTRALS["mid"] if self.lines[i].get_color() == muted
+                                     else self.lines[i].get_color())
+                      for i in range(values.shape[1])]
 
     def _redraw_decorations(self, values, knots):
         ax = self.ax
         for artist in [self.knots, self.guides, self.sum, self.fill] + list(self.multiplicity):
             if artist is not None:
                 artist.remove()
+        if self.sum_name is not None:
+            self.sum_name.remove()
+            self.sum_name = None
         self.knots, self.guides, self.multiplicity = _draw_knots(ax, knots, self.lam)
         self.knot_values = knots
         self.sum = None
         if self.partition_of_unity and self.kind != "hermite":
-            self.sum = ax.plot(self.lam, values.sum(axis=1),
-                               **_line_style("sum", label=rf"$\Sigma_i\, {self.symbol} = 1$"))[0]
+            label = rf"$\Sigma_i\, {self.symbol} = 1$"
+            total = values.sum(axis=1)
+            self.sum = ax.plot(self.lam, total, **_line_style("sum", label=label))[0]
+            if self.legend:
+                middle = len(self.lam) // 2
+                self.sum_name = ax.annotate(
+                    label, xy=(self.lam[middle], total[middle]), xytext=(0, 3),
+                    textcoords="offset points", ha="center", va="bottom", fontsize=11,
+                    color=ROLE_STYLES["sum"]["color"], zorder=6)
         self.fill = None
+        muted = style("basis_muted")
+        for k, line in enumerate(self.lines):  # the functions' own colours, then mute
+            color, dash = basis_style(k)
+            line.set_color(color)
+            line.set_linestyle(dash)
+            line.set_linewidth(ROLE_STYLES["basis"]["linewidth"])
+            line.set_zorder(ROLE_STYLES["basis"]["zorder"])
         if self.highlight is not None:
             i = as_int(self.highlight, "highlight", minimum=0, maximum=values.shape[1] - 1,
                        rule="the index of a blending function")
@@ -139,16 +169,40 @@ class BasisArtists:
             self.fill = ax.fill_between(self.lam, 0.0, values[:, i], color=color,
                                         **style("basis_highlight"))
             for k, line in enumerate(self.lines):
-                line.set_linewidth(3.4 if k == i else ROLE_STYLES["basis"]["linewidth"])
-                line.set_alpha(1.0 if k == i else 0.55)
-        else:
-            for line in self.lines:
-                line.set_linewidth(ROLE_STYLES["basis"]["linewidth"])
-                line.set_alpha(1.0)
+                if k == i:
+                    line.set_linewidth(3.4)
+                    line.set_zorder(ROLE_STYLES["basis"]["zorder"] + 1)
+                else:  # grey, not faded: the highlighted one stands alone in colour
+                    line.set_color(muted["color"])
+                    if k < len(self.names or []):
+                        self.names[k].set_color(NEUTRALS["mid"])
+                    line.set_linewidth(muted["linewidth"])
+                    line.set_zorder(muted["zorder"])
 
 
 def _basis_ylabel(symbol):
-    return rf"blending functions ${symbol}(\lambda)$"
+    return rf"${symbol}(\lambda)$"
+
+
+def _basis_xlabel(knots):
+    return r"$\lambda$" if knots is None else r"$\lambda$  (ticks: the knots $\lambda_i$)"
+
+
+def _name_on_curve(ax, lam, values, label, color):
+    """A function's name beside its largest value (below its lowest, if that is larger)."""
+    import matplotlib.patheffects as effects
+
+    k = int(np.argmax(np.abs(values)))
+    below = values[k] < 0
+    x, y = float(lam[k]), float(values[k])
+    width = float(lam[-1] - lam[0]) or 1.0
+    share = (x - lam[0]) / width
+    ha = "left" if share < 0.06 else "right" if share > 0.94 else "center"
+    dx = 4 if ha == "left" else -4 if ha == "right" else 0
+    return ax.annotate(label, xy=(x, y), xytext=(dx, -5 if below else 5),
+                       textcoords="offset points", ha=ha, va="top" if below else "bottom",
+                       fontsize=11, color=color, zorder=6,
+                       path_effects=[effects.withStroke(linewidth=3, foreground="white")])
 
 
 def _basis_line(ax, lam, values, i, label):
@@ -171,19 +225,10 @@ def _draw_knots(ax, knots, lam):
     guides = LineCollection([[(v, 0.0), (v, 1.0)] for v in values], transform=transform,
                             **style("knot_guides"))
     ax.add_collection(guides, autolim=False)
-    texts = [ax.text(v, 1.01, f"×{c}", transform=transform, fontsize=9, ha="center",
-                     va="bottom", color="0.25")
+    texts = [ax.text(v, 1.01, f"×{c}", transform=transform, fontsize=10, ha="center",
+                     va="bottom", color="0.3")
              for v, c in zip(values, counts) if c > 1]
     return ticks, guides, texts
-
-
-def _basis_legend(ax, n_functions):
-    handles, labels = ax.get_legend_handles_labels()
-    if not handles:
-        return
-    ncol = 1 if n_functions <= 5 else 2 if n_functions <= 12 else 3
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, ncol=ncol,
-              frameon=False, fontsize="small", handlelength=1.8)
 
 
 def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, highlight=None,
@@ -206,7 +251,8 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
     highlight : int, optional
         Index of one function to emphasise and shade (e.g. the one of a dragged point).
     legend : bool
-        Add a legend naming every function.
+        Name every function on the curve itself, at its largest value, in its colour (and
+        the Σ = 1 line on it): no legend box to read across.
 
     Returns
     -------
@@ -244,10 +290,10 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
                            partition_of_unity=partition_of_unity, legend=legend)
     artists._redraw_decorations(values, knots)
     ax.set_xlim(lam[0], lam[-1])
-    top = 1.08 if kind != "hermite" else max(1.08, float(values.max()) + 0.08)
-    ax.set_ylim(min(-0.04, float(values.min()) - 0.04), top)
-    ax.set_xlabel(r"$\lambda$")
+    top = max(1.0, float(values.max())) + 0.16  # room for the names above the peaks
+    ax.set_ylim(min(-0.04, float(values.min()) - 0.12), top)
+    ax.set_xlabel(_basis_xlabel(knots))
     ax.set_ylabel(_basis_ylabel(symbol))
     if legend:
-        _basis_legend(ax, len(lines))
+        artists._name_functions(values, labels)
     return artists

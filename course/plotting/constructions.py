@@ -10,7 +10,7 @@ from course.plotting.axes import (_axes_for, _geometry_axes, _is_3d, _legend, _m
                                   _plot_points, _refresh_legend, _relabel_legend, _rescale,
                                   set_line_points)
 from course.plotting.curves import _as_samples, _control_points, _draw_control, _want_labels
-from course.plotting.styles import _C, _line_style, style
+from course.plotting.styles import LEVEL_COLORS, _line_style, style
 
 def _check_lam(lam):
     if isinstance(lam, (str, bytes)) or np.ndim(lam) != 0:
@@ -108,29 +108,34 @@ class DeCasteljauArtists:
 
 
 def _draw_levels(ax, levels, lam):
-    """Lines of levels 1 .. n (the last is the point P(λ)); for degree 0 only the point."""
+    """Lines of levels 1 .. n (the last is the point P(λ)); for degree 0 only the point.
+
+    Each level has its own hue and a lighter weight than the one before; level n-1, the
+    segment whose point at λ is P(λ) and which is tangent to the curve there (7.4.2 c), is
+    drawn in the ``tangent_segment`` role.
+    """
     n = len(levels) - 1
-    colors = _level_colors(max(n - 1, 1))
     lines = []
     for r, level in enumerate(levels[1:-1], start=1):
-        lines.append(_plot_points(ax, level, **_line_style(
-            "construction", color=colors[r - 1], label="construction lines" if r == 1 else None)))
+        lines.append(_plot_points(ax, level, **_level_style(r, n)))
     point = _plot_points(ax, levels[-1], **_line_style("point", label=_point_legend(lam)))
     if n >= 1:
         lines.append(point)
     return lines, point
 
 
+def _level_style(r, n):
+    """The style of construction level r of n: one hue per level, thinning; the last
+    (tangent) level emphasised."""
+    if r == n - 1:
+        return _line_style("tangent_segment", label=r"tangent at $P(\lambda)$")
+    weight = 2.0 - 0.8 * (r - 1) / max(n - 3, 1)
+    return _line_style("construction", color=LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)],
+                       linewidth=weight, label=f"level {r}")
+
+
 def _point_legend(lam):
     return rf"$P(\lambda)$, $\lambda = {lam:.2f}$"
-
-
-def _level_colors(n):
-    """Construction colours from bluish green (level 1) darkening towards level n-1."""
-    from matplotlib.colors import to_rgb
-
-    base = np.array(to_rgb(_C["bluish_green"]))
-    return [tuple(base * (1.0 - 0.45 * (r - 1) / max(n - 1, 1))) for r in range(1, n + 1)]
 
 
 def plot_de_casteljau(curve, lam, ax=None, show_curve=True, labels=None, legend=True,
@@ -190,7 +195,7 @@ def plot_de_casteljau(curve, lam, ax=None, show_curve=True, labels=None, legend=
     whole = traced = None
     if show_curve:
         whole = _plot_points(ax, np.asarray(curve(np.linspace(0.0, 1.0, samples))),
-                             **_line_style("curve", alpha=0.3, label=None))
+                             **_line_style("faded_curve", label=None))
         traced = _plot_points(ax, np.asarray(curve(np.linspace(0.0, lam, samples))),
                               **_line_style("curve", label=r"$P(\lambda)$"))
     control = _draw_control(ax, levels[0], _want_labels(labels, n + 1))

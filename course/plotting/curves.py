@@ -182,6 +182,11 @@ class CurveArtists:
     ax : Axes
     tangent_scale : float
         Arrows are drawn as ``tangent_scale * DP_k``.
+    shadow, drops : Line3D, Line3DCollection or None
+        Depth cues of a 3-D curve: its shadow on the floor ``z = floor`` and the dotted
+        drop lines from its control points (or ends) down to it.
+    floor : float or None
+        The height of that floor (the lowest point drawn).
     """
 
     curve: object
@@ -192,6 +197,9 @@ class CurveArtists:
     lam: np.ndarray
     ax: object
     tangent_scale: float = 1.0 / 3.0
+    shadow: object = None
+    drops: object = None
+    floor: float = None
 
     def update(self, curve, rescale=False):
         """Redraw for a new (or changed) ``curve``, reusing the artists.
@@ -210,9 +218,37 @@ class CurveArtists:
                 self.labels = _move_labels(self.ax, self.labels, control)
         if self.tangents is not None:
             self.tangents = _update_tangents(self.ax, self.tangents, curve, self.tangent_scale)
+        if self.shadow is not None:
+            self.floor = min(self.floor, float(points[:, 2].min()),
+                             *(() if control is None else (float(control[:, 2].min()),)))
+            _move_depth_cues(self, points, control)
         if rescale:
             _rescale(self.ax)
         return self
+
+
+def _drop_segments(points, floor):
+    return [[(x, y, z), (x, y, floor)] for x, y, z in points]
+
+
+def _draw_depth_cues(ax, points, control):
+    """The shadow of a 3-D curve on the floor below it, and drop lines to that floor."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    tops = control if control is not None else points[[0, -1]]
+    floor = float(min(points[:, 2].min(), tops[:, 2].min()))
+    shadow = ax.plot(points[:, 0], points[:, 1], np.full(len(points), floor),
+                     **_line_style("shadow", label=None))[0]
+    drops = Line3DCollection(_drop_segments(tops, floor), **style("drop_lines"))
+    ax.add_collection3d(drops, autolim=False)
+    return shadow, drops, floor
+
+
+def _move_depth_cues(artists, points, control):
+    tops = control if control is not None else points[[0, -1]]
+    set_line_points(artists.shadow, np.column_stack([points[:, :2],
+                                                     np.full(len(points), artists.floor)]))
+    artists.drops.set_segments(_drop_segments(tops, artists.floor))
 
 
 def _draw_tangents(ax, points, tangents, scale):
@@ -249,7 +285,7 @@ def _update_tangents(ax, quiver, curve, scale):
 
 def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=True,
                labels=None, tangents=None, tangent_scale=1.0 / 3.0, label=None, legend=True,
-               **line_kwargs):
+               depth_cues=True, **line_kwargs):
     """Draw a curve of the course with its control points and control graph.
 
     Parameters
@@ -279,6 +315,9 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
         Legend entry of the curve (default ``P(λ)``).
     legend : bool
         Add a legend.
+    depth_cues : bool
+        For a 3-D curve: draw its shadow on the floor below it and dotted drop lines from
+        the control points to that floor, so that heights can be read.
     **line_kwargs
         Overrides of the ``curve`` role's style.
 
@@ -336,11 +375,15 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
         arrows = _draw_tangents(ax, np.asarray(curve.points, float),
                                 np.asarray(curve.tangents, float), tangent_scale)
 
+    shadow = drops = floor = None
+    if dim == 3 and depth_cues:
+        shadow, drops, floor = _draw_depth_cues(ax, points, _control_points(curve))
     _geometry_axes(ax, dim)
     if legend:
         _legend(ax)
     return CurveArtists(curve=line, points=marker, graph=graph, labels=texts, tangents=arrows,
-                        lam=lam, ax=ax, tangent_scale=tangent_scale)
+                        lam=lam, ax=ax, tangent_scale=tangent_scale, shadow=shadow,
+                        drops=drops, floor=floor)
 
 
 # --------------------------------------------------------------------------- highlight

@@ -13,7 +13,7 @@ from course.plotting._fractal_base import (_UPDATERS, FractalArtists, _add_fill,
                                            _fractal_axes)
 from course.plotting.axes import _legend, _rescale
 from course.plotting.heights import plot_height_field
-from course.plotting.styles import ROLE_STYLES, _line_style, style
+from course.plotting.styles import ROLE_STYLES, _line_style, colormap, style
 
 def plot_fractal_points(points, ax=None, size=None, color=None):
     """Draw a fractal point set, e.g. the chaos game or the Barnsley fern (self-affine, 7.6.1).
@@ -113,11 +113,12 @@ def _segment_widths(segments, max_width):
     count = len(segments)
     if count and (count + 1) & count == 0:  # 2**(depth+1) - 1 segments: a tree
         level = np.floor(np.log2(np.arange(1, count + 1))).astype(float)
-        shade = 1.0 / (1.0 + level)
-        return shade, np.clip(max_width * 0.7 ** level, 0.4, max_width)
+        shade = level / max(float(level.max()), 1.0)  # 0 at the trunk, 1 at the twigs
+        return shade, np.clip(max_width * 0.7 ** level, 0.5, max_width)
     lengths = np.linalg.norm(segments[:, 1] - segments[:, 0], axis=1)
     longest = lengths.max() if count and lengths.max() > 0 else 1.0
-    return lengths, np.clip(max_width * np.sqrt(lengths / longest), 0.4, max_width)
+    return 1.0 - lengths / longest, np.clip(max_width * np.sqrt(lengths / longest), 0.5,
+                                            max_width)
 
 
 def plot_fractal_segments(segments, ax=None, max_width=5.0, cmap=None):
@@ -133,7 +134,8 @@ def plot_fractal_segments(segments, ax=None, max_width=5.0, cmap=None):
         :func:`course.fractals.fractal_tree` (2**(depth+1) - 1 segments) thins and changes
         colour level by level; other segment sets by length.
     cmap : str, optional
-        Colour map (default the ``branches`` role's).
+        Colour map, read from trunk (0) to twigs (1) (default the ``branches`` role's
+        ``course_bark``: a dark ramp, so that the thinnest twigs keep their contrast).
 
     Returns
     -------
@@ -146,9 +148,10 @@ def plot_fractal_segments(segments, ax=None, max_width=5.0, cmap=None):
     ax = _fractal_axes(ax)
     lengths, widths = _segment_widths(segments, max_width)
     kwargs = style("branches")
-    cmap = cmap or kwargs.pop("cmap")
+    cmap = colormap(cmap or kwargs.pop("cmap"))
     kwargs.pop("cmap", None)
     collection = LineCollection(segments, linewidths=widths, cmap=cmap, **kwargs)
+    collection.set_clim(0.0, 1.0)
     collection.set_array(lengths)
     ax.add_collection(collection)
     _finish_fractal_geometry(ax)
@@ -162,7 +165,7 @@ def _update_segments(artists, data, options):
     artists.artist.set_segments(segments)
     artists.artist.set_linewidths(widths)
     artists.artist.set_array(lengths)
-    artists.artist.autoscale()
+    artists.artist.set_clim(0.0, 1.0)
     artists.ax.update_datalim(segments.reshape(-1, 2))
     _rescale(artists.ax)
 

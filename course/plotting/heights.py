@@ -5,7 +5,7 @@ import numpy as np
 from course._validation import as_float_array, check_finite
 from course.plotting._fractal_base import _UPDATERS, FractalArtists, _add_fill, _fractal_axes
 from course.plotting.axes import _axes_for, _is_3d, _rescale
-from course.plotting.styles import _line_style, style
+from course.plotting.styles import _line_style, colormap, style
 
 def _as_heights(heights):
     array = check_finite(as_float_array(heights, "heights"), "heights")
@@ -15,11 +15,17 @@ def _as_heights(heights):
     return array
 
 
+def _profile_base(heights, base=None):
+    if base is not None:
+        return float(base)
+    return float(heights.min() - 0.1 * (np.ptp(heights) or 1.0))
+
+
 def _profile_fill_verts(x, y, base):
     return np.vstack([np.column_stack([x, y]), [[x[-1], base], [x[0], base]]])
 
 
-def plot_height_field(heights, ax=None, extent=None, view=None):
+def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
     """Draw a fractal height field: a mountain profile (1-D) or a terrain (2-D).
 
     Parameters
@@ -34,6 +40,9 @@ def plot_height_field(heights, ax=None, extent=None, view=None):
     view : {"surface", "image"}, optional
         For 2-D heights: a shaded 3-D surface or a top-down image (default: surface on a
         3-D or new axes, image on a 2-D axes).
+    base : float, optional
+        For a profile: the height the ground is filled down to (default a tenth of the
+        range below the lowest point). Give the same base to panels that share a y scale.
 
     Returns
     -------
@@ -51,15 +60,16 @@ def plot_height_field(heights, ax=None, extent=None, view=None):
         ax = _fractal_axes(ax)
         x0, x1 = (0.0, 1.0) if extent is None else (float(extent[0]), float(extent[1]))
         x = np.linspace(x0, x1, len(heights))
-        base = float(heights.min() - 0.1 * (np.ptp(heights) or 1.0))
-        ground = _add_fill(ax, _profile_fill_verts(x, heights, base), "profile_fill")
+        floor = _profile_base(heights, base)
+        ground = _add_fill(ax, _profile_fill_verts(x, heights, floor), "profile_fill")
         line = ax.plot(x, heights, **_line_style("profile"))[0]
         ax.set_xlabel("$x$")
         ax.set_ylabel("height")
         _rescale(ax)
-        ax.set_ylim(base, None)
+        ax.set_ylim(floor, None)
+        ax.set_xlim(x0, x1)
         return FractalArtists(artist=line, kind="profile", ax=ax, fill=ground,
-                              options=dict(extent=(x0, x1)))
+                              options=dict(extent=(x0, x1), base=base))
     x0, x1, y0, y1 = (0.0, 1.0, 0.0, 1.0) if extent is None else map(float, extent)
     if view is None:
         view = "surface" if ax is None or _is_3d(ax) else "image"
@@ -69,13 +79,15 @@ def plot_height_field(heights, ax=None, extent=None, view=None):
     if view == "image":
         ax = _fractal_axes(ax)
         kwargs = style("terrain")
-        image = ax.imshow(heights, origin="lower", extent=(x0, x1, y0, y1), cmap=kwargs["cmap"],
-                          interpolation="nearest")
+        image = ax.imshow(heights, origin="lower", extent=(x0, x1, y0, y1),
+                          cmap=colormap(kwargs["cmap"]), interpolation="bilinear")
+        relief = ax.imshow(_shaded(heights, options["extent"]), origin="lower",
+                           extent=(x0, x1, y0, y1), interpolation="bilinear")
         ax.figure.colorbar(image, ax=ax, shrink=0.8, label="height")
         ax.grid(False)
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        return FractalArtists(artist=image, kind="terrain", ax=ax, options=options)
+        return FractalArtists(artist=image, kind="terrain", ax=ax, fill=relief, options=options)
     ax = _axes_for(ax, 3)
     surface = _terrain_surface(ax, heights, options["extent"])
     ax.set_xlabel("$x$")
@@ -84,21 +96,41 @@ def plot_height_field(heights, ax=None, extent=None, view=None):
     return FractalArtists(artist=surface, kind="terrain", ax=ax, options=options)
 
 
-def _terrain_surface(ax, heights, extent):
+def _light():
     from matplotlib.colors import LightSource
 
+    return LightSource(azdeg=315, altdeg=40)  # from the upper left, as maps are lit
+
+
+def _spacing(heights, extent):
+    x0, x1, y0, y1 = extent
+    rows, cols = heights.shape
+    return (x1 - x0) / max(cols - 1, 1), (y1 - y0) / max(rows - 1, 1)
+
+
+def _shaded(heights, extent):
+    """The terrain's colours, hill-shaded by a light from the north-west: RGB, shape
+    ``heights.shape + (3,)``. Drawn over the image of the heights (which keeps the data and
+    feeds the colour bar)."""
+    dx, dy = _spacing(heights, extent)
+    return _light().shade(heights, cmap=colormap(style("terrain")["cmap"]), blend_mode="soft",
+                          vert_exag=_EXAGGERATION, dx=dx, dy=dy)[..., :3]
+
+
+#: Vertical exaggeration of the hill shading: slopes read clearly without turning black.
+_EXAGGERATION = 0.35
+
+
+def _terrain_surface(ax, heights, extent):
     x0, x1, y0, y1 = extent
     rows, cols = heights.shape
     X, Y = np.meshgrid(np.linspace(x0, x1, cols), np.linspace(y0, y1, rows))
     kwargs = style("terrain")
     cmap = kwargs.pop("cmap")
     kwargs.pop("shade")
-    import matplotlib
-
-    light = LightSource(azdeg=315, altdeg=45)
-    low, high = float(heights.min()), float(heights.max())
-    colors = light.shade(heights, cmap=matplotlib.colormaps[cmap], blend_mode="soft",
-                         vert_exag=1.0, vmin=low - 0.15 * (high - low), vmax=high)
+    dx, dy = _spacing(heights, extent)
+    colors = _light().shade(heights, cmap=colormap(cmap), blend_mode="soft",
+                            vert_exag=_EXAGGERATION, dx=dx, dy=dy)
     stride = max(1, -(-max(rows, cols) // 80))  # at most ~80 quads a side: quick to draw
     return ax.plot_surface(X, Y, heights, facecolors=colors, rstride=stride, cstride=stride,
                            shade=False, **kwargs)
@@ -112,7 +144,7 @@ def _update_heights(artists, data, options):
             raise ValueError(f"heights must be a 1-D profile to update this figure; got shape "
                              f"{heights.shape}")
         x = np.linspace(*options["extent"], len(heights))
-        base = float(heights.min() - 0.1 * (np.ptp(heights) or 1.0))
+        base = _profile_base(heights, options.get("base"))
         artists.artist.set_data(x, heights)
         artists.fill.set_verts([_profile_fill_verts(x, heights, base)])
         # The lower limit pinned last time switched y autoscaling off; without this the top
@@ -127,6 +159,8 @@ def _update_heights(artists, data, options):
     if options["view"] == "image":
         artists.artist.set_data(heights)
         artists.artist.set_clim(heights.min(), heights.max())
+        if artists.fill is not None:
+            artists.fill.set_data(_shaded(heights, options["extent"]))
     else:
         artists.artist.remove()
         artists.artist = _terrain_surface(ax, heights, options["extent"])

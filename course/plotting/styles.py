@@ -20,14 +20,65 @@ OKABE_ITO = {
 _C = OKABE_ITO
 _GREY = "#6F6F6F"
 
-#: Colours of the blending functions B_0, B_1, ... in order (yellow last: it is faint as a
-#: thin line on white). Beyond eight functions the colours repeat with a dashed style.
+
+def tint(color, share):
+    """``color`` (a ``#RRGGBB`` string) mixed with white: ``share`` of it, ``1 - share`` white.
+
+    A solid tint instead of alpha: it looks the same on white, but what lies beneath
+    keeps its own colour, and overlaps do not darken.
+    """
+    rgb = [int(color[k:k + 2], 16) for k in (1, 3, 5)]
+    mixed = [round(255 - share * (255 - value)) for value in rgb]
+    return "#{:02X}{:02X}{:02X}".format(*mixed)
+
+
+#: Neutral greys: for what is not the subject (a λ cursor, knots, the Σ = 1 line, curves
+#: that are not highlighted). Black is kept for outlines only.
+NEUTRALS = {"dark": "#3D3D3D", "mid": "#6F6F6F", "cursor": "#8C8C8C", "light": "#C4C4C4",
+            "faint": "#E3E3E3"}
+
+#: Colours of the blending functions B_0, B_1, ... in order: the seven Okabe-Ito hues (no
+#: black, which is kept for outlines; their yellow darkened, as a thin yellow line on
+#: white is faint). Beyond seven functions the colours repeat with a dashed style.
 BASIS_COLORS = (
     _C["blue"], _C["orange"], _C["bluish_green"], _C["vermillion"],
-    _C["reddish_purple"], _C["sky_blue"], _C["black"], "#B8A800",
+    _C["reddish_purple"], _C["sky_blue"], "#B8A800",
 )
 
-#: Line styles used for blending functions 0-7, 8-15, 16-23, ...
+#: One hue per level of de Casteljau's construction (level 1, 2, ...); the last level, the
+#: segment tangent to the curve at P(λ), is drawn in the ``tangent`` role instead.
+LEVEL_COLORS = (_C["bluish_green"], _C["sky_blue"], _C["orange"], "#B8A800", _C["blue"])
+
+#: The course's type and resolution: sizes a projector can show (13 pt base, 11 pt
+#: legends), 200 dpi saved figures. Applied by :func:`use_course_style`.
+COURSE_RC = {
+    "font.size": 13.0,
+    "axes.titlesize": 13.0,
+    "axes.labelsize": 13.0,
+    "xtick.labelsize": 11.5,
+    "ytick.labelsize": 11.5,
+    "legend.fontsize": 11.0,
+    "legend.title_fontsize": 11.0,
+    "figure.titlesize": 14.0,
+    "figure.titleweight": "bold",
+    "savefig.dpi": 200,
+    "savefig.bbox": "tight",
+    "savefig.facecolor": "white",
+    "mathtext.fontset": "dejavusans",
+}
+
+#: Colour maps of the course (beyond matplotlib's own), as colour stops, dark to light.
+#: ``course_earth``: lowland green through sand to snow, its lightness L* rising evenly
+#: from 28 to 94 (perceptually uniform; no blue, so low ground is not read as sea).
+#: ``course_bark``: a dark ramp for trees, trunk brown to twig green, every colour at least
+#: 5:1 against white so that the thinnest twigs stay visible.
+COURSE_COLORMAPS = {
+    "course_earth": ("#2D4929", "#405D31", "#54723A", "#758445", "#9E9552", "#C0A76A",
+                     "#DDBA8B", "#EED2B5", "#F3EDE6"),
+    "course_bark": ("#3B2416", "#4A3A1C", "#3E5223", "#2B6233", "#1F6B45"),
+}
+
+#: Line styles used for blending functions 0-6, 7-13, 14-20, ...
 _BASIS_DASHES = ("-", "--", "-.", ":")
 
 #: One fixed style per role (keyword arguments for matplotlib). Use :func:`style` to get a
@@ -43,30 +94,46 @@ ROLE_STYLES = {
                          zorder=4),
     "point": dict(color=_C["yellow"], marker="o", markersize=12, linestyle="none",
                   markeredgecolor="black", markeredgewidth=1.6, zorder=6),
-    "highlight": dict(color=_C["orange"], linewidth=9.0, linestyle="-", alpha=0.45,
-                      solid_capstyle="round", zorder=2.5),
-    "hull": dict(facecolor=_C["sky_blue"], edgecolor=_C["sky_blue"], alpha=0.22,
+    "selection": dict(color="none", marker="o", markersize=18, linestyle="none",
+                      markerfacecolor="none", markeredgecolor=NEUTRALS["dark"],
+                      markeredgewidth=2.0, zorder=7),
+    # Solid tints (orange and sky blue mixed with white), not alpha: what lies beneath keeps
+    # its own colour, and the colour stays one of the palette's.
+    "highlight": dict(color=tint(_C["orange"], 0.45), linewidth=9.0, linestyle="-", solid_capstyle="round",
+                      zorder=2.5),
+    "hull": dict(facecolor=tint(_C["sky_blue"], 0.16), edgecolor=tint(_C["sky_blue"], 0.55),
                  linewidth=1.5, zorder=1),
     "tangent": dict(color=_C["reddish_purple"], zorder=4.5),
-    "knots": dict(color="black", marker="|", markersize=14, markeredgewidth=2.0,
+    "tangent_segment": dict(color=_C["reddish_purple"], linewidth=3.2, linestyle="-",
+                            marker="o", markersize=6, markeredgecolor="white",
+                            markeredgewidth=0.9, solid_capstyle="round", zorder=4.6),
+    "faded_curve": dict(color=tint(_C["blue"], 0.3), linewidth=2.2, linestyle="-", solid_capstyle="round",
+                        zorder=2.8),
+    "cursor": dict(color=NEUTRALS["cursor"], linewidth=1.5, linestyle=(0, (4, 2)), zorder=2),
+    "knots": dict(color=NEUTRALS["dark"], marker="|", markersize=13, markeredgewidth=1.8,
                   linestyle="none", zorder=5, clip_on=False),
-    "knot_guides": dict(color="0.6", linewidth=0.8, linestyle=":", zorder=0),
-    "sum": dict(color="black", linewidth=1.6, linestyle="-.", zorder=4),
+    "knot_guides": dict(color=NEUTRALS["light"], linewidth=0.8, linestyle=":", zorder=0),
+    "sum": dict(color=NEUTRALS["mid"], linewidth=1.4, linestyle=(0, (7, 3)), zorder=4),
     "basis": dict(linewidth=2.2, zorder=3),
+    "basis_muted": dict(color=NEUTRALS["light"], linewidth=1.6, zorder=2),
     "basis_highlight": dict(alpha=0.18, zorder=1),
+    "drop_lines": dict(color=NEUTRALS["light"], linewidth=0.9, linestyle=(0, (2, 2)),
+                       zorder=1),
+    "shadow": dict(color="#D6D6D6", linewidth=2.4, linestyle="-",
+                   solid_capstyle="round", zorder=0.5),
     "surface": dict(cmap="viridis", alpha=0.92, linewidth=0.15, edgecolor="#FFFFFF33",
                     antialiased=True, shade=True, zorder=1),
     "control_net": dict(color=_GREY, linewidth=1.1, linestyle=(0, (5, 3))),
     "fractal_line": dict(color=_C["blue"], linewidth=1.0, solid_joinstyle="round"),
-    "fractal_fill": dict(facecolor=_C["sky_blue"], alpha=0.25, edgecolor="none"),
+    "fractal_fill": dict(facecolor=tint(_C["sky_blue"], 0.25), edgecolor="none"),
     "fractal_points": dict(color=_C["bluish_green"], marker="o", linestyle="none",
                            markeredgewidth=0.0),
     "fractal_patches": dict(facecolor=_C["blue"], edgecolor="none"),
     "fractal_circles": dict(facecolor="none", edgecolor=_C["blue"], linewidth=0.9),
-    "branches": dict(cmap="cividis_r", capstyle="round"),
-    "terrain": dict(cmap="gist_earth", linewidth=0, antialiased=False, shade=True),
+    "branches": dict(cmap="course_bark", capstyle="round"),
+    "terrain": dict(cmap="course_earth", linewidth=0, antialiased=False, shade=True),
     "profile": dict(color="#3B3B3B", linewidth=1.4),
-    "profile_fill": dict(facecolor=_C["bluish_green"], alpha=0.35, edgecolor="none"),
+    "profile_fill": dict(facecolor=tint(_C["bluish_green"], 0.35), edgecolor="none"),
     "escape": dict(cmap="magma", interior="#000000"),
     "fit": dict(color=_C["vermillion"], linewidth=2.0),
 }
@@ -101,6 +168,51 @@ def style(role, **overrides):
     kwargs = dict(ROLE_STYLES[role])
     kwargs.update(overrides)
     return kwargs
+
+
+def use_course_style():
+    """Apply :data:`COURSE_RC` to matplotlib, and retina output to IPython's inline backend.
+
+    Called by every function that makes a figure or draws, so that a figure looks the same in
+    a lesson, an explorer and the gallery; a notebook may call it once at the top. The sizes
+    apply to text created afterwards.
+    """
+    import matplotlib
+
+    matplotlib.rcParams.update(COURSE_RC)
+    _retina_inline()
+
+
+def _retina_inline():
+    """Inline figures at twice the pixels, shown at their size (sharp on high-dpi screens)."""
+    import sys
+
+    if "IPython" not in sys.modules:
+        return
+    try:
+        from IPython import get_ipython
+
+        shell = get_ipython()
+        if shell is None or getattr(shell, "_course_retina", False):
+            return
+        from matplotlib_inline.backend_inline import set_matplotlib_formats
+
+        set_matplotlib_formats("retina")
+        shell._course_retina = True
+    except Exception:  # noqa: BLE001 - a front end without the inline backend: nothing to do
+        return
+
+
+def colormap(name):
+    """The matplotlib colour map ``name``: one of :data:`COURSE_COLORMAPS` or matplotlib's."""
+    import matplotlib
+    from matplotlib.colors import Colormap, LinearSegmentedColormap
+
+    if isinstance(name, Colormap):
+        return name
+    if name in COURSE_COLORMAPS:
+        return LinearSegmentedColormap.from_list(name, COURSE_COLORMAPS[name], N=256)
+    return matplotlib.colormaps[name]
 
 
 def _line_style(role, **overrides):

@@ -59,6 +59,9 @@ def backend_mode(backend=None):
 
 def new_figure(mode, figsize):
     """A figure for an explorer: pyplot's under ipympl (its canvas is a widget), else plain."""
+    from course.plotting.styles import use_course_style
+
+    use_course_style()  # the course's type sizes, as in the lessons and the gallery
     if mode == "ipympl":
         import matplotlib.pyplot as plt
 

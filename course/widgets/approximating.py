@@ -103,7 +103,7 @@ class BezierExplorer(_CurveExplorer):
         n = len(self.points) - 1
         self.degree.value = f"degree n = {n} ({n + 1} control points)"
         self.ax.set_title(f"degree n = {n}: one less than the {n + 1} control points "
-                          "(7.4.2 a)", fontsize=10)
+                          "(7.4.2 a)", fontsize=12)
 
     def _set_points(self, points, select):
         from course.bezier import BezierCurve
@@ -357,7 +357,7 @@ class BasisExplorer(Explorer):
         self.axes = [self.figure.add_subplot(211), self.figure.add_subplot(212)]
         self.artists.bernstein = plot_basis(self.bezier, ax=self.axes[0])
         self.artists.bspline = plot_basis(self.bspline, ax=self.axes[1])
-        guide = style("construction", marker=None, label=None)
+        guide = style("cursor", label=None)
         self.artists.guides = [ax.axvline(0.0, **guide) for ax in self.axes]
         self.degree = widgets.IntSlider(value=degree, min=1, max=15, description="degree n")
         self.n_control = widgets.IntSlider(value=n_control, min=2, max=15,
@@ -382,10 +382,10 @@ class BasisExplorer(Explorer):
     def _titles(self):
         n, d = self.bezier.degree, self.bspline.order
         self.axes[0].set_title(f"Bernstein $BZ_{{i,{n}}}$: {n + 1} functions, all of [0, 1]",
-                               fontsize=10)
+                               fontsize=12)
         self.axes[1].set_title(f"B-spline $B_{{i,{d}}}$ ({self.kind.value}): "
                                f"{self.bspline.control_points.shape[0]} functions, each on "
-                               f"{d} spans", fontsize=10)
+                               f"{d} spans", fontsize=12)
 
     def _rebuild_bernstein(self):
         from course.bezier import BezierCurve

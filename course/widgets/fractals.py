@@ -30,7 +30,7 @@ class _FractalExplorer(Explorer):
             self._observe(control, lambda change: self._refresh())
         self.controls = list(controls) + [self.readout]
         self.ax = self.figure.add_subplot()
-        self.ax.set_title(title, fontsize=10)
+        self.ax.set_title(title, fontsize=12)
 
     def _compute(self):
         self.computations += 1
@@ -251,8 +251,10 @@ class MountainExplorer(_FractalExplorer):
         return self.data
 
     def _describe(self):
-        self.readout.value = (f"{len(self.data):,} heights; r = {self.roughness.value:.2f}: "
-                              "small r, smooth ridges; r near 1, jagged peaks")
+        r = self.roughness.value
+        self.readout.value = (f"{len(self.data):,} heights; r = {r:.2f}, i.e. Hurst exponent "
+                              f"H = −log<sub>2</sub> r = {-np.log2(r):.2f}: small r (large H), "
+                              "smooth ridges; r near 1 (H near 0), jagged peaks")
 
 
 def mountain_explorer(roughness=0.5, depth=9, seed=0, backend=None):
@@ -402,9 +404,9 @@ class TerrainExplorer(Explorer):
         r, h = self.roughness.value, self.hurst.value
         side = len(self.data)
         self.ax_terrain.set_title(f"diamond-square, {side}×{side} heights, r = {r:.2f}",
-                                  fontsize=10)
+                                  fontsize=12)
         self.ax_profile.set_title(f"fBm, H = {h:.2f}: graph dimension 2 − H = {2 - h:.2f}",
-                                  fontsize=10)
+                                  fontsize=12)
         self.readout.value = (f"halve the ground and the terrain's heights shrink by r, i.e. "
                               f"H = −log<sub>2</sub> r = {-np.log2(r):.2f}; stretch the fBm "
                               f"time by a and its heights stretch by a<sup>{h:.2f}</sup>: "
@@ -476,7 +478,7 @@ class JuliaExplorer(_FractalExplorer):
     def _describe(self):
         c = self.c
         self.ax.set_title(f"$c = {c.real:.3f} {'+' if c.imag >= 0 else '-'} "
-                          f"{abs(c.imag):.3f}i$", fontsize=10)
+                          f"{abs(c.imag):.3f}i$", fontsize=12)
         self.readout.value = ("black: starting points whose orbit stays bounded; the set is "
                               "connected exactly when c lies in the Mandelbrot set")
 
@@ -709,7 +711,7 @@ class ApollonianExplorer(Explorer):
                                                     linewidth=1.0, label="circle of inversion")
         self.artists.center = plot_fractal_points(np.array([self.CENTER]), ax=ax, size=5,
                                                   color="black")
-        ax.legend(loc="upper left", fontsize=8)
+        ax.legend(loc="upper left", fontsize=11)
         self._describe()
         self._finish()
 
@@ -745,9 +747,9 @@ class ApollonianExplorer(Explorer):
 
     def _describe(self):
         d, radius = self.depth.value, self.radius.value
-        self.ax_gasket.set_title(f"depth {d}: {len(self.data):,} circles", fontsize=10)
+        self.ax_gasket.set_title(f"depth {d}: {len(self.data):,} circles", fontsize=12)
         self.ax_inversion.set_title(f"inversion in the circle of radius R = {radius:.2f}",
-                                    fontsize=10)
+                                    fontsize=12)
         self.readout.value = ("each of the four generating inversions maps the gasket onto "
                               "itself (dimension ≈ 1.3057); an inversion sends p to the point "
                               "at distance R²/|p − c| on the same ray: lines become circles "

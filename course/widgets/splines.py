@@ -60,8 +60,8 @@ class InterpolatingVsApproximating(_CurveExplorer):
         self.artists.natural = plot_curve(self.natural, ax=self.axes[0], samples=samples,
                                           legend=False)
         self.artists.bezier = plot_curve(self.bezier, ax=self.axes[1], samples=samples)
-        self.axes[0].set_title("natural spline: through every $P_i$", fontsize=11)
-        self.axes[1].set_title("Bézier curve: only through $P_0$ and $P_n$", fontsize=11)
+        self.axes[0].set_title("natural spline: through every $P_i$", fontsize=12)
+        self.axes[1].set_title("Bézier curve: only through $P_0$ and $P_n$", fontsize=12)
         self.controls = self._point_controls()
         self._selection = _Selection(self, self.axes)
         for ax in self.axes:
@@ -134,7 +134,7 @@ class NaturalSplineExplorer(_CurveExplorer):
         self.ax = _axes(self.figure, dim)
         self.curve = NaturalSpline(self.points, parametrization)
         first = self.curve(np.linspace(*self.curve.domain, samples))
-        ghost = style("curve", alpha=0.35, linewidth=1.6, linestyle=(0, (2, 2)),
+        ghost = style("faded_curve", linewidth=1.6, linestyle=(0, (2, 2)),
                       label="before the last move")
         self.artists.previous = self.ax.plot(*first.T, **ghost)[0]
         self.artists.curve = plot_curve(self.curve, ax=self.ax, samples=samples)
@@ -250,10 +250,10 @@ class HermiteExplorer(_CurveExplorer):
         self.curve = HermiteSpline(self.points, self.tangents)
         self.artists.curve = plot_curve(self.curve, ax=self.ax, samples=samples, tangents=True)
         self.artists.basis = plot_basis("hermite", ax=self.basis_ax)
-        self.basis_ax.set_title("blending functions of one segment, at λ = u − k", fontsize=10)
+        self.basis_ax.set_title("blending functions of one segment, at λ = u − k", fontsize=12)
         marker = style("point", label=None)
         self.artists.point = self.ax.plot(*[[v] for v in self.curve(u)], **marker)[0]
-        self.artists.guide = self.basis_ax.axvline(0.0, **style("construction", marker=None))
+        self.artists.guide = self.basis_ax.axvline(0.0, **style("cursor"))
         self.artists.values = self.basis_ax.plot([0.0] * 4, [0.0] * 4,
                                                  **style("point", markersize=8, label=None))[0]
 
