@@ -1004,12 +1004,14 @@ def test_course_type_sizes_and_saved_resolution():
 def test_figure_height_follows_the_data_aspect():
     from course.plotting.axes import fit_figure_height
 
-    wide = POINTS_2D * [1.0, 0.3]  # a flat wave: far wider than tall
-    fig = plt.figure(figsize=(7.0, 6.0), layout="constrained")
+    fig = plt.figure(figsize=(7.0, 6.0), layout="constrained")  # the wave is 7 wide, 3 tall
     ax = fig.add_subplot()
-    plot_curve(BezierCurve(wide), ax=ax, legend=False)
-    height = fit_figure_height(fig, min_height=1.0)
-    assert height < 3.0  # the empty bands above and below are gone
+    plot_curve(BezierCurve(POINTS_2D), ax=ax, legend=False)
+    fig.draw_without_rendering()
+    before = ax.get_position(original=False).height / ax.get_position(original=True).height
+    assert before < 0.7  # the empty bands above and below the equal-aspect box
+    height = fit_figure_height(fig)
+    assert height < 4.0
     fig.draw_without_rendering()
     given, shown = ax.get_position(original=True), ax.get_position(original=False)
     assert shown.height >= 0.95 * given.height and shown.width >= 0.95 * given.width

@@ -109,7 +109,7 @@ def fit_3d_box(ax, lo=None, hi=None, margin=MARGIN):
     return lo, hi
 
 
-def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=8):
+def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=10):
     """Set the figure's height from the aspect of its equal-aspect axes (no empty bands).
 
     An equal-aspect 2-D axes (``adjustable="box"``) only fills the height its data's aspect
@@ -130,7 +130,8 @@ def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=8):
     if not axes or others or figure.get_layout_engine() is None:
         return float(height)  # 3-D boxes and colour bars keep the size they were given
     max_height = max_height or 2.0 * height
-    for _ in range(rounds):
+    tried = []  # (spare height, figure height): the tick labels change with the height, so
+    for _ in range(rounds):  # the search is damped and the best height is kept
         figure.draw_without_rendering()
         spare = []
         for ax in axes:
@@ -139,14 +140,19 @@ def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=8):
             needed = given.width * width * abs((y1 - y0) / (x1 - x0)) * ax.get_aspect()
             spare.append(given.height * height - needed)
         change = min(spare)
-        if 0.0 <= change < 0.03 * height:  # a little spare height is fine; too little is not
+        tried.append((change, height))
+        if 0.0 <= change < 0.02 * height:  # a little spare height is fine; too little is not
             break
-        # Damped: the tick labels (and so the width left to the axes) change with the height.
-        step = 0.85 * change if change > 0 else change - 0.01 * height
+        step = 0.7 * change if change > 0 else change - 0.01 * height
         new = float(np.clip(height - step, min_height, max_height))
         if new == height:
             break
         height = new
+        figure.set_size_inches(width, height)
+    fitting = [(change, h) for change, h in tried if change >= 0.0]
+    best = min(fitting)[1] if fitting else max(h for _, h in tried)
+    if best != height:
+        height = best
         figure.set_size_inches(width, height)
     return float(height)
 
