@@ -19,6 +19,7 @@ from scipy.spatial import ConvexHull  # noqa: E402
 from course import plotting  # noqa: E402
 from course.bezier import BezierCurve, BezierSurface  # noqa: E402
 from course.bspline import BSplineCurve  # noqa: E402
+from course.curve import Curve  # noqa: E402
 from course.hermite import HermiteSpline, cardinal_tangents  # noqa: E402
 from course.natural import NaturalSpline  # noqa: E402
 from course.hull import convex_hull, convex_hull_3d  # noqa: E402
@@ -92,8 +93,6 @@ def make_curve(kind, points):
 
 
 def domain_of(curve):
-    if isinstance(curve, BezierCurve):
-        return 0.0, 1.0
     return curve.domain
 
 
@@ -174,17 +173,71 @@ def test_hermite_tangents_in_3d():
         np.testing.assert_allclose(ends, sorted([tuple(start), tuple(tip)]), atol=1e-9)
 
 
-def test_plot_curve_accepts_any_callable_with_a_domain():
-    class Circle:
-        domain = (0.0, 2 * np.pi)
+class Circle(Curve):
+    """A curve kind the plotting code has never heard of: a circle, without control points."""
 
-        def __call__(self, lam):
-            return np.column_stack([np.cos(lam), np.sin(lam)])
+    def __init__(self):
+        super().__init__(dim=2, domain=(0.0, 2 * np.pi), degree=0)
 
-    artists = plot_curve(Circle(), ax=axes(), samples=64)
+    def _evaluate(self, lam, nu):
+        angle = lam + nu * np.pi / 2  # d/dλ (cos λ, sin λ) turns the vector by 90°
+        return np.column_stack([np.cos(angle), np.sin(angle)])
+
+
+class QuadraticSpline(Curve):
+    """Another new kind: a uniform quadratic B-spline written from scratch, with control
+    points, knots and a ``basis`` method (the protocol of basis figures)."""
+
+    def __init__(self, points):
+        points = np.asarray(points, dtype=float)
+        self.knots = np.arange(len(points) + 3, dtype=float)
+        super().__init__(dim=points.shape[1], domain=(2.0, float(len(points))), degree=2,
+                         control_points=points)
+
+    def basis(self, lam):
+        lam = np.asarray(lam, dtype=float)
+        values = np.zeros((lam.size, len(self.control_points)))
+        for i in range(len(self.control_points)):
+            s = lam - i
+            values[:, i] = np.where((s >= 0) & (s < 1), s**2 / 2, 0.0) + \
+                np.where((s >= 1) & (s < 2), (-2 * s**2 + 6 * s - 3) / 2, 0.0) + \
+                np.where((s >= 2) & (s <= 3), (3 - s) ** 2 / 2, 0.0)
+        return values
+
+    def _evaluate(self, lam, nu):
+        if nu:
+            raise NotImplementedError("only points in this test")
+        return self.basis(lam) @ self.control_points
+
+
+def test_a_curve_kind_plotting_never_heard_of_plots_without_new_code():
+    circle = Circle()
+    artists = plot_curve(circle, ax=axes(), samples=64)
     lam = np.linspace(0, 2 * np.pi, 64)
-    np.testing.assert_allclose(line_points(artists.curve), Circle()(lam))
-    assert artists.points is None and artists.graph is None
+    np.testing.assert_allclose(line_points(artists.curve), np.column_stack([np.cos(lam),
+                                                                            np.sin(lam)]))
+    assert artists.points is None and artists.graph is None and artists.tangents is None
+
+    spline = QuadraticSpline(POINTS_2D)
+    ax = axes()
+    drawn = plot_curve(spline, ax=ax, samples=50)
+    np.testing.assert_allclose(line_points(drawn.curve), spline(np.linspace(2, 6, 50)))
+    np.testing.assert_allclose(line_points(drawn.points), POINTS_2D)
+    assert len(drawn.labels) == len(POINTS_2D)
+    # Its spans by index (its own knots), its hull, its basis with the knots marked.
+    band = plot_highlight(spline, [3], ax=ax, samples=9).bands[0]
+    np.testing.assert_allclose(line_points(band), spline(np.linspace(3, 4, 9)))
+    hull = plot_convex_hull(spline, ax=axes())
+    assert set(hull.vertices) == set(ConvexHull(POINTS_2D).vertices)
+    basis = plot_basis(spline, ax=axes(), samples=41)
+    assert basis.kind == "basis" and len(basis.lines) == len(POINTS_2D)
+    assert [line.get_label() for line in basis.lines][:2] == ["$b_{0}$", "$b_{1}$"]
+    lam = np.linspace(2, 6, 41)
+    for i, line in enumerate(basis.lines):  # SciPy's B-spline of degree 2 on the same knots
+        expected = BSpline(spline.knots, np.eye(len(POINTS_2D))[i], 2)(lam)
+        np.testing.assert_allclose(line.get_ydata(), expected, atol=1e-12)
+    np.testing.assert_allclose(basis.sum.get_ydata(), 1.0, atol=1e-12)
+    np.testing.assert_allclose(basis.knots.get_xdata(), spline.knots[2:7])
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -219,7 +272,7 @@ def test_plot_curve_options_hide_the_control_graph():
 @pytest.mark.parametrize("bad, error, word", [
     (5, TypeError, "curve"),
     ("bezier", TypeError, "curve"),
-    (lambda lam: lam, TypeError, "domain"),
+    (lambda lam: lam, TypeError, "Curve"),
 ])
 def test_plot_curve_refuses_what_is_not_a_curve(bad, error, word):
     with pytest.raises(error, match=word):
@@ -239,10 +292,11 @@ def test_plot_curve_bad_arguments_name_themselves():
     with pytest.raises(TypeError, match="tangents"):
         plot_curve(curve, ax=axes(3), tangents=True)
 
-    class Flat:
-        domain = (0.0, 1.0)
+    class Flat(Curve):  # a broken curve kind: returns bare parameters, not points
+        def __init__(self):
+            super().__init__(dim=2, domain=(0.0, 1.0), degree=1)
 
-        def __call__(self, lam):
+        def __call__(self, lam, nu=0):
             return np.asarray(lam)
 
     with pytest.raises(ValueError, match="rows"):

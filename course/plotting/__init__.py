@@ -9,9 +9,9 @@ call the returned object's ``update(...)`` method, which moves the existing arti
 The visual language
 -------------------
 Each *role* in a figure has one fixed colour and line style, taken from the Okabe-Ito
-palette (distinguishable with every common colour-vision deficiency). The styles live in
-:data:`ROLE_STYLES`; :func:`style` returns a copy with overrides, so that widgets and
-notebooks draw extra artists in the same language:
+palette (distinguishable with every common colour-vision deficiency), a solid tint of it,
+or a neutral grey. The styles live in :data:`ROLE_STYLES`; :func:`style` returns a copy
+with overrides, so that widgets and notebooks draw extra artists in the same language:
 
 ===================  ==============================================================
 role                 drawn as
@@ -19,19 +19,31 @@ role                 drawn as
 ``curve``            the curve P(λ): a thick blue line
 ``control_points``   the control points P_i: vermillion dots with a white rim
 ``control_graph``    the control graph (control polygon, 7.2.1): a grey dashed line
-``construction``     de Casteljau construction lines: thin bluish-green lines
+``construction``     de Casteljau levels: one hue per level (:data:`LEVEL_COLORS`),
+                     each thinner than the one before
+``tangent_segment``  the last level, tangent to the curve at P(λ): thick reddish purple
 ``point``            the evaluated point P(λ): a yellow dot with a black rim
-``highlight``        a highlighted span of a curve: a broad translucent orange band
+``selection``        the explorers' ring around the selected point: dark grey
+``highlight``        a highlighted span of a curve: a broad light-orange band (a tint)
 ``hull``             the convex hull (7.4.2 d): a pale sky-blue region
 ``tangent``          Hermite tangents DP_k: reddish-purple arrows
-``knots``            knot values λ_i: black ticks on the λ axis, dotted guides
-``sum``              the partition of unity Σ B = 1: a black dash-dotted line
+``cursor``           a λ cursor: a neutral grey dashed line
+``knots``            knot values λ_i: dark grey ticks on the λ axis, dotted guides
+``sum``              the partition of unity Σ B = 1: a mid-grey long-dashed line
+``basis_muted``      blending functions that are not highlighted: light grey
+``shadow``,          depth cues of 3-D curves: the shadow on the floor and dotted drop
+``drop_lines``       lines from the control points
 ===================  ==============================================================
 
-Blending functions take their colours, in order, from :data:`BASIS_COLORS`; surfaces,
-height fields and escape-time images use the perceptually uniform colour maps named in
-:data:`ROLE_STYLES`. Geometry is drawn with equal aspect; axes and legends use the
-chapter's symbols (λ, P_i, B_{i,d}, BZ_{i,n}).
+Nothing is faded with alpha (a faded colour leaves the palette); what is not the subject
+is grey. Blending functions take their colours, in order, from :data:`BASIS_COLORS` (no
+black) and are named on the curves, not in a legend. Surfaces and escape-time images use
+perceptually uniform colour maps; trees and terrains the course's own ``course_bark`` and
+``course_earth`` (:data:`COURSE_COLORMAPS`). Geometry is drawn with equal aspect and an
+8 % margin; :func:`~course.plotting.axes.fit_figure_height` gives a figure the height of
+its data. Type follows :data:`COURSE_RC` (13 pt, 11 pt legends, 200 dpi when saved),
+applied by :func:`use_course_style`. Axes and labels use the chapter's symbols (λ, P_i,
+B_{i,d}, BZ_{i,n}).
 
 Conventions
 -----------
@@ -72,12 +84,18 @@ from course.plotting.fractals import (FRACTAL_KINDS, FractalArtists, plot_box_co
                                       plot_fractal_points, plot_fractal_polyline,
                                       plot_fractal_segments, plot_fractal_triangles)
 from course.plotting.heights import plot_height_field
-from course.plotting.styles import BASIS_COLORS, OKABE_ITO, ROLE_STYLES, basis_style, style
+from course.plotting.axes import fit_figure_height
+from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, LEVEL_COLORS,
+                                    OKABE_ITO, ROLE_STYLES, basis_style, colormap, style, tint,
+                                    use_course_style)
 from course.plotting.surfaces import SurfaceArtists, plot_surface
 
 __all__ = [
     "BASIS_COLORS",
+    "COURSE_COLORMAPS",
+    "COURSE_RC",
     "FRACTAL_KINDS",
+    "LEVEL_COLORS",
     "basis_style",
     "OKABE_ITO",
     "ROLE_STYLES",
@@ -110,4 +128,8 @@ __all__ = [
     "line_points",
     "set_line_points",
     "style",
+    "colormap",
+    "fit_figure_height",
+    "tint",
+    "use_course_style",
 ]

@@ -9,52 +9,69 @@ from course.plotting.axes import _check_ax, _is_3d, _new_axes, _tidy
 from course.plotting.curves import _as_samples, curve_domain
 from course.plotting.styles import _SIZE_BASIS, NEUTRALS, ROLE_STYLES, _line_style, basis_style, style
 
-def _is_bspline(obj):
-    return hasattr(obj, "order") and getattr(obj, "knots", None) is not None and hasattr(obj, "basis")
+_HERMITE_LABELS = [r"$H_0(\lambda)$ of $P_k$", r"$H_1(\lambda)$ of $P_{k+1}$",
+                   r"$H_2(\lambda)$ of $DP_k$", r"$H_3(\lambda)$ of $DP_{k+1}$"]
 
 
-def _is_bezier(obj):
-    return (hasattr(obj, "degree") and hasattr(obj, "basis") and hasattr(obj, "control_points")
-            and getattr(obj, "knots", None) is None)
-
-
-def _is_hermite(obj):
-    if isinstance(obj, str):
-        return obj.lower() == "hermite"
-    return getattr(obj, "tangents", None) is not None and hasattr(obj, "blending")
-
-
-def _hermite_blending(lam):
+def _hermite_model(samples):
     from course.hermite import HermiteSpline
 
-    return HermiteSpline.blending(lam)
+    lam = np.linspace(0.0, 1.0, samples)
+    return lam, HermiteSpline.blending(lam), list(_HERMITE_LABELS), "H_j", None, "hermite"
+
+
+def _basis_symbol(curve, n_functions):
+    """``(letter, second index, kind)`` of the chapter's name for a curve's blending functions.
+
+    BZ_{i,n} for the Bernstein polynomials of a Bézier curve (eq. 7.12), B_{i,d} for the
+    B-spline basis of order d (eq. 7.17), and b_i for the basis of any other curve kind.
+    """
+    from course.bezier import BezierCurve
+    from course.bspline import BSplineCurve
+
+    if isinstance(curve, BezierCurve):
+        return "BZ", n_functions - 1, "bernstein"
+    if isinstance(curve, BSplineCurve):
+        return "B", curve.order, "bspline"
+    return "b", None, "basis"
 
 
 def _basis_model(curve_or_basis, samples):
-    """``(lam, values (m, k), labels, symbol, knots or None, kind)`` for a basis."""
+    """``(lam, values (m, k), labels, symbol, knots or None, kind)`` for a basis.
+
+    The protocol: a curve exposes its blending functions by a method ``basis(lam)`` that
+    returns their values, shape ``(m, n+1)``, one column per control point (so that
+    ``basis(lam) @ control_points`` is the curve). A curve whose basis is built on a knot
+    vector also has ``knots``, which are marked. A Hermite spline (or the string
+    ``"hermite"``) shows the four blending functions of one segment (eq. 7.10).
+    """
+    from course.curve import Curve
+    from course.hermite import HermiteSpline
+
     obj = curve_or_basis
-    if _is_hermite(obj):
-        lam = np.linspace(0.0, 1.0, samples)
-        values = _hermite_blending(lam)
-        labels = [r"$H_0(\lambda)$ of $P_k$", r"$H_1(\lambda)$ of $P_{k+1}$",
-                  r"$H_2(\lambda)$ of $DP_k$", r"$H_3(\lambda)$ of $DP_{k+1}$"]
-        return lam, values, labels, "H_j", None, "hermite"
-    if _is_bspline(obj):
-        lo, hi = curve_domain(obj)
-        lam = np.linspace(lo, hi, samples)
-        values = np.asarray(obj.basis(lam), dtype=float)
-        d = int(obj.order)
-        labels = [f"$B_{{{i},{d}}}$" for i in range(values.shape[1])]
-        return lam, values, labels, f"B_{{i,{d}}}", np.asarray(obj.knots, float), "bspline"
-    if _is_bezier(obj):
-        lam = np.linspace(0.0, 1.0, samples)
-        values = np.asarray(obj.basis(lam), dtype=float)
-        n = values.shape[1] - 1
-        labels = [f"$BZ_{{{i},{n}}}$" for i in range(n + 1)]
-        return lam, values, labels, f"BZ_{{i,{n}}}", None, "bernstein"
-    raise TypeError("curve_or_basis must be a BezierCurve (Bernstein basis, eq. 7.12), a "
-                    "BSplineCurve (B-spline basis, eq. 7.17), a HermiteSpline or the string "
-                    f"'hermite' (eq. 7.10); got {type(obj).__name__}")
+    if (isinstance(obj, str) and obj.lower() == "hermite") or isinstance(obj, HermiteSpline):
+        return _hermite_model(samples)
+    if not (isinstance(obj, Curve) and callable(getattr(obj, "basis", None))):
+        raise TypeError("curve_or_basis must be a curve with blending functions (a Curve with "
+                        "a basis(lam) method: BezierCurve, eq. 7.12, or BSplineCurve, eq. 7.17), "
+                        f"a HermiteSpline or the string 'hermite' (eq. 7.10); got "
+                        f"{type(obj).__name__}")
+    lo, hi = curve_domain(obj)
+    lam = np.linspace(lo, hi, samples)
+    values = np.asarray(obj.basis(lam), dtype=float)
+    if values.ndim != 2 or values.shape[0] != samples:
+        raise ValueError(f"curve_or_basis.basis(lam) must return shape (m, n+1) for m "
+                         f"parameters; got {values.shape} for m={samples}")
+    letter, second, kind = _basis_symbol(obj, values.shape[1])
+    if second is None:
+        labels = [f"${letter}_{{{i}}}$" for i in range(values.shape[1])]
+        symbol = f"{letter}_i"
+    else:
+        labels = [f"${letter}_{{{i},{second}}}$" for i in range(values.shape[1])]
+        symbol = f"{letter}_{{i,{second}}}"
+    knots = getattr(obj, "knots", None)
+    knots = None if knots is None else np.asarray(knots, dtype=float)
+    return lam, values, labels, symbol, knots, kind
 
 
 @dataclass
@@ -78,7 +95,8 @@ class BasisArtists:
     lam : numpy.ndarray
         The parameters of the samples.
     kind : str
-        ``"bernstein"``, ``"bspline"`` or ``"hermite"``.
+        ``"bernstein"``, ``"bspline"``, ``"hermite"``, or ``"basis"`` for the basis of
+        another curve kind.
     ax : Axes
     """
 
@@ -237,11 +255,13 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
 
     Parameters
     ----------
-    curve_or_basis : BezierCurve, BSplineCurve, HermiteSpline or "hermite"
+    curve_or_basis : Curve with a ``basis`` method, HermiteSpline or "hermite"
         A Bézier curve gives its Bernstein polynomials BZ_{i,n} (eq. 7.12); a B-spline its
         functions B_{i,d} (eq. 7.17) over its domain, with the knots marked; a Hermite
         spline (or the string ``"hermite"``) the four blending functions of eq. 7.10 on
-        one segment, 0 <= λ <= 1.
+        one segment, 0 <= λ <= 1. Any other curve kind that exposes ``basis(lam)`` (one
+        column per control point) is drawn too, its functions named b_i, and its
+        ``knots``, if it has them, marked.
     ax : matplotlib Axes, optional
         A 2-D axes; a new figure when None.
     samples : int

@@ -12,6 +12,7 @@ from course.plotting.axes import (_axes_for, _geometry_axes, _is_3d, _legend, _m
 from course.plotting.curves import _as_samples, _control_points, _draw_control, _want_labels
 from course.plotting.styles import LEVEL_COLORS, _line_style, style
 
+
 def _check_lam(lam):
     if isinstance(lam, (str, bytes)) or np.ndim(lam) != 0:
         raise TypeError(f"lam must be one number in [0, 1]; got {lam!r}")
@@ -23,30 +24,10 @@ def _check_lam(lam):
     return value
 
 
-def _naive_levels(points, lam):
-    """Every level of de Casteljau's construction: level r has n+1-r points."""
-    levels = [points]
-    while len(levels[-1]) > 1:
-        previous = levels[-1]
-        levels.append((1.0 - lam) * previous[:-1] + lam * previous[1:])
-    return levels
-
-
 def _casteljau_levels(curve, lam):
-    """Levels 0 .. n of the construction, from the curve's own ``de_casteljau``."""
-    points = np.asarray(curve.control_points, dtype=float)
-    n = len(points) - 1
-    result = curve.de_casteljau(lam) if hasattr(curve, "de_casteljau") else None
-    levels = None
-    if isinstance(result, tuple) and len(result) == 2 and not isinstance(result[1], np.ndarray):
-        result = result[1]          # (point, levels)
-    if isinstance(result, (list, tuple)):
-        levels = [np.asarray(level, dtype=float).reshape(-1, points.shape[1]) for level in result]
-        if len(levels) == n:        # without level 0
-            levels = [points] + levels
-    if levels is None or [len(level) for level in levels] != list(range(n + 1, 0, -1)):
-        levels = _naive_levels(points, lam)
-    return levels
+    """Levels 0 .. n of the construction, from the curve's own ``de_casteljau`` (eq. 7.14)."""
+    _, levels = curve.de_casteljau(lam)
+    return [np.asarray(level, dtype=float) for level in levels]
 
 
 @dataclass
@@ -244,8 +225,10 @@ class HullArtists:
 
 def _hull_points(points):
     """The points of a hull: an array, or the control points of a curve."""
-    if callable(points):
-        control = _control_points(points)
+    from course.curve import Curve
+
+    if isinstance(points, Curve) or callable(points):
+        control = _control_points(points) if isinstance(points, Curve) else None
         if control is None:
             raise TypeError(f"points must be an (N, dim) array or a curve with control points; "
                             f"got {type(points).__name__}")

@@ -15,53 +15,57 @@ from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _is_3
                                   set_line_points)
 from course.plotting.styles import _line_style, style
 
-_CURVE_CLASSES = "NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve"
+def as_curve(curve, name="curve"):
+    """Return ``curve`` if it is a :class:`course.curve.Curve`, else raise a clear TypeError.
+
+    This is the only test the figures make of what they were given: every curve kind of the
+    chapter (NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve), and any subclass of
+    ``Curve`` written later, has a ``domain``, a ``dim`` and, where it has them,
+    ``control_points``; that is all a figure needs.
+    """
+    from course.curve import Curve
+
+    if not isinstance(curve, Curve):
+        raise TypeError(f"{name} must be a curve of the course (a course.curve.Curve: "
+                        f"NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve or any "
+                        f"subclass of Curve); got {type(curve).__name__}")
+    return curve
 
 
 def curve_domain(curve):
-    """Return the parameter interval ``(lo, hi)`` of a course curve or a callable.
+    """Return the parameter interval ``(lo, hi)`` of a curve: its :attr:`Curve.domain`.
 
-    Every curve class of the course has a ``domain`` attribute (for a B-spline
-    ``(λ_{d-1}, λ_{n+1})``, eq. 7.16); a natural spline without one runs over its
-    ``knots``; a Bézier curve over [0, 1] (eq. 7.11). Any other callable needs a
-    ``domain`` attribute.
+    [0, 1] for a Bézier curve (eq. 7.11), ``(λ_{d-1}, λ_{n+1})`` for a B-spline (eq. 7.16),
+    the knots' ends for a natural spline, [0, n] for a Hermite spline.
 
     Raises
     ------
     TypeError
-        If ``curve`` is not callable or has no domain.
-    ValueError
-        If the domain is not two finite numbers with lo < hi.
+        If ``curve`` is not a :class:`course.curve.Curve`.
     """
-    if not callable(curve) or isinstance(curve, type):
-        raise TypeError(f"curve must be a curve of the course ({_CURVE_CLASSES}) or a callable "
-                        f"with a domain attribute; got {type(curve).__name__}")
-    domain = getattr(curve, "domain", None)
-    if domain is None and getattr(curve, "knots", None) is not None and hasattr(curve, "points"):
-        knots = np.asarray(curve.knots, dtype=float)
-        domain = (knots[0], knots[-1])
-    if domain is None and hasattr(curve, "control_points") and hasattr(curve, "degree"):
-        domain = (0.0, 1.0)
-    if domain is None:
-        raise TypeError(f"curve must have a domain attribute (lo, hi) so that it can be sampled; "
-                        f"{type(curve).__name__} has none")
-    try:
-        lo, hi = (float(value) for value in domain)
-    except (TypeError, ValueError):
-        raise ValueError(f"curve.domain must be two numbers (lo, hi); got {domain!r}") from None
-    if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
-        raise ValueError(f"curve.domain must be finite with lo < hi; got {domain!r}")
-    return lo, hi
+    lo, hi = as_curve(curve).domain
+    return float(lo), float(hi)
 
 
 def _control_points(curve):
-    """The control points of a curve (B-spline, Bézier) or its data points (natural,
-    Hermite), or None for a bare callable."""
-    for name in ("control_points", "points"):
-        points = getattr(curve, name, None)
-        if points is not None:
-            return np.asarray(points, dtype=float)
-    return None
+    """The control points of a curve (for a natural or Hermite spline its data points, which
+    it passes through), or None for a curve defined without points."""
+    points = curve.control_points
+    return None if points is None else np.asarray(points, dtype=float)
+
+
+def _tangents(curve):
+    """The tangents DP_k at the control points, for a curve that has them (Hermite, 7.3.2).
+
+    The protocol: a curve whose ``tangents`` attribute holds one vector per control point
+    gets tangent arrows; every other curve has None.
+    """
+    tangents = getattr(curve, "tangents", None)
+    points = curve.control_points
+    if tangents is None or points is None:
+        return None
+    tangents = np.asarray(tangents, dtype=float)
+    return tangents if tangents.shape == points.shape else None
 
 
 def _sample(curve, samples):
@@ -273,8 +277,7 @@ def _tangent_label(scale):
 
 
 def _update_tangents(ax, quiver, curve, scale):
-    points = np.asarray(curve.points, dtype=float)
-    tangents = np.asarray(curve.tangents, dtype=float)
+    points, tangents = _control_points(curve), _tangents(curve)
     if _is_3d(ax) or len(quiver.get_offsets()) != len(points):
         quiver.remove()
         return _draw_tangents(ax, points, tangents, scale)
@@ -290,10 +293,10 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
 
     Parameters
     ----------
-    curve : NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve or callable
-        The curve. A natural or Hermite spline passes through its points, which are drawn
-        as its "control points"; any callable ``curve(lam) -> (m, dim)`` with a ``domain``
-        attribute works too (without control points).
+    curve : course.curve.Curve
+        Any curve of the course (NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve)
+        or of a kind written later: it is sampled over ``curve.domain`` and its
+        ``control_points`` are drawn (a natural or Hermite spline passes through them).
     ax : matplotlib Axes, optional
         Where to draw; when None a new figure is made, with a 3-D axes for a 3-D curve.
     samples : int
@@ -306,7 +309,7 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
         Write P_0 ... P_n beside the points (default: when there are at most 12).
     tangents : bool, optional
         Draw the tangent arrows DP_k of a Hermite spline (default: when the curve has
-        ``tangents``).
+        ``tangents``, one vector per control point).
     tangent_scale : float
         The arrows are drawn as ``tangent_scale * DP_k``. The default 1/3 makes the arrow
         tip the matching cubic Bézier control point (P_k + DP_k / 3), which keeps arrows
@@ -330,8 +333,7 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
     Raises
     ------
     TypeError
-        If ``curve`` is not a curve (not callable, or without a domain), or ``ax`` is not an
-        Axes.
+        If ``curve`` is not a :class:`course.curve.Curve`, or ``ax`` is not an Axes.
     ValueError
         If ``samples < 2``, ``ax`` is 2-D for a 3-D curve, or the curve returns an array
         that is not ``(m, 2)`` or ``(m, 3)``.
@@ -367,13 +369,12 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
             texts = _draw_labels(ax, control)
 
     arrows = None
-    has_tangents = getattr(curve, "tangents", None) is not None and hasattr(curve, "points")
-    if (has_tangents if tangents is None else tangents):
-        if not has_tangents:
-            raise TypeError("tangents=True needs a Hermite spline (a curve with points and "
-                            f"tangents DP_k); got {type(curve).__name__}")
-        arrows = _draw_tangents(ax, np.asarray(curve.points, float),
-                                np.asarray(curve.tangents, float), tangent_scale)
+    vectors = _tangents(curve)
+    if (vectors is not None if tangents is None else tangents):
+        if vectors is None:
+            raise TypeError("tangents=True needs a curve with tangents DP_k at its points (a "
+                            f"Hermite spline, 7.3.2); got {type(curve).__name__}")
+        arrows = _draw_tangents(ax, _control_points(curve), vectors, tangent_scale)
 
     shadow = drops = floor = None
     if dim == 3 and depth_cues:
@@ -428,17 +429,27 @@ class HighlightArtists:
         return self
 
 
+def _span_ends(curve):
+    """The λ values that span indices count: a curve's ``knots`` (B-spline: with repeats,
+    as ``segments_affected_by`` counts them), else a piecewise curve's ``breaks``."""
+    from course.curve import PiecewiseCurve
+
+    knots = getattr(curve, "knots", None)
+    if knots is None and isinstance(curve, PiecewiseCurve):
+        knots = curve.breaks
+    return None if knots is None else np.asarray(knots, dtype=float)
+
+
 def _as_intervals(curve, spans):
     """Turn span indices or (lo, hi) pairs into parameter intervals inside the domain."""
     lo, hi = curve_domain(curve)
-    knots = getattr(curve, "knots", None)
+    knots = _span_ends(curve)
     intervals = []
     for span in spans:
         if np.ndim(span) == 0:
             if knots is None:
                 raise TypeError("spans given as indices need a curve with knots (a B-spline "
-                                "or natural spline); pass (lo, hi) parameter pairs instead")
-            knots = np.asarray(knots, dtype=float)
+                                "or a piecewise curve); pass (lo, hi) parameter pairs instead")
             j = as_int(span, "spans")
             if not (0 <= j < len(knots) - 1 and knots[j] < knots[j + 1]
                     and lo <= knots[j] and knots[j + 1] <= hi):
@@ -460,7 +471,7 @@ def plot_highlight(curve, spans, ax=None, samples=60, label="highlighted spans")
 
     Parameters
     ----------
-    curve : a curve of the course or a callable with a domain
+    curve : course.curve.Curve
         The curve to highlight.
     spans : sequence
         Either knot-span indices j, meaning [λ_j, λ_{j+1}) (what
@@ -486,7 +497,7 @@ def plot_highlight(curve, spans, ax=None, samples=60, label="highlighted spans")
     """
     samples = _as_samples(samples)
     intervals = _as_intervals(curve, spans)
-    dim = _sample(curve, 2)[1].shape[1]
+    dim = as_curve(curve).dim
     ax = _axes_for(ax, dim)
     bands = []
     for k, (a, b) in enumerate(intervals):
