@@ -245,9 +245,10 @@ def _visual_language():
 
     from course.plotting import styles as plotting
 
-    fig, (ax,) = _figure("One colour and style per role", size=(7.0, 4.4))
-    lines = ["curve", "control_graph", "construction", "highlight", "sum", "profile", "fit"]
-    markers = ["control_points", "point", "knots"]
+    fig, (ax,) = _figure("One colour and style per role", size=(10.5, 6.6))
+    lines = ["curve", "faded_curve", "control_graph", "tangent_segment", "highlight",
+             "cursor", "sum", "basis_muted", "shadow", "drop_lines", "profile", "fit"]
+    markers = ["control_points", "point", "selection", "knots"]
     y = 0.0
     for role in lines:
         ax.plot([0, 1], [y, y], **plotting._line_style(role))
@@ -260,9 +261,19 @@ def _visual_language():
     ax.add_patch(Rectangle((0, y - 0.3), 1, 0.6, **plotting.style("hull")))
     ax.text(1.15, y, "hull", va="center", fontsize=12)
     for k, color in enumerate(plotting.BASIS_COLORS):
-        ax.plot([3.0, 4.0], [-k, -k], color=color, linewidth=2.2)
-        ax.text(4.15, -k, f"basis {k}", va="center", fontsize=12)
-    ax.set_xlim(-0.2, 5.2)
+        ax.plot([3.4, 4.4], [-k, -k], color=color, linewidth=2.2)
+        ax.text(4.55, -k, f"basis {k}", va="center", fontsize=12)
+    for r, color in enumerate(plotting.LEVEL_COLORS, start=1):
+        y_r = -len(plotting.BASIS_COLORS) - r
+        ax.plot([3.4, 4.4], [y_r, y_r], **plotting._line_style(
+            "construction", color=color, linewidth=2.0 - 0.2 * (r - 1)))
+        ax.text(4.55, y_r, f"de Casteljau level {r}", va="center", fontsize=12)
+    for k, name in enumerate(plotting.COURSE_COLORMAPS):
+        ramp = plotting.colormap(name)(np.linspace(0, 1, 256))[None, :, :3]
+        top = -k * 1.6
+        ax.imshow(ramp, extent=(6.6, 8.6, top - 0.45, top + 0.45), aspect="auto")
+        ax.text(8.75, top, name, va="center", fontsize=12)
+    ax.set_xlim(-0.2, 10.2)
     ax.set_ylim(y - 0.8, 0.8)
     ax.set_axis_off()
     return fig

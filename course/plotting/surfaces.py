@@ -4,7 +4,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course.plotting.axes import _axes_for, _is_3d, _legend, _plot_points, set_line_points
+from course.plotting.axes import (_axes_for, _is_3d, _legend, _plot_points, fit_3d_box,
+                                  set_line_points)
 from course.plotting.curves import _as_samples
 from course.plotting.styles import _line_style, style
 
@@ -143,7 +144,8 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     ax.set_zlabel("$z$")
-    ax.set_aspect("equal", adjustable="datalim")
+    everything = np.vstack([grid.reshape(-1, 3)] + [np.column_stack([m.ravel() for m in mesh])])
+    fit_3d_box(ax, everything.min(axis=0), everything.max(axis=0))
     if legend and control_net:
         _legend(ax)
     return SurfaceArtists(surface=patch, net=net, points=markers, mesh=mesh, ax=ax,

@@ -62,6 +62,7 @@ class BezierSurfaceExplorer(Explorer):
 
         from course.bezier import BezierSurface
         from course.plotting import plot_surface, style
+        from course.plotting.axes import fit_3d_box
 
         super().__init__(figsize=(7.0, 5.8), backend=backend)
         ready_made = grid is None
@@ -87,9 +88,7 @@ class BezierSurfaceExplorer(Explorer):
                                 max=float(hi[k] + pad[k]), step=float((hi[k] - lo[k] + 2 * pad[k]) / 300),
                                 description=f"{name} of P_ij", readout_format=".3g")
             for k, name in enumerate("xyz"))
-        self.ax.set_xlim(lo[0] - pad[0], hi[0] + pad[0])
-        self.ax.set_ylim(lo[1] - pad[1], hi[1] + pad[1])
-        self.ax.set_zlim(lo[2] - pad[2], hi[2] + pad[2])
+        fit_3d_box(self.ax, lo, hi)  # hug the net (8 %), a box in its proportions
         for slider in (self.row, self.col):
             self._observe(slider, lambda change: self._on_select())
         for k, slider in enumerate((self.x, self.y, self.z)):
