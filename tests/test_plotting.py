@@ -19,11 +19,11 @@ from scipy.spatial import ConvexHull  # noqa: E402
 from course import plotting  # noqa: E402
 from course.bezier import BezierCurve, BezierSurface  # noqa: E402
 from course.bspline import BSplineCurve  # noqa: E402
+from course.curve import Curve  # noqa: E402
 from course.hermite import HermiteSpline, cardinal_tangents  # noqa: E402
 from course.natural import NaturalSpline  # noqa: E402
+from course.hull import convex_hull, convex_hull_3d  # noqa: E402
 from course.plotting import (  # noqa: E402
-    convex_hull,
-    convex_hull_3d,
     plot_basis,
     plot_box_counting,
     plot_control_graph,
@@ -93,8 +93,6 @@ def make_curve(kind, points):
 
 
 def domain_of(curve):
-    if isinstance(curve, BezierCurve):
-        return 0.0, 1.0
     return curve.domain
 
 
@@ -149,26 +147,97 @@ def test_hermite_tangent_arrows_are_the_tangents_scaled():
     assert plot_curve(BezierCurve(POINTS_2D), ax=axes()).tangents is None
 
 
+def projected(ax, points):
+    """Points (m, 3) as the 3-D axes shows them: projected with the public proj3d API."""
+    from mpl_toolkits.mplot3d import proj3d
+
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    x, y, _ = proj3d.proj_transform(points[:, 0], points[:, 1], points[:, 2], ax.get_proj())
+    return np.column_stack([x, y])
+
+
+def drawn_2d(ax, collection):
+    """What a 3-D collection put on the canvas: after a draw, its projected 2-D segments."""
+    ax.figure.canvas.draw()
+    return [np.asarray(segment) for segment in collection.get_segments()]
+
+
 def test_hermite_tangents_in_3d():
     tangents = cardinal_tangents(POINTS_3D)
-    artists = plot_curve(HermiteSpline(POINTS_3D, tangents), ax=axes(3))
-    shafts = np.asarray(artists.tangents._segments3d)[:len(POINTS_3D)]  # then arrow heads
-    ends = np.sort(shafts, axis=1)
-    expected = np.sort(np.stack([POINTS_3D, POINTS_3D + tangents / 3], axis=1), axis=1)
-    np.testing.assert_allclose(ends, expected, atol=1e-12)
+    ax = axes(3)
+    artists = plot_curve(HermiteSpline(POINTS_3D, tangents), ax=ax)
+    shafts = drawn_2d(ax, artists.tangents)[:len(POINTS_3D)]  # then the arrow heads
+    for shaft, start, tip in zip(shafts, projected(ax, POINTS_3D),
+                                 projected(ax, POINTS_3D + tangents / 3)):
+        ends = sorted(map(tuple, shaft))
+        np.testing.assert_allclose(ends, sorted([tuple(start), tuple(tip)]), atol=1e-9)
 
 
-def test_plot_curve_accepts_any_callable_with_a_domain():
-    class Circle:
-        domain = (0.0, 2 * np.pi)
+class Circle(Curve):
+    """A curve kind the plotting code has never heard of: a circle, without control points."""
 
-        def __call__(self, lam):
-            return np.column_stack([np.cos(lam), np.sin(lam)])
+    def __init__(self):
+        super().__init__(dim=2, domain=(0.0, 2 * np.pi), degree=0)
 
-    artists = plot_curve(Circle(), ax=axes(), samples=64)
+    def _evaluate(self, lam, nu):
+        angle = lam + nu * np.pi / 2  # d/dλ (cos λ, sin λ) turns the vector by 90°
+        return np.column_stack([np.cos(angle), np.sin(angle)])
+
+
+class QuadraticSpline(Curve):
+    """Another new kind: a uniform quadratic B-spline written from scratch, with control
+    points, knots and a ``basis`` method (the protocol of basis figures)."""
+
+    def __init__(self, points):
+        points = np.asarray(points, dtype=float)
+        self.knots = np.arange(len(points) + 3, dtype=float)
+        super().__init__(dim=points.shape[1], domain=(2.0, float(len(points))), degree=2,
+                         control_points=points)
+
+    def basis(self, lam):
+        lam = np.asarray(lam, dtype=float)
+        values = np.zeros((lam.size, len(self.control_points)))
+        for i in range(len(self.control_points)):
+            s = lam - i
+            values[:, i] = np.where((s >= 0) & (s < 1), s**2 / 2, 0.0) + \
+                np.where((s >= 1) & (s < 2), (-2 * s**2 + 6 * s - 3) / 2, 0.0) + \
+                np.where((s >= 2) & (s <= 3), (3 - s) ** 2 / 2, 0.0)
+        return values
+
+    def _evaluate(self, lam, nu):
+        if nu:
+            raise NotImplementedError("only points in this test")
+        return self.basis(lam) @ self.control_points
+
+
+def test_a_curve_kind_plotting_never_heard_of_plots_without_new_code():
+    circle = Circle()
+    artists = plot_curve(circle, ax=axes(), samples=64)
     lam = np.linspace(0, 2 * np.pi, 64)
-    np.testing.assert_allclose(line_points(artists.curve), Circle()(lam))
-    assert artists.points is None and artists.graph is None
+    np.testing.assert_allclose(line_points(artists.curve), np.column_stack([np.cos(lam),
+                                                                            np.sin(lam)]))
+    assert artists.points is None and artists.graph is None and artists.tangents is None
+
+    spline = QuadraticSpline(POINTS_2D)
+    ax = axes()
+    drawn = plot_curve(spline, ax=ax, samples=50)
+    np.testing.assert_allclose(line_points(drawn.curve), spline(np.linspace(2, 6, 50)))
+    np.testing.assert_allclose(line_points(drawn.points), POINTS_2D)
+    assert len(drawn.labels) == len(POINTS_2D)
+    # Its spans by index (its own knots), its hull, its basis with the knots marked.
+    band = plot_highlight(spline, [3], ax=ax, samples=9).bands[0]
+    np.testing.assert_allclose(line_points(band), spline(np.linspace(3, 4, 9)))
+    hull = plot_convex_hull(spline, ax=axes())
+    assert set(hull.vertices) == set(ConvexHull(POINTS_2D).vertices)
+    basis = plot_basis(spline, ax=axes(), samples=41)
+    assert basis.kind == "basis" and len(basis.lines) == len(POINTS_2D)
+    assert [line.get_label() for line in basis.lines][:2] == ["$b_{0}$", "$b_{1}$"]
+    lam = np.linspace(2, 6, 41)
+    for i, line in enumerate(basis.lines):  # SciPy's B-spline of degree 2 on the same knots
+        expected = BSpline(spline.knots, np.eye(len(POINTS_2D))[i], 2)(lam)
+        np.testing.assert_allclose(line.get_ydata(), expected, atol=1e-12)
+    np.testing.assert_allclose(basis.sum.get_ydata(), 1.0, atol=1e-12)
+    np.testing.assert_allclose(basis.knots.get_xdata(), spline.knots[2:7])
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -203,7 +272,7 @@ def test_plot_curve_options_hide_the_control_graph():
 @pytest.mark.parametrize("bad, error, word", [
     (5, TypeError, "curve"),
     ("bezier", TypeError, "curve"),
-    (lambda lam: lam, TypeError, "domain"),
+    (lambda lam: lam, TypeError, "Curve"),
 ])
 def test_plot_curve_refuses_what_is_not_a_curve(bad, error, word):
     with pytest.raises(error, match=word):
@@ -223,10 +292,11 @@ def test_plot_curve_bad_arguments_name_themselves():
     with pytest.raises(TypeError, match="tangents"):
         plot_curve(curve, ax=axes(3), tangents=True)
 
-    class Flat:
-        domain = (0.0, 1.0)
+    class Flat(Curve):  # a broken curve kind: returns bare parameters, not points
+        def __init__(self):
+            super().__init__(dim=2, domain=(0.0, 1.0), degree=1)
 
-        def __call__(self, lam):
+        def __call__(self, lam, nu=0):
             return np.asarray(lam)
 
     with pytest.raises(ValueError, match="rows"):
@@ -566,18 +636,20 @@ def test_plot_surface_draws_the_mesh_and_the_control_net():
     assert plt.get_fignums() == figures
     for drawn, expected in zip(artists.mesh, surface.mesh(12, 9)):
         np.testing.assert_allclose(drawn, expected)
-    # Every vertex of the drawn polygons is a mesh point (stride 1 draws every quad), and
-    # there is one quad per mesh cell. (_faces: the 3-D polygons matplotlib projects.)
-    faces = np.ma.getdata(artists.surface._faces)
-    assert faces.shape[0] == 11 * 8
-    mesh_points = np.column_stack([m.ravel() for m in surface.mesh(12, 9)])
-    vertices = faces.reshape(-1, 3)
-    distance = np.abs(vertices[:, None, :] - mesh_points[None, :, :]).max(axis=2).min(axis=1)
-    assert distance.max() < 1e-12
+    # What is on the canvas (public API: the projected paths after a draw): one quad per
+    # mesh cell (stride 1 draws every quad), and every corner is a projected mesh point.
+    ax.figure.canvas.draw()
+    paths = artists.surface.get_paths()
+    assert len(paths) == 11 * 8
+    mesh_points = projected(ax, np.column_stack([m.ravel() for m in surface.mesh(12, 9)]))
+    corners = np.concatenate([path.vertices[:4] for path in paths])
+    distance = np.abs(corners[:, None, :] - mesh_points[None, :, :]).max(axis=2).min(axis=1)
+    assert distance.max() < 1e-9
     rows_and_columns = [*grid, *grid.transpose(1, 0, 2)]
-    assert len(artists.net._segments3d) == len(rows_and_columns)
-    for segment, expected in zip(artists.net._segments3d, rows_and_columns):
-        np.testing.assert_allclose(segment, expected)
+    net = drawn_2d(ax, artists.net)
+    assert len(net) == len(rows_and_columns)
+    for segment, expected in zip(net, rows_and_columns):
+        np.testing.assert_allclose(segment, projected(ax, expected), atol=1e-9)
     np.testing.assert_allclose(line_points(artists.points), grid.reshape(-1, 3))
 
     grid2 = grid.copy()
@@ -725,18 +797,38 @@ def test_escape_time_image_shows_the_counts_with_the_set_masked():
         plot_escape_time(counts, (1.0, 0.0), ylim, ax=axes())
 
 
-def test_plot_fractal_dispatches_on_kind_and_shape():
+def test_plot_fractal_draws_the_kind_it_is_told():
     from course.fractals import fractal_tree, koch_curve, sierpinski_triangle
 
-    assert plot_fractal(koch_curve(2), ax=axes()).kind == "polyline"
-    assert plot_fractal(fractal_tree(3), ax=axes()).kind == "segments"
-    assert plot_fractal(sierpinski_triangle(2), ax=axes()).artist.get_paths()
-    assert plot_fractal(np.arange(9.0), ax=axes()).kind == "profile"
+    assert plot_fractal(koch_curve(2), "polyline", ax=axes()).kind == "polyline"
+    assert plot_fractal(fractal_tree(3), "segments", ax=axes()).kind == "segments"
+    assert len(plot_fractal(sierpinski_triangle(2), "triangles", ax=axes()).artist.get_paths()) == 9
+    assert plot_fractal(np.arange(9.0), "profile", ax=axes()).kind == "profile"
+    assert plot_fractal(np.ones((5, 5)), "terrain", ax=axes()).kind == "terrain"
     assert plot_fractal(np.ones((5, 5)), kind="escape", ax=axes()).kind == "escape"
     with pytest.raises(ValueError, match="kind"):
         plot_fractal(koch_curve(1), kind="spiral", ax=axes())
     with pytest.raises(ValueError, match="kind"):
-        plot_fractal(np.ones((5, 5)), ax=axes())
+        plot_fractal(np.ones((5, 5)), None, ax=axes())
+    with pytest.raises(TypeError):
+        plot_fractal(koch_curve(1), ax=axes())  # the kind is never guessed
+    with pytest.raises(ValueError, match="profile"):
+        plot_fractal(np.ones((5, 5)), "profile", ax=axes())
+    with pytest.raises(ValueError, match="terrain"):
+        plot_fractal(np.arange(9.0), "terrain", ax=axes())
+
+
+def test_chaos_game_points_are_drawn_as_points_not_joined():
+    """Issue 12: plot_fractal(chaos_game(5000)) used to join the random points by a line."""
+    from course.fractals import chaos_game
+
+    points = chaos_game(5000, seed=2)
+    artists = plot_fractal(points, "points", ax=axes())
+    assert artists.artist.get_linestyle() in ("None", "none", "")
+    assert artists.artist.get_marker() not in (None, "None", "none", "")
+    np.testing.assert_allclose(line_points(artists.artist), points)
+    joined = plot_fractal(points, "polyline", ax=axes())  # said explicitly: a polyline
+    assert joined.artist.get_linestyle() == "-"
 
 
 def test_plot_box_counting_fits_the_slope():
@@ -765,11 +857,41 @@ def test_style_is_a_copy_with_overrides():
         plotting.style("sparkles")
 
 
-def test_every_role_colour_is_from_the_palette():
+def _palette_or_tint_or_grey(color):
+    """True if ``color`` is an Okabe-Ito colour, one of them mixed with white, or a grey."""
+    from matplotlib.colors import to_rgb
+
+    rgb = np.array(to_rgb(color))
+    if np.ptp(rgb) < 1e-9:
+        return True  # a neutral grey
+    for base in plotting.OKABE_ITO.values():
+        base = np.array(to_rgb(base))
+        if np.allclose(base, 1.0):
+            continue
+        share = np.dot(1.0 - rgb, 1.0 - base) / np.dot(1.0 - base, 1.0 - base)
+        if 0.0 < share <= 1.0 and np.allclose(1.0 - share * (1.0 - base), rgb, atol=2.5 / 255):
+            return True
+    return False
+
+
+def test_every_role_colour_is_from_the_palette_a_tint_of_it_or_grey():
     palette = {c.lower() for c in plotting.OKABE_ITO.values()}
-    for role in ("curve", "control_points", "construction", "point", "highlight", "tangent"):
+    for role in ("curve", "control_points", "construction", "point", "tangent"):
         assert plotting.ROLE_STYLES[role]["color"].lower() in palette
-    assert plotting.ROLE_STYLES["hull"]["facecolor"].lower() in palette
+    for role, spec in plotting.ROLE_STYLES.items():
+        for key in ("color", "facecolor", "edgecolor", "markeredgecolor"):
+            value = spec.get(key)
+            if isinstance(value, str) and value.startswith("#") and len(value) == 7:
+                assert _palette_or_tint_or_grey(value), (role, key, value)
+    assert not _palette_or_tint_or_grey("#123456")  # the check can fail
+    # Nothing is faded by alpha but the shading layers (basis fill, hill shading, surface).
+    faded = {role for role, spec in plotting.ROLE_STYLES.items() if "alpha" in spec}
+    assert faded <= {"basis_highlight", "surface"}
+    # The neutral roles are grey and distinct from each other and from the basis colours.
+    neutral = [plotting.ROLE_STYLES[r]["color"] for r in ("cursor", "knots", "sum")]
+    assert len(set(neutral)) == 3 and all(_palette_or_tint_or_grey(c) for c in neutral)
+    assert not set(neutral) & set(plotting.BASIS_COLORS)
+    assert "#000000" not in {c.upper() for c in plotting.BASIS_COLORS}
 
 
 def test_import_course_does_not_import_matplotlib():
@@ -797,9 +919,172 @@ def test_3d_hull_update_and_bad_hull_input():
         plot_convex_hull(np.zeros((3, 4)), ax=axes())
 
 
-def test_plot_fractal_guesses_levels_of_intervals():
+def test_plot_fractal_draws_levels_of_intervals():
     from course.fractals import cantor_set
 
-    artists = plot_fractal([cantor_set(k) for k in range(3)], ax=axes())
+    artists = plot_fractal([cantor_set(k) for k in range(3)], "intervals", ax=axes())
     assert artists.kind == "intervals"
     assert len(artists.artist.get_segments()) == 1 + 2 + 4
+
+
+def test_every_public_name_imports_from_course_plotting_and_modules_stay_small():
+    import pathlib
+
+    names = plotting.__all__
+    assert {"plot_curve", "plot_basis", "plot_de_casteljau", "plot_convex_hull", "plot_surface",
+            "plot_fractal", "plot_escape_time", "plot_height_field", "style", "ROLE_STYLES",
+            "line_points", "set_line_points", "FRACTAL_KINDS"} <= set(names)
+    for name in names:
+        assert getattr(plotting, name) is not None, name
+    package = pathlib.Path(plotting.__file__).parent
+    modules = sorted(package.glob("*.py"))
+    assert len(modules) >= 8  # style, axes, curves, basis, constructions, surfaces, fractals
+    for path in modules:
+        assert len(path.read_text().splitlines()) < 800, path.name
+    assert not (package.parent / "plotting.py").exists()
+
+
+def test_hulls_and_example_points_live_outside_plotting():
+    from course import examples, hull
+
+    assert hull.convex_hull is convex_hull
+    assert not hasattr(plotting, "convex_hull") and not hasattr(plotting, "EXAMPLE_POINTS")
+    assert examples.EXAMPLE_POINTS.shape == (6, 2) and examples.EXAMPLE_POINTS_3D.shape[1] == 3
+    with pytest.raises(ValueError):
+        examples.EXAMPLE_POINTS[0, 0] = 9.0  # shared data are read-only
+
+
+# --------------------------------------------------------------------------- visual language
+
+def _relative_luminance(color):
+    from matplotlib.colors import to_rgb
+
+    rgb = np.array(to_rgb(color))
+    linear = np.where(rgb <= 0.03928, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    return float(linear @ [0.2126, 0.7152, 0.0722])
+
+
+def _contrast_on_white(color):
+    return 1.05 / (_relative_luminance(color) + 0.05)
+
+
+def test_de_casteljau_levels_have_their_own_hue_thinning_and_the_tangent_stands_out():
+    points = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1], [7, 3.0]])
+    curve = BezierCurve(points)
+    lam = 0.4
+    artists = plot_de_casteljau(curve, lam, ax=axes())
+    construction, tangent = artists.levels[:-2], artists.levels[-2]
+    colours = [line.get_color() for line in construction]
+    assert len(set(colours)) == len(colours) == 3  # levels 1..3 of degree 5, one hue each
+    widths = [line.get_linewidth() for line in construction]
+    assert widths == sorted(widths, reverse=True) and widths[0] > widths[-1]
+    assert tangent.get_color() == plotting.ROLE_STYLES["tangent"]["color"]
+    assert tangent.get_linewidth() > max(widths)
+    # The emphasised segment is the tangent: P(λ) on it, along dP/dλ (central difference).
+    a, b = line_points(tangent)
+    h = 1e-6
+    velocity = (curve(lam + h) - curve(lam - h)) / (2 * h)
+    direction = (b - a) / np.linalg.norm(b - a)
+    assert abs(direction[0] * velocity[1] - direction[1] * velocity[0]) < 1e-6 * np.linalg.norm(velocity)
+    np.testing.assert_allclose(a + lam * (b - a), curve(lam), atol=1e-12)
+    assert artists.curve.get_alpha() in (None, 1.0)  # the untraced part: a tint, not alpha
+
+
+def test_basis_functions_are_named_on_the_curves_and_the_others_are_grey():
+    points = np.column_stack([np.arange(8.0), np.zeros(8)])
+    ax = axes()
+    artists = plot_basis(BSplineCurve(points, order=4), ax=ax, highlight=3)
+    assert ax.get_legend() is None  # no eight-entry legend
+    assert [t.get_text() for t in artists.names] == [f"$B_{{{i},4}}$" for i in range(8)]
+    for i, (line, name) in enumerate(zip(artists.lines, artists.names)):
+        x, y = name.xy
+        assert np.isclose(y, np.max(line.get_ydata()))  # at the function's peak
+        if i == 3:
+            assert line.get_color() == plotting.BASIS_COLORS[3]
+        else:  # grey, not faded
+            assert line.get_color() == plotting.ROLE_STYLES["basis_muted"]["color"]
+            assert line.get_alpha() in (None, 1.0)
+    assert artists.sum_name is not None and "= 1" in artists.sum_name.get_text()
+    knots, total = artists.knots.get_color(), artists.sum.get_color()
+    assert knots != total and knots not in plotting.BASIS_COLORS
+    assert all(c.upper() != "#000000" for c in (knots, total))
+    artists.update(BSplineCurve(points, order=4), highlight=None)  # all in colour again
+    assert [line.get_color() for line in artists.lines] == \
+        [plotting.basis_style(i)[0] for i in range(8)]
+
+
+def test_3d_curves_have_a_floor_shadow_drop_lines_and_a_box_in_their_proportions():
+    curve = BSplineCurve(POINTS_3D, order=4)
+    ax = axes(3)
+    artists = plot_curve(curve, ax=ax, samples=60)
+    shadow = line_points(artists.shadow)
+    drawn = line_points(artists.curve)
+    np.testing.assert_allclose(shadow[:, :2], drawn[:, :2])
+    np.testing.assert_allclose(shadow[:, 2], min(drawn[:, 2].min(), POINTS_3D[:, 2].min()))
+    assert len(drawn_2d(ax, artists.drops)) == len(POINTS_3D)
+    limits = np.array([ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d()])
+    extents = limits[:, 1] - limits[:, 0]
+    box = np.asarray(ax.get_box_aspect())
+    np.testing.assert_allclose(box / box.max(), extents / extents.max(), rtol=1e-6)
+    lo, hi = POINTS_3D.min(axis=0), POINTS_3D.max(axis=0)
+    assert np.all(limits[:, 0] <= lo) and np.all(limits[:, 1] >= hi)
+    assert np.all(extents <= 1.35 * np.maximum(hi - lo, 0.2 * (hi - lo).max()))  # tight
+    moved = POINTS_3D - [0.0, 0.0, 1.0]
+    artists.update(BSplineCurve(moved, order=4))
+    assert np.isclose(line_points(artists.shadow)[0, 2], moved[:, 2].min())
+
+
+def test_point_labels_clear_the_marker_and_the_selection_ring():
+    ax = axes()
+    artists = plot_control_graph(POINTS_2D, ax=ax)
+    fig = ax.figure
+    fig.canvas.draw()
+    ring = plotting.ROLE_STYLES["selection"]["markersize"] / 2 * fig.dpi / 72  # radius, px
+    renderer = fig.canvas.get_renderer()
+    for text, point in zip(artists.labels, POINTS_2D):
+        box = text.get_window_extent(renderer)
+        cx, cy = ax.transData.transform(point)
+        nearest_x = min(max(cx, box.x0), box.x1)
+        nearest_y = min(max(cy, box.y0), box.y1)
+        assert np.hypot(nearest_x - cx, nearest_y - cy) >= ring, text.get_text()
+
+
+def test_course_type_sizes_and_saved_resolution():
+    plot_curve(BezierCurve(POINTS_2D), ax=axes())
+    rc = matplotlib.rcParams
+    assert rc["font.size"] == 13 and rc["legend.fontsize"] == 11 and rc["savefig.dpi"] == 200
+
+
+def test_figure_height_follows_the_data_aspect():
+    from course.plotting.axes import fit_figure_height
+
+    fig = plt.figure(figsize=(7.0, 6.0), layout="constrained")  # the wave is 7 wide, 3 tall
+    ax = fig.add_subplot()
+    plot_curve(BezierCurve(POINTS_2D), ax=ax, legend=False)
+    fig.draw_without_rendering()
+    before = ax.get_position(original=False).height / ax.get_position(original=True).height
+    assert before < 0.7  # the empty bands above and below the equal-aspect box
+    height = fit_figure_height(fig)
+    assert height < 4.0
+    fig.draw_without_rendering()
+    given, shown = ax.get_position(original=True), ax.get_position(original=False)
+    assert shown.height >= 0.95 * given.height and shown.width >= 0.95 * given.width
+
+
+def test_tree_twigs_stay_dark_and_the_terrain_map_is_uniform_without_sea():
+    from matplotlib.colors import to_hex
+
+    from course.fractals import fractal_tree
+    from course.plotting.styles import colormap
+
+    artists = plot_fractal_segments(fractal_tree(9), ax=axes())
+    colours = artists.artist.to_rgba(artists.artist.get_array())
+    assert min(_contrast_on_white(to_hex(c)) for c in colours) >= 4.5
+    earth = colormap(plotting.ROLE_STYLES["terrain"]["cmap"])
+    rgb = earth(np.linspace(0, 1, 64))[:, :3]
+    # CIE L* (lightness) rises evenly: perceptually uniform in lightness.
+    y = np.array([_relative_luminance(to_hex(c)) for c in rgb])
+    lightness = np.where(y > 0.008856, 116 * np.cbrt(y) - 16, 903.3 * y)
+    steps = np.diff(lightness)
+    assert np.all(steps > 0) and steps.max() < 2.0 * steps.min()
+    assert np.all(rgb[:, 2] <= np.maximum(rgb[:, 0], rgb[:, 1]) + 1e-9)  # never blue: no sea
