@@ -117,10 +117,9 @@ class PiecewisePolynomial:
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
         self.spans = locator if locator is not None else SpanLocator(breaks)
         # For the small-call path: the interior breaks (searchsorted on them is the span
-        # index itself, the last span closed), also as lists for a single float.
-        self._inner = np.ascontiguousarray(breaks[1:-1])
-        self._by_span = np.ascontiguousarray(coefficients)
-        self._inner_list, self._breaks_list = self._inner.tolist(), breaks.tolist()
+        # index itself, the last span closed).
+        self._inner = breaks[1:-1]
+        self._lists = None  # (interior breaks, breaks) as lists, made by the first at()
 
     def __call__(self, x):
         """Evaluate at the 1-D float array ``x``; return shape ``(len(x), dim)``."""
@@ -160,16 +159,19 @@ class PiecewisePolynomial:
             powers[:, 0, 1] = s
         for p in range(2, self.n_coef):
             np.multiply(powers[:, 0, p - 1], s, out=powers[:, 0, p])
-        return np.matmul(powers, self._by_span.take(span, axis=0))[:, 0]
+        return np.matmul(powers, self.coefficients.take(span, axis=0))[:, 0]
 
     def at(self, x):
         """The value at one float ``x``, shape ``(dim,)``: a bisection and one dot product."""
-        span = bisect.bisect_right(self._inner_list, x)
-        s = x - self._breaks_list[span]
+        if self._lists is None:
+            self._lists = self._inner.tolist(), self.breaks.tolist()
+        inner, breaks = self._lists
+        span = bisect.bisect_right(inner, x)
+        s = x - breaks[span]
         powers = [1.0]
         for _ in range(self.n_coef - 1):
             powers.append(powers[-1] * s)
-        return np.dot(powers, self._by_span[span])
+        return np.dot(powers, self.coefficients[span])
 
     def derivative(self):
         """Return the derivative as a new PiecewisePolynomial (one degree lower)."""

@@ -531,9 +531,8 @@ class BSplineCurve(PiecewiseCurve):
         self._basis = _span_basis_evaluator(order)(offsets)
         self._first = spans - (order - 1)  # index of the first control point of each span
         window = points[self._first[:, None] + np.arange(order)]  # (n_spans, d, dim)
-        PiecewiseCurve.__init__(self, np.append(knots[spans], knots[n_points]),
-                                np.einsum("qbp,qbk->qpk", self._basis, window),
-                                control_points=points)
+        self._setup(np.append(knots[spans], knots[n_points]),
+                    np.einsum("qbp,qbk->qpk", self._basis, window), points)
         # Powers-major copies, so basis() gathers contiguous rows.
         self._basis_by_power = [np.ascontiguousarray(self._basis[:, :, p]) for p in range(order)]
 

@@ -242,8 +242,20 @@ class PiecewiseCurve(Curve):
             raise ValueError(
                 "coefficients must have shape (n_spans, k + 1, dim) with one row of powers "
                 f"per span; got {coefficients.shape} for {breaks.shape[0] - 1} spans")
-        super().__init__(coefficients.shape[2], (breaks[0], breaks[-1]),
-                         coefficients.shape[1] - 1, control_points)
+        self._setup(breaks, coefficients,
+                    None if control_points is None else read_only(control_points))
+
+    def _setup(self, breaks, coefficients, control_points):
+        """Initialise from checked breaks and coefficients and a private array of points.
+
+        For subclasses that have checked their own input: nothing is checked or copied
+        again (a natural spline through 1e5 points would pay for it in build time).
+        """
+        Curve.__init__(self, coefficients.shape[2], (breaks[0], breaks[-1]),
+                       coefficients.shape[1] - 1)
+        if control_points is not None:
+            control_points.setflags(write=False)
+            self._control_points = control_points
         self._set_pieces(PiecewisePolynomial(breaks, coefficients))
 
     def _set_pieces(self, pieces):

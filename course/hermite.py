@@ -273,8 +273,8 @@ class HermiteSpline(PiecewiseCurve):
         self.tangents = read_only(tangents)
         # Geometry vectors G_k = [P_k, P_{k+1}, DP_k, DP_{k+1}] of every segment, (n, 4, dim).
         geometry = np.stack([points[:-1], points[1:], tangents[:-1], tangents[1:]], axis=1)
-        super().__init__(np.arange(self.n + 1, dtype=np.float64),
-                         _hermite_matrix_ascending() @ geometry, control_points=points)
+        self._setup(np.arange(self.n + 1, dtype=np.float64),
+                    _hermite_matrix_ascending() @ geometry, points)
 
     @property
     def points(self):

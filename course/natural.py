@@ -45,7 +45,7 @@ import numpy as np
 
 from course._symbols import lam_symbol
 from course._validation import as_int, as_points
-from course.curve import Curve, PiecewiseCurve, read_only
+from course.curve import Curve, PiecewiseCurve
 
 #: The ways of placing the knots u_0 < u_1 < ... < u_n at the points.
 PARAMETRIZATIONS = ("uniform", "chord", "centripetal")
@@ -426,8 +426,10 @@ class NaturalSpline(PiecewiseCurve):
         self.n = points.shape[0] - 1
         knots = _knots(points, self.parametrization)
         planar = _natural_coefficients(points, knots, self.parametrization == "uniform")
-        super().__init__(knots, _local_coefficients(planar, knots), control_points=points)
-        self.segment_coefficients = read_only(planar.transpose(2, 1, 0))
+        # The inputs were checked (and any overflow reported) above: no second check.
+        self._setup(knots, _local_coefficients(planar, knots), points)
+        planar.setflags(write=False)
+        self.segment_coefficients = planar.transpose(2, 1, 0)
 
     @property
     def points(self):
