@@ -31,9 +31,31 @@ Conventions
   :data:`MEMORY_BUDGET`, which may be changed).
 """
 
-#: Default memory budget of every generator, in bytes (512 MiB). A call that would need more
-#: raises ValueError; pass ``max_bytes=`` to one call, or set this attribute, to change it.
-MEMORY_BUDGET = 512 * 2**20
+import sys as _sys
+import types as _types
+
+from course.fractals import _checks
+
+
+class _FractalsPackage(_types.ModuleType):
+    """``course.fractals`` itself, so that its ``MEMORY_BUDGET`` is the one the checks read."""
+
+    @property
+    def MEMORY_BUDGET(self):
+        """Default memory budget of every generator, in bytes (512 MiB).
+
+        A call that would need more raises ValueError; pass ``max_bytes=`` to one call, or
+        set this attribute, to change it. It lives in ``course.fractals._checks``, which
+        every generator consults, so the package never has to be imported back.
+        """
+        return _checks.MEMORY_BUDGET
+
+    @MEMORY_BUDGET.setter
+    def MEMORY_BUDGET(self, value):
+        _checks.MEMORY_BUDGET = value
+
+
+_sys.modules[__name__].__class__ = _FractalsPackage
 
 from course.fractals.dimension import (  # noqa: E402
     BoxCounting,

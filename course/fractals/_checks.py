@@ -37,6 +37,11 @@ def power(base, exponent):
     return base**exponent
 
 
+#: Default memory budget of every generator, in bytes (512 MiB); set it through
+#: ``course.fractals.MEMORY_BUDGET`` (the package's attribute reads and writes this one).
+MEMORY_BUDGET = 512 * 2**20
+
+
 def count_text(count, formula):
     """``"65,537 points"``-style text for a size report; ``formula`` when ``count`` is inf."""
     if count == math.inf:
@@ -58,9 +63,7 @@ def check_budget(call, produces, n_bytes, max_bytes):
     max_bytes : int or None
         The call's budget; None means ``course.fractals.MEMORY_BUDGET``.
     """
-    import course.fractals as package  # the package's current value, which a user may set
-
-    limit = package.MEMORY_BUDGET if max_bytes is None else max_bytes
+    limit = MEMORY_BUDGET if max_bytes is None else max_bytes
     limit = as_int(limit, "max_bytes", minimum=1)
     if n_bytes > limit:
         raise ValueError(
