@@ -886,7 +886,7 @@ def test_every_role_colour_is_from_the_palette_a_tint_of_it_or_grey():
     assert not _palette_or_tint_or_grey("#123456")  # the check can fail
     # Nothing is faded by alpha but the shading layers (basis fill, hill shading, surface).
     faded = {role for role, spec in plotting.ROLE_STYLES.items() if "alpha" in spec}
-    assert faded <= {"basis_highlight", "surface"}
+    assert faded <= {"basis_highlight", "surface", "hull_3d"}
     # The neutral roles are grey and distinct from each other and from the basis colours.
     neutral = [plotting.ROLE_STYLES[r]["color"] for r in ("cursor", "knots", "sum")]
     assert len(set(neutral)) == 3 and all(_palette_or_tint_or_grey(c) for c in neutral)

@@ -279,6 +279,18 @@ def _label_offsets(points):
                 away = normal if normal @ (points[i] - centre) >= 0 else -normal
         norm = np.linalg.norm(away)
         directions[i] = away / norm if norm > 1e-12 else np.eye(points.shape[1])[1]
+    if points.shape[1] == 2 and count > 1:
+        # A label pointing up from the highest points (down from the lowest) would leave
+        # the axes and run into a title or the tick labels: put it beside the point.
+        low, high = points[:, 1].min(), points[:, 1].max()
+        near = 0.05 * max(high - low, 1e-12)
+        for i in range(count):
+            d = directions[i]
+            at_edge = (points[i, 1] >= high - near and d[1] > 0.5) or \
+                      (points[i, 1] <= low + near and d[1] < -0.5)
+            if at_edge:
+                side = np.sign(d[0]) or np.sign(points[i, 0] - centre[0]) or 1.0
+                directions[i] = np.array([side * 0.96, 0.28 * np.sign(d[1])])
     return directions
 
 

@@ -283,7 +283,9 @@ def plot_convex_hull(points, ax=None, label="convex hull", **patch_kwargs):
 
         points3 = _pad3(points, ax)
         faces = _hull_faces(points)
-        patch = Poly3DCollection([points3[face] for face in faces], **kwargs)
+        glass = style("hull_3d", label=label)  # see-through: what is inside stays visible
+        glass.update(patch_kwargs)
+        patch = Poly3DCollection([points3[face] for face in faces], **glass)
         ax.add_collection3d(patch)
         vertices = faces
     else:

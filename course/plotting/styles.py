@@ -103,6 +103,9 @@ ROLE_STYLES = {
                       zorder=2.5),
     "hull": dict(facecolor=tint(_C["sky_blue"], 0.16), edgecolor=tint(_C["sky_blue"], 0.55),
                  linewidth=1.5, zorder=1),
+    # In 3-D the hull's faces lie in front of what they enclose: a glass, see-through.
+    "hull_3d": dict(facecolor=_C["sky_blue"], edgecolor=tint(_C["sky_blue"], 0.7), alpha=0.16,
+                    linewidth=1.0, zorder=1),
     "tangent": dict(color=_C["reddish_purple"], zorder=4.5),
     "tangent_segment": dict(color=_C["reddish_purple"], linewidth=3.2, linestyle="-",
                             marker="o", markersize=6, markeredgecolor="white",
