@@ -375,6 +375,9 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
             raise TypeError("tangents=True needs a curve with tangents DP_k at its points (a "
                             f"Hermite spline, 7.3.2); got {type(curve).__name__}")
         arrows = _draw_tangents(ax, _control_points(curve), vectors, tangent_scale)
+        if not _is_3d(ax):  # the arrow tips are in view too (a quiver does not autoscale)
+            ax.update_datalim(_control_points(curve) + tangent_scale * vectors)
+            ax.autoscale_view()
 
     shadow = drops = floor = None
     if dim == 3 and depth_cues:
