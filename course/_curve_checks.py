@@ -1,0 +1,44 @@
+"""Checks and scales shared by the geometry modules (course.geometry, continuity, intersections)."""
+
+import numpy as np
+
+from course.curve import Curve
+
+
+def check_curve(curve, name="curve"):
+    """Raise TypeError unless ``curve`` is a :class:`course.curve.Curve`."""
+    if not isinstance(curve, Curve):
+        raise TypeError(f"{name} must be a course curve (a course.curve.Curve: natural, "
+                        f"Hermite, Bézier, B-spline or PiecewiseCurve); got "
+                        f"{type(curve).__name__}")
+    return curve
+
+
+def curve_size(curve):
+    """The diagonal of the curve's bounding box (of its control points where it has them).
+
+    It sets the scale for "zero" and for tolerances, so that they do not depend on units.
+    """
+    points = curve.control_points
+    if points is None or len(points) < 2:
+        breaks = span_breaks(curve)
+        lam = np.linspace(breaks[:-1], breaks[1:], 9).ravel()
+        points = curve(lam)
+    size = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+    return size if size > 0 else 1.0
+
+
+def span_breaks(curve):
+    """The span ends of a curve: ``curve.breaks`` for a piecewise curve, else the domain."""
+    breaks = getattr(curve, "breaks", None)
+    if breaks is None:
+        return np.array(curve.domain, dtype=float)
+    return np.asarray(breaks, dtype=float)
+
+
+def check_tol(tol):
+    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.floating)):
+        raise TypeError(f"tol must be a number, got {tol!r}")
+    if not 1e-15 <= tol < 1:
+        raise ValueError(f"tol must be a relative tolerance with 1e-15 <= tol < 1; got {tol!r}")
+    return float(tol)

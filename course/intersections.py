@@ -1,0 +1,552 @@
+"""Where curves cross: Bézier pieces, subdivision with hull rejection, then Newton.
+
+Beyond the chapter. Every curve of the course is a polynomial on each span, and a
+polynomial span is a Bézier curve (section 7.4) once its power coefficients are rewritten
+in the Bernstein basis (:func:`bezier_pieces`). Bézier curves have the two properties the
+search needs:
+
+* the convex-hull property (7.4.2 f): a piece lies inside the hull of its control points,
+  so two pieces whose bounding boxes do not overlap cannot meet;
+* splitting (de Casteljau at λ = 1/2) gives two Bézier pieces whose polygons hug the
+  curve ever more closely.
+
+:func:`intersections` splits the pairs of pieces whose boxes overlap until each pair can
+meet at most once (their tangent cones are disjoint, the criterion of Sederberg and
+Meyers), starts Newton's method from where the pieces' chords cross, and polishes every
+crossing to full precision (steps below 1e-12 of the span). :func:`self_intersections`
+does the same for one curve against itself, after cutting it into pieces that never turn
+back on themselves.
+
+This is the method of the ``bezier`` package's ``Curve.intersect`` (subdivision, then
+Newton); Bézier clipping (Sederberg and Nishita, 1990) is the faster-converging cousin.
+"""
+
+import functools
+import math
+
+import numpy as np
+
+from course._curve_checks import span_breaks
+from course.curve import Curve, PiecewiseCurve
+
+#: A pair of pieces smaller than this share of the curves' size goes to Newton as it is.
+TINY = 1e-7
+#: More live pairs than this means the curves overlap along a stretch.
+MAX_PAIRS = 20000
+
+
+# --------------------------------------------------------------------------- Bézier pieces
+
+
+@functools.lru_cache(maxsize=None)
+def power_to_bernstein(n):
+    r"""The matrix M with b = M a: Bézier points b from power coefficients a on [0, 1].
+
+    .. math::
+
+        \sum_{p=0}^{n} a_p u^p = \sum_{i=0}^{n} b_i B_{i,n}(u), \qquad
+        b_i = \sum_{p=0}^{i} \frac{{}^iC_p}{{}^nC_p} a_p
+
+    (expand u^p = u^p (u + (1-u))^{n-p} in eq. 7.12's basis).
+    """
+    m = np.zeros((n + 1, n + 1))
+    for i in range(n + 1):
+        for p in range(i + 1):
+            m[i, p] = math.comb(i, p) / math.comb(n, p)
+    m.setflags(write=False)
+    return m
+
+
+def bezier_pieces(curve):
+    r"""The curve as Bézier pieces, one per span.
+
+    Parameters
+    ----------
+    curve : course.curve.Curve
+        A polynomial curve: a PiecewiseCurve (natural, Hermite, B-spline, ...), a Bézier
+        curve, or any curve that is a polynomial of its ``degree`` on each span.
+
+    Returns
+    -------
+    breaks : numpy.ndarray, shape (S + 1,)
+        The span ends; piece j runs over ``[breaks[j], breaks[j+1]]``.
+    control : numpy.ndarray, shape (S, n + 1, dim)
+        The Bézier control points of each span, in the local parameter
+        u = (λ - λ_j) / (λ_{j+1} - λ_j).
+
+    Raises
+    ------
+    TypeError
+        If the curve is not a polynomial of its degree on its spans.
+
+    Notes
+    -----
+    On span j a piecewise curve is sum_p c_p s^p with s = λ - λ_j = h u, so its power
+    coefficients in u are a_p = c_p h^p; :func:`power_to_bernstein` turns them into
+    Bézier points. Other curves are interpolated at n + 1 points per span and checked at
+    further points.
+
+    Examples
+    --------
+    >>> from course.curve import PiecewiseCurve
+    >>> parabola = PiecewiseCurve([0, 2], [[[0, 0], [1, 0], [0, 1]]])
+    >>> breaks, control = bezier_pieces(parabola)
+    >>> control[0].tolist()
+    [[0.0, 0.0], [1.0, 0.0], [2.0, 4.0]]
+    """
+    if not isinstance(curve, Curve):
+        raise TypeError(f"curve must be a course curve (course.curve.Curve); got "
+                        f"{type(curve).__name__}")
+    if isinstance(curve, PiecewiseCurve):
+        breaks = np.asarray(curve.breaks, dtype=float)
+        coefficients = np.asarray(curve.coefficients, dtype=float)
+        n = coefficients.shape[1] - 1
+        h = np.diff(breaks)[:, None] ** np.arange(n + 1)  # (S, n+1)
+        power = coefficients * h[:, :, None]
+        return breaks, power_to_bernstein(n) @ power
+    from course.bezier import BezierCurve
+
+    if isinstance(curve, BezierCurve):
+        lo, hi = curve.domain
+        return np.array([lo, hi], dtype=float), np.asarray(curve.control_points)[None]
+    return _interpolated_pieces(curve)
+
+
+def _interpolated_pieces(curve):
+    breaks = span_breaks(curve)
+    n = curve.degree
+    u = 0.5 - 0.5 * np.cos(np.pi * np.arange(n + 1) / max(n, 1)) if n else np.array([0.5])
+    basis = _bernstein(n, u)
+    lam = breaks[:-1, None] + np.diff(breaks)[:, None] * u
+    values = curve(lam.ravel()).reshape(len(breaks) - 1, n + 1, curve.dim)
+    control = np.linalg.solve(basis, values)
+    check_u = np.array([0.13, 0.61, 0.97])
+    expected = curve((breaks[:-1, None] + np.diff(breaks)[:, None] * check_u).ravel())
+    got = np.einsum("ki,sid->skd", _bernstein(n, check_u), control).reshape(expected.shape)
+    size = max(float(np.ptp(values.reshape(-1, curve.dim), axis=0).max()), 1e-300)
+    if np.abs(got - expected).max() > 1e-9 * size:
+        raise TypeError(f"curve: a {type(curve).__name__} is not a polynomial of degree "
+                        f"{n} on each span, so it has no Bézier pieces")
+    return breaks, control
+
+
+def _bernstein(n, u):
+    i = np.arange(n + 1)
+    binomials = np.array([math.comb(n, k) for k in i], dtype=float)
+    return binomials * u[:, None] ** i * (1 - u[:, None]) ** (n - i)
+
+
+@functools.lru_cache(maxsize=None)
+def _bernstein_to_power(n):
+    return np.linalg.inv(power_to_bernstein(n))
+
+
+# --------------------------------------------------------------------------- pieces
+#
+# The search itself works on plain Python floats: a pair of cubic pieces is a dozen
+# numbers, and at that size a Python loop is several times faster than NumPy calls.
+# NumPy does the bulk work (Bézier form, a first box test on whole spans).
+
+
+class _Piece:
+    """A sub-piece of span ``span``, local u in [u0, u1]: coordinate lists and its box."""
+
+    __slots__ = ("coords", "lo", "hi", "span", "u0", "u1", "_cone")
+
+    def __init__(self, coords, span, u0, u1):
+        self.coords = coords
+        self.lo = [min(c) for c in coords]
+        self.hi = [max(c) for c in coords]
+        self.span, self.u0, self.u1 = span, u0, u1
+        self._cone = False
+
+    def extent(self):
+        return max(h - l for h, l in zip(self.hi, self.lo))
+
+    def halves(self):
+        """De Casteljau at u = 1/2 (section 7.4), one coordinate list at a time."""
+        lefts, rights = [], []
+        for c in self.coords:
+            left, right = [c[0]], [c[-1]]
+            for _ in range(len(c) - 1):
+                c = [(x + y) * 0.5 for x, y in zip(c, c[1:])]
+                left.append(c[0])
+                right.append(c[-1])
+            right.reverse()
+            lefts.append(left)
+            rights.append(right)
+        mid = 0.5 * (self.u0 + self.u1)
+        return (_Piece(lefts, self.span, self.u0, mid), _Piece(rights, self.span, mid, self.u1))
+
+    def cone(self):
+        """(axis, cos of half-angle) of the tangent cone, or None if the legs turn back."""
+        if self._cone is False:
+            self._cone = _cone(self.coords)
+        return self._cone
+
+
+def _cone(coords, more=()):
+    """The cone around the chord that holds every polygon leg (of coords, then more).
+
+    Returns (unit chord, cos of the half-angle), or None if a leg points back across the
+    chord's normal plane or has zero length (the tangent may then vanish).
+    """
+    last = more[-1] if more else coords
+    chord = [e[-1] - c[0] for c, e in zip(coords, last)]
+    norm = math.hypot(*chord)
+    if norm == 0.0:
+        return None
+    axis = [x / norm for x in chord]
+    cos = 1.0
+    for piece in (coords, *more):
+        for leg in zip(*[[y - x for x, y in zip(c, c[1:])] for c in piece]):
+            along = sum(x * y for x, y in zip(leg, axis))
+            if along <= 0.0:
+                return None
+            along /= math.hypot(*leg)
+            if along < cos:
+                cos = along
+    return (axis, cos) if cos > 1e-9 else None
+
+
+def _separated(a, b):
+    """True if the double cones of a and b are disjoint: they cross at most once."""
+    cone_a, cone_b = a.cone(), b.cone()
+    if cone_a is None or cone_b is None:
+        return False
+    (axis_a, ca), (axis_b, cb) = cone_a, cone_b
+    cos_sum = ca * cb - math.sqrt(max(1.0 - ca * ca, 0.0)) * math.sqrt(max(1.0 - cb * cb, 0.0))
+    between = abs(sum(x * y for x, y in zip(axis_a, axis_b)))
+    return cos_sum > 0.0 and between < cos_sum
+
+
+def _overlap(a, b, slack):
+    for lo_a, hi_a, lo_b, hi_b in zip(a.lo, a.hi, b.lo, b.hi):
+        if lo_a > hi_b + slack or lo_b > hi_a + slack:
+            return False
+    return True
+
+
+def _chord_start(a, b):
+    """Where the chords of two pieces come closest, as span-local (u_a, u_b)."""
+    da = [c[-1] - c[0] for c in a.coords]
+    db = [c[-1] - c[0] for c in b.coords]
+    r = [cb[0] - ca[0] for ca, cb in zip(a.coords, b.coords)]
+    aa, bb = sum(x * x for x in da), sum(x * x for x in db)
+    ab = sum(x * y for x, y in zip(da, db))
+    ra, rb = sum(x * y for x, y in zip(r, da)), sum(x * y for x, y in zip(r, db))
+    det = aa * bb - ab * ab
+    s, t = ((ra * bb - rb * ab) / det, (ra * ab - rb * aa) / det) if det > 0 else (0.5, 0.5)
+    s, t = min(max(s, 0.0), 1.0), min(max(t, 0.0), 1.0)
+    return a.u0 + s * (a.u1 - a.u0), b.u0 + t * (b.u1 - b.u0)
+
+
+def _search(pairs, size, adjacent=None):
+    """Halve overlapping pairs until each meets at most once; return Newton starts.
+
+    Each start is (span_a, u_a, span_b, u_b).
+    """
+    slack, tiny = 1e-12 * size, TINY * size
+    starts, splits = [], 0
+    while pairs:
+        a, b = pairs.pop()
+        if not _overlap(a, b, slack):
+            continue
+        if adjacent is not None and not adjacent(a, b):
+            continue
+        if (a.extent() < tiny and b.extent() < tiny) or _separated(a, b):
+            ua, ub = _chord_start(a, b)
+            starts.append((a.span, ua, b.span, ub))
+            continue
+        splits += 1
+        if splits > MAX_PAIRS:
+            raise ValueError("the curves overlap along a stretch (they share a piece of "
+                             "curve), so their intersections are not isolated points")
+        a_left, a_right = a.halves() if a.extent() >= tiny else (a, None)
+        b_left, b_right = b.halves() if b.extent() >= tiny else (b, None)
+        for x in (a_left, a_right):
+            for y in (b_left, b_right):
+                if x is not None and y is not None:
+                    pairs.append((x, y))
+    return starts
+
+
+# --------------------------------------------------------------------------- Newton
+
+
+def _polish(power_a, power_b, ua, ub):
+    """Gauss-Newton on A(u) - B(v) = 0 (Newton for plane curves).
+
+    Returns (u, v, residual, touch): touch is True where the tangents are parallel at
+    the solution, which Newton then reaches only linearly.
+
+    ``power_a`` holds, per coordinate, the power coefficients highest first.
+    """
+    touch = False
+    for _ in range(40):
+        aa = bb = ab = fa = fb = 0.0
+        for ca, cb in zip(power_a, power_b):
+            va, da = ca[0], 0.0
+            for c in ca[1:]:  # Horner's rule for the value and the slope together
+                da = da * ua + va
+                va = va * ua + c
+            vb, db = cb[0], 0.0
+            for c in cb[1:]:
+                db = db * ub + vb
+                vb = vb * ub + c
+            f = va - vb
+            aa += da * da
+            bb += db * db
+            ab += da * db
+            fa += f * da
+            fb += f * db
+        det = aa * bb - ab * ab
+        touch = not det > 1e-6 * aa * bb  # nearly parallel tangents: a tangential touch
+        if not det > 1e-10 * aa * bb:  # parallel tangents (a touch): damp the step
+            damping = 1e-6 * (aa + bb)
+            aa, bb = aa + damping, bb + damping
+            det = aa * bb - ab * ab
+            if not det > 0.0:
+                break
+        step_a, step_b = (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det
+        ua, ub = ua - step_a, ub - step_b
+        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
+            return ua, ub, math.inf, False  # it left the pieces: a near miss
+        if abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15:
+            break
+    residual = 0.0
+    for ca, cb in zip(power_a, power_b):
+        va, vb = ca[0], cb[0]
+        for c in ca[1:]:
+            va = va * ua + c
+        for c in cb[1:]:
+            vb = vb * ub + c
+        residual += (va - vb) ** 2
+    return ua, ub, math.sqrt(residual), touch
+
+
+class _Curve:
+    """A curve's Bézier pieces as Python lists, with its spans' power form for Newton."""
+
+    def __init__(self, curve):
+        self.breaks, control = bezier_pieces(curve)
+        self.lams = self.breaks.tolist()
+        n = control.shape[1] - 1
+        self.control = control
+        # Per span and coordinate, the power coefficients in u, highest first (Horner).
+        self.power = (_bernstein_to_power(n) @ control)[:, ::-1].transpose(0, 2, 1).tolist()
+        self.pieces = [_Piece(coords, j, 0.0, 1.0)
+                       for j, coords in enumerate(control.transpose(0, 2, 1).tolist())]
+
+    def lam(self, span, u):
+        lo, hi = self.lams[span], self.lams[span + 1]
+        return lo + u * (hi - lo)
+
+
+def _finish(a, b, starts, size, accept=None):
+    """Polish the starts, keep the true crossings, merge duplicates; (k, 2) of λ."""
+    found = []
+    slack = 1e-9
+    for span_a, ua, span_b, ub in starts:
+        ua, ub, residual, touch = _polish(a.power[span_a], b.power[span_b], ua, ub)
+        if residual <= 1e-9 * size and -slack <= ua <= 1 + slack and -slack <= ub <= 1 + slack:
+            pair = (a.lam(span_a, min(max(ua, 0.0), 1.0)), b.lam(span_b, min(max(ub, 0.0), 1.0)))
+            if accept is None or accept(pair):
+                found.append((residual, pair, touch))
+    return _merge(found, a.breaks, b.breaks)
+
+
+def _merge(found, breaks_a, breaks_b):
+    """Sorted pairs, each once: the best of every cluster closer than 1e-7 of both domains.
+
+    ``found`` holds (residual, (λ_a, λ_b), touch). A tangential touch converges only to
+    about the square root of the tolerance, so its cluster is merged within 1e-4.
+    """
+    width_a = float(breaks_a[-1] - breaks_a[0])
+    width_b = float(breaks_b[-1] - breaks_b[0])
+    kept = []
+    for _, row, touch in sorted(found):
+        for k, k_touch in kept:
+            near = 1e-4 if touch or k_touch else 1e-7
+            if abs(row[0] - k[0]) <= near * width_a and abs(row[1] - k[1]) <= near * width_b:
+                break
+        else:
+            kept.append((row, touch))
+    return np.array(sorted(row for row, _ in kept), dtype=float).reshape(-1, 2)
+
+
+def _box_pairs(first, second, candidates=None):
+    """Pairs of pieces whose boxes overlap, tested with NumPy (for many pieces)."""
+    lo_a = np.array([p.lo for p in first])
+    hi_a = np.array([p.hi for p in first])
+    lo_b = np.array([p.lo for p in second])
+    hi_b = np.array([p.hi for p in second])
+    if candidates is None:
+        i, j = np.nonzero(np.all((lo_a[:, None] <= hi_b[None]) & (lo_b[None] <= hi_a[:, None]),
+                                 axis=2))
+    else:
+        i, j = candidates
+        keep = np.all((lo_a[i] <= hi_b[j]) & (lo_b[j] <= hi_a[i]), axis=1)
+        i, j = i[keep], j[keep]
+    return [(first[x], second[y]) for x, y in zip(i.tolist(), j.tolist())]
+
+
+def _check_pair(a, b):
+    for name, curve in (("a", a), ("b", b)):
+        if not isinstance(curve, Curve):
+            raise TypeError(f"{name} must be a course curve (course.curve.Curve); got "
+                            f"{type(curve).__name__}")
+    if a.dim != b.dim:
+        raise ValueError(f"a and b must have the same dimension; got {a.dim} and {b.dim}")
+    for name, curve in (("a", a), ("b", b)):
+        _check_degree(curve, name)
+
+
+def _check_degree(curve, name):
+    if curve.degree < 1:
+        raise ValueError(f"{name} must have degree at least 1; a degree-0 curve is a single "
+                         "point, not a path that can cross another")
+
+
+def _size(*curves):
+    """The diagonal of the box around the curves' Bézier points."""
+    pieces = [p for curve in curves for p in curve.pieces]
+    lo = [min(column) for column in zip(*[p.lo for p in pieces])]
+    hi = [max(column) for column in zip(*[p.hi for p in pieces])]
+    return math.hypot(*[h - l for h, l in zip(hi, lo)]) or 1.0
+
+
+def intersections(a, b):
+    r"""Every parameter pair (λ_a, λ_b) where two curves meet: a(λ_a) = b(λ_b).
+
+    Parameters
+    ----------
+    a, b : course.curve.Curve
+        Two polynomial curves of the same dimension (any kind; see :func:`bezier_pieces`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, 2)
+        One row (λ_a, λ_b) per crossing, sorted by λ_a; ``(0, 2)`` if they do not meet.
+        Each is polished by Newton's method until its steps are below 1e-15 in the local
+        parameter, so ``a(λ_a)`` and ``b(λ_b)`` agree to about 1e-15 of the curves' size.
+
+    Raises
+    ------
+    TypeError
+        If either is not a polynomial Curve.
+    ValueError
+        If the dimensions differ, or the curves overlap along a stretch (infinitely many
+        common points).
+
+    Notes
+    -----
+    1. Each span of each curve becomes a Bézier piece (:func:`bezier_pieces`).
+    2. Pairs of pieces whose bounding boxes (which contain the convex hulls) do not
+       overlap are dropped.
+    3. A pair whose tangent cones are disjoint (the directions of one piece's polygon
+       legs never parallel to the other's) meets at most once: it goes to Newton, started
+       where the chords cross. Any other pair is halved by de Casteljau and its four
+       sub-pairs go back to step 2. A pair smaller than ``TINY`` of the size goes to
+       Newton as it is (a tangential touch).
+    4. Gauss-Newton on A(u) - B(v) = 0 (exact Newton for plane curves); a start whose
+       residual stays above 1e-9 of the size is a near miss and is dropped (in 3-D most
+       pairs of curves pass each other by). Duplicates from neighbouring pieces merge.
+
+    Examples
+    --------
+    A parabola crosses a line twice:
+
+    >>> from course.curve import PiecewiseCurve
+    >>> parabola = PiecewiseCurve([-2, 2], [[[-2, 4], [1, -4], [0, 1]]])
+    >>> line = PiecewiseCurve([0, 1], [[[-2, 1], [4, 0]]])
+    >>> hits = intersections(parabola, line)
+    >>> hits.round(12).tolist()
+    [[-1.0, 0.25], [1.0, 0.75]]
+    """
+    _check_pair(a, b)
+    first, second = _Curve(a), _Curve(b)
+    size = _size(first, second)
+    if len(first.pieces) * len(second.pieces) <= 16:
+        pairs = [(x, y) for x in first.pieces for y in second.pieces]
+    else:
+        pairs = _box_pairs(first.pieces, second.pieces)
+    return _finish(first, second, _search(pairs, size), size)
+
+
+def self_intersections(curve):
+    r"""Every pair λ_1 < λ_2 with curve(λ_1) = curve(λ_2): loops and crossings of one curve.
+
+    Parameters
+    ----------
+    curve : course.curve.Curve
+        A polynomial curve (any kind).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, 2)
+        Rows (λ_1, λ_2) with λ_1 < λ_2, sorted. A closed curve reports its ends
+        (λ_min, λ_max) too: they are the same point.
+
+    Raises
+    ------
+    TypeError
+        If the curve is not a polynomial Curve.
+
+    Notes
+    -----
+    The curve is first cut until every piece is *monotone*: all its polygon legs point
+    into one open half-space, so the piece moves steadily along one direction and cannot
+    cross itself. The pieces are then paired with each other as in :func:`intersections`
+    (a piece with its neighbour only while their union turns back), and the trivial
+    solutions λ_1 = λ_2 at shared ends are dropped.
+
+    Examples
+    --------
+    A cubic Bézier curve with a loop (its polygon crosses itself):
+
+    >>> from course.curve import PiecewiseCurve
+    >>> from course.intersections import power_to_bernstein
+    >>> points = np.array([[0, 0], [3, 2], [-1, 2], [2, 0]], dtype=float)
+    >>> power = np.linalg.solve(power_to_bernstein(3), points)
+    >>> loop = PiecewiseCurve([0, 1], power[None])
+    >>> hits = self_intersections(loop)
+    >>> hits.shape, bool(np.allclose(loop(hits[0, 0]), loop(hits[0, 1])))
+    ((1, 2), True)
+    """
+    if not isinstance(curve, Curve):
+        raise TypeError(f"curve must be a course curve (course.curve.Curve); got "
+                        f"{type(curve).__name__}")
+    _check_degree(curve, "curve")
+    whole = _Curve(curve)
+    size = _size(whole)
+    tiny = TINY * size
+    monotone, live = [], list(whole.pieces)
+    while live:
+        piece = live.pop()
+        if piece.cone() is not None or piece.extent() < tiny:
+            monotone.append(piece)
+        else:
+            live.extend(piece.halves())
+    monotone.sort(key=lambda p: (p.span, p.u0))
+    width = whole.breaks[-1] - whole.breaks[0]
+
+    def adjacent(a, b):
+        """False for neighbouring pieces whose legs, together, never turn back."""
+        touching = (a.span == b.span and (a.u1 == b.u0 or b.u1 == a.u0)) or \
+            (b.span == a.span + 1 and a.u1 == 1.0 and b.u0 == 0.0) or \
+            (a.span == b.span + 1 and b.u1 == 1.0 and a.u0 == 0.0)
+        return not touching or _cone(a.coords, (b.coords,)) is None
+
+    i, j = np.triu_indices(len(monotone), k=1)
+    if len(i) <= 64:
+        pairs = [(monotone[x], monotone[y]) for x, y in zip(i.tolist(), j.tolist())]
+    else:
+        pairs = _box_pairs(monotone, monotone, (i, j))
+
+    def accept(pair):
+        return abs(pair[0] - pair[1]) > 1e-9 * width
+
+    found = _finish(whole, whole, _search(pairs, size, adjacent), size, accept)
+    return _merge([(0.0, tuple(sorted(row)), False) for row in found.tolist()],
+                  whole.breaks, whole.breaks)

@@ -1,0 +1,628 @@
+"""Tests of course.geometry and course.intersections (beyond the chapter).
+
+Oracles: SymPy's exact curvature and torsion of polynomial curves; the helix and circle
+formulas on exact curves written here; ``scipy.integrate.quad`` for arc length; dense
+sampling refined by ``scipy.optimize`` for closest points; sign changes of polylines on
+a fine grid, and the ``bezier`` package, for intersections. Joins are built by hand
+from the chapter's rules (equal end tangents, collinear legs). Then hypothesis
+properties and every bad input.
+"""
+
+import math
+
+import numpy as np
+import pytest
+import sympy
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+from scipy.integrate import quad
+from scipy.interpolate import CubicSpline
+from scipy.optimize import minimize_scalar
+
+from course.curve import Curve, PiecewiseCurve
+from course.geometry import (
+    Continuity,
+    arc_length,
+    arc_length_parameters,
+    closest_point,
+    closest_point_newton_step,
+    continuity,
+    curvature,
+    frenet_frame,
+    intersections,
+    join_continuity,
+    rotation_minimizing_frames,
+    self_intersections,
+    torsion,
+)
+from course.intersections import bezier_pieces, power_to_bernstein
+
+LAM = sympy.Symbol("lambda")
+SETTINGS = settings(deadline=None, max_examples=30)
+
+# --------------------------------------------------------------------------- curves
+
+
+def bezier_piece(points, domain=(0.0, 1.0)):
+    """A Bézier curve as a one-span PiecewiseCurve (power form from the Bernstein form)."""
+    points = np.asarray(points, dtype=float)
+    n = len(points) - 1
+    power = np.linalg.solve(power_to_bernstein(n), points)  # coefficients in u in [0, 1]
+    h = domain[1] - domain[0]
+    return PiecewiseCurve(list(domain), (power / h ** np.arange(n + 1)[:, None])[None])
+
+
+def natural_spline(points):
+    """SciPy's natural cubic spline through the points at λ = 0, 1, ..., as a curve."""
+    points = np.asarray(points, dtype=float)
+    spline = CubicSpline(np.arange(len(points)), points, bc_type="natural")
+    return PiecewiseCurve(spline.x, spline.c[::-1].transpose(1, 0, 2))
+
+
+def random_piecewise(rng, n_spans, degree, dim, scale=1.0):
+    """Random spans, each starting where the last one ended (C0, like every curve kind)."""
+    breaks = np.concatenate([[0.0], np.cumsum(rng.uniform(0.5, 2.0, n_spans))])
+    coefficients = rng.uniform(-scale, scale, (n_spans, degree + 1, dim))
+    for j in range(1, n_spans):
+        h = breaks[j] - breaks[j - 1]
+        coefficients[j, 0] = sum(coefficients[j - 1, p] * h**p for p in range(degree + 1))
+    return PiecewiseCurve(breaks, coefficients)
+
+
+class Helix(Curve):
+    """(a cos λ, a sin λ, b λ): κ = a / (a² + b²), τ = b / (a² + b²), exactly."""
+
+    def __init__(self, a=2.0, b=0.5, turns=1.5):
+        super().__init__(3, (0.0, 2 * np.pi * turns), degree=8)
+        self.a, self.b = a, b
+
+    def _evaluate(self, lam, nu):
+        a, b = self.a, self.b
+        phase = lam + nu * np.pi / 2
+        z = b * lam if nu == 0 else (np.full_like(lam, b) if nu == 1 else np.zeros_like(lam))
+        return np.column_stack([a * np.cos(phase), a * np.sin(phase), z])
+
+
+class Circle(Curve):
+    """A circle of radius r, anticlockwise (or clockwise): κ = ±1/r."""
+
+    def __init__(self, r=3.0, clockwise=False):
+        super().__init__(2, (0.0, 2 * np.pi), degree=8)
+        self.r, self.sign = r, -1.0 if clockwise else 1.0
+
+    def _evaluate(self, lam, nu):
+        phase = self.sign * lam + nu * np.pi / 2
+        return self.r * self.sign**nu * np.column_stack([np.cos(phase), np.sin(phase)])
+
+
+def sympy_curve(curve):
+    """The exact components of a one-span PiecewiseCurve with exact (float) coefficients."""
+    (start,), coefficients = curve.breaks[:1], curve.coefficients[0]
+    s = LAM - sympy.Rational(start)
+    return [sum(sympy.Rational(float(c)) * s**p for p, c in enumerate(coefficients[:, k]))
+            for k in range(curve.dim)]
+
+
+def exact_curvature(components, at):
+    d1 = sympy.Matrix([sympy.diff(x, LAM) for x in components]).subs(LAM, at)
+    d2 = sympy.Matrix([sympy.diff(x, LAM, 2) for x in components]).subs(LAM, at)
+    if len(components) == 2:
+        return (d1[0] * d2[1] - d1[1] * d2[0]) / d1.norm() ** 3
+    return d1.cross(d2).norm() / d1.norm() ** 3
+
+
+def exact_torsion(components, at):
+    d1, d2, d3 = (sympy.Matrix([sympy.diff(x, LAM, k) for x in components]).subs(LAM, at)
+                  for k in (1, 2, 3))
+    cross = d1.cross(d2)
+    return cross.dot(d3) / cross.dot(cross)
+
+
+def integer_curve(rng, degree, dim):
+    return PiecewiseCurve([0, 1], rng.integers(-5, 6, (1, degree + 1, dim)).astype(float))
+
+
+# --------------------------------------------------------------------------- curvature
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("degree", [2, 3, 5])
+def test_curvature_matches_sympy_exactly(dim, degree):
+    rng = np.random.default_rng(degree * 10 + dim)
+    curve = integer_curve(rng, degree, dim)
+    components = sympy_curve(curve)
+    lam = [sympy.Rational(k, 7) for k in range(8)]
+    exact = np.array([float(exact_curvature(components, t)) for t in lam])
+    ours = curvature(curve, np.array([float(t) for t in lam]))
+    np.testing.assert_allclose(ours, exact, rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("degree", [3, 4])
+def test_torsion_matches_sympy_exactly(degree):
+    rng = np.random.default_rng(degree)
+    curve = integer_curve(rng, degree, 3)
+    components = sympy_curve(curve)
+    lam = [sympy.Rational(k, 5) for k in range(6)]
+    exact = np.array([float(exact_torsion(components, t)) for t in lam])
+    np.testing.assert_allclose(torsion(curve, [float(t) for t in lam]), exact, rtol=1e-11)
+
+
+def test_helix_and_circle_formulas():
+    helix = Helix(a=2.0, b=0.5)
+    lam = np.linspace(0, helix.domain[1], 17)
+    np.testing.assert_allclose(curvature(helix, lam), 2.0 / 4.25, rtol=1e-14)
+    np.testing.assert_allclose(torsion(helix, lam), 0.5 / 4.25, rtol=1e-14)
+    left, right = Circle(3.0), Circle(3.0, clockwise=True)
+    np.testing.assert_allclose(curvature(left, lam[:5]), 1 / 3, rtol=1e-14)
+    np.testing.assert_allclose(curvature(right, lam[:5]), -1 / 3, rtol=1e-14)
+
+
+def test_curvature_keeps_the_shape_of_lam():
+    curve = bezier_piece([[0, 0], [1, 2], [3, 2], [4, 0]])
+    assert isinstance(curvature(curve, 0.5), float)
+    assert curvature(curve, np.full((2, 3), 0.5)).shape == (2, 3)
+    # Clockwise turn (the arch bends right as it is travelled left to right): κ < 0.
+    assert curvature(curve, 0.5) < 0
+
+
+def test_curvature_does_not_depend_on_the_parametrisation():
+    """κ of P(λ) and of P(λ²) agree at matching points (away from λ = 0)."""
+    rng = np.random.default_rng(3)
+    coefficients = rng.uniform(-1, 1, (1, 3, 3))
+    curve = PiecewiseCurve([0, 1], coefficients)
+    # P(t²) as a degree-4 polynomial in t: put c_p at power 2p.
+    squared = np.zeros((1, 5, 3))
+    squared[0, ::2] = coefficients[0]
+    slow = PiecewiseCurve([0, 1], squared)
+    t = np.linspace(0.2, 1, 9)
+    np.testing.assert_allclose(curvature(slow, t), curvature(curve, t**2), rtol=1e-11)
+
+
+# --------------------------------------------------------------------------- frames
+
+
+def test_frenet_frame_of_a_helix():
+    helix = Helix(a=2.0, b=0.5)
+    lam = np.linspace(0, 5, 11)
+    T, N, B = frenet_frame(helix, lam)
+    speed = math.sqrt(4.25)
+    np.testing.assert_allclose(T, np.column_stack([-2 * np.sin(lam), 2 * np.cos(lam),
+                                                   np.full_like(lam, 0.5)]) / speed, atol=1e-14)
+    np.testing.assert_allclose(N, np.column_stack([-np.cos(lam), -np.sin(lam), 0 * lam]),
+                               atol=1e-14)
+    np.testing.assert_allclose(np.cross(T, N), B, atol=1e-14)
+
+
+def test_frenet_frame_is_orthonormal_and_plane_frames_are_signed():
+    curve = bezier_piece([[0, 0], [1, 2], [3, -2], [4, 0]])
+    T, N, B = frenet_frame(curve, np.linspace(0, 1, 9))
+    assert T.shape == N.shape == B.shape == (9, 3)
+    for X, Y in ((T, N), (N, B), (T, B)):
+        np.testing.assert_allclose(np.einsum("ij,ij->i", X, Y), 0, atol=1e-14)
+    np.testing.assert_allclose(np.linalg.norm(N, axis=1), 1, atol=1e-14)
+    np.testing.assert_allclose(B, [[0, 0, 1]] * 9)
+    # The signed curvature times N is dT/ds, checked by a central difference.
+    h, lam = 1e-6, 0.3
+    t_plus, t_minus = (frenet_frame(curve, lam + d)[0][0] for d in (h, -h))
+    speed = np.linalg.norm(curve(lam, 1))
+    dT_ds = (t_plus - t_minus) / (2 * h * speed)
+    np.testing.assert_allclose(dT_ds, curvature(curve, lam) * frenet_frame(curve, lam)[1][0],
+                               atol=1e-6)
+
+
+def rmf_angle_oracle(helix, lam):
+    """U(s) = cos θ N + sin θ B with θ = -τ s for the rotation-minimising frame."""
+    a, b = helix.a, helix.b
+    tau, speed = b / (a * a + b * b), math.sqrt(a * a + b * b)
+    _, N, B = frenet_frame(helix, lam)
+    theta = -tau * speed * (lam - lam[0])
+    return np.cos(theta)[:, None] * N + np.sin(theta)[:, None] * B
+
+
+def test_rotation_minimizing_frames_on_a_helix_match_the_exact_twist():
+    helix = Helix(a=2.0, b=0.5)
+    lam = np.linspace(0, helix.domain[1], 400)
+    T, U, V = rotation_minimizing_frames(helix, lam)
+    np.testing.assert_allclose(U, rmf_angle_oracle(helix, lam), atol=1e-6)
+    np.testing.assert_allclose(V, np.cross(T, U), atol=1e-14)
+    # Fourth order: with twice the steps the error falls by about 16.
+    coarse = np.abs(rotation_minimizing_frames(helix, lam[::4])[1] -
+                    rmf_angle_oracle(helix, lam[::4])).max()
+    fine = np.abs(U - rmf_angle_oracle(helix, lam)).max()
+    assert fine < coarse / 30
+
+
+def test_rotation_minimizing_frames_do_not_flip_where_frenet_does():
+    """A 3-D curve through an inflection: Frenet's N jumps, the RMF's U moves smoothly."""
+    curve = PiecewiseCurve([-1, 1], [[[-1, 1, -1], [1, -3, 3], [0, 3, -3], [0, -1, 1]]])
+    # y = z = λ³ ... its planar shape is an S; at λ = 0 (here u = 0 after the shift) the
+    # curvature vanishes.
+    lam = np.linspace(-1, 1, 201)
+    T, U, V = rotation_minimizing_frames(curve, lam)
+    assert np.einsum("ij,ij->i", U[1:], U[:-1]).min() > 0.99
+    frenet_lam = lam[np.abs(lam) > 1e-9]
+    _, N, _ = frenet_frame(curve, frenet_lam)
+    assert np.einsum("ij,ij->i", N[1:], N[:-1]).min() < -0.9
+    with pytest.raises(ValueError, match="rotation_minimizing_frames"):
+        frenet_frame(curve, 0.0)
+
+
+def test_rotation_minimizing_frames_of_a_plane_curve_keep_the_plane():
+    curve = natural_spline([[0, 0], [1, 2], [3, -1], [4, 1]])
+    T, U, V = rotation_minimizing_frames(curve, np.linspace(0, 3, 80), normal=[0, 0, 1])
+    np.testing.assert_allclose(U, [[0, 0, 1]] * 80, atol=1e-13)
+
+
+# --------------------------------------------------------------------------- arc length
+
+
+def quad_length(curve, start=None, stop=None):
+    lo, hi = curve.domain
+    start, stop = lo if start is None else start, hi if stop is None else stop
+    breaks = getattr(curve, "breaks", np.array(curve.domain))
+    inner = [b for b in breaks if start < b < stop]
+    value, _ = quad(lambda t: np.linalg.norm(curve(t, 1)), start, stop, points=inner or None,
+                    epsabs=0, epsrel=1e-13, limit=500)
+    return value
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("n_spans,degree", [(1, 3), (7, 3), (12, 5)])
+def test_arc_length_matches_quad(dim, n_spans, degree):
+    curve = random_piecewise(np.random.default_rng(n_spans + dim), n_spans, degree, dim)
+    assert arc_length(curve) == pytest.approx(quad_length(curve), rel=1e-11)
+    lo, hi = curve.domain
+    start, stop = lo + 0.3 * (hi - lo), lo + 0.71 * (hi - lo)
+    assert arc_length(curve, start, stop) == pytest.approx(quad_length(curve, start, stop),
+                                                           rel=1e-11)
+
+
+def test_arc_length_of_a_helix_and_a_circle():
+    helix = Helix(a=2.0, b=0.5, turns=1.5)
+    assert arc_length(helix) == pytest.approx(3 * np.pi * math.sqrt(4.25), rel=1e-12)
+    assert arc_length(Circle(3.0)) == pytest.approx(6 * np.pi, rel=1e-12)
+
+
+def test_arc_length_through_a_cusp():
+    """(λ², λ³) has zero speed at 0; the length ∫|λ|√(4 + 9λ²) dλ is still exact."""
+    cusp = PiecewiseCurve([-1, 1], [[[1, -1], [-2, 3], [1, -3], [0, 1]]])
+    exact = 2 * float(sympy.integrate(LAM * sympy.sqrt(4 + 9 * LAM**2), (LAM, 0, 1)))
+    assert arc_length(cusp) == pytest.approx(exact, rel=1e-11)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_arc_length_parameters_are_equally_spaced(dim):
+    curve = random_piecewise(np.random.default_rng(5), 6, 3, dim)
+    lam = arc_length_parameters(curve, 9)
+    assert lam[0] == curve.domain[0] and lam[-1] == curve.domain[1]
+    assert np.all(np.diff(lam) > 0)
+    pieces = [quad_length(curve, a, b) for a, b in zip(lam[:-1], lam[1:])]
+    np.testing.assert_allclose(pieces, quad_length(curve) / 8, rtol=1e-10)
+
+
+def test_arc_length_parameters_on_a_helix_are_uniform():
+    helix = Helix()
+    np.testing.assert_allclose(arc_length_parameters(helix, 7),
+                               np.linspace(*helix.domain, 7), rtol=1e-12, atol=1e-12)
+
+
+@SETTINGS
+@given(st.integers(0, 10**6), st.floats(0.05, 0.95), st.floats(0.05, 0.95))
+def test_arc_length_adds_up(seed, x, y):
+    curve = random_piecewise(np.random.default_rng(seed), 4, 3, 3)
+    lo, hi = curve.domain
+    a, b = sorted((lo + x * (hi - lo), lo + y * (hi - lo)))
+    total = arc_length(curve, lo, a) + arc_length(curve, a, b) + arc_length(curve, b, hi)
+    assert total == pytest.approx(arc_length(curve), rel=1e-12)
+
+
+# --------------------------------------------------------------------------- continuity
+
+
+P = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.0]])
+
+
+def joined(second_points):
+    return continuity(bezier_piece(P), bezier_piece(second_points, (1.0, 2.0)))
+
+
+def test_continuity_of_bezier_joins_built_by_the_rules():
+    leg = P[3] - P[2]
+    # A gap.
+    assert joined([[3.1, 0], [4, -1], [5, 0], [6, 1]]) == Continuity(-1, -1)
+    # C0: the next leg turns away.
+    assert joined([[3, 0], [4, 1], [5, 0], [6, 1]]) == Continuity(0, 0)
+    # G1: collinear legs, the second one twice as long.
+    c = joined([P[3], P[3] + 2 * leg, [5, -1], [6, 0]])
+    assert (c.parametric, c.geometric) == (0, 1)
+    # C1: equal legs (and second differences that differ).
+    c = joined([P[3], P[3] + leg, [5, -1], [6, 0]])
+    assert (c.parametric, c.geometric) == (1, 1)
+    # C2: also P_1 - 2 P_2 + P_3 = Q_0 - 2 Q_1 + Q_2 (equal second derivatives).
+    q1 = P[3] + leg
+    q2 = P[1] - 2 * P[2] + P[3] + 2 * q1 - P[3]
+    c = joined([P[3], q1, q2, [7, 2]])
+    assert (c.parametric, c.geometric) == (2, 2)
+
+
+def test_g2_without_c1_from_the_beta_constraints():
+    """Q' = β1 P', Q'' = β1² P'' + β2 P' at the join is G2 for any β1 > 0 and β2."""
+    first = bezier_piece(P)
+    d1, d2 = first(1.0, 1), first(1.0, 2)
+    beta1, beta2 = 2.0, 0.7
+    q1 = P[3] + beta1 * d1 / 3
+    q2 = (beta1**2 * d2 + beta2 * d1) / 6 + 2 * q1 - P[3]
+    c = continuity(first, bezier_piece([P[3], q1, q2, [8, 3]], (1.0, 2.0)))
+    assert (c.parametric, c.geometric) == (0, 2)
+    assert str(c) == "C0, G2"
+
+
+def test_a_zero_tangent_at_the_join_is_c1_but_not_g1():
+    """Both pieces stop at the join (doubled end points): C1 with P' = 0, a possible cusp."""
+    first = bezier_piece([[0, 0], [1, 1], [2, 0], [2, 0]])
+    second = bezier_piece([[2, 0], [2, 0], [3, 1], [4, 0]], (1.0, 2.0))
+    c = continuity(first, second)
+    assert c.parametric >= 1 and c.geometric == 0
+
+
+def test_join_continuity_of_a_natural_spline_and_a_polynomial():
+    spline = natural_spline([[0, 0], [1, 2], [3, -1], [4, 1], [6, 0]])
+    assert [c.parametric for c in join_continuity(spline)] == [2, 2, 2]
+    assert all(c.geometric == 2 for c in join_continuity(spline))
+    # One polynomial cut into spans is C-infinity at its breaks.
+    whole = bezier_piece(P)
+    breaks = np.array([0.0, 0.25, 0.5, 1.0])
+    coefficients = np.array([[_shifted(whole.coefficients[0], b)] for b in breaks[:-1]])[:, 0]
+    cut = PiecewiseCurve(breaks, coefficients)
+    assert all(c.parametric == math.inf for c in join_continuity(cut))
+
+
+def _shifted(coefficients, b):
+    """Power coefficients of the same polynomial about λ = b."""
+    n = coefficients.shape[0] - 1
+    return np.array([sum(math.comb(p, q) * coefficients[p] * b ** (p - q)
+                         for p in range(q, n + 1)) for q in range(n + 1)])
+
+
+@SETTINGS
+@given(st.integers(0, 10**6), st.floats(0.2, 5.0))
+def test_scaled_tangent_joins_are_g1(seed, factor):
+    """Collinear legs with any length ratio give G1, and C1 exactly when the ratio is 1."""
+    rng = np.random.default_rng(seed)
+    first = rng.uniform(-3, 3, (4, 3))
+    leg = first[3] - first[2]
+    assume(np.linalg.norm(leg) > 0.1)
+    second = np.vstack([first[3], first[3] + factor * leg, rng.uniform(-3, 3, (2, 3))])
+    c = continuity(bezier_piece(first), bezier_piece(second, (1.0, 2.0)))
+    assert c.geometric >= 1
+    assert (c.parametric >= 1) == (abs(factor - 1) < 1e-9)
+
+
+# --------------------------------------------------------------------------- closest point
+
+
+def brute_closest(curve, point):
+    lo, hi = curve.domain
+    grid = np.linspace(lo, hi, 20001)
+    d = np.linalg.norm(curve(grid) - point, axis=1)
+    k = int(np.argmin(d))
+    a, b = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    result = minimize_scalar(lambda t: np.linalg.norm(curve(t) - point), bounds=(a, b),
+                             method="bounded", options={"xatol": 1e-13})
+    return min(float(result.fun), float(d[k]))
+
+
+@SETTINGS
+@given(st.integers(0, 10**6), st.sampled_from([2, 3]))
+def test_closest_point_matches_brute_force(seed, dim):
+    rng = np.random.default_rng(seed)
+    curve = random_piecewise(rng, 3, 3, dim, scale=2.0)
+    point = rng.uniform(-3, 3, dim)
+    lam, foot, distance = closest_point(curve, point)
+    np.testing.assert_allclose(foot, curve(lam), atol=1e-14)
+    assert distance == pytest.approx(np.linalg.norm(foot - point), abs=1e-14)
+    assert distance <= brute_closest(curve, point) + 1e-10
+
+
+def test_closest_point_is_a_foot_of_the_normal_and_finds_the_far_branch():
+    curve = bezier_piece([[0, 0], [1, 3], [2, -3], [3, 0]])
+    lam, foot, _ = closest_point(curve, [2.6, -1.0])
+    assert 0 < lam < 1
+    assert abs((foot - [2.6, -1.0]) @ curve(lam, 1)) < 1e-12
+    helix = Helix()
+    lam, foot, distance = closest_point(helix, [0.0, 0.0, 1.0])
+    assert distance == pytest.approx(2.0, abs=1e-12)  # the axis is 2 from every point
+    assert lam == pytest.approx(2.0, abs=1e-9)        # z = 0.5 λ = 1
+
+
+def test_one_newton_step_of_closest_point_search():
+    line = PiecewiseCurve([0, 1], [[[0, 0], [2, 0]]])
+    assert closest_point_newton_step(line, [1.0, 5.0], 0.0) == pytest.approx(0.5)
+    parabola = PiecewiseCurve([-2, 2], [[[-2, 4], [1, -4], [0, 1]]])
+    # f = (P - Q)·P' = λ + 2λ(λ² - 2) for Q = (0, 2); f' = 6λ² - 3; from λ = 1: 1 - (-1)/3.
+    assert closest_point_newton_step(parabola, [0.0, 2.0], 1.0) == pytest.approx(4 / 3)
+
+
+# --------------------------------------------------------------------------- intersections
+
+
+def polyline_crossings(a, b, n=4000):
+    """Crossings of the two curves' fine polylines: sign changes of the orientation tests."""
+    pa, pb = a(np.linspace(*a.domain, n)), b(np.linspace(*b.domain, n))
+    found = []
+    for i in range(n - 1):
+        p, r = pa[i], pa[i + 1] - pa[i]
+        q, s = pb[:-1], pb[1:] - pb[:-1]
+        denom = r[0] * s[:, 1] - r[1] * s[:, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = ((q[:, 0] - p[0]) * s[:, 1] - (q[:, 1] - p[1]) * s[:, 0]) / denom
+            u = ((q[:, 0] - p[0]) * r[1] - (q[:, 1] - p[1]) * r[0]) / denom
+        for j in np.flatnonzero((t >= 0) & (t < 1) & (u >= 0) & (u < 1)):
+            found.append((i, j))
+    return found
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_intersections_match_polyline_sign_changes(seed):
+    rng = np.random.default_rng(seed)
+    a = random_piecewise(rng, 3, 3, 2, scale=2.0)
+    b = random_piecewise(rng, 2, 3, 2, scale=2.0)
+    ours = intersections(a, b)
+    crossings = polyline_crossings(a, b)
+    assert len(ours) == len(crossings)
+    size = 4.0
+    for lam_a, lam_b in ours:
+        assert np.linalg.norm(a(lam_a) - b(lam_b)) <= 1e-12 * size
+
+
+def test_intersections_match_the_bezier_package():
+    bezier = pytest.importorskip("bezier")
+    rng = np.random.default_rng(7)
+    checked = 0
+    for _ in range(25):
+        pa, pb = rng.uniform(0, 1, (4, 2)), rng.uniform(0, 1, (4, 2))
+        theirs = bezier.Curve(np.asfortranarray(pa.T), 3).intersect(
+            bezier.Curve(np.asfortranarray(pb.T), 3)).T
+        theirs = theirs[np.lexsort((theirs[:, 1], theirs[:, 0]))] if len(theirs) else theirs
+        ours = intersections(bezier_piece(pa), bezier_piece(pb))
+        assert ours.shape == theirs.shape
+        np.testing.assert_allclose(ours, theirs, atol=1e-10)
+        checked += len(ours)
+    assert checked > 5
+
+
+def test_intersections_exact_cases():
+    parabola = PiecewiseCurve([-2, 2], [[[-2, 4], [1, -4], [0, 1]]])
+    line = PiecewiseCurve([0, 1], [[[-2, 1], [4, 0]]])
+    np.testing.assert_allclose(intersections(parabola, line), [[-1, 0.25], [1, 0.75]],
+                               atol=1e-15)
+    np.testing.assert_allclose(intersections(line, parabola), [[0.25, -1], [0.75, 1]],
+                               atol=1e-15)
+    far = PiecewiseCurve([0, 1], [[[-2, 10], [4, 0]]])
+    assert intersections(parabola, far).shape == (0, 2)
+
+
+def test_intersections_in_3d():
+    """A line through a chosen point of a 3-D spline meets it there (and a shifted one misses)."""
+    curve = random_piecewise(np.random.default_rng(11), 5, 3, 3)
+    target = 2.345
+    point, tangent = curve(target), curve(target, 1)
+    across = np.cross(tangent, [0.3, -0.2, 1.0])
+    line = PiecewiseCurve([-1, 1], [[point - across, across]])  # point at λ = 0
+    hits = intersections(curve, line)
+    np.testing.assert_allclose(hits, [[target, 0.0]], atol=1e-12)
+    missing = PiecewiseCurve([-1, 1], [[point - across + 1e-3 * np.cross(tangent, across),
+                                        across]])
+    assert intersections(curve, missing).shape == (0, 2)
+
+
+def test_a_tangential_touch_is_found_once():
+    parabola = PiecewiseCurve([-1, 1], [[[-1, 1], [1, -2], [0, 1]]])
+    tangent_line = PiecewiseCurve([-1, 1], [[[-1, 0], [1, 0]]])  # (λ, 0)
+    hits = intersections(parabola, tangent_line)
+    assert hits.shape == (1, 2)
+    np.testing.assert_allclose(hits, [[0.0, 0.0]], atol=1e-7)
+
+
+def test_self_intersections_of_a_loop_and_a_figure_eight():
+    loop = bezier_piece([[0, 0], [3, 2], [-1, 2], [2, 0]])
+    hits = self_intersections(loop)
+    assert hits.shape == (1, 2) and hits[0, 0] < hits[0, 1]
+    np.testing.assert_allclose(loop(hits[0, 0]), loop(hits[0, 1]), atol=1e-14)
+    # Brute force: the nearest pair of samples far apart in λ.
+    t = np.linspace(0, 1, 1501)
+    p = loop(t)
+    d = np.linalg.norm(p[:, None] - p[None], axis=2) + np.tri(len(t), k=50) * 1e9
+    i, j = np.unravel_index(np.argmin(d), d.shape)
+    np.testing.assert_allclose(sorted((t[i], t[j])), hits[0], atol=2e-3)
+    eight = natural_spline([[0, 0], [1, 1], [2, 0], [1, -1], [0, 0], [-1, 1], [-2, 0],
+                            [-1, -1], [0, 0]])
+    # It passes through the origin at λ = 0, 4 and 8 (and crosses there).
+    hits = self_intersections(eight)
+    np.testing.assert_allclose(hits, [[0, 4], [0, 8], [4, 8]], atol=1e-9)
+    assert self_intersections(bezier_piece(P)).shape == (0, 2)
+
+
+def test_bezier_pieces_reproduce_every_span():
+    curve = random_piecewise(np.random.default_rng(2), 4, 3, 3)
+    breaks, control = bezier_pieces(curve)
+    for j in range(4):
+        u = np.linspace(0, 1, 7)
+        lam = breaks[j] + u * (breaks[j + 1] - breaks[j])
+        naive = bezier_piece(control[j])(u)
+        np.testing.assert_allclose(naive, curve(lam), atol=1e-13)
+
+
+def test_bezier_pieces_of_a_non_polynomial_curve_are_refused():
+    with pytest.raises(TypeError, match="not a polynomial"):
+        bezier_pieces(Circle())
+    with pytest.raises(TypeError, match="not a polynomial"):
+        intersections(Circle(), Circle(2.0))
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+LINE3 = PiecewiseCurve([0, 1], [[[0, 0, 0], [1, 2, 3]]])
+CUSP = PiecewiseCurve([-1, 1], [[[1, -1], [-2, 3], [1, -3], [0, 1]]])
+
+
+@pytest.mark.parametrize("call", [
+    lambda: curvature(np.zeros((4, 2)), 0.5),
+    lambda: torsion("curve", 0.5),
+    lambda: arc_length(CubicSpline([0, 1, 2], [0, 1, 0])),
+    lambda: intersections(LINE3, [[0, 0, 0]]),
+    lambda: join_continuity(Circle()),
+    lambda: curvature(CUSP, "half"),
+    lambda: arc_length(CUSP, tol="small"),
+    lambda: arc_length_parameters(CUSP, 2.5),
+])
+def test_wrong_types_are_refused(call):
+    with pytest.raises(TypeError):
+        call()
+
+
+@pytest.mark.parametrize("call,match", [
+    (lambda: curvature(CUSP, 1.5), "domain"),
+    (lambda: curvature(CUSP, 0.0), "zero length"),
+    (lambda: curvature(CUSP, [np.nan]), "finite"),
+    (lambda: torsion(CUSP, 0.5), "3-D curves only"),
+    (lambda: torsion(LINE3, 0.5), "straight"),
+    (lambda: frenet_frame(LINE3, 0.5), "straight"),
+    (lambda: frenet_frame(CUSP, 0.0), "zero length"),
+    (lambda: rotation_minimizing_frames(CUSP, [0.5, 0.2]), "increasing"),
+    (lambda: rotation_minimizing_frames(CUSP, [[0.2, 0.5]]), "1-D"),
+    (lambda: rotation_minimizing_frames(LINE3, [0.2, 0.5], normal=[2, 4, 6]), "parallel"),
+    (lambda: rotation_minimizing_frames(LINE3, [0.2, 0.5], normal=[1, 0, 0, 0]), "normal"),
+    (lambda: arc_length(CUSP, 0.5, 0.2), "start must not come after stop"),
+    (lambda: arc_length(CUSP, -2.0), "domain"),
+    (lambda: arc_length(CUSP, stop=[0.1, 0.2]), "single"),
+    (lambda: arc_length(CUSP, tol=0.0), "tol"),
+    (lambda: arc_length_parameters(CUSP, 1), "at least 2"),
+    (lambda: continuity(CUSP, LINE3), "same dimension"),
+    (lambda: continuity(CUSP, CUSP, tol=2.0), "tol"),
+    (lambda: closest_point(CUSP, [1.0, 2.0, 3.0]), "2 coordinates"),
+    (lambda: closest_point(CUSP, [1.0, np.inf]), "finite"),
+    (lambda: closest_point_newton_step(CUSP, [1.0, 2.0], [0.1, 0.2]), "single"),
+    (lambda: intersections(CUSP, LINE3), "same dimension"),
+    (lambda: intersections(CUSP, PiecewiseCurve([0, 1], [[[1, 1]]])), "degree at least 1"),
+    (lambda: intersections(LINE3, LINE3), "overlap"),
+])
+def test_bad_values_get_clear_errors(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_arc_length_of_a_single_point_interval_is_zero():
+    assert arc_length(CUSP, 0.25, 0.25) == 0.0
+    np.testing.assert_allclose(arc_length_parameters(LINE3, 2), [0.0, 1.0])
+
+
+@pytest.mark.parametrize("name", ["geometry", "continuity", "intersections"])
+def test_docstring_examples_run(name):
+    import doctest
+    import importlib
+
+    module = importlib.import_module(f"course.{name}")
+    result = doctest.testmod(module)
+    assert result.attempted > 0 and result.failed == 0
