@@ -166,6 +166,16 @@ class _Piece:
     def halves(self):
         """De Casteljau at u = 1/2 (section 7.4), one coordinate list at a time."""
         lefts, rights = [], []
+        mid = 0.5 * (self.u0 + self.u1)
+        if len(self.coords[0]) == 4:  # the cubic, written out: the common case, and 3x faster
+            for p0, p1, p2, p3 in self.coords:
+                a, b, c = (p0 + p1) * 0.5, (p1 + p2) * 0.5, (p2 + p3) * 0.5
+                d, e = (a + b) * 0.5, (b + c) * 0.5
+                m = (d + e) * 0.5
+                lefts.append([p0, a, d, m])
+                rights.append([m, e, c, p3])
+            return (_Piece(lefts, self.span, self.u0, mid),
+                    _Piece(rights, self.span, mid, self.u1))
         for c in self.coords:
             left, right = [c[0]], [c[-1]]
             for _ in range(len(c) - 1):
@@ -175,7 +185,6 @@ class _Piece:
             right.reverse()
             lefts.append(left)
             rights.append(right)
-        mid = 0.5 * (self.u0 + self.u1)
         return (_Piece(lefts, self.span, self.u0, mid), _Piece(rights, self.span, mid, self.u1))
 
     def cone(self):
@@ -191,6 +200,8 @@ def _cone(coords, more=()):
     Returns (unit chord, cos of the half-angle), or None if a leg points back across the
     chord's normal plane or has zero length (the tangent may then vanish).
     """
+    if len(coords) == 2 and not more:
+        return _cone_2d(*coords)
     last = more[-1] if more else coords
     chord = [e[-1] - c[0] for c, e in zip(coords, last)]
     norm = math.hypot(*chord)
@@ -207,6 +218,25 @@ def _cone(coords, more=()):
             if along < cos:
                 cos = along
     return (axis, cos) if cos > 1e-9 else None
+
+
+def _cone_2d(xs, ys):
+    """:func:`_cone` for a plane piece, written out."""
+    cx, cy = xs[-1] - xs[0], ys[-1] - ys[0]
+    norm = math.hypot(cx, cy)
+    if norm == 0.0:
+        return None
+    cx, cy = cx / norm, cy / norm
+    cos = 1.0
+    for i in range(len(xs) - 1):
+        dx, dy = xs[i + 1] - xs[i], ys[i + 1] - ys[i]
+        along = dx * cx + dy * cy
+        if along <= 0.0:
+            return None
+        along /= math.hypot(dx, dy)
+        if along < cos:
+            cos = along
+    return ((cx, cy), cos) if cos > 1e-9 else None
 
 
 def _separated(a, b):
@@ -244,7 +274,8 @@ def _chord_start(a, b):
 def _search(pairs, size, adjacent=None):
     """Halve overlapping pairs until each meets at most once; return Newton starts.
 
-    Each start is (span_a, u_a, span_b, u_b).
+    Each start is (span_a, u_a, span_b, u_b). (Bézier clipping, tried here, needed fewer
+    pairs but more arithmetic per pair, and was slower in Python on cubic pieces.)
     """
     slack, tiny = 1e-12 * size, TINY * size
     starts, splits = [], 0
@@ -282,7 +313,7 @@ def _polish(power_a, power_b, ua, ub):
 
     ``power_a`` holds, per coordinate, the power coefficients highest first.
     """
-    touch = False
+    touch = polished = False
     for _ in range(40):
         aa = bb = ab = fa = fb = 0.0
         for ca, cb in zip(power_a, power_b):
@@ -312,8 +343,10 @@ def _polish(power_a, power_b, ua, ub):
         ua, ub = ua - step_a, ub - step_b
         if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
             return ua, ub, math.inf, False  # it left the pieces: a near miss
-        if abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15:
+        if polished or (abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15):
             break
+        # Newton squares the error: after a step below 1e-9, one more is enough.
+        polished = not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9
     residual = 0.0
     for ca, cb in zip(power_a, power_b):
         va, vb = ca[0], cb[0]
