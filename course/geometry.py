@@ -654,7 +654,8 @@ def closest_point(curve, point):
     Notes
     -----
     A global search first: 8(degree + 1) samples per span, and every sample nearer than
-    both its neighbours starts a local search (so does each end of the domain). The local
+    both its neighbours in the span starts a local search inside that span (so do the
+    ends of each span: a join may be a corner, where the distance has a kink). The local
     search is Newton's method on f(λ) = (P - Q) · P' (the nearest point sees Q along the
     normal), kept inside the samples' bracket; where f' <= 0 it falls back to the
     Gauss-Newton slope |P'|². The nearest of all results wins. The tests compare with
@@ -672,21 +673,24 @@ def closest_point(curve, point):
     point = _check_point(curve, point)
     breaks = span_breaks(curve)
     per_span = 8 * (curve.degree + 1) if isinstance(curve, PiecewiseCurve) else 64
-    grid = np.unique(np.linspace(breaks[:-1], breaks[1:], per_span + 1).ravel())
-    gap = curve._evaluate(grid, 0) - point
-    d2 = np.einsum("ij,ij->i", gap, gap)
-    padded = np.concatenate([[np.inf], d2, [np.inf]])
-    local = np.flatnonzero((d2 <= padded[:-2]) & (d2 <= padded[2:]))
-    low = grid[np.maximum(local - 1, 0)]
-    high = grid[np.minimum(local + 1, len(grid) - 1)]
-    lam = grid[local]
+    # Each span on its own (a join may be a corner): its samples, the last one just
+    # inside it, so that every local search sees one polynomial.
+    grid = np.linspace(breaks[:-1], breaks[1:], per_span + 1).T
+    grid[:-1, -1] = np.nextafter(breaks[1:-1], -np.inf)
+    gap = curve._evaluate(grid.ravel(), 0) - point
+    d2 = np.einsum("ij,ij->i", gap, gap).reshape(grid.shape)
+    padded = np.pad(d2, ((0, 0), (1, 1)), constant_values=np.inf)
+    span, k = np.nonzero((d2 <= padded[:, :-2]) & (d2 <= padded[:, 2:]))
+    low = grid[span, np.maximum(k - 1, 0)]
+    high = grid[span, np.minimum(k + 1, per_span)]
+    lam = grid[span, k]
     for _ in range(50):
         new = np.clip(_newton_step(curve, point, lam), low, high)
         done = np.all(np.abs(new - lam) <= 1e-15 * max(1.0, abs(breaks[0]), abs(breaks[-1])))
         lam = new
         if done:
             break
-    lam = np.concatenate([lam, grid[local]])
+    lam = np.concatenate([lam, grid[span, k]])
     gap = curve._evaluate(lam, 0) - point
     distances = np.sqrt(np.einsum("ij,ij->i", gap, gap))
     best = int(np.argmin(distances))

@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 import sympy
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad
 from scipy.interpolate import CubicSpline
@@ -414,6 +414,7 @@ def brute_closest(curve, point):
 
 @SETTINGS
 @given(st.integers(0, 10**6), st.sampled_from([2, 3]))
+@example(21, 2)  # the nearest point is just before a corner at a join
 def test_closest_point_matches_brute_force(seed, dim):
     rng = np.random.default_rng(seed)
     curve = random_piecewise(rng, 3, 3, dim, scale=2.0)
