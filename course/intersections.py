@@ -112,6 +112,49 @@ def bezier_pieces(curve):
     return _interpolated_pieces(curve)
 
 
+def piecewise_from_bezier(pieces, breaks=None):
+    r"""Join Bézier pieces into one piecewise curve: the inverse of :func:`bezier_pieces`.
+
+    Parameters
+    ----------
+    pieces : sequence of array_like, each shape (n + 1, dim)
+        The control points of each piece, all of one degree n and dimension.
+    breaks : array_like, optional
+        The span ends, one more than there are pieces; default 0, 1, 2, ..., so that each
+        piece keeps its own parameter (piece j runs over [j, j+1] with u = λ - j).
+
+    Returns
+    -------
+    course.curve.PiecewiseCurve
+        Whatever the pieces do at their joins (a gap, a corner, a smooth join) the curve
+        does at its breaks, so :func:`course.geometry.join_continuity` classifies them.
+
+    Examples
+    --------
+    >>> chain = piecewise_from_bezier([[[0, 0], [1, 1], [2, 0]], [[2, 0], [3, -1], [4, 0]]])
+    >>> chain.breaks.tolist(), chain(1.5).tolist()
+    ([0.0, 1.0, 2.0], [3.0, -0.5])
+    """
+    from course._validation import as_points
+
+    control = [as_points(p, "pieces", min_points=2) for p in pieces]
+    if not control:
+        raise ValueError("pieces must hold at least one Bézier piece")
+    if len({c.shape for c in control}) != 1:
+        raise ValueError("pieces must all have the same degree and dimension; got shapes "
+                         f"{sorted({c.shape for c in control})}")
+    control = np.array(control)
+    n = control.shape[1] - 1
+    breaks = np.arange(len(control) + 1, dtype=float) if breaks is None else \
+        np.asarray(breaks, dtype=float)
+    if breaks.shape != (len(control) + 1,):
+        raise ValueError(f"breaks must have one more entry than there are pieces "
+                         f"({len(control) + 1}); got shape {breaks.shape}")
+    power = _bernstein_to_power(n) @ control  # in u, on [0, 1]
+    h = np.diff(breaks)[:, None] ** np.arange(n + 1)
+    return PiecewiseCurve(breaks, power / h[:, :, None])
+
+
 def _interpolated_pieces(curve):
     breaks = span_breaks(curve)
     n = curve.degree

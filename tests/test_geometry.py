@@ -35,7 +35,7 @@ from course.geometry import (
     self_intersections,
     torsion,
 )
-from course.intersections import bezier_pieces, power_to_bernstein
+from course.intersections import bezier_pieces, piecewise_from_bezier, power_to_bernstein
 
 LAM = sympy.Symbol("lambda")
 SETTINGS = settings(deadline=None, max_examples=30)
@@ -552,6 +552,21 @@ def test_bezier_pieces_reproduce_every_span():
         lam = breaks[j] + u * (breaks[j + 1] - breaks[j])
         naive = bezier_piece(control[j])(u)
         np.testing.assert_allclose(naive, curve(lam), atol=1e-13)
+
+
+def test_piecewise_from_bezier_undoes_bezier_pieces():
+    curve = random_piecewise(np.random.default_rng(4), 3, 3, 2)
+    breaks, control = bezier_pieces(curve)
+    again = piecewise_from_bezier(control, breaks)
+    lam = np.linspace(*curve.domain, 31)
+    np.testing.assert_allclose(again(lam), curve(lam), atol=1e-13)
+    chain = piecewise_from_bezier([P, P + 3])  # unit spans: piece j is u = λ - j
+    np.testing.assert_allclose(chain(np.array([0.25, 1.25])),
+                               [bezier_piece(P)(0.25), bezier_piece(P + 3)(0.25)], atol=1e-14)
+    with pytest.raises(ValueError, match="same degree"):
+        piecewise_from_bezier([P, P[:3]])
+    with pytest.raises(ValueError, match="one more entry"):
+        piecewise_from_bezier([P, P], breaks=[0, 1])
 
 
 def test_bezier_pieces_of_a_non_polynomial_curve_are_refused():
