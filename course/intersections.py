@@ -194,17 +194,15 @@ def _bernstein_to_power(n):
 class _Piece:
     """A sub-piece of span ``span``, local u in [u0, u1]: coordinate lists and its box."""
 
-    __slots__ = ("coords", "lo", "hi", "span", "u0", "u1", "_cone")
+    __slots__ = ("coords", "lo", "hi", "size", "span", "u0", "u1", "_cone")
 
     def __init__(self, coords, span, u0, u1):
         self.coords = coords
         self.lo = [min(c) for c in coords]
         self.hi = [max(c) for c in coords]
+        self.size = max([h - l for h, l in zip(self.hi, self.lo)])  # the box's widest side
         self.span, self.u0, self.u1 = span, u0, u1
         self._cone = False
-
-    def extent(self):
-        return max(h - l for h, l in zip(self.hi, self.lo))
 
     def halves(self):
         """De Casteljau at u = 1/2 (section 7.4), one coordinate list at a time."""
@@ -328,7 +326,7 @@ def _search(pairs, size, adjacent=None):
             continue
         if adjacent is not None and not adjacent(a, b):
             continue
-        if (a.extent() < tiny and b.extent() < tiny) or _separated(a, b):
+        if (a.size < tiny and b.size < tiny) or _separated(a, b):
             ua, ub = _chord_start(a, b)
             starts.append((a.span, ua, b.span, ub))
             continue
@@ -336,8 +334,8 @@ def _search(pairs, size, adjacent=None):
         if splits > MAX_PAIRS:
             raise ValueError("the curves overlap along a stretch (they share a piece of "
                              "curve), so their intersections are not isolated points")
-        a_left, a_right = a.halves() if a.extent() >= tiny else (a, None)
-        b_left, b_right = b.halves() if b.extent() >= tiny else (b, None)
+        a_left, a_right = a.halves() if a.size >= tiny else (a, None)
+        b_left, b_right = b.halves() if b.size >= tiny else (b, None)
         for x in (a_left, a_right):
             for y in (b_left, b_right):
                 if x is not None and y is not None:
@@ -600,7 +598,7 @@ def self_intersections(curve):
     monotone, live = [], list(whole.pieces)
     while live:
         piece = live.pop()
-        if piece.cone() is not None or piece.extent() < tiny:
+        if piece.cone() is not None or piece.size < tiny:
             monotone.append(piece)
         else:
             live.extend(piece.halves())
