@@ -642,3 +642,56 @@ def test_docstring_examples_run(name):
     module = importlib.import_module(f"course.{name}")
     result = doctest.testmod(module)
     assert result.attempted > 0 and result.failed == 0
+
+
+# --------------------------------------------------------------------------- properties
+
+
+def _rotation(rng):
+    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
+    return q * np.sign(np.diag(r))
+
+
+@SETTINGS
+@given(st.integers(0, 10**6))
+def test_curvature_and_torsion_survive_a_rigid_motion(seed):
+    """κ and τ are properties of the shape: a rotation and a shift change neither."""
+    rng = np.random.default_rng(seed)
+    curve = random_piecewise(rng, 2, 3, 3)
+    rotation = _rotation(rng)
+    if np.linalg.det(rotation) < 0:  # a reflection flips the sign of τ
+        rotation[:, 0] *= -1
+    coefficients = curve.coefficients @ rotation.T    # every power's vector rotates
+    coefficients[:, 0] += rng.normal(size=3)           # the constant term also shifts
+    shifted = PiecewiseCurve(curve.breaks, coefficients)
+    lam = np.linspace(*curve.domain, 9)
+    np.testing.assert_allclose(curvature(shifted, lam), curvature(curve, lam), rtol=1e-9)
+    np.testing.assert_allclose(torsion(shifted, lam), torsion(curve, lam), rtol=1e-8,
+                               atol=1e-10)
+
+
+@SETTINGS
+@given(st.integers(0, 10**6))
+def test_intersections_are_symmetric_and_exact(seed):
+    rng = np.random.default_rng(seed)
+    a = bezier_piece(rng.uniform(0, 1, (4, 2)))
+    b = bezier_piece(rng.uniform(0, 1, (4, 2)))
+    ab, ba = intersections(a, b), intersections(b, a)
+    assert ab.shape == ba.shape
+    np.testing.assert_allclose(ab, ba[np.lexsort((ba[:, 0], ba[:, 1]))][:, ::-1], atol=1e-9)
+    for lam_a, lam_b in ab:
+        assert np.linalg.norm(a(lam_a) - b(lam_b)) <= 1e-13
+
+
+@SETTINGS
+@given(st.integers(0, 10**6))
+def test_rotation_minimizing_frames_are_orthonormal_and_follow_the_tangent(seed):
+    curve = random_piecewise(np.random.default_rng(seed), 3, 3, 3)
+    lam = np.linspace(*curve.domain, 60)
+    speed = np.linalg.norm(curve(lam, 1), axis=1)
+    assume(speed.min() > 1e-3 * speed.max())
+    T, U, V = rotation_minimizing_frames(curve, lam)
+    np.testing.assert_allclose(T, curve(lam, 1) / speed[:, None], atol=1e-12)
+    for X, Y in ((T, U), (T, V), (U, V)):
+        np.testing.assert_allclose(np.einsum("ij,ij->i", X, Y), 0, atol=1e-12)
+    np.testing.assert_allclose(np.linalg.norm(U, axis=1), 1, atol=1e-12)
