@@ -695,3 +695,108 @@ def test_rotation_minimizing_frames_are_orthonormal_and_follow_the_tangent(seed)
     for X, Y in ((T, U), (T, V), (U, V)):
         np.testing.assert_allclose(np.einsum("ij,ij->i", X, Y), 0, atol=1e-12)
     np.testing.assert_allclose(np.linalg.norm(U, axis=1), 1, atol=1e-12)
+
+
+# --------------------------------------------------------------------------- every curve kind
+
+WAVE = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1], [7, 3]], dtype=float)
+WAVE3 = np.column_stack([WAVE, [0.0, 0.5, 0.2, 1.0, 1.5, 1.1]])
+
+
+def every_kind(points):
+    from course.bezier import BezierCurve
+    from course.bspline import BSplineCurve
+    from course.hermite import catmull_rom
+    from course.natural import NaturalSpline
+
+    return {"natural": NaturalSpline(points), "catmull-rom": catmull_rom(points),
+            "bezier": BezierCurve(points), "bspline": BSplineCurve(points, order=4)}
+
+
+KINDS = ["natural", "catmull-rom", "bezier", "bspline"]
+
+
+@pytest.mark.parametrize("points", [WAVE, WAVE3], ids=["2d", "3d"])
+@pytest.mark.parametrize("kind", KINDS)
+def test_arc_length_of_every_kind_matches_quad(kind, points):
+    curve = every_kind(points)[kind]
+    assert arc_length(curve) == pytest.approx(quad_length(curve), rel=1e-11)
+
+
+@pytest.mark.parametrize("points", [WAVE, WAVE3], ids=["2d", "3d"])
+@pytest.mark.parametrize("kind", KINDS)
+def test_curvature_of_every_kind_matches_sympy_per_span(kind, points):
+    """Each span's power form, exactly in SymPy (floats are exact rationals)."""
+    curve = every_kind(points)[kind]
+    breaks, control = bezier_pieces(curve)
+    rng = np.random.default_rng(1)
+    for j in range(len(control)):
+        u = sympy.Rational(int(rng.integers(1, 99)), 100)
+        n = control.shape[1] - 1
+        components = [sum(sympy.Rational(float(control[j, i, k])) * sympy.binomial(n, i) *
+                          LAM**i * (1 - LAM) ** (n - i) for i in range(n + 1))
+                      for k in range(curve.dim)]
+        exact = exact_curvature(components, u)  # in u; curvature does not depend on it
+        lam = float(breaks[j] + float(u) * (breaks[j + 1] - breaks[j]))
+        assert curvature(curve, lam) == pytest.approx(float(exact), rel=1e-9, abs=1e-12)
+
+
+def test_join_continuity_of_the_curve_kinds():
+    from course.bspline import BSplineCurve
+
+    kinds = every_kind(WAVE)
+    assert {str(c) for c in join_continuity(kinds["natural"])} == {"C2, G2"}
+    assert {c.parametric for c in join_continuity(kinds["catmull-rom"])} == {1}
+    assert {str(c) for c in join_continuity(kinds["bspline"])} == {"C2, G2"}
+    assert {c.parametric for c in join_continuity(BSplineCurve(WAVE, order=3))} == {1}
+    # A knot of multiplicity m leaves C^(d-1-m) for order d = 4.
+    double = BSplineCurve(WAVE, order=4, knots=[0, 0, 0, 0, 1, 1, 2, 2, 2, 2])
+    seven = np.vstack([WAVE, [[8.0, 1.0]]])
+    triple = BSplineCurve(seven, order=4, knots=[0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2])
+    assert [c.parametric for c in join_continuity(double)] == [1]
+    assert [c.parametric for c in join_continuity(triple)] == [0]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_closest_point_on_every_kind(kind):
+    curve = every_kind(WAVE3)[kind]
+    point = np.array([3.5, 1.0, 2.0])
+    _, foot, distance = closest_point(curve, point)
+    assert distance <= brute_closest(curve, point) + 1e-10
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_bezier_pieces_of_every_kind(kind):
+    curve = every_kind(WAVE3)[kind]
+    breaks, control = bezier_pieces(curve)
+    for j in range(len(control)):
+        u = np.linspace(0, 1, 5)
+        lam = breaks[j] + u * (breaks[j + 1] - breaks[j])
+        np.testing.assert_allclose(bezier_piece(control[j])(u), curve(lam), atol=1e-12)
+
+
+def test_intersections_between_kinds_match_polyline_crossings():
+    kinds = every_kind(WAVE)
+    line = PiecewiseCurve([0, 1], [[[-0.5, 1.5], [8.0, 0.0]]])
+    mirrored = every_kind(WAVE[::-1] * [1, -1] + [0, 3])
+    for name, curve in kinds.items():
+        for other in (line, mirrored["bspline"], mirrored["natural"]):
+            found = intersections(curve, other)
+            assert len(found) == len(polyline_crossings(curve, other, 2000)), name
+            for lam_a, lam_b in found:
+                assert np.linalg.norm(curve(lam_a) - other(lam_b)) <= 1e-12 * 8
+
+
+def test_frames_and_torsion_on_a_3d_bspline():
+    from course.bspline import BSplineCurve
+
+    curve = BSplineCurve(WAVE3, order=4)
+    lam = np.linspace(*curve.domain, 50)
+    T, U, V = rotation_minimizing_frames(curve, lam)
+    Tf, N, B = frenet_frame(curve, lam)
+    np.testing.assert_allclose(T, Tf, atol=1e-14)
+    # The Frenet frame turns about T by the torsion: dN/ds · B = τ (central differences).
+    h, at = 1e-6, 1.3
+    speed = np.linalg.norm(curve(at, 1))
+    dN = (frenet_frame(curve, at + h)[1][0] - frenet_frame(curve, at - h)[1][0]) / (2 * h * speed)
+    assert dN @ frenet_frame(curve, at)[2][0] == pytest.approx(torsion(curve, at), rel=1e-5)
