@@ -564,3 +564,42 @@ class BezierCurve(Curve):
         points = self.control_points
         interior = weights * points[:-1] + (1.0 - weights) * points[1:]
         return BezierCurve(np.vstack([points[:1], interior, points[-1:]]))
+
+    def reduce(self):
+        r"""The nearest curve of one degree less, in the least-squares sense (undoes :meth:`elevate`).
+
+        Returns
+        -------
+        BezierCurve
+            Control points R_0 ... R_{n-1}: those whose elevation E R (the formula of
+            :meth:`elevate`, a linear map) is nearest to P_0 ... P_n in the sum of squared
+            distances. If the curve was itself elevated, that is the original curve.
+
+        Raises
+        ------
+        ValueError
+            If the degree is 0 (one point has no lower degree).
+
+        Notes
+        -----
+        E is the (n+1) x n matrix with E_{i,i-1} = i/n and E_{i,i} = 1 - i/n; R solves the
+        least-squares problem E R ≈ P (``numpy.linalg.lstsq``). It is the reduction of the
+        ``bezier`` package's ``Curve.reduce_``. The end points move unless the curve truly
+        is of lower degree.
+
+        Examples
+        --------
+        >>> quadratic = BezierCurve(np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]))
+        >>> bool(np.allclose(quadratic.elevate().reduce().control_points, [[0, 0], [1, 2], [2, 0]]))
+        True
+        """
+        n = self.degree
+        if n == 0:
+            raise ValueError("reduce needs degree n >= 1: a degree-0 curve is one point and "
+                             "has no lower degree")
+        i = np.arange(n + 1)
+        elevation = np.zeros((n + 1, n))
+        elevation[i[1:], i[1:] - 1] = i[1:] / n
+        elevation[i[:-1], i[:-1]] = 1.0 - i[:-1] / n
+        reduced, *_ = np.linalg.lstsq(elevation, self.control_points, rcond=None)
+        return BezierCurve(reduced)

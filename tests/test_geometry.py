@@ -800,3 +800,46 @@ def test_frames_and_torsion_on_a_3d_bspline():
     speed = np.linalg.norm(curve(at, 1))
     dN = (frenet_frame(curve, at + h)[1][0] - frenet_frame(curve, at - h)[1][0]) / (2 * h * speed)
     assert dN @ frenet_frame(curve, at)[2][0] == pytest.approx(torsion(curve, at), rel=1e-5)
+
+
+# --------------------------------------------------------------------------- degree reduction
+
+
+def test_reduce_undoes_elevate_and_matches_the_bezier_package():
+    from course.bezier import BezierCurve
+
+    rng = np.random.default_rng(8)
+    bezier = pytest.importorskip("bezier")
+    for degree, dim in ((1, 2), (3, 2), (4, 3), (5, 3), (9, 3)):
+        points = rng.uniform(-2, 2, (degree + 1, dim))
+        curve = BezierCurve(points)
+        np.testing.assert_allclose(curve.elevate().reduce().control_points, points,
+                                   atol=1e-12)
+        if degree > 4:  # bezier's reduce_ has matrices for degrees 1 to 4 only
+            continue
+        theirs = bezier.Curve(np.asfortranarray(points.T), degree).reduce_().nodes.T
+        np.testing.assert_allclose(curve.reduce().control_points, theirs, atol=1e-12)
+
+
+def test_reduce_is_the_least_squares_fit_of_the_control_points():
+    """No other degree n-1 polygon, elevated, comes nearer to the points."""
+    from course.bezier import BezierCurve
+
+    rng = np.random.default_rng(9)
+    points = rng.uniform(-1, 1, (5, 2))
+    reduced = BezierCurve(points).reduce()
+
+    def misfit(curve):
+        return float(((curve.elevate().control_points - points) ** 2).sum())
+
+    best = misfit(reduced)
+    for _ in range(20):
+        nudged = BezierCurve(reduced.control_points + 1e-3 * rng.normal(size=(4, 2)))
+        assert misfit(nudged) > best
+
+
+def test_reduce_refuses_degree_zero():
+    from course.bezier import BezierCurve
+
+    with pytest.raises(ValueError, match="degree n >= 1"):
+        BezierCurve(np.array([[1.0, 2.0]])).reduce()
