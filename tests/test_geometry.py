@@ -477,7 +477,7 @@ def test_intersections_match_polyline_sign_changes(seed):
 
 
 def test_intersections_match_the_bezier_package():
-    bezier = pytest.importorskip("bezier")
+    import bezier  # the bezier package: an oracle (test extra)
     rng = np.random.default_rng(7)
     checked = 0
     for _ in range(25):
@@ -809,7 +809,7 @@ def test_reduce_undoes_elevate_and_matches_the_bezier_package():
     from course.bezier import BezierCurve
 
     rng = np.random.default_rng(8)
-    bezier = pytest.importorskip("bezier")
+    import bezier  # the bezier package: an oracle (test extra)
     for degree, dim in ((1, 2), (3, 2), (4, 3), (5, 3), (9, 3)):
         points = rng.uniform(-2, 2, (degree + 1, dim))
         curve = BezierCurve(points)
