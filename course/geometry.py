@@ -117,19 +117,42 @@ def curvature(curve, lam):
     """
     check_curve(curve)
     flat, shape = _parameters(curve, lam)
-    d1, d2 = curve._evaluate(flat, 1), curve._evaluate(flat, 2)
+    limit = (ZERO_TANGENT * _speed_scale(curve)) ** 2
+    out = np.empty(flat.shape)
+    # In chunks that keep the temporaries in cache, column by column and in place: at a
+    # million parameters the arithmetic would otherwise cost as much as a derivative.
+    for start in range(0, flat.shape[0], _CHUNK):
+        part = flat[start:start + _CHUNK]
+        out[start:start + _CHUNK] = _curvature_chunk(curve, part, limit)
+    return _shaped(out, shape)
+
+
+#: Parameters per chunk of :func:`curvature` (as in course._piecewise).
+_CHUNK = 1 << 16
+
+
+def _curvature_chunk(curve, lam, limit):
+    d1, d2 = curve._evaluate(lam, 1), curve._evaluate(lam, 2)
     if curve.dim == 2:
-        cross = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
-        speed2 = d1[:, 0] * d1[:, 0] + d1[:, 1] * d1[:, 1]
-        _refuse_zero(speed2, flat, (ZERO_TANGENT * _speed_scale(curve)) ** 2,
-                     "the tangent P'(λ) has zero length, so the curvature is undefined")
-        return _shaped(cross / (speed2 * np.sqrt(speed2)), shape)
-    cross = _cross(d1, d2)
-    speed2 = np.einsum("ij,ij->i", d1, d1)
-    _refuse_zero(speed2, flat, (ZERO_TANGENT * _speed_scale(curve)) ** 2,
+        (x1, y1), (x2, y2) = d1.T, d2.T
+        numerator = x1 * y2
+        numerator -= y1 * x2
+    else:
+        (x1, y1, z1), (x2, y2, z2) = d1.T, d2.T
+        numerator = np.square(y1 * z2 - z1 * y2)
+        numerator += np.square(z1 * x2 - x1 * z2)
+        numerator += np.square(x1 * y2 - y1 * x2)
+        np.sqrt(numerator, out=numerator)
+    speed2 = np.square(x1)
+    speed2 += np.square(y1)
+    if curve.dim == 3:
+        speed2 += np.square(z1)
+    _refuse_zero(speed2, lam, limit,
                  "the tangent P'(λ) has zero length, so the curvature is undefined")
-    return _shaped(np.sqrt(np.einsum("ij,ij->i", cross, cross)) / (speed2 * np.sqrt(speed2)),
-                   shape)
+    denominator = np.sqrt(speed2)
+    denominator *= speed2
+    numerator /= denominator
+    return numerator
 
 
 def _cross(a, b):
