@@ -469,6 +469,73 @@ def _to_bezier_geometry(p0, p1, t0, t1):                # the geometry vector it
     return np.array([_as_float(v) for v in (p0, p1, t0, t1)])
 
 
+# ------------------------------------------------------------------ 09-joins-and-smoothness
+
+def _bezier_derivatives(points, lam):
+    p = _as_float(points)
+    d1, d2 = 3 * np.diff(p, axis=0), 6 * np.diff(p, 2, axis=0)
+    first = (1 - lam) ** 2 * d1[0] + 2 * lam * (1 - lam) * d1[1] + lam**2 * d1[2]
+    return first, (1 - lam) * d2[0] + lam * d2[1]
+
+
+def _cross_norm(a, b):
+    return abs(a[0] * b[1] - a[1] * b[0]) if len(a) == 2 else np.linalg.norm(np.cross(a, b))
+
+
+def _curvature_squared_speed(points, lam):        # |P'|² in the denominator, not |P'|³
+    first, second = _bezier_derivatives(points, lam)
+    return float(_cross_norm(first, second) / np.linalg.norm(first) ** 2)
+
+
+def _curvature_polygon(points, lam):              # the legs, without the factors 3 and 6
+    p = _as_float(points)
+    d1, d2 = np.diff(p, axis=0), np.diff(p, 2, axis=0)
+    first = (1 - lam) ** 2 * d1[0] + 2 * lam * (1 - lam) * d1[1] + lam**2 * d1[2]
+    second = (1 - lam) * d2[0] + lam * d2[1]
+    return float(_cross_norm(first, second) / np.linalg.norm(first) ** 3)
+
+
+def _classify(first, second, collinear):
+    p, q = _as_float(first), _as_float(second)
+    if np.linalg.norm(q[0] - p[3]) > 1e-9:
+        return "gap"
+    leg_p, leg_q = p[3] - p[2], q[1] - q[0]
+    if np.allclose(leg_p, leg_q):
+        same = np.allclose(p[1] - 2 * p[2] + p[3], q[0] - 2 * q[1] + q[2])
+        return "C2" if same else "C1"
+    return "G1" if collinear(leg_p, leg_q) else "C0"
+
+
+def _classify_no_g1(first, second):               # forgets geometric continuity
+    return _classify(first, second, lambda a, b: False)
+
+
+def _classify_either_way(first, second):          # counts a leg that turns back as G1
+    return _classify(first, second, lambda a, b: abs(abs(a @ b) - np.linalg.norm(a) *
+                                                     np.linalg.norm(b)) < 1e-9)
+
+
+def _newton_parts(points, target, lam):
+    p = _as_float(points)
+    weights = [(1 - lam) ** 3, 3 * lam * (1 - lam) ** 2, 3 * lam**2 * (1 - lam), lam**3]
+    gap = sum(w * x for w, x in zip(weights, p)) - _as_float(target)
+    first, second = _bezier_derivatives(points, lam)
+    return gap, first, second
+
+
+def _newton_gauss(points, target, lam):           # drops the (P - Q)·P'' term
+    gap, first, _ = _newton_parts(points, target, lam)
+    return float(lam - gap @ first / (first @ first))
+
+
+def _newton_sign(points, target, lam):            # steps the wrong way
+    gap, first, second = _newton_parts(points, target, lam)
+    return float(lam + gap @ first / (first @ first + gap @ second))
+
+
+JOIN_P = np.array([[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5]])
+
+
 WRONG = {
     # 01-definitions
     "definitions-classify-curves": [
@@ -637,4 +704,15 @@ WRONG = {
                  "the Cox-de Boor recursion": "B-spline curve",
                  "a 4n x 4n linear system fixes the coefficients": "Hermite spline"},
     ],
+    # 09-joins-and-smoothness
+    "joins-curvature": [_curvature_squared_speed, _curvature_polygon],
+    "joins-classify": [_classify_no_g1, _classify_either_way],
+    "joins-collinear-leg": [lambda: JOIN_P[3] + (JOIN_P[3] - JOIN_P[2]) / 2.0,   # 1/β
+                            lambda: JOIN_P[3] - 2.0 * (JOIN_P[3] - JOIN_P[2])],  # backwards
+    "joins-c2-point": [lambda: JOIN_P[1] - 2 * JOIN_P[2] + 2 * JOIN_P[3],       # Q_0 - 2Q_1 forgotten
+                       lambda: 2 * JOIN_P[3] - JOIN_P[1]],                      # a mirror of P_1
+    "joins-newton-step": [_newton_gauss, _newton_sign],
+    "joins-comb": [lambda: "the natural spline", lambda: "the cubic B-spline"],
+    "joins-frames": [lambda: "neither normal changes",
+                     lambda: "the rotation-minimising normal flips to the other side"],
 }

@@ -19,6 +19,9 @@ module                 notebook                sections of the chapter
 ``review``             ``08-review``           the whole chapter
 =====================  ======================  ==========================
 
+``joins`` (``09-joins-and-smoothness``) goes beyond the chapter: the smoothness of joins,
+curvature and closest points (:mod:`course.geometry`).
+
 Every item names the sample questions (``"7.8.5"``) and objectives (``"7.0.3"``, the
 five bullets of section 7.0 in order) it covers in ``covers=``.
 """
