@@ -41,6 +41,9 @@ EXPECTED = [
     "10-review.ipynb",
 ]
 
+#: Lessons other parts of issue 13 add; allowed beside EXPECTED and tested when present.
+ADDED_BY_OTHERS = ["09-joins-and-smoothness.ipynb", "10-bspline-algorithms-and-nurbs.ipynb"]
+
 #: Every numbered section of the chapter's table of contents.
 SECTIONS = ["7.0", "7.1", "7.2", "7.2.1", "7.3", "7.3.1", "7.3.2", "7.4", "7.4.1", "7.4.2",
             "7.4.3", "7.5", "7.5.1", "7.5.2", "7.6", "7.6.1", "7.7", "7.8"]
@@ -99,7 +102,8 @@ def test_all_eleven_lessons_exist():
 
 def test_no_unexpected_lesson_names():
     # a misspelt file name would otherwise hide beside the expected one
-    extra = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb") if p.name not in EXPECTED)
+    known = EXPECTED + ADDED_BY_OTHERS
+    extra = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb") if p.name not in known)
     assert not extra, f"notebooks/ holds files outside the expected set: {extra}"
 
 
