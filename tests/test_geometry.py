@@ -1,11 +1,10 @@
-"""Tests of course.geometry and course.intersections (beyond the chapter).
+"""Tests of course.geometry: curvature, torsion, frames, arc length, closest points.
 
 Oracles: SymPy's exact curvature and torsion of polynomial curves; the helix and circle
-formulas on exact curves written here; ``scipy.integrate.quad`` for arc length; dense
-sampling refined by ``scipy.optimize`` for closest points; sign changes of polylines on
-a fine grid, and the ``bezier`` package, for intersections. Joins are built by hand
-from the chapter's rules (equal end tangents, collinear legs). Then hypothesis
-properties and every bad input.
+formulas on exact curves (tests/geometry_curves.py); ``scipy.integrate.quad`` for arc
+length; dense sampling refined by ``scipy.optimize`` for closest points. Then every curve
+kind, hypothesis properties, degree reduction, and every bad input. Joins are tested in
+tests/test_continuity.py, crossings in tests/test_intersections.py.
 """
 
 import math
@@ -13,15 +12,12 @@ import math
 import numpy as np
 import pytest
 import sympy
+from scipy.interpolate import CubicSpline
 from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
-from scipy.integrate import quad
-from scipy.interpolate import CubicSpline
-from scipy.optimize import minimize_scalar
 
-from course.curve import Curve, PiecewiseCurve
+from course.curve import PiecewiseCurve
 from course.geometry import (
-    Continuity,
     arc_length,
     arc_length_parameters,
     closest_point,
@@ -32,95 +28,15 @@ from course.geometry import (
     intersections,
     join_continuity,
     rotation_minimizing_frames,
-    self_intersections,
     torsion,
 )
-from course.intersections import bezier_pieces, piecewise_from_bezier, power_to_bernstein
+from course.intersections import bezier_pieces
+from tests.geometry_curves import (KINDS, LAM, WAVE, WAVE3, Circle, Helix, bezier_piece,
+                                   brute_closest, every_kind, exact_curvature, exact_torsion,
+                                   integer_curve, natural_spline, quad_length,
+                                   random_piecewise, sympy_curve)
 
-LAM = sympy.Symbol("lambda")
 SETTINGS = settings(deadline=None, max_examples=30)
-
-# --------------------------------------------------------------------------- curves
-
-
-def bezier_piece(points, domain=(0.0, 1.0)):
-    """A Bézier curve as a one-span PiecewiseCurve (power form from the Bernstein form)."""
-    points = np.asarray(points, dtype=float)
-    n = len(points) - 1
-    power = np.linalg.solve(power_to_bernstein(n), points)  # coefficients in u in [0, 1]
-    h = domain[1] - domain[0]
-    return PiecewiseCurve(list(domain), (power / h ** np.arange(n + 1)[:, None])[None])
-
-
-def natural_spline(points):
-    """SciPy's natural cubic spline through the points at λ = 0, 1, ..., as a curve."""
-    points = np.asarray(points, dtype=float)
-    spline = CubicSpline(np.arange(len(points)), points, bc_type="natural")
-    return PiecewiseCurve(spline.x, spline.c[::-1].transpose(1, 0, 2))
-
-
-def random_piecewise(rng, n_spans, degree, dim, scale=1.0):
-    """Random spans, each starting where the last one ended (C0, like every curve kind)."""
-    breaks = np.concatenate([[0.0], np.cumsum(rng.uniform(0.5, 2.0, n_spans))])
-    coefficients = rng.uniform(-scale, scale, (n_spans, degree + 1, dim))
-    for j in range(1, n_spans):
-        h = breaks[j] - breaks[j - 1]
-        coefficients[j, 0] = sum(coefficients[j - 1, p] * h**p for p in range(degree + 1))
-    return PiecewiseCurve(breaks, coefficients)
-
-
-class Helix(Curve):
-    """(a cos λ, a sin λ, b λ): κ = a / (a² + b²), τ = b / (a² + b²), exactly."""
-
-    def __init__(self, a=2.0, b=0.5, turns=1.5):
-        super().__init__(3, (0.0, 2 * np.pi * turns), degree=8)
-        self.a, self.b = a, b
-
-    def _evaluate(self, lam, nu):
-        a, b = self.a, self.b
-        phase = lam + nu * np.pi / 2
-        z = b * lam if nu == 0 else (np.full_like(lam, b) if nu == 1 else np.zeros_like(lam))
-        return np.column_stack([a * np.cos(phase), a * np.sin(phase), z])
-
-
-class Circle(Curve):
-    """A circle of radius r, anticlockwise (or clockwise): κ = ±1/r."""
-
-    def __init__(self, r=3.0, clockwise=False):
-        super().__init__(2, (0.0, 2 * np.pi), degree=8)
-        self.r, self.sign = r, -1.0 if clockwise else 1.0
-
-    def _evaluate(self, lam, nu):
-        phase = self.sign * lam + nu * np.pi / 2
-        return self.r * self.sign**nu * np.column_stack([np.cos(phase), np.sin(phase)])
-
-
-def sympy_curve(curve):
-    """The exact components of a one-span PiecewiseCurve with exact (float) coefficients."""
-    (start,), coefficients = curve.breaks[:1], curve.coefficients[0]
-    s = LAM - sympy.Rational(start)
-    return [sum(sympy.Rational(float(c)) * s**p for p, c in enumerate(coefficients[:, k]))
-            for k in range(curve.dim)]
-
-
-def exact_curvature(components, at):
-    d1 = sympy.Matrix([sympy.diff(x, LAM) for x in components]).subs(LAM, at)
-    d2 = sympy.Matrix([sympy.diff(x, LAM, 2) for x in components]).subs(LAM, at)
-    if len(components) == 2:
-        return (d1[0] * d2[1] - d1[1] * d2[0]) / d1.norm() ** 3
-    return d1.cross(d2).norm() / d1.norm() ** 3
-
-
-def exact_torsion(components, at):
-    d1, d2, d3 = (sympy.Matrix([sympy.diff(x, LAM, k) for x in components]).subs(LAM, at)
-                  for k in (1, 2, 3))
-    cross = d1.cross(d2)
-    return cross.dot(d3) / cross.dot(cross)
-
-
-def integer_curve(rng, degree, dim):
-    return PiecewiseCurve([0, 1], rng.integers(-5, 6, (1, degree + 1, dim)).astype(float))
-
 
 # --------------------------------------------------------------------------- curvature
 
@@ -256,16 +172,6 @@ def test_rotation_minimizing_frames_of_a_plane_curve_keep_the_plane():
 # --------------------------------------------------------------------------- arc length
 
 
-def quad_length(curve, start=None, stop=None):
-    lo, hi = curve.domain
-    start, stop = lo if start is None else start, hi if stop is None else stop
-    breaks = getattr(curve, "breaks", np.array(curve.domain))
-    inner = [b for b in breaks if start < b < stop]
-    value, _ = quad(lambda t: np.linalg.norm(curve(t, 1)), start, stop, points=inner or None,
-                    epsabs=0, epsrel=1e-13, limit=500)
-    return value
-
-
 @pytest.mark.parametrize("dim", [2, 3])
 @pytest.mark.parametrize("n_spans,degree", [(1, 3), (7, 3), (12, 5)])
 def test_arc_length_matches_quad(dim, n_spans, degree):
@@ -316,100 +222,7 @@ def test_arc_length_adds_up(seed, x, y):
     assert total == pytest.approx(arc_length(curve), rel=1e-12)
 
 
-# --------------------------------------------------------------------------- continuity
-
-
-P = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.0]])
-
-
-def joined(second_points):
-    return continuity(bezier_piece(P), bezier_piece(second_points, (1.0, 2.0)))
-
-
-def test_continuity_of_bezier_joins_built_by_the_rules():
-    leg = P[3] - P[2]
-    # A gap.
-    assert joined([[3.1, 0], [4, -1], [5, 0], [6, 1]]) == Continuity(-1, -1)
-    # C0: the next leg turns away.
-    assert joined([[3, 0], [4, 1], [5, 0], [6, 1]]) == Continuity(0, 0)
-    # G1: collinear legs, the second one twice as long.
-    c = joined([P[3], P[3] + 2 * leg, [5, -1], [6, 0]])
-    assert (c.parametric, c.geometric) == (0, 1)
-    # C1: equal legs (and second differences that differ).
-    c = joined([P[3], P[3] + leg, [5, -1], [6, 0]])
-    assert (c.parametric, c.geometric) == (1, 1)
-    # C2: also P_1 - 2 P_2 + P_3 = Q_0 - 2 Q_1 + Q_2 (equal second derivatives).
-    q1 = P[3] + leg
-    q2 = P[1] - 2 * P[2] + P[3] + 2 * q1 - P[3]
-    c = joined([P[3], q1, q2, [7, 2]])
-    assert (c.parametric, c.geometric) == (2, 2)
-
-
-def test_g2_without_c1_from_the_beta_constraints():
-    """Q' = β1 P', Q'' = β1² P'' + β2 P' at the join is G2 for any β1 > 0 and β2."""
-    first = bezier_piece(P)
-    d1, d2 = first(1.0, 1), first(1.0, 2)
-    beta1, beta2 = 2.0, 0.7
-    q1 = P[3] + beta1 * d1 / 3
-    q2 = (beta1**2 * d2 + beta2 * d1) / 6 + 2 * q1 - P[3]
-    c = continuity(first, bezier_piece([P[3], q1, q2, [8, 3]], (1.0, 2.0)))
-    assert (c.parametric, c.geometric) == (0, 2)
-    assert str(c) == "C0, G2"
-
-
-def test_a_zero_tangent_at_the_join_is_c1_but_not_g1():
-    """Both pieces stop at the join (doubled end points): C1 with P' = 0, a possible cusp."""
-    first = bezier_piece([[0, 0], [1, 1], [2, 0], [2, 0]])
-    second = bezier_piece([[2, 0], [2, 0], [3, 1], [4, 0]], (1.0, 2.0))
-    c = continuity(first, second)
-    assert c.parametric >= 1 and c.geometric == 0
-
-
-def test_join_continuity_of_a_natural_spline_and_a_polynomial():
-    spline = natural_spline([[0, 0], [1, 2], [3, -1], [4, 1], [6, 0]])
-    assert [c.parametric for c in join_continuity(spline)] == [2, 2, 2]
-    assert all(c.geometric == 2 for c in join_continuity(spline))
-    # One polynomial cut into spans is C-infinity at its breaks.
-    whole = bezier_piece(P)
-    breaks = np.array([0.0, 0.25, 0.5, 1.0])
-    coefficients = np.array([[_shifted(whole.coefficients[0], b)] for b in breaks[:-1]])[:, 0]
-    cut = PiecewiseCurve(breaks, coefficients)
-    assert all(c.parametric == math.inf for c in join_continuity(cut))
-
-
-def _shifted(coefficients, b):
-    """Power coefficients of the same polynomial about λ = b."""
-    n = coefficients.shape[0] - 1
-    return np.array([sum(math.comb(p, q) * coefficients[p] * b ** (p - q)
-                         for p in range(q, n + 1)) for q in range(n + 1)])
-
-
-@SETTINGS
-@given(st.integers(0, 10**6), st.floats(0.2, 5.0))
-def test_scaled_tangent_joins_are_g1(seed, factor):
-    """Collinear legs with any length ratio give G1, and C1 exactly when the ratio is 1."""
-    rng = np.random.default_rng(seed)
-    first = rng.uniform(-3, 3, (4, 3))
-    leg = first[3] - first[2]
-    assume(np.linalg.norm(leg) > 0.1)
-    second = np.vstack([first[3], first[3] + factor * leg, rng.uniform(-3, 3, (2, 3))])
-    c = continuity(bezier_piece(first), bezier_piece(second, (1.0, 2.0)))
-    assert c.geometric >= 1
-    assert (c.parametric >= 1) == (abs(factor - 1) < 1e-9)
-
-
 # --------------------------------------------------------------------------- closest point
-
-
-def brute_closest(curve, point):
-    lo, hi = curve.domain
-    grid = np.linspace(lo, hi, 20001)
-    d = np.linalg.norm(curve(grid) - point, axis=1)
-    k = int(np.argmin(d))
-    a, b = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
-    result = minimize_scalar(lambda t: np.linalg.norm(curve(t) - point), bounds=(a, b),
-                             method="bounded", options={"xatol": 1e-13})
-    return min(float(result.fun), float(d[k]))
 
 
 @SETTINGS
@@ -442,138 +255,6 @@ def test_one_newton_step_of_closest_point_search():
     parabola = PiecewiseCurve([-2, 2], [[[-2, 4], [1, -4], [0, 1]]])
     # f = (P - Q)·P' = λ + 2λ(λ² - 2) for Q = (0, 2); f' = 6λ² - 3; from λ = 1: 1 - (-1)/3.
     assert closest_point_newton_step(parabola, [0.0, 2.0], 1.0) == pytest.approx(4 / 3)
-
-
-# --------------------------------------------------------------------------- intersections
-
-
-def polyline_crossings(a, b, n=4000):
-    """Crossings of the two curves' fine polylines: sign changes of the orientation tests."""
-    pa, pb = a(np.linspace(*a.domain, n)), b(np.linspace(*b.domain, n))
-    found = []
-    for i in range(n - 1):
-        p, r = pa[i], pa[i + 1] - pa[i]
-        q, s = pb[:-1], pb[1:] - pb[:-1]
-        denom = r[0] * s[:, 1] - r[1] * s[:, 0]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = ((q[:, 0] - p[0]) * s[:, 1] - (q[:, 1] - p[1]) * s[:, 0]) / denom
-            u = ((q[:, 0] - p[0]) * r[1] - (q[:, 1] - p[1]) * r[0]) / denom
-        for j in np.flatnonzero((t >= 0) & (t < 1) & (u >= 0) & (u < 1)):
-            found.append((i, j))
-    return found
-
-
-@pytest.mark.parametrize("seed", range(6))
-def test_intersections_match_polyline_sign_changes(seed):
-    rng = np.random.default_rng(seed)
-    a = random_piecewise(rng, 3, 3, 2, scale=2.0)
-    b = random_piecewise(rng, 2, 3, 2, scale=2.0)
-    ours = intersections(a, b)
-    crossings = polyline_crossings(a, b)
-    assert len(ours) == len(crossings)
-    size = 4.0
-    for lam_a, lam_b in ours:
-        assert np.linalg.norm(a(lam_a) - b(lam_b)) <= 1e-12 * size
-
-
-def test_intersections_match_the_bezier_package():
-    import bezier  # the bezier package: an oracle (test extra)
-    rng = np.random.default_rng(7)
-    checked = 0
-    for _ in range(25):
-        pa, pb = rng.uniform(0, 1, (4, 2)), rng.uniform(0, 1, (4, 2))
-        theirs = bezier.Curve(np.asfortranarray(pa.T), 3).intersect(
-            bezier.Curve(np.asfortranarray(pb.T), 3)).T
-        theirs = theirs[np.lexsort((theirs[:, 1], theirs[:, 0]))] if len(theirs) else theirs
-        ours = intersections(bezier_piece(pa), bezier_piece(pb))
-        assert ours.shape == theirs.shape
-        np.testing.assert_allclose(ours, theirs, atol=1e-10)
-        checked += len(ours)
-    assert checked > 5
-
-
-def test_intersections_exact_cases():
-    parabola = PiecewiseCurve([-2, 2], [[[-2, 4], [1, -4], [0, 1]]])
-    line = PiecewiseCurve([0, 1], [[[-2, 1], [4, 0]]])
-    np.testing.assert_allclose(intersections(parabola, line), [[-1, 0.25], [1, 0.75]],
-                               atol=1e-15)
-    np.testing.assert_allclose(intersections(line, parabola), [[0.25, -1], [0.75, 1]],
-                               atol=1e-15)
-    far = PiecewiseCurve([0, 1], [[[-2, 10], [4, 0]]])
-    assert intersections(parabola, far).shape == (0, 2)
-
-
-def test_intersections_in_3d():
-    """A line through a chosen point of a 3-D spline meets it there (and a shifted one misses)."""
-    curve = random_piecewise(np.random.default_rng(11), 5, 3, 3)
-    target = 2.345
-    point, tangent = curve(target), curve(target, 1)
-    across = np.cross(tangent, [0.3, -0.2, 1.0])
-    line = PiecewiseCurve([-1, 1], [[point - across, across]])  # point at λ = 0
-    hits = intersections(curve, line)
-    np.testing.assert_allclose(hits, [[target, 0.0]], atol=1e-12)
-    missing = PiecewiseCurve([-1, 1], [[point - across + 1e-3 * np.cross(tangent, across),
-                                        across]])
-    assert intersections(curve, missing).shape == (0, 2)
-
-
-def test_a_tangential_touch_is_found_once():
-    parabola = PiecewiseCurve([-1, 1], [[[-1, 1], [1, -2], [0, 1]]])
-    tangent_line = PiecewiseCurve([-1, 1], [[[-1, 0], [1, 0]]])  # (λ, 0)
-    hits = intersections(parabola, tangent_line)
-    assert hits.shape == (1, 2)
-    np.testing.assert_allclose(hits, [[0.0, 0.0]], atol=1e-7)
-
-
-def test_self_intersections_of_a_loop_and_a_figure_eight():
-    loop = bezier_piece([[0, 0], [3, 2], [-1, 2], [2, 0]])
-    hits = self_intersections(loop)
-    assert hits.shape == (1, 2) and hits[0, 0] < hits[0, 1]
-    np.testing.assert_allclose(loop(hits[0, 0]), loop(hits[0, 1]), atol=1e-14)
-    # Brute force: the nearest pair of samples far apart in λ.
-    t = np.linspace(0, 1, 1501)
-    p = loop(t)
-    d = np.linalg.norm(p[:, None] - p[None], axis=2) + np.tri(len(t), k=50) * 1e9
-    i, j = np.unravel_index(np.argmin(d), d.shape)
-    np.testing.assert_allclose(sorted((t[i], t[j])), hits[0], atol=2e-3)
-    eight = natural_spline([[0, 0], [1, 1], [2, 0], [1, -1], [0, 0], [-1, 1], [-2, 0],
-                            [-1, -1], [0, 0]])
-    # It passes through the origin at λ = 0, 4 and 8 (and crosses there).
-    hits = self_intersections(eight)
-    np.testing.assert_allclose(hits, [[0, 4], [0, 8], [4, 8]], atol=1e-9)
-    assert self_intersections(bezier_piece(P)).shape == (0, 2)
-
-
-def test_bezier_pieces_reproduce_every_span():
-    curve = random_piecewise(np.random.default_rng(2), 4, 3, 3)
-    breaks, control = bezier_pieces(curve)
-    for j in range(4):
-        u = np.linspace(0, 1, 7)
-        lam = breaks[j] + u * (breaks[j + 1] - breaks[j])
-        naive = bezier_piece(control[j])(u)
-        np.testing.assert_allclose(naive, curve(lam), atol=1e-13)
-
-
-def test_piecewise_from_bezier_undoes_bezier_pieces():
-    curve = random_piecewise(np.random.default_rng(4), 3, 3, 2)
-    breaks, control = bezier_pieces(curve)
-    again = piecewise_from_bezier(control, breaks)
-    lam = np.linspace(*curve.domain, 31)
-    np.testing.assert_allclose(again(lam), curve(lam), atol=1e-13)
-    chain = piecewise_from_bezier([P, P + 3])  # unit spans: piece j is u = λ - j
-    np.testing.assert_allclose(chain(np.array([0.25, 1.25])),
-                               [bezier_piece(P)(0.25), bezier_piece(P + 3)(0.25)], atol=1e-14)
-    with pytest.raises(ValueError, match="same degree"):
-        piecewise_from_bezier([P, P[:3]])
-    with pytest.raises(ValueError, match="one more entry"):
-        piecewise_from_bezier([P, P], breaks=[0, 1])
-
-
-def test_bezier_pieces_of_a_non_polynomial_curve_are_refused():
-    with pytest.raises(TypeError, match="not a polynomial"):
-        bezier_pieces(Circle())
-    with pytest.raises(TypeError, match="not a polynomial"):
-        intersections(Circle(), Circle(2.0))
 
 
 # --------------------------------------------------------------------------- bad input
@@ -672,19 +353,6 @@ def test_curvature_and_torsion_survive_a_rigid_motion(seed):
 
 @SETTINGS
 @given(st.integers(0, 10**6))
-def test_intersections_are_symmetric_and_exact(seed):
-    rng = np.random.default_rng(seed)
-    a = bezier_piece(rng.uniform(0, 1, (4, 2)))
-    b = bezier_piece(rng.uniform(0, 1, (4, 2)))
-    ab, ba = intersections(a, b), intersections(b, a)
-    assert ab.shape == ba.shape
-    np.testing.assert_allclose(ab, ba[np.lexsort((ba[:, 0], ba[:, 1]))][:, ::-1], atol=1e-9)
-    for lam_a, lam_b in ab:
-        assert np.linalg.norm(a(lam_a) - b(lam_b)) <= 1e-13
-
-
-@SETTINGS
-@given(st.integers(0, 10**6))
 def test_rotation_minimizing_frames_are_orthonormal_and_follow_the_tangent(seed):
     curve = random_piecewise(np.random.default_rng(seed), 3, 3, 3)
     lam = np.linspace(*curve.domain, 60)
@@ -698,23 +366,6 @@ def test_rotation_minimizing_frames_are_orthonormal_and_follow_the_tangent(seed)
 
 
 # --------------------------------------------------------------------------- every curve kind
-
-WAVE = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1], [7, 3]], dtype=float)
-WAVE3 = np.column_stack([WAVE, [0.0, 0.5, 0.2, 1.0, 1.5, 1.1]])
-
-
-def every_kind(points):
-    from course.bezier import BezierCurve
-    from course.bspline import BSplineCurve
-    from course.hermite import catmull_rom
-    from course.natural import NaturalSpline
-
-    return {"natural": NaturalSpline(points), "catmull-rom": catmull_rom(points),
-            "bezier": BezierCurve(points), "bspline": BSplineCurve(points, order=4)}
-
-
-KINDS = ["natural", "catmull-rom", "bezier", "bspline"]
-
 
 @pytest.mark.parametrize("points", [WAVE, WAVE3], ids=["2d", "3d"])
 @pytest.mark.parametrize("kind", KINDS)
@@ -741,50 +392,12 @@ def test_curvature_of_every_kind_matches_sympy_per_span(kind, points):
         assert curvature(curve, lam) == pytest.approx(float(exact), rel=1e-9, abs=1e-12)
 
 
-def test_join_continuity_of_the_curve_kinds():
-    from course.bspline import BSplineCurve
-
-    kinds = every_kind(WAVE)
-    assert {str(c) for c in join_continuity(kinds["natural"])} == {"C2, G2"}
-    assert {c.parametric for c in join_continuity(kinds["catmull-rom"])} == {1}
-    assert {str(c) for c in join_continuity(kinds["bspline"])} == {"C2, G2"}
-    assert {c.parametric for c in join_continuity(BSplineCurve(WAVE, order=3))} == {1}
-    # A knot of multiplicity m leaves C^(d-1-m) for order d = 4.
-    double = BSplineCurve(WAVE, order=4, knots=[0, 0, 0, 0, 1, 1, 2, 2, 2, 2])
-    seven = np.vstack([WAVE, [[8.0, 1.0]]])
-    triple = BSplineCurve(seven, order=4, knots=[0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2])
-    assert [c.parametric for c in join_continuity(double)] == [1]
-    assert [c.parametric for c in join_continuity(triple)] == [0]
-
-
 @pytest.mark.parametrize("kind", KINDS)
 def test_closest_point_on_every_kind(kind):
     curve = every_kind(WAVE3)[kind]
     point = np.array([3.5, 1.0, 2.0])
     _, foot, distance = closest_point(curve, point)
     assert distance <= brute_closest(curve, point) + 1e-10
-
-
-@pytest.mark.parametrize("kind", KINDS)
-def test_bezier_pieces_of_every_kind(kind):
-    curve = every_kind(WAVE3)[kind]
-    breaks, control = bezier_pieces(curve)
-    for j in range(len(control)):
-        u = np.linspace(0, 1, 5)
-        lam = breaks[j] + u * (breaks[j + 1] - breaks[j])
-        np.testing.assert_allclose(bezier_piece(control[j])(u), curve(lam), atol=1e-12)
-
-
-def test_intersections_between_kinds_match_polyline_crossings():
-    kinds = every_kind(WAVE)
-    line = PiecewiseCurve([0, 1], [[[-0.5, 1.5], [8.0, 0.0]]])
-    mirrored = every_kind(WAVE[::-1] * [1, -1] + [0, 3])
-    for name, curve in kinds.items():
-        for other in (line, mirrored["bspline"], mirrored["natural"]):
-            found = intersections(curve, other)
-            assert len(found) == len(polyline_crossings(curve, other, 2000)), name
-            for lam_a, lam_b in found:
-                assert np.linalg.norm(curve(lam_a) - other(lam_b)) <= 1e-12 * 8
 
 
 def test_frames_and_torsion_on_a_3d_bspline():
