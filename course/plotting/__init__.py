@@ -62,6 +62,7 @@ Modules
 :mod:`~course.plotting.surfaces`  Bézier surfaces and their control nets
 :mod:`~course.plotting.fractals`  points, polylines, segments, ..., escape-time images
 :mod:`~course.plotting.heights`   mountain profiles and terrains
+:mod:`~course.plotting.geometry`  curvature combs, derivatives by span, tubes, crossings
 ==============================  ==============================================================
 
 Every public name is importable from ``course.plotting`` itself. The convex hulls
@@ -83,6 +84,9 @@ from course.plotting.fractals import (FRACTAL_KINDS, FractalArtists, plot_box_co
                                       plot_fractal, plot_fractal_circles, plot_fractal_intervals,
                                       plot_fractal_points, plot_fractal_polyline,
                                       plot_fractal_segments, plot_fractal_triangles)
+from course.plotting.geometry import (CombArtists, DerivativeArtists, TubeArtists, equal_3d,
+                                      plot_crossings, plot_curvature_comb, plot_derivative,
+                                      plot_tube)
 from course.plotting.heights import plot_height_field
 from course.plotting.axes import fit_figure_height
 from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, LEVEL_COLORS,
@@ -91,6 +95,14 @@ from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, L
 from course.plotting.surfaces import SurfaceArtists, plot_surface
 
 __all__ = [
+    "CombArtists",
+    "DerivativeArtists",
+    "TubeArtists",
+    "equal_3d",
+    "plot_crossings",
+    "plot_curvature_comb",
+    "plot_derivative",
+    "plot_tube",
     "BASIS_COLORS",
     "COURSE_COLORMAPS",
     "COURSE_RC",
