@@ -1,0 +1,581 @@
+"""Beyond the chapter: de Boor's algorithm, knot insertion, refinement, Bézier extraction and
+degree elevation for B-splines (and, on homogeneous points, for NURBS).
+
+Section 7.5 of the chapter evaluates a B-spline from its blending functions (eq. 7.16,
+7.17). Every algorithm here works on the control points instead. They are plain functions
+on arrays, ``points`` of shape ``(n+1, k)`` (any number of coordinates k, so that the
+homogeneous points (w P, w) of a NURBS curve go through the same code), ``order`` d =
+degree + 1 and ``knots`` λ_0 ... λ_{n+d}. :class:`course.bspline.BSplineCurve` and
+:class:`course.nurbs.NURBSCurve` wrap them as methods.
+
+Conventions: knot span j is ``[λ_j, λ_{j+1})``, half-open, the last non-empty span of the
+domain closed; the domain is ``[λ_{d-1}, λ_{n+1}]``; p = d - 1 is the degree.
+
+One idea serves all of them: the *blossom*. On a non-empty span μ the curve is a
+polynomial of degree p, and de Boor's recursion (below) with p possibly different
+parameters u_1 ... u_p in place of λ, λ, ..., λ gives its blossom b_μ(u_1, ..., u_p),
+symmetric and affine in each argument, with b_μ(λ, ..., λ) = P(λ). The de Boor-Fix
+identity says that the control point P_i of a spline on knots λ is b_μ(λ_{i+1}, ...,
+λ_{i+p}) for every non-empty span μ in i ... i+p. So
+
+* **de Boor** (:func:`de_boor_levels`) is the blossom at (λ, ..., λ), keeping every level;
+* **refinement** (:func:`refine_knots`, the Oslo algorithm in its blossom form) evaluates
+  the blossom at the new knots τ_{j+1} ... τ_{j+p} for every new control point at once;
+* **Bézier extraction** (:func:`bezier_pieces`) is the blossom at (a, ..., a, b, ..., b)
+  on each span [a, b];
+* **degree elevation** (:func:`elevate_degree`) averages the p+1 blossoms that leave out
+  one of p+1 arguments.
+
+Boehm's algorithm (:func:`insert_knot`), one knot at a time, is kept separately because
+it is the one a student does by hand. References: W. Boehm, "Inserting new knots into
+B-spline curves", CAD 12 (1980); L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed.,
+algorithms A2.1, A5.1, A5.4 and A5.6; E. Cohen, T. Lyche and R. Riesenfeld (1980) for the
+Oslo algorithm.
+"""
+
+import numpy as np
+
+from course._validation import as_float_array, as_int, check_finite
+
+# ------------------------------------------------------------------------------- checks
+
+
+def check_spline(points, order, knots):
+    """Check the arrays of a spline; return them as ``(points, order, knots)``.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, k)
+        Control points as rows (k >= 1 coordinates; homogeneous points are allowed).
+    order : int
+        The order d = degree + 1, 2 <= d <= n+1 (order 1 is allowed: a derivative).
+    knots : array_like, shape (n+1+d,)
+        A non-decreasing knot vector with a domain of positive width.
+    """
+    points = check_finite(as_float_array(points, "points"), "points")
+    if points.ndim != 2 or points.shape[0] < 1:
+        raise ValueError(f"points must have shape (n+1, k), one point per row; got {points.shape}")
+    order = as_int(order, "order", minimum=1, maximum=points.shape[0],
+                   rule="order d = degree + 1 with d <= n+1")
+    knots = check_finite(as_float_array(knots, "knots"), "knots")
+    n_points = points.shape[0]
+    if knots.ndim != 1 or knots.size != n_points + order:
+        raise ValueError(f"knots: order d={order} with n+1={n_points} control points needs "
+                         f"n+1+d = {n_points + order} knots; got shape {knots.shape}")
+    if np.any(np.diff(knots) < 0):
+        raise ValueError("knots must be non-decreasing (λ_i <= λ_{i+1}, section 7.5.1)")
+    if not knots[order - 1] < knots[n_points]:
+        raise ValueError("knots give a domain of zero width: a B-spline needs λ_{d-1} < λ_{n+1}")
+    return np.ascontiguousarray(points), order, knots
+
+
+def domain_of(order, knots):
+    """Return the domain ``(λ_{d-1}, λ_{n+1})`` of a spline of this order on these knots."""
+    return float(knots[order - 1]), float(knots[len(knots) - order])
+
+
+def find_spans(order, knots, lam):
+    """Return the span index j of every parameter: λ_j <= λ < λ_{j+1}, j in d-1 ... n.
+
+    The last non-empty span of the domain is closed, so λ = λ_{n+1} belongs to it (the
+    *NURBS Book*'s A2.1, vectorised with ``np.searchsorted``).
+
+    Parameters
+    ----------
+    order : int
+        d.
+    knots : numpy.ndarray
+        λ_0 ... λ_{n+d}.
+    lam : numpy.ndarray
+        Parameters in the domain (already checked).
+    """
+    n_points = len(knots) - order
+    inner = knots[order - 1:n_points + 1]
+    last = order - 1 + int(np.flatnonzero(inner[:-1] < inner[1:])[-1])
+    span = np.searchsorted(inner, lam, side="right") - 1 + (order - 1)
+    return np.clip(span, order - 1, last)
+
+
+def multiplicity(knots, knot):
+    """Return how many times ``knot`` occurs in ``knots`` (exact comparison)."""
+    return int(np.count_nonzero(knots == knot))
+
+
+# ------------------------------------------------------------------------- the blossom
+
+
+def blossom(points, order, knots, span, args, keep_levels=False):
+    """Evaluate the blossom of the polynomial piece on ``span`` at ``args`` (de Boor).
+
+    Parameters
+    ----------
+    points : numpy.ndarray, shape (n+1, k)
+    order : int
+        d; p = d - 1 arguments per evaluation.
+    knots : numpy.ndarray, shape (n+1+d,)
+    span : numpy.ndarray of int, shape (N,)
+        Non-empty spans μ (λ_μ < λ_{μ+1}) with d-1 <= μ <= n.
+    args : numpy.ndarray, shape (N, p)
+        The arguments u_1 ... u_p; level r of the recursion uses u_r.
+    keep_levels : bool
+        Also return every level (for de Boor's pyramid).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, k)
+        b_μ(u_1, ..., u_p); with ``keep_levels``, the list of levels, level r of shape
+        (N, d-r, k).
+
+    Notes
+    -----
+    De Boor's recursion with the parameter of level r set to u_r:
+
+    .. math::
+
+        P_i^{[r]} = (1 - α_{i,r}) P_{i-1}^{[r-1]} + α_{i,r} P_i^{[r-1]}, \\qquad
+        α_{i,r} = \\frac{u_r - λ_i}{λ_{i+d-r} - λ_i}, \\qquad μ-p+r \\le i \\le μ,
+
+    starting from P_i^{[0]} = P_i. Each denominator spans [λ_μ, λ_{μ+1}], so it is
+    positive on a non-empty span.
+    """
+    degree = order - 1
+    offsets = np.arange(order)
+    work = points[span[:, None] - degree + offsets]  # (N, d, k)
+    levels = [work] if keep_levels else None
+    for r in range(1, order):
+        index = span[:, None] - degree + r + offsets[:order - r]  # i for level r
+        low = knots[index]
+        alpha = (args[:, r - 1:r] - low) / (knots[index + order - r] - low)
+        alpha = alpha[:, :, None]
+        work = work[:, :-1] + alpha * (work[:, 1:] - work[:, :-1])
+        if keep_levels:
+            levels.append(work)
+    return (work[:, 0], levels) if keep_levels else work[:, 0]
+
+
+def de_boor_levels(points, order, knots, lam):
+    """De Boor's algorithm at one parameter, every level kept (the B-spline de Casteljau).
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, k)
+    order : int
+        d = degree + 1.
+    knots : array_like, shape (n+1+d,)
+    lam : float
+        One parameter in the domain [λ_{d-1}, λ_{n+1}].
+
+    Returns
+    -------
+    span : int
+        The knot span j with λ_j <= λ < λ_{j+1} (the last one closed).
+    levels : list of numpy.ndarray
+        d levels: ``levels[0]`` holds the d control points P_{j-d+1} ... P_j that act on
+        λ (property c of 7.5.2), ``levels[r]`` has d-r points, and ``levels[-1]`` is the
+        single point P(λ), shape (1, k).
+    """
+    points, order, knots = check_spline(points, order, knots)
+    lam = _single_parameter(lam, domain_of(order, knots))
+    span = find_spans(order, knots, np.array([lam]))
+    _, levels = blossom(points, order, knots, span, np.full((1, order - 1), lam),
+                        keep_levels=True)
+    return int(span[0]), [level[0].copy() for level in levels]
+
+
+def _single_parameter(lam, domain):
+    from course._validation import as_parameters
+
+    array = as_float_array(lam, "lam")
+    if array.ndim != 0:
+        raise ValueError("lam must be a single number (one de Boor construction at a time); "
+                         f"got an array of shape {array.shape}")
+    flat, _ = as_parameters(array, domain, "lam")
+    return float(flat[0])
+
+
+def de_boor(curve, lam):
+    """The levels of de Boor's algorithm for a B-spline curve at one parameter.
+
+    The B-spline counterpart of :meth:`course.bezier.BezierCurve.de_casteljau`.
+
+    Parameters
+    ----------
+    curve : BSplineCurve
+        Anything with ``control_points``, ``order`` and ``knots``.
+    lam : float
+        One parameter in ``curve.domain``.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        d levels for order d: ``levels[0]`` is the d control points that act on λ,
+        ``levels[r]`` has d-r points, each on the segment between two points of level
+        r-1, and ``levels[-1]`` is the point P(λ), shape (1, dim).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from course.bspline import BSplineCurve
+    >>> curve = BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], order=3)
+    >>> levels = de_boor(curve, 1.5)
+    >>> [len(level) for level in levels]
+    [3, 2, 1]
+    >>> bool(np.allclose(levels[-1][0], curve(1.5)))
+    True
+    """
+    _, levels = de_boor_levels(curve.control_points, curve.order, curve.knots, lam)
+    return levels
+
+
+# ---------------------------------------------------------------------- knot insertion
+
+
+def insert_knot(points, order, knots, knot, times=1):
+    """Boehm's knot insertion: the same curve with ``knot`` added ``times`` times.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, k)
+    order : int
+        d = degree + 1.
+    knots : array_like, shape (n+1+d,)
+    knot : float
+        The new knot, inside the domain [λ_{d-1}, λ_{n+1}].
+    times : int, default 1
+        How many copies to insert; the knot's multiplicity afterwards is at most d.
+
+    Returns
+    -------
+    points : numpy.ndarray, shape (n+1+times, k)
+    knots : numpy.ndarray, shape (n+1+d+times,)
+
+    Raises
+    ------
+    ValueError
+        If the knot lies outside the domain, or its multiplicity would exceed the order
+        d (a knot of multiplicity d already splits the curve into separate pieces).
+    TypeError
+        For non-numeric arguments.
+
+    Notes
+    -----
+    With λ_k <= u < λ_{k+1}, u of multiplicity s, and p = d - 1 (*The NURBS Book*
+    A5.1 with r = 1, repeated):
+
+    .. math::
+
+        Q_i = \\begin{cases} P_i & i \\le k-p \\\\
+              α_i P_i + (1-α_i) P_{i-1} & k-p+1 \\le i \\le k-s \\\\
+              P_{i-1} & i \\ge k-s+1 \\end{cases},
+        \\qquad α_i = \\frac{u - λ_i}{λ_{i+p} - λ_i}.
+
+    Each new point lies on a leg of the old control polygon, so the polygon moves towards
+    the curve (corner cutting).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> P = np.array([[0.0, 0.0], [1, 2], [3, 2], [4, 0]])
+    >>> Q, t = insert_knot(P, 4, [0, 0, 0, 0, 1, 1, 1, 1], 0.5)
+    >>> t.tolist()
+    [0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0]
+    >>> Q[1:4].tolist()
+    [[0.5, 1.0], [2.0, 2.0], [3.5, 1.0]]
+    """
+    points, order, knots = check_spline(points, order, knots)
+    knot = _check_knot(knot, order, knots, "knot")
+    times = as_int(times, "times", minimum=1, rule="insert the knot at least once")
+    present = multiplicity(knots, knot)
+    if present + times > order:
+        raise ValueError(
+            f"knot {knot:g} has multiplicity {present}; inserting it {times} more time(s) "
+            f"would make {present + times}, past the order d={order} (a knot may appear at "
+            f"most d times)")
+    for _ in range(times):
+        points, knots = _boehm_once(points, order, knots, knot)
+    return points, knots
+
+
+def _check_knot(knot, order, knots, name):
+    value = as_float_array(knot, name)
+    if value.ndim != 0:
+        raise ValueError(f"{name} must be a single number; got shape {value.shape}")
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be finite; got {value}")
+    lo, hi = domain_of(order, knots)
+    if not lo <= value <= hi:
+        raise ValueError(f"{name} must lie in the curve's domain [λ_{{d-1}}, λ_{{n+1}}] = "
+                         f"[{lo:g}, {hi:g}]; got {value:g}")
+    return value
+
+
+def _boehm_once(points, order, knots, knot):
+    degree = order - 1
+    k = int(np.searchsorted(knots, knot, side="right")) - 1
+    s = multiplicity(knots, knot)
+    first, last = k - degree + 1, k - s  # the points that change
+    new = np.empty((points.shape[0] + 1, points.shape[1]))
+    new[:first] = points[:first]
+    new[last + 1:] = points[last:]
+    if last >= first:
+        i = np.arange(first, last + 1)
+        alpha = ((knot - knots[i]) / (knots[i + degree] - knots[i]))[:, None]
+        new[first:last + 1] = alpha * points[i] + (1 - alpha) * points[i - 1]
+    return new, np.insert(knots, k + 1, knot)
+
+
+def refine_knots(points, order, knots, new_knots):
+    """Insert many knots at once (the Oslo algorithm, in its blossom form).
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, k)
+    order : int
+        d = degree + 1.
+    knots : array_like, shape (n+1+d,)
+    new_knots : array_like, shape (r,)
+        The knots to add, in any order, each inside the domain; repeats are allowed as
+        long as no knot ends up with multiplicity above d.
+
+    Returns
+    -------
+    points : numpy.ndarray, shape (n+1+r, k)
+    knots : numpy.ndarray, shape (n+1+d+r,)
+        The merged, sorted knot vector τ.
+
+    Raises
+    ------
+    ValueError
+        For knots outside the domain or a multiplicity above the order d.
+
+    Notes
+    -----
+    The new control point Q_j is the blossom of the curve at τ_{j+1} ... τ_{j+p}
+    (de Boor-Fix), evaluated with the old knots on a non-empty old span that contains a
+    non-empty new span ν with j <= ν <= j+p. All r+n+1 blossoms are evaluated together,
+    p levels of array arithmetic, so the cost is O((n+r) d²) with no Python loop over the
+    knots. The result equals r applications of :func:`insert_knot` (and of *The NURBS
+    Book*'s A5.4) up to rounding.
+    """
+    points, order, knots = check_spline(points, order, knots)
+    new_knots = check_finite(as_float_array(new_knots, "new_knots"), "new_knots").reshape(-1)
+    lo, hi = domain_of(order, knots)
+    if new_knots.size == 0:
+        return points.copy(), knots.copy()
+    if new_knots.min() < lo or new_knots.max() > hi:
+        bad = new_knots[(new_knots < lo) | (new_knots > hi)][0]
+        raise ValueError(f"new_knots must lie in the curve's domain [λ_{{d-1}}, λ_{{n+1}}] = "
+                         f"[{lo:g}, {hi:g}]; got {bad:g}")
+    tau = np.sort(np.concatenate([knots, new_knots]))
+    values, counts = np.unique(tau, return_counts=True)
+    if counts.max() > order:
+        bad = values[np.argmax(counts)]
+        raise ValueError(f"new_knots: knot {bad:g} would have multiplicity {counts.max()}, past "
+                         f"the order d={order} (a knot may appear at most d times)")
+    return _blossom_at_knots(points, order, knots, tau, order), tau
+
+
+def _blossom_at_knots(points, order, knots, tau, new_order):
+    """Control points on knots ``tau`` (order ``new_order``), each as blossom arguments.
+
+    For ``new_order == order`` this is refinement. For ``new_order == order + 1`` it is
+    degree elevation: the degree-(p+1) blossom is the average of the degree-p blossoms
+    that leave out one argument.
+    """
+    degree, new_degree = order - 1, new_order - 1
+    n_new = len(tau) - new_order
+    j = np.arange(n_new)
+    # A non-empty new span ν in j ... j+new_degree inside the new domain, for every j.
+    inner = np.arange(new_degree, n_new)  # new domain spans
+    nonempty = inner[tau[inner] < tau[inner + 1]]
+    pick = np.searchsorted(nonempty, np.clip(j, new_degree, None))
+    nu = nonempty[np.minimum(pick, nonempty.size - 1)]
+    # The old span that contains it (at its midpoint, away from knots).
+    middle = 0.5 * (tau[nu] + tau[nu + 1])
+    mu = find_spans(order, knots, middle)
+    args = tau[j[:, None] + 1 + np.arange(new_degree)]  # (n_new, new_degree)
+    if new_degree == degree:
+        return blossom(points, order, knots, mu, args)
+    total = 0.0
+    for leave_out in range(new_degree):
+        keep = np.delete(args, leave_out, axis=1)
+        total = total + blossom(points, order, knots, mu, keep)
+    return total / new_degree
+
+
+# ---------------------------------------------------------------- extraction, elevation
+
+
+def bezier_pieces(points, order, knots):
+    """Bézier extraction: the control points of the curve on each non-empty span.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, k)
+    order : int
+        d = degree + 1.
+    knots : array_like, shape (n+1+d,)
+
+    Returns
+    -------
+    breaks : numpy.ndarray, shape (m+1,)
+        The ends of the m non-empty spans of the domain.
+    pieces : numpy.ndarray, shape (m, d, k)
+        ``pieces[q]`` are the d Bézier control points (degree d-1, eq. 7.11) of the curve
+        on [breaks[q], breaks[q+1]], reparametrised to [0, 1].
+
+    Notes
+    -----
+    On the span [a, b] the i-th Bézier point is the blossom b(a, ..., a, b, ..., b) with
+    i arguments equal to b: the same points that inserting every interior knot until it
+    has multiplicity d-1 (*The NURBS Book* A5.6) would give.
+    """
+    points, order, knots = check_spline(points, order, knots)
+    degree = order - 1
+    n_points = len(points)
+    candidates = np.arange(order - 1, n_points)
+    spans = candidates[knots[candidates] < knots[candidates + 1]]
+    a, b = knots[spans], knots[spans + 1]
+    count_b = np.arange(order)  # Bézier point i has i arguments equal to b
+    columns = np.arange(degree)
+    use_b = columns[None, :] >= (degree - count_b)[:, None]  # (d, p)
+    args = np.where(use_b[None], b[:, None, None], a[:, None, None])  # (m, d, p)
+    mu = np.repeat(spans, order)
+    flat = blossom(points, order, knots, mu, args.reshape(-1, degree)) if degree else (
+        points[mu])
+    return np.append(a, b[-1]), flat.reshape(len(spans), order, points.shape[1])
+
+
+def clamp(points, order, knots):
+    """Rewrite a spline on knots whose ends have multiplicity d (the same curve).
+
+    Returns
+    -------
+    points, knots : numpy.ndarray
+        With λ_0 = ... = λ_{d-1} and λ_{n+1} = ... = λ_{n+d}; the curve starts at the
+        first control point and ends at the last.
+    """
+    points, order, knots = check_spline(points, order, knots)
+    lo, hi = domain_of(order, knots)
+    extra = [lo] * (order - multiplicity(knots, lo)) + [hi] * (order - multiplicity(knots, hi))
+    points, knots = refine_knots(points, order, knots, extra)
+    first = int(np.searchsorted(knots, lo, side="left"))
+    last = int(np.searchsorted(knots, hi, side="right"))
+    keep = slice(first, last)
+    return points[first:last - order], knots[keep]
+
+
+def elevate_degree(points, order, knots):
+    """Degree elevation: the same curve as a B-spline of order d+1.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, k)
+    order : int
+        d = degree + 1.
+    knots : array_like, shape (n+1+d,)
+
+    Returns
+    -------
+    points : numpy.ndarray
+    knots : numpy.ndarray
+        A clamped knot vector on the same domain in which every distinct knot of the
+        domain appears once more, so the continuity at each knot is unchanged; order d+1.
+
+    Notes
+    -----
+    The curve is first clamped (:func:`clamp`). A polynomial of degree p is also one of
+    degree p+1, whose blossom is
+
+    .. math::
+
+        b^{+}(u_1, \\dots, u_{p+1}) = \\frac{1}{p+1} \\sum_{l=1}^{p+1}
+            b(u_1, \\dots, u_{l-1}, u_{l+1}, \\dots, u_{p+1}),
+
+    and by de Boor-Fix the new control points are b^+ at the new knots. This is the
+    B-spline counterpart of :meth:`course.bezier.BezierCurve.elevate`.
+    """
+    _, order, _ = check_spline(points, order, knots)
+    points, knots = clamp(points, order, knots)
+    values = np.unique(knots)
+    tau = np.sort(np.concatenate([knots, values]))
+    return _blossom_at_knots(points, order, knots, tau, order + 1), tau
+
+
+# --------------------------------------------------------------------- SymPy derivation
+
+
+def derive_knot_insertion(knots, order, knot):
+    """Derive, in SymPy, the control points after inserting ``knot`` once.
+
+    The new control points Q_0 ... Q_{n+1} are unknowns. On every non-empty span of the
+    new knot vector, the old curve and the new one must be the same polynomial in λ
+    (each piece written out by de Boor's recursion with symbolic control points
+    P_0 ... P_n); equating the coefficients of every power of λ gives a linear system,
+    which SymPy solves exactly.
+
+    Parameters
+    ----------
+    knots : sequence of numbers
+        The old knots (ints, fractions or SymPy rationals keep the result exact).
+    order : int
+        d.
+    knot : number
+        The knot to insert, inside the domain.
+
+    Returns
+    -------
+    dict
+        ``"old"``: the symbols P_i; ``"new"``: the expression of each Q_j in the P_i;
+        ``"alpha"``: for every Q_j that is a blend α P_j + (1-α) P_{j-1} of two old points,
+        the exact α (Boehm's coefficient (u - λ_j)/(λ_{j+d-1} - λ_j)).
+
+    Examples
+    --------
+    >>> result = derive_knot_insertion([0, 0, 0, 1, 2, 2, 2], 3, 1.5)
+    >>> result["alpha"]
+    {2: 3/4, 3: 1/2}
+    """
+    import sympy
+
+    exact = [sympy.nsimplify(k) for k in knots]
+    u = sympy.nsimplify(knot)
+    n_points = len(exact) - order
+    _check_knot(float(u), order, np.array([float(k) for k in exact]), "knot")
+    tau = sorted(exact + [u])
+    lam = sympy.Symbol("lambda")
+    old = sympy.symbols(f"P_0:{n_points}")
+    new = sympy.symbols(f"Q_0:{n_points + 1}")
+    equations = []
+    for mu in range(order - 1, n_points + 1):
+        if not tau[mu] < tau[mu + 1]:
+            continue
+        middle = (tau[mu] + tau[mu + 1]) / 2
+        old_span = max(j for j in range(order - 1, n_points) if exact[j] <= middle)
+        difference = (_symbolic_piece(old, order, exact, old_span, lam)
+                      - _symbolic_piece(new, order, tau, mu, lam))
+        equations.extend(sympy.Poly(sympy.expand(difference), lam).all_coeffs())
+    solution = sympy.solve(equations, new, dict=True)[0]
+    expressions = [sympy.expand(solution.get(q, q)) for q in new]
+    alpha = {}
+    for j, expr in enumerate(expressions):
+        if 1 <= j < n_points:
+            a = expr.coeff(old[j])
+            if sympy.simplify(expr - a * old[j] - (1 - a) * old[j - 1]) == 0 and a not in (0, 1):
+                alpha[j] = a
+    return {"old": old, "new": expressions, "alpha": alpha}
+
+
+def _symbolic_piece(points, order, knots, span, lam):
+    """The curve on ``span`` as a SymPy expression in λ (de Boor's recursion)."""
+    degree = order - 1
+    work = [points[span - degree + a] for a in range(order)]
+    for r in range(1, order):
+        nxt = []
+        for a in range(order - r):
+            i = span - degree + r + a
+            alpha = (lam - knots[i]) / (knots[i + order - r] - knots[i])
+            nxt.append((1 - alpha) * work[a] + alpha * work[a + 1])
+        work = nxt
+    return work[0]
