@@ -413,3 +413,16 @@ def fit_bspline(points, n_control, order=4, params="chord", knots=None, weights=
     first, values = collocation(order, knots, u)
     band, rhs = normal_equations(first, values, data, n_control, weights)
     return BSplineCurve(solve_banded_spd(band, rhs), order, knots)
+
+
+def example_coastline():
+    """The synthetic digitised coastline of lesson 10, shape (240, 2), in kilometres.
+
+    Generated (not traced from any map) by ``course/data/make_coastline.py`` with a fixed
+    seed: a smooth bay and headland plus fractal-like wiggles, sampled unevenly and
+    rounded to three decimals. Public domain.
+    """
+    from importlib import resources
+
+    with resources.files("course").joinpath("data/coastline.csv").open() as handle:
+        return np.loadtxt(handle, delimiter=",")

@@ -231,3 +231,17 @@ def test_least_squares_bad_inputs():
         u = np.linspace(0, 0.4, 50)
         u[-1] = 1.0
         fit_bspline(data, 10, params=u, knots=np.r_[[0] * 4, np.linspace(0.5, 0.9, 6), [1] * 4])
+
+
+def test_example_coastline_is_the_generated_file():
+    import importlib.util
+    import pathlib
+
+    path = pathlib.Path(course.fitting.__file__).parent / "data" / "make_coastline.py"
+    spec = importlib.util.spec_from_file_location("make_coastline", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    np.testing.assert_array_equal(course.fitting.example_coastline(), module.coastline())
+    curve = fit_bspline(course.fitting.example_coastline(), 30)
+    assert np.abs(curve(parameters(course.fitting.example_coastline()))
+                  - course.fitting.example_coastline()).max() < 0.3
