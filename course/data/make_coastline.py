@@ -15,7 +15,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 
 
 def coastline(count=240, seed=2026):
-    """Return the ``(count, 2)`` points of the synthetic coastline, in kilometres."""
+    """Return at most ``count`` points, shape ``(m, 2)``, of the synthetic coastline, in kilometres."""
     rng = np.random.default_rng(seed)
     t = np.sort(rng.uniform(0.0, 1.0, count))
     t[0], t[-1] = 0.0, 1.0
@@ -25,7 +25,9 @@ def coastline(count=240, seed=2026):
         amplitude = 0.35 * 2.0 ** (-0.7 * octave)
         phase = rng.uniform(0, 2 * np.pi)
         y += amplitude * np.sin(2 * np.pi * 2.0 ** octave * t + phase)
-    return np.round(np.column_stack([x, y]), 3)
+    points = np.round(np.column_stack([x, y]), 3)
+    repeated = np.all(points[1:] == points[:-1], axis=1)  # clicks that rounded together
+    return points[np.r_[True, ~repeated]]
 
 
 def main():
