@@ -176,7 +176,7 @@ class NURBSCurve(Curve):
         return [self._pieces[k](lam).T for k in range(nu + 1)]
 
     def _points(self, lam):
-        """P(λ) = A / W, Horner's rule and the division done chunk by chunk in cache."""
+        """P(λ) = A / W: W first, then each coordinate by Horner's rule, divided in cache."""
         pieces = self._pieces[0]
         dim, top = self.dim, self.order - 1
         result = np.empty((dim, lam.shape[0]))
@@ -194,8 +194,10 @@ class NURBSCurve(Curve):
                     acc *= s
                     np.take(rows[p], span, out=scratch, mode="wrap")
                     acc += scratch
-            np.divide(1.0, weight, out=weight)
-            result[:, start:start + CHUNK] *= weight
+                if k == dim:
+                    np.divide(1.0, weight, out=weight)
+                else:
+                    acc *= weight
         return result.T
 
     def _evaluate(self, lam, nu):
