@@ -35,7 +35,7 @@ Oslo algorithm.
 
 import numpy as np
 
-from course._validation import as_float_array, as_int, check_finite
+from course._validation import DOMAIN_SLACK, as_float_array, as_int, check_finite
 
 # ------------------------------------------------------------------------------- checks
 
@@ -240,7 +240,8 @@ def insert_knot(points, order, knots, knot, times=1):
         d = degree + 1.
     knots : array_like, shape (n+1+d,)
     knot : float
-        The new knot, inside the domain [λ_{d-1}, λ_{n+1}].
+        The new knot, inside the domain [λ_{d-1}, λ_{n+1}]; within round-off (1e-12 of
+        the domain's width) of an existing knot it is taken to be that knot.
     times : int, default 1
         How many copies to insert; the knot's multiplicity afterwards is at most d.
 
@@ -307,7 +308,22 @@ def _check_knot(knot, order, knots, name):
     if not lo <= value <= hi:
         raise ValueError(f"{name} must lie in the curve's domain [λ_{{d-1}}, λ_{{n+1}}] = "
                          f"[{lo:g}, {hi:g}]; got {value:g}")
-    return value
+    return float(_snap(np.array([value]), knots, lo, hi)[0])
+
+
+def _snap(values, knots, lo, hi):
+    """Move new knots within round-off of an existing knot onto it.
+
+    A span narrower than about 1e-12 of the domain carries no geometry but makes the
+    span's polynomial coefficients overflow; the curve is the same whichever value is
+    inserted, so snapping changes nothing it draws.
+    """
+    slack = DOMAIN_SLACK * (hi - lo)
+    nearest = np.clip(np.searchsorted(knots, values), 1, len(knots) - 1)
+    for candidate in (knots[nearest - 1], knots[nearest]):
+        close = np.abs(values - candidate) <= slack
+        values = np.where(close, candidate, values)
+    return values
 
 
 def _boehm_once(points, order, knots, knot):
@@ -336,7 +352,8 @@ def refine_knots(points, order, knots, new_knots):
     knots : array_like, shape (n+1+d,)
     new_knots : array_like, shape (r,)
         The knots to add, in any order, each inside the domain; repeats are allowed as
-        long as no knot ends up with multiplicity above d.
+        long as no knot ends up with multiplicity above d. A new knot within round-off
+        (1e-12 of the domain's width) of an existing knot is taken to be that knot.
 
     Returns
     -------
@@ -367,6 +384,7 @@ def refine_knots(points, order, knots, new_knots):
         bad = new_knots[(new_knots < lo) | (new_knots > hi)][0]
         raise ValueError(f"new_knots must lie in the curve's domain [λ_{{d-1}}, λ_{{n+1}}] = "
                          f"[{lo:g}, {hi:g}]; got {bad:g}")
+    new_knots = _snap(new_knots, knots, lo, hi)
     tau = np.sort(np.concatenate([knots, new_knots]))
     values, counts = np.unique(tau, return_counts=True)
     if counts.max() > order:

@@ -329,7 +329,10 @@ def test_insertion_keeps_the_curve_property(order, extra, seed, position, clampe
     curve = BSplineCurve(rng.standard_normal((n_points, 2)), order, knots)
     lo, hi = curve.domain
     knot = lo + position * (hi - lo)
-    if alg.multiplicity(knots, knot) >= order:
+    nearby = knots[np.abs(knots - knot) <= 1e-12 * (hi - lo)]  # snapped onto (see below)
+    if max([alg.multiplicity(knots, k) for k in nearby] + [0]) >= order:
+        with pytest.raises(ValueError, match="past the order"):
+            alg.insert_knot(curve.control_points, order, knots, knot)
         return
     points, new_knots = alg.insert_knot(curve.control_points, order, knots, knot)
     lam = samples(curve, 301)
@@ -361,3 +364,16 @@ def test_derived_insertion_matches_boehm():
 def test_derive_knot_insertion_refuses_outside():
     with pytest.raises(ValueError, match="domain"):
         alg.derive_knot_insertion([0, 0, 0, 1, 1, 1], 3, 2)
+
+
+def test_a_knot_within_round_off_of_a_knot_is_that_knot():
+    curve = CURVES[3]  # unclamped, domain starts at 0
+    lo, hi = curve.domain
+    points, knots = alg.insert_knot(curve.control_points, 4, curve.knots, lo + 1e-300)
+    assert alg.multiplicity(knots, lo) == alg.multiplicity(curve.knots, lo) + 1
+    lam = samples(curve)
+    np.testing.assert_allclose(BSplineCurve(points, 4, knots)(lam), curve(lam), atol=1e-13)
+    inner = float(curve.knots[5])
+    points, knots = alg.refine_knots(curve.control_points, 4, curve.knots,
+                                     [inner + 1e-14, inner - 1e-14])
+    assert alg.multiplicity(knots, inner) == alg.multiplicity(curve.knots, inner) + 2
