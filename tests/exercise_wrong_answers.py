@@ -638,3 +638,118 @@ WRONG = {
                  "a 4n x 4n linear system fixes the coefficients": "Hermite spline"},
     ],
 }
+
+
+# ------------------------------------------------- 10-bspline-algorithms-and-nurbs
+
+
+def _span(knots, order, n_points, lam):
+    spans = [j for j in range(order - 1, n_points) if knots[j] < knots[j + 1]]
+    return max([s for s in spans if knots[s] <= lam] or spans[:1])
+
+
+def _de_boor(points, order, knots, lam, offset=0, swap=False):
+    points, knots = _as_float(points), [float(k) for k in knots]
+    j = _span(knots, order, len(points), lam)
+    work = [points[i] for i in range(j - order + 1, j + 1)]
+    for r in range(1, order):
+        alphas = [(lam - knots[i]) / (knots[i + order - r + offset] - knots[i])
+                  for i in range(j - order + 1 + r, j + 1)]
+        if swap:
+            alphas = [1 - a for a in alphas]
+        work = [(1 - a) * left + a * right for left, right, a in zip(work[:-1], work[1:], alphas)]
+    return work[0]
+
+
+def _de_boor_order_offset(points, order, knots, lam):   # λ_{i+d} instead of λ_{i+d-r}
+    return _de_boor(points, order, knots, lam, offset=1)
+
+
+def _de_boor_swapped(points, order, knots, lam):         # α and 1-α exchanged
+    return _de_boor(points, order, knots, lam, swap=True)
+
+
+def _de_boor_average(points, order, knots, lam):         # the mean of the active points
+    points, knots = _as_float(points), [float(k) for k in knots]
+    j = _span(knots, order, len(points), lam)
+    return points[j - order + 1:j + 1].mean(axis=0)
+
+
+def _boehm(points, order, knots, knot, offset=0, start=0, keep_knots=False):
+    points, knots = _as_float(points), np.asarray(knots, dtype=float)
+    p = order - 1
+    k = int(np.searchsorted(knots, knot, side="right")) - 1
+    s = int(np.count_nonzero(knots == knot))
+    new = []
+    for i in range(len(points) + 1):
+        if i <= k - p - start:
+            new.append(points[i])
+        elif i >= k - s + 1:
+            new.append(points[i - 1])
+        else:
+            a = (knot - knots[i]) / (knots[min(i + p + offset, len(knots) - 1)] - knots[i])
+            new.append(a * points[i] + (1 - a) * points[i - 1])
+    return np.array(new), (knots if keep_knots else np.insert(knots, k + 1, knot))
+
+
+def _boehm_order(points, order, knots, knot):            # λ_{i+d} instead of λ_{i+p}
+    return _boehm(points, order, knots, knot, offset=1)
+
+
+def _boehm_one_early(points, order, knots, knot):      # blends from i = k-p, one too early
+    return _boehm(points, order, knots, knot, start=1)
+
+
+def _boehm_old_knots(points, order, knots, knot):        # forgets to insert the knot
+    return _boehm(points, order, knots, knot, keep_knots=True)
+
+
+def _rational_undivided(points, weights, lam):           # forgets the denominator
+    points = _as_float(points)
+    n = len(points) - 1
+    blend = np.array([comb(n, i) * lam**i * (1 - lam) ** (n - i) for i in range(n + 1)])
+    return (blend * np.asarray(weights, dtype=float)) @ points
+
+
+def _rational_weight_sum(points, weights, lam):          # divides by Σ w_j, not Σ w_j B_j
+    return _rational_undivided(points, weights, lam) / np.sum(weights)
+
+
+def _rational_squared(points, weights, lam):             # squares the weights
+    points, weights = _as_float(points), np.asarray(weights, dtype=float) ** 2
+    n = len(points) - 1
+    blend = np.array([comb(n, i) * lam**i * (1 - lam) ** (n - i) for i in range(n + 1)])
+    return (blend * weights) @ points / (blend * weights).sum()
+
+
+def _chord_unscaled(points):                             # not divided by the total length
+    steps = np.linalg.norm(np.diff(_as_float(points), axis=0), axis=1)
+    return np.concatenate([[0.0], np.cumsum(steps)])
+
+
+def _chord_squared(points):                              # squared distances
+    steps = (np.diff(_as_float(points), axis=0) ** 2).sum(axis=1)
+    return np.concatenate([[0.0], np.cumsum(steps)]) / steps.sum()
+
+
+def _chord_uniform(points):                              # equal steps
+    return np.linspace(0.0, 1.0, len(points))
+
+
+WRONG.update({
+    "nurbs-de-boor": [_de_boor_order_offset, _de_boor_swapped, _de_boor_average],
+    "nurbs-knot-insertion": [_boehm_order, _boehm_one_early, _boehm_old_knots],
+    "nurbs-insertion-by-hand": [
+        lambda: np.array([[0.0, 0.0], [1.0, 2.0], [4.0, 4.0], [7.0, 2.0], [8.0, 0.0]]),
+        lambda: np.array([[0.0, 0.0], [2.0, 4.0], [4.0, 4.0], [7.0, 2.0], [8.0, 0.0]]),
+    ],
+    "nurbs-arc-weights": [lambda: (1.0, -0.5, 1.0),                  # cos δ, not cos(δ/2)
+                          lambda: (1.0, 2 ** -0.5, 1.0),             # the quarter circle's
+                          lambda: (1.0, 0.5, 0.5)],
+    "nurbs-rational-bezier-point": [_rational_undivided, _rational_weight_sum,
+                                    _rational_squared],
+    "nurbs-bezier-pieces": [lambda: (5, 20), lambda: (8, 16), lambda: (4, 13)],
+    "nurbs-chord-parameters": [_chord_unscaled, _chord_squared, _chord_uniform],
+    "nurbs-equal-weights": [lambda: "the B-spline with every control point multiplied by 3",
+                            lambda: "no curve: the weights must sum to 1"],
+})

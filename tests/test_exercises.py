@@ -35,7 +35,8 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
 EXERCISES = ROOT / "exercises"
 NOTEBOOKS = ["01-definitions", "02-natural-splines", "03-hermite", "04-bezier-curves",
-             "05-bezier-surfaces", "06-bsplines", "07-fractals", "08-review"]
+             "05-bezier-surfaces", "06-bsplines", "07-fractals", "08-review",
+             "10-bspline-algorithms-and-nurbs"]
 
 
 def _course_items():

@@ -66,6 +66,7 @@ CATALOGUES = (
     "course.grading.catalogue.bspline",
     "course.grading.catalogue.fractals",
     "course.grading.catalogue.review",
+    "course.grading.catalogue.nurbs",
 )
 
 #: Environment variable naming extra catalogues (module names or ``.py`` files, separated

@@ -19,6 +19,9 @@ module                 notebook                sections of the chapter
 ``review``             ``08-review``           the whole chapter
 =====================  ======================  ==========================
 
+``nurbs`` grades ``10-bspline-algorithms-and-nurbs``, beyond the chapter (de Boor, knot
+insertion, rational curves, fitting).
+
 Every item names the sample questions (``"7.8.5"``) and objectives (``"7.0.3"``, the
 five bullets of section 7.0 in order) it covers in ``covers=``.
 """
