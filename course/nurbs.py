@@ -158,7 +158,11 @@ class NURBSCurve(Curve):
         self.knots = read_only(knots)
         self.weights = read_only(weights)
         self.homogeneous = read_only(np.column_stack([points * weights[:, None], weights]))
-        breaks, coefficients = span_power_coefficients(self.homogeneous, order, self.knots)
+        # Equal weights cancel: the curve is then exactly the B-spline of eq. 7.16, and is
+        # evaluated as one (no rounding in w P and no division).
+        self._rational = bool(np.any(weights != weights[0]))
+        source = self.homogeneous if self._rational else points
+        breaks, coefficients = span_power_coefficients(source, order, self.knots)
         self._pieces = [PiecewisePolynomial(breaks, coefficients)]
         # One contiguous row per (coordinate, power), for the projected evaluation.
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
@@ -170,13 +174,20 @@ class NURBSCurve(Curve):
                 f"domain=[{lo:g}, {hi:g}])  # {self.section}")
 
     def _homogeneous_derivatives(self, lam, nu):
-        """A^(k) and W^(k) for k = 0 ... nu, each as a (dim+1, m) array."""
+        """A^(k) and W^(k) for k = 0 ... nu, each as a (dim+1, m) array (equal weights:
+        P^(k) itself, (dim, m))."""
         while len(self._pieces) <= nu:
             self._pieces.append(self._pieces[-1].derivative())
         return [self._pieces[k](lam).T for k in range(nu + 1)]
 
     def _points(self, lam):
-        """P(λ) = A / W: W first, then each coordinate by Horner's rule, divided in cache."""
+        """P(λ) = A / W: W first, then each coordinate by Horner's rule, divided in cache.
+
+        Sorted parameters (``np.linspace``, the usual case) take a path without gathers:
+        the coefficients of each span are repeated for the run of parameters in it.
+        """
+        if lam.shape[0] > 1 and bool(np.all(lam[1:] >= lam[:-1])):
+            return self._sorted_points(lam)
         pieces = self._pieces[0]
         dim, top = self.dim, self.order - 1
         result = np.empty((dim, lam.shape[0]))
@@ -200,7 +211,37 @@ class NURBSCurve(Curve):
                     acc *= weight
         return result.T
 
+    def _sorted_points(self, lam):
+        breaks = self._pieces[0].breaks
+        dim, top = self.dim, self.order - 1
+        count, n_spans = lam.shape[0], breaks.shape[0] - 1
+        # starts[j]: the first parameter of span j (half-open spans, the last one closed).
+        starts = np.empty(n_spans + 1, dtype=np.intp)
+        starts[0], starts[-1] = 0, count
+        starts[1:-1] = np.searchsorted(lam, breaks[1:-1], side="left")
+        result = np.empty((dim, count))
+        for a in range(0, count, CHUNK):
+            b = min(a + CHUNK, count)
+            first = int(np.searchsorted(starts, a, side="right")) - 1
+            last = int(np.searchsorted(starts, b - 1, side="right")) - 1
+            runs = (np.minimum(starts[first + 1:last + 2], b)
+                    - np.maximum(starts[first:last + 1], a))
+            s = lam[a:b] - np.repeat(breaks[first:last + 1], runs)
+            for k in [dim] + list(range(dim)):  # W first, then each coordinate over W
+                rows = self._rows[k][:, first:last + 1]
+                acc = np.repeat(rows[top], runs)
+                for p in range(top - 1, -1, -1):
+                    acc *= s
+                    acc += np.repeat(rows[p], runs)
+                if k == dim:
+                    weight = np.divide(1.0, acc, out=acc)
+                else:
+                    np.multiply(acc, weight, out=result[k, a:b])
+        return result.T
+
     def _evaluate(self, lam, nu):
+        if not self._rational:
+            return self._homogeneous_derivatives(lam, nu)[nu].T
         if nu == 0:
             return self._points(lam)
         dim = self.dim

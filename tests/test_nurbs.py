@@ -62,6 +62,22 @@ def test_matches_scipy_numerator_over_denominator(curve):
     assert curve(lam.reshape(3, -1)[:, :5]).shape == (3, 5, curve.dim)
 
 
+@pytest.mark.parametrize("curve", CASES, ids=IDS)
+def test_sorted_and_unsorted_parameters_agree(curve):
+    """Sorted parameters take a gather-free path; shuffled ones the general one."""
+    lam = np.linspace(*curve.domain, 3001)
+    lam = np.concatenate([lam, curve.knots[curve.order - 1:len(curve.control_points) + 1]])
+    lam.sort()
+    shuffled = RNG.permutation(lam)
+    expected = scipy_nurbs(curve)(shuffled)
+    np.testing.assert_allclose(curve(shuffled), expected, atol=1e-13, rtol=1e-13)
+    order = np.argsort(shuffled)
+    np.testing.assert_allclose(curve(lam), expected[order], atol=1e-13, rtol=1e-13)
+    np.testing.assert_allclose(curve(lam[::-1]), expected[order][::-1], atol=1e-13, rtol=1e-13)
+    many = np.linspace(*curve.domain, 200001)  # more than one chunk
+    np.testing.assert_allclose(curve(many), scipy_nurbs(curve)(many), atol=1e-13, rtol=1e-13)
+
+
 def exact_derivative(curve, lam, nu):
     """d^nu/dλ^nu of A/W on the span of lam, in SymPy, from SciPy's power coefficients."""
     degree = curve.order - 1
@@ -104,7 +120,11 @@ def test_equal_weights_give_the_bspline(weight, knots):
     plain = BSplineCurve(points, 4, knots)
     rational = NURBSCurve(points, np.full(11, weight), 4, knots)
     lam = np.linspace(*plain.domain, 10001)
-    np.testing.assert_allclose(rational(lam), plain(lam), atol=2e-15, rtol=0)
+    np.testing.assert_array_equal(rational(lam), plain(lam))
+    np.testing.assert_allclose(rational(lam, 1), plain.derivative()(lam), atol=1e-12, rtol=0)
+    # nearly equal weights: rational, and within rounding of the B-spline
+    nearly = NURBSCurve(points, weight * (1 + 1e-15 * np.arange(11)), 4, knots)
+    np.testing.assert_allclose(nearly(lam), plain(lam), atol=1e-13, rtol=0)
 
 
 def test_scaling_all_weights_changes_nothing():
