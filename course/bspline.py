@@ -49,6 +49,8 @@ from course._validation import (
     check_finite,
     shape_result,
 )
+from course import bspline_algorithms
+from course.bspline_algorithms import de_boor  # noqa: F401 (re-exported: de_boor(curve, lam))
 from course.curve import Curve, PiecewiseCurve, read_only
 
 #: The knot-vector kinds that :func:`knot_vector` builds.
@@ -614,6 +616,62 @@ class BSplineCurve(PiecewiseCurve):
         steps = np.diff(self.control_points, axis=0) * ((d - 1) / safe)[:, None]
         steps[width == 0] = 0.0
         return BSplineCurve._from_checked(steps, d - 1, self.knots[1:-1].copy())
+
+    # ------------------------------------------------ beyond the chapter (issue 16)
+
+    def insert_knot(self, knot, times=1):
+        """Return the same curve with ``knot`` inserted ``times`` times (Boehm's algorithm).
+
+        The new curve has n+1+times control points and draws exactly this curve; see
+        :func:`course.bspline_algorithms.insert_knot` (the rule, and why the control graph
+        moves towards the curve).
+
+        Raises
+        ------
+        ValueError
+            If ``knot`` lies outside the domain, or its multiplicity would exceed the
+            order d.
+        """
+        points, knots = bspline_algorithms.insert_knot(self.control_points, self.order,
+                                                       self.knots, knot, times)
+        return BSplineCurve(points, self.order, knots)
+
+    def refine(self, knots):
+        """Return the same curve with every knot of ``knots`` inserted (the Oslo algorithm).
+
+        See :func:`course.bspline_algorithms.refine_knots`; equal to repeated
+        :meth:`insert_knot`, in one vectorised pass.
+        """
+        points, new_knots = bspline_algorithms.refine_knots(self.control_points, self.order,
+                                                            self.knots, knots)
+        return BSplineCurve(points, self.order, new_knots)
+
+    def to_bezier(self):
+        """Bézier extraction: one :class:`course.bezier.BezierCurve` per non-empty span.
+
+        Returns
+        -------
+        list of BezierCurve
+            Piece q, of degree d-1 (eq. 7.11), draws the curve on the span
+            [breaks[q], breaks[q+1]], reparametrised to [0, 1]; see
+            :func:`course.bspline_algorithms.bezier_pieces`.
+        """
+        from course.bezier import BezierCurve
+
+        _, pieces = bspline_algorithms.bezier_pieces(self.control_points, self.order,
+                                                     self.knots)
+        return [BezierCurve(piece) for piece in pieces]
+
+    def elevate(self):
+        """Return the same curve as a B-spline of order d+1 (degree elevation).
+
+        The knots come back clamped on the same domain, every distinct knot once more, so
+        the continuity at each knot is kept; see
+        :func:`course.bspline_algorithms.elevate_degree`.
+        """
+        points, knots = bspline_algorithms.elevate_degree(self.control_points, self.order,
+                                                          self.knots)
+        return BSplineCurve(points, self.order + 1, knots)
 
     def segments_affected_by(self, i):
         """Return the knot spans on which control point P_i influences the curve (7.5.2 d).

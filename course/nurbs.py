@@ -136,7 +136,7 @@ class NURBSCurve(Curve):
     True
     """
 
-    section = "beyond the chapter (NURBS)"
+    section = "beyond the chapter: NURBS"
 
     def __init__(self, control_points, weights, order=4, knots="open-uniform"):
         points = as_points(control_points, "control_points", min_points=2,
@@ -167,11 +167,9 @@ class NURBSCurve(Curve):
         # One contiguous row per (coordinate, power), for the projected evaluation.
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
 
-    def __repr__(self):
-        n_points, dim = self.control_points.shape
-        lo, hi = self.domain
-        return (f"{type(self).__name__}({n_points} control points in {dim}D, order={self.order}, "
-                f"domain=[{lo:g}, {hi:g}])  # {self.section}")
+    def _repr_fields(self):
+        return [f"{len(self.control_points)} control points", f"order={self.order}"] + \
+            Curve._repr_fields(self)
 
     def _homogeneous_derivatives(self, lam, nu):
         """A^(k) and W^(k) for k = 0 ... nu, each as a (dim+1, m) array (equal weights:
@@ -338,7 +336,7 @@ class RationalBezierCurve(NURBSCurve):
     True
     """
 
-    section = "beyond the chapter (rational Bézier)"
+    section = "beyond the chapter: rational Bézier"
 
     def __init__(self, control_points, weights):
         points = as_points(control_points, "control_points", min_points=2,

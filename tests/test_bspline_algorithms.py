@@ -377,3 +377,52 @@ def test_a_knot_within_round_off_of_a_knot_is_that_knot():
     points, knots = alg.refine_knots(curve.control_points, 4, curve.knots,
                                      [inner + 1e-14, inner - 1e-14])
     assert alg.multiplicity(knots, inner) == alg.multiplicity(curve.knots, inner) + 2
+
+
+# ------------------------------------------------------- the methods of BSplineCurve
+
+
+@pytest.mark.parametrize("curve", CURVES, ids=IDS)
+def test_bspline_methods(curve):
+    lo, hi = curve.domain
+    lam = samples(curve)
+    knot = lo + 0.3 * (hi - lo)
+    inserted = curve.insert_knot(knot, times=2)
+    assert isinstance(inserted, BSplineCurve) and inserted.order == curve.order
+    np.testing.assert_allclose(inserted(lam), curve(lam), atol=1e-13)
+    ref_points, ref_knots = scipy_insert(curve, knot, 2) if alg.multiplicity(
+        curve.knots, knot) + 2 < curve.order else (None, None)
+    if ref_points is not None:
+        np.testing.assert_allclose(inserted.control_points, ref_points, atol=1e-13)
+    refined = curve.refine(np.linspace(lo, hi, 7)[1:-1])
+    np.testing.assert_allclose(refined(lam), curve(lam), atol=1e-13)
+    pieces = curve.to_bezier()
+    assert all(isinstance(piece, BezierCurve) for piece in pieces)
+    assert len(pieces) == len(curve.breaks) - 1
+    breaks = curve.breaks
+    s = np.linspace(0, 1, 51)
+    for q, piece in enumerate(pieces):
+        np.testing.assert_allclose(piece(s), curve(breaks[q] + s * (breaks[q + 1] - breaks[q])),
+                                   atol=1e-12)
+    elevated = curve.elevate()
+    assert elevated.order == curve.order + 1
+    np.testing.assert_allclose(elevated(lam), curve(lam), atol=1e-12)
+    np.testing.assert_allclose(elevated(lam, 1), curve(lam, 1), atol=1e-10)
+
+
+def test_de_boor_is_exported_by_bspline():
+    from course import bspline
+
+    curve = CURVES[2]
+    assert bspline.de_boor is alg.de_boor
+    np.testing.assert_allclose(bspline.de_boor(curve, 0.7)[-1][0], curve(0.7), atol=1e-14)
+
+
+def test_bspline_method_errors():
+    curve = CURVES[2]
+    with pytest.raises(ValueError, match="domain"):
+        curve.insert_knot(curve.domain[1] + 1)
+    with pytest.raises(ValueError, match="past the order"):
+        curve.insert_knot(curve.domain[0])
+    with pytest.raises(ValueError, match="past the order"):
+        curve.refine([1.1] * 5)
