@@ -158,12 +158,13 @@ def collocation(order, knots, lam):
     by_power = _span_basis_evaluator(order)(offsets).transpose(2, 0, 1).copy()  # (p, q, b)
     breaks = np.append(knots[spans], knots[n_points])
     index = SpanLocator(breaks)(lam)
-    s = (lam - breaks[index])[:, None]
-    values = by_power[order - 1][index]
+    s = (lam - np.take(breaks, index))[:, None]
+    values = np.take(by_power[order - 1], index, axis=0)
+    scratch = np.empty_like(values)
     for p in range(order - 2, -1, -1):
         values *= s
-        values += by_power[p][index]
-    return spans[index] - (order - 1), values
+        values += np.take(by_power[p], index, axis=0, out=scratch)
+    return np.take(spans, index) - (order - 1), values
 
 
 # ------------------------------------------------------------------------ banded solves
@@ -228,6 +229,9 @@ _WHITNEY = ("params and knots: the interpolation matrix is singular; every contr
 def normal_equations(first, values, data, n_control, weights=None):
     """Build the banded normal equations (Nᵀ W N) P = Nᵀ W D.
 
+    Sorted parameters (the usual case) give each span's d x d block as one matrix
+    product of its rows; others are scattered with ``np.bincount``.
+
     Returns
     -------
     band : numpy.ndarray, shape (d, n+1)
@@ -238,13 +242,25 @@ def normal_equations(first, values, data, n_control, weights=None):
     weighted = values if weights is None else values * weights[:, None]
     band = np.zeros((order, n_control))
     rhs = np.zeros((n_control, data.shape[1]))
+    steps = np.diff(first)
+    if np.all(steps >= 0):  # sorted parameters: one small product per span
+        ends = np.concatenate([np.flatnonzero(steps) + 1, [len(first)]])
+        start = 0
+        for end in ends:
+            row = first[start]
+            block = weighted[start:end].T @ values[start:end]  # d x d
+            rhs[row:row + order] += weighted[start:end].T @ data[start:end]
+            for delta in range(order):
+                band[delta, row:row + order - delta] += np.diagonal(block, delta)
+            start = end
+        return band, rhs
     for a in range(order):
-        rows = first + a
+        index = first + a
         for delta in range(order - a):
-            band[delta] += np.bincount(rows, weights=weighted[:, a] * values[:, a + delta],
+            band[delta] += np.bincount(index, weights=weighted[:, a] * values[:, a + delta],
                                        minlength=n_control)[:n_control]
         for k in range(data.shape[1]):
-            rhs[:, k] += np.bincount(rows, weights=weighted[:, a] * data[:, k],
+            rhs[:, k] += np.bincount(index, weights=weighted[:, a] * data[:, k],
                                      minlength=n_control)[:n_control]
     return band, rhs
 

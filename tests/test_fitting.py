@@ -245,3 +245,26 @@ def test_example_coastline_is_the_generated_file():
     curve = fit_bspline(course.fitting.example_coastline(), 30)
     assert np.abs(curve(parameters(course.fitting.example_coastline()))
                   - course.fitting.example_coastline()).max() < 0.3
+
+
+def test_normal_equations_sorted_and_unsorted_agree():
+    from course.fitting import normal_equations
+
+    u = np.sort(RNG.uniform(0, 1, 3000))
+    knots = spread_knots(u, 25, 4)
+    data = RNG.standard_normal((3000, 3))
+    weights = RNG.uniform(0.5, 2, 3000)
+    first, values = collocation(4, knots, u)
+    band, rhs = normal_equations(first, values, data, 25, weights)
+    order = RNG.permutation(3000)
+    band2, rhs2 = normal_equations(first[order], values[order], data[order], 25, weights[order])
+    np.testing.assert_allclose(band, band2, rtol=1e-12)
+    np.testing.assert_allclose(rhs, rhs2, rtol=1e-10, atol=1e-10)
+    dense = np.zeros((3000, 25))
+    for row in range(3000):
+        dense[row, first[row]:first[row] + 4] = values[row]
+    normal = dense.T @ (weights[:, None] * dense)
+    for delta in range(4):
+        np.testing.assert_allclose(band[delta, :25 - delta], np.diagonal(normal, delta),
+                                   rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(rhs, dense.T @ (weights[:, None] * data), rtol=1e-10, atol=1e-10)
