@@ -39,6 +39,7 @@ EXPECTED = [
     "08-b-spline-properties.ipynb",
     "09-fractals.ipynb",
     "10-review.ipynb",
+    "10-bspline-algorithms-and-nurbs.ipynb",  # beyond the chapter (issue 16)
 ]
 
 #: Every numbered section of the chapter's table of contents.
@@ -177,7 +178,9 @@ def test_opens_with_title_and_learning_goals(name):
     first = notebook.cells[0]
     assert first.cell_type == "markdown", "the first cell must be the Markdown title"
     lines = [line for line in _source(first).splitlines() if line.strip()]
-    assert re.match(r"^# 7\.\d", lines[0]), f"the first line must be '# 7.x Title', got {lines[0]!r}"
+    # a lesson beyond the chapter says so in its title instead of a section number
+    assert re.match(r"^# (7\.\d|Beyond the chapter)", lines[0]), (
+        f"the first line must be '# 7.x Title' (or '# Beyond the chapter: ...'), got {lines[0]!r}")
     headings = _headings(notebook)
     goals = [h for h in headings if h[2].strip().lower() == "learning goals"]
     assert goals, "no '## Learning goals' section"

@@ -62,6 +62,7 @@ Modules
 :mod:`~course.plotting.surfaces`  Bézier surfaces and their control nets
 :mod:`~course.plotting.fractals`  points, polylines, segments, ..., escape-time images
 :mod:`~course.plotting.heights`   mountain profiles and terrains
+:mod:`~course.plotting.nurbs`     beyond the chapter: de Boor, knot insertion, NURBS, fitting
 ==============================  ==============================================================
 
 Every public name is importable from ``course.plotting`` itself. The convex hulls
@@ -84,6 +85,10 @@ from course.plotting.fractals import (FRACTAL_KINDS, FractalArtists, plot_box_co
                                       plot_fractal_points, plot_fractal_polyline,
                                       plot_fractal_segments, plot_fractal_triangles)
 from course.plotting.heights import plot_height_field
+from course.plotting.nurbs import (BezierPiecesArtists, DeBoorArtists, FitArtists,
+                                   RefinementArtists, WeightArtists, plot_bezier_pieces,
+                                   plot_de_boor, plot_fit, plot_radius_error, plot_refinement,
+                                   plot_weights)
 from course.plotting.axes import fit_figure_height
 from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, LEVEL_COLORS,
                                     OKABE_ITO, ROLE_STYLES, basis_style, colormap, style, tint,
@@ -132,4 +137,15 @@ __all__ = [
     "fit_figure_height",
     "tint",
     "use_course_style",
+    "BezierPiecesArtists",
+    "DeBoorArtists",
+    "FitArtists",
+    "RefinementArtists",
+    "WeightArtists",
+    "plot_bezier_pieces",
+    "plot_de_boor",
+    "plot_fit",
+    "plot_radius_error",
+    "plot_refinement",
+    "plot_weights",
 ]

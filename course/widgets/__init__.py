@@ -23,6 +23,9 @@ explorer                             what the student sees
 :func:`mandelbrot_explorer`          zoom and pan: infinite detail
 :func:`apollonian_explorer`          self-inverse: Apollonian gasket by depth, inversion
                                      in a circle of radius R
+:func:`nurbs_explorer`               beyond the chapter: NURBS weights (the exact circle)
+:func:`knot_insertion_explorer`      beyond the chapter: Boehm's knot insertion
+:func:`fitting_explorer`             beyond the chapter: least squares, n+1 control points
 ===================================  ========================================================
 
 Every explorer is an object holding its widgets and its figure as attributes::
@@ -82,6 +85,8 @@ from course.widgets.fractals import (
     tree_explorer,
 )
 from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
+from course.widgets.nurbs import (FittingExplorer, KnotInsertionExplorer, NURBSExplorer,
+                                  fitting_explorer, knot_insertion_explorer, nurbs_explorer)
 
 #: Every explorer factory, by name (:mod:`course.gallery` renders each in its starting state;
 #: this package never imports the gallery).
@@ -111,5 +116,7 @@ __all__ = [
     "BSplineExplorer", "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating",
     "JuliaExplorer", "KochExplorer", "MandelbrotExplorer", "MountainExplorer",
     "NaturalSplineExplorer", "SierpinskiExplorer", "TerrainExplorer", "TreeExplorer",
+    "FittingExplorer", "KnotInsertionExplorer", "NURBSExplorer", "fitting_explorer",
+    "knot_insertion_explorer", "nurbs_explorer",
     *EXPLORERS,
 ]

@@ -1,0 +1,482 @@
+"""Figures beyond the chapter: de Boor's pyramid, knot insertion, Bézier extraction, rational
+curves and their weights, the exact circle's radius, and a curve fitted to data.
+
+Every function takes an optional ``ax``, draws in the course's visual language (the roles
+of :data:`course.plotting.styles.ROLE_STYLES`) and returns a dataclass of the artists
+with an ``update(...)`` method, like the other figure functions of :mod:`course.plotting`.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from course._validation import as_float_array, as_points, check_finite
+from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _legend, _move_labels,
+                                  _plot_points, _relabel_legend, _tidy, _new_axes, _check_ax,
+                                  set_line_points)
+from course.plotting.constructions import _draw_levels, _point_legend
+from course.plotting.curves import _as_samples, _draw_control, _want_labels, curve_domain
+from course.plotting.styles import BASIS_COLORS, _C, _line_style, style
+
+__all__ = ["BezierPiecesArtists", "DeBoorArtists", "FitArtists", "RefinementArtists",
+           "WeightArtists", "plot_bezier_pieces", "plot_de_boor", "plot_fit", "plot_radius_error",
+           "plot_refinement", "plot_weights"]
+
+
+def _check_spline(curve, name="curve"):
+    for attribute in ("control_points", "order", "knots"):
+        if getattr(curve, attribute, None) is None:
+            raise TypeError(f"{name} must be a BSplineCurve or NURBSCurve (with control points, "
+                            f"order and knots); got {type(curve).__name__}")
+    return curve
+
+
+def _single_lam(curve, lam):
+    if isinstance(lam, (str, bytes)) or np.ndim(lam) != 0:
+        raise TypeError(f"lam must be one number in the curve's domain; got {lam!r}")
+    value = float(check_finite(as_float_array(lam, "lam"), "lam"))
+    lo, hi = curve_domain(curve)
+    if not lo <= value <= hi:
+        raise ValueError(f"lam must lie in the curve's domain [{lo:g}, {hi:g}]; got {value:g}")
+    return value
+
+
+# --------------------------------------------------------------------------- de Boor
+
+
+def _de_boor_levels(curve, lam):
+    """The levels for the figure: projected to the plane/space for a NURBS curve."""
+    from course import bspline_algorithms
+
+    if getattr(curve, "homogeneous", None) is not None:  # a NURBS: project every level
+        _, levels = bspline_algorithms.de_boor_levels(curve.homogeneous, curve.order,
+                                                      curve.knots, lam)
+        return [level[:, :-1] / level[:, -1:] for level in levels]
+    return bspline_algorithms.de_boor(curve, lam)
+
+
+@dataclass
+class DeBoorArtists:
+    """What :func:`plot_de_boor` drew.
+
+    Attributes
+    ----------
+    active : Line2D or Line3D
+        Level 0: the d control points that act on λ, joined (orange).
+    levels : list of Line2D or Line3D
+        Levels 1 .. d-1; the last one is the point P(λ).
+    point : Line2D or Line3D
+        P(λ).
+    curve, traced : Line2D or Line3D or None
+        The whole curve, faint, and its part from the start of the domain to λ.
+    points, graph : Line2D or Line3D
+        All the control points and the control graph.
+    labels : list of Text
+    lam : float
+    ax : Axes
+    """
+
+    active: object
+    levels: list
+    point: object
+    curve: object
+    traced: object
+    points: object
+    graph: object
+    labels: list
+    lam: float
+    ax: object
+    samples: int = 300
+
+    def update(self, curve, lam):
+        """Redraw the pyramid for ``curve`` at ``lam`` (the same order)."""
+        lam = _single_lam(curve, lam)
+        levels = _de_boor_levels(curve, lam)
+        if len(levels) - 1 != len(self.levels):
+            raise ValueError("update needs a curve of the same order; draw a new figure for "
+                             "another order")
+        self.lam = lam
+        set_line_points(self.active, levels[0])
+        for line, level in zip(self.levels, levels[1:]):
+            set_line_points(line, level)
+        points = np.asarray(curve.control_points)
+        set_line_points(self.points, points)
+        set_line_points(self.graph, points)
+        if self.labels:
+            self.labels = _move_labels(self.ax, self.labels, points)
+        if self.curve is not None:
+            lo, hi = curve_domain(curve)
+            set_line_points(self.curve, curve(np.linspace(lo, hi, self.samples)))
+            set_line_points(self.traced, curve(np.linspace(lo, lam, self.samples)))
+        old, new = self.point.get_label(), _point_legend(lam)
+        self.point.set_label(new)
+        _relabel_legend(self.ax, old, new)
+        return self
+
+
+def plot_de_boor(curve, lam, ax=None, show_curve=True, labels=None, legend=True, samples=300):
+    """Draw de Boor's algorithm at one parameter: the B-spline counterpart of de Casteljau.
+
+    Parameters
+    ----------
+    curve : BSplineCurve or NURBSCurve
+    lam : float
+        A parameter of the domain [λ_{d-1}, λ_{n+1}].
+    ax : matplotlib Axes, optional
+    show_curve : bool
+        The whole curve faintly, and solid from the start of the domain up to λ.
+    labels : bool, optional
+        Label P_0 ... P_n (default: at most 12 points).
+    legend : bool
+    samples : int
+
+    Returns
+    -------
+    DeBoorArtists
+        ``update(curve, lam)`` moves everything.
+
+    Notes
+    -----
+    With λ in the span [λ_j, λ_{j+1}), only P_{j-d+1} ... P_j act (level 0, in orange).
+    Level r holds d-r points, each on a segment of level r-1, dividing it in the ratio
+    (λ - λ_i) : (λ_{i+d-r} - λ), a ratio that changes from segment to segment (in de
+    Casteljau's construction it is λ : 1-λ everywhere). The last level is P(λ). For a
+    NURBS curve the construction runs on (w P, w) and every level is projected.
+    """
+    _check_spline(curve)
+    lam = _single_lam(curve, lam)
+    samples = _as_samples(samples)
+    levels = _de_boor_levels(curve, lam)
+    points = np.asarray(curve.control_points)
+    dim = points.shape[1]
+    ax = _axes_for(ax, dim)
+    whole = traced = None
+    lo, hi = curve_domain(curve)
+    if show_curve:
+        whole = _plot_points(ax, curve(np.linspace(lo, hi, samples)),
+                             **_line_style("curve", alpha=0.3, label=None))
+        traced = _plot_points(ax, curve(np.linspace(lo, lam, samples)),
+                              **_line_style("curve", label=r"$P(\lambda)$"))
+    control = _draw_control(ax, points, _want_labels(labels, len(points)))
+    active = _plot_points(ax, levels[0], **_line_style(
+        "construction", color=_C["orange"], linewidth=2.2, markersize=9,
+        label=f"the d = {len(levels)} points acting on λ"))
+    lines, point = _draw_levels(ax, levels, lam)
+    _geometry_axes(ax, dim)
+    if legend:
+        _legend(ax)
+    return DeBoorArtists(active=active, levels=lines, point=point, curve=whole, traced=traced,
+                         points=control.points, graph=control.graph, labels=control.labels,
+                         lam=lam, ax=ax, samples=samples)
+
+
+# ----------------------------------------------------------------------- refinement
+
+
+@dataclass
+class RefinementArtists:
+    """What :func:`plot_refinement` drew.
+
+    Attributes
+    ----------
+    curve : Line2D or Line3D
+    old_points, old_graph : Line2D or Line3D
+        The control points and graph before insertion (grey, dashed).
+    new_points, new_graph : Line2D or Line3D
+        After insertion (bluish green).
+    ax : Axes
+    """
+
+    curve: object
+    old_points: object
+    old_graph: object
+    new_points: object
+    new_graph: object
+    ax: object
+    samples: int = 400
+
+    def update(self, curve, refined):
+        """Show ``curve`` and its refinement ``refined``."""
+        lo, hi = curve_domain(curve)
+        set_line_points(self.curve, curve(np.linspace(lo, hi, self.samples)))
+        for line in (self.old_points, self.old_graph):
+            set_line_points(line, np.asarray(curve.control_points))
+        for line in (self.new_points, self.new_graph):
+            set_line_points(line, np.asarray(refined.control_points))
+        for line, when, count in ((self.old_graph, "before", len(curve.control_points)),
+                                  (self.new_graph, "after", len(refined.control_points))):
+            old, new = line.get_label(), f"{when}: {count} points"
+            line.set_label(new)
+            _relabel_legend(self.ax, old, new)
+        return self
+
+
+def plot_refinement(curve, refined, ax=None, legend=True, samples=400):
+    """Draw a curve with its control graph before and after knot insertion.
+
+    Parameters
+    ----------
+    curve, refined : BSplineCurve or NURBSCurve
+        The same curve on two knot vectors (``refined = curve.insert_knot(...)`` or
+        ``curve.refine(...)``).
+
+    Returns
+    -------
+    RefinementArtists
+
+    Notes
+    -----
+    Every new control point lies on a leg of the old control graph (Boehm's rule cuts
+    the corners), so the new graph lies inside the old one and, as more knots go in,
+    closes in on the curve.
+    """
+    _check_spline(curve)
+    _check_spline(refined, "refined")
+    samples = _as_samples(samples)
+    old = np.asarray(curve.control_points)
+    new = np.asarray(refined.control_points)
+    ax = _axes_for(ax, old.shape[1])
+    lo, hi = curve_domain(curve)
+    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **_line_style("curve"))
+    old_graph = _plot_points(ax, old, **_line_style("control_graph",
+                                                    label=f"before: {len(old)} points"))
+    old_points = _plot_points(ax, old, **_line_style("control_points", color=_C["black"],
+                                                     markersize=6, label=None))
+    new_graph = _plot_points(ax, new, **_line_style(
+        "construction", linewidth=1.8, markersize=7, label=f"after: {len(new)} points"))
+    new_points = new_graph
+    _geometry_axes(ax, old.shape[1])
+    if legend:
+        _legend(ax)
+    return RefinementArtists(curve=line, old_points=old_points, old_graph=old_graph,
+                             new_points=new_points, new_graph=new_graph, ax=ax, samples=samples)
+
+
+# ------------------------------------------------------------------ Bézier extraction
+
+
+@dataclass
+class BezierPiecesArtists:
+    """What :func:`plot_bezier_pieces` drew: one control graph and one curve per piece."""
+
+    graphs: list
+    curves: list
+    joints: object
+    ax: object
+
+
+def plot_bezier_pieces(curve, ax=None, legend=True, samples=80):
+    """Draw the Bézier pieces of a B-spline (or NURBS) curve, each in its own colour.
+
+    Parameters
+    ----------
+    curve : BSplineCurve or NURBSCurve, or a list of Bézier curves
+        A spline is split with ``curve.to_bezier()``.
+
+    Returns
+    -------
+    BezierPiecesArtists
+        ``graphs[q]`` and ``curves[q]`` of piece q; ``joints``: where pieces meet.
+    """
+    try:
+        pieces = curve.to_bezier() if hasattr(curve, "to_bezier") else list(curve)
+    except TypeError:
+        pieces = []
+    if not pieces or not all(hasattr(p, "control_points") for p in pieces):
+        raise TypeError("curve must be a B-spline or NURBS curve (with to_bezier) or a list of "
+                        "Bézier curves")
+    samples = _as_samples(samples)
+    dim = np.asarray(pieces[0].control_points).shape[1]
+    ax = _axes_for(ax, dim)
+    s = np.linspace(0.0, 1.0, samples)
+    graphs, curves = [], []
+    for q, piece in enumerate(pieces):
+        color = BASIS_COLORS[q % len(BASIS_COLORS)]
+        points = np.asarray(piece.control_points)
+        graphs.append(_plot_points(ax, points, **_line_style(
+            "construction", color=color, linestyle=(0, (4, 2)), label=None)))
+        curves.append(_plot_points(ax, piece(s), **_line_style(
+            "curve", color=color, label=f"piece {q}" if q < 8 else None)))
+    ends = np.array([np.asarray(p.control_points)[0] for p in pieces]
+                    + [np.asarray(pieces[-1].control_points)[-1]])
+    joints = _plot_points(ax, ends, **_line_style("point", markersize=9,
+                                                  label="joints (the knots)"))
+    _geometry_axes(ax, dim)
+    if legend:
+        _legend(ax, fontsize=8)
+    return BezierPiecesArtists(graphs=graphs, curves=curves, joints=joints, ax=ax)
+
+
+# ------------------------------------------------------------------------- weights
+
+
+@dataclass
+class WeightArtists:
+    """What :func:`plot_weights` drew: the curve, its control graph and one w_i per point."""
+
+    curve: object
+    points: object
+    graph: object
+    texts: list
+    ax: object
+    samples: int = 400
+
+    def update(self, curve):
+        """Redraw for a NURBS curve with new points or weights (the same count)."""
+        lo, hi = curve_domain(curve)
+        set_line_points(self.curve, curve(np.linspace(lo, hi, self.samples)))
+        points = np.asarray(curve.control_points)
+        set_line_points(self.points, points)
+        set_line_points(self.graph, points)
+        for text, point, w in zip(self.texts, points, curve.weights):
+            text.set_position(point[:2])
+            text.set_text(_weight_text(w))
+        return self
+
+
+def _weight_text(w):
+    return f"  $w$={w:.3g}"
+
+
+def plot_weights(curve, ax=None, legend=True, samples=400):
+    """Draw a NURBS curve with its control graph and the weight w_i beside every P_i.
+
+    Returns
+    -------
+    WeightArtists
+        ``update(curve)`` after a weight or a point changed.
+    """
+    _check_spline(curve)
+    if getattr(curve, "weights", None) is None:
+        raise TypeError(f"curve must be a NURBSCurve (with weights); got {type(curve).__name__}")
+    samples = _as_samples(samples)
+    points = np.asarray(curve.control_points)
+    if points.shape[1] != 2:
+        raise ValueError("plot_weights draws 2-D curves (the weights are written in the plane)")
+    ax = _axes_for(ax, 2)
+    lo, hi = curve_domain(curve)
+    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **_line_style("curve"))
+    control = _draw_control(ax, points, False)
+    texts = [ax.annotate(_weight_text(w), point, fontsize=8, color="0.25",
+                         xytext=(4, 4), textcoords="offset points")
+             for point, w in zip(points, curve.weights)]
+    _geometry_axes(ax, 2)
+    if legend:
+        _legend(ax)
+    return WeightArtists(curve=line, points=control.points, graph=control.graph, texts=texts,
+                         ax=ax, samples=samples)
+
+
+# ---------------------------------------------------------------------- the circle
+
+
+def plot_radius_error(curves, center, radius, labels=None, ax=None, samples=4000, floor=1e-17):
+    """Plot the largest | |P(λ) - c| - r | in each degree of the angle of P(λ), log scale.
+
+    Parameters
+    ----------
+    curves : sequence of curves
+        Curves that should lie on the circle (a NURBS circle, Bézier approximations).
+    center : array_like, shape (2,)
+    radius : float
+    labels : sequence of str, optional
+    floor : float
+        Errors below it (exact zeros) are drawn at ``floor``, so a log scale can show them.
+
+    Returns
+    -------
+    list of Line2D
+    """
+    center = np.asarray(center, dtype=float)[:2]
+    if ax is None:
+        ax = _new_axes(2, size=(7.2, 3.6))
+    else:
+        _check_ax(ax)
+    _tidy(ax)
+    labels = labels or [type(c).__name__ for c in curves]
+    lines = []
+    for q, (curve, label) in enumerate(zip(curves, labels)):
+        lo, hi = curve_domain(curve)
+        points = np.asarray(curve(np.linspace(lo, hi, samples)))[:, :2] - center
+        angle = np.degrees(np.mod(np.arctan2(points[:, 1], points[:, 0]), 2 * np.pi))
+        error = np.abs(np.hypot(points[:, 0], points[:, 1]) - radius)
+        # the largest error in each degree of angle: rounding noise drawn as its envelope
+        bins = np.minimum(angle.astype(np.intp), 359)
+        worst = np.full(360, np.nan)
+        np.fmax.at(worst, bins, error)
+        (line,) = ax.semilogy(np.arange(360) + 0.5, np.maximum(worst, floor),
+                              color=BASIS_COLORS[q], linewidth=1.8, label=label)
+        lines.append(line)
+    ax.set_xlabel("angle of $P(\\lambda)$ (degrees)")
+    ax.set_ylabel("$|\\,|P(\\lambda) - c| - r\\,|$")
+    ax.set_xlim(0, 360)
+    ax.axhline(np.finfo(float).eps * radius, **style("knot_guides", label="machine ε · r"))
+    _legend(ax)
+    return lines
+
+
+# ----------------------------------------------------------------------- fitting
+
+
+@dataclass
+class FitArtists:
+    """What :func:`plot_fit` drew: the data, the fitted curve and its control graph."""
+
+    data: object
+    curve: object
+    points: object
+    graph: object
+    ax: object
+    samples: int = 1000
+    extra: dict = field(default_factory=dict)
+
+    def update(self, curve):
+        """Show another fit of the same data."""
+        lo, hi = curve_domain(curve)
+        set_line_points(self.curve, curve(np.linspace(lo, hi, self.samples)))
+        points = np.asarray(curve.control_points)
+        set_line_points(self.points, points)
+        set_line_points(self.graph, points)
+        old = self.points.get_label()
+        new = _fit_label(len(points))
+        self.points.set_label(new)
+        _relabel_legend(self.ax, old, new)
+        return self
+
+
+def _fit_label(count):
+    return f"{count} control points"
+
+
+def plot_fit(data, curve, ax=None, legend=True, samples=1000):
+    """Draw data points and the B-spline fitted to them, with its control graph.
+
+    Parameters
+    ----------
+    data : array_like, shape (m+1, dim)
+    curve : BSplineCurve
+        From :func:`course.fitting.fit_bspline` or :func:`course.fitting.interpolate_bspline`.
+
+    Returns
+    -------
+    FitArtists
+        ``update(curve)`` shows another fit of the same data.
+    """
+    data = as_points(data, "data")
+    _check_spline(curve)
+    samples = _as_samples(samples)
+    ax = _axes_for(ax, data.shape[1])
+    dots = _plot_points(ax, data, color="black", marker=".", markersize=3.5, linestyle="none",
+                        zorder=4, label=f"data ({len(data)} points)")
+    lo, hi = curve_domain(curve)
+    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)),
+                        **_line_style("curve", label="fitted B-spline"))
+    points = np.asarray(curve.control_points)
+    graph = _plot_points(ax, points, **_line_style("control_graph", alpha=0.7, label=None))
+    markers = _plot_points(ax, points, **_line_style("control_points", markersize=5,
+                                                     label=_fit_label(len(points))))
+    _geometry_axes(ax, data.shape[1])
+    if legend:
+        _legend(ax)
+    return FitArtists(data=dots, curve=line, points=markers, graph=graph, ax=ax,
+                      samples=samples)
