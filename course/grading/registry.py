@@ -67,6 +67,7 @@ CATALOGUES = (
     "course.grading.catalogue.fractals",
     "course.grading.catalogue.review",
     "course.grading.catalogue.joins",
+    "course.grading.catalogue.nurbs",
 )
 
 #: Environment variable naming extra catalogues (module names or ``.py`` files, separated

@@ -63,6 +63,7 @@ Modules
 :mod:`~course.plotting.fractals`  points, polylines, segments, ..., escape-time images
 :mod:`~course.plotting.heights`   mountain profiles and terrains
 :mod:`~course.plotting.geometry`  curvature combs, derivatives by span, tubes, crossings
+:mod:`~course.plotting.nurbs`     beyond the chapter: de Boor, knot insertion, NURBS, fitting
 ==============================  ==============================================================
 
 Every public name is importable from ``course.plotting`` itself. The convex hulls
@@ -88,6 +89,10 @@ from course.plotting.geometry import (CombArtists, DerivativeArtists, TubeArtist
                                       plot_crossings, plot_curvature_comb, plot_derivative,
                                       plot_tube)
 from course.plotting.heights import plot_height_field
+from course.plotting.nurbs import (BezierPiecesArtists, DeBoorArtists, FitArtists,
+                                   RefinementArtists, WeightArtists, plot_bezier_pieces,
+                                   plot_de_boor, plot_fit, plot_radius_error, plot_refinement,
+                                   plot_weights)
 from course.plotting.axes import fit_figure_height
 from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, LEVEL_COLORS,
                                     OKABE_ITO, ROLE_STYLES, basis_style, colormap, style, tint,
@@ -144,4 +149,15 @@ __all__ = [
     "fit_figure_height",
     "tint",
     "use_course_style",
+    "BezierPiecesArtists",
+    "DeBoorArtists",
+    "FitArtists",
+    "RefinementArtists",
+    "WeightArtists",
+    "plot_bezier_pieces",
+    "plot_de_boor",
+    "plot_fit",
+    "plot_radius_error",
+    "plot_refinement",
+    "plot_weights",
 ]
