@@ -9,9 +9,16 @@
 :mod:`course.grading.results`             :class:`Result`, the verdict on one item
 :mod:`course.grading.compare`             tolerant comparisons and their hints
 :mod:`course.grading.sandbox`             runs answers with a time limit (the harness)
+:mod:`course.grading.wire`                the plain-data format results cross in
+:mod:`course.grading.tripwires`           finds and stops calls to forbidden library code
 :mod:`course.grading.feedback`            ``check``
 :mod:`course.grading.notebooks`           nbgrader metadata, build-exercises, the validator
-:mod:`course.grading.grader`              runs a notebook in a fresh kernel and scores it
+:mod:`course.grading.grader`              grades a notebook: run, collect, score
+:mod:`course.grading.jail`                isolation (bubblewrap) and limits per process
+:mod:`course.grading.runner`              runs the notebook's cells (in the sandbox)
+:mod:`course.grading.definitions`         finds the statements that define an answer
+:mod:`course.grading.collector`           rebuilds and runs each answer (in the sandbox)
+:mod:`course.grading.gradebook`           safe report files, CSV gradebook, feedback pages
 :mod:`course.grading.cli`                 ``python -m course grade`` / ``build-exercises``
 :mod:`course.grading.listing`             ``python -m course items``: every item, its rubric
 ========================================  =================================================

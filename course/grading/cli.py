@@ -1,10 +1,16 @@
 """``python -m course grade`` and ``python -m course build-exercises``.
 
-``grade NOTEBOOK... [--json FILE] [--timeout S] [--jobs N] [--manual FILE]
-[--assignment NAME]`` grades each notebook in a fresh kernel
-(:func:`course.grading.grader.grade_notebook`), prints a table per notebook and a class
-summary, and writes JSON. Exit status: 0, or 2 when a notebook could not be graded
-(unreadable, not recognised, grader failure); the other notebooks are graded anyway.
+``grade NOTEBOOK... [--json FILE] [--csv FILE] [--feedback DIR] [--sandbox MODE]
+[--timeout S] [--notebook-timeout S] [--memory SIZE] [--processes N] [--max-cells N]
+[--max-bytes SIZE] [--jobs N] [--manual FILE] [--assignment NAME]`` grades each
+notebook isolated and bounded (:func:`course.grading.grader.grade_notebook`), prints a
+progress line per notebook on stderr, a table per notebook and a class summary on
+stdout, and writes the JSON, the CSV gradebook and the feedback pages
+(:mod:`course.grading.gradebook`) once every student process is gone. Exit status: 0,
+or 2 when a notebook could not be graded (unreadable, refused, not recognised, grader
+failure; the others are graded anyway), when a report path is refused, or when the
+grader will not run (``--sandbox bwrap`` without bubblewrap; ``solutions/`` readable
+from unisolated students' processes without ``--allow-solutions``).
 
 ``build-exercises [--check]`` writes ``exercises/`` from ``solutions/``; with
 ``--check`` it writes nothing and exits 1 when ``exercises/`` differs.
@@ -13,6 +19,7 @@ summary, and writes JSON. Exit status: 0, or 2 when a notebook could not be grad
 import argparse
 import json
 import pathlib
+import re
 import statistics
 import sys
 
@@ -36,6 +43,8 @@ def format_report(report):
         lines.append(f"   {report.status.upper()}: {report.message}")
         return "\n".join(lines)
     lines.append(f"   exercise notebook: {report.assignment}")
+    if report.isolation:
+        lines.append(f"   sandbox: {report.isolation}")
     width = max([len(r.item_id) for r in report.results] + [4])
     lines.append(f"   {'item':<{width}}  {'points':>9}  feedback")
     for r in report.results:
@@ -93,26 +102,75 @@ def _load_manual(path):
     return data
 
 
+def _size(text):
+    """Bytes from ``2G``, ``512M``, ``50MB``, ``1000000``."""
+    match = re.fullmatch(r"\s*(\d+(?:\.\d+)?)\s*([kmgt]?)i?b?\s*", str(text), re.IGNORECASE)
+    if not match:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a size such as 2G, 512M or 50MB")
+    scale = {"": 1, "k": 1 << 10, "m": 1 << 20, "g": 1 << 30, "t": 1 << 40}
+    return int(float(match.group(1)) * scale[match.group(2).lower()])
+
+
 def _grade_one(args):
     from course.grading.grader import grade_notebook
 
-    path, timeout, manual, assignment = args
-    return grade_notebook(path, timeout=timeout, manual=manual,
-                          assignment=assignment).as_dict()
+    path, manual, assignment, options = args
+    return grade_notebook(path, manual=manual, assignment=assignment,
+                          options=options).as_dict()
+
+
+def _solutions_dirs(extra=()):
+    folders = [ROOT / "solutions", *extra]
+    return [str(f) for f in folders if f.is_dir()]
+
+
+def _progress(done, total, data, stream):
+    if data["status"] == "graded":
+        score = f"{_points(data['points'])}/{_points(data['max_points'])}"
+    else:
+        score = data["status"]
+    line = (f"[{done}/{total}] {pathlib.Path(data['notebook']).name}: {score} "
+            f"({data['elapsed']:.1f} s)")
+    print(line, file=stream, flush=True)
 
 
 def main_grade(argv=None):
     """Entry point of ``python -m course grade``; returns the exit status."""
-    from course.grading.grader import CELL_TIMEOUT, NotebookReport
+    from course.grading import gradebook
+    from course.grading.grader import (CELL_TIMEOUT, MAX_BYTES, MAX_CELLS,
+                                       NOTEBOOK_TIMEOUT, GradingOptions, NotebookReport)
+    from course.grading.jail import SANDBOX_CHOICES, Limits, choose_isolation
 
     parser = argparse.ArgumentParser(
         prog="python -m course grade",
-        description="Grade student notebooks: run each in a fresh kernel and score its "
-                    "answers with the course's own checks.")
+        description="Grade student notebooks: run each isolated and bounded, rebuild its "
+                    "answers in a fresh process and score them with the course's checks.")
     parser.add_argument("notebooks", nargs="+", metavar="NOTEBOOK")
     parser.add_argument("--json", metavar="FILE", help="write the grades as JSON")
+    parser.add_argument("--csv", metavar="FILE",
+                        help="write a gradebook CSV (Canvas / Moodle import)")
+    parser.add_argument("--feedback", metavar="DIR",
+                        help="write one HTML feedback page per student into DIR")
     parser.add_argument("--timeout", type=int, default=CELL_TIMEOUT, metavar="S",
                         help=f"seconds each cell may run (default {CELL_TIMEOUT})")
+    parser.add_argument("--notebook-timeout", type=int, default=NOTEBOOK_TIMEOUT,
+                        metavar="S", help="seconds the whole notebook may run, also its "
+                        f"CPU seconds (default {NOTEBOOK_TIMEOUT})")
+    parser.add_argument("--memory", type=_size, default=Limits.memory, metavar="SIZE",
+                        help="address space of each student process (default 2G)")
+    parser.add_argument("--processes", type=int, default=Limits.processes, metavar="N",
+                        help=f"processes a notebook may run at once (default "
+                             f"{Limits.processes})")
+    parser.add_argument("--max-cells", type=int, default=MAX_CELLS, metavar="N",
+                        help=f"refuse notebooks with more cells (default {MAX_CELLS})")
+    parser.add_argument("--max-bytes", type=_size, default=MAX_BYTES, metavar="SIZE",
+                        help="refuse larger notebook files (default 50MB)")
+    parser.add_argument("--sandbox", choices=SANDBOX_CHOICES, default="auto",
+                        help="auto: bubblewrap where it works, else limits only (said in "
+                             "the report); bwrap: require it; none: limits only")
+    parser.add_argument("--allow-solutions", action="store_true",
+                        help="grade unisolated even though solutions/ is readable from "
+                             "the students' processes")
     parser.add_argument("--jobs", type=int, default=1, metavar="N",
                         help="notebooks graded in parallel (default 1)")
     parser.add_argument("--manual", metavar="FILE",
@@ -123,21 +181,57 @@ def main_grade(argv=None):
     parser.add_argument("--assignment", metavar="NAME",
                         help="the exercise notebook the files answer (default: detected)")
     args = parser.parse_args(argv)
-    if args.timeout <= 0 or args.jobs <= 0:
-        parser.error("--timeout and --jobs must be positive")
+    for flag in ("timeout", "notebook_timeout", "jobs", "processes", "max_cells",
+                 "max_bytes", "memory"):
+        if getattr(args, flag) <= 0:
+            parser.error(f"--{flag.replace('_', '-')} must be positive")
     try:
         manual = _load_manual(args.manual) if args.manual else {}
     except (OSError, ValueError) as exc:
         parser.error(f"--manual: {exc}")
+    protected = [str(pathlib.Path(n).resolve()) for n in args.notebooks]
+    try:
+        for flag, suffixes in (("json", (".json",)), ("csv", (".csv",))):
+            if getattr(args, flag):
+                gradebook.check_target(getattr(args, flag), suffixes, protected)
+        if args.feedback:
+            _feedback_dir(args.feedback)
+    except gradebook.OutputRefused as exc:
+        print(f"python -m course grade: {exc}", file=sys.stderr)
+        return 2
+    limits = Limits(memory=args.memory, cpu=args.notebook_timeout,
+                    processes=args.processes)
+    masks = _solutions_dirs() + sorted({str(pathlib.Path(n).resolve().parent)
+                                        for n in args.notebooks})
+    masks += [str(pathlib.Path(p).resolve().parent)
+              for p in (args.json, args.csv) if p] + ([args.feedback] if args.feedback else [])
+    try:
+        isolation = choose_isolation(args.sandbox, limits, masks)
+    except ValueError as exc:
+        print(f"python -m course grade: {exc}", file=sys.stderr)
+        return 2
+    reachable = _solutions_dirs()
+    if not isolation.isolated and reachable and not args.allow_solutions:
+        print(f"python -m course grade: refusing to grade: {reachable[0]} is readable from "
+              f"the students' processes without the sandbox ({isolation.note}). Grade "
+              "from an installation without solutions/, use --sandbox bwrap, or pass "
+              "--allow-solutions.", file=sys.stderr)
+        return 2
+    if not isolation.isolated:
+        print(f"python -m course grade: warning: {isolation.note}", file=sys.stderr)
+    options = GradingOptions(timeout=args.timeout, notebook_timeout=args.notebook_timeout,
+                             limits=limits, isolation=isolation, max_cells=args.max_cells,
+                             max_bytes=args.max_bytes)
     tasks = []
     for name in args.notebooks:
         path = pathlib.Path(name)
         scores = manual.get(str(path), manual.get(path.name, {}))
-        tasks.append((str(path), args.timeout, scores, args.assignment))
+        tasks.append((str(path), scores, args.assignment, options))
     if args.jobs == 1 or len(tasks) == 1:
         results = []
         for task in tasks:
             results.append(_grade_one(task))
+            _progress(len(results), len(tasks), results[-1], sys.stderr)
             print(format_report(NotebookReport.from_dict(results[-1])), flush=True)
     else:
         results = _grade_parallel(tasks, args.jobs)
@@ -145,13 +239,44 @@ def main_grade(argv=None):
             print(format_report(NotebookReport.from_dict(data)), flush=True)
     reports = [NotebookReport.from_dict(d) for d in results]
     print(format_summary(reports))
-    if args.json:
-        summary = {"graded": sum(r.status == "graded" for r in reports),
-                   "not_graded": sum(r.status != "graded" for r in reports)}
-        pathlib.Path(args.json).write_text(
-            json.dumps({"notebooks": results, "summary": summary}, indent=1,
-                       ensure_ascii=False) + "\n", encoding="utf-8")
+    try:
+        _write_outputs(args, results, protected)
+    except (gradebook.OutputRefused, OSError) as exc:
+        print(f"python -m course grade: {exc}", file=sys.stderr)
+        return 2
     return 2 if any(r.status != "graded" for r in reports) else 0
+
+
+def _feedback_dir(folder):
+    from course.grading.gradebook import OutputRefused
+
+    path = pathlib.Path(folder)
+    if path.is_symlink():
+        raise OutputRefused(f"{folder}: is a symbolic link; refusing to follow it")
+    if path.exists() and not path.is_dir():
+        raise OutputRefused(f"{folder}: exists and is not a folder")
+    return path
+
+
+def _write_outputs(args, results, protected):
+    from course.grading import gradebook
+    from course.grading.items import items_for
+
+    if args.json:
+        summary = {"graded": sum(r["status"] == "graded" for r in results),
+                   "not_graded": sum(r["status"] != "graded" for r in results)}
+        gradebook.safe_write(args.json, json.dumps(
+            {"notebooks": results, "summary": summary}, indent=1, ensure_ascii=False) + "\n",
+            (".json",), protected)
+    if args.csv:
+        gradebook.safe_write(args.csv, gradebook.gradebook_csv(results, items_for),
+                             (".csv",), protected)
+    if args.feedback:
+        folder = _feedback_dir(args.feedback)
+        folder.mkdir(parents=True, exist_ok=True)
+        for name, data in zip(gradebook.page_names(results), results):
+            gradebook.safe_write(str(folder / name), gradebook.feedback_page(data),
+                                 (".html",), protected)
 
 
 def _grade_parallel(tasks, jobs):
@@ -161,6 +286,7 @@ def _grade_parallel(tasks, jobs):
 
     context = multiprocessing.get_context("spawn")
     results = [None] * len(tasks)
+    done = 0
     with concurrent.futures.ProcessPoolExecutor(max_workers=jobs,
                                                 mp_context=context) as pool:
         futures = {pool.submit(_grade_one, task): i for i, task in enumerate(tasks)}
@@ -172,7 +298,10 @@ def _grade_parallel(tasks, jobs):
                 results[i] = {"notebook": tasks[i][0], "status": "error",
                               "message": f"the grading worker failed: {exc}",
                               "assignment": None, "points": 0, "max_points": 0,
-                              "items": [], "cell_errors": [], "elapsed": 0.0}
+                              "items": [], "cell_errors": [], "elapsed": 0.0,
+                              "isolation": tasks[i][3].isolation.note}
+            done += 1
+            _progress(done, len(tasks), results[i], sys.stderr)
     return results
 
 

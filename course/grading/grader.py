@@ -1,29 +1,30 @@
-"""Grade one student notebook: run it in a fresh kernel, collect its answers, score them here.
+"""Grade one student notebook: run it isolated, rebuild its answers apart, score them here.
 
 The steps, and what each one does not trust:
 
-1. **Read** the file as JSON and check it is an nbformat-4 notebook with a list of cells.
-   A file that is not gets status ``unreadable`` and a one-line reason.
+1. **Read** the file as JSON and check it is an nbformat-4 notebook with a list of cells,
+   no larger than ``--max-bytes`` and with at most ``--max-cells`` cells (else status
+   ``refused``). A file that is not a notebook gets status ``unreadable`` and a reason.
 2. **Identify** the exercise notebook from the item ids it contains (nbgrader
    ``grade_id`` metadata and ``check("<id>", ...)`` calls), falling back to the file
    name. The list of items to score comes from the catalogue, not from the notebook, so
    a deleted cell costs its points instead of shrinking the total. No checksums: an
    edited or copied cell is graded by what its answers do.
-3. **Run** every code cell, in file order, in a fresh kernel of the grader's own Python
-   (nbclient), each under a time limit, carrying on past errors. A cell that outlives
-   its limit is interrupted; one that ignores the interrupt gets the kernel killed.
-   Stored outputs are discarded, and printed output beyond a limit is dropped.
-4. **Collect**: the grader sends :mod:`course.grading.sandbox` to the same kernel as
-   source text, which looks up each item's answer *by name* and runs it on inputs the
-   grader chose (functions on the item's cases, value functions with no arguments),
-   with the library tripwires and time limits, writing the outcomes to a file.
+3. **Run** every code cell, in file order, in the cell runner
+   (:mod:`course.grading.runner`: IPython, a per-cell time limit, carrying on past
+   errors) inside the sandbox and limits of :mod:`course.grading.jail`, with a copy of
+   the notebook in a private folder. This only reports which cells failed.
+4. **Collect** in a second fresh process (:mod:`course.grading.collector`) that the
+   notebook never ran code in: each answer is rebuilt from the statements of the
+   notebook's text that define it (:mod:`course.grading.definitions`) and run on inputs
+   the grader chose, with the library tripwires and time limits. The values come back
+   as plain data through a pipe the grader reads; :func:`checked_outcome` checks their
+   types and sizes.
 5. **Score** in this process with the freshly imported items: references are computed
-   here from ``course``, so a notebook that redefines ``check`` or monkeypatches the
-   course modules in its kernel changes nothing but its own outputs.
-
-Limits: the student's kernel runs as the instructor's user. The grader keeps scores
-honest against notebooks that patch ``check``, edit outputs or call the library; it is
-not a security sandbox against code written to attack the grader itself.
+   here from ``course`` and never exist in a student's process, so a notebook that
+   redefines ``check``, patches the course or the standard library changes nothing but
+   its own outputs. Every student-made string is stripped of control characters before
+   it reaches a report or the terminal.
 """
 
 import json
@@ -35,14 +36,25 @@ import time
 from dataclasses import dataclass, field
 
 from course.grading.items import Result
+from course.grading.jail import FrameReader, Isolation, Jailed, Limits
 from course.grading.registry import all_items, items_for
 
-__all__ = ["CELL_TIMEOUT", "NotebookReport", "grade_notebook", "read_notebook"]
+__all__ = ["CELL_TIMEOUT", "GradingOptions", "MAX_BYTES", "MAX_CELLS", "NOTEBOOK_TIMEOUT",
+           "NotebookReport", "checked_outcome", "clean_text", "grade_notebook",
+           "read_notebook"]
 
 #: Default seconds each cell may run.
 CELL_TIMEOUT = 30
-#: Characters of printed output kept per cell; the rest is dropped while it arrives.
-OUTPUT_LIMIT = 100_000
+#: Default seconds the whole notebook may run (``--notebook-timeout``).
+NOTEBOOK_TIMEOUT = 600
+#: Default largest notebook, in cells and in bytes.
+MAX_CELLS = 2000
+MAX_BYTES = 50_000_000
+#: Seconds the grader spends comparing one answer with its reference.
+JUDGE_TIMEOUT = 60
+#: Bytes the cell runner and the collector may send back.
+RUNNER_CHANNEL_LIMIT = 1 << 20
+COLLECTOR_CHANNEL_LIMIT = 256 << 20
 
 _CHECK_CALL = re.compile(r"check\(\s*[\"']([A-Za-z0-9_-]+)[\"']")
 
@@ -56,12 +68,13 @@ class NotebookReport:
     """The grade of one notebook."""
 
     path: str
-    status: str  # graded | unreadable | unknown | error
+    status: str  # graded | unreadable | unknown | refused | error
     message: str = ""
     assignment: str = None
     results: list = field(default_factory=list)
     cell_errors: list = field(default_factory=list)
     elapsed: float = 0.0
+    isolation: str = ""
 
     @property
     def points(self):
@@ -75,13 +88,14 @@ class NotebookReport:
         return {"notebook": self.path, "status": self.status, "message": self.message,
                 "assignment": self.assignment, "points": self.points,
                 "max_points": self.max_points, "items": [r.as_dict() for r in self.results],
-                "cell_errors": self.cell_errors, "elapsed": round(self.elapsed, 2)}
+                "cell_errors": self.cell_errors, "elapsed": round(self.elapsed, 2),
+                "isolation": self.isolation}
 
     @classmethod
     def from_dict(cls, data):
         results = [Result.from_dict(d) for d in data["items"]]
         return cls(data["notebook"], data["status"], data["message"], data["assignment"],
-                   results, data["cell_errors"], data["elapsed"])
+                   results, data["cell_errors"], data["elapsed"], data.get("isolation", ""))
 
 
 # --------------------------------------------------------------------------- reading
@@ -162,154 +176,210 @@ def detect_assignment(nb, path):
     return None
 
 
-# --------------------------------------------------------------------------- the kernel
+# --------------------------------------------------------------------------- running
 
 
-KERNEL_NAME = "course-grader-current-env"
+_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069]")
 
 
-def _client_classes():
-    """The nbclient and jupyter_client classes, made lazily (they import slowly)."""
-    from jupyter_client.kernelspec import KernelSpec, KernelSpecManager
-    from jupyter_client.manager import AsyncKernelManager
-    from nbclient import NotebookClient
-    from traitlets import default
-
-    class CurrentEnvSpecs(KernelSpecManager):
-        """Kernel specs plus one for the grader's own interpreter (its ``course``)."""
-
-        def get_kernel_spec(self, kernel_name):
-            if kernel_name == KERNEL_NAME:
-                import ipykernel.kernelspec
-
-                return KernelSpec(resource_dir=ipykernel.kernelspec.RESOURCES,
-                                  **ipykernel.kernelspec.get_kernel_dict())
-            return super().get_kernel_spec(kernel_name)
-
-    class CurrentEnvKernelManager(AsyncKernelManager):
-        @default("kernel_spec_manager")
-        def _kernel_spec_manager_default(self):
-            return CurrentEnvSpecs(data_dir=self.data_dir)
-
-    class KernelStuck(Exception):
-        """A cell went on running after the kernel was interrupted."""
-
-    class GraderClient(NotebookClient):
-        """nbclient, with printed output capped and a kernel that ignores interrupts killed."""
-
-        def __init__(self, *args, **kwargs):
-            super().__init__(*args, **kwargs)
-            self.timed_out = set()
-            self._timeouts_in_cell = 0
-            self._kept = {}
-
-        async def async_execute_cell(self, cell, cell_index, **kwargs):
-            self._timeouts_in_cell = 0
-            self._kept[cell_index] = 0
-            return await super().async_execute_cell(cell, cell_index, **kwargs)
-
-        async def _async_handle_timeout(self, timeout, cell=None):
-            self._timeouts_in_cell += 1
-            if self._timeouts_in_cell > 1:
-                raise KernelStuck()
-            self.timed_out.add(id(cell))
-            return await super()._async_handle_timeout(timeout, cell)
-
-        def output(self, outs, msg, display_id, cell_index):
-            content = msg.get("content", {})
-            size = len(content.get("text", "")) + sum(
-                len(v) for v in content.get("data", {}).values() if isinstance(v, str))
-            kept = self._kept.get(cell_index, 0)
-            if kept > OUTPUT_LIMIT:
-                return None
-            self._kept[cell_index] = kept + size
-            return super().output(outs, msg, display_id, cell_index)
-
-    return GraderClient, CurrentEnvKernelManager, KernelStuck
+def clean_text(text, limit=300):
+    """A student-made string made safe to print: no control characters, one line, short."""
+    text = _CONTROL.sub("?", str(text)).replace("\n", " ").replace("\t", " ")
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-def _harness_source(request_path, result_path):
-    import course.grading.sandbox as sandbox
+@dataclass(frozen=True)
+class GradingOptions:
+    """What bounds the grading of one notebook (the CLI's flags)."""
 
-    return "\n".join([
-        "import builtins as __course_builtins",
-        "__course_harness = {'__name__': 'course_grading_harness'}",
-        f"with __course_builtins.open({sandbox.__file__!r}, encoding='utf-8') as __f:",
-        f"    __course_builtins.exec(__course_builtins.compile(__f.read(), "
-        f"{sandbox.__file__!r}, 'exec'), __course_harness)",
-        f"__course_harness['collect_answers'](__course_builtins.globals(), "
-        f"{str(request_path)!r}, {str(result_path)!r})",
-    ])
+    timeout: float = CELL_TIMEOUT
+    notebook_timeout: float = NOTEBOOK_TIMEOUT
+    limits: Limits = Limits()
+    isolation: Isolation = None
+    max_cells: int = MAX_CELLS
+    max_bytes: int = MAX_BYTES
 
 
-def _cell_error(index, cell, timed_out):
-    if id(cell) in timed_out:
-        return f"cell {index}: stopped after the time limit"
-    for output in cell.get("outputs", []):
-        if output.get("output_type") == "error":
-            value = str(output.get("evalue", ""))
-            value = value if len(value) <= 120 else value[:117] + "..."
-            return f"cell {index}: {output.get('ename')}: {value}"
-    return None
+def _code_cells(nb):
+    return [[index, _source(cell)] for index, cell in enumerate(nb.cells)
+            if cell.cell_type == "code"]
 
 
-def _run_and_collect(nb, path, items, timeout):
-    """Run the notebook's cells and the harness; return (outcomes or None, errors, note)."""
-    from nbclient.exceptions import DeadKernelError
+def _private_dir(prefix):
+    return tempfile.mkdtemp(prefix=prefix)
 
-    GraderClient, KernelManager, KernelStuck = _client_classes()
+
+def _run_cells(nb, path, options, workdir):
+    """Run the notebook in the cell runner; return (cell errors, note)."""
+    import shutil
+
+    shutil.copyfile(path, os.path.join(workdir, "notebook.ipynb"))
+    job = Jailed(["-m", "course.grading.runner"], options.isolation, options.limits,
+                 workdir)
+    payload = json.dumps({"cells": _code_cells(nb), "timeout": options.timeout}).encode()
+    errors, note = [], ""
+    started = time.monotonic()
+    deadline = started + options.notebook_timeout
+    try:
+        job.start(payload)
+        reader = FrameReader(job.proc.stdout.fileno(), RUNNER_CHANNEL_LIMIT, 1 << 16)
+        current, current_started, done = None, None, False
+        while not done and not reader.eof:
+            now = time.monotonic()
+            if now >= deadline:
+                note = (f"the notebook went over --notebook-timeout {options.notebook_timeout:g} s"
+                        + (f" in cell {current}" if current is not None else "")
+                        + "; the rest was not run")
+                break
+            if current is not None and now - current_started > options.timeout + 5:
+                note = (f"cell {current} ignored the interrupt after {options.timeout:g} s; "
+                        "the notebook was stopped")
+                break
+            reader.fill(min(deadline, now + 0.5))
+            for message in reader.messages():
+                if not isinstance(message, dict):
+                    continue
+                if message.get("done") is True:
+                    done = True
+                elif isinstance(message.get("start"), int):
+                    current, current_started = message["start"], time.monotonic()
+                elif isinstance(message.get("end"), int):
+                    if message.get("timeout") is True:
+                        errors.append(f"cell {message['end']}: stopped after the time limit")
+                    elif isinstance(message.get("error"), str) and len(errors) < 200:
+                        errors.append(f"cell {message['end']}: "
+                                      f"{clean_text(message['error'], 160)}")
+                    current = None
+        if not done and not note:
+            where = f" in cell {current}" if current is not None else ""
+            note = ("the notebook's output channel overflowed" if reader.overflow
+                    else f"the notebook's process ended{where}")
+            job.wait(2)
+            if not reader.overflow and job.proc.returncode not in (0, None):
+                note += f" (exit status {job.proc.returncode})"
+            elif job.proc.returncode == 0 and not errors and current is None:
+                note += ": " + clean_text(job.stderr_text()[-300:], 300)
+    finally:
+        job.kill()
+    return errors, note
+
+
+def _collect(nb, items, options, workdir):
+    """Rebuild and run each automatic answer in the collector; return {item_id: outcome}."""
     requests = {item.id: dict(item.request(), name=item.name) for item in items if item.auto}
-    client = GraderClient(
-        nb, timeout=timeout, allow_errors=True, interrupt_on_timeout=True,
-        kernel_name=KERNEL_NAME, kernel_manager_class=KernelManager,
-        shutdown_kernel="immediate", iopub_timeout=10,
-        resources={"metadata": {"path": str(pathlib.Path(path).resolve().parent)}})
-    env = dict(os.environ, MPLBACKEND="Agg")
-    env.pop("COURSE_CHECK_RAISES", None)
-    errors = []
-    with tempfile.TemporaryDirectory(prefix="course-grade-") as tmp:
-        request_path = pathlib.Path(tmp, "requests.json")
-        result_path = pathlib.Path(tmp, "outcomes.json")
-        request_path.write_text(json.dumps(requests), encoding="utf-8")
-        try:
-            with client.setup_kernel(env=env):
-                for index, cell in enumerate(nb.cells):
-                    if cell.cell_type != "code":
-                        continue
-                    try:
-                        client.execute_cell(cell, index)
-                    except DeadKernelError:
-                        return None, errors, f"the kernel died in cell {index}"
-                    except KernelStuck:
-                        return None, errors, (f"cell {index} ignored the interrupt after "
-                                              f"{timeout} s; the kernel was stopped")
-                    error = _cell_error(index, cell, client.timed_out)
-                    if error:
-                        errors.append(error)
-                    cell.outputs = []  # the grader never reads them
-                if requests:
-                    import nbformat.v4 as v4
+    if not requests:
+        return {}, ""
+    job = Jailed(["-m", "course.grading.collector"], options.isolation, options.limits,
+                 workdir)
+    payload = json.dumps({"cells": _code_cells(nb), "requests": requests,
+                          "timeout": options.timeout}).encode()
+    budget = 30 + sum(2 * options.timeout + r["time_limit"] + 5 for r in requests.values())
+    deadline = time.monotonic() + budget
+    outcomes, note = {}, ""
+    try:
+        job.start(payload)
+        reader = FrameReader(job.proc.stdout.fileno(), COLLECTOR_CHANNEL_LIMIT,
+                             COLLECTOR_CHANNEL_LIMIT)
+        done = False
+        while not done and not reader.eof and time.monotonic() < deadline:
+            reader.fill(deadline)
+            for message in reader.messages():
+                if isinstance(message, dict) and message.get("done") is True:
+                    done = True
+                elif isinstance(message, dict) and message.get("item") in requests and \
+                        message["item"] not in outcomes:
+                    outcomes[message["item"]] = message.get("outcome")
+        if not done:
+            if reader.overflow:
+                note = "the answers' results were too large to read"
+            elif time.monotonic() >= deadline:
+                note = f"collecting the answers went over {budget:g} s"
+            else:
+                job.wait(2)
+                note = ("the process that collected the answers ended early: "
+                        + clean_text(job.stderr_text()[-300:], 300))
+    finally:
+        job.kill()
+    return outcomes, note
 
-                    harness = v4.new_code_cell(_harness_source(request_path, result_path))
-                    client.timeout = int(sum(r["time_limit"] for r in requests.values())
-                                         + 2 * len(requests) + 30)
-                    nb.cells.append(harness)
-                    try:
-                        client.execute_cell(harness, len(nb.cells) - 1)
-                    except (DeadKernelError, KernelStuck):
-                        return None, errors, "the kernel died while the answers were collected"
-        except DeadKernelError:
-            return None, errors, "the kernel died"
-        if not requests:
-            return {}, errors, ""
-        try:
-            outcomes = json.loads(result_path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            return None, errors, "the answers could not be collected from the kernel"
-        if not isinstance(outcomes, dict):
-            return None, errors, "the answers could not be collected from the kernel"
-        return outcomes, errors, ""
 
+_ENTRY_KEYS = {"value", "error", "not_implemented", "library"}
+
+
+def checked_outcome(raw, item):
+    """Rebuild an outcome from the collector with only well-typed, bounded fields.
+
+    Anything else becomes a ``harness_error``: the outcome came out of a process that
+    ran student code, so its shape is checked here before any judge sees it.
+    """
+    bad = {"status": "harness_error", "message": "the answer's result was malformed"}
+    if not isinstance(raw, dict):
+        return bad
+    status = raw.get("status")
+    if status in ("missing", "empty"):
+        return {"status": status}
+    if status == "harness_error":
+        return {"status": status, "message": clean_text(raw.get("message", ""), 200)}
+    if status == "not_callable":
+        return {"status": status, "type": clean_text(raw.get("type", "?"), 60),
+                "repr": clean_text(raw.get("repr", ""), 80)}
+    if status != "ran":
+        return bad
+    entries = raw.get("entries")
+    allowed = len(getattr(item, "cases", [None])) if item.kind == "function" else 1
+    if not isinstance(entries, list) or len(entries) > allowed:
+        return bad
+    clean_entries = []
+    for entry in entries:
+        if not isinstance(entry, dict) or len(entry.keys() & _ENTRY_KEYS) != 1:
+            return bad
+        if "value" in entry:
+            clean_entries.append({"value": entry["value"]})
+        elif "not_implemented" in entry:
+            clean_entries.append({"not_implemented": True})
+        elif "library" in entry:
+            if entry["library"] not in item.forbidden:
+                return bad
+            clean_entries.append({"library": entry["library"]})
+        else:
+            if not isinstance(entry["error"], str):
+                return bad
+            clean_entries.append({"error": clean_text(entry["error"], 80),
+                                  "message": clean_text(entry.get("message", ""), 300)})
+    library = raw.get("library", [])
+    if not isinstance(library, list) or not all(x in item.forbidden for x in library):
+        return bad
+    return {"status": "ran", "entries": clean_entries,
+            "timed_out": raw.get("timed_out") is True, "crashed": raw.get("crashed") is True,
+            "library": list(library), "time_limit": item.time_limit,
+            "elapsed": raw.get("elapsed") if isinstance(raw.get("elapsed"), (int, float))
+            else 0.0}
+
+
+def _judge(item, outcome):
+    """``item.judge`` under a wall clock (a huge SymPy answer must not stall the class)."""
+    import signal
+    import threading
+
+    use_alarm = hasattr(signal, "setitimer") and \
+        threading.current_thread() is threading.main_thread()
+    if use_alarm:
+        def on_alarm(signum, frame):
+            raise TimeoutError("judging took too long")
+
+        previous = signal.signal(signal.SIGALRM, on_alarm)
+        signal.setitimer(signal.ITIMER_REAL, JUDGE_TIMEOUT)
+    try:
+        return item.judge(outcome)
+    except TimeoutError:
+        return item.result("error", f"your answer took over {JUDGE_TIMEOUT} s to compare "
+                                    "with the reference")
+    except Exception as exc:  # a malformed outcome scores 0, it does not crash
+        return item.result("error", f"could not judge the answer: {type(exc).__name__}")
+    finally:
+        if use_alarm:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, previous)
 
 def _manual_text(nb, item_id):
     for cell in nb.cells:
@@ -320,24 +390,34 @@ def _manual_text(nb, item_id):
     return None
 
 
-def grade_notebook(path, *, timeout=CELL_TIMEOUT, manual=None, assignment=None):
+def grade_notebook(path, *, timeout=CELL_TIMEOUT, manual=None, assignment=None,
+                   options=None):
     """Grade one notebook and return its :class:`NotebookReport`; never raises.
 
     Parameters
     ----------
     path : str or pathlib.Path
     timeout : int
-        Seconds each cell may run.
+        Seconds each cell may run (ignored when ``options`` is given).
     manual : dict, optional
         Instructor scores for the written answers: ``{item_id: points}`` or
         ``{item_id: {"points": p, "feedback": "..."}}``.
     assignment : str, optional
         The exercise notebook's name, when the file does not reveal it.
+    options : GradingOptions, optional
+        Time, memory and size limits and the isolation (default: the defaults, with
+        ``--sandbox auto``).
     """
     started = time.monotonic()
-    report = NotebookReport(str(path), "error")
+    if options is None:
+        from course.grading.jail import choose_isolation
+
+        limits = Limits()
+        options = GradingOptions(timeout=timeout, limits=limits,
+                                 isolation=choose_isolation("auto", limits))
+    report = NotebookReport(str(path), "error", isolation=options.isolation.note)
     try:
-        _grade(report, pathlib.Path(path), timeout, manual or {}, assignment)
+        _grade(report, pathlib.Path(path), options, manual or {}, assignment)
     except Exception as exc:  # the run must go on with the next notebook
         report.status = "error"
         report.message = f"the grader failed on this notebook: {type(exc).__name__}: {exc}"
@@ -345,11 +425,27 @@ def grade_notebook(path, *, timeout=CELL_TIMEOUT, manual=None, assignment=None):
     return report
 
 
-def _grade(report, path, timeout, manual, assignment):
+def _grade(report, path, options, manual, assignment):
+    try:
+        size = path.stat().st_size
+    except OSError as exc:
+        report.status, report.message = "unreadable", \
+            f"cannot read the file: {exc.strerror or exc}"
+        return
+    if size > options.max_bytes:
+        report.status = "refused"
+        report.message = (f"the file has {size:,} bytes, over --max-bytes "
+                          f"{options.max_bytes:,}; not graded")
+        return
     try:
         nb = read_notebook(path)
     except Unreadable as exc:
         report.status, report.message = "unreadable", str(exc)
+        return
+    if len(nb.cells) > options.max_cells:
+        report.status = "refused"
+        report.message = (f"the notebook has {len(nb.cells):,} cells, over --max-cells "
+                          f"{options.max_cells:,}; not graded")
         return
     name = assignment or detect_assignment(nb, path)
     items = items_for(name) if name else []
@@ -359,22 +455,28 @@ def _grade(report, path, timeout, manual, assignment):
                           "file name not recognised); pass --assignment")
         return
     report.assignment = name
-    outcomes, report.cell_errors, note = _run_and_collect(nb, path, items, timeout)
+    import shutil
+
+    run_dir = _private_dir("course-grade-run-")
+    collect_dir = _private_dir("course-grade-answers-")
+    try:
+        report.cell_errors, run_note = _run_cells(nb, path, options, run_dir)
+        outcomes, collect_note = _collect(nb, items, options, collect_dir)
+    finally:
+        shutil.rmtree(run_dir, ignore_errors=True)
+        shutil.rmtree(collect_dir, ignore_errors=True)
     for item in items:
         if not item.auto:
             report.results.append(item.judge_text(_manual_text(nb, item.id),
                                                   manual.get(item.id)))
-        elif outcomes is None:
-            report.results.append(item.result("error", f"{note}; the answers could not "
-                                                       "be collected"))
+            continue
+        if item.id in outcomes:
+            outcome = checked_outcome(outcomes[item.id], item)
         else:
-            outcome = outcomes.get(item.id)
-            if not isinstance(outcome, dict):
-                outcome = {"status": "harness_error", "message": "no outcome was recorded"}
-            try:
-                report.results.append(item.judge(outcome))
-            except Exception as exc:  # a malformed outcome scores 0, it does not crash
-                report.results.append(item.result("error", "could not judge the answer: "
-                                                           f"{type(exc).__name__}"))
+            outcome = {"status": "harness_error",
+                       "message": collect_note or "no outcome was recorded"}
+        result = _judge(item, outcome)
+        result.message = clean_text(result.message, 400)
+        report.results.append(result)
     report.status = "graded"
-    report.message = note
+    report.message = "; ".join(n for n in (run_note, collect_note) if n)

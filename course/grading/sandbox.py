@@ -5,16 +5,15 @@ It is used in two places, with the same code, so that what ``check`` shows in th
 notebook is what the grader computes:
 
 * ``check(...)`` in the notebook calls :func:`run_request` in the student's own process;
-* ``python -m course grade`` sends this file's source text to the student's kernel,
-  executes it there in a fresh namespace (so a notebook that monkeypatches
-  ``course.grading`` cannot change how its answers are collected) and calls
-  :func:`collect_answers`, which writes the outcomes to a JSON file.
+* ``python -m course grade`` calls it in a fresh process that never ran the notebook
+  (:mod:`course.grading.collector`), inside the sandbox of :mod:`course.grading.jail`,
+  and reads the outcomes back through a pipe.
 
 Either way the *scoring* happens elsewhere (``course.grading.items``), against references
 computed from ``course`` in the scoring process. Nothing here knows the right answers.
-
-For that reason the module imports only the standard library at module level; NumPy and
-SymPy are looked up in ``sys.modules`` (or imported lazily) when a value needs them.
+The wire format lives in :mod:`course.grading.wire`, the tripwires in
+:mod:`course.grading.tripwires`; this module imports only the standard library at module
+level.
 
 How an answer is run
 --------------------
@@ -34,17 +33,8 @@ How an answer is run
   ``from course.bezier import BezierCurve as B`` trip too. A static scan of the student's
   function (its names, globals, closures, defaults and helper functions) catches calls
   that the run would not reach. Everything is patched in the child only.
-
-Wire format
------------
-:func:`encode` turns a result into JSON-compatible data and :func:`decode` turns it back:
-numbers, strings, lists, tuples, dicts, sets, complex numbers, NumPy arrays and scalars,
-SymPy objects (as ``srepr`` text, parsed back by a restricted reader that admits only
-SymPy names, literals and keyword arguments). Anything else becomes an :class:`Opaque`
-record of its type and repr, which no comparison accepts.
 """
 
-import builtins
 import io
 import json
 import os
@@ -56,436 +46,27 @@ import time
 import types
 import warnings
 
-__all__ = [
+from course.grading.tripwires import (TRIPPED as _TRIPPED, LibraryCallDetected,
+                                      _resolve, find_library_references,  # noqa: F401
+                                      install_tripwires)
+from course.grading.wire import (MAX_ENCODED_SIZE, EncodingError, Opaque, _safe_repr,
+                                 decode, encode, parse_srepr)
+
+__all__ = [  # _resolve stays importable from here for tests/test_exercises.py
     "DEFAULT_TIME_LIMIT",
     "EncodingError",
+    "MAX_ENCODED_SIZE",
     "Opaque",
-    "collect_answers",
+    "MISSING",
     "decode",
     "encode",
     "find_library_references",
+    "parse_srepr",
     "run_request",
 ]
 
 #: Seconds a student's answer may run, for all its cases together, before it is stopped.
 DEFAULT_TIME_LIMIT = 5.0
-
-#: Budget for one encoded result: numbers and characters counted together.
-MAX_ENCODED_SIZE = 2_000_000
-
-#: The name under which the child's tripwire handler sits in ``builtins``.
-_TRIPWIRE_NAME = "__course_grading_tripwire__"
-
-
-class EncodingError(ValueError):
-    """A result that is too large or too deeply nested to carry back."""
-
-
-class LibraryCallDetected(BaseException):
-    """Raised by a tripwire. A BaseException, so that ``except Exception`` cannot hide it."""
-
-
-class Opaque:
-    """A result of a type the wire format does not carry: its type name and repr."""
-
-    def __init__(self, type_name, text):
-        self.type_name = type_name
-        self.text = text
-
-    def __repr__(self):
-        return self.text
-
-    def __eq__(self, other):
-        return isinstance(other, Opaque) and (self.type_name, self.text) == (other.type_name,
-                                                                             other.text)
-
-    __hash__ = None
-
-
-# --------------------------------------------------------------------------- wire format
-
-
-class _Budget:
-    def __init__(self, limit):
-        self.left = limit
-
-    def spend(self, amount):
-        self.left -= amount
-        if self.left < 0:
-            raise EncodingError("the result is too large to check (over 2 million entries)")
-
-
-def _encode_float(x):
-    if x != x:
-        return {"$float": "nan"}
-    if x in (float("inf"), float("-inf")):
-        return {"$float": "inf" if x > 0 else "-inf"}
-    return x
-
-
-def _safe_repr(obj, limit=200):
-    try:
-        text = repr(obj)
-    except BaseException:  # a broken __repr__ must not break the grader
-        text = f"<{type(obj).__name__} object>"
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def encode(obj, _budget=None, _depth=0):
-    """Return JSON-compatible data that :func:`decode` turns back into ``obj``.
-
-    Raises
-    ------
-    EncodingError
-        If the object holds more than :data:`MAX_ENCODED_SIZE` entries or nests deeper
-        than 50 levels.
-    """
-    budget = _budget if _budget is not None else _Budget(MAX_ENCODED_SIZE)
-    if _depth > 50:
-        raise EncodingError("the result nests more than 50 levels deep")
-    budget.spend(1)
-    if obj is None or isinstance(obj, bool):
-        return obj
-    if isinstance(obj, int):
-        return obj if abs(obj) < 2**63 else {"$bigint": str(obj)}
-    if isinstance(obj, float):
-        return _encode_float(obj)
-    if isinstance(obj, str):
-        budget.spend(len(obj))
-        return obj
-    if isinstance(obj, complex):
-        return {"$complex": [_encode_float(obj.real), _encode_float(obj.imag)]}
-    np = sys.modules.get("numpy")
-    if np is not None:
-        if isinstance(obj, np.ndarray):
-            return _encode_array(np, obj, budget, _depth)
-        if isinstance(obj, np.generic):
-            return encode(obj.item(), budget, _depth + 1)
-    sympy = sys.modules.get("sympy")
-    if sympy is not None and isinstance(obj, (sympy.Basic, sympy.MatrixBase)):
-        text = sympy.srepr(obj)
-        budget.spend(len(text))
-        return {"$sympy": text}
-    if isinstance(obj, list):
-        return [encode(x, budget, _depth + 1) for x in obj]
-    if isinstance(obj, tuple):
-        return {"$tuple": [encode(x, budget, _depth + 1) for x in obj]}
-    if isinstance(obj, (set, frozenset)):
-        return {"$set": [encode(x, budget, _depth + 1) for x in obj]}
-    if isinstance(obj, dict):
-        return {"$dict": [[encode(k, budget, _depth + 1), encode(v, budget, _depth + 1)]
-                          for k, v in obj.items()]}
-    return {"$opaque": type(obj).__name__, "repr": _safe_repr(obj)}
-
-
-def _encode_array(np, array, budget, depth):
-    budget.spend(array.size)
-    kind = array.dtype.kind
-    if kind in "biuf":
-        flat = [_encode_float(float(x)) if kind == "f" else x
-                for x in array.ravel().tolist()]
-        return {"$array": flat, "shape": list(array.shape), "dtype": array.dtype.str}
-    if kind == "c":
-        flat = [[_encode_float(z.real), _encode_float(z.imag)] for z in array.ravel().tolist()]
-        return {"$array": flat, "shape": list(array.shape), "dtype": array.dtype.str}
-    items = [encode(x, budget, depth + 1) for x in array.ravel().tolist()]
-    return {"$objarray": items, "shape": list(array.shape)}
-
-
-def _decode_float(x):
-    if isinstance(x, dict):
-        return float(x["$float"])
-    return x
-
-
-def decode(data):
-    """Turn data made by :func:`encode` back into Python, NumPy and SymPy objects."""
-    if isinstance(data, list):
-        return [decode(x) for x in data]
-    if not isinstance(data, dict):
-        return data
-    if "$float" in data:
-        return float(data["$float"])
-    if "$bigint" in data:
-        return int(data["$bigint"])
-    if "$complex" in data:
-        re, im = data["$complex"]
-        return complex(_decode_float(re), _decode_float(im))
-    if "$tuple" in data:
-        return tuple(decode(x) for x in data["$tuple"])
-    if "$set" in data:
-        return {_hashable(decode(x)) for x in data["$set"]}
-    if "$dict" in data:
-        return {_hashable(decode(k)): decode(v) for k, v in data["$dict"]}
-    if "$array" in data:
-        import numpy as np
-
-        dtype = np.dtype(data["dtype"])
-        if dtype.kind == "c":
-            values = [complex(_decode_float(a), _decode_float(b)) for a, b in data["$array"]]
-        else:
-            values = [_decode_float(x) for x in data["$array"]]
-        return np.array(values, dtype=dtype).reshape(data["shape"])
-    if "$objarray" in data:
-        import numpy as np
-
-        out = np.empty(len(data["$objarray"]), dtype=object)
-        out[:] = [decode(x) for x in data["$objarray"]]
-        return out.reshape(data["shape"])
-    if "$sympy" in data:
-        return parse_srepr(data["$sympy"])
-    if "$opaque" in data:
-        return Opaque(data["$opaque"], data["repr"])
-    raise ValueError(f"unknown encoded object with keys {sorted(data)}")
-
-
-def _hashable(x):
-    if isinstance(x, list):
-        return tuple(_hashable(v) for v in x)
-    return x
-
-
-def parse_srepr(text):
-    """Rebuild a SymPy object from its ``srepr`` text, admitting nothing else.
-
-    Only SymPy's public names, literals, brackets, commas, unary minus and keyword
-    arguments (``Symbol('x', real=True)``) are allowed; attribute access, dunder names
-    and every builtin are refused. This keeps the grader from evaluating arbitrary text
-    that came out of a student's kernel.
-    """
-    import keyword
-    import tokenize
-
-    import sympy
-
-    allowed_ops = {"(", ")", "[", "]", ",", "=", "-", "+"}
-    tokens = tokenize.generate_tokens(io.StringIO(text).readline)
-    previous = None
-    for tok in tokens:
-        if tok.type == tokenize.NAME:
-            name = tok.string
-            if name.startswith("_") or keyword.iskeyword(name) and name not in (
-                    "True", "False", "None"):
-                raise ValueError(f"refused name {name!r} in a SymPy result")
-        elif tok.type == tokenize.OP:
-            if tok.string not in allowed_ops:
-                raise ValueError(f"refused operator {tok.string!r} in a SymPy result")
-            if tok.string == "=" and (previous is None or previous.type != tokenize.NAME):
-                raise ValueError("malformed keyword argument in a SymPy result")
-        elif tok.type not in (tokenize.NUMBER, tokenize.STRING, tokenize.NEWLINE,
-                              tokenize.NL, tokenize.ENDMARKER):
-            raise ValueError(f"refused token {tok.string!r} in a SymPy result")
-        previous = tok
-    namespace = {name: getattr(sympy, name) for name in dir(sympy) if not name.startswith("_")}
-    namespace.update({"True": True, "False": False, "None": None})
-    return eval(compile(text, "<sympy result>", "eval"), {"__builtins__": {}}, namespace)
-
-
-# --------------------------------------------------------------------------- library targets
-
-
-def _resolve(spec):
-    """Return ``(owner, attribute, object)`` for ``"package.module:Qual.name"``, or None."""
-    import importlib
-
-    module_name, _, qualname = spec.partition(":")
-    try:
-        owner = importlib.import_module(module_name)
-    except Exception:
-        return None
-    if not qualname:
-        return None
-    parts = qualname.split(".")
-    for part in parts[:-1]:
-        owner = getattr(owner, part, None)
-        if owner is None:
-            return None
-    obj = getattr(owner, parts[-1], None)
-    if obj is None:
-        return None
-    return owner, parts[-1], obj
-
-
-def _target_objects(forbidden):
-    """Return ``{id(obj): spec}`` for every forbidden object and its wrapped function."""
-    targets = {}
-    for spec in forbidden:
-        resolved = _resolve(spec)
-        if resolved is None:
-            continue
-        obj = resolved[2]
-        targets[id(obj)] = spec
-        wrapped = getattr(obj, "__wrapped__", None)
-        if wrapped is not None:
-            targets[id(wrapped)] = spec
-    return targets
-
-
-def _code_objects(code):
-    yield code
-    for const in code.co_consts:
-        if isinstance(const, types.CodeType):
-            yield from _code_objects(const)
-
-
-def find_library_references(func, forbidden):
-    """Return the forbidden library objects that the student's function refers to.
-
-    The scan follows the names in the function's code (and nested code: lambdas,
-    comprehensions, inner functions), looks them up in its globals, closure and default
-    arguments, follows attribute chains through modules (``course.bezier.BezierCurve``),
-    and descends into helper functions and classes the student defined in the same
-    namespace. Aliases (``from course.bezier import BezierCurve as B``) are found
-    because objects are compared by identity, not by name.
-
-    Returns
-    -------
-    list of str
-        The forbidden specs found, e.g. ``["course.bezier:BezierCurve"]``.
-    """
-    targets = _target_objects(forbidden)
-    if not targets:
-        return []
-    found = []
-    _scan(func, targets, found, set(), getattr(func, "__globals__", None), 0)
-    return sorted(set(found))
-
-
-def _scan(obj, targets, found, seen, home, depth):
-    if depth > 6 or id(obj) in seen:
-        return
-    seen.add(id(obj))
-    if isinstance(obj, type):
-        for member in vars(obj).values():
-            member = getattr(member, "__func__", member)
-            if isinstance(member, types.FunctionType):
-                _scan(member, targets, found, seen, home, depth + 1)
-        return
-    if isinstance(obj, (types.MethodType,)):
-        _scan(obj.__func__, targets, found, seen, home, depth + 1)
-        return
-    if hasattr(obj, "func") and hasattr(obj, "args") and hasattr(obj, "keywords"):
-        candidates = [obj.func, *obj.args, *obj.keywords.values()]  # functools.partial
-        _check_candidates(candidates, set(), targets, found, seen, home, depth)
-        return
-    if not isinstance(obj, types.FunctionType):
-        return
-    names = set()
-    for code in _code_objects(obj.__code__):
-        names.update(code.co_names)
-    env = obj.__globals__
-    candidates = [env[n] for n in names if n in env]
-    candidates += [getattr(builtins, n) for n in names if n not in env and hasattr(builtins, n)]
-    for cell in obj.__closure__ or ():
-        try:
-            candidates.append(cell.cell_contents)
-        except ValueError:  # an empty cell
-            pass
-    candidates += list(obj.__defaults__ or ())
-    candidates += list((obj.__kwdefaults__ or {}).values())
-    _check_candidates(candidates, names, targets, found, seen, home, depth)
-
-
-def _check_candidates(candidates, names, targets, found, seen, home, depth):
-    for candidate in candidates:
-        if id(candidate) in targets:
-            found.append(targets[id(candidate)])
-        elif isinstance(candidate, types.ModuleType):
-            _scan_module(candidate, names, targets, found, 0)
-        elif _defined_by_student(candidate, home):
-            _scan(candidate, targets, found, seen, home, depth + 1)
-        elif isinstance(candidate, (list, tuple, dict)) and depth < 3:
-            values = candidate.values() if isinstance(candidate, dict) else candidate
-            _check_candidates(list(values)[:100], names, targets, found, seen, home, depth + 1)
-
-
-def _scan_module(module, names, targets, found, depth):
-    """Follow ``module.name`` chains for the names used in the code (already loaded only)."""
-    if depth > 2:
-        return
-    attributes = vars(module)
-    for name in names:
-        if name not in attributes:
-            continue
-        value = attributes[name]
-        if id(value) in targets:
-            found.append(targets[id(value)])
-        elif isinstance(value, types.ModuleType):
-            _scan_module(value, names, targets, found, depth + 1)
-
-
-def _defined_by_student(obj, home):
-    """True for functions and classes defined in the student's namespace (``home``)."""
-    if isinstance(obj, types.FunctionType):
-        return home is not None and obj.__globals__ is home
-    if isinstance(obj, (type, types.MethodType)) or hasattr(obj, "keywords"):
-        module = getattr(obj, "__module__", None)
-        return module in ("__main__", None) or (
-            home is not None and module == home.get("__name__"))
-    return False
-
-
-# --------------------------------------------------------------------------- tripwires
-
-
-_TRIPPED = []
-
-
-def _tripwire_handler(spec):
-    _TRIPPED.append(spec)
-    raise LibraryCallDetected(spec)
-
-
-def _tripwire_code(spec, freevars):
-    """Code for ``def f(*args, **kwargs): tripwire(spec)`` with the given free variables."""
-    lines = ["def _outer():"]
-    for name in freevars:
-        lines.append(f"    {name} = None")
-    lines.append("    def _tripwire(*args, **kwargs):")
-    for name in freevars:
-        lines.append(f"        {name}")
-    lines.append(f"        return {_TRIPWIRE_NAME}({spec!r})")
-    lines.append("    return _tripwire")
-    namespace = {}
-    exec("\n".join(lines), namespace)
-    return namespace["_outer"]().__code__
-
-
-def _plain_tripwire(spec):
-    def tripwire(*args, **kwargs):
-        return _tripwire_handler(spec)
-
-    return tripwire
-
-
-def _install_tripwires(forbidden):
-    """Replace each forbidden object's behaviour by a tripwire (child process only)."""
-    setattr(builtins, _TRIPWIRE_NAME, _tripwire_handler)
-    for spec in forbidden:
-        resolved = _resolve(spec)
-        if resolved is None:
-            continue
-        owner, attribute, obj = resolved
-        target = obj
-        if hasattr(obj, "cache_clear") and isinstance(getattr(obj, "__wrapped__", None),
-                                                      types.FunctionType):
-            obj.cache_clear()
-            target = obj.__wrapped__
-        try:
-            if isinstance(target, types.FunctionType):
-                target.__code__ = _tripwire_code(spec, target.__code__.co_freevars)
-            elif isinstance(target, type):
-                for name, member in list(vars(target).items()):
-                    if isinstance(member, (types.FunctionType, staticmethod, classmethod)) and (
-                            not name.startswith("_") or name in ("__init__", "__call__")):
-                        setattr(target, name, _plain_tripwire(spec))
-            else:
-                setattr(owner, attribute, _plain_tripwire(spec))
-        except (AttributeError, TypeError, ValueError):
-            try:
-                setattr(owner, attribute, _plain_tripwire(spec))
-            except (AttributeError, TypeError):
-                pass
 
 
 # --------------------------------------------------------------------------- running
@@ -544,7 +125,7 @@ def _calls(mode, answer, cases):
 
 
 def _child_work(mode, answer, cases, forbidden, send):
-    _install_tripwires(forbidden)
+    install_tripwires(forbidden)
     for index, (args, kwargs) in enumerate(_calls(mode, answer, cases)):
         entry = _call_entry(answer, args, kwargs)
         send({"index": index, "entry": entry})
@@ -723,24 +304,3 @@ class _Missing:
 
 #: Stands for an answer whose name the notebook never defined.
 MISSING = _Missing()
-
-
-def collect_answers(namespace, request_path, result_path):
-    """Kernel-side entry point of ``python -m course grade``.
-
-    Reads ``{item_id: {"name": ..., **request}}`` from ``request_path``, runs each answer
-    found by name in ``namespace`` (the notebook's globals) and writes
-    ``{item_id: outcome}`` to ``result_path``.
-    """
-    with open(request_path, encoding="utf-8") as stream:
-        requests = json.load(stream)
-    outcomes = {}
-    for item_id, request in requests.items():
-        try:
-            answer = namespace.get(request["name"], MISSING)
-            outcomes[item_id] = run_request(answer, request)
-        except BaseException as exc:  # a broken answer must not lose the others
-            outcomes[item_id] = {"status": "harness_error",
-                                 "message": f"{type(exc).__name__}: {_safe_repr(exc, 200)}"}
-    with open(result_path, "w", encoding="utf-8") as stream:
-        json.dump(outcomes, stream)
