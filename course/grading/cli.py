@@ -52,7 +52,8 @@ def format_report(report):
         feedback = "ok" if r.passed else (r.message or r.status)
         lines.append(f"   {r.item_id:<{width}}  {score:>9}  {feedback}")
         lines.extend(f"   {'':<{width}}  {'':>9}    {text}" for text in r.criterion_lines())
-    lines.append(f"   {'total':<{width}}  {_points(report.points) + '/' + _points(report.max_points):>9}")
+    total = f"{_points(report.points)}/{_points(report.max_points)}"
+    lines.append(f"   {'total':<{width}}  {total:>9}")
     if report.message:
         lines.append(f"   note: {report.message}")
     for error in report.cell_errors[:10]:

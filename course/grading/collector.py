@@ -6,16 +6,22 @@ folder, and sends it ``{"cells": [[index, source], ...], "requests": {item_id: r
 "timeout": seconds}`` on stdin. For each item, in order, the collector
 
 1. forks a child and, in the child only, closes the channel to the grader, sends the
-   child's output to ``/dev/null``, and executes the statements that define the item's
-   answer (:mod:`course.grading.definitions`), each under the cell time limit;
+   child's output to ``/dev/null``, sets the item's library tripwires, and executes
+   the statements that define the item's answer (:mod:`course.grading.definitions`),
+   each under the cell time limit;
 2. runs the answer as the item's request says (:func:`course.grading.sandbox.run_request`:
    its own time limit, the library tripwires, one more child for the calls);
 3. sends the outcome back to the collector through a pipe of its own; the collector
    relays it to the grader as ``{"item": id, "outcome": ...}`` on its stdout.
 
 The collector itself never runs student code and is not dumpable, so a child cannot
-read or write its memory or its descriptors; a child can only lie about its own item's
-results, which is no more than what its answer returns. The grader checks every
+read or write its memory or its descriptors. A child can write what it likes into its
+own pipe, but only about its own item, and only values its own code computed: no
+reference exists in any of these processes, and the library objects the item forbids
+are tripwired before the first student statement. Such a claim is worth no more than
+returning the same values. (A student who loads a second copy of the library's source
+can get round the tripwires; the grader compares values and cannot tell how they were
+computed.) The grader checks every
 outcome's type and size and scores it against references computed in the grader's own
 process. A child that hangs while loading is killed after its budget.
 """
@@ -63,7 +69,9 @@ def _load(statements, timeout):
     def on_alarm(signum, frame):
         raise _LoadTimeout()
 
-    signal.signal(signal.SIGALRM, on_alarm)
+    alarm = hasattr(signal, "setitimer")
+    if alarm:
+        signal.signal(signal.SIGALRM, on_alarm)
     import ast
 
     for statement in statements:
@@ -72,22 +80,27 @@ def _load(statements, timeout):
                            f"<cell {statement.cell}>", "exec")
         except (SyntaxError, ValueError, RecursionError, MemoryError):
             continue
-        signal.setitimer(signal.ITIMER_REAL, timeout)
+        if alarm:
+            signal.setitimer(signal.ITIMER_REAL, timeout)
         try:
             exec(code, namespace)
         except BaseException:  # the student's statement may raise anything
             pass
         finally:
-            signal.setitimer(signal.ITIMER_REAL, 0)
+            if alarm:
+                signal.setitimer(signal.ITIMER_REAL, 0)
     return namespace
 
 
 def _child(statements, request, timeout, send_fd):
     from course.grading.sandbox import MISSING, run_request
 
+    from course.grading.tripwires import install_tripwires
+
     null = os.open(os.devnull, os.O_RDWR)
     for fd in (0, 1, 2):
         os.dup2(null, fd)
+    install_tripwires(request.get("forbidden", ()))  # before any student statement
     namespace = _load(statements, timeout)
     try:
         answer = namespace.get(request["name"], MISSING)
@@ -95,6 +108,16 @@ def _child(statements, request, timeout, send_fd):
     except BaseException as exc:
         outcome = {"status": "harness_error", "message": type(exc).__name__}
     write_frame(send_fd, {"outcome": outcome})
+
+
+def _run_here(statements, request, timeout):
+    from course.grading.sandbox import MISSING, run_request
+
+    try:
+        answer = _load(statements, timeout).get(request["name"], MISSING)
+        return run_request(answer, request)
+    except BaseException as exc:
+        return {"status": "harness_error", "message": type(exc).__name__}
 
 
 def _run_item(statements, request, timeout, channel):
@@ -165,7 +188,10 @@ def main():
     timeout = float(request.get("timeout", 30))
     for item_id, item_request in request.get("requests", {}).items():
         needed = select(statements, [item_request["name"]])
-        outcome = _run_item(needed, item_request, timeout, channel)
+        if hasattr(os, "fork"):
+            outcome = _run_item(needed, item_request, timeout, channel)
+        else:  # Windows: no fork, so the items share this process (limits only there)
+            outcome = _run_here(needed, item_request, timeout)
         write_frame(channel, {"item": item_id, "outcome": outcome})
     write_frame(channel, {"done": True})
 

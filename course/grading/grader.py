@@ -50,6 +50,8 @@ NOTEBOOK_TIMEOUT = 600
 #: Default largest notebook, in cells and in bytes.
 MAX_CELLS = 2000
 MAX_BYTES = 50_000_000
+#: Seconds past the cell limit before a cell that ignores its interrupt gets killed.
+KILL_GRACE = 2.0
 #: Seconds the grader spends comparing one answer with its reference.
 JUDGE_TIMEOUT = 60
 #: Bytes the cell runner and the collector may send back.
@@ -231,7 +233,7 @@ def _run_cells(nb, path, options, workdir):
                         + (f" in cell {current}" if current is not None else "")
                         + "; the rest was not run")
                 break
-            if current is not None and now - current_started > options.timeout + 5:
+            if current is not None and now - current_started > options.timeout + KILL_GRACE:
                 note = (f"cell {current} ignored the interrupt after {options.timeout:g} s; "
                         "the notebook was stopped")
                 break
@@ -331,7 +333,8 @@ def checked_outcome(raw, item):
         return bad
     clean_entries = []
     for entry in entries:
-        if not isinstance(entry, dict) or len(entry.keys() & _ENTRY_KEYS) != 1:
+        if not isinstance(entry, dict) or len(entry.keys() & _ENTRY_KEYS) != 1 or \
+                not entry.keys() <= _ENTRY_KEYS | {"message"}:
             return bad
         if "value" in entry:
             clean_entries.append({"value": entry["value"]})

@@ -106,19 +106,24 @@ def _is_root():
 
 
 def _python_paths():
-    """Folders the grader's Python needs: prefixes, stdlib, site-packages, ``course``."""
+    """Folders the grader's Python needs: prefixes, stdlib, site-packages, ``course``.
+
+    Only these (not every ``sys.path`` entry: the sandboxed processes run ``python -I``,
+    which ignores ``PYTHONPATH`` and the current folder).
+    """
+    import site
+    import sysconfig
+
     import course
 
     paths = {sys.prefix, sys.base_prefix, sys.exec_prefix, sys.base_exec_prefix,
              os.path.dirname(os.path.abspath(course.__file__))}
+    paths.update(sysconfig.get_paths().values())
+    paths.update(getattr(site, "getsitepackages", lambda: [])())
     for exe in (sys.executable, os.path.realpath(sys.executable)):
         paths.add(os.path.dirname(os.path.dirname(exe)))
-    for entry in sys.path:
-        if entry and os.path.isabs(entry) and os.path.exists(entry) and \
-                os.path.abspath(entry) != os.getcwd():
-            paths.add(entry if os.path.isdir(entry) else os.path.dirname(entry))
-    real = {os.path.realpath(p) for p in paths if os.path.exists(p)}
-    real |= {os.path.abspath(p) for p in paths if os.path.exists(p)}
+    real = {os.path.realpath(p) for p in paths if os.path.isdir(p)}
+    real |= {os.path.abspath(p) for p in paths if os.path.isdir(p)}
     kept = []
     for path in sorted(real, key=len):
         if not any(path == k or path.startswith(k.rstrip("/") + "/") for k in kept):
@@ -459,34 +464,53 @@ class Jailed:
 
 
 class FrameReader:
-    """Length-prefixed JSON messages from a pipe, with a cap on each and on the total."""
+    """Length-prefixed JSON messages from a pipe, with a cap on each and on the total.
+
+    A thread reads the pipe (portable: no ``select`` on pipes) and stops at the cap.
+    """
 
     def __init__(self, fd, max_total, max_frame):
+        import queue
+
         self.fd = fd
         self.max_total = max_total
         self.max_frame = max_frame
         self.buffer = bytearray()
-        self.total = 0
         self.eof = False
         self.overflow = False
+        self._chunks = queue.Queue()
+        self._empty = queue.Empty
+        threading.Thread(target=self._pump, daemon=True).start()
+
+    def _pump(self):
+        total = 0
+        while True:
+            try:
+                chunk = os.read(self.fd, 1 << 16)
+            except OSError:
+                chunk = b""
+            if not chunk:
+                self._chunks.put(None)
+                return
+            total += len(chunk)
+            if total > self.max_total:
+                self._chunks.put(False)
+                return
+            self._chunks.put(chunk)
 
     def fill(self, deadline):
-        import select
-
-        timeout = max(0.0, deadline - time.monotonic())
-        ready, _, _ = select.select([self.fd], [], [], min(timeout, 0.5))
-        if not ready:
+        """Wait (until the deadline, at most half a second) for more data."""
+        timeout = max(0.0, min(deadline - time.monotonic(), 0.5))
+        try:
+            chunk = self._chunks.get(timeout=timeout)
+        except self._empty:
             return
-        chunk = os.read(self.fd, 1 << 16)
-        if not chunk:
+        if chunk is None:
             self.eof = True
-            return
-        self.total += len(chunk)
-        if self.total > self.max_total:
-            self.overflow = True
-            self.eof = True
-            return
-        self.buffer += chunk
+        elif chunk is False:
+            self.overflow = self.eof = True
+        else:
+            self.buffer += chunk
 
     def messages(self):
         """Yield the complete messages in the buffer; malformed data ends the stream."""

@@ -23,6 +23,10 @@ import sys
 from course.grading.jail import write_frame
 
 
+#: Windows has no SIGALRM: there the grader's wall clock alone stops a long cell.
+ALARM = hasattr(signal, "setitimer")
+
+
 class _CellTimeout(KeyboardInterrupt):
     """Raised in the cell when its time is up (a KeyboardInterrupt, as in Jupyter)."""
 
@@ -71,19 +75,22 @@ def main():
     for index, source in request.get("cells", []):
         write_frame(channel, {"start": index})
         state["timed_out"] = False
-        signal.signal(signal.SIGALRM, on_alarm)
-        signal.setitimer(signal.ITIMER_REAL, timeout)
+        if ALARM:
+            signal.signal(signal.SIGALRM, on_alarm)
+            signal.setitimer(signal.ITIMER_REAL, timeout)
         error = None
         try:
             result = shell.run_cell(source, store_history=False, silent=False)
             failure = result.error_in_exec or result.error_before_exec
             if failure is not None and not state["timed_out"]:
                 value = str(failure)
-                error = f"{type(failure).__name__}: {value[:117] + '...' if len(value) > 120 else value}"
+                value = value[:117] + "..." if len(value) > 120 else value
+                error = f"{type(failure).__name__}: {value}"
         except _CellTimeout:
             pass
         finally:
-            signal.setitimer(signal.ITIMER_REAL, 0)
+            if ALARM:
+                signal.setitimer(signal.ITIMER_REAL, 0)
         sys.stdout.flush()
         write_frame(channel, {"end": index, "error": error, "timeout": state["timed_out"]})
     write_frame(channel, {"done": True})
