@@ -191,19 +191,27 @@ def parse_cells(cells):
 
 
 def select(statements, names):
-    """Return, in notebook order, the statements needed to define ``names``."""
-    needed = set(names)
+    """Return, in notebook order, the statements needed to define ``names``.
+
+    A work list over names: each name pulls in every statement that binds it, and each
+    statement pulls in the names it uses. Linear in the size of the notebook.
+    """
+    binders = {}
     chosen = set()
-    changed = True
-    while changed:
-        changed = False
-        for position, statement in enumerate(statements):
-            if position in chosen:
-                continue
-            if statement.binds & needed or "*" in statement.binds:
+    for position, statement in enumerate(statements):
+        if "*" in statement.binds:  # a star import may bind any name
+            chosen.add(position)
+        for name in statement.binds:
+            binders.setdefault(name, []).append(position)
+    pending = list(names) + [n for p in chosen for n in statements[p].uses]
+    seen = set()
+    while pending:
+        name = pending.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        for position in binders.get(name, ()):
+            if position not in chosen:
                 chosen.add(position)
-                new = statement.uses - needed
-                if new:
-                    needed |= new
-                changed = True
+                pending.extend(statements[position].uses - seen)
     return [statements[p] for p in sorted(chosen)]
