@@ -72,7 +72,7 @@ def _stubs():
 
 WRONG_BERN = "def answer_fixture_bernstein():\n    return 3 * lam**2 * (1 - lam)\n"
 WRONG_DC = ("def de_casteljau(points, lam):\n    level = np.asarray(points, dtype=float)\n"
-            "    return level[-1]\n")
+            "    return np.full(level.shape[1], 99.0)  # wrong on every input\n")
 
 
 def _wrong():

@@ -261,7 +261,7 @@ def _feedback_dir(folder):
 
 def _write_outputs(args, results, protected):
     from course.grading import gradebook
-    from course.grading.items import items_for
+    from course.grading.registry import items_for
 
     if args.json:
         summary = {"graded": sum(r["status"] == "graded" for r in results),
