@@ -557,7 +557,7 @@ def test_limits_alone_contain_memory_time_output_and_report(tmp_path, capfd):
         if path.stem in HONEST_AFTER:
             paths.append(_write(tmp_path / "class" / f"honest_{path.stem}.ipynb", _solution))
     capfd.readouterr()
-    status = _run(tmp_path, paths, "--sandbox", "none", "--allow-solutions",
+    status = _run(tmp_path, paths, "--sandbox", "none",
                   "--json", str(tmp_path / "grades.json"), "--csv",
                   str(tmp_path / "grades.csv"), "--timeout", "2", "--notebook-timeout",
                   "60", "--memory", "1G", "--jobs", "2")
@@ -589,8 +589,7 @@ def test_a_report_path_that_is_a_symlink_is_refused_before_grading(tmp_path):
     readme.write_text("keep me\n")
     report = tmp_path / "grades.json"
     report.symlink_to(readme)
-    status = main_grade([str(SOLUTION), "--json", str(report), "--sandbox", "none",
-                         "--allow-solutions"])
+    status = main_grade([str(SOLUTION), "--json", str(report), "--sandbox", "none"])
     assert status == 2 and readme.read_text() == "keep me\n"
 
 
@@ -598,21 +597,32 @@ def test_a_report_path_that_is_a_symlink_is_refused_before_grading(tmp_path):
 def test_reports_never_overwrite_code_or_notebooks(tmp_path, target, capsys):
     path = tmp_path / target
     path.write_text("precious\n")
-    assert main_grade([str(SOLUTION), "--json", str(path), "--sandbox", "none",
-                       "--allow-solutions"]) == 2
+    assert main_grade([str(SOLUTION), "--json", str(path), "--sandbox", "none"]) == 2
     assert path.read_text() == "precious\n"
     assert "refusing to write a report over a notebook or a Python file" in \
         capsys.readouterr().err
 
 
-def test_unisolated_grading_refuses_while_solutions_are_reachable(tmp_path, capsys):
+def test_unisolated_grading_says_the_solutions_are_readable(tmp_path, capsys):
     from course.grading.cli import ROOT
 
     if not (ROOT / "solutions").is_dir():
         pytest.skip("this installation has no solutions/ folder")
     out = tmp_path / "grades.json"
-    assert main_grade([str(SOLUTION), "--json", str(out), "--sandbox", "none"]) == 2
-    assert "refusing to grade" in capsys.readouterr().err and not out.exists()
+    copy = tmp_path / "fixture.ipynb"
+    copy.write_bytes(SOLUTION.read_bytes())
+    mp = pytest.MonkeyPatch()
+    mp.setenv("COURSE_GRADING_CATALOGUES", str(FIXTURES / "fixture_items.py"))
+    try:
+        assert main_grade([str(copy), "--json", str(out), "--sandbox", "none",
+                           "--timeout", "10"]) == 0
+    finally:
+        mp.undo()
+    warning = f"{ROOT / 'solutions'} is readable by the notebooks"
+    assert warning in capsys.readouterr().err
+    [entry] = json.loads(out.read_text())["notebooks"]
+    assert entry["isolation"].startswith("UNISOLATED") and warning in entry["isolation"]
+    _assert_honest(entry)
 
 
 def test_sandbox_bwrap_without_bubblewrap_is_an_error(tmp_path, monkeypatch, capsys):

@@ -8,15 +8,17 @@ progress line per notebook on stderr, a table per notebook and a class summary o
 stdout, and writes the JSON, the CSV gradebook and the feedback pages
 (:mod:`course.grading.gradebook`) once every student process is gone. Exit status: 0,
 or 2 when a notebook could not be graded (unreadable, refused, not recognised, grader
-failure; the others are graded anyway), when a report path is refused, or when the
-grader will not run (``--sandbox bwrap`` without bubblewrap; ``solutions/`` readable
-from unisolated students' processes without ``--allow-solutions``).
+failure; the others are graded anyway), when a report path is refused, or when
+``--sandbox bwrap`` finds no working bubblewrap. Unisolated grading says in every
+report that it ran unisolated, and whether ``solutions/`` was readable by the notebooks
+(the sandbox masks it).
 
 ``build-exercises [--check]`` writes ``exercises/`` from ``solutions/``; with
 ``--check`` it writes nothing and exits 1 when ``exercises/`` differs.
 """
 
 import argparse
+import dataclasses
 import json
 import pathlib
 import re
@@ -169,9 +171,6 @@ def main_grade(argv=None):
     parser.add_argument("--sandbox", choices=SANDBOX_CHOICES, default="auto",
                         help="auto: bubblewrap where it works, else limits only (said in "
                              "the report); bwrap: require it; none: limits only")
-    parser.add_argument("--allow-solutions", action="store_true",
-                        help="grade unisolated even though solutions/ is readable from "
-                             "the students' processes")
     parser.add_argument("--jobs", type=int, default=1, metavar="N",
                         help="notebooks graded in parallel (default 1)")
     parser.add_argument("--manual", metavar="FILE",
@@ -212,13 +211,10 @@ def main_grade(argv=None):
         print(f"python -m course grade: {exc}", file=sys.stderr)
         return 2
     reachable = _solutions_dirs()
-    if not isolation.isolated and reachable and not args.allow_solutions:
-        print(f"python -m course grade: refusing to grade: {reachable[0]} is readable from "
-              f"the students' processes without the sandbox ({isolation.note}). Grade "
-              "from an installation without solutions/, use --sandbox bwrap, or pass "
-              "--allow-solutions.", file=sys.stderr)
-        return 2
     if not isolation.isolated:
+        if reachable:  # said in every report; --sandbox bwrap refuses to run unisolated
+            isolation = dataclasses.replace(isolation, note=(
+                f"{isolation.note}; {reachable[0]} is readable by the notebooks"))
         print(f"python -m course grade: warning: {isolation.note}", file=sys.stderr)
     options = GradingOptions(timeout=args.timeout, notebook_timeout=args.notebook_timeout,
                              limits=limits, isolation=isolation, max_cells=args.max_cells,
