@@ -228,6 +228,8 @@ def _uid_pids(uid):
             try:
                 with open(f"/proc/{name}/status", encoding="ascii", errors="replace") as f:
                     for line in f:
+                        if line.startswith("State:") and line.split()[1] == "Z":
+                            break  # a zombie holds nothing; its parent reaps it
                         if line.startswith("Uid:"):
                             if int(line.split()[1]) == uid:
                                 pids.append(int(name))
