@@ -516,7 +516,10 @@ def test_student_text_never_forges_a_line(sandboxed):
     [flood] = sandboxed["by_name"]["output_flood"]
     text = json.dumps(flood)
     assert "\\n== class summary" not in text and "\\u001b" not in text
-    assert any("RuntimeError:  == class summary" in e for e in flood["cell_errors"])
+    for text in flood["cell_errors"] + [i["feedback"] for i in flood["items"]]:
+        assert "\n" not in text and "\x1b" not in text and "\r" not in text
+    feedback = {i["item"]: i for i in flood["items"]}["fixture-de-casteljau"]["feedback"]
+    assert "ValueError:  == class summary    FORGED 14/14?[31m" in feedback
 
 
 def test_csv_and_feedback_pages(sandboxed):
