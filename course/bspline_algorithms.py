@@ -200,8 +200,10 @@ def de_boor(curve, lam):
 
     Parameters
     ----------
-    curve : BSplineCurve
-        Anything with ``control_points``, ``order`` and ``knots``.
+    curve : BSplineCurve or NURBSCurve
+        Anything with ``control_points``, ``order`` and ``knots``; a curve with
+        ``homogeneous`` points (a NURBS curve) runs on (w P, w), and every level is
+        projected back by dividing by its weight.
     lam : float
         One parameter in ``curve.domain``.
 
@@ -223,6 +225,10 @@ def de_boor(curve, lam):
     >>> bool(np.allclose(levels[-1][0], curve(1.5)))
     True
     """
+    homogeneous = getattr(curve, "homogeneous", None)
+    if homogeneous is not None:  # a NURBS curve: run on (w P, w) and project every level
+        _, levels = de_boor_levels(homogeneous, curve.order, curve.knots, lam)
+        return [level[:, :-1] / level[:, -1:] for level in levels]
     _, levels = de_boor_levels(curve.control_points, curve.order, curve.knots, lam)
     return levels
 

@@ -358,3 +358,17 @@ def test_control_points_and_weights_are_read_only():
         curve.weights[0] = 2
     with pytest.raises(ValueError):
         curve.control_points[0, 0] = 2
+
+
+def test_de_boor_of_a_nurbs_projects_every_level():
+    from course.bspline import de_boor
+
+    ring = circle([0.0, 0.0], 2.0)
+    for lam in (0.0, 0.1, 0.3, 0.62, 1.0):
+        levels = de_boor(ring, lam)
+        assert [len(level) for level in levels] == [3, 2, 1]
+        np.testing.assert_allclose(levels[-1][0], ring(lam), atol=1e-14)
+        np.testing.assert_allclose(np.linalg.norm(levels[-1][0]), 2.0, atol=1e-14)
+    # level 0 are the control points themselves
+    span = np.searchsorted(ring.knots, 0.3, side="right") - 1
+    np.testing.assert_allclose(de_boor(ring, 0.3)[0], ring.control_points[span - 2:span + 1])

@@ -45,14 +45,10 @@ def _single_lam(curve, lam):
 
 
 def _de_boor_levels(curve, lam):
-    """The levels for the figure: projected to the plane/space for a NURBS curve."""
-    from course import bspline_algorithms
+    """The levels of de Boor's algorithm (projected, for a NURBS curve)."""
+    from course.bspline_algorithms import de_boor
 
-    if getattr(curve, "homogeneous", None) is not None:  # a NURBS: project every level
-        _, levels = bspline_algorithms.de_boor_levels(curve.homogeneous, curve.order,
-                                                      curve.knots, lam)
-        return [level[:, :-1] / level[:, -1:] for level in levels]
-    return bspline_algorithms.de_boor(curve, lam)
+    return de_boor(curve, lam)
 
 
 @dataclass
