@@ -11,6 +11,17 @@ One module per section of the chapter:
 ``course.fractals``       7.6         fractals
 ========================  ===========================================================
 
+Beyond the chapter, on the same curve interface:
+
+============================  ========================================================
+``course.geometry``           curvature, torsion, frames, arc length, closest points
+``course.continuity``         the C^k and G^k class of a join
+``course.intersections``      where two curves cross
+``course.bspline_algorithms`` de Boor, knot insertion, refinement, Bézier extraction
+``course.nurbs``              rational Bézier and NURBS curves, exact conics
+``course.fitting``            interpolating and least-squares B-splines through data
+============================  ========================================================
+
 Every curve is a :class:`course.curve.Curve`: ``c(lam, nu=0)`` (the point or its nu-th
 derivative), ``c.derivative(nu)``, ``c.domain``, ``c.dim``, ``c.degree`` and
 ``c.control_points``. ``course.curve`` also holds :class:`~course.curve.PiecewiseCurve`
@@ -46,7 +57,11 @@ SECTION_MODULES = {
     "fractals": "7.6 Fractals",
 }
 
-_LAZY = set(SECTION_MODULES) | {"plotting", "widgets", "grading"}
+#: Beyond the chapter: the geometry of curves, B-spline algorithms, NURBS and fitting.
+BEYOND_MODULES = ("curve", "geometry", "continuity", "intersections", "bspline_algorithms",
+                  "nurbs", "fitting")
+
+_LAZY = set(SECTION_MODULES) | set(BEYOND_MODULES) | {"plotting", "widgets", "grading"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 
