@@ -456,3 +456,26 @@ def test_reduce_refuses_degree_zero():
 
     with pytest.raises(ValueError, match="degree n >= 1"):
         BezierCurve(np.array([[1.0, 2.0]])).reduce()
+
+
+# --------------------------------------------------------------------------- a rational curve
+
+
+def test_the_nurbs_circle_meets_the_circle_formulas():
+    """course.nurbs draws an exact circle: κ = 1/r, length 2πr, nearest point on the ray."""
+    from course.nurbs import circle
+
+    curve = circle([1.0, 2.0], 3.0)
+    lam = np.linspace(*curve.domain, 17)
+    np.testing.assert_allclose(curvature(curve, lam), 1 / 3, rtol=1e-12)
+    assert arc_length(curve) == pytest.approx(6 * np.pi, rel=1e-12)
+    lam_q, foot, distance = closest_point(curve, [1.0, 10.0])
+    np.testing.assert_allclose(foot, [1.0, 5.0], atol=1e-12)
+    assert distance == pytest.approx(5.0, abs=1e-12)
+    even = arc_length_parameters(curve, 7)
+    chords = np.linalg.norm(np.diff(curve(even), axis=0), axis=1)
+    np.testing.assert_allclose(chords, 6 * np.sin(np.pi / 6), rtol=1e-10)
+    space = circle([0.0, 0.0, 1.0], 2.0)
+    np.testing.assert_allclose(torsion(space, lam[1:-1]), 0.0, atol=1e-10)
+    with pytest.raises(TypeError, match="not a polynomial"):
+        intersections(curve, circle([2.0, 2.0], 3.0))
