@@ -9,8 +9,9 @@ import pytest
 from nbformat import v4
 
 from course.__main__ import main
-from course.slides import (SlidesError, build_deck, check_reveal_prefix, count_slides, prepare,
-                           slide_type)
+from course.slides import (CONTENT_WIDTH, MIN_FIGURE_HEIGHT, OUTPUT_ONLY_TAG, SLIDE_BUDGET,
+                           SlidesError, _source, build_deck, cell_height, check_reveal_prefix,
+                           count_slides, fit_slides, prepare, slide_type)
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
@@ -120,3 +121,149 @@ def test_execute_puts_figures_in_the_deck(tmp_path):
     lesson = ROOT / "notebooks" / "01-splines-and-definitions.ipynb"
     deck = build_deck(lesson, tmp_path, execute=True).read_text()
     assert "data:image/png;base64," in deck
+
+
+# ------------------------------------------------------------------ slides that fit (issue 14)
+
+
+def png(width, height):
+    """A real PNG of the given size, base64 (what an executed cell holds)."""
+    import base64
+    import io
+
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    Image.new("RGB", (width, height), "white").save(buffer, format="PNG")
+    return base64.b64encode(buffer.getvalue()).decode()
+
+
+def figure_cell(source, width, height, slide="-"):
+    made = cell("code", source, slide)
+    made.outputs = [v4.new_output("display_data", {"image/png": png(width, height),
+                                                   "text/plain": "<Figure>"})]
+    return made
+
+
+def slides_of(cells):
+    """The cells grouped by (sub)slide."""
+    groups = []
+    for each in cells:
+        if slide_type(each) in ("slide", "subslide") or not groups:
+            groups.append([])
+        groups[-1].append(each)
+    return groups
+
+
+def estimated(group):
+    total = 0.0
+    for each in group:
+        height, figures = cell_height(each)
+        total += height
+        for output, _, natural in figures:
+            meta = output.get("metadata", {}).get("image/png", {})
+            total += meta.get("height", natural)
+    return total
+
+
+def test_a_long_list_is_split_into_subslides_under_its_title():
+    items = "\n".join(f"- item {i}: " + "words that wrap " * 12 for i in range(14))
+    cells = [cell("markdown", "## The objectives", "slide"), cell("markdown", items, "-")]
+    fitted = fit_slides(cells)
+    groups = slides_of(fitted)
+    assert len(groups) >= 2
+    assert all(estimated(group) <= SLIDE_BUDGET * 1.1 for group in groups)
+    assert _source(groups[1][0]) == "### The objectives (continued)"
+    text = "\n".join(_source(c) for c in fitted)
+    assert all(f"- item {i}:" in text for i in range(14)), "an item was lost in the split"
+    assert text.index("item 3:") < text.index("item 11:")
+
+
+def test_cells_that_would_run_off_start_a_subslide():
+    cells = [cell("markdown", "## Code", "slide")]
+    cells += [cell("code", "\n".join(f"x{i}_{j} = {j}" for j in range(8)), "-") for i in range(5)]
+    groups = slides_of(fit_slides(cells))
+    assert len(groups) >= 2
+    assert all(estimated(group) <= SLIDE_BUDGET for group in groups)
+
+
+def test_a_code_cell_longer_than_a_slide_is_cut_and_keeps_its_output_on_the_last_piece():
+    source = "\n".join(f"value_{i} = {i}" for i in range(60))
+    long = figure_cell(source, 640, 480, slide="slide")
+    fitted = fit_slides([long])
+    codes = [c for c in fitted if c["cell_type"] == "code"]
+    assert len(codes) >= 3
+    assert "\n".join(_source(c) for c in codes).split("\n") == source.split("\n")
+    assert all(not c["outputs"] for c in codes[:-1]) and codes[-1]["outputs"]
+    ids = [c.get("id") for c in fitted if c.get("id")]
+    assert len(ids) == len(set(ids)), "split cells must keep unique ids"
+
+
+def test_figures_are_scaled_to_the_room_left_and_never_wider_than_the_slide():
+    cells = [cell("markdown", "## A figure\n\n" + "Some prose that wraps. " * 30, "slide"),
+             figure_cell("plot()", 2000, 1000)]
+    fitted = fit_slides(cells)
+    meta = [o["metadata"]["image/png"] for c in fitted if c["cell_type"] == "code"
+            for o in c["outputs"]]
+    assert meta and all(m["width"] <= CONTENT_WIDTH for m in meta)
+    assert meta[0]["height"] == pytest.approx(meta[0]["width"] / 2, abs=1)
+    assert all(estimated(group) <= SLIDE_BUDGET * 1.05 for group in slides_of(fitted))
+    # A small figure alone on its slide grows (a projector shows it bigger), to 1.5x at most.
+    small = fit_slides([figure_cell("plot()", 400, 300, slide="slide")])
+    width = small[0]["outputs"][0]["metadata"]["image/png"]["width"]
+    assert 400 < width <= 600
+
+
+def test_a_figure_that_would_be_squeezed_moves_to_the_next_slide_with_its_code():
+    prose = cell("markdown", "## Title\n\n" + "A paragraph of text. " * 60, "slide")
+    figure = figure_cell("fig", 700, 500)
+    groups = slides_of(fit_slides([prose, figure]))
+    assert len(groups) == 2
+    assert groups[1][-1]["source"] == "fig"
+    height = groups[1][-1]["outputs"][0]["metadata"]["image/png"]["height"]
+    assert height >= MIN_FIGURE_HEIGHT
+
+
+def test_a_long_printed_output_continues_on_the_next_slide_without_an_empty_input():
+    printed = cell("code", "print(report)", "slide")
+    printed.outputs = [v4.new_output("stream", name="stdout",
+                                     text="".join(f"line {i} " + "x" * 150 + "\n" for i in range(40)))]
+    fitted = fit_slides([printed])
+    assert len(slides_of(fitted)) >= 2
+    continued = [c for c in fitted if OUTPUT_ONLY_TAG in c["metadata"].get("tags", [])]
+    assert continued and all(c["source"] == "" for c in continued)
+    text = "".join(o["text"] for c in fitted if c["cell_type"] == "code" for o in c["outputs"])
+    assert text == printed.outputs[0]["text"]
+
+
+def test_a_heading_is_never_left_alone_at_the_bottom_of_a_slide():
+    text = "## Title\n\n" + "A long paragraph that cannot be cut. " * 45
+    fitted = fit_slides([cell("markdown", text, "slide")])
+    assert not any(_source(c).strip() == "## Title" for c in fitted)
+
+
+def test_an_author_can_keep_a_cell_with_the_one_before():
+    cells = [cell("markdown", "## T\n\n" + "Text. " * 200, "slide"),
+             cell("markdown", "the punch line", "-", tags=["keep-with-previous"])]
+    assert len(slides_of(fit_slides(cells))) == len(slides_of(fit_slides(cells[:1])))
+
+
+def test_the_deck_uses_the_course_theme_hides_prompts_and_turns_off_the_mathjax_preview(
+        teaching_notebook, tmp_path):
+    deck = build_deck(teaching_notebook, tmp_path / "out",
+                      reveal_prefix=fake_reveal(tmp_path / "node_modules")).read_text()
+    assert "The course's deck theme" in deck
+    assert re.search(r"\.jp-InputPrompt,\s*\.reveal \.jp-OutputPrompt", deck)
+    assert '"fast-preview": {disabled: true}' in deck
+    assert "width: 1280" in deck and "height: 800" in deck
+    assert "white-space: pre-wrap" in deck
+    assert "MathJax.Hub.Rerender" not in deck, "re-rendering on every slide change flickers"
+
+
+def test_contact_sheet_needs_a_local_reveal(tmp_path, capsys, monkeypatch):
+    import course.slides as slides
+
+    monkeypatch.setattr(slides, "ROOT", tmp_path)  # no build/vendor copy there
+    lesson = LESSONS[0]
+    assert main(["slides", str(lesson), "--out", str(tmp_path), "--contact-sheet"]) == 2
+    assert "--reveal-prefix" in capsys.readouterr().err

@@ -1,66 +1,213 @@
-"""Every lesson deck opens in headless Chromium with a local reveal.js and steps forward."""
+"""Every slide of every lesson deck, as a lecturer projects it, at 1280x800 and 1024x768.
 
+The lessons are executed once per session (two at a time), so the decks hold the real
+figures; one Chromium serves all the tests, and each deck is stepped through once per
+size with every fragment shown. What is measured comes from ``slide_checks.CHECK``
+(geometry by ``getBoundingClientRect``, no screenshots), and each test asserts one thing
+a lecturer would notice, naming the slides where it fails:
+
+* nothing runs off the slide, and no box scrolls (sideways or down);
+* the content is centred (prompts hidden);
+* MathJax has finished every formula, its fast preview (the double rendering) is off;
+* no raw TeX and no plain-text subscripts such as ``P_k`` are left in the prose;
+* the deck loads everything locally, has no JavaScript errors, and speaker notes work.
+
+With ``COURSE_SCREENSHOT_DIR`` set, a PNG of every slide at both sizes is saved there.
+"""
+
+import os
 import pathlib
 import re
+from concurrent.futures import ThreadPoolExecutor
 
 import nbformat
 import pytest
 
-from course.slides import build_deck, count_slides, prepare
+from course.slides import build_deck, count_slides, open_deck, prepare
 from tests.browser.conftest import ROOT, is_blank, serve
+from tests.browser.slide_checks import check_slide
 
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+SIZES = ((1280, 800), (1024, 768))
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def site(tmp_path_factory, reveal_dir):
-    """A folder holding every deck and the reveal.js copy beside them, served on loopback."""
-    root = tmp_path_factory.mktemp("site")
-    # The whole node_modules folder (reveal.js, require.js, jQuery, MathJax), linked in.
-    (root / "node_modules").symlink_to(reveal_dir.resolve().parent, target_is_directory=True)
-    for lesson in LESSONS:
-        build_deck(lesson, root / "slides", reveal_prefix=root / "node_modules" / "reveal.js")
-    with serve(root) as url:
-        yield url
+    """Every lesson executed and built once; the folder served on loopback.
 
-
-def reveal_call(page, module, expression):
-    """Evaluate ``expression`` (of ``R``, the deck's Reveal object) through require.js.
-
-    nbconvert's deck loads reveal.js as an AMD module, so there is no global ``Reveal``;
-    asking require.js for the module the deck loaded returns that very instance.
+    Returns ``(url, {stem: executed notebook})``.
     """
-    return page.evaluate(
-        "([module, body]) => new Promise(done => require([module], R => done(new Function('R', "
-        "'return ' + body)(R))))", [module, expression])
+    from course.notebook_tools import execute
+
+    root = tmp_path_factory.mktemp("site")
+    (root / "node_modules").symlink_to(reveal_dir.resolve().parent, target_is_directory=True)
+
+    def run(lesson):
+        notebook = nbformat.read(lesson, as_version=4)
+        execute(notebook, lesson, timeout=300)
+        build_deck(lesson, root / "slides", reveal_prefix=root / "node_modules" / "reveal.js",
+                   notebook=notebook)
+        return lesson.stem, notebook
+
+    with ThreadPoolExecutor(2) as pool:
+        notebooks = dict(pool.map(run, LESSONS))
+    with serve(root) as url:
+        yield url, notebooks
+
+
+@pytest.fixture(scope="session")
+def survey(site, browser):
+    """``survey(stem)`` -> {"slides", "findings", "total", "notes", "errors", ...} (cached).
+
+    One page per size, reused for every deck; every slide visited once per size.
+    """
+    url, _ = site
+    folder = os.environ.get("COURSE_SCREENSHOT_DIR")
+    shots = pathlib.Path(folder) / "slides" if folder else None
+    if shots:
+        shots.mkdir(parents=True, exist_ok=True)
+    pages, cache = {}, {}
+
+    def page_for(size):
+        if size not in pages:
+            page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+            log = {"errors": [], "failed": [], "remote": []}
+            page.on("pageerror", lambda exc: log["errors"].append(str(exc)))
+            # (Chromium asks every new page's server for /favicon.ico; the decks have none.)
+            page.on("console", lambda m: log["errors"].append(m.text) if m.type == "error"
+                    and not m.location.get("url", "").endswith("/favicon.ico") else None)
+            page.on("requestfailed", lambda request: log["failed"].append(request.url))
+            page.on("response", lambda response: log["failed"].append(
+                f"{response.status} {response.url}") if response.status >= 400
+                and not response.url.endswith("/favicon.ico") else None)
+            page.on("request", lambda request: None if request.url.startswith((url, "data:"))
+                    else log["remote"].append(request.url))
+            pages[size] = (page, log)
+        return pages[size]
+
+    def measure(stem):
+        if stem in cache:
+            return cache[stem]
+        result = {"findings": {}, "errors": [], "failed": [], "remote": []}
+        for size in SIZES:
+            page, log = page_for(size)
+            for key in log:
+                log[key].clear()
+            slides = open_deck(page, f"{url}/slides/{stem}.slides.html")
+            result["slides"] = slides
+            result["total"] = page.evaluate("() => window.__R.getTotalSlides()")
+            result["notes_plugin"] = page.evaluate("() => window.__R.hasPlugin('notes')")
+            notes = []
+            for h, v in slides:
+                name = f"{size[0]}x{size[1]} slide {h}.{v}"
+                result["findings"][name] = check_slide(page, h, v)
+                text = page.evaluate("() => window.__R.getSlideNotes() || ''")
+                if text.strip():
+                    notes.append(text)
+                if shots:
+                    page.screenshot(path=str(shots / f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}.png"))
+            result["notes"] = notes
+            result["blank"] = is_blank(page.screenshot()) if size == SIZES[0] else False
+            for key in ("errors", "failed", "remote"):
+                result[key] += log[key]
+        cache[stem] = result
+        return result
+
+    yield measure
+    for page, _ in pages.values():
+        page.close()
+
+
+def failures(result, *kinds):
+    """``{slide: [problems]}`` for the slides with any of ``kinds`` of problem."""
+    found = {}
+    for slide, findings in result["findings"].items():
+        problems = [f"{kind}: {item}" for kind in kinds for item in findings[kind]]
+        if problems:
+            found[slide] = problems[:4]
+    return found
+
+
+def report(found):
+    return "\n".join(f"  {slide}: {problems}" for slide, problems in list(found.items())[:12])
 
 
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
-def test_deck_opens_counts_and_steps(lesson, site, browser, screenshot_dir):
-    expected = count_slides(prepare(nbformat.read(lesson, as_version=4)))
-    page = browser.new_page(viewport={"width": 1280, "height": 800})
-    errors, failed, remote = [], [], []
-    page.on("pageerror", lambda exc: errors.append(str(exc)))
-    page.on("requestfailed", lambda request: failed.append(request.url))
-    page.on("request", lambda request: None if request.url.startswith((site, "data:"))
-            else remote.append(request.url))
+def test_deck_loads_locally_counts_its_slides_and_keeps_speaker_notes(lesson, site, survey):
+    _, notebooks = site
+    result = survey(lesson.stem)
+    assert result["total"] == count_slides(prepare(notebooks[lesson.stem]))
+    assert result["total"] == len(result["slides"]) >= 2
+    assert not result["blank"], "the last slide rendered blank"
+    assert result["notes_plugin"], "speaker notes plugin not loaded"
+    expected_notes = sum(cell.get("metadata", {}).get("slideshow", {}).get("slide_type") == "notes"
+                         for cell in prepare(notebooks[lesson.stem])["cells"])
+    if expected_notes:
+        assert result["notes"], "the lesson has speaker notes, but no slide shows any"
+    assert not result["failed"], f"files of the deck failed to load: {result['failed']}"
+    assert not result["remote"], f"the deck reached for the network: {result['remote']}"
+    assert not result["errors"], f"JavaScript errors: {result['errors']}"
+
+
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_every_slide_fits_the_screen_and_nothing_scrolls(lesson, survey):
+    found = failures(survey(lesson.stem), "overflow", "hscroll", "vscroll")
+    assert not found, f"{len(found)} slides run off the screen or scroll:\n{report(found)}"
+
+
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_every_slide_is_centred(lesson, survey):
+    found = failures(survey(lesson.stem), "offcentre")
+    assert not found, f"{len(found)} slides are off centre:\n{report(found)}"
+
+
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_mathjax_finished_every_formula_without_a_preview(lesson, survey):
+    found = failures(survey(lesson.stem), "mathjax")
+    assert not found, f"{len(found)} slides with MathJax problems:\n{report(found)}"
+
+
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_no_raw_tex_or_plain_text_subscripts_in_the_prose(lesson, survey):
+    found = failures(survey(lesson.stem), "tex")
+    assert not found, f"{len(found)} slides show raw TeX or P_k-style subscripts:\n{report(found)}"
+
+
+def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
+    """The measuring itself: a deck built to break every rule is caught on every count."""
+    from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+    long_line = "x = [" + ", ".join(str(i) for i in range(60)) + "]"
+    notebook = new_notebook(cells=[
+        new_markdown_cell("# Title\n\nThe points P_k and $P_{k+1}$ and raw \\frac{a}{b}.",
+                          metadata={"slideshow": {"slide_type": "slide"}}),
+        new_markdown_cell("\n\n".join(f"Paragraph {i} " + "word " * 60 for i in range(12)),
+                          metadata={"slideshow": {"slide_type": "slide"}}),
+    ])
+    root = tmp_path
+    (root / "node_modules").symlink_to(reveal_dir.resolve().parent, target_is_directory=True)
+    path = root / "broken.ipynb"
+    nbformat.write(notebook, path)
+    # Built with fit=False and the default nbconvert look, so nothing is fixed for it.
+    import course.slides as slides
+
+    exporter = slides._exporter(root / "node_modules" / "reveal.js", root)
+    body, _ = exporter.from_notebook_node(slides.prepare(notebook, fit=False))
+    body = re.sub(r"<style type=\"text/css\">\s*/\* The course's deck theme.*?</style>", "",
+                  body, flags=re.S)
+    body = body.replace('"fast-preview": {disabled: true},', "").replace(
+        "menuSettings: {CHTMLpreview: false},", "")
+    (root / "broken.slides.html").write_text(body.replace("</section>", f"<pre>{long_line * 3}</pre></section>", 1))
+    page = browser.new_page(viewport={"width": 1024, "height": 768})
     try:
-        response = page.goto(f"{site}/slides/{lesson.stem}.slides.html", wait_until="load",
-                             timeout=30_000)
-        module = re.search(r'"([^"]*dist/reveal\.js)"', response.text()).group(1)
-        page.wait_for_selector(".reveal.ready", timeout=30_000)
-        assert reveal_call(page, module, "R.isReady()")
-        assert reveal_call(page, module, "R.getTotalSlides()") == expected
-        assert reveal_call(page, module, "R.hasPlugin('notes')"), "speaker notes plugin not loaded"
-        reveal_call(page, module, "R.next()")
-        page.wait_for_timeout(400)
-        indices = reveal_call(page, module, "R.getIndices()")
-        assert indices["h"] + indices["v"] >= 1, "Reveal.next() did not move"
-        shot = page.screenshot()
-        (pathlib.Path(screenshot_dir) / f"{lesson.stem}-slide-2.png").write_bytes(shot)
-        assert not is_blank(shot), "the second slide rendered blank"
-        assert not failed, f"files of the deck failed to load: {failed}"
-        assert not remote, f"the deck reached for the network: {remote}"
-        assert not errors, f"JavaScript errors: {errors}"
+        with serve(root) as url:
+            slides_found = open_deck(page, f"{url}/broken.slides.html")
+            first = check_slide(page, *slides_found[0])
+            second = check_slide(page, *slides_found[1])
     finally:
         page.close()
+    assert any("P_k" in item for item in first["tex"]), first["tex"]
+    assert any("frac" in item for item in first["tex"]), first["tex"]
+    assert first["hscroll"] or first["overflow"], "a 900-character line went unnoticed"
+    assert first["mathjax"], "MathJax's preview was left on but not reported"
+    assert second["overflow"], "twelve long paragraphs on one slide went unnoticed"
