@@ -70,7 +70,7 @@ def cases(quick):
         reference = lambda: c_mandelbrot(lib, x, y, window["max_iter"])  # noqa: E731
         reference_name, note = "C loop, gcc -O2", "equal to C pixel for pixel"
     n_fern = 10_000 if quick else 1_000_000
-    return [
+    return zoomed_cases(quick, lib) + [
         Case(
             name=f"mandelbrot {size}x{size}, max_iter 256",
             course=lambda: fractals.mandelbrot(**window),
@@ -91,3 +91,54 @@ def cases(quick):
             repeats=5,
         ),
     ]
+
+
+#: The Seahorse valley, where the issue measured the specks of a fixed max_iter.
+SEAHORSE = (-0.745, 0.113)
+
+
+def zoomed_cases(quick, lib):
+    """The Mandelbrot explorer's updates at zoom 4000 and 1e5 (issue 14), and per sample.
+
+    * ``explorer update``: one change of view of the explorer as a student makes it
+      (compute at 2 x 2 samples per pixel with the zoom's ``max_iter``, recolour, render
+      the PNG the inline back-end sends); target 1 s.
+    * ``per sample``: the same samples through ``mandelbrot`` (smooth, R = 256, 2 x 2) against
+      the C loop on the very same sample grid and ``max_iter`` (integer counts, R = 2: the
+      C loop does less per step), ratio target 2 as for the overview.
+    """
+    from course.fractals.escape_time import zoom_max_iter
+    from course.widgets.fractals import MandelbrotExplorer
+
+    width, height = (110, 90) if quick else (440, 360)
+    found = []
+    for zoom in (4000.0, 1e5):
+        explorer = MandelbrotExplorer(center=SEAHORSE, zoom=zoom, width=width, height=height,
+                                      backend="inline")
+        max_iter = explorer.max_iter.value
+
+        def update(explorer=explorer):
+            explorer._refresh()
+        found.append(Case(name=f"Mandelbrot explorer update, zoom {zoom:g}, {width}x{height} "
+                               f"x 2x2 samples, max_iter {max_iter}",
+                          course=update, target_seconds=1.0, repeats=5))
+        xlim, ylim = explorer.window()
+        x, y = fractals.pixel_coordinates(xlim, ylim, width, height)
+        step_x, step_y = x[1] - x[0], y[1] - y[0]
+        offsets = (np.arange(2) + 0.5) / 2 - 0.5
+        xs = (x[:, None] + offsets * step_x).ravel()
+        ys = (y[:, None] + offsets * step_y).ravel()
+        ours = lambda xl=xlim, yl=ylim, m=max_iter: fractals.mandelbrot(  # noqa: E731
+            xl, yl, width, height, max_iter=m, smooth=True, supersample=2)
+        if lib is None:
+            found.append(Case(name=f"mandelbrot per sample, zoom {zoom:g}", course=ours,
+                              target_seconds=1.0, note="C reference not built"))
+        else:
+            theirs = lambda xs=xs, ys=ys, m=max_iter: c_mandelbrot(lib, xs, ys, m)  # noqa: E731
+            found.append(Case(name=f"mandelbrot per sample, zoom {zoom:g}, {xs.size}x{ys.size} "
+                                   f"samples, max_iter {max_iter}, smooth R=256",
+                              course=ours, reference=theirs, reference_name="C loop, gcc -O2",
+                              target=2.0, repeats=3,
+                              note=f"{zoom_max_iter(zoom)} iterations from zoom_max_iter"))
+        explorer.close()
+    return found

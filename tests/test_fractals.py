@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 
 import course.fractals as F
+from course.fractals import escape_time
 
 C_SOURCE = Path(__file__).resolve().parents[1] / "benchmarks" / "mandelbrot_ref.c"
 KOCH_D = math.log(4) / math.log(3)
@@ -142,7 +143,7 @@ def test_smooth_count_follows_its_formula():
     xlim, ylim = (-2.0, 0.6), (-1.3, 1.3)
     xs, ys = F.pixel_coordinates(xlim, ylim, 31, 23)
     counts = F.mandelbrot(xlim, ylim, 31, 23, 80)
-    smooth = F.mandelbrot(xlim, ylim, 31, 23, 80, smooth=True)
+    smooth = F.mandelbrot(xlim, ylim, 31, 23, 80, smooth=True, escape_radius=2)
     assert smooth.dtype == np.float64
     inside = counts == 80
     np.testing.assert_array_equal(smooth[inside], 80.0)
@@ -152,7 +153,7 @@ def test_smooth_count_follows_its_formula():
         n, modulus = naive_count(0.0, 0.0, xs[k], ys[i], 80)
         if modulus is not None:
             assert smooth[i, k] == pytest.approx(n + 1 - math.log2(math.log2(modulus)), abs=1e-12)
-    js = F.julia(-0.8 + 0.156j, (-1.5, 1.5), (-1, 1), 20, 20, 50, smooth=True)
+    js = F.julia(-0.8 + 0.156j, (-1.5, 1.5), (-1, 1), 20, 20, 50, smooth=True, escape_radius=2)
     jc = F.julia(-0.8 + 0.156j, (-1.5, 1.5), (-1, 1), 20, 20, 50)
     out = jc < 50
     assert np.all(np.abs(js[out] - jc[out]) <= 1.5)
@@ -763,3 +764,114 @@ def test_importing_fractals_stays_light():
             "set(m.split('.')[0] for m in sys.modules); print(sorted(bad))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+# ------------------------------------------------------------------ escape time, zoomed (issue 14)
+
+SEAHORSE = (-0.745, 0.113)
+
+
+def explorer_window(zoom, width=440, height=360, center=SEAHORSE):
+    """The Mandelbrot explorer's view (half width 1.5 / zoom) around ``center``."""
+    half_x = 1.5 / zoom
+    half_y = half_x * height / width
+    return (center[0] - half_x, center[0] + half_x), (center[1] - half_y, center[1] + half_y)
+
+
+def isolated_interior(counts, max_iter):
+    """Fraction of the pixels (border excluded) counted interior while all 8 neighbours escape."""
+    inside = counts >= max_iter
+    core = inside[1:-1, 1:-1]
+    neighbours = np.zeros(core.shape, dtype=int)
+    rows, cols = inside.shape
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            if dy or dx:
+                neighbours += inside[1 + dy:rows - 1 + dy, 1 + dx:cols - 1 + dx]
+    return float(np.mean(core & (neighbours == 0)))
+
+
+def test_isolated_interior_counts_a_lone_speck_and_not_a_solid_region():
+    counts = np.zeros((10, 10))
+    counts[4, 4] = 50          # a speck
+    counts[1:4, 6:9] = 50      # a 3 x 3 block: not isolated
+    assert isolated_interior(counts, 50) == pytest.approx(1 / 64)
+
+
+@pytest.mark.parametrize("zoom", [4000, 1e5])
+def test_the_zoomed_explorer_view_has_almost_no_interior_specks(zoom):
+    xlim, ylim = explorer_window(zoom)
+    max_iter = escape_time.zoom_max_iter(zoom)
+    counts = F.mandelbrot(xlim, ylim, 440, 360, max_iter=max_iter, smooth=True, supersample=2)
+    assert isolated_interior(counts, max_iter) <= 0.0005
+    # ... where the fixed budget of 256 leaves them everywhere (issue 14 measured 2.0 % / 1.1 %).
+    fixed = F.mandelbrot(xlim, ylim, 440, 360, max_iter=256, smooth=True)
+    assert isolated_interior(fixed, 256) > 0.001
+
+
+def test_zoom_max_iter_grows_with_the_zoom_and_checks_its_input():
+    budgets = [escape_time.zoom_max_iter(z) for z in (1, 10, 4000, 1e5, 1e12)]
+    assert budgets[0] == 256
+    assert budgets == sorted(budgets) and len(set(budgets)) == len(budgets)
+    assert 1500 <= budgets[2] <= 3000
+    with pytest.raises(ValueError, match="zoom must be a finite number >= 1"):
+        escape_time.zoom_max_iter(0.5)
+
+
+def test_a_large_escape_radius_makes_the_smooth_count_seamless():
+    xlim, ylim = (-0.8, -0.7), (0.05, 0.15)
+    reference = F.mandelbrot(xlim, ylim, 60, 60, 400, smooth=True, escape_radius=2.0**16)
+    default = F.mandelbrot(xlim, ylim, 60, 60, 400, smooth=True)
+    small = F.mandelbrot(xlim, ylim, 60, 60, 400, smooth=True, escape_radius=2)
+    out = reference < 400
+    assert escape_time.SMOOTH_RADIUS >= 100
+    # With R = 2 the count is off by a visible fraction of a band; at the default it is not.
+    assert np.max(np.abs(small[out] - reference[out])) > 0.02
+    assert np.max(np.abs(default[out] - reference[out])) < 1e-3
+
+
+def test_supersampling_averages_the_samples_of_each_pixel():
+    xlim, ylim = (-2.0, 0.6), (-1.3, 1.3)
+    fine = F.mandelbrot(xlim, ylim, 40, 30, 100, smooth=True, supersample=3)
+    assert fine.shape == (30, 40) and fine.dtype == np.float64
+    # The 3 x 3 samples of pixel (i, j), computed one by one.
+    xs, ys = F.pixel_coordinates(xlim, ylim, 40, 30)
+    i, j = 17, 25
+    step_x, step_y = xs[1] - xs[0], ys[1] - ys[0]
+    offsets = (np.arange(3) + 0.5) / 3 - 0.5
+    # (a window of width 1 and 2 pixels puts pixel (0, 0) exactly at its lower-left end)
+    samples = [F.mandelbrot((xs[j] + a * step_x, xs[j] + a * step_x + 1),
+                            (ys[i] + b * step_y, ys[i] + b * step_y + 1), 2, 2, 100,
+                            smooth=True)[0, 0] for b in offsets for a in offsets]
+    escaped = [v for v in samples if v < 100]
+    expected = np.mean(escaped) if 2 * len(escaped) > 9 else 100.0
+    assert fine[i, j] == pytest.approx(expected, rel=1e-12)
+    with pytest.raises(ValueError, match="supersample must be 1 to 4"):
+        F.mandelbrot(width=4, height=4, supersample=5)
+    with pytest.raises(ValueError, match="supersample must be"):
+        F.mandelbrot(width=4, height=4, supersample=0)
+
+
+def test_distance_estimate_is_within_koebe_bounds_of_a_known_distance():
+    # Left of the set the nearest point is its tip c = -2 (the set ends there along the real
+    # axis), so the distance from c = x < -2 is -2 - x. Koebe's theorem bounds it by half and
+    # twice the estimate |z| ln|z| / |dz/dc|.
+    for x in (-2.05, -2.5, -3.0):
+        counts, dist = F.mandelbrot((x, x + 1), (0.0, 1.0), 2, 2, 5000, smooth=True,
+                                    distance=True)
+        true = -2.0 - x
+        assert dist[0, 0] / 2 <= true <= 2 * dist[0, 0]
+    counts, dist = F.mandelbrot((-0.1, 0.9), (0.0, 1.0), 2, 2, 100, distance=True)
+    assert counts[0, 0] == 100 and dist[0, 0] == 0.0  # interior
+    with pytest.raises(ValueError, match="escape_radius must be finite and >= 2"):
+        F.mandelbrot(width=2, height=2, escape_radius=1.5)
+    with pytest.raises(TypeError, match="escape_radius must be a number"):
+        F.mandelbrot(width=2, height=2, escape_radius="big")
+
+
+def test_counts_at_radius_two_still_match_the_c_loop_order():
+    # The defaults of integer counts did not change: R = 2, one sample, the C reference's counts.
+    a = F.mandelbrot((-2, 0.6), (-1.3, 1.3), 64, 48, 200)
+    b = F.mandelbrot((-2, 0.6), (-1.3, 1.3), 64, 48, 200, escape_radius=2.0, supersample=1)
+    assert a.dtype == np.int32
+    np.testing.assert_array_equal(a, b)

@@ -886,3 +886,21 @@ def test_a_drag_ends_where_the_button_is_released():
         "button_release_event", MouseEvent("button_release_event", explorer.figure.canvas,
                                            x_out, y_out, button=1))
     assert np.allclose(explorer.points[1], start + [1.1, 0.4]) and dragger.dragging is None
+
+
+def test_mandelbrot_explorer_max_iter_follows_the_zoom_until_set_by_hand():
+    from course.fractals.escape_time import zoom_max_iter
+
+    explorer = mandelbrot_explorer(center=(-0.745, 0.113), zoom=10.0, backend="static")
+    assert explorer.auto_iter.value and explorer.max_iter.value == zoom_max_iter(10.0)
+    assert explorer.supersample == 2
+    explorer.zoom.value = 4000.0
+    assert explorer.max_iter.value == zoom_max_iter(4000.0) >= 1500
+    assert explorer.computations == 2, "following the zoom must not compute a second image"
+    explorer.max_iter.value = 600          # by hand: the explorer stops following
+    assert not explorer.auto_iter.value and explorer.computations == 3
+    explorer.zoom.value = 1e5
+    assert explorer.max_iter.value == 600
+    explorer.auto_iter.value = True        # and follows again
+    assert explorer.max_iter.value == zoom_max_iter(1e5)
+    assert explorer.computations == 5

@@ -43,6 +43,12 @@ _TILE_PIXELS = 65536
 _INTERIOR_MARGIN = 1e-12
 #: Bytes per pixel that a call holds at once (coordinates, output, one tile of work arrays).
 _BYTES_PER_PIXEL = 8 + 8
+#: Escape radius of the smooth count when none is given: with R = 2 the fractional part of
+#: the count is off by up to a few per cent next to the band edges (visible seams); at
+#: R = 2**8 the error of the formula is below 1e-4 of a band.
+SMOOTH_RADIUS = 256.0
+#: Largest supersampling factor (k x k samples per pixel).
+MAX_SUPERSAMPLE = 4
 
 
 def pixel_coordinates(xlim, ylim, width, height):
@@ -88,7 +94,7 @@ def _as_flag(value, name):
 
 
 def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_iter=256,
-               smooth=False, max_bytes=None):
+               smooth=False, max_bytes=None, escape_radius=None, supersample=1, distance=False):
     """Escape-time counts of the Mandelbrot set, an invariant self-squaring fractal (7.6.1).
 
     Parameters
@@ -103,12 +109,26 @@ def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_it
         If True return the fractional ("normalised") count described in the Notes, as floats.
     max_bytes : int, optional
         Memory budget for this call; default ``course.fractals.MEMORY_BUDGET``.
+    escape_radius : float, optional
+        An orbit has escaped once |z_n| exceeds this (>= 2). Default 2 for integer counts
+        (the chapter's test, and the C reference's counts), :data:`SMOOTH_RADIUS` for smooth
+        ones (a large radius makes the fractional count seamless).
+    supersample : int
+        Samples per pixel along each axis, 1 to :data:`MAX_SUPERSAMPLE`: k x k samples spread
+        evenly over the pixel. A pixel is interior (``max_iter``) when most of its samples
+        never escape; otherwise it gets the mean count of its escaping samples (float64).
+    distance : bool
+        Also return the exterior distance estimate (see Notes), per pixel.
 
     Returns
     -------
     numpy.ndarray, shape (height, width)
-        int32 counts (float64 if ``smooth``). Row ``i``, column ``j`` is the pixel
-        c = x[j] + i y[i]; draw with ``imshow(counts, origin="lower", extent=(*xlim, *ylim))``.
+        int32 counts (float64 if ``smooth`` or ``supersample > 1``). Row ``i``, column ``j``
+        is the pixel c = x[j] + i y[i]; draw with
+        ``imshow(counts, origin="lower", extent=(*xlim, *ylim))``.
+    distance : numpy.ndarray, shape (height, width)
+        Only if ``distance``: the estimated distance from c to the set, in the units of c
+        (0 for interior pixels); the mean over escaping samples with ``supersample``.
 
     Raises
     ------
@@ -129,7 +149,15 @@ def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_it
 
     The smooth count replaces the integer n by
     :math:`\\mu = n + 1 - \\log_2 \\log_2 |z_n|`, which varies continuously across the bands of
-    equal n (it lies in (n - 0.4, n + 1)); non-escaping pixels keep ``max_iter``.
+    equal n; non-escaping pixels keep ``max_iter``. It is exact in the limit of a large
+    escape radius R (then :math:`|z_n| \\approx |z_{n-1}|^2` holds to many digits), which is why
+    smooth counts default to R = 256: with R = 2 neighbouring bands meet with a small jump.
+
+    The distance estimate tracks the derivative :math:`z_n' = dz_n/dc`, with
+    :math:`z_{n+1}' = 2 z_n z_n' + 1`, and returns
+    :math:`d = |z_n| \\ln|z_n| / |z_n'|` at escape; the true distance to the set lies
+    between d/2 and 2d (Koebe's 1/4 theorem). Shading by d brings out filaments thinner
+    than a pixel.
 
     The counts equal, pixel for pixel, those of the plain C loop in
     ``benchmarks/mandelbrot_ref.c`` (see the module docstring for how the NumPy code is
@@ -146,12 +174,19 @@ def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_it
     x, y = pixel_coordinates(xlim, ylim, width, height)
     max_iter = as_int(max_iter, "max_iter", minimum=1)
     smooth = _as_flag(smooth, "smooth")
-    _check_image(f"mandelbrot(width={width}, height={height})", x.size, y.size, smooth, max_bytes)
-    return _escape_image(x, y, max_iter, smooth, julia_c=None)
+    distance = _as_flag(distance, "distance")
+    radius = _as_radius(escape_radius, smooth)
+    k = as_int(supersample, "supersample", minimum=1)
+    if k > MAX_SUPERSAMPLE:
+        raise ValueError(f"supersample must be 1 to {MAX_SUPERSAMPLE} (samples per pixel along "
+                         f"each axis), got {k}")
+    _check_image(f"mandelbrot(width={width}, height={height}, supersample={k})",
+                 x.size * k, y.size * k, smooth or distance, max_bytes)
+    return _sampled(x, y, k, max_iter, smooth, radius, None, distance)
 
 
 def julia(c, xlim=(-1.6, 1.6), ylim=(-1.6, 1.6), width=800, height=800, max_iter=256,
-          smooth=False, max_bytes=None):
+          smooth=False, max_bytes=None, escape_radius=None, supersample=1):
     """Escape-time counts of the Julia set of z -> z**2 + c, an invariant self-squaring fractal.
 
     Parameters
@@ -168,11 +203,14 @@ def julia(c, xlim=(-1.6, 1.6), ylim=(-1.6, 1.6), width=800, height=800, max_iter
         If True return the fractional count of :func:`mandelbrot`'s Notes.
     max_bytes : int, optional
         Memory budget for this call; default ``course.fractals.MEMORY_BUDGET``.
+    escape_radius, supersample
+        As for :func:`mandelbrot`.
 
     Returns
     -------
     numpy.ndarray, shape (height, width)
-        int32 counts (float64 if ``smooth``); a starting point with |z_0| > 2 counts 0.
+        int32 counts (float64 if ``smooth`` or ``supersample > 1``); a starting point with
+        |z_0| > ``escape_radius`` counts 0.
 
     Notes
     -----
@@ -193,8 +231,73 @@ def julia(c, xlim=(-1.6, 1.6), ylim=(-1.6, 1.6), width=800, height=800, max_iter
     x, y = pixel_coordinates(xlim, ylim, width, height)
     max_iter = as_int(max_iter, "max_iter", minimum=1)
     smooth = _as_flag(smooth, "smooth")
-    _check_image(f"julia(width={width}, height={height})", x.size, y.size, smooth, max_bytes)
-    return _escape_image(x, y, max_iter, smooth, julia_c=c)
+    radius = _as_radius(escape_radius, smooth)
+    k = as_int(supersample, "supersample", minimum=1)
+    if k > MAX_SUPERSAMPLE:
+        raise ValueError(f"supersample must be 1 to {MAX_SUPERSAMPLE} (samples per pixel along "
+                         f"each axis), got {k}")
+    _check_image(f"julia(width={width}, height={height}, supersample={k})", x.size * k,
+                 y.size * k, smooth, max_bytes)
+    return _sampled(x, y, k, max_iter, smooth, radius, c, False)
+
+
+def zoom_max_iter(zoom, base=256):
+    """The iteration budget for a Mandelbrot view magnified ``zoom`` times.
+
+    Near the boundary, points escape ever more slowly as one zooms in; with a fixed budget
+    they are counted as interior and the picture fills with black specks. The budget
+    ``base * (1 + log10(zoom))**1.35`` (rounded to 50, at least ``base``) gives 256 at zoom 1, about 2000 at
+    zoom 4000 and 2900 at 1e5, where fewer than 0.05 % of the pixels near the Seahorse
+    valley (-0.745 + 0.113i) stay isolated interior specks (see the tests).
+
+    Parameters
+    ----------
+    zoom : float
+        Magnification, >= 1.
+    base : int
+        The budget at zoom 1.
+    """
+    zoom = float(zoom)
+    if not np.isfinite(zoom) or zoom < 1.0:
+        raise ValueError(f"zoom must be a finite number >= 1, got {zoom}")
+    base = as_int(base, "base", minimum=1)
+    return int(max(base, round(base * (1.0 + np.log10(zoom)) ** 1.35 / 50.0) * 50))
+
+
+def _as_radius(value, smooth):
+    if value is None:
+        return SMOOTH_RADIUS if smooth else 2.0
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.number)):
+        raise TypeError(f"escape_radius must be a number >= 2, got {value!r}")
+    value = float(value)
+    if not (np.isfinite(value) and value >= 2.0):
+        raise ValueError(f"escape_radius must be finite and >= 2 (once |z| > 2 the orbit of "
+                         f"z -> z**2 + c runs off to infinity), got {value}")
+    return value
+
+
+def _sampled(x, y, k, max_iter, smooth, radius, julia_c, distance):
+    """The image at k x k samples per pixel, combined per pixel (see :func:`mandelbrot`)."""
+    if k == 1:
+        return _escape_image(x, y, max_iter, smooth, julia_c, radius, distance)
+    step_x = (x[-1] - x[0]) / (x.size - 1) if x.size > 1 else 0.0
+    step_y = (y[-1] - y[0]) / (y.size - 1) if y.size > 1 else 0.0
+    offsets = (np.arange(k) + 0.5) / k - 0.5
+    xs = (x[:, None] + offsets * step_x).ravel()
+    ys = (y[:, None] + offsets * step_y).ravel()
+    found = _escape_image(xs, ys, max_iter, smooth, julia_c, radius, distance)
+    counts, dist = found if distance else (found, None)
+    counts = counts.reshape(y.size, k, x.size, k).astype(np.float64)
+    inside = counts >= max_iter
+    escaped = (~inside).sum(axis=(1, 3))
+    total = np.where(inside, 0.0, counts).sum(axis=(1, 3))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        image = np.where(2 * escaped > k * k, total / np.maximum(escaped, 1), float(max_iter))
+    if not distance:
+        return image
+    dist = dist.reshape(y.size, k, x.size, k)
+    mean = np.where(inside, 0.0, dist).sum(axis=(1, 3)) / np.maximum(escaped, 1)
+    return image, np.where(image >= max_iter, 0.0, mean)
 
 
 def _as_complex(value, name):
@@ -208,9 +311,10 @@ def _as_complex(value, name):
     return value
 
 
-def _escape_image(x, y, max_iter, smooth, julia_c):
+def _escape_image(x, y, max_iter, smooth, julia_c, radius=2.0, distance=False):
     width, height = x.size, y.size
     out = np.empty(height * width, dtype=np.float64 if smooth else np.int32)
+    dist = np.zeros(height * width) if distance else None
     rows_per_tile = max(1, _TILE_PIXELS // width)
     with np.errstate(over="ignore", invalid="ignore"):
         for row0 in range(0, height, rows_per_tile):
@@ -223,10 +327,19 @@ def _escape_image(x, y, max_iter, smooth, julia_c):
                 tile[interior] = max_iter
                 rest = np.flatnonzero(~interior)
                 cx, cy = px[rest], py[rest]
-                # z_1 = 0*0 + c = c exactly, as in C: start from there with one step done.
-                tile[rest] = _iterate(cx.copy(), cy.copy(), cx, cy, 1, max_iter, smooth)
+                # z_1 = 0*0 + c = c exactly, as in C: start from there with one step done
+                # (and dz_1/dc = 1).
+                found = _iterate(cx.copy(), cy.copy(), cx, cy, 1, max_iter, smooth, radius,
+                                 distance)
+                if distance:
+                    tile[rest], dist[row0 * width:row1 * width][rest] = found
+                else:
+                    tile[rest] = found
             else:
-                tile[:] = _iterate(px, py, julia_c.real, julia_c.imag, 0, max_iter, smooth)
+                tile[:] = _iterate(px, py, julia_c.real, julia_c.imag, 0, max_iter, smooth,
+                                   radius)
+    if distance:
+        return out.reshape(height, width), dist.reshape(height, width)
     return out.reshape(height, width)
 
 
@@ -241,7 +354,7 @@ def _known_interior(cx, cy):
     return cardioid | bulb
 
 
-def _iterate(x, y, cx, cy, done, max_iter, smooth):
+def _iterate(x, y, cx, cy, done, max_iter, smooth, radius=2.0, distance=False):
     """Escape counts of the points (x, y) = z_done, which passed the tests on z_0..z_{done-1}.
 
     ``cx``, ``cy`` are per-point arrays (Mandelbrot) or scalars (Julia). Returns one count
@@ -252,9 +365,16 @@ def _iterate(x, y, cx, cy, done, max_iter, smooth):
     end and its z (and c, for the Mandelbrot set) set to 0, so it stays quietly at rest until
     the next compaction drops it. Compaction runs only when such dead points make up an
     eighth of the live set, so a handful of escapes does not copy every array.
+
+    With ``distance`` it also carries dz/dc (``dx``, ``dy``, from 1 at z_1 = c) and returns
+    ``(counts, distance estimates)``; the periodicity shortcut is then off, as a periodic
+    orbit's derivative does not repeat.
     """
     n = x.size
+    limit = radius * radius
     result = np.full(n + 1, max_iter, dtype=np.float64 if smooth else np.int32)
+    dist = np.zeros(n + 1) if distance else None
+    dx, dy = (np.ones_like(x), np.zeros_like(x)) if distance else (None, None)
     scratch = n
     index = np.arange(n)
     per_point_c = isinstance(cx, np.ndarray)
@@ -267,6 +387,9 @@ def _iterate(x, y, cx, cy, done, max_iter, smooth):
         index[which] = scratch
         x[which] = 0.0
         y[which] = 0.0
+        if distance:
+            dx[which] = 0.0
+            dy[which] = 0.0
         if per_point_c:
             cx[which] = 0.0
             cy[which] = 0.0
@@ -275,15 +398,21 @@ def _iterate(x, y, cx, cy, done, max_iter, smooth):
         np.multiply(x, x, out=x2)
         np.multiply(y, y, out=y2)
         np.add(x2, y2, out=s)
-        if s.max() > 4.0:  # the C loop's test on z_done (no NaN can be live: |z| <= 2 so far)
-            escaped = np.flatnonzero(s > 4.0)
+        if s.max() > limit:  # the C loop's test on z_done (no NaN is live: |z| <= R so far)
+            escaped = np.flatnonzero(s > limit)
             _record(result, index[escaped], done, x[escaped], y[escaped], smooth)
+            if distance:
+                modulus = np.sqrt(s[escaped])
+                dist[index[escaped]] = modulus * np.log(modulus) / np.hypot(dx[escaped],
+                                                                            dy[escaped])
             dead += escaped.size
             if dead * 8 >= index.size:
-                keep = np.flatnonzero((s <= 4.0) & (index != scratch))
+                keep = np.flatnonzero((s <= limit) & (index != scratch))
                 x, y, x2, y2, index, x_ref, y_ref = (
                     a[keep] for a in (x, y, x2, y2, index, x_ref, y_ref)
                 )
+                if distance:
+                    dx, dy = dx[keep], dy[keep]
                 if per_point_c:
                     cx, cy = cx[keep], cy[keep]
                 t, s = t[:keep.size], s[:keep.size]
@@ -294,6 +423,8 @@ def _iterate(x, y, cx, cy, done, max_iter, smooth):
                 retire(escaped)
                 x2[escaped] = 0.0
                 y2[escaped] = 0.0
+        if distance:  # dz_{done+1} = 2 z_done dz_done + 1, from the old z
+            dx, dy = 2.0 * (x * dx - y * dy) + 1.0, 2.0 * (x * dy + y * dx)
         # z_{done+1} = z_done**2 + c, in the C loop's order of operations
         np.add(x, x, out=t)          # 2*x, exact
         np.multiply(t, y, out=t)     # (2*x)*y
@@ -301,7 +432,7 @@ def _iterate(x, y, cx, cy, done, max_iter, smooth):
         np.subtract(x2, y2, out=x)
         np.add(x, cx, out=x)
         done += 1
-        if done % _BLOCK == 0:
+        if done % _BLOCK == 0 and not distance:
             checks += 1
             periodic = (x == x_ref) & (y == y_ref)
             if periodic.any():  # an exactly repeating orbit never escapes: count max_iter
@@ -310,11 +441,13 @@ def _iterate(x, y, cx, cy, done, max_iter, smooth):
             if checks & (checks - 1) == 0:  # a power of two: move the reference (Brent)
                 np.copyto(x_ref, x)
                 np.copyto(y_ref, y)
+    if distance:
+        return result[:n], dist[:n]
     return result[:n]
 
 
 def _record(result, index, counts, x, y, smooth):
     if smooth:
-        result[index] = counts + 1.0 - np.log2(np.log2(np.hypot(x, y)))
+        result[index] = np.maximum(counts + 1.0 - np.log2(np.log2(np.hypot(x, y))), 0.0)
     else:
         result[index] = counts

@@ -499,6 +499,9 @@ class MandelbrotExplorer(Explorer):
         The centre c of the view.
     max_iter : ipywidgets.IntSlider
         Iteration limit; deep zooms need more.
+    auto_iter : ipywidgets.Checkbox
+        On (the default), ``max_iter`` follows the zoom
+        (:func:`course.fractals.escape_time.zoom_max_iter`); moving the slider turns it off.
     zoom_in, zoom_out, reset : ipywidgets.Button
     pan : dict of ipywidgets.Button
         ``"left"``, ``"right"``, ``"up"``, ``"down"``: a quarter of the view.
@@ -510,42 +513,55 @@ class MandelbrotExplorer(Explorer):
     Notes
     -----
     Under ``%matplotlib widget`` a double click recentres the view on the point clicked.
+    Each image is computed with smooth counts (escape radius 256) at ``supersample`` x
+    ``supersample`` samples per pixel, so edges do not alias and the bands do not show.
     """
 
     title = "7.6 Mandelbrot set: zoom in, and there is always more structure"
     HALF_WIDTH = 1.5  # half the width of the view at zoom 1
 
-    def __init__(self, center=(-0.6, 0.0), zoom=1.0, max_iter=256, width=440, height=360,
-                 backend=None):
+    def __init__(self, center=(-0.6, 0.0), zoom=1.0, max_iter=None, width=440, height=360,
+                 backend=None, supersample=2):
         import ipywidgets as widgets
 
         from course.plotting import plot_escape_time
 
         super().__init__(figsize=(6.4, 5.4), backend=backend)
+        from course.fractals.escape_time import zoom_max_iter
+
         self.size = (int(width), int(height))
+        self.supersample = int(supersample)
         self.computations = 0
+        self._zoom_max_iter = zoom_max_iter
         self.zoom = widgets.FloatLogSlider(value=float(zoom), base=10, min=0, max=12, step=0.05,
                                            description="zoom", continuous_update=False,
                                            readout_format=".3g")
         self.center_x = widgets.FloatText(value=float(center[0]), description="Re c")
         self.center_y = widgets.FloatText(value=float(center[1]), description="Im c")
-        self.max_iter = widgets.IntSlider(value=int(max_iter), min=50, max=5000, step=50,
+        auto = max_iter is None
+        start_iter = zoom_max_iter(max(float(zoom), 1.0)) if auto else int(max_iter)
+        self.max_iter = widgets.IntSlider(value=start_iter, min=50, max=20000, step=50,
                                           description="max_iter", continuous_update=False)
+        self.auto_iter = widgets.Checkbox(value=auto, description="max_iter follows the zoom",
+                                          indent=False)
         self.zoom_in = widgets.Button(description="zoom in ×4")
         self.zoom_out = widgets.Button(description="zoom out ÷4")
         self.reset = widgets.Button(description="reset")
         self.pan = {name: widgets.Button(description=label) for name, label in
                     (("left", "←"), ("right", "→"), ("up", "↑"), ("down", "↓"))}
         self.readout = widgets.HTML()
-        for control in (self.zoom, self.center_x, self.center_y, self.max_iter):
+        for control in (self.zoom, self.center_x, self.center_y):
             self._observe(control, lambda change: self._refresh())
+        self._observe(self.max_iter, lambda change: self._manual_iter())
+        self._observe(self.auto_iter, lambda change: self._refresh() if change["new"] else None)
         self.zoom_in.on_click(lambda b: self._run(self.set_view, None, self.zoom.value * 4))
         self.zoom_out.on_click(lambda b: self._run(self.set_view, None, self.zoom.value / 4))
         self.reset.on_click(lambda b: self._run(self.set_view, center, zoom))
         steps = {"left": (-1, 0), "right": (1, 0), "up": (0, 1), "down": (0, -1)}
         for name, button in self.pan.items():
             button.on_click(lambda b, step=steps[name]: self._run(self.pan_by, *step))
-        self.controls = [self.zoom, widgets.HBox([self.center_x, self.center_y]), self.max_iter,
+        self.controls = [self.zoom, widgets.HBox([self.center_x, self.center_y]),
+                         widgets.HBox([self.max_iter, self.auto_iter]),
                          widgets.HBox([self.zoom_in, self.zoom_out, self.reset,
                                        *self.pan.values()]), self.readout]
         self.ax = self.figure.add_subplot()
@@ -569,10 +585,20 @@ class MandelbrotExplorer(Explorer):
         self.computations += 1
         xlim, ylim = self.window()
         self.counts = mandelbrot(xlim, ylim, width=self.size[0], height=self.size[1],
-                                 max_iter=self.max_iter.value, smooth=True)
+                                 max_iter=self.max_iter.value, smooth=True,
+                                 supersample=self.supersample)
         return self.counts
 
+    def _manual_iter(self):
+        """The slider moved by hand: it now decides, until the box is ticked again."""
+        with self.muted():
+            self.auto_iter.value = False
+        self._refresh()
+
     def _refresh(self):
+        if self.auto_iter.value:
+            with self.muted():
+                self.max_iter.value = min(self.max_iter.max, self._zoom_max_iter(self.zoom.value))
         counts = self._compute()
         xlim, ylim = self.window()
         self.artists.image.update(counts, xlim=xlim, ylim=ylim, max_iter=self.max_iter.value)
@@ -611,8 +637,11 @@ class MandelbrotExplorer(Explorer):
         super().close()
 
 
-def mandelbrot_explorer(center=(-0.6, 0.0), zoom=1.0, max_iter=256, backend=None):
-    """Explore the Mandelbrot set's infinite detail. Returns a :class:`MandelbrotExplorer`."""
+def mandelbrot_explorer(center=(-0.6, 0.0), zoom=1.0, max_iter=None, backend=None):
+    """Explore the Mandelbrot set's infinite detail. Returns a :class:`MandelbrotExplorer`.
+
+    ``max_iter=None`` (the default) lets the iteration limit follow the zoom.
+    """
     return MandelbrotExplorer(center, zoom, max_iter, backend=backend)
 
 
