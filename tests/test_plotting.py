@@ -1088,3 +1088,39 @@ def test_tree_twigs_stay_dark_and_the_terrain_map_is_uniform_without_sea():
     steps = np.diff(lightness)
     assert np.all(steps > 0) and steps.max() < 2.0 * steps.min()
     assert np.all(rgb[:, 2] <= np.maximum(rgb[:, 0], rgb[:, 1]) + 1e-9)  # never blue: no sea
+
+
+def test_escape_time_equalisation_is_clipped_at_a_high_percentile():
+    from course.plotting.fractals import EQUALIZE_CLIP, _equalizing_norm
+
+    assert 0.99 <= EQUALIZE_CLIP < 1.0
+    values = np.concatenate([np.linspace(1.0, 100.0, 9990), np.full(10, 1e6)])  # 0.1 % outliers
+    norm = _equalizing_norm(np.ma.masked_array(values, mask=np.zeros(values.size, bool)))
+    mapped = np.ma.getdata(norm(values))
+    assert mapped[-1] == pytest.approx(1.0)
+    # The outliers do not stretch the map: count 100 already reaches the top colour...
+    assert norm(np.array([100.0]))[0] == pytest.approx(1.0, abs=0.01)
+    # ... and the bulk is spread evenly (the median in the middle).
+    assert norm(np.array([np.median(values)]))[0] == pytest.approx(0.5, abs=0.02)
+
+
+def test_escape_time_distance_shading_darkens_pixels_next_to_the_set():
+    from course.fractals import mandelbrot
+
+    xlim, ylim = (-0.76, -0.73), (0.1, 0.125)
+    counts, distance = mandelbrot(xlim, ylim, 60, 50, 800, smooth=True, distance=True)
+    ax = axes()
+    artists = plot_escape_time(counts, xlim, ylim, ax=ax, max_iter=800, distance=distance)
+    alpha = artists.fill.get_array()[..., 3]
+    pixel = (xlim[1] - xlim[0]) / 59
+    near = (counts < 800) & (distance < 0.5 * pixel)
+    far = (counts < 800) & (distance > 3 * pixel)
+    assert near.any() and far.any()
+    assert np.all(alpha[far] == 0.0) and np.all(alpha[near] > 0.3)
+    assert np.all(alpha[counts >= 800] == 0.0)  # the set keeps its own colour
+    counts2, distance2 = mandelbrot((-0.75, -0.74), (0.11, 0.118), 60, 50, 800, smooth=True,
+                                    distance=True)
+    artists.update(counts2, xlim=(-0.75, -0.74), ylim=(0.11, 0.118), distance=distance2)
+    assert not np.array_equal(artists.fill.get_array()[..., 3], alpha)
+    with pytest.raises(ValueError, match="distance must have the shape of counts"):
+        plot_escape_time(counts, xlim, ylim, ax=axes(), max_iter=800, distance=distance[:5])

@@ -351,12 +351,19 @@ def _escape_colormap(cmap):
     return ListedColormap(colors, name=base.name).with_extremes(bad=role["interior"])
 
 
-def _equalizing_norm(image_data):
+#: Histogram equalisation spreads the counts up to this quantile over the colour map; the
+#: slowest-escaping 0.5 % (thin filaments next to the set) all take the top colour instead
+#: of stretching the map so that everything else looks alike.
+EQUALIZE_CLIP = 0.995
+
+
+def _equalizing_norm(image_data, clip=EQUALIZE_CLIP):
     """A colour norm that spreads the escaping counts evenly over the colour map.
 
     Escape counts pile up near the low end and thin out near the set; mapping each count
     through their empirical distribution (histogram equalisation) shows the structure at
-    every zoom without tuning. The image keeps the counts themselves as its data.
+    every zoom without tuning. The distribution is clipped at its ``clip`` quantile (counts
+    above it get the top colour). The image keeps the counts themselves as its data.
     """
     from matplotlib.colors import FuncNorm
 
@@ -364,7 +371,7 @@ def _equalizing_norm(image_data):
     levels = np.linspace(0.0, 1.0, 257)
     if values.size == 0:
         values = np.array([0.0, 1.0])
-    quantiles = np.quantile(values, levels)
+    quantiles = np.quantile(values, levels * clip)
     # Ties (integer counts) would make the map flat; nudge to strictly increasing.
     scale = max(float(np.ptp(quantiles)), 1.0)
     quantiles = quantiles + levels * 1e-9 * scale
@@ -381,7 +388,7 @@ def _equalizing_norm(image_data):
 
 
 def plot_escape_time(counts, xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), ax=None, max_iter=None,
-                     cmap=None, colorbar=False):
+                     cmap=None, colorbar=False, distance=None):
     """Draw an escape-time image of the Mandelbrot or a Julia set (self-squaring, 7.6.1).
 
     Parameters
@@ -403,12 +410,16 @@ def plot_escape_time(counts, xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), ax=None, max_it
         structure; the image's data stay the counts.
     colorbar : bool
         Add a colour bar of the counts.
+    distance : array_like, shape (height, width), optional
+        Distance estimates (``mandelbrot(..., distance=True)``): escaping pixels closer to
+        the set than about two pixels are darkened towards the set's colour, so filaments
+        thinner than a pixel stay visible.
 
     Returns
     -------
     FractalArtists
-        ``.artist`` (AxesImage); ``update(counts, xlim=..., ylim=..., max_iter=...)`` for
-        a zoom or pan.
+        ``.artist`` (AxesImage); ``update(counts, xlim=..., ylim=..., max_iter=...,
+        distance=...)`` for a zoom or pan; ``.fill`` (AxesImage or None), the shading.
     """
     image_data, top = _escape_image(counts, max_iter)
     window = _check_window(xlim, ylim)
@@ -416,6 +427,11 @@ def plot_escape_time(counts, xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), ax=None, max_it
     image = ax.imshow(image_data, origin="lower", extent=_pixel_extent(window, image_data.shape),
                       cmap=_escape_colormap(cmap), norm=_equalizing_norm(image_data),
                       interpolation="nearest", aspect="equal")
+    shade = None
+    if distance is not None:
+        shade = ax.imshow(*_distance_shade(distance, image_data, window), origin="lower",
+                          extent=_pixel_extent(window, image_data.shape),
+                          interpolation="nearest", aspect="equal")
     if colorbar:
         ax.figure.colorbar(image, ax=ax, shrink=0.8, label="iterations before escape")
     ax.set_xlabel(r"$\mathrm{Re}\,c$")
@@ -423,8 +439,28 @@ def plot_escape_time(counts, xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), ax=None, max_it
     ax.grid(False)
     ax.set_xlim(window[:2])
     ax.set_ylim(window[2:])
-    return FractalArtists(artist=image, kind="escape", ax=ax,
+    return FractalArtists(artist=image, kind="escape", ax=ax, fill=shade,
                           options=dict(xlim=window[:2], ylim=window[2:], max_iter=max_iter))
+
+
+def _distance_shade(distance, image_data, window, pixels=2.0):
+    """An RGBA overlay in the set's colour, opaque where the estimated distance to the set
+    is 0 and clear from ``pixels`` pixel widths on (a square-root ramp between)."""
+    from matplotlib.colors import to_rgba
+
+    distance = as_float_array(distance, "distance")
+    if distance.shape != image_data.shape:
+        raise ValueError(f"distance must have the shape of counts {image_data.shape}; got "
+                         f"{distance.shape}")
+    rows, cols = image_data.shape
+    pixel = (window[1] - window[0]) / max(cols - 1, 1)
+    closeness = 1.0 - np.sqrt(np.clip(distance / (pixels * pixel), 0.0, 1.0))
+    alpha = np.where(np.ma.getmaskarray(image_data) | ~np.isfinite(distance), 0.0,
+                     0.85 * closeness)
+    rgba = np.empty((rows, cols, 4))
+    rgba[...] = to_rgba(ROLE_STYLES["escape"]["interior"])
+    rgba[..., 3] = alpha
+    return (rgba,)
 
 
 def _check_window(xlim, ylim):
@@ -452,6 +488,10 @@ def _update_escape(artists, data, options):
     artists.artist.set_data(image_data)
     artists.artist.set_norm(_equalizing_norm(image_data))
     artists.artist.set_extent(_pixel_extent(window, image_data.shape))
+    shade = artists.fill
+    if shade is not None and options.get("distance") is not None:
+        shade.set_data(_distance_shade(options.pop("distance"), image_data, window)[0])
+        shade.set_extent(_pixel_extent(window, image_data.shape))
     artists.ax.set_xlim(window[:2])
     artists.ax.set_ylim(window[2:])
     options["xlim"], options["ylim"] = window[:2], window[2:]
