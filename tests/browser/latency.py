@@ -1,0 +1,208 @@
+"""Interaction latency in the browser: ``python -m tests.browser.latency``.
+
+What a student waits for, measured in Chromium with Voilà serving the notebooks:
+
+* **inline update** (the Bézier lesson, inline back-end, 1000 samples): from the
+  ``keydown`` of an arrow key on the λ slider's handle until the new PNG of the explorer
+  is decoded and a frame has been painted with it (a ``MutationObserver`` on the Output
+  widget's container, ``img.decode()``, then two ``requestAnimationFrame``). One key press
+  at a time, each after the previous picture arrived.
+* **ipympl drag** (``pages/bezier-ipympl-drag.ipynb``, ``%matplotlib widget``, 1000
+  samples): a control point dragged with 60 mouse moves 16 ms apart (a hand at 60 Hz);
+  every ``drawImage`` on a canvas is timestamped. Reported: the median interval between
+  two painted frames during the drag, the frames painted per mouse move, and the lag of
+  the last frame after the mouse was released.
+
+Timings come from ``performance.now()`` inside the page, so Playwright's own round trips
+are not counted. This is a measurement, not a test (the project has no timed tests); the
+medians go to ``benchmarks/README.md``. Options: ``--presses N``, ``--scale 2`` (device
+pixel ratio), ``--json FILE``.
+"""
+
+import argparse
+import json
+import pathlib
+import statistics
+import sys
+import tempfile
+import time
+
+from tests.browser.conftest import CHROMIUM, CHROMIUM_FLAGS, FONT_AWESOME_CDN, ROOT, voila
+
+#: Installed in every page before its scripts run: timestamps of canvas paints and of the
+#: input events, in the page's own clock.
+INIT_SCRIPT = """
+window.__draws = []; window.__moves = []; window.__keys = [];
+const drawImage = CanvasRenderingContext2D.prototype.drawImage;
+CanvasRenderingContext2D.prototype.drawImage = function (...args) {
+    window.__draws.push(performance.now());
+    return drawImage.apply(this, args);
+};
+const putImageData = CanvasRenderingContext2D.prototype.putImageData;
+CanvasRenderingContext2D.prototype.putImageData = function (...args) {
+    window.__draws.push(performance.now());
+    return putImageData.apply(this, args);
+};
+document.addEventListener('mousemove', () => window.__moves.push(performance.now()), true);
+document.addEventListener('keydown', () => window.__keys.push(performance.now()), true);
+"""
+
+#: Watches an Output widget's container: each new <img> sets __painted once decoded + painted.
+WATCH_OUTPUT = """area => {
+    window.__painted = [];
+    new MutationObserver(mutations => {
+        for (const mutation of mutations) for (const node of mutation.addedNodes) {
+            const img = node.tagName === 'IMG' ? node : node.querySelector && node.querySelector('img');
+            if (!img) continue;
+            window.__arrived = window.__arrived || [];
+            window.__arrived.push(performance.now());
+            img.decode().catch(() => null).then(() => requestAnimationFrame(() =>
+                requestAnimationFrame(() => window.__painted.push(performance.now()))));
+        }
+    }).observe(area, {childList: true, subtree: true});
+}"""
+
+
+def wait_for(page, expression, timeout=30.0, what="the page"):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = page.evaluate(expression)
+        if value:
+            return value
+        page.wait_for_timeout(20)
+    raise RuntimeError(f"timed out after {timeout:.0f} s waiting for {what}")
+
+
+def lesson_calling(name):
+    import nbformat
+
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        if any(c.cell_type == "code" and f"{name}(" in c.source
+               for c in nbformat.read(path, as_version=4).cells):
+            return f"lessons/{path.name}"
+    raise RuntimeError(f"no lesson calls {name}()")
+
+
+def open_page(browser, url, path, scale):
+    context = browser.new_context(viewport={"width": 1280, "height": 1000},
+                                  device_scale_factor=scale)
+    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
+        status=200, content_type="text/css", body=""))
+    context.add_init_script(INIT_SCRIPT)
+    page = context.new_page()
+    page.set_default_timeout(120_000)
+    page.goto(f"{url}/voila/render/{path}", wait_until="load", timeout=180_000)
+    return context, page
+
+
+def inline_latency(browser, url, presses, scale):
+    """Milliseconds from each key press on λ to the painted new picture."""
+    context, page = open_page(browser, url, lesson_calling("bezier_explorer"), scale)
+    try:
+        box = page.locator(".widget-vbox").filter(has=page.get_by_text("7.4 Bézier curve")).first
+        box.wait_for(state="visible")
+        area = box.locator(".widget-output")
+        area.locator("img").first.wait_for(state="visible")
+        area.evaluate(WATCH_OUTPUT)
+        lam = box.locator(".widget-slider").filter(
+            has=page.locator(".widget-label", has_text="λ")).locator(".noUi-handle")
+        lam.focus()
+        times, arrivals = [], []
+        for i in range(presses + 2):  # two warm-up presses
+            before = page.evaluate("window.__painted.length")
+            page.keyboard.press("ArrowRight" if (i // 10) % 2 == 0 else "ArrowLeft")
+            wait_for(page, f"window.__painted.length > {before}", what="the new picture")
+            key, arrived, painted = page.evaluate(
+                "[window.__keys.at(-1), window.__arrived.at(-1), window.__painted.at(-1)]")
+            if i >= 2:
+                times.append(painted - key)
+                arrivals.append(arrived - key)
+            page.wait_for_timeout(50)  # let the kernel go idle between presses
+        return times, arrivals
+    finally:
+        context.close()
+
+
+def drag_frames(browser, url, scale, moves=60):
+    """Frame intervals (ms) while dragging P_2 under ipympl, frames per move, release lag."""
+    context, page = open_page(browser, url, "pages/bezier-ipympl-drag.ipynb", scale)
+    try:
+        canvas = page.locator(".jupyter-matplotlib-canvas-div")
+        canvas.wait_for(state="visible")
+        state = json.loads(wait_for(page, "document.querySelector('.course-probe') && "
+                                          "document.querySelector('.course-probe').textContent",
+                                    what="the kernel's report"))
+        canvas.scroll_into_view_if_needed()
+        rect = canvas.bounding_box()
+        fx, fy = state["fractions"][2]
+        x0, y0 = rect["x"] + fx * rect["width"], rect["y"] + fy * rect["height"]
+        page.mouse.move(x0, y0)
+        page.wait_for_timeout(300)
+        start = page.evaluate("performance.now()")
+        page.mouse.down()
+        for k in range(1, moves + 1):
+            page.mouse.move(x0 + 1.5 * k, y0 + 0.8 * k)
+            page.wait_for_timeout(16)  # the pace of a hand at 60 Hz, not a wait for a result
+        released = page.evaluate("performance.now()")
+        page.mouse.up()
+        # until no new frame for 600 ms (bounded)
+        deadline, last = time.monotonic() + 20, -1
+        while time.monotonic() < deadline:
+            count = page.evaluate("window.__draws.length")
+            if count == last:
+                break
+            last = count
+            page.wait_for_timeout(600)
+        draws = []
+        for t in page.evaluate("window.__draws"):  # one frame may paint several layers
+            if t >= start and (not draws or t - draws[-1] > 4.0):
+                draws.append(t)
+        during = [t for t in draws if t <= released + 1]
+        intervals = [b - a for a, b in zip(during, during[1:])]
+        return {"intervals": intervals, "frames": len(draws), "moves": moves,
+                "release_lag": (draws[-1] - released) if draws else None}
+    finally:
+        context.close()
+
+
+def main(argv=None):
+    from playwright.sync_api import sync_playwright
+
+    parser = argparse.ArgumentParser(prog="python -m tests.browser.latency",
+                                     description=__doc__.split("\n\n")[0])
+    parser.add_argument("--presses", type=int, default=30)
+    parser.add_argument("--scale", type=float, default=1.0, help="device pixel ratio")
+    parser.add_argument("--json", metavar="FILE")
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory() as folder:
+        root = pathlib.Path(folder) / "root"
+        root.mkdir()
+        (root / "lessons").symlink_to(ROOT / "notebooks", target_is_directory=True)
+        (root / "pages").symlink_to(ROOT / "tests" / "browser" / "notebooks",
+                                    target_is_directory=True)
+        work = pathlib.Path(folder) / "work"
+        work.mkdir()
+        with voila(root, work) as url, sync_playwright() as playwright:
+            browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
+            inline, arrivals = inline_latency(browser, url, args.presses, args.scale)
+            drag = drag_frames(browser, url, args.scale)
+            browser.close()
+    result = {
+        "inline_update_ms": {"median": statistics.median(inline), "min": min(inline),
+                             "max": max(inline), "n": len(inline)},
+        "inline_picture_arrives_ms": {"median": statistics.median(arrivals)},
+        "drag_frame_interval_ms": {"median": statistics.median(drag["intervals"])
+                                   if drag["intervals"] else None,
+                                   "n": len(drag["intervals"])},
+        "drag_frames_per_move": drag["frames"] / drag["moves"],
+        "drag_release_lag_ms": drag["release_lag"],
+        "device_pixel_ratio": args.scale,
+    }
+    print(json.dumps(result, indent=2))
+    if args.json:
+        pathlib.Path(args.json).write_text(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
