@@ -355,3 +355,17 @@ def _move_labels(ax, labels, points):
             text.set_horizontalalignment(ha)
             text.set_verticalalignment(va)
     return labels
+
+
+def add_collection3d_fixed(ax, collection):
+    """Add a 3-D collection without letting it change the axes' limits.
+
+    matplotlib 3.9.1 and newer autoscale to a new 3-D collection unless told
+    ``autolim=False`` (and that autoscale breaks on a ragged control net), while 3.9.0 has
+    no ``autolim`` argument and never autoscales; both end up here the same way.
+    """
+    import inspect
+
+    if "autolim" in inspect.signature(ax.add_collection3d).parameters:
+        return ax.add_collection3d(collection, autolim=False)
+    return ax.add_collection3d(collection)

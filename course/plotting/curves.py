@@ -11,6 +11,7 @@ import numpy as np
 
 from course._validation import as_float_array, as_int, as_points
 from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _is_3d, _legend,
+                                  add_collection3d_fixed,
                                   _move_labels, _pad3, _plot_points, _refresh_legend, _rescale,
                                   set_line_points)
 from course.plotting.styles import _line_style, style
@@ -244,7 +245,7 @@ def _draw_depth_cues(ax, points, control):
     shadow = ax.plot(points[:, 0], points[:, 1], np.full(len(points), floor),
                      **_line_style("shadow", label=None))[0]
     drops = Line3DCollection(_drop_segments(tops, floor), **style("drop_lines"))
-    ax.add_collection3d(drops, autolim=False)
+    add_collection3d_fixed(ax, drops)
     return shadow, drops, floor
 
 

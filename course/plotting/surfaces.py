@@ -4,7 +4,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course.plotting.axes import (_axes_for, _is_3d, _legend, _plot_points, fit_3d_box,
+from course.plotting.axes import (add_collection3d_fixed, _axes_for, _is_3d, _legend, _plot_points, fit_3d_box,
                                   set_line_points)
 from course.plotting.curves import _as_samples
 from course.plotting.styles import _line_style, style
@@ -137,8 +137,7 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
 
         net = Line3DCollection(_net_segments(grid), label="control net",
                                **style("control_net"))
-        ax.add_collection3d(net, autolim=False)  # the surface sets the limits; ragged
-        # rows and columns (m != n) would break the autolimit of matplotlib 3.9
+        add_collection3d_fixed(ax, net)  # the surface sets the limits
         markers = _plot_points(ax, grid.reshape(-1, 3), **_line_style(
             "control_points", markersize=6, label=r"control points $P_{i,j}$"))
     ax.set_xlabel("$x$")
