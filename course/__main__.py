@@ -30,13 +30,15 @@ COMMANDS = {
                "course.slides:main_slides"),
     "gallery": ("render every figure and explorer to PNG (--out DIR)",
                 "course.gallery:main_gallery"),
+    "book": ("the course as a static website, offline (--out DIR --execute)",
+             "course.book:main_book"),
     "lab": ("open the lessons in JupyterLab; saved lessons keep their explorers' pictures",
             "course.saved_notebooks:main_lab"),
 }
 
 #: The pyproject extra that brings what a sub-command needs beyond the run-time install.
 COMMAND_EXTRAS = {"grade": "grade", "build-exercises": "grade", "strip-outputs": "grade",
-                  "slides": "slides"}
+                  "slides": "slides", "book": "book"}
 
 _VERSIONED = ["numpy", "sympy", "matplotlib", "ipywidgets", "scipy", "jupyterlab", "ipympl"]
 

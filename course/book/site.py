@@ -1,0 +1,362 @@
+"""Build the site: run the lessons (with a cache), write the Jupyter Book source, build it.
+
+Steps of :func:`build`:
+
+1. each lesson (every ``notebooks/*.ipynb``) is run in a fresh kernel with the hook of
+   :mod:`course.book.frames` (only with ``execute=True``); the executed notebook is kept
+   in the cache folder under a key made of the notebook and the ``course`` package's
+   source, so a second build of unchanged lessons runs nothing;
+2. the pages are prepared (:mod:`course.book.pages`), each static explorer's frames are
+   written as image files and its output becomes an HTML slider;
+3. ``jupyter-book build`` (Jupyter Book 1: Sphinx with MyST-NB, execution off) makes the
+   HTML; MathJax 3 is copied in from a local npm copy so that nothing comes from the
+   network.
+"""
+
+import base64
+import concurrent.futures
+import hashlib
+import html
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+from course.__main__ import ROOT
+from course.book import frames as _frames
+from course.book.pages import (BookError, check_published, glossary_markdown,
+                               landing_markdown, prepare_exercise, prepare_lesson, source,
+                               title, with_download_box, WIDGET_VIEW)
+
+TEMPLATE = pathlib.Path(__file__).resolve().parent.parent / "templates" / "book"
+#: Where the MathJax 3 copy comes from: the npm package ``mathjax@3`` installed under the
+#: alias ``mathjax3`` (the slides keep ``mathjax@2`` under its own name in the same folder).
+MATHJAX_DIR = ROOT / "build" / "vendor" / "node_modules" / "mathjax3"
+NPM_COMMAND = 'npm install --prefix build/vendor "mathjax3@npm:mathjax@3"'
+#: The parts of MathJax's ``es5`` folder the pages use (TeX in, HTML-CSS out, its fonts,
+#: the menu and the TeX extensions it loads on demand).
+MATHJAX_PARTS = ("tex-chtml-full.js", "input/tex", "output/chtml", "ui", "a11y",
+                 "adaptors", "startup.js", "core.js", "loader.js")
+CACHE_DIR = ROOT / "build" / "book-cache"
+
+
+def find_mathjax(directory=None):
+    """Return the ``es5`` folder of a local MathJax 3, or raise BookError saying how to get it."""
+    base = pathlib.Path(directory) if directory is not None else MATHJAX_DIR
+    for candidate in (base, base / "es5"):
+        if (candidate / "tex-chtml-full.js").is_file():
+            return candidate
+    raise BookError(f"--mathjax {base}: no MathJax 3 there (es5/tex-chtml-full.js). The site "
+                    f"must not load it from the network; get a local copy with `{NPM_COMMAND}`")
+
+
+# --------------------------------------------------------------------------- execution
+
+def _local_control_sources(notebook):
+    """Sources of the code cells that come right after text about local control."""
+    found, text = [], ""
+    for cell in notebook["cells"]:
+        if cell.get("cell_type") == "markdown":
+            text += source(cell).lower()
+        elif cell.get("cell_type") == "code":
+            if "local control" in text:
+                found.append(source(cell))
+            text = ""
+    return found
+
+
+def cache_key(path):
+    """A key for an executed lesson: its file, the course package and the frame settings."""
+    digest = hashlib.sha256(pathlib.Path(path).read_bytes())
+    package = pathlib.Path(__file__).resolve().parents[1]
+    for name in sorted(package.rglob("*.py")):
+        digest.update(name.relative_to(package).as_posix().encode())
+        digest.update(name.read_bytes())
+    digest.update(repr((_frames.DPI, _frames.BUDGET, _frames.MAX_FRAMES)).encode())
+    return digest.hexdigest()[:20]
+
+
+def execute_lesson(path, timeout=300):
+    """Run one lesson with the static-explorer hook; return the executed notebook (dict)."""
+    import nbformat
+
+    from course.notebook_tools import execute
+
+    path = pathlib.Path(path)
+    notebook = nbformat.read(path, as_version=4)
+    hook = nbformat.v4.new_code_cell(
+        "from course.book.frames import install as _course_book_install\n"
+        f"_course_book_install(get_ipython(), {_local_control_sources(notebook)!r})\n"
+        "del _course_book_install")
+    notebook.cells.insert(0, hook)
+    env = {"MPLBACKEND": os.environ.pop("MPLBACKEND", None)}
+    try:
+        execute(notebook, path, timeout=timeout)
+    finally:
+        if env["MPLBACKEND"] is not None:
+            os.environ["MPLBACKEND"] = env["MPLBACKEND"]
+    del notebook.cells[0]
+    return json.loads(nbformat.writes(notebook))
+
+
+def _execute_to(args):
+    path, target = args
+    notebook = execute_lesson(path)
+    target = pathlib.Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    partial = target.with_suffix(".partial")
+    partial.write_text(json.dumps(notebook), encoding="utf-8")
+    partial.replace(target)
+    return str(path)
+
+
+def executed_lessons(paths, cache_dir=CACHE_DIR, jobs=2, log=print):
+    """Return {path: executed notebook}, running only the lessons the cache lacks."""
+    cache_dir = pathlib.Path(cache_dir)
+    targets = {path: cache_dir / f"{path.stem}-{cache_key(path)}.ipynb" for path in paths}
+    todo = [(str(p), str(t)) for p, t in targets.items() if not t.is_file()]
+    if todo:
+        log(f"running {len(todo)} lesson(s) ({len(paths) - len(todo)} from the cache), "
+            f"{jobs} at a time")
+        if jobs > 1 and len(todo) > 1:
+            import multiprocessing
+
+            context = multiprocessing.get_context("spawn")
+            with concurrent.futures.ProcessPoolExecutor(jobs, mp_context=context) as pool:
+                for done in pool.map(_execute_to, todo):
+                    log(f"  ran {pathlib.Path(done).name}")
+        else:
+            for item in todo:
+                log(f"  ran {pathlib.Path(_execute_to(item)).name}")
+    return {path: json.loads(target.read_text(encoding="utf-8"))
+            for path, target in targets.items()}
+
+
+# --------------------------------------------------------------------------- static explorers
+
+def static_explorer_html(payload, name, static_dir, download):
+    """Write an explorer's frames under ``static_dir``; return the HTML of its slider.
+
+    Parameters
+    ----------
+    payload : dict
+        The :data:`course.book.frames.MIME` output.
+    name : str
+        A unique stem for the image files.
+    static_dir : pathlib.Path
+        The site's ``_static/explorers`` folder.
+    download : str
+        The notebook's file name (for the note that the live explorer is there).
+    """
+    static_dir.mkdir(parents=True, exist_ok=True)
+    sources = []
+    for k, frame in enumerate(payload["frames"]):
+        extension = "jpg" if frame["mime"] == "image/jpeg" else "png"
+        (static_dir / f"{name}-{k}.{extension}").write_bytes(base64.b64decode(frame["data"]))
+        sources.append(f"../_static/explorers/{name}-{k}.{extension}")
+    initial = payload["initial"]
+    labels = payload["labels"]
+    control = html.escape(payload["control"])
+    escape = lambda value: html.escape(json.dumps(value), quote=True)  # noqa: E731
+    return (
+        f'<figure class="static-explorer" data-explorer="{html.escape(payload["explorer"])}">\n'
+        f'<figcaption class="static-explorer-title">{html.escape(payload["title"])}</figcaption>\n'
+        f'<div class="static-explorer-control"><label>{control} = <output>'
+        f'{html.escape(labels[initial])}</output><br>\n'
+        f'<input type="range" class="static-explorer-slider" min="0" max="{len(sources) - 1}" '
+        f'step="1" value="{initial}" aria-label="{control}" data-frames="{escape(sources)}" '
+        f'data-labels="{escape(labels)}"></label></div>\n'
+        f'<img class="static-explorer-image" src="{sources[initial]}" '
+        f'alt="{html.escape(payload["title"])}, {control} = {html.escape(labels[initial])}">\n'
+        f'<p class="static-explorer-note">A static explorer: {len(sources)} pictures rendered '
+        f'when this site was built, for {control}, the control that shows the idea best. '
+        f'Move the slider (or use the arrow keys). The live explorer, with all its controls, '
+        f'is in the notebook <code>{html.escape(download)}</code> (see "Run this page '
+        f'yourself" above).</p>\n</figure>')
+
+
+def staticize(notebook, stem, static_dir, download):
+    """Turn static-explorer outputs into HTML sliders and drop live widget views.
+
+    Returns the number of static explorers on the page.
+    """
+    count = 0
+    for k, cell in enumerate(notebook["cells"]):
+        outputs = cell.get("outputs", [])
+        if not outputs:
+            continue
+        has_static = any(_frames.MIME in o.get("data", {}) for o in outputs)
+        kept = []
+        for output in outputs:
+            data = output.get("data", {})
+            if _frames.MIME in data:
+                count += 1
+                markup = static_explorer_html(data[_frames.MIME], f"{stem}-{k}-{count}",
+                                              static_dir, download)
+                kept.append({"output_type": "display_data", "metadata": {},
+                             "data": {"text/html": markup}})
+            elif WIDGET_VIEW in data:
+                if has_static:
+                    continue  # the slider above shows this explorer
+                static = {key: v for key, v in data.items() if key not in (WIDGET_VIEW,)}
+                if set(static) - {"text/plain"}:
+                    kept.append(dict(output, data=static))
+            else:
+                kept.append(output)
+        cell["outputs"] = kept
+    return count
+
+
+# --------------------------------------------------------------------------- the book
+
+def _config(mathjax):
+    return {
+        "title": "Three Dimensional Curves",
+        "author": "curves-course",
+        "copyright": "the curves-course authors",
+        "only_build_toc_files": True,
+        "exclude_patterns": ["_build", "_extra", "_static", "**.ipynb_checkpoints"],
+        "execute": {"execute_notebooks": "off"},
+        "parse": {"myst_enable_extensions": ["colon_fence", "dollarmath", "amsmath",
+                                             "substitution", "tasklist", "html_image"],
+                  "myst_dmath_double_inline": True},
+        "html": {"use_repository_button": False, "use_issues_button": False,
+                 "use_edit_page_button": False, "use_multitoc_numbering": False,
+                 "home_page_in_navbar": True,
+                 "extra_footer": "Built by <code>python -m course book</code>; works "
+                                 "offline, from a folder or a USB stick."},
+        "launch_buttons": {"notebook_interface": "jupyterlab", "binderhub_url": "",
+                           "jupyterhub_url": "", "thebe": False, "colab_url": ""},
+        "repository": {"url": "", "path_to_book": "", "branch": "main"},
+        "sphinx": {"config": {
+            "mathjax_path": f"{mathjax}/tex-chtml-full.js",
+            "mathjax3_config": {"options": {"menuOptions": {"settings": {
+                "assistiveMml": False, "collapsible": False, "explorer": False}}}},
+            "nb_ipywidgets_js": {},
+            "html_static_path": ["_static"],
+            "html_extra_path": ["_extra"],
+            "html_css_files": ["book.css"],
+            "html_js_files": ["static-explorer.js"],
+            "html_show_sourcelink": False,
+            "html_theme_options": {
+                "use_download_button": False, "use_fullscreen_button": False,
+                "use_repository_button": False, "use_issues_button": False,
+                "use_edit_page_button": False, "home_page_in_navbar": True,
+                "show_navbar_depth": 1, "navigation_with_keys": False,
+                "extra_footer": "Built by <code>python -m course book</code>.",
+                "launch_buttons": {}},
+            "nb_merge_streams": True,
+            "myst_heading_anchors": 3,
+            "suppress_warnings": ["myst.header", "mystnb.unknown_mime_type", "misc.highlighting_failure"],
+        }},
+    }
+
+
+def _toc(lessons, exercises):
+    return {"format": "jb-book", "root": "index",
+            "parts": [{"caption": "Lessons",
+                       "chapters": [{"file": f"notebooks/{p.stem}"} for p in lessons]},
+                      {"caption": "Exercises",
+                       "chapters": [{"file": f"exercises/{p.stem}"} for p in exercises]},
+                      {"caption": "Reference", "chapters": [{"file": "glossary"}]}]}
+
+
+def _yaml(data):
+    """JSON is YAML: write the configuration without needing a YAML writer."""
+    return json.dumps(data, indent=1, ensure_ascii=False) + "\n"
+
+
+def write_source(src, lessons, exercises, mathjax, executed=None):
+    """Write the Jupyter Book source folder; return {stem: static explorers on its page}."""
+    import nbformat
+
+    src = pathlib.Path(src)
+    if src.exists():
+        shutil.rmtree(src)
+    (src / "notebooks").mkdir(parents=True)
+    (src / "exercises").mkdir()
+    shutil.copytree(TEMPLATE, src / "_static")
+    vendor = src / "_static" / "mathjax"
+    for part in MATHJAX_PARTS:
+        origin = mathjax / part
+        if origin.is_dir():
+            shutil.copytree(origin, vendor / part)
+        elif origin.is_file():
+            vendor.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(origin, vendor / part)
+    for kind, paths in (("notebooks", lessons), ("exercises", exercises)):
+        (src / "_extra" / "files" / kind).mkdir(parents=True)
+        for path in paths:
+            shutil.copy2(path, src / "_extra" / "files" / kind / path.name)
+    counts, loaded = {}, []
+    for path in lessons:
+        notebook = (executed or {}).get(path) or json.loads(path.read_text(encoding="utf-8"))
+        page = prepare_lesson(notebook)
+        counts[path.stem] = staticize(page, path.stem, src / "_static" / "explorers", path.name)
+        page = with_download_box(page, "notebooks", path.name)
+        check_published(page, f"notebooks/{path.name}")
+        nbformat.write(nbformat.from_dict(page), src / "notebooks" / path.name)
+        loaded.append((path.stem, page))
+    exercise_pages = []
+    for path in exercises:
+        page = with_download_box(prepare_exercise(json.loads(path.read_text("utf-8"))),
+                                 "exercises", path.name)
+        nbformat.write(nbformat.from_dict(page), src / "exercises" / path.name)
+        exercise_pages.append((path.stem, page))
+    (src / "index.md").write_text(landing_markdown(loaded, exercise_pages), encoding="utf-8")
+    (src / "glossary.md").write_text(glossary_markdown(loaded), encoding="utf-8")
+    (src / "_config.yml").write_text(_yaml(_config("mathjax")), encoding="utf-8")
+    (src / "_toc.yml").write_text(_yaml(_toc(lessons, exercises)), encoding="utf-8")
+    return counts
+
+
+def build(out="build/book", execute=False, root=ROOT, mathjax=None, cache_dir=CACHE_DIR,
+          jobs=2, log=print):
+    """Build the site into ``out``; return a summary dict (pages, explorers, bytes, seconds).
+
+    Parameters
+    ----------
+    out : path-like
+        The site's folder (replaced); open ``out/index.html``.
+    execute : bool
+        Run the lessons (from the cache when unchanged) so that figures and static
+        explorers are on the pages; without it the pages show the notebooks as stored.
+    root : path-like
+        The folder holding ``notebooks/`` and ``exercises/``.
+    mathjax : path-like, optional
+        A local MathJax 3 (default ``build/vendor/node_modules/mathjax3``).
+    """
+    started = time.monotonic()
+    root, out = pathlib.Path(root), pathlib.Path(out).resolve()
+    mathjax = find_mathjax(mathjax)
+    lessons = sorted((root / "notebooks").glob("*.ipynb"))
+    exercises = sorted((root / "exercises").glob("*.ipynb"))
+    if not lessons:
+        raise BookError(f"no lessons: {root / 'notebooks'} holds no .ipynb")
+    executed = executed_lessons(lessons, cache_dir, jobs, log) if execute else None
+    work = out.parent / (out.name + ".work")
+    counts = write_source(work / "src", lessons, exercises, mathjax, executed)
+    command = [sys.executable, "-c", "import sys; from jupyter_book.cli.main import main; "
+               "sys.argv[0] = 'jupyter-book'; sys.exit(main())", "build", str(work / "src"),
+               "--path-output", str(work), "--builder", "html", "--all", "-q"]
+    env = dict(os.environ, PYDEVD_DISABLE_FILE_VALIDATION="1")
+    result = subprocess.run(command, capture_output=True, text=True, env=env)
+    if result.returncode != 0 or not (work / "_build" / "html" / "index.html").is_file():
+        raise BookError(f"jupyter-book build failed ({result.returncode}):\n"
+                        f"{result.stdout[-3000:]}\n{result.stderr[-3000:]}")
+    if out.exists():
+        shutil.rmtree(out)
+    shutil.move(str(work / "_build" / "html"), str(out))
+    for leftover in (".buildinfo", "objects.inv", ".doctrees", "_sources"):
+        path = out / leftover
+        if path.is_dir():
+            shutil.rmtree(path)
+        elif path.exists():
+            path.unlink()
+    size = sum(p.stat().st_size for p in out.rglob("*") if p.is_file())
+    return {"out": out, "lessons": [p.stem for p in lessons],
+            "exercises": [p.stem for p in exercises], "explorers": counts, "bytes": size,
+            "seconds": time.monotonic() - started, "warnings": result.stderr.strip()}
