@@ -151,7 +151,7 @@ def test_glossary_links_every_key_word_to_a_lesson_that_uses_it():
     text = glossary_markdown(lessons)
     by_stem = dict(lessons)
     for word in KEY_WORDS:
-        entry = re.search(rf"^{re.escape(word)}\n: (?P<body>.*)$", text, re.M)
+        entry = re.search(rf"^{re.escape(word)}\n   (?P<body>.*)$", text, re.M)
         assert entry, f"{word} is not in the glossary"
         stems = re.findall(r"\(notebooks/([^)]+)\.ipynb\)", entry["body"])
         assert stems, f"{word} links to no lesson"

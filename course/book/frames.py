@@ -27,6 +27,7 @@ Mandelbrot                              the zoom, by factors of 4
 fern                                    the number of points
 mountain, terrain                       the roughness
 Julia                                   the real part of c
+NURBS                                   the weight w_i of an inner control point
 ======================================  ==============================================
 """
 
@@ -39,7 +40,7 @@ import numpy as np
 MIME = "application/vnd.curves-course.static-explorer+json"
 
 #: Resolution of the frames (dots per inch of the explorer's figure size).
-DPI = 60
+DPI = 80
 
 #: At most this many bytes of images per explorer (the site's rule is 400 KB).
 BUDGET = 380_000
@@ -106,8 +107,8 @@ def _encode(figure, dpi):
     figure.savefig(buffer, format="png", dpi=dpi, facecolor="white")
     image = Image.open(io.BytesIO(buffer.getvalue())).convert("RGB")
     png = io.BytesIO()
-    image.quantize(colors=128, method=Image.Quantize.MEDIANCUT).save(png, format="png",
-                                                                     optimize=True)
+    # method 0 is median cut (the name Image.Quantize.MEDIANCUT is Pillow 9.1 or newer)
+    image.quantize(colors=128, method=0).save(png, format="png", optimize=True)
     jpeg = io.BytesIO()
     image.save(jpeg, format="jpeg", quality=80, optimize=True)
     png, jpeg = png.getvalue(), jpeg.getvalue()
@@ -151,6 +152,26 @@ def _point_plan(explorer):
 
     return f"y of the control point P_{i}", values, setter, restore, values.index(
         min(values, key=lambda v: abs(v - y0)))
+
+
+def _weight_plan(explorer):
+    """Sweep the weight w_i of the selected control point (a middle one if P_0 is selected)."""
+    start = explorer.index.value
+    i = start if start > 0 else len(explorer.points) // 2
+    explorer.index.value = i
+    slider = explorer.weight
+    w0 = float(slider.value)
+    values = [float(v) for v in slider.base ** np.linspace(slider.min, slider.max, 9)]
+
+    def setter(value):
+        slider.value = value
+
+    def restore():
+        slider.value = w0
+        explorer.index.value = start
+
+    return (f"weight w_{i}", values, setter, restore,
+            int(np.argmin([abs(np.log(v) - np.log(w0)) for v in values])))
 
 
 def _surface_plan(explorer):
@@ -207,6 +228,8 @@ def plan(explorer, local_control=False):
         return _point_plan(explorer)
     if name == "BezierSurfaceExplorer":
         return _surface_plan(explorer)
+    if name == "NURBSExplorer" and hasattr(explorer, "weight"):
+        return _weight_plan(explorer)
     if name in SWEEPS:
         attribute, label, values = SWEEPS[name]
         slider = getattr(explorer, attribute)
@@ -283,7 +306,11 @@ def install(shell, local_control_cells=()):
         value = getattr(result, "result", None)
         if isinstance(value, Explorer):
             source = getattr(result.info, "raw_cell", "") or ""
-            display({MIME: render(value, local_control=source in local)}, raw=True)
+            try:
+                payload = render(value, local_control=source in local)
+            except Exception as error:  # noqa: BLE001 - reported by the builder
+                payload = {"failed": f"{type(value).__name__}: {type(error).__name__}: {error}"}
+            display({MIME: payload}, raw=True)
 
     shell.events.register("post_run_cell", after)
     return after

@@ -241,7 +241,7 @@ def glossary_markdown(lessons):
         text = definition or "A key word of section 7.7."
         where = ", ".join(f"[{titles.get(stem, text_)}](notebooks/{stem}.ipynb)"
                           for text_, stem in links)
-        lines.append(f": {text} *Taught in:* {where or 'the lessons'}.")
+        lines.append(f"   {text} *Taught in:* {where or 'the lessons'}.")
         lines.append("")
     lines.append(":::")
     return "\n".join(lines) + "\n"

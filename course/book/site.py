@@ -41,6 +41,8 @@ NPM_COMMAND = 'npm install --prefix build/vendor "mathjax3@npm:mathjax@3"'
 MATHJAX_PARTS = ("tex-chtml-full.js", "input/tex", "output/chtml", "ui", "a11y",
                  "adaptors", "startup.js", "core.js", "loader.js")
 CACHE_DIR = ROOT / "build" / "book-cache"
+#: The source folder whose files land in the site's ``_static``.
+STATIC = "_course_static"
 
 
 def find_mathjax(directory=None):
@@ -69,10 +71,16 @@ def _local_control_sources(notebook):
 
 
 def cache_key(path):
-    """A key for an executed lesson: its file, the course package and the frame settings."""
+    """A key for an executed lesson: its file, the course package and the frame settings.
+
+    The builder's own modules are left out (they do not change what the kernel computes),
+    except :mod:`course.book.frames`, which renders the static explorers.
+    """
     digest = hashlib.sha256(pathlib.Path(path).read_bytes())
     package = pathlib.Path(__file__).resolve().parents[1]
     for name in sorted(package.rglob("*.py")):
+        if name.parent.name == "book" and name.name != "frames.py":
+            continue
         digest.update(name.relative_to(package).as_posix().encode())
         digest.update(name.read_bytes())
     digest.update(repr((_frames.DPI, _frames.BUDGET, _frames.MAX_FRAMES)).encode())
@@ -181,9 +189,10 @@ def static_explorer_html(payload, name, static_dir, download):
 def staticize(notebook, stem, static_dir, download):
     """Turn static-explorer outputs into HTML sliders and drop live widget views.
 
-    Returns the number of static explorers on the page.
+    Returns the number of static explorers on the page. Raises BookError if an explorer
+    could not be rendered, or a cell shows a live widget that no static explorer replaces.
     """
-    count = 0
+    count, missing = 0, []
     for k, cell in enumerate(notebook["cells"]):
         outputs = cell.get("outputs", [])
         if not outputs:
@@ -192,7 +201,9 @@ def staticize(notebook, stem, static_dir, download):
         kept = []
         for output in outputs:
             data = output.get("data", {})
-            if _frames.MIME in data:
+            if _frames.MIME in data and "failed" in data[_frames.MIME]:
+                missing.append(f"cell {k}: {data[_frames.MIME]['failed']}")
+            elif _frames.MIME in data:
                 count += 1
                 markup = static_explorer_html(data[_frames.MIME], f"{stem}-{k}-{count}",
                                               static_dir, download)
@@ -201,12 +212,16 @@ def staticize(notebook, stem, static_dir, download):
             elif WIDGET_VIEW in data:
                 if has_static:
                     continue  # the slider above shows this explorer
+                missing.append(f"cell {k}: a live widget that is not an explorer's value "
+                               f"({source(cell).strip().splitlines()[-1][:60]!r})")
                 static = {key: v for key, v in data.items() if key not in (WIDGET_VIEW,)}
                 if set(static) - {"text/plain"}:
                     kept.append(dict(output, data=static))
             else:
                 kept.append(output)
         cell["outputs"] = kept
+    if missing:
+        raise BookError(f"{stem}: no static explorer for " + "; ".join(missing))
     return count
 
 
@@ -218,7 +233,7 @@ def _config(mathjax):
         "author": "curves-course",
         "copyright": "the curves-course authors",
         "only_build_toc_files": True,
-        "exclude_patterns": ["_build", "_extra", "_static", "**.ipynb_checkpoints"],
+        "exclude_patterns": ["_build", "_extra", STATIC, "**.ipynb_checkpoints"],
         "execute": {"execute_notebooks": "off"},
         "parse": {"myst_enable_extensions": ["colon_fence", "dollarmath", "amsmath",
                                              "substitution", "tasklist", "html_image"],
@@ -236,8 +251,18 @@ def _config(mathjax):
             "mathjax3_config": {"options": {"menuOptions": {"settings": {
                 "assistiveMml": False, "collapsible": False, "explorer": False}}}},
             "nb_ipywidgets_js": {},
-            "html_static_path": ["_static"],
+            # Jupyter Book's extensions without sphinx_thebe (Thebe runs the code on a
+            # remote Binder; its script is the one the pages would load from unpkg) and
+            # intersphinx (inventories from the network).
+            "extensions": ["sphinx_togglebutton", "sphinx_copybutton", "myst_nb",
+                           "jupyter_book", "sphinx_comments", "sphinx_external_toc",
+                           "sphinx_design", "sphinx_book_theme"],
+            # Not "_static": Jupyter Book would add every .js file there (all of MathJax's
+            # components) to every page.
+            "html_static_path": [STATIC],
             "html_extra_path": ["_extra"],
+            "html_context": {"default_mode": "light"},
+            "html_favicon": f"{STATIC}/favicon.svg",
             "html_css_files": ["book.css"],
             "html_js_files": ["static-explorer.js"],
             "html_show_sourcelink": False,
@@ -278,8 +303,8 @@ def write_source(src, lessons, exercises, mathjax, executed=None):
         shutil.rmtree(src)
     (src / "notebooks").mkdir(parents=True)
     (src / "exercises").mkdir()
-    shutil.copytree(TEMPLATE, src / "_static")
-    vendor = src / "_static" / "mathjax"
+    shutil.copytree(TEMPLATE, src / STATIC)
+    vendor = src / STATIC / "mathjax"
     for part in MATHJAX_PARTS:
         origin = mathjax / part
         if origin.is_dir():
@@ -295,7 +320,7 @@ def write_source(src, lessons, exercises, mathjax, executed=None):
     for path in lessons:
         notebook = (executed or {}).get(path) or json.loads(path.read_text(encoding="utf-8"))
         page = prepare_lesson(notebook)
-        counts[path.stem] = staticize(page, path.stem, src / "_static" / "explorers", path.name)
+        counts[path.stem] = staticize(page, path.stem, src / STATIC / "explorers", path.name)
         page = with_download_box(page, "notebooks", path.name)
         check_published(page, f"notebooks/{path.name}")
         nbformat.write(nbformat.from_dict(page), src / "notebooks" / path.name)
