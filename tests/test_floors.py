@@ -14,7 +14,10 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 #: The extras that the README's test command installs.
 README_EXTRAS = {"test", "bench"}
 
-_REQUIREMENT = re.compile(r"^\s*([A-Za-z0-9_.-]+)\s*>=\s*([0-9][0-9A-Za-z.]*)\s*(?:;(.*))?$")
+# A floor may come with a ceiling for a major version that is another program
+# (jupyter-book 2 is not Jupyter Book 1): "name>=floor,<major".
+_REQUIREMENT = re.compile(r"^\s*([A-Za-z0-9_.-]+)\s*>=\s*([0-9][0-9A-Za-z.]*)\s*(?:,\s*<\s*[0-9]+\s*)?"
+                          r"(?:;(.*))?$")
 _EXTRA = re.compile(r"""extra\s*==\s*["']([^"']+)["']""")
 
 

@@ -27,7 +27,9 @@ Mandelbrot                              the zoom, by factors of 4
 fern                                    the number of points
 mountain, terrain                       the roughness
 Julia                                   the real part of c
+any other explorer of control points    the y coordinate of one control point
 NURBS                                   the weight w_i of an inner control point
+knot insertion                          the number of knots inserted (0 to 6)
 ======================================  ==============================================
 """
 
@@ -174,6 +176,20 @@ def _weight_plan(explorer):
             int(np.argmin([abs(np.log(v) - np.log(w0)) for v in values])))
 
 
+def _insertion_plan(explorer):
+    """Insert 0, 1, ..., 6 knots (the first where the slider stands, then spread out)."""
+    lo, hi = explorer.knot.min, explorer.knot.max
+    where = [explorer.knot.value] + [lo + f * (hi - lo) for f in (0.62, 0.2, 0.8, 0.5, 0.1)]
+    values = list(range(len(where) + 1))
+
+    def setter(count):
+        explorer.start_again()
+        for knot in where[:count]:
+            explorer.insert_at(knot)
+
+    return "knots inserted", values, setter, explorer.start_again, 0
+
+
 def _surface_plan(explorer):
     i = min(1, explorer.row.max)
     j = min(1, explorer.col.max)
@@ -212,7 +228,7 @@ def _slider_plan(slider, label, values):
     return label, values, setter, restore, initial
 
 
-def plan(explorer, local_control=False):
+def plan(explorer, local_control=False, slider_index=0):
     """Return ``(label, values, set_value, restore, initial)`` for an explorer's sweep.
 
     Parameters
@@ -222,22 +238,27 @@ def plan(explorer, local_control=False):
         The lesson cell is about local control: a B-spline explorer then sweeps one
         control point instead of its order.
     """
+    from course.widgets import PointsExplorer
+
     name = type(explorer).__name__
-    if name in POINT_SWEEPS or (local_control and hasattr(explorer, "index")
-                                and hasattr(explorer, "points")):
+    points = isinstance(explorer, PointsExplorer) and getattr(explorer, "y", None) is not None
+    if points and (name in POINT_SWEEPS or local_control or (
+            name not in SWEEPS and name not in ("NURBSExplorer", "KnotInsertionExplorer"))):
         return _point_plan(explorer)
     if name == "BezierSurfaceExplorer":
         return _surface_plan(explorer)
     if name == "NURBSExplorer" and hasattr(explorer, "weight"):
         return _weight_plan(explorer)
+    if name == "KnotInsertionExplorer" and hasattr(explorer, "start_again"):
+        return _insertion_plan(explorer)
     if name in SWEEPS:
         attribute, label, values = SWEEPS[name]
         slider = getattr(explorer, attribute)
     else:
         sliders = _sliders(explorer.controls)
-        if not sliders:
-            raise ValueError(f"{name} has no slider to sweep")
-        slider = sliders[0]
+        if len(sliders) <= slider_index:
+            raise ValueError(f"{name} has no slider whose sweep changes the picture")
+        slider = sliders[slider_index]
         label = slider.description or "value"
         values = None
     if values is None:
@@ -260,8 +281,20 @@ def render(explorer, local_control=False, dpi=DPI, budget=BUDGET):
 
     The explorer is left as it was (every control back at its starting value). Frames
     that together would exceed ``budget`` bytes are rendered again at a lower resolution.
+    An explorer not in :data:`SWEEPS` whose first slider leaves the picture unchanged is
+    swept over its next slider.
     """
-    label, values, setter, restore, initial = plan(explorer, local_control)
+    for slider_index in range(64):
+        payload = _render(explorer, local_control, dpi, budget, slider_index)
+        known = type(explorer).__name__ in SWEEPS or "P_" in payload["control"] \
+            or type(explorer).__name__ in ("KnotInsertionExplorer", "BezierSurfaceExplorer")
+        if known or len({frame["data"] for frame in payload["frames"]}) > 1:
+            return payload
+    return payload
+
+
+def _render(explorer, local_control, dpi, budget, slider_index):
+    label, values, setter, restore, initial = plan(explorer, local_control, slider_index)
     explorer.redraw = lambda: None  # each frame is saved once, by _encode
     frames, error = [], None
     try:

@@ -381,6 +381,8 @@ def build(out="build/book", execute=False, root=ROOT, mathjax=None, cache_dir=CA
             shutil.rmtree(path)
         elif path.exists():
             path.unlink()
+    for source_map in out.rglob("*.map"):  # the theme's source maps, for its developers
+        source_map.unlink()
     size = sum(p.stat().st_size for p in out.rglob("*") if p.is_file())
     return {"out": out, "lessons": [p.stem for p in lessons],
             "exercises": [p.stem for p in exercises], "explorers": counts, "bytes": size,
