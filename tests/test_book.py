@@ -310,3 +310,13 @@ def test_a_missing_mathjax_is_a_clear_error(tmp_path):
 
     with pytest.raises(BookError, match="npm install --prefix build/vendor"):
         find_mathjax(tmp_path)
+
+
+def test_details_on_one_line_are_opened_so_their_formulas_are_markdown():
+    from course.book.pages import open_details
+
+    text = "1. How many?\n   <details><summary>Answer</summary>$n + 1$ knots,\n   so $d$.</details>\n2. Next"
+    assert open_details(text) == ("1. How many?\n   <details><summary>Answer</summary>\n\n"
+                                  "   $n + 1$ knots,\n   so $d$.\n\n   </details>\n2. Next")
+    spaced = "<details><summary>Model answer</summary>\n\n```python\nx = 1\n```\n\n</details>"
+    assert open_details(spaced) == spaced

@@ -17,6 +17,9 @@ tag ``remove-cell`` / ``remove-input`` /               as Jupyter Book does (lef
 a ``BEGIN SOLUTION`` region, nbgrader ``solution``     the region replaced by nbgrader's
                                                        stub, outputs cleared
 a ``BEGIN HIDDEN TESTS`` region                        left out
+``<details><summary>…</summary>text</details>`` on     opened onto lines of their own, so
+one line                                               that the text (and its formulas)
+                                                       is Markdown, as in JupyterLab
 =====================================================  ==================================
 
 Exercise pages come from ``exercises/`` (generated without solutions), never from
@@ -97,6 +100,32 @@ def clear_answers(cell):
     return True
 
 
+_SUMMARY = re.compile(r"^(?P<indent>[ \t]*)(?P<open><details>\s*<summary>.*?</summary>)[ \t]*(?=\S)",
+                      re.M)
+_CLOSE = re.compile(r"(?<=\S)[ \t]*</details>")
+
+
+def open_details(text):
+    """Put a ``<details>`` block's text on lines of its own, so Markdown (and MathJax) reads it.
+
+    CommonMark treats ``<details><summary>S</summary>$x$ …</details>`` as raw HTML, so its
+    formulas would stay as TeX; JupyterLab renders them. A blank line after the summary
+    and before ``</details>`` (at the block's indentation, to stay in a list item) makes
+    the text Markdown again.
+    """
+    indents = []
+
+    def opened(match):
+        indents.append(match["indent"])
+        return f"{match['indent']}{match['open']}\n\n{match['indent']}"
+
+    text = _SUMMARY.sub(opened, text)
+    if not indents:
+        return text
+    indent = indents[0]
+    return _CLOSE.sub(lambda m: f"\n\n{indent}</details>", text)
+
+
 def _add_tag(cell, tag):
     tags = cell.setdefault("metadata", {}).setdefault("tags", [])
     if tag not in tags:
@@ -111,6 +140,8 @@ def prepare_lesson(notebook):
         if slide_type(cell) == "notes":
             continue
         clear_answers(cell)
+        if cell.get("cell_type") == "markdown" and "<details" in source(cell):
+            cell["source"] = open_details(source(cell))
         if cell.get("cell_type") == "code" and (
                 slide_type(cell) == "skip" or "setup" in cell["metadata"].get("tags", [])):
             _add_tag(cell, "hide-input")
