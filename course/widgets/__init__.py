@@ -28,6 +28,9 @@ explorer                             what the student sees
 :func:`fitting_explorer`             beyond the chapter: least squares, n+1 control points
 ===================================  ========================================================
 
+:func:`predict` (:mod:`course.widgets.predict`) is not an explorer: it asks a question,
+waits for the student's guess, and only then shows the figure or number that answers it.
+
 Every explorer is an object holding its widgets and its figure as attributes::
 
     explorer = bspline_explorer()
@@ -87,6 +90,7 @@ from course.widgets.fractals import (
 from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
 from course.widgets.nurbs import (FittingExplorer, KnotInsertionExplorer, NURBSExplorer,
                                   fitting_explorer, knot_insertion_explorer, nurbs_explorer)
+from course.widgets.predict import Prediction, predict, predict_mode
 
 #: Every explorer factory, by name (:mod:`course.gallery` renders each in its starting state;
 #: this package never imports the gallery).
@@ -111,7 +115,7 @@ EXPLORERS = {
 
 __all__ = [
     "EXPLORERS", "Explorer", "PointsExplorer", "PointDragger", "backend_mode", "example_grid",
-    "nearest_point", "parse_knots", "to_display",
+    "nearest_point", "parse_knots", "to_display", "Prediction", "predict", "predict_mode",
     "ApollonianExplorer", "BasisExplorer", "BezierExplorer", "BezierSurfaceExplorer",
     "BSplineExplorer", "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating",
     "JuliaExplorer", "KochExplorer", "MandelbrotExplorer", "MountainExplorer",
