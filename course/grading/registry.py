@@ -68,6 +68,17 @@ CATALOGUES = (
     "course.grading.catalogue.review",
     "course.grading.catalogue.joins",
     "course.grading.catalogue.nurbs",
+    "course.grading.catalogue.lesson_01",
+    "course.grading.catalogue.lesson_02",
+    "course.grading.catalogue.lesson_03",
+    "course.grading.catalogue.lesson_04",
+    "course.grading.catalogue.lesson_05",
+    "course.grading.catalogue.lesson_06",
+    "course.grading.catalogue.lesson_07",
+    "course.grading.catalogue.lesson_08",
+    "course.grading.catalogue.lesson_11",
+    "course.grading.catalogue.lesson_12",
+    "course.grading.catalogue.lesson_13",
 )
 
 #: Environment variable naming extra catalogues (module names or ``.py`` files, separated

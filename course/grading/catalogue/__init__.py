@@ -24,6 +24,10 @@ curvature and closest points (:mod:`course.geometry`).
 ``nurbs`` grades ``10-bspline-algorithms-and-nurbs``, beyond the chapter (de Boor, knot
 insertion, rational curves, fitting).
 
+The graded tries of the lessons live beside them, one module per lesson, ``lesson_01`` ...
+``lesson_13``: each binds ``NOTEBOOK = Notebook("<lesson stem>", kind="lesson")`` (the
+stem of ``notebooks/<stem>.ipynb``), and their ids start with ``lessonNN-``.
+
 Every item names the sample questions (``"7.8.5"``) and objectives (``"7.0.3"``, the
 five bullets of section 7.0 in order) it covers in ``covers=``.
 """

@@ -1,0 +1,105 @@
+"""Graded tries of lesson ``01-splines-and-definitions`` (sections 7.2, 7.2.1).
+
+The student writes the definitions as code: a curve as a weighted sum of blending functions,
+the kinds of continuity at a joint (C0, C1, C2, G1) and the curvature of a curve.
+"""
+
+import numpy as np
+
+from course.grading.items import Notebook, case
+
+NOTEBOOK = Notebook("01-splines-and-definitions", kind="lesson")
+
+NOTEBOOK.choice(
+    "lesson01-interpolating", 1,
+    answer={"natural spline": "interpolating", "Hermite spline": "interpolating",
+            "Bézier curve": "approximating", "B-spline curve": "approximating"},
+    options=("interpolating", "approximating"),
+    hint="Ask whether the curve has to pass through every control point",
+    covers=("7.8.2", "7.0.1", "7.0.2"),
+)
+
+
+def _blend_cases(rng):
+    points = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.5, 0.5], [6.0, 1.5]])
+    cases = [case(points, np.eye(5)),                      # each weight alone: the points
+             case(points, np.full((1, 5), 0.2)),           # equal weights: the centroid
+             case(points[:2], np.array([[0.75, 0.25]]))]
+    for m, n_points, dim in ((7, 4, 2), (11, 6, 3)):
+        cases.append(case(rng.uniform(-3, 3, (n_points, dim)), rng.uniform(0, 1, (m, n_points))))
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson01-blend", 2, name="blend",
+    reference=lambda points, weights: np.asarray(weights, float) @ np.asarray(points, float),
+    cases=_blend_cases,
+    hint="Row k of the result is the sum over i of weights[k, i] times P_i",
+    covers=("7.8.3", "7.0.2"),
+)
+
+#: The kinds of joint, strongest first.
+JOINTS = ("C2", "C1", "G1", "C0", "none")
+
+
+def _join_reference(left, right, tol=1e-9):
+    left, right = np.asarray(left, float), np.asarray(right, float)
+    if not np.allclose(left[0], right[0], atol=tol):
+        return "none"
+    if np.allclose(left[1], right[1], atol=tol):
+        return "C2" if np.allclose(left[2], right[2], atol=tol) else "C1"
+    a, b = left[1], right[1]
+    na, nb_ = np.linalg.norm(a), np.linalg.norm(b)
+    if na > tol and nb_ > tol and np.allclose(a / na, b / nb_, atol=1e-9):
+        return "G1"
+    return "C0"
+
+
+def _join_cases(rng):
+    p = [1.0, 2.0]
+    return [
+        case([p, [1, 1], [0, 2]], [p, [1, 1], [0, 2]]),          # C2
+        case([p, [1, 1], [0, 2]], [p, [1, 1], [3, -1]]),         # C1 only
+        case([p, [1, 1], [0, 2]], [p, [2, 2], [0, 2]]),          # G1: same direction, longer
+        case([p, [1, 1], [0, 2]], [p, [-1, -1], [0, 2]]),        # opposite direction: C0
+        case([p, [1, 0], [0, 0]], [p, [0, 1], [0, 0]]),          # a corner: C0
+        case([p, [1, 1], [0, 0]], [[1.0, 2.5], [1, 1], [0, 0]]),  # a gap
+        case([[0, 0, 0], [0, 0, 3], [1, 0, 0]], [[0, 0, 0], [0, 0, 1], [5, 5, 5]]),  # G1 in 3D
+    ]
+
+
+NOTEBOOK.function(
+    "lesson01-join", 3, name="join_kind",
+    reference=_join_reference, cases=_join_cases,
+    hint="Test the strongest condition first; G1 asks for the same direction, not the "
+         "same length",
+    covers=("7.8.1", "7.0.1"),
+)
+
+
+def _curvature_reference(velocity, acceleration):
+    v = np.asarray(velocity, float)
+    a = np.asarray(acceleration, float)
+    if v.shape == (2,):
+        cross = abs(v[0] * a[1] - v[1] * a[0])
+    else:
+        cross = np.linalg.norm(np.cross(v, a))
+    return float(cross / np.linalg.norm(v) ** 3)
+
+
+def _curvature_cases(rng):
+    cases = [case([0.0, 2.0], [-2.0, 0.0]),           # circle of radius 2: 1/2
+             case([1.0, 1.0], [0.0, 0.0]),            # a straight line: 0
+             case([3.0, 0.0], [0.0, 9.0]),            # radius 1 traced at speed 3: 1
+             case([0.0, 1.0, 1.0], [-1.0, 0.0, 0.0])]  # a helix
+    for dim in (2, 3, 3):
+        cases.append(case(rng.uniform(-2, 2, dim) + 0.5, rng.uniform(-2, 2, dim)))
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson01-curvature", 2, name="curvature",
+    reference=_curvature_reference, cases=_curvature_cases,
+    hint="kappa = |P' x P''| / |P'|^3; in the plane the cross product is x'y'' - y'x''",
+    covers=("7.8.1",),
+)

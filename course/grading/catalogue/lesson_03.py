@@ -1,0 +1,83 @@
+"""Graded tries of lesson ``03-hermite-splines`` (section 7.3.2, eq. 7.3-7.10).
+
+The student turns M_H into the four blending values, a point of one Hermite segment, and
+a point of a whole Hermite spline.
+"""
+
+import numpy as np
+
+import course
+from course.grading.items import Notebook, case
+
+NOTEBOOK = Notebook("03-hermite-splines", kind="lesson")
+
+
+def _m_h():
+    return np.array(course.hermite.hermite_matrix(), dtype=float)
+
+
+def _blending(lam):
+    return np.array([lam**3, lam**2, lam, 1.0]) @ _m_h()
+
+
+def _lam_cases(rng):
+    return [case(0.0), case(1.0), case(0.5), case(0.25)] + [
+        case(float(x)) for x in rng.uniform(0, 1, 3)]
+
+
+FORBIDDEN = ["course.hermite:HermiteSpline", "course.hermite:hermite_blending",
+             "course.hermite:catmull_rom"]
+
+NOTEBOOK.function(
+    "lesson03-blending", 2, name="hermite_weights",
+    reference=_blending, cases=_lam_cases, forbidden=FORBIDDEN,
+    hint="The row [lam^3, lam^2, lam, 1] times M_H; at lam = 0 the weights are 1, 0, 0, 0",
+    covers=("7.8.5", "7.0.1"),
+)
+
+
+def _segment(p0, p1, t0, t1, lam):
+    geometry = np.array([p0, p1, t0, t1], dtype=float)
+    return _blending(lam) @ geometry
+
+
+def _segment_cases(rng):
+    cases = [case([0.0, 0.0], [3.0, 0.0], [1.0, 1.0], [1.0, -1.0], 0.0),
+             case([0.0, 0.0], [3.0, 0.0], [1.0, 1.0], [1.0, -1.0], 1.0),
+             case([0.0, 0.0], [3.0, 0.0], [0.0, 0.0], [0.0, 0.0], 0.5),   # no tangents
+             case([0.0, 0.0], [3.0, 0.0], [1.0, 1.0], [1.0, -1.0], 0.5)]
+    for dim in (2, 3):
+        p0, p1, t0, t1 = rng.uniform(-3, 3, (4, dim))
+        cases.append(case(p0, p1, t0, t1, float(rng.uniform(0, 1))))
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson03-segment", 3, name="hermite_point",
+    reference=_segment, cases=_segment_cases, forbidden=FORBIDDEN,
+    hint="Eq. 7.10: the row of powers times M_H times the geometry vector "
+         "[P_k, P_(k+1), DP_k, DP_(k+1)]",
+    covers=("7.8.5", "7.0.1"),
+)
+
+
+def _spline_point(points, tangents, u):
+    return course.hermite.HermiteSpline(points, tangents)(u)
+
+
+def _spline_cases(rng):
+    P = np.array([[0, 0], [1, 2], [3, 2.5], [4.5, 0.5], [6, 1.5]], float)
+    T = np.array([[1, 2], [2, 0.5], [1.5, -1], [1, -1], [1, 2]], float)
+    cases = [case(P, T, 0.0), case(P, T, 2.0), case(P, T, 4.0),    # u = n: the last segment
+             case(P, T, 2.3), case(P[:2], T[:2], 0.5)]
+    points = rng.uniform(-3, 3, (6, 3))
+    cases.append(case(points, rng.uniform(-2, 2, (6, 3)), float(rng.uniform(0, 5))))
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson03-spline", 2, name="hermite_spline_point",
+    reference=_spline_point, cases=_spline_cases, forbidden=FORBIDDEN,
+    hint="Segment k = floor(u) (but u = n belongs to segment n-1), with lam = u - k",
+    covers=("7.8.5",),
+)
