@@ -1,7 +1,7 @@
 """Graded tries of lesson ``01-splines-and-definitions`` (sections 7.2, 7.2.1).
 
-The student writes the definitions as code: a curve as a weighted sum of blending functions,
-the kinds of continuity at a joint (C0, C1, C2, G1) and the curvature of a curve.
+The student sorts curves into interpolating and approximating, and writes two definitions
+as code: the kinds of continuity at a joint (C0, C1, C2, G1) and the curvature of a curve.
 """
 
 import numpy as np
@@ -19,24 +19,6 @@ NOTEBOOK.choice(
     covers=("7.8.2", "7.0.1", "7.0.2"),
 )
 
-
-def _blend_cases(rng):
-    points = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.5, 0.5], [6.0, 1.5]])
-    cases = [case(points, np.eye(5)),                      # each weight alone: the points
-             case(points, np.full((1, 5), 0.2)),           # equal weights: the centroid
-             case(points[:2], np.array([[0.75, 0.25]]))]
-    for m, n_points, dim in ((7, 4, 2), (11, 6, 3)):
-        cases.append(case(rng.uniform(-3, 3, (n_points, dim)), rng.uniform(0, 1, (m, n_points))))
-    return cases
-
-
-NOTEBOOK.function(
-    "lesson01-blend", 2, name="blend",
-    reference=lambda points, weights: np.asarray(weights, float) @ np.asarray(points, float),
-    cases=_blend_cases,
-    hint="Row k of the result is the sum over i of weights[k, i] times P_i",
-    covers=("7.8.3", "7.0.2"),
-)
 
 #: The kinds of joint, strongest first.
 JOINTS = ("C2", "C1", "G1", "C0", "none")
