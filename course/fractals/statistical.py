@@ -1,5 +1,10 @@
 """Statistically self-similar and statistically self-affine fractals (section 7.6.1).
 
+The jittered fractal tree is statistically self-similar: its random copies are scaled by the
+same factor in every direction. Midpoint displacement, diamond-square and fractional
+Brownian motion are statistically self-*affine*: heights scale by r = 2**-H while widths
+scale by 1/2.
+
 Here a random displacement is added at every level of the construction, with a spread that
 shrinks by a fixed factor from level to level, so a magnified part is not *equal* to the
 whole but has the same statistics: mountains, coastlines, terrain, trees. Every generator
@@ -22,7 +27,7 @@ from course.fractals._checks import (
 
 
 def midpoint_displacement(depth, roughness=0.5, seed=None, max_bytes=None):
-    """A fractal mountain profile by random midpoint displacement (statistically self-similar).
+    """A fractal mountain profile by random midpoint displacement (statistically self-affine).
 
     Parameters
     ----------
@@ -43,14 +48,15 @@ def midpoint_displacement(depth, roughness=0.5, seed=None, max_bytes=None):
 
     Notes
     -----
-    Section 7.6.1, *statistically self-similar*: start with a flat segment; at level k
+    Section 7.6.1, *statistically self-affine*: start with a flat segment; at level k
     (k = 1 ... depth) every midpoint is set to the mean of its two neighbours plus a normal
     displacement of standard deviation r**k. Each level is one vectorised operation.
 
-    Halving x divides the spread by 1/r, so with r = 2**-H the profile is statistically
-    unchanged by the scaling (x, h) -> (x/2, r h); for r = 1/2 this is an ordinary
-    similarity, for other r it is affine (approximately a fractional Brownian motion with
-    Hurst exponent H = -log2 r, graph dimension 2 - H).
+    Halving x multiplies the spread by r, so with r = 2**-H the profile is statistically
+    unchanged by the scaling (x, h) -> (x/2, r h): widths and heights scale by different
+    factors, an affine map (approximately a fractional Brownian motion with Hurst exponent
+    H = -log2 r, graph dimension 2 - H). Only r = 1/2 (H = 1) scales both alike, and that
+    profile has dimension 1: it is not a fractal.
 
     Examples
     --------
