@@ -3,7 +3,7 @@
 These tests read the committed ``notebooks/*.ipynb`` files; they do not run them (nbval does,
 through ``pytest notebooks/``). They check what the issue asks of the set as a whole:
 
-* the eleven lessons exist under their expected names;
+* the lessons exist under their expected names;
 * every section number of the chapter (7.0 ... 7.8) and every key word of 7.7 appears in the
   Markdown text of some lesson;
 * every lesson opens with its learning goals and ends with "Check your understanding", and
@@ -37,9 +37,11 @@ EXPECTED = [
     "06-bezier-surfaces.ipynb",
     "07-b-splines.ipynb",
     "08-b-spline-properties.ipynb",
-    "09-fractals.ipynb",
-    "10-review.ipynb",
+    "09-joins-and-smoothness.ipynb",           # beyond the chapter (issue 13, "joins")
     "10-bspline-algorithms-and-nurbs.ipynb",  # beyond the chapter (issue 16)
+    "11-fractals.ipynb",
+    "12-fractal-dimension-and-zoom.ipynb",
+    "13-review.ipynb",
 ]
 
 #: Lessons other parts of issue 13 add; allowed beside EXPECTED and tested when present.
@@ -96,7 +98,7 @@ def _headings(notebook):
 # ----------------------------------------------------------------------- the set
 
 
-def test_all_eleven_lessons_exist():
+def test_all_lessons_exist():
     missing = [name for name in EXPECTED if not (NOTEBOOKS / name).exists()]
     assert not missing, f"missing lesson notebooks: {missing}"
 
@@ -273,7 +275,7 @@ def test_the_set_has_checked_cells_for_the_printed_results():
     # the matrix of 7.8 / M_H, the Bernstein polynomials, a Cox-de Boor basis, a dimension
     counts = {name: sum(is_checked(c) for c in _read(name).cells) for name in _present()}
     assert sum(counts.values()) >= 4, f"checked cells per lesson: {counts}"
-    for name in ("07-b-splines.ipynb", "09-fractals.ipynb"):
+    for name in ("07-b-splines.ipynb", "12-fractal-dimension-and-zoom.ipynb"):
         if name in counts:
             assert counts[name] >= 1, f"{name} must check its printed result"
 
@@ -313,19 +315,19 @@ def test_relative_links_resolve(name):
 
 
 def test_review_links_every_key_word_to_a_lesson():
-    notebook = _require("10-review.ipynb")
+    notebook = _require("13-review.ipynb")
     rows = [line for line in _markdown(notebook).splitlines() if line.startswith("|")]
     for word in KEY_WORDS:
         row = [r for r in rows if _normalise(word) in _normalise(r.split("|")[1])]
-        assert row, f"10-review has no glossary row for {word!r}"
+        assert row, f"13-review has no glossary row for {word!r}"
         assert re.search(r"\]\(\./\d\d-[^)]+\.ipynb\)", row[0]), (
             f"the glossary row of {word!r} links to no lesson")
 
 
 def test_review_lists_every_sample_question():
-    text = _markdown(_require("10-review.ipynb"))
+    text = _markdown(_require("13-review.ipynb"))
     missing = [f"7.8.{k}" for k in range(1, 12) if not _mentions_section(text, f"7.8.{k}")]
-    assert not missing, f"10-review does not list the sample questions {missing}"
+    assert not missing, f"13-review does not list the sample questions {missing}"
 
 
 # ------------------------------------------- notebooks import, never re-define
@@ -334,7 +336,7 @@ _SECTION_MODULES = ["natural", "hermite", "bezier", "bspline", "fractals"]
 _GENERIC = {"curve", "curves", "basis", "spline", "splines", "points", "point", "value",
             "values", "derivative", "from", "with", "check", "mesh", "split", "surface"}
 _COMPARISON = re.compile(r"np\.(?:allclose|isclose|array_equal|testing)|==|\bassert\b|"
-                         r"\.equals\(|sp\.simplify\(|\bsimplify\(")
+                         r"\.equals\(|sp\.simplify\(|\bsimplify\(|\bcheck\(")
 
 
 def _snake(name):
@@ -391,7 +393,9 @@ def _function_definitions(source):
 
 
 def _compared(function, texts):
-    return any(re.search(rf"\b{function}\(", text) and _COMPARISON.search(text) for text in texts)
+    # compared when called in a comparison, or handed to check() (a graded try)
+    return any((re.search(rf"\b{function}\(", text) and _COMPARISON.search(text))
+               or re.search(rf"\bcheck\([^)]*\b{function}\b", text) for text in texts)
 
 
 def test_comparison_heuristic():
@@ -417,3 +421,169 @@ def test_rewritten_algorithms_are_compared_with_course(name):
                 unchecked.append((function, like))
     assert not unchecked, (f"functions written out like the library's algorithms but not "
                            f"compared with course nearby (function, like): {unchecked}")
+
+
+# ------------------------------------------------- learn by doing (issue 13)
+
+#: At most this many cells in a lesson (issue 13: lesson 09 had 64 and was split).
+MAX_CELLS = 60
+
+_CHECK_CALL = re.compile(r"""\bcheck\(\s*["'](lesson\d\d-[a-z0-9-]+)["']\s*,\s*(\w+)""")
+_PREDICT_CALL = re.compile(r"^predict\(", re.M)
+
+
+def _doing_params():
+    """The lessons from 01 on, which must have graded tries."""
+    return [pytest.param(name, id=name.split("-")[0]) for name in EXPECTED[1:]]
+
+
+def _tries(notebook):
+    """(cell index, item id, answer name) of every graded try in a lesson's code cells."""
+    return [(index, match.group(1), match.group(2))
+            for index, cell in enumerate(notebook.cells) if cell.cell_type == "code"
+            for match in _CHECK_CALL.finditer(_source(cell))]
+
+
+def _catalogue_name(name):
+    return "lesson-" + name[:-len(".ipynb")]
+
+
+@pytest.mark.parametrize("name", _doing_params())
+def test_at_least_three_graded_tries(name):
+    from course.grading.items import get_item, items_for
+
+    notebook = _require(name)
+    tries = _tries(notebook)
+    ids = [item_id for _, item_id, _ in tries]
+    assert len(set(ids)) >= 3, f"graded tries (check calls on lesson items): {ids}"
+    assert len(ids) == len(set(ids)), f"an item is checked twice: {ids}"
+    for item_id in ids:
+        assert get_item(item_id).notebook == _catalogue_name(name), (
+            f"{item_id} is registered for {get_item(item_id).notebook}, not this lesson")
+    registered = {item.id for item in items_for(_catalogue_name(name))}
+    assert registered == set(ids), f"registered but not in the lesson: {registered - set(ids)}"
+
+
+def _model_answer(notebook, index):
+    """The Python block of the <details> model answer in the first markdown cell after index."""
+    for cell in notebook.cells[index + 1:]:
+        if cell.cell_type == "markdown":
+            text = _source(cell)
+            match = re.search(r"<details><summary>Model answer</summary>\s*```python\n(.*?)```",
+                              text, re.S)
+            return match.group(1) if match else None
+    return None
+
+
+@pytest.mark.parametrize("name", _doing_params())
+def test_stubs_are_not_attempted_and_model_answers_pass(name):
+    """Each try's stub runs cleanly and reports 'not attempted yet'; its model answer, in a
+    collapsed <details> block right after the check, passes (answers may use earlier ones)."""
+    import math
+
+    import numpy as np
+
+    import course
+    from course.grading.feedback import evaluate
+    from course.grading.items import get_item
+
+    notebook = _require(name)
+    namespace = {"np": np, "math": math, "course": course,
+                 "M_H": course.hermite.hermite_matrix()}
+    for index, item_id, answer_name in _tries(notebook):
+        item = get_item(item_id)
+        stub = _source(notebook.cells[index])
+        stub_only = stub[:stub.index("check(")]
+        assert "raise NotImplementedError()" in stub_only or re.search(
+            rf"^{answer_name} = None\b", stub_only, re.M), f"{item_id}: the stub gives an answer"
+        scratch = dict(namespace)
+        exec(stub_only, scratch)
+        result = evaluate(item, scratch[answer_name])
+        assert result.status == "not-attempted", f"{item_id}: the stub gives {result.line}"
+        answer = _model_answer(notebook, index)
+        assert answer is not None, f"{item_id}: no <details> model answer after the check"
+        exec(answer, namespace)
+        result = evaluate(item, namespace[answer_name])
+        assert result.passed, f"{item_id}: the model answer fails: {result.line}"
+
+
+@pytest.mark.parametrize("name", _lesson_params())
+def test_at_least_one_prediction(name):
+    notebook = _require(name)
+    cells = [i for i, c in enumerate(notebook.cells)
+             if c.cell_type == "code" and _PREDICT_CALL.search(_source(c))]
+    assert cells, "no predict(...) cell: the student never commits to a guess first"
+    for index in cells:
+        source = _source(notebook.cells[index])
+        assert "reveal=" in source and "answer=" in source, f"cell {index}: {source[:80]!r}"
+
+
+@pytest.mark.parametrize("name", _lesson_params())
+def test_speaker_notes_are_labelled_and_hold_no_prompts(name):
+    notebook = _require(name)
+    for index, cell in enumerate(notebook.cells):
+        if cell.metadata.get("slideshow", {}).get("slide_type") != "notes":
+            continue
+        text = _source(cell)
+        assert text.startswith("Speaker note:"), f"cell {index}: notes without the label"
+        assert not re.search(r"\bask (the|them|students|what|who)\b|\bpredict\b", text, re.I), (
+            f"cell {index}: a prompt for the room belongs in the lesson, not the notes")
+
+
+@pytest.mark.parametrize("name", _lesson_params())
+def test_cell_counts(name):
+    notebook = _require(name)
+    markdown = sum(c.cell_type == "markdown" for c in notebook.cells)
+    code = sum(c.cell_type == "code" for c in notebook.cells)
+    assert len(notebook.cells) <= MAX_CELLS, f"{len(notebook.cells)} cells (at most {MAX_CELLS})"
+    assert markdown >= code, f"{markdown} markdown cells for {code} code cells"
+
+
+# ------------------------------------------------------------------ typography
+
+_FENCED = re.compile(r"```.*?```", re.S)
+_DISPLAY = re.compile(r"\$\$.*?\$\$", re.S)
+_INLINE_MATH = re.compile(r"\$(?:(?!\n\s*\n)[^$])+\$")
+_CODE_SPAN = re.compile(r"`[^`\n]*`|<code>.*?</code>", re.S)
+_LINK_TARGET = re.compile(r"\]\([^)]*\)|href\s*=\s*[\"'][^\"']*[\"']")
+_PLAIN_SUBSCRIPT = re.compile(r"[A-Za-z0-9})λψγ]_[A-Za-z0-9{(]")
+_HTML_SCRIPT = re.compile(r"</?su[bp]>", re.I)
+
+
+def typography_problems(text):
+    """Plain-text subscripts and <sub>/<sup> maths in Markdown, outside code and LaTeX."""
+    prose = text
+    for pattern in (_FENCED, _DISPLAY, _CODE_SPAN, _INLINE_MATH, _LINK_TARGET):
+        prose = pattern.sub(" ", prose)
+    found = [m.group(0) for m in _PLAIN_SUBSCRIPT.finditer(prose)]
+    return found + [m.group(0) for m in _HTML_SCRIPT.finditer(prose)]
+
+
+def test_typography_detector():
+    assert typography_problems("the point P_k and P_{k+1}") == ["P_k", "P_{"]
+    assert typography_problems("B<sub>i,d</sub> and C<sup>2</sup>") == ["<sub>", "</sub>",
+                                                                        "<sup>", "</sup>"]
+    assert not typography_problems("$P_k$, $$B_{i,d}(\\lambda)$$, `a_b`, <code>x_y</code>")
+    assert not typography_problems("a formula $P_{k} +\nP_{k+1}$ over two lines")
+    assert not typography_problems("```python\nx_1 = 2\n```\n[link](./my_file.ipynb)")
+    assert typography_problems("$P_k$ and then x_j") == ["x_j"]
+
+
+#: Markdown scanned for typography. solutions/ joins once its texts are rewritten (issue 13's
+#: exercise part); until then only the lessons are held to it.
+TYPOGRAPHY_FOLDERS = ["notebooks"]
+
+
+def _typography_params():
+    return [pytest.param(path, id=f"{path.parent.name}/{path.name.split('-')[0]}")
+            for folder in TYPOGRAPHY_FOLDERS
+            for path in sorted((ROOT / folder).glob("*.ipynb"))]
+
+
+@pytest.mark.parametrize("path", _typography_params())
+def test_mathematics_is_latex(path):
+    notebook = nbformat.read(path, as_version=4)
+    bad = [(index, typography_problems(_source(cell)))
+           for index, cell in enumerate(notebook.cells) if cell.cell_type == "markdown"]
+    bad = [(index, found) for index, found in bad if found]
+    assert not bad, f"plain subscripts or <sub>/<sup> outside code and $...$ (cell, found): {bad}"
