@@ -55,12 +55,25 @@ def unstripped_cells(notebook):
 
 
 def execute(notebook, path, timeout=120):
-    """Run ``notebook`` top to bottom in a fresh kernel of this Python, in its folder."""
+    """Run ``notebook`` top to bottom in a fresh kernel of this Python, in its folder.
+
+    Nobody can click in a notebook run this way, so the kernel gets ``COURSE_PREDICT=reveal``
+    (unless it is set already): every ``course.widgets.predict`` shows its answer at once,
+    and the figures it reveals reach the slides and pages made from the run.
+    """
+    import os
+
     from nbclient import NotebookClient
 
     client = NotebookClient(notebook, timeout=timeout, kernel_name="python3",
                             resources={"metadata": {"path": str(pathlib.Path(path).parent)}})
-    client.execute()
+    before = os.environ.get("COURSE_PREDICT")
+    os.environ.setdefault("COURSE_PREDICT", "reveal")     # inherited by the kernel
+    try:
+        client.execute()
+    finally:
+        if before is None:
+            os.environ.pop("COURSE_PREDICT", None)
     return notebook
 
 

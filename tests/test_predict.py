@@ -158,3 +158,27 @@ def test_bad_input_is_named(reveal_mode, question, options, answer, error, words
     with pytest.raises(error, match=words):
         predict(question, options, reveal, answer=answer)
     assert reveal.calls == 0
+
+
+def test_notebooks_executed_for_slides_reveal_at_once(tmp_path, monkeypatch):
+    # course.notebook_tools.execute (slides --execute, strip-outputs --execute) has no one
+    # to click: its kernel must show the reveal, so that the figure reaches the deck.
+    nbformat = pytest.importorskip("nbformat")
+    pytest.importorskip("nbclient")
+    from course.notebook_tools import execute
+
+    monkeypatch.delenv(MODE_VARIABLE, raising=False)
+    monkeypatch.delenv("PYTEST_CURRENT_TEST", raising=False)   # as in a plain CLI run
+    notebook = nbformat.v4.new_notebook()
+    notebook.cells = [nbformat.v4.new_code_cell(
+        'from course.widgets import predict\n'
+        'predict("2 + 2?", ["3", "4"], reveal=lambda: print("revealed"), answer="4");')]
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                       "language": "python"}
+    path = tmp_path / "p.ipynb"
+    execute(notebook, path)
+    text = "".join(output.get("text", "") for output in notebook.cells[0].outputs)
+    assert "revealed" in text and "Answer: 4." in text
+    import os
+
+    assert MODE_VARIABLE not in os.environ      # the process environment is restored
