@@ -445,12 +445,12 @@ def _tries(notebook):
 
 
 def _catalogue_name(name):
-    return "lesson-" + name[:-len(".ipynb")]
+    return name[:-len(".ipynb")]
 
 
 @pytest.mark.parametrize("name", _doing_params())
 def test_at_least_three_graded_tries(name):
-    from course.grading.items import get_item, items_for
+    from course.grading.registry import get_item, items_for
 
     notebook = _require(name)
     tries = _tries(notebook)
@@ -458,9 +458,10 @@ def test_at_least_three_graded_tries(name):
     assert len(set(ids)) >= 3, f"graded tries (check calls on lesson items): {ids}"
     assert len(ids) == len(set(ids)), f"an item is checked twice: {ids}"
     for item_id in ids:
-        assert get_item(item_id).notebook == _catalogue_name(name), (
-            f"{item_id} is registered for {get_item(item_id).notebook}, not this lesson")
-    registered = {item.id for item in items_for(_catalogue_name(name))}
+        item = get_item(item_id)
+        assert (item.notebook, item.notebook_kind) == (_catalogue_name(name), "lesson"), (
+            f"{item_id} is registered for the {item.notebook_kind} {item.notebook}")
+    registered = {item.id for item in items_for(_catalogue_name(name), kind="lesson")}
     assert registered == set(ids), f"registered but not in the lesson: {registered - set(ids)}"
 
 
@@ -485,7 +486,7 @@ def test_stubs_are_not_attempted_and_model_answers_pass(name):
 
     import course
     from course.grading.feedback import evaluate
-    from course.grading.items import get_item
+    from course.grading.registry import get_item
 
     notebook = _require(name)
     namespace = {"np": np, "math": math, "course": course,
