@@ -100,17 +100,26 @@ def _open_figures():
 
 
 def _show_new_figures(before):
-    """Display (and close) the pyplot figures made since ``before``; return how many."""
+    """Display the pyplot figures made since ``before``; return how many.
+
+    Under the inline backend (and Agg) each is shown as a picture and closed, so that the
+    backend does not show it a second time; under ipympl its canvas widget is shown.
+    """
     import sys
 
     if "matplotlib.pyplot" not in sys.modules:
         return 0
     plt = sys.modules["matplotlib.pyplot"]
+    live = "ipympl" in str(plt.get_backend()).lower() or "widget" in str(
+        plt.get_backend()).lower()
     new = [n for n in plt.get_fignums() if n not in before]
     for number in new:
         figure = plt.figure(number)
-        _display(figure)
-        plt.close(figure)
+        if live:
+            _display(figure.canvas)     # ipympl: the canvas is a widget; keep it alive
+        else:
+            _display(figure)            # a picture; closed so inline does not show it twice
+            plt.close(figure)
     return len(new)
 
 
