@@ -44,11 +44,6 @@ EXPECTED = [
     "13-review.ipynb",
 ]
 
-#: The two lessons beyond the chapter, written in other parts of the work (issues 13, 16).
-#: The learn-by-doing tests below (graded tries, predictions, notes, cell counts,
-#: typography) cover the other lessons; these two are not held to them yet.
-ADDED_BY_OTHERS = ["09-joins-and-smoothness.ipynb", "10-bspline-algorithms-and-nurbs.ipynb"]
-
 #: Every numbered section of the chapter's table of contents.
 SECTIONS = ["7.0", "7.1", "7.2", "7.2.1", "7.3", "7.3.1", "7.3.2", "7.4", "7.4.1", "7.4.2",
             "7.4.3", "7.5", "7.5.1", "7.5.2", "7.6", "7.6.1", "7.7", "7.8"]
@@ -107,8 +102,7 @@ def test_all_lessons_exist():
 
 def test_no_unexpected_lesson_names():
     # a misspelt file name would otherwise hide beside the expected one
-    known = EXPECTED + ADDED_BY_OTHERS
-    extra = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb") if p.name not in known)
+    extra = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb") if p.name not in EXPECTED)
     assert not extra, f"notebooks/ holds files outside the expected set: {extra}"
 
 
@@ -434,17 +428,13 @@ _CHECK_CALL = re.compile(r"""\bcheck\(\s*["'](lesson\d\d-[a-z0-9-]+)["']\s*,\s*(
 _PREDICT_CALL = re.compile(r"^predict\(", re.M)
 
 
-def _own(names):
-    return [name for name in names if name not in ADDED_BY_OTHERS]
-
-
 def _doing_params():
     """The lessons from 01 on, which must have graded tries."""
-    return [pytest.param(name, id=name.split("-")[0]) for name in _own(EXPECTED[1:])]
+    return [pytest.param(name, id=name.split("-")[0]) for name in EXPECTED[1:]]
 
 
 def _every_params():
-    return [pytest.param(name, id=name.split("-")[0]) for name in _own(EXPECTED)]
+    return [pytest.param(name, id=name.split("-")[0]) for name in EXPECTED]
 
 
 def _tries(notebook):
@@ -588,7 +578,7 @@ TYPOGRAPHY_FOLDERS = ["notebooks"]
 def _typography_params():
     return [pytest.param(path, id=f"{path.parent.name}/{path.name.split('-')[0]}")
             for folder in TYPOGRAPHY_FOLDERS
-            for path in sorted((ROOT / folder).glob("*.ipynb")) if path.name not in ADDED_BY_OTHERS]
+            for path in sorted((ROOT / folder).glob("*.ipynb"))]
 
 
 @pytest.mark.parametrize("path", _typography_params())

@@ -76,6 +76,8 @@ CATALOGUES = (
     "course.grading.catalogue.lesson_06",
     "course.grading.catalogue.lesson_07",
     "course.grading.catalogue.lesson_08",
+    "course.grading.catalogue.lesson_09",
+    "course.grading.catalogue.lesson_10",
     "course.grading.catalogue.lesson_11",
     "course.grading.catalogue.lesson_12",
     "course.grading.catalogue.lesson_13",

@@ -1,0 +1,111 @@
+"""Graded tries of lesson ``10-bspline-algorithms-and-nurbs`` (beyond the chapter: eq. 7.16-7.17).
+
+The student writes de Boor's algorithm for one point of a B-spline, the ratios of Boehm's
+single knot insertion and the control points and weights of a circular arc as a rational
+quadratic. The references are :mod:`course.bspline`, :mod:`course.bspline_algorithms` and
+:mod:`course.nurbs`.
+"""
+
+import numpy as np
+
+import course
+from course.grading.items import Notebook, case
+
+NOTEBOOK = Notebook("10-bspline-algorithms-and-nurbs", kind="lesson")
+
+CLAMPED = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
+LIBRARY = ["course.bspline:BSplineCurve", "course.bspline:de_boor",
+           "course.bspline:cox_de_boor", "course.bspline_algorithms:de_boor",
+           "course.bspline_algorithms:de_boor_levels", "course.bspline_algorithms:blossom",
+           "course.bspline_algorithms:insert_knot", "course.bspline_algorithms:refine_knots",
+           "course.bspline_algorithms:derive_knot_insertion", "course.nurbs:arc",
+           "course.nurbs:circle", "course.nurbs:NURBSCurve",
+           "course.nurbs:RationalBezierCurve", "course.nurbs:circular_arc_symbolic"]
+
+P7 = [[0.0, 0.0], [1.0, 2.0], [2.0, 2.0], [3.0, 0.0], [4.0, 1.0], [5.0, 0.0], [6.0, 1.0]]
+
+
+def _point(points, order, knots, lam):
+    return course.bspline.BSplineCurve(np.asarray(points, float), order=order,
+                                       knots=np.asarray(knots, float))(lam)
+
+
+def _point_cases(rng):
+    cases = [case(P7, 4, CLAMPED, 1.5), case(P7, 4, CLAMPED, 0.0),
+             case(P7, 4, CLAMPED, 4.0),                                   # the domain's end
+             case(P7, 4, CLAMPED, 2.0),                                   # on a knot
+             case(P7[:3], 3, [0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 0.25),       # a Bézier curve
+             case(P7[:5], 2, [0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0], 2.5)]   # a polygon
+    points = rng.uniform(-4, 4, (6, 3)).tolist()
+    cases.append(case(points, 3, [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0],
+                      float(rng.uniform(2, 6))))                          # uniform, in 3-D
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson10-de-boor", 3, name="de_boor_point",
+    reference=_point, cases=_point_cases, forbidden=LIBRARY,
+    hints=[
+        "Find the span j with lambda_j <= lambda < lambda_(j+1) (the last span of the domain "
+        "also holds its right end); only P_(j-d+1) ... P_j act there. Then d-1 levels of "
+        "convex combinations of neighbours leave one point",
+        "Level r: P_i = (1 - a) P_(i-1) + a P_i with a = (lam - lambda_i) / "
+        "(lambda_(i+d-r) - lambda_i), for i from j down to j-d+1+r (right to left, in place)",
+    ],
+    covers=("7.8.8", "7.0.4"),
+)
+
+
+def _alphas(order, knots, u):
+    knots = np.asarray(knots, float)
+    n_control = len(knots) - order
+    marker = np.column_stack([np.arange(n_control, dtype=float), np.zeros(n_control)])
+    new, _ = course.bspline_algorithms.insert_knot(marker, order, knots, u)
+    k = int(np.searchsorted(knots, u, side="right") - 1)
+    p = order - 1
+    # P_i = (i, 0), so Q_i = a_i P_i + (1 - a_i) P_(i-1) has x = i - 1 + a_i
+    return [float(new[i, 0] - (i - 1)) for i in range(k - p + 1, k + 1)]
+
+
+def _alpha_cases(rng):
+    cases = [case(4, [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0], 0.5),     # the lesson's by hand
+             case(4, CLAMPED, 1.5), case(4, CLAMPED, 0.25), case(4, CLAMPED, 3.9),
+             case(3, [0.0, 0.0, 0.0, 1.0, 3.0, 3.0, 3.0], 2.0),            # unequal spans
+             case(2, [0.0, 0.0, 1.0, 2.0, 2.0], 1.5)]                      # a polygon: p = 1
+    knots = np.concatenate([np.zeros(4), np.sort(rng.uniform(0.5, 4.5, 3)), np.full(4, 5.0)])
+    cases.append(case(4, knots.tolist(), float(rng.uniform(0.1, 0.4))))
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson10-boehm-alphas", 2, name="boehm_alphas",
+    reference=_alphas, cases=_alpha_cases, forbidden=LIBRARY,
+    hints=[
+        "Only the p = d-1 new points next to the new knot are new; each one lies on a leg "
+        "of the old control graph, and alpha says where",
+        "k with lambda_k <= u < lambda_(k+1); for i = k-p+1 ... k, alpha_i = (u - lambda_i) "
+        "/ (lambda_(i+p) - lambda_i); return them in that order",
+    ],
+    covers=("7.8.8", "7.0.4"),
+)
+
+
+def _arc(radius, angle):
+    curve = course.nurbs.arc([0.0, 0.0], radius, 0.0, angle)
+    return curve.control_points, curve.weights
+
+
+NOTEBOOK.function(
+    "lesson10-arc", 3, name="arc_quadratic",
+    reference=_arc,
+    cases=lambda rng: [case(1.0, np.pi / 2), case(2.0, np.pi / 3), case(1.0, np.pi / 6),
+                       case(0.5, 1.0), case(3.0, 0.1)],
+    forbidden=LIBRARY,
+    hints=[
+        "Three control points: the two ends of the arc and the corner where the tangents "
+        "at the ends meet. The middle weight is what makes it round",
+        "From (r, 0) to (r cos t, r sin t): the corner is at distance r / cos(t/2) on the "
+        "bisector, angle t/2; the weights are 1, cos(t/2), 1",
+    ],
+    covers=("7.0.2", "7.0.4"),
+)
