@@ -12,6 +12,21 @@ What never reaches a deck:
 * live widget views, which need a running kernel: an explorer's static image (the
   ``image/png`` it displays beside its widget) is kept in their place.
 
+Every slide fits the screen. The course's deck is a 1280 x 800 slide that reveal.js
+scales to the projector (so it fits 1024 x 768 too). Before the deck is written,
+:func:`fit_slides` estimates each cell's height on such a slide (text, code that wraps,
+figures) and
+
+* starts a new vertical slide (a *subslide*, titled "... (continued)") where a slide
+  would run off the bottom;
+* splits a markdown cell or a code cell that alone is taller than a slide at a paragraph
+  or a blank line;
+* sets the size of each figure to the room left on its slide (up to
+  :data:`MAX_FIGURE_SCALE` times its natural size, at least :data:`MIN_FIGURE_HEIGHT`).
+
+An author can force a break with the usual ``slideshow.slide_type`` ("subslide"), or keep
+a cell with the one before it with the tag ``keep-with-previous``.
+
 Offline lecture halls: ``--reveal-prefix DIR`` makes the decks load reveal.js (and the
 speaker-notes plugin) from a local copy, the ``reveal.js`` package of the npm registry.
 nbconvert's template also loads require.js (without which reveal.js never starts), jQuery
@@ -26,11 +41,17 @@ nbconvert's template is written for reveal.js 4 and MathJax 2, hence the version
 
 import argparse
 import copy
+import math
 import os
 import pathlib
 import sys
 
 from course.__main__ import ROOT
+# The fitting (geometry, estimates, splitting) lives in course._slide_fit; these names are
+# part of this module's interface too.
+from course._slide_fit import (CONTENT_WIDTH, MAX_FIGURE_SCALE, MIN_FIGURE_HEIGHT,  # noqa: F401
+                               OUTPUT_ONLY_TAG, SLIDE_BUDGET, SLIDE_HEIGHT, SLIDE_WIDTH, _source,
+                               cell_height, fit_slides, slide_type)
 
 #: Output types that only a live kernel can render.
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
@@ -62,10 +83,6 @@ class SlidesError(ValueError):
     """A deck cannot be built (a missing notebook, a folder without reveal.js)."""
 
 
-def slide_type(cell):
-    """Return a cell's ``slideshow.slide_type`` ("-" when it has none)."""
-    return cell.get("metadata", {}).get("slideshow", {}).get("slide_type", "-")
-
 
 def is_hidden(cell):
     """Return True for cells a deck must not show: set-up and solution cells."""
@@ -96,14 +113,19 @@ def _static_outputs(outputs):
     return kept
 
 
-def prepare(notebook):
-    """Return a copy of ``notebook`` with only what a deck may show."""
+def prepare(notebook, fit=True):
+    """Return a copy of ``notebook`` with only what a deck may show.
+
+    With ``fit`` (the default), :func:`fit_slides` also splits it so every slide fits.
+    """
     deck = copy.deepcopy(notebook)
     deck["cells"] = [cell for cell in deck["cells"] if not is_hidden(cell)]
     for cell in deck["cells"]:
         if cell.get("cell_type") == "code":
             cell["outputs"] = _static_outputs(cell.get("outputs", []))
     deck.get("metadata", {}).pop("widgets", None)
+    if fit:
+        deck["cells"] = fit_slides(deck["cells"])
     return deck
 
 
@@ -137,7 +159,30 @@ def check_reveal_prefix(directory):
     return path
 
 
-def build_deck(path, out_dir, execute=False, reveal_prefix=None, timeout=180):
+def _exporter(reveal_prefix, out_dir):
+    from nbconvert import SlidesExporter
+
+    # The "white" theme's fonts ship with reveal.js; nbconvert's default, "simple",
+    # imports its fonts from Google. The course's theme sits on top of it.
+    from traitlets.config import Config
+
+    config = Config()
+    config.TagRemovePreprocessor.remove_input_tags = {OUTPUT_ONLY_TAG}
+    exporter = SlidesExporter(config=config, extra_template_basedirs=[str(TEMPLATES)],
+                              template_name="course_reveal", reveal_theme="white")
+    if reveal_prefix is None:
+        exporter.reveal_url_prefix = REVEAL_CDN
+        return exporter
+    # abspath, not resolve(): a linked node_modules folder must stay where it is linked.
+    prefix = os.path.abspath(check_reveal_prefix(reveal_prefix))
+    relative = pathlib.Path(os.path.relpath(prefix, os.path.abspath(out_dir)))
+    exporter.reveal_url_prefix = relative.as_posix()
+    for trait, (name, suffix, _) in COMPANIONS.items():
+        setattr(exporter, trait, (relative.parent / name).as_posix() + suffix)
+    return exporter
+
+
+def build_deck(path, out_dir, execute=False, reveal_prefix=None, timeout=180, notebook=None):
     """Write the reveal.js deck of one notebook; return its path.
 
     Parameters
@@ -150,38 +195,158 @@ def build_deck(path, out_dir, execute=False, reveal_prefix=None, timeout=180):
         Run the notebook in a fresh kernel first, so figures are in the slides.
     reveal_prefix : path-like, optional
         A local reveal.js copy; the deck refers to it by a path relative to ``out_dir``.
+    notebook : nbformat.NotebookNode, optional
+        The notebook's content, if already read (and perhaps executed).
     """
     import nbformat
-    from nbconvert import SlidesExporter
 
     path = pathlib.Path(path)
-    if not path.is_file():
+    if notebook is None and not path.is_file():
         raise SlidesError(f"NOTEBOOK {path}: no such notebook")
     out_dir = pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    notebook = nbformat.read(path, as_version=4)
+    if notebook is None:
+        notebook = nbformat.read(path, as_version=4)
     if execute:
         from course.notebook_tools import execute as run
 
         run(notebook, path, timeout=timeout)
-    if reveal_prefix is not None:
-        # The "white" theme's fonts ship with reveal.js; nbconvert's default, "simple",
-        # imports its fonts from Google.
-        exporter = SlidesExporter(extra_template_basedirs=[str(TEMPLATES)],
-                                  template_name="course_reveal", reveal_theme="white")
-        # abspath, not resolve(): a linked node_modules folder must stay where it is linked.
-        prefix = os.path.abspath(check_reveal_prefix(reveal_prefix))
-        relative = pathlib.Path(os.path.relpath(prefix, os.path.abspath(out_dir)))
-        exporter.reveal_url_prefix = relative.as_posix()
-        for trait, (name, suffix, _) in COMPANIONS.items():
-            setattr(exporter, trait, (relative.parent / name).as_posix() + suffix)
-    else:
-        exporter = SlidesExporter()
-        exporter.reveal_url_prefix = REVEAL_CDN
+    exporter = _exporter(reveal_prefix, out_dir)
     body, _ = exporter.from_notebook_node(nbformat.from_dict(prepare(notebook)))
     target = out_dir / f"{path.stem}.slides.html"
     target.write_text(body, encoding="utf-8")
     return target
+
+
+def build_decks(paths, out_dir, execute=False, reveal_prefix=None, timeout=180, jobs=2):
+    """Build several decks, running up to ``jobs`` notebooks at once; return their paths."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    if reveal_prefix is not None:
+        check_reveal_prefix(reveal_prefix)
+    with ThreadPoolExecutor(max(1, int(jobs))) as pool:
+        return list(pool.map(lambda name: build_deck(name, out_dir, execute=execute,
+                                                     reveal_prefix=reveal_prefix,
+                                                     timeout=timeout), paths))
+
+
+# ----------------------------------------------------------------- stepping through a deck
+
+#: JavaScript: the deck's Reveal object as ``window.__R`` (the course's deck sets
+#: ``window.Reveal``; nbconvert's own loads it as an AMD module, found through require.js).
+JS_GET_REVEAL = """() => new Promise(done => {
+    if (window.__R) return done(true);
+    if (window.Reveal && window.Reveal.isReady) { window.__R = window.Reveal; return done(true); }
+    const found = [...document.scripts].map(s => s.textContent)
+        .join('\\n').match(/"([^"]*dist\\/reveal\\.js)"/);
+    require([found[1]], R => { window.__R = R; done(true); });
+})"""
+
+#: JavaScript: every slide's [h, v] indices, in order.
+JS_ALL_SLIDES = """() => {
+    const R = window.__R, out = [];
+    R.getHorizontalSlides().forEach((stack, h) => {
+        const inner = stack.querySelectorAll(':scope > section');
+        if (inner.length) inner.forEach((_, v) => out.push([h, v]));
+        else out.push([h, 0]);
+    });
+    return out;
+}"""
+
+#: JavaScript: show slide [h, v] with every fragment; wait for MathJax (and the deck's fit).
+JS_GO_TO = """async ([h, v]) => {
+    const R = window.__R;
+    R.slide(h, v, 1000);
+    if (window.MathJax && MathJax.Hub) await new Promise(done => MathJax.Hub.Queue(done));
+    return R.getIndices();
+}"""
+
+
+def open_deck(page, url, timeout_ms=30_000):
+    """Load a deck in a Playwright ``page``; return its slides' [h, v] indices."""
+    page.goto(url, wait_until="load", timeout=timeout_ms)
+    page.wait_for_selector(".reveal.ready", timeout=timeout_ms)
+    page.evaluate(JS_GET_REVEAL)
+    # No animations, and only the neighbours of the slide shown kept ready (faster steps).
+    page.evaluate("() => window.__R.configure({transition: 'none', backgroundTransition: 'none', "
+                  "viewDistance: 1})")
+    page.add_style_tag(content=".reveal .fragment, .reveal .slides section { transition: none !important; }")
+    return page.evaluate(JS_ALL_SLIDES)
+
+
+def chromium_path():
+    """Debian's Chromium (or ``COURSE_CHROMIUM``); SlidesError if there is none."""
+    import shutil
+
+    path = os.environ.get("COURSE_CHROMIUM", "/usr/bin/chromium")
+    found = path if os.path.isfile(path) else shutil.which(path)
+    if not found:
+        raise SlidesError(f"--contact-sheet needs Chromium (looked for {path}; Debian: "
+                          "apt-get install chromium, or set COURSE_CHROMIUM)")
+    return found
+
+
+def contact_sheet(deck, target, browser, size=(1280, 800), columns=5, thumb_width=300):
+    """Write a PNG of every slide of ``deck`` as thumbnails, in order, numbered; return it."""
+    import io
+
+    from PIL import Image, ImageDraw, ImageFont
+
+    page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+    try:
+        slides = open_deck(page, pathlib.Path(deck).resolve().as_uri())
+        shots = []
+        for h, v in slides:
+            page.evaluate(JS_GO_TO, [h, v])
+            shots.append(Image.open(io.BytesIO(page.screenshot())).convert("RGB"))
+    finally:
+        page.close()
+    thumb_height = round(thumb_width * size[1] / size[0])
+    gap, label, head = 12, 26, 56
+    rows = max(1, math.ceil(len(shots) / columns))
+    sheet = Image.new("RGB", (columns * (thumb_width + gap) + gap,
+                              head + rows * (thumb_height + label + gap) + gap), "#e8ecf0")
+    draw = ImageDraw.Draw(sheet)
+    try:
+        font = ImageFont.truetype("DejaVuSans.ttf", 18)
+        big = ImageFont.truetype("DejaVuSans-Bold.ttf", 26)
+    except OSError:
+        font = big = ImageFont.load_default()
+    name = pathlib.Path(deck).name.replace(".slides.html", "")
+    draw.text((gap, 14), f"{name}: {len(shots)} slides at {size[0]}x{size[1]}", fill="#1d232b", font=big)
+    for index, ((h, v), shot) in enumerate(zip(slides, shots)):
+        x = gap + (index % columns) * (thumb_width + gap)
+        y = head + (index // columns) * (thumb_height + label + gap)
+        sheet.paste(shot.resize((thumb_width, thumb_height), Image.LANCZOS), (x, y))
+        draw.rectangle((x - 1, y - 1, x + thumb_width, y + thumb_height), outline="#9aa5b1")
+        draw.text((x, y + thumb_height + 3), f"{index + 1}  ({h}.{v})", fill="#1d232b", font=font)
+    target = pathlib.Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    sheet.save(target)
+    return target
+
+
+def contact_sheets(decks, out_dir, size=(1280, 800)):
+    """One contact sheet per deck in ``out_dir``; return their paths."""
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError as exc:
+        raise SlidesError("--contact-sheet needs Playwright (python -m pip install -e "
+                          "'.[slides]')") from exc
+    executable = chromium_path()
+    written = []
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=executable, args=[
+            "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+            "--allow-file-access-from-files"])
+        try:
+            for deck in decks:
+                name = pathlib.Path(deck).name.replace(".slides.html", "")
+                written.append(contact_sheet(deck, pathlib.Path(out_dir) / f"{name}.contact.png",
+                                             browser, size=size))
+        finally:
+            browser.close()
+    return written
 
 
 def main_slides(argv=None):
@@ -197,18 +362,39 @@ def main_slides(argv=None):
                         help="run each notebook first so its figures are in the slides")
     parser.add_argument("--reveal-prefix", metavar="DIR",
                         help="a local reveal.js copy (npm package reveal.js@4) for offline use")
+    parser.add_argument("--contact-sheet", action="store_true",
+                        help="also write <DIR>/<deck>.contact.png: every slide as a thumbnail "
+                             "(needs Chromium, Playwright and --reveal-prefix, or the copy in "
+                             "build/vendor/node_modules/reveal.js)")
+    parser.add_argument("--jobs", type=int, default=2, metavar="N",
+                        help="notebooks run at once with --execute (default 2)")
     args = parser.parse_args(argv)
     notebooks = args.notebooks or sorted(str(p) for p in (ROOT / "notebooks").glob("*.ipynb"))
     if not notebooks:
         print("python -m course slides: no notebooks given and none in notebooks/", file=sys.stderr)
         return 2
+    if args.jobs < 1:
+        parser.error("--jobs must be at least 1")
+    reveal_prefix = args.reveal_prefix
+    default_copy = ROOT / "build" / "vendor" / "node_modules" / "reveal.js"
+    if args.contact_sheet and reveal_prefix is None and (default_copy / REVEAL_FILES[0]).is_file():
+        reveal_prefix = default_copy
     try:
-        if args.reveal_prefix is not None:
-            check_reveal_prefix(args.reveal_prefix)
-        for name in notebooks:
-            target = build_deck(name, args.out, execute=args.execute,
-                                reveal_prefix=args.reveal_prefix)
+        if args.contact_sheet:
+            if reveal_prefix is None:
+                raise SlidesError("--contact-sheet renders the decks offline: pass --reveal-prefix "
+                                  f"(get a copy with `{NPM_COMMAND}`)")
+            chromium_path()
+        missing = [name for name in notebooks if not pathlib.Path(name).is_file()]
+        if missing:
+            raise SlidesError(f"NOTEBOOK {missing[0]}: no such notebook")
+        decks = build_decks(notebooks, args.out, execute=args.execute,
+                            reveal_prefix=reveal_prefix, jobs=args.jobs)
+        for target in decks:
             print(f"wrote {target}")
+        if args.contact_sheet:
+            for sheet in contact_sheets(decks, args.out):
+                print(f"wrote {sheet}")
     except SlidesError as exc:
         print(f"python -m course slides: {exc}", file=sys.stderr)
         return 2
