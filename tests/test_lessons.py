@@ -570,9 +570,9 @@ def test_typography_detector():
     assert typography_problems("$P_k$ and then x_j") == ["x_j"]
 
 
-#: Markdown scanned for typography. solutions/ joins once its texts are rewritten (issue 13's
-#: exercise part); until then only the lessons are held to it.
-TYPOGRAPHY_FOLDERS = ["notebooks"]
+#: Markdown scanned for typography: the lessons, the graded exercise sources and the
+#: exercises generated from them (issue 13).
+TYPOGRAPHY_FOLDERS = ["notebooks", "solutions", "exercises"]
 
 
 def _typography_params():
