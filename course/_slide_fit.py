@@ -6,7 +6,7 @@ slide would run past :data:`SLIDE_BUDGET` a subslide starts, headed "<title> (co
 cells taller than a slide are split; figures are sized to the room left. The estimates
 were calibrated against the heights measured in Chromium (median error about 10 %); the
 deck's own script is the safety net for the rest (it shrinks a slide's figures, then its
-type, by at most a fifth).
+type, to 70 % at most).
 """
 
 import base64

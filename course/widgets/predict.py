@@ -76,6 +76,11 @@ def _in_kernel():
     return shell is not None and getattr(shell, "kernel", None) is not None
 
 
+def _is_artists(value):
+    """True for what a course.plotting function returns (the figure shows it already)."""
+    return type(value).__module__.startswith("course.plotting")
+
+
 def _display(obj):
     try:
         from IPython.display import display
@@ -190,7 +195,7 @@ class Prediction:
         self.revealed = True
         self.value = value
         _show_new_figures(before)
-        if value is not None and not _is_matplotlib(value):
+        if value is not None and not _is_matplotlib(value) and not _is_artists(value):
             _display(value)
 
     # -- ask mode ----------------------------------------------------------------------

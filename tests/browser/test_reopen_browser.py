@@ -218,7 +218,8 @@ def test_a_reopened_lesson_shows_the_explorers_picture_not_a_missing_widget(
         cell_outputs = page.locator(".jp-Notebook .jp-Cell").nth(1).locator(".jp-OutputArea")
         cell_outputs.locator(".jp-RenderedImage img").first.wait_for(
             state="visible", timeout=PAGE_TIMEOUT * 1000)
-        assert "make the explorer live" in cell_outputs.inner_text()
+        poll(lambda: "make the explorer live" in cell_outputs.inner_text(), PAGE_TIMEOUT,
+             "the hint in Notebook 7", page)
         assert "model not found" not in page.locator(".jp-Notebook").inner_text()
         (screenshot_dir / "reopened-lesson-notebook7.png").write_bytes(
             page.locator(".jp-Notebook").screenshot())
