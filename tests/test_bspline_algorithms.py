@@ -124,7 +124,7 @@ def test_de_boor_bad_input():
 
 def scipy_insert(curve, knot, times=1):
     """FITPACK's insertion of ``knot`` into the curve, as (control points, knots)."""
-    tck = BSpline(curve.knots, curve.control_points, curve.order - 1)
+    tck = BSpline(np.array(curve.knots), np.array(curve.control_points), curve.order - 1)
     result = insert(knot, tck, m=times)
     return result.c[:len(result.t) - curve.order], result.t
 
@@ -202,7 +202,7 @@ def test_refine_equals_repeated_insertion_and_fitpack(curve):
     new_knots = RNG.uniform(lo, hi, 40)
     points, knots = alg.refine_knots(curve.control_points, curve.order, curve.knots, new_knots)
     one_by_one, one_knots = curve.control_points, curve.knots
-    tck = BSpline(curve.knots, curve.control_points, curve.order - 1)
+    tck = BSpline(np.array(curve.knots), np.array(curve.control_points), curve.order - 1)
     for knot in new_knots:
         one_by_one, one_knots = alg.insert_knot(one_by_one, curve.order, one_knots, knot)
         tck = insert(knot, tck)

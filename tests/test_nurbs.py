@@ -30,9 +30,10 @@ RNG = np.random.default_rng(1616)
 def scipy_nurbs(curve):
     """The NURBS as SciPy's non-rational BSpline on (w P) divided by BSpline on w."""
     degree = curve.order - 1
-    w = np.asarray(curve.weights)
-    numerator = BSpline(curve.knots, np.asarray(curve.control_points) * w[:, None], degree)
-    denominator = BSpline(curve.knots, w, degree)
+    # Copies: SciPy 1.10 (the floor) refuses read-only arrays, and the curve's are read-only.
+    w, knots = np.array(curve.weights), np.array(curve.knots)
+    numerator = BSpline(knots, np.array(curve.control_points) * w[:, None], degree)
+    denominator = BSpline(knots, w, degree)
     return lambda lam: numerator(lam) / denominator(lam)[:, None]
 
 
@@ -83,7 +84,7 @@ def exact_derivative(curve, lam, nu):
     degree = curve.order - 1
     w = np.asarray(curve.weights)
     coords = np.column_stack([np.asarray(curve.control_points) * w[:, None], w])
-    pieces = [PPoly.from_spline(BSpline(curve.knots, coords[:, k], degree))
+    pieces = [PPoly.from_spline(BSpline(np.array(curve.knots), np.array(coords[:, k]), degree))
               for k in range(coords.shape[1])]
     x = sympy.Symbol("x")
     interval = min(np.searchsorted(pieces[0].x, lam, side="right") - 1, len(pieces[0].x) - 2)
