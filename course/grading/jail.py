@@ -304,7 +304,10 @@ class Jailed:
             args.append("--unshare-user")
         binds = [d for d in SYSTEM_DIRS if os.path.exists(d)]
         binds += [p for p in _python_paths() if not _under(p, binds)]
-        made = {"/"}
+        # The private /tmp comes first, so that a Python or a course that lives under
+        # /tmp (a virtual environment made there, say) is bound on top of it, not hidden.
+        args += ["--perms", "1777", "--size", str(self.limits.file_size), "--tmpfs", "/tmp"]
+        made = {"/", "/tmp"}
         for path in binds + [SANDBOX_HOME]:
             ancestors = []
             parent = os.path.dirname(path)
@@ -317,7 +320,6 @@ class Jailed:
             if path != SANDBOX_HOME:
                 args += ["--ro-bind", path, path]
         args += ["--dev", "/dev", "--proc", "/proc",
-                 "--perms", "1777", "--size", str(self.limits.file_size), "--tmpfs", "/tmp",
                  "--bind", self.workdir, SANDBOX_HOME, "--chdir", SANDBOX_HOME]
         for mask in self.isolation.masks:
             if _under(mask, binds) and os.path.isdir(mask):
