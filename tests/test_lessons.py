@@ -551,13 +551,44 @@ _PLAIN_SUBSCRIPT = re.compile(r"[A-Za-z0-9})λψγ]_[A-Za-z0-9{(]")
 _HTML_SCRIPT = re.compile(r"</?su[bp]>", re.I)
 
 
+def _prose(text):
+    """``text`` with fenced code, LaTeX, code spans and link targets blanked out."""
+    for pattern in (_FENCED, _DISPLAY, _CODE_SPAN, _INLINE_MATH, _LINK_TARGET):
+        text = pattern.sub(" ", text)
+    return text
+
+
 def typography_problems(text):
     """Plain-text subscripts and <sub>/<sup> maths in Markdown, outside code and LaTeX."""
-    prose = text
-    for pattern in (_FENCED, _DISPLAY, _CODE_SPAN, _INLINE_MATH, _LINK_TARGET):
-        prose = pattern.sub(" ", prose)
+    prose = _prose(text)
     found = [m.group(0) for m in _PLAIN_SUBSCRIPT.finditer(prose)]
     return found + [m.group(0) for m in _HTML_SCRIPT.finditer(prose)]
+
+
+# Plain-text symbols in running prose ("segment i", "the n+1 points", "order d", "vector λ",
+# "C^k", "z²"). The rule: outside code and $...$, a letter standing alone is a symbol, except
+# the English words "a", "A" and "I" and what is plainly not maths: a list label "(a)" to
+# "(h)" or "(i)" to "(v)", "e.g."/"i.e.", an initial ("W. Boehm"), a letter joined to a word
+# by a hyphen or an apostrophe ("x-axis", "B-spline", "SciPy's"). "a"/"A" count when an
+# operator touches them ("A a = b"). Also caught: a number glued to a letter ("4n"), the
+# continuity classes written "C2"/"G1", Greek letters, "^" and Unicode exponents on a letter.
+_HTML_TAG = re.compile(r"</?[A-Za-z][^>\n]*>")
+_NOT_A_SYMBOL = re.compile(r"\((?:[a-h]|i{1,3}|iv|v)\)|\b[a-z]\.[a-z]\.|\b[A-Z]\.(?=\s)")
+_LONE_LETTER = re.compile(r"(?<![\w'’\-./\\])[b-zB-HJ-Z](?![\w'’\-])")
+_SYMBOL_SHAPES = re.compile(
+    r"(?<![\w'’\-])[aA]\s*[=+−≤≥≠]|[=+−≤≥≠]\s*[aA](?![\w'’\-])"   # "A a = b", "n + a"
+    r"|\b\d+[a-rt-z](?![\w\-])"                                      # "4n" (not "1960s", "1e-9")
+    r"|\b[CG][0-9]\b"                                                # "C2", "G1"
+    r"|[\u0391-\u03a9\u03b1-\u03c9]"                                 # "λ", "α", "Σ"
+    r"|[A-Za-z)}′]\^|[A-Za-z)}′][⁰¹²³⁴⁵⁶⁷⁸⁹⁻]")                      # "C^k", "z²"
+
+
+def plain_symbols(text):
+    """Mathematical symbols written as plain text in Markdown prose, outside code and LaTeX."""
+    prose = _NOT_A_SYMBOL.sub(" ", _HTML_TAG.sub(" ", _prose(text)))
+    hits = [(m.start(), m.group(0)) for pattern in (_LONE_LETTER, _SYMBOL_SHAPES)
+            for m in pattern.finditer(prose)]
+    return [found for _, found in sorted(hits)]
 
 
 def test_typography_detector():
@@ -568,6 +599,27 @@ def test_typography_detector():
     assert not typography_problems("a formula $P_{k} +\nP_{k+1}$ over two lines")
     assert not typography_problems("```python\nx_1 = 2\n```\n[link](./my_file.ipynb)")
     assert typography_problems("$P_k$ and then x_j") == ["x_j"]
+
+
+def test_plain_symbol_detector_finds_the_common_patterns():
+    assert plain_symbols("On segment i, the point k") == ["i", "k"]
+    assert plain_symbols("a curve of degree n through the n+1 points") == ["n", "n"]
+    assert plain_symbols("order d, degree d − 1, so 2 ≤ d ≤ n+1") == ["d", "d", "d", "n"]
+    assert plain_symbols("the n control points and the 4n unknowns") == ["n", "4n"]
+    assert plain_symbols("the vector λ and the two α") == ["λ", "α"]
+    assert plain_symbols("the class C^k, and z ↦ z² + c") == ["C", "C^", "k", "z", "z²", "c"]
+    assert plain_symbols("written A a = b; a C2 or a G1 join") == ["a =", "b", "C2", "G1"]
+    assert plain_symbols("**d** is the order; P(u) is a point") == ["d", "P", "u"]
+    assert plain_symbols("<details><summary>Answer</summary>at most d sections.</details>") == ["d"]
+
+
+def test_plain_symbol_detector_leaves_english_code_and_latex_alone():
+    assert not plain_symbols("A B-spline is a curve, and I think a spline's x-axis is fine.")
+    assert not plain_symbols("Properties (a)–(e) and (iv) hold, e.g. here, i.e. always.")
+    assert not plain_symbols("W. Boehm and C. de Boor wrote in the 1960s; a tolerance of 1e-9.")
+    assert not plain_symbols("$n+1$ points, $$B_{i,d}(\\lambda)$$, `lam`, `(n+1, dim)`, <code>d</code>")
+    assert not plain_symbols("```python\nd = 4\n```\nsee [lesson 7](./07-b-splines.ipynb#d)")
+    assert not plain_symbols("a 3D curve, 10 points, 3 × 4 grid, in [0, 1]")
 
 
 #: Markdown scanned for typography: the lessons, the graded exercise sources and the
@@ -588,3 +640,13 @@ def test_mathematics_is_latex(path):
            for index, cell in enumerate(notebook.cells) if cell.cell_type == "markdown"]
     bad = [(index, found) for index, found in bad if found]
     assert not bad, f"plain subscripts or <sub>/<sup> outside code and $...$ (cell, found): {bad}"
+
+
+@pytest.mark.parametrize("path", _typography_params())
+def test_symbols_in_prose_are_latex(path):
+    notebook = nbformat.read(path, as_version=4)
+    bad = [(index, plain_symbols(_source(cell)))
+           for index, cell in enumerate(notebook.cells) if cell.cell_type == "markdown"]
+    bad = [(index, found) for index, found in bad if found]
+    assert not bad, ("symbols written as plain text in prose, e.g. 'segment i' for 'segment $i$'; "
+                     f"write them as $...$ or, for code, in backticks (cell, found): {bad}")
