@@ -670,7 +670,13 @@ WRONG = {
                  "Julia set": "invariant", "Apollonian gasket": "self-similar"},
     ],
     "fractals-invariant-kind": [
+        # the Mandelbrot set filed as an invariant self-squaring fractal (it is a set of
+        # parameters c, not sent onto itself by any one z -> z² + c)
+        lambda: {"Mandelbrot set": "self-squaring", "Julia set": "self-squaring",
+                 "Apollonian gasket": "self-inverse"},
         lambda: {"Mandelbrot set": "self-squaring", "Julia set": "self-inverse",
+                 "Apollonian gasket": "self-inverse"},
+        lambda: {"Mandelbrot set": "not invariant", "Julia set": "not invariant",
                  "Apollonian gasket": "self-inverse"},
         lambda: {"Mandelbrot set": "self-inverse", "Julia set": "self-inverse",
                  "Apollonian gasket": "self-squaring"},

@@ -163,6 +163,24 @@ def test_wrong_answer_loses_points(item_id, index):
     assert result.message and result.message != "not attempted yet"
 
 
+def test_the_mandelbrot_set_is_not_filed_as_an_invariant_fractal():
+    """7.6.1's invariant fractals are sent onto themselves by their map; the Mandelbrot set is
+    a set of parameters c, so filing it as self-squaring loses the point, and the concrete
+    hint says why."""
+    item = get_item("fractals-invariant-kind")
+    right = {"Julia set": "self-squaring", "Apollonian gasket": "self-inverse",
+             "Mandelbrot set": "not invariant"}
+    assert evaluate(item, dict(right)).status == "passed"
+    assert evaluate(item, {"julia set": "Self squaring", "Apollonian gasket": "self_inverse",
+                           "Mandelbrot set": "Not-Invariant"}).status == "passed"
+    as_invariant = dict(right, **{"Mandelbrot set": "self-squaring"})
+    result = evaluate(item, as_invariant, hint=2)
+    assert result.status == "failed" and result.points == 0
+    assert "1 of 3 classifications are wrong" in result.message
+    assert "parameters c" in result.message and "not invariant" in result.message
+    assert "Mandelbrot" not in evaluate(item, as_invariant).message   # hint 1 stays conceptual
+
+
 # --------------------------------------------------------------------------- grading
 
 

@@ -13,7 +13,8 @@ self-similar                   :func:`koch_curve`, :func:`koch_snowflake`,
 statistically self-similar     :func:`midpoint_displacement`, :func:`fractal_tree`
 self-affine                    :func:`ifs`, :data:`BARNSLEY_FERN`, :func:`barnsley_fern`
 statistically self-affine      :func:`diamond_square`, :func:`fractional_brownian_motion`
-invariant, self-squaring       :func:`mandelbrot`, :func:`julia`
+invariant, self-squaring       :func:`julia` (and :func:`mandelbrot`, the set of parameters c
+                               of the same maps, which is not itself invariant)
 invariant, self-inverse        :func:`invert_in_circle`, :func:`invert_circles`,
                                :func:`apollonian_gasket`
 =============================  ===============================================================

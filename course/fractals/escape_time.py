@@ -1,8 +1,10 @@
-"""Invariant, self-squaring fractals (section 7.6.1): the Mandelbrot and Julia sets.
+"""Self-squaring fractals (section 7.6.1): the Julia sets, and the Mandelbrot set of their c.
 
-Both come from the one non-linear map z -> z**2 + c. The Julia set of c collects the starting
-points z whose orbits stay bounded; the Mandelbrot set collects the parameters c for which the
-orbit of z = 0 stays bounded. The *escape-time* picture counts, for every pixel, how many
+Both come from the non-linear maps z -> z**2 + c. The filled Julia set of c collects the
+starting points z whose orbits stay bounded; it is invariant under its map, which makes it an
+invariant fractal of 7.6.1. The Mandelbrot set collects the parameters c for which the orbit of
+z = 0 stays bounded (the c whose Julia set is connected): it is built from the same maps but is
+not invariant under any one of them. The *escape-time* picture counts, for every pixel, how many
 iterations the orbit takes to leave the disc |z| <= 2 (after which it is known to run off to
 infinity), with ``max_iter`` for the orbits that never leave within the budget.
 
@@ -95,7 +97,7 @@ def _as_flag(value, name):
 
 def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_iter=256,
                smooth=False, max_bytes=None, escape_radius=None, supersample=1, distance=False):
-    """Escape-time counts of the Mandelbrot set, an invariant self-squaring fractal (7.6.1).
+    """Escape-time counts of the Mandelbrot set, the parameters c of the self-squaring maps.
 
     Parameters
     ----------
@@ -141,8 +143,10 @@ def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_it
     Notes
     -----
     Section 7.6.1 names self-squaring fractals as the first example of *invariant* fractals,
-    the ones made by a non-linear transformation. Here the transformation is
-    :math:`z_{n+1} = z_n^2 + c` from :math:`z_0 = 0`. Once :math:`|z_n| > 2` the orbit runs
+    the ones made by a non-linear transformation. The Mandelbrot set is made from the maps
+    :math:`z_{n+1} = z_n^2 + c`, iterated from :math:`z_0 = 0`, but it is a set of parameters
+    c, not invariant under any one map; the invariant sets are the Julia sets of
+    :func:`julia`. Once :math:`|z_n| > 2` the orbit runs
     off to infinity, so the count is the first n with :math:`|z_n|^2 > 4` (``max_iter`` if
     there is none). The boundary of the set has the chapter's *infinite detail*: however far
     one zooms into it, both escaping and bounded parameters stay in view.
@@ -216,10 +220,11 @@ def julia(c, xlim=(-1.6, 1.6), ylim=(-1.6, 1.6), width=800, height=800, max_iter
     -----
     The same self-squaring map as the Mandelbrot set (section 7.6.1, invariant fractals), but
     with c fixed and the starting point varying: the filled Julia set is the set of z_0 whose
-    orbit stays bounded, and the Julia set is its boundary. It is invariant under the map
-    itself: z in the set if and only if z**2 + c is. For c = 0 it is the closed unit disc
-    (|z_0| < 1 shrinks to 0, |z_0| > 1 runs off). The Mandelbrot set is the set of c whose
-    Julia set is connected.
+    orbit stays bounded, and the Julia set is its boundary. Both are invariant under the map
+    itself: z is in the filled set if and only if z**2 + c is. For c = 0 the filled Julia set
+    is the closed unit disc and the Julia set the unit circle (|z_0| < 1 shrinks to 0,
+    |z_0| > 1 runs off). The Mandelbrot set is the set of c whose Julia set is connected; it
+    is not itself invariant.
 
     Examples
     --------

@@ -87,15 +87,26 @@ NOTEBOOK.choice(
     covers=("7.8.11", "7.0.5"),
 )
 
+#: The classes of ``fractals-invariant-kind``. Section 7.6.1 names self-squaring and
+#: self-inverse fractals as the invariant fractals (made by non-linear maps). A filled Julia
+#: set is invariant under its one map z -> z² + c; the Mandelbrot set is built from the same
+#: squaring maps but is a set of their *parameters* c (those whose Julia set is connected),
+#: and no single one of them sends it onto itself, so it is "not invariant".
+INVARIANT_KINDS = ("self-squaring", "self-inverse", "not invariant")
+
 NOTEBOOK.choice(
     "fractals-invariant-kind", 1,
-    answer={"Mandelbrot set": "self-squaring", "Julia set": "self-squaring",
+    answer={"Mandelbrot set": "not invariant", "Julia set": "self-squaring",
             "Apollonian gasket": "self-inverse"},
-    options=("self-squaring", "self-inverse"),
+    options=INVARIANT_KINDS,
     hints=[
-        "Which non-linear map builds each set?",
-        "z -> z² + c squares (self-squaring); an inversion in a circle inverts "
-        "(self-inverse)",
+        "For each set ask: is there one map that sends the set onto itself, and is it a "
+        "squaring z -> z² + c or an inversion in circles? Are the set's points starting "
+        "points z of a map, or parameters c?",
+        "A filled Julia set is invariant under its own z -> z² + c (self-squaring); the "
+        "Apollonian gasket is invariant under inversions in circles (self-inverse); the "
+        "Mandelbrot set is built from the same squaring maps but collects their parameters c "
+        "(those whose Julia set is connected), so it is not invariant",
     ],
     covers=("7.8.11", "7.0.5"),
 )
