@@ -240,6 +240,60 @@ def test_staticize_turns_frames_into_a_slider_and_drops_the_live_view(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == [f"04-x-0-1-{k}.png" for k in range(3)]
 
 
+# --------------------------------------------------------------------------- the cache
+
+def _entry(folder, stem, key, suffix=".ipynb"):
+    path = folder / f"{stem}-{key}{suffix}"
+    path.write_text("{}", encoding="utf-8")
+    return path
+
+
+def test_prune_cache_keeps_only_each_lessons_current_entry(tmp_path):
+    from course.book.site import prune_cache
+
+    old, new, other = "0" * 20, "abcdef0123456789abcd", "f" * 20
+    current = [_entry(tmp_path, "01-splines", new),
+               _entry(tmp_path, "10-bspline-algorithms-and-nurbs", new)]
+    stale = [_entry(tmp_path, "01-splines", old),
+             _entry(tmp_path, "01-splines", other, ".partial"),        # an interrupted run
+             _entry(tmp_path, "10-bspline-algorithms-and-nurbs", old)]
+    kept = [_entry(tmp_path, "01-splines-extra", old),    # another lesson, same prefix
+            _entry(tmp_path, "13-review", old),           # a lesson not in this build
+            _entry(tmp_path, "01-splines", "notakey"),    # not a cache entry
+            tmp_path / "README.txt"]
+    kept[-1].write_text("mine")
+    assert prune_cache(tmp_path, current) == sorted(stale)
+    assert sorted(tmp_path.iterdir()) == sorted(current + kept)
+    assert prune_cache(tmp_path, current) == []                   # nothing left to prune
+    assert prune_cache(tmp_path / "missing", current) == []
+    with pytest.raises(ValueError, match="current: 'lesson.ipynb' is not a cache entry"):
+        prune_cache(tmp_path, [tmp_path / "lesson.ipynb"])
+
+
+def test_executed_lessons_prunes_old_keys_after_a_build_from_the_cache(tmp_path):
+    from course.book.site import cache_key, executed_lessons
+
+    cache = tmp_path / "cache"
+    cache.mkdir()
+    lessons = []
+    for stem in ("01-a", "02-b"):
+        lesson = nbformat.v4.new_notebook()
+        lesson.cells = [nbformat.v4.new_markdown_cell(f"# {stem}")]
+        nbformat.write(lesson, tmp_path / f"{stem}.ipynb")
+        lessons.append(tmp_path / f"{stem}.ipynb")
+    for path in lessons:                        # the current runs are cached: nothing runs
+        (cache / f"{path.stem}-{cache_key(path)}.ipynb").write_text(
+            json.dumps({"ran": path.stem}), encoding="utf-8")
+    stale = [_entry(cache, "01-a", "1" * 20), _entry(cache, "02-b", "2" * 20)]
+    logs = []
+    executed = executed_lessons(lessons, cache, jobs=1, log=logs.append)
+    assert executed == {path: {"ran": path.stem} for path in lessons}
+    assert not any(p.exists() for p in stale)
+    assert sorted(p.name for p in cache.iterdir()) == sorted(
+        f"{p.stem}-{cache_key(p)}.ipynb" for p in lessons)
+    assert logs == [f"pruned 2 old cache entries from {cache}"]
+
+
 # --------------------------------------------------------------------------- a small real site
 
 def _require_book():

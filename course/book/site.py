@@ -5,7 +5,8 @@ Steps of :func:`build`:
 1. each lesson (every ``notebooks/*.ipynb``) is run in a fresh kernel with the hook of
    :mod:`course.book.frames` (only with ``execute=True``); the executed notebook is kept
    in the cache folder under a key made of the notebook and the ``course`` package's
-   source, so a second build of unchanged lessons runs nothing;
+   source, so a second build of unchanged lessons runs nothing; afterwards each built
+   lesson keeps only its current entry (:func:`prune_cache`), so old keys do not pile up;
 2. the pages are prepared (:mod:`course.book.pages`), each static explorer's frames are
    written as image files and its output becomes an HTML slider;
 3. ``jupyter-book build`` (Jupyter Book 1: Sphinx with MyST-NB, execution off) makes the
@@ -20,6 +21,7 @@ import html
 import json
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -121,8 +123,55 @@ def _execute_to(args):
     return str(path)
 
 
+#: A cache entry's file name: ``<lesson stem>-<cache_key>.ipynb``, or ``.partial`` while it
+#: is being written.
+_CACHE_ENTRY = re.compile(r"(?P<stem>.+)-(?P<key>[0-9a-f]{20})\.(?:ipynb|partial)")
+
+
+def prune_cache(cache_dir, current):
+    """Delete the cache entries of the given lessons that are no longer current.
+
+    Parameters
+    ----------
+    cache_dir : path-like
+        The cache folder (missing is fine: nothing to prune).
+    current : iterable of path-like
+        The current entry of each lesson, ``<stem>-<key>.ipynb`` as
+        :func:`executed_lessons` names it. For each of these lessons every other entry
+        (an older key, or a ``.partial`` file left by an interrupted run) is deleted.
+        Entries of other lessons and files that are not cache entries are left alone, so
+        a build of a few lessons does not throw away the others' cache.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files deleted, sorted.
+    """
+    cache_dir = pathlib.Path(cache_dir)
+    keep = {pathlib.Path(path).name for path in current}
+    stems = set()
+    for name in keep:
+        match = _CACHE_ENTRY.fullmatch(name)
+        if not match or not name.endswith(".ipynb"):
+            raise ValueError(f"current: {name!r} is not a cache entry <lesson>-<key>.ipynb")
+        stems.add(match["stem"])
+    if not cache_dir.is_dir():
+        return []
+    removed = []
+    for entry in sorted(cache_dir.iterdir()):
+        match = _CACHE_ENTRY.fullmatch(entry.name)
+        if match and match["stem"] in stems and entry.name not in keep and entry.is_file():
+            entry.unlink()
+            removed.append(entry)
+    return removed
+
+
 def executed_lessons(paths, cache_dir=CACHE_DIR, jobs=2, log=print):
-    """Return {path: executed notebook}, running only the lessons the cache lacks."""
+    """Return {path: executed notebook}, running only the lessons the cache lacks.
+
+    Once every lesson's entry is in the cache, the lessons' stale entries are pruned
+    (:func:`prune_cache`).
+    """
     cache_dir = pathlib.Path(cache_dir)
     targets = {path: cache_dir / f"{path.stem}-{cache_key(path)}.ipynb" for path in paths}
     todo = [(str(p), str(t)) for p, t in targets.items() if not t.is_file()]
@@ -139,8 +188,13 @@ def executed_lessons(paths, cache_dir=CACHE_DIR, jobs=2, log=print):
         else:
             for item in todo:
                 log(f"  ran {pathlib.Path(_execute_to(item)).name}")
-    return {path: json.loads(target.read_text(encoding="utf-8"))
-            for path, target in targets.items()}
+    executed = {path: json.loads(target.read_text(encoding="utf-8"))
+                for path, target in targets.items()}
+    removed = prune_cache(cache_dir, targets.values())
+    if removed:
+        log(f"pruned {len(removed)} old cache entr{'y' if len(removed) == 1 else 'ies'} "
+            f"from {cache_dir}")
+    return executed
 
 
 # --------------------------------------------------------------------------- static explorers
