@@ -10,39 +10,27 @@ infinity), with ``max_iter`` for the orbits that never leave within the budget.
 
 How the NumPy code keeps up with C
 ----------------------------------
-* Real and imaginary parts are separate float arrays and every operation is written in the
-  order of the plain C loop (``benchmarks/mandelbrot_ref.c``): ``x2 = x*x``, ``y2 = y*y``,
-  test ``x2 + y2 > 4``, ``y = 2*x*y + cy``, ``x = x2 - y2 + cx``. IEEE arithmetic then gives
-  the C counts pixel for pixel (NumPy's complex multiply rounds differently on a few pixels).
-* The image is cut into tiles of about ``_TILE_PIXELS`` pixels so that the working arrays stay
-  in cache, and in each tile only the points still alive are iterated: the arrays are
-  compacted as points escape.
-* The test |z|**2 > 4 reuses the squares the step needs anyway, and costs one sum and one
-  maximum per step; only when some point escaped are the escaped points looked up.
-* An escaped point is not removed at once (copying every array for a few points is slow): it
-  is parked at z = 0 with its result already written, and the arrays are compacted when the
-  parked points make up an eighth of the live ones.
-* Pixels inside the main cardioid and the period-2 bulb of the Mandelbrot set never escape; a
-  closed-form test finds them, so they cost nothing (they are most of the interior).
-* An orbit that repeats a value *exactly* (in floating point) is periodic and will never
-  escape; comparing every ``_BLOCK`` steps with a value saved at checks 1, 2, 4, 8, ...
-  (Brent's cycle detection) retires such points early. Both shortcuts give exactly the counts
-  of the C loop, which tests every step.
+The counts are computed by :mod:`course.fractals._orbits`: many orbits at once, a batch of
+steps between two escape tests (exact, because an orbit that has left the disc never comes
+back), the orbits that left replayed from a saved value to find their exact step, a fixed
+set of live orbits refilled with new pixels as others finish, and shortcuts for the
+cardioid, the period-2 bulb and exactly periodic orbits. Integer counts use the C loop's
+order of operations (``benchmarks/mandelbrot_ref.c``) and equal its counts pixel for pixel.
+
+The distance estimate (``distance=True``) also carries dz/dc; it uses the simpler loop in
+this module (:func:`_iterate`), which tests after every step.
 """
 
 import numpy as np
 
 from course._validation import as_int
 from course.fractals._checks import as_interval, check_budget, human_bytes
+from course.fractals._orbits import escape_counts, known_interior
 
-#: Iterations between two checks for exactly periodic orbits.
+#: Iterations between two checks for exactly periodic orbits (distance estimates).
 _BLOCK = 8
-#: Pixels per tile (64 rows of a 1000-pixel image): measured fastest here; smaller tiles pay
-#: NumPy's per-call overhead once the live set is small, larger ones fall out of cache.
+#: Pixels per tile of the distance-estimate loop.
 _TILE_PIXELS = 65536
-#: How far inside (in the closed-form test's units) a pixel must be to be declared interior
-#: without iterating; pixels closer to the cardioid or bulb boundary are iterated.
-_INTERIOR_MARGIN = 1e-12
 #: Bytes per pixel that a call holds at once (coordinates, output, one tile of work arrays).
 _BYTES_PER_PIXEL = 8 + 8
 #: Escape radius of the smooth count when none is given: with R = 2 the fractional part of
@@ -163,9 +151,11 @@ def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_it
     between d/2 and 2d (Koebe's 1/4 theorem). Shading by d brings out filaments thinner
     than a pixel.
 
-    The counts equal, pixel for pixel, those of the plain C loop in
+    Integer counts equal, pixel for pixel, those of the plain C loop in
     ``benchmarks/mandelbrot_ref.c`` (see the module docstring for how the NumPy code is
-    organised to be fast without changing a single rounding).
+    organised to be fast without changing a single rounding). Smooth counts are computed in
+    complex arithmetic, which NumPy may round differently in the last digit (a fused
+    multiply-add); they agree with the formula above to rounding.
 
     Examples
     --------
@@ -317,6 +307,8 @@ def _as_complex(value, name):
 
 
 def _escape_image(x, y, max_iter, smooth, julia_c, radius=2.0, distance=False):
+    if not distance:
+        return escape_counts(x, y, max_iter, smooth, radius, julia_c).reshape(y.size, x.size)
     width, height = x.size, y.size
     out = np.empty(height * width, dtype=np.float64 if smooth else np.int32)
     dist = np.zeros(height * width) if distance else None
@@ -328,7 +320,7 @@ def _escape_image(x, y, max_iter, smooth, julia_c, radius=2.0, distance=False):
             py = np.repeat(y[row0:row1], width)
             tile = out[row0 * width:row1 * width]
             if julia_c is None:
-                interior = _known_interior(px, py)
+                interior = known_interior(px, py)
                 tile[interior] = max_iter
                 rest = np.flatnonzero(~interior)
                 cx, cy = px[rest], py[rest]
@@ -348,19 +340,9 @@ def _escape_image(x, y, max_iter, smooth, julia_c, radius=2.0, distance=False):
     return out.reshape(height, width)
 
 
-def _known_interior(cx, cy):
-    """Pixels inside the main cardioid or the period-2 bulb (with a safety margin)."""
-    xq = cx - 0.25
-    y2 = cy * cy
-    q = xq * xq + y2
-    cardioid = q * (q + xq) < 0.25 * y2 - _INTERIOR_MARGIN
-    xb = cx + 1.0
-    bulb = xb * xb + y2 < 0.0625 - _INTERIOR_MARGIN
-    return cardioid | bulb
-
-
 def _iterate(x, y, cx, cy, done, max_iter, smooth, radius=2.0, distance=False):
-    """Escape counts of the points (x, y) = z_done, which passed the tests on z_0..z_{done-1}.
+    """Escape counts and distance estimates of the points (x, y) = z_done, which passed the
+    tests on z_0..z_{done-1}, testing after every step (used for ``distance=True``).
 
     ``cx``, ``cy`` are per-point arrays (Mandelbrot) or scalars (Julia). Returns one count
     per point (the smooth count if ``smooth``), ``max_iter`` for those that never escape.
