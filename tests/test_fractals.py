@@ -875,3 +875,86 @@ def test_counts_at_radius_two_still_match_the_c_loop_order():
     b = F.mandelbrot((-2, 0.6), (-1.3, 1.3), 64, 48, 200, escape_radius=2.0, supersample=1)
     assert a.dtype == np.int32
     np.testing.assert_array_equal(a, b)
+
+
+# ------------------------------------------------- the batched engine (course.fractals._orbits)
+from course.fractals import _orbits  # noqa: E402
+
+#: Settings that make every path of the engine run on a small image: a tiny live set (many
+#: refills and compactions), replays of a few orbits at a time, batches of other lengths.
+TUNINGS = [
+    dict(batch=1, spacing=1),                       # a test after every step: the plain loop
+    dict(batch=16, spacing=4, capacity=97, replay_at=5),
+    dict(batch=8, spacing=8, capacity=1000),
+    dict(batch=32, spacing=4, capacity=333, period_every=1),
+    dict(batch=16, spacing=4, period_every=10**9),  # periodicity never checked
+]
+
+
+def seahorse_grid(zoom, width=90, height=70):
+    xlim, ylim = explorer_window(zoom, width, height)
+    return F.pixel_coordinates(xlim, ylim, width, height)
+
+
+@pytest.mark.parametrize("tuning", TUNINGS)
+@pytest.mark.parametrize("smooth, radius", [(False, 2.0), (True, 256.0), (True, 2.0)])
+def test_the_batches_replays_and_refills_do_not_change_a_single_count(tuning, smooth, radius):
+    for xs, ys, max_iter in [(*seahorse_grid(4000), 2000),
+                             (*F.pixel_coordinates((-2.1, 0.7), (-1.3, 1.3), 70, 60), 300)]:
+        plain = _orbits.escape_counts(xs, ys, max_iter, smooth, radius, batch=1, spacing=1,
+                                      workers=1)
+        tuned = _orbits.escape_counts(xs, ys, max_iter, smooth, radius, workers=1, **tuning)
+        np.testing.assert_array_equal(tuned, plain)
+
+
+def test_threads_share_the_rows_without_changing_the_counts(c_ref):
+    xs, ys = seahorse_grid(1e5, 260, 210)
+    for smooth in (False, True):
+        one = _orbits.escape_counts(xs, ys, 2900, smooth, 256.0 if smooth else 2.0, workers=1)
+        two = _orbits.escape_counts(xs, ys, 2900, smooth, 256.0 if smooth else 2.0, workers=2,
+                                    capacity=500)
+        np.testing.assert_array_equal(one, two)
+    np.testing.assert_array_equal(one.reshape(210, 260) if False else
+                                  _orbits.escape_counts(xs, ys, 2900, False, 2.0, workers=3),
+                                  c_ref("mandelbrot", xs, ys, 2900).ravel())
+
+
+def test_smooth_counts_follow_a_plain_complex_loop_deep_in_a_zoom():
+    xs, ys = seahorse_grid(1e5, 24, 18)
+    ours = F.mandelbrot((xs[0], xs[-1]), (ys[0], ys[-1]), 24, 18, 2900, smooth=True)
+    worst = 0.0
+    for i, y in enumerate(ys):
+        for k, x in enumerate(xs):
+            c, z, n = complex(x, y), 0j, 0
+            while n < 2900 and abs(z) <= 256.0:
+                z, n = z * z + c, n + 1
+            expected = 2900.0 if n == 2900 else n + 1 - math.log2(math.log2(abs(z)))
+            worst = max(worst, abs(ours[i, k] - expected))
+    assert worst < 1e-6  # Python's complex arithmetic rounds without fused multiply-adds
+
+
+def test_periodic_orbits_are_retired_but_only_exactly_periodic_ones():
+    # Inside a period-3 bulb (not the cardioid or the 2-bulb): counted max_iter, as the C
+    # loop would, with or without the periodicity check.
+    xs, ys = F.pixel_coordinates((-0.13, -0.11), (0.73, 0.76), 30, 30)
+    with_check = _orbits.escape_counts(xs, ys, 5000, False, 2.0, period_every=1, workers=1)
+    without = _orbits.escape_counts(xs, ys, 5000, False, 2.0, period_every=10**9, workers=1)
+    np.testing.assert_array_equal(with_check, without)
+    assert np.mean(with_check == 5000) > 0.5
+
+
+def test_the_window_shortcut_only_skips_the_cardioid_test_far_from_it():
+    far = _orbits._far_from_known_interior
+    assert far(-0.7451, -0.7449, 0.1129, 0.1131)        # the Seahorse valley, zoomed
+    assert not far(-2.0, 0.6, -1.3, 1.3)                # the overview
+    assert not far(-0.1, 0.1, -0.1, 0.1)                # inside the cardioid
+    assert not far(-1.05, -0.95, -0.05, 0.05)           # inside the 2-bulb
+    b = np.exp(2.4j) / 2 - np.exp(4.8j) / 4             # on the cardioid's boundary
+    assert not far(b.real + 1e-4, b.real + 2e-4, b.imag, b.imag + 1e-4)
+    # Wherever it says "far", no pixel of the window is in the cardioid or the bulb.
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        x0, y0, w = rng.uniform(-1.5, 0.5), rng.uniform(-0.8, 0.8), 10 ** rng.uniform(-4, -1)
+        if far(x0, x0 + w, y0, y0 + w):
+            gx, gy = np.meshgrid(np.linspace(x0, x0 + w, 25), np.linspace(y0, y0 + w, 25))
+            assert not _orbits.known_interior(gx, gy).any()

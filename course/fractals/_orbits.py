@@ -38,16 +38,18 @@ A fixed set of live orbits
     pixels of a deep zoom are done and a few still run. Large images are shared out between
     ``WORKERS`` threads (NumPy releases Python's interpreter lock inside its operations).
 
-Two arithmetics
-    Integer counts use real and imaginary parts as separate float arrays, computed in the
-    order of the plain C loop (``benchmarks/mandelbrot_ref.c``): ``x2 = x*x``, ``y2 = y*y``,
-    ``y = (x + x)*y + cy``, ``x = x2 - y2 + cx``, test ``x2 + y2 > R**2``; the counts equal
-    the C loop's pixel for pixel. Smooth counts use complex arrays, ``z = z*z`` then
-    ``z += c``: two array operations a step instead of seven. NumPy's complex square may
-    fuse the multiply and the subtraction of ``x*x - y*y`` into one rounding (it does on
-    processors with FMA), so a smooth count can differ from one computed in the C loop's
-    roundings in the last digits, or by more on the few pixels whose orbit amplifies a
-    rounding that much; both are as close to the exact orbit as double precision allows.
+The C loop's roundings
+    Real and imaginary parts are float arrays, stacked as the two rows of one array so that
+    one call squares both and one adds both parts of c, and every operation is the C
+    loop's (``benchmarks/mandelbrot_ref.c``): ``x*x``, ``y*y``, ``(x + x)*y``,
+    ``x*x - y*y``, then ``+ cx``, ``+ cy``; the test is ``x*x + y*y > R**2``. So integer
+    counts equal the C loop's pixel for pixel, and smooth counts equal, to the last digit,
+    the formula evaluated on the C loop's orbit. (Complex arrays, ``z = z*z; z += c``, take
+    half the time a step, but NumPy's complex square fuses the multiply and subtraction of
+    ``x*x - y*y`` into one rounding on processors with FMA; deep in a zoom those last-digit
+    differences grow along the chaotic orbits until 0.5 % of the samples of the explorer's
+    view at zoom 1e5 change by more than a band. Not used, so that results do not depend on
+    the processor.)
 
 Shortcuts
     Pixels inside the main cardioid or the period-2 bulb are found by a closed formula and
@@ -72,7 +74,7 @@ PERIOD_EVERY = 4
 #: Orbits iterated together (tested, replayed and refilled together, once a batch) ...
 CAPACITY = 16384
 #: ... in stretches of this many, each taking the whole batch of steps at once: a few
-#: arrays of this many complex numbers fit in the processor's cache.
+#: arrays of this many numbers fit in the processor's cache.
 _TILE = 16384
 #: Escaped orbits are replayed together once this many have gathered.
 REPLAY_AT = 4096
@@ -177,15 +179,17 @@ def _leading(inside, monotone):
 
 
 class _Real(_Orbits):
-    """Orbits as separate real and imaginary float arrays, in the C loop's roundings."""
+    """Orbits as real and imaginary float arrays, stacked as the rows of ``w`` (2, capacity),
+    stepped in the C loop's roundings."""
 
     fields = ("x", "y", "cx", "cy", "xr", "yr")
 
     def __init__(self, capacity, checkpoints):
-        self.x, self.y, self.cx, self.cy, self.xr, self.yr = (np.zeros(capacity)
-                                                              for _ in range(6))
-        self.x0, self.y0 = (np.empty((checkpoints, capacity)) for _ in range(2))
-        self.x2, self.y2, self.t = (np.empty(capacity) for _ in range(3))
+        self.w, self.cw, self.wr = (np.zeros((2, capacity)) for _ in range(3))
+        (self.x, self.y), (self.cx, self.cy), (self.xr, self.yr) = self.w, self.cw, self.wr
+        self.w0 = np.empty((checkpoints, 2, capacity))
+        self.squares = np.empty((2, capacity))
+        self.t = np.empty(capacity)
 
     def put(self, slots, z, c):
         self.x[slots] = self.xr[slots] = z.real
@@ -194,31 +198,27 @@ class _Real(_Orbits):
 
     def advance(self, n, steps, spacing):
         for lo in range(0, n, _TILE):  # one cache-sized stretch of orbits after the other
-            self._advance(lo, min(n, lo + _TILE), steps, spacing)
-
-    def _advance(self, lo, hi, steps, spacing):
-        x, y, cx, cy = self.x[lo:hi], self.y[lo:hi], self.cx[lo:hi], self.cy[lo:hi]
-        x2, y2, t = self.x2[lo:hi], self.y2[lo:hi], self.t[lo:hi]
-        for i in range(steps // spacing):
-            np.copyto(self.x0[i, lo:hi], x)
-            np.copyto(self.y0[i, lo:hi], y)
-            for _ in range(spacing):
-                np.multiply(x, x, out=x2)
-                np.multiply(y, y, out=y2)
-                np.add(x, x, out=t)          # 2*x, exact
-                np.multiply(t, y, out=y)     # (2*x)*y
-                np.add(y, cy, out=y)
-                np.subtract(x2, y2, out=x)
-                np.add(x, cx, out=x)
+            hi = min(n, lo + _TILE)
+            w, c, squares = self.w[:, lo:hi], self.cw[:, lo:hi], self.squares[:, lo:hi]
+            x, y, t = w[0], w[1], self.t[lo:hi]
+            for i in range(steps // spacing):
+                np.copyto(self.w0[i, :, lo:hi], w)
+                for _ in range(spacing):  # the C loop's operations, two rows at a time:
+                    np.multiply(w, w, out=squares)          # x*x, y*y
+                    np.add(x, x, out=t)                     # 2*x, exact
+                    np.multiply(t, y, out=y)                # (2*x)*y
+                    np.subtract(squares[0], squares[1], out=x)  # x*x - y*y
+                    np.add(w, c, out=w)                     # ... + cx, ... + cy
 
     def modulus2(self, n, out):
-        np.multiply(self.x[:n], self.x[:n], out=self.x2[:n])
-        np.multiply(self.y[:n], self.y[:n], out=self.y2[:n])
-        return np.add(self.x2[:n], self.y2[:n], out=out)
+        squares = np.multiply(self.w[:, :n], self.w[:, :n], out=self.squares[:, :n])
+        return np.add(squares[0], squares[1], out=out)
 
     def gather(self, rows):
-        at = rows + self.x.size * np.arange(self.x0.shape[0])[:, None]
-        return (np.take(self.x0, at), np.take(self.y0, at), self.cx[rows], self.cy[rows])
+        capacity = self.x.size
+        at = rows + 2 * capacity * np.arange(self.w0.shape[0])[:, None]
+        flat = self.w0.reshape(-1)
+        return (np.take(flat, at), np.take(flat, at + capacity), self.cx[rows], self.cy[rows])
 
     @staticmethod
     def size(saved):
@@ -282,92 +282,6 @@ class _Real(_Orbits):
         self.x[rows] = self.y[rows] = self.cx[rows] = self.cy[rows] = 0.0
 
 
-class _Complex(_Orbits):
-    """Orbits as complex arrays: ``z = z*z; z += c``, two array operations a step."""
-
-    fields = ("z", "c", "zr")
-
-    def __init__(self, capacity, checkpoints):
-        self.z, self.c, self.zr = (np.zeros(capacity, complex) for _ in range(3))
-        self.z0 = np.empty((checkpoints, capacity), complex)
-        self.t = np.empty(capacity)
-
-    def put(self, slots, z, c):
-        self.z[slots] = self.zr[slots] = z
-        self.c[slots] = c
-
-    def advance(self, n, steps, spacing):
-        for lo in range(0, n, _TILE):  # one cache-sized stretch of orbits after the other
-            z, c = self.z[lo:lo + _TILE], self.c[lo:lo + _TILE]
-            z0 = self.z0[:, lo:lo + _TILE]
-            for i in range(steps // spacing):
-                np.copyto(z0[i], z)
-                for _ in range(spacing):
-                    np.square(z, out=z)
-                    np.add(z, c, out=z)
-
-    def modulus2(self, n, out):
-        squares = np.square(self.z[:n].view(np.float64))
-        return np.add(squares[0::2], squares[1::2], out=out)
-
-    def gather(self, rows):
-        at = rows + self.z.size * np.arange(self.z0.shape[0])[:, None]
-        return np.take(self.z0, at), self.c[rows]
-
-    @staticmethod
-    def size(saved):
-        return saved[1].size
-
-    @staticmethod
-    def select(saved, which):
-        return saved[0][:, which], saved[1][which]
-
-    @staticmethod
-    def join(parts):
-        return tuple(np.concatenate(p, axis=-1) for p in zip(*parts))
-
-    @staticmethod
-    def checkpoint(saved, which):
-        if isinstance(which, np.ndarray):
-            return np.take(saved[0], which)
-        return saved[0][which]
-
-    @staticmethod
-    def c_of(saved):
-        return saved[1]
-
-    @staticmethod
-    def inside(z, limit):
-        return _modulus2(z) <= limit
-
-    @staticmethod
-    def run(z0, c, steps, limit, monotone):
-        m = z0.size
-        z = np.empty((steps + 1, m), complex)
-        z[0] = z0
-        for j in range(steps):
-            np.square(z[j], out=z[j + 1])
-            np.add(z[j + 1], c, out=z[j + 1])
-        first = _leading(_modulus2(z[1:]) <= limit, monotone) + 1
-        first[first > steps] = 0
-        return first, np.abs(np.take(z, first * m + np.arange(m)))
-
-    def periodic(self, n):
-        return self.z[:n] == self.zr[:n]
-
-    def new_reference(self, n):
-        np.copyto(self.zr[:n], self.z[:n])
-
-    def park(self, rows):
-        self.z[rows] = self.c[rows] = 0.0
-
-
-def _modulus2(z):
-    """|z|**2 of a complex array as ``z.real*z.real + z.imag*z.imag`` (in that rounding)."""
-    squares = np.square(np.ascontiguousarray(z).view(np.float64))
-    return np.add(squares[..., 0::2], squares[..., 1::2])
-
-
 def escape_counts(x, y, max_iter, smooth, radius, julia_c=None, workers=None, **tuning):
     """Escape counts of the pixels ``x[j] + i y[i]``, flattened row by row.
 
@@ -423,7 +337,7 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning):
     replay_at = tuning.get("replay_at") or REPLAY_AT
     if julia_c is not None and abs(julia_c) > radius:
         batch = spacing = 1  # an orbit can leave the disc and come back: test every step
-    orbits = (_Complex if smooth else _Real)(capacity, batch // spacing)
+    orbits = _Real(capacity, batch // spacing)
     start = 0 if julia_c is not None else 1
     index = np.full(capacity, scratch, dtype=np.intp)
     born = np.zeros(capacity, dtype=np.int64)
