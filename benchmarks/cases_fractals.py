@@ -103,9 +103,12 @@ def zoomed_cases(quick, lib):
     * ``explorer update``: one change of view of the explorer as a student makes it
       (compute at 2 x 2 samples per pixel with the zoom's ``max_iter``, recolour, render
       the PNG the inline back-end sends); target 1 s.
+    * ``explorer redraw``: the colour and PNG part of that update alone (the counts kept).
     * ``per sample``: the same samples through ``mandelbrot`` (smooth, R = 256, 2 x 2) against
       the C loop on the very same sample grid and ``max_iter`` (integer counts, R = 2: the
-      C loop does less per step), ratio target 2 as for the overview.
+      C loop does less per step); ratio target 1, the issue's "per sample, still no slower
+      than the C reference". The harness times wall clock: ``mandelbrot`` may use both
+      cores (``course.fractals._orbits.WORKERS`` threads), the C loop uses one.
     """
     from course.fractals.escape_time import zoom_max_iter
     from course.widgets.fractals import MandelbrotExplorer
@@ -122,6 +125,15 @@ def zoomed_cases(quick, lib):
         found.append(Case(name=f"Mandelbrot explorer update, zoom {zoom:g}, {width}x{height} "
                                f"x 2x2 samples, max_iter {max_iter}",
                           course=update, target_seconds=1.0, repeats=5))
+        if zoom == 4000.0:
+            def redraw(explorer=explorer):
+                xlim, ylim = explorer.window()
+                explorer.artists.image.update(explorer.counts, xlim=xlim, ylim=ylim,
+                                              max_iter=explorer.max_iter.value)
+                explorer.redraw()
+            found.append(Case(name=f"Mandelbrot explorer redraw only (colour + PNG), zoom "
+                                   f"{zoom:g}", course=redraw, repeats=5,
+                              note="the colour and PNG part of the update above"))
         xlim, ylim = explorer.window()
         x, y = fractals.pixel_coordinates(xlim, ylim, width, height)
         step_x, step_y = x[1] - x[0], y[1] - y[0]
@@ -138,7 +150,7 @@ def zoomed_cases(quick, lib):
             found.append(Case(name=f"mandelbrot per sample, zoom {zoom:g}, {xs.size}x{ys.size} "
                                    f"samples, max_iter {max_iter}, smooth R=256",
                               course=ours, reference=theirs, reference_name="C loop, gcc -O2",
-                              target=2.0, repeats=3,
+                              target=1.0, repeats=3,
                               note=f"{zoom_max_iter(zoom)} iterations from zoom_max_iter"))
         explorer.close()
     return found

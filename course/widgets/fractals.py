@@ -568,6 +568,11 @@ class MandelbrotExplorer(Explorer):
         xlim, ylim = self.window()
         self.artists.image = plot_escape_time(self._compute(), xlim, ylim, ax=self.ax,
                                               max_iter=self.max_iter.value)
+        # Plain-text labels (the same upright letters as the mathtext $\mathrm{Re}\,c$):
+        # matplotlib parses mathtext again for every PNG (its cache lives in the renderer,
+        # which savefig makes anew), about 70 ms of each update here.
+        self.ax.set_xlabel("Re\u2009c")
+        self.ax.set_ylabel("Im\u2009c")
         self._describe()
         self._cid = self.figure.canvas.mpl_connect("button_press_event", self._on_click)
         self._finish()
