@@ -907,16 +907,16 @@ def test_the_batches_replays_and_refills_do_not_change_a_single_count(tuning, sm
         np.testing.assert_array_equal(tuned, plain)
 
 
-def test_threads_share_the_rows_without_changing_the_counts(c_ref):
+def test_threads_share_the_rows_without_changing_the_counts(c_ref, monkeypatch):
+    monkeypatch.setattr(_orbits, "_SERIAL_PIXELS", 1000)  # share out even this small image
     xs, ys = seahorse_grid(1e5, 260, 210)
     for smooth in (False, True):
         one = _orbits.escape_counts(xs, ys, 2900, smooth, 256.0 if smooth else 2.0, workers=1)
         two = _orbits.escape_counts(xs, ys, 2900, smooth, 256.0 if smooth else 2.0, workers=2,
                                     capacity=500)
         np.testing.assert_array_equal(one, two)
-    np.testing.assert_array_equal(one.reshape(210, 260) if False else
-                                  _orbits.escape_counts(xs, ys, 2900, False, 2.0, workers=3),
-                                  c_ref("mandelbrot", xs, ys, 2900).ravel())
+    three = _orbits.escape_counts(xs, ys, 2900, False, 2.0, workers=3)
+    np.testing.assert_array_equal(three, c_ref("mandelbrot", xs, ys, 2900).ravel())
 
 
 def test_smooth_counts_follow_a_plain_complex_loop_deep_in_a_zoom():

@@ -241,9 +241,10 @@ def zoom_max_iter(zoom, base=256):
 
     Near the boundary, points escape ever more slowly as one zooms in; with a fixed budget
     they are counted as interior and the picture fills with black specks. The budget
-    ``base * (1 + log10(zoom))**1.35`` (rounded to 50, at least ``base``) gives 256 at zoom 1, about 2000 at
-    zoom 4000 and 2900 at 1e5, where fewer than 0.05 % of the pixels near the Seahorse
-    valley (-0.745 + 0.113i) stay isolated interior specks (see the tests).
+    ``base * (1 + log10(zoom))**1.35`` (rounded to 50, at least ``base``) gives 256 at
+    zoom 1, about 2000 at zoom 4000 and 2900 at 1e5, where fewer than 0.05 % of the pixels
+    near the Seahorse valley (-0.745 + 0.113i) stay isolated interior specks (see the
+    tests).
 
     Parameters
     ----------
