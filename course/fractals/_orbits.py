@@ -30,6 +30,9 @@ Replaying the orbits that left
     the z_n of the smooth value. The result is that of testing after every step.
 
 A fixed set of live orbits
+    New orbits first take single steps, each tested, for as long as more than one in
+    ``_FIRST_STEPS_UNTIL`` of them leaves at a step (the outer parts of a wide view, where
+    most orbits leave within a few steps); the others join the live set.
     ``CAPACITY`` orbits are iterated together, in stretches of ``_TILE`` whose arrays fit in
     the processor's cache. A retired orbit is parked at z = c = 0, where it rests; when an
     eighth of the slots are parked, they are refilled with new pixels (each orbit remembers
@@ -84,6 +87,9 @@ WORKERS = min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity"
 #: Images smaller than this many pixels per thread are not shared out.
 _SERIAL_PIXELS = 65536
 _BLOCK_ROWS = 8
+#: New orbits are stepped one step at a time while more than 1/_FIRST_STEPS_UNTIL of them
+#: leave at a step.
+_FIRST_STEPS_UNTIL = 32
 #: Pixels prepared at a time (at least; whole rows).
 _CHUNK = 4096
 #: An orbit that ends a batch with |z|**2 above this fraction of R**2 but not above R**2
@@ -364,11 +370,12 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning):
             if pixels.left and (n < capacity or dead * 8 >= n):
                 # Fill the parked slots, then the unused ones, with new pixels.
                 free = np.concatenate(parked + [np.arange(n, capacity)])
-                z, c, slots = pixels.take(free.size)
+                z, c, slots, done = pixels.take(free.size)
                 used = free[:slots.size]
                 orbits.put(used, z, c)
                 index[used] = slots
-                born[used] = step
+                born[used] = step - (done - start)  # so that start + step - born = done
+                oldest = min(oldest, step - (done - start))
                 n += max(0, slots.size - dead)
                 parked = [free[slots.size:dead]] if slots.size < dead else []
                 dead = max(0, dead - slots.size)
@@ -467,7 +474,6 @@ class _Pixels:
             x_min, x_max, y_min, y_max)
         far_x, far_y = max(-x_min, x_max), max(-y_min, y_max)
         self.start_test = not far_x * far_x + far_y * far_y <= limit  # rounding is monotone
-        self.nothing = start >= max_iter - 1  # tested through max_iter - 1 on entry: done
 
     @property
     def left(self):
@@ -484,7 +490,7 @@ class _Pixels:
             keep = ~known_interior(z.real, z.imag)
             slots, z = slots[keep], z[keep]
         if self.start >= self.max_iter:  # max_iter 1 for the Mandelbrot set: no test at all
-            return slots[:0], z[:0]
+            return slots[:0], z[:0], z[:0], self.start
         if self.start_test:  # the test on z_start, in the C loop's roundings
             px, py = z.real, z.imag
             out = px * px + py * py > self.limit
@@ -493,22 +499,45 @@ class _Pixels:
                         self.smooth)
                 keep = ~out
                 slots, z = slots[keep], z[keep]
-        if self.nothing:
-            return slots[:0], z[:0]
-        return slots, z
+        c = z if self.julia_c is None else np.full(z.size, self.julia_c, dtype=complex)
+        return self._first_steps(slots, z, c)
+
+    def _first_steps(self, slots, z, c):
+        """Step the new orbits one at a time, testing after every step, while many of them
+        leave at each step (the outer parts of a wide view): orbits that leave within a few
+        steps are not worth their place in the batched live set. Returns the rest and the
+        number of steps they have taken."""
+        done = self.start
+        x, y, cx, cy = z.real.copy(), z.imag.copy(), c.real.copy(), c.imag.copy()
+        while done < self.max_iter - 1 and slots.size:
+            x2, y2 = x * x, y * y
+            y = (x + x) * y + cy
+            x = x2 - y2 + cx
+            done += 1
+            out = x * x + y * y > self.limit
+            left = np.count_nonzero(out)
+            if left:
+                _record(self.result, slots[out], done, np.hypot(x[out], y[out]), self.smooth)
+                keep = ~out
+                slots, x, y, cx, cy = slots[keep], x[keep], y[keep], cx[keep], cy[keep]
+            if left * _FIRST_STEPS_UNTIL < slots.size + left:
+                break
+        if done >= self.max_iter - 1:  # tested through max_iter - 1: all done
+            slots = slots[:0]
+        return slots, x + 1j * y, cx + 1j * cy, done
 
     def take(self, size):
-        """Up to ``size`` new orbits: (z_start, c, their pixels)."""
+        """Up to ``size`` new orbits: (z, c, their pixels, the steps they have taken)."""
         while self.pending is None or not self.pending[0].size:
             if self.row >= self.rows.size:
                 self.pending = None
-                return np.empty(0, complex), np.empty(0, complex), np.empty(0, np.intp)
+                empty = np.empty(0, complex)
+                return empty, empty, np.empty(0, np.intp), self.start
             self.pending = self._chunk(size)
-        slots, z = self.pending
+        slots, z, c, done = self.pending
         if slots.size > size:
-            self.pending = (slots[size:], z[size:])
-            slots, z = slots[:size], z[:size]
+            self.pending = (slots[size:], z[size:], c[size:], done)
+            slots, z, c = slots[:size], z[:size], c[:size]
         else:
             self.pending = None
-        c = z if self.julia_c is None else np.full(z.size, self.julia_c, dtype=complex)
-        return z, c, slots
+        return z, c, slots, done
