@@ -990,6 +990,27 @@ def test_de_casteljau_levels_have_their_own_hue_thinning_and_the_tangent_stands_
     assert artists.curve.get_alpha() in (None, 1.0)  # the untraced part: a tint, not alpha
 
 
+def test_de_boor_and_de_casteljau_draw_their_pyramids_alike():
+    """One level-drawing helper: the same roles for the faded and traced curve, the
+    levels and P(λ), whichever construction (the de Boor curve was alpha-faded once)."""
+    from course.plotting.nurbs import plot_de_boor
+
+    points = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1], [7, 3.0]])
+    casteljau = plot_de_casteljau(BezierCurve(points[:4]), 0.4, ax=axes())
+    boor = plot_de_boor(BSplineCurve(points, order=4), 2.2, ax=axes())
+    for artists in (casteljau, boor):
+        assert artists.curve.get_alpha() in (None, 1.0)
+        assert artists.curve.get_color() == plotting.ROLE_STYLES["faded_curve"]["color"]
+        assert artists.traced.get_color() == plotting.ROLE_STYLES["curve"]["color"]
+        assert artists.point is artists.levels[-1]
+    assert [line.get_color() for line in casteljau.levels] == \
+        [line.get_color() for line in boor.levels]  # degree 3 and order 4: three levels each
+    boor.update(BSplineCurve(points, order=4), 1.5)
+    assert "1.50" in boor.point.get_label()
+    np.testing.assert_allclose(line_points(boor.traced)[-1],
+                               BSplineCurve(points, order=4)(1.5), atol=1e-12)
+
+
 def test_basis_functions_are_named_on_the_curves_and_the_others_are_grey():
     points = np.column_stack([np.arange(8.0), np.zeros(8)])
     ax = axes()

@@ -31,21 +31,26 @@ def _casteljau_levels(curve, lam):
 
 
 @dataclass
-class DeCasteljauArtists:
-    """What :func:`plot_de_casteljau` drew.
+class LevelPyramidArtists:
+    """What a level-by-level construction drew: de Casteljau's (eq. 7.14) or de Boor's.
+
+    Both constructions are pyramids: level 0 is a row of points, each next level holds one
+    point fewer, each on a segment of the level before, and the last level is the single
+    point P(λ). :func:`plot_de_casteljau` and :func:`course.plotting.plot_de_boor` draw
+    them with the same helper (:func:`_draw_pyramid`) and move them with :meth:`_move`.
 
     Attributes
     ----------
     levels : list of Line2D or Line3D
-        ``levels[r-1]`` is level r = 1 .. n of the construction (n+1-r points joined by
-        the construction lines); the last one is the single point P(λ).
+        ``levels[r-1]`` is level r = 1 .. n of the construction; the last one is the
+        single point P(λ).
     point : Line2D or Line3D
-        The point P(λ) (the same object as ``levels[-1]``; for degree 0, where there are no
-        levels, the only control point).
+        The point P(λ) (the same object as ``levels[-1]``; for a de Casteljau construction
+        of degree 0, where there are no levels, the only control point).
     curve, traced : Line2D or Line3D or None
-        The whole curve, faint, and its part for parameters 0 .. λ.
+        The whole curve, faded, and its part from the start of the domain to λ.
     points, graph : Line2D or Line3D
-        Level 0: the control points and the control graph.
+        The control points and the control graph.
     labels : list of Text
     lam : float
     ax : Axes
@@ -62,30 +67,72 @@ class DeCasteljauArtists:
     ax: object
     samples: int = 300
 
-    def update(self, curve, lam):
-        """Redraw the construction for ``curve`` at parameter ``lam`` (any degree)."""
-        lam = _check_lam(lam)
-        levels = _casteljau_levels(curve, lam)
+    def _move(self, curve, levels, control, domain, lam):
+        """Move every artist to ``levels`` (as many as drawn), ``control`` and ``lam``."""
         self.lam = lam
-        if len(levels) - 1 != len(self.levels):  # the degree changed: new construction lines
-            for line in set(self.levels) | {self.point}:
-                line.remove()
-            self.levels, self.point = _draw_levels(self.ax, levels, lam)
-        else:
-            for line, level in zip(self.levels, levels[1:]):
-                set_line_points(line, level)
-            set_line_points(self.point, levels[-1])
-        set_line_points(self.points, levels[0])
-        set_line_points(self.graph, levels[0])
+        for line, level in zip(self.levels, levels[1:]):
+            set_line_points(line, level)
+        set_line_points(self.point, levels[-1])
+        set_line_points(self.points, control)
+        set_line_points(self.graph, control)
         if self.labels:
-            self.labels = _move_labels(self.ax, self.labels, levels[0])
+            self.labels = _move_labels(self.ax, self.labels, control)
         if self.curve is not None:
-            set_line_points(self.curve, curve(np.linspace(0.0, 1.0, self.samples)))
-            set_line_points(self.traced, curve(np.linspace(0.0, lam, self.samples)))
+            lo, hi = domain
+            set_line_points(self.curve, curve(np.linspace(lo, hi, self.samples)))
+            set_line_points(self.traced, curve(np.linspace(lo, lam, self.samples)))
         old, new = self.point.get_label(), _point_legend(lam)
         self.point.set_label(new)
         _relabel_legend(self.ax, old, new)
         return self
+
+
+def _draw_pyramid(ax, curve, levels, control, lam, domain, show_curve=True, labels=None,
+                  legend=True, samples=300, before_levels=None):
+    """Draw a construction's pyramid; return the keyword arguments of its artists' dataclass.
+
+    The whole curve over ``domain`` faded and its part up to ``lam`` solid (with
+    ``show_curve``), the ``control`` points and graph (labelled as :func:`_want_labels`
+    decides), then ``before_levels(ax)`` if given (de Boor's acting points), then levels
+    1 .. n (:func:`_draw_levels`), the axes and the legend.
+    """
+    dim = np.asarray(control).shape[1]
+    whole = traced = None
+    if show_curve:
+        lo, hi = domain
+        whole = _plot_points(ax, np.asarray(curve(np.linspace(lo, hi, samples))),
+                             **_line_style("faded_curve", label=None))
+        traced = _plot_points(ax, np.asarray(curve(np.linspace(lo, lam, samples))),
+                              **_line_style("curve", label=r"$P(\lambda)$"))
+    control_artists = _draw_control(ax, control, _want_labels(labels, len(control)))
+    extra = before_levels(ax) if before_levels is not None else None
+    lines, point = _draw_levels(ax, levels, lam)
+    _geometry_axes(ax, dim)
+    if legend:
+        _legend(ax)
+    drawn = dict(levels=lines, point=point, curve=whole, traced=traced,
+                 points=control_artists.points, graph=control_artists.graph,
+                 labels=control_artists.labels, lam=lam, ax=ax, samples=samples)
+    return drawn, extra
+
+
+@dataclass
+class DeCasteljauArtists(LevelPyramidArtists):
+    """What :func:`plot_de_casteljau` drew (see :class:`LevelPyramidArtists`).
+
+    ``levels[r-1]`` is level r = 1 .. n (n+1-r points joined by the construction lines);
+    level 0 is the control points and graph.
+    """
+
+    def update(self, curve, lam):
+        """Redraw the construction for ``curve`` at parameter ``lam`` (any degree)."""
+        lam = _check_lam(lam)
+        levels = _casteljau_levels(curve, lam)
+        if len(levels) - 1 != len(self.levels):  # the degree changed: new construction lines
+            for line in set(self.levels) | {self.point}:
+                line.remove()
+            self.levels, self.point = _draw_levels(self.ax, levels, lam)
+        return self._move(curve, levels, levels[0], (0.0, 1.0), lam)
 
 
 def _draw_levels(ax, levels, lam):
@@ -170,23 +217,10 @@ def plot_de_casteljau(curve, lam, ax=None, show_curve=True, labels=None, legend=
     lam = _check_lam(lam)
     samples = _as_samples(samples)
     levels = _casteljau_levels(curve, lam)
-    n = len(levels) - 1
-    dim = levels[0].shape[1]
-    ax = _axes_for(ax, dim)
-    whole = traced = None
-    if show_curve:
-        whole = _plot_points(ax, np.asarray(curve(np.linspace(0.0, 1.0, samples))),
-                             **_line_style("faded_curve", label=None))
-        traced = _plot_points(ax, np.asarray(curve(np.linspace(0.0, lam, samples))),
-                              **_line_style("curve", label=r"$P(\lambda)$"))
-    control = _draw_control(ax, levels[0], _want_labels(labels, n + 1))
-    lines, point = _draw_levels(ax, levels, lam)
-    _geometry_axes(ax, dim)
-    if legend:
-        _legend(ax)
-    return DeCasteljauArtists(levels=lines, point=point, curve=whole, traced=traced,
-                              points=control.points, graph=control.graph,
-                              labels=control.labels, lam=lam, ax=ax, samples=samples)
+    ax = _axes_for(ax, levels[0].shape[1])
+    drawn, _ = _draw_pyramid(ax, curve, levels, levels[0], lam, (0.0, 1.0), show_curve, labels,
+                             legend, samples)
+    return DeCasteljauArtists(**drawn)
 
 
 # --------------------------------------------------------------------------- convex hull

@@ -11,11 +11,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from course._validation import as_float_array, as_points, check_finite
-from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _legend, _move_labels,
+from course.plotting.axes import (_axes_for, _geometry_axes, _legend,
                                   _plot_points, _relabel_legend, _tidy, _new_axes, _check_ax,
                                   set_line_points)
-from course.plotting.constructions import _draw_levels, _point_legend
-from course.plotting.curves import _as_samples, _draw_control, _want_labels, curve_domain
+from course.plotting.constructions import LevelPyramidArtists, _draw_pyramid
+from course.plotting.curves import _as_samples, _draw_control, curve_domain
 from course.plotting.styles import BASIS_COLORS, _C, _line_style, style
 
 __all__ = ["BezierPiecesArtists", "DeBoorArtists", "FitArtists", "RefinementArtists",
@@ -52,8 +52,8 @@ def _de_boor_levels(curve, lam):
 
 
 @dataclass
-class DeBoorArtists:
-    """What :func:`plot_de_boor` drew.
+class DeBoorArtists(LevelPyramidArtists):
+    """What :func:`plot_de_boor` drew (see :class:`LevelPyramidArtists`).
 
     Attributes
     ----------
@@ -61,28 +61,11 @@ class DeBoorArtists:
         Level 0: the d control points that act on λ, joined (orange).
     levels : list of Line2D or Line3D
         Levels 1 .. d-1; the last one is the point P(λ).
-    point : Line2D or Line3D
-        P(λ).
-    curve, traced : Line2D or Line3D or None
-        The whole curve, faint, and its part from the start of the domain to λ.
     points, graph : Line2D or Line3D
         All the control points and the control graph.
-    labels : list of Text
-    lam : float
-    ax : Axes
     """
 
-    active: object
-    levels: list
-    point: object
-    curve: object
-    traced: object
-    points: object
-    graph: object
-    labels: list
-    lam: float
-    ax: object
-    samples: int = 300
+    active: object = None
 
     def update(self, curve, lam):
         """Redraw the pyramid for ``curve`` at ``lam`` (the same order)."""
@@ -91,23 +74,9 @@ class DeBoorArtists:
         if len(levels) - 1 != len(self.levels):
             raise ValueError("update needs a curve of the same order; draw a new figure for "
                              "another order")
-        self.lam = lam
         set_line_points(self.active, levels[0])
-        for line, level in zip(self.levels, levels[1:]):
-            set_line_points(line, level)
-        points = np.asarray(curve.control_points)
-        set_line_points(self.points, points)
-        set_line_points(self.graph, points)
-        if self.labels:
-            self.labels = _move_labels(self.ax, self.labels, points)
-        if self.curve is not None:
-            lo, hi = curve_domain(curve)
-            set_line_points(self.curve, curve(np.linspace(lo, hi, self.samples)))
-            set_line_points(self.traced, curve(np.linspace(lo, lam, self.samples)))
-        old, new = self.point.get_label(), _point_legend(lam)
-        self.point.set_label(new)
-        _relabel_legend(self.ax, old, new)
-        return self
+        return self._move(curve, levels, np.asarray(curve.control_points), curve_domain(curve),
+                          lam)
 
 
 def plot_de_boor(curve, lam, ax=None, show_curve=True, labels=None, legend=True, samples=300):
@@ -120,7 +89,7 @@ def plot_de_boor(curve, lam, ax=None, show_curve=True, labels=None, legend=True,
         A parameter of the domain [λ_{d-1}, λ_{n+1}].
     ax : matplotlib Axes, optional
     show_curve : bool
-        The whole curve faintly, and solid from the start of the domain up to λ.
+        The whole curve faded, and solid from the start of the domain up to λ.
     labels : bool, optional
         Label P_0 ... P_n (default: at most 12 points).
     legend : bool
@@ -144,26 +113,16 @@ def plot_de_boor(curve, lam, ax=None, show_curve=True, labels=None, legend=True,
     samples = _as_samples(samples)
     levels = _de_boor_levels(curve, lam)
     points = np.asarray(curve.control_points)
-    dim = points.shape[1]
-    ax = _axes_for(ax, dim)
-    whole = traced = None
-    lo, hi = curve_domain(curve)
-    if show_curve:
-        whole = _plot_points(ax, curve(np.linspace(lo, hi, samples)),
-                             **_line_style("curve", alpha=0.3, label=None))
-        traced = _plot_points(ax, curve(np.linspace(lo, lam, samples)),
-                              **_line_style("curve", label=r"$P(\lambda)$"))
-    control = _draw_control(ax, points, _want_labels(labels, len(points)))
-    active = _plot_points(ax, levels[0], **_line_style(
-        "construction", color=_C["orange"], linewidth=2.2, markersize=9,
-        label=f"the d = {len(levels)} points acting on λ"))
-    lines, point = _draw_levels(ax, levels, lam)
-    _geometry_axes(ax, dim)
-    if legend:
-        _legend(ax)
-    return DeBoorArtists(active=active, levels=lines, point=point, curve=whole, traced=traced,
-                         points=control.points, graph=control.graph, labels=control.labels,
-                         lam=lam, ax=ax, samples=samples)
+    ax = _axes_for(ax, points.shape[1])
+
+    def acting(ax):
+        return _plot_points(ax, levels[0], **_line_style(
+            "construction", color=_C["orange"], linewidth=2.2, markersize=9,
+            label=f"the d = {len(levels)} points acting on λ"))
+
+    drawn, active = _draw_pyramid(ax, curve, levels, points, lam, curve_domain(curve),
+                                  show_curve, labels, legend, samples, before_levels=acting)
+    return DeBoorArtists(active=active, **drawn)
 
 
 # ----------------------------------------------------------------------- refinement
