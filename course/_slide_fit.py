@@ -28,8 +28,15 @@ CONTENT_WIDTH = SLIDE_WIDTH - 2 * 56
 #: The height the content of one slide may take (the theme pads 16 px top and bottom;
 #: the rest is a margin for the estimate's error).
 SLIDE_BUDGET = 740
-#: A figure is never shrunk below this height to share a slide; it moves to the next.
+#: A figure is shrunk to share a slide only so far: to :data:`MIN_FIGURE_SCALE` of its
+#: natural size (at most the content's width), and never below this height (a figure less
+#: tall than this is not shrunk at all). Otherwise it moves to the next slide.
 MIN_FIGURE_HEIGHT = 380
+#: How far a figure may shrink (its type with it): its 13 pt labels stay readable.
+MIN_FIGURE_SCALE = 0.75
+#: The output metadata key (``image/png``) where a figure's full size on the slide, its
+#: natural width at most the content's, is kept (what a shown width is measured against).
+FULL_WIDTH_KEY = "course_full_width"
 #: The size assumed for a picture that does not say (not a readable PNG).
 DEFAULT_FIGURE = (640, 480)
 #: A figure with room to spare grows to at most this many times its natural size.
@@ -37,8 +44,9 @@ MAX_FIGURE_SCALE = 1.5
 #: Prose: 30 px type, 1.35 line height; about 100 characters of Source Sans Pro
 #: per line (calibrated against Chromium).
 TEXT_LINE, TEXT_CHARS = 41.0, 100
-#: Code: 22 px DejaVu Sans Mono (13.2 px a character) in a box 1130 px wide.
-CODE_LINE, CODE_CHARS = 29.7, 84
+#: Code: 22 px DejaVu Sans Mono (13.2 px a character) in a box 1130 px wide; printed
+#: output sits in a narrower box (75 characters, measured in Chromium). Both wrap at spaces.
+CODE_LINE, CODE_CHARS, OUTPUT_CHARS = 29.7, 84, 75
 HEADING_HEIGHT = {1: 80.0, 2: 82.0, 3: 58.0, 4: 52.0}
 CELL_GAP = 14.0
 KEEP_TAG = "keep-with-previous"
@@ -61,21 +69,50 @@ def _plain(text):
 
 
 def _text_height(text, chars=TEXT_CHARS):
-    lines = sum(max(1, math.ceil(len(_plain(line)) / chars)) for line in text.splitlines() if line.strip())
+    """Prose as the slide sets it: source lines of one paragraph run together (Markdown's
+    soft line breaks), a new line at each list item, closed ``<details>`` and hard break."""
+    logical = []
+    for line in text.splitlines():
+        if not line.strip():
+            continue
+        starts = not logical or _ITEM.match(line) or line.lstrip().startswith("\u25b6") \
+            or logical[-1].endswith(("  ", "\\", "<br>")) or logical[-1].lstrip().startswith("\u25b6")
+        if starts:
+            logical.append(line)
+        else:
+            logical[-1] += " " + line.strip()
+    lines = sum(max(1, math.ceil(len(_plain(line)) / chars)) for line in logical)
     return lines * TEXT_LINE
 
 
+_DETAILS = re.compile(r"<details[^>]*>\s*(?:<summary>(.*?)</summary>)?.*?</details>", re.S)
+
+
+def _collapse_details(text):
+    """Markdown as the slide shows it: each ``<details>`` closed, one line (its summary)."""
+    return _DETAILS.sub(lambda m: "\n\u25b6 " + (m.group(1) or "Details") + "\n", text)
+
+
 def _markdown_blocks(source):
-    """Split markdown into blocks (paragraphs, whole lists, tables, display maths, fences)."""
-    blocks, current, fence = [], [], False
+    """Split markdown into blocks (paragraphs, whole lists, tables, display maths, fences).
+
+    A ``<details>`` element is never cut (it is shown closed); an indented block after a
+    list item (the item's second paragraph, its answer) stays with the item.
+    """
+    blocks, current, fence, depth, gap = [], [], False, 0, False
     for line in source.splitlines():
         if line.strip().startswith("```"):
             fence = not fence
-        if not line.strip() and not fence:
+        if not line.strip() and not fence and depth <= 0:
             if current:
                 blocks.append("\n".join(current))
                 current = []
+            gap = True
             continue
+        if gap and not current and blocks and line[:1] in (" ", "\t") and _ITEM.match(blocks[-1]):
+            current = [blocks.pop(), ""]  # a continuation of the item before
+        gap = False
+        depth += line.count("<details") - line.count("</details>")
         current.append(line)
     if current:
         blocks.append("\n".join(current))
@@ -83,6 +120,7 @@ def _markdown_blocks(source):
 
 
 def _block_height(block):
+    block = _collapse_details(block) if "<details" in block else block
     first = block.lstrip()
     heading = re.match(r"(#{1,6})\s", first)
     if heading:
@@ -130,6 +168,16 @@ def _figures(cell):
     return found
 
 
+def _rows(line, chars=CODE_CHARS):
+    """How many rows a line of code or printed text takes, wrapped at spaces (pre-wrap)."""
+    if len(line) <= chars:
+        return 1
+    import textwrap
+
+    return max(1, len(textwrap.wrap(line, chars, drop_whitespace=False, replace_whitespace=False,
+                                    break_on_hyphens=False)))
+
+
 def _output_text_height(cell):
     height = 0.0
     for output in cell.get("outputs", []):
@@ -150,7 +198,7 @@ def _output_text_height(cell):
         else:
             text = data.get("text/plain", "")
         text = "".join(text) if isinstance(text, list) else text
-        lines = sum(max(1, math.ceil(len(line) / CODE_CHARS)) for line in text.splitlines())
+        lines = sum(_rows(line, OUTPUT_CHARS) for line in text.splitlines())
         height += lines * CODE_LINE + 14.0
     return height
 
@@ -169,7 +217,7 @@ def cell_height(cell):
     if cell.get("cell_type") != "code":
         return 0.0, []
     source = _source(cell)
-    lines = sum(max(1, math.ceil(len(line) / CODE_CHARS)) for line in source.splitlines())
+    lines = sum(_rows(line) for line in source.splitlines())
     height = (lines * CODE_LINE + 20.0 if source.strip() else 0.0) + CELL_GAP
     return height + _output_text_height(cell), _figures(cell)
 
@@ -216,6 +264,45 @@ def _join_blocks(blocks):
     return text
 
 
+def _is_heading(block):
+    return bool(re.match(r"#{1,6}\s", block.lstrip()))
+
+
+def _is_lead_in(block):
+    """A paragraph that introduces what follows ("... you will be able to", "...:")."""
+    text = block.strip()
+    return bool(text) and not _ITEM.match(block) and not _is_heading(block) \
+        and not text.startswith(("|", "```", "$$", "<")) \
+        and (text[-1] == ":" or len(text) < 160 and text[-1].isalnum())
+
+
+def _break_point(blocks, size, room):
+    """Where to end a slide whose ``blocks`` leave no room for one more of ``size`` px.
+
+    The latest place where a section starts (before a heading, or before a list with the
+    sentence that introduces it) is taken, if what comes before fills at least a third of
+    the slide and what goes on fits the next; else the slide is cut at the end, less any
+    headings and introducing sentence there (never last on a slide).
+    """
+    heights = [_block_height(block) for block in blocks]
+    for cut in range(len(blocks) - 1, 0, -1):
+        starts = _is_heading(blocks[cut]) or (
+            _ITEM.match(blocks[cut]) and not _ITEM.match(blocks[cut - 1])
+            and not _is_lead_in(blocks[cut - 1]))
+        starts = starts or (_is_lead_in(blocks[cut]) and cut + 1 < len(blocks)
+                            and _ITEM.match(blocks[cut + 1]))
+        if not starts:
+            continue
+        if sum(heights[:cut]) < room / 3:
+            break
+        if sum(heights[cut:]) + size <= SLIDE_BUDGET - 60.0:
+            return cut
+    cut = len(blocks)
+    while cut > 0 and (_is_heading(blocks[cut - 1]) or _is_lead_in(blocks[cut - 1])):
+        cut -= 1
+    return cut
+
+
 def _split_long(cell, first=SLIDE_BUDGET):
     """Cut a cell taller than a slide into pieces that fit (outputs stay on the last).
 
@@ -231,10 +318,11 @@ def _split_long(cell, first=SLIDE_BUDGET):
             size = _block_height(block)
             room = (first if not pieces else SLIDE_BUDGET) - 60.0
             if (current or not pieces and first < SLIDE_BUDGET) and used + size > room:
-                carried = []  # a heading goes with what follows it, never last on a slide
-                while current and re.match(r"#{1,6}\s", current[-1].lstrip()):
-                    carried.insert(0, current.pop())
-                pieces.append(current)
+                cut = _break_point(current, size, room)
+                if cut == 0 and pieces:
+                    cut = len(current)
+                carried = current[cut:]
+                pieces.append(current[:cut])
                 current, used = carried, sum(map(_block_height, carried))
             current.append(block)
             used += size
@@ -289,7 +377,7 @@ def _split_output(cell):
     for output in outputs:
         text = output.get("text") if output.get("output_type") == "stream" else None
         text = "".join(text) if isinstance(text, list) else text
-        rows = lambda line: max(1, math.ceil(len(line.rstrip("\n")) / CODE_CHARS))  # noqa: E731
+        rows = lambda line: _rows(line.rstrip("\n"), OUTPUT_CHARS)  # noqa: E731
         if text is None or sum(map(rows, text.splitlines())) <= current_room:
             current["outputs"].append(output)
             continue
@@ -333,13 +421,53 @@ def _continued(title, after):
     return cell
 
 
+def _smallest(height):
+    """The least height a figure of natural ``height`` may be shown at (see
+    :data:`MIN_FIGURE_SCALE`)."""
+    return min(height, max(MIN_FIGURE_HEIGHT, MIN_FIGURE_SCALE * height))
+
+
+def _split_at_figure(cell, room):
+    """Cut ``cell``'s outputs before the first one that does not fit in ``room`` px (with the
+    code and the outputs before it, every figure at its least size; a prediction's answer
+    printed after its figure counts too); return the rest, a cell of its own that continues
+    on the next slide without its input, or None if there is nothing to keep here."""
+    outputs = cell.get("outputs", [])
+    shown, cut = dict(cell, outputs=[]), None
+    for index, output in enumerate(outputs):
+        head = dict(cell, outputs=outputs[:index + 1])
+        height, figures = cell_height(head)
+        if figures and height + sum(_smallest(h) for _, _, h in figures) > room:
+            cut = index
+            break
+        shown = head
+    if cut == 0 and not _source(cell).strip():  # the figure alone: the rest goes on
+        cut, shown = 1, dict(cell, outputs=outputs[:1])
+    if cut is None or cut >= len(outputs):
+        return None
+    tail = copy.deepcopy(cell)
+    tail["source"], tail["outputs"] = "", copy.deepcopy(outputs[cut:])
+    tags = tail.setdefault("metadata", {}).setdefault("tags", [])
+    if OUTPUT_ONLY_TAG not in tags:
+        tags.append(OUTPUT_ONLY_TAG)
+    _set_type(tail, "subslide")
+    tail["metadata"]["course_continued"] = True
+    tail["metadata"]["course_split"] = True
+    if "id" in tail:
+        tail["id"] = f"{cell['id']}-fig{cut}"[:64]
+    cell["outputs"] = shown["outputs"]
+    return tail
+
+
 def fit_slides(cells):
     """Return ``cells`` arranged so that every slide fits the 1280 x 800 slide.
 
     Where the next cell would run past :data:`SLIDE_BUDGET`, it starts a subslide headed
     "<title> (continued)"; a cell that alone is too tall is split (:func:`_split_long`);
-    figures are shrunk (their ``width`` metadata) to the room left, never below
-    :data:`MIN_FIGURE_HEIGHT`, else they move to the next slide with their code.
+    figures are shrunk (their ``width`` metadata) to the room left, never below their
+    readable size (:data:`MIN_FIGURE_SCALE`, :data:`MIN_FIGURE_HEIGHT`), else they move to
+    the next slide with their code; where the code and its figure do not fit one slide
+    together, the figure (and the outputs after it) continue on the next.
     """
     result, used, title = [], 0.0, None
     queue = [copy.deepcopy(cell) for cell in cells]
@@ -369,12 +497,16 @@ def fit_slides(cells):
                 used = HEADING_HEIGHT[3]
         height, figures = cell_height(cell)
         natural = sum(h for _, _, h in figures)
+        least = sum(_smallest(h) for _, _, h in figures)
         keep = KEEP_TAG in cell.get("metadata", {}).get("tags", [])
         room = SLIDE_BUDGET - used - height
-        fits_shrunk = figures and room >= max(MIN_FIGURE_HEIGHT * len(figures), 0.7 * natural)
+        fits_shrunk = figures and room >= least
         # A slide that would keep only a title and a line: the browser's fit (figures, then
         # type, a little smaller) absorbs the estimate's margin of about 12 %.
         nearly_empty = used < 0.3 * SLIDE_BUDGET and used + height + natural <= 1.1 * SLIDE_BUDGET
+        # Nor is a slide left with a line of prose when its code fits: the figure goes on.
+        nearly_empty = nearly_empty or (used < 0.3 * SLIDE_BUDGET and figures and _source(cell).strip()
+                                        and used + height <= SLIDE_BUDGET - MIN_FIGURE_HEIGHT / 2)
         if used > 0 and used + height + natural > SLIDE_BUDGET and not keep and not fits_shrunk \
                 and not nearly_empty:
             just_headed = result and result[-1].get("metadata", {}).get("course_continued") \
@@ -390,11 +522,24 @@ def fit_slides(cells):
                 _set_type(cell, "subslide")
                 used = 0.0
             room = SLIDE_BUDGET - used - height
+        if figures and room < least and not keep:
+            # Even on a slide of their own, the code and its figures do not fit together:
+            # the outputs from the first figure that finds no room on go to the next slide.
+            tail = _split_at_figure(cell, SLIDE_BUDGET - used)
+            if tail is not None:
+                queue.insert(0, tail)
+                height, figures = cell_height(cell)
+                natural = sum(h for _, _, h in figures)
+                least = sum(_smallest(h) for _, _, h in figures)
+                room = SLIDE_BUDGET - used - height
         if figures:
             room = max(room, MIN_FIGURE_HEIGHT * len(figures)) if used == 0 or keep else room
-            scale = min(1.0, room / natural) if natural > 0 else 1.0
+            # Never below the readable size: a slide that still runs over is for the deck's
+            # own fit (and the browser test reports it).
+            scale = min(1.0, max(room, least) / natural) if natural > 0 else 1.0
             for output, width, fig_height in figures:
                 meta = output.setdefault("metadata", {}).setdefault("image/png", {})
+                meta.setdefault(FULL_WIDTH_KEY, int(width))
                 meta["width"], meta["height"] = int(width * scale), int(fig_height * scale)
             natural *= scale
         used += height + natural
@@ -435,3 +580,24 @@ def _grow_figures(cells):
         if scale > 1.0:
             for meta in shown:
                 meta["width"], meta["height"] = int(meta["width"] * scale), int(meta["height"] * scale)
+
+
+
+def figure_scales(cells):
+    """For each slide of fitted ``cells`` (in deck order), the smallest share of its full
+    size that a figure on it is given (1.0 for a slide without figures; above 1 where every
+    figure grew). The deck's own fit in the browser may shrink them further (the
+    template's ``data-course-figure-scale``)."""
+    scales = []
+    for cell in cells:
+        kind = slide_type(cell)
+        if kind == "notes":
+            continue
+        if kind in ("slide", "subslide") or not scales:
+            scales.append(None)
+        for output in cell.get("outputs", []):
+            meta = output.get("metadata", {}).get("image/png", {})
+            if "image/png" in output.get("data", {}) and meta.get(FULL_WIDTH_KEY):
+                share = meta["width"] / meta[FULL_WIDTH_KEY]
+                scales[-1] = share if scales[-1] is None else min(scales[-1], share)
+    return [1.0 if share is None else share for share in scales]

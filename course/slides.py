@@ -22,7 +22,17 @@ figures) and
 * splits a markdown cell or a code cell that alone is taller than a slide at a paragraph
   or a blank line;
 * sets the size of each figure to the room left on its slide (up to
-  :data:`MAX_FIGURE_SCALE` times its natural size, at least :data:`MIN_FIGURE_HEIGHT`).
+  :data:`MAX_FIGURE_SCALE` times its natural size; at least :data:`MIN_FIGURE_SCALE` of it
+  and :data:`MIN_FIGURE_HEIGHT`, so that its labels stay readable), and where a cell's code
+  and its figure do not fit one slide together, shows the figure (and what is printed after
+  it) on the next, without the code;
+* counts a closed ``<details>`` (a model answer) as its one summary line, and keeps a
+  heading, or the sentence that introduces a list, with what follows it.
+
+The deck's own script is the safety net for what the estimate misses: it shrinks a
+slide's figures, then its type. In the course's decks that net is only ever used a little
+(the browser test holds every slide's type at 85 % or more, its figures at 60 % or more
+of their full size).
 
 An author can force a break with the usual ``slideshow.slide_type`` ("subslide"), or keep
 a cell with the one before it with the tag ``keep-with-previous``.
@@ -50,8 +60,9 @@ from course.__main__ import ROOT
 # The fitting (geometry, estimates, splitting) lives in course._slide_fit; these names are
 # part of this module's interface too.
 from course._slide_fit import (CONTENT_WIDTH, MAX_FIGURE_SCALE, MIN_FIGURE_HEIGHT,  # noqa: F401
-                               OUTPUT_ONLY_TAG, SLIDE_BUDGET, SLIDE_HEIGHT, SLIDE_WIDTH, _source,
-                               cell_height, fit_slides, slide_type)
+                               MIN_FIGURE_SCALE, OUTPUT_ONLY_TAG, SLIDE_BUDGET, SLIDE_HEIGHT,
+                               SLIDE_WIDTH, _source, cell_height, figure_scales, fit_slides,
+                               slide_type)
 
 #: Output types that only a live kernel can render.
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"

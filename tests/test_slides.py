@@ -9,9 +9,10 @@ import pytest
 from nbformat import v4
 
 from course.__main__ import main
-from course.slides import (CONTENT_WIDTH, MIN_FIGURE_HEIGHT, OUTPUT_ONLY_TAG, SLIDE_BUDGET,
-                           SlidesError, _source, build_deck, cell_height, check_reveal_prefix,
-                           count_slides, fit_slides, prepare, slide_type)
+from course.slides import (CONTENT_WIDTH, MIN_FIGURE_HEIGHT, MIN_FIGURE_SCALE, OUTPUT_ONLY_TAG,
+                           SLIDE_BUDGET, SlidesError, _source, build_deck, cell_height,
+                           check_reveal_prefix, count_slides, figure_scales, fit_slides, prepare,
+                           slide_type)
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
@@ -193,8 +194,12 @@ def test_a_code_cell_longer_than_a_slide_is_cut_and_keeps_its_output_on_the_last
     fitted = fit_slides([long])
     codes = [c for c in fitted if c["cell_type"] == "code"]
     assert len(codes) >= 3
-    assert "\n".join(_source(c) for c in codes).split("\n") == source.split("\n")
+    pieces = [c for c in codes if OUTPUT_ONLY_TAG not in c["metadata"].get("tags", [])]
+    assert "\n".join(_source(c) for c in pieces).split("\n") == source.split("\n")
     assert all(not c["outputs"] for c in codes[:-1]) and codes[-1]["outputs"]
+    # The last piece and the figure do not fit one slide: the figure goes on, readable.
+    figure = codes[-1]["outputs"][0]["metadata"]["image/png"]
+    assert figure["height"] >= MIN_FIGURE_HEIGHT
     ids = [c.get("id") for c in fitted if c.get("id")]
     assert len(ids) == len(set(ids)), "split cells must keep unique ids"
 
@@ -246,6 +251,79 @@ def test_an_author_can_keep_a_cell_with_the_one_before():
     cells = [cell("markdown", "## T\n\n" + "Text. " * 200, "slide"),
              cell("markdown", "the punch line", "-", tags=["keep-with-previous"])]
     assert len(slides_of(fit_slides(cells))) == len(slides_of(fit_slides(cells[:1])))
+
+
+def retina_figure(width, height):
+    """A figure output as the inline back-end writes it at 2x: a PNG twice its CSS size."""
+    return v4.new_output("display_data", {"image/png": png(2 * width, 2 * height),
+                                          "text/plain": "<Figure>"},
+                         metadata={"image/png": {"width": width, "height": height}})
+
+
+def printed(text):
+    return v4.new_output("stream", name="stdout", text=text)
+
+
+def test_a_prediction_whose_figure_finds_no_room_shows_it_on_the_next_slide_readable():
+    """Code and prompt, then the figure and the answer: never the figure squeezed to a
+    strip between them (it was shown at 25 % of its size in lesson 00)."""
+    heading = cell("markdown", "## Projection in one picture\n\n" + "Some prose. " * 40, "slide")
+    code = cell("code", "\n".join(f"predict_line_{i} = {i}  # " + "words " * 8 for i in range(9)), "-")
+    code.outputs = [printed("Predict: which one?\n  (a) this\n  (b) that\n  (c) the other\n"),
+                    retina_figure(1029, 354), printed("Answer: (c), because.\n")]
+    fitted = fit_slides([heading, code])
+    scales = figure_scales(fitted)
+    assert min(scales) >= MIN_FIGURE_SCALE
+    outputs = [o for c in fitted if c["cell_type"] == "code" for o in c["outputs"]]
+    assert [o.get("text", "<fig>") for o in outputs] == \
+        [o.get("text", "<fig>") for o in code.outputs], "an output was lost or reordered"
+    groups = slides_of(fitted)
+    with_figure = [g for g in groups if any("image/png" in o.get("data", {})
+                                            for c in g for o in c.get("outputs", []))]
+    assert len(with_figure) == 1
+    shown = [c for c in with_figure[0] if c["cell_type"] == "code"]
+    assert all(OUTPUT_ONLY_TAG in c["metadata"].get("tags", []) for c in shown)
+    assert _source(with_figure[0][0]).endswith("(continued)")
+
+
+def test_no_figure_is_given_a_size_below_its_readable_one():
+    """Whatever the code above it, a figure keeps MIN_FIGURE_SCALE of its full size (or
+    MIN_FIGURE_HEIGHT), never a negative or tiny size."""
+    for lines in (0, 5, 12, 20, 30):
+        for width, height in ((800, 700), (1200, 400), (500, 500), (1000, 900)):
+            code = cell("code", "\n".join(f"x_{i} = {i}" for i in range(lines)), "slide")
+            code.outputs = [printed("a line\n" * 3), retina_figure(width, height)]
+            fitted = fit_slides([cell("markdown", "## T\n\n" + "Text. " * 50, "slide"), code])
+            for each in fitted:
+                for output in each.get("outputs", []):
+                    meta = output.get("metadata", {}).get("image/png")
+                    if meta:
+                        full = min(width, CONTENT_WIDTH) * height / width
+                        assert meta["height"] >= min(full, MIN_FIGURE_HEIGHT, 0.75 * full) - 1, \
+                            (lines, width, height, meta)
+            assert min(figure_scales(fitted)) >= MIN_FIGURE_SCALE - 0.01
+
+
+def test_a_closed_answer_counts_as_one_line_and_stays_with_its_item():
+    items = "\n\n".join(
+        f"{i}. A question that takes a line or so to ask, number {i}?\n\n"
+        f"   <details><summary>Answer</summary>\n\n   " + "A long answer. " * 60 +
+        "\n\n   More of it.\n   </details>" for i in range(1, 5))
+    source = "## Check your understanding\n\n" + items
+    fitted = fit_slides([cell("markdown", source, "slide")])
+    assert len(slides_of(fitted)) == 1, "closed answers were counted as if open"
+    assert _source(fitted[0]) == source
+
+
+def test_a_heading_and_the_sentence_that_opens_a_list_go_with_the_list():
+    intro = "# Title\n\n" + "An introduction of some length that wraps. " * 12
+    goals = "## Learning goals\n\nAfter this notebook you will be able to\n\n" + "\n".join(
+        f"- do thing {i}, which is described in " + "several words " * 9 + ";" for i in range(6))
+    fitted = fit_slides([cell("markdown", intro + "\n\n" + goals, "slide")])
+    texts = [_source(c) for c in fitted]
+    assert len(texts) == 2
+    assert "Learning goals" not in texts[0] and "able to" not in texts[0]
+    assert texts[1].startswith("## Learning goals\n\nAfter this notebook you will be able to\n\n- do thing 0")
 
 
 def test_the_deck_uses_the_course_theme_hides_prompts_and_turns_off_the_mathjax_preview(

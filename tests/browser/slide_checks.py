@@ -43,7 +43,10 @@ CHECK = r"""([slack, centreTol]) => {
     const left = box.left + (box.width - w) / 2, top = box.top + (box.height - h) / 2;
     const frame = {left, top, right: left + w, bottom: top + h};
     const view = {left: 0, top: 0, right: innerWidth, bottom: innerHeight};
-    const skip = el => el.closest('aside.notes, script, style, .MJX_Assistive_MathML');
+    // What a closed <details> holds is not shown (Chromium still lays it out).
+    const closed = el => { const d = el.closest('details:not([open])');
+                           return d && d !== el && !el.closest('summary'); };
+    const skip = el => el.closest('aside.notes, script, style, .MJX_Assistive_MathML') || closed(el);
     const label = el => {
         let s = el.tagName.toLowerCase();
         if (el.className && typeof el.className === 'string') s += '.' + el.className.trim().split(/\s+/).slice(0, 2).join('.');

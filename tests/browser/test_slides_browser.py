@@ -10,7 +10,10 @@ a lecturer would notice, naming the slides where it fails:
 * the content is centred (prompts hidden);
 * MathJax has finished every formula, its fast preview (the double rendering) is off;
 * no raw TeX and no plain-text subscripts such as ``P_k`` are left in the prose;
-* the deck loads everything locally, has no JavaScript errors, and speaker notes work.
+* the deck loads everything locally, has no JavaScript errors, and speaker notes work;
+* no slide fits only by shrinking much: its type is at least :data:`MIN_TYPE_SCALE` of the
+  theme's and its figures at least :data:`MIN_SHOWN_FIGURE` of their full size (what
+  ``course.slides`` gave them times what the deck's own fit took off).
 
 With ``COURSE_SCREENSHOT_DIR`` set, a PNG of every slide at both sizes is saved there.
 """
@@ -23,12 +26,24 @@ from concurrent.futures import ThreadPoolExecutor
 import nbformat
 import pytest
 
-from course.slides import build_deck, count_slides, open_deck, prepare
+from course.slides import build_deck, count_slides, figure_scales, open_deck, prepare
 from tests.browser.conftest import ROOT, is_blank, serve
 from tests.browser.slide_checks import check_slide
 
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SIZES = ((1280, 800), (1024, 768))
+#: The deck's fit may shrink a slide's type to 70 %; on a projector the course's decks may
+#: only ever need a modest shrink.
+MIN_TYPE_SCALE = 0.85
+#: The least share of a figure's full size (its natural size, at most the slide's width)
+#: that it may be shown at: its 13 pt labels are then still about 11 px on the slide.
+MIN_SHOWN_FIGURE = 0.6
+
+#: JavaScript: what the deck's fit did to the slide shown (see the template).
+JS_FIT = """() => { const s = window.__R.getCurrentSlide();
+    return {fit: s.dataset.courseFit || 'unset',
+            figures: parseFloat(s.dataset.courseFigureScale || 'NaN'),
+            type: parseFloat(s.dataset.courseTypeScale || 'NaN')}; }"""
 
 
 @pytest.fixture(scope="session")
@@ -101,6 +116,7 @@ def survey(site, browser):
             for h, v in slides:
                 name = f"{size[0]}x{size[1]} slide {h}.{v}"
                 result["findings"][name] = check_slide(page, h, v)
+                result.setdefault("fit", {})[name] = page.evaluate(JS_FIT)
                 text = page.evaluate("() => window.__R.getSlideNotes() || ''")
                 if text.strip():
                     notes.append(text)
@@ -173,6 +189,29 @@ def test_no_raw_tex_or_plain_text_subscripts_in_the_prose(lesson, survey):
     assert not found, f"{len(found)} slides show raw TeX or P_k-style subscripts:\n{report(found)}"
 
 
+@pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
+def test_no_slide_fits_only_by_shrinking_its_type_or_figures_much(lesson, site, survey):
+    _, notebooks = site
+    result = survey(lesson.stem)
+    given = figure_scales(prepare(notebooks[lesson.stem])["cells"])
+    assert len(given) == len(result["slides"])
+    found = {}
+    for name, fit in result["fit"].items():
+        h, v = map(int, name.rsplit(" ", 1)[1].split("."))
+        index = result["slides"].index([h, v])
+        problems = []
+        if not fit["type"] >= MIN_TYPE_SCALE:  # (NaN: the deck's fit never ran)
+            problems.append(f"type at {fit['type']:.0%} ({fit['fit']})")
+        shown = given[index] * fit["figures"] * fit["type"]
+        if not shown >= MIN_SHOWN_FIGURE:
+            problems.append(f"a figure at {shown:.0%} of its full size ({given[index]:.0%} "
+                            f"from course.slides, then {fit['figures']:.0%} and type "
+                            f"{fit['type']:.0%} in the deck)")
+        if problems:
+            found[name] = problems
+    assert not found, f"{len(found)} slides shrink to fit:\n{report(found)}"
+
+
 def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
     """The measuring itself: a deck built to break every rule is caught on every count."""
     from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
@@ -204,6 +243,7 @@ def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
             slides_found = open_deck(page, f"{url}/broken.slides.html")
             first = check_slide(page, *slides_found[0])
             second = check_slide(page, *slides_found[1])
+            squeezed = page.evaluate(JS_FIT)
     finally:
         page.close()
     assert any("P_k" in item for item in first["tex"]), first["tex"]
@@ -211,3 +251,4 @@ def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
     assert first["hscroll"] or first["overflow"], "a 900-character line went unnoticed"
     assert first["mathjax"], "MathJax's preview was left on but not reported"
     assert second["overflow"], "twelve long paragraphs on one slide went unnoticed"
+    assert squeezed["fit"] == "zoomed" and squeezed["type"] < MIN_TYPE_SCALE, squeezed
