@@ -1145,3 +1145,20 @@ def test_escape_time_distance_shading_darkens_pixels_next_to_the_set():
     assert not np.array_equal(artists.fill.get_array()[..., 3], alpha)
     with pytest.raises(ValueError, match="distance must have the shape of counts"):
         plot_escape_time(counts, xlim, ylim, ax=axes(), max_iter=800, distance=distance[:5])
+
+
+def test_a_short_3d_axis_gets_few_ticks_so_its_labels_do_not_collide():
+    """A tall patch (1 wide, 6 high) in a box of its proportions: the short x and y axes
+    carry few ticks, the long z axis more (the vase's x and y labels ran together)."""
+    lam = np.linspace(0.0, 1.0, 3)
+    grid = np.array([[[x, y, 6.0 * x * y + 3.0 * y] for y in lam] for x in lam])
+    ax = axes(3)
+    plotting.plot_surface(BezierSurface(grid), ax=ax, legend=False)
+
+    def shown(axis, lo, hi):
+        return [t for t in axis.get_major_locator()() if lo - 1e-9 <= t <= hi + 1e-9]
+
+    x_ticks = shown(ax.xaxis, *ax.get_xlim())
+    z_ticks = shown(ax.zaxis, *ax.get_zlim())
+    assert 2 <= len(x_ticks) <= 4, x_ticks
+    assert len(z_ticks) >= len(x_ticks) + 2, (x_ticks, z_ticks)

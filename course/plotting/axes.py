@@ -106,7 +106,19 @@ def fit_3d_box(ax, lo=None, hi=None, margin=MARGIN):
     ax.set_ylim3d(lo[1], hi[1])
     ax.set_zlim3d(lo[2], hi[2])
     ax.set_box_aspect(tuple(hi - lo), zoom=0.92)
+    _thin_3d_ticks(ax, hi - lo)
     return lo, hi
+
+
+def _thin_3d_ticks(ax, extent, most=6):
+    """As many ticks on each 3-D axis as its share of the box has room for (a short axis
+    of a tall vase had its tick labels run into each other)."""
+    from matplotlib.ticker import MaxNLocator
+
+    longest = float(np.max(extent)) or 1.0
+    for axis, length in zip((ax.xaxis, ax.yaxis, ax.zaxis), extent):
+        bins = int(max(2, min(most, round(most * float(length) / longest))))
+        axis.set_major_locator(MaxNLocator(nbins=bins, steps=[1, 2, 2.5, 5, 10]))
 
 
 def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=10):
