@@ -29,9 +29,13 @@ def curve_size(curve):
 
 
 def span_breaks(curve):
-    """The span ends of a curve: ``curve.breaks`` for a piecewise curve, else the domain."""
+    """The span ends of a curve: ``curve.breaks`` for a piecewise curve,
+    ``curve.span_breaks()`` for a NURBS curve, else the domain."""
     breaks = getattr(curve, "breaks", None)
     if breaks is None:
+        method = getattr(curve, "span_breaks", None)
+        if callable(method):
+            return np.asarray(method(), dtype=float)
         return np.array(curve.domain, dtype=float)
     return np.asarray(breaks, dtype=float)
 

@@ -190,8 +190,9 @@ def join_continuity(curve, tol=1e-9):
 
     Parameters
     ----------
-    curve : course.curve.PiecewiseCurve
-        Natural, Hermite, B-spline or any piecewise curve.
+    curve : course.curve.PiecewiseCurve or course.nurbs.NURBSCurve
+        Natural, Hermite, B-spline or any piecewise curve, or a NURBS curve (its breaks
+        are the ends of its non-empty knot spans, ``curve.span_breaks()``).
     tol : float, optional
         As in :func:`continuity`.
 
@@ -203,7 +204,13 @@ def join_continuity(curve, tol=1e-9):
     Raises
     ------
     TypeError
-        If ``curve`` is not a PiecewiseCurve.
+        If ``curve`` is not a PiecewiseCurve or a NURBS curve.
+
+    Notes
+    -----
+    For a NURBS curve both sides come from the homogeneous spans (w P, w), which are
+    polynomials, through the quotient rule
+    P^(k) = (A^(k) - Σ_{i=1}^{k} C(k, i) W^(i) P^(k-i)) / W (*The NURBS Book*, eq. 4.8).
 
     Examples
     --------
@@ -215,11 +222,19 @@ def join_continuity(curve, tol=1e-9):
     >>> [c.parametric for c in join_continuity(spline)]
     [2]
     """
-    if not isinstance(curve, PiecewiseCurve):
+    from course.nurbs import NURBSCurve, span_power_coefficients
+
+    rational = isinstance(curve, NURBSCurve)
+    if not (rational or isinstance(curve, PiecewiseCurve)):
         raise TypeError("curve must be a piecewise curve (a course.curve.PiecewiseCurve, "
-                        f"with breaks between spans); got {type(curve).__name__}")
+                        "with breaks between spans, or a course.nurbs.NURBSCurve); got "
+                        f"{type(curve).__name__}")
     tol = check_tol(tol)
-    breaks, coefficients = curve.breaks, curve.coefficients
+    if rational:
+        breaks, coefficients = span_power_coefficients(
+            np.asarray(curve.homogeneous), curve.order, np.asarray(curve.knots))
+    else:
+        breaks, coefficients = curve.breaks, curve.coefficients
     top = curve.degree + 1
     size = curve_size(curve)
     result = []
@@ -227,8 +242,22 @@ def join_continuity(curve, tol=1e-9):
         h_left, h_right = breaks[j] - breaks[j - 1], breaks[j + 1] - breaks[j]
         left = _span_derivatives(coefficients[j - 1], h_left, top)
         right = _span_derivatives(coefficients[j], 0.0, top)
+        if rational:
+            left, right = _projected(left), _projected(right)
         result.append(_classify(left, right, size, math.sqrt(h_left * h_right), tol, top))
     return result
+
+
+def _projected(homogeneous):
+    """Derivatives of P = A / W from those of (A, W) (rows: orders 0, 1, ...)."""
+    weight = homogeneous[:, -1]
+    out = np.zeros((len(homogeneous), homogeneous.shape[1] - 1))
+    for k in range(len(homogeneous)):
+        numerator = homogeneous[k, :-1].copy()
+        for i in range(1, k + 1):
+            numerator -= math.comb(k, i) * weight[i] * out[k - i]
+        out[k] = numerator / weight[0]
+    return out
 
 
 def _span_derivatives(coefficients, s, top):

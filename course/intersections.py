@@ -19,169 +19,34 @@ back on themselves.
 
 This is the method of the ``bezier`` package's ``Curve.intersect`` (subdivision, then
 Newton); Bézier clipping (Sederberg and Nishita, 1990) is the faster-converging cousin.
+
+Plane pieces of low degree take a faster, algebraic route first (:mod:`course._resultant`):
+one piece is implicitised (its Bézout resultant, derived in SymPy), the other substituted,
+and the roots of the resulting polynomial are isolated in the Bernstein basis; each
+becomes a Newton start. Wherever that route cannot decide safely (overlapping pieces,
+tangential touches, double points) the pair is subdivided as above, so the answer is
+never worse than subdivision's. NURBS pieces are rational Bézier pieces: both routes work
+on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
+convex-hull and tangent-cone properties the subdivision needs.
 """
 
-import functools
 import math
+import weakref
 
 import numpy as np
 
-from course._curve_checks import span_breaks
+from course import _resultant
+from course._bezier_pieces import (_bernstein_to_power, bezier_pieces,  # noqa: F401
+                                   piecewise_from_bezier, power_to_bernstein,
+                                   rational_bezier_pieces)
+from course.bezier import BezierCurve
 from course.curve import Curve, PiecewiseCurve
+from course.nurbs import NURBSCurve
 
 #: A pair of pieces smaller than this share of the curves' size goes to Newton as it is.
 TINY = 1e-7
 #: More live pairs than this means the curves overlap along a stretch.
 MAX_PAIRS = 20000
-
-
-# --------------------------------------------------------------------------- Bézier pieces
-
-
-@functools.lru_cache(maxsize=None)
-def power_to_bernstein(n):
-    r"""The matrix M with b = M a: Bézier points b from power coefficients a on [0, 1].
-
-    .. math::
-
-        \sum_{p=0}^{n} a_p u^p = \sum_{i=0}^{n} b_i B_{i,n}(u), \qquad
-        b_i = \sum_{p=0}^{i} \frac{{}^iC_p}{{}^nC_p} a_p
-
-    (expand u^p = u^p (u + (1-u))^{n-p} in eq. 7.12's basis).
-    """
-    m = np.zeros((n + 1, n + 1))
-    for i in range(n + 1):
-        for p in range(i + 1):
-            m[i, p] = math.comb(i, p) / math.comb(n, p)
-    m.setflags(write=False)
-    return m
-
-
-def bezier_pieces(curve):
-    r"""The curve as Bézier pieces, one per span.
-
-    Parameters
-    ----------
-    curve : course.curve.Curve
-        A polynomial curve: a PiecewiseCurve (natural, Hermite, B-spline, ...), a Bézier
-        curve, or any curve that is a polynomial of its ``degree`` on each span.
-
-    Returns
-    -------
-    breaks : numpy.ndarray, shape (S + 1,)
-        The span ends; piece j runs over ``[breaks[j], breaks[j+1]]``.
-    control : numpy.ndarray, shape (S, n + 1, dim)
-        The Bézier control points of each span, in the local parameter
-        u = (λ - λ_j) / (λ_{j+1} - λ_j).
-
-    Raises
-    ------
-    TypeError
-        If the curve is not a polynomial of its degree on its spans.
-
-    Notes
-    -----
-    On span j a piecewise curve is sum_p c_p s^p with s = λ - λ_j = h u, so its power
-    coefficients in u are a_p = c_p h^p; :func:`power_to_bernstein` turns them into
-    Bézier points. Other curves are interpolated at n + 1 points per span and checked at
-    further points.
-
-    Examples
-    --------
-    >>> from course.curve import PiecewiseCurve
-    >>> parabola = PiecewiseCurve([0, 2], [[[0, 0], [1, 0], [0, 1]]])
-    >>> breaks, control = bezier_pieces(parabola)
-    >>> control[0].tolist()
-    [[0.0, 0.0], [1.0, 0.0], [2.0, 4.0]]
-    """
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a course curve (course.curve.Curve); got "
-                        f"{type(curve).__name__}")
-    if isinstance(curve, PiecewiseCurve):
-        breaks = np.asarray(curve.breaks, dtype=float)
-        coefficients = np.asarray(curve.coefficients, dtype=float)
-        n = coefficients.shape[1] - 1
-        h = np.diff(breaks)[:, None] ** np.arange(n + 1)  # (S, n+1)
-        power = coefficients * h[:, :, None]
-        return breaks, power_to_bernstein(n) @ power
-    from course.bezier import BezierCurve
-
-    if isinstance(curve, BezierCurve):
-        lo, hi = curve.domain
-        return np.array([lo, hi], dtype=float), np.asarray(curve.control_points)[None]
-    return _interpolated_pieces(curve)
-
-
-def piecewise_from_bezier(pieces, breaks=None):
-    r"""Join Bézier pieces into one piecewise curve: the inverse of :func:`bezier_pieces`.
-
-    Parameters
-    ----------
-    pieces : sequence of array_like, each shape (n + 1, dim)
-        The control points of each piece, all of one degree n and dimension.
-    breaks : array_like, optional
-        The span ends, one more than there are pieces; default 0, 1, 2, ..., so that each
-        piece keeps its own parameter (piece j runs over [j, j+1] with u = λ - j).
-
-    Returns
-    -------
-    course.curve.PiecewiseCurve
-        Whatever the pieces do at their joins (a gap, a corner, a smooth join) the curve
-        does at its breaks, so :func:`course.geometry.join_continuity` classifies them.
-
-    Examples
-    --------
-    >>> chain = piecewise_from_bezier([[[0, 0], [1, 1], [2, 0]], [[2, 0], [3, -1], [4, 0]]])
-    >>> chain.breaks.tolist(), chain(1.5).tolist()
-    ([0.0, 1.0, 2.0], [3.0, -0.5])
-    """
-    from course._validation import as_points
-
-    control = [as_points(p, "pieces", min_points=2) for p in pieces]
-    if not control:
-        raise ValueError("pieces must hold at least one Bézier piece")
-    if len({c.shape for c in control}) != 1:
-        raise ValueError("pieces must all have the same degree and dimension; got shapes "
-                         f"{sorted({c.shape for c in control})}")
-    control = np.array(control)
-    n = control.shape[1] - 1
-    breaks = np.arange(len(control) + 1, dtype=float) if breaks is None else \
-        np.asarray(breaks, dtype=float)
-    if breaks.shape != (len(control) + 1,):
-        raise ValueError(f"breaks must have one more entry than there are pieces "
-                         f"({len(control) + 1}); got shape {breaks.shape}")
-    power = _bernstein_to_power(n) @ control  # in u, on [0, 1]
-    h = np.diff(breaks)[:, None] ** np.arange(n + 1)
-    return PiecewiseCurve(breaks, power / h[:, :, None])
-
-
-def _interpolated_pieces(curve):
-    breaks = span_breaks(curve)
-    n = curve.degree
-    u = 0.5 - 0.5 * np.cos(np.pi * np.arange(n + 1) / max(n, 1)) if n else np.array([0.5])
-    basis = _bernstein(n, u)
-    lam = breaks[:-1, None] + np.diff(breaks)[:, None] * u
-    values = curve(lam.ravel()).reshape(len(breaks) - 1, n + 1, curve.dim)
-    control = np.linalg.solve(basis, values)
-    check_u = np.array([0.13, 0.61, 0.97])
-    expected = curve((breaks[:-1, None] + np.diff(breaks)[:, None] * check_u).ravel())
-    got = np.einsum("ki,sid->skd", _bernstein(n, check_u), control).reshape(expected.shape)
-    size = max(float(np.ptp(values.reshape(-1, curve.dim), axis=0).max()), 1e-300)
-    if np.abs(got - expected).max() > 1e-9 * size:
-        raise TypeError(f"curve: a {type(curve).__name__} is not a polynomial of degree "
-                        f"{n} on each span, so it has no Bézier pieces")
-    return breaks, control
-
-
-def _bernstein(n, u):
-    i = np.arange(n + 1)
-    binomials = np.array([math.comb(n, k) for k in i], dtype=float)
-    return binomials * u[:, None] ** i * (1 - u[:, None]) ** (n - i)
-
-
-@functools.lru_cache(maxsize=None)
-def _bernstein_to_power(n):
-    return np.linalg.inv(power_to_bernstein(n))
 
 
 # --------------------------------------------------------------------------- pieces
@@ -233,6 +98,34 @@ class _Piece:
         if self._cone is False:
             self._cone = _cone(self.coords)
         return self._cone
+
+
+class _RationalPiece(_Piece):
+    """A rational sub-piece: de Casteljau on the homogeneous points (w x, w y, w), box and
+    cone from the points themselves (both hold for positive weights)."""
+
+    __slots__ = ("homogeneous",)
+
+    def __init__(self, homogeneous, span, u0, u1):
+        self.homogeneous = homogeneous
+        weights = homogeneous[-1]
+        super().__init__([[x / w for x, w in zip(c, weights)] for c in homogeneous[:-1]],
+                         span, u0, u1)
+
+    def halves(self):
+        lefts, rights = [], []
+        mid = 0.5 * (self.u0 + self.u1)
+        for c in self.homogeneous:
+            left, right = [c[0]], [c[-1]]
+            for _ in range(len(c) - 1):
+                c = [(x + y) * 0.5 for x, y in zip(c, c[1:])]
+                left.append(c[0])
+                right.append(c[-1])
+            right.reverse()
+            lefts.append(left)
+            rights.append(right)
+        return (_RationalPiece(lefts, self.span, self.u0, mid),
+                _RationalPiece(rights, self.span, mid, self.u1))
 
 
 def _cone(coords, more=()):
@@ -350,11 +243,13 @@ def _polish(power_a, power_b, ua, ub):
     """Gauss-Newton on A(u) - B(v) = 0 (Newton for plane curves).
 
     Returns (u, v, residual, touch): touch is True where the tangents are parallel at
-    the solution, which Newton then reaches only linearly.
+    the solution, which Newton then reaches only linearly. The residual is |A - B| at
+    the last iterate (a start that wanders to a small step far from any crossing is
+    caught here).
 
     ``power_a`` holds, per coordinate, the power coefficients highest first.
     """
-    touch = polished = False
+    touch = False
     for _ in range(40):
         aa = bb = ab = fa = fb = 0.0
         for ca, cb in zip(power_a, power_b):
@@ -384,10 +279,12 @@ def _polish(power_a, power_b, ua, ub):
         ua, ub = ua - step_a, ub - step_b
         if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
             return ua, ub, math.inf, False  # it left the pieces: a near miss
-        if polished or (abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15):
+        if abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15:
             break
-        # Newton squares the error: after a step below 1e-9, one more is enough.
-        polished = not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9
+        if not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9:
+            # Newton squares the error, so the error left is about C * 1e-18 (C the
+            # ratio of second to first derivatives): below the rounding of the points.
+            break
     residual = 0.0
     for ca, cb in zip(power_a, power_b):
         va, vb = ca[0], cb[0]
@@ -399,18 +296,134 @@ def _polish(power_a, power_b, ua, ub):
     return ua, ub, math.sqrt(residual), touch
 
 
+def _polish_cubics(power_a, power_b, ua, ub):
+    """:func:`_polish` written out for two plane cubic pieces (the common case)."""
+    (a0, a1, a2, a3), (b0, b1, b2, b3) = power_a
+    (c0, c1, c2, c3), (d0, d1, d2, d3) = power_b
+    touch = False
+    for _ in range(40):
+        xa = ((a0 * ua + a1) * ua + a2) * ua + a3
+        ya = ((b0 * ua + b1) * ua + b2) * ua + b3
+        xb = ((c0 * ub + c1) * ub + c2) * ub + c3
+        yb = ((d0 * ub + d1) * ub + d2) * ub + d3
+        dxa = (3.0 * a0 * ua + 2.0 * a1) * ua + a2
+        dya = (3.0 * b0 * ua + 2.0 * b1) * ua + b2
+        dxb = (3.0 * c0 * ub + 2.0 * c1) * ub + c2
+        dyb = (3.0 * d0 * ub + 2.0 * d1) * ub + d2
+        fx, fy = xa - xb, ya - yb
+        # Newton on (x, y): [A' -B'] (δa, δb) = F, by Cramer's rule.
+        det = dxb * dya - dxa * dyb
+        scale = (dxa * dxa + dya * dya) * (dxb * dxb + dyb * dyb)
+        if not det * det > 1e-6 * scale:  # nearly parallel tangents: let _polish damp
+            return _polish(power_a, power_b, ua, ub)
+        step_a = (dxb * fy - dyb * fx) / det
+        step_b = (dxa * fy - dya * fx) / det
+        ua, ub = ua - step_a, ub - step_b
+        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
+            return ua, ub, math.inf, False  # it left the pieces: a near miss
+        if abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9:
+            break  # as in _polish: the error left is far below rounding
+    xa = ((a0 * ua + a1) * ua + a2) * ua + a3
+    ya = ((b0 * ua + b1) * ua + b2) * ua + b3
+    xb = ((c0 * ub + c1) * ub + c2) * ub + c3
+    yb = ((d0 * ub + d1) * ub + d2) * ub + d3
+    return ua, ub, math.hypot(xa - xb, ya - yb), touch
+
+
+def _values(power, u, rational):
+    """Point and derivative of one piece at u, from its power coefficients (Horner)."""
+    values, slopes = [], []
+    for c in power:
+        v, d = c[0], 0.0
+        for x in c[1:]:
+            d = d * u + v
+            v = v * u + x
+        values.append(v)
+        slopes.append(d)
+    if rational:  # P = A / W, P' = (A' - P W') / W
+        w, dw = values.pop(), slopes.pop()
+        values = [v / w for v in values]
+        slopes = [(d - v * dw) / w for v, d in zip(values, slopes)]
+    return values, slopes
+
+
+def _polish_any(a, span_a, b, span_b, ua, ub):
+    """:func:`_polish` for pieces of any kind (rational ones through :func:`_values`)."""
+    if not (a.rational or b.rational):
+        return _polish(a.power[span_a], b.power[span_b], ua, ub)
+    power_a, power_b = a.power[span_a], b.power[span_b]
+    touch = False
+    for _ in range(40):
+        pa, da = _values(power_a, ua, a.rational)
+        pb, db = _values(power_b, ub, b.rational)
+        aa = sum(x * x for x in da)
+        bb = sum(x * x for x in db)
+        ab = sum(x * y for x, y in zip(da, db))
+        f = [x - y for x, y in zip(pa, pb)]
+        fa = sum(x * y for x, y in zip(f, da))
+        fb = sum(x * y for x, y in zip(f, db))
+        det = aa * bb - ab * ab
+        touch = not det > 1e-6 * aa * bb
+        if not det > 1e-10 * aa * bb:
+            damping = 1e-6 * (aa + bb)
+            aa, bb = aa + damping, bb + damping
+            det = aa * bb - ab * ab
+            if not det > 0.0:
+                break
+        step_a, step_b = (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det
+        ua, ub = ua - step_a, ub - step_b
+        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
+            return ua, ub, math.inf, False
+        if (abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15) or \
+                (not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9):
+            break  # as in _polish
+    pa, _ = _values(power_a, ua, a.rational)
+    pb, _ = _values(power_b, ub, b.rational)
+    return ua, ub, math.dist(pa, pb), touch
+
+
 class _Curve:
-    """A curve's Bézier pieces as Python lists, with its spans' power form for Newton."""
+    """A curve's Bézier pieces: NumPy arrays for the resultant, Python lists for the
+    search, and each span's power form (per coordinate, highest power first) for Newton.
+
+    Rational pieces (NURBS) keep homogeneous coordinates (w x, w y, w) throughout.
+    """
 
     def __init__(self, curve):
-        self.breaks, control = bezier_pieces(curve)
-        self.lams = self.breaks.tolist()
-        n = control.shape[1] - 1
+        breaks, control, weights = rational_bezier_pieces(curve)
+        self.breaks, self.lams = breaks, breaks.tolist()
+        self.degree, self.dim = control.shape[1] - 1, control.shape[2]
+        self.rational = weights is not None and bool(np.any(weights != weights[:, :1]))
+        if weights is None:
+            weights = np.ones(control.shape[:2])
+        # (S, n + 1, dim + 1): the homogeneous points, rows (w x, w y, w).
+        self.homogeneous = np.concatenate([control * weights[:, :, None], weights[:, :, None]],
+                                          axis=2)
+        source = self.homogeneous if self.rational else control
+        self.power = (_bernstein_to_power(self.degree) @ source)[:, ::-1] \
+            .transpose(0, 2, 1).tolist()
         self.control = control
-        # Per span and coordinate, the power coefficients in u, highest first (Horner).
-        self.power = (_bernstein_to_power(n) @ control)[:, ::-1].transpose(0, 2, 1).tolist()
-        self.pieces = [_Piece(coords, j, 0.0, 1.0)
-                       for j, coords in enumerate(control.transpose(0, 2, 1).tolist())]
+        self.lo, self.hi = control.min(axis=1).tolist(), control.max(axis=1).tolist()
+        self.box = [min(c) for c in zip(*self.lo)], [max(c) for c in zip(*self.hi)]
+        self._pieces, self._forms = None, {}
+
+    @property
+    def pieces(self):
+        """One search piece per span (built on first use)."""
+        if self._pieces is None:
+            if self.rational:
+                self._pieces = [_RationalPiece(h, j, 0.0, 1.0) for j, h in
+                                enumerate(self.homogeneous.transpose(0, 2, 1).tolist())]
+            else:
+                self._pieces = [_Piece(c, j, 0.0, 1.0) for j, c in
+                                enumerate(self.control.transpose(0, 2, 1).tolist())]
+        return self._pieces
+
+    def form(self, span):
+        """The implicit equation of span ``span`` (:func:`course._resultant.implicit_form`)."""
+        if span not in self._forms:
+            self._forms[span] = _resultant.implicit_form(self.homogeneous[span])
+        return self._forms[span]
 
     def lam(self, span, u):
         lo, hi = self.lams[span], self.lams[span + 1]
@@ -419,15 +432,20 @@ class _Curve:
 
 def _finish(a, b, starts, size, accept=None):
     """Polish the starts, keep the true crossings, merge duplicates; (k, 2) of λ."""
+    return _merge(_polished(a, b, starts, size, accept), a.breaks, b.breaks)
+
+
+def _polished(a, b, starts, size, accept=None):
+    """The starts polished by Newton: (residual, (λ_a, λ_b), touch) of the true crossings."""
     found = []
     slack = 1e-9
     for span_a, ua, span_b, ub in starts:
-        ua, ub, residual, touch = _polish(a.power[span_a], b.power[span_b], ua, ub)
+        ua, ub, residual, touch = _polish_any(a, span_a, b, span_b, ua, ub)
         if residual <= 1e-9 * size and -slack <= ua <= 1 + slack and -slack <= ub <= 1 + slack:
             pair = (a.lam(span_a, min(max(ua, 0.0), 1.0)), b.lam(span_b, min(max(ub, 0.0), 1.0)))
             if accept is None or accept(pair):
                 found.append((residual, pair, touch))
-    return _merge(found, a.breaks, b.breaks)
+    return found
 
 
 def _merge(found, breaks_a, breaks_b):
@@ -436,8 +454,10 @@ def _merge(found, breaks_a, breaks_b):
     ``found`` holds (residual, (λ_a, λ_b), touch). A tangential touch converges only to
     about the square root of the tolerance, so its cluster is merged within 1e-4.
     """
-    width_a = float(breaks_a[-1] - breaks_a[0])
-    width_b = float(breaks_b[-1] - breaks_b[0])
+    if not found:
+        return np.empty((0, 2))
+    width_a = float(breaks_a[-1]) - float(breaks_a[0])
+    width_b = float(breaks_b[-1]) - float(breaks_b[0])
     kept = []
     for _, row, touch in sorted(found):
         for k, k_touch in kept:
@@ -446,7 +466,24 @@ def _merge(found, breaks_a, breaks_b):
                 break
         else:
             kept.append((row, touch))
-    return np.array(sorted(row for row, _ in kept), dtype=float).reshape(-1, 2)
+    kept.sort()
+    return np.array([row for row, _ in kept])
+
+
+#: The search data of the course's own curves (immutable: their arrays are read-only),
+#: kept while the curve lives, so that intersecting the same curve again starts at once.
+_CACHE = weakref.WeakKeyDictionary()
+
+
+def _curve_data(curve):
+    data = _CACHE.get(curve)
+    if data is not None:
+        return data
+    data = _Curve(curve)
+    if isinstance(curve, (PiecewiseCurve, BezierCurve, NURBSCurve)) and \
+            type(curve).__module__.startswith("course."):
+        _CACHE[curve] = data
+    return data
 
 
 def _box_pairs(first, second, candidates=None):
@@ -482,12 +519,48 @@ def _check_degree(curve, name):
                          "point, not a path that can cross another")
 
 
-def _size(*curves):
+def _size(first, second=None):
     """The diagonal of the box around the curves' Bézier points."""
-    pieces = [p for curve in curves for p in curve.pieces]
-    lo = [min(column) for column in zip(*[p.lo for p in pieces])]
-    hi = [max(column) for column in zip(*[p.hi for p in pieces])]
-    return math.hypot(*[h - l for h, l in zip(hi, lo)]) or 1.0
+    (lo, hi), other = first.box, second.box if second is not None else first.box
+    return math.hypot(*[max(h, g) - min(l, k) for l, h, k, g in zip(lo, hi, *other)]) or 1.0
+
+
+def _algebraic(a, span_a, b, span_b, size):
+    """The crossings of two plane spans by the resultant (:mod:`course._resultant`).
+
+    Returns a list of (residual, (λ_a, λ_b), touch) for :func:`_merge`, or None where the
+    resultant cannot decide or a Newton start does not end where it should; the caller
+    then subdivides.
+    """
+    swap = a.degree > b.degree  # implicitise the lower degree: an n x n matrix
+    if swap:
+        a, span_a, b, span_b = b, span_b, a, span_a
+    starts = _resultant.crossing_starts(a.form(span_a), b.homogeneous[span_b])
+    if starts is None:
+        return None
+    found = []
+    slack, tol = 1e-9, 1e-9 * size
+    a_lo, b_lo = a.lams[span_a], b.lams[span_b]
+    a_h, b_h = a.lams[span_a + 1] - a_lo, b.lams[span_b + 1] - b_lo
+    plain = not (a.rational or b.rational)
+    polish = _polish_cubics if a.degree == b.degree == 3 else _polish
+    for s, t, lo, hi in starts:
+        if not -1.0 < s < 2.0:
+            continue  # B meets A's algebraic curve far beyond the piece
+        u, v, residual, touch = polish(a.power[span_a], b.power[span_b], s, t) if plain \
+            else _polish_any(a, span_a, b, span_b, s, t)
+        margin = 1e-6 * (hi - lo)
+        if not (residual <= tol and lo - margin <= v <= hi + margin):
+            return None  # Newton went elsewhere: let subdivision decide
+        if -slack <= u <= 1 + slack and -slack <= v <= 1 + slack:
+            pair = (a_lo + a_h * min(max(u, 0.0), 1.0), b_lo + b_h * min(max(v, 0.0), 1.0))
+            found.append((residual, (pair[1], pair[0]) if swap else pair, touch))
+    return found
+
+
+def _boxes_meet(a, i, b, j, slack):
+    return all(lo_a <= hi_b + slack and lo_b <= hi_a + slack for lo_a, hi_a, lo_b, hi_b in
+               zip(a.lo[i], a.hi[i], b.lo[j], b.hi[j]))
 
 
 def intersections(a, b):
@@ -502,8 +575,9 @@ def intersections(a, b):
     -------
     numpy.ndarray, shape (k, 2)
         One row (λ_a, λ_b) per crossing, sorted by λ_a; ``(0, 2)`` if they do not meet.
-        Each is polished by Newton's method until its steps are below 1e-15 in the local
-        parameter, so ``a(λ_a)`` and ``b(λ_b)`` agree to about 1e-15 of the curves' size.
+        Each is polished by Newton's method until a step is below 1e-9 in the local
+        parameter (Newton squares the error, so what is left is far below rounding), so
+        ``a(λ_a)`` and ``b(λ_b)`` agree to about 1e-15 of the curves' size.
 
     Raises
     ------
@@ -539,13 +613,25 @@ def intersections(a, b):
     [[-1.0, 0.25], [1.0, 0.75]]
     """
     _check_pair(a, b)
-    first, second = _Curve(a), _Curve(b)
+    first, second = _curve_data(a), _curve_data(b)
     size = _size(first, second)
-    if len(first.pieces) * len(second.pieces) <= 16:
-        pairs = [(x, y) for x in first.pieces for y in second.pieces]
+    algebraic = first.dim == 2 and first.degree * second.degree <= _resultant.MAX_DEGREE
+    if len(first.lams) == 2 and len(second.lams) == 2:
+        spans = [(0, 0)]
     else:
-        pairs = _box_pairs(first.pieces, second.pieces)
-    return _finish(first, second, _search(pairs, size), size)
+        spans = [(i, j) for i in range(len(first.lams) - 1)
+                 for j in range(len(second.lams) - 1)
+                 if _boxes_meet(first, i, second, j, 1e-12 * size)]
+    found, rest = [], []
+    for i, j in spans:
+        got = _algebraic(first, i, second, j, size) if algebraic else None
+        if got is None:
+            rest.append((first.pieces[i], second.pieces[j]))
+        else:
+            found.extend(got)
+    if rest:
+        found.extend(_polished(first, second, _search(rest, size), size))
+    return _merge(found, first.breaks, second.breaks)
 
 
 def self_intersections(curve):
@@ -592,7 +678,7 @@ def self_intersections(curve):
         raise TypeError(f"curve must be a course curve (course.curve.Curve); got "
                         f"{type(curve).__name__}")
     _check_degree(curve, "curve")
-    whole = _Curve(curve)
+    whole = _curve_data(curve)
     size = _size(whole)
     tiny = TINY * size
     monotone, live = [], list(whole.pieces)

@@ -315,7 +315,8 @@ def test_arc_length_of_a_single_point_interval_is_zero():
     np.testing.assert_allclose(arc_length_parameters(LINE3, 2), [0.0, 1.0])
 
 
-@pytest.mark.parametrize("name", ["geometry", "continuity", "intersections"])
+@pytest.mark.parametrize("name", ["geometry", "continuity", "intersections", "_bezier_pieces",
+                                  "_resultant"])
 def test_docstring_examples_run(name):
     import doctest
     import importlib
@@ -477,5 +478,8 @@ def test_the_nurbs_circle_meets_the_circle_formulas():
     np.testing.assert_allclose(chords, 6 * np.sin(np.pi / 6), rtol=1e-10)
     space = circle([0.0, 0.0, 1.0], 2.0)
     np.testing.assert_allclose(torsion(space, lam[1:-1]), 0.0, atol=1e-10)
-    with pytest.raises(TypeError, match="not a polynomial"):
-        intersections(curve, circle([2.0, 2.0], 3.0))
+    # Two circles of radius 3 whose centres are 1 apart meet at x = 1.5, y = 2 ± √(9 - 0.25).
+    hits = intersections(curve, circle([2.0, 2.0], 3.0))
+    points = np.sort(curve(hits[:, 0])[:, 1])
+    np.testing.assert_allclose(curve(hits[:, 0])[:, 0], 1.5, atol=1e-12)
+    np.testing.assert_allclose(points, 2 + np.array([-1, 1]) * np.sqrt(8.75), atol=1e-12)
