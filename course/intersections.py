@@ -569,12 +569,15 @@ def intersections(a, b):
     Parameters
     ----------
     a, b : course.curve.Curve
-        Two polynomial curves of the same dimension (any kind; see :func:`bezier_pieces`).
+        Two curves of the same dimension: any polynomial kind (see :func:`bezier_pieces`)
+        or NURBS (:func:`rational_bezier_pieces`).
 
     Returns
     -------
     numpy.ndarray, shape (k, 2)
         One row (λ_a, λ_b) per crossing, sorted by λ_a; ``(0, 2)`` if they do not meet.
+        A closed curve (a NURBS circle) that is crossed where it closes gives two rows
+        there, one for each end of its domain.
         Each is polished by Newton's method until a step is below 1e-9 in the local
         parameter (Newton squares the error, so what is left is far below rounding), so
         ``a(λ_a)`` and ``b(λ_b)`` agree to about 1e-15 of the curves' size.
@@ -582,7 +585,7 @@ def intersections(a, b):
     Raises
     ------
     TypeError
-        If either is not a polynomial Curve.
+        If either is not a polynomial or NURBS Curve.
     ValueError
         If the dimensions differ, or the curves overlap along a stretch (infinitely many
         common points).
@@ -640,7 +643,7 @@ def self_intersections(curve):
     Parameters
     ----------
     curve : course.curve.Curve
-        A polynomial curve (any kind).
+        A polynomial curve (any kind) or a NURBS curve.
 
     Returns
     -------
@@ -651,7 +654,7 @@ def self_intersections(curve):
     Raises
     ------
     TypeError
-        If the curve is not a polynomial Curve.
+        If the curve is not a polynomial or NURBS Curve.
 
     Notes
     -----
