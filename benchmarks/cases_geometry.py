@@ -9,7 +9,10 @@ Targets:
   same spline: the integrand |P'(λ)| from SciPy's own ``BSpline`` derivative, with the
   knots passed as ``points`` so that quad need not find the breaks itself.
 * The intersections of two cubic Bézier curves that cross three times cost no more than
-  ``bezier.Curve.intersect`` of the ``bezier`` package on the same control points.
+  ``bezier.Curve.intersect`` of the ``bezier`` package on the same control points. The
+  timed calls reuse the two curves, as the reference reuses its ``bezier.Curve`` objects,
+  so the course's per-curve cache (Bézier pieces, implicit forms) is warm; the note gives
+  the time with that cache cleared before every call.
 """
 
 import numpy as np
@@ -85,9 +88,18 @@ def cases(quick):
         )
     )
 
+    from benchmarks.harness import median_time
+    from course import intersections as module
+
     first, second = _three_crossings()
     a, b = BezierCurve(first), BezierCurve(second)
     found = len(intersections(a, b))
+
+    def uncached():
+        module._CACHE.clear()  # the curves' Bézier pieces and implicit forms, rebuilt
+        return intersections(a, b)
+
+    fresh = median_time(uncached, 50)
     if bezier is None:
         reference, reference_name = None, "bezier (not installed)"
     else:
@@ -103,7 +115,8 @@ def cases(quick):
             reference_name=reference_name,
             target=1.0,
             repeats=50,
-            note=f"crossings found: {found}",
+            note=f"crossings found: {found}; {fresh * 1e6:.1f} µs with the curves' cached "
+                 "pieces cleared before every call",
         )
     )
     return result

@@ -117,6 +117,18 @@ def _figure_of(result, name):
                     f"a .figure attribute; got {type(result).__name__}")
 
 
+def _thaw_layout(figure):
+    """An explorer lays its figure out once and freezes it (course.widgets._base); let the
+    constrained layout run again, so that a new height moves the panels with it."""
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
+    if isinstance(figure.get_layout_engine(), PlaceHolderLayoutEngine):
+        try:
+            figure.set_layout_engine("constrained")
+        except RuntimeError:  # a colour bar ties the figure to the engine it has
+            pass
+
+
 def render_gallery(out_dir, names=None, dpi=200):
     """Render every registered figure to ``out_dir/<name>.png``.
 
@@ -168,6 +180,7 @@ def render_gallery(out_dir, names=None, dpi=200):
         before = set(plt.get_fignums())
         try:
             figure = _figure_of(entry.function(), entry.name)
+            _thaw_layout(figure)
             fit_figure_height(figure)  # equal-aspect panels: the height of their data
             path = out / f"{entry.name}.png"
             figure.savefig(path, dpi=dpi, facecolor="white", bbox_inches="tight")

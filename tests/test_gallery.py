@@ -130,3 +130,22 @@ def test_a_fresh_gallery_lists_every_explorer_without_importing_widgets_first():
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     assert int(result.stdout) >= 20 + len(__import__("course.widgets").widgets.EXPLORERS)
+
+
+def test_a_frozen_explorer_layout_moves_with_the_gallery_height(tmp_path):
+    """fit_figure_height shrinks the knot-insertion explorer (an equal-aspect curve panel over
+    a basis panel); with the explorer's frozen layout the panels used to overlap."""
+    render_gallery(tmp_path, names=["explorer-knot-insertion"], dpi=60)
+    from course.plotting.axes import fit_figure_height
+    from course.widgets import knot_insertion_explorer
+
+    explorer = knot_insertion_explorer(backend="static")
+    figure = explorer.figure
+    gallery._thaw_layout(figure)
+    fit_figure_height(figure)
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
+    curve_panel = explorer.ax.get_tightbbox(renderer)
+    basis_panel = explorer.basis_ax.get_tightbbox(renderer)
+    assert curve_panel.y0 > basis_panel.y1  # the curve's x labels clear the basis panel
+    plt.close(figure)

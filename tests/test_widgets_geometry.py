@@ -156,3 +156,11 @@ def test_join_class_names_the_strongest_class():
 
     chain = piecewise_from_bezier([chain_points[:4], chain_points[3:]])
     assert join_class(join_continuity(chain)[0]) == "C0"
+
+
+def test_geometry_and_nurbs_explorers_are_registered_for_the_gallery():
+    from course import widgets
+
+    for name in ("join_explorer", "curvature_comb_explorer", "frame_explorer",
+                 "nurbs_explorer", "knot_insertion_explorer", "fitting_explorer"):
+        assert widgets.EXPLORERS[name] is getattr(widgets, name)

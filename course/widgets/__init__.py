@@ -26,6 +26,11 @@ explorer                             what the student sees
 :func:`nurbs_explorer`               beyond the chapter: NURBS weights (the exact circle)
 :func:`knot_insertion_explorer`      beyond the chapter: Boehm's knot insertion
 :func:`fitting_explorer`             beyond the chapter: least squares, n+1 control points
+:func:`join_explorer`                beyond the chapter: C0/G1/C1/C2 at the joint of two
+                                     Bézier pieces, x'(λ) and x''(λ) across it
+:func:`curvature_comb_explorer`      beyond the chapter: curvature combs, any curve kind
+:func:`frame_explorer`               beyond the chapter: Frenet against rotation-minimising
+                                     frames along a 3-D curve
 ===================================  ========================================================
 
 :func:`predict` (:mod:`course.widgets.predict`) is not an explorer: it asks a question,
@@ -90,6 +95,8 @@ from course.widgets.fractals import (
 from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
 from course.widgets.nurbs import (FittingExplorer, KnotInsertionExplorer, NURBSExplorer,
                                   fitting_explorer, knot_insertion_explorer, nurbs_explorer)
+from course.widgets.geometry import (CurvatureCombExplorer, FrameExplorer, JoinExplorer,
+                                     curvature_comb_explorer, frame_explorer, join_explorer)
 from course.widgets.predict import Prediction, predict, predict_mode
 
 #: Every explorer factory, by name (:mod:`course.gallery` renders each in its starting state;
@@ -111,6 +118,12 @@ EXPLORERS = {
     "julia_explorer": julia_explorer,
     "mandelbrot_explorer": mandelbrot_explorer,
     "apollonian_explorer": apollonian_explorer,
+    "nurbs_explorer": nurbs_explorer,
+    "knot_insertion_explorer": knot_insertion_explorer,
+    "fitting_explorer": fitting_explorer,
+    "join_explorer": join_explorer,
+    "curvature_comb_explorer": curvature_comb_explorer,
+    "frame_explorer": frame_explorer,
 }
 
 __all__ = [
@@ -120,7 +133,7 @@ __all__ = [
     "BSplineExplorer", "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating",
     "JuliaExplorer", "KochExplorer", "MandelbrotExplorer", "MountainExplorer",
     "NaturalSplineExplorer", "SierpinskiExplorer", "TerrainExplorer", "TreeExplorer",
-    "FittingExplorer", "KnotInsertionExplorer", "NURBSExplorer", "fitting_explorer",
-    "knot_insertion_explorer", "nurbs_explorer",
+    "FittingExplorer", "KnotInsertionExplorer", "NURBSExplorer", "CurvatureCombExplorer",
+    "FrameExplorer", "JoinExplorer",
     *EXPLORERS,
 ]

@@ -98,7 +98,10 @@ class JoinExplorer(_CurveExplorer):
                                            description="coordinate")
         self.artists.first = plot_derivative(self.chain, 1, 0, ax=self.derivative_axes[0])
         self.artists.second = plot_derivative(self.chain, 2, 0, ax=self.derivative_axes[1])
+        from course.plotting.axes import _tidy
+
         for ax in self.derivative_axes:
+            _tidy(ax)  # the course's quiet axes, as in the curve panel above
             ax.axvline(1.0, **style("knots", linewidth=0.8, marker=None, linestyle=":"))
         self.artists.title = self.ax.set_title(self._title_text())
         self._observe(self.coordinate, lambda change: self._recoordinate())

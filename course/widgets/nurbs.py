@@ -63,6 +63,9 @@ class NURBSExplorer(_CurveExplorer):
         self._order, self._knots = order, np.asarray(self.curve.knots)
         self.ax = self.figure.add_subplot(111)
         self.artists.curve = plot_weights(self.curve, ax=self.ax, samples=samples)
+        legend = self.ax.get_legend()
+        if legend is not None:  # clear of the weight labels next to the right-hand points
+            legend.set_bbox_to_anchor((1.12, 1.0), transform=self.ax.transAxes)
         self.weight = widgets.FloatLogSlider(value=float(self.weights[0]), base=10, min=-1.3,
                                              max=1.3, step=0.01, description="w_i",
                                              readout_format=".3g")
@@ -165,6 +168,10 @@ class KnotInsertionExplorer(Explorer):
         self.artists.refinement = plot_refinement(self.original, self.curve, ax=self.ax,
                                                   samples=samples)
         self.artists.basis = plot_basis(self.curve, ax=self.basis_ax)
+        # The basis panel writes the knot multiplicities (×4) and Σ B = 1 just above its
+        # frame; a title with room under it keeps them off the curve panel's x labels.
+        self.basis_ax.set_title("the blending functions of the current knots", pad=16,
+                                fontsize="medium")
         lo, hi = self.original.domain
         self.knot = widgets.FloatSlider(value=float(lo + 0.37 * (hi - lo)), min=float(lo),
                                         max=float(hi), step=float((hi - lo) / 400),
