@@ -137,10 +137,11 @@ def implicit_form(ha):
     Returns
     -------
     (numpy.ndarray, numpy.ndarray, numpy.ndarray)
-        ``move`` (3, 3): homogeneous points times it are in the piece's own frame (its
-        first point at the origin, which keeps the resultant well conditioned);
-        ``stack`` (3, n n): the rows of C_x, C_y, C_0 with their signs, so that M of a
-        moved homogeneous point h is ``h @ stack``; ``ha`` moved.
+        ``implicit`` (3, n n): M of a homogeneous point h is ``h @ implicit``, in the
+        piece's own frame (its first point at the origin, which keeps the resultant well
+        conditioned); ``move`` (3, 3), homogeneous points times it are in that frame
+        (``implicit = move @ stack``, ``stack`` the rows of C_x, C_y, C_0 with their
+        signs there); ``ha`` moved into it.
     """
     n = len(ha) - 1
     implicit = _setup(n, n)[0]
@@ -149,7 +150,7 @@ def implicit_form(ha):
     moved = ha @ move
     flat = moved.ravel()
     stack = ((implicit @ flat).reshape(-1, flat.shape[0]) @ flat).reshape(3, n * n)
-    return move, stack, moved
+    return move @ stack, move, moved
 
 
 def crossing_starts(form, hb):
@@ -171,11 +172,10 @@ def crossing_starts(form, hb):
         lies outside [0, 1] are included (Newton tells them apart). None where the
         resultant cannot decide (see the module docstring): use subdivision.
     """
-    move, stack, moved_a = form
+    implicit, _, moved_a = form
     n, m = len(moved_a) - 1, len(hb) - 1
     _, basis, local_maps, ends = _setup(n, m)
-    moved_b = hb @ move
-    mixed = moved_b @ stack  # M's entries in B's Bernstein basis, (m + 1, n n)
+    mixed = hb @ implicit  # M's entries in B's Bernstein basis, (m + 1, n n)
     matrices = basis @ mixed
     values = np.linalg.det(matrices.reshape(-1, n, n)) if n > 1 else matrices[:, 0]
     count = n * m + 1
@@ -206,7 +206,7 @@ def crossing_starts(form, hb):
     for k, u in guesses:
         lo, hi = ends[k], ends[k + 1]
         t = lo + u * (hi - lo)
-        s = _inverse(columns, t, n, m, moved_a, moved_b)
+        s = _inverse(columns, t, n, m, moved_a, hb, form)
         if s is None:
             return None
         starts.append((s, t, lo, hi))
@@ -245,7 +245,7 @@ def _careful_guesses(bern, magnitudes, changes, count, near):
     return guesses
 
 
-def _inverse(columns, t, n, m, moved_a, moved_b):
+def _inverse(columns, t, n, m, moved_a, hb, form):
     """The s with A(s) = B(t), from the kernel (1, s, s², ...) of M(B(t)); None if the
     kernel is not one-dimensional (B(t) is a double point of A)."""
     mu = 1.0 - t
@@ -254,6 +254,7 @@ def _inverse(columns, t, n, m, moved_a, moved_b):
     else:
         beta = [math.comb(m, k) * t**k * mu ** (m - k) for k in range(m + 1)]
     if n == 1:  # a line: M is 1 x 1; s is the root of p(s) (or of q(s)), linear in s
+        moved_b = hb @ form[1]
         u, v, w = (sum(map(operator.mul, beta, c)) for c in zip(*moved_b.tolist()))
         (x0, y0, w0), (x1, y1, w1) = moved_a.tolist()
         p0, p1, q0, q1 = x0 * w - u * w0, x1 * w - u * w1, y0 * w - v * w0, y1 * w - v * w1

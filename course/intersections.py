@@ -399,6 +399,7 @@ class _Curve:
         # (S, n + 1, dim + 1): the homogeneous points, rows (w x, w y, w).
         self.homogeneous = np.concatenate([control * weights[:, :, None], weights[:, :, None]],
                                           axis=2)
+        self.spans = list(self.homogeneous)  # one (n + 1, dim + 1) array per span
         source = self.homogeneous if self.rational else control
         self.power = (_bernstein_to_power(self.degree) @ source)[:, ::-1] \
             .transpose(0, 2, 1).tolist()
@@ -535,7 +536,8 @@ def _algebraic(a, span_a, b, span_b, size):
     swap = a.degree > b.degree  # implicitise the lower degree: an n x n matrix
     if swap:
         a, span_a, b, span_b = b, span_b, a, span_a
-    starts = _resultant.crossing_starts(a.form(span_a), b.homogeneous[span_b])
+    form = a._forms.get(span_a) or a.form(span_a)
+    starts = _resultant.crossing_starts(form, b.spans[span_b])
     if starts is None:
         return None
     found = []
