@@ -109,10 +109,15 @@ def prune_snapshots(folder=None, max_age=SNAPSHOT_MAX_AGE, now=None):
     return removed
 
 
-def _frozen_outputs(png_base64):
+def _frozen_outputs(png_base64, shown=None):
+    """The hint and the picture, shown as wide as the explorer showed it (``shown``, its
+    ``image/png`` metadata: an inline explorer's PNG has twice the pixels it is shown at;
+    the width alone, so that the latest picture keeps its own aspect)."""
     hint = {"output_type": "display_data", "metadata": {},
             "data": {"text/markdown": HINT, "text/plain": HINT}}
-    picture = {"output_type": "display_data", "metadata": {},
+    size = {key: shown[key] for key in ("width",)
+            if isinstance(shown, dict) and isinstance(shown.get(key), (int, float))}
+    picture = {"output_type": "display_data", "metadata": {"image/png": size} if size else {},
                "data": {"image/png": png_base64, "text/plain": "<saved picture of an explorer>"}}
     return [hint, picture]
 
@@ -164,7 +169,8 @@ def freeze_explorers(notebook, folder=None):
             if picture is None:
                 kept.append(output)
             else:
-                kept.extend(_frozen_outputs(picture))
+                shown = (output.get("metadata") or {}).get("image/png")
+                kept.extend(_frozen_outputs(picture, shown))
                 frozen += 1
         if "outputs" in cell:
             cell["outputs"] = kept

@@ -728,7 +728,18 @@ def test_inline_backend_shows_a_fresh_png_after_every_update():
     second = png()
     assert second != first
     explorer.lam.value = 0.5
-    assert png() == first  # the same state draws the same picture
+    third = png()
+    # The same state draws the same picture: to the 8-bit rounding of the still layers the
+    # frames are composited from (the legend, which prints λ, became a moving artist) ...
+    a = mpimg.imread(io.BytesIO(first))
+    b = mpimg.imread(io.BytesIO(third))
+    assert a.shape == b.shape and np.abs(a - b).max() <= 2.5 / 255
+    # ... and exactly, once the frames are drawn the same way.
+    explorer.lam.value = 0.9
+    assert png() == second or np.abs(mpimg.imread(io.BytesIO(png())) -
+                                     mpimg.imread(io.BytesIO(second))).max() <= 2.5 / 255
+    explorer.lam.value = 0.5
+    assert png() == third
 
 
 def test_errors_in_callbacks_reach_the_status_line():
@@ -781,12 +792,24 @@ def test_display_carries_a_static_picture_for_slides_and_viewers(monkeypatch):
     from course.widgets import bezier_explorer
 
     shown = []
-    monkeypatch.setattr(IPython.display, "display", lambda obj, raw=False: shown.append((obj, raw)))
+    monkeypatch.setattr(IPython.display, "display", lambda obj, raw=False, metadata=None:
+                        shown.append((obj, raw, metadata)))
     explorer = bezier_explorer()
     explorer._ipython_display_()
-    (data, raw), = shown
+    (data, raw, metadata), = shown
     assert raw and "application/vnd.jupyter.widget-view+json" in data
     assert base64.b64decode(data["image/png"]).startswith(b"\x89PNG")
+    assert metadata is None  # Agg: the picture is shown as it is
+
+    shown.clear()
+    inline = bezier_explorer(backend="inline")
+    inline._ipython_display_()
+    (data, raw, metadata), = shown
+    png = base64.b64decode(data["image/png"])
+    width, height = inline.figure.get_size_inches() * 100  # CSS pixels at 100 dpi
+    assert metadata == {"image/png": {"width": round(width), "height": round(height)}}
+    picture = mpimg.imread(io.BytesIO(png))  # retina: twice the pixels it is shown at
+    assert picture.shape[:2] == (round(2 * height), round(2 * width))
 
 
 # --------------------------------------------------------------------------- browser sliders

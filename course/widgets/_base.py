@@ -10,7 +10,10 @@ on matplotlib's backend (:func:`backend_mode`):
 * ``"inline"``: the figure is a plain :class:`~matplotlib.figure.Figure` (never registered
   with pyplot, so the inline backend does not print it again at the end of the cell) shown
   as a PNG in an ``Output`` widget; every update replaces that image in one step (no
-  flicker, no stale picture).
+  flicker, no stale picture). The PNG has twice the pixels of the figure's nominal size
+  and is shown at that size (sharp on high-density screens), and it is drawn by a
+  :class:`~course.widgets._frames.FrameRenderer`: axes, ticks, titles and legends once,
+  only the moving artists on each update.
 * ``"static"`` (Agg and any other backend; tests, the gallery and the benchmarks): the same
   plain figure on an Agg canvas; updates call ``canvas.draw_idle()``, which on Agg draws at
   once.
@@ -58,7 +61,11 @@ def backend_mode(backend=None):
 
 
 def new_figure(mode, figsize):
-    """A figure for an explorer: pyplot's under ipympl (its canvas is a widget), else plain."""
+    """A figure for an explorer: pyplot's under ipympl (its canvas is a widget), else plain.
+
+    Inline, the figure has ``SCALE`` (2) times the nominal 100 dpi: its PNG is shown at the
+    nominal size (see :mod:`course.widgets._frames`).
+    """
     from course.plotting.styles import use_course_style
 
     use_course_style()  # the course's type sizes, as in the lessons and the gallery
@@ -76,7 +83,12 @@ def new_figure(mode, figsize):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    figure = Figure(figsize=figsize, layout="constrained")
+    options = {}
+    if mode == "inline":
+        from course.widgets._frames import CSS_DPI, SCALE
+
+        options["dpi"] = CSS_DPI * SCALE
+    figure = Figure(figsize=figsize, layout="constrained", **options)
     FigureCanvasAgg(figure)
     return figure
 
@@ -88,10 +100,14 @@ def _png_bytes(figure):
     return buffer.getvalue()
 
 
-def _png_output(figure, png=None):
-    """The figure (or the PNG bytes ``png`` of it) as one nbformat ``display_data`` output."""
+def _png_output(figure, png=None, metadata=None):
+    """The figure (or the PNG bytes ``png`` of it) as one nbformat ``display_data`` output.
+
+    ``metadata`` is the ``image/png`` entry's (e.g. the size it is shown at).
+    """
     data = base64.b64encode(_png_bytes(figure) if png is None else png).decode("ascii")
-    return {"output_type": "display_data", "metadata": {},
+    return {"output_type": "display_data",
+            "metadata": {"image/png": dict(metadata)} if metadata else {},
             "data": {"image/png": data, "text/plain": f"<{type(figure).__name__}>"}}
 
 
@@ -119,6 +135,9 @@ class Explorer:
         ``"ipympl"``, ``"inline"`` or ``"static"`` (see :func:`backend_mode`).
     redraws : int
         How many times the figure was redrawn.
+    frame_renderer : course.widgets._frames.FrameRenderer or None
+        Inline, what draws the pictures (its ``backgrounds`` counts the full draws); else
+        None.
     controls : list of ipywidgets.Widget
         The controls, in layout order.
     """
@@ -137,6 +156,12 @@ class Explorer:
         self.controls = []
         self.draggers = []
         self.redraws = 0
+        self.frame_renderer = None
+        self._png = None  # inline: the PNG of the last frame
+        if self.mode == "inline":
+            from course.widgets._frames import FrameRenderer
+
+            self.frame_renderer = FrameRenderer(self.figure)
         self._muted = 0
         self._widget = None
         self._snapshot_id = None  # the widget model id the saved picture is filed under
@@ -148,13 +173,21 @@ class Explorer:
         """Show the current state: ``draw_idle`` on a live canvas, a new PNG inline."""
         self.redraws += 1
         if self.mode == "inline":
-            png = _png_bytes(self.figure)
-            self.output.outputs = (_png_output(self.figure, png),)
+            png = self._png = self.frame_renderer.png()
+            self.output.outputs = (_png_output(self.figure, png, self._png_metadata()),)
             self._refresh_snapshot(png)
         else:
             self.figure.canvas.draw_idle()
             if self._snapshot_id is not None:
                 self._schedule_snapshot()
+
+    def _png_metadata(self):
+        """How the picture is shown: inline at the figure's nominal size, else as it is."""
+        if self.mode != "inline":
+            return None
+        from course.widgets._frames import display_metadata
+
+        return display_metadata(self.figure)
 
     def _schedule_snapshot(self):
         """Refresh the snapshot once the figure has been still for SNAPSHOT_INTERVAL."""
@@ -203,6 +236,8 @@ class Explorer:
         layout = getattr(self, "_layout", None)
         if layout is not None:
             layout.execute(self.figure)
+        if self.frame_renderer is not None:
+            self.frame_renderer.invalidate()
 
     @property
     def widget(self):
@@ -232,9 +267,14 @@ class Explorer:
 
         bundle = self.widget._repr_mimebundle_()
         data = dict(bundle[0] if isinstance(bundle, tuple) else bundle)
-        png = _png_bytes(self.figure)
-        data["image/png"] = _png_output(self.figure, png)["data"]["image/png"]
-        display(data, raw=True)
+        png = self._png if self.mode == "inline" and self._png is not None \
+            else _png_bytes(self.figure)
+        picture = _png_output(self.figure, png, self._png_metadata())
+        data["image/png"] = picture["data"]["image/png"]
+        if picture["metadata"]:
+            display(data, metadata=picture["metadata"], raw=True)
+        else:
+            display(data, raw=True)
         self._snapshot_id = self.widget.model_id
         self._refresh_snapshot(png)
 
