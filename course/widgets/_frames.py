@@ -156,10 +156,10 @@ def _still_state(artist):
     if isinstance(artist, Text):
         return state + (artist.get_text(), artist.get_position(), str(artist.get_color()),
                         artist.get_fontsize())
-    if isinstance(artist, Legend):
-        return state + (tuple(t.get_text() for t in artist.get_texts()),
-                        len(artist.legend_handles), tuple(artist.get_bbox_to_anchor().bounds)
-                        if artist.get_bbox_to_anchor() is not None else None)
+    if isinstance(artist, Legend):  # its texts are entries of their own (FrameRenderer._order)
+        anchor = artist.get_bbox_to_anchor()
+        return state + (len(artist.legend_handles), len(artist.get_texts()),
+                        tuple(anchor.bounds) if anchor is not None else None)
     if isinstance(artist, Axis):
         return state + (artist.get_label_text(), artist.get_scale())
     return state
@@ -221,10 +221,25 @@ class FrameRenderer:
     # ------------------------------------------------------------------ the still part
 
     def _order(self):
+        """(artist, moves, owner) in drawing order; None if the figure cannot be split.
+
+        A still legend is followed by its texts (``owner`` the legend, which draws them
+        while they are still): one that keeps changing (a legend entry printing λ) moves
+        on its own, and the rest of the legend stays in the still part.
+        """
+        from matplotlib.legend import Legend
+
         order = _figure_order(self.figure)
         if order is None:
             return None
-        return [(a, moves or id(a) in self._volatile) for a, moves in order]
+        entries = []
+        for artist, moves in order:
+            moves = moves or id(artist) in self._volatile
+            entries.append((artist, moves, None))
+            if isinstance(artist, Legend) and not moves:
+                entries += [(text, id(text) in self._volatile, artist)
+                            for text in artist.get_texts()]
+        return entries
 
     def _key_of(self, order):
         figure = self.figure
@@ -232,7 +247,7 @@ class FrameRenderer:
         for ax in figure.axes:
             parts.append((tuple(ax.get_position().bounds), tuple(ax.viewLim.bounds),
                           ax.get_xscale(), ax.get_yscale(), ax.get_aspect()))
-        parts.append(tuple((id(a), moves) for a, moves in order))
+        parts.append(tuple((id(a), moves) for a, moves, owner in order))
         return tuple(parts)
 
     def _draw_still(self, renderer):
@@ -243,27 +258,40 @@ class FrameRenderer:
         order = self._order()
         key = self._key_of(order)  # after the draw: aspects may have moved the limits
         runs = []
-        for artist, moves in order:
+        for artist, moves, owner in order:
             if runs and runs[-1][0] == moves:
-                runs[-1][1].append(artist)
+                runs[-1][1].append((artist, owner))
             else:
-                runs.append((moves, [artist]))
+                runs.append((moves, [(artist, owner)]))
+        # Moving texts of still legends: left out of the legend's still pixels.
+        hidden = [(a, a.get_visible()) for a, moves, owner in order if moves and owner]
         buffer = np.asarray(renderer.buffer_rgba())
         plan, background = [], None
-        for moves, artists in runs:
-            if moves:
-                plan.append(("draw", artists))
-                continue
-            renderer.clear()
-            for artist in artists:
-                artist.draw(renderer)
-            if background is None:
-                background = buffer.copy()
-            else:
-                plan.append(("blend", _Layer(buffer)))
+        try:
+            for artist, visible in hidden:
+                artist.set_visible(False)
+            for moves, artists in runs:
+                if moves:
+                    plan.append(("draw", artists))
+                    continue
+                renderer.clear()
+                for artist, owner in artists:
+                    if owner is None:  # else its legend draws it
+                        artist.draw(renderer)
+                if background is None:
+                    background = buffer.copy()
+                else:
+                    plan.append(("blend", _Layer(buffer)))
+        finally:
+            for artist, visible in hidden:
+                artist.set_visible(visible)
         self._plan, self._background, self._key = plan, background, key
-        self._held = [artist for artist, moves in order]  # so that no id is reused meanwhile
-        self._states = {id(a): _still_state(a) for a, moves in order if not moves}
+        self._held = [artist for artist, moves, owner in order]  # no id reused meanwhile
+        self._states = self._states_of(order)
+
+    @staticmethod
+    def _states_of(order):
+        return {id(a): _still_state(a) for a, moves, owner in order if not moves}
 
     # ------------------------------------------------------------------ frames
 
@@ -277,7 +305,7 @@ class FrameRenderer:
             canvas.draw()
             self.backgrounds += 1
             return np.asarray(canvas.get_renderer().buffer_rgba())
-        states = {id(a): _still_state(a) for a, moves in order if not moves}
+        states = self._states_of(order)
         if self._key is None or self._key_of(order) != self._key or states != self._states:
             for key, state in states.items():  # who changed on their own, again and again?
                 if key in self._states and self._states[key] != state:
@@ -290,8 +318,9 @@ class FrameRenderer:
         np.copyto(buffer, self._background)
         for kind, item in self._plan:
             if kind == "draw":
-                for artist in item:
-                    artist.draw(renderer)
+                for artist, owner in item:
+                    if owner is None or owner.get_visible():
+                        artist.draw(renderer)
             else:
                 item.blend(buffer)
         return buffer

@@ -47,20 +47,85 @@ document.addEventListener('mousemove', () => window.__moves.push(performance.now
 document.addEventListener('keydown', () => window.__keys.push(performance.now()), true);
 """
 
-#: Watches an Output widget's container: each new <img> sets __painted once decoded + painted.
-WATCH_OUTPUT = """area => {
-    window.__painted = [];
+#: Watches an explorer's box: each new picture (a new <img> in its Output widget, or a new
+#: ``src`` of its Image widget) sets __arrived, and __painted once decoded and painted.
+WATCH_PICTURE = """box => {
+    window.__painted = []; window.__arrived = [];
+    const seen = img => {
+        window.__arrived.push(performance.now());
+        img.decode().catch(() => null).then(() => requestAnimationFrame(() =>
+            requestAnimationFrame(() => window.__painted.push(performance.now()))));
+    };
     new MutationObserver(mutations => {
-        for (const mutation of mutations) for (const node of mutation.addedNodes) {
-            const img = node.tagName === 'IMG' ? node : node.querySelector && node.querySelector('img');
-            if (!img) continue;
-            window.__arrived = window.__arrived || [];
-            window.__arrived.push(performance.now());
-            img.decode().catch(() => null).then(() => requestAnimationFrame(() =>
-                requestAnimationFrame(() => window.__painted.push(performance.now()))));
+        for (const mutation of mutations) {
+            if (mutation.type === 'attributes') {
+                if (mutation.target.tagName === 'IMG') seen(mutation.target);
+                continue;
+            }
+            for (const node of mutation.addedNodes) {
+                const img = node.tagName === 'IMG' ? node : node.querySelector && node.querySelector('img');
+                if (img) seen(img);
+            }
         }
-    }).observe(area, {childList: true, subtree: true});
+    }).observe(box, {childList: true, subtree: true, attributes: true, attributeFilter: ['src']});
 }"""
+
+
+def _children():
+    """pid -> parent pid of every process."""
+    parents = {}
+    for entry in pathlib.Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+                parents[int(entry.name)] = int(fields[1])
+            except (OSError, IndexError, ValueError):
+                continue
+    return parents
+
+
+def descendant_cpu(marker):
+    """CPU seconds (user + system) used so far by this script's descendants whose command
+    line contains ``marker`` (``ipykernel``: the kernels, ``voila``: the server)."""
+    import os
+
+    parents, mine, total = _children(), {os.getpid()}, 0.0
+    changed = True
+    while changed:
+        changed = False
+        for pid, parent in parents.items():
+            if parent in mine and pid not in mine:
+                mine.add(pid)
+                changed = True
+    tick = os.sysconf("SC_CLK_TCK")
+    for pid in mine - {os.getpid()}:
+        try:
+            command = pathlib.Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ")
+            if marker.encode() not in command:
+                continue
+            fields = pathlib.Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+            total += (int(fields[11]) + int(fields[12])) / tick
+        except (OSError, IndexError, ValueError):
+            continue
+    return total
+
+
+def in_process_cpu(updates=30, samples=1000):
+    """CPU milliseconds per λ update of the Bézier explorer, inline, in this process (the
+    kernel's work without the messaging: model, drawing, PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from course.widgets import bezier_explorer
+
+    explorer = bezier_explorer(samples=samples, backend="inline")
+    values = [0.3 + 0.005 * (k % 20) for k in range(updates + 4)]
+    for value in values[:4]:  # warm-up
+        explorer.lam.value = value
+    start = time.process_time()
+    for value in values[4:]:
+        explorer.lam.value = value
+    return 1000.0 * (time.process_time() - start) / updates
 
 
 def wait_for(page, expression, timeout=30.0, what="the page"):
@@ -101,14 +166,15 @@ def inline_latency(browser, url, presses, scale):
     try:
         box = page.locator(".widget-vbox").filter(has=page.get_by_text("7.4 Bézier curve")).first
         box.wait_for(state="visible")
-        area = box.locator(".widget-output")
-        area.locator("img").first.wait_for(state="visible")
-        area.evaluate(WATCH_OUTPUT)
+        box.locator("img").first.wait_for(state="visible")
+        box.evaluate(WATCH_PICTURE)
         lam = box.locator(".widget-slider").filter(
             has=page.locator(".widget-label", has_text="λ")).locator(".noUi-handle")
         lam.focus()
-        times, arrivals = [], []
+        times, arrivals, cpu = [], [], {}
         for i in range(presses + 2):  # two warm-up presses
+            if i == 2:
+                cpu = {m: descendant_cpu(m) for m in ("ipykernel", "-m voila")}
             before = page.evaluate("window.__painted.length")
             page.keyboard.press("ArrowRight" if (i // 10) % 2 == 0 else "ArrowLeft")
             wait_for(page, f"window.__painted.length > {before}", what="the new picture")
@@ -118,7 +184,8 @@ def inline_latency(browser, url, presses, scale):
                 times.append(painted - key)
                 arrivals.append(arrived - key)
             page.wait_for_timeout(50)  # let the kernel go idle between presses
-        return times, arrivals
+        cpu = {m: 1000.0 * (descendant_cpu(m) - cpu[m]) / presses for m in cpu}
+        return times, arrivals, cpu
     finally:
         context.close()
 
@@ -174,6 +241,9 @@ def main(argv=None):
     parser.add_argument("--scale", type=float, default=1.0, help="device pixel ratio")
     parser.add_argument("--json", metavar="FILE")
     args = parser.parse_args(argv)
+    import os
+
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as folder:
         root = pathlib.Path(folder) / "root"
         root.mkdir()
@@ -184,19 +254,22 @@ def main(argv=None):
         work.mkdir()
         with voila(root, work) as url, sync_playwright() as playwright:
             browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
-            inline, arrivals = inline_latency(browser, url, args.presses, args.scale)
+            inline, arrivals, cpu = inline_latency(browser, url, args.presses, args.scale)
             drag = drag_frames(browser, url, args.scale)
             browser.close()
     result = {
         "inline_update_ms": {"median": statistics.median(inline), "min": min(inline),
                              "max": max(inline), "n": len(inline)},
         "inline_picture_arrives_ms": {"median": statistics.median(arrivals)},
+        "inline_cpu_per_update_ms": {"kernel": cpu["ipykernel"], "server": cpu["-m voila"],
+                                     "in_process": in_process_cpu()},
         "drag_frame_interval_ms": {"median": statistics.median(drag["intervals"])
                                    if drag["intervals"] else None,
                                    "n": len(drag["intervals"])},
         "drag_frames_per_move": drag["frames"] / drag["moves"],
         "drag_release_lag_ms": drag["release_lag"],
         "device_pixel_ratio": args.scale,
+        "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],
     }
     print(json.dumps(result, indent=2))
     if args.json:
