@@ -79,6 +79,9 @@ def new_figure(mode, figsize):
                             ("resizable", False)):
             if hasattr(canvas, name):
                 setattr(canvas, name, value)
+        from course.widgets._frames import fast_diff_images
+
+        fast_diff_images(canvas)  # its frames encoded several times faster
         return figure
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -136,8 +139,8 @@ class Explorer:
     redraws : int
         How many times the figure was redrawn.
     frame_renderer : course.widgets._frames.FrameRenderer or None
-        Inline, what draws the pictures (its ``backgrounds`` counts the full draws); else
-        None.
+        Inline, what draws the pictures (its ``backgrounds`` counts the full draws); under
+        ipympl, what draws the frames of a mouse drag (made at the first drag); else None.
     controls : list of ipywidgets.Widget
         The controls, in layout order.
     """
@@ -188,6 +191,17 @@ class Explorer:
         from course.widgets._frames import display_metadata
 
         return display_metadata(self.figure)
+
+    def _drag_frame(self):
+        """A frame of a mouse drag under ipympl: the moving artists over the still part,
+        sent as it is (``canvas.blit()``: no round trip through the browser's draw
+        request); the release draws the figure in full."""
+        if self.frame_renderer is None:
+            from course.widgets._frames import FrameRenderer
+
+            self.frame_renderer = FrameRenderer(self.figure)
+        self.frame_renderer.render()
+        self.figure.canvas.blit()
 
     def _schedule_snapshot(self):
         """Refresh the snapshot once the figure has been still for SNAPSHOT_INTERVAL."""
@@ -514,7 +528,8 @@ class PointsExplorer(Explorer):
         if getattr(ax, "name", "") == "3d":
             return None
         dragger = PointDragger(ax, get_points or (lambda: self.points),
-                               on_move or self._drag_to, on_pick=self._pick)
+                               on_move or self._drag_to, on_pick=self._pick,
+                               draw_frame=self._drag_frame if self.mode == "ipympl" else None)
         self.draggers.append(dragger)
         return dragger
 

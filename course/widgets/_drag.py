@@ -4,20 +4,31 @@ The shape is that of matplotlib's ``galleries/examples/event_handling/poly_edito
 pure geometry helpers at module level (testable without a screen), one object that holds
 the state (``_ind``, the index of the point being dragged), hit tests in display
 coordinates (pixels, so "near" means the same on every zoom), and an early return in each
-handler. Unlike the example it uses no globals, keeps its connection ids so that
-:meth:`PointDragger.disconnect` can undo it, and redraws with ``canvas.draw_idle()``,
-which is what ipympl (``%matplotlib widget``, no blitting) wants.
+handler. Unlike the example it uses no globals and keeps its connection ids so that
+:meth:`PointDragger.disconnect` can undo it.
+
+Like the example, it blits while a point is held, when given ``draw_frame`` (the explorers
+do under ipympl): each motion moves the model at once, but a new picture is drawn at most
+once per :data:`FRAME_INTERVAL` (motions that arrive sooner are folded into the next
+frame, and a timer draws the last one), and ``draw_frame`` draws only the moving artists
+over the still part (:class:`course.widgets._frames.FrameRenderer`) and sends that buffer
+(``canvas.blit()``), without the round trip of ``draw_idle``. The release draws the figure
+in full (``canvas.draw_idle()``). Without ``draw_frame`` every motion calls ``draw_idle``.
 
 Under the inline backend no mouse events ever arrive; the explorers then move points with
 sliders instead, and the dragger simply stays idle.
 """
 
+import time
+
 import numpy as np
 
-__all__ = ["PointDragger", "nearest_point", "to_display"]
+__all__ = ["FRAME_INTERVAL", "PointDragger", "nearest_point", "to_display"]
 
 #: How close (in pixels) a press must be to a point to pick it up; poly_editor uses 10.
 TOLERANCE = 10.0
+#: The shortest time between two frames of a drag, in seconds (60 frames a second).
+FRAME_INTERVAL = 1.0 / 60.0
 
 
 def to_display(ax, points):
@@ -69,6 +80,10 @@ class PointDragger:
         ``on_pick(index)`` when a point is picked up (e.g. to select it in a slider).
     tolerance : float
         Hit radius in pixels.
+    draw_frame : callable, optional
+        ``draw_frame()`` shows the current state quickly during a drag (blitting); at
+        most one call per :data:`FRAME_INTERVAL`. Default: ``canvas.draw_idle()`` on
+        every motion.
 
     Attributes
     ----------
@@ -77,6 +92,8 @@ class PointDragger:
     moves : int
         How many mouse events moved a point (for tests and curiosity): motions, and a
         release away from the last motion.
+    frames : int
+        How many times ``draw_frame`` was called.
 
     Notes
     -----
@@ -87,16 +104,22 @@ class PointDragger:
     motion that arrives can lie short of the release.
     """
 
-    def __init__(self, ax, get_points, on_move, on_pick=None, tolerance=TOLERANCE):
+    def __init__(self, ax, get_points, on_move, on_pick=None, tolerance=TOLERANCE,
+                 draw_frame=None):
         self.ax = ax
         self.canvas = ax.figure.canvas
         self.get_points = get_points
         self.on_move = on_move
         self.on_pick = on_pick
         self.tolerance = float(tolerance)
+        self.draw_frame = draw_frame
         self.moves = 0
+        self.frames = 0
         self._ind = None
         self._last = None
+        self._pending = False  # a motion not drawn yet
+        self._last_frame = -np.inf
+        self._timer = None
         self.cids = [
             self.canvas.mpl_connect("button_press_event", self.on_press),
             self.canvas.mpl_connect("motion_notify_event", self.on_motion),
@@ -133,16 +156,51 @@ class PointDragger:
 
     def on_release(self, event):
         """Let go of the point, at the mouse if the last motion was elsewhere."""
-        if (self._ind is not None and event.inaxes is self.ax and event.xdata is not None
+        if self._ind is None:
+            return
+        if (event.inaxes is self.ax and event.xdata is not None
                 and not np.allclose(self._last, (event.x, event.y))):
-            self._move_to(event)
+            self.on_move(self._ind, np.array([event.xdata, event.ydata], dtype=float))
+            self.moves += 1
         self._ind = None
+        self._pending = False
+        if self._timer is not None:
+            self._timer.stop()
+        self.canvas.draw_idle()  # the whole figure, drawn in full
 
     def _move_to(self, event):
         self.on_move(self._ind, np.array([event.xdata, event.ydata], dtype=float))
         self._last = (event.x, event.y)
         self.moves += 1
-        self.canvas.draw_idle()
+        if self.draw_frame is None:
+            self.canvas.draw_idle()
+            return
+        self._pending = True
+        wait = self._last_frame + FRAME_INTERVAL - time.monotonic()
+        if wait <= 0:
+            self._frame()
+        else:  # too soon: this motion is drawn with the next frame
+            self._later(wait)
+
+    def _later(self, wait):
+        """Draw the pending frame after ``wait`` seconds (if the canvas has timers)."""
+        if self._timer is None:
+            self._timer = self.canvas.new_timer(interval=max(1, int(1000 * wait)))
+            self._timer.single_shot = True
+            self._timer.add_callback(self._frame)
+        else:
+            self._timer.stop()
+            self._timer.interval = max(1, int(1000 * wait))
+        self._timer.start()
+
+    def _frame(self):
+        """Draw the pending frame (a drag in progress), if any."""
+        if not self._pending or self._ind is None:
+            return
+        self._pending = False
+        self.draw_frame()
+        self.frames += 1
+        self._last_frame = time.monotonic()
 
     def disconnect(self):
         """Stop listening to the mouse (the points stay where they are)."""
@@ -150,3 +208,5 @@ class PointDragger:
             self.canvas.mpl_disconnect(cid)
         self.cids = []
         self._ind = None
+        if self._timer is not None:
+            self._timer.stop()

@@ -39,7 +39,8 @@ import zlib
 
 import numpy as np
 
-__all__ = ["CSS_DPI", "SCALE", "FrameRenderer", "display_metadata", "encode_png"]
+__all__ = ["CSS_DPI", "SCALE", "FrameRenderer", "display_metadata", "encode_png",
+           "fast_diff_images"]
 
 #: Device pixels per CSS pixel of an inline explorer's picture (2: retina).
 SCALE = 2
@@ -87,10 +88,55 @@ def encode_png(rgba, dpi=None, level=COMPRESS_LEVEL):
     return b"".join(parts)
 
 
+def fast_diff_images(canvas):
+    """Let a web canvas (ipympl's) encode the frames it sends with :func:`encode_png`.
+
+    ``FigureCanvasWebAggCore.get_diff_image`` sends either the whole picture or only the
+    pixels that changed (the others transparent), as a PNG made by Pillow at zlib level
+    6, which is most of the CPU of a drag frame at a device pixel ratio of 2. This gives
+    the canvas the same method with the fast encoder. A canvas without the attributes
+    that method relies on (another matplotlib) is left as it is; returns whether the
+    method was replaced.
+    """
+    import types
+
+    needed = ("_png_is_old", "_force_full", "_last_buff", "set_image_mode", "get_diff_image")
+    if not all(hasattr(canvas, name) for name in needed):
+        return False
+
+    def get_diff_image(self):
+        if not self._png_is_old:
+            return None
+        pixels = np.asarray(self.get_renderer().buffer_rgba())
+        buff = pixels.view(np.uint32).squeeze(2)
+        if (self._force_full or buff.shape != self._last_buff.shape
+                or (pixels[:, :, 3] != 255).any()):
+            self.set_image_mode("full")
+            output = buff
+        else:
+            self.set_image_mode("diff")
+            output = np.where(buff != self._last_buff, buff, 0)
+        self._last_buff = buff.copy()
+        self._force_full = False
+        self._png_is_old = False
+        return encode_png(output.view(dtype=np.uint8).reshape((*output.shape, 4)))
+
+    canvas.get_diff_image = types.MethodType(get_diff_image, canvas)
+    return True
+
+
 def display_metadata(figure):
     """The ``image/png`` metadata that shows a figure's PNG at its nominal (CSS) size."""
     width, height = figure.get_size_inches() * CSS_DPI
     return {"width": int(round(width)), "height": int(round(height))}
+
+
+def _agg_draw(canvas):
+    """Draw the figure into the canvas's Agg buffer, and only that (ipympl's ``draw`` would
+    also send the picture to the browser)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg.draw(canvas)
 
 
 def _zorder(artist):
@@ -188,7 +234,7 @@ class FrameRenderer:
     Parameters
     ----------
     figure : matplotlib.figure.Figure
-        A figure on an Agg canvas (``FigureCanvasAgg``).
+        A figure on an Agg canvas (``FigureCanvasAgg``, or ipympl's, which is one).
 
     Attributes
     ----------
@@ -253,7 +299,7 @@ class FrameRenderer:
     def _draw_still(self, renderer):
         """Draw the figure in full once, then the background and the still layers."""
         canvas = self.figure.canvas
-        canvas.draw()  # lays out titles, applies aspects, and fills the text caches
+        _agg_draw(canvas)  # lays out titles, applies aspects, and fills the text caches
         self.backgrounds += 1
         order = self._order()
         key = self._key_of(order)  # after the draw: aspects may have moved the limits
@@ -302,7 +348,7 @@ class FrameRenderer:
         order = self._order() if self.blitting else None
         if order is None:
             self.blitting = False
-            canvas.draw()
+            _agg_draw(canvas)
             self.backgrounds += 1
             return np.asarray(canvas.get_renderer().buffer_rgba())
         states = self._states_of(order)
@@ -331,5 +377,5 @@ class FrameRenderer:
 
     def full_render(self):
         """A full draw of the figure (for comparison): a copy of its RGBA pixels."""
-        self.figure.canvas.draw()
+        _agg_draw(self.figure.canvas)
         return np.asarray(self.figure.canvas.get_renderer().buffer_rgba()).copy()
