@@ -206,3 +206,74 @@ def test_every_inline_explorer_draws_what_a_full_draw_draws(name):
         control.value = type(value)(target)
         assert explorer.error is None, explorer.error
         assert_same_picture(*frame_and_full(explorer))
+
+
+# --------------------------------------------------------------------------- ipympl drag
+
+DRAG_SCRIPT = r"""
+import matplotlib; matplotlib.use("module://ipympl.backend_nbagg")
+import numpy as np
+from course.widgets import bezier_explorer
+
+explorer = bezier_explorer(samples=200)
+canvas = explorer.figure.canvas
+sent, asked, full_draws = [], [], []
+canvas.send_binary = lambda data: sent.append(bytes(data))
+send_event = canvas.send_event
+canvas.send_event = lambda kind, **kw: (asked.append(kind), send_event(kind, **kw))
+draw = canvas.draw
+canvas.draw = lambda: (full_draws.append(1), draw())
+height = canvas.get_renderer().height
+
+
+def message(kind, **content):
+    canvas._handle_message(canvas, dict(type=kind, **content), [])
+
+
+def mouse(kind, x, y):
+    message(kind, x=x, y=height - y, button=0, buttons=1, step=0, modifiers=[], guiEvent={})
+
+
+message("initialized")
+message("draw")
+dragger = explorer.draggers[0]
+assert dragger.draw_frame is not None, "no blitting under ipympl"
+x0, y0 = explorer.ax.transData.transform(explorer.points[2])
+mouse("button_press", x0, y0)
+assert dragger.dragging == 2
+message("draw")  # the browser asks for the picture of the selection: a full draw
+draws, start = len(full_draws), explorer.points.copy()
+
+for k in range(1, 7):  # six motions before the browser asks for a picture: one frame
+    mouse("motion_notify", x0 + 3 * k, y0 + 2 * k)
+assert asked.count("draw") >= 6, asked
+assert dragger.frames == 0 and np.array_equal(explorer.points, start)
+message("draw")
+assert dragger.frames == 1 and len(full_draws) == draws, "a drag frame was a full draw"
+target = explorer.ax.transData.inverted().transform((x0 + 18, y0 + 12))
+assert np.allclose(explorer.points[2], target), (explorer.points[2], target)
+assert sent and sent[-1].startswith(b"\x89PNG"), "the frame was not sent"
+frame = np.asarray(canvas.get_renderer().buffer_rgba()).copy()
+full = explorer.frame_renderer.full_render()
+assert np.abs(frame.astype(int) - full.astype(int)).max() <= 3, "frame != full draw"
+
+message("draw")  # no motion since: nothing to blit, a full draw
+assert dragger.frames == 1 and len(full_draws) == draws + 1
+mouse("motion_notify", x0 + 24, y0 + 16)
+mouse("button_release", x0 + 30, y0 + 20)  # the release: the point where it was let go
+target = explorer.ax.transData.inverted().transform((x0 + 30, y0 + 20))
+assert np.allclose(explorer.points[2], target) and dragger.dragging is None
+message("draw")
+assert dragger.frames == 1 and len(full_draws) == draws + 2, "the release was not drawn in full"
+print("ok")
+"""
+
+
+def test_ipympl_drag_blits_one_frame_per_draw_request_and_draws_the_release_in_full():
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "-c", DRAG_SCRIPT], capture_output=True,
+                            text=True, timeout=300)
+    assert result.returncode == 0 and result.stdout.strip().endswith("ok"), \
+        result.stdout + result.stderr

@@ -194,8 +194,7 @@ class Explorer:
 
     def _drag_frame(self):
         """A frame of a mouse drag under ipympl: the moving artists over the still part,
-        sent as it is (``canvas.blit()``: no round trip through the browser's draw
-        request); the release draws the figure in full."""
+        sent as it is (``canvas.blit()``); the release draws the figure in full."""
         if self.frame_renderer is None:
             from course.widgets._frames import FrameRenderer
 
@@ -527,11 +526,33 @@ class PointsExplorer(Explorer):
 
         if getattr(ax, "name", "") == "3d":
             return None
+        blit = self.mode == "ipympl" and self._answer_draw_requests()
         dragger = PointDragger(ax, get_points or (lambda: self.points),
                                on_move or self._drag_to, on_pick=self._pick,
-                               draw_frame=self._drag_frame if self.mode == "ipympl" else None)
+                               draw_frame=self._drag_frame if blit else None)
         self.draggers.append(dragger)
         return dragger
+
+    def _answer_draw_requests(self):
+        """Under ipympl, answer the browser's draw requests with a drag's frame when one
+        is due (:meth:`PointDragger.draw_pending`), else with the full draw as before.
+
+        ipympl's browser side asks for a picture (a ``draw`` message, one at a time) after
+        ``draw_idle``; the canvas handles it in ``handle_draw``. Returns False (no
+        blitting) for a canvas without that handler.
+        """
+        canvas = self.figure.canvas
+        full = getattr(canvas, "handle_draw", None)
+        if full is None:
+            return False
+        if getattr(canvas, "_course_draws", None) is None:
+            def handle_draw(event):
+                if not any(dragger.draw_pending() for dragger in self.draggers):
+                    full(event)
+
+            canvas.handle_draw = handle_draw
+            canvas._course_draws = self
+        return True
 
     def _fix_limits(self, ax):
         """Axes limits that hold everything the sliders can reach, so views do not jump."""

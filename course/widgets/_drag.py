@@ -8,27 +8,27 @@ handler. Unlike the example it uses no globals and keeps its connection ids so t
 :meth:`PointDragger.disconnect` can undo it.
 
 Like the example, it blits while a point is held, when given ``draw_frame`` (the explorers
-do under ipympl): each motion moves the model at once, but a new picture is drawn at most
-once per :data:`FRAME_INTERVAL` (motions that arrive sooner are folded into the next
-frame, and a timer draws the last one), and ``draw_frame`` draws only the moving artists
-over the still part (:class:`course.widgets._frames.FrameRenderer`) and sends that buffer
-(``canvas.blit()``), without the round trip of ``draw_idle``. The release draws the figure
-in full (``canvas.draw_idle()``). Without ``draw_frame`` every motion calls ``draw_idle``.
+do under ipympl). A motion only notes where the mouse is and asks for a frame
+(``canvas.draw_idle()``: ipympl's browser side answers with a draw request, and has at
+most one in flight, until the picture it asked for has arrived). When the request comes
+in, the explorer calls :meth:`PointDragger.draw_pending`: the model moves to the latest
+motion and ``draw_frame`` draws only the moving artists over the still part
+(:class:`course.widgets._frames.FrameRenderer`) and sends that buffer
+(``canvas.blit()``). So the frames come as fast as kernel and browser together can draw
+them, and the motions that arrive meanwhile are folded into the next frame: a busy
+machine draws fewer frames, it never falls behind the mouse. The release draws the figure
+in full. Without ``draw_frame`` every motion moves the model and calls ``draw_idle``.
 
 Under the inline backend no mouse events ever arrive; the explorers then move points with
 sliders instead, and the dragger simply stays idle.
 """
 
-import time
-
 import numpy as np
 
-__all__ = ["FRAME_INTERVAL", "PointDragger", "nearest_point", "to_display"]
+__all__ = ["PointDragger", "nearest_point", "to_display"]
 
 #: How close (in pixels) a press must be to a point to pick it up; poly_editor uses 10.
 TOLERANCE = 10.0
-#: The shortest time between two frames of a drag, in seconds (60 frames a second).
-FRAME_INTERVAL = 1.0 / 60.0
 
 
 def to_display(ax, points):
@@ -81,19 +81,19 @@ class PointDragger:
     tolerance : float
         Hit radius in pixels.
     draw_frame : callable, optional
-        ``draw_frame()`` shows the current state quickly during a drag (blitting); at
-        most one call per :data:`FRAME_INTERVAL`. Default: ``canvas.draw_idle()`` on
-        every motion.
+        ``draw_frame()`` shows the current state quickly during a drag (blitting), from
+        :meth:`draw_pending`. Default: ``canvas.draw_idle()`` on every motion.
 
     Attributes
     ----------
     cids : list of int
         The canvas connection ids (press, motion, release).
     moves : int
-        How many mouse events moved a point (for tests and curiosity): motions, and a
-        release away from the last motion.
+        How many mouse events moved a point (for tests and curiosity): motions (while
+        blitting, the motions folded into one frame count once), and a release away from
+        the last motion.
     frames : int
-        How many times ``draw_frame`` was called.
+        How many times ``draw_frame`` was called (frames of a drag).
 
     Notes
     -----
@@ -117,9 +117,7 @@ class PointDragger:
         self.frames = 0
         self._ind = None
         self._last = None
-        self._pending = False  # a motion not drawn yet
-        self._last_frame = -np.inf
-        self._timer = None
+        self._target = None  # the latest motion, not applied yet (blitting)
         self.cids = [
             self.canvas.mpl_connect("button_press_event", self.on_press),
             self.canvas.mpl_connect("motion_notify_event", self.on_motion),
@@ -149,58 +147,46 @@ class PointDragger:
             self.on_pick(index)
 
     def on_motion(self, event):
-        """Move the held point to the mouse."""
+        """Move the held point to the mouse (blitting: at the next frame)."""
         if self._ind is None or event.inaxes is not self.ax or event.xdata is None:
             return
-        self._move_to(event)
+        target = (event.xdata, event.ydata, event.x, event.y)
+        if self.draw_frame is None:
+            self._move_to(target)
+        else:
+            self._target = target  # drawn by draw_pending, when the browser asks
+        self.canvas.draw_idle()
+
+    def draw_pending(self):
+        """Draw a frame of the drag if a motion waits for one; return whether it did.
+
+        Called when the browser asks for a picture (see the module's notes).
+        """
+        if self._target is None or self._ind is None:
+            return False
+        self._move_to(self._target)
+        self.draw_frame()
+        self.frames += 1
+        return True
 
     def on_release(self, event):
         """Let go of the point, at the mouse if the last motion was elsewhere."""
         if self._ind is None:
             return
+        if self._target is not None:  # a motion not drawn yet
+            self._move_to(self._target)
         if (event.inaxes is self.ax and event.xdata is not None
                 and not np.allclose(self._last, (event.x, event.y))):
-            self.on_move(self._ind, np.array([event.xdata, event.ydata], dtype=float))
-            self.moves += 1
+            self._move_to((event.xdata, event.ydata, event.x, event.y))
         self._ind = None
-        self._pending = False
-        if self._timer is not None:
-            self._timer.stop()
         self.canvas.draw_idle()  # the whole figure, drawn in full
 
-    def _move_to(self, event):
-        self.on_move(self._ind, np.array([event.xdata, event.ydata], dtype=float))
-        self._last = (event.x, event.y)
+    def _move_to(self, target):
+        xdata, ydata, x, y = target
+        self._target = None
+        self.on_move(self._ind, np.array([xdata, ydata], dtype=float))
+        self._last = (x, y)
         self.moves += 1
-        if self.draw_frame is None:
-            self.canvas.draw_idle()
-            return
-        self._pending = True
-        wait = self._last_frame + FRAME_INTERVAL - time.monotonic()
-        if wait <= 0:
-            self._frame()
-        else:  # too soon: this motion is drawn with the next frame
-            self._later(wait)
-
-    def _later(self, wait):
-        """Draw the pending frame after ``wait`` seconds (if the canvas has timers)."""
-        if self._timer is None:
-            self._timer = self.canvas.new_timer(interval=max(1, int(1000 * wait)))
-            self._timer.single_shot = True
-            self._timer.add_callback(self._frame)
-        else:
-            self._timer.stop()
-            self._timer.interval = max(1, int(1000 * wait))
-        self._timer.start()
-
-    def _frame(self):
-        """Draw the pending frame (a drag in progress), if any."""
-        if not self._pending or self._ind is None:
-            return
-        self._pending = False
-        self.draw_frame()
-        self.frames += 1
-        self._last_frame = time.monotonic()
 
     def disconnect(self):
         """Stop listening to the mouse (the points stay where they are)."""
@@ -208,5 +194,4 @@ class PointDragger:
             self.canvas.mpl_disconnect(cid)
         self.cids = []
         self._ind = None
-        if self._timer is not None:
-            self._timer.stop()
+        self._target = None

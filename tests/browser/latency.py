@@ -205,6 +205,8 @@ def drag_frames(browser, url, scale, moves=60):
         x0, y0 = rect["x"] + fx * rect["width"], rect["y"] + fy * rect["height"]
         page.mouse.move(x0, y0)
         page.wait_for_timeout(300)
+        cpu = {m: descendant_cpu(m) for m in ("ipykernel", "chrom")}
+        wall = time.monotonic()
         start = page.evaluate("performance.now()")
         page.mouse.down()
         for k in range(1, moves + 1):
@@ -220,6 +222,8 @@ def drag_frames(browser, url, scale, moves=60):
                 break
             last = count
             page.wait_for_timeout(600)
+        wall = time.monotonic() - wall - 0.6  # the last 600 ms were quiet
+        cpu = {m: descendant_cpu(m) - cpu[m] for m in cpu}
         draws = []
         for t in page.evaluate("window.__draws"):  # one frame may paint several layers
             if t >= start and (not draws or t - draws[-1] > 4.0):
@@ -227,7 +231,9 @@ def drag_frames(browser, url, scale, moves=60):
         during = [t for t in draws if t <= released + 1]
         intervals = [b - a for a, b in zip(during, during[1:])]
         return {"intervals": intervals, "frames": len(draws), "moves": moves,
-                "release_lag": (draws[-1] - released) if draws else None}
+                "release_lag": (draws[-1] - released) if draws else None,
+                "cpu_share": {"kernel": cpu["ipykernel"] / wall, "browser": cpu["chrom"] / wall},
+                "duration_s": wall}
     finally:
         context.close()
 
@@ -268,6 +274,7 @@ def main(argv=None):
                                    "n": len(drag["intervals"])},
         "drag_frames_per_move": drag["frames"] / drag["moves"],
         "drag_release_lag_ms": drag["release_lag"],
+        "drag_cpu_share": drag["cpu_share"], "drag_duration_s": drag["duration_s"],
         "device_pixel_ratio": args.scale,
         "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],
     }
