@@ -56,6 +56,21 @@ def test_the_latest_snapshot_wins_over_the_picture_taken_at_display(tmp_path):
     assert notebook["cells"][1]["outputs"][1]["data"]["image/png"] == _b64(PNG_B)
 
 
+def test_a_retina_picture_is_saved_as_wide_as_the_explorer_showed_it(tmp_path):
+    """An inline explorer's PNG has twice the pixels it is shown at (its output's
+    ``image/png`` metadata says how wide); the saved picture keeps that width, and only
+    the width, so that the latest picture keeps its own aspect."""
+    write_snapshot("abc123", PNG_B, folder=tmp_path)
+    shown = _widget_output()
+    shown["metadata"] = {"image/png": {"width": 760, "height": 335}}
+    notebook = _notebook(shown, _widget_output(model_id="other"))
+    freeze_explorers(notebook, folder=tmp_path)
+    _, retina, _, plain = notebook["cells"][1]["outputs"]
+    assert retina["data"]["image/png"] == _b64(PNG_B)
+    assert retina["metadata"] == {"image/png": {"width": 760}}
+    assert plain["metadata"] == {}  # no size given: shown as it is
+
+
 def test_a_snapshot_that_is_not_a_png_is_ignored(tmp_path):
     snapshot_path("abc123", tmp_path).parent.mkdir(parents=True, exist_ok=True)
     snapshot_path("abc123", tmp_path).write_bytes(b"not a picture")

@@ -4,18 +4,23 @@ What a student waits for, measured in Chromium with Voilà serving the notebooks
 
 * **inline update** (the Bézier lesson, inline back-end, 1000 samples): from the
   ``keydown`` of an arrow key on the λ slider's handle until the new PNG of the explorer
-  is decoded and a frame has been painted with it (a ``MutationObserver`` on the Output
-  widget's container, ``img.decode()``, then two ``requestAnimationFrame``). One key press
-  at a time, each after the previous picture arrived.
+  is decoded and a frame has been painted with it (a ``MutationObserver`` on the
+  explorer's box: a new ``<img>``, or a new ``src``; ``img.decode()``, then two
+  ``requestAnimationFrame``). One key press at a time, each after the previous picture
+  arrived. Also reported: the CPU time per update of the kernel and of the Voilà server
+  (read from ``/proc`` for this script's child processes), and of the same update in
+  this process (the kernel's own work: model, drawing, PNG; no messaging).
 * **ipympl drag** (``pages/bezier-ipympl-drag.ipynb``, ``%matplotlib widget``, 1000
   samples): a control point dragged with 60 mouse moves 16 ms apart (a hand at 60 Hz);
   every ``drawImage`` on a canvas is timestamped. Reported: the median interval between
-  two painted frames during the drag, the frames painted per mouse move, and the lag of
-  the last frame after the mouse was released.
+  two painted frames during the drag, the frames painted per mouse move, the lag of the
+  last frame after the mouse was released, the share of a core the kernel and Chromium
+  used meanwhile, and the frames the kernel drew (the test page's probe).
 
 Timings come from ``performance.now()`` inside the page, so Playwright's own round trips
 are not counted. This is a measurement, not a test (the project has no timed tests); the
-medians go to ``benchmarks/README.md``. Options: ``--presses N``, ``--scale 2`` (device
+medians go to ``benchmarks/README.md``, with the load average (start, end), since the
+machine may be shared. Options: ``--presses N``, ``--scale 2`` (device
 pixel ratio), ``--json FILE``.
 """
 
@@ -223,6 +228,7 @@ def drag_frames(browser, url, scale, moves=60):
             last = count
             page.wait_for_timeout(600)
         wall = time.monotonic() - wall - 0.6  # the last 600 ms were quiet
+        end = json.loads(page.locator(".course-probe").text_content())
         cpu = {m: descendant_cpu(m) - cpu[m] for m in cpu}
         draws = []
         for t in page.evaluate("window.__draws"):  # one frame may paint several layers
@@ -233,7 +239,8 @@ def drag_frames(browser, url, scale, moves=60):
         return {"intervals": intervals, "frames": len(draws), "moves": moves,
                 "release_lag": (draws[-1] - released) if draws else None,
                 "cpu_share": {"kernel": cpu["ipykernel"] / wall, "browser": cpu["chrom"] / wall},
-                "duration_s": wall}
+                "duration_s": wall, "kernel_frames": end.get("frames"),
+                "kernel_moves": end.get("moves")}
     finally:
         context.close()
 
@@ -275,6 +282,7 @@ def main(argv=None):
         "drag_frames_per_move": drag["frames"] / drag["moves"],
         "drag_release_lag_ms": drag["release_lag"],
         "drag_cpu_share": drag["cpu_share"], "drag_duration_s": drag["duration_s"],
+        "drag_kernel_frames": drag["kernel_frames"], "drag_kernel_moves": drag["kernel_moves"],
         "device_pixel_ratio": args.scale,
         "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],
     }
