@@ -547,7 +547,12 @@ class PointsExplorer(Explorer):
             return False
         if getattr(canvas, "_course_draws", None) is None:
             def handle_draw(event):
-                if not any(dragger.draw_pending() for dragger in self.draggers):
+                try:
+                    drawn = any(dragger.draw_pending() for dragger in self.draggers)
+                except Exception as error:  # noqa: BLE001 - shown; the browser still
+                    self._fail(error)  # gets a picture, else it would wait for ever
+                    drawn = False
+                if not drawn:
                     full(event)
 
             canvas.handle_draw = handle_draw

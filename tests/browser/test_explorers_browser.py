@@ -167,6 +167,14 @@ _FIGURE_SRC = """area => {
 }"""
 
 
+#: The current picture's width in its own pixels and as shown, in one step (or null).
+_FIGURE_SIZE = """area => {
+    const images = area.querySelectorAll('img');
+    if (images.length !== 1 || !images[0].complete || !images[0].naturalWidth) return null;
+    return [images[0].naturalWidth, images[0].getBoundingClientRect().width];
+}"""
+
+
 def inline_figure(box):
     """The Output widget an inline explorer shows its PNG in (its container, which stays).
 
@@ -232,6 +240,10 @@ def test_bezier_lesson_renders_its_sliders_and_figure_without_javascript_errors(
     (screenshot_dir / "bezier-inline-start.png").write_bytes(shot)
     assert not is_blank(shot), "the explorer's figure rendered blank"
     assert figure_src(image).startswith("data:image/png;base64,")
+    # Retina: the PNG has twice the pixels it is shown at (CSS pixels).
+    natural, shown = wait_until(page, lambda: image.evaluate(_FIGURE_SIZE),
+                                what="a decoded picture")
+    assert shown > 300 and abs(natural - 2 * shown) <= 2, (natural, shown)
     console.check()
 
 
