@@ -82,15 +82,7 @@ class _Piece:
                 rights.append([m, e, c, p3])
             return (_Piece(lefts, self.span, self.u0, mid),
                     _Piece(rights, self.span, mid, self.u1))
-        for c in self.coords:
-            left, right = [c[0]], [c[-1]]
-            for _ in range(len(c) - 1):
-                c = [(x + y) * 0.5 for x, y in zip(c, c[1:])]
-                left.append(c[0])
-                right.append(c[-1])
-            right.reverse()
-            lefts.append(left)
-            rights.append(right)
+        lefts, rights = _halve_rows(self.coords)
         return (_Piece(lefts, self.span, self.u0, mid), _Piece(rights, self.span, mid, self.u1))
 
     def cone(self):
@@ -98,6 +90,22 @@ class _Piece:
         if self._cone is False:
             self._cone = _cone(self.coords)
         return self._cone
+
+
+def _halve_rows(rows):
+    """de Casteljau at the middle (eq. 7.14 with λ = 1/2) of each coordinate row: the rows
+    of the left half and of the right half."""
+    lefts, rights = [], []
+    for c in rows:
+        left, right = [c[0]], [c[-1]]
+        for _ in range(len(c) - 1):
+            c = [(x + y) * 0.5 for x, y in zip(c, c[1:])]
+            left.append(c[0])
+            right.append(c[-1])
+        right.reverse()
+        lefts.append(left)
+        rights.append(right)
+    return lefts, rights
 
 
 class _RationalPiece(_Piece):
@@ -113,17 +121,8 @@ class _RationalPiece(_Piece):
                          span, u0, u1)
 
     def halves(self):
-        lefts, rights = [], []
         mid = 0.5 * (self.u0 + self.u1)
-        for c in self.homogeneous:
-            left, right = [c[0]], [c[-1]]
-            for _ in range(len(c) - 1):
-                c = [(x + y) * 0.5 for x, y in zip(c, c[1:])]
-                left.append(c[0])
-                right.append(c[-1])
-            right.reverse()
-            lefts.append(left)
-            rights.append(right)
+        lefts, rights = _halve_rows(self.homogeneous)
         return (_RationalPiece(lefts, self.span, self.u0, mid),
                 _RationalPiece(rights, self.span, mid, self.u1))
 
