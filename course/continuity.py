@@ -43,6 +43,21 @@ class Continuity:
     parametric: float
     geometric: float
 
+    @property
+    def join_class(self):
+        """The strongest of "gap", "C0", "G1", "C1", "C2" that the join meets.
+
+        The classes of section 7.2's smoothness vocabulary, in the order a joint climbs
+        them: C2 implies C1, which implies G1, which implies C0.
+        """
+        if self.parametric < 0:
+            return "gap"
+        if self.parametric >= 2:
+            return "C2"
+        if self.parametric == 1:
+            return "C1"
+        return "G1" if self.geometric >= 1 else "C0"
+
     def __str__(self):
         def name(letter, k):
             return "gap" if k < 0 else f"{letter}{'∞' if k == math.inf else k}"

@@ -8,6 +8,7 @@ and hypothesis properties.
 
 import math
 
+import pytest
 import numpy as np
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
@@ -113,3 +114,11 @@ def test_join_continuity_of_the_curve_kinds():
     triple = BSplineCurve(seven, order=4, knots=[0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2])
     assert [c.parametric for c in join_continuity(double)] == [1]
     assert [c.parametric for c in join_continuity(triple)] == [0]
+
+
+@pytest.mark.parametrize("parametric, geometric, expected", [
+    (-1, -1, "gap"), (0, 0, "C0"), (0, 1, "G1"), (0, 3, "G1"), (1, 1, "C1"), (1, 4, "C1"),
+    (2, 2, "C2"), (math.inf, math.inf, "C2"),
+])
+def test_join_class_is_the_strongest_class_of_section_7_2(parametric, geometric, expected):
+    assert Continuity(parametric, geometric).join_class == expected

@@ -41,14 +41,9 @@ JOIN_NAMES = ["$P_0$", "$P_1$", "$P_2$", "$P_3 = Q_0$", "$Q_1$", "$Q_2$", "$Q_3$
 
 
 def join_class(continuity):
-    """The strongest of gap, C0, G1, C1, C2 that a :class:`~course.geometry.Continuity` meets."""
-    if continuity.parametric < 0:
-        return "gap"
-    if continuity.parametric >= 2:
-        return "C2"
-    if continuity.parametric == 1:
-        return "C1"
-    return "G1" if continuity.geometric >= 1 else "C0"
+    """The strongest of gap, C0, G1, C1, C2 that a :class:`~course.geometry.Continuity` meets
+    (:attr:`course.continuity.Continuity.join_class`)."""
+    return continuity.join_class
 
 
 class JoinExplorer(_CurveExplorer):

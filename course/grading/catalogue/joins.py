@@ -56,14 +56,7 @@ NOTEBOOK.function(
 def _classify(first, second):
     from course.geometry import continuity
 
-    c = continuity(_bezier(first), _bezier(second))
-    if c.parametric < 0:
-        return "gap"
-    if c.parametric >= 2:
-        return "C2"
-    if c.parametric == 1:
-        return "C1"
-    return "G1" if c.geometric >= 1 else "C0"
+    return continuity(_bezier(first), _bezier(second)).join_class
 
 
 def _join_cases(rng):
