@@ -87,7 +87,7 @@ class JoinExplorer(_CurveExplorer):
         self.artists.graph = plot_control_graph(self.points, ax=self.ax, labels=False,
                                                 legend=False)
         self.artists.names = [self.ax.annotate(name, p, xytext=(6, 6),
-                                               textcoords="offset points", fontsize=9)
+                                               textcoords="offset points")
                               for name, p in zip(JOIN_NAMES, self.points)]
         self.coordinate = widgets.Dropdown(options=[("x", 0), ("y", 1)], value=0,
                                            description="coordinate")
@@ -335,7 +335,7 @@ class FrameExplorer(Explorer):
                                                 radius=0.03 * size))
             equal_3d(ax, points)
             ax.view_init(elev=35, azim=-75)
-            ax.set_title(title, fontsize=10)
+            ax.set_title(title)
         self.artists.frenet = self._arrows(self.axes[0])
         self.artists.rmf = self._arrows(self.axes[1])
         self.position = widgets.FloatSlider(value=lo, min=lo, max=hi, step=(hi - lo) / 400,
