@@ -354,12 +354,17 @@ def _de_casteljau():
     from course.plotting import plot_de_casteljau
 
     fig, axes = _figure(r"de Casteljau's construction of $P(\lambda)$", ncols=2,
-                        size=(11.0, 4.0))
+                        size=(11.0, 4.6))
     curve = BezierCurve(EXAMPLE_POINTS[:5])
-    plot_de_casteljau(curve, 0.35, ax=axes[0], legend=False)
-    axes[0].set_title(r"$\lambda = 0.35$")
-    plot_de_casteljau(curve, 0.7, ax=axes[1])
-    axes[1].set_title(r"$\lambda = 0.70$")
+    for ax, lam in zip(axes, (0.35, 0.7)):
+        plot_de_casteljau(curve, lam, ax=ax, legend=False)
+        ax.set_title(rf"$\lambda = {lam:.2f}$")
+    # One legend for both panels, below them, so the panels keep the figure's width; the
+    # point's entry names no λ (each panel's title gives it).
+    handles, labels = axes[1].get_legend_handles_labels()
+    labels = [r"$P(\lambda)$ at the panel's $\lambda$" if label.startswith(r"$P(\lambda)$,")
+              else label for label in labels]
+    fig.legend(handles, labels, loc="outside lower center", ncols=4)
     return fig
 
 

@@ -149,3 +149,33 @@ def test_a_frozen_explorer_layout_moves_with_the_gallery_height(tmp_path):
     basis_panel = explorer.basis_ax.get_tightbbox(renderer)
     assert curve_panel.y0 > basis_panel.y1  # the curve's x labels clear the basis panel
     plt.close(figure)
+
+
+def _entry(name):
+    return next(entry for entry in GALLERY if entry.name == name)
+
+
+def test_the_terrain_height_axis_has_few_ticks():
+    """The 3-D terrain's height axis is short on screen: seven ticks (0.5 apart) ran
+    together; at most four, at round steps, read apart."""
+    figure = gallery._figure_of(_entry("terrain").function(), "terrain")
+    figure.canvas.draw()
+    ax3 = next(ax for ax in figure.axes if ax.name == "3d")
+    low, high = ax3.get_zlim()
+    shown = [tick for tick in ax3.get_zticks() if low <= tick <= high]
+    assert 2 <= len(shown) <= 4, shown
+    steps = np.diff(shown)
+    assert np.allclose(steps, steps[0]) and steps[0] in (0.5, 1.0, 2.0, 5.0), steps
+    plt.close(figure)
+
+
+def test_the_de_casteljau_legend_sits_below_both_panels_and_leaves_them_the_width():
+    figure = gallery._figure_of(_entry("de-casteljau").function(), "de-casteljau")
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
+    legend = figure.legends[0].get_window_extent(renderer)
+    panels = [ax.get_window_extent(renderer) for ax in figure.axes]
+    assert all(legend.y1 <= panel.y0 for panel in panels)
+    assert all(panel.width > 0.4 * figure.bbox.width for panel in panels)
+    assert all(not ax.get_legend() for ax in figure.axes)
+    plt.close(figure)

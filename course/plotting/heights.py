@@ -93,6 +93,10 @@ def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     ax.set_zlabel("height")
+    # The height axis is short on screen: four ticks at most, or the labels run together.
+    from matplotlib.ticker import MaxNLocator
+
+    ax.zaxis.set_major_locator(MaxNLocator(4, steps=[1, 2, 5, 10]))
     return FractalArtists(artist=surface, kind="terrain", ax=ax, options=options)
 
 
