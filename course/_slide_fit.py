@@ -70,7 +70,7 @@ def _plain(text):
 
 def _text_height(text, chars=TEXT_CHARS):
     """Prose as the slide sets it: source lines of one paragraph run together (Markdown's
-    soft line breaks), a new line at each list item, closed ``<details>`` and hard break."""
+    soft line breaks), a new line at each list item, answer (``<details>``) and hard break."""
     logical = []
     for line in text.splitlines():
         if not line.strip():
@@ -85,19 +85,11 @@ def _text_height(text, chars=TEXT_CHARS):
     return lines * TEXT_LINE
 
 
-_DETAILS = re.compile(r"<details[^>]*>\s*(?:<summary>(.*?)</summary>)?.*?</details>", re.S)
-
-
-def _collapse_details(text):
-    """Markdown as the slide shows it: each ``<details>`` closed, one line (its summary)."""
-    return _DETAILS.sub(lambda m: "\n\u25b6 " + (m.group(1) or "Details") + "\n", text)
-
-
 def _markdown_blocks(source):
     """Split markdown into blocks (paragraphs, whole lists, tables, display maths, fences).
 
-    A ``<details>`` element is never cut (it is shown closed); an indented block after a
-    list item (the item's second paragraph, its answer) stays with the item.
+    A ``<details>`` element (an answer) is never cut; an indented block after a list item
+    (the item's second paragraph, its answer) stays with the item.
     """
     blocks, current, fence, depth, gap = [], [], False, 0, False
     for line in source.splitlines():
@@ -119,14 +111,31 @@ def _markdown_blocks(source):
     return blocks
 
 
+def _open_details(text):
+    """Markdown as the slide shows it once every ``<details>`` (an answer) is clicked open:
+    the summary line, then what the box holds.
+
+    A lecturer opens the answers in class, and the deck then refits the slide; so a slide's
+    room is measured with its answers open (closed, they would fit a slide that the deck
+    must shrink to 70 % type, too small for a projector, when they are opened).
+    """
+    return re.sub(r"</details>", "\n",
+                  re.sub(r"<details[^>]*>\s*(?:<summary>(.*?)</summary>)?",
+                         lambda m: "\n\u25b6 " + (m.group(1) or "Details") + "\n", text,
+                         flags=re.S))
+
+
 def _block_height(block):
-    block = _collapse_details(block) if "<details" in block else block
+    return _shown_height(_open_details(block) if "<details" in block else block)
+
+
+def _shown_height(block):
     first = block.lstrip()
     heading = re.match(r"(#{1,6})\s", first)
     if heading:
         level = len(heading.group(1))
         title, _, rest = block.partition("\n")
-        return HEADING_HEIGHT.get(level, 50.0) + (_block_height(rest) if rest.strip() else 0.0)
+        return HEADING_HEIGHT.get(level, 50.0) + (_shown_height(rest) if rest.strip() else 0.0)
     if first.startswith("```"):
         return len(block.splitlines()) * CODE_LINE + 20.0
     if first.startswith("|"):

@@ -607,8 +607,9 @@ def _mandelbrot():
                         ncols=2, size=(11.0, 4.8))
     whole = ((-2.2, 0.6), (-1.25, 1.25))
     zoom = ((-0.80, -0.70), (0.08, 0.155))
-    plot_escape_time(mandelbrot(*whole, width=560, height=500, max_iter=200), *whole,
-                     ax=axes[0], max_iter=200)
+    # Smooth counts everywhere: whole-number counts show the iteration bands.
+    overview = mandelbrot(*whole, width=560, height=500, max_iter=200, smooth=True)
+    plot_escape_time(overview, *whole, ax=axes[0], max_iter=200)
     (x0, x1), (y0, y1) = zoom
     axes[0].add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False,
                                 edgecolor=OKABE_ITO["sky_blue"], linewidth=2.0))

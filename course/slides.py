@@ -26,13 +26,14 @@ figures) and
   and :data:`MIN_FIGURE_HEIGHT`, so that its labels stay readable), and where a cell's code
   and its figure do not fit one slide together, shows the figure (and what is printed after
   it) on the next, without the code;
-* counts a closed ``<details>`` (a model answer) as its one summary line, and keeps a
-  heading, or the sentence that introduces a list, with what follows it.
+* measures a ``<details>`` (a model answer) as it is once opened, since a lecturer opens
+  the answers in class and the slide must still fit then, and keeps a heading, or the
+  sentence that introduces a list, with what follows it.
 
 The deck's own script is the safety net for what the estimate misses: it shrinks a
 slide's figures, then its type. In the course's decks that net is only ever used a little
 (the browser test holds every slide's type at 85 % or more, its figures at 60 % or more
-of their full size).
+of their full size, with every answer closed and again with every answer opened).
 
 An author can force a break with the usual ``slideshow.slide_type`` ("subslide"), or keep
 a cell with the one before it with the tag ``keep-with-previous``.

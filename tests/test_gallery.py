@@ -179,3 +179,20 @@ def test_the_de_casteljau_legend_sits_below_both_panels_and_leaves_them_the_widt
     assert all(panel.width > 0.4 * figure.bbox.width for panel in panels)
     assert all(not ax.get_legend() for ax in figure.axes)
     plt.close(figure)
+
+
+@pytest.mark.parametrize("name", ["mandelbrot", "julia"])
+def test_escape_time_figures_use_smooth_counts_so_no_iteration_bands_show(name):
+    """Whole-number counts draw the bands of equal count; smooth counts do not."""
+    from matplotlib.image import AxesImage
+
+    figure = gallery._figure_of(_entry(name).function(), name)
+    images = [artist for ax in figure.axes for artist in ax.get_children()
+              if isinstance(artist, AxesImage) and artist.get_array().ndim == 2]
+    assert images
+    for image in images:
+        values = np.ma.compressed(image.get_array()).astype(float)
+        outside = values[np.isfinite(values)]
+        fractional = np.mean(np.abs(outside - np.round(outside)) > 1e-9)
+        assert fractional > 0.5, f"{fractional:.0%} of the values are smooth"
+    plt.close(figure)

@@ -650,3 +650,17 @@ def test_symbols_in_prose_are_latex(path):
     bad = [(index, found) for index, found in bad if found]
     assert not bad, ("symbols written as plain text in prose, e.g. 'segment i' for 'segment $i$'; "
                      f"write them as $...$ or, for code, in backticks (cell, found): {bad}")
+
+
+def test_escape_time_pictures_in_lessons_and_solutions_use_smooth_counts():
+    """Issue 14: whole-number counts draw iteration bands; every escape-time picture a
+    student sees uses the smooth (continuous) count."""
+    calls = re.compile(r"plot_escape_time\(\s*(?:mandelbrot|julia)\(([^)]*)\)")
+    found = []
+    for folder in (NOTEBOOKS, ROOT / "solutions"):
+        for path in sorted(folder.glob("*.ipynb")):
+            for cell in nbformat.read(path, as_version=4).cells:
+                found += [(path.name, args) for args in calls.findall(_source(cell))]
+    assert found, "no escape-time picture found: the pattern is out of date"
+    banded = [(name, args) for name, args in found if "smooth=True" not in args]
+    assert not banded, f"escape-time pictures without smooth=True: {banded}"

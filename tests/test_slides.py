@@ -304,15 +304,41 @@ def test_no_figure_is_given_a_size_below_its_readable_one():
             assert min(figure_scales(fitted)) >= MIN_FIGURE_SCALE - 0.01
 
 
-def test_a_closed_answer_counts_as_one_line_and_stays_with_its_item():
-    items = "\n\n".join(
+def _questions(answer_words, count=4):
+    return "## Check your understanding\n\n" + "\n\n".join(
         f"{i}. A question that takes a line or so to ask, number {i}?\n\n"
-        f"   <details><summary>Answer</summary>\n\n   " + "A long answer. " * 60 +
-        "\n\n   More of it.\n   </details>" for i in range(1, 5))
-    source = "## Check your understanding\n\n" + items
+        f"   <details><summary>Answer</summary>\n\n   " + "A long answer. " * answer_words +
+        "\n\n   More of it.\n   </details>" for i in range(1, count + 1))
+
+
+def test_short_answers_stay_on_their_questions_slide():
+    source = _questions(2)
     fitted = fit_slides([cell("markdown", source, "slide")])
-    assert len(slides_of(fitted)) == 1, "closed answers were counted as if open"
+    assert len(slides_of(fitted)) == 1
     assert _source(fitted[0]) == source
+
+
+def test_long_answers_split_the_questions_so_each_slide_fits_with_its_answers_open():
+    """Four answers of about nine lines each: closed, they would fit on one slide, but a
+    lecturer who opens them in class would see the deck shrink the type to 70 %. The slide's
+    room is measured with its answers open."""
+    from course._slide_fit import _open_details
+
+    source = _questions(60)
+    closed = cell_height(cell("markdown", re.sub(r"<details>.*?</details>", "", source,
+                                                 flags=re.S), "slide"))[0]
+    assert closed < SLIDE_BUDGET  # (the questions alone fit one slide)
+    fitted = fit_slides([cell("markdown", source, "slide")])
+    groups = slides_of(fitted)
+    assert len(groups) >= 2
+    for group in groups:
+        text = "\n\n".join(_source(c) for c in group)
+        assert text.count("<details>") == text.count("</details>") >= 1  # never cut inside
+        opened = sum(cell_height(cell("markdown", _open_details(_source(c)), "slide"))[0]
+                     for c in group)
+        assert opened <= SLIDE_BUDGET * 1.05
+    every = "".join(_source(c) for c in fitted)
+    assert all(f"number {i}?" in every for i in range(1, 5))
 
 
 def test_a_heading_and_the_sentence_that_opens_a_list_go_with_the_list():

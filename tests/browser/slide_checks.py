@@ -136,9 +136,14 @@ CHECK = r"""([slack, centreTol]) => {
 PROBLEMS = ("overflow", "hscroll", "vscroll", "tex", "mathjax", "offcentre")
 
 
-def check_slide(page, h, v):
-    """Go to slide (h, v) with all fragments shown and return the check's findings."""
-    page.evaluate(JS_GO_TO, [h, v])
+def check_slide(page, h, v, go=True):
+    """Go to slide (h, v) with all fragments shown and return the check's findings.
+
+    With ``go=False`` the slide already shown is checked as it is (after opening its
+    answers, say).
+    """
+    if go:
+        page.evaluate(JS_GO_TO, [h, v])
     return page.evaluate(CHECK, [SLACK, CENTRE_TOLERANCE])
 
 

@@ -11,6 +11,9 @@ a lecturer would notice, naming the slides where it fails:
 * MathJax has finished every formula, its fast preview (the double rendering) is off;
 * no raw TeX and no plain-text subscripts such as ``P_k`` are left in the prose;
 * the deck loads everything locally, has no JavaScript errors, and speaker notes work;
+* a slide with answers (``<details>``) still fits with every answer opened, as a lecturer
+  clicks them open in class (the deck refits the slide; those findings are named
+  ``"... answers open"``);
 * no slide fits only by shrinking much: its type is at least :data:`MIN_TYPE_SCALE` of the
   theme's and its figures at least :data:`MIN_SHOWN_FIGURE` of their full size (what
   ``course.slides`` gave them times what the deck's own fit took off).
@@ -122,6 +125,14 @@ def survey(site, browser):
                     notes.append(text)
                 if shots:
                     page.screenshot(path=str(shots / f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}.png"))
+                if open_answers(page):
+                    # The lecturer clicks every answer open: the deck refits the slide.
+                    opened = f"{name} answers open"
+                    result["findings"][opened] = check_slide(page, h, v, go=False)
+                    result["fit"][opened] = page.evaluate(JS_FIT)
+                    result["opened"] = result.get("opened", 0) + 1
+                    if shots:
+                        page.screenshot(path=str(shots / f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}-open.png"))
             result["notes"] = notes
             result["blank"] = is_blank(page.screenshot()) if size == SIZES[0] else False
             for key in ("errors", "failed", "remote"):
@@ -132,6 +143,37 @@ def survey(site, browser):
     yield measure
     for page, _ in pages.values():
         page.close()
+
+
+#: JavaScript: open every closed <details> of the slide shown; returns the deck fit's run
+#: count before, or -1 when there is nothing to open.
+JS_OPEN_ANSWERS = """() => { const s = window.__R.getCurrentSlide();
+    const closed = [...s.querySelectorAll('details:not([open])')];
+    if (!closed.length) return -1;
+    const runs = Number(s.dataset.courseFitRuns || 0);
+    closed.forEach(d => { d.open = true; });
+    return runs; }"""
+
+
+def open_answers(page):
+    """Open the answers (``<details>``) on the slide shown and wait for the deck to refit.
+
+    Returns False when the slide has none. The wait is a bounded poll on the fit's run
+    count, which the deck's ``toggle`` handler raises once per opened box.
+    """
+    runs = page.evaluate(JS_OPEN_ANSWERS)
+    if runs < 0:
+        return False
+    page.wait_for_function(
+        "runs => Number(window.__R.getCurrentSlide().dataset.courseFitRuns || 0) > runs",
+        arg=runs, timeout=10_000)
+    return True
+
+
+def slide_index(name):
+    """``(h, v)`` from a finding's name such as ``"1280x800 slide 3.0 answers open"``."""
+    h, v = re.search(r"slide (\d+)\.(\d+)", name).groups()
+    return int(h), int(v)
 
 
 def failures(result, *kinds):
@@ -197,8 +239,7 @@ def test_no_slide_fits_only_by_shrinking_its_type_or_figures_much(lesson, site, 
     assert len(given) == len(result["slides"])
     found = {}
     for name, fit in result["fit"].items():
-        h, v = map(int, name.rsplit(" ", 1)[1].split("."))
-        index = result["slides"].index([h, v])
+        index = result["slides"].index(list(slide_index(name)))
         problems = []
         if not fit["type"] >= MIN_TYPE_SCALE:  # (NaN: the deck's fit never ran)
             problems.append(f"type at {fit['type']:.0%} ({fit['fit']})")
@@ -222,6 +263,10 @@ def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
                           metadata={"slideshow": {"slide_type": "slide"}}),
         new_markdown_cell("\n\n".join(f"Paragraph {i} " + "word " * 60 for i in range(12)),
                           metadata={"slideshow": {"slide_type": "slide"}}),
+        new_markdown_cell("A question?\n\n<details><summary>Answer</summary>\n\n"
+                          + "\n\n".join(f"Line {i} " + "word " * 60 for i in range(12))
+                          + "\n\n</details>",
+                          metadata={"slideshow": {"slide_type": "slide"}}),
     ])
     root = tmp_path
     (root / "node_modules").symlink_to(reveal_dir.resolve().parent, target_is_directory=True)
@@ -244,6 +289,10 @@ def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
             first = check_slide(page, *slides_found[0])
             second = check_slide(page, *slides_found[1])
             squeezed = page.evaluate(JS_FIT)
+            closed = check_slide(page, *slides_found[2])
+            assert open_answers(page), "the answer box was not found"
+            opened = check_slide(page, *slides_found[2], go=False)
+            refit = page.evaluate(JS_FIT)
     finally:
         page.close()
     assert any("P_k" in item for item in first["tex"]), first["tex"]
@@ -252,3 +301,6 @@ def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
     assert first["mathjax"], "MathJax's preview was left on but not reported"
     assert second["overflow"], "twelve long paragraphs on one slide went unnoticed"
     assert squeezed["fit"] == "zoomed" and squeezed["type"] < MIN_TYPE_SCALE, squeezed
+    assert not closed["overflow"], "a closed answer box was measured as if open"
+    assert opened["overflow"], "an opened answer box that runs off the slide went unnoticed"
+    assert refit["fit"] == "zoomed", f"the deck did not refit when the answer opened: {refit}"
