@@ -178,29 +178,10 @@ def crossing_starts(form, hb):
     mixed = hb @ implicit  # M's entries in B's Bernstein basis, (m + 1, n n)
     matrices = basis @ mixed
     values = np.linalg.det(matrices.reshape(-1, n, n)) if n > 1 else matrices[:, 0]
-    count = n * m + 1
-    local = local_maps @ values
-    magnitudes = np.abs(local)
-    biggest = float(magnitudes.max())
     bound = (n * float(np.abs(mixed).max())) ** n  # Hadamard: |det M| <= bound
-    if not biggest > 1e-10 * bound:
-        return None  # f vanishes: overlapping pieces, or A is degenerate (straight)
-    near = 1e-6 * biggest
-    negative = np.signbit(local)
-    changes = np.flatnonzero(negative[1:] != negative[:-1]).tolist()
-    changes = [i for i in changes if (i + 1) % count]  # not across two intervals
-    if float(magnitudes.min()) > near:  # the usual case: nothing near zero but crossings
-        rows = [i // count for i in changes]
-        if len(set(rows)) < len(rows):
-            return None  # two roots in one interval: perhaps a tangential touch
-        local = local.tolist()
-        guesses = [(k, (i - k * count + local[i] / (local[i] - local[i + 1])) / (count - 1))
-                   for i, k in zip(changes, rows)]
-    else:
-        guesses = _careful_guesses(local.tolist(), magnitudes.tolist(), changes, count,
-                                   near)
-        if guesses is None:
-            return None
+    guesses = _isolate(local_maps @ values, n * m + 1, bound)
+    if guesses is None:
+        return None
     columns = list(zip(*mixed.tolist()))
     starts = []
     for k, u in guesses:
@@ -211,6 +192,38 @@ def crossing_starts(form, hb):
             return None
         starts.append((s, t, lo, hi))
     return starts
+
+
+_largest, _smallest = np.maximum.reduce, np.minimum.reduce
+
+
+def _isolate(local, count, bound):
+    """Isolate the resultant's roots in the sub-intervals of [0, 1] by Descartes' rule.
+
+    ``local`` holds its Bernstein coefficients on each of the ``N_INTERVALS`` intervals
+    (``count`` each), ``bound`` a bound on its size. Returns (interval, u) per root, u
+    the root's guess in that interval's own parameter, or None if the resultant vanishes
+    or an interval may hold two roots (see :func:`crossing_starts`).
+    """
+    magnitudes = np.abs(local)
+    biggest = float(_largest(magnitudes))
+    if not biggest > 1e-10 * bound:
+        return None  # f vanishes: overlapping pieces, or A is degenerate (straight)
+    near = 1e-6 * biggest
+    negative = np.signbit(local)
+    changes = (negative[1:] != negative[:-1]).nonzero()[0].tolist()
+    changes = [i for i in changes if (i + 1) % count]  # not across two intervals
+    if float(_smallest(magnitudes)) > near:  # the usual case: nothing near zero
+        rows = [i // count for i in changes]
+        if len(set(rows)) < len(rows):
+            return None  # two roots in one interval: perhaps a tangential touch
+        item = local.item
+        guesses = []
+        for i, k in zip(changes, rows):
+            b0 = item(i)
+            guesses.append((k, (i - k * count + b0 / (b0 - item(i + 1))) / (count - 1)))
+        return guesses
+    return _careful_guesses(local.tolist(), magnitudes.tolist(), changes, count, near)
 
 
 def _careful_guesses(bern, magnitudes, changes, count, near):
@@ -267,16 +280,8 @@ def _inverse(columns, t, n, m, moved_a, hb, form):
     else:
         entries = [sum(map(operator.mul, beta, column)) for column in columns]
     if n == 3:
-        a0, a1, a2, d0, d1, d2, e0, e1, e2 = entries
-        best, kernel = 0.0, None
-        for (x, y, z), (p, q, r) in (((a0, a1, a2), (d0, d1, d2)), ((a0, a1, a2), (e0, e1, e2)),
-                                     ((d0, d1, d2), (e0, e1, e2))):
-            cross = (y * r - z * q, z * p - x * r, x * q - y * p)
-            norm = (cross[0] ** 2 + cross[1] ** 2 + cross[2] ** 2) / (
-                (x * x + y * y + z * z) * (p * p + q * q + r * r) or 1.0)
-            if norm > best:
-                best, kernel = norm, cross
-        if not best > 1e-12:  # sin² of the angle between the rows
+        kernel = _kernel3(entries)
+        if kernel is None:
             return None
     elif n == 2:
         rows = [entries[:2], entries[2:]]
@@ -289,8 +294,194 @@ def _inverse(columns, t, n, m, moved_a, hb, form):
         kernel = vectors[-1].tolist()
         if not values[-2] > 1e-6 * values[0]:
             return None
+    return _kernel_parameter(kernel)
+
+
+def _kernel3(entries):
+    """The kernel of a 3 x 3 matrix (row-major entries), as the cross product of its two
+    most independent rows; None if no two rows are independent (rank below 2).
+
+    Rows r, r' count as independent when sin² of their angle, |r × r'|² / (|r|² |r'|²),
+    exceeds 1e-12 (written out: this runs once per crossing)."""
+    a0, a1, a2, d0, d1, d2, e0, e1, e2 = entries
+    na, nd, ne = a0 * a0 + a1 * a1 + a2 * a2, d0 * d0 + d1 * d1 + d2 * d2, \
+        e0 * e0 + e1 * e1 + e2 * e2
+    k0, k1, k2 = a1 * d2 - a2 * d1, a2 * d0 - a0 * d2, a0 * d1 - a1 * d0
+    best = (k0 * k0 + k1 * k1 + k2 * k2) / (na * nd or 1.0)
+    u0, u1, u2 = a1 * e2 - a2 * e1, a2 * e0 - a0 * e2, a0 * e1 - a1 * e0
+    sin2 = (u0 * u0 + u1 * u1 + u2 * u2) / (na * ne or 1.0)
+    if sin2 > best:
+        best, k0, k1, k2 = sin2, u0, u1, u2
+    u0, u1, u2 = d1 * e2 - d2 * e1, d2 * e0 - d0 * e2, d0 * e1 - d1 * e0
+    sin2 = (u0 * u0 + u1 * u1 + u2 * u2) / (nd * ne or 1.0)
+    if sin2 > best:
+        best, k0, k1, k2 = sin2, u0, u1, u2
+    return (k0, k1, k2) if best > 1e-12 else None  # sin² of the angle between the rows
+
+
+def _kernel_parameter(kernel):
+    """s from a kernel vector proportional to (1, s, s², ...); None if it is not."""
     i = 0 if abs(kernel[0]) >= abs(kernel[1]) else \
         max(range(len(kernel) - 1), key=lambda k: abs(kernel[k]))
     if kernel[i] == 0.0:
         return None
     return kernel[i + 1] / kernel[i]
+
+
+# --------------------------------------------------------------------------- two cubics
+#
+# Two plane cubic pieces are the common case (and the benchmark's). At this size every
+# NumPy call (1-3 µs) costs more than the arithmetic, so this route works on Python
+# floats: power forms instead of Bernstein ones, the Bézout matrix written in the power
+# basis of s (where it is sparse), and the resultant's ten power coefficients as
+# straight-line code that SymPy derives and lambdify writes. One NumPy product is left:
+# the Bernstein coefficients on the sub-intervals.
+
+
+def _power_bezout(p, q, s, t):
+    """The Bézout matrix of p(s) = Σ p_k s^k and q(s) = Σ q_k s^k (SymPy, power basis)."""
+    import sympy
+
+    n = len(p) - 1
+    first = sum(c * s**k for k, c in enumerate(p)) * sum(c * t**k for k, c in enumerate(q))
+    quotient = sympy.Poly(sympy.cancel((first - first.subs({s: t, t: s}, simultaneous=True))
+                                       / (s - t)), s, t)
+    return sympy.Matrix(n, n, lambda i, j: quotient.coeff_monomial(s**i * t**j))
+
+
+@functools.lru_cache(maxsize=None)
+def cubic_resultant():
+    r"""The resultant of two plane cubics in power form, derived once in SymPy.
+
+    A is a cubic Bézier piece moved so that A(0) is the origin, with power coefficients
+    A(s) = Σ_{k=1}^{3} (a_k, b_k) s^k (eq. 7.11 multiplied out); B(t) = Σ_{k=0}^{3}
+    (X_k, Y_k) t^k in the same frame. With p(s) = x(s) - x and q(s) = y(s) - y the
+    Bézout matrix of the module docstring, in the power basis of s and t,
+
+    .. math::
+
+        \frac{p(s) q(t) - p(t) q(s)}{s - t} = \sum_{i,j=0}^{2} M_{ij}(x, y)\, s^i t^j,
+        \qquad M = \begin{pmatrix} m_1 & m_2 & m_3 \\ m_2 & m_3 + [21] & [31] \\
+        m_3 & [31] & [32] \end{pmatrix},
+
+    has m_l = b_l x - a_l y and the constant minors [kl] = a_k b_l - a_l b_k: only three
+    entries depend on the point, and the kernel at a point A(s) is (1, s, s²). The
+    resultant f(t) = det M(B(t)) is a polynomial of degree 9 in t.
+
+    Returns
+    -------
+    entries : callable
+        ``entries(a1, a2, a3, b1, b2, b3, X0, X1, X2, X3, Y0, Y1, Y2, Y3)``: the power
+        coefficients in t of the distinct non-zero entries of M(B(t)), as a list.
+    resultant : callable
+        ``resultant(*entries(...))``: [f_0, ..., f_9], f(t) = Σ f_k t^k.
+    matrix : callable
+        ``matrix(a1, a2, a3, b1, b2, b3, x, y)``: the nine entries of M(x, y), row-major.
+
+    Examples
+    --------
+    The cubic y = x³ (A(s) = (s, s³)) meets the line y = 0, x = t - 1/2 where t = 1/2:
+
+    >>> entries, resultant, matrix = cubic_resultant()
+    >>> f = resultant(*entries(1, 0, 0, 0, 0, 1, -0.5, 1, 0, 0, 0, 0, 0, 0))
+    >>> [round(c, 12) for c in f][:4]
+    [0.125, -0.75, 1.5, -1.0]
+    """
+    import sympy
+
+    s, t, x, y = sympy.symbols("s t x y")
+    a, b = sympy.symbols("a1:4"), sympy.symbols("b1:4")
+    xs, ys = sympy.symbols("X0:4"), sympy.symbols("Y0:4")
+    matrix = _power_bezout((-x, *a), (-y, *b), s, t)
+    on_b = {x: sum(c * t**k for k, c in enumerate(xs)),
+            y: sum(c * t**k for k, c in enumerate(ys))}
+    # Each distinct entry of M(B(t)) is a cubic in t; a symbol stands for each coefficient.
+    symbols, values = [], []
+    entries = sympy.zeros(3, 3)
+    for i in range(3):
+        for j in range(i, 3):
+            column = sympy.Poly(sympy.expand(matrix[i, j].subs(on_b)), t).all_coeffs()[::-1]
+            for k, c in enumerate(column):
+                if c != 0:
+                    symbol = sympy.Symbol(f"e{i}{j}_{k}")
+                    symbols.append(symbol)
+                    values.append(c)
+                    entries[i, j] += symbol * t**k
+            entries[j, i] = entries[i, j]
+    f = sympy.Poly(entries.det(method="berkowitz"), t)
+    coefficients = [f.coeff_monomial(t**k) for k in range(10)]
+    return (sympy.lambdify([*a, *b, *xs, *ys], values, modules="math"),
+            sympy.lambdify(symbols, coefficients, modules="math", cse=True),
+            sympy.lambdify([*a, *b, x, y], list(matrix), modules="math"))
+
+
+@functools.lru_cache(maxsize=None)
+def _power_map(degree):
+    """Power coefficients (lowest first) of a polynomial on [0, 1] -> its Bernstein
+    coefficients on each sub-interval (eq. 7.12's basis), stacked: (N_INTERVALS (d+1), d+1)."""
+    count = degree + 1
+    to_bernstein = np.array([[math.comb(i, p) / math.comb(degree, p) for p in range(count)]
+                             for i in range(count)])
+    blocks = []
+    ends = _ends()
+    for lo, hi in zip(ends[:-1], ends[1:]):
+        h = hi - lo  # f(lo + h u) = Σ_p f_p (lo + h u)^p: the shift and the scaling
+        shift = np.array([[math.comb(p, k) * lo ** (p - k) * h**k if p >= k else 0.0
+                           for p in range(count)] for k in range(count)])
+        blocks.append(to_bernstein @ shift)
+    return np.concatenate(blocks)
+
+
+@functools.lru_cache(maxsize=None)
+def _ends():
+    ends = np.linspace(0.0, 1.0, N_INTERVALS + 1)
+    ends[1:-1] += 0.0123 * np.sin(np.arange(1, N_INTERVALS))  # not at round numbers
+    return ends.tolist()
+
+
+def cubic_crossing_starts(power_a, power_b):
+    """:func:`crossing_starts` for two plane cubic pieces in power form, on Python floats.
+
+    Parameters
+    ----------
+    power_a, power_b : sequence of two sequences of four floats
+        Per coordinate (x, then y), the power coefficients of each piece on [0, 1],
+        highest first.
+
+    Returns
+    -------
+    list of (float, float, float, float) or None
+        As :func:`crossing_starts`: (s, t, t_lo, t_hi) per root t of the resultant of
+        :func:`cubic_resultant`, or None where it cannot decide (use subdivision).
+
+    Examples
+    --------
+    y = x³ and the line y = x/4 (x from -1 to 1) cross at x = -1/2, 0, 1/2:
+
+    >>> starts = cubic_crossing_starts([[0, 0, 2, -1], [8, -12, 6, -1]],
+    ...                                [[0, 0, 2, -1], [0, 0, 0.5, -0.25]])
+    >>> [round(t, 2) for _, t, _, _ in starts]
+    [0.25, 0.5, 0.75]
+    """
+    (a3, a2, a1, ax), (b3, b2, b1, by) = power_a
+    (x3, x2, x1, x0), (y3, y2, y1, y0) = power_b
+    x0, y0 = x0 - ax, y0 - by  # B in A's frame (A(0) at the origin)
+    entries, resultant, matrix = cubic_resultant()
+    values = entries(a1, a2, a3, b1, b2, b3, x0, x1, x2, x3, y0, y1, y2, y3)
+    # Hadamard: |det M| <= (3 E)³, E >= |any entry| on [0, 1] (at most 4 coefficients).
+    bound = (12.0 * max(map(abs, values))) ** 3
+    guesses = _isolate(_power_map(9).dot(resultant(*values)), 10, bound)
+    if guesses is None:
+        return None
+    ends = _ends()
+    starts = []
+    for k, u in guesses:
+        lo, hi = ends[k], ends[k + 1]
+        t = lo + u * (hi - lo)
+        kernel = _kernel3(matrix(a1, a2, a3, b1, b2, b3, ((x3 * t + x2) * t + x1) * t + x0,
+                                 ((y3 * t + y2) * t + y1) * t + y0))
+        s = None if kernel is None else _kernel_parameter(kernel)
+        if s is None:
+            return None
+        starts.append((s, t, lo, hi))
+    return starts

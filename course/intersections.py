@@ -385,27 +385,54 @@ class _Curve:
     """A curve's Bézier pieces: NumPy arrays for the resultant, Python lists for the
     search, and each span's power form (per coordinate, highest power first) for Newton.
 
-    Rational pieces (NURBS) keep homogeneous coordinates (w x, w y, w) throughout.
+    Rational pieces (NURBS) keep homogeneous coordinates (w x, w y, w) throughout. A
+    plain :class:`~course.bezier.BezierCurve` is one piece already: its lists are read
+    straight from the control points (no NumPy), and the arrays only built if needed.
     """
 
     def __init__(self, curve):
+        self._forms, self._pieces, self._homogeneous = {}, None, None
+        if type(curve) is BezierCurve:  # one span: no extraction, no NumPy
+            columns = curve.control_points.T.tolist()
+            self.lams = self.breaks = list(curve.domain)
+            self.degree, self.dim, self.rational = len(columns[0]) - 1, len(columns), False
+            self.power = [[_power_row(c) for c in columns]]
+            self.lo, self.hi = [[min(c) for c in columns]], [[max(c) for c in columns]]
+            self.box = self.lo[0], self.hi[0]
+            self._control, self._weights = curve.control_points, None
+            return
         breaks, control, weights = rational_bezier_pieces(curve)
         self.breaks, self.lams = breaks, breaks.tolist()
         self.degree, self.dim = control.shape[1] - 1, control.shape[2]
         self.rational = weights is not None and bool(np.any(weights != weights[:, :1]))
-        if weights is None:
-            weights = np.ones(control.shape[:2])
-        # (S, n + 1, dim + 1): the homogeneous points, rows (w x, w y, w).
-        self.homogeneous = np.concatenate([control * weights[:, :, None], weights[:, :, None]],
-                                          axis=2)
-        self.spans = list(self.homogeneous)  # one (n + 1, dim + 1) array per span
+        self._control, self._weights = control, weights
         source = self.homogeneous if self.rational else control
         self.power = (_bernstein_to_power(self.degree) @ source)[:, ::-1] \
             .transpose(0, 2, 1).tolist()
-        self.control = control
         self.lo, self.hi = control.min(axis=1).tolist(), control.max(axis=1).tolist()
         self.box = [min(c) for c in zip(*self.lo)], [max(c) for c in zip(*self.hi)]
-        self._pieces, self._forms = None, {}
+
+    @property
+    def control(self):
+        """(S, n + 1, dim): the Bézier points of every span."""
+        control = self._control
+        return control[None] if control.ndim == 2 else control
+
+    @property
+    def homogeneous(self):
+        """(S, n + 1, dim + 1): the homogeneous points, rows (w x, w y, w)."""
+        if self._homogeneous is None:
+            control, weights = self.control, self._weights
+            if weights is None:
+                weights = np.ones(control.shape[:2])
+            self._homogeneous = np.concatenate(
+                [control * weights[:, :, None], weights[:, :, None]], axis=2)
+        return self._homogeneous
+
+    @property
+    def spans(self):
+        """One (n + 1, dim + 1) homogeneous array per span."""
+        return list(self.homogeneous)
 
     @property
     def pieces(self):
@@ -428,6 +455,20 @@ class _Curve:
     def lam(self, span, u):
         lo, hi = self.lams[span], self.lams[span + 1]
         return lo + u * (hi - lo)
+
+
+def _power_row(points):
+    """Power coefficients (highest first) of one coordinate of a Bézier piece on [0, 1].
+
+    The inverse of :func:`power_to_bernstein`: a_p = C(n, p) Σ_{i<=p} (-1)^{p-i} C(p, i) b_i
+    (eq. 7.12's basis multiplied out); the cubic written out.
+    """
+    if len(points) == 4:
+        p0, p1, p2, p3 = points
+        return [p3 - p0 + 3.0 * (p1 - p2), 3.0 * (p0 + p2) - 6.0 * p1, 3.0 * (p1 - p0), p0]
+    n = len(points) - 1
+    return [math.comb(n, p) * sum((-1) ** (p - i) * math.comb(p, i) * points[i]
+                                  for i in range(p + 1)) for p in range(n, -1, -1)]
 
 
 def _finish(a, b, starts, size, accept=None):
@@ -472,17 +513,25 @@ def _merge(found, breaks_a, breaks_b):
 
 #: The search data of the course's own curves (immutable: their arrays are read-only),
 #: kept while the curve lives, so that intersecting the same curve again starts at once.
-_CACHE = weakref.WeakKeyDictionary()
+#: Keyed by ``id(curve)``, with a weak reference that checks the entry and removes it
+#: when the curve goes (a plain dict lookup: cheaper than a WeakKeyDictionary's).
+_CACHE = {}
 
 
 def _curve_data(curve):
-    data = _CACHE.get(curve)
-    if data is not None:
-        return data
+    key = id(curve)
+    entry = _CACHE.get(key)
+    if entry is not None and entry[0]() is curve:
+        return entry[1]
     data = _Curve(curve)
     if isinstance(curve, (PiecewiseCurve, BezierCurve, NURBSCurve)) and \
             type(curve).__module__.startswith("course."):
-        _CACHE[curve] = data
+
+        def forget(ref, key=key):
+            if _CACHE.get(key, (None,))[0] is ref:
+                del _CACHE[key]
+
+        _CACHE[key] = (weakref.ref(curve, forget), data)
     return data
 
 
@@ -535,16 +584,20 @@ def _algebraic(a, span_a, b, span_b, size):
     swap = a.degree > b.degree  # implicitise the lower degree: an n x n matrix
     if swap:
         a, span_a, b, span_b = b, span_b, a, span_a
-    form = a._forms.get(span_a) or a.form(span_a)
-    starts = _resultant.crossing_starts(form, b.spans[span_b])
+    plain = not (a.rational or b.rational)
+    cubics = plain and a.degree == b.degree == 3
+    if cubics:  # the common case, on Python floats
+        starts = _resultant.cubic_crossing_starts(a.power[span_a], b.power[span_b])
+    else:
+        form = a._forms.get(span_a) or a.form(span_a)
+        starts = _resultant.crossing_starts(form, b.homogeneous[span_b])
     if starts is None:
         return None
     found = []
     slack, tol = 1e-9, 1e-9 * size
     a_lo, b_lo = a.lams[span_a], b.lams[span_b]
     a_h, b_h = a.lams[span_a + 1] - a_lo, b.lams[span_b + 1] - b_lo
-    plain = not (a.rational or b.rational)
-    polish = _polish_cubics if a.degree == b.degree == 3 else _polish
+    polish = _polish_cubics if cubics else _polish
     for s, t, lo, hi in starts:
         if not -1.0 < s < 2.0:
             continue  # B meets A's algebraic curve far beyond the piece
