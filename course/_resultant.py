@@ -179,7 +179,9 @@ def crossing_starts(form, hb):
     matrices = basis @ mixed
     values = np.linalg.det(matrices.reshape(-1, n, n)) if n > 1 else matrices[:, 0]
     bound = (n * float(np.abs(mixed).max())) ** n  # Hadamard: |det M| <= bound
-    guesses = _isolate(local_maps @ values, n * m + 1, bound)
+    count = n * m + 1
+    local = local_maps @ values
+    guesses = _isolate(local, count, bound)
     if guesses is None:
         return None
     columns = list(zip(*mixed.tolist()))
@@ -188,10 +190,65 @@ def crossing_starts(form, hb):
         lo, hi = ends[k], ends[k + 1]
         t = lo + u * (hi - lo)
         s = _inverse(columns, t, n, m, moved_a, hb, form)
+        if s is not None and not -1.0 < s < 2.0:  # only an exact t may rule a root out
+            t = lo + _refine(local[k * count:(k + 1) * count].tolist(), u) * (hi - lo)
+            s = _inverse(columns, t, n, m, moved_a, hb, form)
         if s is None:
             return None
         starts.append((s, t, lo, hi))
     return starts
+
+
+def _refine(row, u):
+    """The root in [0, 1] of the Bernstein polynomial Σ row_i B_{i,N}(u), from the guess u.
+
+    Newton's method safeguarded by bisection: the ends row_0 and row_N have opposite
+    signs (one root inside, by Descartes' rule), so the root stays bracketed. Where they do
+    not (a root at an end), u is returned as it is.
+
+    A start's s (from the kernel at the guess) says whether B meets A's piece or its
+    algebraic curve beyond it; the linear guess is good to a few 1e-3 of the interval,
+    and next to a double point of A that can give the other branch's s. So a start is
+    dropped only on the s at the root found here.
+    """
+    n = len(row) - 1
+    negative = row[0] < 0.0
+    if row[0] == 0.0 or row[-1] == 0.0 or negative == (row[-1] < 0.0):
+        return u
+    scaled = [c * math.comb(n, i) for i, c in enumerate(row)]
+    slopes = [n * math.comb(n - 1, i) * (row[i + 1] - row[i]) for i in range(n)]
+    lo, hi = 0.0, 1.0
+    for _ in range(100):
+        value = _bernstein_value(scaled, u)
+        if value == 0.0:
+            return u
+        if (value < 0.0) == negative:
+            lo = u
+        else:
+            hi = u
+        slope = _bernstein_value(slopes, u)
+        new = u - value / slope if slope != 0.0 else -1.0
+        if not lo < new < hi:
+            new = 0.5 * (lo + hi)
+        if abs(new - u) <= 1e-15:
+            return new
+        u = new
+    return u
+
+
+def _bernstein_value(scaled, u):
+    """Σ scaled_i u^i (1 - u)^(N - i): Horner's rule in u / (1 - u) (or its inverse)."""
+    n = len(scaled) - 1
+    total = 0.0
+    if u <= 0.5:
+        ratio = u / (1.0 - u)
+        for c in reversed(scaled):
+            total = total * ratio + c
+        return total * (1.0 - u) ** n
+    ratio = (1.0 - u) / u
+    for c in scaled:
+        total = total * ratio + c
+    return total * u**n
 
 
 _largest, _smallest = np.maximum.reduce, np.minimum.reduce
@@ -470,7 +527,8 @@ def cubic_crossing_starts(power_a, power_b):
     values = entries(a1, a2, a3, b1, b2, b3, x0, x1, x2, x3, y0, y1, y2, y3)
     # Hadamard: |det M| <= (3 E)³, E >= |any entry| on [0, 1] (at most 4 coefficients).
     bound = (12.0 * max(map(abs, values))) ** 3
-    guesses = _isolate(_power_map(9).dot(resultant(*values)), 10, bound)
+    local = _power_map(9).dot(resultant(*values))
+    guesses = _isolate(local, 10, bound)
     if guesses is None:
         return None
     ends = _ends()
@@ -481,6 +539,12 @@ def cubic_crossing_starts(power_a, power_b):
         kernel = _kernel3(matrix(a1, a2, a3, b1, b2, b3, ((x3 * t + x2) * t + x1) * t + x0,
                                  ((y3 * t + y2) * t + y1) * t + y0))
         s = None if kernel is None else _kernel_parameter(kernel)
+        if s is not None and not -1.0 < s < 2.0:  # only an exact t may rule a root out
+            t = lo + _refine(local[k * 10:k * 10 + 10].tolist(), u) * (hi - lo)
+            kernel = _kernel3(matrix(a1, a2, a3, b1, b2, b3,
+                                     ((x3 * t + x2) * t + x1) * t + x0,
+                                     ((y3 * t + y2) * t + y1) * t + y0))
+            s = None if kernel is None else _kernel_parameter(kernel)
         if s is None:
             return None
         starts.append((s, t, lo, hi))
