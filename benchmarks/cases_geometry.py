@@ -9,10 +9,12 @@ Targets:
   same spline: the integrand |P'(λ)| from SciPy's own ``BSpline`` derivative, with the
   knots passed as ``points`` so that quad need not find the breaks itself.
 * The intersections of two cubic Bézier curves that cross three times cost no more than
-  ``bezier.Curve.intersect`` of the ``bezier`` package on the same control points. The
-  timed calls reuse the two curves, as the reference reuses its ``bezier.Curve`` objects,
-  so the course's per-curve cache (Bézier pieces, implicit forms) is warm; the note gives
-  the time with that cache cleared before every call.
+  ``bezier.Curve.intersect`` of the ``bezier`` package on the same control points, in
+  two rows. The first reuses the two curves, as the reference reuses its ``bezier.Curve``
+  objects, so the course's per-curve cache (search data: lists, power forms) is warm.
+  The second ("cold") clears that cache before every call, so each call rebuilds both
+  curves' data as a first call on new curves does (the curve objects themselves are not
+  rebuilt: their construction is not part of either side's intersection).
 """
 
 import numpy as np
@@ -88,7 +90,6 @@ def cases(quick):
         )
     )
 
-    from benchmarks.harness import median_time
     from course import intersections as module
 
     first, second = _three_crossings()
@@ -96,10 +97,9 @@ def cases(quick):
     found = len(intersections(a, b))
 
     def uncached():
-        module._CACHE.clear()  # the curves' Bézier pieces and implicit forms, rebuilt
+        module._CACHE.clear()  # the curves' search data, rebuilt on this call
         return intersections(a, b)
 
-    fresh = median_time(uncached, 50)
     if bezier is None:
         reference, reference_name = None, "bezier (not installed)"
     else:
@@ -114,9 +114,19 @@ def cases(quick):
             reference=reference,
             reference_name=reference_name,
             target=1.0,
-            repeats=50,
-            note=f"crossings found: {found}; {fresh * 1e6:.1f} µs with the curves' cached "
-                 "pieces cleared before every call",
+            repeats=200,
+            note=f"crossings found: {found}; the curves' cached search data reused",
+        )
+    )
+    result.append(
+        Case(
+            name="intersections of two cubic Béziers, 2D, 3 crossings, cold",
+            course=uncached,
+            reference=reference,
+            reference_name=reference_name,
+            target=1.0,
+            repeats=200,
+            note="the course's per-curve cache cleared before every call",
         )
     )
     return result
