@@ -27,6 +27,17 @@ signs for Bernstein coefficients (an interval whose coefficients change sign onc
 exactly one root; no change and coefficients bounded away from zero, none). Each root is
 polished by Newton's method on f, and the kernel of M gives the matching s.
 
+Two plane cubics, the common case, take :func:`cubic_crossing_starts`: the same
+algebra on Python floats (at this size each NumPy call costs more than the arithmetic).
+There the Bézout matrix is written in the power basis of s, where only three of its
+entries depend on the point (:func:`cubic_resultant`, derived in SymPy and turned into
+straight-line code by ``lambdify``), and f's ten power coefficients come from products of
+the entries' cubics in t instead of determinants at sample points; one NumPy product
+gives the Bernstein coefficients on the sub-intervals, and the same rule of signs
+follows. A start is only dropped for an s beyond the piece once its t has been refined
+to the root (:func:`_refine`): next to a double point of A the first guess can give the
+other branch's s.
+
 Whatever this cannot decide safely, it hands back as ``None`` so that the caller uses
 subdivision instead: f identically zero (the pieces overlap, or A is a straight or
 degenerate piece), two roots in one interval (a tangential touch is a double root), a
@@ -108,8 +119,7 @@ def _setup(n, m):
     # Values at the nodes -> Chebyshev coefficients on [0, 1] (a discrete cosine transform).
     to_chebyshev = 2.0 / count * np.cos(np.outer(np.arange(count), theta))
     to_chebyshev[0] *= 0.5
-    ends = np.linspace(0.0, 1.0, N_INTERVALS + 1)
-    ends[1:-1] += 0.0123 * np.sin(np.arange(1, N_INTERVALS))  # not at round numbers
+    ends = np.array(_ends())
     grid = np.linspace(0.0, 1.0, count)
     to_bernstein = np.linalg.inv(_bernstein_matrix(degree, grid))
     blocks = []
@@ -491,6 +501,7 @@ def _power_map(degree):
 
 @functools.lru_cache(maxsize=None)
 def _ends():
+    """The ends of the sub-intervals of [0, 1] (N_INTERVALS + 1 floats)."""
     ends = np.linspace(0.0, 1.0, N_INTERVALS + 1)
     ends[1:-1] += 0.0123 * np.sin(np.arange(1, N_INTERVALS))  # not at round numbers
     return ends.tolist()

@@ -23,7 +23,10 @@ Newton); Bézier clipping (Sederberg and Nishita, 1990) is the faster-converging
 Plane pieces of low degree take a faster, algebraic route first (:mod:`course._resultant`):
 one piece is implicitised (its Bézout resultant, derived in SymPy), the other substituted,
 and the roots of the resulting polynomial are isolated in the Bernstein basis; each
-becomes a Newton start. Wherever that route cannot decide safely (overlapping pieces,
+becomes a Newton start. Two plane cubic spans (the common case) do this on Python floats
+(:func:`course._resultant.cubic_crossing_starts`), and a plain Bézier curve's search data
+is read straight from its control points, so that a first call on new curves costs
+little more than a repeated one. Wherever that route cannot decide safely (overlapping pieces,
 tangential touches, double points) the pair is subdivided as above, so the answer is
 never worse than subdivision's. NURBS pieces are rational Bézier pieces: both routes work
 on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
