@@ -410,9 +410,10 @@ def _power_bezout(p, q, s, t):
     import sympy
 
     n = len(p) - 1
-    first = sum(c * s**k for k, c in enumerate(p)) * sum(c * t**k for k, c in enumerate(q))
-    quotient = sympy.Poly(sympy.cancel((first - first.subs({s: t, t: s}, simultaneous=True))
-                                       / (s - t)), s, t)
+    ps, qs = (sympy.Poly(sum(c * s**k for k, c in enumerate(r)), s, t) for r in (p, q))
+    pt, qt = (sympy.Poly(sum(c * t**k for k, c in enumerate(r)), s, t) for r in (p, q))
+    quotient, remainder = (ps * qt - pt * qs).div(sympy.Poly(s - t, s, t))
+    assert remainder.is_zero  # s = t is a root of the numerator
     return sympy.Matrix(n, n, lambda i, j: quotient.coeff_monomial(s**i * t**j))
 
 
