@@ -26,9 +26,9 @@ and the roots of the resulting polynomial are isolated in the Bernstein basis; e
 becomes a Newton start. Two plane cubic spans (the common case) do this on Python floats
 (:func:`course._resultant.cubic_crossing_starts`), and a plain Bézier curve's search data
 is read straight from its control points, so that a first call on new curves costs
-little more than a repeated one. Wherever that route cannot decide safely (overlapping pieces,
-tangential touches, double points) the pair is subdivided as above, so the answer is
-never worse than subdivision's. NURBS pieces are rational Bézier pieces: both routes work
+little more than a repeated one. Wherever that route cannot decide safely (overlapping
+pieces, tangential touches, double points) the pair is subdivided as above, so the
+answer is never worse than subdivision's. NURBS pieces are rational Bézier pieces: both routes work
 on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
 convex-hull and tangent-cone properties the subdivision needs.
 """
@@ -602,7 +602,7 @@ def _algebraic(a, span_a, b, span_b, size):
     a_h, b_h = a.lams[span_a + 1] - a_lo, b.lams[span_b + 1] - b_lo
     polish = _polish_cubics if cubics else _polish
     for s, t, lo, hi in starts:
-        if not -1.0 < s < 2.0:
+        if not -1.0 < s < 2.0:  # (an s the resultant found at the refined root)
             continue  # B meets A's algebraic curve far beyond the piece
         u, v, residual, touch = polish(a.power[span_a], b.power[span_b], s, t) if plain \
             else _polish_any(a, span_a, b, span_b, s, t)
