@@ -67,8 +67,12 @@ import os
 
 import numpy as np
 
+from course.fractals import _series
+
 #: Steps between two escape tests (see the module docstring).
 BATCH = 16
+#: Steps per batch for smooth counts (at most; see :func:`_smooth_batch`).
+SMOOTH_BATCH = 6
 #: Steps between two saved values of z in a batch: an orbit that left the disc is stepped
 #: again from the last saved value before it left (at most this many steps).
 SPACING = 4
@@ -137,13 +141,46 @@ def _far_from_known_interior(x_min, x_max, y_min, y_max):
 
 
 class _Orbits:
-    """The live orbits, in slots 0 .. n-1; the subclasses hold z and c in one arithmetic or
-    the other.
+    """The live orbits, in slots 0 .. n-1: z, c (and the reference value of the periodicity
+    check) as complex arrays.
 
     ``advance`` takes a batch of steps and keeps z at every ``spacing``-th step of it (the
     checkpoints). ``gather`` copies the checkpoints and c of some orbits out, and
     ``resolve`` finds from those copies when the orbits left the disc.
     """
+
+    def __init__(self, capacity, checkpoints):
+        self.z, self.c, self.zr = (np.zeros(capacity, complex) for _ in range(3))
+        self.saved = np.empty((checkpoints, capacity), complex)
+        self.t = np.empty(capacity)
+
+    fields = ("z", "c", "zr")
+
+    def put(self, slots, z, c):
+        self.z[slots] = self.zr[slots] = z
+        self.c[slots] = c
+
+    def advance(self, n, steps, spacing, save=True):
+        """``steps`` steps of the first ``n`` orbits, saving z every ``spacing`` steps (if
+        ``save``)."""
+        for lo in range(0, n, _TILE):  # one cache-sized stretch of orbits after the other
+            hi = min(n, lo + _TILE)
+            z, c = self.z[lo:hi], self.c[lo:hi]
+            for i in range(steps // spacing):
+                if save:
+                    np.copyto(self.saved[i, lo:hi], z)
+                for _ in range(spacing):  # z -> z**2 + c (section 7.6.1), in place
+                    np.multiply(z, z, out=z)
+                    np.add(z, c, out=z)
+
+    def modulus2(self, n, out):
+        z = self.z[:n]
+        np.multiply(z.real, z.real, out=out)
+        t = np.multiply(z.imag, z.imag, out=self.t[:n])
+        return np.add(out, t, out=out)
+
+    def gather(self, rows):
+        return self.saved[:, rows], self.c[rows]
 
     def resolve(self, saved, steps, spacing, limit, monotone):
         """The step of the batch (1 to ``steps``; 0: none) at which each gathered orbit
@@ -154,22 +191,53 @@ class _Orbits:
         outside (true for R >= 4, see :func:`escape_counts`), so counting the checkpoints
         and steps inside suffices; otherwise only those before the first outside count.
         """
+        points, c = saved
         q = steps // spacing
-        m = self.size(saved)
+        m = c.size
         if q > 1:
-            seg = _leading(self.inside(self.checkpoint(saved, slice(1, q)), limit), monotone)
-            start = self.checkpoint(saved, seg * m + np.arange(m))
+            seg = _leading(_inside(points[1:q], limit), monotone)
+            start = points[seg, np.arange(m)]
         else:
-            seg, start = 0, self.checkpoint(saved, 0)
-        found, modulus = self.run(start, self.c_of(saved), spacing, limit, monotone)
+            seg, start = 0, points[0]
+        found, modulus = _replay(start, c, spacing, limit, monotone)
         if q > 1:
             found = np.where(found > 0, found + seg * spacing, 0)
             miss = np.flatnonzero(found == 0)
             if miss.size:  # no escape in that stretch (R < 4 only): step the whole batch
-                part = self.select(saved, miss)
-                found[miss], modulus[miss] = self.run(self.checkpoint(part, 0),
-                                                      self.c_of(part), steps, limit, False)
+                found[miss], modulus[miss] = _replay(points[0, miss], c[miss], steps, limit,
+                                                     False)
         return found, modulus
+
+    def periodic(self, n):
+        return self.z[:n] == self.zr[:n]
+
+    def new_reference(self, n):
+        np.copyto(self.zr[:n], self.z[:n])
+
+    def park(self, rows):
+        self.z[rows] = self.c[rows] = 0.0
+
+
+def _inside(z, limit):
+    return z.real * z.real + z.imag * z.imag <= limit
+
+
+def _join(parts):
+    return tuple(np.concatenate(p, axis=-1) for p in zip(*parts))
+
+
+def _replay(z0, c, steps, limit, monotone):
+    """Step the orbits from ``z0`` again, with the batch's operations (so the batch's
+    roundings); as :meth:`_Orbits.resolve`, for one stretch."""
+    m = z0.size
+    z = np.empty((steps + 1, m), complex)
+    z[0] = z0
+    for j in range(steps):
+        np.multiply(z[j], z[j], out=z[j + 1])
+        np.add(z[j + 1], c, out=z[j + 1])
+    first = _leading(_inside(z[1:], limit), monotone) + 1
+    first[first > steps] = 0
+    return first, np.abs(z[first, np.arange(m)])
 
 
 def _leading(inside, monotone):
@@ -182,110 +250,6 @@ def _leading(inside, monotone):
         np.logical_and(inside[j], inside[j - 1], out=inside[j])
         count += inside[j]
     return count
-
-
-class _Real(_Orbits):
-    """Orbits as real and imaginary float arrays, stacked as the rows of ``w`` (2, capacity),
-    stepped in the C loop's roundings."""
-
-    fields = ("x", "y", "cx", "cy", "xr", "yr")
-
-    def __init__(self, capacity, checkpoints):
-        self.w, self.cw, self.wr = (np.zeros((2, capacity)) for _ in range(3))
-        (self.x, self.y), (self.cx, self.cy), (self.xr, self.yr) = self.w, self.cw, self.wr
-        self.w0 = np.empty((checkpoints, 2, capacity))
-        self.squares = np.empty((2, capacity))
-        self.t = np.empty(capacity)
-
-    def put(self, slots, z, c):
-        self.x[slots] = self.xr[slots] = z.real
-        self.y[slots] = self.yr[slots] = z.imag
-        self.cx[slots], self.cy[slots] = c.real, c.imag
-
-    def advance(self, n, steps, spacing):
-        for lo in range(0, n, _TILE):  # one cache-sized stretch of orbits after the other
-            hi = min(n, lo + _TILE)
-            w, c, squares = self.w[:, lo:hi], self.cw[:, lo:hi], self.squares[:, lo:hi]
-            x, y, t = w[0], w[1], self.t[lo:hi]
-            for i in range(steps // spacing):
-                np.copyto(self.w0[i, :, lo:hi], w)
-                for _ in range(spacing):  # the C loop's operations, two rows at a time:
-                    np.multiply(w, w, out=squares)          # x*x, y*y
-                    np.add(x, x, out=t)                     # 2*x, exact
-                    np.multiply(t, y, out=y)                # (2*x)*y
-                    np.subtract(squares[0], squares[1], out=x)  # x*x - y*y
-                    np.add(w, c, out=w)                     # ... + cx, ... + cy
-
-    def modulus2(self, n, out):
-        squares = np.multiply(self.w[:, :n], self.w[:, :n], out=self.squares[:, :n])
-        return np.add(squares[0], squares[1], out=out)
-
-    def gather(self, rows):
-        capacity = self.x.size
-        at = rows + 2 * capacity * np.arange(self.w0.shape[0])[:, None]
-        flat = self.w0.reshape(-1)
-        return (np.take(flat, at), np.take(flat, at + capacity), self.cx[rows], self.cy[rows])
-
-    @staticmethod
-    def size(saved):
-        return saved[2].size
-
-    @staticmethod
-    def select(saved, which):
-        x0, y0, cx, cy = saved
-        return x0[:, which], y0[:, which], cx[which], cy[which]
-
-    @staticmethod
-    def join(parts):
-        return tuple(np.concatenate(p, axis=-1) for p in zip(*parts))
-
-    @staticmethod
-    def checkpoint(saved, which):
-        """Checkpoint ``which`` (an int, a slice of them, or flat positions) of each orbit."""
-        x0, y0 = saved[0], saved[1]
-        if isinstance(which, np.ndarray):
-            return np.take(x0, which), np.take(y0, which)
-        return x0[which], y0[which]
-
-    @staticmethod
-    def c_of(saved):
-        return saved[2], saved[3]
-
-    @staticmethod
-    def inside(z, limit):
-        x, y = z
-        return x * x + y * y <= limit
-
-    @staticmethod
-    def run(z, c, steps, limit, monotone):
-        """Step the orbits ``z`` again; as :meth:`_Orbits.resolve`, for one stretch."""
-        (x0, y0), (cx, cy) = z, c
-        m = x0.size
-        x, y = np.empty((steps + 1, m)), np.empty((steps + 1, m))
-        x[0], y[0] = x0, y0
-        x2, y2, t = np.empty(m), np.empty(m), np.empty(m)
-        for j in range(steps):
-            np.multiply(x[j], x[j], out=x2)
-            np.multiply(y[j], y[j], out=y2)
-            np.add(x[j], x[j], out=t)
-            np.multiply(t, y[j], out=y[j + 1])
-            np.add(y[j + 1], cy, out=y[j + 1])
-            np.subtract(x2, y2, out=x[j + 1])
-            np.add(x[j + 1], cx, out=x[j + 1])
-        first = _leading(x[1:] * x[1:] + y[1:] * y[1:] <= limit, monotone) + 1
-        first[first > steps] = 0
-        at = first * m + np.arange(m)
-        return first, np.hypot(np.take(x, at), np.take(y, at))
-
-    def periodic(self, n):
-        return (self.x[:n] == self.xr[:n]) & (self.y[:n] == self.yr[:n])
-
-    def new_reference(self, n):
-        np.copyto(self.xr[:n], self.x[:n])
-        np.copyto(self.yr[:n], self.y[:n])
-
-    def park(self, rows):
-        self.x[rows] = self.y[rows] = self.cx[rows] = self.cy[rows] = 0.0
 
 
 def escape_counts(x, y, max_iter, smooth, radius, julia_c=None, workers=None, **tuning):
@@ -306,7 +270,11 @@ def escape_counts(x, y, max_iter, smooth, radius, julia_c=None, workers=None, **
     workers = max(1, min(workers or WORKERS, -(-total // _SERIAL_PIXELS)))
     blocks = np.arange(y.size) // _BLOCK_ROWS
     parts = [np.flatnonzero(blocks % workers == k) for k in range(workers)]
-    jobs = [(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning) for rows in parts]
+    tiles = None
+    if julia_c is None and tuning.get("series", True):
+        tiles = _series.plan(x, y, max_iter, radius)
+    jobs = [(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles)
+            for rows in parts]
     if workers == 1:
         _run(*jobs[0])
     else:
@@ -331,7 +299,7 @@ def escape_counts(x, y, max_iter, smooth, radius, julia_c=None, workers=None, **
     return result[:total]
 
 
-def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning):
+def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
     """Iterate the pixels of ``rows`` (see :func:`escape_counts`) into ``result``."""
     total = x.size * y.size
     scratch = total
@@ -341,19 +309,26 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning):
     batch, spacing = tuning.get("batch") or BATCH, tuning.get("spacing") or SPACING
     period_every = tuning.get("period_every") or PERIOD_EVERY
     replay_at = tuning.get("replay_at") or REPLAY_AT
+    later = smooth and monotone and not tuning.get("replay")
+    if later:  # smooth counts are read at the batch's end: short batches, no overflow
+        batch = spacing = min(batch, _smooth_batch(radius))
+        later = batch > 1
     if julia_c is not None and abs(julia_c) > radius:
         batch = spacing = 1  # an orbit can leave the disc and come back: test every step
-    orbits = _Real(capacity, batch // spacing)
+        later = False
+    orbits = _Orbits(capacity, batch // spacing)
     start = 0 if julia_c is not None else 1
     index = np.full(capacity, scratch, dtype=np.intp)
     born = np.zeros(capacity, dtype=np.int64)
     s = np.empty(capacity)
-    pixels = _Pixels(x, y, rows, julia_c, max_iter, start, limit, result, smooth)
+    pixels = _Pixels(x, y, rows, julia_c, max_iter, start, limit, result, smooth, tiles)
     pending, waiting = [], 0
+
+    flagged = limit if monotone else limit * _FLAG
 
     def settle(parts):
         """Replay gathered orbits; record those that escaped within max_iter."""
-        saved = orbits.join([p[0] for p in parts]) if len(parts) > 1 else parts[0][0]
+        saved = _join([p[0] for p in parts]) if len(parts) > 1 else parts[0][0]
         base, slots, end = (np.concatenate(a) for a in zip(*[p[1:] for p in parts]))
         found, modulus = orbits.resolve(saved, batch, spacing, limit, monotone)
         lost = found == 0
@@ -392,21 +367,31 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning):
                 if pixels.left:
                     continue
                 break
-            orbits.advance(n, batch, spacing)
+            # With smooth counts read at the batch's end, only orbits that may pass max_iter
+            # within the batch can need a replay, and so the saved values.
+            orbits.advance(n, batch, spacing,
+                           save=not later or start + step + batch - oldest >= max_iter - 1)
             step += batch
             batches += 1
             live = index[:n]
             # Orbit k has now taken start + (step - born[k]) steps.
-            rows = np.flatnonzero(~(orbits.modulus2(n, s[:n]) <= limit * _FLAG))
+            rows = np.flatnonzero(~(orbits.modulus2(n, s[:n]) <= flagged))
             retired = []
             if rows.size:
                 out = ~(s[rows] <= limit)
-                if not out.all():  # ends near the edge, R < 4 only: replay these now
+                if not out.all():  # ends near the edge (R < 4): replay these now
                     edge = rows[~out]
                     gone = settle([(orbits.gather(edge), start + step - batch - born[edge],
                                     live[edge], s[edge])])
                     retired.append(edge[gone])
                     rows = rows[out]
+                if later:  # the smooth count at the batch's end (see _smooth_batch)
+                    taken = start + step - born[rows]
+                    sure = taken <= max_iter - 1  # left at or before step max_iter - 1
+                    _record(result, live[rows[sure]], taken[sure], np.sqrt(s[rows[sure]]),
+                            True)
+                    retired.append(rows[sure])
+                    rows = rows[~sure]  # the rest are replayed: when did they leave?
                 pending.append((orbits.gather(rows), start + step - batch - born[rows],
                                 live[rows], s[rows]))
                 waiting += rows.size
@@ -438,6 +423,25 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning):
             settle(pending)
 
 
+def _smooth_batch(radius):
+    """Steps per batch when smooth counts are read at the batch's end (R >= 4).
+
+    Once outside a large radius R the smooth count no longer depends on the step at which
+    it is read: from :math:`|z_{n+1}| = |z_n|^2 |1 + c/z_n^2|`,
+
+    .. math:: \\mu_{n+1} - \\mu_n = -\\log_2 \\frac{\\log_2 |z_{n+1}|}{2 \\log_2 |z_n|}
+              = O\\left(\\frac{|c|}{|z_n|^2 \\ln |z_n|}\\right),
+
+    below 3e-6 of a band for |z_n| > 256. So the count of an orbit outside at the end of a
+    batch is read there, without stepping it again, if |z| cannot have overflowed: the
+    first step outside has |z| <= R**2 + R, and each further step squares it (doubles its
+    binary logarithm), so k more steps keep it below 2**1020 while
+    2**k (2 log2 R + 1) <= 1020. Returns 1 (no such batches) for a radius too large.
+    """
+    k = int(np.floor(np.log2(1020.0 / (2.0 * np.log2(radius) + 1.0))))
+    return max(1, min(SMOOTH_BATCH, k + 1))
+
+
 def _outside_anyway(found, modulus, end, limit, batch):
     """Orbits that ended the batch outside the disc with no step outside in their replay:
     the replay rounded differently from the batch (a NumPy build whose vector and remainder
@@ -459,16 +463,27 @@ class _Pixels:
     For the Mandelbrot set, pixels inside the cardioid or the 2-bulb get ``max_iter`` at once
     and the others start at z_1 = c once |z_1| has been tested; for a Julia set the start is
     z_0, the pixel itself, once tested. Both tests are skipped when the whole window passes
-    them (a deep zoom away from the cardioid and the bulb, inside |c| <= R).
+    them (a deep zoom away from the cardioid and the bulb, inside |c| <= R). In a deep zoom
+    the pixels are handed out tile by tile, each tile starting at the z_N of its series
+    (:mod:`course.fractals._series`).
     """
 
-    def __init__(self, x, y, rows, julia_c, max_iter, start, limit, result, smooth):
-        self.x, self.y, self.rows, self.julia_c = x, y, rows, julia_c
+    def __init__(self, x, y, rows, julia_c, max_iter, start, limit, result, smooth, tiles):
+        self.x, self.y, self.julia_c = x, y, julia_c
         self.max_iter, self.start, self.limit = max_iter, start, limit
         self.result, self.smooth = result, smooth
-        self.row = 0
         self.pending = None
-        self.rows_per_chunk = max(1, _CHUNK // x.size)
+        # Pieces of the image: (its rows, its first and last column + 1, its series or None).
+        if tiles is None:
+            self.pieces = [(rows, 0, x.size, None)]
+        else:
+            edges = tiles.row_edges
+            self.pieces = [(rows[(rows >= edges[i]) & (rows < edges[i + 1])], lo, hi, skip)
+                           for i, row in enumerate(tiles.skips)
+                           for lo, hi, skip in zip(tiles.col_edges[:-1], tiles.col_edges[1:],
+                                                   row)]
+            self.pieces = [piece for piece in self.pieces if piece[0].size]
+        self.pieces.reverse()  # popped from the end
         x_min, x_max, y_min, y_max = x.min(), x.max(), y.min(), y.max()
         self.interior_test = julia_c is None and not _far_from_known_interior(
             x_min, x_max, y_min, y_max)
@@ -477,59 +492,58 @@ class _Pixels:
 
     @property
     def left(self):
-        return self.row < self.rows.size or self.pending is not None
+        return bool(self.pieces) or self.pending is not None
 
     def _chunk(self, size):
-        first = self.row
-        last = min(self.rows.size, first + max(self.rows_per_chunk, -(-size // self.x.size)))
-        self.row = last
-        rows = self.rows[first:last, None]
-        slots = (rows * self.x.size + np.arange(self.x.size)).ravel()
-        z = (self.x[None, :] + 1j * self.y[rows]).ravel()
+        rows, lo, hi, skip = self.pieces.pop()
+        width = hi - lo
+        count = max(1, _CHUNK // width, -(-size // width))
+        if rows.size > count:  # the rest of the piece later
+            self.pieces.append((rows[count:], lo, hi, skip))
+            rows = rows[:count]
+        rows = rows[:, None]
+        slots = (rows * self.x.size + np.arange(lo, hi)).ravel()
+        z = (self.x[None, lo:hi] + 1j * self.y[rows]).ravel()
         if self.interior_test:
             keep = ~known_interior(z.real, z.imag)
             slots, z = slots[keep], z[keep]
         if self.start >= self.max_iter:  # max_iter 1 for the Mandelbrot set: no test at all
             return slots[:0], z[:0], z[:0], self.start
-        if self.start_test:  # the test on z_start, in the C loop's roundings
-            px, py = z.real, z.imag
-            out = px * px + py * py > self.limit
+        if skip is not None:  # z_N from the tile's series; no sample escapes before N
+            return self._first_steps(slots, skip.start(z), z, skip.steps)
+        if self.start_test:  # the test on z_start
+            out = ~_inside(z, self.limit)
             if out.any():
-                _record(self.result, slots[out], self.start, np.hypot(px[out], py[out]),
-                        self.smooth)
+                _record(self.result, slots[out], self.start, np.abs(z[out]), self.smooth)
                 keep = ~out
                 slots, z = slots[keep], z[keep]
         c = z if self.julia_c is None else np.full(z.size, self.julia_c, dtype=complex)
-        return self._first_steps(slots, z, c)
+        return self._first_steps(slots, z, c, self.start)
 
-    def _first_steps(self, slots, z, c):
+    def _first_steps(self, slots, z, c, done):
         """Step the new orbits one at a time, testing after every step, while many of them
         leave at each step (the outer parts of a wide view): orbits that leave within a few
         steps are not worth their place in the batched live set. Returns the rest and the
         number of steps they have taken."""
-        done = self.start
-        x, y, cx, cy = z.real.copy(), z.imag.copy(), c.real.copy(), c.imag.copy()
         while done < self.max_iter - 1 and slots.size:
-            x2, y2 = x * x, y * y
-            y = (x + x) * y + cy
-            x = x2 - y2 + cx
+            z = z * z + c
             done += 1
-            out = x * x + y * y > self.limit
+            out = ~_inside(z, self.limit)
             left = np.count_nonzero(out)
             if left:
-                _record(self.result, slots[out], done, np.hypot(x[out], y[out]), self.smooth)
+                _record(self.result, slots[out], done, np.abs(z[out]), self.smooth)
                 keep = ~out
-                slots, x, y, cx, cy = slots[keep], x[keep], y[keep], cx[keep], cy[keep]
+                slots, z, c = slots[keep], z[keep], c[keep]
             if left * _FIRST_STEPS_UNTIL < slots.size + left:
                 break
         if done >= self.max_iter - 1:  # tested through max_iter - 1: all done
             slots = slots[:0]
-        return slots, x + 1j * y, cx + 1j * cy, done
+        return slots, z, c, done
 
     def take(self, size):
         """Up to ``size`` new orbits: (z, c, their pixels, the steps they have taken)."""
         while self.pending is None or not self.pending[0].size:
-            if self.row >= self.rows.size:
+            if not self.pieces:
                 self.pending = None
                 empty = np.empty(0, complex)
                 return empty, empty, np.empty(0, np.intp), self.start
