@@ -71,8 +71,10 @@ from course.fractals import _series
 
 #: Steps between two escape tests (see the module docstring).
 BATCH = 16
-#: Steps per batch for smooth counts (at most; see :func:`_smooth_batch`).
+#: Steps between checkpoints for smooth counts (at most; see :func:`_smooth_batch`) ...
 SMOOTH_BATCH = 6
+#: ... and checkpoints (stretches) per batch.
+SMOOTH_CHECKPOINTS = 2
 #: Steps between two saved values of z in a batch: an orbit that left the disc is stepped
 #: again from the last saved value before it left (at most this many steps).
 SPACING = 4
@@ -96,6 +98,8 @@ _BLOCK_ROWS = 8
 _FIRST_STEPS_UNTIL = 32
 #: Pixels prepared at a time (at least; whole rows).
 _CHUNK = 4096
+#: Parked slots are refilled once they are 1/_REFILL of the live set.
+_REFILL = 8
 #: An orbit that ends a batch with |z|**2 above this fraction of R**2 but not above R**2
 #: is replayed at once, so that an orbit that a rounding carried back just inside |z| = R
 #: is still caught (only possible for R < 4, see :func:`escape_counts`).
@@ -160,14 +164,14 @@ class _Orbits:
         self.z[slots] = self.zr[slots] = z
         self.c[slots] = c
 
-    def advance(self, n, steps, spacing, save=True):
-        """``steps`` steps of the first ``n`` orbits, saving z every ``spacing`` steps (if
-        ``save``)."""
+    def advance(self, n, steps, spacing, first=0):
+        """``steps`` steps of the first ``n`` orbits, saving z every ``spacing`` steps from
+        checkpoint ``first`` on (checkpoint 0 is the batch's start)."""
         for lo in range(0, n, _TILE):  # one cache-sized stretch of orbits after the other
             hi = min(n, lo + _TILE)
             z, c = self.z[lo:hi], self.c[lo:hi]
             for i in range(steps // spacing):
-                if save:
+                if i >= first:
                     np.copyto(self.saved[i, lo:hi], z)
                 for _ in range(spacing):  # z -> z**2 + c (section 7.6.1), in place
                     np.multiply(z, z, out=z)
@@ -310,9 +314,10 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
     period_every = tuning.get("period_every") or PERIOD_EVERY
     replay_at = tuning.get("replay_at") or REPLAY_AT
     later = smooth and monotone and not tuning.get("replay")
-    if later:  # smooth counts are read at the batch's end: short batches, no overflow
-        batch = spacing = min(batch, _smooth_batch(radius))
-        later = batch > 1
+    if later:  # smooth counts are read at a checkpoint: short stretches, no overflow
+        spacing = min(batch, _smooth_batch(radius))
+        batch = spacing * SMOOTH_CHECKPOINTS
+        later = spacing > 1
     if julia_c is not None and abs(julia_c) > radius:
         batch = spacing = 1  # an orbit can leave the disc and come back: test every step
         later = False
@@ -342,7 +347,7 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
     n, dead, step, batches, oldest, parked = 0, 0, 0, 0, 0, []
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         while True:
-            if pixels.left and (n < capacity or dead * 8 >= n):
+            if pixels.left and (n < capacity or dead * _REFILL >= n):
                 # Fill the parked slots, then the unused ones, with new pixels.
                 free = np.concatenate(parked + [np.arange(n, capacity)])
                 z, c, slots, done = pixels.take(free.size)
@@ -367,10 +372,10 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
                 if pixels.left:
                     continue
                 break
-            # With smooth counts read at the batch's end, only orbits that may pass max_iter
-            # within the batch can need a replay, and so the saved values.
+            # With smooth counts read at the checkpoints, only orbits that may pass max_iter
+            # within the batch can need a replay, and so the batch's start.
             orbits.advance(n, batch, spacing,
-                           save=not later or start + step + batch - oldest >= max_iter - 1)
+                           first=int(later and start + step + batch - oldest < max_iter - 1))
             step += batch
             batches += 1
             live = index[:n]
@@ -385,10 +390,12 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
                                     live[edge], s[edge])])
                     retired.append(edge[gone])
                     rows = rows[out]
-                if later:  # the smooth count at the batch's end (see _smooth_batch)
-                    taken = start + step - born[rows]
+                if later:  # the smooth count at the first checkpoint outside (_smooth_batch)
+                    taken, modulus2 = _first_checkpoint_outside(
+                        orbits.saved[1:, rows], s[rows], start + step - born[rows], spacing,
+                        limit)
                     sure = taken <= max_iter - 1  # left at or before step max_iter - 1
-                    _record(result, live[rows[sure]], taken[sure], np.sqrt(s[rows[sure]]),
+                    _record(result, live[rows[sure]], taken[sure], np.sqrt(modulus2[sure]),
                             True)
                     retired.append(rows[sure])
                     rows = rows[~sure]  # the rest are replayed: when did they leave?
@@ -421,6 +428,22 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
                 oldest = int(born[:n].min())
         if pending:
             settle(pending)
+
+
+def _first_checkpoint_outside(points, end, taken, spacing, limit):
+    """The steps taken at, and |z|**2 at, the first checkpoint (``points``, rows: checkpoints
+    1, 2, ... of the batch) or the batch's end (``end``: |z|**2, ``taken``: steps) outside
+    the disc; the orbits are known to be outside at the end (R >= 4, so they stay out)."""
+    if not points.shape[0]:
+        return taken, end
+    moduli = points.real * points.real + points.imag * points.imag
+    inside = moduli <= limit
+    first = np.count_nonzero(inside, axis=0)  # the checkpoints inside come first
+    q = points.shape[0] + 1
+    early = first < q - 1
+    modulus2 = end.copy()
+    modulus2[early] = moduli[first[early], np.flatnonzero(early)]
+    return taken - (q - 1 - first) * spacing, modulus2
 
 
 def _smooth_batch(radius):

@@ -283,17 +283,23 @@ def _sampled(x, y, k, max_iter, smooth, radius, julia_c, distance):
     ys = (y[:, None] + offsets * step_y).ravel()
     found = _escape_image(xs, ys, max_iter, smooth, julia_c, radius, distance)
     counts, dist = found if distance else (found, None)
-    counts = counts.reshape(y.size, k, x.size, k).astype(np.float64)
     inside = counts >= max_iter
-    escaped = (~inside).sum(axis=(1, 3))
-    total = np.where(inside, 0.0, counts).sum(axis=(1, 3))
+    values = np.where(inside, 0.0, counts)
+    total, escaped = np.zeros((y.size, x.size)), np.zeros((y.size, x.size), np.intp)
+    for a in range(k):  # sample (a, b) of every pixel: a strided view, no 4-d reduction
+        for b in range(k):
+            total += values[a::k, b::k]
+            escaped += ~inside[a::k, b::k]
     with np.errstate(invalid="ignore", divide="ignore"):
         image = np.where(2 * escaped > k * k, total / np.maximum(escaped, 1), float(max_iter))
     if not distance:
         return image
-    dist = dist.reshape(y.size, k, x.size, k)
-    mean = np.where(inside, 0.0, dist).sum(axis=(1, 3)) / np.maximum(escaped, 1)
-    return image, np.where(image >= max_iter, 0.0, mean)
+    values = np.where(inside, 0.0, dist)
+    near = np.zeros((y.size, x.size))
+    for a in range(k):
+        for b in range(k):
+            near += values[a::k, b::k]
+    return image, np.where(image >= max_iter, 0.0, near / np.maximum(escaped, 1))
 
 
 def _as_complex(value, name):
