@@ -1,16 +1,18 @@
 /* Plain C escape-time loop for the Mandelbrot set: the reference that course.fractals.mandelbrot
- * is timed against (benchmarks/cases_fractals.py) and checked against pixel for pixel
- * (tests/test_fractals.py).
+ * is timed against (benchmarks/cases_fractals.py) and compared with (tests/test_fractals_oracle.py:
+ * equal counts on 99.9 % of a shallow view's pixels; deep in a zoom, where the two roundings of a
+ * chaotic orbit can end at different counts, a 50-digit oracle judges both).
  *
  * Build: gcc -O2 -ffp-contract=off -shared -fPIC mandelbrot_ref.c -o libmandelbrot_ref.so
  * (-ffp-contract=off keeps gcc from fusing a*b+c into one rounding on machines with FMA, so
- * that the C and the NumPy code round every product and every sum the same way.)
+ * that the C loop rounds every product and every sum on its own: the exact-rounding route.)
  *
  * Pixel (row i, column j) is c = cx[j] + i cy[i]; the coordinate arrays are passed in, so that
  * both sides iterate exactly the same c. The count is the number of iterations z -> z*z + c
  * from z = 0 done before |z|^2 > 4, or max_iter if that never happens within max_iter
  * iterations. The arithmetic order (x2 = x*x, y2 = y*y, test x2 + y2 > 4, y = 2*x*y + cy,
- * x = x2 - y2 + cx) is the one the NumPy code uses.
+ * x = x2 - y2 + cx) rounds every product and sum on its own; the NumPy code's complex arithmetic
+ * may fuse x*x - y*y into one rounding.
  */
 #include <stdint.h>
 

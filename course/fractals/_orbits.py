@@ -20,14 +20,22 @@ Batches of steps between two escape tests
     is not, and orbits that end a batch within 1e-4 of the edge are replayed at once.
     (A Julia set with |c| > R, where an orbit can come back, is tested every step.)
 
-Replaying the orbits that left
+Replaying the orbits that left (integer counts)
     During a batch z is saved every ``SPACING`` steps (the checkpoints). An orbit outside at
     the end (or overflowed to inf or NaN, which compares as outside) has its checkpoints
     and c copied out and is retired; once ``REPLAY_AT`` of them have gathered, they are
     replayed together: the last checkpoint still inside says in which stretch of
-    ``SPACING`` steps the orbit left, that stretch is stepped again with the very same array
-    operations (so the very same roundings), and the first step past R gives the count and
-    the z_n of the smooth value. The result is that of testing after every step.
+    ``SPACING`` steps the orbit left, that stretch is stepped again with the same array
+    operations, and the first step past R gives the count and the z_n of the smooth value.
+
+Smooth counts read a few steps late (R >= 4)
+    Past a large radius the smooth count hardly depends on the step at which it is read
+    (:func:`_smooth_batch`), so smooth counts are not replayed: a batch is
+    ``SMOOTH_CHECKPOINTS`` stretches of at most ``SMOOTH_BATCH`` steps, short enough that
+    |z| cannot overflow within a stretch, and the count is read at the first checkpoint
+    (or the batch's end) outside, at most ``SMOOTH_BATCH - 1`` steps after the first step
+    outside (a change below 1e-5 of a band). Only orbits that may have left just before or
+    just after ``max_iter`` are replayed.
 
 A fixed set of live orbits
     New orbits first take single steps, each tested, for as long as more than one in
@@ -41,18 +49,22 @@ A fixed set of live orbits
     pixels of a deep zoom are done and a few still run. Large images are shared out between
     ``WORKERS`` threads (NumPy releases Python's interpreter lock inside its operations).
 
-The C loop's roundings
-    Real and imaginary parts are float arrays, stacked as the two rows of one array so that
-    one call squares both and one adds both parts of c, and every operation is the C
-    loop's (``benchmarks/mandelbrot_ref.c``): ``x*x``, ``y*y``, ``(x + x)*y``,
-    ``x*x - y*y``, then ``+ cx``, ``+ cy``; the test is ``x*x + y*y > R**2``. So integer
-    counts equal the C loop's pixel for pixel, and smooth counts equal, to the last digit,
-    the formula evaluated on the C loop's orbit. (Complex arrays, ``z = z*z; z += c``, take
-    half the time a step, but NumPy's complex square fuses the multiply and subtraction of
-    ``x*x - y*y`` into one rounding on processors with FMA; deep in a zoom those last-digit
-    differences grow along the chaotic orbits until 0.5 % of the samples of the explorer's
-    view at zoom 1e5 change by more than a band. Not used, so that results do not depend on
-    the processor.)
+Complex arithmetic, and what it changes
+    z and c are complex arrays, and a step is two calls, ``z *= z; z += c`` (the seven real
+    operations of the C loop, ``benchmarks/mandelbrot_ref.c``, take 2.2 times as long).
+    NumPy's complex square may fuse the multiply and subtraction of ``x*x - y*y`` into one
+    rounding (FMA), in its vector loop but not always in its remainder loop, so a sample's
+    last digit may depend on the processor and even on the array's length. Deep in a zoom
+    such differences grow along the chaotic orbits: at zoom 1e5, 0.5 % of the samples end
+    more than half a band from the C loop's count. Neither rounding is the exact orbit;
+    ``tests/test_fractals_oracle.py`` checks on random samples against 50-digit arithmetic
+    that the course is wrong no more often than the C loop. In shallow views the counts
+    equal the C loop's on more than 99.9 % of the pixels.
+
+The first steps of a deep window
+    In a window of half-diagonal below ``_series.MAX_RADIUS`` every sample's first N steps
+    are replaced by a series in c - c_0 about a tile's centre c_0
+    (:mod:`course.fractals._series`): each tile's samples start at z_N.
 
 Shortcuts
     Pixels inside the main cardioid or the period-2 bulb are found by a closed formula and
@@ -60,7 +72,7 @@ Shortcuts
     boundary), the formula is not even evaluated. An orbit that repeats a value *exactly*
     is periodic and will never escape: every ``PERIOD_EVERY`` batches z is compared with a
     value saved at check 1, 2, 4, 8, ... (Brent's cycle detection). Both shortcuts give
-    the counts of the plain loop exactly.
+    the counts of the plain loop.
 """
 
 import os

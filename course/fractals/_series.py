@@ -13,7 +13,7 @@ delta, and its Taylor coefficients a_{k,n} follow from z_{n+1} = z_n**2 + c:
 
 from Z_0 = 0, a_{k,0} = 0 (a_1 = A, a_2 = B, a_3 = C are the coefficients of the usual
 "series approximation"). One reference orbit and the coefficients, computed once per
-window, then give z_N for every sample by evaluating a polynomial of ``K`` terms (Horner's
+tile, then give z_N for every sample by evaluating a polynomial of ``K`` terms (Horner's
 rule: K complex multiplications and additions, against N steps of the map), and each sample
 carries on from z_N.
 
@@ -28,19 +28,20 @@ How many iterations to skip (:func:`plan`)
     beyond that bound, at which |Z_n| + sum |b_k| (a bound for every |z_n| of the window)
     exceeds the escape radius, or at which a probe fails:
 Probe points
-    16 points on the window's border (where |delta| and so every error is largest: z_n is
-    a polynomial in c, so the largest error over the window lies on its border) are iterated
-    directly, and their series value at step N must agree with the direct value within 64
-    times the bound above; if it does not, N is halved until it does.
+    16 points on each tile's border (the error z_n - series is a polynomial in c, so its
+    largest modulus over the tile lies on the border) are iterated directly, and their
+    series value at step N must agree with the direct value within 64 times the bound
+    above; a tile whose probes do not is iterated from z_0.
 
-The reference orbit is computed to 40 digits (Python's :mod:`decimal`), so it carries none
-of the roundings of double-precision iteration. The result is not bit for bit that of
+The window is cut into ``TILES`` x ``TILES`` tiles, each with its own reference orbit (a
+smaller |delta| lets the series run longer), and the coefficients of all tiles are
+updated together. The reference orbits are computed in fixed point, as Python integers with
+200 fractional bits (an error of 2**-200 a step, against 2**-53 in double precision; one
+division rounds each Z_n to the nearest double). The result is not bit for bit that of
 iterating every sample from z_0: the deep zoom's orbits are chaotic, and two roundings of
 the same orbit, both different from the exact one, can end at different counts. The tests
 compare both with a 50-digit reference on random samples (``tests/test_fractals_oracle.py``).
 """
-
-import decimal
 
 import numpy as np
 
@@ -64,7 +65,7 @@ PROBES = 16
 PROBE_SLACK = 64.0
 #: The unit of double-precision rounding.
 UNIT = 2.0**-53
-#: Fractional bits of the exact fixed-point reference orbits.
+#: Fractional bits of the fixed-point reference orbits.
 _BITS = 200
 #: The products b_{i+1} b_{j+1} with i + j = s (0-based), s = 0 .. MAX_TERMS - 2, which add
 #: to the coefficient of delta**(s+2): positions in the flattened outer product, grouped by s.
@@ -80,13 +81,13 @@ class Skip:
     steps : int
         N, the iterations the series replaces.
     centre : complex
-        c_0, the tile's centre (its reference orbit is exact).
+        c_0, the tile's centre (its reference orbit is computed to 200 bits).
     radius : float
         r, a power of two at least the largest |c - c_0| of the tile.
     coefficients : numpy.ndarray, shape (K,)
         b_k = a_{k,N} r^k, k = 1..K.
     reference : complex
-        Z_N, rounded from the exact value.
+        Z_N, rounded from its 200-bit value.
     """
 
     def __init__(self, steps, centre, radius, coefficients, reference):
@@ -95,7 +96,7 @@ class Skip:
 
     def start(self, c):
         """z_N of the parameters ``c`` (complex array): the series, by Horner's rule."""
-        u = (c - self.centre) / self.radius  # exact: r is a power of two, c - c_0 is exact
+        u = (c - self.centre) / self.radius  # r a power of two: only c - c_0 may round
         b = self.coefficients
         p = np.full(c.shape, b[-1])
         for coefficient in b[-2::-1]:
@@ -169,7 +170,7 @@ def _skips(centre, r, max_iter, radius):
             b = 2.0 * Z[:, None] * b
             b[:, 1:] += pairs
             b[:, 0] += r
-            for t in np.flatnonzero(alive):  # Z_n = Z_{n-1}**2 + c_0, exactly (fixed point)
+            for t in np.flatnonzero(alive):  # Z_n = Z_{n-1}**2 + c_0, in 200-bit fixed point
                 x2, y2 = X[t] * X[t] >> _BITS, Y[t] * Y[t] >> _BITS
                 X[t], Y[t] = x2 - y2 + cx[t], (X[t] * Y[t] >> (_BITS - 1)) + cy[t]
                 Z[t] = complex(X[t] / one, Y[t] / one)

@@ -10,12 +10,16 @@ infinity), with ``max_iter`` for the orbits that never leave within the budget.
 
 How the NumPy code keeps up with C
 ----------------------------------
-The counts are computed by :mod:`course.fractals._orbits`: many orbits at once, a batch of
-steps between two escape tests (exact, because an orbit that has left the disc never comes
-back), the orbits that left replayed from a saved value to find their exact step, a fixed
-set of live orbits refilled with new pixels as others finish, and shortcuts for the
-cardioid, the period-2 bulb and exactly periodic orbits. Integer counts use the C loop's
-order of operations (``benchmarks/mandelbrot_ref.c``) and equal its counts pixel for pixel.
+The counts are computed by :mod:`course.fractals._orbits`: many orbits at once in complex
+arithmetic, a batch of steps between two escape tests (exact, because an orbit that has
+left the disc never comes back), a fixed set of live orbits refilled with new pixels as
+others finish, and shortcuts for the cardioid, the period-2 bulb and exactly periodic
+orbits. In a deep zoom a series approximation (:mod:`course.fractals._series`) replaces
+the first steps that all samples of a tile share. The results are not bit for bit those of
+the plain C loop (``benchmarks/mandelbrot_ref.c``): deep in a zoom the orbits are chaotic,
+and two roundings of one orbit can end at different counts. ``tests/test_fractals_oracle.py``
+compares both with 50-digit arithmetic: the course's counts are wrong no more often than
+the C loop's. In shallow views they equal the C loop's on more than 99.9 % of the pixels.
 
 The distance estimate (``distance=True``) also carries dz/dc; it uses the simpler loop in
 this module (:func:`_iterate`), which tests after every step.
@@ -101,7 +105,7 @@ def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_it
         Memory budget for this call; default ``course.fractals.MEMORY_BUDGET``.
     escape_radius : float, optional
         An orbit has escaped once |z_n| exceeds this (>= 2). Default 2 for integer counts
-        (the chapter's test, and the C reference's counts), :data:`SMOOTH_RADIUS` for smooth
+        (the chapter's test, and the C reference's), :data:`SMOOTH_RADIUS` for smooth
         ones (a large radius makes the fractional count seamless).
     supersample : int
         Samples per pixel along each axis, 1 to :data:`MAX_SUPERSAMPLE`: k x k samples spread
@@ -151,11 +155,14 @@ def mandelbrot(xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), width=800, height=800, max_it
     between d/2 and 2d (Koebe's 1/4 theorem). Shading by d brings out filaments thinner
     than a pixel.
 
-    Integer counts equal, pixel for pixel, those of the plain C loop in
-    ``benchmarks/mandelbrot_ref.c`` (see the module docstring for how the NumPy code is
-    organised to be fast without changing a single rounding). Smooth counts are computed in
-    complex arithmetic, which NumPy may round differently in the last digit (a fused
-    multiply-add); they agree with the formula above to rounding.
+    In shallow views the integer counts equal those of the plain C loop in
+    ``benchmarks/mandelbrot_ref.c`` on more than 99.9 % of the pixels. Deep in a zoom,
+    where the orbits are chaotic, a last-digit rounding difference (NumPy's complex
+    arithmetic may fuse a multiply and an add; the first steps come from a series, see the
+    module docstring) can change a count; measured against 50-digit arithmetic the counts
+    are wrong no more often than the C loop's. Smooth counts are read up to five steps
+    after the first step past R (:func:`course.fractals._orbits._smooth_batch`), which
+    changes them by less than 1e-5 of a band.
 
     Examples
     --------
