@@ -394,7 +394,7 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
             # Orbit k has now taken start + (step - born[k]) steps.
             rows = np.flatnonzero(~(orbits.modulus2(n, s[:n]) <= flagged))
             retired = []
-            if rows.size:
+            if rows.size and not monotone:
                 out = ~(s[rows] <= limit)
                 if not out.all():  # ends near the edge (R < 4): replay these now
                     edge = rows[~out]
@@ -402,15 +402,20 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
                                     live[edge], s[edge])])
                     retired.append(edge[gone])
                     rows = rows[out]
-                if later:  # the smooth count at the first checkpoint outside (_smooth_batch)
-                    taken, modulus2 = _first_checkpoint_outside(
-                        orbits.saved[1:, rows], s[rows], start + step - born[rows], spacing,
-                        limit)
-                    sure = taken <= max_iter - 1  # left at or before step max_iter - 1
+            if rows.size and later:  # the smooth count at the first checkpoint outside
+                taken, modulus2 = _first_checkpoint_outside(
+                    orbits.saved[1:, rows], s[rows], start + step - born[rows], spacing, limit)
+                sure = taken <= max_iter - 1  # left at or before step max_iter - 1
+                if sure.all():
+                    _record(result, live[rows], taken, np.sqrt(modulus2), True)
+                    retired.append(rows)
+                    rows = rows[:0]
+                else:
                     _record(result, live[rows[sure]], taken[sure], np.sqrt(modulus2[sure]),
                             True)
                     retired.append(rows[sure])
                     rows = rows[~sure]  # the rest are replayed: when did they leave?
+            if rows.size:
                 pending.append((orbits.gather(rows), start + step - batch - born[rows],
                                 live[rows], s[rows]))
                 waiting += rows.size
@@ -448,6 +453,12 @@ def _first_checkpoint_outside(points, end, taken, spacing, limit):
     the disc; the orbits are known to be outside at the end (R >= 4, so they stay out)."""
     if not points.shape[0]:
         return taken, end
+    if points.shape[0] == 1:  # one checkpoint, halfway: the usual case, in few operations
+        middle = points[0]
+        moduli = middle.real * middle.real
+        moduli += middle.imag * middle.imag
+        early = moduli > limit  # outside at the checkpoint (and so finite there)
+        return taken - spacing * early, np.where(early, moduli, end)
     moduli = points.real * points.real + points.imag * points.imag
     inside = moduli <= limit
     first = np.count_nonzero(inside, axis=0)  # the checkpoints inside come first
