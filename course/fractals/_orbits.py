@@ -168,7 +168,7 @@ class _Orbits:
     def __init__(self, capacity, checkpoints):
         self.z, self.c, self.zr = (np.zeros(capacity, complex) for _ in range(3))
         self.saved = np.empty((checkpoints, capacity), complex)
-        self.t = np.empty(capacity)
+        self.squares = np.empty((capacity, 2))
 
     fields = ("z", "c", "zr")
 
@@ -190,10 +190,9 @@ class _Orbits:
                     np.add(z, c, out=z)
 
     def modulus2(self, n, out):
-        z = self.z[:n]
-        np.multiply(z.real, z.real, out=out)
-        t = np.multiply(z.imag, z.imag, out=self.t[:n])
-        return np.add(out, t, out=out)
+        parts = self.z[:n].view(float).reshape(n, 2)  # the real and imaginary parts
+        squares = np.multiply(parts, parts, out=self.squares[:n])
+        return np.add(squares[:, 0], squares[:, 1], out=out)
 
     def gather(self, rows):
         return self.saved[:, rows], self.c[rows]
@@ -555,8 +554,8 @@ class _Pixels:
             slots, z = slots[keep], z[keep]
         if self.start >= self.max_iter:  # max_iter 1 for the Mandelbrot set: no test at all
             return slots[:0], z[:0], z[:0], self.start
-        if skip is not None:  # z_N from the tile's series; no sample escapes before N
-            return self._first_steps(slots, skip.start(z), z, skip.steps)
+        if skip is not None:  # z_N from the tile's series; no sample escapes by step N
+            return slots, skip.start(z), z, skip.steps
         if self.start_test:  # the test on z_start
             out = ~_inside(z, self.limit)
             if out.any():
