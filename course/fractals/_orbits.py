@@ -277,8 +277,11 @@ def escape_counts(x, y, max_iter, smooth, radius, julia_c=None, workers=None, **
     ``workers`` threads (default :data:`WORKERS`) share the rows, in interleaved blocks of
     :data:`_BLOCK_ROWS`; NumPy releases the interpreter lock inside its array operations,
     so they run at the same time. ``tuning`` (``batch``, ``spacing``, ``capacity``,
-    ``period_every``, ``replay_at``) overrides the module's constants; neither changes the
-    result.
+    ``period_every``, ``replay_at``) overrides the module's constants (for smooth counts at
+    R >= 4 the batch is ``SMOOTH_CHECKPOINTS`` stretches of at most ``SMOOTH_BATCH``
+    steps); ``series=False`` iterates deep windows from z_0, ``replay=True`` replays smooth
+    counts to their first step outside. None of them changes more than rounding (see the
+    module docstring).
     """
     total = x.size * y.size
     result = np.full(total + 1, max_iter, dtype=np.float64 if smooth else np.int32)
