@@ -195,12 +195,17 @@ class Explorer:
     def _drag_frame(self):
         """A frame of a mouse drag under ipympl: the moving artists over the still part,
         sent as it is (``canvas.blit()``); the release draws the figure in full."""
+        self._prepare_drag_frame()
+        self.figure.canvas.blit()
+
+    def _prepare_drag_frame(self):
+        """Draw the current state into the canvas's buffer the way drag frames do (the
+        still part first, if it is not ready)."""
         if self.frame_renderer is None:
             from course.widgets._frames import FrameRenderer
 
             self.frame_renderer = FrameRenderer(self.figure)
         self.frame_renderer.render()
-        self.figure.canvas.blit()
 
     def _schedule_snapshot(self):
         """Refresh the snapshot once the figure has been still for SNAPSHOT_INTERVAL."""
@@ -529,35 +534,18 @@ class PointsExplorer(Explorer):
         blit = self.mode == "ipympl" and self._answer_draw_requests()
         dragger = PointDragger(ax, get_points or (lambda: self.points),
                                on_move or self._drag_to, on_pick=self._pick,
-                               draw_frame=self._drag_frame if blit else None)
+                               draw_frame=self._drag_frame if blit else None,
+                               prepare_frame=self._prepare_drag_frame if blit else None)
         self.draggers.append(dragger)
         return dragger
 
     def _answer_draw_requests(self):
-        """Under ipympl, answer the browser's draw requests with a drag's frame when one
-        is due (:meth:`PointDragger.draw_pending`), else with the full draw as before.
+        """Under ipympl, answer the browser's draw requests with a drag's frames
+        (:class:`course.widgets._drag.DrawRequests`), else with the full draw as before.
+        Returns False (no blitting) for a canvas without ipympl's draw requests."""
+        from course.widgets._drag import DrawRequests
 
-        ipympl's browser side asks for a picture (a ``draw`` message, one at a time) after
-        ``draw_idle``; the canvas handles it in ``handle_draw``. Returns False (no
-        blitting) for a canvas without that handler.
-        """
-        canvas = self.figure.canvas
-        full = getattr(canvas, "handle_draw", None)
-        if full is None:
-            return False
-        if getattr(canvas, "_course_draws", None) is None:
-            def handle_draw(event):
-                try:
-                    drawn = any(dragger.draw_pending() for dragger in self.draggers)
-                except Exception as error:  # noqa: BLE001 - shown; the browser still
-                    self._fail(error)  # gets a picture, else it would wait for ever
-                    drawn = False
-                if not drawn:
-                    full(event)
-
-            canvas.handle_draw = handle_draw
-            canvas._course_draws = self
-        return True
+        return DrawRequests.install(self.figure.canvas, self.draggers, self._fail) is not None
 
     def _fix_limits(self, ax):
         """Axes limits that hold everything the sliders can reach, so views do not jump."""

@@ -8,12 +8,11 @@ handler. Unlike the example it uses no globals and keeps its connection ids so t
 :meth:`PointDragger.disconnect` can undo it.
 
 Like the example, it blits while a point is held, when given ``draw_frame`` (the explorers
-do under ipympl). A motion only notes where the mouse is and asks for a frame
-(``canvas.draw_idle()``: ipympl's browser side answers with a draw request, and has at
-most one in flight, until the picture it asked for has arrived). When the request comes
-in, the explorer calls :meth:`PointDragger.draw_pending`: the model moves to the latest
-motion and ``draw_frame`` draws only the moving artists over the still part
-(:class:`course.widgets._frames.FrameRenderer`) and sends that buffer
+do under ipympl). A motion only notes where the mouse is: the frames are drawn when
+ipympl's browser side asks for a picture (it has at most one request in flight, until the
+picture it asked for has arrived), by :class:`DrawRequests`: the model moves to the latest
+motion (:meth:`PointDragger.draw_pending`), ``draw_frame`` draws only the moving artists
+over the still part (:class:`course.widgets._frames.FrameRenderer`) and sends that buffer
 (``canvas.blit()``). So the frames come as fast as kernel and browser together can draw
 them, and the motions that arrive meanwhile are folded into the next frame: a busy
 machine draws fewer frames, it never falls behind the mouse. The release draws the figure
@@ -23,9 +22,11 @@ Under the inline backend no mouse events ever arrive; the explorers then move po
 sliders instead, and the dragger simply stays idle.
 """
 
+import time
+
 import numpy as np
 
-__all__ = ["PointDragger", "nearest_point", "to_display"]
+__all__ = ["DrawRequests", "PointDragger", "nearest_point", "to_display"]
 
 #: How close (in pixels) a press must be to a point to pick it up; poly_editor uses 10.
 TOLERANCE = 10.0
@@ -83,6 +84,9 @@ class PointDragger:
     draw_frame : callable, optional
         ``draw_frame()`` shows the current state quickly during a drag (blitting), from
         :meth:`draw_pending`. Default: ``canvas.draw_idle()`` on every motion.
+    prepare_frame : callable, optional
+        ``prepare_frame()`` when a point is picked up, so that the first frame of the drag
+        does not have to draw the still part first (blitting only).
 
     Attributes
     ----------
@@ -105,7 +109,7 @@ class PointDragger:
     """
 
     def __init__(self, ax, get_points, on_move, on_pick=None, tolerance=TOLERANCE,
-                 draw_frame=None):
+                 draw_frame=None, prepare_frame=None):
         self.ax = ax
         self.canvas = ax.figure.canvas
         self.get_points = get_points
@@ -113,6 +117,7 @@ class PointDragger:
         self.on_pick = on_pick
         self.tolerance = float(tolerance)
         self.draw_frame = draw_frame
+        self.prepare_frame = prepare_frame
         self.moves = 0
         self.frames = 0
         self._ind = None
@@ -145,6 +150,8 @@ class PointDragger:
         self._last = (event.x, event.y)  # a click (no motion) leaves the point alone
         if self.on_pick is not None:
             self.on_pick(index)
+        if self.draw_frame is not None and self.prepare_frame is not None:
+            self.prepare_frame()
 
     def on_motion(self, event):
         """Move the held point to the mouse (blitting: at the next frame)."""
@@ -157,14 +164,22 @@ class PointDragger:
             self._target = target  # drawn by draw_pending, when the browser asks
         self.canvas.draw_idle()
 
-    def draw_pending(self):
+    @property
+    def pending(self):
+        """True while a motion of the drag waits to be drawn (blitting)."""
+        return self._target is not None and self._ind is not None
+
+    def draw_pending(self, force=False):
         """Draw a frame of the drag if a motion waits for one; return whether it did.
 
-        Called when the browser asks for a picture (see the module's notes).
+        Called when the browser asks for a picture (see :class:`DrawRequests`); with
+        ``force``, a frame of the current state is drawn while a point is held even if no
+        motion waits.
         """
-        if self._target is None or self._ind is None:
+        if self._ind is None or self.draw_frame is None or not (force or self.pending):
             return False
-        self._move_to(self._target)
+        if self._target is not None:
+            self._move_to(self._target)
         self.draw_frame()
         self.frames += 1
         return True
@@ -195,3 +210,127 @@ class PointDragger:
         self.cids = []
         self._ind = None
         self._target = None
+
+
+#: How long (s) a prompt for the browser's next draw request is trusted: if the request
+#: never comes (the page was closed or reloaded meanwhile), ``draw_idle`` works again.
+PROMPT_TIMEOUT = 2.0
+
+
+class DrawRequests:
+    """Answer the draw requests of ipympl's browser side with the frames of a drag.
+
+    ipympl's protocol: the kernel's ``draw_idle`` sends ``draw`` to the browser, which then
+    asks for a picture (``draw`` back, at most one request in flight) and the kernel
+    answers it with a PNG (``handle_draw``). As it is, each frame of a drag costs a motion
+    (browser to kernel), a ``draw`` (kernel to browser), a request (browser to kernel) and
+    the picture: two round trips, and a motion that arrives while a picture is on its way
+    is seen only at the next motion, up to 33 ms later (ipympl passes one motion per 33 ms).
+
+    This keeps one request waiting in the kernel instead. After each frame of a drag it
+    sends ``draw`` along with the picture, so the browser's next request comes back at
+    once; a request that finds no motion to draw is held, and the next motion is drawn
+    the moment it arrives, answering it. So a frame costs the motion's way in and the
+    picture's way out, and the request's round trip overlaps the next motion. A held
+    request is always answered: by the next motion, by any other ``draw_idle`` (a frame of
+    the current state) or by the release (a full draw). Outside a drag every request gets ipympl's own
+    full draw, as before.
+
+    The toolbar's mouse read-out (sent on every motion) is not sent while the canvas's
+    footer, which shows it, is hidden.
+
+    Parameters
+    ----------
+    canvas : ipympl Canvas
+        A canvas with ``handle_draw``, ``draw_idle`` and ``send_event`` (ipympl's).
+    draggers : list of PointDragger
+        The draggers whose frames it draws (the list may grow later).
+    on_error : callable, optional
+        ``on_error(exception)`` if drawing a frame fails; the request then gets a full draw,
+        so that the browser never waits for ever.
+
+    Attributes
+    ----------
+    held : int
+        How many requests were held until a motion came (for tests).
+    """
+
+    def __init__(self, canvas, draggers, on_error=None):
+        self.canvas = canvas
+        self.draggers = draggers
+        self.on_error = on_error
+        self.held = 0
+        self._full = canvas.handle_draw
+        self._send_draw = canvas.draw_idle
+        self._request = None  # the request held, if any
+        self._prompted = None  # when the browser was asked for its next request
+        self._busy = False
+        canvas.handle_draw = self.handle_draw
+        canvas.draw_idle = self.draw_idle
+        toolbar = getattr(canvas, "toolbar", None)
+        if toolbar is not None and hasattr(toolbar, "set_message"):
+            show = toolbar.set_message
+
+            def set_message(message):
+                if getattr(canvas, "footer_visible", True):
+                    show(message)
+
+            toolbar.set_message = set_message
+
+    @classmethod
+    def install(cls, canvas, draggers, on_error=None):
+        """The canvas's :class:`DrawRequests` (made once); None if it is not ipympl's."""
+        if not all(hasattr(canvas, name) for name in ("handle_draw", "draw_idle",
+                                                       "send_event")):
+            return None
+        existing = getattr(canvas, "_course_requests", None)
+        if existing is None:
+            existing = canvas._course_requests = cls(canvas, draggers, on_error)
+        return existing
+
+    def _dragging(self):
+        return any(dragger.dragging is not None for dragger in self.draggers)
+
+    def _frame(self, force=False):
+        """Draw a drag's frame if a motion waits (or, with ``force``, the current state
+        while a point is held); then prompt the browser's next request."""
+        self._busy = True  # the draw_idle of artists going stale: this frame shows them
+        try:
+            drawn = any([dragger.draw_pending(force) for dragger in self.draggers])
+        except Exception as error:  # noqa: BLE001 - reported; the request still gets
+            if self.on_error is not None:  # a picture, else the browser would wait
+                self.on_error(error)
+            drawn = False
+        finally:
+            self._busy = False
+        if drawn and self._dragging():
+            self.canvas.send_event("draw")
+            self._prompted = time.monotonic()
+        return drawn
+
+    def handle_draw(self, event):
+        """The browser asks for a picture."""
+        prompted, self._prompted = self._prompted is not None, None
+        if self._frame():
+            return
+        if self._dragging():
+            if prompted:  # nothing new since the last frame: the next motion answers it
+                self._request = event
+                self.held += 1
+            elif not self._frame(force=True):  # e.g. the selection the press made
+                self._full(event)
+            return
+        self._full(event)
+
+    def draw_idle(self, *args, **kwargs):
+        """The kernel has something new to show."""
+        if self._busy:
+            return
+        if self._request is not None:
+            event, self._request = self._request, None
+            if not self._frame(force=True):
+                self._full(event)
+        elif self._prompted is None or time.monotonic() - self._prompted > PROMPT_TIMEOUT:
+            self._prompted = None
+            self._send_draw(*args, **kwargs)
+        # else the browser's next request is on its way, and will get the current state

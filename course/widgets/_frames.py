@@ -6,7 +6,8 @@ never moves: the axes, their ticks and labels, the titles and legends. :class:`F
 draws that still part once, keeps its pixels, and for every frame copies them back (the
 "blitting" of matplotlib's animation guide, done on the Agg buffer), draws only the
 artists that move (lines, patches, collections, images, the texts inside the axes) and
-encodes the buffer as a PNG with a fast zlib level.
+encodes the buffer as a PNG with a fast zlib level, compressing again only the bands of
+rows that changed since the previous frame (:class:`PngEncoder`).
 
 Exactly as a full draw would
     A figure is drawn in z-order, and some still artists lie above moving ones (a legend
@@ -39,8 +40,8 @@ import zlib
 
 import numpy as np
 
-__all__ = ["CSS_DPI", "SCALE", "FrameRenderer", "display_metadata", "encode_png",
-           "fast_diff_images"]
+__all__ = ["CSS_DPI", "SCALE", "FrameRenderer", "PngEncoder", "display_metadata",
+           "encode_png", "fast_diff_images"]
 
 #: Device pixels per CSS pixel of an inline explorer's picture (2: retina).
 SCALE = 2
@@ -58,6 +59,39 @@ def _chunk(kind, data):
     return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
 
 
+def _check_rgba(rgba):
+    rgba = np.asarray(rgba)
+    if rgba.ndim != 3 or rgba.shape[2] != 4 or rgba.dtype != np.uint8:
+        raise ValueError(f"rgba must be an (h, w, 4) array of uint8; got shape "
+                         f"{rgba.shape} and dtype {rgba.dtype}")
+    return rgba
+
+
+def _filtered_rows(rgba, channels):
+    """The PNG scanlines of ``rgba`` with ``channels`` (3 or 4) samples a pixel, each
+    after its filter byte 0 ("None": on these figures smaller and faster than "Up")."""
+    height, width = rgba.shape[:2]
+    rows = np.empty((height, 1 + width * channels), dtype=np.uint8)
+    rows[:, 0] = 0
+    if channels == 4:
+        rows[:, 1:] = rgba.reshape(height, width * 4)
+    else:  # a channel at a time: five times faster than copying 3-byte pixels
+        pixels = rows[:, 1:].reshape(height, width, 3)
+        for k in range(3):
+            pixels[..., k] = rgba[..., k]
+    return rows
+
+
+def _png(width, height, channels, idat, dpi):
+    header = struct.pack(">IIBBBBB", width, height, 8, 2 if channels == 3 else 6, 0, 0, 0)
+    parts = [b"\x89PNG\r\n\x1a\n", _chunk(b"IHDR", header)]
+    if dpi:
+        per_metre = int(round(float(dpi) / 0.0254))
+        parts.append(_chunk(b"pHYs", struct.pack(">IIB", per_metre, per_metre, 1)))
+    parts += [_chunk(b"IDAT", idat), _chunk(b"IEND", b"")]
+    return b"".join(parts)
+
+
 def encode_png(rgba, dpi=None, level=COMPRESS_LEVEL):
     """The bytes of a PNG of an RGBA image (alpha dropped when the image is opaque).
 
@@ -69,32 +103,101 @@ def encode_png(rgba, dpi=None, level=COMPRESS_LEVEL):
     level : int
         zlib's compression level, 0-9.
     """
-    rgba = np.asarray(rgba)
-    if rgba.ndim != 3 or rgba.shape[2] != 4 or rgba.dtype != np.uint8:
-        raise ValueError(f"rgba must be an (h, w, 4) array of uint8; got shape "
-                         f"{rgba.shape} and dtype {rgba.dtype}")
+    rgba = _check_rgba(rgba)
     height, width = rgba.shape[:2]
     opaque = bool(rgba[..., 3].min() == 255) if rgba.size else True
     channels = 3 if opaque else 4
-    rows = np.empty((height, 1 + width * channels), dtype=np.uint8)
-    rows[:, 0] = 0  # PNG filter "None": on these figures smaller and faster than "Up"
-    rows[:, 1:].reshape(height, width, channels)[...] = rgba[..., :channels]
-    header = struct.pack(">IIBBBBB", width, height, 8, 2 if opaque else 6, 0, 0, 0)
-    parts = [b"\x89PNG\r\n\x1a\n", _chunk(b"IHDR", header)]
-    if dpi:
-        per_metre = int(round(float(dpi) / 0.0254))
-        parts.append(_chunk(b"pHYs", struct.pack(">IIB", per_metre, per_metre, 1)))
-    parts += [_chunk(b"IDAT", zlib.compress(rows, level)), _chunk(b"IEND", b"")]
-    return b"".join(parts)
+    idat = zlib.compress(_filtered_rows(rgba, channels), level)
+    return _png(width, height, channels, idat, dpi)
+
+
+#: Rows per band of :class:`PngEncoder`.
+BAND_ROWS = 16
+_ADLER = 65521
+
+
+def _adler32_combine(first, second, length):
+    """The Adler-32 of ``a + b`` from those of ``a`` and ``b`` (``length`` = len(b))."""
+    a1, b1 = first & 0xFFFF, first >> 16
+    a2, b2 = second & 0xFFFF, second >> 16
+    a = (a1 + a2 - 1) % _ADLER
+    b = (b1 + b2 + length * (a1 - 1)) % _ADLER
+    return (b << 16) | a
+
+
+class PngEncoder:
+    """:func:`encode_png` for a sequence of frames: what did not change is not compressed again.
+
+    The image's rows are cut into bands of ``BAND_ROWS``; each band is deflated on its own
+    (a raw deflate stream ended by a sync flush, so the bands can be joined into one zlib
+    stream) and kept with its pixels. A band whose pixels equal the previous frame's keeps
+    its compressed bytes and checksum. A frame of an explorer changes only where its
+    moving artists were and are (an ipympl diff image is transparent almost everywhere),
+    so most bands are reused. The PNG decodes to exactly the image given.
+
+    Parameters
+    ----------
+    level : int
+        zlib's compression level, 0-9.
+    """
+
+    def __init__(self, level=COMPRESS_LEVEL):
+        self.level = level
+        self.bands_compressed = 0
+        self.bands_reused = 0
+        self._previous = None
+        self._bands = None  # per band: (compressed bytes, adler32, uncompressed length)
+        self._channels = None
+
+    def encode(self, rgba, dpi=None):
+        """The bytes of a PNG of ``rgba`` (as :func:`encode_png`)."""
+        rgba = _check_rgba(rgba)
+        height, width = rgba.shape[:2]
+        if height == 0 or width == 0:
+            return encode_png(rgba, dpi, self.level)
+        starts = range(0, height, BAND_ROWS)
+        previous = self._previous
+        fresh = previous is None or previous.shape != rgba.shape
+        changed = [fresh or not np.array_equal(rgba[y:y + BAND_ROWS], previous[y:y + BAND_ROWS])
+                   for y in starts]
+        if fresh:
+            self._opaque = [None] * len(changed)
+        for j, y in enumerate(starts):
+            if changed[j]:
+                self._opaque[j] = bool(rgba[y:y + BAND_ROWS, :, 3].min() == 255)
+        channels = 3 if all(self._opaque) else 4
+        if channels != self._channels:
+            changed = [True] * len(changed)
+        bands = list(self._bands) if self._bands is not None and not fresh else [None] * len(changed)
+        for j, y in enumerate(starts):
+            if not changed[j]:
+                self.bands_reused += 1
+                continue
+            rows = _filtered_rows(rgba[y:y + BAND_ROWS], channels)
+            compressor = zlib.compressobj(self.level, zlib.DEFLATED, -15)
+            data = compressor.compress(rows) + compressor.flush(zlib.Z_SYNC_FLUSH)
+            bands[j] = (data, zlib.adler32(rows), rows.size)
+            self.bands_compressed += 1
+        checksum = 1
+        for data, adler, length in bands:
+            checksum = _adler32_combine(checksum, adler, length)
+        final = zlib.compressobj(self.level, zlib.DEFLATED, -15).flush(zlib.Z_FINISH)
+        idat = b"".join([b"\x78\x01", *(band[0] for band in bands), final,
+                         struct.pack(">I", checksum)])
+        self._previous = rgba.copy()
+        self._bands, self._channels = bands, channels
+        return _png(width, height, channels, idat, dpi)
 
 
 def fast_diff_images(canvas):
-    """Let a web canvas (ipympl's) encode the frames it sends with :func:`encode_png`.
+    """Let a web canvas (ipympl's) encode the frames it sends with a fast PNG encoder.
 
     ``FigureCanvasWebAggCore.get_diff_image`` sends either the whole picture or only the
     pixels that changed (the others transparent), as a PNG made by Pillow at zlib level
     6, which is most of the CPU of a drag frame at a device pixel ratio of 2. This gives
-    the canvas the same method with the fast encoder. A canvas without the attributes
+    the canvas the same method with the fast encoder (a :class:`PngEncoder`: bands that
+    stay transparent from one frame to the next are not compressed again). A canvas
+    without the attributes
     that method relies on (another matplotlib) is left as it is; returns whether the
     method was replaced.
     """
@@ -103,6 +206,7 @@ def fast_diff_images(canvas):
     needed = ("_png_is_old", "_force_full", "_last_buff", "set_image_mode", "get_diff_image")
     if not all(hasattr(canvas, name) for name in needed):
         return False
+    encoder = PngEncoder()  # the diff images are transparent where nothing changed
 
     def get_diff_image(self):
         if not self._png_is_old:
@@ -119,7 +223,7 @@ def fast_diff_images(canvas):
         self._last_buff = buff.copy()
         self._force_full = False
         self._png_is_old = False
-        return encode_png(output.view(dtype=np.uint8).reshape((*output.shape, 4)))
+        return encoder.encode(output.view(dtype=np.uint8).reshape((*output.shape, 4)))
 
     canvas.get_diff_image = types.MethodType(get_diff_image, canvas)
     return True
@@ -259,6 +363,7 @@ class FrameRenderer:
         self._volatile = set()
         self._plan = None
         self._background = None
+        self._encoder = None
 
     def invalidate(self):
         """Draw the still part again at the next frame (its decorations changed)."""
@@ -373,7 +478,9 @@ class FrameRenderer:
 
     def png(self):
         """The figure as it is now, as the bytes of a PNG (device pixels)."""
-        return encode_png(self.render(), dpi=self.figure.dpi)
+        if self._encoder is None:
+            self._encoder = PngEncoder()
+        return self._encoder.encode(self.render(), dpi=self.figure.dpi)
 
     def full_render(self):
         """A full draw of the figure (for comparison): a copy of its RGBA pixels."""

@@ -11,11 +11,16 @@ What a student waits for, measured in Chromium with Voilà serving the notebooks
   (read from ``/proc`` for this script's child processes), and of the same update in
   this process (the kernel's own work: model, drawing, PNG; no messaging).
 * **ipympl drag** (``pages/bezier-ipympl-drag.ipynb``, ``%matplotlib widget``, 1000
-  samples): a control point dragged with 60 mouse moves 16 ms apart (a hand at 60 Hz);
-  every ``drawImage`` on a canvas is timestamped. Reported: the median interval between
-  two painted frames during the drag, the frames painted per mouse move, the lag of the
-  last frame after the mouse was released, the share of a core the kernel and Chromium
-  used meanwhile, and the frames the kernel drew (the test page's probe).
+  samples): a control point dragged with 120 mouse moves, one per animation frame of the
+  page (a hand at 60 Hz: Chromium itself delivers mouse moves once per frame). The
+  moves are dispatched inside the page (``MouseEvent`` on ipympl's canvas), because
+  Playwright's ``mouse.move`` is a round trip per move: under load it managed one move
+  per 50-60 ms, and the frames could then come no faster than that. Every ``drawImage``
+  on a canvas is timestamped. Reported: the median interval between two painted frames
+  during the drag, the mouse moves' own median interval, the frames painted per mouse
+  move, the lag of the last frame after the mouse was released, the WebSocket messages
+  per painted frame each way, the share of a core the kernel and Chromium used
+  meanwhile, and the frames the kernel drew (the test page's probe).
 
 Timings come from ``performance.now()`` inside the page, so Playwright's own round trips
 are not counted. This is a measurement, not a test (the project has no timed tests); the
@@ -49,6 +54,14 @@ CanvasRenderingContext2D.prototype.putImageData = function (...args) {
     return putImageData.apply(this, args);
 };
 document.addEventListener('mousemove', () => window.__moves.push(performance.now()), true);
+window.__sockets = {sent: 0, received: 0};
+const send = WebSocket.prototype.send;
+WebSocket.prototype.send = function (data) { window.__sockets.sent += 1; return send.call(this, data); };
+const socketOpen = Object.getOwnPropertyDescriptor(WebSocket.prototype, 'onmessage');
+Object.defineProperty(WebSocket.prototype, 'onmessage', {configurable: true,
+    get() { return socketOpen.get.call(this); },
+    set(handler) { socketOpen.set.call(this, function (event) {
+        window.__sockets.received += 1; return handler.call(this, event); }); }});
 document.addEventListener('keydown', () => window.__keys.push(performance.now()), true);
 """
 
@@ -195,7 +208,31 @@ def inline_latency(browser, url, presses, scale):
         context.close()
 
 
-def drag_frames(browser, url, scale, moves=60):
+#: A drag as a hand at 60 Hz makes it: press, one move per animation frame, release, all
+#: dispatched on the element under the mouse (ipympl's canvas) in the page's own clock.
+DRAG = """async ([x0, y0, moves, dx, dy]) => {
+    const target = document.elementFromPoint(x0, y0);
+    const fire = (type, x, y, buttons) => target.dispatchEvent(new MouseEvent(type, {
+        clientX: x, clientY: y, screenX: x, screenY: y, button: 0, buttons,
+        bubbles: true, cancelable: true, view: window}));
+    const frame = () => new Promise(resolve => requestAnimationFrame(resolve));
+    await frame();
+    const start = performance.now();
+    window.__moves = [];
+    const sockets = {...window.__sockets};
+    fire('mousedown', x0, y0, 1);
+    for (let k = 1; k <= moves; k++) {
+        await frame();
+        fire('mousemove', x0 + dx * k, y0 + dy * k, 1);
+    }
+    await frame();
+    const released = performance.now();
+    fire('mouseup', x0 + dx * moves, y0 + dy * moves, 0);
+    return [start, released, sockets, target.tagName];
+}"""
+
+
+def drag_frames(browser, url, scale, moves=120):
     """Frame intervals (ms) while dragging P_2 under ipympl, frames per move, release lag."""
     context, page = open_page(browser, url, "pages/bezier-ipympl-drag.ipynb", scale)
     try:
@@ -212,13 +249,9 @@ def drag_frames(browser, url, scale, moves=60):
         page.wait_for_timeout(300)
         cpu = {m: descendant_cpu(m) for m in ("ipykernel", "chrom")}
         wall = time.monotonic()
-        start = page.evaluate("performance.now()")
-        page.mouse.down()
-        for k in range(1, moves + 1):
-            page.mouse.move(x0 + 1.5 * k, y0 + 0.8 * k)
-            page.wait_for_timeout(16)  # the pace of a hand at 60 Hz, not a wait for a result
-        released = page.evaluate("performance.now()")
-        page.mouse.up()
+        start, released, sockets, element = page.evaluate(DRAG, [x0, y0, moves, 1.5, 0.8])
+        if element != "CANVAS":
+            raise RuntimeError(f"the drag began on a {element}, not on ipympl's canvas")
         # until no new frame for 600 ms (bounded)
         deadline, last = time.monotonic() + 20, -1
         while time.monotonic() < deadline:
@@ -236,9 +269,18 @@ def drag_frames(browser, url, scale, moves=60):
                 draws.append(t)
         during = [t for t in draws if t <= released + 1]
         intervals = [b - a for a, b in zip(during, during[1:])]
+        mouse = page.evaluate("window.__moves")
+        after = page.evaluate("window.__sockets")
+        frames = max(len(draws), 1)
         return {"intervals": intervals, "frames": len(draws), "moves": moves,
+                "mouse_interval": statistics.median([b - a for a, b in zip(mouse, mouse[1:])]),
                 "release_lag": (draws[-1] - released) if draws else None,
+                "messages_per_frame": {"to_kernel": (after["sent"] - sockets["sent"]) / frames,
+                                       "from_kernel": (after["received"]
+                                                       - sockets["received"]) / frames},
                 "cpu_share": {"kernel": cpu["ipykernel"] / wall, "browser": cpu["chrom"] / wall},
+                "cpu_per_frame": {"kernel": 1000.0 * cpu["ipykernel"] / frames,
+                                  "browser": 1000.0 * cpu["chrom"] / frames},
                 "duration_s": wall, "kernel_frames": end.get("frames"),
                 "kernel_moves": end.get("moves")}
     finally:
@@ -253,6 +295,7 @@ def main(argv=None):
     parser.add_argument("--presses", type=int, default=30)
     parser.add_argument("--scale", type=float, default=1.0, help="device pixel ratio")
     parser.add_argument("--json", metavar="FILE")
+    parser.add_argument("--only", choices=("inline", "drag"), help="measure only one part")
     args = parser.parse_args(argv)
     import os
 
@@ -267,25 +310,34 @@ def main(argv=None):
         work.mkdir()
         with voila(root, work) as url, sync_playwright() as playwright:
             browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
-            inline, arrivals, cpu = inline_latency(browser, url, args.presses, args.scale)
-            drag = drag_frames(browser, url, args.scale)
+            if args.only != "drag":
+                inline, arrivals, cpu = inline_latency(browser, url, args.presses, args.scale)
+            if args.only != "inline":
+                drag = drag_frames(browser, url, args.scale)
             browser.close()
-    result = {
-        "inline_update_ms": {"median": statistics.median(inline), "min": min(inline),
-                             "max": max(inline), "n": len(inline)},
-        "inline_picture_arrives_ms": {"median": statistics.median(arrivals)},
-        "inline_cpu_per_update_ms": {"kernel": cpu["ipykernel"], "server": cpu["-m voila"],
-                                     "in_process": in_process_cpu()},
-        "drag_frame_interval_ms": {"median": statistics.median(drag["intervals"])
-                                   if drag["intervals"] else None,
-                                   "n": len(drag["intervals"])},
-        "drag_frames_per_move": drag["frames"] / drag["moves"],
-        "drag_release_lag_ms": drag["release_lag"],
-        "drag_cpu_share": drag["cpu_share"], "drag_duration_s": drag["duration_s"],
-        "drag_kernel_frames": drag["kernel_frames"], "drag_kernel_moves": drag["kernel_moves"],
-        "device_pixel_ratio": args.scale,
-        "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],
-    }
+    result = {}
+    if args.only != "drag":
+        result.update({
+            "inline_update_ms": {"median": statistics.median(inline), "min": min(inline),
+                                 "max": max(inline), "n": len(inline)},
+            "inline_picture_arrives_ms": {"median": statistics.median(arrivals)},
+            "inline_cpu_per_update_ms": {"kernel": cpu["ipykernel"], "server": cpu["-m voila"],
+                                         "in_process": in_process_cpu()}})
+    if args.only != "inline":
+        result.update({
+            "drag_frame_interval_ms": {"median": statistics.median(drag["intervals"])
+                                       if drag["intervals"] else None,
+                                       "n": len(drag["intervals"])},
+            "drag_mouse_interval_ms": drag["mouse_interval"],
+            "drag_frames_per_move": drag["frames"] / drag["moves"],
+            "drag_messages_per_frame": drag["messages_per_frame"],
+            "drag_release_lag_ms": drag["release_lag"],
+            "drag_cpu_share": drag["cpu_share"], "drag_duration_s": drag["duration_s"],
+            "drag_cpu_per_frame_ms": drag["cpu_per_frame"],
+            "drag_kernel_frames": drag["kernel_frames"],
+            "drag_kernel_moves": drag["kernel_moves"]})
+    result.update({"device_pixel_ratio": args.scale,
+                   "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)]})
     print(json.dumps(result, indent=2))
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(result, indent=2))
