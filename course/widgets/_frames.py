@@ -139,6 +139,11 @@ class PngEncoder:
     ----------
     level : int
         zlib's compression level, 0-9.
+
+    Attributes
+    ----------
+    bands_compressed, bands_reused : int
+        How many bands were compressed, and how many kept from the previous frame.
     """
 
     def __init__(self, level=COMPRESS_LEVEL):
@@ -147,6 +152,7 @@ class PngEncoder:
         self.bands_reused = 0
         self._previous = None
         self._bands = None  # per band: (compressed bytes, adler32, uncompressed length)
+        self._opaque = None  # per band: are all its pixels opaque?
         self._channels = None
 
     def encode(self, rgba, dpi=None):
@@ -168,7 +174,7 @@ class PngEncoder:
         channels = 3 if all(self._opaque) else 4
         if channels != self._channels:
             changed = [True] * len(changed)
-        bands = list(self._bands) if self._bands is not None and not fresh else [None] * len(changed)
+        bands = [None] * len(changed) if fresh or self._bands is None else list(self._bands)
         for j, y in enumerate(starts):
             if not changed[j]:
                 self.bands_reused += 1
