@@ -33,6 +33,7 @@ on their homogeneous points (w x, w y, w), and with positive weights a piece kee
 convex-hull and tangent-cone properties the subdivision needs.
 """
 
+import bisect
 import math
 import weakref
 
@@ -50,6 +51,11 @@ from course.nurbs import NURBSCurve
 TINY = 1e-7
 #: More live pairs than this means the curves overlap along a stretch.
 MAX_PAIRS = 20000
+#: Pieces that lie on each other to within this share of the size are in contact: a
+#: touch (of any order) or a shared stretch, told apart by :func:`_contacts`.
+CONTACT = 1e-9
+OVERLAP = ("the curves overlap along a stretch (they share a piece of curve), so their "
+           "intersections are not isolated points")
 
 
 # --------------------------------------------------------------------------- pieces
@@ -183,7 +189,9 @@ def _separated(a, b):
     (axis_a, ca), (axis_b, cb) = cone_a, cone_b
     cos_sum = ca * cb - math.sqrt(max(1.0 - ca * ca, 0.0)) * math.sqrt(max(1.0 - cb * cb, 0.0))
     between = abs(sum(x * y for x, y in zip(axis_a, axis_b)))
-    return cos_sum > 0.0 and between < cos_sum
+    # (The margin: two collinear straight pieces have cos_sum = 1 and, rounded, between
+    # just below it; their cones are the same line, not disjoint.)
+    return cos_sum > 0.0 and between < cos_sum - 1e-12
 
 
 def _overlap(a, b, slack):
@@ -207,13 +215,52 @@ def _chord_start(a, b):
     return a.u0 + s * (a.u1 - a.u0), b.u0 + t * (b.u1 - b.u0)
 
 
-def _search(pairs, size, adjacent=None):
+def _coincident(a, b, band, tiny):
+    """True if the pieces lie on each other to within ``band``: a contact pair.
+
+    Every control point of both must lie within ``band`` of one line (the chord of the
+    larger piece), so that by the convex-hull property both pieces do; and, unless both
+    are smaller than ``tiny``, one piece's extent along that line must lie within the
+    other's (a piece that sticks out beyond the other is halved again, so that a contact
+    pair only covers where the curves are together). Halving a contact pair again could
+    not tell a touch from a shared stretch; :func:`_contacts` decides which it is.
+    """
+    longer = a if a.size >= b.size else b
+    start = [c[0] for c in longer.coords]
+    chord = [c[-1] - c[0] for c in longer.coords]
+    norm2 = sum(x * x for x in chord)
+    if not norm2 > 0.0:
+        return False
+    limit = band * band
+    extents = []
+    for piece in (a, b):
+        lo, hi = math.inf, -math.inf
+        for point in zip(*piece.coords):
+            d = [p - s for p, s in zip(point, start)]
+            along = sum(x * y for x, y in zip(d, chord)) / norm2
+            # The perpendicular part itself (not |d|² - along²: that cancels).
+            if sum((x - along * y) ** 2 for x, y in zip(d, chord)) > limit:
+                return False
+            lo, hi = min(lo, along), max(hi, along)
+        extents.append((lo, hi))
+    if a.size < tiny and b.size < tiny:
+        return True
+    (lo_a, hi_a), (lo_b, hi_b) = extents
+    margin = band / math.sqrt(norm2)
+    return (lo_b - margin <= lo_a and hi_a <= hi_b + margin) or \
+        (lo_a - margin <= lo_b and hi_b <= hi_a + margin)
+
+
+def _search(pairs, size, adjacent=None, contacts=None):
     """Halve overlapping pairs until each meets at most once; return Newton starts.
 
     Each start is (span_a, u_a, span_b, u_b). (Bézier clipping, tried here, needed fewer
     pairs but more arithmetic per pair, and was slower in Python on cubic pieces.)
+    Pairs that lie on each other to within ``CONTACT`` of the size (:func:`_coincident`)
+    are not halved further but appended to ``contacts`` (if given), for
+    :func:`_contacts`.
     """
-    slack, tiny = 1e-12 * size, TINY * size
+    slack, tiny, band = 1e-12 * size, TINY * size, CONTACT * size
     starts, splits = [], 0
     while pairs:
         a, b = pairs.pop()
@@ -221,14 +268,20 @@ def _search(pairs, size, adjacent=None):
             continue
         if adjacent is not None and not adjacent(a, b):
             continue
-        if (a.size < tiny and b.size < tiny) or _separated(a, b):
+        if _separated(a, b):
+            ua, ub = _chord_start(a, b)
+            starts.append((a.span, ua, b.span, ub))
+            continue
+        if contacts is not None and _coincident(a, b, band, tiny):
+            contacts.append((a, b))
+            continue
+        if a.size < tiny and b.size < tiny:
             ua, ub = _chord_start(a, b)
             starts.append((a.span, ua, b.span, ub))
             continue
         splits += 1
         if splits > MAX_PAIRS:
-            raise ValueError("the curves overlap along a stretch (they share a piece of "
-                             "curve), so their intersections are not isolated points")
+            raise ValueError(OVERLAP)
         a_left, a_right = a.halves() if a.size >= tiny else (a, None)
         b_left, b_right = b.halves() if b.size >= tiny else (b, None)
         for x in (a_left, a_right):
@@ -492,6 +545,153 @@ def _polished(a, b, starts, size, accept=None):
     return found
 
 
+def _foot(data, span, u, point):
+    """The closest point to ``point`` on span ``span`` of a curve, from the local u.
+
+    Gauss-Newton on |C(u) - point|², u kept in [0, 1]: (u, C(u), distance).
+    """
+    power, rational = data.power[span], data.rational
+    for _ in range(50):
+        value, slope = _values(power, u, rational)
+        speed = sum(x * x for x in slope)
+        if not speed > 0.0:
+            break
+        step = sum((p - v) * d for p, v, d in zip(point, value, slope)) / speed
+        new = min(max(u + step, 0.0), 1.0)
+        if abs(new - u) <= 1e-15:
+            u = new
+            break
+        u = new
+    value, _ = _values(power, u, rational)
+    return u, value, math.dist(value, point)
+
+
+def _contacts(a, b, contacts, size):
+    """The touches among the contact pairs, as (residual, (λ_a, λ_b), True), and the
+    stretches they cover; the overlap error where the curves share a stretch.
+
+    Contact pairs (:func:`_coincident`) whose parameter ranges meet on both curves form
+    a cluster: a stretch where the curves stay within ``CONTACT`` of the size of each
+    other. Two polynomial (or rational) pieces that share an open stretch lie on one
+    irreducible algebraic curve, so they go on sharing it until one of them ends: a
+    genuine overlap is bounded at both ends by ends of spans of a or b that lie on the
+    other curve. So a cluster is an overlap when it holds two such span ends more than
+    ``1e3 CONTACT`` of the size apart, and otherwise the neighbourhood of one touch. At
+    a touch of contact order k the distance grows like |Δλ|^k on both sides, so the touch
+    is put at the middle of the cluster on the curve where it is shorter, and at the
+    foot of the perpendicular from there on the other (a span end that lies on the other
+    curve to rounding, such as a shared end point, is taken as it is).
+    """
+    if not contacts:
+        return [], []
+    band = CONTACT * size
+    eps_a = 1e-12 * (a.lams[-1] - a.lams[0])
+    eps_b = 1e-12 * (b.lams[-1] - b.lams[0])
+    clusters = []  # [lo_a, hi_a, lo_b, hi_b, members]
+    for pa, pb in contacts:
+        new = [a.lam(pa.span, pa.u0), a.lam(pa.span, pa.u1), b.lam(pb.span, pb.u0),
+               b.lam(pb.span, pb.u1), [(pa, pb)]]
+        kept = []
+        for c in clusters:
+            if c[0] <= new[1] + eps_a and new[0] <= c[1] + eps_a and \
+                    c[2] <= new[3] + eps_b and new[2] <= c[3] + eps_b:
+                new = [min(c[0], new[0]), max(c[1], new[1]), min(c[2], new[2]),
+                       max(c[3], new[3]), c[4] + new[4]]
+            else:
+                kept.append(c)
+        clusters = kept + [new]
+    touches, stretches = [], []
+    for lo_a, hi_a, lo_b, hi_b, members in clusters:
+        on_other = []  # span ends on the other curve: (distance, λ_a, λ_b, point)
+        for lam in a.lams:
+            if lo_a - eps_a <= lam <= hi_a + eps_a:
+                got = _project(a, b, lam, members, 0)
+                if got[0] <= band:
+                    on_other.append(got)
+        for lam in b.lams:
+            if lo_b - eps_b <= lam <= hi_b + eps_b:
+                got = _project(b, a, lam, members, 1)
+                if got[0] <= band:
+                    on_other.append((got[0], got[2], got[1], got[3]))
+        for i, first in enumerate(on_other):
+            for second in on_other[i + 1:]:
+                if math.dist(first[3], second[3]) > 1e3 * band:
+                    raise ValueError(OVERLAP)
+        exact = [got for got in on_other if got[0] <= 1e-15 * size]
+        if exact:
+            distance, lam_a, lam_b, _ = min(exact)
+        else:
+            length_a = math.dist(_point(a, lo_a), _point(a, hi_a))
+            length_b = math.dist(_point(b, lo_b), _point(b, hi_b))
+            if length_a <= length_b:
+                distance, lam_a, lam_b, _ = _project(a, b, 0.5 * (lo_a + hi_a), members, 0)
+            else:
+                distance, lam_b, lam_a, _ = _project(b, a, 0.5 * (lo_b + hi_b), members, 1)
+            # A crossing at a small angle can also look like a contact: Newton from the
+            # middle then reaches it to rounding (at a true touch it cannot do much better
+            # than the middle, whose distance is already rounding there).
+            span_a, u = _span_of(a, lam_a)
+            span_b, v = _span_of(b, lam_b)
+            u, v, residual, _ = _polish_any(a, span_a, b, span_b, u, v)
+            if residual < 1e-3 * distance and -1e-9 <= u <= 1 + 1e-9 and \
+                    -1e-9 <= v <= 1 + 1e-9:
+                distance = residual
+                lam_a = a.lam(span_a, min(max(u, 0.0), 1.0))
+                lam_b = b.lam(span_b, min(max(v, 0.0), 1.0))
+        if distance <= 1e-9 * size:
+            touches.append((distance, (lam_a, lam_b), True))
+        stretches.append((lo_a, hi_a, lo_b, hi_b))
+    return touches, stretches
+
+
+def _span_of(data, lam):
+    lams = data.lams
+    span = min(max(bisect.bisect_right(lams, lam) - 1, 0), len(lams) - 2)
+    lo, hi = lams[span], lams[span + 1]
+    return span, (lam - lo) / (hi - lo)
+
+
+def _point(data, lam):
+    """The point at λ of a curve's search data."""
+    span, u = _span_of(data, lam)
+    return _values(data.power[span], u, data.rational)[0]
+
+
+def _project(data, other, lam, members, side):
+    """(distance, λ, λ_other, point): the point at λ and its foot on ``other``, started
+    from the contact pair of ``members`` (pairs (piece of a, piece of b); ``data`` is
+    side ``side`` of them) nearest to λ."""
+    span, u = _span_of(data, lam)
+    point = _values(data.power[span], u, data.rational)[0]
+
+    def gap(pair):
+        piece = pair[side]
+        lo, hi = data.lam(piece.span, piece.u0), data.lam(piece.span, piece.u1)
+        return max(lo - lam, lam - hi, 0.0)
+
+    piece = min(members, key=gap)[1 - side]
+    u_other, _, distance = _foot(other, piece.span, 0.5 * (piece.u0 + piece.u1), point)
+    return distance, lam, other.lam(piece.span, u_other), point
+
+
+def _outside(found, stretches):
+    """The polished crossings that are not inside (within their own width) a contact
+    stretch: a start polished into a touch is that touch, reported once by
+    :func:`_contacts`."""
+    if not stretches:
+        return found
+    kept = []
+    for entry in found:
+        lam_a, lam_b = entry[1]
+        for lo_a, hi_a, lo_b, hi_b in stretches:
+            wa, wb = hi_a - lo_a, hi_b - lo_b
+            if lo_a - wa <= lam_a <= hi_a + wa and lo_b - wb <= lam_b <= hi_b + wb:
+                break
+        else:
+            kept.append(entry)
+    return kept
+
+
 def _merge(found, breaks_a, breaks_b):
     """Sorted pairs, each once: the best of every cluster closer than 1e-7 of both domains.
 
@@ -690,7 +890,11 @@ def intersections(a, b):
         else:
             found.extend(got)
     if rest:
-        found.extend(_polished(first, second, _search(rest, size), size))
+        contacts = []
+        starts = _search(rest, size, contacts=contacts)
+        touches, stretches = _contacts(first, second, contacts, size)
+        found.extend(_outside(_polished(first, second, starts, size), stretches))
+        found.extend(touches)
     return _merge(found, first.breaks, second.breaks)
 
 
@@ -767,6 +971,11 @@ def self_intersections(curve):
     def accept(pair):
         return abs(pair[0] - pair[1]) > 1e-9 * width
 
-    found = _finish(whole, whole, _search(pairs, size, adjacent), size, accept)
+    contacts = []
+    starts = _search(pairs, size, adjacent, contacts)
+    touches, stretches = _contacts(whole, whole, contacts, size)
+    found = _outside(_polished(whole, whole, starts, size, accept), stretches)
+    found += [entry for entry in touches if accept(entry[1])]
+    found = _merge(found, whole.breaks, whole.breaks)
     return _merge([(0.0, tuple(sorted(row)), False) for row in found.tolist()],
                   whole.breaks, whole.breaks)

@@ -1,0 +1,186 @@
+"""High-order touches and true overlaps in course.intersections.
+
+Curves that only touch (with contact of any order) must get their touch points, never the
+"overlap along a stretch" error; curves that share a stretch must still get that error.
+
+Oracles: touches built on purpose where the exact touch point is known (the quartic
+y = 1/2 - 8 (u - 1/2)^4 and its tangent line, y = x^4 and y = x^6 against the x-axis, a
+cubic against its inflection tangent, two curves with third-order contact), the curves'
+own values (a(λ_a) = b(λ_b)), and overlaps built on purpose (a sub-piece of a curve by de
+Casteljau, collinear segments sharing a stretch).
+"""
+
+import numpy as np
+import pytest
+
+from course import _resultant
+from course import intersections as module
+from course.bezier import BezierCurve
+from course.curve import PiecewiseCurve
+from course.geometry import intersections, self_intersections
+from course.intersections import piecewise_from_bezier
+
+QUARTIC = [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]]  # y = 1/2 - 8 (u - 1/2)^4, x = 4 u
+#: How close a touch's parameters are to the exact ones: a touch of contact order k fixes
+#: them only to about (rounding)^(1/k) of the domain; the module states 1e-4.
+TOUCH = 1e-4
+
+
+def _subdivided(a, b, monkeypatch):
+    """The crossings by subdivision alone (the resultant route switched off)."""
+    with monkeypatch.context() as patch:
+        patch.setattr(_resultant, "MAX_DEGREE", 0)
+        module._CACHE.clear()
+        result = intersections(a, b)
+    module._CACHE.clear()
+    return result
+
+
+def _power_curve(domain, *coordinates):
+    """A one-span PiecewiseCurve λ -> (c_0(λ), c_1(λ), ...) from power coefficients in λ
+    (lowest first), on ``domain``; PiecewiseCurve's own coefficients are in s = λ - λ_0."""
+    from numpy.polynomial import Polynomial
+
+    degree = max(len(c) for c in coordinates) - 1
+    shift = Polynomial([domain[0], 1.0])  # λ = λ_0 + s
+    rows = np.zeros((degree + 1, len(coordinates)))
+    for d, c in enumerate(coordinates):
+        coef = Polynomial(c)(shift).coef
+        rows[:len(coef), d] = coef
+    return PiecewiseCurve(list(domain), [rows])
+
+
+def _check_touch(a, b, expected, monkeypatch=None):
+    for swap in (False, True):
+        first, second = (b, a) if swap else (a, b)
+        hits = intersections(first, second)
+        want = np.array(expected)[:, ::-1] if swap else np.array(expected)
+        assert hits.shape == want.shape, hits
+        np.testing.assert_allclose(hits, want, atol=TOUCH)
+        for lam_a, lam_b in hits:
+            assert np.linalg.norm(first(lam_a) - second(lam_b)) <= 1e-9
+        if monkeypatch is not None:
+            slow = _subdivided(first, second, monkeypatch)
+            assert slow.shape == want.shape
+            np.testing.assert_allclose(slow, want, atol=TOUCH)
+
+
+def test_a_quartic_touching_its_tangent_line(monkeypatch):
+    """The case of issue 15: fourth-order contact at (2, 1/2), u = 1/2."""
+    quartic = BezierCurve(QUARTIC)
+    line = BezierCurve([[-1, 0.5], [5, 0.5]])  # (2, 1/2) at λ = 1/2
+    _check_touch(quartic, line, [[0.5, 0.5]], monkeypatch)
+    # The same line as a cubic with an uneven speed: x = -1 + 6 (3 t² - 2 t³), so that
+    # x = 2 at t = 1/2 still (its Bézier points bunch up at the ends).
+    uneven = BezierCurve([[-1, 0.5], [-1, 0.5], [5, 0.5], [5, 0.5]])
+    _check_touch(quartic, uneven, [[0.5, 0.5]], monkeypatch)
+    # And as a spline: the line cut into spans, the touch inside one of them.
+    spans = piecewise_from_bezier([[[-1, 0.5], [0.2, 0.5]], [[0.2, 0.5], [3.5, 0.5]],
+                                   [[3.5, 0.5], [5, 0.5]]], [0.0, 1.0, 2.0, 3.0])
+    _check_touch(quartic, spans, [[0.5, 1 + 1.8 / 3.3]], monkeypatch)
+
+
+@pytest.mark.parametrize("power", [4, 6])
+def test_even_powers_against_the_x_axis(power, monkeypatch):
+    """y = x^k (k = 4, 6) touches y = 0 at the origin with contact of order k."""
+    curve = _power_curve((-1.0, 1.0), [0, 1], [0] * power + [1])
+    axis = PiecewiseCurve([-1, 1], [[[-1.5, 0.0], [1.5, 0.0]]])  # x = 1.5 (λ + 1) - 1.5
+    _check_touch(curve, axis, [[0.0, 0.0]], monkeypatch)
+    # Moved below the axis, the line misses; moved above it, it crosses twice (there
+    # λ = x / 1.5 on the line).
+    below = PiecewiseCurve([-1, 1], [[[-1.5, -1e-3], [1.5, 0.0]]])
+    assert intersections(curve, below).shape == (0, 2)
+    above = PiecewiseCurve([-1, 1], [[[-1.5, 1e-3], [1.5, 0.0]]])
+    x = 1e-3 ** (1.0 / power)
+    _check_touch(curve, above, [[-x, -x / 1.5], [x, x / 1.5]])
+
+
+def test_a_cubic_crossing_its_inflection_tangent():
+    """y = x³ meets y = 0 with third-order contact (a crossing, tangent there)."""
+    cubic = _power_curve((-1.0, 1.0), [0, 1], [0, 0, 0, 1])
+    axis = BezierCurve([[-2.0, 0.0], [2.0, 0.0]])
+    _check_touch(cubic, axis, [[0.0, 0.5]])
+
+
+def test_two_curves_with_third_order_contact(monkeypatch):
+    """y = x² + x³ and y = x² - x³ share position, tangent and curvature at the origin."""
+    up = _power_curve((-0.8, 0.9), [0, 1], [0, 0, 1, 1])
+    down = _power_curve((-1.0, 0.7), [0, 1], [0, 0, 1, -1])
+    _check_touch(up, down, [[0.0, 0.0]], monkeypatch)
+    # 3-D: the same pair lifted onto the plane z = x (the subdivision route only).
+    up3 = _power_curve((-0.8, 0.9), [0, 1], [0, 0, 1, 1], [0, 1])
+    down3 = _power_curve((-1.0, 0.7), [0, 1], [0, 0, 1, -1], [0, 1])
+    _check_touch(up3, down3, [[0.0, 0.0]])
+
+
+def test_a_quartic_touching_a_copy_of_itself_turned_over(monkeypatch):
+    """Two quartics back to back, y = 1/2 ± 8 (u - 1/2)^4: fourth-order contact of two
+    curved pieces (the resultant route, n m = 16, has a fourfold root)."""
+    quartic = BezierCurve(QUARTIC)
+    flipped = BezierCurve(np.array(QUARTIC, dtype=float) * [1, -1] + [0, 1])
+    _check_touch(quartic, flipped, [[0.5, 0.5]], monkeypatch)
+
+
+def test_a_high_order_self_touch():
+    """A curve whose last span runs back along the quartic's tangent line y = 1/2."""
+    line_up = np.linspace([4.0, 0.0], [5.0, 0.5], 5)
+    line_back = np.linspace([5.0, 0.5], [-1.0, 0.5], 5)
+    curve = piecewise_from_bezier([QUARTIC, line_up, line_back])  # spans [0,1], [1,2], [2,3]
+    hits = self_intersections(curve)
+    np.testing.assert_allclose(hits, [[0.5, 2.5]], atol=TOUCH)
+    np.testing.assert_allclose(curve(hits[0, 0]), curve(hits[0, 1]), atol=1e-9)
+
+
+def test_a_sub_piece_of_a_curve_still_overlaps_it():
+    curve = BezierCurve([[0, 0], [1, 2], [2, -1], [3, 1]])
+    for lo, hi in ((0.2, 0.7), (0.0, 0.5), (0.3, 1.0)):
+        piece = BezierCurve(curve.control_points)
+        # The sub-piece by de Casteljau: eq. 7.14 at hi, then at lo / hi on the left part.
+        points = np.asarray(curve.control_points, dtype=float)
+        left = _split(points, hi)[0]
+        sub = BezierCurve(_split(left, lo / hi)[1])
+        np.testing.assert_allclose(sub(0.5), piece(lo + 0.5 * (hi - lo)), atol=1e-14)
+        with pytest.raises(ValueError, match="overlap along a stretch"):
+            intersections(curve, sub)
+        with pytest.raises(ValueError, match="overlap along a stretch"):
+            intersections(sub, curve)
+    quartic = BezierCurve(QUARTIC)
+    with pytest.raises(ValueError, match="overlap along a stretch"):
+        intersections(quartic, BezierCurve(_split(np.array(QUARTIC, float), 0.6)[0]))
+
+
+def _split(points, u):
+    """de Casteljau at u: the control points of the two halves."""
+    left, right, row = [points[0]], [points[-1]], points
+    while len(row) > 1:
+        row = (1 - u) * row[:-1] + u * row[1:]
+        left.append(row[0])
+        right.append(row[-1])
+    return np.array(left), np.array(right[::-1])
+
+
+def test_collinear_segments_sharing_a_stretch_overlap():
+    first = BezierCurve([[0, 0], [2, 1]])
+    second = BezierCurve([[1, 0.5], [3, 1.5]])
+    for a, b in ((first, second), (second, first)):
+        with pytest.raises(ValueError, match="overlap along a stretch"):
+            intersections(a, b)
+    # The same stretch as cubics with uneven speeds, and in 3-D.
+    cubic = BezierCurve([[1, 0.5], [1, 0.5], [3, 1.5], [3, 1.5]])
+    with pytest.raises(ValueError, match="overlap along a stretch"):
+        intersections(first, cubic)
+    with pytest.raises(ValueError, match="overlap along a stretch"):
+        intersections(BezierCurve([[0, 0, 0], [2, 1, 3]]), BezierCurve([[1, 0.5, 1.5],
+                                                                       [3, 1.5, 4.5]]))
+    # Collinear segments that only share an end point meet there once; apart, never.
+    touching = BezierCurve([[2, 1], [3, 1.5]])
+    np.testing.assert_allclose(intersections(first, touching), [[1.0, 0.0]], atol=1e-12)
+    apart = BezierCurve([[2.5, 1.25], [3, 1.5]])
+    assert intersections(first, apart).shape == (0, 2)
+
+
+def test_a_curve_against_itself_overlaps():
+    for curve in (BezierCurve(QUARTIC), BezierCurve([[0, 0], [1, 2], [2, -1], [3, 1]]),
+                  BezierCurve([[0, 0], [4, 0]])):
+        with pytest.raises(ValueError, match="overlap along a stretch"):
+            intersections(curve, curve)
