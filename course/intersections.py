@@ -54,6 +54,9 @@ MAX_PAIRS = 20000
 #: Pieces that lie on each other to within this share of the size are in contact: a
 #: touch (of any order) or a shared stretch, told apart by :func:`_contacts`.
 CONTACT = 1e-9
+#: Where the curves of a contact cluster are closer than this share of the size, the
+#: middle is taken as the touch point (just above the rounding of the distance).
+LEVEL = 1e-13
 OVERLAP = ("the curves overlap along a stretch (they share a piece of curve), so their "
            "intersections are not isolated points")
 
@@ -624,9 +627,9 @@ def _contacts(a, b, contacts, size):
             length_a = math.dist(_point(a, lo_a), _point(a, hi_a))
             length_b = math.dist(_point(b, lo_b), _point(b, hi_b))
             if length_a <= length_b:
-                distance, lam_a, lam_b, _ = _project(a, b, 0.5 * (lo_a + hi_a), members, 0)
+                distance, lam_a, lam_b = _middle(a, b, lo_a, hi_a, members, 0, size)
             else:
-                distance, lam_b, lam_a, _ = _project(b, a, 0.5 * (lo_b + hi_b), members, 1)
+                distance, lam_b, lam_a = _middle(b, a, lo_b, hi_b, members, 1, size)
             # A crossing at a small angle can also look like a contact: Newton from the
             # middle then reaches it to rounding (at a true touch it cannot do much better
             # than the middle, whose distance is already rounding there).
@@ -642,6 +645,46 @@ def _contacts(a, b, contacts, size):
             touches.append((distance, (lam_a, lam_b), True))
         stretches.append((lo_a, hi_a, lo_b, hi_b))
     return touches, stretches
+
+
+def _middle(data, other, lo, hi, members, side, size):
+    """(distance, λ, λ_other) at the middle of where a contact cluster's curves are
+    closer than ``LEVEL`` of the size: λ on ``data`` in [lo, hi], its foot on ``other``.
+
+    The distance is sampled across the cluster and its crossings of the level found by
+    bisection on each side. Near a touch of contact order k it is c |Δλ|^k plus higher
+    terms, so the middle of the level set is off the touch only by those (the middle of
+    the cluster itself is only as good as its pieces' ends)."""
+    level = LEVEL * size
+
+    def distance(lam):
+        return _project(data, other, lam, members, side)[0]
+
+    grid = [lo + (hi - lo) * i / 64 for i in range(65)]
+    values = [distance(lam) for lam in grid]
+    inside = [i for i, d in enumerate(values) if d <= level]
+    if not inside:
+        best = min(range(65), key=values.__getitem__)
+        got = _project(data, other, grid[best], members, side)
+        return got[0], got[1], got[2]
+    ends = []
+    for i, step in ((inside[0], -1), (inside[-1], 1)):
+        j = i + step
+        if not 0 <= j <= 64:
+            ends.append(grid[i])
+            continue
+        near, far = grid[i], grid[j]  # distance(near) <= level < distance(far)
+        for _ in range(60):
+            mid = 0.5 * (near + far)
+            if mid in (near, far):
+                break
+            if distance(mid) <= level:
+                near = mid
+            else:
+                far = mid
+        ends.append(near)
+    got = _project(data, other, 0.5 * (ends[0] + ends[1]), members, side)
+    return got[0], got[1], got[2]
 
 
 def _span_of(data, lam):

@@ -21,9 +21,10 @@ from course.geometry import intersections, self_intersections
 from course.intersections import piecewise_from_bezier
 
 QUARTIC = [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]]  # y = 1/2 - 8 (u - 1/2)^4, x = 4 u
-#: How close a touch's parameters are to the exact ones: a touch of contact order k fixes
-#: them only to about (rounding)^(1/k) of the domain; the module states 1e-4.
-TOUCH = 1e-4
+#: How close a touch's parameters must be to the exact ones. Newton alone fixes a touch
+#: of contact order k only to about (rounding)^(1/k) (1e-4 for k = 4); the middle of the
+#: contact stretch does far better on these curves.
+TOUCH = 1e-6
 
 
 def _subdivided(a, b, monkeypatch):
@@ -93,6 +94,20 @@ def test_even_powers_against_the_x_axis(power, monkeypatch):
     above = PiecewiseCurve([-1, 1], [[[-1.5, 1e-3], [1.5, 0.0]]])
     x = 1e-3 ** (1.0 / power)
     _check_touch(curve, above, [[-x, -x / 1.5], [x, x / 1.5]])
+
+
+@pytest.mark.parametrize("coefficients, domain", [
+    ([0, 0, 0, 0, 1], (-0.7, 1.3)), ([0, 0, 0, 0, 1, 0.5], (-0.6, 1.1)),
+    ([0, 0, 0, 0, 0, 0, 1], (-0.37, 1.2)), ([0, 0, 0, 1], (-0.3, 0.9))])
+def test_touches_away_from_the_middle_of_the_domain(coefficients, domain, monkeypatch):
+    """x^4, x^4 + x^5 / 2, x^6 and x^3 against y = 0, the touch at λ = 0 off the middle
+    of an uneven domain, and a line of uneven speed (so no halving lands on the touch)."""
+    curve = _power_curve(domain, [0, 1], coefficients)
+    line = PiecewiseCurve([0, 1], [[[-1.1, 0.0], [2.5, 0.0]]])  # x = 0 at λ = 1.1 / 2.5
+    _check_touch(curve, line, [[0.0, 1.1 / 2.5]], monkeypatch)
+    uneven = BezierCurve([[-1.1, 0.0], [-1.1, 0.0], [1.4, 0.0], [1.4, 0.0]])
+    t = 0.459914115826940  # -1.1 + 2.5 (3 t² - 2 t³) = 0 (SymPy nsolve)
+    _check_touch(curve, uneven, [[0.0, t]], monkeypatch)
 
 
 def test_a_cubic_crossing_its_inflection_tangent():
