@@ -28,18 +28,21 @@ becomes a Newton start. Two plane cubic spans (the common case) do this on Pytho
 is read straight from its control points, so that a first call on new curves costs
 little more than a repeated one. Wherever that route cannot decide safely (overlapping
 pieces, tangential touches, double points) the pair is subdivided as above, so the
-answer is never worse than subdivision's. NURBS pieces are rational Bézier pieces: both routes work
+answer is never worse than subdivision's. Where pieces lie on each other to within
+rounding (a touch of high contact order, or a shared stretch), halving cannot separate
+them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS pieces are rational Bézier pieces: both routes work
 on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
 convex-hull and tangent-cone properties the subdivision needs.
 """
 
-import bisect
 import math
 import weakref
 
 import numpy as np
 
 from course import _resultant
+from course._polish import (CONTACT, OVERLAP, _contacts, _outside, _polish,  # noqa: F401
+                            _polish_any, _polish_cubics, _values)
 from course._bezier_pieces import (_bernstein_to_power, bezier_pieces,  # noqa: F401
                                    piecewise_from_bezier, power_to_bernstein,
                                    rational_bezier_pieces)
@@ -51,16 +54,6 @@ from course.nurbs import NURBSCurve
 TINY = 1e-7
 #: More live pairs than this means the curves overlap along a stretch.
 MAX_PAIRS = 20000
-#: Pieces that lie on each other to within this share of the size are in contact: a
-#: touch (of any order) or a shared stretch, told apart by :func:`_contacts`.
-CONTACT = 1e-9
-#: Where the curves of a contact cluster are closer than this share of the size, the
-#: middle is taken as the touch point (just above the rounding of the distance).
-LEVEL = 1e-13
-OVERLAP = ("the curves overlap along a stretch (they share a piece of curve), so their "
-           "intersections are not isolated points")
-
-
 # --------------------------------------------------------------------------- pieces
 #
 # The search itself works on plain Python floats: a pair of cubic pieces is a dozen
@@ -294,152 +287,6 @@ def _search(pairs, size, adjacent=None, contacts=None):
     return starts
 
 
-# --------------------------------------------------------------------------- Newton
-
-
-def _polish(power_a, power_b, ua, ub):
-    """Gauss-Newton on A(u) - B(v) = 0 (Newton for plane curves).
-
-    Returns (u, v, residual, touch): touch is True where the tangents are parallel at
-    the solution, which Newton then reaches only linearly. The residual is |A - B| at
-    the last iterate (a start that wanders to a small step far from any crossing is
-    caught here).
-
-    ``power_a`` holds, per coordinate, the power coefficients highest first.
-    """
-    touch = False
-    for _ in range(40):
-        aa = bb = ab = fa = fb = 0.0
-        for ca, cb in zip(power_a, power_b):
-            va, da = ca[0], 0.0
-            for c in ca[1:]:  # Horner's rule for the value and the slope together
-                da = da * ua + va
-                va = va * ua + c
-            vb, db = cb[0], 0.0
-            for c in cb[1:]:
-                db = db * ub + vb
-                vb = vb * ub + c
-            f = va - vb
-            aa += da * da
-            bb += db * db
-            ab += da * db
-            fa += f * da
-            fb += f * db
-        det = aa * bb - ab * ab
-        touch = not det > 1e-6 * aa * bb  # nearly parallel tangents: a tangential touch
-        if not det > 1e-10 * aa * bb:  # parallel tangents (a touch): damp the step
-            damping = 1e-6 * (aa + bb)
-            aa, bb = aa + damping, bb + damping
-            det = aa * bb - ab * ab
-            if not det > 0.0:
-                break
-        step_a, step_b = (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det
-        ua, ub = ua - step_a, ub - step_b
-        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
-            return ua, ub, math.inf, False  # it left the pieces: a near miss
-        if abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15:
-            break
-        if not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9:
-            # Newton squares the error, so the error left is about C * 1e-18 (C the
-            # ratio of second to first derivatives): below the rounding of the points.
-            break
-    residual = 0.0
-    for ca, cb in zip(power_a, power_b):
-        va, vb = ca[0], cb[0]
-        for c in ca[1:]:
-            va = va * ua + c
-        for c in cb[1:]:
-            vb = vb * ub + c
-        residual += (va - vb) ** 2
-    return ua, ub, math.sqrt(residual), touch
-
-
-def _polish_cubics(power_a, power_b, ua, ub):
-    """:func:`_polish` written out for two plane cubic pieces (the common case)."""
-    (a0, a1, a2, a3), (b0, b1, b2, b3) = power_a
-    (c0, c1, c2, c3), (d0, d1, d2, d3) = power_b
-    touch = False
-    for _ in range(40):
-        xa = ((a0 * ua + a1) * ua + a2) * ua + a3
-        ya = ((b0 * ua + b1) * ua + b2) * ua + b3
-        xb = ((c0 * ub + c1) * ub + c2) * ub + c3
-        yb = ((d0 * ub + d1) * ub + d2) * ub + d3
-        dxa = (3.0 * a0 * ua + 2.0 * a1) * ua + a2
-        dya = (3.0 * b0 * ua + 2.0 * b1) * ua + b2
-        dxb = (3.0 * c0 * ub + 2.0 * c1) * ub + c2
-        dyb = (3.0 * d0 * ub + 2.0 * d1) * ub + d2
-        fx, fy = xa - xb, ya - yb
-        # Newton on (x, y): [A' -B'] (δa, δb) = F, by Cramer's rule.
-        det = dxb * dya - dxa * dyb
-        scale = (dxa * dxa + dya * dya) * (dxb * dxb + dyb * dyb)
-        if not det * det > 1e-6 * scale:  # nearly parallel tangents: let _polish damp
-            return _polish(power_a, power_b, ua, ub)
-        step_a = (dxb * fy - dyb * fx) / det
-        step_b = (dxa * fy - dya * fx) / det
-        ua, ub = ua - step_a, ub - step_b
-        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
-            return ua, ub, math.inf, False  # it left the pieces: a near miss
-        if abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9:
-            break  # as in _polish: the error left is far below rounding
-    xa = ((a0 * ua + a1) * ua + a2) * ua + a3
-    ya = ((b0 * ua + b1) * ua + b2) * ua + b3
-    xb = ((c0 * ub + c1) * ub + c2) * ub + c3
-    yb = ((d0 * ub + d1) * ub + d2) * ub + d3
-    return ua, ub, math.hypot(xa - xb, ya - yb), touch
-
-
-def _values(power, u, rational):
-    """Point and derivative of one piece at u, from its power coefficients (Horner)."""
-    values, slopes = [], []
-    for c in power:
-        v, d = c[0], 0.0
-        for x in c[1:]:
-            d = d * u + v
-            v = v * u + x
-        values.append(v)
-        slopes.append(d)
-    if rational:  # P = A / W, P' = (A' - P W') / W
-        w, dw = values.pop(), slopes.pop()
-        values = [v / w for v in values]
-        slopes = [(d - v * dw) / w for v, d in zip(values, slopes)]
-    return values, slopes
-
-
-def _polish_any(a, span_a, b, span_b, ua, ub):
-    """:func:`_polish` for pieces of any kind (rational ones through :func:`_values`)."""
-    if not (a.rational or b.rational):
-        return _polish(a.power[span_a], b.power[span_b], ua, ub)
-    power_a, power_b = a.power[span_a], b.power[span_b]
-    touch = False
-    for _ in range(40):
-        pa, da = _values(power_a, ua, a.rational)
-        pb, db = _values(power_b, ub, b.rational)
-        aa = sum(x * x for x in da)
-        bb = sum(x * x for x in db)
-        ab = sum(x * y for x, y in zip(da, db))
-        f = [x - y for x, y in zip(pa, pb)]
-        fa = sum(x * y for x, y in zip(f, da))
-        fb = sum(x * y for x, y in zip(f, db))
-        det = aa * bb - ab * ab
-        touch = not det > 1e-6 * aa * bb
-        if not det > 1e-10 * aa * bb:
-            damping = 1e-6 * (aa + bb)
-            aa, bb = aa + damping, bb + damping
-            det = aa * bb - ab * ab
-            if not det > 0.0:
-                break
-        step_a, step_b = (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det
-        ua, ub = ua - step_a, ub - step_b
-        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
-            return ua, ub, math.inf, False
-        if (abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15) or \
-                (not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9):
-            break  # as in _polish
-    pa, _ = _values(power_a, ua, a.rational)
-    pb, _ = _values(power_b, ub, b.rational)
-    return ua, ub, math.dist(pa, pb), touch
-
-
 class _Curve:
     """A curve's Bézier pieces: NumPy arrays for the resultant, Python lists for the
     search, and each span's power form (per coordinate, highest power first) for Newton.
@@ -546,193 +393,6 @@ def _polished(a, b, starts, size, accept=None):
             if accept is None or accept(pair):
                 found.append((residual, pair, touch))
     return found
-
-
-def _foot(data, span, u, point):
-    """The closest point to ``point`` on span ``span`` of a curve, from the local u.
-
-    Gauss-Newton on |C(u) - point|², u kept in [0, 1]: (u, C(u), distance).
-    """
-    power, rational = data.power[span], data.rational
-    for _ in range(50):
-        value, slope = _values(power, u, rational)
-        speed = sum(x * x for x in slope)
-        if not speed > 0.0:
-            break
-        step = sum((p - v) * d for p, v, d in zip(point, value, slope)) / speed
-        new = min(max(u + step, 0.0), 1.0)
-        if abs(new - u) <= 1e-15:
-            u = new
-            break
-        u = new
-    value, _ = _values(power, u, rational)
-    return u, value, math.dist(value, point)
-
-
-def _contacts(a, b, contacts, size):
-    """The touches among the contact pairs, as (residual, (λ_a, λ_b), True), and the
-    stretches they cover; the overlap error where the curves share a stretch.
-
-    Contact pairs (:func:`_coincident`) whose parameter ranges meet on both curves form
-    a cluster: a stretch where the curves stay within ``CONTACT`` of the size of each
-    other. Two polynomial (or rational) pieces that share an open stretch lie on one
-    irreducible algebraic curve, so they go on sharing it until one of them ends: a
-    genuine overlap is bounded at both ends by ends of spans of a or b that lie on the
-    other curve. So a cluster is an overlap when it holds two such span ends more than
-    ``1e3 CONTACT`` of the size apart, and otherwise the neighbourhood of one touch. At
-    a touch of contact order k the distance grows like |Δλ|^k on both sides, so the touch
-    is put at the middle of the cluster on the curve where it is shorter, and at the
-    foot of the perpendicular from there on the other (a span end that lies on the other
-    curve to rounding, such as a shared end point, is taken as it is).
-    """
-    if not contacts:
-        return [], []
-    band = CONTACT * size
-    eps_a = 1e-12 * (a.lams[-1] - a.lams[0])
-    eps_b = 1e-12 * (b.lams[-1] - b.lams[0])
-    clusters = []  # [lo_a, hi_a, lo_b, hi_b, members]
-    for pa, pb in contacts:
-        new = [a.lam(pa.span, pa.u0), a.lam(pa.span, pa.u1), b.lam(pb.span, pb.u0),
-               b.lam(pb.span, pb.u1), [(pa, pb)]]
-        kept = []
-        for c in clusters:
-            if c[0] <= new[1] + eps_a and new[0] <= c[1] + eps_a and \
-                    c[2] <= new[3] + eps_b and new[2] <= c[3] + eps_b:
-                new = [min(c[0], new[0]), max(c[1], new[1]), min(c[2], new[2]),
-                       max(c[3], new[3]), c[4] + new[4]]
-            else:
-                kept.append(c)
-        clusters = kept + [new]
-    touches, stretches = [], []
-    for lo_a, hi_a, lo_b, hi_b, members in clusters:
-        on_other = []  # span ends on the other curve: (distance, λ_a, λ_b, point)
-        for lam in a.lams:
-            if lo_a - eps_a <= lam <= hi_a + eps_a:
-                got = _project(a, b, lam, members, 0)
-                if got[0] <= band:
-                    on_other.append(got)
-        for lam in b.lams:
-            if lo_b - eps_b <= lam <= hi_b + eps_b:
-                got = _project(b, a, lam, members, 1)
-                if got[0] <= band:
-                    on_other.append((got[0], got[2], got[1], got[3]))
-        for i, first in enumerate(on_other):
-            for second in on_other[i + 1:]:
-                if math.dist(first[3], second[3]) > 1e3 * band:
-                    raise ValueError(OVERLAP)
-        exact = [got for got in on_other if got[0] <= 1e-15 * size]
-        if exact:
-            distance, lam_a, lam_b, _ = min(exact)
-        else:
-            length_a = math.dist(_point(a, lo_a), _point(a, hi_a))
-            length_b = math.dist(_point(b, lo_b), _point(b, hi_b))
-            if length_a <= length_b:
-                distance, lam_a, lam_b = _middle(a, b, lo_a, hi_a, members, 0, size)
-            else:
-                distance, lam_b, lam_a = _middle(b, a, lo_b, hi_b, members, 1, size)
-            # A crossing at a small angle can also look like a contact: Newton from the
-            # middle then reaches it to rounding (at a true touch it cannot do much better
-            # than the middle, whose distance is already rounding there).
-            span_a, u = _span_of(a, lam_a)
-            span_b, v = _span_of(b, lam_b)
-            u, v, residual, _ = _polish_any(a, span_a, b, span_b, u, v)
-            if residual < 1e-3 * distance and -1e-9 <= u <= 1 + 1e-9 and \
-                    -1e-9 <= v <= 1 + 1e-9:
-                distance = residual
-                lam_a = a.lam(span_a, min(max(u, 0.0), 1.0))
-                lam_b = b.lam(span_b, min(max(v, 0.0), 1.0))
-        if distance <= 1e-9 * size:
-            touches.append((distance, (lam_a, lam_b), True))
-        stretches.append((lo_a, hi_a, lo_b, hi_b))
-    return touches, stretches
-
-
-def _middle(data, other, lo, hi, members, side, size):
-    """(distance, λ, λ_other) at the middle of where a contact cluster's curves are
-    closer than ``LEVEL`` of the size: λ on ``data`` in [lo, hi], its foot on ``other``.
-
-    The distance is sampled across the cluster and its crossings of the level found by
-    bisection on each side. Near a touch of contact order k it is c |Δλ|^k plus higher
-    terms, so the middle of the level set is off the touch only by those (the middle of
-    the cluster itself is only as good as its pieces' ends)."""
-    level = LEVEL * size
-
-    def distance(lam):
-        return _project(data, other, lam, members, side)[0]
-
-    grid = [lo + (hi - lo) * i / 64 for i in range(65)]
-    values = [distance(lam) for lam in grid]
-    inside = [i for i, d in enumerate(values) if d <= level]
-    if not inside:
-        best = min(range(65), key=values.__getitem__)
-        got = _project(data, other, grid[best], members, side)
-        return got[0], got[1], got[2]
-    ends = []
-    for i, step in ((inside[0], -1), (inside[-1], 1)):
-        j = i + step
-        if not 0 <= j <= 64:
-            ends.append(grid[i])
-            continue
-        near, far = grid[i], grid[j]  # distance(near) <= level < distance(far)
-        for _ in range(60):
-            mid = 0.5 * (near + far)
-            if mid in (near, far):
-                break
-            if distance(mid) <= level:
-                near = mid
-            else:
-                far = mid
-        ends.append(near)
-    got = _project(data, other, 0.5 * (ends[0] + ends[1]), members, side)
-    return got[0], got[1], got[2]
-
-
-def _span_of(data, lam):
-    lams = data.lams
-    span = min(max(bisect.bisect_right(lams, lam) - 1, 0), len(lams) - 2)
-    lo, hi = lams[span], lams[span + 1]
-    return span, (lam - lo) / (hi - lo)
-
-
-def _point(data, lam):
-    """The point at λ of a curve's search data."""
-    span, u = _span_of(data, lam)
-    return _values(data.power[span], u, data.rational)[0]
-
-
-def _project(data, other, lam, members, side):
-    """(distance, λ, λ_other, point): the point at λ and its foot on ``other``, started
-    from the contact pair of ``members`` (pairs (piece of a, piece of b); ``data`` is
-    side ``side`` of them) nearest to λ."""
-    span, u = _span_of(data, lam)
-    point = _values(data.power[span], u, data.rational)[0]
-
-    def gap(pair):
-        piece = pair[side]
-        lo, hi = data.lam(piece.span, piece.u0), data.lam(piece.span, piece.u1)
-        return max(lo - lam, lam - hi, 0.0)
-
-    piece = min(members, key=gap)[1 - side]
-    u_other, _, distance = _foot(other, piece.span, 0.5 * (piece.u0 + piece.u1), point)
-    return distance, lam, other.lam(piece.span, u_other), point
-
-
-def _outside(found, stretches):
-    """The polished crossings that are not inside (within their own width) a contact
-    stretch: a start polished into a touch is that touch, reported once by
-    :func:`_contacts`."""
-    if not stretches:
-        return found
-    kept = []
-    for entry in found:
-        lam_a, lam_b = entry[1]
-        for lo_a, hi_a, lo_b, hi_b in stretches:
-            wa, wb = hi_a - lo_a, hi_b - lo_b
-            if lo_a - wa <= lam_a <= hi_a + wa and lo_b - wb <= lam_b <= hi_b + wb:
-                break
-        else:
-            kept.append(entry)
-    return kept
 
 
 def _merge(found, breaks_a, breaks_b):
@@ -881,6 +541,10 @@ def intersections(a, b):
         Each is polished by Newton's method until a step is below 1e-9 in the local
         parameter (Newton squares the error, so what is left is far below rounding), so
         ``a(λ_a)`` and ``b(λ_b)`` agree to about 1e-15 of the curves' size.
+        Where the curves only touch (parallel tangents, contact of any order), the row
+        is the middle of the stretch where they are closer than 1e-13 of their size
+        (:mod:`course._polish`), and the two points agree to that: Newton alone would fix
+        a touch of contact order k only to about (1e-16)^(1/k) in λ.
 
     Raises
     ------
@@ -888,7 +552,9 @@ def intersections(a, b):
         If either is not a polynomial or NURBS Curve.
     ValueError
         If the dimensions differ, or the curves overlap along a stretch (infinitely many
-        common points).
+        common points): a stretch where they lie within ``CONTACT`` (1e-9) of their size
+        of each other and which ends, at both ends, in an end of a span of a or b lying
+        on the other curve (see :func:`course._polish._contacts`). A touch never raises.
 
     Notes
     -----
@@ -898,8 +564,11 @@ def intersections(a, b):
     3. A pair whose tangent cones are disjoint (the directions of one piece's polygon
        legs never parallel to the other's) meets at most once: it goes to Newton, started
        where the chords cross. Any other pair is halved by de Casteljau and its four
-       sub-pairs go back to step 2. A pair smaller than ``TINY`` of the size goes to
-       Newton as it is (a tangential touch).
+       sub-pairs go back to step 2. A pair whose pieces lie on each other to within
+       ``CONTACT`` of the size (all control points near one line, one piece's extent
+       within the other's) is a contact: a touch or a shared stretch, decided on the
+       clusters of such pairs. A pair smaller than ``TINY`` of the size goes to Newton
+       as it is.
     4. Gauss-Newton on A(u) - B(v) = 0 (exact Newton for plane curves); a start whose
        residual stays above 1e-9 of the size is a near miss and is dropped (in 3-D most
        pairs of curves pass each other by). Duplicates from neighbouring pieces merge.
@@ -959,6 +628,8 @@ def self_intersections(curve):
     ------
     TypeError
         If the curve is not a polynomial or NURBS Curve.
+    ValueError
+        If the curve runs over a stretch of itself twice (see :func:`intersections`).
 
     Notes
     -----
@@ -966,7 +637,9 @@ def self_intersections(curve):
     into one open half-space, so the piece moves steadily along one direction and cannot
     cross itself. The pieces are then paired with each other as in :func:`intersections`
     (a piece with its neighbour only while their union turns back), and the trivial
-    solutions λ_1 = λ_2 at shared ends are dropped.
+    solutions λ_1 = λ_2 at shared ends are dropped. A place where the curve touches
+    itself (contact of any order) is found as in :func:`intersections`; a curve that
+    runs back over a stretch of itself gets the overlap error.
 
     Examples
     --------

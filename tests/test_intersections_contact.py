@@ -199,3 +199,15 @@ def test_a_curve_against_itself_overlaps():
                   BezierCurve([[0, 0], [4, 0]])):
         with pytest.raises(ValueError, match="overlap along a stretch"):
             intersections(curve, curve)
+
+
+def test_a_curve_running_back_over_itself_overlaps():
+    """A parabola arc, then the same arc backwards (and a segment that turns back half
+    way): the curve covers a stretch twice. A plain S-curve does not cross itself."""
+    there_and_back = piecewise_from_bezier([[[0, 0], [1, 1], [2, 0]], [[2, 0], [1, 1], [0, 0]]])
+    half_back = piecewise_from_bezier([[[0, 0], [2, 0]], [[2, 0], [1, 0]]])
+    for curve in (there_and_back, half_back):
+        with pytest.raises(ValueError, match="overlap along a stretch"):
+            self_intersections(curve)
+    s_curve = piecewise_from_bezier([[[0, 0], [1, 1], [2, 0]], [[2, 0], [3, -1], [4, 0]]])
+    assert self_intersections(s_curve).shape == (0, 2)
