@@ -100,6 +100,28 @@ def test_julia_of_zero_is_the_unit_disc():
     assert np.all(counts[radius > 1.01] < 200)
 
 
+@pytest.mark.parametrize("capacity", [64, 1000, None])
+@pytest.mark.parametrize("c", [0.0, -0.8 + 0.156j])
+def test_julia_counts_with_batches_where_only_spent_orbits_retire(c, capacity):
+    """Many orbits that never escape run out of steps in batches where nothing escapes (the
+    unit disc of c = 0): each slot must be retired once, whatever the live set's size."""
+    xs, ys = F.pixel_coordinates((-1.5, 1.5), (-1.2, 1.2), 97, 83)
+    z = xs[None, :] + 1j * ys[:, None]
+    max_iter = 120
+    plain = np.full(z.shape, max_iter)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for n in range(max_iter):
+            out = (plain == max_iter) & ~(np.abs(z) <= 2.0)
+            plain[out] = n
+            z = z * z + c
+    counts = F.julia(c, (-1.5, 1.5), (-1.2, 1.2), 97, 83, max_iter,
+                     escape_radius=2.0) if capacity is None else \
+        _orbits.escape_counts(xs, ys, max_iter, False, 2.0, julia_c=complex(c),
+                              capacity=capacity).reshape(z.shape)
+    assert np.mean(counts == plain) >= 0.999
+    assert np.count_nonzero(counts == max_iter) == np.count_nonzero(plain == max_iter)
+
+
 def test_pixel_coordinates_and_orientation():
     xs, ys = F.pixel_coordinates((-2, 1), (-1, 1), 4, 3)
     np.testing.assert_array_equal(xs, np.linspace(-2, 1, 4))

@@ -75,6 +75,7 @@ Shortcuts
     the counts of the plain loop.
 """
 
+import functools
 import os
 
 import numpy as np
@@ -147,13 +148,18 @@ def _far_from_known_interior(x_min, x_max, y_min, y_max):
     r = float(np.hypot(x_max - x_min, y_max - y_min)) / 2
     if abs(c0 + 1.0) - 0.25 <= r:
         return False
-    t = np.linspace(0.0, 2.0 * np.pi, _CARDIOID_SAMPLES, endpoint=False)
-    boundary = np.exp(1j * t) / 2 - np.exp(2j * t) / 4
-    if np.abs(boundary - c0).min() <= r + np.pi / _CARDIOID_SAMPLES:
+    if np.abs(_cardioid_boundary() - c0).min() <= r + np.pi / _CARDIOID_SAMPLES:
         return False
     xq = c0.real - 0.25
     q = xq * xq + c0.imag * c0.imag
     return q * (q + xq) >= 0.25 * c0.imag * c0.imag  # the centre (so all) outside it
+
+
+@functools.cache
+def _cardioid_boundary():
+    """:data:`_CARDIOID_SAMPLES` points b(t) of the main cardioid's boundary (computed once)."""
+    t = np.linspace(0.0, 2.0 * np.pi, _CARDIOID_SAMPLES, endpoint=False)
+    return np.exp(1j * t) / 2 - np.exp(2j * t) / 4
 
 
 class _Orbits:
@@ -186,7 +192,7 @@ class _Orbits:
                 if i >= first:
                     np.copyto(self.saved[i, lo:hi], z)
                 for _ in range(spacing):  # z -> z**2 + c (section 7.6.1), in place
-                    np.multiply(z, z, out=z)
+                    np.square(z, out=z)
                     np.add(z, c, out=z)
 
     def modulus2(self, n, out):
@@ -248,7 +254,7 @@ def _replay(z0, c, steps, limit, monotone):
     z = np.empty((steps + 1, m), complex)
     z[0] = z0
     for j in range(steps):
-        np.multiply(z[j], z[j], out=z[j + 1])
+        np.square(z[j], out=z[j + 1])
         np.add(z[j + 1], c, out=z[j + 1])
     first = _leading(_inside(z[1:], limit), monotone) + 1
     first[first > steps] = 0
@@ -406,15 +412,14 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
                     rows = rows[out]
             if rows.size and later:  # the smooth count at the first checkpoint outside
                 taken, modulus2 = _first_checkpoint_outside(
-                    orbits.saved[1:, rows], s[rows], start + step - born[rows], spacing, limit)
+                    orbits.saved, rows, s[rows], start + step - born[rows], spacing, limit)
                 sure = taken <= max_iter - 1  # left at or before step max_iter - 1
                 if sure.all():
-                    _record(result, live[rows], taken, np.sqrt(modulus2), True)
+                    _record_smooth2(result, live[rows], taken, modulus2)
                     retired.append(rows)
                     rows = rows[:0]
                 else:
-                    _record(result, live[rows[sure]], taken[sure], np.sqrt(modulus2[sure]),
-                            True)
+                    _record_smooth2(result, live[rows[sure]], taken[sure], modulus2[sure])
                     retired.append(rows[sure])
                     rows = rows[~sure]  # the rest are replayed: when did they leave?
             if rows.size:
@@ -425,7 +430,11 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
                 if waiting >= replay_at:
                     settle(pending)
                     pending, waiting = [], 0
-            # The next two may name parked slots, or orbits retired above: filtered below.
+            # The orbits in ``retired`` are live and distinct; the next two lists may name
+            # parked slots, or orbits retired above: filtered below.
+            if len(retired) > 1:
+                retired = [np.concatenate(retired)]
+            distinct = len(retired)  # the first ``distinct`` lists need no filter
             spent = start + step - oldest >= max_iter - 1  # some orbit may be out of steps
             if spent:  # those that never escaped within max_iter: max_iter stands
                 retired.append(np.flatnonzero(born[:n] <= start + step - (max_iter - 1)))
@@ -436,35 +445,41 @@ def _run(x, y, rows, max_iter, smooth, radius, julia_c, result, tuning, tiles):
                 checks = batches // period_every
                 if checks & (checks - 1) == 0:  # a power of two: move the reference (Brent)
                     orbits.new_reference(n)
-            for rows in retired:
-                rows = rows[live[rows] != scratch]  # each slot is parked once
+            for k, rows in enumerate(retired):
+                if k >= distinct:
+                    rows = rows[live[rows] != scratch]  # each slot is parked once
+                if not rows.size:
+                    continue
                 orbits.park(rows)
                 live[rows] = scratch
-                born[rows] = step  # parked orbits never run out of iterations again
                 dead += rows.size
                 parked.append(rows)
-            if spent:
-                oldest = int(born[:n].min())
+            if spent:  # the oldest live orbit (parked slots keep the step they were born)
+                held = born[:n][live != scratch]
+                oldest = int(held.min()) if held.size else step
         if pending:
             settle(pending)
 
 
-def _first_checkpoint_outside(points, end, taken, spacing, limit):
-    """The steps taken at, and |z|**2 at, the first checkpoint (``points``, rows: checkpoints
-    1, 2, ... of the batch) or the batch's end (``end``: |z|**2, ``taken``: steps) outside
-    the disc; the orbits are known to be outside at the end (R >= 4, so they stay out)."""
-    if not points.shape[0]:
+def _first_checkpoint_outside(saved, rows, end, taken, spacing, limit):
+    """The steps taken at, and |z|**2 at, the first checkpoint or the batch's end outside
+    the disc, for the orbits ``rows``; ``saved``: the checkpoints (rows: 0, 1, 2, ... of the
+    batch; 0, its start, is not read), ``end``: their |z|**2 at the batch's end, ``taken``:
+    their steps there. The orbits are known to be outside at the end (R >= 4, so they
+    stay out)."""
+    q = saved.shape[0]
+    if q == 1:
         return taken, end
-    if points.shape[0] == 1:  # one checkpoint, halfway: the usual case, in few operations
-        middle = points[0]
+    if q == 2:  # one checkpoint, halfway: the usual case, in few operations
+        middle = saved[1].take(rows)
         moduli = middle.real * middle.real
         moduli += middle.imag * middle.imag
         early = moduli > limit  # outside at the checkpoint (and so finite there)
         return taken - spacing * early, np.where(early, moduli, end)
+    points = saved[1:, rows]
     moduli = points.real * points.real + points.imag * points.imag
     inside = moduli <= limit
     first = np.count_nonzero(inside, axis=0)  # the checkpoints inside come first
-    q = points.shape[0] + 1
     early = first < q - 1
     modulus2 = end.copy()
     modulus2[early] = moduli[first[early], np.flatnonzero(early)]
@@ -496,6 +511,15 @@ def _outside_anyway(found, modulus, end, limit, batch):
     loops differ; not seen). They are taken to have left at the last step of the batch."""
     lost = (found == 0) & ~(end <= limit)
     return np.where(lost, batch, found), np.where(lost, np.sqrt(end), modulus)
+
+
+def _record_smooth2(result, slots, counts, modulus2):
+    """As :func:`_record` for smooth counts, from |z|**2: log2 log2 |z| = log2 log2 |z|**2 - 1,
+    so no square root."""
+    mu = np.log2(modulus2)
+    np.log2(mu, out=mu)
+    np.subtract(counts + 2.0, mu, out=mu)
+    result[slots] = np.maximum(mu, 0.0, out=mu)
 
 
 def _record(result, slots, counts, modulus, smooth):
@@ -574,7 +598,8 @@ class _Pixels:
         steps are not worth their place in the batched live set. Returns the rest and the
         number of steps they have taken."""
         while done < self.max_iter - 1 and slots.size:
-            z = z * z + c
+            z = np.square(z)
+            z += c
             done += 1
             out = ~_inside(z, self.limit)
             left = np.count_nonzero(out)
