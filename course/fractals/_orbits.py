@@ -50,8 +50,9 @@ A fixed set of live orbits
     ``WORKERS`` threads (NumPy releases Python's interpreter lock inside its operations).
 
 Complex arithmetic, and what it changes
-    z and c are complex arrays, and a step is two calls, ``z *= z; z += c`` (the seven real
-    operations of the C loop, ``benchmarks/mandelbrot_ref.c``, take 2.2 times as long).
+    z and c are complex arrays, and a step is two calls, ``np.square(z, out=z); z += c``
+    (the seven real operations of the C loop, ``benchmarks/mandelbrot_ref.c``, take 2.2
+    times as long; ``np.square`` gives the bits of ``z * z`` about 6 % faster).
     NumPy's complex square may fuse the multiply and subtraction of ``x*x - y*y`` into one
     rounding (FMA), in its vector loop but not always in its remainder loop, so a sample's
     last digit may depend on the processor and even on the array's length. Deep in a zoom

@@ -67,10 +67,13 @@ PROBE_SLACK = 64.0
 UNIT = 2.0**-53
 #: Fractional bits of the fixed-point reference orbits.
 _BITS = 200
-#: The products b_{i+1} b_{j+1} with i + j = s (0-based), s = 0 .. MAX_TERMS - 2, which add
-#: to the coefficient of delta**(s+2): positions in the flattened outer product, grouped by s.
-_ORDER = np.array([i * MAX_TERMS + s - i for s in range(MAX_TERMS - 1) for i in range(s + 1)])
-_STARTS = np.cumsum([0] + list(range(1, MAX_TERMS - 1)))
+#: The products b_{i+1} b_{j+1} with i + j = s (0-based), s = 0 .. MAX_TERMS - 2, add to the
+#: coefficient of delta**(s+2); each pair i < j stands for two (weight 2), i = j for one.
+#: _LEFT[p], _RIGHT[p]: the pair p's i and j, grouped by s (group s starts at _STARTS[s]).
+_PAIRS = [(i, s - i) for s in range(MAX_TERMS - 1) for i in range(s // 2 + 1)]
+_LEFT, _RIGHT = (np.array(side) for side in zip(*_PAIRS))
+_WEIGHT = np.where(_LEFT < _RIGHT, 2.0, 1.0)
+_STARTS = np.cumsum([0] + [s // 2 + 1 for s in range(MAX_TERMS - 2)])
 
 
 class Skip:
@@ -155,25 +158,30 @@ def _skips(centre, r, max_iter, radius):
     half = MAX_TERMS // 2
     b = np.zeros((count, MAX_TERMS), complex)
     one = 1 << _BITS
-    cx = [_fixed(c.real) for c in centre]
-    cy = [_fixed(c.imag) for c in centre]
-    X, Y = [0] * count, [0] * count
+    cx = np.array([_fixed(c.real) for c in centre], dtype=object)  # Python integers
+    cy = np.array([_fixed(c.imag) for c in centre], dtype=object)
+    X, Y = np.zeros(count, dtype=object), np.zeros(count, dtype=object)
     alive = np.ones(count, bool)
     best = np.zeros(count, int)
     gain = np.zeros(count, int)
-    kept = [None] * count
+    terms_at = np.zeros(count, int)
+    history = [None]  # b and Z after each step n (the arrays are new at every step)
     Z = np.zeros(count, complex)
     with np.errstate(over="ignore", invalid="ignore"):
         for n in range(1, max_iter - 1):
-            outer = (b[:, :, None] * b[:, None, :]).reshape(count, -1)
-            pairs = np.add.reduceat(outer[:, _ORDER], _STARTS, axis=1)
+            products = b[:, _LEFT] * b[:, _RIGHT]
+            products *= _WEIGHT
+            pairs = np.add.reduceat(products, _STARTS, axis=1)
             b = 2.0 * Z[:, None] * b
             b[:, 1:] += pairs
             b[:, 0] += r
-            for t in np.flatnonzero(alive):  # Z_n = Z_{n-1}**2 + c_0, in 200-bit fixed point
-                x2, y2 = X[t] * X[t] >> _BITS, Y[t] * Y[t] >> _BITS
-                X[t], Y[t] = x2 - y2 + cx[t], (X[t] * Y[t] >> (_BITS - 1)) + cy[t]
-                Z[t] = complex(X[t] / one, Y[t] / one)
+            # Z_n = Z_{n-1}**2 + c_0 in 200-bit fixed point, for the tiles still alive (the
+            # others keep their last value, which must not grow); object arrays of Python
+            # integers, each rounded once to the nearest double.
+            X, Y = (np.where(alive, ((X * X) >> _BITS) - ((Y * Y) >> _BITS) + cx, X),
+                    np.where(alive, ((X * Y) >> (_BITS - 1)) + cy, Y))
+            Z = (X / one).astype(float) + 1j * (Y / one).astype(float)
+            history.append((b, Z))
             size = np.abs(b)
             bound = UNIT * size[:, 0] / r  # 2**-53 |dz_n/dc|
             tails = np.cumsum(size[:, ::-1], axis=1)[:, ::-1]  # tails[:, k]: sum for j >= k
@@ -183,12 +191,11 @@ def _skips(centre, r, max_iter, radius):
                 break
             terms = np.maximum(1, np.argmax(tails <= bound[:, None], axis=1))
             better = alive & (n - terms > gain)
-            for t in np.flatnonzero(better):
-                best[t], gain[t] = n, n - terms[t]
-                kept[t] = (b[t, :terms[t]].copy(), complex(Z[t]))
+            best[better], gain[better], terms_at[better] = n, (n - terms)[better], terms[better]
     best[gain < MIN_SKIP] = 0
-    coefficients = [k[0] if k else None for k in kept]
-    references = [k[1] if k else None for k in kept]
+    coefficients = [history[best[t]][0][t, :terms_at[t]].copy() if best[t] else None
+                    for t in range(count)]
+    references = [complex(history[best[t]][1][t]) if best[t] else None for t in range(count)]
     return best, coefficients, references
 
 
