@@ -126,8 +126,8 @@ def zoomed_cases(quick, lib):
     * ``per sample``: the same samples through ``mandelbrot`` (smooth, R = 256, 2 x 2) against
       the C loop on the very same sample grid and ``max_iter`` (integer counts, R = 2: the
       C loop does less per step); ratio target 1, the issue's "per sample, still no slower
-      than the C reference". The harness times wall clock: ``mandelbrot`` may use both
-      cores (``course.fractals._orbits.WORKERS`` threads), the C loop uses one.
+      than the C reference". The harness times wall clock; both use one thread (the
+      default ``course.fractals._orbits.WORKERS = 1``).
     """
     from course.fractals.escape_time import zoom_max_iter
     from course.widgets.fractals import MandelbrotExplorer

@@ -46,8 +46,10 @@ A fixed set of live orbits
     eighth of the slots are parked, they are refilled with new pixels (each orbit remembers
     the step at which it entered, so orbits that entered at different times share the
     batches). Every array operation therefore works on thousands of orbits, also when most
-    pixels of a deep zoom are done and a few still run. Large images are shared out between
-    ``WORKERS`` threads (NumPy releases Python's interpreter lock inside its operations).
+    pixels of a deep zoom are done and a few still run. Large images can be shared out
+    between ``workers`` threads (NumPy releases Python's interpreter lock inside its
+    operations), but by default (:data:`WORKERS`) one thread does it all: measured, it is
+    faster.
 
 Complex arithmetic, and what it changes
     z and c are complex arrays, and a step is two calls, ``np.square(z, out=z); z += c``
@@ -77,7 +79,6 @@ Shortcuts
 """
 
 import functools
-import os
 
 import numpy as np
 
@@ -101,9 +102,11 @@ CAPACITY = 16384
 _TILE = 16384
 #: Escaped orbits are replayed together once this many have gathered.
 REPLAY_AT = 4096
-#: Threads that share an image (the rows, in interleaved blocks of _BLOCK_ROWS rows).
-WORKERS = min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
-              else os.cpu_count() or 1)
+#: Threads that share an image (the rows, in interleaved blocks of _BLOCK_ROWS rows). One
+#: by default: on the course's idle 2-core machine two threads were slower in every case
+#: (zoom 4000: 0.24-0.28 s against 0.15-0.16 s for one; the many small NumPy calls of a
+#: batch contend for the interpreter lock), see benchmarks/README.md.
+WORKERS = 1
 #: Images smaller than this many pixels per thread are not shared out.
 _SERIAL_PIXELS = 65536
 _BLOCK_ROWS = 8
