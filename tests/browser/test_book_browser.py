@@ -37,8 +37,11 @@ VISIBLE_TEXT = """() => {
 
 
 @pytest.fixture(scope="module")
-def book(tmp_path_factory):
-    """The built site: (base URL, summary, the executed lessons)."""
+def book(tmp_path_factory, browser):
+    """The built site: (base URL, summary, the executed lessons).
+
+    Asks for ``browser`` first, so that without Chromium the tests skip before the build.
+    """
     try:
         import jupyter_book  # noqa: F401
     except ImportError:

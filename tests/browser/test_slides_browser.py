@@ -50,8 +50,11 @@ JS_FIT = """() => { const s = window.__R.getCurrentSlide();
 
 
 @pytest.fixture(scope="session")
-def site(tmp_path_factory, reveal_dir):
+def site(tmp_path_factory, browser, reveal_dir):
     """Every lesson executed and built once; the folder served on loopback.
+
+    Asks for ``browser`` first, so that without Chromium the tests skip before the lessons
+    are executed (75 s of the floors phase, where reveal.js is present but Chromium is not).
 
     Returns ``(url, {stem: executed notebook})``.
     """
