@@ -69,11 +69,24 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
+class _Server(socketserver.ThreadingTCPServer):
+    """A loopback file server that keeps up with a browser under load.
+
+    socketserver's listen backlog is 5; Chromium opens several connections at once for a
+    deck (reveal.js, its CSS, plugins, MathJax), and on a busy machine the sixth was refused
+    now and then, which the tests saw as a file of the deck that failed to load.
+    """
+
+    request_queue_size = 128
+    daemon_threads = True
+    allow_reuse_address = True
+
+
 @contextlib.contextmanager
 def serve(directory):
     """Serve ``directory`` on a free loopback port; yield the base URL."""
     handler = functools.partial(_QuietHandler, directory=str(directory))
-    with socketserver.ThreadingTCPServer(("127.0.0.1", 0), handler) as server:
+    with _Server(("127.0.0.1", 0), handler) as server:
         thread = threading.Thread(target=server.serve_forever, daemon=True)
         thread.start()
         try:

@@ -97,7 +97,8 @@ def survey(site, browser):
             # (Chromium asks every new page's server for /favicon.ico; the decks have none.)
             page.on("console", lambda m: log["errors"].append(m.text) if m.type == "error"
                     and not m.location.get("url", "").endswith("/favicon.ico") else None)
-            page.on("requestfailed", lambda request: log["failed"].append(request.url))
+            page.on("requestfailed", lambda request: log["failed"].append(
+                f"{request.url} ({request.failure})"))
             page.on("response", lambda response: log["failed"].append(
                 f"{response.status} {response.url}") if response.status >= 400
                 and not response.url.endswith("/favicon.ico") else None)
