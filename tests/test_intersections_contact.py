@@ -13,28 +13,17 @@ Casteljau, collinear segments sharing a stretch).
 import numpy as np
 import pytest
 
-from course import _resultant
-from course import intersections as module
 from course.bezier import BezierCurve
 from course.curve import PiecewiseCurve
 from course.geometry import intersections, self_intersections
 from course.intersections import piecewise_from_bezier
+from tests.test_intersections_resultant import _subdivided
 
 QUARTIC = [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]]  # y = 1/2 - 8 (u - 1/2)^4, x = 4 u
 #: How close a touch's parameters must be to the exact ones. Newton alone fixes a touch
 #: of contact order k only to about (rounding)^(1/k) (1e-4 for k = 4); the middle of the
 #: contact stretch does far better on these curves.
 TOUCH = 1e-6
-
-
-def _subdivided(a, b, monkeypatch):
-    """The crossings by subdivision alone (the resultant route switched off)."""
-    with monkeypatch.context() as patch:
-        patch.setattr(_resultant, "MAX_DEGREE", 0)
-        module._CACHE.clear()
-        result = intersections(a, b)
-    module._CACHE.clear()
-    return result
 
 
 def _power_curve(domain, *coordinates):

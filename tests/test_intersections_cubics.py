@@ -19,6 +19,7 @@ from course.bezier import BezierCurve
 from course.curve import PiecewiseCurve
 from course.geometry import intersections
 from tests.geometry_curves import bezier_piece
+from tests.test_intersections_resultant import _subdivided
 
 
 def _power(points):
@@ -27,15 +28,6 @@ def _power(points):
     b0, b1, b2, b3 = points
     rows = [b3 - 3 * b2 + 3 * b1 - b0, 3 * (b0 - 2 * b1 + b2), 3 * (b1 - b0), b0]
     return np.array(rows).T.tolist()
-
-
-def _subdivided(a, b, monkeypatch):
-    with monkeypatch.context() as patch:
-        patch.setattr(_resultant, "MAX_DEGREE", 0)
-        module._CACHE.clear()
-        result = intersections(a, b)
-    module._CACHE.clear()
-    return result
 
 
 def _resultant_coefficients(pa, pb):
