@@ -26,6 +26,7 @@ import statistics
 import sys
 
 import course
+from course.grading.safe_text import printable, safe_text
 
 __all__ = ["format_report", "format_summary", "main_build_exercises", "main_grade"]
 
@@ -39,27 +40,32 @@ def _points(value):
 
 
 def format_report(report):
-    """The table for one notebook: item, points, feedback."""
-    lines = [f"== {report.path}"]
+    """The table for one notebook: item, points, feedback.
+
+    Every text in it is :func:`~course.grading.safe_text.printable`: a file name or a
+    message holding terminal controls or bidirectional marks shows them as escapes.
+    """
+    lines = [f"== {printable(report.path)}"]
     if report.status != "graded":
-        lines.append(f"   {report.status.upper()}: {report.message}")
+        lines.append(f"   {report.status.upper()}: {printable(report.message)}")
         return "\n".join(lines)
-    lines.append(f"   exercise notebook: {report.assignment}")
+    lines.append(f"   exercise notebook: {printable(report.assignment)}")
     if report.isolation:
-        lines.append(f"   sandbox: {report.isolation}")
-    width = max([len(r.item_id) for r in report.results] + [4])
+        lines.append(f"   sandbox: {printable(report.isolation)}")
+    width = max([len(printable(r.item_id)) for r in report.results] + [4])
     lines.append(f"   {'item':<{width}}  {'points':>9}  feedback")
     for r in report.results:
         score = f"{_points(r.points)}/{_points(r.max_points)}"
         feedback = "ok" if r.passed else (r.message or r.status)
-        lines.append(f"   {r.item_id:<{width}}  {score:>9}  {feedback}")
-        lines.extend(f"   {'':<{width}}  {'':>9}    {text}" for text in r.criterion_lines())
+        lines.append(f"   {printable(r.item_id):<{width}}  {score:>9}  {printable(feedback)}")
+        lines.extend(f"   {'':<{width}}  {'':>9}    {printable(text)}"
+                     for text in r.criterion_lines())
     total = f"{_points(report.points)}/{_points(report.max_points)}"
     lines.append(f"   {'total':<{width}}  {total:>9}")
     if report.message:
-        lines.append(f"   note: {report.message}")
+        lines.append(f"   note: {printable(report.message)}")
     for error in report.cell_errors[:10]:
-        lines.append(f"   {error}")
+        lines.append(f"   {printable(error)}")
     if len(report.cell_errors) > 10:
         lines.append(f"   ... and {len(report.cell_errors) - 10} more cell errors")
     return "\n".join(lines)
@@ -68,7 +74,7 @@ def format_report(report):
 def format_summary(reports):
     """The class summary: one line per notebook, then statistics and items to grade."""
     lines = ["== class summary"]
-    width = max([len(r.path) for r in reports] + [8])
+    width = max([len(printable(r.path)) for r in reports] + [8])
     for r in reports:
         if r.status == "graded":
             score = f"{_points(r.points)}/{_points(r.max_points)}"
@@ -76,8 +82,8 @@ def format_summary(reports):
             extra = (f"  ({manual} written answer{'' if manual == 1 else 's'} to grade)"
                      if manual else "")
         else:
-            score, extra = "-", f"  {r.status}: {r.message}"
-        lines.append(f"   {r.path:<{width}}  {score:>9}{extra}")
+            score, extra = "-", f"  {r.status}: {printable(r.message)}"
+        lines.append(f"   {printable(r.path):<{width}}  {score:>9}{extra}")
     graded = [r for r in reports if r.status == "graded" and r.max_points]
     if graded:
         fractions = [r.points / r.max_points for r in graded]
@@ -132,7 +138,7 @@ def _progress(done, total, data, stream):
         score = f"{_points(data['points'])}/{_points(data['max_points'])}"
     else:
         score = data["status"]
-    line = (f"[{done}/{total}] {pathlib.Path(data['notebook']).name}: {score} "
+    line = (f"[{done}/{total}] {printable(pathlib.Path(data['notebook']).name)}: {score} "
             f"({data['elapsed']:.1f} s)")
     print(line, file=stream, flush=True)
 
@@ -262,8 +268,8 @@ def _write_outputs(args, results, protected):
     if args.json:
         summary = {"graded": sum(r["status"] == "graded" for r in results),
                    "not_graded": sum(r["status"] != "graded" for r in results)}
-        gradebook.safe_write(args.json, json.dumps(
-            {"notebooks": results, "summary": summary}, indent=1, ensure_ascii=False) + "\n",
+        gradebook.safe_write(args.json, safe_text(json.dumps(
+            {"notebooks": results, "summary": summary}, indent=1, ensure_ascii=False)) + "\n",
             (".json",), protected)
     if args.csv:
         gradebook.safe_write(args.csv, gradebook.gradebook_csv(results, items_for),
@@ -292,8 +298,8 @@ def _grade_parallel(tasks, jobs):
             try:
                 results[i] = future.result()
             except Exception as exc:  # a worker that died must not end the run
-                results[i] = {"notebook": tasks[i][0], "status": "error",
-                              "message": f"the grading worker failed: {exc}",
+                results[i] = {"notebook": safe_text(tasks[i][0]), "status": "error",
+                              "message": safe_text(f"the grading worker failed: {exc}"),
                               "assignment": None, "points": 0, "max_points": 0,
                               "items": [], "cell_errors": [], "elapsed": 0.0,
                               "isolation": tasks[i][3].isolation.note}

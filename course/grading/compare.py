@@ -12,6 +12,7 @@ student who writes ``sympy.Symbol('lambda', real=True)`` or ``Symbol('λ')`` mea
 chapter's λ, which in the course is ``sympy.Symbol('lambda')`` without assumptions.
 """
 
+import cmath
 import numbers
 import random
 import unicodedata
@@ -73,6 +74,36 @@ def _is_sympy(value):
 
 def _is_number(value):
     return isinstance(value, numbers.Number) and not isinstance(value, bool)
+
+
+def _not_finite_sympy(expr):
+    """True when a SymPy object holds NaN or an infinity (``nan``, ``zoo``, ``oo``, ``-oo``)."""
+    import sympy
+
+    return bool(expr.has(sympy.S.NaN, sympy.S.ComplexInfinity, sympy.S.Infinity,
+                         sympy.S.NegativeInfinity))
+
+
+def _sympy_number(value):
+    """A Python or NumPy number as a SymPy number (floats as the rational they round to)."""
+    import sympy
+
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, numbers.Integral):
+        return sympy.Integer(int(value))
+    if isinstance(value, numbers.Rational):
+        return sympy.Rational(value.numerator, value.denominator)
+    if isinstance(value, numbers.Real):
+        return sympy.nsimplify(float(value))
+    value = complex(value)
+    return sympy.nsimplify(value.real) + sympy.I * sympy.nsimplify(value.imag)
+
+
+def _as_expr(value):
+    import sympy
+
+    return value if isinstance(value, sympy.Basic) else _sympy_number(value)
 
 
 def compare_values(expected, got, *, rtol=RTOL, atol=ATOL, reveal=False, symbols=None):
@@ -198,6 +229,8 @@ def compare_numbers(expected, got, *, rtol=RTOL, atol=ATOL, reveal=False):
         return f"expected a number, got {_type_name(got)}"
     if np.isnan(complex(got).real) or np.isnan(complex(got).imag):
         return "your answer is NaN"
+    if not cmath.isfinite(complex(got)) and cmath.isfinite(complex(expected)):
+        return "your answer is infinite"
     if abs(got - expected) <= atol + rtol * abs(expected):
         return None
     if expected != 0 and abs(got + expected) <= atol + rtol * abs(expected):
@@ -240,6 +273,10 @@ def compare_arrays(expected, got, *, rtol=RTOL, atol=ATOL, reveal=False):
     if np.isnan(array).any() and not np.isnan(expected).any():
         index = tuple(int(i) for i in np.argwhere(np.isnan(array))[0])
         return f"entry {_index(index)} is NaN"
+    infinite = ~np.isfinite(array) & np.isfinite(expected)
+    if infinite.any():
+        index = tuple(int(i) for i in np.argwhere(infinite)[0])
+        return f"entry {_index(index)} is {'NaN' if np.isnan(array[index]) else 'infinite'}"
     close = np.isclose(array, expected, rtol=rtol, atol=atol, equal_nan=True)
     if close.all():
         return None
@@ -291,10 +328,14 @@ def is_zero(expr, probes=7):
 
     Tries exact simplification (``expand``, ``cancel``, ``simplify``) and then, for
     expressions SymPy cannot settle, evaluates at random points: an expression that
-    vanishes at several random points to 1e-9 is taken to be zero.
+    vanishes at several random points to 1e-9 is taken to be zero. An expression that
+    holds NaN or an infinity, or is not finite at a point, is never zero.
     """
     import sympy
 
+    expr = _as_expr(expr)
+    if _not_finite_sympy(expr):
+        return False
     if expr == 0:
         return True
     for method in (sympy.expand, sympy.cancel, sympy.simplify):
@@ -311,7 +352,7 @@ def is_zero(expr, probes=7):
             value = complex(expr.xreplace(point).evalf(30))
         except (TypeError, ValueError, ZeroDivisionError):
             return False
-        if abs(value) > 1e-9:
+        if not cmath.isfinite(value) or abs(value) > 1e-9:
             return False
     return True
 
@@ -334,10 +375,15 @@ def compare_expressions(expected, got, *, reveal=False, symbols=None):
             got = sympy.Matrix(got.tolist() if isinstance(got, np.ndarray) else got)
         except (TypeError, ValueError):
             return f"expected a SymPy matrix, got {_type_name(got)}"
-    if _is_number(got):
-        got = sympy.nsimplify(got) if isinstance(got, float) else sympy.sympify(got)
+    if _is_number(got) or isinstance(got, np.number):
+        try:
+            got = _sympy_number(got)
+        except (TypeError, ValueError, OverflowError):
+            return "your answer is not a finite number"
     if not _is_sympy(got):
         return f"expected a SymPy expression, got {_type_name(got)}"
+    if _not_finite_sympy(got) and not _not_finite_sympy(expected):
+        return "your answer holds NaN or an infinity (nan, zoo, oo)"
     got = _rename_symbols(got, expected, symbols)
     extra = {s for s in got.free_symbols if s not in expected.free_symbols}
     if extra:
@@ -352,7 +398,7 @@ def compare_expressions(expected, got, *, reveal=False, symbols=None):
         if got.shape != expected.shape:
             return f"wrong shape: expected {expected.shape}, got {got.shape}"
         wrong = [(i, j) for i in range(expected.rows) for j in range(expected.cols)
-                 if not is_zero(sympy.sympify(expected[i, j] - got[i, j]))]
+                 if not is_zero(_as_expr(expected[i, j] - got[i, j]))]
         if not wrong:
             return None
         if expected.rows == expected.cols and all(
@@ -371,10 +417,10 @@ def compare_expressions(expected, got, *, reveal=False, symbols=None):
         return f"entry [{i}, {j}] is off{more}"
     if isinstance(got, sympy.MatrixBase):
         return "expected a single expression, got a matrix"
-    difference = sympy.sympify(expected - got)
+    difference = _as_expr(expected - got)
     if is_zero(difference):
         return None
-    if is_zero(sympy.sympify(expected + got)):
+    if is_zero(_as_expr(expected + got)):
         return "off by a sign"
     if reveal:
         return f"got {got}, expected {expected}"
@@ -397,7 +443,7 @@ def _expression_hint(expected, got):
                    f"this one should have degree {e_degree}"
         for point in (0, 1, sympy.Rational(1, 2)):
             try:
-                if not is_zero(sympy.sympify((expected - got).subs(x, point))):
+                if not is_zero(_as_expr((expected - got).subs(x, point))):
                     return f"your expression differs from the expected one at {x} = {point}"
             except (TypeError, ValueError):
                 break

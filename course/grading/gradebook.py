@@ -16,12 +16,17 @@ Gradebook (:func:`gradebook_csv`)
     nbgrader's ``submitted/<student>/<assignment>/`` layout). Canvas matches rows on
     ``SIS Login ID`` and makes each new column an assignment; Moodle's "Import grades
     from CSV" maps ``SIS Login ID`` to *username* (or another identifier) and each
-    column to a grade item. A notebook that was not graded has empty cells. Text that
-    a spreadsheet would run as a formula is quoted.
+    column to a grade item. A notebook that was not graded has empty cells. Every text
+    field is quoted (a spreadsheet whose list separator is ``;`` or a tab splits only
+    outside quotes), control characters are shown as escapes, and text a spreadsheet
+    would run as a formula is neutralised with a leading ``'`` (OWASP's advice): at the
+    start of the field and after every ``,`` or ``;`` in it, ``=``, ``+``, ``-``, ``@``,
+    a tab or a carriage return, after any spaces.
 
 Feedback pages (:func:`feedback_page`)
     One HTML page per student: each item, its points and the feedback line, the total,
-    the cells that failed and whether the notebook ran isolated. Everything is escaped;
+    the cells that failed and whether the notebook ran isolated. Everything is escaped
+    (HTML, and control and bidirectional characters shown as ``\\x1b``, ``\\u202e``);
     nothing comes from ``solutions/``: the lines are the ones ``check`` shows.
 """
 
@@ -32,6 +37,8 @@ import os
 import re
 import stat
 import tempfile
+
+from course.grading.safe_text import printable
 
 __all__ = ["OutputRefused", "check_target", "feedback_page", "gradebook_csv",
            "page_names", "safe_write", "student_id"]
@@ -131,14 +138,27 @@ def student_id(report):
     return stem
 
 
+# A formula's first character at the start of a field or after a separator, with the
+# spaces a spreadsheet skips before it.
+_FORMULA = re.compile(r"(^|[,;])(\s*)(?=[=+\-@\t\r])")
+
+
 def _cell(text):
-    text = str(text)
-    return "'" + text if text[:1] in ("=", "+", "-", "@", "\t", "\r") else text
+    """A text field that no spreadsheet runs as a formula, in any list separator."""
+    return _FORMULA.sub(r"\1\2'", printable(text))
 
 
 def _number(value):
     value = float(value)
     return str(int(value)) if value.is_integer() else f"{value:.2f}".rstrip("0")
+
+
+class _Number(str):
+    """A number already written as text: the CSV writer leaves it unquoted."""
+
+
+def _csv_number(value):
+    return _Number(_number(value))
 
 
 def gradebook_csv(reports, catalogue):
@@ -153,18 +173,27 @@ def gradebook_csv(reports, catalogue):
     for assignment, ids in columns:
         header += [f"{assignment}: {item_id}" for item_id in ids] + [f"{assignment}: total"]
     out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\r\n")
-    writer.writerow(header)
+    csv.writer(out, lineterminator="\r\n", quoting=csv.QUOTE_ALL).writerow(
+        [_cell(h) for h in header])
     for report in reports:
         student = _cell(student_id(report))
         row = [student, "", "", student, ""]
         points = {i["item"]: i["points"] for i in report.get("items", [])}
         for assignment, ids in columns:
             graded = report["status"] == "graded" and report.get("assignment") == assignment
-            row += [_number(points[i]) if graded and i in points else "" for i in ids]
-            row.append(_number(report["points"]) if graded else "")
-        writer.writerow(row)
+            row += [_csv_number(points[i]) if graded and i in points else "" for i in ids]
+            row.append(_csv_number(report["points"]) if graded else "")
+        out.write(",".join(_csv_field(value) for value in row) + "\r\n")
     return out.getvalue()
+
+
+def _csv_field(value):
+    """One field as the CSV writer writes it: a number bare, every text quoted."""
+    field = io.StringIO()
+    writer = csv.writer(field, lineterminator="", quoting=csv.QUOTE_MINIMAL
+                        if isinstance(value, _Number) else csv.QUOTE_ALL)
+    writer.writerow([value])
+    return field.getvalue()
 
 
 def page_names(reports):
@@ -182,7 +211,9 @@ def page_names(reports):
 
 def feedback_page(report):
     """The HTML feedback page for one notebook's report (a dict from ``as_dict``)."""
-    e = html.escape
+    def e(text):
+        return html.escape(printable(text))
+
     title = f"Feedback: {student_id(report)}"
     rows = []
     for item in report.get("items", []):

@@ -3,8 +3,11 @@
 The steps, and what each one does not trust:
 
 1. **Read** the file as JSON and check it is an nbformat-4 notebook with a list of cells,
-   no larger than ``--max-bytes`` and with at most ``--max-cells`` cells (else status
-   ``refused``). A file that is not a notebook gets status ``unreadable`` and a reason.
+   no larger than ``--max-bytes``, with at most ``--max-cells`` cells, and whose JSON
+   holds at most :data:`MAX_JSON_VALUES` values nested at most :data:`MAX_JSON_DEPTH`
+   deep, measured on the bytes before any object is built (else status ``refused``).
+   A file that is not a notebook gets status ``unreadable`` and a reason. Text with
+   lone surrogates is made encodable here (:mod:`course.grading.safe_text`).
 2. **Identify** the exercise notebook from the item ids it contains (nbgrader
    ``grade_id`` metadata and ``check("<id>", ...)`` calls), falling back to the file
    name. The list of items to score comes from the catalogue, not from the notebook, so
@@ -35,6 +38,7 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
+from course.grading import bounded_json, safe_text, wire
 from course.grading.items import Result
 from course.grading.jail import FrameReader, Isolation, Jailed, Limits
 from course.grading.registry import all_items, items_for
@@ -57,12 +61,22 @@ JUDGE_TIMEOUT = 60
 #: Bytes the cell runner and the collector may send back.
 RUNNER_CHANNEL_LIMIT = 1 << 20
 COLLECTOR_CHANNEL_LIMIT = 256 << 20
+#: Largest outcome of one item from the collector: bytes, and values in its JSON.
+MAX_OUTCOME_BYTES = 4 << 20
+MAX_OUTCOME_VALUES = 2 * wire.MAX_ENCODED_SIZE
+#: Most values in a notebook's JSON, and its deepest nesting.
+MAX_JSON_VALUES = 1_000_000
+MAX_JSON_DEPTH = 100
 
 _CHECK_CALL = re.compile(r"check\(\s*[\"']([A-Za-z0-9_-]+)[\"']")
 
 
 class Unreadable(Exception):
     """A file that is not a notebook the grader can run; the message says why."""
+
+
+class Refused(Unreadable):
+    """A notebook over the grader's bounds; the message names the bound."""
 
 
 @dataclass
@@ -113,7 +127,10 @@ def read_notebook(path):
     except OSError as exc:
         raise Unreadable(f"cannot read the file: {exc.strerror or exc}") from None
     try:
-        data = json.loads(raw.decode("utf-8"))
+        data = bounded_json.loads(raw, max_values=MAX_JSON_VALUES, max_depth=MAX_JSON_DEPTH,
+                                  what="the notebook's JSON")
+    except bounded_json.TooLarge as exc:
+        raise Refused(f"{exc}; not graded") from None
     except UnicodeDecodeError:
         raise Unreadable("not a notebook: the file is not UTF-8 text") from None
     except json.JSONDecodeError as exc:
@@ -137,6 +154,7 @@ def read_notebook(path):
                 raise Unreadable(f"not a notebook: cell {index} is malformed")
             cell.setdefault("metadata", {})
             cell.setdefault("source", "")
+            cell["source"] = safe_text.safe_text(_source(cell))
             if cell["cell_type"] == "code":
                 cell.setdefault("outputs", [])
                 cell.setdefault("execution_count", None)
@@ -181,13 +199,9 @@ def detect_assignment(nb, path):
 # --------------------------------------------------------------------------- running
 
 
-_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069]")
-
-
 def clean_text(text, limit=300):
     """A student-made string made safe to print: no control characters, one line, short."""
-    text = _CONTROL.sub("?", str(text)).replace("\n", " ").replace("\t", " ")
-    return text if len(text) <= limit else text[: limit - 3] + "..."
+    return safe_text.clean_text(safe_text.safe_text(text), limit)
 
 
 @dataclass(frozen=True)
@@ -281,12 +295,22 @@ def _collect(nb, items, options, workdir):
     try:
         job.start(payload)
         reader = FrameReader(job.proc.stdout.fileno(), COLLECTOR_CHANNEL_LIMIT,
-                             COLLECTOR_CHANNEL_LIMIT)
+                             MAX_OUTCOME_BYTES, max_values=MAX_OUTCOME_VALUES)
+        order = list(requests)
         done = False
         while not done and not reader.eof and time.monotonic() < deadline:
             reader.fill(deadline)
             for message in reader.messages():
-                if isinstance(message, dict) and message.get("done") is True:
+                if isinstance(message, FrameReader.Refused):
+                    # The collector sends the items in request order: the refused frame
+                    # is the next item's. Its size is the student's doing.
+                    pending = [i for i in order if i not in outcomes]
+                    if pending:
+                        outcomes[pending[0]] = {"status": "ran", "entries": [{
+                            "error": "ResultTooLarge",
+                            "message": f"the grader refused the result: {message.reason}"}],
+                            "library": []}
+                elif isinstance(message, dict) and message.get("done") is True:
                     done = True
                 elif isinstance(message, dict) and message.get("item") in requests and \
                         message["item"] not in outcomes:
@@ -337,7 +361,15 @@ def checked_outcome(raw, item):
                 not entry.keys() <= _ENTRY_KEYS | {"message"}:
             return bad
         if "value" in entry:
-            clean_entries.append({"value": entry["value"]})
+            try:
+                wire.validate(entry["value"])
+            except wire.WireError as exc:
+                clean_entries.append({"error": "ResultRefused",
+                                      "message": clean_text(f"the grader refused the value "
+                                                            f"your answer returned: {exc}",
+                                                            300)})
+            else:
+                clean_entries.append({"value": entry["value"]})
         elif "not_implemented" in entry:
             clean_entries.append({"not_implemented": True})
         elif "library" in entry:
@@ -418,12 +450,14 @@ def grade_notebook(path, *, timeout=CELL_TIMEOUT, manual=None, assignment=None,
         limits = Limits()
         options = GradingOptions(timeout=timeout, limits=limits,
                                  isolation=choose_isolation("auto", limits))
-    report = NotebookReport(str(path), "error", isolation=options.isolation.note)
+    report = NotebookReport(safe_text.safe_text(str(path)), "error",
+                            isolation=options.isolation.note)
     try:
         _grade(report, pathlib.Path(path), options, manual or {}, assignment)
     except Exception as exc:  # the run must go on with the next notebook
         report.status = "error"
-        report.message = f"the grader failed on this notebook: {type(exc).__name__}: {exc}"
+        report.message = clean_text(f"the grader failed on this notebook: "
+                                    f"{type(exc).__name__}: {exc}", 400)
     report.elapsed = time.monotonic() - started
     return report
 
@@ -442,8 +476,11 @@ def _grade(report, path, options, manual, assignment):
         return
     try:
         nb = read_notebook(path)
+    except Refused as exc:
+        report.status, report.message = "refused", str(exc)
+        return
     except Unreadable as exc:
-        report.status, report.message = "unreadable", str(exc)
+        report.status, report.message = "unreadable", clean_text(exc, 400)
         return
     if len(nb.cells) > options.max_cells:
         report.status = "refused"

@@ -471,14 +471,27 @@ class FrameReader:
     """Length-prefixed JSON messages from a pipe, with a cap on each and on the total.
 
     A thread reads the pipe (portable: no ``select`` on pipes) and stops at the cap.
+    With ``max_values``, a frame over ``max_frame`` bytes, over ``max_values`` JSON
+    values or nested over ``max_depth`` is skipped unparsed (its bytes are dropped as
+    they come) and stands in the stream as a :class:`FrameReader.Refused`; without it,
+    such a frame ends the stream.
     """
 
-    def __init__(self, fd, max_total, max_frame):
+    class Refused:
+        """A frame that was not parsed: too large (``reason`` says how)."""
+
+        def __init__(self, reason):
+            self.reason = reason
+
+    def __init__(self, fd, max_total, max_frame, *, max_values=None, max_depth=128):
         import queue
 
         self.fd = fd
         self.max_total = max_total
         self.max_frame = max_frame
+        self.max_values = max_values
+        self.max_depth = max_depth
+        self._skip = 0
         self.buffer = bytearray()
         self.eof = False
         self.overflow = False
@@ -518,17 +531,40 @@ class FrameReader:
 
     def messages(self):
         """Yield the complete messages in the buffer; malformed data ends the stream."""
-        while len(self.buffer) >= 4:
+        from course.grading.bounded_json import TooLarge, loads
+
+        while True:
+            if self._skip:
+                dropped = min(self._skip, len(self.buffer))
+                del self.buffer[:dropped]
+                self._skip -= dropped
+                if self._skip:
+                    return
+            if len(self.buffer) < 4:
+                return
             (size,) = struct.unpack("!I", self.buffer[:4])
             if size > self.max_frame:
-                self.overflow = self.eof = True
-                return
+                if self.max_values is None:
+                    self.overflow = self.eof = True
+                    return
+                del self.buffer[:4]
+                self._skip = size
+                yield self.Refused(f"it is {size:,} bytes, over {self.max_frame:,}")
+                continue
             if len(self.buffer) < 4 + size:
                 return
             frame = bytes(self.buffer[4:4 + size])
             del self.buffer[:4 + size]
             try:
-                message = json.loads(frame.decode("utf-8"))
+                if self.max_values is not None:
+                    try:
+                        message = loads(frame, max_values=self.max_values,
+                                        max_depth=self.max_depth, what="it")
+                    except TooLarge as exc:
+                        yield self.Refused(str(exc))
+                        continue
+                else:
+                    message = json.loads(frame.decode("utf-8"))
             except (ValueError, RecursionError, UnicodeDecodeError):
                 self.overflow = self.eof = True
                 return
