@@ -308,7 +308,8 @@ def _collect(nb, items, options, workdir):
                     if pending:
                         outcomes[pending[0]] = {"status": "ran", "entries": [{
                             "error": "ResultTooLarge",
-                            "message": f"the grader refused the result: {message.reason}"}],
+                            "message": "the grader refused the result as too large: "
+                                       f"{message.reason}"}],
                             "library": []}
                 elif isinstance(message, dict) and message.get("done") is True:
                     done = True
