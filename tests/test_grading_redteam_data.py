@@ -31,17 +31,22 @@ import sympy
 import course
 from course.grading import compare, gradebook, wire
 from course.grading.cli import format_report, format_summary
-from course.grading.grader import GradingOptions, NotebookReport, checked_outcome, \
-    grade_notebook
+from course.grading.grader import GradingOptions, NotebookReport, checked_outcome, grade_notebook
 from course.grading.items import FunctionItem, Result, ValueItem, case
 from course.grading.jail import FrameReader, Isolation
-from tests.test_grading_attacks import (_assert_honest, _by_name, _run, _solution, _stubs,
-                                        _write, require_bwrap)
+from tests.test_grading_attacks import (
+    _assert_honest,
+    _by_name,
+    _run,
+    _solution,
+    _stubs,
+    _write,
+    require_bwrap,
+)
 
 LAM = sympy.Symbol("lambda")
 BERNSTEIN = 3 * LAM * (1 - LAM) ** 2
 HOSTILE_NAME = "\x1b[2J\x1b]0;owned\x07\u202etxt.ipynb"
-FORBIDDEN_OUTPUT = {"\x1b", "\x07", "\u202e", "\u2066", "\u200f", "\x9b"}
 
 
 def _unsafe(text):
