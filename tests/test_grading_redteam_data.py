@@ -96,6 +96,9 @@ def test_a_symbol_subclass_with_a_hostile_srepr_is_refused(tmp_path):
     "MutableDenseMatrix(1001, 1, [" + ", ".join(["Integer(0)"] * 1001) + "])",
     "Symbol('" + "x" * 65 + "')", "Symbol('a b')", "Symbol('x', evaluate=True)",
     "Rational(1, 0)", "Pow(Symbol('x'))", "Float('1+1')", "Integer(1) * Integer(2)",
+    "Pow(Integer(10), Integer(1000000000))",                 # a billion digits to compute
+    "Pow(Pow(Integer(10), Integer(1000)), Integer(1000))",
+    "Pow(Symbol('x'), Mul(Integer(1000), Integer(1000)))",   # degree a million
 ])
 def test_the_srepr_reader_bounds_every_node(text):
     with pytest.raises(wire.WireError):

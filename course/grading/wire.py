@@ -17,7 +17,10 @@ anything). :func:`decode` is a reader of data only:
   ``Symbol`` names are identifiers of at most :data:`MAX_NAME` characters, integers
   have at most :data:`MAX_DIGITS` digits, matrices at most :data:`MAX_MATRIX_ENTRIES`
   entries, and a whole expression at most :data:`MAX_SYMPY_NODES` nodes and
-  :data:`MAX_SYMPY_DEPTH` levels. The tree is rebuilt with ``evaluate=False``: as
+  :data:`MAX_SYMPY_DEPTH` levels. No number in it may reach :data:`MAX_NUMBER_DIGITS`
+  digits when evaluated (a bound computed on the tree: ``Pow(10, 10**9)`` is refused
+  before SymPy tries to compute it), and a power of a symbol has a numeric exponent of
+  at most :data:`MAX_EXPONENT`. The tree is rebuilt with ``evaluate=False``: as
   ``srepr`` printed it, so that decoding costs no simplification.
 
 Anything else raises :class:`WireError`, which the grader reports as the student's
@@ -47,6 +50,10 @@ MAX_SYMPY_DEPTH = 100
 MAX_DIGITS = 400
 #: Longest name of a SymPy symbol.
 MAX_NAME = 64
+#: Most digits a SymPy number may reach when evaluated (``Pow(10, 10**9)`` would make a
+#: billion), and the largest numeric exponent of a power of a symbolic base.
+MAX_NUMBER_DIGITS = 10_000
+MAX_EXPONENT = 1_000
 #: Most entries of a SymPy matrix, and of each of its dimensions.
 MAX_MATRIX_ENTRIES = 10_000
 MAX_MATRIX_SIDE = 1_000
@@ -502,6 +509,7 @@ def _parse_srepr(text):
     if parser.next() != ("end", ""):
         _fail("malformed SymPy result: text after the expression")
     _check(tree)
+    _magnitude(tree)
     return tree
 
 
@@ -572,6 +580,70 @@ def _check(tree, in_matrix=False):
         _fail(f"malformed SymPy {name}: {low}{'+' if high is None else ''} SymPy "
               "arguments expected")
     return "basic"
+
+
+_BOUNDED = {"sin", "cos", "atan", "acot", "tanh", "sign", "Heaviside", "atan2", "Abs",
+            "floor", "ceiling", "re", "im", "conjugate", "Min", "Max", "log", "asinh",
+            "Not", "And", "Or", "Equality", "Unequality", "StrictLessThan", "LessThan",
+            "StrictGreaterThan", "GreaterThan", "Piecewise", "ExprCondPair", "Tuple"}
+
+
+def _magnitude(tree):
+    """An upper bound on log10 of the value's size, or None when it holds a symbol.
+
+    Raises WireError when a number would reach :data:`MAX_NUMBER_DIGITS` digits, or a
+    power of a symbolic base has a numeric exponent over :data:`MAX_EXPONENT`.
+    """
+    import math
+
+    kind = tree[0]
+    if kind == "int":
+        return math.log10(abs(tree[1])) if abs(tree[1]) > 1 else 0.0
+    if kind in ("str", "bool", "const"):
+        return 0.0  # nan, zoo, oo are symbols of their own: nothing to compute
+    if kind == "neg":
+        return _magnitude(tree[1])
+    if kind == "list":
+        sizes = [_magnitude(x) for x in tree[1]]
+        return None if None in sizes else max(sizes, default=0.0)
+    _, name, args, _ = tree
+    if name in ("Symbol", "Dummy"):
+        return None
+    if name in ("Integer", "Rational"):
+        return _magnitude(args[0])
+    if name == "Float":
+        try:
+            value = abs(float(args[0][1]))
+        except ValueError:
+            return 0.0
+        return math.log10(value) if 1 < value < math.inf else (
+            0.0 if value <= 1 or args[0][1].lstrip("+-").lower() in ("inf", "nan")
+            else math.inf)
+    sizes = [_magnitude(a) for a in args]
+    if name == "Pow":
+        base, exponent = sizes
+        if exponent is None:
+            size = None
+        elif base is None:
+            if exponent > math.log10(MAX_EXPONENT):
+                _fail(f"a power of a symbol with an exponent over {MAX_EXPONENT:,}")
+            size = None
+        else:
+            size = max(base, 0.0) * 10.0 ** min(exponent, 300)
+    elif None in sizes:
+        size = None
+    elif name == "Add":
+        size = max(sizes) + math.log10(len(sizes))
+    elif name == "Mul":
+        size = sum(max(x, 0.0) for x in sizes)
+    elif name in _BOUNDED or name in _MATRICES:
+        size = max(sizes, default=0.0)
+    else:  # exp, factorial, binomial, cosh, ...: bounded only by what they compute
+        size = max(sizes, default=0.0)
+        size = size * 10.0 ** min(size, 300) if size > 0 else 1.0
+    if size is not None and size >= MAX_NUMBER_DIGITS:
+        _fail(f"a number in the SymPy result would have over {MAX_NUMBER_DIGITS:,} digits")
+    return size
 
 
 def _build(tree):
