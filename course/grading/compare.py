@@ -6,7 +6,10 @@ matrix is off, a transposed matrix, a sign error, a polynomial of the wrong degr
 ``reveal=True`` (used for function exercises, where the hint quotes one input) the hint
 also shows the expected value.
 
-Numbers compare with a relative and an absolute tolerance. SymPy answers compare by
+Numbers compare with a relative and an absolute tolerance; NaN and infinities (NumPy's,
+Python's, SymPy's ``nan``, ``zoo``, ``oo``) never match a finite reference, since every
+comparison with NaN is false and "the difference is not above the tolerance" would
+accept it. SymPy answers compare by
 simplifying the difference, after renaming the student's symbols to the course's: a
 student who writes ``sympy.Symbol('lambda', real=True)`` or ``Symbol('λ')`` means the
 chapter's λ, which in the course is ``sympy.Symbol('lambda')`` without assumptions.
