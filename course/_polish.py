@@ -342,6 +342,161 @@ def _project(data, other, lam, members, side):
     return distance, lam, other.lam(piece.span, u_other), point
 
 
+def _nearest(data, lam, point):
+    """(distance, λ): the foot of ``point`` on a curve, started from λ (on the span of λ,
+    and on its neighbour where the foot runs into the end they share)."""
+    span, u = _span_of(data, lam)
+    u, _, distance = _foot(data, span, u, point)
+    best = (distance, data.lam(span, u))
+    for neighbour, end in ((span - 1, 0.0), (span + 1, 1.0)):
+        if u == end and 0 <= neighbour < len(data.lams) - 1:
+            v, _, far = _foot(data, neighbour, 1.0 - end, point)
+            if far < best[0]:
+                best = (far, data.lam(neighbour, v))
+    return best
+
+
+#: Where between two candidates the curves are compared: the middle first (two distinct
+#: crossings are furthest apart there), then the quarters and eighths.
+_SAMPLES = (0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875)
+
+
+def _together(a, b, first, second, tol):
+    """True if the curves stay within ``tol`` of each other between two candidates
+    (λ_a, λ_b): along a (each sample's foot on b) and along b (its foot on a).
+
+    A sample counts as near when the point of the other curve at the interpolated
+    parameter is near already (an upper bound on the distance); otherwise its foot
+    decides. Two distinct crossings have the curves apart between them; the candidates
+    of one touch have them within the larger residual (the distance grows monotonically
+    away from the touch on both sides)."""
+    for data, other, (p, q), (p2, q2) in ((a, b, first, second),
+                                          (b, a, first[::-1], second[::-1])):
+        for f in _SAMPLES:
+            guess = q + f * (q2 - q)
+            point = _point(data, p + f * (p2 - p))
+            if math.dist(point, _point(other, guess)) > tol and \
+                    _nearest(other, guess, point)[0] > tol:
+                return False
+    return True
+
+
+def _clusters(found, a, b, size):
+    """The candidates (residual, (λ_a, λ_b), touch) grouped by the curves' geometry: two
+    are one crossing where the curves stay within rounding (``LEVEL`` of the size), or
+    within the larger of the two residuals, of each other between them.
+
+    Candidates are compared with their neighbours in the order of λ_a and in the order
+    of λ_b. Two transversal ones (Newton converged to far below 1e-9 of a span) that
+    differ by more than 1e-7 of a domain are distinct without evaluating anything: the
+    curves cross at an angle there, so they separate between them.
+    """
+    width_a, width_b = a.lams[-1] - a.lams[0], b.lams[-1] - b.lams[0]
+    parent = list(range(len(found)))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    rounding = LEVEL * size
+    for key in (0, 1):
+        order = sorted(range(len(found)), key=lambda i: found[i][1][key])
+        for i, j in zip(order, order[1:]):
+            first, second = root(i), root(j)
+            if first == second:
+                continue
+            (r1, p1, t1), (r2, p2, t2) = found[i], found[j]
+            if not (t1 or t2) and (abs(p1[0] - p2[0]) > 1e-7 * width_a or
+                                   abs(p1[1] - p2[1]) > 1e-7 * width_b):
+                continue
+            if _together(a, b, p1, p2, 2.0 * max(r1, r2) + rounding):
+                parent[first] = second
+    groups = {}
+    for i, entry in enumerate(found):
+        groups.setdefault(root(i), []).append(entry)
+    return list(groups.values())
+
+
+def _closest(a, b, members, size):
+    """(λ_a, λ_b) of the point of closest contact of one touch's candidates.
+
+    Near a touch of contact order k the distance between the curves is c |Δλ|^k plus
+    higher terms, so it is within rounding on a stretch of width about (ε / c)^(1/k)
+    around the touch, and the touch is only determined to about that. The middle of the
+    stretch where the distance is below ``LEVEL`` of the size is the best estimate: it
+    is found on the curve where the candidates spread less (widened until both ends are
+    outside, zoomed in where the candidates all lie outside), its ends by bisection. A
+    candidate at an end of a domain lying on the other curve is the touch as it is.
+    None where no parameter of the candidates' stretch comes that close.
+    """
+    level = LEVEL * size
+    ends = [m for m in members if m[0] <= level and
+            (m[1][0] in (a.lams[0], a.lams[-1]) or m[1][1] in (b.lams[0], b.lams[-1]))]
+    if ends:
+        return min(ends)[1]
+    pairs = sorted(m[1] for m in members)
+    lams_a, lams_b = [p[0] for p in pairs], [p[1] for p in pairs]
+    length_a = math.dist(_point(a, lams_a[0]), _point(a, lams_a[-1]))
+    length_b = math.dist(_point(b, min(lams_b)), _point(b, max(lams_b)))
+    if length_a <= length_b and lams_a[0] < lams_a[-1]:
+        data, other, side, lams, guesses = a, b, 0, lams_a, lams_b
+    else:
+        pairs.sort(key=lambda p: p[1])
+        data, other, side = b, a, 1
+        lams, guesses = [p[1] for p in pairs], [p[0] for p in pairs]
+    if not lams[0] < lams[-1]:
+        return None
+
+    def guess(lam):
+        i = min(max(bisect.bisect_right(lams, lam), 1), len(lams) - 1)
+        lo, hi = lams[i - 1], lams[i]
+        f = min(max((lam - lo) / (hi - lo), 0.0), 1.0) if hi > lo else 0.0
+        return guesses[i - 1] + f * (guesses[i] - guesses[i - 1])
+
+    def distance(lam):
+        return _nearest(other, guess(lam), _point(data, lam))[0]
+
+    start, stop = data.lams[0], data.lams[-1]
+    lo, hi = lams[0], lams[-1]
+    step = hi - lo
+    while lo > start and distance(lo) <= level:
+        lo, step = max(lo - step, start), 2.0 * step
+    step = hi - lo
+    while hi < stop and distance(hi) <= level:
+        hi, step = min(hi + step, stop), 2.0 * step
+    for _ in range(12):
+        grid = [lo + (hi - lo) * i / 32 for i in range(33)]
+        values = [distance(lam) for lam in grid]
+        inside = [i for i, d in enumerate(values) if d <= level]
+        if inside:
+            break
+        best = min(range(33), key=values.__getitem__)
+        lo, hi = grid[max(best - 1, 0)], grid[min(best + 1, 32)]
+    else:
+        return None
+    bounds = []
+    for i, step in ((inside[0], -1), (inside[-1], 1)):
+        j = i + step
+        if not 0 <= j <= 32:
+            bounds.append(grid[i])
+            continue
+        near, far = grid[i], grid[j]  # distance(near) <= level < distance(far)
+        for _ in range(60):
+            mid = 0.5 * (near + far)
+            if mid in (near, far):
+                break
+            if distance(mid) <= level:
+                near = mid
+            else:
+                far = mid
+        bounds.append(near)
+    lam = 0.5 * (bounds[0] + bounds[1])
+    lam_other = _nearest(other, guess(lam), _point(data, lam))[1]
+    return (lam, lam_other) if side == 0 else (lam_other, lam)
+
+
 def _outside(found, stretches):
     """The polished crossings that are not inside (within their own width) a contact
     stretch: a start polished into a touch is that touch, reported once by

@@ -41,8 +41,8 @@ import weakref
 import numpy as np
 
 from course import _resultant
-from course._polish import (CONTACT, OVERLAP, _contacts, _outside, _polish,  # noqa: F401
-                            _polish_any, _polish_cubics, _values)
+from course._polish import (CONTACT, OVERLAP, _closest, _clusters, _contacts,  # noqa: F401
+                            _outside, _polish, _polish_any, _polish_cubics, _values)
 from course._bezier_pieces import (_bernstein_to_power, bezier_pieces,  # noqa: F401
                                    piecewise_from_bezier, power_to_bernstein,
                                    rational_bezier_pieces)
@@ -377,11 +377,6 @@ def _power_row(points):
                                   for i in range(p + 1)) for p in range(n, -1, -1)]
 
 
-def _finish(a, b, starts, size, accept=None):
-    """Polish the starts, keep the true crossings, merge duplicates; (k, 2) of λ."""
-    return _merge(_polished(a, b, starts, size, accept), a.breaks, b.breaks)
-
-
 def _polished(a, b, starts, size, accept=None):
     """The starts polished by Newton: (residual, (λ_a, λ_b), touch) of the true crossings."""
     found = []
@@ -395,26 +390,26 @@ def _polished(a, b, starts, size, accept=None):
     return found
 
 
-def _merge(found, breaks_a, breaks_b):
-    """Sorted pairs, each once: the best of every cluster closer than 1e-7 of both domains.
+def _merge(found, a, b, size):
+    """Sorted pairs, one per crossing or touch: (k, 2) of λ.
 
-    ``found`` holds (residual, (λ_a, λ_b), touch). A tangential touch converges only to
-    about the square root of the tolerance, so its cluster is merged within 1e-4.
+    ``found`` holds (residual, (λ_a, λ_b), touch). Candidates are grouped by where the
+    curves stay within rounding of each other between them (:func:`course._polish._clusters`),
+    not by a distance in the parameters: at a touch of contact order k the candidates
+    spread over about (ε / c)^(1/k). A group of transversal candidates is one crossing,
+    reported by its smallest residual; a group with a touch is reported at its point of
+    closest contact (:func:`course._polish._closest`).
     """
     if not found:
         return np.empty((0, 2))
-    width_a = float(breaks_a[-1]) - float(breaks_a[0])
-    width_b = float(breaks_b[-1]) - float(breaks_b[0])
-    kept = []
-    for _, row, touch in sorted(found):
-        for k, k_touch in kept:
-            near = 1e-4 if touch or k_touch else 1e-7
-            if abs(row[0] - k[0]) <= near * width_a and abs(row[1] - k[1]) <= near * width_b:
-                break
-        else:
-            kept.append((row, touch))
-    kept.sort()
-    return np.array([row for row, _ in kept])
+    rows = []
+    for members in _clusters(found, a, b, size):
+        best = min(members)[1]
+        if len(members) > 1 and any(m[2] for m in members):
+            best = _closest(a, b, members, size) or best
+        rows.append(best)
+    rows.sort()
+    return np.array(rows)
 
 
 #: The search data of the course's own curves (immutable: their arrays are read-only),
@@ -607,7 +602,7 @@ def intersections(a, b):
         touches, stretches = _contacts(first, second, contacts, size)
         found.extend(_outside(_polished(first, second, starts, size), stretches))
         found.extend(touches)
-    return _merge(found, first.breaks, second.breaks)
+    return _merge(found, first, second, size)
 
 
 def self_intersections(curve):
@@ -692,6 +687,6 @@ def self_intersections(curve):
     touches, stretches = _contacts(whole, whole, contacts, size)
     found = _outside(_polished(whole, whole, starts, size, accept), stretches)
     found += [entry for entry in touches if accept(entry[1])]
-    found = _merge(found, whole.breaks, whole.breaks)
+    found = _merge(found, whole, whole, size)
     return _merge([(0.0, tuple(sorted(row)), False) for row in found.tolist()],
-                  whole.breaks, whole.breaks)
+                  whole, whole, size)
