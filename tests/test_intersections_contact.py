@@ -20,10 +20,26 @@ from course.intersections import piecewise_from_bezier
 from tests.test_intersections_resultant import _subdivided
 
 QUARTIC = [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]]  # y = 1/2 - 8 (u - 1/2)^4, x = 4 u
-#: How close a touch's parameters must be to the exact ones. Newton alone fixes a touch
-#: of contact order k only to about (rounding)^(1/k) (1e-4 for k = 4); the middle of the
-#: contact stretch does far better on these curves.
-TOUCH = 1e-6
+EPS = np.finfo(float).eps
+
+
+def _tolerance(curve, lam, order, size, degree, sine=1.0):
+    """How far from the exact λ a touch of contact order ``order`` may be reported.
+
+    The points of a span are only known to rounding: a Bézier span of degree n in the
+    power form on [0, 1] has coefficients a_p = C(n, p) Σ_i (-1)^(p-i) C(p, i) b_i, whose
+    magnitudes add up to at most 3^n times the largest |b_i|, so Horner's rule rounds a
+    point by about δ = 3^n ε times the size. Near the touch the curves are c |Δ|^k apart
+    (Δ the distance along them, c of the order of 1 / size^(k-1) on these curves), so
+    every point with c |Δ|^k below δ is as good as the touch: a touch is determined only
+    to about (3^n ε)^(1/k) times the size (ε^(1/k) is 6e-6 for k = 3, 1.2e-4 for k = 4,
+    2.5e-3 for k = 6), in λ that divided by the speed |c'(λ)|. A crossing (k = 1) at an
+    angle θ is determined to δ / sin θ.
+    """
+    speed = np.linalg.norm(curve(lam, 1))
+    rounding = 3.0 ** degree * EPS
+    spread = rounding ** (1.0 / order) * size if order > 1 else rounding * size / sine
+    return 4.0 * spread / speed
 
 
 def _power_curve(domain, *coordinates):
@@ -40,34 +56,50 @@ def _power_curve(domain, *coordinates):
     return PiecewiseCurve(list(domain), [rows])
 
 
-def _check_touch(a, b, expected, monkeypatch=None):
+def _check_touch(a, b, expected, order, monkeypatch=None):
+    """One row per touch of contact order ``order`` (1: crossings), each within
+    :func:`_tolerance` of ``expected`` on both curves, both routes, both orders."""
+    points = np.concatenate([c(np.linspace(*c.domain, 201)) for c in (a, b)])
+    size = np.linalg.norm(points.max(axis=0) - points.min(axis=0))
+    degree = max(a.degree, b.degree)
     for swap in (False, True):
         first, second = (b, a) if swap else (a, b)
-        hits = intersections(first, second)
-        want = np.array(expected)[:, ::-1] if swap else np.array(expected)
-        assert hits.shape == want.shape, hits
-        np.testing.assert_allclose(hits, want, atol=TOUCH)
-        for lam_a, lam_b in hits:
-            assert np.linalg.norm(first(lam_a) - second(lam_b)) <= 1e-9
+        want = np.array(expected, dtype=float)[:, ::-1] if swap else np.array(expected, float)
+        atol = np.array([[_tolerance(c, lam, order, size, degree,
+                                     _sine(first, second, *row))
+                          for c, lam in zip((first, second), row)] for row in want])
+        routes = [intersections(first, second)]
         if monkeypatch is not None:
-            slow = _subdivided(first, second, monkeypatch)
-            assert slow.shape == want.shape
-            np.testing.assert_allclose(slow, want, atol=TOUCH)
+            routes.append(_subdivided(first, second, monkeypatch))
+        for hits in routes:
+            assert hits.shape == want.shape, hits
+            assert np.all(np.abs(hits - want) <= atol), (hits, want, atol)
+            for lam_a, lam_b in hits:
+                # Far above the rounding of the points (the reported pair is where the
+                # curves are closest), far below the size of the curves.
+                assert np.linalg.norm(first(lam_a) - second(lam_b)) <= 1e-9
+
+
+def _sine(a, b, lam_a, lam_b):
+    """|sin| of the angle between the tangents of a at λ_a and b at λ_b."""
+    da, db = a(lam_a, 1), b(lam_b, 1)
+    cross = np.linalg.norm(np.cross(da, db)) if len(da) == 3 else abs(da[0] * db[1] - da[1] * db[0])
+    return cross / (np.linalg.norm(da) * np.linalg.norm(db))
 
 
 def test_a_quartic_touching_its_tangent_line(monkeypatch):
     """The case of issue 15: fourth-order contact at (2, 1/2), u = 1/2."""
     quartic = BezierCurve(QUARTIC)
     line = BezierCurve([[-1, 0.5], [5, 0.5]])  # (2, 1/2) at λ = 1/2
-    _check_touch(quartic, line, [[0.5, 0.5]], monkeypatch)
+    _check_touch(quartic, line, [[0.5, 0.5]], 4, monkeypatch)
     # The same line as a cubic with an uneven speed: x = -1 + 6 (3 t² - 2 t³), so that
     # x = 2 at t = 1/2 still (its Bézier points bunch up at the ends).
     uneven = BezierCurve([[-1, 0.5], [-1, 0.5], [5, 0.5], [5, 0.5]])
-    _check_touch(quartic, uneven, [[0.5, 0.5]], monkeypatch)
+    _check_touch(quartic, uneven, [[0.5, 0.5]], 4, monkeypatch)
     # And as a spline: the line cut into spans, the touch inside one of them.
     spans = piecewise_from_bezier([[[-1, 0.5], [0.2, 0.5]], [[0.2, 0.5], [3.5, 0.5]],
                                    [[3.5, 0.5], [5, 0.5]]], [0.0, 1.0, 2.0, 3.0])
-    _check_touch(quartic, spans, [[0.5, 1 + 1.8 / 3.3]], monkeypatch)
+    _check_touch(quartic, spans, [[0.5, 1 + 1.8 / 3.3]], 4, monkeypatch)
 
 
 @pytest.mark.parametrize("power", [4, 6])
@@ -75,14 +107,14 @@ def test_even_powers_against_the_x_axis(power, monkeypatch):
     """y = x^k (k = 4, 6) touches y = 0 at the origin with contact of order k."""
     curve = _power_curve((-1.0, 1.0), [0, 1], [0] * power + [1])
     axis = PiecewiseCurve([-1, 1], [[[-1.5, 0.0], [1.5, 0.0]]])  # x = 1.5 (λ + 1) - 1.5
-    _check_touch(curve, axis, [[0.0, 0.0]], monkeypatch)
+    _check_touch(curve, axis, [[0.0, 0.0]], power, monkeypatch)
     # Moved below the axis, the line misses; moved above it, it crosses twice (there
     # λ = x / 1.5 on the line).
     below = PiecewiseCurve([-1, 1], [[[-1.5, -1e-3], [1.5, 0.0]]])
     assert intersections(curve, below).shape == (0, 2)
     above = PiecewiseCurve([-1, 1], [[[-1.5, 1e-3], [1.5, 0.0]]])
     x = 1e-3 ** (1.0 / power)
-    _check_touch(curve, above, [[-x, -x / 1.5], [x, x / 1.5]])
+    _check_touch(curve, above, [[-x, -x / 1.5], [x, x / 1.5]], 1)
 
 
 @pytest.mark.parametrize("coefficients, domain", [
@@ -93,28 +125,28 @@ def test_touches_away_from_the_middle_of_the_domain(coefficients, domain, monkey
     of an uneven domain, and a line of uneven speed (so no halving lands on the touch)."""
     curve = _power_curve(domain, [0, 1], coefficients)
     line = PiecewiseCurve([0, 1], [[[-1.1, 0.0], [2.5, 0.0]]])  # x = 0 at λ = 1.1 / 2.5
-    _check_touch(curve, line, [[0.0, 1.1 / 2.5]], monkeypatch)
+    _check_touch(curve, line, [[0.0, 1.1 / 2.5]], len(coefficients) - 1, monkeypatch)
     uneven = BezierCurve([[-1.1, 0.0], [-1.1, 0.0], [1.4, 0.0], [1.4, 0.0]])
     t = 0.459914115826940  # -1.1 + 2.5 (3 t² - 2 t³) = 0 (SymPy nsolve)
-    _check_touch(curve, uneven, [[0.0, t]], monkeypatch)
+    _check_touch(curve, uneven, [[0.0, t]], len(coefficients) - 1, monkeypatch)
 
 
 def test_a_cubic_crossing_its_inflection_tangent():
     """y = x³ meets y = 0 with third-order contact (a crossing, tangent there)."""
     cubic = _power_curve((-1.0, 1.0), [0, 1], [0, 0, 0, 1])
     axis = BezierCurve([[-2.0, 0.0], [2.0, 0.0]])
-    _check_touch(cubic, axis, [[0.0, 0.5]])
+    _check_touch(cubic, axis, [[0.0, 0.5]], 3)
 
 
 def test_two_curves_with_third_order_contact(monkeypatch):
     """y = x² + x³ and y = x² - x³ share position, tangent and curvature at the origin."""
     up = _power_curve((-0.8, 0.9), [0, 1], [0, 0, 1, 1])
     down = _power_curve((-1.0, 0.7), [0, 1], [0, 0, 1, -1])
-    _check_touch(up, down, [[0.0, 0.0]], monkeypatch)
+    _check_touch(up, down, [[0.0, 0.0]], 3, monkeypatch)
     # 3-D: the same pair lifted onto the plane z = x (the subdivision route only).
     up3 = _power_curve((-0.8, 0.9), [0, 1], [0, 0, 1, 1], [0, 1])
     down3 = _power_curve((-1.0, 0.7), [0, 1], [0, 0, 1, -1], [0, 1])
-    _check_touch(up3, down3, [[0.0, 0.0]])
+    _check_touch(up3, down3, [[0.0, 0.0]], 3)
 
 
 def test_a_quartic_touching_a_copy_of_itself_turned_over(monkeypatch):
@@ -122,7 +154,7 @@ def test_a_quartic_touching_a_copy_of_itself_turned_over(monkeypatch):
     curved pieces (the resultant route, n m = 16, has a fourfold root)."""
     quartic = BezierCurve(QUARTIC)
     flipped = BezierCurve(np.array(QUARTIC, dtype=float) * [1, -1] + [0, 1])
-    _check_touch(quartic, flipped, [[0.5, 0.5]], monkeypatch)
+    _check_touch(quartic, flipped, [[0.5, 0.5]], 4, monkeypatch)
 
 
 def test_a_high_order_self_touch():
@@ -131,7 +163,9 @@ def test_a_high_order_self_touch():
     line_back = np.linspace([5.0, 0.5], [-1.0, 0.5], 5)
     curve = piecewise_from_bezier([QUARTIC, line_up, line_back])  # spans [0,1], [1,2], [2,3]
     hits = self_intersections(curve)
-    np.testing.assert_allclose(hits, [[0.5, 2.5]], atol=TOUCH)
+    # Fourth-order contact of degree-4 spans (see _tolerance): size about 6.4, speed 4
+    # on the quartic and 6 on the line.
+    np.testing.assert_allclose(hits, [[0.5, 2.5]], atol=4 * (3**4 * EPS) ** 0.25 * 6.4 / 4)
     np.testing.assert_allclose(curve(hits[0, 0]), curve(hits[0, 1]), atol=1e-9)
 
 
