@@ -89,6 +89,7 @@ def find_spans(order, knots, lam):
     lam : numpy.ndarray
         Parameters in the domain (already checked).
     """
+    knots = np.asarray(knots, dtype=float)
     n_points = len(knots) - order
     inner = knots[order - 1:n_points + 1]
     last = order - 1 + int(np.flatnonzero(inner[:-1] < inner[1:])[-1])
@@ -98,7 +99,7 @@ def find_spans(order, knots, lam):
 
 def multiplicity(knots, knot):
     """Return how many times ``knot`` occurs in ``knots`` (exact comparison)."""
-    return int(np.count_nonzero(knots == knot))
+    return int(np.count_nonzero(np.asarray(knots, dtype=float) == knot))
 
 
 # ------------------------------------------------------------------------- the blossom
@@ -138,6 +139,8 @@ def blossom(points, order, knots, span, args, keep_levels=False):
     starting from P_i^{[0]} = P_i. Each denominator spans [λ_μ, λ_{μ+1}], so it is
     positive on a non-empty span.
     """
+    points, knots = np.asarray(points, dtype=float), np.asarray(knots, dtype=float)
+    span, args = np.asarray(span, dtype=np.intp), np.asarray(args, dtype=float)
     degree = order - 1
     offsets = np.arange(order)
     work = points[span[:, None] - degree + offsets]  # (N, d, k)

@@ -117,6 +117,7 @@ def spread_knots(params, n_control, order):
     the interior knot j (j = 1 ... n-d+1) is (1-α) ū_{i-1} + α ū_i for i = ⌊jc⌋ and
     α = jc - i.
     """
+    params = np.asarray(params, dtype=float)
     count = len(params)
     n_inner = n_control - order
     c = count / (n_inner + 1)
@@ -150,6 +151,7 @@ def collocation(order, knots, lam):
     The span coefficients are the SymPy-derived ones that :class:`BSplineCurve` uses,
     evaluated with Horner's rule at each parameter's local variable s = ū_k - λ_j.
     """
+    knots, lam = np.asarray(knots, dtype=float), np.asarray(lam, dtype=float)
     n_points = len(knots) - order
     candidates = np.arange(order - 1, n_points)
     spans = candidates[knots[candidates] < knots[candidates + 1]]
@@ -190,6 +192,8 @@ def solve_banded_collocation(first, values, rhs):
     Row k is stored as the 2d-1 entries of columns k-d+1 ... k+d-1. No pivoting is
     needed: the collocation matrix of a B-spline is totally positive.
     """
+    first, values = np.asarray(first, dtype=np.intp), np.asarray(values, dtype=float)
+    rhs = np.asarray(rhs, dtype=float)
     count, order = values.shape
     degree = order - 1
     width = 2 * degree + 1
@@ -238,6 +242,9 @@ def normal_equations(first, values, data, n_control, weights=None):
         ``band[δ, i]`` is the entry (i, i+δ) of the symmetric matrix Nᵀ W N.
     rhs : numpy.ndarray, shape (n+1, dim)
     """
+    first, values = np.asarray(first, dtype=np.intp), np.asarray(values, dtype=float)
+    data = np.asarray(data, dtype=float)
+    weights = None if weights is None else np.asarray(weights, dtype=float)
     order = values.shape[1]
     weighted = values if weights is None else values * weights[:, None]
     band = np.zeros((order, n_control))
@@ -280,6 +287,7 @@ def solve_banded_spd(band, rhs):
         If the matrix is not positive definite: some control point has no data
         parameter where its blending function is non-zero (Schoenberg-Whitney).
     """
+    band, rhs = np.asarray(band, dtype=float), np.asarray(rhs, dtype=float)
     width, count = band.shape[0] - 1, band.shape[1]
     lower = np.zeros((width + 1, count))  # lower[δ, i] = L[i+δ, i]
     scale = band[0].max()

@@ -79,6 +79,7 @@ def span_power_coefficients(points, order, knots):
     coefficients : numpy.ndarray, shape (m, d, k)
         ``coefficients[q, p]`` multiplies (λ - breaks[q])**p on the q-th non-empty span.
     """
+    points, knots = np.asarray(points, dtype=float), np.asarray(knots, dtype=float)
     n_points = len(points)
     candidates = np.arange(order - 1, n_points)
     spans = candidates[knots[candidates] < knots[candidates + 1]]
