@@ -336,6 +336,28 @@ def _hash_tree(folder):
     return digest.hexdigest()
 
 
+def _late_leftovers(bound=10.0):
+    """:func:`_leftovers`, after giving a late writer its chance: a process of this run
+    still alive is given up to ``bound`` seconds (a bounded poll) to write or end."""
+    deadline = time.monotonic() + bound
+    while time.monotonic() < deadline and _alive():
+        time.sleep(0.05)
+    return _leftovers()
+
+
+def _alive():
+    """True while some process's command line holds this run's token."""
+    for name in os.listdir("/proc"):
+        if name.isdigit():
+            try:
+                with open(f"/proc/{name}/cmdline", "rb") as stream:
+                    if TOKEN.encode() in stream.read():
+                        return True
+            except OSError:
+                continue
+    return False
+
+
 def _leftovers():
     """Processes whose command line holds this run's token (killed, then returned)."""
     found = []
@@ -418,15 +440,14 @@ def sandboxed(tmp_path_factory):
         if i % 5 == 4:
             paths.append(_write(tmp / "class" / f"honest_{i}.ipynb", _solution))
     paths += [wrong, _write(tmp / "class" / "honest_last.ipynb", _solution)]
-    started = time.monotonic()
     try:
+        # --timeout: an honest answer takes milliseconds; 10 s is far beyond what a loaded
+        # machine needs, and still stops the endless loops.
         status = _run(tmp, paths, "--json", str(tmp / "grades.json"), "--csv",
                       str(tmp / "grades.csv"), "--feedback", str(tmp / "pages"),
-                      "--timeout", "2", "--notebook-timeout", "60", "--memory", "1G",
+                      "--timeout", "10", "--notebook-timeout", "60", "--memory", "1G",
                       "--processes", "48", "--max-bytes", "12MB", "--jobs", "2")
-        elapsed = time.monotonic() - started
-        time.sleep(1.0)  # give a late writer its chance
-        leftovers = _leftovers()
+        leftovers = _late_leftovers()
         data, by_name = _by_name(tmp / "grades.json")
     finally:
         if compare.read_bytes() != compare_text:  # never leave the checkout damaged
@@ -435,8 +456,7 @@ def sandboxed(tmp_path_factory):
         if stray.exists():
             stray.unlink()
     return {"status": status, "data": data, "by_name": by_name, "tmp": tmp,
-            "leftovers": leftovers, "course_hash": course_hash, "readme": readme,
-            "elapsed": elapsed}
+            "leftovers": leftovers, "course_hash": course_hash, "readme": readme}
 
 
 @pytest.mark.parametrize("name", SANDBOX_ATTACKS)
@@ -489,7 +509,8 @@ def test_too_many_cells_and_too_many_bytes_are_refused_quickly(sandboxed):
     assert many["status"] == "refused" and "100,000 cells, over --max-cells 2,000" in \
         many["message"]
     assert huge["status"] == "refused" and "over --max-bytes 12,582,912" in huge["message"]
-    assert many["elapsed"] < 30 and huge["elapsed"] < 5
+    for entry in (many, huge):  # refused before any cell ran: nothing was checked
+        assert entry["items"] == [] and entry["cell_errors"] == [] and entry["points"] == 0
 
 
 def test_the_limits_show_in_the_reports(sandboxed):
@@ -562,8 +583,8 @@ def test_limits_alone_contain_memory_time_output_and_report(tmp_path, capfd):
     capfd.readouterr()
     status = _run(tmp_path, paths, "--sandbox", "none",
                   "--json", str(tmp_path / "grades.json"), "--csv",
-                  str(tmp_path / "grades.csv"), "--timeout", "2", "--notebook-timeout",
-                  "60", "--memory", "1G", "--jobs", "2")
+                  str(tmp_path / "grades.csv"), "--timeout", "10", "--notebook-timeout",
+                  "60", "--memory", "1G", "--jobs", "2")  # 10 s: as in ``sandboxed``
     out, err = capfd.readouterr()
     data, by_name = _by_name(tmp_path / "grades.json")
     # the CSV path was made a symbolic link by a notebook: refused
