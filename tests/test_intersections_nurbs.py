@@ -50,7 +50,10 @@ def test_a_line_that_misses_the_circle_and_one_that_touches_it():
     assert intersections(round_, _line([-2, 1.5], [2, 1.5])).shape == (0, 2)
     touch = intersections(round_, _line([-2, 1.0], [2, 1.0]))
     assert touch.shape == (1, 2)
-    np.testing.assert_allclose(_points(round_, touch[:, 0]), [[0.0, 1.0]], atol=1e-7)
+    # Second-order contact of quadratic rational spans: determined only to about
+    # √(2 3² ε) times the size (4.7 here; see test_intersections_touches._spread).
+    bound = 4 * np.sqrt(2 * 9 * np.finfo(float).eps) * 4.7
+    np.testing.assert_allclose(_points(round_, touch[:, 0]), [[0.0, 1.0]], atol=bound)
 
 
 @pytest.mark.parametrize("distance", [0.5, 1.0, 2.0, 3.9])
