@@ -83,7 +83,8 @@ def test_a_tangential_touch_is_found_once():
     # Second-order contact (y = λ² against y = 0): the curves are within the rounding of
     # their quadratic spans' points (3² ε of the size √5, see test_intersections_touches)
     # for |λ| up to about √(9 ε) √5, so the touch is determined only to that (speed 1).
-    np.testing.assert_allclose(hits, [[0.0, 0.0]], atol=4 * np.sqrt(9 * np.finfo(float).eps) * 5**0.5)
+    bound = 4 * np.sqrt(9 * np.finfo(float).eps) * np.sqrt(5)
+    np.testing.assert_allclose(hits, [[0.0, 0.0]], atol=bound)
 
 
 def test_self_intersections_of_a_loop_and_a_figure_eight():
