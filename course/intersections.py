@@ -536,10 +536,11 @@ def intersections(a, b):
         Each is polished by Newton's method until a step is below 1e-9 in the local
         parameter (Newton squares the error, so what is left is far below rounding), so
         ``a(λ_a)`` and ``b(λ_b)`` agree to about 1e-15 of the curves' size.
-        Where the curves only touch (parallel tangents, contact of any order), the row
-        is the middle of the stretch where they are closer than 1e-13 of their size
-        (:mod:`course._polish`), and the two points agree to that: Newton alone would fix
-        a touch of contact order k only to about (1e-16)^(1/k) in λ.
+        Where the curves only touch (parallel tangents, contact of any order), there is
+        one row per touch, the middle of the stretch where they are closer than 1e-13 of
+        their size (:mod:`course._polish`), and the two points agree to that. A touch of
+        contact order k is determined only to about ε^(1/k) times the size (the curves
+        are within rounding of each other that far from it), and so is that row.
 
     Raises
     ------
