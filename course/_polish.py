@@ -381,17 +381,26 @@ def _together(a, b, first, second, tol):
     return True
 
 
-def _clusters(found, a, b, size):
-    """The candidates (residual, (λ_a, λ_b), touch) grouped by the curves' geometry: two
-    are one crossing where the curves stay within rounding (``LEVEL`` of the size), or
-    within the larger of the two residuals, of each other between them.
+def _one_crossing(a, b, first, second, size):
+    """True if two candidates (residual, (λ_a, λ_b), touch) are one crossing or touch:
+    the curves stay within rounding (``LEVEL`` of the size), or within twice the larger
+    residual, of each other between them (:func:`_together`).
 
-    Candidates are compared with their neighbours in the order of λ_a and in the order
-    of λ_b. Two transversal ones (Newton converged to far below 1e-9 of a span) that
-    differ by more than 1e-7 of a domain are distinct without evaluating anything: the
-    curves cross at an angle there, so they separate between them.
+    Two transversal ones (Newton converged to far below 1e-9 of a span) that differ by
+    more than 1e-7 of a domain are distinct without evaluating anything: the curves cross
+    at an angle there, so they separate between them.
     """
-    width_a, width_b = a.lams[-1] - a.lams[0], b.lams[-1] - b.lams[0]
+    (r1, p1, t1), (r2, p2, t2) = first, second
+    if not (t1 or t2) and (abs(p1[0] - p2[0]) > 1e-7 * (a.lams[-1] - a.lams[0]) or
+                           abs(p1[1] - p2[1]) > 1e-7 * (b.lams[-1] - b.lams[0])):
+        return False
+    return _together(a, b, p1, p2, 2.0 * max(r1, r2) + LEVEL * size)
+
+
+def _clusters(found, a, b, size):
+    """The candidates (residual, (λ_a, λ_b), touch) grouped by the curves' geometry
+    (:func:`_one_crossing`), each compared with its neighbours in the order of λ_a and in
+    the order of λ_b."""
     parent = list(range(len(found)))
 
     def root(i):
@@ -400,18 +409,11 @@ def _clusters(found, a, b, size):
             i = parent[i]
         return i
 
-    rounding = LEVEL * size
     for key in (0, 1):
         order = sorted(range(len(found)), key=lambda i: found[i][1][key])
         for i, j in zip(order, order[1:]):
             first, second = root(i), root(j)
-            if first == second:
-                continue
-            (r1, p1, t1), (r2, p2, t2) = found[i], found[j]
-            if not (t1 or t2) and (abs(p1[0] - p2[0]) > 1e-7 * width_a or
-                                   abs(p1[1] - p2[1]) > 1e-7 * width_b):
-                continue
-            if _together(a, b, p1, p2, 2.0 * max(r1, r2) + rounding):
+            if first != second and _one_crossing(a, b, found[i], found[j], size):
                 parent[first] = second
     groups = {}
     for i, entry in enumerate(found):

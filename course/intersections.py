@@ -42,7 +42,8 @@ import numpy as np
 
 from course import _resultant
 from course._polish import (CONTACT, OVERLAP, _closest, _clusters, _contacts,  # noqa: F401
-                            _outside, _polish, _polish_any, _polish_cubics, _values)
+                            _one_crossing, _outside, _polish, _polish_any, _polish_cubics,
+                            _values)
 from course._bezier_pieces import (_bernstein_to_power, bezier_pieces,  # noqa: F401
                                    piecewise_from_bezier, power_to_bernstein,
                                    rational_bezier_pieces)
@@ -402,6 +403,18 @@ def _merge(found, a, b, size):
     """
     if not found:
         return np.empty((0, 2))
+    if not any(entry[2] for entry in found):  # crossings only: _one_crossing, written out
+        near_a, near_b = 1e-7 * (a.lams[-1] - a.lams[0]), 1e-7 * (b.lams[-1] - b.lams[0])
+        kept = []
+        for entry in sorted(found):
+            lam_a, lam_b = entry[1]
+            for other in kept:
+                if abs(lam_a - other[1][0]) <= near_a and abs(lam_b - other[1][1]) <= near_b \
+                        and _one_crossing(a, b, entry, other, size):
+                    break
+            else:
+                kept.append(entry)
+        return np.array(sorted(entry[1] for entry in kept))
     rows = []
     for members in _clusters(found, a, b, size):
         best = min(members)[1]
