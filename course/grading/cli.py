@@ -139,7 +139,7 @@ def _progress(done, total, data, stream):
 
 def main_grade(argv=None):
     """Entry point of ``python -m course grade``; returns the exit status."""
-    from course.grading import gradebook
+    from course.grading import course_scale, faults, gradebook
     from course.grading.grader import (CELL_TIMEOUT, MAX_BYTES, MAX_CELLS,
                                        NOTEBOOK_TIMEOUT, GradingOptions, NotebookReport)
     from course.grading.jail import SANDBOX_CHOICES, Limits, choose_isolation
@@ -180,6 +180,7 @@ def main_grade(argv=None):
                              '"feedback": "..."}} (see python -m course items)')
     parser.add_argument("--assignment", metavar="NAME",
                         help="the exercise notebook the files answer (default: detected)")
+    course_scale.add_arguments(parser)
     args = parser.parse_args(argv)
     for flag in ("timeout", "notebook_timeout", "jobs", "processes", "max_cells",
                  "max_bytes", "memory"):
@@ -219,6 +220,12 @@ def main_grade(argv=None):
     options = GradingOptions(timeout=args.timeout, notebook_timeout=args.notebook_timeout,
                              limits=limits, isolation=isolation, max_cells=args.max_cells,
                              max_bytes=args.max_bytes)
+    try:
+        faults.preflight(options, args.assignment)
+    except faults.GraderFault as exc:
+        print(f"python -m course grade: grader fault, nothing graded or written: {exc}",
+              file=sys.stderr)
+        return 2
     tasks = []
     for name in args.notebooks:
         path = pathlib.Path(name)
@@ -230,12 +237,19 @@ def main_grade(argv=None):
             results.append(_grade_one(task))
             _progress(len(results), len(tasks), results[-1], sys.stderr)
             print(format_report(NotebookReport.from_dict(results[-1])), flush=True)
+            if results[-1]["status"] in faults.FAULT_STATUSES:
+                break  # the rest would meet the same fault
     else:
         results = _grade_parallel(tasks, args.jobs)
         for data in results:
             print(format_report(NotebookReport.from_dict(data)), flush=True)
     reports = [NotebookReport.from_dict(d) for d in results]
     print(format_summary(reports))
+    fault = faults.fault_message(results)
+    if fault is not None:  # a grader fault is never a mark: no gradebook at all
+        print(f"python -m course grade: grader fault, no gradebook written: {fault}",
+              file=sys.stderr)
+        return 2
     try:
         _write_outputs(args, results, protected)
     except (gradebook.OutputRefused, OSError) as exc:

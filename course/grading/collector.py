@@ -184,6 +184,7 @@ def main():
     _preload()
     from course.grading.definitions import parse_cells, select
 
+    write_frame(channel, {"ready": True})  # started: any later failure is the notebook's
     statements = parse_cells(request.get("cells", []))
     timeout = float(request.get("timeout", 30))
     for item_id, item_request in request.get("requests", {}).items():

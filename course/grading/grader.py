@@ -35,6 +35,7 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
+from course.grading.faults import GraderFault
 from course.grading.items import Result
 from course.grading.jail import FrameReader, Isolation, Jailed, Limits
 from course.grading.registry import all_items, items_for
@@ -225,7 +226,7 @@ def _run_cells(nb, path, options, workdir):
     try:
         job.start(payload)
         reader = FrameReader(job.proc.stdout.fileno(), RUNNER_CHANNEL_LIMIT, 1 << 16)
-        current, current_started, done = None, None, False
+        current, current_started, done, heard = None, None, False, False
         while not done and not reader.eof:
             now = time.monotonic()
             if now >= deadline:
@@ -239,6 +240,7 @@ def _run_cells(nb, path, options, workdir):
                 break
             reader.fill(min(deadline, now + 0.5))
             for message in reader.messages():
+                heard = True
                 if not isinstance(message, dict):
                     continue
                 if message.get("done") is True:
@@ -252,6 +254,9 @@ def _run_cells(nb, path, options, workdir):
                         errors.append(f"cell {message['end']}: "
                                       f"{clean_text(message['error'], 160)}")
                     current = None
+        if not done and not note and not heard and not reader.overflow:
+            job.wait(2)  # nothing was heard before the first cell: not the student's code
+            raise GraderFault.from_process("the cell runner", job)
         if not done and not note:
             where = f" in cell {current}" if current is not None else ""
             note = ("the notebook's output channel overflowed" if reader.overflow
@@ -282,10 +287,11 @@ def _collect(nb, items, options, workdir):
         job.start(payload)
         reader = FrameReader(job.proc.stdout.fileno(), COLLECTOR_CHANNEL_LIMIT,
                              COLLECTOR_CHANNEL_LIMIT)
-        done = False
+        done = heard = False
         while not done and not reader.eof and time.monotonic() < deadline:
             reader.fill(deadline)
             for message in reader.messages():
+                heard = True
                 if isinstance(message, dict) and message.get("done") is True:
                     done = True
                 elif isinstance(message, dict) and message.get("item") in requests and \
@@ -296,6 +302,9 @@ def _collect(nb, items, options, workdir):
                 note = "the answers' results were too large to read"
             elif time.monotonic() >= deadline:
                 note = f"collecting the answers went over {budget:g} s"
+            elif not heard:  # it ended before it was ready: no student code had run
+                job.wait(2)
+                raise GraderFault.from_process("the answer collector", job)
             else:
                 job.wait(2)
                 note = ("the process that collected the answers ended early: "
@@ -421,6 +430,8 @@ def grade_notebook(path, *, timeout=CELL_TIMEOUT, manual=None, assignment=None,
     report = NotebookReport(str(path), "error", isolation=options.isolation.note)
     try:
         _grade(report, pathlib.Path(path), options, manual or {}, assignment)
+    except GraderFault as exc:  # the grader's own machinery: never a mark
+        report.status, report.message, report.results = "fault", str(exc), []
     except Exception as exc:  # the run must go on with the next notebook
         report.status = "error"
         report.message = f"the grader failed on this notebook: {type(exc).__name__}: {exc}"
