@@ -22,6 +22,12 @@ COMMANDS = {
     "build-exercises": ("write exercises/ from solutions/ (--check: fail if they differ)",
                         "course.grading.cli:main_build_exercises"),
     "grade": ("grade student notebooks in fresh kernels", "course.grading.cli:main_grade"),
+    "gradebook": ("the gradebook database: LMS CSV export, a student's history, item "
+                  "statistics (--db FILE --csv OUT --layout --student --stats)",
+                  "course.grading.dbcli:main_gradebook"),
+    "similarity": ("compare students' answer cells; HTML report of similar pairs "
+                   "(NOTEBOOK... --out DIR --json FILE)",
+                   "course.grading.similarity:main_similarity"),
     "items": ("list every graded item: notebook, points, auto/manual, covers, rubric "
               "(--json)", "course.grading.listing:main_items"),
     "strip-outputs": ("clear outputs except # NBVAL_CHECK_OUTPUT cells (--execute first)",
@@ -37,7 +43,7 @@ COMMANDS = {
 }
 
 #: The pyproject extra that brings what a sub-command needs beyond the run-time install.
-COMMAND_EXTRAS = {"grade": "grade", "build-exercises": "grade", "strip-outputs": "grade",
+COMMAND_EXTRAS = {"grade": "grade", "gradebook": "grade", "similarity": "grade", "build-exercises": "grade", "strip-outputs": "grade",
                   "slides": "slides", "book": "book"}
 
 _VERSIONED = ["numpy", "sympy", "matplotlib", "ipywidgets", "scipy", "jupyterlab", "ipympl"]

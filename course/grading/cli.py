@@ -200,6 +200,11 @@ def main_grade(argv=None):
     except gradebook.OutputRefused as exc:
         print(f"python -m course grade: {exc}", file=sys.stderr)
         return 2
+    try:
+        scale = course_scale.prepare(args, protected)
+    except (ValueError, OSError) as exc:
+        print(f"python -m course grade: {exc}", file=sys.stderr)
+        return 2
     limits = Limits(memory=args.memory, cpu=args.notebook_timeout,
                     processes=args.processes)
     masks = _solutions_dirs() + sorted({str(pathlib.Path(n).resolve().parent)
@@ -231,7 +236,20 @@ def main_grade(argv=None):
         path = pathlib.Path(name)
         scores = manual.get(str(path), manual.get(path.name, {}))
         tasks.append((str(path), scores, args.assignment, options))
-    if args.jobs == 1 or len(tasks) == 1:
+    given_manual = {task[0]: task[1] for task in tasks}
+    tasks = course_scale.with_stored_marks(scale, tasks)
+    if args.cluster:
+        from course.grading.cluster import grade_on_cluster
+
+        try:
+            results = grade_on_cluster(tasks, args.cluster, _progress)
+        except (faults.GraderFault, ValueError) as exc:
+            print(f"python -m course grade: grader fault, nothing written: {exc}",
+                  file=sys.stderr)
+            return 2
+        for data in results:
+            print(format_report(NotebookReport.from_dict(data)), flush=True)
+    elif args.jobs == 1 or len(tasks) == 1:
         results = []
         for task in tasks:
             results.append(_grade_one(task))
@@ -251,8 +269,9 @@ def main_grade(argv=None):
               file=sys.stderr)
         return 2
     try:
+        course_scale.record(scale, tasks, results, options, given_manual, sys.stdout)
         _write_outputs(args, results, protected)
-    except (gradebook.OutputRefused, OSError) as exc:
+    except (gradebook.OutputRefused, OSError, ValueError) as exc:
         print(f"python -m course grade: {exc}", file=sys.stderr)
         return 2
     return 2 if any(r.status != "graded" for r in reports) else 0
