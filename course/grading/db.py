@@ -174,6 +174,8 @@ def _stable(value):
         return f"ndarray{value.shape}{value.dtype}:{value.tobytes().hex()}"
     if isinstance(value, (list, tuple)):
         return type(value).__name__ + "[" + ",".join(_stable(v) for v in value) + "]"
+    if isinstance(value, (set, frozenset)):  # no order of its own: string hashing varies
+        return type(value).__name__ + "{" + ",".join(sorted(_stable(v) for v in value)) + "}"
     if isinstance(value, dict):
         return "{" + ",".join(f"{_stable(k)}:{_stable(v)}"
                               for k, v in sorted(value.items(), key=repr)) + "}"
