@@ -90,7 +90,7 @@ def test_a_changed_item_updates_only_that_grade_and_says_why(tmp_path):
         == [("bob", "b", 1.0, 2.0)]
     assert "definition of item b changed" in changes[0]["reason"]
     after = _dump(path)["grades"]
-    differ = [(old, new) for old, new in zip(before, after) if old != new]
+    differ = [(old, new) for old, new in zip(before, after, strict=True) if old != new]
     # alice's b: same points, new fingerprint only; bob's b: new points, this run
     assert {new[1] for _, new in differ} == {"b"}
     bob_b = [new for _, new in differ if new[0] == 2][0]
@@ -281,7 +281,8 @@ def test_grade_regrade_hand_marks_late_work_and_export(tmp_path, monkeypatch, ca
     monkeypatch.setenv("COURSE_GRADING_CATALOGUES", str(changed))
     assert main_grade(paths + common) == 0
     third = _dump(database)
-    differ = {(a[0], a[1]) for a, b in zip(second["grades"], third["grades"]) if a != b}
+    differ = {(a[0], a[1]) for a, b in zip(second["grades"], third["grades"], strict=True)
+              if a != b}
     assert differ == {(1, "fixture-bernstein"), (2, "fixture-bernstein")}
     assert [(c[3], c[4], c[5]) for c in third["changes"]] == [("fixture-bernstein", 1.0, 2.0)] * 2
     assert all("definition of item fixture-bernstein changed" in c[-1]

@@ -1,4 +1,4 @@
-"""Grader faults are never student marks: each fault stops ``grade`` with status 2 and no gradebook.
+"""Grader faults are never marks: each one stops ``grade`` with status 2 and no gradebook.
 
 Each test breaks one part of the grader's own machinery (never the student's code) and
 checks that ``python -m course grade`` exits with 2, names the cause, and writes none

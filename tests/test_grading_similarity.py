@@ -90,7 +90,7 @@ def reported(tmp_path_factory):
         answer_cells = [c for c in nb.cells if c.get("metadata", {}).get("nbgrader", {})
                         .get("grade_id", "").endswith("-answer")]
         assert len(answer_cells) == 2
-        for cell, source in zip(answer_cells, answers):
+        for cell, source in zip(answer_cells, answers, strict=True):
             cell.source = source
         if name == "ben":  # student text that must stay text in the report
             nb.cells.append(nbformat.v4.new_code_cell(

@@ -139,7 +139,7 @@ def _progress(done, total, data, stream):
 
 def main_grade(argv=None):
     """Entry point of ``python -m course grade``; returns the exit status."""
-    from course.grading import course_scale, faults, gradebook
+    from course.grading import course_scale, faults, gradebook, selfcheck
     from course.grading.grader import (CELL_TIMEOUT, MAX_BYTES, MAX_CELLS,
                                        NOTEBOOK_TIMEOUT, GradingOptions, NotebookReport)
     from course.grading.jail import SANDBOX_CHOICES, Limits, choose_isolation
@@ -226,7 +226,7 @@ def main_grade(argv=None):
                              limits=limits, isolation=isolation, max_cells=args.max_cells,
                              max_bytes=args.max_bytes)
     try:
-        faults.preflight(options, args.assignment)
+        selfcheck.preflight(options, args.assignment)
     except faults.GraderFault as exc:
         print(f"python -m course grade: grader fault, nothing graded or written: {exc}",
               file=sys.stderr)

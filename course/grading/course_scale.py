@@ -35,7 +35,7 @@ class Scale:
 
 
 def prepare(args, protected):
-    """Check ``--db``, ``--late`` and ``--marker`` before anything is graded; return a :class:`Scale`.
+    """Check ``--db``, ``--late`` and ``--marker`` before grading; return a :class:`Scale`.
 
     Raises
     ------
@@ -138,7 +138,7 @@ def record(scale, tasks, results, options, given_manual, stream):
 
     policies, extensions = late.load_policies(scale.rules) if scale.rules else ({}, {})
     entries, prints, fingerprints = [], {}, {}
-    for (path, _, _, _), report in zip(tasks, results):
+    for (path, _, _, _), report in zip(tasks, results, strict=True):
         student, name = scale.keys.get(path) or _key(path, None)
         name = report.get("assignment") or name
         try:

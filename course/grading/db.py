@@ -281,7 +281,8 @@ def _record_one(connection, run, new_run, entry, marker):
     else:
         submission, last = found
         previous_run = dict(zip(("course_version", "settings"), connection.execute(
-            "SELECT course_version, settings FROM runs WHERE id = ?", (last,)).fetchone()))
+            "SELECT course_version, settings FROM runs WHERE id = ?", (last,)).fetchone(),
+            strict=True))
         connection.execute(
             "UPDATE submissions SET status = ?, message = ?, late_seconds = ?, "
             "penalty_percent = ?, late_policy = ?, last_run = ? WHERE id = ?",
@@ -374,7 +375,7 @@ def history(connection, student):
     """One student's record: submissions (oldest first), changes, hand marks."""
     submissions = [dict(zip(("id", "assignment", "content_hash", "submitted_at", "status",
                              "late_seconds", "penalty_percent", "first_run", "last_run"),
-                            row)) for row in connection.execute(
+                            row, strict=True)) for row in connection.execute(
         "SELECT id, assignment, content_hash, submitted_at, status, late_seconds, "
         "penalty_percent, first_run, last_run FROM submissions WHERE student = ? "
         "ORDER BY submitted_at, id", (student,))]
@@ -383,11 +384,12 @@ def history(connection, student):
             "SELECT COALESCE(SUM(points), 0), COALESCE(SUM(max_points), 0) FROM grades "
             "WHERE submission = ?", (entry["id"],)).fetchone()
     changes = [dict(zip(("at", "assignment", "item", "old_points", "new_points", "reason"),
-                        row)) for row in connection.execute(
+                        row, strict=True)) for row in connection.execute(
         "SELECT r.started_at, s.assignment, c.item, c.old_points, c.new_points, c.reason "
         "FROM changes c JOIN submissions s ON s.id = c.submission JOIN runs r ON "
         "r.id = c.run WHERE s.student = ? ORDER BY c.id", (student,))]
-    marks = [dict(zip(("assignment", "item", "marks", "marker", "given_at"), row))
+    marks = [dict(zip(("assignment", "item", "marks", "marker", "given_at"), row,
+                       strict=True))
              for row in connection.execute(
         "SELECT assignment, item, marks, marker, given_at FROM manual_marks WHERE "
         "student = ? ORDER BY assignment, item", (student,))]

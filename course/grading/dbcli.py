@@ -56,7 +56,7 @@ def lms_csv(reports, layout="canvas"):
             merged[key] = row
             order.append(key)
         else:
-            merged[key] = [old or new for old, new in zip(merged[key], row)]
+            merged[key] = [old or new for old, new in zip(merged[key], row, strict=True)]
     if len(merged) == len(body) and layout == "canvas":
         return text  # nothing to merge: the writer's own text, byte for byte
     if layout == "moodle":

@@ -30,12 +30,13 @@ class GraderFault(Exception):
     """The grader's own machinery failed; the message names the cause."""
 
     @classmethod
-    def from_process(cls, role, job):
-        """The fault of a grading process (``role``) that ended before it said anything."""
-        from course.grading.grader import clean_text
+    def from_process(cls, role, job, clean):
+        """The fault of a grading process (``role``) that ended before it said anything.
 
+        ``clean`` makes its stderr safe to print (``course.grading.grader.clean_text``).
+        """
         status = job.proc.returncode if job.proc is not None else None
-        tail = clean_text(job.stderr_text().strip()[-400:], 400) or "no error output"
+        tail = clean(job.stderr_text().strip()[-400:], 400) or "no error output"
         return cls(f"{role} did not start (exit status {status}): {tail}")
 
 
@@ -76,16 +77,3 @@ def check_catalogue(assignments=None):
                               f"{type(exc).__name__}: {exc}") from exc
     return items
 
-
-def preflight(options, assignment=None):
-    """Before any student's notebook: the catalogue, every reference, then the self-check.
-
-    Raises
-    ------
-    GraderFault
-        Naming the cause; nothing has been graded or written.
-    """
-    from course.grading.selfcheck import self_check
-
-    check_catalogue([assignment] if assignment else None)
-    return self_check(options)

@@ -256,7 +256,7 @@ def _run_cells(nb, path, options, workdir):
                     current = None
         if not done and not note and not heard and not reader.overflow:
             job.wait(2)  # nothing was heard before the first cell: not the student's code
-            raise GraderFault.from_process("the cell runner", job)
+            raise GraderFault.from_process("the cell runner", job, clean_text)
         if not done and not note:
             where = f" in cell {current}" if current is not None else ""
             note = ("the notebook's output channel overflowed" if reader.overflow
@@ -304,7 +304,7 @@ def _collect(nb, items, options, workdir):
                 note = f"collecting the answers went over {budget:g} s"
             elif not heard:  # it ended before it was ready: no student code had run
                 job.wait(2)
-                raise GraderFault.from_process("the answer collector", job)
+                raise GraderFault.from_process("the answer collector", job, clean_text)
             else:
                 job.wait(2)
                 note = ("the process that collected the answers ended early: "

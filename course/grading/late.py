@@ -73,7 +73,10 @@ def _number(spec, key, where, default, upper=None):
 
 
 def load_policies(data):
-    """Check the policy file's JSON; return ``({assignment: LatePolicy}, {student: {assignment: deadline}})``.
+    """Check the policy file's JSON; return ``(policies, extensions)``.
+
+    ``policies`` maps an assignment to its :class:`LatePolicy`, ``extensions`` a student
+    to ``{assignment: deadline}``.
 
     Raises
     ------
@@ -138,7 +141,7 @@ def penalty(submitted, policy, extension=None):
 
 
 def submission_time(path):
-    """When a notebook was handed in: nbgrader's ``timestamp.txt`` beside it, else its mtime (UTC)."""
+    """When a notebook was handed in (UTC): nbgrader's ``timestamp.txt`` there, or its mtime."""
     stamp = os.path.join(os.path.dirname(os.path.abspath(path)), "timestamp.txt")
     try:
         with open(stamp, encoding="utf-8") as stream:

@@ -24,10 +24,10 @@ import tempfile
 
 import numpy as np
 
-from course.grading.faults import GraderFault
+from course.grading.faults import GraderFault, check_catalogue
 from course.grading.items import Notebook, case
 
-__all__ = ["NAME", "NOTEBOOK", "known_good_notebook", "self_check"]
+__all__ = ["NAME", "NOTEBOOK", "known_good_notebook", "preflight", "self_check"]
 
 #: The exercise notebook's name; its item ids start with it.
 NAME = "grader-self-check"
@@ -95,7 +95,7 @@ def _registered():
 
 
 def self_check(options):
-    """Grade the known-good notebook with ``options``; raise :class:`GraderFault` unless full marks.
+    """Grade the known-good notebook with ``options``; :class:`GraderFault` unless full marks.
 
     Parameters
     ----------
@@ -128,3 +128,15 @@ def self_check(options):
     if problems or not report.results or report.points != report.max_points:
         raise GraderFault(prefix + "; ".join(problems[:3]))
     return report.as_dict()
+
+
+def preflight(options, assignment=None):
+    """Before any student's notebook: the catalogue, every reference, then the self-check.
+
+    Raises
+    ------
+    GraderFault
+        Naming the cause; nothing has been graded or written.
+    """
+    check_catalogue([assignment] if assignment else None)
+    return self_check(options)

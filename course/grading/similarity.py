@@ -96,7 +96,7 @@ def _marked(code, slices):
     if len(slices) == 0 or len(slices[0]) == 0:
         return html.escape(code)
     out, at = [], 0
-    for start, end in sorted(zip(slices[0], slices[1])):
+    for start, end in sorted(zip(slices[0], slices[1], strict=True)):
         start, end = max(int(start), at), int(end)
         if end <= start:
             continue
@@ -144,8 +144,10 @@ def report_html(pairs, submissions, threshold, skipped=()):
 
 def _exercise_cells(nbs, exercise):
     """The given code cells: from ``--exercise`` or the generated exercise notebook."""
-    from course.grading.cli import ROOT
+    import course
     from course.grading.grader import detect_assignment
+
+    root = pathlib.Path(course.__file__).resolve().parent.parent
 
     if exercise:
         return _code_cells(exercise)[1]
@@ -153,7 +155,7 @@ def _exercise_cells(nbs, exercise):
     names.discard(None)
     given = []
     for name in sorted(names):
-        path = ROOT / "exercises" / f"{name}.ipynb"
+        path = root / "exercises" / f"{name}.ipynb"
         if path.is_file():
             given += _code_cells(path)[1]
     return given
@@ -203,7 +205,7 @@ def main_similarity(argv=None):
         print(f"python -m course similarity: --out {out}: not a folder", file=sys.stderr)
         return 2
     read, skipped = [], []
-    for path, label in zip(paths, _unique_names(paths)):
+    for path, label in zip(paths, _unique_names(paths), strict=True):
         try:
             nb, cells = _code_cells(path)
         except Unreadable as exc:
