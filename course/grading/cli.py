@@ -7,9 +7,12 @@ notebook isolated and bounded (:func:`course.grading.grader.grade_notebook`), pr
 progress line per notebook on stderr, a table per notebook and a class summary on
 stdout, and writes the JSON, the CSV gradebook and the feedback pages
 (:mod:`course.grading.gradebook`) once every student process is gone. Exit status: 0,
-or 2 when a notebook could not be graded (unreadable, refused, not recognised, grader
-failure; the others are graded anyway), when a report path is refused, or when
-``--sandbox bwrap`` finds no working bubblewrap. Unisolated grading says in every
+or 2 when a notebook could not be graded (unreadable, refused, not recognised; the
+others are graded anyway), when a report path is refused, or when
+``--sandbox bwrap`` finds no working bubblewrap; also, writing nothing at all, on a
+grader fault (:mod:`course.grading.faults`: checked before grading with a known-good
+notebook, :mod:`course.grading.selfcheck`). ``--db``, ``--late``, ``--marker`` and
+``--cluster`` are :mod:`course.grading.course_scale`'s. Unisolated grading says in every
 report that it ran unisolated, and whether ``solutions/`` was readable by the notebooks
 (the sandbox masks it).
 
