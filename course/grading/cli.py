@@ -7,9 +7,12 @@ notebook isolated and bounded (:func:`course.grading.grader.grade_notebook`), pr
 progress line per notebook on stderr, a table per notebook and a class summary on
 stdout, and writes the JSON, the CSV gradebook and the feedback pages
 (:mod:`course.grading.gradebook`) once every student process is gone. Exit status: 0,
-or 2 when a notebook could not be graded (unreadable, refused, not recognised, grader
-failure; the others are graded anyway), when a report path is refused, or when
-``--sandbox bwrap`` finds no working bubblewrap. Unisolated grading says in every
+or 2 when a notebook could not be graded (unreadable, refused, not recognised; the
+others are graded anyway), when a report path is refused, or when
+``--sandbox bwrap`` finds no working bubblewrap; also, writing nothing at all, on a
+grader fault (:mod:`course.grading.faults`: checked before grading with a known-good
+notebook, :mod:`course.grading.selfcheck`). ``--db``, ``--late``, ``--marker`` and
+``--cluster`` are :mod:`course.grading.course_scale`'s. Unisolated grading says in every
 report that it ran unisolated, and whether ``solutions/`` was readable by the notebooks
 (the sandbox masks it).
 
@@ -145,7 +148,7 @@ def _progress(done, total, data, stream):
 
 def main_grade(argv=None):
     """Entry point of ``python -m course grade``; returns the exit status."""
-    from course.grading import gradebook
+    from course.grading import course_scale, faults, gradebook, selfcheck
     from course.grading.grader import (CELL_TIMEOUT, MAX_BYTES, MAX_CELLS,
                                        NOTEBOOK_TIMEOUT, GradingOptions, NotebookReport)
     from course.grading.jail import SANDBOX_CHOICES, Limits, choose_isolation
@@ -186,6 +189,7 @@ def main_grade(argv=None):
                              '"feedback": "..."}} (see python -m course items)')
     parser.add_argument("--assignment", metavar="NAME",
                         help="the exercise notebook the files answer (default: detected)")
+    course_scale.add_arguments(parser)
     args = parser.parse_args(argv)
     for flag in ("timeout", "notebook_timeout", "jobs", "processes", "max_cells",
                  "max_bytes", "memory"):
@@ -203,6 +207,11 @@ def main_grade(argv=None):
         if args.feedback:
             _feedback_dir(args.feedback)
     except gradebook.OutputRefused as exc:
+        print(f"python -m course grade: {exc}", file=sys.stderr)
+        return 2
+    try:
+        scale = course_scale.prepare(args, protected)
+    except (ValueError, OSError) as exc:
         print(f"python -m course grade: {exc}", file=sys.stderr)
         return 2
     limits = Limits(memory=args.memory, cpu=args.notebook_timeout,
@@ -225,26 +234,53 @@ def main_grade(argv=None):
     options = GradingOptions(timeout=args.timeout, notebook_timeout=args.notebook_timeout,
                              limits=limits, isolation=isolation, max_cells=args.max_cells,
                              max_bytes=args.max_bytes)
+    try:
+        selfcheck.preflight(options, args.assignment)
+    except faults.GraderFault as exc:
+        print(f"python -m course grade: grader fault, nothing graded or written: {exc}",
+              file=sys.stderr)
+        return 2
     tasks = []
     for name in args.notebooks:
         path = pathlib.Path(name)
         scores = manual.get(str(path), manual.get(path.name, {}))
         tasks.append((str(path), scores, args.assignment, options))
-    if args.jobs == 1 or len(tasks) == 1:
+    given_manual = {task[0]: task[1] for task in tasks}
+    tasks = course_scale.with_stored_marks(scale, tasks)
+    if args.cluster:
+        from course.grading.cluster import grade_on_cluster
+
+        try:
+            results = grade_on_cluster(tasks, args.cluster, _progress)
+        except (faults.GraderFault, ValueError) as exc:
+            print(f"python -m course grade: grader fault, nothing written: {exc}",
+                  file=sys.stderr)
+            return 2
+        for data in results:
+            print(format_report(NotebookReport.from_dict(data)), flush=True)
+    elif args.jobs == 1 or len(tasks) == 1:
         results = []
         for task in tasks:
             results.append(_grade_one(task))
             _progress(len(results), len(tasks), results[-1], sys.stderr)
             print(format_report(NotebookReport.from_dict(results[-1])), flush=True)
+            if results[-1]["status"] in faults.FAULT_STATUSES:
+                break  # the rest would meet the same fault
     else:
         results = _grade_parallel(tasks, args.jobs)
         for data in results:
             print(format_report(NotebookReport.from_dict(data)), flush=True)
     reports = [NotebookReport.from_dict(d) for d in results]
     print(format_summary(reports))
+    fault = faults.fault_message(results)
+    if fault is not None:  # a grader fault is never a mark: no gradebook at all
+        print(f"python -m course grade: grader fault, no gradebook written: {fault}",
+              file=sys.stderr)
+        return 2
     try:
+        course_scale.record(scale, tasks, results, options, given_manual, sys.stdout)
         _write_outputs(args, results, protected)
-    except (gradebook.OutputRefused, OSError) as exc:
+    except (gradebook.OutputRefused, OSError, ValueError) as exc:
         print(f"python -m course grade: {exc}", file=sys.stderr)
         return 2
     return 2 if any(r.status != "graded" for r in reports) else 0
