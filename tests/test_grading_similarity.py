@@ -11,6 +11,8 @@ import pathlib
 import nbformat
 import pytest
 
+pytest.importorskip("copydetect", reason="the grade extra (copydetect) is not installed")
+
 from course.grading.cli import main_build_exercises
 from course.grading.similarity import main_similarity
 
