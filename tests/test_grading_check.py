@@ -246,3 +246,63 @@ def test_srepr_reader_refuses_anything_but_sympy(text):
 def test_oversized_result_is_refused():
     with pytest.raises(sandbox.EncodingError):
         sandbox.encode(np.zeros(3_000_000))
+
+
+# ------------------------------------------- model answers out of sight (show_answer)
+
+
+@pytest.fixture
+def fresh_tries(monkeypatch):
+    """Count failed tries from zero, as in a new kernel."""
+    from collections import Counter
+
+    from course.grading import feedback
+
+    monkeypatch.setattr(feedback, "_failures", Counter())
+
+
+def test_pass_offers_the_model_answer_and_shows_it_on_request(capsys, fresh_tries):
+    result = check("lesson13-counts", (36, 5, 12, 3))
+    out = capsys.readouterr().out
+    assert result.passed and out.count("\n") == 1
+    assert "show_answer=True" in out and "answer_counts = (36" not in out
+    check("lesson13-counts", (36, 5, 12, 3), show_answer=True)
+    out = capsys.readouterr().out
+    assert "Model answer for lesson13-counts" in out and "answer_counts = (36, 5, 12, 3)" in out
+
+
+def test_model_answer_opens_only_after_three_failed_tries(capsys, fresh_tries):
+    wrong = (36, 6, 12, 3)
+    for left in (2, 1):
+        check("lesson13-counts", wrong, show_answer=True)
+        out = capsys.readouterr().out
+        assert out.startswith("✘ lesson13-counts") and "(36, 5, 12, 3)" not in out
+        assert f"{left} more" in out
+    check("lesson13-counts", None, show_answer=True)  # not attempted is not a try
+    assert "(36, 5, 12, 3)" not in capsys.readouterr().out
+    check("lesson13-counts", wrong, show_answer=True)
+    out = capsys.readouterr().out
+    assert out.startswith("✘ lesson13-counts") and "answer_counts = (36, 5, 12, 3)" in out
+
+
+def test_failed_tries_of_one_item_do_not_open_another(capsys, fresh_tries):
+    for _ in range(3):
+        check("lesson13-counts", (0, 0, 0, 0))
+    check("lesson03-blending", lambda lam: [0, 0, 0, 0], show_answer=True)
+    out = capsys.readouterr().out
+    assert "opens after" in out and "def hermite_weights" not in out
+
+
+def test_item_without_model_answer_says_so(capsys, fresh_tries):
+    check("hermite-matrix", None, show_answer=True)
+    assert "No model answer is published for hermite-matrix" in capsys.readouterr().out
+
+
+def test_every_lesson_try_publishes_a_model_answer():
+    from course.grading.feedback import model_answer
+    from course.grading.registry import all_items
+
+    lessons = [item for item in all_items() if item.notebook_kind == "lesson"]
+    assert lessons
+    missing = [item.id for item in lessons if model_answer(item) is None]
+    assert not missing, f"lesson tries with no model answer: {missing}"

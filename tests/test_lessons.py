@@ -465,27 +465,16 @@ def test_at_least_three_graded_tries(name):
     assert registered == set(ids), f"registered but not in the lesson: {registered - set(ids)}"
 
 
-def _model_answer(notebook, index):
-    """The Python block of the <details> model answer in the first markdown cell after index."""
-    for cell in notebook.cells[index + 1:]:
-        if cell.cell_type == "markdown":
-            text = _source(cell)
-            match = re.search(r"<details><summary>Model answer</summary>\s*```python\n(.*?)```",
-                              text, re.S)
-            return match.group(1) if match else None
-    return None
-
-
 @pytest.mark.parametrize("name", _doing_params())
 def test_stubs_are_not_attempted_and_model_answers_pass(name):
-    """Each try's stub runs cleanly and reports 'not attempted yet'; its model answer, in a
-    collapsed <details> block right after the check, passes (answers may use earlier ones)."""
+    """Each try's stub runs cleanly and reports 'not attempted yet'; its model answer, kept
+    in the lesson's catalogue (not in the lesson), passes (answers may use earlier ones)."""
     import math
 
     import numpy as np
 
     import course
-    from course.grading.feedback import evaluate
+    from course.grading.feedback import evaluate, model_answer
     from course.grading.registry import get_item
 
     notebook = _require(name)
@@ -501,11 +490,31 @@ def test_stubs_are_not_attempted_and_model_answers_pass(name):
         exec(stub_only, scratch)
         result = evaluate(item, scratch[answer_name])
         assert result.status == "not-attempted", f"{item_id}: the stub gives {result.line}"
-        answer = _model_answer(notebook, index)
-        assert answer is not None, f"{item_id}: no <details> model answer after the check"
+        answer = model_answer(item)
+        assert answer is not None, f"{item_id}: its catalogue publishes no model answer"
         exec(answer, namespace)
         result = evaluate(item, namespace[answer_name])
         assert result.passed, f"{item_id}: the model answer fails: {result.line}"
+
+
+@pytest.mark.parametrize("name", _every_params())
+def test_no_model_answer_in_sight(name):
+    """Model answers live in the catalogue; check(..., show_answer=True) opens them."""
+    notebook = _require(name)
+    for index, cell in enumerate(notebook.cells):
+        assert not re.search(r"model answer</summary>", _source(cell), re.I), (
+            f"cell {index}: a model answer sits in the lesson")
+    for index, item_id, _answer in _tries(notebook):
+        from course.grading.feedback import model_answer
+        from course.grading.registry import get_item
+
+        answer = model_answer(get_item(item_id))
+        code = [line.strip() for line in answer.splitlines()
+                if line.strip() and not line.lstrip().startswith("#")]
+        below = "\n".join(_source(c) for c in notebook.cells[index:])
+        shown = [line for line in code if len(line) > 30 and line in below
+                 and not line.startswith(("def ", "import ", "return "))]
+        assert not shown, f"{item_id}: its model answer is printed below its try: {shown}"
 
 
 @pytest.mark.parametrize("name", _every_params())

@@ -85,3 +85,41 @@ NOTEBOOK.function(
     hint="kappa = |P' x P''| / |P'|^3; in the plane the cross product is x'y'' - y'x''",
     covers=("7.8.1",),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson01-join": """\
+def join_kind(left, right):
+    left, right = np.asarray(left, float), np.asarray(right, float)
+    same = lambda a, b: np.allclose(a, b, atol=1e-9)
+    if not same(left[0], right[0]):
+        return "none"
+    if same(left[1], right[1]):
+        return "C2" if same(left[2], right[2]) else "C1"
+    a, b = np.linalg.norm(left[1]), np.linalg.norm(right[1])
+    if a > 0 and b > 0 and same(left[1] / a, right[1] / b):
+        return "G1"
+    return "C0"
+""",
+    "lesson01-curvature": """\
+def curvature(velocity, acceleration):
+    v, a = np.asarray(velocity, float), np.asarray(acceleration, float)
+    if len(v) == 2:
+        cross = abs(v[0] * a[1] - v[1] * a[0])
+    else:
+        cross = np.linalg.norm(np.cross(v, a))
+    return cross / np.linalg.norm(v) ** 3
+""",
+    "lesson01-interpolating": """\
+answer_interpolating = {"natural spline": "interpolating", "Hermite spline": "interpolating",
+                        "Bézier curve": "approximating", "B-spline curve": "approximating"}
+
+# Natural and Hermite splines pass through every point (lessons 02 and 03); Bézier and
+# B-spline curves only approach them (lessons 04 to 08).
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

@@ -90,3 +90,43 @@ NOTEBOOK.function(
     hint="Row i is a_0, a_1, a_2, a_3 of segment i; a_2 = M_i / 2",
     covers=("7.8.4",),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson02-thomas": """\
+def thomas(sub, diag, sup, rhs):
+    n = len(diag)
+    c, d = np.zeros(n), np.array(rhs, dtype=float)
+    b = np.array(diag, dtype=float)
+    for i in range(1, n):                  # sweep down: eliminate sub[i-1]
+        w = sub[i - 1] / b[i - 1]
+        b[i] -= w * sup[i - 1]
+        d[i] -= w * d[i - 1]
+    x = np.zeros(n)
+    x[-1] = d[-1] / b[-1]
+    for i in range(n - 2, -1, -1):         # substitute back, last row first
+        x[i] = (d[i] - sup[i] * x[i + 1]) / b[i]
+    return x
+""",
+    "lesson02-moments": """\
+def natural_moments(y):
+    y = np.asarray(y, dtype=float)
+    n = len(y) - 1
+    M = np.zeros(n + 1)                    # natural ends: M_0 = M_n = 0
+    if n >= 2:
+        rhs = 6 * (y[:-2] - 2 * y[1:-1] + y[2:])
+        M[1:-1] = thomas(np.ones(n - 2), 4 * np.ones(n - 1), np.ones(n - 2), rhs)
+    return M
+""",
+    "lesson02-coefficients": """\
+def segment_coefficients(y, M):
+    y, M = np.asarray(y, float), np.asarray(M, float)
+    a1 = y[1:] - y[:-1] - (2 * M[:-1] + M[1:]) / 6
+    return np.column_stack([y[:-1], a1, M[:-1] / 2, (M[1:] - M[:-1]) / 6])
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

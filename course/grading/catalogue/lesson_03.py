@@ -81,3 +81,27 @@ NOTEBOOK.function(
     hint="Segment k = floor(u) (but u = n belongs to segment n-1), with lam = u - k",
     covers=("7.8.5",),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson03-blending": """\
+def hermite_weights(lam):
+    M = np.array(M_H, dtype=float)
+    return np.array([lam**3, lam**2, lam, 1.0]) @ M
+""",
+    "lesson03-segment": """\
+def hermite_point(p0, p1, t0, t1, lam):
+    geometry = np.array([p0, p1, t0, t1], dtype=float)   # [P_k, P_k+1, DP_k, DP_k+1]
+    return np.array([lam**3, lam**2, lam, 1.0]) @ np.array(M_H, dtype=float) @ geometry
+""",
+    "lesson03-spline": """\
+def hermite_spline_point(points, tangents, u):
+    k = min(int(np.floor(u)), len(points) - 2)      # u = n belongs to the last segment
+    return hermite_point(points[k], points[k + 1], tangents[k], tangents[k + 1], u - k)
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

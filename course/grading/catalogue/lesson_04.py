@@ -67,3 +67,34 @@ NOTEBOOK.function(
          "until one is left",
     covers=("7.8.6", "7.0.3"),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson04-bernstein": """\
+import math
+
+def bernstein_formula(i, n, lam):
+    return math.comb(n, i) * lam**i * (1 - lam) ** (n - i)     # eq. 7.12 and 7.13
+""",
+    "lesson04-recursion": """\
+def bernstein_recursion(i, n, lam):
+    if i < 0 or i > n:
+        return 0.0                                             # outside the row
+    if n == 0:
+        return 1.0                                             # B_0,0 = 1
+    return ((1 - lam) * bernstein_recursion(i, n - 1, lam)
+            + lam * bernstein_recursion(i - 1, n - 1, lam))    # eq. 7.14
+""",
+    "lesson04-de-casteljau": """\
+def de_casteljau_point(points, lam):
+    points = np.asarray(points, dtype=float)
+    while len(points) > 1:
+        points = (1 - lam) * points[:-1] + lam * points[1:]
+    return points[0]
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

@@ -65,3 +65,37 @@ NOTEBOOK.function(
          "and raise ValueError if there is none",
     covers=("7.8.6",),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson05-start-direction": """\
+def start_direction(points):
+    points = np.asarray(points, dtype=float)
+    for point in points[1:]:
+        leg = point - points[0]
+        if np.linalg.norm(leg) > 1e-12:
+            return leg / np.linalg.norm(leg)
+    raise ValueError("all control points coincide: the curve has no direction")
+""",
+    "lesson05-hodograph": """\
+def hodograph_points(points):
+    points = np.asarray(points, dtype=float)
+    n = len(points) - 1
+    return n * (points[1:] - points[:-1])
+""",
+    "lesson05-elevate": """\
+def elevate_points(points):
+    P = np.asarray(points, dtype=float)
+    n = len(P) - 1
+    Q = np.empty((n + 2, P.shape[1]))
+    Q[0], Q[-1] = P[0], P[-1]
+    for i in range(1, n + 1):
+        Q[i] = i / (n + 1) * P[i - 1] + (1 - i / (n + 1)) * P[i]
+    return Q
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

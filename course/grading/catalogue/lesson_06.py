@@ -82,3 +82,33 @@ NOTEBOOK.function(
          "row the legs across the seam are equal",
     covers=("7.8.7",),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson06-weights": """\
+import math
+
+def tensor_weights(m, n, lam, gam):
+    row = lambda k, t: np.array([math.comb(k, i) * t**i * (1 - t)**(k - i) for i in range(k + 1)])
+    return np.outer(row(m, lam), row(n, gam))         # [i, j] = B_i,m(lam) B_j,n(gam)
+""",
+    "lesson06-patch-point": """\
+def patch_point(grid, lam, gam):
+    grid = np.asarray(grid, dtype=float)
+    m, n = grid.shape[0] - 1, grid.shape[1] - 1
+    weights = tensor_weights(m, n, lam, gam)
+    return np.einsum("ij,ijk->k", weights, grid)      # eq. 7.15: the double sum
+""",
+    "lesson06-seam": """\
+def smooth_seam(grid_a, grid_b):
+    a, b = np.asarray(grid_a, float), np.asarray(grid_b, float)
+    no_gap = np.allclose(a[:, -1], b[:, 0])
+    no_crease = np.allclose(a[:, -1] - a[:, -2], b[:, 1] - b[:, 0])
+    return bool(no_gap and no_crease)
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

@@ -88,3 +88,43 @@ NOTEBOOK.function(
     hint="Eq. 7.16: sum P_i B_(i,d)(lam) over the control points, with your basis_value",
     covers=("7.8.8", "7.0.4"),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson07-cox-de-boor": """\
+def basis_value(i, order, knots, lam):
+    t = np.asarray(knots, dtype=float)
+    if order == 1:
+        last = max(j for j in range(len(t) - 1) if t[j] < t[j + 1])   # last span of width > 0
+        if t[i] <= lam < t[i + 1] or (i == last and lam == t[i + 1]):
+            return 1.0
+        return 0.0
+    value = 0.0
+    if t[i + order - 1] > t[i]:                    # 0/0 terms are dropped
+        value += (lam - t[i]) / (t[i + order - 1] - t[i]) * basis_value(i, order - 1, t, lam)
+    if t[i + order] > t[i + 1]:
+        value += (t[i + order] - lam) / (t[i + order] - t[i + 1]) * basis_value(i + 1, order - 1, t, lam)
+    return value
+""",
+    "lesson07-knots": """\
+def make_knots(n_control, order, kind):
+    n, d = n_control - 1, order
+    if not 2 <= d <= n + 1:
+        raise ValueError(f"order d={d} needs 2 <= d <= n+1 = {n + 1}")
+    if kind == "uniform":
+        return np.arange(n + d + 1, dtype=float)
+    inner = np.arange(1, n - d + 2, dtype=float)
+    return np.concatenate([np.zeros(d), inner, np.full(d, n - d + 2.0)])
+""",
+    "lesson07-curve-point": """\
+def curve_point(points, order, knots, lam):
+    points = np.asarray(points, dtype=float)
+    weights = [basis_value(i, order, knots, lam) for i in range(len(points))]
+    return np.array(weights) @ points             # eq. 7.16
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

@@ -62,3 +62,31 @@ NOTEBOOK.function(
          "2 <= d <= n+1",
     covers=("7.8.8", "7.0.4"),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson08-continuity": """\
+def continuity_at_knot(order, multiplicity):
+    if not 1 <= multiplicity <= order:
+        raise ValueError("an interior knot repeats 1 to d times")
+    return order - 1 - multiplicity
+""",
+    "lesson08-counts": """\
+def bspline_counts(n_control, order):
+    n, d = n_control - 1, order
+    if not 2 <= d <= n + 1:
+        raise ValueError(f"order d={d} needs 2 <= d <= n+1 = {n + 1}")
+    return (n + 1, n + 1 + d, d - 1, d - 2, n - d + 2)
+""",
+    "lesson08-section-controls": """\
+def shaping_points(span, order, n_control):
+    if not order - 1 <= span <= n_control - 1:
+        raise ValueError("the domain's spans are d-1 ... n")
+    return list(range(span - order + 1, span + 1))
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

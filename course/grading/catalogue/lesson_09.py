@@ -132,3 +132,37 @@ NOTEBOOK.function(
     ],
     covers=("7.8.6",),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson09-join-orders": """\
+def join_orders(P, Q, tol=1e-9):
+    P, Q = np.asarray(P, dtype=float), np.asarray(Q, dtype=float)
+    if not np.allclose(P[3], Q[0], atol=tol):
+        return (-1, -1)                            # a gap
+    leg_p, leg_q = P[3] - P[2], Q[1] - Q[0]
+    if np.allclose(leg_p, leg_q, atol=tol):        # the same end vector: C1
+        same_bend = np.allclose(P[1] - 2 * P[2] + P[3], Q[0] - 2 * Q[1] + Q[2], atol=tol)
+        return (2 if same_bend else 1, 1)
+    cross = leg_p[0] * leg_q[1] - leg_p[1] * leg_q[0]
+    parallel = abs(cross) <= tol * np.linalg.norm(leg_p) * np.linalg.norm(leg_q)
+    return (0, 1 if parallel and leg_p @ leg_q > 0 else 0)   # G1 needs beta > 0
+""",
+    "lesson09-signed-curvature": """\
+def signed_curvature(d1, d2):
+    (x1, y1), (x2, y2) = np.asarray(d1, dtype=float), np.asarray(d2, dtype=float)
+    return (x1 * y2 - y1 * x2) / (x1**2 + y1**2) ** 1.5
+""",
+    "lesson09-newton-step": """\
+def newton_step(gap, d1, d2, lam):
+    gap, d1, d2 = (np.asarray(v, dtype=float) for v in (gap, d1, d2))
+    f = gap @ d1                          # (P - Q) . P'
+    slope = d1 @ d1 + gap @ d2            # f' = P' . P' + (P - Q) . P''
+    return lam - f / slope
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

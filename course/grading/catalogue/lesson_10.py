@@ -109,3 +109,39 @@ NOTEBOOK.function(
     ],
     covers=("7.0.2", "7.0.4"),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson10-de-boor": """\
+def de_boor_point(points, order, knots, lam):
+    points, knots = np.asarray(points, dtype=float), np.asarray(knots, dtype=float)
+    j = min(np.searchsorted(knots, lam, side="right") - 1, len(points) - 1)
+    work = [points[i] for i in range(j - order + 1, j + 1)]
+    for r in range(1, order):
+        for i in range(j, j - order + r, -1):  # right to left, in place
+            a = (lam - knots[i]) / (knots[i + order - r] - knots[i])
+            k = i - (j - order + 1)
+            work[k] = (1 - a) * work[k - 1] + a * work[k]
+    return work[-1]
+""",
+    "lesson10-boehm-alphas": """\
+def boehm_alphas(order, knots, u):
+    t = np.asarray(knots, dtype=float)
+    p = order - 1
+    k = int(np.searchsorted(t, u, side="right")) - 1     # t[k] <= u < t[k+1]
+    return [(u - t[i]) / (t[i + p] - t[i]) for i in range(k - p + 1, k + 1)]
+""",
+    "lesson10-arc": """\
+def arc_quadratic(radius, angle):
+    half = angle / 2
+    points = np.array([[radius, 0.0],
+                       [radius, radius * np.tan(half)],        # the tangents meet here
+                       [radius * np.cos(angle), radius * np.sin(angle)]])
+    return points, np.array([1.0, np.cos(half), 1.0])
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

@@ -135,3 +135,52 @@ NOTEBOOK.choice(
          "map non-linear?",
     covers=("7.8.11", "7.0.5"),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson11-koch-step": """\
+def koch_step(polyline):
+    p = np.asarray(polyline, dtype=float)
+    out = [p[0]]
+    for a, b in zip(p[:-1], p[1:]):
+        leg = b - a
+        left = np.array([-leg[1], leg[0]])                 # the leg turned by 90 degrees
+        tip = a + leg / 2 + left * np.sqrt(3) / 6
+        out += [a + leg / 3, tip, a + 2 * leg / 3, b]
+    return np.array(out)
+""",
+    "lesson11-sierpinski-step": """\
+def sierpinski_step(triangles):
+    out = []
+    for a, b, c in np.asarray(triangles, dtype=float):
+        ab, bc, ca = (a + b) / 2, (b + c) / 2, (c + a) / 2
+        out += [[a, ab, ca], [ab, b, bc], [ca, bc, c]]
+    return np.array(out)
+""",
+    "lesson11-chaos-game": """\
+def chaos_game_points(vertices, n_points, seed):
+    vertices = np.asarray(vertices, dtype=float)
+    rng = np.random.default_rng(seed)
+    points = np.empty((n_points, 2))
+    points[0] = vertices.mean(axis=0)                      # start anywhere
+    for k in range(1, n_points):
+        corner = vertices[rng.integers(len(vertices))]
+        points[k] = (points[k - 1] + corner) / 2           # halfway to the corner
+    return points
+""",
+    "lesson11-types": """\
+answer_types = {"Sierpinski triangle": "self-similar",
+                "tree with randomly jittered branches": "statistically self-similar",
+                "Barnsley fern": "self-affine",
+                "midpoint-displacement ridge with r = 0.7": "statistically self-affine",
+                "filled Julia set of c = -1": "invariant"}
+
+# Two questions decide: is there randomness, and is the scaling the same in every
+# direction? The Julia set is made by a non-linear map (lesson 12).
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

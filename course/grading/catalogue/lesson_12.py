@@ -101,3 +101,38 @@ NOTEBOOK.choice(
          "set of parameters c, not of points z",
     covers=("7.8.11", "7.0.5"),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson12-escape-time": """\
+def escape_count(c, max_iter):
+    z = 0j
+    for k in range(max_iter):
+        if abs(z) > 2:
+            return k                         # left the disc |z| <= 2 after k steps
+        z = z * z + c
+    return max_iter
+""",
+    "lesson12-invariant": """\
+answer_invariant = {"the filled Julia set of c", "the Julia set of c"}
+
+# A point is in the filled Julia set exactly when its image is, and the boundary of an
+# invariant set is invariant too. The Mandelbrot set collects parameters $c$, not
+# points $z$; the unit disc is the filled Julia set only for $c = 0$.
+""",
+    "lesson12-box-count": """\
+def box_count(points, eps):
+    boxes = np.floor(np.asarray(points, dtype=float) / eps).astype(int)
+    return len(np.unique(boxes, axis=0))     # distinct boxes touched
+""",
+    "lesson12-dimension-fit": """\
+def fit_dimension(eps, counts):
+    x = np.log(1 / np.asarray(eps, dtype=float))
+    return np.polyfit(x, np.log(counts), 1)[0]   # the slope of the log-log line
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

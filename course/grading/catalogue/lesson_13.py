@@ -60,3 +60,32 @@ NOTEBOOK.value(
          "Bézier curve with 6 points, knots and degree of an order-4 B-spline with 8 points)",
     covers=("7.8.4", "7.8.6", "7.8.8"),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson13-which-curve": """\
+answer_which_curve = {
+    "passes through every point; one linear system for the whole curve": "natural spline",
+    "passes through every point; a tangent given at each point": "Hermite spline",
+    "touches only its first and last point; degree = number of points - 1": "Bézier curve",
+    "degree chosen freely; one point moves at most d sections": "B-spline curve"}
+""",
+    "lesson13-join": """\
+def next_two_points(points, ratio=1.0):
+    if ratio <= 0:
+        raise ValueError("ratio must be positive: a G1 join keeps the direction")
+    points = np.asarray(points, dtype=float)
+    return np.array([points[-1], points[-1] + ratio * (points[-1] - points[-2])])
+""",
+    "lesson13-counts": """\
+answer_counts = (36, 5, 12, 3)
+
+# $4n = 36$ with $n = 9$; $6 - 1 = 5$; $n + d + 1 = 7 + 4 + 1 = 12$ knots and degree
+# $d - 1 = 3$.
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)
