@@ -59,9 +59,14 @@ NOTEBOOK.function(
 
 
 def _seam(grid_a, grid_b):
+    """No gap (a shared column) and no crease: on every row the leg that leaves the seam is
+    the leg that arrives, times one ratio t > 0 for the whole seam (G1; t = 1 is C1)."""
     a, b = np.asarray(grid_a, float), np.asarray(grid_b, float)
-    return bool(np.allclose(a[:, -1], b[:, 0])
-                and np.allclose(a[:, -1] - a[:, -2], b[:, 1] - b[:, 0]))
+    if not np.allclose(a[:, -1], b[:, 0]):
+        return False
+    arriving, leaving = a[:, -1] - a[:, -2], b[:, 1] - b[:, 0]
+    ratio = np.sum(arriving * leaving) / np.sum(arriving * arriving)
+    return bool(ratio > 0 and np.allclose(leaving, ratio * arriving))
 
 
 def _seam_cases(rng):
@@ -72,14 +77,21 @@ def _seam_cases(rng):
     smooth[:, 1] = 2 * a[:, -1] - a[:, -2]                 # legs in line: no crease
     kinked = smooth.copy()
     kinked[2, 1] += [0.0, 0.0, 0.5]
-    return [case(a, smooth), case(a, b), case(a, kinked), case(a, rng.uniform(-2, 2, (4, 4, 3)))]
+    shorter, longer, folded = b.copy(), b.copy(), b.copy()
+    shorter[:, 1] = a[:, -1] + 0.5 * (a[:, -1] - a[:, -2])  # G1, not C1: still no crease
+    longer[:, 1] = a[:, -1] + 2.5 * (a[:, -1] - a[:, -2])
+    folded[:, 1] = a[:, -1] - (a[:, -1] - a[:, -2])        # legs in line but turned back
+    return [case(a, smooth), case(a, b), case(a, kinked), case(a, rng.uniform(-2, 2, (4, 4, 3))),
+            case(a, shorter), case(a, longer), case(a, folded)]
 
 
 NOTEBOOK.function(
     "lesson06-seam", 2, name="smooth_seam",
     reference=_seam, cases=_seam_cases, forbidden=LIBRARY,
-    hint="No gap: the last column of one grid is the first of the other. No crease: on each "
-         "row the legs across the seam are equal",
+    hints=["No gap: the last column of one grid is the first of the other. No crease: on each "
+           "row the leg leaving the seam points the same way as the leg arriving (G1)",
+           "Legs in line in one fixed ratio t > 0 for the whole seam: "
+           "b[:, 1] - b[:, 0] = t (a[:, -1] - a[:, -2]); equal legs (t = 1) is only the C1 case"],
     covers=("7.8.7",),
 )
 
@@ -104,9 +116,11 @@ def patch_point(grid, lam, gam):
     "lesson06-seam": """\
 def smooth_seam(grid_a, grid_b):
     a, b = np.asarray(grid_a, float), np.asarray(grid_b, float)
-    no_gap = np.allclose(a[:, -1], b[:, 0])
-    no_crease = np.allclose(a[:, -1] - a[:, -2], b[:, 1] - b[:, 0])
-    return bool(no_gap and no_crease)
+    if not np.allclose(a[:, -1], b[:, 0]):              # a gap
+        return False
+    arriving, leaving = a[:, -1] - a[:, -2], b[:, 1] - b[:, 0]
+    t = np.sum(arriving * leaving) / np.sum(arriving * arriving)   # best single ratio
+    return bool(t > 0 and np.allclose(leaving, t * arriving))      # G1: no crease
 """,
 }
 

@@ -97,8 +97,9 @@ NOTEBOOK.choice(
     "lesson12-invariant", 1,
     answer={"the filled Julia set of c", "the Julia set of c"},
     options=INVARIANT_OPTIONS,
-    hint="Invariant means: z is in the set exactly when z² + c is. The Mandelbrot set is a "
-         "set of parameters c, not of points z",
+    hint="Invariant means: z is in the set exactly when z² + c is. The Mandelbrot set is "
+         "listed as self-squaring by convention, but it is a set of parameters c, not of "
+         "points z, and no one map sends it onto itself",
     covers=("7.8.11", "7.0.5"),
 )
 

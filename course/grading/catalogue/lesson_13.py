@@ -14,8 +14,8 @@ NOTEBOOK.choice(
     answer={"passes through every point; one linear system for the whole curve":
             "natural spline",
             "passes through every point; a tangent given at each point": "Hermite spline",
-            "touches only its first and last point; degree = number of points - 1":
-            "Bézier curve",
+            "passes through its end points, need not pass through the others; "
+            "degree at most number of points - 1": "Bézier curve",
             "degree chosen freely; one point moves at most d sections": "B-spline curve"},
     options=FAMILIES,
     hint="Sections 7.3.1, 7.3.2, 7.4.2 and 7.5.2",
@@ -69,7 +69,7 @@ MODEL_ANSWERS = {
 answer_which_curve = {
     "passes through every point; one linear system for the whole curve": "natural spline",
     "passes through every point; a tangent given at each point": "Hermite spline",
-    "touches only its first and last point; degree = number of points - 1": "Bézier curve",
+    "passes through its end points, need not pass through the others; degree at most number of points - 1": "Bézier curve",
     "degree chosen freely; one point moves at most d sections": "B-spline curve"}
 """,
     "lesson13-join": """\
