@@ -673,3 +673,60 @@ def test_escape_time_pictures_in_lessons_and_solutions_use_smooth_counts():
     assert found, "no escape-time picture found: the pattern is out of date"
     banded = [(name, args) for name, args in found if "smooth=True" not in args]
     assert not banded, f"escape-time pictures without smooth=True: {banded}"
+
+
+# ------------------------------------------------------- one notation (issue 26)
+
+#: What lesson 00's notation page must define, as it is written there.
+NOTATION_ENTRIES = [r"\lambda", "BZ_{i,n}", "B_{i,d}", "n + 1", "order", "G^2", r"\kappa",
+                    r"\tau", "torsion", r"\mathcal{H}", "arc length"]
+
+#: Usages the course retired because one symbol meant two things: (pattern, why).
+RETIRED_NOTATION = [
+    (r"\\kappa\s*=\s*\\tfrac\s*43|\\kappa\s*\\approx\s*0\.55", "kappa is curvature, not a handle length"),
+    (r"(?<![A-Za-z])B_\{(?:i|j|0|n|i-1),(?:n|m|n-1)\}", "Bernstein polynomials are BZ_{i,n}"),
+    (r"\$T_[01]\$|P_0 \+ T_0", "a Hermite tangent is DP_k, not T"),
+    (r"the matrix `T`", "the tridiagonal matrix is A"),
+    (r"\$T = P'", "the unit tangent is bold T"),
+    (r"tension\*? \$t\$|\\frac\{1 - t\}\{2\}", "a tension is c"),
+    (r"factor \$s\$|scale \$s\$|\(1/s\)", "s is arc length; a scale factor is r"),
+    (r"\$H = -\\log|Hurst exponent\)?[^$]{0,20}\$H\$|\\tau\^H", "the Hurst exponent is mathcal H"),
+    (r"motion\*\* \$B\(t\)\$", "B is a blending function; a Brownian path is X(t)"),
+    (r"running example \$H\$|patch_point\(H,", "H is the Hermite functions; the grid is `net`"),
+]
+
+
+def test_notation_page_exists():
+    notebook = _require("00-start-here.ipynb")
+    pages = [_source(c) for c in notebook.cells
+             if c.cell_type == "markdown" and _source(c).startswith("## Notation")]
+    assert len(pages) == 1, "lesson 00 needs exactly one '## Notation' page"
+    missing = [entry for entry in NOTATION_ENTRIES if entry not in pages[0]]
+    assert not missing, f"the notation page does not define {missing}"
+
+
+def test_retired_notation_matcher():
+    samples = {0: r"$\kappa = \tfrac43 \tan(\pi/8)$", 1: r"weights $B_{i,n}(\lambda)$",
+               2: r"$P_1 = P_0 + T_0/3$", 6: r"$\log N / \log(1/s)$", 7: r"$H = -\log_2 r$"}
+    for index, text in samples.items():
+        assert re.search(RETIRED_NOTATION[index][0], text), text
+    for text in (r"$BZ_{i,n}(\lambda)$", r"$B_{i,d}(\lambda)$", r"$\kappa = 1/r$",
+                 r"$\mathbf{T} = P'/|P'|$", r"$\log N / \log(1/r)$"):
+        assert not any(re.search(pattern, text) for pattern, _ in RETIRED_NOTATION), text
+
+
+@pytest.mark.parametrize("name", _every_params())
+def test_no_retired_notation(name):
+    notebook = _require(name)
+    found = []
+    retired = list(RETIRED_NOTATION)
+    if name.startswith(("04", "05", "06")):  # here a B with a number is a Bernstein polynomial
+        retired.append((r"(?<![A-Za-z])B_\{\d,\d\}", "Bernstein polynomials are BZ_{i,n}"))
+    for index, cell in enumerate(notebook.cells):
+        if cell.cell_type != "markdown":
+            continue
+        for pattern, why in retired:
+            match = re.search(pattern, _source(cell))
+            if match:
+                found.append(f"cell {index}: {match.group(0)!r} ({why})")
+    assert not found, "; ".join(found)
