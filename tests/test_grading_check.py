@@ -288,9 +288,9 @@ def test_model_answer_opens_only_after_three_failed_tries(capsys, fresh_tries):
 def test_failed_tries_of_one_item_do_not_open_another(capsys, fresh_tries):
     for _ in range(3):
         check("lesson13-counts", (0, 0, 0, 0))
-    check("lesson03-blending", lambda lam: [0, 0, 0, 0], show_answer=True)
+    check("lesson03-derive-matrix", lambda width: np.eye(4), show_answer=True)
     out = capsys.readouterr().out
-    assert "opens after" in out and "def hermite_weights" not in out
+    assert "opens after" in out and "def hermite_matrix_on" not in out
 
 
 def test_item_without_model_answer_says_so(capsys, fresh_tries):

@@ -1,7 +1,8 @@
 """Graded tries of lesson ``03-hermite-splines`` (section 7.3.2, eq. 7.3-7.10).
 
-The student turns M_H into the four blending values, a point of one Hermite segment, and
-a point of a whole Hermite spline.
+The student derives the Hermite matrix of a segment of any parameter length by solving its
+four end conditions, then writes a point of one Hermite segment and a point of a whole
+Hermite spline.
 """
 
 import numpy as np
@@ -28,10 +29,34 @@ def _lam_cases(rng):
 FORBIDDEN = ["course.hermite:HermiteSpline", "course.hermite:hermite_blending",
              "course.hermite:catmull_rom"]
 
+def _matrix_on(width):
+    """M with P(t) = [t^3, t^2, t, 1] M [P_k, P_(k+1), DP_k, DP_(k+1)] for 0 <= t <= width."""
+    if not width > 0:
+        raise ValueError("width: a segment needs a parameter interval of positive length")
+    h = float(width)
+    conditions = np.array([[0.0, 0.0, 0.0, 1.0],           # P(0)  = P_k
+                           [h**3, h**2, h, 1.0],           # P(h)  = P_(k+1)
+                           [0.0, 0.0, 1.0, 0.0],           # P'(0) = DP_k
+                           [3 * h**2, 2 * h, 1.0, 0.0]])   # P'(h) = DP_(k+1)
+    return np.linalg.solve(conditions, np.eye(4))
+
+
+def _width_cases(rng):
+    return [case(1.0), case(2.0), case(0.5), case(3.7), case(0.0),
+            case(float(rng.uniform(0.2, 5.0)))]
+
+
 NOTEBOOK.function(
-    "lesson03-blending", 2, name="hermite_weights",
-    reference=_blending, cases=_lam_cases, forbidden=FORBIDDEN,
-    hint="The row [lam^3, lam^2, lam, 1] times M_H; at lam = 0 the weights are 1, 0, 0, 0",
+    "lesson03-derive-matrix", 3, name="hermite_matrix_on",
+    reference=_matrix_on, cases=_width_cases,
+    forbidden=FORBIDDEN + ["course.hermite:hermite_matrix",
+                           "course.hermite:hermite_boundary_matrix"],
+    hints=["Write the four end conditions P(0), P(h), P'(0), P'(h) of the cubic "
+           "a_3 t^3 + a_2 t^2 + a_1 t + a_0 as rows of a 4 x 4 matrix acting on the "
+           "coefficients, then solve that system for the coefficients",
+           "The rows are [0, 0, 0, 1], [h^3, h^2, h, 1], [0, 0, 1, 0], [3h^2, 2h, 1, 0]; the "
+           "matrix asked for is the inverse of theirs (np.linalg.solve with the identity). "
+           "Raise ValueError when h <= 0"],
     covers=("7.8.5", "7.0.1"),
 )
 
@@ -86,10 +111,18 @@ NOTEBOOK.function(
 #: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
 #: prints one after a pass or after three failed tries (course.grading.feedback).
 MODEL_ANSWERS = {
-    "lesson03-blending": """\
-def hermite_weights(lam):
-    M = np.array(M_H, dtype=float)
-    return np.array([lam**3, lam**2, lam, 1.0]) @ M
+    "lesson03-derive-matrix": """\
+def hermite_matrix_on(width):
+    if not width > 0:
+        raise ValueError("width must be positive")
+    h = float(width)
+    conditions = np.array([[0, 0, 0, 1],               # P(0)  = P_k
+                           [h**3, h**2, h, 1],         # P(h)  = P_k+1
+                           [0, 0, 1, 0],               # P'(0) = DP_k
+                           [3 * h**2, 2 * h, 1, 0]])   # P'(h) = DP_k+1
+    return np.linalg.solve(conditions, np.eye(4))      # the coefficients per unit of geometry
+
+# At width 1 this is M_H of eq. 7.9.
 """,
     "lesson03-segment": """\
 def hermite_point(p0, p1, t0, t1, lam):

@@ -1,7 +1,8 @@
 """Graded tries of lesson ``05-bezier-properties`` (section 7.4.2).
 
-The student writes the hodograph, degree elevation, and the direction in which a curve
-leaves its first point (which needs care when control points repeat).
+The student writes the hodograph, the split of a curve at λ by de Casteljau's construction
+(its two halves reproduce the curve), and the direction in which a curve leaves its first
+point (which needs care when control points repeat).
 """
 
 import numpy as np
@@ -30,11 +31,26 @@ NOTEBOOK.function(
     covers=("7.8.6", "7.0.3"),
 )
 
+def _split(points, lam):
+    left, right = course.bezier.BezierCurve(points).split(lam)
+    return left.control_points, right.control_points
+
+
+def _split_cases(rng):
+    P = np.array([[0.0, 0.0], [1.0, 3.0], [3.0, 3.5], [4.5, 1.0], [6.0, 2.5]])
+    cases = [case(P, 0.4), case(P, 0.5), case(P[:2], 0.25), case(P, 0.9)]
+    for n_points, dim in ((4, 3), (7, 2)):
+        cases.append(case(rng.uniform(-4, 4, (n_points, dim)), float(rng.uniform(0.1, 0.9))))
+    return cases
+
+
 NOTEBOOK.function(
-    "lesson05-elevate", 2, name="elevate_points",
-    reference=lambda points: course.bezier.BezierCurve(points).elevate().control_points,
-    cases=_bezier_cases, forbidden=LIBRARY,
-    hint="Q_0 = P_0 and Q_(n+1) = P_n; in between Q_i = i/(n+1) P_(i-1) + (1 - i/(n+1)) P_i",
+    "lesson05-split", 3, name="split_points",
+    reference=_split, cases=_split_cases, forbidden=LIBRARY,
+    hints=["Run de Casteljau's construction at lam and keep every level, not only the last "
+           "point: each level has one point fewer",
+           "The left half's points are the first point of each level (top to bottom), the "
+           "right half's the last point of each level from the bottom level up"],
     covers=("7.8.6", "7.0.3"),
 )
 
@@ -85,15 +101,17 @@ def hodograph_points(points):
     n = len(points) - 1
     return n * (points[1:] - points[:-1])
 """,
-    "lesson05-elevate": """\
-def elevate_points(points):
-    P = np.asarray(points, dtype=float)
-    n = len(P) - 1
-    Q = np.empty((n + 2, P.shape[1]))
-    Q[0], Q[-1] = P[0], P[-1]
-    for i in range(1, n + 1):
-        Q[i] = i / (n + 1) * P[i - 1] + (1 - i / (n + 1)) * P[i]
-    return Q
+    "lesson05-split": """\
+def split_points(points, lam):
+    level = np.asarray(points, dtype=float)
+    left, right = [level[0]], [level[-1]]
+    while len(level) > 1:
+        level = (1 - lam) * level[:-1] + lam * level[1:]     # one de Casteljau level
+        left.append(level[0])
+        right.append(level[-1])
+    return np.array(left), np.array(right[::-1])
+
+# Check the halves: left(mu) = P(lam mu) and right(mu) = P(lam + (1 - lam) mu).
 """,
 }
 

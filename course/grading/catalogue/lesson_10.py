@@ -56,35 +56,36 @@ NOTEBOOK.function(
 )
 
 
-def _alphas(order, knots, u):
-    knots = np.asarray(knots, float)
-    n_control = len(knots) - order
-    marker = np.column_stack([np.arange(n_control, dtype=float), np.zeros(n_control)])
-    new, _ = course.bspline_algorithms.insert_knot(marker, order, knots, u)
-    k = int(np.searchsorted(knots, u, side="right") - 1)
-    p = order - 1
-    # P_i = (i, 0), so Q_i = a_i P_i + (1 - a_i) P_(i-1) has x = i - 1 + a_i
-    return [float(new[i, 0] - (i - 1)) for i in range(k - p + 1, k + 1)]
+def _insert(points, order, knots, u):
+    new_points, new_knots = course.bspline_algorithms.insert_knot(points, order, knots, u)
+    return new_points, new_knots
 
 
-def _alpha_cases(rng):
-    cases = [case(4, [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0], 0.5),     # the lesson's by hand
-             case(4, CLAMPED, 1.5), case(4, CLAMPED, 0.25), case(4, CLAMPED, 3.9),
-             case(3, [0.0, 0.0, 0.0, 1.0, 3.0, 3.0, 3.0], 2.0),            # unequal spans
-             case(2, [0.0, 0.0, 1.0, 2.0, 2.0], 1.5)]                      # a polygon: p = 1
+def _insert_cases(rng):
+    segment = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
+    single = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    seven = rng.uniform(-3, 3, (7, 2))
+    cases = [case(segment, 4, single, 0.5),                             # the lesson's by hand
+             case(seven, 4, CLAMPED, 1.5), case(seven, 4, CLAMPED, 0.25),
+             case(seven, 4, CLAMPED, 2.0),                              # an existing knot
+             case(seven[:4], 3, [0.0, 0.0, 0.0, 1.0, 3.0, 3.0, 3.0], 2.0),  # unequal spans
+             case(seven[:3], 2, [0.0, 0.0, 1.0, 2.0, 2.0], 1.5)]        # a polygon: p = 1
     knots = np.concatenate([np.zeros(4), np.sort(rng.uniform(0.5, 4.5, 3)), np.full(4, 5.0)])
-    cases.append(case(4, knots.tolist(), float(rng.uniform(0.1, 0.4))))
+    cases.append(case(rng.uniform(-3, 3, (7, 3)), 4, knots.tolist(),
+                      float(rng.uniform(0.1, 4.9))))
     return cases
 
 
 NOTEBOOK.function(
-    "lesson10-boehm-alphas", 2, name="boehm_alphas",
-    reference=_alphas, cases=_alpha_cases, forbidden=LIBRARY,
+    "lesson10-insert-knot", 3, name="insert_knot_points",
+    reference=_insert, cases=_insert_cases, forbidden=LIBRARY,
     hints=[
-        "Only the p = d-1 new points next to the new knot are new; each one lies on a leg "
-        "of the old control graph, and alpha says where",
-        "k with lambda_k <= u < lambda_(k+1); for i = k-p+1 ... k, alpha_i = (u - lambda_i) "
-        "/ (lambda_(i+p) - lambda_i); return them in that order",
+        "The new curve has one more control point and one more knot. Find the span k of u "
+        "first; far from it the old points are kept, next to it p = d-1 points are new",
+        "k with lambda_k <= u < lambda_(k+1); Q_i = P_i for i <= k-p, Q_i = P_(i-1) for "
+        "i >= k+1, and Q_i = a_i P_i + (1 - a_i) P_(i-1) with a_i = (u - lambda_i) / "
+        "(lambda_(i+p) - lambda_i) in between; the new knots are the old ones with u sorted "
+        "in",
     ],
     covers=("7.8.8", "7.0.4"),
 )
@@ -126,12 +127,19 @@ def de_boor_point(points, order, knots, lam):
             work[k] = (1 - a) * work[k - 1] + a * work[k]
     return work[-1]
 """,
-    "lesson10-boehm-alphas": """\
-def boehm_alphas(order, knots, u):
-    t = np.asarray(knots, dtype=float)
+    "lesson10-insert-knot": """\
+def insert_knot_points(points, order, knots, u):
+    P = np.asarray(points, dtype=float)
+    knots = np.asarray(knots, dtype=float)
     p = order - 1
-    k = int(np.searchsorted(t, u, side="right")) - 1     # t[k] <= u < t[k+1]
-    return [(u - t[i]) / (t[i + p] - t[i]) for i in range(k - p + 1, k + 1)]
+    k = int(np.searchsorted(knots, u, side="right")) - 1     # lambda_k <= u < lambda_(k+1)
+    k = min(k, len(P) - 1)                                   # u at the domain's right end
+    Q = [P[i] for i in range(k - p + 1)]                     # unchanged before the span
+    for i in range(k - p + 1, k + 1):                        # the p new points
+        alpha = (u - knots[i]) / (knots[i + p] - knots[i])
+        Q.append(alpha * P[i] + (1 - alpha) * P[i - 1])
+    Q.extend(P[k:])                                          # unchanged after it
+    return np.array(Q), np.insert(knots, k + 1, u)
 """,
     "lesson10-arc": """\
 def arc_quadratic(radius, angle):
