@@ -261,33 +261,45 @@ def fresh_tries(monkeypatch):
     monkeypatch.setattr(feedback, "_failures", Counter())
 
 
+def counts_right(n_points, order):
+    if not 2 <= order <= n_points:
+        raise ValueError("order")
+    return (4 * (n_points - 1), n_points - 1, n_points + order, order - 1)
+
+
+def counts_wrong(n_points, order):
+    return (4 * n_points, n_points, n_points + order, order)
+
+
+MODEL_LINE = "return (4 * n, n, n + order + 1, order - 1)"
+
+
 def test_pass_offers_the_model_answer_and_shows_it_on_request(capsys, fresh_tries):
-    result = check("lesson13-counts", (36, 5, 12, 3))
+    result = check("lesson13-counts", counts_right)
     out = capsys.readouterr().out
     assert result.passed and out.count("\n") == 1
-    assert "show_answer=True" in out and "answer_counts = (36" not in out
-    check("lesson13-counts", (36, 5, 12, 3), show_answer=True)
+    assert "show_answer=True" in out and MODEL_LINE not in out
+    check("lesson13-counts", counts_right, show_answer=True)
     out = capsys.readouterr().out
-    assert "Model answer for lesson13-counts" in out and "answer_counts = (36, 5, 12, 3)" in out
+    assert "Model answer for lesson13-counts" in out and MODEL_LINE in out
 
 
 def test_model_answer_opens_only_after_three_failed_tries(capsys, fresh_tries):
-    wrong = (36, 6, 12, 3)
     for left in (2, 1):
-        check("lesson13-counts", wrong, show_answer=True)
+        check("lesson13-counts", counts_wrong, show_answer=True)
         out = capsys.readouterr().out
-        assert out.startswith("✘ lesson13-counts") and "(36, 5, 12, 3)" not in out
+        assert out.startswith("✘ lesson13-counts") and MODEL_LINE not in out
         assert f"{left} more" in out
     check("lesson13-counts", None, show_answer=True)  # not attempted is not a try
-    assert "(36, 5, 12, 3)" not in capsys.readouterr().out
-    check("lesson13-counts", wrong, show_answer=True)
+    assert MODEL_LINE not in capsys.readouterr().out
+    check("lesson13-counts", counts_wrong, show_answer=True)
     out = capsys.readouterr().out
-    assert out.startswith("✘ lesson13-counts") and "answer_counts = (36, 5, 12, 3)" in out
+    assert out.startswith("✘ lesson13-counts") and MODEL_LINE in out
 
 
 def test_failed_tries_of_one_item_do_not_open_another(capsys, fresh_tries):
     for _ in range(3):
-        check("lesson13-counts", (0, 0, 0, 0))
+        check("lesson13-counts", counts_wrong)
     check("lesson03-derive-matrix", lambda width: np.eye(4), show_answer=True)
     out = capsys.readouterr().out
     assert "opens after" in out and "def hermite_matrix_on" not in out

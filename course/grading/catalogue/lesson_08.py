@@ -12,19 +12,39 @@ from course.grading.items import Notebook, case
 NOTEBOOK = Notebook("08-b-spline-properties", kind="lesson")
 
 
-def _continuity(order, multiplicity):
-    if not 1 <= multiplicity <= order:
-        raise ValueError("multiplicity: an interior knot repeats 1 to d times")
+def _continuity(order, knots, knot):
+    knots = [float(k) for k in knots]
+    n_control = len(knots) - order
+    lo, hi = knots[order - 1], knots[n_control]
+    if not lo < knot < hi:
+        raise ValueError("knot: the continuity rule is for a knot inside the domain "
+                         "(lambda_(d-1), lambda_(n+1))")
+    multiplicity = knots.count(float(knot))
+    if multiplicity == 0:
+        raise ValueError("knot: not in the knot vector")
     return order - 1 - multiplicity
+
+
+def _continuity_cases(rng):
+    clamped = [0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 4, 4, 4, 4]
+    cases = [case(4, clamped, 1.0), case(4, clamped, 2.0), case(4, clamped, 3.0),
+             case(3, [0, 0, 0, 1, 1, 2, 2, 2], 1.0), case(2, [0, 0, 1, 2, 2], 1.0),
+             case(5, [0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 2], 1.0),
+             case(4, clamped, 0.0),                    # an end knot: not interior
+             case(4, clamped, 1.5),                    # not a knot at all
+             case(4, [0, 1, 2, 3, 3, 3, 4, 5, 6, 7], 3.0)]   # uniform, with a triple knot
+    return cases
 
 
 NOTEBOOK.function(
     "lesson08-continuity", 2, name="continuity_at_knot",
-    reference=_continuity,
-    cases=lambda rng: [case(4, 1), case(4, 2), case(4, 3), case(4, 4), case(2, 1),
-                       case(3, 1), case(6, 2), case(4, 0), case(3, 4)],
-    hint="C^(d-1-m) at a knot of multiplicity m: -1 means the curve may jump; raise "
-         "ValueError unless 1 <= m <= d",
+    reference=_continuity, cases=_continuity_cases,
+    forbidden=["course.bspline:BSplineCurve"],
+    hints=["Each copy of a knot takes away one order of smoothness. First find how many "
+           "times the knot occurs and whether it lies strictly inside the domain",
+           "m = the number of copies; C^(d-1-m), where -1 means the curve may fall apart; "
+           "the domain is (knots[d-1], knots[n+1]) with n+1 = len(knots) - d; raise "
+           "ValueError outside it or when the value is not a knot"],
     covers=("7.8.8", "7.0.4"),
 )
 
@@ -68,10 +88,15 @@ NOTEBOOK.function(
 #: prints one after a pass or after three failed tries (course.grading.feedback).
 MODEL_ANSWERS = {
     "lesson08-continuity": """\
-def continuity_at_knot(order, multiplicity):
-    if not 1 <= multiplicity <= order:
-        raise ValueError("an interior knot repeats 1 to d times")
-    return order - 1 - multiplicity
+def continuity_at_knot(order, knots, knot):
+    knots = [float(k) for k in knots]
+    n_plus_1 = len(knots) - order                      # number of control points
+    if not knots[order - 1] < knot < knots[n_plus_1]:
+        raise ValueError("knot must lie inside the domain")
+    m = knots.count(float(knot))
+    if m == 0:
+        raise ValueError("knot is not in the knot vector")
+    return order - 1 - m                               # C^(d-1-m); -1: may fall apart
 """,
     "lesson08-counts": """\
 def bspline_counts(n_control, order):

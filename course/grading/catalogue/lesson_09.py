@@ -1,7 +1,7 @@
 """Graded tries of lesson ``09-joins-and-smoothness`` (beyond the chapter: 7.3.1, 7.4, 7.5.2).
 
-The student writes the signed curvature of a plane curve from its first two derivatives,
-a classifier of the join of two cubic Bézier pieces (its C^k and G^k classes) and one
+The student writes the arc length of a Bézier curve by Gauss-Legendre quadrature of its
+speed, a classifier of the join of two cubic Bézier pieces (its C^k and G^k classes) and one
 Newton step of the closest-point search. The references are :mod:`course.geometry` and
 :mod:`course.continuity`.
 """
@@ -31,30 +31,38 @@ def _quadratic_through(value, d1, d2, lam):
     return course.bezier.BezierCurve(np.array([a0, a0 + a1 / 2, a0 + a1 + a2]))
 
 
-def _signed_curvature(d1, d2):
-    # a plane curve with these derivatives at lam = 0.5; curvature() keeps the sign in 2-D
-    curve = _quadratic_through([0.0, 0.0], d1, d2, 0.5)
-    return float(course.geometry.curvature(curve, 0.5))
+def _gauss_length(points, n_nodes):
+    """n-point Gauss-Legendre rule for the integral of |P'| over [0, 1]."""
+    if isinstance(n_nodes, bool) or not isinstance(n_nodes, int) or n_nodes < 1:
+        raise ValueError("n_nodes: a Gauss-Legendre rule has a whole number >= 1 of nodes")
+    nodes, weights = np.polynomial.legendre.leggauss(n_nodes)
+    speed = course.bezier.BezierCurve(np.asarray(points, float)).derivative()
+    lam = (nodes + 1) / 2                                # [-1, 1] onto [0, 1]
+    return float(np.sum(weights / 2 * np.linalg.norm(speed(lam), axis=1)))
 
 
-def _curvature_cases(rng):
-    cases = [case([1.0, 0.0], [0.0, 2.0]),        # the parabola at its vertex: +2 (left)
-             case([1.0, 0.0], [0.0, -2.0]),       # turning right: negative
-             case([2.0, 1.0], [4.0, 2.0]),        # P'' along P': no turn, 0
-             case([0.0, 3.0], [-3.0, 0.0]),       # the circle of radius 3 at speed 3: 1/3
-             case([2.0, 0.0], [0.0, 8.0])]        # the same parabola run twice as fast: +2
-    for _ in range(3):
-        cases.append(case(rng.uniform(-3, 3, 2).tolist(), rng.uniform(-3, 3, 2).tolist()))
+def _length_cases(rng):
+    quarter = [[1.0, 0.0], [1.0, 0.5523], [0.5523, 1.0], [0.0, 1.0]]
+    cases = [case([[0.0, 0.0], [3.0, 4.0]], 1),            # a segment: exact with one node
+             case([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]], 1),
+             case([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]], 5),
+             case(quarter, 20),                            # close to pi/2
+             case(quarter, 0)]                             # no rule with no nodes
+    cases.append(case(rng.uniform(-3, 3, (5, 3)).tolist(), int(rng.integers(2, 12))))
     return cases
 
 
 NOTEBOOK.function(
-    "lesson09-signed-curvature", 2, name="signed_curvature",
-    reference=_signed_curvature, cases=_curvature_cases, forbidden=GEOMETRY,
+    "lesson09-arc-length", 3, name="bezier_length",
+    reference=_gauss_length, cases=_length_cases,
+    forbidden=GEOMETRY + ["course.geometry:arc_length",
+                          "course.geometry:arc_length_parameters"],
     hints=[
-        "Curvature is how fast the unit tangent turns per unit of length; in the plane its "
-        "sign says left (+) or right (-)",
-        "kappa = (x'y'' - y'x'') / (x'^2 + y'^2)^(3/2), with (x', y') = d1 and (x'', y'') = d2",
+        "The length is the integral of the speed |P'(lambda)| over [0, 1]; a Gauss-Legendre "
+        "rule gives nodes and weights on [-1, 1], so map them onto [0, 1] first",
+        "nodes, weights = np.polynomial.legendre.leggauss(n); lam = (nodes + 1) / 2; the sum "
+        "of weights / 2 * |P'(lam)|, with P' from BezierCurve(points).derivative(); raise "
+        "ValueError for n < 1",
     ],
     covers=("7.8.6", "7.0.3"),
 )
@@ -150,10 +158,17 @@ def join_orders(P, Q, tol=1e-9):
     parallel = abs(cross) <= tol * np.linalg.norm(leg_p) * np.linalg.norm(leg_q)
     return (0, 1 if parallel and leg_p @ leg_q > 0 else 0)   # G1 needs beta > 0
 """,
-    "lesson09-signed-curvature": """\
-def signed_curvature(d1, d2):
-    (x1, y1), (x2, y2) = np.asarray(d1, dtype=float), np.asarray(d2, dtype=float)
-    return (x1 * y2 - y1 * x2) / (x1**2 + y1**2) ** 1.5
+    "lesson09-arc-length": """\
+from course.bezier import BezierCurve
+
+
+def bezier_length(points, n_nodes):
+    if not isinstance(n_nodes, int) or n_nodes < 1:
+        raise ValueError("n_nodes must be a whole number >= 1")
+    nodes, weights = np.polynomial.legendre.leggauss(n_nodes)
+    lam = (nodes + 1) / 2                         # from [-1, 1] onto [0, 1]
+    speed = np.linalg.norm(BezierCurve(points).derivative()(lam), axis=1)
+    return float(np.sum(weights / 2 * speed))     # dlam = dnode / 2
 """,
     "lesson09-newton-step": """\
 def newton_step(gap, d1, d2, lam):

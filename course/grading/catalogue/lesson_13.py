@@ -47,17 +47,26 @@ NOTEBOOK.function(
 )
 
 
-def _counts():
-    system = course.natural.natural_spline_equations(9)
-    curve = course.bspline.BSplineCurve(np.zeros((8, 2)), order=4)
-    return (len(system.unknowns), course.bezier.BezierCurve(np.zeros((6, 2))).degree,
+def _counts(n_points, order):
+    if not 2 <= order <= n_points:
+        raise ValueError("order: a B-spline of order d needs 2 <= d <= n+1")
+    system = course.natural.natural_spline_equations(n_points - 1)
+    curve = course.bspline.BSplineCurve(np.zeros((n_points, 2)), order=order)
+    return (len(system.unknowns), course.bezier.BezierCurve(np.zeros((n_points, 2))).degree,
             len(curve.knots), curve.degree)
 
 
-NOTEBOOK.value(
-    "lesson13-counts", 2, expected=_counts,
-    hint="(unknowns of one coordinate of a natural spline through 10 points, degree of a "
-         "Bézier curve with 6 points, knots and degree of an order-4 B-spline with 8 points)",
+NOTEBOOK.function(
+    "lesson13-counts", 2, name="chapter_counts",
+    reference=_counts,
+    cases=lambda rng: [case(10, 4), case(2, 2), case(5, 3), case(8, 8), case(6, 1),
+                       case(4, 5), case(int(rng.integers(3, 30)), 3)],
+    forbidden=["course.natural:natural_spline_equations", "course.bezier:BezierCurve",
+               "course.bspline:BSplineCurve", "course.bspline:knot_vector"],
+    hints=["For n + 1 points: how many cubic pieces does a natural spline have, and how many "
+           "coefficients has each? What fixes a Bézier curve's degree, and a B-spline's?",
+           "4n unknowns per coordinate; Bézier degree n; n + d + 1 knots and degree d - 1 "
+           "for order d; raise ValueError unless 2 <= d <= n + 1"],
     covers=("7.8.4", "7.8.6", "7.8.8"),
 )
 
@@ -80,10 +89,14 @@ def next_two_points(points, ratio=1.0):
     return np.array([points[-1], points[-1] + ratio * (points[-1] - points[-2])])
 """,
     "lesson13-counts": """\
-answer_counts = (36, 5, 12, 3)
+def chapter_counts(n_points, order):
+    if not 2 <= order <= n_points:
+        raise ValueError("order must satisfy 2 <= d <= n + 1")
+    n = n_points - 1
+    return (4 * n, n, n + order + 1, order - 1)
 
-# $4n = 36$ with $n = 9$; $6 - 1 = 5$; $n + d + 1 = 7 + 4 + 1 = 12$ knots and degree
-# $d - 1 = 3$.
+# Natural spline: n cubic pieces of 4 coefficients; Bezier: degree n; B-spline: n + d + 1
+# knots and degree d - 1, whatever the number of points.
 """,
 }
 
