@@ -517,12 +517,19 @@ def test_no_model_answer_in_sight(name):
         assert not shown, f"{item_id}: its model answer is printed below its try: {shown}"
 
 
+#: Predictions per lesson, at the claims students get wrong (issue 26).
+MIN_PREDICTIONS = 3
+
+
 @pytest.mark.parametrize("name", _every_params())
-def test_at_least_one_prediction(name):
+def test_at_least_three_predictions(name):
     notebook = _require(name)
     cells = [i for i, c in enumerate(notebook.cells)
              if c.cell_type == "code" and _PREDICT_CALL.search(_source(c))]
-    assert cells, "no predict(...) cell: the student never commits to a guess first"
+    calls = sum(len(_PREDICT_CALL.findall(_source(notebook.cells[i]))) for i in cells)
+    assert calls >= MIN_PREDICTIONS, (
+        f"{calls} predict(...) calls; a lesson needs {MIN_PREDICTIONS}, so that the student "
+        "commits to a guess before each key result")
     for index in cells:
         source = _source(notebook.cells[index])
         assert "reveal=" in source and "answer=" in source, f"cell {index}: {source[:80]!r}"
