@@ -1,7 +1,8 @@
 """Graded tries of lesson ``11-fractals`` (sections 7.6, 7.6.1: the types of fractals).
 
-The student writes the procedures: one Koch step, one Sierpinski step, the chaos game, and
-sorts examples into the types of 7.6.1.
+The student writes the procedures: one Koch step, one Sierpinski step, the chaos game, one
+rewriting step of the L-system that grows the trees, and sorts examples into the types of
+7.6.1.
 """
 
 import numpy as np
@@ -137,6 +138,34 @@ NOTEBOOK.choice(
 )
 
 
+def _rewrite(word, rules):
+    """One parallel rewriting step of an L-system: every symbol at once."""
+    return "".join(rules.get(symbol, symbol) for symbol in word)
+
+
+PLANT = {"F": "F[+F]F[-F]F"}
+
+
+def _rewrite_cases(rng):
+    return [case("F", PLANT), case("F+F", PLANT), case("[+F]-", PLANT),
+            case("AB", {"A": "AB", "B": "A"}),                   # str.replace one by one fails
+            case("X", {"X": "F[+X][-X]FX", "F": "FF"}),          # the rules feed each other
+            case("FX", {"X": "F[+X][-X]FX", "F": "FF"}),
+            case("", PLANT),
+            case("".join(rng.choice(list("AB+-"), 12)), {"A": "B-A-B", "B": "A+B+A"})]
+
+
+NOTEBOOK.function(
+    "lesson11-lsystem", 2, name="rewrite",
+    reference=_rewrite, cases=_rewrite_cases,
+    hints=["Every symbol of the old word is rewritten once, by the rules of the old word, and "
+           "the results are joined in order; a symbol without a rule stays as it is",
+           "Build the new word symbol by symbol: rules.get(symbol, symbol) for each symbol of "
+           "word, joined with ''. Repeated str.replace rewrites the new symbols again"],
+    covers=("7.8.9", "7.8.11", "7.0.5"),
+)
+
+
 #: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
 #: prints one after a pass or after three failed tries (course.grading.feedback).
 MODEL_ANSWERS = {
@@ -180,7 +209,14 @@ answer_types = {"Sierpinski triangle": "self-similar",
 # Two questions decide: is there randomness, and is the scaling the same in every
 # direction? The Julia set is made by a non-linear map (lesson 12).
 """,
+    "lesson11-lsystem": """\
+def rewrite(word, rules):
+    return "".join(rules.get(symbol, symbol) for symbol in word)   # all symbols at once
+
+# Sequential str.replace would rewrite the symbols that an earlier rule just produced.
+""",
 }
 
 for _item in NOTEBOOK.items:
     _item.model_answer = MODEL_ANSWERS.get(_item.id)
+
