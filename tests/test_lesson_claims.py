@@ -64,7 +64,7 @@ def _crossings(polyline):
     side2 = cross(d[None], a[:, None] - a[None]) * cross(d[None], b[:, None] - a[None])
     hits = (side1 < 0) & (side2 < 0)
     i, j = np.nonzero(np.triu(hits, k=2))
-    return list(zip(i, j))
+    return list(zip(i, j, strict=True))
 
 
 # ------------------------------------------------ 13: closest to the control graph

@@ -690,7 +690,8 @@ NOTATION_ENTRIES = [r"\lambda", "BZ_{i,n}", "B_{i,d}", "n + 1", "order", "G^2", 
 
 #: Usages the course retired because one symbol meant two things: (pattern, why).
 RETIRED_NOTATION = [
-    (r"\\kappa\s*=\s*\\tfrac\s*43|\\kappa\s*\\approx\s*0\.55", "kappa is curvature, not a handle length"),
+    (r"\\kappa\s*=\s*\\tfrac\s*43|\\kappa\s*\\approx\s*0\.55",
+     "kappa is curvature, not a handle length"),
     (r"(?<![A-Za-z])B_\{(?:i|j|0|n|i-1),(?:n|m|n-1)\}", "Bernstein polynomials are BZ_{i,n}"),
     (r"\$T_[01]\$|P_0 \+ T_0", "a Hermite tangent is DP_k, not T"),
     (r"the matrix `T`", "the tridiagonal matrix is A"),

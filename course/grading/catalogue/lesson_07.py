@@ -105,7 +105,8 @@ def basis_value(i, order, knots, lam):
     if t[i + order - 1] > t[i]:                    # 0/0 terms are dropped
         value += (lam - t[i]) / (t[i + order - 1] - t[i]) * basis_value(i, order - 1, t, lam)
     if t[i + order] > t[i + 1]:
-        value += (t[i + order] - lam) / (t[i + order] - t[i + 1]) * basis_value(i + 1, order - 1, t, lam)
+        value += ((t[i + order] - lam) / (t[i + order] - t[i + 1])
+                  * basis_value(i + 1, order - 1, t, lam))
     return value
 """,
     "lesson07-knots": """\

@@ -78,7 +78,8 @@ MODEL_ANSWERS = {
 answer_which_curve = {
     "passes through every point; one linear system for the whole curve": "natural spline",
     "passes through every point; a tangent given at each point": "Hermite spline",
-    "passes through its end points, need not pass through the others; degree at most number of points - 1": "Bézier curve",
+    ("passes through its end points, need not pass through the others; "
+     "degree at most number of points - 1"): "Bézier curve",
     "degree chosen freely; one point moves at most d sections": "B-spline curve"}
 """,
     "lesson13-join": """\
