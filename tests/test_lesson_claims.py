@@ -299,3 +299,20 @@ def test_de_casteljau_is_sent_to_lesson_04():
         for match in re.finditer(r"de Casteljau[^.]{0,80}?\(lesson \[?(\d\d)",
                                  _text(path.stem)):
             assert match.group(1) == "04", f"{path.name}: {match.group(0)!r}"
+
+
+# ----------------------------------------- 09: the double-reflection step of the lesson try
+
+def test_rmf_step_reference_reproduces_the_library_frames():
+    from course.geometry import rotation_minimizing_frames
+    from course.grading.registry import get_item
+
+    step = get_item("lesson09-rmf-step").reference
+    path = BSplineCurve(np.array([[0, 0, 0], [2, 3, 0.8], [4, 0, 1.6], [6, -3, 2.4],
+                                  [8, 0, 3.2]], float), order=4)
+    lam = np.linspace(*path.domain, 60)
+    T, U, _ = rotation_minimizing_frames(path, lam)
+    P = path(lam)
+    for i in range(len(lam) - 1):
+        # reflections are orthogonal maps of unit vectors: agreement to rounding
+        assert np.allclose(step(P[i], T[i], U[i], P[i + 1], T[i + 1]), U[i + 1], atol=1e-12)

@@ -1,8 +1,9 @@
 """Graded tries of lesson ``09-joins-and-smoothness`` (beyond the chapter: 7.3.1, 7.4, 7.5.2).
 
 The student writes the arc length of a Bézier curve by Gauss-Legendre quadrature of its
-speed, a classifier of the join of two cubic Bézier pieces (its C^k and G^k classes) and one
-Newton step of the closest-point search. The references are :mod:`course.geometry` and
+speed, a classifier of the join of two cubic Bézier pieces (its C^k and G^k classes), one step
+of the double-reflection method for rotation-minimising frames and one Newton step of the
+closest-point search. The references are :mod:`course.geometry` and
 :mod:`course.continuity`.
 """
 
@@ -142,6 +143,61 @@ NOTEBOOK.function(
 )
 
 
+
+def _rmf_step(p0, t0, u0, p1, t1):
+    """Wang et al.'s double reflection: the normal U carried from sample 0 to sample 1."""
+    p0, t0, u0, p1, t1 = (np.asarray(v, dtype=float) for v in (p0, t0, u0, p1, t1))
+    v1 = p1 - p0
+    c1 = v1 @ v1
+    if c1 == 0:
+        raise ValueError("p0, p1: the two samples coincide, there is no chord to reflect in")
+    u_left = u0 - 2 * (v1 @ u0) / c1 * v1            # reflect in the plane bisecting the chord
+    t_left = t0 - 2 * (v1 @ t0) / c1 * v1
+    v2 = t1 - t_left
+    c2 = v2 @ v2
+    if c2 == 0:                                       # the reflected tangent is t1 already
+        return u_left
+    return u_left - 2 * (v2 @ u_left) / c2 * v2      # reflect t_left onto t1
+
+
+def _helix_sample(theta):
+    point = np.array([np.cos(theta), np.sin(theta), theta / 2])
+    tangent = np.array([-np.sin(theta), np.cos(theta), 0.5])
+    return point, tangent / np.linalg.norm(tangent)
+
+
+def _rmf_cases(rng):
+    line = ([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.5, 0.0, 0.0], [1.0, 0.0, 0.0])
+    (p0, t0), (p1, t1) = _helix_sample(0.0), _helix_sample(0.3)
+    u0 = np.array([-1.0, 0.0, 0.0])                   # the helix's inward normal at theta = 0
+    cases = [case(*line), case(p0, t0, u0, p1, t1),
+             case([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0],      # a plane curve
+                  [1.0, 0.2, 0.0], np.array([1.0, 0.4, 0.0]) / np.hypot(1.0, 0.4)),
+             case([1.0, 1.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0],      # no chord
+                  [1.0, 1.0, 1.0], [1.0, 0.0, 0.0])]
+    t = rng.normal(size=3)
+    t /= np.linalg.norm(t)
+    u = np.cross(t, rng.normal(size=3))
+    u /= np.linalg.norm(u)
+    t_next = t + 0.2 * rng.normal(size=3)
+    cases.append(case(rng.normal(size=3), t, u, rng.normal(size=3),
+                      t_next / np.linalg.norm(t_next)))
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson09-rmf-step", 2, name="rmf_step",
+    reference=_rmf_step, cases=_rmf_cases, forbidden=GEOMETRY,
+    hints=[
+        "A reflection in the plane through the origin with normal v sends x to "
+        "x - 2 (v . x) / (v . v) v. Reflect U and T once in the plane with normal the chord, "
+        "then once more in the plane that takes the reflected T onto the new tangent",
+        "v1 = p1 - p0; reflect u0 and t0 in v1; v2 = t1 - (reflected t0); reflect the "
+        "reflected u0 in v2 (skip that when v2 is 0); raise ValueError when p1 = p0",
+    ],
+    covers=("7.8.8",),
+)
+
 #: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
 #: prints one after a pass or after three failed tries (course.grading.feedback).
 MODEL_ANSWERS = {
@@ -176,6 +232,20 @@ def newton_step(gap, d1, d2, lam):
     f = gap @ d1                          # (P - Q) . P'
     slope = d1 @ d1 + gap @ d2            # f' = P' . P' + (P - Q) . P''
     return lam - f / slope
+""",
+    "lesson09-rmf-step": """\
+def rmf_step(p0, t0, u0, p1, t1):
+    p0, t0, u0, p1, t1 = (np.asarray(v, dtype=float) for v in (p0, t0, u0, p1, t1))
+
+    def reflect(x, v):                      # in the plane through 0 with normal v
+        return x - 2 * (v @ x) / (v @ v) * v
+
+    v1 = p1 - p0
+    if not v1 @ v1:
+        raise ValueError("p0 and p1 coincide")
+    u_left, t_left = reflect(u0, v1), reflect(t0, v1)     # swap the two samples
+    v2 = t1 - t_left
+    return u_left if not v2 @ v2 else reflect(u_left, v2)  # turn t_left onto t1
 """,
 }
 
