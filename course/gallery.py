@@ -603,8 +603,8 @@ def _mandelbrot():
     from course.fractals import mandelbrot
     from course.plotting import OKABE_ITO, plot_escape_time
 
-    fig, axes = _figure(r"The Mandelbrot set: the parameters $c$ of $z \mapsto z^2 + c$ "
-                        r"(listed as self-squaring in 7.6.1; not invariant), and infinite detail",
+    fig, axes = _figure(r"Mandelbrot set: parameters $c$ of $z \mapsto z^2 + c$ (listed as "
+                        r"self-squaring, 7.6.1; not invariant), with infinite detail",
                         ncols=2, size=(11.0, 4.8))
     whole = ((-2.2, 0.6), (-1.25, 1.25))
     zoom = ((-0.80, -0.70), (0.08, 0.155))

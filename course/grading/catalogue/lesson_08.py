@@ -60,7 +60,10 @@ NOTEBOOK.function(
     reference=_shaping,
     cases=lambda rng: [case(3, 4, 7), case(6, 4, 7), case(4, 4, 7), case(1, 2, 5),
                        case(2, 3, 3), case(2, 4, 7), case(7, 4, 7)],
-    hint="On span j only B_(j-d+1,d) ... B_(j,d) are non-zero",
+    hints=["Property (c): which blending functions are non-zero on one span? Each B_(i,d) "
+           "lives on the d spans from lambda_i to lambda_(i+d)",
+           "On span j only B_(j-d+1,d) ... B_(j,d) are non-zero; the domain's spans are "
+           "d-1 ... n, and a span outside them is a ValueError"],
     covers=("7.8.8", "7.0.4"),
 )
 
@@ -77,9 +80,12 @@ NOTEBOOK.function(
     cases=lambda rng: [case(4, 4), case(7, 4), case(7, 2), case(10, 3), case(6, 6),
                        case(3, 5)],
     forbidden=["course.bspline:BSplineCurve", "course.bspline:knot_vector"],
-    hint="(blending functions, knots, degree, continuity at simple knots, non-empty spans "
-         "of an open-uniform curve): n+1, n+1+d, d-1, d-2, n-d+2; raise ValueError unless "
-         "2 <= d <= n+1",
+    hints=["Count from the definitions: one blending function per control point, the knot "
+           "vector of eq. 7.17, the degree of a piece of order d, property (a) at a simple "
+           "knot, and the spans between distinct knots of the clamped vector",
+           "(blending functions, knots, degree, continuity at simple knots, non-empty spans "
+           "of an open-uniform curve): n+1, n+1+d, d-1, d-2, n-d+2; raise ValueError unless "
+           "2 <= d <= n+1"],
     covers=("7.8.8", "7.0.4"),
 )
 
