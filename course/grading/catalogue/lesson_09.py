@@ -2,8 +2,8 @@
 
 The student writes the arc length of a Bézier curve by Gauss-Legendre quadrature of its
 speed, a classifier of the join of two cubic Bézier pieces (its C^k and G^k classes), one step
-of the double-reflection method for rotation-minimising frames and one Newton step of the
-closest-point search. The references are :mod:`course.geometry` and
+of the double-reflection method for rotation-minimising frames, one Newton step towards the
+crossing of two curves and one Newton step of the closest-point search. The references are :mod:`course.geometry` and
 :mod:`course.continuity`.
 """
 
@@ -198,6 +198,41 @@ NOTEBOOK.function(
     covers=("7.8.8",),
 )
 
+
+def _intersection_step(first, second, lam_a, lam_b):
+    """One Newton step for A(lam_a) = B(lam_b), two plane Bézier curves."""
+    a = course.bezier.BezierCurve(np.asarray(first, float))
+    b = course.bezier.BezierCurve(np.asarray(second, float))
+    gap = a(lam_a) - b(lam_b)
+    jacobian = np.column_stack([a.derivative()(lam_a), -b.derivative()(lam_b)])
+    step = np.linalg.solve(jacobian, -gap)       # LinAlgError when the tangents are parallel
+    return float(lam_a + step[0]), float(lam_b + step[1])
+
+
+def _intersection_cases(rng):
+    wave = [[0.0, 0.0], [1.0, 3.0], [3.0, -2.0], [4.0, 1.0]]
+    arch = [[0.0, 0.5], [2.0, 2.5], [4.0, -1.0]]
+    cases = [case([[0.0, 0.0], [2.0, 2.0]], [[0.0, 2.0], [2.0, 0.0]], 0.2, 0.7),  # lines: exact
+             case(wave, arch, 0.3, 0.3), case(wave, arch, 0.8, 0.9),
+             case([[0.0, 0.0], [2.0, 0.0]], [[0.0, 1.0], [2.0, 1.0]], 0.5, 0.5)]  # parallel
+    cases.append(case(rng.uniform(-2, 2, (4, 2)).tolist(), rng.uniform(-2, 2, (3, 2)).tolist(),
+                      float(rng.uniform(0.2, 0.8)), float(rng.uniform(0.2, 0.8))))
+    return cases
+
+
+NOTEBOOK.function(
+    "lesson09-intersection-step", 2, name="intersection_step",
+    reference=_intersection_step, cases=_intersection_cases, forbidden=GEOMETRY,
+    hints=[
+        "A crossing solves F(lam_a, lam_b) = A(lam_a) - B(lam_b) = 0, two equations in two "
+        "unknowns; linearise F at the current pair and solve for the correction",
+        "The Jacobian has the columns A'(lam_a) and -B'(lam_b); solve J (da, db) = -F with "
+        "np.linalg.solve (it raises LinAlgError when the tangents are parallel) and return "
+        "(lam_a + da, lam_b + db)",
+    ],
+    covers=("7.8.6",),
+)
+
 #: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
 #: prints one after a pass or after three failed tries (course.grading.feedback).
 MODEL_ANSWERS = {
@@ -246,6 +281,17 @@ def rmf_step(p0, t0, u0, p1, t1):
     u_left, t_left = reflect(u0, v1), reflect(t0, v1)     # swap the two samples
     v2 = t1 - t_left
     return u_left if not v2 @ v2 else reflect(u_left, v2)  # turn t_left onto t1
+""",
+    "lesson09-intersection-step": """\
+from course.bezier import BezierCurve
+
+
+def intersection_step(first, second, lam_a, lam_b):
+    a, b = BezierCurve(first), BezierCurve(second)
+    gap = a(lam_a) - b(lam_b)                                   # F, two components
+    jacobian = np.column_stack([a.derivative()(lam_a), -b.derivative()(lam_b)])
+    da, db = np.linalg.solve(jacobian, -gap)                    # J (da, db) = -F
+    return float(lam_a + da), float(lam_b + db)
 """,
 }
 
