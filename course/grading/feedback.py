@@ -6,8 +6,9 @@ student sees is the score the grader will compute; there are no hidden tests.
 
 A lesson's graded try keeps its model answer out of sight: ``check(id, answer,
 show_answer=True)`` prints it after a pass, or after three failed tries of the same item in
-this session (:data:`TRIES_BEFORE_ANSWER`). Instructors read every model answer in
-``solutions/`` and in ``python -m course items``.
+this session (:data:`TRIES_BEFORE_ANSWER`). Instructors read the lessons' model answers
+in their catalogues (``MODEL_ANSWERS`` in ``course/grading/catalogue/lesson_*.py``) and the
+exercises' in ``solutions/``.
 
 For nbgrader's autograder, which gives full points to a test cell that does not raise,
 set the environment variable ``COURSE_CHECK_RAISES=1``: ``check`` then raises
