@@ -245,3 +245,75 @@ def test_srepr_reader_refuses_anything_but_sympy(text):
 def test_oversized_result_is_refused():
     with pytest.raises(sandbox.EncodingError):
         sandbox.encode(np.zeros(3_000_000))
+
+
+# ------------------------------------------- model answers out of sight (show_answer)
+
+
+@pytest.fixture
+def fresh_tries(monkeypatch):
+    """Count failed tries from zero, as in a new kernel."""
+    from collections import Counter
+
+    from course.grading import feedback
+
+    monkeypatch.setattr(feedback, "_failures", Counter())
+
+
+def counts_right(n_points, order):
+    if not 2 <= order <= n_points:
+        raise ValueError("order")
+    return (4 * (n_points - 1), n_points - 1, n_points + order, order - 1)
+
+
+def counts_wrong(n_points, order):
+    return (4 * n_points, n_points, n_points + order, order)
+
+
+MODEL_LINE = "return (4 * n, n, n + order + 1, order - 1)"
+
+
+def test_pass_offers_the_model_answer_and_shows_it_on_request(capsys, fresh_tries):
+    result = check("lesson13-counts", counts_right)
+    out = capsys.readouterr().out
+    assert result.passed and out.count("\n") == 1
+    assert "show_answer=True" in out and MODEL_LINE not in out
+    check("lesson13-counts", counts_right, show_answer=True)
+    out = capsys.readouterr().out
+    assert "Model answer for lesson13-counts" in out and MODEL_LINE in out
+
+
+def test_model_answer_opens_only_after_three_failed_tries(capsys, fresh_tries):
+    for left in (2, 1):
+        check("lesson13-counts", counts_wrong, show_answer=True)
+        out = capsys.readouterr().out
+        assert out.startswith("✘ lesson13-counts") and MODEL_LINE not in out
+        assert f"{left} more" in out
+    check("lesson13-counts", None, show_answer=True)  # not attempted is not a try
+    assert MODEL_LINE not in capsys.readouterr().out
+    check("lesson13-counts", counts_wrong, show_answer=True)
+    out = capsys.readouterr().out
+    assert out.startswith("✘ lesson13-counts") and MODEL_LINE in out
+
+
+def test_failed_tries_of_one_item_do_not_open_another(capsys, fresh_tries):
+    for _ in range(3):
+        check("lesson13-counts", counts_wrong)
+    check("lesson03-derive-matrix", lambda width: np.eye(4), show_answer=True)
+    out = capsys.readouterr().out
+    assert "opens after" in out and "def hermite_matrix_on" not in out
+
+
+def test_item_without_model_answer_says_so(capsys, fresh_tries):
+    check("hermite-matrix", None, show_answer=True)
+    assert "No model answer is published for hermite-matrix" in capsys.readouterr().out
+
+
+def test_every_lesson_try_publishes_a_model_answer():
+    from course.grading.feedback import model_answer
+    from course.grading.registry import all_items
+
+    lessons = [item for item in all_items() if item.notebook_kind == "lesson"]
+    assert lessons
+    missing = [item.id for item in lessons if model_answer(item) is None]
+    assert not missing, f"lesson tries with no model answer: {missing}"
