@@ -403,3 +403,23 @@ def test_a_timeout_after_some_cases_keeps_their_credit_and_says_so():
     assert result.status == "failed" and result.points == 1
     assert "first failing case on input square(1.0)" in result.message
     assert "then stopped after 1 s on input square(2.0)" in result.message
+
+
+def test_items_shows_each_lesson_model_answer_only_when_asked(capsys):
+    """The instructor sees every lesson try's model answer with ``--answers``; the plain
+    listing keeps them out of sight."""
+    lesson_items = [item for item in registry.all_items()
+                    if item.notebook_kind == "lesson" and getattr(item, "model_answer", None)]
+    assert lesson_items, "no lesson item carries a model answer"
+    assert main_items(["--json"]) == 0
+    plain = json.loads(capsys.readouterr().out)
+    assert all("model_answer" not in d for d in plain["items"])
+    assert main_items(["--json", "--answers"]) == 0
+    shown = {d["id"]: d.get("model_answer") for d in json.loads(capsys.readouterr().out)["items"]}
+    for item in lesson_items:
+        assert shown[item.id] == item.model_answer
+    notebook = lesson_items[0].notebook
+    assert main_items(["--answers", "--notebook", notebook]) == 0
+    text = capsys.readouterr().out
+    first_line = lesson_items[0].model_answer.strip().splitlines()[0].strip()
+    assert "model answer:" in text and first_line in text

@@ -32,8 +32,9 @@ __all__ = ["describe_item", "format_items", "items_table", "main_items"]
 _TYPE_NAMES = {"manual": "written"}
 
 
-def describe_item(item):
-    """Return the JSON-ready description of one item."""
+def describe_item(item, answers=False):
+    """Return the JSON-ready description of one item; with ``answers``, its model answer
+    too (a lesson try's, from its catalogue's ``MODEL_ANSWERS``), for the instructor."""
     data = {
         "id": item.id,
         "notebook": item.notebook,
@@ -47,13 +48,16 @@ def describe_item(item):
     }
     if not item.auto:
         data["rubric"] = [c.as_dict() for c in item.rubric]
+    model_answer = getattr(item, "model_answer", None)
+    if answers and model_answer:
+        data["model_answer"] = model_answer
     return data
 
 
-def items_table(items=None):
+def items_table(items=None, answers=False):
     """Return ``{"items", "notebooks", "total_points"}`` for the items (default: all)."""
     items = registry.all_items() if items is None else list(items)
-    described = [describe_item(item) for item in items]
+    described = [describe_item(item, answers) for item in items]
     notebooks = {}
     for d in described:
         nb = notebooks.setdefault((d["notebook_kind"], d["notebook"]), {
@@ -88,6 +92,10 @@ def format_items(table):
                 wrapped = textwrap.wrap(c["text"], width=max(40, 100 - len(head)))
                 lines.append("  " + head + (wrapped[0] if wrapped else ""))
                 lines.extend("  " + " " * len(head) + more for more in wrapped[1:])
+            if "model_answer" in d:
+                lines.append(f"  {'':<{width}}       model answer:")
+                lines.extend(f"  {'':<{width}}         {line}"
+                             for line in d["model_answer"].strip().splitlines())
         lines.append("")
     count = len(table["notebooks"])
     lines.append(f"{len(table['items'])} items, {format_points(table['total_points'])} "
@@ -103,6 +111,8 @@ def main_items(argv=None):
                     "sample questions and objectives it covers, and the rubric of each "
                     "written answer.")
     parser.add_argument("--json", action="store_true", help="write JSON to stdout")
+    parser.add_argument("--answers", action="store_true",
+                        help="show each lesson try's model answer (for the instructor)")
     parser.add_argument("--notebook", metavar="NAME",
                         help="only the items of this notebook (its stem)")
     args = parser.parse_args(argv)
@@ -117,7 +127,7 @@ def main_items(argv=None):
             names = ", ".join(registry.notebook_names())
             parser.error(f"--notebook: no items for {args.notebook!r} (notebooks with "
                          f"items: {names})")
-    table = items_table(items)
+    table = items_table(items, answers=args.answers)
     if args.json:
         print(json.dumps(table, indent=1, ensure_ascii=False))
     else:
