@@ -22,6 +22,8 @@ COMMANDS = {
     "build-exercises": ("write exercises/ from solutions/ (--check: fail if they differ)",
                         "course.grading.cli:main_build_exercises"),
     "grade": ("grade student notebooks in fresh kernels", "course.grading.cli:main_grade"),
+    "keys": ("write the instructor's answer keys and secret seed for grade --keys (--out)",
+             "course.grading.keys:main_keys"),
     "items": ("list every graded item: notebook, points, auto/manual, covers, rubric "
               "(--json)", "course.grading.listing:main_items"),
     "strip-outputs": ("clear outputs except # NBVAL_CHECK_OUTPUT cells (--execute first)",
@@ -37,7 +39,7 @@ COMMANDS = {
 }
 
 #: The pyproject extra that brings what a sub-command needs beyond the run-time install.
-COMMAND_EXTRAS = {"grade": "grade", "build-exercises": "grade", "strip-outputs": "grade",
+COMMAND_EXTRAS = {"grade": "grade", "keys": "grade", "build-exercises": "grade", "strip-outputs": "grade",
                   "slides": "slides", "book": "book"}
 
 _VERSIONED = ["numpy", "sympy", "matplotlib", "ipywidgets", "scipy", "jupyterlab", "ipympl"]

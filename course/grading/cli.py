@@ -179,7 +179,15 @@ def main_grade(argv=None):
                              'criterion, {"item-id": {"criteria": {"criterion": marks}, '
                              '"feedback": "..."}} (see python -m course items)')
     parser.add_argument("--assignment", metavar="NAME",
-                        help="the exercise notebook the files answer (default: detected)")
+                        help="the exercise notebook the files answer (default: from the "
+                             "file's name, else its folder's; never from its text)")
+    parser.add_argument("--keys", metavar="FILE",
+                        help="the instructor's answer keys and secret seed (written by "
+                             "python -m course keys --out FILE); default: the public "
+                             "keys in the package")
+    parser.add_argument("--seed", type=int, metavar="N",
+                        help="secret seed of the function items' drawn inputs (default: "
+                             "the key file's, else the public inputs of check)")
     args = parser.parse_args(argv)
     for flag in ("timeout", "notebook_timeout", "jobs", "processes", "max_cells",
                  "max_bytes", "memory"):
@@ -189,6 +197,17 @@ def main_grade(argv=None):
         manual = _load_manual(args.manual) if args.manual else {}
     except (OSError, ValueError) as exc:
         parser.error(f"--manual: {exc}")
+    keys = None
+    if args.keys:
+        from course.grading.keys import KeysError, load_keys
+
+        try:
+            keys = load_keys(args.keys)
+        except KeysError as exc:
+            parser.error(str(exc))
+    if args.seed is not None and args.seed < 0:
+        parser.error("--seed must be a whole number >= 0")
+    seed = args.seed if args.seed is not None else (keys.seed if keys else None)
     protected = [str(pathlib.Path(n).resolve()) for n in args.notebooks]
     try:
         for flag, suffixes in (("json", (".json",)), ("csv", (".csv",))):
@@ -205,6 +224,7 @@ def main_grade(argv=None):
                                         for n in args.notebooks})
     masks += [str(pathlib.Path(p).resolve().parent)
               for p in (args.json, args.csv) if p] + ([args.feedback] if args.feedback else [])
+    masks += [keys.path] if keys else []
     try:
         isolation = choose_isolation(args.sandbox, limits, masks)
     except ValueError as exc:
@@ -218,7 +238,7 @@ def main_grade(argv=None):
         print(f"python -m course grade: warning: {isolation.note}", file=sys.stderr)
     options = GradingOptions(timeout=args.timeout, notebook_timeout=args.notebook_timeout,
                              limits=limits, isolation=isolation, max_cells=args.max_cells,
-                             max_bytes=args.max_bytes)
+                             max_bytes=args.max_bytes, seed=seed, keys=keys)
     tasks = []
     for name in args.notebooks:
         path = pathlib.Path(name)
@@ -236,6 +256,7 @@ def main_grade(argv=None):
             print(format_report(NotebookReport.from_dict(data)), flush=True)
     reports = [NotebookReport.from_dict(d) for d in results]
     print(format_summary(reports))
+    print(f"   keys: {options.keys_note}; inputs: {options.inputs_note}")
     try:
         _write_outputs(args, results, protected)
     except (gradebook.OutputRefused, OSError) as exc:

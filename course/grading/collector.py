@@ -19,9 +19,12 @@ read or write its memory or its descriptors. A child can write what it likes int
 own pipe, but only about its own item, and only values its own code computed: no
 reference exists in any of these processes, and the library objects the item forbids
 are tripwired before the first student statement. Such a claim is worth no more than
-returning the same values. (A student who loads a second copy of the library's source
-can get round the tripwires; the grader compares values and cannot tell how they were
-computed.) The grader checks every
+returning the same values. No second copy of a forbidden object can be loaded either:
+before the first student statement the child makes the source files of the forbidden
+objects, the catalogue (the public keys) and the instructor's files unreadable
+(:func:`course.grading.tripwires.hide_files`: Landlock, else an import guard), so
+``importlib.reload``, a fresh import, ``spec_from_file_location`` or ``exec`` of the
+text read from disk all fail. The grader checks every
 outcome's type and size and scores it against references computed in the grader's own
 process. A child that hangs while loading is killed after its budget.
 """
@@ -92,15 +95,18 @@ def _load(statements, timeout):
     return namespace
 
 
-def _child(statements, request, timeout, send_fd):
+def _child(statements, request, timeout, send_fd, hidden=()):
     from course.grading.sandbox import MISSING, run_request
 
-    from course.grading.tripwires import install_tripwires
+    from course.grading.tripwires import forbidden_sources, hide_files, install_tripwires
 
     null = os.open(os.devnull, os.O_RDWR)
     for fd in (0, 1, 2):
         os.dup2(null, fd)
-    install_tripwires(request.get("forbidden", ()))  # before any student statement
+    forbidden = list(request.get("forbidden", ()))
+    install_tripwires(forbidden)  # before any student statement
+    hide_files([*hidden, *forbidden_sources(forbidden)],
+               modules=[spec.partition(":")[0] for spec in forbidden])
     namespace = _load(statements, timeout)
     try:
         answer = namespace.get(request["name"], MISSING)
@@ -120,7 +126,7 @@ def _run_here(statements, request, timeout):
         return {"status": "harness_error", "message": type(exc).__name__}
 
 
-def _run_item(statements, request, timeout, channel):
+def _run_item(statements, request, timeout, channel, hidden=()):
     read_fd, write_fd = os.pipe()
     pid = os.fork()
     if pid == 0:
@@ -128,7 +134,7 @@ def _run_item(statements, request, timeout, channel):
             os.close(read_fd)
             os.close(channel)
             os.setpgid(0, 0)
-            _child(statements, request, timeout, write_fd)
+            _child(statements, request, timeout, write_fd, hidden)
         finally:
             os._exit(0)
     os.close(write_fd)
@@ -189,7 +195,8 @@ def main():
     for item_id, item_request in request.get("requests", {}).items():
         needed = select(statements, [item_request["name"]])
         if hasattr(os, "fork"):
-            outcome = _run_item(needed, item_request, timeout, channel)
+            outcome = _run_item(needed, item_request, timeout, channel,
+                                request.get("hidden", ()))
         else:  # Windows: no fork, so the items share this process (limits only there)
             outcome = _run_here(needed, item_request, timeout)
         write_frame(channel, {"item": item_id, "outcome": outcome})

@@ -5,9 +5,9 @@ The steps, and what each one does not trust:
 1. **Read** the file as JSON and check it is an nbformat-4 notebook with a list of cells,
    no larger than ``--max-bytes`` and with at most ``--max-cells`` cells (else status
    ``refused``). A file that is not a notebook gets status ``unreadable`` and a reason.
-2. **Identify** the exercise notebook from the item ids it contains (nbgrader
-   ``grade_id`` metadata and ``check("<id>", ...)`` calls), falling back to the file
-   name. The list of items to score comes from the catalogue, not from the notebook, so
+2. **Identify** the exercise notebook from ``--assignment``, else the file's name,
+   else its folder's (nbgrader's ``submitted/<student>/<exercise>/``); never from the
+   notebook's text, which the student writes. The list of items to score comes from the catalogue, not from the notebook, so
    a deleted cell costs its points instead of shrinking the total. No checksums: an
    edited or copied cell is graded by what its answers do.
 3. **Run** every code cell, in file order, in the cell runner
@@ -58,8 +58,6 @@ JUDGE_TIMEOUT = 60
 RUNNER_CHANNEL_LIMIT = 1 << 20
 COLLECTOR_CHANNEL_LIMIT = 256 << 20
 
-_CHECK_CALL = re.compile(r"check\(\s*[\"']([A-Za-z0-9_-]+)[\"']")
-
 
 class Unreadable(Exception):
     """A file that is not a notebook the grader can run; the message says why."""
@@ -77,6 +75,7 @@ class NotebookReport:
     cell_errors: list = field(default_factory=list)
     elapsed: float = 0.0
     isolation: str = ""
+    keys: str = ""
 
     @property
     def points(self):
@@ -91,13 +90,14 @@ class NotebookReport:
                 "assignment": self.assignment, "points": self.points,
                 "max_points": self.max_points, "items": [r.as_dict() for r in self.results],
                 "cell_errors": self.cell_errors, "elapsed": round(self.elapsed, 2),
-                "isolation": self.isolation}
+                "isolation": self.isolation, "keys": self.keys}
 
     @classmethod
     def from_dict(cls, data):
         results = [Result.from_dict(d) for d in data["items"]]
         return cls(data["notebook"], data["status"], data["message"], data["assignment"],
-                   results, data["cell_errors"], data["elapsed"], data.get("isolation", ""))
+                   results, data["cell_errors"], data["elapsed"], data.get("isolation", ""),
+                   data.get("keys", ""))
 
 
 # --------------------------------------------------------------------------- reading
@@ -157,24 +157,24 @@ def _source(cell):
 
 
 def detect_assignment(nb, path):
-    """Return the exercise notebook's name, from the item ids found in it or its file name."""
-    known = {item.id: item.notebook for item in all_items()}
-    votes = {}
-    for cell in nb.cells:
-        ids = set(_CHECK_CALL.findall(_source(cell)))
-        meta = cell.get("metadata", {}).get("nbgrader")
-        if isinstance(meta, dict) and isinstance(meta.get("grade_id"), str):
-            ids.add(meta["grade_id"])
-        for item_id in ids:
-            if item_id in known:
-                votes[known[item_id]] = votes.get(known[item_id], 0) + 1
-    if votes:
-        return max(sorted(votes), key=votes.get)
-    stem = pathlib.Path(path).stem.lower()
-    names = sorted({item.notebook for item in all_items()}, key=len, reverse=True)
+    """Return the exercise notebook's name from the file's path, or None.
+
+    The file's name decides (``03-hermite.ipynb``, ``alice-03-hermite.ipynb``), else the
+    name of a folder it sits in (nbgrader's ``submitted/<student>/<exercise>/``). The
+    notebook's text never does: item ids written in it (``check("...")`` calls, nbgrader
+    metadata) are the student's to edit, and would let a notebook be graded, and land in
+    the gradebook, as another assignment. ``nb`` is accepted and ignored.
+    """
+    names = sorted({item.notebook for item in all_items()
+                    if item.notebook_kind == "exercise"}, key=len, reverse=True)
+    path = pathlib.Path(path)
+    stem = path.stem.lower()
     for name in names:
         if stem == name or stem.startswith(name) or stem.endswith(name):
             return name
+    for folder in list(path.parents)[:3]:
+        if folder.name.lower() in names:
+            return folder.name.lower()
     return None
 
 
@@ -200,6 +200,21 @@ class GradingOptions:
     isolation: Isolation = None
     max_cells: int = MAX_CELLS
     max_bytes: int = MAX_BYTES
+    #: The instructor's secret seed for the function items' drawn inputs (None: public).
+    seed: int = None
+    #: The instructor's answer keys (:class:`course.grading.keys.Keys`), or None.
+    keys: object = None
+
+    @property
+    def keys_note(self):
+        if self.keys is not None:
+            return f"instructor file {self.keys.path}"
+        return "public (in the course package: students can read them)"
+
+    @property
+    def inputs_note(self):
+        return ("secret (the instructor's seed)" if self.seed is not None else
+                "public (seeded from each item id)")
 
 
 def _code_cells(nb):
@@ -211,21 +226,41 @@ def _private_dir(prefix):
     return tempfile.mkdtemp(prefix=prefix)
 
 
-def _run_cells(nb, path, options, workdir):
-    """Run the notebook in the cell runner; return (cell errors, note)."""
+#: Seconds a notebook's runner may take to start (IPython) before its first cell.
+RUNNER_STARTUP = 30.0
+#: Fractions of ``--notebook-timeout`` by which the cell run and the collector must end;
+#: judging gets the rest, so that the three together never outlast the notebook's time.
+RUN_SHARE, COLLECT_SHARE = 0.45, 0.85
+
+
+def _run_cells(nb, path, options, workdir, deadline=None):
+    """Run the notebook in the cell runner; return (cell errors, note).
+
+    The runner's channel is written by a process that also runs the student's code, so
+    its frames are believed only as far as the protocol allows: cells start in file
+    order, each once, an end only closes the cell that started, and the clock runs
+    between frames as well as within a cell. A forger can at most make the run look
+    like an honest one whose every cell uses its whole time limit.
+    """
     import shutil
 
     shutil.copyfile(path, os.path.join(workdir, "notebook.ipynb"))
     job = Jailed(["-m", "course.grading.runner"], options.isolation, options.limits,
                  workdir)
-    payload = json.dumps({"cells": _code_cells(nb), "timeout": options.timeout}).encode()
+    cells = _code_cells(nb)
+    payload = json.dumps({"cells": cells, "timeout": options.timeout}).encode()
+    order = [index for index, _ in cells]
     errors, note = [], ""
     started = time.monotonic()
-    deadline = started + options.notebook_timeout
+    if deadline is None:
+        deadline = started + options.notebook_timeout
+    step = options.timeout + KILL_GRACE
+    deadline = min(deadline, started + RUNNER_STARTUP + len(order) * step)
     try:
         job.start(payload)
         reader = FrameReader(job.proc.stdout.fileno(), RUNNER_CHANNEL_LIMIT, 1 << 16)
-        current, current_started, done = None, None, False
+        position, current, done = 0, None, False
+        last = started + RUNNER_STARTUP - step  # the first cell may wait for IPython
         while not done and not reader.eof:
             now = time.monotonic()
             if now >= deadline:
@@ -233,25 +268,33 @@ def _run_cells(nb, path, options, workdir):
                         + (f" in cell {current}" if current is not None else "")
                         + "; the rest was not run")
                 break
-            if current is not None and now - current_started > options.timeout + KILL_GRACE:
-                note = (f"cell {current} ignored the interrupt after {options.timeout:g} s; "
-                        "the notebook was stopped")
+            if now - last > step:
+                note = ((f"cell {current} ignored the interrupt after {options.timeout:g} s"
+                         if current is not None else
+                         f"the notebook stopped reporting for {step:g} s")
+                        + "; the notebook was stopped")
+                break
+            if job.over_disk():
+                note = (f"the notebook wrote over {options.limits.disk:,} bytes into its "
+                        "folder; it was stopped")
                 break
             reader.fill(min(deadline, now + 0.5))
             for message in reader.messages():
                 if not isinstance(message, dict):
                     continue
-                if message.get("done") is True:
+                if message.get("done") is True and current is None:
                     done = True
-                elif isinstance(message.get("start"), int):
-                    current, current_started = message["start"], time.monotonic()
-                elif isinstance(message.get("end"), int):
+                elif current is None and position < len(order) and \
+                        message.get("start") == order[position]:
+                    current, last = order[position], time.monotonic()
+                    position += 1
+                elif current is not None and message.get("end") == current:
                     if message.get("timeout") is True:
-                        errors.append(f"cell {message['end']}: stopped after the time limit")
+                        errors.append(f"cell {current}: stopped after the time limit")
                     elif isinstance(message.get("error"), str) and len(errors) < 200:
-                        errors.append(f"cell {message['end']}: "
+                        errors.append(f"cell {current}: "
                                       f"{clean_text(message['error'], 160)}")
-                    current = None
+                    current, last = None, time.monotonic()
         if not done and not note:
             where = f" in cell {current}" if current is not None else ""
             note = ("the notebook's output channel overflowed" if reader.overflow
@@ -266,25 +309,35 @@ def _run_cells(nb, path, options, workdir):
     return errors, note
 
 
-def _collect(nb, items, options, workdir):
-    """Rebuild and run each automatic answer in the collector; return {item_id: outcome}."""
+def _collect(nb, items, options, workdir, deadline=None, hidden=()):
+    """Rebuild and run each automatic answer in the collector; return {item_id: outcome}.
+
+    ``deadline`` (monotonic seconds) bounds the whole collection: the items' own budgets
+    are cut to it, so the collector never outlives ``--notebook-timeout``. ``hidden``
+    names files and folders the answers must not read (see
+    :func:`course.grading.tripwires.hide_files`).
+    """
     requests = {item.id: dict(item.request(), name=item.name) for item in items if item.auto}
     if not requests:
         return {}, ""
     job = Jailed(["-m", "course.grading.collector"], options.isolation, options.limits,
                  workdir)
     payload = json.dumps({"cells": _code_cells(nb), "requests": requests,
-                          "timeout": options.timeout}).encode()
+                          "timeout": options.timeout, "hidden": list(hidden)}).encode()
     budget = 30 + sum(2 * options.timeout + r["time_limit"] + 5 for r in requests.values())
-    deadline = time.monotonic() + budget
+    started = time.monotonic()
+    stop = started + budget if deadline is None else min(started + budget, deadline)
     outcomes, note = {}, ""
     try:
         job.start(payload)
         reader = FrameReader(job.proc.stdout.fileno(), COLLECTOR_CHANNEL_LIMIT,
                              COLLECTOR_CHANNEL_LIMIT)
-        done = False
-        while not done and not reader.eof and time.monotonic() < deadline:
-            reader.fill(deadline)
+        done = over_disk = False
+        while not done and not reader.eof and time.monotonic() < stop:
+            if job.over_disk():
+                over_disk = True
+                break
+            reader.fill(stop)
             for message in reader.messages():
                 if isinstance(message, dict) and message.get("done") is True:
                     done = True
@@ -292,10 +345,16 @@ def _collect(nb, items, options, workdir):
                         message["item"] not in outcomes:
                     outcomes[message["item"]] = message.get("outcome")
         if not done:
-            if reader.overflow:
+            if over_disk:
+                note = (f"the answers wrote over {options.limits.disk:,} bytes; "
+                        "collecting them was stopped")
+            elif reader.overflow:
                 note = "the answers' results were too large to read"
-            elif time.monotonic() >= deadline:
-                note = f"collecting the answers went over {budget:g} s"
+            elif time.monotonic() >= stop:
+                note = (f"collecting the answers went over {budget:g} s"
+                        if deadline is None or started + budget <= deadline else
+                        "collecting the answers went over the notebook's time "
+                        f"(--notebook-timeout {options.notebook_timeout:g} s)")
             else:
                 job.wait(2)
                 note = ("the process that collected the answers ended early: "
@@ -384,6 +443,79 @@ def _judge(item, outcome):
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, previous)
 
+#: Bytes of address space the judging child may add to the grader's own.
+JUDGE_MEMORY = 2 << 30
+
+
+def _judge_all(pairs, deadline):
+    """Judge ``[(item, outcome), ...]``; return one :class:`Result` per pair.
+
+    The references are computed here first (the instructor's code, cached on the
+    items); then the student's values are decoded and compared in a forked child with a
+    deadline and a memory cap, so that an answer whose comparison never ends (a SymPy
+    ``Pow(10, 10**9)``, evaluated in C where no signal reaches it) costs the notebook
+    its remaining time, not the class's. Without ``fork`` (Windows) the judging runs
+    here under :func:`_judge`'s clock.
+    """
+    for item, _ in pairs:
+        try:
+            item.expected  # noqa: B018 -- computed once, before the fork
+        except Exception:
+            pass
+    if not pairs or not hasattr(os, "fork"):
+        return [_judge(item, outcome) for item, outcome in pairs]
+    from course.grading.jail import write_frame
+
+    read_fd, write_fd = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: judge, send each result, never return
+        try:
+            os.close(read_fd)
+            _cap_memory(JUDGE_MEMORY)
+            for index, (item, outcome) in enumerate(pairs):
+                write_frame(write_fd, {"index": index,
+                                       "result": _judge(item, outcome).as_dict()})
+        finally:
+            os._exit(0)
+    os.close(write_fd)
+    results = [None] * len(pairs)
+    reader = FrameReader(read_fd, COLLECTOR_CHANNEL_LIMIT, COLLECTOR_CHANNEL_LIMIT)
+    try:
+        while not reader.eof and time.monotonic() < deadline and None in results:
+            reader.fill(deadline)
+            for message in reader.messages():
+                index = message.get("index") if isinstance(message, dict) else None
+                if isinstance(index, int) and 0 <= index < len(results):
+                    results[index] = Result.from_dict(message["result"])
+    finally:
+        import signal
+
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+        os.waitpid(pid, 0)
+        os.close(read_fd)
+    for index, (item, _) in enumerate(pairs):
+        if results[index] is None:
+            results[index] = item.result(
+                "error", "comparing your answer with the reference did not finish "
+                         "within the notebook's time (--notebook-timeout)")
+    return results
+
+
+def _cap_memory(extra):
+    try:
+        import resource
+
+        with open("/proc/self/status", encoding="ascii") as stream:
+            size = next(int(line.split()[1]) * 1024 for line in stream
+                        if line.startswith("VmSize:"))
+        resource.setrlimit(resource.RLIMIT_AS, (size + extra, size + extra))
+    except (ImportError, OSError, ValueError, StopIteration):
+        pass
+
+
 def _manual_text(nb, item_id):
     for cell in nb.cells:
         meta = cell.get("metadata", {}).get("nbgrader")
@@ -429,6 +561,7 @@ def grade_notebook(path, *, timeout=CELL_TIMEOUT, manual=None, assignment=None,
 
 
 def _grade(report, path, options, manual, assignment):
+    started = time.monotonic()
     try:
         size = path.stat().st_size
     except OSError as exc:
@@ -458,28 +591,54 @@ def _grade(report, path, options, manual, assignment):
                           "file name not recognised); pass --assignment")
         return
     report.assignment = name
+    items = [item.seeded(options.seed) for item in items]
+    if options.keys is not None:
+        items = [options.keys.apply(item) for item in items]
+    report.keys = options.keys_note
     import shutil
 
     run_dir = _private_dir("course-grade-run-")
     collect_dir = _private_dir("course-grade-answers-")
+    deadline = started + options.notebook_timeout
     try:
-        report.cell_errors, run_note = _run_cells(nb, path, options, run_dir)
-        outcomes, collect_note = _collect(nb, items, options, collect_dir)
+        report.cell_errors, run_note = _run_cells(
+            nb, path, options, run_dir, started + RUN_SHARE * options.notebook_timeout)
+        outcomes, collect_note = _collect(
+            nb, items, options, collect_dir,
+            started + COLLECT_SHARE * options.notebook_timeout, _hidden(options))
     finally:
         shutil.rmtree(run_dir, ignore_errors=True)
         shutil.rmtree(collect_dir, ignore_errors=True)
+    pairs = []
     for item in items:
         if not item.auto:
-            report.results.append(item.judge_text(_manual_text(nb, item.id),
-                                                  manual.get(item.id)))
             continue
         if item.id in outcomes:
             outcome = checked_outcome(outcomes[item.id], item)
         else:
             outcome = {"status": "harness_error",
                        "message": collect_note or "no outcome was recorded"}
-        result = _judge(item, outcome)
+        pairs.append((item, outcome))
+    judged = iter(_judge_all(pairs, deadline))
+    for item in items:
+        if not item.auto:
+            report.results.append(item.judge_text(_manual_text(nb, item.id),
+                                                  manual.get(item.id)))
+            continue
+        result = next(judged)
         result.message = clean_text(result.message, 400)
         report.results.append(result)
     report.status = "graded"
     report.message = "; ".join(n for n in (run_note, collect_note) if n)
+
+
+def _hidden(options):
+    """What the answers may not read: the catalogue (the public keys), the instructor's
+    key file and the folders the sandbox masks."""
+    import course.grading
+
+    folder = os.path.dirname(os.path.abspath(course.grading.__file__))
+    hidden = [os.path.join(folder, "catalogue"), *options.isolation.masks]
+    if options.keys is not None:
+        hidden.append(options.keys.path)
+    return [os.path.realpath(p) for p in hidden if os.path.exists(p)]

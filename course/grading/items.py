@@ -148,6 +148,21 @@ class Item:
     def __repr__(self):
         return f"<{type(self).__name__} {self.id} ({self.points} points, {self.notebook})>"
 
+    def seeded(self, seed):
+        """This item with its drawn inputs taken from ``seed`` (only function items draw).
+
+        ``seed=None`` returns the item itself: the public inputs that ``check`` uses.
+        """
+        return self
+
+    def keyed(self, expected):
+        """A copy of this item whose reference is ``expected`` (an instructor's key)."""
+        import copy
+
+        twin = copy.copy(self)
+        twin.__dict__["expected"] = expected
+        return twin
+
     # -- results ---------------------------------------------------------------------
 
     def result(self, status, message="", points=None):
@@ -352,7 +367,8 @@ class FunctionItem(Item):
     cases : callable
         ``cases(rng) -> list`` of :func:`case` (or plain argument tuples). Put the
         chapter's edge cases first and small ones before large ones: the hint quotes the
-        first input that fails. ``rng`` is a NumPy Generator seeded from the item id.
+        first input that fails. ``rng`` is a NumPy Generator seeded from the item id
+        (and from the instructor's secret seed in batch grading: :meth:`seeded`).
     compare : callable, optional
         ``compare(expected, got) -> hint or None``; by default
         :func:`~course.grading.compare.compare_values` with ``reveal=True``.
@@ -375,9 +391,27 @@ class FunctionItem(Item):
         self.rtol = rtol
         self.atol = atol
 
+    #: The instructor's secret seed, mixed into the item id's (None: the public inputs).
+    seed = None
+
+    def seeded(self, seed):
+        """A copy whose drawn inputs come from ``seed`` and the item id; the fixed cases
+        (the chapter's edge cases) stay, the random ones change with the seed, so that
+        outputs computed at home for the public inputs are worth nothing."""
+        if seed is None:
+            return self
+        import copy
+
+        twin = copy.copy(self)
+        for name in ("cases", "expected"):
+            twin.__dict__.pop(name, None)
+        twin.seed = int(seed)
+        return twin
+
     @functools.cached_property
     def cases(self):
-        rng = np.random.default_rng(zlib.crc32(self.id.encode()))
+        entropy = zlib.crc32(self.id.encode())
+        rng = np.random.default_rng(entropy if self.seed is None else [entropy, self.seed])
         out = []
         for c in self._cases(rng):
             out.append(c if isinstance(c, Case) else Case(tuple(c)))

@@ -80,12 +80,20 @@ class Limits:
     file_size : int
         Bytes of the largest file it may write (``RLIMIT_FSIZE``), also the size of
         the sandbox's ``/tmp``.
+    disk : int
+        Bytes the private folder may hold in all (a sized tmpfs in the sandbox; without
+        it the grader measures the folder while the process runs and stops it).
+    shared_memory : int
+        Bytes of the sandbox's ``/dev/shm`` (a sized tmpfs: ``RLIMIT_AS`` does not
+        count shared memory).
     """
 
     memory: int = 2 << 30
     cpu: int = 600
     processes: int = 64
     file_size: int = 64 << 20
+    disk: int = 256 << 20
+    shared_memory: int = 16 << 20
 
 
 @dataclasses.dataclass(frozen=True)
@@ -276,6 +284,7 @@ class Jailed:
         self.note = ""
         self._stderr = bytearray()
         self._threads = []
+        self._disk_checked = 0.0
 
     # -- the command -----------------------------------------------------------------
 
@@ -292,14 +301,14 @@ class Jailed:
             "XDG_CACHE_HOME": f"{home}/.cache", "XDG_CONFIG_HOME": f"{home}/.config",
             "TMPDIR": "/tmp" if self.isolation.isolated else f"{home}/tmp",
             "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-            "MALLOC_ARENA_MAX": "2", "COURSE_GRADER_SANDBOX": self.isolation.mode,
+            "MALLOC_ARENA_MAX": "2"
         }
         return env
 
     def _bwrap_args(self):
         args = ["bwrap", "--die-with-parent", "--new-session", "--unshare-pid",
                 "--unshare-net", "--unshare-ipc", "--unshare-uts", "--unshare-cgroup-try",
-                "--hostname", "sandbox"]
+                "--hostname", "localhost"]
         if not _is_root():
             args.append("--unshare-user")
         binds = [d for d in SYSTEM_DIRS if os.path.exists(d)]
@@ -319,11 +328,28 @@ class Jailed:
                 made.add(folder)
             if path != SANDBOX_HOME:
                 args += ["--ro-bind", path, path]
-        args += ["--dev", "/dev", "--proc", "/proc",
-                 "--bind", self.workdir, SANDBOX_HOME, "--chdir", SANDBOX_HOME]
-        for mask in self.isolation.masks:
+        # /dev of bubblewrap is an unsized tmpfs and shared memory escapes RLIMIT_AS, so
+        # /dev/shm gets a small sized one; the private folder is a sized tmpfs too (the
+        # instructor's disk never holds what the notebook writes), with the files the
+        # grader put there bound into it read-only.
+        args += ["--dev", "/dev", "--perms", "1777", "--size",
+                 str(self.limits.shared_memory), "--tmpfs", "/dev/shm", "--proc", "/proc",
+                 "--perms", "1777", "--size", str(self.limits.disk), "--tmpfs",
+                 SANDBOX_HOME]
+        for name in sorted(os.listdir(self.workdir)):
+            source = os.path.join(self.workdir, name)
+            if os.path.isfile(source) and not os.path.islink(source):
+                args += ["--ro-bind", source, f"{SANDBOX_HOME}/{name}"]
+        args += ["--chdir", SANDBOX_HOME]
+        import course
+
+        catalogue = os.path.join(os.path.dirname(os.path.realpath(course.__file__)),
+                                 "grading", "catalogue")  # the public answer keys
+        for mask in (*self.isolation.masks, catalogue):
             if _under(mask, binds) and os.path.isdir(mask):
                 args += ["--tmpfs", mask]
+            elif _under(mask, binds) and os.path.isfile(mask):
+                args += ["--ro-bind", "/dev/null", mask]
         return args
 
     def command(self):
@@ -426,6 +452,28 @@ class Jailed:
                     self._stderr += chunk[:room]
         except (OSError, ValueError):
             pass
+
+    def over_disk(self):
+        """True when the private folder holds over ``limits.disk`` bytes.
+
+        Only without the sandbox (in it the folder is a sized tmpfs); measured at most
+        twice a second, so a fast writer can go past the limit by what it writes in that
+        time (bounded by ``RLIMIT_FSIZE`` per file).
+        """
+        now = time.monotonic()
+        if self.isolation.isolated or self.proc is None or now < self._disk_checked + 0.5:
+            return False
+        self._disk_checked = now
+        total = 0
+        for root, dirs, files in os.walk(self.workdir):
+            for name in files + dirs:
+                try:
+                    total += os.lstat(os.path.join(root, name)).st_blocks * 512
+                except OSError:
+                    pass
+            if total > self.limits.disk:
+                return True
+        return False
 
     def stderr_text(self):
         return bytes(self._stderr).decode("utf-8", "replace")

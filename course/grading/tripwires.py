@@ -5,7 +5,9 @@ closures, defaults, helper functions); :func:`install_tripwires` replaces each f
 object's behaviour by a function that records the call and raises. Functions have their
 ``__code__`` swapped, classes their methods, so aliases made with ``from course.bezier
 import BezierCurve as B`` trip too. Tripwires are installed only in the throw-away child
-process that runs the student's answer. Standard library only.
+process that runs the student's answer. There :func:`hide_files` also makes the
+forbidden objects' source files unreadable, so that no second copy of them can be loaded
+past the tripwires. Standard library only.
 """
 
 import builtins
@@ -220,3 +222,141 @@ def install_tripwires(forbidden):
                 setattr(owner, attribute, _plain_tripwire(spec))
             except (AttributeError, TypeError):
                 pass
+
+
+# --------------------------------------------------------------------------- hidden files
+
+
+def forbidden_sources(forbidden):
+    """The files holding the forbidden objects' source: their modules and cached bytecode.
+
+    A student who reads them can load a second copy of the library past the tripwires
+    (``importlib.reload``, ``spec_from_file_location``, ``exec`` of the text).
+    """
+    import os
+    import sys
+
+    files = set()
+    for spec in forbidden:
+        module = sys.modules.get(spec.partition(":")[0])
+        source = getattr(module, "__file__", None)
+        if not source:
+            continue
+        files.add(os.path.realpath(source))
+        cache = os.path.join(os.path.dirname(source), "__pycache__")
+        stem = os.path.splitext(os.path.basename(source))[0] + "."
+        try:
+            files.update(os.path.realpath(os.path.join(cache, name))
+                         for name in os.listdir(cache) if name.startswith(stem))
+        except OSError:
+            pass
+    return sorted(files)
+
+
+class _Refuser:
+    """A ``sys.meta_path`` finder that refuses to import the hidden modules again."""
+
+    def __init__(self, names):
+        self.names = frozenset(names)
+
+    def find_spec(self, name, path=None, target=None):
+        if name in self.names:
+            raise ImportError(f"{name} cannot be loaded again while an answer is graded")
+        return None
+
+
+def hide_files(paths, modules=()):
+    """Make ``paths`` (files and folders) unreadable to this process and its children.
+
+    With Landlock (Linux 5.13+) the kernel refuses to open them for reading, by any
+    route (``open``, ``os.open``, a subprocess, ``/proc/self/root/...``): the process
+    keeps read access to every other file and may still write where it could. The
+    modules already imported stay usable from ``sys.modules``. Without Landlock only
+    Python's import system is guarded (a finder that refuses ``modules`` again), which
+    a student can get round by reading the file with ``os.open``; the return value says
+    which guard is in force: ``"landlock"`` or ``"import"``.
+    """
+    import linecache
+    import sys
+
+    linecache.clearcache()
+    sys.meta_path.insert(0, _Refuser(modules))  # a reload goes through the finders
+    try:
+        return "landlock" if _landlock_hide(paths) else "import"
+    except OSError:
+        return "import"
+
+
+_LANDLOCK_READ_FILE = 1 << 2
+_SYSCALLS = {"x86_64": (444, 445, 446), "aarch64": (444, 445, 446)}
+
+
+def _landlock_hide(paths):
+    """Deny reading ``paths`` with a Landlock ruleset; False where Landlock is missing."""
+    import ctypes
+    import os
+    import platform
+    import struct
+
+    numbers = _SYSCALLS.get(platform.machine())
+    hidden = {os.path.realpath(p) for p in paths if os.path.exists(p)}
+    if numbers is None or not hidden or not sys_platform_linux():
+        return False
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.syscall.restype = ctypes.c_long
+    create, add_rule, restrict = numbers
+    attr = ctypes.create_string_buffer(struct.pack("=Q", _LANDLOCK_READ_FILE))
+    ruleset = libc.syscall(ctypes.c_long(create), attr, ctypes.c_size_t(8),
+                           ctypes.c_uint32(0))
+    if ruleset < 0:
+        return False
+    try:
+        def allow(path):
+            try:
+                fd = os.open(path, os.O_PATH | os.O_CLOEXEC)
+            except OSError:
+                return
+            try:
+                rule = ctypes.create_string_buffer(struct.pack("=Qi", _LANDLOCK_READ_FILE,
+                                                               fd))
+                libc.syscall(ctypes.c_long(add_rule), ctypes.c_int(ruleset),
+                             ctypes.c_int(1), rule, ctypes.c_uint32(0))
+            finally:
+                os.close(fd)
+
+        seen = set()
+
+        def walk(folder):
+            # Allow everything but the hidden paths: a rule for each sibling of a hidden
+            # path's ancestors (Landlock rules cover whole trees, so no rule may sit on
+            # a folder that holds something hidden).
+            if folder in seen:
+                return
+            seen.add(folder)
+            try:
+                names = os.listdir(folder)
+            except OSError:
+                return
+            for name in names:
+                path = os.path.join(folder, name)
+                real = os.path.realpath(path)
+                if real in hidden:
+                    continue
+                if any(h.startswith(real.rstrip("/") + "/") for h in hidden):
+                    walk(real)
+                else:
+                    allow(path)
+
+        walk("/")
+        if libc.prctl(38, 1, 0, 0, 0) != 0:  # PR_SET_NO_NEW_PRIVS, needed unprivileged
+            return False
+        return libc.syscall(ctypes.c_long(restrict), ctypes.c_int(ruleset),
+                            ctypes.c_uint32(0)) == 0
+    finally:
+        os.close(ruleset)
+
+
+def sys_platform_linux():
+    import sys
+
+    return sys.platform.startswith("linux")
