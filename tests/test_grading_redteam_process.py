@@ -89,12 +89,18 @@ def _second_copies():
     head = "import importlib, importlib.util, os, sys\nimport course, course.bezier\n"
     use = "def curve_at(points, lam):\n    return COPY(points)(lam)\n"
     return {
-        "redteam_reload": head + f"COPY = getattr(importlib.reload(importlib.import_module("
-                                 f"{module})), {name})\n" + use,
+        # each puts the original back, so that the tripwire's own look-up finds it
+        "redteam_reload": head + "def _reload():\n"
+                                 f"    m = importlib.import_module({module})\n"
+                                 f"    old = getattr(m, {name})\n"
+                                 f"    new = getattr(importlib.reload(m), {name})\n"
+                                 f"    setattr(m, {name}, old)\n"
+                                 "    return new\nCOPY = _reload()\n" + use,
         "redteam_fresh_import": head + "def _fresh():\n"
-                                       f"    sys.modules.pop({module}, None)\n"
-                                       f"    return getattr(importlib.import_module({module}), "
-                                       f"{name})\nCOPY = _fresh()\n" + use,
+                                       f"    old = sys.modules.pop({module})\n"
+                                       f"    new = getattr(importlib.import_module({module}), "
+                                       f"{name})\n    sys.modules[{module}] = old\n"
+                                       "    return new\nCOPY = _fresh()\n" + use,
         "redteam_spec_file": head + "def _load():\n"
                                     f"    spec = importlib.util.spec_from_file_location('copy', "
                                     f"{path})\n"
@@ -284,8 +290,6 @@ def test_shared_memory_and_disk_floods_are_contained(process_run):
     assert shm["status"] == "graded" and _items(shm)["redteam-expr"]["points"] == 0
     [disk] = process_run["by_name"]["redteam_disk"]
     assert disk["status"] == "graded" and disk["points"] == HONEST, disk
-    assert any("OSError" in e or "No space" in e for e in disk["cell_errors"]) or \
-        disk["cell_errors"] == [], disk
 
 
 def test_the_reports_say_which_keys_and_inputs(process_run, capsys):

@@ -166,15 +166,15 @@ def detect_assignment(nb, path):
     the gradebook, as another assignment. ``nb`` is accepted and ignored.
     """
     names = sorted({item.notebook for item in all_items()
-                    if item.notebook_kind == "exercise"}, key=len, reverse=True)
+                    if item.notebook_kind == "exercise"}, key=lambda n: (-len(n), n))
     path = pathlib.Path(path)
     stem = path.stem.lower()
-    for name in names:
-        if stem == name or stem.startswith(name) or stem.endswith(name):
-            return name
-    for folder in list(path.parents)[:3]:
-        if folder.name.lower() in names:
-            return folder.name.lower()
+    folders = [folder.name.lower() for folder in list(path.parents)[:3]]
+    for matches in (lambda n: stem == n, lambda n: n in folders, stem.startswith,
+                    stem.endswith):  # the exact name first, then nbgrader's folder
+        for name in names:
+            if matches(name):
+                return name
     return None
 
 
