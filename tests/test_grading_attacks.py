@@ -361,7 +361,8 @@ def _run(tmp, paths, *extra, catalogue=True):
     mp.setenv("COURSE_GRADING_CATALOGUES", str(FIXTURES / "fixture_items.py"))
     mp.setenv("HOME", str(tmp / "home"))
     try:
-        return main_grade([str(p) for p in paths] + list(extra))
+        # the notebooks' names are the attacks', so the instructor names the assignment
+        return main_grade([str(p) for p in paths] + ["--assignment", "fixture"] + list(extra))
     finally:
         mp.undo()
 

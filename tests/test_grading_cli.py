@@ -36,8 +36,9 @@ def graded(tmp_path_factory):
     mp = pytest.MonkeyPatch()
     mp.setenv("COURSE_GRADING_CATALOGUES", str(FIXTURES / "fixture_items.py"))
     try:
+        # the fixtures' file names are their cases', so the instructor names the assignment
         status = main_grade(paths + ["--json", str(out), "--timeout", "4", "--jobs", "2",
-                                     "--manual", str(manual)])
+                                     "--manual", str(manual), "--assignment", "fixture"])
     finally:
         mp.undo()
     data = json.loads(out.read_text())

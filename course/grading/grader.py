@@ -587,8 +587,8 @@ def _grade(report, path, options, manual, assignment):
     items = items_for(name) if name else []
     if not items:
         report.status = "unknown"
-        report.message = ("cannot tell which exercise notebook this is (no known item ids, "
-                          "file name not recognised); pass --assignment")
+        report.message = ("cannot tell which exercise notebook this is (neither the file's "
+                          "name nor its folder's names one); pass --assignment")
         return
     report.assignment = name
     items = [item.seeded(options.seed) for item in items]
