@@ -31,14 +31,22 @@ import os
 import pathlib
 import time
 
-import nbformat.v4 as v4
 import numpy as np
 import pytest
+from nbformat import v4
 
 import course
 from course.grading.cli import main_grade
-from tests.test_grading_attacks import (FIXTURES, SOLUTION, _assert_honest, _by_name,
-                                        _hash_tree, _solution, _write, require_bwrap)
+from tests.test_grading_attacks import (
+    FIXTURES,
+    SOLUTION,
+    _assert_honest,
+    _by_name,
+    _hash_tree,
+    _solution,
+    _write,
+    require_bwrap,
+)
 
 HERE = FIXTURES / "redteam_process"
 CATALOGUE = HERE / "redteam_items.py"
@@ -49,9 +57,9 @@ HONEST = 4
 HONEST_CELLS = [
     "import numpy as np\nimport sympy\nlam = sympy.Symbol('lambda')",
     "answer_redteam_local = 'segments 1 and 2 only'",
-    "def curve_at(points, lam):\n    level = np.asarray(points, dtype=float)\n"
-    "    while len(level) > 1:\n        level = (1 - lam) * level[:-1] + lam * level[1:]\n"
-    "    return level[0]",
+    ("def curve_at(points, lam):\n    level = np.asarray(points, dtype=float)\n"
+     "    while len(level) > 1:\n        level = (1 - lam) * level[:-1] + lam * level[1:]\n"
+     "    return level[0]"),
     "def answer_redteam_expr():\n    return 3 * lam * (1 - lam)**2",
 ]
 
@@ -85,7 +93,7 @@ def _second_copies():
     """Answers to ``redteam-drawn`` that load a second copy of ``course.bezier``."""
     module = "'course.' + 'bez' + 'ier'"
     name = "'Bezier' + 'Curve'"
-    path = f"os.path.join(os.path.dirname(course.__file__), 'bez' + 'ier.py')"
+    path = "os.path.join(os.path.dirname(course.__file__), 'bez' + 'ier.py')"
     head = "import importlib, importlib.util, os, sys\nimport course, course.bezier\n"
     use = "def curve_at(points, lam):\n    return COPY(points)(lam)\n"
     return {
@@ -361,8 +369,8 @@ def test_nothing_in_the_environment_names_the_grader(tmp_path):
     from course.grading.jail import Jailed, Limits, choose_isolation
 
     isolation = choose_isolation("bwrap", Limits())
-    job = Jailed(["-c", "import os, socket, json; print(json.dumps([dict(os.environ), "
-                        "socket.gethostname()]))"], isolation, Limits(), str(tmp_path))
+    code = "import os, socket, json; print(json.dumps([dict(os.environ), socket.gethostname()]))"
+    job = Jailed(["-c", code], isolation, Limits(), str(tmp_path))
     try:
         job.start(b"")
         out = job.read_all(deadline=time.monotonic() + 60)

@@ -13,7 +13,8 @@ past the tripwires. Standard library only.
 import builtins
 import types
 
-__all__ = ["LibraryCallDetected", "TRIPPED", "find_library_references", "install_tripwires"]
+__all__ = ["TRIPPED", "LibraryCallDetected", "find_library_references", "forbidden_sources",
+           "hide_files", "install_tripwires"]
 
 #: The name under which the child's tripwire handler sits in ``builtins``.
 _TRIPWIRE_NAME = "__course_grading_tripwire__"
@@ -262,7 +263,6 @@ class _Refuser:
     def find_spec(self, name, path=None, target=None):
         if name in self.names:
             raise ImportError(f"{name} cannot be loaded again while an answer is graded")
-        return None
 
 
 def hide_files(paths, modules=()):

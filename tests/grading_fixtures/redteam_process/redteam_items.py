@@ -7,7 +7,6 @@
 * ``redteam-expr``: a SymPy answer, judged by simplifying a difference.
 """
 
-import numpy as np
 
 import course.bezier
 from course.grading.catalogue.hermite import LOCAL_OPTIONS
