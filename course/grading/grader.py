@@ -591,9 +591,7 @@ def _grade(report, path, options, manual, assignment):
                           "name nor its folder's names one); pass --assignment")
         return
     report.assignment = name
-    items = [item.seeded(options.seed) for item in items]
-    if options.keys is not None:
-        items = [options.keys.apply(item) for item in items]
+    items = [_prepared(item, options) for item in items]
     report.keys = options.keys_note
     import shutil
 
@@ -632,6 +630,21 @@ def _grade(report, path, options, manual, assignment):
     report.message = "; ".join(n for n in (run_note, collect_note) if n)
 
 
+_PREPARED = {}
+
+
+def _prepared(item, options):
+    """The item with the run's secret seed and key applied, made once per run (so that
+    its references are computed once, not once per notebook)."""
+    key = (id(item), options.seed, options.keys.path if options.keys else None)
+    if key not in _PREPARED or _PREPARED[key][0] is not item:
+        twin = item.seeded(options.seed)
+        if options.keys is not None:
+            twin = options.keys.apply(twin)
+        _PREPARED[key] = (item, twin)
+    return _PREPARED[key][1]
+
+
 def _hidden(options):
     """What the answers may not read: the catalogue (the public keys), the instructor's
     key file and the folders the sandbox masks."""
@@ -641,4 +654,9 @@ def _hidden(options):
     hidden = [os.path.join(folder, "catalogue"), *options.isolation.masks]
     if options.keys is not None:
         hidden.append(options.keys.path)
-    return [os.path.realpath(p) for p in hidden if os.path.exists(p)]
+    from course.grading.jail import _python_paths
+
+    needed = _python_paths()  # a class folder that holds the course itself stays readable
+    hidden = [os.path.realpath(p) for p in hidden if os.path.exists(p)]
+    return [p for p in hidden
+            if not any(n == p or n.startswith(p.rstrip("/") + "/") for n in needed)]

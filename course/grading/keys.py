@@ -55,12 +55,15 @@ def export_keys(items, seed=None):
     seed : int, optional
         The secret seed; a fresh 64-bit one by default.
     """
-    from course.grading.wire import encode
+    from course.grading.wire import EncodingError, encode
 
     answers = {}
     for item in items:
         if item.kind in ("choice", "value"):
-            answers[item.id] = {"kind": item.kind, "answer": encode(item.expected)}
+            try:
+                answers[item.id] = {"kind": item.kind, "answer": encode(item.expected)}
+            except EncodingError:  # too large for the wire: judged by the package's
+                continue
     return {"format": FORMAT, "seed": secrets.randbits(64) if seed is None else int(seed),
             "answers": answers}
 
