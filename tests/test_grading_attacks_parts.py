@@ -179,7 +179,8 @@ def test_the_sandbox_binds_course_read_only_and_masks_what_lies_inside(tmp_path)
     assert ("--ro-bind", package) in pairs
     assert ("--tmpfs", mask) in pairs
     assert ("--tmpfs", str(tmp_path)) not in pairs  # not bound at all: nothing to mask
-    assert ("--bind", os.path.realpath(tmp_path)) in pairs
+    assert ("--tmpfs", "/home/student") in pairs  # sized: not the instructor's disk
+    assert ("--bind", os.path.realpath(tmp_path)) not in pairs
     assert "--unshare-pid" in args and "--unshare-net" in args and \
         "--die-with-parent" in args
     env = job._environment("/home/student")
