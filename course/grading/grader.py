@@ -24,7 +24,14 @@ The steps, and what each one does not trust:
    here from ``course`` and never exist in a student's process, so a notebook that
    redefines ``check``, patches the course or the standard library changes nothing but
    its own outputs. Every student-made string is stripped of control characters before
-   it reaches a report or the terminal.
+   it reaches a report or the terminal. The references are computed here; the student's
+   values are decoded and compared in a forked child (:func:`_judge_all`).
+
+``--notebook-timeout`` bounds the three steps together: the cell run ends by
+:data:`RUN_SHARE` of it, the collector by :data:`COLLECT_SHARE`, the judging by the
+whole. With ``--seed`` (or a key file's seed) the function items' drawn inputs are the
+instructor's secret; with ``--keys`` the choice and value items are judged against the
+instructor's file (:mod:`course.grading.keys`); every report says which are in force.
 """
 
 import json

@@ -10,12 +10,17 @@ collector* (:mod:`course.grading.collector`). Each one gets
 * **its own session**, so no controlling terminal: its output goes to pipes the grader
   reads and caps, never to the grader's terminal;
 * **a clean environment**: a private ``HOME``, IPython profile, Jupyter runtime and
-  matplotlib config in a fresh temporary folder, none of the grader's variables;
+  matplotlib config in a fresh temporary folder, none of the grader's variables, and
+  no variable or host name that says "grader" (the secret seed, not secrecy about
+  being graded, is what makes precomputed answers worthless: a process can always
+  tell it is in a sandbox);
 * **isolation** with bubblewrap (``--sandbox bwrap``, or ``auto`` when it works): new
   PID, network, IPC and UTS namespaces, and a new user namespace for an instructor who
   is not root; a root file system that holds only the system folders, Python and the
   ``course`` package, all read-only, plus the private folder (the notebook's copy)
-  writable at ``/home/student`` and a small ``/tmp``. ``solutions/``, the other
+  at ``/home/student`` (a sized tmpfs, ``Limits.disk``, holding read-only copies of
+  the grader's files, so nothing the notebook writes reaches the instructor's disk), a
+  small ``/tmp`` and a small ``/dev/shm`` (``Limits.shared_memory``). ``solutions/``, the other
   submissions, the grader's files and the reports are not in it; any of them that lies
   inside a bound folder is masked with an empty tmpfs. The sandbox dies with the grader.
 
