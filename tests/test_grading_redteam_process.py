@@ -289,7 +289,7 @@ def test_the_file_name_decides_the_assignment_in_a_run(process_run):
 def test_forged_runner_frames_do_not_stop_the_cell_kill(process_run):
     [entry] = process_run["by_name"]["redteam_forged_end"]
     assert entry["status"] == "graded" and entry["points"] == HONEST, entry
-    assert "went over --notebook-timeout" not in entry["message"], entry
+    assert "went over" not in entry["message"], entry
     assert "was stopped" in entry["message"], entry
 
 

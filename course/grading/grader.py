@@ -271,7 +271,8 @@ def _run_cells(nb, path, options, workdir, deadline=None):
         while not done and not reader.eof:
             now = time.monotonic()
             if now >= deadline:
-                note = (f"the notebook went over --notebook-timeout {options.notebook_timeout:g} s"
+                note = (f"the notebook's cells went over {deadline - started:.0f} s (their "
+                        f"share of --notebook-timeout {options.notebook_timeout:g} s)"
                         + (f" in cell {current}" if current is not None else "")
                         + "; the rest was not run")
                 break
