@@ -28,6 +28,8 @@ COMMANDS = {
     "similarity": ("compare students' answer cells; HTML report of similar pairs "
                    "(NOTEBOOK... --out DIR --json FILE)",
                    "course.grading.similarity:main_similarity"),
+    "keys": ("write the instructor's answer keys and secret seed for grade --keys (--out)",
+             "course.grading.keys:main_keys"),
     "items": ("list every graded item: notebook, points, auto/manual, covers, rubric "
               "(--json)", "course.grading.listing:main_items"),
     "strip-outputs": ("clear outputs except # NBVAL_CHECK_OUTPUT cells (--execute first)",
@@ -43,7 +45,8 @@ COMMANDS = {
 }
 
 #: The pyproject extra that brings what a sub-command needs beyond the run-time install.
-COMMAND_EXTRAS = {"grade": "grade", "gradebook": "grade", "similarity": "grade", "build-exercises": "grade", "strip-outputs": "grade",
+COMMAND_EXTRAS = {"grade": "grade", "gradebook": "grade", "similarity": "grade", "keys": "grade",
+                  "build-exercises": "grade", "strip-outputs": "grade",
                   "slides": "slides", "book": "book"}
 
 _VERSIONED = ["numpy", "sympy", "matplotlib", "ipywidgets", "scipy", "jupyterlab", "ipympl"]
