@@ -249,3 +249,37 @@ def _bernstein_matrix(n, lam):
     lam_powers *= mu_powers[::-1]
     lam_powers *= _binomials(n)[:, None]
     return lam_powers.T
+
+
+@functools.lru_cache(maxsize=None)
+def power_to_bernstein(n):
+    r"""The matrix M with b = M a: Bézier points b from power coefficients a on [0, 1].
+
+    .. math::
+
+        \sum_{p=0}^{n} a_p u^p = \sum_{i=0}^{n} b_i B_{i,n}(u), \qquad
+        b_i = \sum_{p=0}^{i} \frac{{}^iC_p}{{}^nC_p} a_p
+
+    (expand u^p = u^p (u + (1-u))^{n-p} in eq. 7.12's basis).
+    """
+    import math
+
+    m = np.zeros((n + 1, n + 1))
+    for i in range(n + 1):
+        for p in range(i + 1):
+            m[i, p] = math.comb(i, p) / math.comb(n, p)
+    m.setflags(write=False)
+    return m
+
+
+@functools.lru_cache(maxsize=None)
+def bernstein_to_power(n):
+    """The inverse of :func:`power_to_bernstein`: power coefficients a = M b on [0, 1]."""
+    m = np.linalg.inv(power_to_bernstein(n))
+    m.setflags(write=False)
+    return m
+
+
+def bernstein_matrix(n, u):
+    """The Bernstein basis B_{0,n} ... B_{n,n} (eq. 7.12) at the 1-D parameters ``u``, (m, n+1)."""
+    return _bernstein_matrix(n, np.asarray(u, dtype=np.float64))

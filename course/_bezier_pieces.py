@@ -7,34 +7,11 @@ homogeneous coordinates (w x, w y, w). These functions are re-exported by
 :mod:`course.intersections`.
 """
 
-import functools
-import math
-
 import numpy as np
 
-from course._curve_checks import span_breaks
-from course.bezier import BezierCurve
-from course.curve import Curve, PiecewiseCurve
-from course.nurbs import NURBSCurve
-
-
-@functools.lru_cache(maxsize=None)
-def power_to_bernstein(n):
-    r"""The matrix M with b = M a: Bézier points b from power coefficients a on [0, 1].
-
-    .. math::
-
-        \sum_{p=0}^{n} a_p u^p = \sum_{i=0}^{n} b_i B_{i,n}(u), \qquad
-        b_i = \sum_{p=0}^{i} \frac{{}^iC_p}{{}^nC_p} a_p
-
-    (expand u^p = u^p (u + (1-u))^{n-p} in eq. 7.12's basis).
-    """
-    m = np.zeros((n + 1, n + 1))
-    for i in range(n + 1):
-        for p in range(i + 1):
-            m[i, p] = math.comb(i, p) / math.comb(n, p)
-    m.setflags(write=False)
-    return m
+from course._bernstein import bernstein_to_power
+from course._curve_checks import check_curve
+from course.curve import PiecewiseCurve
 
 
 def bezier_pieces(curve):
@@ -61,10 +38,10 @@ def bezier_pieces(curve):
 
     Notes
     -----
-    On span j a piecewise curve is sum_p c_p s^p with s = λ - λ_j = h u, so its power
-    coefficients in u are a_p = c_p h^p; :func:`power_to_bernstein` turns them into
-    Bézier points. Other curves are interpolated at n + 1 points per span and checked at
-    further points.
+    The curve answers itself (:meth:`course.curve.Curve.bernstein_form`): a piecewise
+    curve converts its power coefficients, a Bézier curve has its points, a NURBS curve
+    extracts its pieces, and any other curve is interpolated at n + 1 points per span and
+    checked at further points.
 
     Examples
     --------
@@ -74,26 +51,12 @@ def bezier_pieces(curve):
     >>> control[0].tolist()
     [[0.0, 0.0], [1.0, 0.0], [2.0, 4.0]]
     """
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a course curve (course.curve.Curve); got "
-                        f"{type(curve).__name__}")
-    if isinstance(curve, PiecewiseCurve):
-        breaks = np.asarray(curve.breaks, dtype=float)
-        coefficients = np.asarray(curve.coefficients, dtype=float)
-        n = coefficients.shape[1] - 1
-        h = np.diff(breaks)[:, None] ** np.arange(n + 1)  # (S, n+1)
-        power = coefficients * h[:, :, None]
-        return breaks, power_to_bernstein(n) @ power
-    if isinstance(curve, BezierCurve):
-        lo, hi = curve.domain
-        return np.array([lo, hi], dtype=float), np.asarray(curve.control_points)[None]
-    if not isinstance(curve, NURBSCurve):
-        return _interpolated_pieces(curve)
-    breaks, control, weights = rational_bezier_pieces(curve)
+    check_curve(curve)
+    control, weights = curve.bernstein_form()
     if weights is not None and np.any(weights != weights[:, :1]):
         raise TypeError(f"curve: a {type(curve).__name__} with unequal weights is rational, "
                         "not a polynomial on each span; use rational_bezier_pieces")
-    return breaks, control
+    return np.asarray(curve.breaks), control
 
 
 def rational_bezier_pieces(curve):
@@ -128,18 +91,9 @@ def rational_bezier_pieces(curve):
     >>> control.shape, weights.shape
     ((4, 3, 2), (4, 3))
     """
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a course curve (course.curve.Curve); got "
-                        f"{type(curve).__name__}")
-    if isinstance(curve, NURBSCurve):
-        from course.bspline_algorithms import bezier_pieces as extract
-
-        breaks, pieces = extract(np.asarray(curve.homogeneous), curve.order,
-                                 np.asarray(curve.knots))
-        weights = pieces[:, :, -1]
-        return np.asarray(breaks, dtype=float), pieces[:, :, :-1] / weights[:, :, None], \
-            weights
-    return (*bezier_pieces(curve), None)
+    check_curve(curve)
+    control, weights = curve.bernstein_form()
+    return np.asarray(curve.breaks), control, weights
 
 
 def piecewise_from_bezier(pieces, breaks=None):
@@ -180,37 +134,6 @@ def piecewise_from_bezier(pieces, breaks=None):
     if breaks.shape != (len(control) + 1,):
         raise ValueError(f"breaks must have one more entry than there are pieces "
                          f"({len(control) + 1}); got shape {breaks.shape}")
-    power = _bernstein_to_power(n) @ control  # in u, on [0, 1]
+    power = bernstein_to_power(n) @ control  # in u, on [0, 1]
     h = np.diff(breaks)[:, None] ** np.arange(n + 1)
     return PiecewiseCurve(breaks, power / h[:, :, None])
-
-
-def _interpolated_pieces(curve):
-    breaks = span_breaks(curve)
-    n = curve.degree
-    u = 0.5 - 0.5 * np.cos(np.pi * np.arange(n + 1) / max(n, 1)) if n else np.array([0.5])
-    basis = _bernstein(n, u)
-    lam = breaks[:-1, None] + np.diff(breaks)[:, None] * u
-    values = curve(lam.ravel()).reshape(len(breaks) - 1, n + 1, curve.dim)
-    control = np.linalg.solve(basis, values)
-    check_u = np.array([0.13, 0.61, 0.97])
-    expected = curve((breaks[:-1, None] + np.diff(breaks)[:, None] * check_u).ravel())
-    got = np.einsum("ki,sid->skd", _bernstein(n, check_u), control).reshape(expected.shape)
-    size = max(float(np.ptp(values.reshape(-1, curve.dim), axis=0).max()), 1e-300)
-    if np.abs(got - expected).max() > 1e-9 * size:
-        raise TypeError(f"curve: a {type(curve).__name__} is not a polynomial of degree "
-                        f"{n} on each span, so it has no Bézier pieces")
-    return breaks, control
-
-
-def _bernstein(n, u):
-    i = np.arange(n + 1)
-    binomials = np.array([math.comb(n, k) for k in i], dtype=float)
-    return binomials * u[:, None] ** i * (1 - u[:, None]) ** (n - i)
-
-
-@functools.lru_cache(maxsize=None)
-def _bernstein_to_power(n):
-    return np.linalg.inv(power_to_bernstein(n))
-
-

@@ -21,23 +21,11 @@ def curve_size(curve):
     """
     points = curve.control_points
     if points is None or len(points) < 2:
-        breaks = span_breaks(curve)
+        breaks = curve.breaks
         lam = np.linspace(breaks[:-1], breaks[1:], 9).ravel()
         points = curve(lam)
     size = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
     return size if size > 0 else 1.0
-
-
-def span_breaks(curve):
-    """The span ends of a curve: ``curve.breaks`` for a piecewise curve,
-    ``curve.span_breaks()`` for a NURBS curve, else the domain."""
-    breaks = getattr(curve, "breaks", None)
-    if breaks is None:
-        method = getattr(curve, "span_breaks", None)
-        if callable(method):
-            return np.asarray(method(), dtype=float)
-        return np.array(curve.domain, dtype=float)
-    return np.asarray(breaks, dtype=float)
 
 
 def check_tol(tol):

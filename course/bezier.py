@@ -471,6 +471,10 @@ class BezierCurve(Curve):
             levels.append((1.0 - lam) * previous[:-1] + lam * previous[1:])
         return levels[-1][0].copy(), levels
 
+    def bernstein_form(self):
+        """One span, whose Bézier points are the curve's own (weights None)."""
+        return np.asarray(self.control_points)[None], None
+
     def derivative(self, nu=1):
         r"""The hodograph: the nu-th derivative d^nu P / dλ^nu, a Bézier curve of degree n-nu.
 

@@ -21,7 +21,6 @@ import math
 import numpy as np
 
 from course._curve_checks import check_curve, check_tol, curve_size
-from course.curve import PiecewiseCurve
 
 
 @dataclasses.dataclass(frozen=True)
@@ -192,8 +191,8 @@ def continuity(first, second, tol=1e-9):
     tol = check_tol(tol)
     top = max(first.degree, second.degree) + 1
     end, begin = np.array([first.domain[1]]), np.array([second.domain[0]])
-    left = np.array([first._evaluate(end, nu)[0] for nu in range(top + 1)])
-    right = np.array([second._evaluate(begin, nu)[0] for nu in range(top + 1)])
+    left = np.array([first.evaluate_checked(end, nu)[0] for nu in range(top + 1)])
+    right = np.array([second.evaluate_checked(begin, nu)[0] for nu in range(top + 1)])
     size = max(curve_size(first), curve_size(second))
     width = math.sqrt((first.domain[1] - first.domain[0]) *
                       (second.domain[1] - second.domain[0]))
@@ -205,9 +204,9 @@ def join_continuity(curve, tol=1e-9):
 
     Parameters
     ----------
-    curve : course.curve.PiecewiseCurve or course.nurbs.NURBSCurve
-        Natural, Hermite, B-spline or any piecewise curve, or a NURBS curve (its breaks
-        are the ends of its non-empty knot spans, ``curve.span_breaks()``).
+    curve : course.curve.Curve
+        Any course curve: natural, Hermite, B-spline, NURBS...; its joins are its interior
+        ``curve.breaks`` (a curve of one piece has none).
     tol : float, optional
         As in :func:`continuity`.
 
@@ -219,13 +218,12 @@ def join_continuity(curve, tol=1e-9):
     Raises
     ------
     TypeError
-        If ``curve`` is not a PiecewiseCurve or a NURBS curve.
+        If ``curve`` is not a course curve.
 
     Notes
     -----
-    For a NURBS curve both sides come from the homogeneous spans (w P, w), which are
-    polynomials, through the quotient rule
-    P^(k) = (A^(k) - Σ_{i=1}^{k} C(k, i) W^(i) P^(k-i)) / W (*The NURBS Book*, eq. 4.8).
+    Both sides come from the curve's own derivatives (for a NURBS curve, the quotient rule
+    of :mod:`course.nurbs`), the left one just below the break.
 
     Examples
     --------
@@ -237,49 +235,21 @@ def join_continuity(curve, tol=1e-9):
     >>> [c.parametric for c in join_continuity(spline)]
     [2]
     """
-    from course.nurbs import NURBSCurve, span_power_coefficients
-
-    rational = isinstance(curve, NURBSCurve)
-    if not (rational or isinstance(curve, PiecewiseCurve)):
-        raise TypeError("curve must be a piecewise curve (a course.curve.PiecewiseCurve, "
-                        "with breaks between spans, or a course.nurbs.NURBSCurve); got "
-                        f"{type(curve).__name__}")
+    check_curve(curve)
     tol = check_tol(tol)
-    if rational:
-        breaks, coefficients = span_power_coefficients(
-            np.asarray(curve.homogeneous), curve.order, np.asarray(curve.knots))
-    else:
-        breaks, coefficients = curve.breaks, curve.coefficients
+    breaks = np.asarray(curve.breaks)
+    inner = breaks[1:-1]
     top = curve.degree + 1
     size = curve_size(curve)
+    # Spans are half-open: a break belongs to the span on its right, and the float just
+    # below it to the span on its left, so the two evaluations are the two one-sided
+    # limits (up to one rounding step of λ, far below any tolerance).
+    below = np.nextafter(inner, -np.inf)
+    left = np.array([curve.evaluate_checked(below, nu) for nu in range(top + 1)])
+    right = np.array([curve.evaluate_checked(inner, nu) for nu in range(top + 1)])
     result = []
-    for j in range(1, len(breaks) - 1):
-        h_left, h_right = breaks[j] - breaks[j - 1], breaks[j + 1] - breaks[j]
-        left = _span_derivatives(coefficients[j - 1], h_left, top)
-        right = _span_derivatives(coefficients[j], 0.0, top)
-        if rational:
-            left, right = _projected(left), _projected(right)
-        result.append(_classify(left, right, size, math.sqrt(h_left * h_right), tol, top))
+    for j in range(len(inner)):
+        h_left, h_right = breaks[j + 1] - breaks[j], breaks[j + 2] - breaks[j + 1]
+        result.append(_classify(left[:, j], right[:, j], size, math.sqrt(h_left * h_right),
+                                tol, top))
     return result
-
-
-def _projected(homogeneous):
-    """Derivatives of P = A / W from those of (A, W) (rows: orders 0, 1, ...)."""
-    weight = homogeneous[:, -1]
-    out = np.zeros((len(homogeneous), homogeneous.shape[1] - 1))
-    for k in range(len(homogeneous)):
-        numerator = homogeneous[k, :-1].copy()
-        for i in range(1, k + 1):
-            numerator -= math.comb(k, i) * weight[i] * out[k - i]
-        out[k] = numerator / weight[0]
-    return out
-
-
-def _span_derivatives(coefficients, s, top):
-    """d^ν/ds^ν of sum_p c_p s^p at s, for ν = 0 ... top: shape (top + 1, dim)."""
-    k = coefficients.shape[0] - 1
-    out = np.zeros((top + 1, coefficients.shape[1]))
-    for nu in range(min(top, k) + 1):
-        for p in range(nu, k + 1):
-            out[nu] += math.perm(p, nu) * coefficients[p] * s ** (p - nu)
-    return out

@@ -10,11 +10,18 @@ the Bézier curve of 7.4 and the B-spline of 7.5), and every kind added beyond i
 * ``c.derivative(nu=1)`` is that derivative as a curve of its own;
 * ``c.domain`` is the closed parameter interval ``(lam_min, lam_max)``; parameters outside
   it are refused with a clear error (round-off at the ends is clipped);
+* ``c.breaks`` are the parameters where the curve's pieces meet, the domain's ends
+  included: ``(lam_min, lam_max)`` for a curve of one piece (a Bézier curve), the span
+  ends for a spline or a NURBS curve. Sampling span by span means sampling between them;
+* ``c.evaluate_checked(lam, nu)`` evaluates a 1-D float array that is already known to lie
+  in the domain, without checking or reshaping it again (for library code that checked
+  its parameters once and evaluates them many times);
 * ``c.dim`` is 2 or 3, ``c.degree`` the polynomial degree, and ``c.control_points`` the
   points that define it (a read-only array of rows), where the curve has them.
 
 Parameter checking and result shaping are written once, here; a subclass only says how to
-evaluate checked, flat parameters (:meth:`Curve._evaluate`). Calls on few parameters are
+evaluate checked, flat parameters (:meth:`Curve._evaluate`, reached from outside the class
+only through :meth:`Curve.evaluate_checked`). Calls on few parameters are
 cheap: a float or a 1-D float64 array inside the domain is checked with two comparisons,
 and the evaluators switch to a few-NumPy-calls path for up to
 :data:`course._piecewise.SMALL` parameters.
@@ -28,6 +35,7 @@ the end of the domain belongs to the last span.
 
 import numpy as np
 
+from course._bernstein import bernstein_matrix, power_to_bernstein
 from course._piecewise import SMALL, PiecewisePolynomial
 from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
 
@@ -91,6 +99,15 @@ class Curve:
         return self._domain
 
     @property
+    def breaks(self):
+        """The parameters where pieces meet, the domain's ends included (read-only, increasing).
+
+        A curve of one piece has the two ends of its domain; a piecewise curve overrides
+        this with its span ends.
+        """
+        return read_only(self._domain)
+
+    @property
     def degree(self):
         """The polynomial degree (per span for a piecewise curve)."""
         return self._degree
@@ -139,6 +156,24 @@ class Curve:
         flat, shape = as_parameters(lam, self._domain, "lam")
         return shape_result(self._evaluate(flat, nu), shape)
 
+    def evaluate_checked(self, lam, nu=0):
+        """Return the nu-th derivative at parameters that are already checked, shape ``(m, dim)``.
+
+        Parameters
+        ----------
+        lam : numpy.ndarray, shape (m,)
+            A 1-D float64 array whose values lie in :attr:`domain` (for instance the output
+            of :func:`course._validation.as_parameters`). Nothing is checked: a parameter
+            outside the domain gives an extrapolated value, not an error.
+        nu : int, optional
+            ``nu >= 0``, an int.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m, dim)
+        """
+        return self._evaluate(lam, nu)
+
     def _evaluate(self, lam, nu):
         """Return the nu-th derivative at the checked 1-D array ``lam``, shape ``(m, dim)``.
 
@@ -170,6 +205,46 @@ class Curve:
             return self
         return DerivativeCurve(self, nu)
 
+    def bernstein_form(self):
+        """The curve on each span between :attr:`breaks` as Bézier control points (eq. 7.11).
+
+        Returns
+        -------
+        control : numpy.ndarray, shape (S, n + 1, dim)
+            The Bézier points of each of the S spans, in the local parameter
+            u = (λ - λ_j) / (λ_{j+1} - λ_j), n = :attr:`degree`.
+        weights : numpy.ndarray, shape (S, n + 1), or None
+            The weights of a rational curve's pieces (each span the projection of a
+            polynomial one in homogeneous coordinates); None for a polynomial curve.
+
+        Raises
+        ------
+        TypeError
+            If the curve is not a polynomial of its degree on each span.
+
+        Notes
+        -----
+        This generic version interpolates n + 1 points per span (at Chebyshev-Lobatto
+        parameters, where the Bernstein system is well conditioned) and checks three
+        more; the curve kinds that know their pieces override it.
+        """
+        breaks = np.asarray(self.breaks)
+        n = self.degree
+        u = 0.5 - 0.5 * np.cos(np.pi * np.arange(n + 1) / max(n, 1)) if n else np.array([0.5])
+        widths = np.diff(breaks)[:, None]
+        values = self(breaks[:-1, None] + widths * u).reshape(len(breaks) - 1, n + 1, self.dim)
+        control = np.linalg.solve(bernstein_matrix(n, u), values)
+        check_u = np.array([0.13, 0.61, 0.97])
+        expected = self(breaks[:-1, None] + widths * check_u)
+        got = np.einsum("ki,sid->skd", bernstein_matrix(n, check_u), control)
+        size = max(float(np.ptp(values.reshape(-1, self.dim), axis=0).max()), 1e-300)
+        # The interpolation amplifies rounding by the Lebesgue constant of the nodes, small
+        # for the degrees of the course; 1e-9 of the size is far above it.
+        if np.abs(got - expected).max() > 1e-9 * size:
+            raise TypeError(f"curve: a {type(self).__name__} is not a polynomial of degree "
+                            f"{n} on each span, so it has no Bézier pieces")
+        return control, None
+
     def _repr_fields(self):
         """The ``name=value`` parts of ``repr``; a subclass may put its own first."""
         lo, hi = self._domain
@@ -193,11 +268,13 @@ class DerivativeCurve(Curve):
         self.nu = nu
         self.section = curve.section
 
-    def _evaluate(self, lam, nu):
-        return self.curve._evaluate(lam, self.nu + nu)
+    @property
+    def breaks(self):
+        """The breaks of the curve differentiated: its derivative jumps only there."""
+        return self.curve.breaks
 
-    def _evaluate_one(self, lam, nu):
-        return self.curve._evaluate_one(lam, self.nu + nu)
+    def _evaluate(self, lam, nu):
+        return self.curve.evaluate_checked(lam, self.nu + nu)
 
     def __repr__(self):
         return f"DerivativeCurve(nu={self.nu}, of {self.curve!r})"
@@ -290,6 +367,18 @@ class PiecewiseCurve(Curve):
 
     def _evaluate_one(self, lam, nu):
         return self._derivative_pieces(nu).at(lam)
+
+    def bernstein_form(self):
+        """The Bézier points of each span (see :meth:`Curve.bernstein_form`); weights None.
+
+        On span j the curve is Σ_p c_p s^p with s = λ - λ_j = h u, so its power
+        coefficients in u are a_p = c_p h^p, and :func:`course._bernstein.power_to_bernstein`
+        turns them into Bézier points.
+        """
+        breaks, coefficients = self._pieces[0].breaks, self._pieces[0].coefficients
+        n = coefficients.shape[1] - 1
+        h = np.diff(breaks)[:, None] ** np.arange(n + 1)  # (S, n+1)
+        return power_to_bernstein(n) @ (coefficients * h[:, :, None]), None
 
     def derivative(self, nu=1):
         """Return the nu-th derivative as a :class:`PiecewiseCurve` (degree lowered by nu).

@@ -24,15 +24,16 @@ Derivatives are with respect to λ (written P', P'', P'''), not arc length.
 
 import numpy as np
 
-from course._curve_checks import check_curve, check_tol, curve_size, span_breaks
-from course._validation import as_float_array, as_int, as_parameters, check_finite
+from course._curve_checks import check_curve, check_tol, curve_size
+from course._validation import (as_float_array, as_int, as_parameters, check_finite,
+                                shape_result)
 from course.continuity import Continuity, continuity, join_continuity
 from course.curve import PiecewiseCurve
 from course.intersections import intersections, self_intersections
 
 __all__ = [
     "Continuity", "arc_length", "arc_length_parameters", "closest_point",
-    "closest_point_newton_step", "continuity", "curvature", "frenet_frame",
+    "closest_point_newton_step", "continuity", "curvature", "curvature_vectors", "frenet_frame",
     "intersections", "join_continuity", "rotation_minimizing_frames", "self_intersections",
     "torsion",
 ]
@@ -132,7 +133,7 @@ _CHUNK = 1 << 16
 
 
 def _curvature_chunk(curve, lam, limit):
-    d1, d2 = curve._evaluate(lam, 1), curve._evaluate(lam, 2)
+    d1, d2 = curve.evaluate_checked(lam, 1), curve.evaluate_checked(lam, 2)
     if curve.dim == 2:
         (x1, y1), (x2, y2) = d1.T, d2.T
         numerator = x1 * y2
@@ -153,6 +154,25 @@ def _curvature_chunk(curve, lam, limit):
     denominator *= speed2
     numerator /= denominator
     return numerator
+
+
+def curvature_vectors(curve, lam):
+    """The curvature vector κN = (P'' - (P''·T) T) / |P'|² at ``lam``, shape ``lam.shape + (dim,)``.
+
+    Unlike the Frenet normal N it is defined at an inflection, where it is zero; its length
+    is the curvature κ of :func:`curvature`, and it points to the centre of curvature.
+    Where the tangent P'(λ) is zero the curvature is undefined and the vector is NaN (not
+    an error: a figure being dragged through a cusp keeps drawing the rest).
+    """
+    check_curve(curve)
+    flat, shape = _parameters(curve, lam)
+    d1, d2 = curve.evaluate_checked(flat, 1), curve.evaluate_checked(flat, 2)
+    speed2 = np.einsum("ij,ij->i", d1, d1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        along = np.einsum("ij,ij->i", d1, d2) / speed2
+        vectors = (d2 - along[:, None] * d1) / speed2[:, None]
+    vectors[speed2 == 0] = np.nan
+    return shape_result(vectors, shape)
 
 
 def _cross(a, b):
@@ -208,7 +228,7 @@ def torsion(curve, lam):
         raise ValueError("curve: torsion is defined for 3-D curves only; a 2-D curve lies "
                          "in its plane, so its torsion is 0 everywhere")
     flat, shape = _parameters(curve, lam)
-    d1, d2, d3 = (curve._evaluate(flat, nu) for nu in (1, 2, 3))
+    d1, d2, d3 = (curve.evaluate_checked(flat, nu) for nu in (1, 2, 3))
     cross = _cross(d1, d2)
     cross2 = np.einsum("ij,ij->i", cross, cross)
     scale = _speed_scale(curve)
@@ -227,12 +247,8 @@ def _in_3d(values):
     return np.hstack([values, np.zeros((values.shape[0], 1))])
 
 
-def _unit(vectors):
-    return vectors / np.linalg.norm(vectors, axis=1, keepdims=True)
-
-
 def _unit_tangents(curve, flat):
-    d1 = _in_3d(curve._evaluate(flat, 1))
+    d1 = _in_3d(curve.evaluate_checked(flat, 1))
     speed = np.linalg.norm(d1, axis=1)
     _refuse_zero(speed, flat, ZERO_TANGENT * _speed_scale(curve),
                  "the tangent P'(λ) has zero length, so no frame can be built there")
@@ -286,7 +302,7 @@ def frenet_frame(curve, lam):
         binormal = np.zeros_like(tangent)
         binormal[:, 2] = 1.0
         return tangent, normal, binormal
-    cross = _cross(curve._evaluate(flat, 1), curve._evaluate(flat, 2))
+    cross = _cross(curve.evaluate_checked(flat, 1), curve.evaluate_checked(flat, 2))
     length = np.linalg.norm(cross, axis=1)
     scale = _speed_scale(curve)
     _refuse_zero(length, flat, ZERO_TANGENT * scale * scale,
@@ -358,7 +374,7 @@ def rotation_minimizing_frames(curve, lam, normal=None):
     if np.any(np.diff(flat) <= 0):
         raise ValueError("lam must be strictly increasing: the frames are carried along "
                          "the curve in order")
-    points = _in_3d(curve._evaluate(flat, 0))
+    points = _in_3d(curve.evaluate_checked(flat, 0))
     tangent = _unit_tangents(curve, flat)
     first = _first_normal(curve, flat[0], tangent[0], normal)
     u = np.empty_like(tangent)
@@ -384,8 +400,8 @@ def _first_normal(curve, lam0, t0, normal):
     if normal is None:
         if curve.dim == 2:
             return np.array([-t0[1], t0[0], 0.0])
-        cross = np.cross(curve._evaluate(np.array([lam0]), 1)[0],
-                         curve._evaluate(np.array([lam0]), 2)[0])
+        cross = np.cross(curve.evaluate_checked(np.array([lam0]), 1)[0],
+                         curve.evaluate_checked(np.array([lam0]), 2)[0])
         scale = _speed_scale(curve)
         if np.linalg.norm(cross) > 1e-8 * scale * scale:
             return np.cross(cross / np.linalg.norm(cross), t0)
@@ -417,7 +433,7 @@ _MAX_DEPTH = 50
 
 
 def _speeds(curve, lam):
-    d1 = curve._evaluate(lam.ravel(), 1)
+    d1 = curve.evaluate_checked(lam.ravel(), 1)
     return np.sqrt(np.einsum("ij,ij->i", d1, d1)).reshape(lam.shape)
 
 
@@ -426,7 +442,7 @@ def _length_pieces(curve, lo, hi, tol):
 
     Returns the sorted piece ends a, b and the length of each piece (the higher order).
     """
-    breaks = span_breaks(curve)
+    breaks = np.asarray(curve.breaks)
     inner = breaks[(breaks > lo) & (breaks < hi)]
     edges = np.concatenate([[lo], inner, [hi]])
     a, b = edges[:-1], edges[1:]
@@ -602,7 +618,7 @@ def _check_point(curve, point):
 
 def _newton_step(curve, point, lam):
     """One safeguarded Newton step on f(λ) = (P(λ) - Q) · P'(λ) for each λ (1-D array)."""
-    p0, p1, p2 = (curve._evaluate(lam, nu) for nu in (0, 1, 2))
+    p0, p1, p2 = (curve.evaluate_checked(lam, nu) for nu in (0, 1, 2))
     gap = p0 - point
     f = np.einsum("ij,ij->i", gap, p1)
     speed2 = np.einsum("ij,ij->i", p1, p1)
@@ -694,13 +710,15 @@ def closest_point(curve, point):
     """
     check_curve(curve)
     point = _check_point(curve, point)
-    breaks = span_breaks(curve)
-    per_span = 8 * (curve.degree + 1) if isinstance(curve, PiecewiseCurve) else 64
+    breaks = np.asarray(curve.breaks)
+    # The squared distance on a piece of degree n has at most 2n - 1 extrema: 8(n + 1)
+    # samples per piece put several between any two of them.
+    per_span = 8 * (curve.degree + 1)
     # Each span on its own (a join may be a corner): its samples, the last one just
     # inside it, so that every local search sees one polynomial.
     grid = np.linspace(breaks[:-1], breaks[1:], per_span + 1).T
     grid[:-1, -1] = np.nextafter(breaks[1:-1], -np.inf)
-    gap = curve._evaluate(grid.ravel(), 0) - point
+    gap = curve.evaluate_checked(grid.ravel(), 0) - point
     d2 = np.einsum("ij,ij->i", gap, gap).reshape(grid.shape)
     padded = np.pad(d2, ((0, 0), (1, 1)), constant_values=np.inf)
     span, k = np.nonzero((d2 <= padded[:, :-2]) & (d2 <= padded[:, 2:]))
@@ -714,7 +732,7 @@ def closest_point(curve, point):
         if done:
             break
     lam = np.concatenate([lam, grid[span, k]])
-    gap = curve._evaluate(lam, 0) - point
+    gap = curve.evaluate_checked(lam, 0) - point
     distances = np.sqrt(np.einsum("ij,ij->i", gap, gap))
     best = int(np.argmin(distances))
     return float(lam[best]), gap[best] + point, float(distances[best])

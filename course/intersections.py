@@ -42,13 +42,11 @@ import numpy as np
 
 from course import _resultant
 from course._polish import (CONTACT, OVERLAP, _contacts, _outside, _polish,  # noqa: F401
-                            _polish_any, _polish_cubics, _values)
-from course._bezier_pieces import (_bernstein_to_power, bezier_pieces,  # noqa: F401
-                                   piecewise_from_bezier, power_to_bernstein,
+                            _polish_any, _polish_cubics)
+from course._bernstein import bernstein_to_power, power_to_bernstein  # noqa: F401
+from course._bezier_pieces import (bezier_pieces, piecewise_from_bezier,  # noqa: F401
                                    rational_bezier_pieces)
-from course.bezier import BezierCurve
-from course.curve import Curve, PiecewiseCurve
-from course.nurbs import NURBSCurve
+from course.curve import Curve
 
 #: A pair of pieces smaller than this share of the curves' size goes to Newton as it is.
 TINY = 1e-7
@@ -298,22 +296,23 @@ class _Curve:
 
     def __init__(self, curve):
         self._forms, self._pieces, self._homogeneous = {}, None, None
-        if type(curve) is BezierCurve:  # one span: no extraction, no NumPy
-            columns = curve.control_points.T.tolist()
+        control, weights = curve.bernstein_form()
+        if len(control) == 1 and weights is None:  # one span: its lists straight away
+            columns = control[0].T.tolist()
             self.lams = self.breaks = list(curve.domain)
             self.degree, self.dim, self.rational = len(columns[0]) - 1, len(columns), False
             self.power = [[_power_row(c) for c in columns]]
             self.lo, self.hi = [[min(c) for c in columns]], [[max(c) for c in columns]]
             self.box = self.lo[0], self.hi[0]
-            self._control, self._weights = curve.control_points, None
+            self._control, self._weights = control[0], None
             return
-        breaks, control, weights = rational_bezier_pieces(curve)
+        breaks = np.asarray(curve.breaks)
         self.breaks, self.lams = breaks, breaks.tolist()
         self.degree, self.dim = control.shape[1] - 1, control.shape[2]
         self.rational = weights is not None and bool(np.any(weights != weights[:, :1]))
         self._control, self._weights = control, weights
         source = self.homogeneous if self.rational else control
-        self.power = (_bernstein_to_power(self.degree) @ source)[:, ::-1] \
+        self.power = (bernstein_to_power(self.degree) @ source)[:, ::-1] \
             .transpose(0, 2, 1).tolist()
         self.lo, self.hi = control.min(axis=1).tolist(), control.max(axis=1).tolist()
         self.box = [min(c) for c in zip(*self.lo)], [max(c) for c in zip(*self.hi)]
@@ -430,8 +429,7 @@ def _curve_data(curve):
     if entry is not None and entry[0]() is curve:
         return entry[1]
     data = _Curve(curve)
-    if isinstance(curve, (PiecewiseCurve, BezierCurve, NURBSCurve)) and \
-            type(curve).__module__.startswith("course."):
+    if type(curve).__module__.startswith("course."):  # the course's curves are immutable
 
         def forget(ref, key=key):
             if _CACHE.get(key, (None,))[0] is ref:

@@ -303,9 +303,20 @@ class NURBSCurve(Curve):
         return [RationalBezierCurve(piece[:, :-1] / piece[:, -1:], piece[:, -1])
                 for piece in pieces]
 
-    def span_breaks(self):
-        """The ends of the non-empty knot spans of the domain."""
-        return self._pieces[0].breaks.copy()
+    def bernstein_form(self):
+        """Bézier extraction on (w P, w): each span as a rational Bézier piece (eq. 7.11).
+
+        Returns the points P_i (shape (S, d, dim)) and weights w_i (shape (S, d)) of each
+        span's piece; see :meth:`course.curve.Curve.bernstein_form`.
+        """
+        _, pieces = algorithms.bezier_pieces(*self._as_arrays())
+        weights = pieces[:, :, -1]
+        return pieces[:, :, :-1] / weights[:, :, None], weights
+
+    @property
+    def breaks(self):
+        """The ends of the non-empty knot spans of the domain (read-only): where pieces meet."""
+        return read_only(self._pieces[0].breaks)
 
 
 class RationalBezierCurve(NURBSCurve):

@@ -61,9 +61,77 @@ NAMES = sorted(CASES)
 
 def _inside(curve, count=41):
     """Parameters well inside the spans (not at breaks), where every derivative is smooth."""
-    breaks = curve.breaks if isinstance(curve, PiecewiseCurve) else np.array(curve.domain)
+    breaks = curve.breaks
     fractions = np.linspace(0.2, 0.8, max(2, count // (len(breaks) - 1)))
     return np.concatenate([lo + fractions * (hi - lo) for lo, hi in zip(breaks, breaks[1:])])
+
+
+def _expected_breaks(name, curve):
+    """The breaks each kind should have, from its definition in the chapter."""
+    if name.startswith("natural"):
+        return np.asarray(curve.knots)  # a cubic between consecutive knots (eq. 7.1)
+    if name == "hermite":
+        return np.arange(len(POINTS_3D), dtype=float)  # one segment per pair (eq. 7.10)
+    if name.startswith("bezier"):
+        return np.array([0.0, 1.0])  # one polynomial (eq. 7.11)
+    lo, hi = curve.domain  # B-spline: the distinct knots of the domain (eq. 7.16)
+    knots = np.unique(curve.knots)
+    return knots[(knots >= lo) & (knots <= hi)]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_breaks_are_where_the_pieces_meet(name):
+    curve, _, _ = CASES[name]
+    breaks = curve.breaks
+    np.testing.assert_array_equal(breaks, _expected_breaks(name, curve))
+    assert (breaks[0], breaks[-1]) == curve.domain
+    with pytest.raises(ValueError):
+        breaks[0] = -1.0  # read-only
+    for nu in (1, 2):  # a derivative's pieces meet where the curve's do
+        np.testing.assert_array_equal(curve.derivative(nu).breaks, breaks)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_evaluate_checked_is_the_call_without_the_checks(name):
+    curve, _, _ = CASES[name]
+    lam = np.linspace(*curve.domain, 300)  # above SMALL and below it, both paths
+    for nu in (0, 1, 2):
+        np.testing.assert_array_equal(curve.evaluate_checked(lam, nu), curve(lam, nu))
+        np.testing.assert_array_equal(curve.evaluate_checked(lam[:7], nu), curve(lam[:7], nu))
+
+
+def test_a_curve_of_one_piece_has_its_domain_as_breaks():
+    class Line(Curve):
+        def _evaluate(self, lam, nu):
+            return np.column_stack([lam, 2 * lam]) if nu == 0 else \
+                np.tile([1.0, 2.0] if nu == 1 else [0.0, 0.0], (len(lam), 1))
+
+    line = Line(2, (-1.0, 3.0), degree=1)
+    np.testing.assert_array_equal(line.breaks, [-1.0, 3.0])
+    np.testing.assert_array_equal(line.derivative(1).breaks, [-1.0, 3.0])
+    control, weights = line.bernstein_form()
+    np.testing.assert_allclose(control, [[[-1, -2], [3, 6]]], atol=1e-14)
+    assert weights is None
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_bernstein_form_draws_each_span(name):
+    """Each span's Bézier points, blended by eq. 7.12, give the curve on that span."""
+    from math import comb
+
+    curve, _, _ = CASES[name]
+    control, weights = curve.bernstein_form()
+    assert weights is None
+    breaks = curve.breaks
+    u = np.linspace(0, 1, 11)
+    n = control.shape[1] - 1
+    basis = np.array([[comb(n, i) * x**i * (1 - x) ** (n - i) for i in range(n + 1)] for x in u])
+    for j in range(len(breaks) - 1):
+        lam = breaks[j] + u * (breaks[j + 1] - breaks[j])
+        lam[-1] = np.nextafter(breaks[j + 1], -np.inf) if j < len(breaks) - 2 else lam[-1]
+        # rounding of the power-to-Bernstein change of basis: a few ulps of the size
+        scale = _scale(curve.control_points)
+        np.testing.assert_allclose(basis @ control[j], curve(lam), atol=1e-12 * scale)
 
 
 def _scale(values):

@@ -269,7 +269,7 @@ CUSP = PiecewiseCurve([-1, 1], [[[1, -1], [-2, 3], [1, -3], [0, 1]]])
     lambda: torsion("curve", 0.5),
     lambda: arc_length(CubicSpline([0, 1, 2], [0, 1, 0])),
     lambda: intersections(LINE3, [[0, 0, 0]]),
-    lambda: join_continuity(Circle()),
+    lambda: join_continuity("a circle"),
     lambda: curvature(CUSP, "half"),
     lambda: arc_length(CUSP, tol="small"),
     lambda: arc_length_parameters(CUSP, 2.5),

@@ -137,7 +137,7 @@ def test_rational_bezier_pieces_reproduce_the_curve():
 def test_the_rest_of_geometry_takes_nurbs():
     round_ = circle([1.0, 2.0], 3.0)
     joins = join_continuity(round_)
-    assert len(joins) == len(round_.span_breaks()) - 2
+    assert len(joins) == len(round_.breaks) - 2
     # The quarter arcs meet with one tangent direction and one curvature: G2 at least.
     assert all(join.parametric >= 1 and join.geometric >= 2 for join in joins)
     kinked = NURBSCurve([[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]], [1, 2, 1, 2, 1], order=3,

@@ -203,7 +203,7 @@ def test_insert_refine_elevate_keep_the_curve(curve):
 @pytest.mark.parametrize("curve", CASES, ids=IDS)
 def test_to_bezier(curve):
     pieces = curve.to_bezier()
-    breaks = curve.span_breaks()
+    breaks = curve.breaks
     assert len(pieces) == len(breaks) - 1
     s = np.linspace(0, 1, 201)
     for q, piece in enumerate(pieces):
@@ -373,3 +373,51 @@ def test_de_boor_of_a_nurbs_projects_every_level():
     # level 0 are the control points themselves
     span = np.searchsorted(ring.knots, 0.3, side="right") - 1
     np.testing.assert_allclose(de_boor(ring, 0.3)[0], ring.control_points[span - 2:span + 1])
+
+
+def test_a_circle_is_sampled_by_its_spans_everywhere():
+    """The four quarter arcs of :func:`circle` are its pieces for every caller."""
+    from course._curve_checks import curve_size
+    from course.geometry import arc_length, join_continuity
+    from course.intersections import rational_bezier_pieces
+    from course.plotting.geometry import span_samples
+
+    round_ = circle([0, 0], 2.0)
+    quarters = [0.0, 0.25, 0.5, 0.75, 1.0]  # the knots 0, ¼, ½, ¾, 1 of the construction
+    np.testing.assert_array_equal(round_.breaks, quarters)
+    np.testing.assert_array_equal(round_.derivative(1).breaks, quarters)
+    samples = span_samples(round_, 5)
+    assert [(s[0], s[-1]) for s in samples] == \
+        [(a, np.nextafter(b, -np.inf)) for a, b in zip(quarters[:-2], quarters[1:-1])] + \
+        [(0.75, 1.0)]
+    breaks, control, weights = rational_bezier_pieces(round_)
+    np.testing.assert_array_equal(breaks, quarters)
+    assert control.shape == (4, 3, 2)
+    np.testing.assert_allclose(weights, [[1, math.sqrt(0.5), 1]] * 4, rtol=1e-15)
+    # three joins, each a quarter-to-quarter meeting: the circle is G-smooth there
+    joins = join_continuity(round_)
+    assert len(joins) == 3 and all(j.geometric >= 2 for j in joins)
+    assert curve_size(round_) == pytest.approx(4 * math.sqrt(2), rel=1e-12)  # the hull box
+    assert arc_length(round_) == pytest.approx(4 * math.pi, rel=1e-12)
+
+
+@pytest.mark.parametrize("nu", [1, 2, 3])
+def test_the_derivative_of_a_nurbs_curve_is_exact_on_its_own_breaks(nu):
+    """P^(nu) of the circle against SymPy's exact derivative of the rational quarter."""
+    quarter = RationalBezierCurve([[1, 0], [1, 1], [0, 1]], [1, math.sqrt(0.5), 1])
+    lam = sympy.Symbol("lam")
+    w = sympy.sqrt(2) / 2
+    basis = [(1 - lam) ** 2, 2 * lam * (1 - lam), lam ** 2]
+    weights = [1, w, 1]
+    points = [(1, 0), (1, 1), (0, 1)]
+    denominator = sum(wi * b for wi, b in zip(weights, basis))
+    exact = [sympy.lambdify(lam, sympy.diff(
+        sum(wi * b * p[k] for wi, b, p in zip(weights, basis, points)) / denominator, lam, nu))
+        for k in range(2)]
+    derivative = quarter.derivative(nu)
+    np.testing.assert_array_equal(derivative.breaks, [0.0, 1.0])
+    s = np.linspace(0, 1, 33)
+    expected = np.column_stack([exact[0](s), exact[1](s)])
+    # P^(nu) grows like nu! on the quarter; 1e-12 of it is well above the quotient rule's
+    # rounding (a few ulps per term, nu terms)
+    np.testing.assert_allclose(derivative(s), expected, atol=1e-12 * math.factorial(nu) * 4)

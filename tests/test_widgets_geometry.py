@@ -11,8 +11,8 @@ from course.bspline import BSplineCurve
 from course.geometry import curvature, join_continuity
 from course.hermite import catmull_rom
 from course.natural import NaturalSpline
-from course.plotting.geometry import (curvature_vectors, plot_curvature_comb, plot_derivative,
-                                      plot_tube, span_samples)
+from course.geometry import curvature_vectors
+from course.plotting.geometry import plot_curvature_comb, plot_derivative, plot_tube, span_samples
 from course.widgets.geometry import (COMB_KINDS, JOIN_POINTS, comb_curve,
                                      curvature_comb_explorer, frame_explorer, join_class,
                                      join_explorer)

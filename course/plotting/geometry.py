@@ -23,11 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from course.geometry import curvature_vectors
 from course.plotting.axes import _axes_for
 from course.plotting.styles import style
 
-__all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "curvature_vectors",
-           "equal_3d", "plot_crossings", "plot_curvature_comb", "plot_derivative",
+__all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "equal_3d", "plot_crossings", "plot_curvature_comb", "plot_derivative",
            "plot_tube", "span_samples"]
 
 
@@ -38,7 +38,7 @@ def span_samples(curve, per_span):
     inside it (``nextafter``), so that it is evaluated on that span's polynomial (the
     left limit at the break).
     """
-    breaks = np.asarray(getattr(curve, "breaks", curve.domain), dtype=float)
+    breaks = np.asarray(curve.breaks)
     pieces = []
     for j, (a, b) in enumerate(zip(breaks[:-1], breaks[1:])):
         lam = np.linspace(a, b, per_span)
@@ -46,17 +46,6 @@ def span_samples(curve, per_span):
             lam[-1] = np.nextafter(b, -np.inf)
         pieces.append(lam)
     return pieces
-
-
-def curvature_vectors(curve, lam):
-    """The curvature vector κN = (P'' - (P''·T) T) / |P'|² at ``lam``, shape (m, dim).
-
-    Unlike the Frenet normal it is defined at inflections (where it is zero).
-    """
-    d1, d2 = curve(lam, 1), curve(lam, 2)
-    speed2 = np.einsum("ij,ij->i", d1, d1)
-    along = np.einsum("ij,ij->i", d1, d2) / speed2
-    return (d2 - along[:, None] * d1) / speed2[:, None]
 
 
 def _comb_geometry(curve, per_span, scale):
@@ -86,11 +75,7 @@ class CombArtists:
 
 
 def _set_teeth(collection, points, tips):
-    segments = np.stack([points, tips], axis=1)
-    if hasattr(collection, "set_segments") and segments.shape[2] == 2:
-        collection.set_segments(segments)
-    else:
-        collection.set_segments(segments)
+    collection.set_segments(np.stack([points, tips], axis=1))
 
 
 def _set_line(line, points):
