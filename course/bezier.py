@@ -360,6 +360,7 @@ class BezierCurve(Curve):
     """
 
     section = "7.4"
+    basis_kind = "bernstein"
 
     def __init__(self, control_points):
         points = as_points(
@@ -405,6 +406,11 @@ class BezierCurve(Curve):
             weighted = _binomials(points.shape[0] - 1)[:, None] * points
             self._weighted[nu] = weighted
         return weighted
+
+    def basis_labels(self, count):
+        """The Bernstein polynomials' names BZ_{i,n} (eq. 7.12), n = count - 1."""
+        n = count - 1
+        return f"BZ_{{i,{n}}}", [f"$BZ_{{{i},{n}}}$" for i in range(count)]
 
     def basis(self, lam):
         """The Bernstein blending functions B_{0,n} ... B_{n,n} (eq. 7.12) at ``lam``.

@@ -505,6 +505,7 @@ class BSplineCurve(PiecewiseCurve):
     """
 
     section = "7.5"
+    basis_kind = "bspline"
 
     def __init__(self, control_points, order=4, knots="open-uniform"):
         points = as_points(control_points, "control_points", min_points=2,
@@ -541,6 +542,11 @@ class BSplineCurve(PiecewiseCurve):
     def _repr_fields(self):
         return [f"{len(self.control_points)} control points", f"order={self.order}"] + \
             Curve._repr_fields(self)
+
+    def basis_labels(self, count):
+        """The names B_{i,d} of the Cox-de Boor functions (eq. 7.17) of order d."""
+        d = self.order
+        return f"B_{{i,{d}}}", [f"$B_{{{i},{d}}}$" for i in range(count)]
 
     def basis(self, lam):
         """Return the n+1 blending functions B_{0,d} ... B_{n,d} at ``lam`` (eq. 7.17).

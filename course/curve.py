@@ -78,6 +78,14 @@ class Curve:
     #: The chapter section the curve kind comes from, named in ``repr``.
     section = "beyond the chapter"
 
+    #: The family of a kind's blending functions, for figures (a kind with a ``basis(lam)``
+    #: method, one column per control point, names it: "bernstein", "bspline", ...).
+    basis_kind = "basis"
+
+    #: Whether the blending functions sum to 1 at every λ (the partition of unity behind
+    #: the convex-hull property, 7.4.2 d).
+    basis_sums_to_one = True
+
     def __init__(self, dim, domain, degree, control_points=None):
         self._dim = as_int(dim, "dim", minimum=2, maximum=3, rule="points have 2 or 3 coordinates")
         lo, hi = (float(v) for v in domain)
@@ -106,6 +114,22 @@ class Curve:
         this with its span ends.
         """
         return read_only(self._domain)
+
+    @property
+    def basis_domain(self):
+        """The interval on which ``basis(lam)`` is drawn: the domain, unless a kind says."""
+        return self._domain
+
+    def basis_labels(self, count):
+        """The symbol and the LaTeX names of ``count`` blending functions (b_0, b_1, ...).
+
+        Returns
+        -------
+        symbol : str
+            The generic name, ``"b_i"``.
+        labels : list of str
+        """
+        return "b_i", [f"$b_{{{i}}}$" for i in range(count)]
 
     @property
     def degree(self):

@@ -260,6 +260,11 @@ class HermiteSpline(PiecewiseCurve):
     """
 
     section = "7.3.2"
+    basis_kind = "hermite"
+    #: H_0 + H_1 = 1, but the tangents' H_2, H_3 add to that: no partition of unity.
+    basis_sums_to_one = False
+    #: The four blending functions live on one segment, 0 <= λ <= 1 (eq. 7.10).
+    basis_domain = (0.0, 1.0)
 
     def __init__(self, points, tangents):
         points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
@@ -282,7 +287,13 @@ class HermiteSpline(PiecewiseCurve):
         return self.control_points
 
     @staticmethod
-    def blending(lam):
+    def basis_labels(count=4):
+        """The names H_0 ... H_3 of eq. 7.10's functions, each with what it weights."""
+        return "H_j", [r"$H_0(\lambda)$ of $P_k$", r"$H_1(\lambda)$ of $P_{k+1}$",
+                       r"$H_2(\lambda)$ of $DP_k$", r"$H_3(\lambda)$ of $DP_{k+1}$"][:count]
+
+    @staticmethod
+    def basis(lam):
         """Evaluate the four blending functions of eq. 7.10 at local parameters ``lam``.
 
         Parameters
@@ -299,7 +310,7 @@ class HermiteSpline(PiecewiseCurve):
         Notes
         -----
         These are the lambdified :func:`hermite_blending`; on segment k the spline equals
-        ``blending(lam - k) @ [P_k, P_{k+1}, DP_k, DP_{k+1}]``.
+        ``basis(lam - k) @ [P_k, P_{k+1}, DP_k, DP_{k+1}]``.
         """
         flat, shape = as_parameters(lam, (0.0, 1.0), name="lam")
         values = _blending_functions()(flat, out=np.empty((4, flat.shape[0])))

@@ -137,6 +137,7 @@ class NURBSCurve(Curve):
     """
 
     section = "beyond the chapter: NURBS"
+    basis_kind = "rational"
 
     def __init__(self, control_points, weights, order=4, knots="open-uniform"):
         points = as_points(control_points, "control_points", min_points=2,
@@ -252,6 +253,11 @@ class NURBSCurve(Curve):
                 numerator -= math.comb(k, i) * values[i][dim] * derivatives[k - i]
             derivatives.append(numerator / weight)
         return derivatives[nu].T
+
+    def basis_labels(self, count):
+        """The names R_{i,d} of the rational blending functions of order d."""
+        d = self.order
+        return f"R_{{i,{d}}}", [f"$R_{{{i},{d}}}$" for i in range(count)]
 
     def basis(self, lam):
         """The rational blending functions R_{0,d} ... R_{n,d} at ``lam``.

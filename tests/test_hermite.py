@@ -146,7 +146,7 @@ def test_import_does_not_load_sympy():
 @HYPOTHESIS
 @given(st.lists(st.floats(0, 1), min_size=1, max_size=20))
 def test_lambdified_blending_equals_sympy(lams):
-    ours = HermiteSpline.blending(lams)
+    ours = HermiteSpline.basis(lams)
     expected = np.array(
         [[float(h.subs(LAM, sympy.Float(lam, 30))) for h in hermite_blending()] for lam in lams]
     )
@@ -155,8 +155,8 @@ def test_lambdified_blending_equals_sympy(lams):
 
 
 def test_blending_of_a_scalar_has_shape_4():
-    assert HermiteSpline.blending(0.25).shape == (4,)
-    np.testing.assert_array_equal(HermiteSpline.blending(0.0), [1.0, 0.0, 0.0, 0.0])
+    assert HermiteSpline.basis(0.25).shape == (4,)
+    np.testing.assert_array_equal(HermiteSpline.basis(0.0), [1.0, 0.0, 0.0, 0.0])
 
 
 @HYPOTHESIS
@@ -166,7 +166,7 @@ def test_spline_equals_blending_functions_times_geometry(data, fracs):
     spline = HermiteSpline(points, tangents)
     u = parameters(spline.n, fracs)
     segment = np.minimum(np.floor(u).astype(int), spline.n - 1)
-    weights = HermiteSpline.blending(u - segment)
+    weights = HermiteSpline.basis(u - segment)
     expected = np.array(
         [w @ geometry(points, tangents, k) for w, k in zip(weights, segment)]
     )
@@ -407,8 +407,8 @@ BAD_INPUTS = {
     "nu negative": (lambda: SPLINE(0.5, nu=-1), ValueError, "nu"),
     "nu a float": (lambda: SPLINE(0.5, nu=1.5), TypeError, "nu"),
     "derivative nu negative": (lambda: SPLINE.derivative(-2), ValueError, "nu"),
-    "blending lam above 1": (lambda: HermiteSpline.blending(1.5), ValueError, "lam"),
-    "blending lam a string": (lambda: HermiteSpline.blending("x"), TypeError, "lam"),
+    "blending lam above 1": (lambda: HermiteSpline.basis(1.5), ValueError, "lam"),
+    "blending lam a string": (lambda: HermiteSpline.basis("x"), TypeError, "lam"),
     "tension negative": (lambda: cardinal_tangents(GOOD_POINTS, -0.1), ValueError, "tension"),
     "tension above 1": (lambda: cardinal_tangents(GOOD_POINTS, 1.5), ValueError, "tension"),
     "tension NaN": (lambda: cardinal_tangents(GOOD_POINTS, float("nan")), ValueError, "tension"),

@@ -6,72 +6,40 @@ import numpy as np
 
 from course._validation import as_int
 from course.plotting.axes import _check_ax, _is_3d, _new_axes, _tidy
-from course.plotting.curves import _as_samples, curve_domain
+from course.plotting.curves import _as_samples
 from course.plotting.styles import _SIZE_BASIS, NEUTRALS, ROLE_STYLES, _line_style, basis_style, style
 
-_HERMITE_LABELS = [r"$H_0(\lambda)$ of $P_k$", r"$H_1(\lambda)$ of $P_{k+1}$",
-                   r"$H_2(\lambda)$ of $DP_k$", r"$H_3(\lambda)$ of $DP_{k+1}$"]
-
-
-def _hermite_model(samples):
-    from course.hermite import HermiteSpline
-
-    lam = np.linspace(0.0, 1.0, samples)
-    return lam, HermiteSpline.blending(lam), list(_HERMITE_LABELS), "H_j", None, "hermite"
-
-
-def _basis_symbol(curve, n_functions):
-    """``(letter, second index, kind)`` of the chapter's name for a curve's blending functions.
-
-    BZ_{i,n} for the Bernstein polynomials of a Bézier curve (eq. 7.12), B_{i,d} for the
-    B-spline basis of order d (eq. 7.17), and b_i for the basis of any other curve kind.
-    """
-    from course.bezier import BezierCurve
-    from course.bspline import BSplineCurve
-
-    if isinstance(curve, BezierCurve):
-        return "BZ", n_functions - 1, "bernstein"
-    if isinstance(curve, BSplineCurve):
-        return "B", curve.order, "bspline"
-    return "b", None, "basis"
-
-
 def _basis_model(curve_or_basis, samples):
-    """``(lam, values (m, k), labels, symbol, knots or None, kind)`` for a basis.
+    """``(lam, values (m, k), labels, symbol, knots or None, kind, sums_to_one)`` for a basis.
 
     The protocol: a curve exposes its blending functions by a method ``basis(lam)`` that
-    returns their values, shape ``(m, n+1)``, one column per control point (so that
-    ``basis(lam) @ control_points`` is the curve). A curve whose basis is built on a knot
-    vector also has ``knots``, which are marked. A Hermite spline (or the string
-    ``"hermite"``) shows the four blending functions of one segment (eq. 7.10).
+    returns their values, shape ``(m, k)``, one column per function, on its
+    ``basis_domain``; ``basis_labels(k)`` names them and ``basis_kind`` their family
+    (:class:`course.curve.Curve` has the generic b_i). A curve whose basis is built on a
+    knot vector also has ``knots``, which are marked. The string ``"hermite"`` stands for
+    the four blending functions of one Hermite segment (eq. 7.10).
     """
     from course.curve import Curve
     from course.hermite import HermiteSpline
 
     obj = curve_or_basis
-    if (isinstance(obj, str) and obj.lower() == "hermite") or isinstance(obj, HermiteSpline):
-        return _hermite_model(samples)
-    if not (isinstance(obj, Curve) and callable(getattr(obj, "basis", None))):
+    if isinstance(obj, str) and obj.lower() == "hermite":
+        obj = HermiteSpline  # its blending functions need no spline
+    elif not (isinstance(obj, Curve) and callable(getattr(obj, "basis", None))):
         raise TypeError("curve_or_basis must be a curve with blending functions (a Curve with "
                         "a basis(lam) method: BezierCurve, eq. 7.12, or BSplineCurve, eq. 7.17), "
                         f"a HermiteSpline or the string 'hermite' (eq. 7.10); got "
                         f"{type(obj).__name__}")
-    lo, hi = curve_domain(obj)
+    lo, hi = (float(v) for v in obj.basis_domain)
     lam = np.linspace(lo, hi, samples)
     values = np.asarray(obj.basis(lam), dtype=float)
     if values.ndim != 2 or values.shape[0] != samples:
         raise ValueError(f"curve_or_basis.basis(lam) must return shape (m, n+1) for m "
                          f"parameters; got {values.shape} for m={samples}")
-    letter, second, kind = _basis_symbol(obj, values.shape[1])
-    if second is None:
-        labels = [f"${letter}_{{{i}}}$" for i in range(values.shape[1])]
-        symbol = f"{letter}_i"
-    else:
-        labels = [f"${letter}_{{{i},{second}}}$" for i in range(values.shape[1])]
-        symbol = f"{letter}_{{i,{second}}}"
-    knots = getattr(obj, "knots", None)
+    symbol, labels = obj.basis_labels(values.shape[1])
+    knots = getattr(obj, "knots", None) if isinstance(obj, Curve) else None
     knots = None if knots is None else np.asarray(knots, dtype=float)
-    return lam, values, labels, symbol, knots, kind
+    return lam, values, labels, symbol, knots, obj.basis_kind, obj.basis_sums_to_one
 
 
 @dataclass
@@ -95,8 +63,8 @@ class BasisArtists:
     lam : numpy.ndarray
         The parameters of the samples.
     kind : str
-        ``"bernstein"``, ``"bspline"``, ``"hermite"``, or ``"basis"`` for the basis of
-        another curve kind.
+        The curve kind's ``basis_kind``: ``"bernstein"``, ``"bspline"``, ``"hermite"``,
+        ``"rational"`` (NURBS), or ``"basis"`` for the basis of another curve kind.
     ax : Axes
     """
 
@@ -116,13 +84,15 @@ class BasisArtists:
     legend: bool = True
     names: list = None
     sum_name: object = None
+    sums_to_one: bool = True
 
     def update(self, curve_or_basis, highlight="keep"):
         """Redraw for a new basis: lines are reused, added or removed as the count changes."""
         if highlight != "keep":
             self.highlight = highlight
-        lam, values, labels, symbol, knots, kind = _basis_model(curve_or_basis, len(self.lam))
-        self.lam, self.kind, self.symbol = lam, kind, symbol
+        lam, values, labels, symbol, knots, kind, sums = _basis_model(curve_or_basis,
+                                                                       len(self.lam))
+        self.lam, self.kind, self.symbol, self.sums_to_one = lam, kind, symbol, sums
         ax = self.ax
         for line in self.lines[values.shape[1]:]:
             line.remove()
@@ -162,7 +132,7 @@ class BasisArtists:
         self.knots, self.guides, self.multiplicity = _draw_knots(ax, knots, self.lam)
         self.knot_values = knots
         self.sum = None
-        if self.partition_of_unity and self.kind != "hermite":
+        if self.partition_of_unity and self.sums_to_one:
             label = rf"$\Sigma_i\, {self.symbol} = 1$"
             total = values.sum(axis=1)
             self.sum = ax.plot(self.lam, total, **_line_style("sum", label=label))[0]
@@ -294,7 +264,7 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
     the curve lies in the convex hull of its control points (7.4.2 d).
     """
     samples = _as_samples(samples)
-    lam, values, labels, symbol, knots, kind = _basis_model(curve_or_basis, samples)
+    lam, values, labels, symbol, knots, kind, sums = _basis_model(curve_or_basis, samples)
     if highlight is not None:
         as_int(highlight, "highlight", minimum=0, maximum=values.shape[1] - 1,
                rule="the index of a blending function")
@@ -307,7 +277,8 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
     lines = [_basis_line(ax, lam, values[:, i], i, labels[i]) for i in range(values.shape[1])]
     artists = BasisArtists(lines=lines, knots=None, guides=None, multiplicity=[], sum=None,
                            fill=None, lam=lam, kind=kind, ax=ax, symbol=symbol, highlight=highlight,
-                           partition_of_unity=partition_of_unity, legend=legend)
+                           partition_of_unity=partition_of_unity, legend=legend,
+                           sums_to_one=sums)
     artists._redraw_decorations(values, knots)
     ax.set_xlim(lam[0], lam[-1])
     top = max(1.0, float(values.max())) + 0.16  # room for the names above the peaks

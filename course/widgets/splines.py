@@ -355,7 +355,7 @@ class HermiteExplorer(_CurveExplorer):
         u = float(self.u.value)
         k = min(int(np.floor(u)), n - 1)
         lam = u - k
-        values = self.curve.blending(lam)
+        values = self.curve.basis(lam)
         set_line_points(self.artists.point, self.curve(u)[None, :])
         self.artists.guide.set_xdata([lam, lam])
         self.artists.values.set_data(np.full(4, lam), values)
