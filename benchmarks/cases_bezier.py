@@ -15,7 +15,7 @@ Targets (issue 7):
   ``Bu @ P[:, :, k] @ Bv.T`` per coordinate, stacked to (1000, 1000, 3).
 * The first build of a degree-20 evaluator (SymPy derivation + lambdify) takes under
   0.5 s, a cached rebuild under 1 ms. The "first build" case clears the module's
-  ``functools.lru_cache`` caches (``course.bezier._clear_caches``) and SymPy's expression
+  ``functools.lru_cache`` caches (``course.bezier.clear_caches``) and SymPy's expression
   cache before each run, then builds a curve and evaluates it at three parameters; the
   SymPy import happens once per process, in the warm-up run.
 """
@@ -34,7 +34,7 @@ def _cold_build(points, lam):
     from course import bezier
 
     def run():
-        bezier._clear_caches()
+        bezier.clear_caches()
         clear_cache()
         return bezier.BezierCurve(points)(lam)
 
@@ -110,7 +110,8 @@ def small_call_cases(rng, bezier):
 
 def cases(quick):
     """Return the Bézier cases; ``quick`` shrinks them to CI size."""
-    from course.bezier import BezierCurve, BezierSurface
+    from course.bezier import BezierCurve
+    from course.bezier_surface import BezierSurface
 
     try:
         import bezier

@@ -45,7 +45,8 @@ def cases(quick):
     from scipy.integrate import quad
 
     from course.bezier import BezierCurve
-    from course.geometry import arc_length, curvature, intersections
+    from course.geometry import arc_length, curvature
+    from course.intersections import intersections
 
     try:
         import bezier

@@ -61,7 +61,11 @@ SECTION_MODULES = {
 BEYOND_MODULES = ("curve", "geometry", "continuity", "intersections", "bspline_algorithms",
                   "nurbs", "fitting")
 
-_LAZY = set(SECTION_MODULES) | set(BEYOND_MODULES) | {"plotting", "widgets", "grading"}
+#: Modules of a section that has more than one: the surfaces of 7.4.3.
+PART_MODULES = ("bezier_surface",)
+
+_LAZY = set(SECTION_MODULES) | set(BEYOND_MODULES) | set(PART_MODULES) | {"plotting", "widgets",
+                                                                          "grading"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 

@@ -8,14 +8,12 @@ Later parts of the course add sub-commands here (``build-exercises``, ``grade``,
 import argparse
 import importlib.metadata
 import json
-import pathlib
 import platform
 import sys
 
 import course
+from course._paths import ROOT
 
-#: The repository root (holds notebooks/, solutions/, exercises/) for an editable install.
-ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 #: Sub-commands added by later parts of the course: name -> (help, "module:function").
 COMMANDS = {

@@ -207,7 +207,7 @@ def _bezier_matrix(n):
 
 
 @functools.lru_cache(maxsize=None)
-def _homogeneous_coefficients(n):
+def homogeneous_coefficients(n):
     """The c_i with B_{i,n}(λ) = c_i λ^i μ^(n-i), μ = 1 - λ, read off :func:`bernstein`.
 
     Returns a tuple of SymPy Integers. The derivation checks that each B_{i,n} is a single
@@ -227,12 +227,12 @@ def _homogeneous_coefficients(n):
 
 
 @functools.lru_cache(maxsize=None)
-def _binomials(n):
-    """The c_i = nCi of :func:`_homogeneous_coefficients` as a float array (n+1,)."""
-    return np.array([float(c) for c in _homogeneous_coefficients(n)])
+def binomials(n):
+    """The c_i = nCi of :func:`homogeneous_coefficients` as a float array (n+1,)."""
+    return np.array([float(c) for c in homogeneous_coefficients(n)])
 
 
-def _bernstein_matrix(n, lam):
+def bernstein_matrix(n, lam):
     """The Bernstein basis (eq. 7.12) at the 1-D parameters ``lam``: shape (m, n+1).
 
     Row j holds B_{0,n}(λ_j) ... B_{n,n}(λ_j), built from running products of λ and
@@ -247,7 +247,7 @@ def _bernstein_matrix(n, lam):
         np.multiply(lam_powers[i - 1], lam, out=lam_powers[i])
         np.multiply(mu_powers[i - 1], mu, out=mu_powers[i])
     lam_powers *= mu_powers[::-1]
-    lam_powers *= _binomials(n)[:, None]
+    lam_powers *= binomials(n)[:, None]
     return lam_powers.T
 
 
@@ -280,6 +280,9 @@ def bernstein_to_power(n):
     return m
 
 
-def bernstein_matrix(n, u):
-    """The Bernstein basis B_{0,n} ... B_{n,n} (eq. 7.12) at the 1-D parameters ``u``, (m, n+1)."""
-    return _bernstein_matrix(n, np.asarray(u, dtype=np.float64))
+
+def clear_caches():
+    """Forget every cached derivation of this module (for the first-build benchmark)."""
+    for cache in (_bernstein, _bernstein_recursive, _bezier_matrix, homogeneous_coefficients,
+                  binomials, power_to_bernstein, bernstein_to_power):
+        cache.cache_clear()

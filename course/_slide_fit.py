@@ -52,7 +52,7 @@ CELL_GAP = 14.0
 KEEP_TAG = "keep-with-previous"
 
 
-def _source(cell):
+def cell_source(cell):
     source = cell.get("source", "")
     return "".join(source) if isinstance(source, list) else source
 
@@ -221,11 +221,11 @@ def cell_height(cell):
     if slide_type(cell) == "notes":
         return 0.0, []
     if cell.get("cell_type") == "markdown":
-        blocks = _markdown_blocks(_source(cell))
+        blocks = _markdown_blocks(cell_source(cell))
         return sum(_block_height(block) for block in blocks) + CELL_GAP, []
     if cell.get("cell_type") != "code":
         return 0.0, []
-    source = _source(cell)
+    source = cell_source(cell)
     lines = sum(_rows(line) for line in source.splitlines())
     height = (lines * CODE_LINE + 20.0 if source.strip() else 0.0) + CELL_GAP
     return height + _output_text_height(cell), _figures(cell)
@@ -323,7 +323,7 @@ def _split_long(cell, first=SLIDE_BUDGET):
         return [cell]
     if cell.get("cell_type") == "markdown":
         pieces, current, used = [], [], 0.0
-        for block in _small_blocks(_source(cell), first):
+        for block in _small_blocks(cell_source(cell), first):
             size = _block_height(block)
             room = (first if not pieces else SLIDE_BUDGET) - 60.0
             if (current or not pieces and first < SLIDE_BUDGET) and used + size > room:
@@ -340,7 +340,7 @@ def _split_long(cell, first=SLIDE_BUDGET):
     elif cell.get("cell_type") == "code" and _output_text_height(cell) > SLIDE_BUDGET / 2:
         return _split_output(cell)
     elif cell.get("cell_type") == "code":
-        lines = _source(cell).splitlines()
+        lines = cell_source(cell).splitlines()
         room = int((SLIDE_BUDGET - 60.0 - _output_text_height(cell) - 20.0) / CODE_LINE)
         room = max(room, 8)
         texts, start = [], 0
@@ -416,7 +416,7 @@ def _title(cell):
     """The last markdown heading (text) in ``cell``, or None."""
     if cell.get("cell_type") != "markdown":
         return None
-    found = re.findall(r"^#{1,3}\s+(.+?)\s*#*\s*$", _source(cell), flags=re.M)
+    found = re.findall(r"^#{1,3}\s+(.+?)\s*#*\s*$", cell_source(cell), flags=re.M)
     return found[-1] if found else None
 
 
@@ -450,7 +450,7 @@ def _split_at_figure(cell, room):
             cut = index
             break
         shown = head
-    if cut == 0 and not _source(cell).strip():  # the figure alone: the rest goes on
+    if cut == 0 and not cell_source(cell).strip():  # the figure alone: the rest goes on
         cut, shown = 1, dict(cell, outputs=outputs[:1])
     if cut is None or cut >= len(outputs):
         return None
@@ -514,12 +514,12 @@ def fit_slides(cells):
         # type, a little smaller) absorbs the estimate's margin of about 12 %.
         nearly_empty = used < 0.3 * SLIDE_BUDGET and used + height + natural <= 1.1 * SLIDE_BUDGET
         # Nor is a slide left with a line of prose when its code fits: the figure goes on.
-        nearly_empty = nearly_empty or (used < 0.3 * SLIDE_BUDGET and figures and _source(cell).strip()
+        nearly_empty = nearly_empty or (used < 0.3 * SLIDE_BUDGET and figures and cell_source(cell).strip()
                                         and used + height <= SLIDE_BUDGET - MIN_FIGURE_HEIGHT / 2)
         if used > 0 and used + height + natural > SLIDE_BUDGET and not keep and not fits_shrunk \
                 and not nearly_empty:
             just_headed = result and result[-1].get("metadata", {}).get("course_continued") \
-                and _source(result[-1]).endswith("(continued)")
+                and cell_source(result[-1]).endswith("(continued)")
             if just_headed:  # the heading just added is alone on its slide: keep it
                 _set_type(cell, "-")
                 used = HEADING_HEIGHT[3]

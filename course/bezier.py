@@ -1,4 +1,4 @@
-"""Bézier curves (section 7.4, eq. 7.11-7.14); surfaces (eq. 7.15) re-exported.
+"""Bézier curves (section 7.4, eq. 7.11-7.14).
 
 A Bézier curve of degree n blends its n+1 control points P_0 ... P_n with the Bernstein
 polynomials (eq. 7.11-7.13)::
@@ -19,8 +19,7 @@ The module holds both halves of each idea, so that a reader sees the formula bec
   derivatives (``curve(lam, nu)``), Bernstein basis, de Casteljau construction,
   hodograph (``curve.derivative(nu)``, again a Bézier curve), splitting, degree
   elevation.
-* :class:`BezierSurface` (section 7.4.3) lives in :mod:`course.bezier_surface` and is
-  re-exported here.
+* :class:`BezierSurface` (section 7.4.3) lives in :mod:`course.bezier_surface`.
 
 How the curve is evaluated quickly
 ----------------------------------
@@ -59,28 +58,24 @@ import functools
 
 import numpy as np
 
+from course import _bernstein
 from course._bernstein import (
     MAX_DEGREE,
-    _bernstein,
-    _bernstein_matrix,
-    _bernstein_recursive,
-    _bezier_matrix,
-    _binomials,
-    _homogeneous_coefficients,
     bernstein,
+    bernstein_matrix,
     bernstein_recursive,
     bezier_matrix,
+    binomials,
+    homogeneous_coefficients,
 )
 from course._symbols import lambdify_into
 from course._piecewise import SMALL
 from course._validation import as_float_array, as_parameters, as_points, shape_result
-from course.bezier_surface import BezierSurface
 from course.curve import Curve
 
 __all__ = [
     "MAX_DEGREE",
     "BezierCurve",
-    "BezierSurface",
     "bernstein",
     "bernstein_recursive",
     "bezier_matrix",
@@ -108,7 +103,7 @@ def _nested_form(n):
     """The curve divided by μ^n, as a nested (Horner) SymPy expression in t = λ/μ.
 
     Returns ``(t, a, c, expression)``: the symbol t, the symbols a_0 ... a_n, the
-    integers c_0 ... c_n of :func:`_homogeneous_coefficients`, and
+    integers c_0 ... c_n of :func:`homogeneous_coefficients`, and
 
     ``a_0 + t (a_1 + t (a_2 + ... + t a_n))``   with   a_i = c_i P_i,
 
@@ -122,7 +117,7 @@ def _nested_form(n):
     expression = a[n]
     for i in range(n - 1, -1, -1):
         expression = a[i] + t * expression
-    return t, a, _homogeneous_coefficients(n), expression
+    return t, a, homogeneous_coefficients(n), expression
 
 
 @functools.lru_cache(maxsize=None)
@@ -138,20 +133,10 @@ def _nested_evaluator(n):
     return lambdify_into((t, *a), [expression], cse=False)
 
 
-_CACHES = (
-    _bernstein,
-    _bernstein_recursive,
-    _bezier_matrix,
-    _homogeneous_coefficients,
-    _nested_form,
-    _nested_evaluator,
-    _binomials,
-)
-
-
-def _clear_caches():
+def clear_caches():
     """Forget every cached derivation (for the first-build benchmark and its test)."""
-    for cache in _CACHES:
+    _bernstein.clear_caches()
+    for cache in (_nested_form, _nested_evaluator):
         cache.cache_clear()
 
 
@@ -209,7 +194,7 @@ def _evaluate_curve(points, lam):
     dim = points.shape[1]
     kernel = _nested_evaluator(n)
     # a_i = c_i P_i as (dim, 1) columns; c_i = c_{n-i}, so the reflection only reverses them.
-    forward = list((_binomials(n)[:, None] * points)[:, :, None])
+    forward = list((binomials(n)[:, None] * points)[:, :, None])
     backward = forward[::-1]
     result = np.empty((dim, lam.shape[0]))
     for start in range(0, lam.shape[0], CHUNK):
@@ -403,7 +388,7 @@ class BezierCurve(Curve):
         weighted = self._weighted.get(nu)
         if weighted is None:
             points = self._hodograph_points(nu)
-            weighted = _binomials(points.shape[0] - 1)[:, None] * points
+            weighted = binomials(points.shape[0] - 1)[:, None] * points
             self._weighted[nu] = weighted
         return weighted
 
@@ -435,7 +420,7 @@ class BezierCurve(Curve):
             If ``lam`` is NaN, infinite or outside [0, 1] by more than round-off.
         """
         flat, shape = as_parameters(lam, _UNIT_INTERVAL, "lam")
-        return shape_result(_bernstein_matrix(self.degree, flat), shape)
+        return shape_result(bernstein_matrix(self.degree, flat), shape)
 
     def de_casteljau(self, lam):
         r"""De Casteljau's construction at one parameter: the point and every level.

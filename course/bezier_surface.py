@@ -12,7 +12,7 @@ importable from :mod:`course.bezier`.
 
 import numpy as np
 
-from course._bernstein import MAX_DEGREE, _bernstein_matrix
+from course._bernstein import MAX_DEGREE, bernstein_matrix
 from course._validation import as_float_array, as_int, as_parameters, check_finite
 
 #: Parameters per chunk for scattered (λ, γ) pairs: 16k keeps the temporaries in cache.
@@ -190,9 +190,9 @@ class BezierSurface:
         """P(lam[a], gam[b]) for every pair: shape (len(lam), len(gam), dim)."""
         (m, n), dim = self.degree, self.dim
         # Rows first: each row i is a degree-n curve in γ; rows[i, b] is it at gam[b].
-        rows = np.matmul(_bernstein_matrix(n, gam), self.control_grid)  # (m+1, b, dim)
+        rows = np.matmul(bernstein_matrix(n, gam), self.control_grid)  # (m+1, b, dim)
         # Then one product with the λ basis finishes every (a, b) pair at once.
-        flat = _bernstein_matrix(m, lam) @ rows.reshape(m + 1, -1)
+        flat = bernstein_matrix(m, lam) @ rows.reshape(m + 1, -1)
         return flat.reshape(lam.shape[0], gam.shape[0], dim)
 
     def _scattered(self, lam, gam):
@@ -202,8 +202,8 @@ class BezierSurface:
         result = np.empty((lam.shape[0], dim))
         for start in range(0, lam.shape[0], CHUNK):
             stop = start + CHUNK
-            weighted = (_bernstein_matrix(m, lam[start:stop]) @ by_row).reshape(-1, n + 1, dim)
-            np.einsum("pj,pjk->pk", _bernstein_matrix(n, gam[start:stop]), weighted,
+            weighted = (bernstein_matrix(m, lam[start:stop]) @ by_row).reshape(-1, n + 1, dim)
+            np.einsum("pj,pjk->pk", bernstein_matrix(n, gam[start:stop]), weighted,
                       out=result[start:stop])
         return result
 

@@ -50,7 +50,6 @@ from course._validation import (
     shape_result,
 )
 from course import bspline_algorithms
-from course.bspline_algorithms import de_boor  # noqa: F401 (re-exported: de_boor(curve, lam))
 from course.curve import Curve, PiecewiseCurve, read_only
 
 #: The knot-vector kinds that :func:`knot_vector` builds.

@@ -12,7 +12,7 @@ module measures the class of any join:
   direction, G2: also the same curvature and osculating plane).
 
 :func:`continuity` classifies the join of two curves; :func:`join_continuity` every
-interior break of a piecewise curve. Both are re-exported by :mod:`course.geometry`.
+interior break of a piecewise curve.
 """
 
 import dataclasses

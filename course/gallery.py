@@ -451,7 +451,7 @@ def _convex_hull():
 
 @register("bezier-surface", "7.4.3 Bézier surface")
 def _bezier_surface():
-    from course.bezier import BezierSurface
+    from course.bezier_surface import BezierSurface
     from course.plotting import plot_surface
 
     u, v = np.meshgrid(np.linspace(0.0, 3.0, 4), np.linspace(0.0, 3.0, 4), indexing="ij")

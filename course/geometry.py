@@ -8,11 +8,10 @@ its reader asks next, for every :class:`course.curve.Curve` (2-D or 3-D, any kin
 * which way is "up" along it? :func:`frenet_frame`, :func:`rotation_minimizing_frames`;
 * how long is it, and where are equal steps along it? :func:`arc_length`,
   :func:`arc_length_parameters`;
-* how smooth is a join? :func:`continuity`, :func:`join_continuity` (C^k and G^k, in
-  :mod:`course.continuity`, re-exported here);
-* which point of it is nearest? :func:`closest_point`;
-* where do two curves cross? :func:`intersections`, :func:`self_intersections` (in
-  :mod:`course.intersections`, re-exported here).
+* which point of it is nearest? :func:`closest_point`.
+
+How smooth a join is (C^k and G^k) is :mod:`course.continuity`'s question, and where two
+curves cross :mod:`course.intersections`'.
 
 Everything is computed from the derivatives ``c(lam, nu)`` of the curve interface, so a
 new curve kind gets all of it for free.
@@ -27,15 +26,10 @@ import numpy as np
 from course._curve_checks import check_curve, check_tol, curve_size
 from course._validation import (as_float_array, as_int, as_parameters, check_finite,
                                 shape_result)
-from course.continuity import Continuity, continuity, join_continuity
-from course.curve import PiecewiseCurve
-from course.intersections import intersections, self_intersections
 
 __all__ = [
-    "Continuity", "arc_length", "arc_length_parameters", "closest_point",
-    "closest_point_newton_step", "continuity", "curvature", "curvature_vectors", "frenet_frame",
-    "intersections", "join_continuity", "rotation_minimizing_frames", "self_intersections",
-    "torsion",
+    "arc_length", "arc_length_parameters", "closest_point", "closest_point_newton_step",
+    "curvature", "curvature_vectors", "frenet_frame", "rotation_minimizing_frames", "torsion",
 ]
 
 #: A tangent (or P' x P'') shorter than this fraction of the curve's typical size is zero.

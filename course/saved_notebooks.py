@@ -40,6 +40,8 @@ import sys
 import tempfile
 import time
 
+from course._paths import ROOT
+
 #: The widget view's MIME type (ipywidgets).
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
 
@@ -257,7 +259,7 @@ def main_lab(argv=None):
     if args.install_only:
         return 0
     if not rest:
-        lessons = pathlib.Path(__file__).resolve().parent.parent / "notebooks"
+        lessons = ROOT / "notebooks"
         rest = [str(lessons)] if lessons.is_dir() else []
     command = [sys.executable, "-m", "jupyterlab", *rest]
     try:

@@ -57,12 +57,12 @@ import os
 import pathlib
 import sys
 
-from course.__main__ import ROOT
+from course._paths import ROOT
 # The fitting (geometry, estimates, splitting) lives in course._slide_fit; these names are
 # part of this module's interface too.
 from course._slide_fit import (CONTENT_WIDTH, MAX_FIGURE_SCALE, MIN_FIGURE_HEIGHT,  # noqa: F401
                                MIN_FIGURE_SCALE, OUTPUT_ONLY_TAG, SLIDE_BUDGET, SLIDE_HEIGHT,
-                               SLIDE_WIDTH, _source, cell_height, figure_scales, fit_slides,
+                               SLIDE_WIDTH, cell_height, figure_scales, fit_slides,
                                slide_type)
 
 #: Output types that only a live kernel can render.

@@ -20,13 +20,8 @@ from hypothesis.extra.numpy import arrays
 from scipy.interpolate import BPoly
 
 import course.bezier as bz
-from course.bezier import (
-    BezierCurve,
-    BezierSurface,
-    bernstein,
-    bernstein_recursive,
-    bezier_matrix,
-)
+from course.bezier import BezierCurve, bernstein, bernstein_recursive, bezier_matrix
+from course.bezier_surface import BezierSurface
 
 LAM = sympy.Symbol("lambda")
 SETTINGS = settings(deadline=None, max_examples=40)
@@ -226,7 +221,7 @@ def test_first_build_after_clearing_the_caches_gives_the_same_curve():
     points = np.random.default_rng(1).random((21, 3))
     lam = np.linspace(0, 1, 33)
     before = BezierCurve(points)(lam)
-    bz._clear_caches()
+    bz.clear_caches()
     np.testing.assert_array_equal(BezierCurve(points)(lam), before)
 
 

@@ -410,12 +410,9 @@ def test_bspline_methods(curve):
     np.testing.assert_allclose(elevated(lam, 1), curve(lam, 1), atol=1e-10)
 
 
-def test_de_boor_is_exported_by_bspline():
-    from course import bspline
-
+def test_de_boor_ends_on_the_curve():
     curve = CURVES[2]
-    assert bspline.de_boor is alg.de_boor
-    np.testing.assert_allclose(bspline.de_boor(curve, 0.7)[-1][0], curve(0.7), atol=1e-14)
+    np.testing.assert_allclose(alg.de_boor(curve, 0.7)[-1][0], curve(0.7), atol=1e-14)
 
 
 def test_bspline_method_errors():

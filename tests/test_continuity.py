@@ -14,7 +14,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from course.curve import PiecewiseCurve
-from course.geometry import Continuity, continuity, join_continuity
+from course.continuity import Continuity, continuity, join_continuity
 from tests.geometry_curves import WAVE, bezier_piece, every_kind, natural_spline
 
 SETTINGS = settings(deadline=None, max_examples=30)

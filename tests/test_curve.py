@@ -11,7 +11,8 @@ import pytest
 from scipy.interpolate import BPoly, BSpline, CubicHermiteSpline, CubicSpline
 
 from course._piecewise import SMALL
-from course.bezier import BezierCurve, BezierSurface
+from course.bezier import BezierCurve
+from course.bezier_surface import BezierSurface
 from course.bspline import BSplineCurve
 from course.curve import Curve, DerivativeCurve, PiecewiseCurve
 from course.hermite import HermiteSpline, catmull_rom

@@ -26,7 +26,7 @@ from course.grading.catalogue import OBJECTIVES, SAMPLE_QUESTIONS
 from course.grading.feedback import evaluate
 from course.grading.registry import all_items, get_item, items_for
 from course.grading.notebooks import validate_metadata
-from course.grading.sandbox import _resolve
+from course.grading.tripwires import _resolve
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))
 from exercise_wrong_answers import WRONG  # noqa: E402

@@ -17,19 +17,18 @@ from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from course.curve import PiecewiseCurve
+from course.continuity import continuity, join_continuity
 from course.geometry import (
     arc_length,
     arc_length_parameters,
     closest_point,
     closest_point_newton_step,
-    continuity,
     curvature,
     frenet_frame,
-    intersections,
-    join_continuity,
     rotation_minimizing_frames,
     torsion,
 )
+from course.intersections import intersections
 from course.intersections import bezier_pieces
 from tests.geometry_curves import (KINDS, LAM, WAVE, WAVE3, Circle, Helix, bezier_piece,
                                    brute_closest, every_kind, exact_curvature, exact_torsion,

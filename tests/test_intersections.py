@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from course.curve import PiecewiseCurve
-from course.geometry import intersections, self_intersections
+from course.intersections import intersections, self_intersections
 from course.intersections import bezier_pieces, piecewise_from_bezier
 from tests.geometry_curves import (KINDS, WAVE, WAVE3, Circle, bezier_piece, every_kind,
                                    natural_spline, polyline_crossings, random_piecewise)

@@ -15,7 +15,7 @@ import pytest
 
 from course.bezier import BezierCurve
 from course.curve import PiecewiseCurve
-from course.geometry import intersections, self_intersections
+from course.intersections import intersections, self_intersections
 from course.intersections import piecewise_from_bezier
 from tests.test_intersections_resultant import _subdivided
 

@@ -17,7 +17,7 @@ from course import _resultant
 from course import intersections as module
 from course.bezier import BezierCurve
 from course.curve import PiecewiseCurve
-from course.geometry import intersections
+from course.intersections import intersections
 from tests.geometry_curves import bezier_piece
 from tests.test_intersections_resultant import _subdivided
 

@@ -13,7 +13,7 @@ import sympy
 from course import _resultant
 from course import intersections as module
 from course.curve import PiecewiseCurve
-from course.geometry import intersections
+from course.intersections import intersections
 from tests.geometry_curves import bezier_piece, random_piecewise
 
 

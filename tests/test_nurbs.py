@@ -362,7 +362,7 @@ def test_control_points_and_weights_are_read_only():
 
 
 def test_de_boor_of_a_nurbs_projects_every_level():
-    from course.bspline import de_boor
+    from course.bspline_algorithms import de_boor
 
     ring = circle([0.0, 0.0], 2.0)
     for lam in (0.0, 0.1, 0.3, 0.62, 1.0):
@@ -378,7 +378,8 @@ def test_de_boor_of_a_nurbs_projects_every_level():
 def test_a_circle_is_sampled_by_its_spans_everywhere():
     """The four quarter arcs of :func:`circle` are its pieces for every caller."""
     from course._curve_checks import curve_size
-    from course.geometry import arc_length, join_continuity
+    from course.continuity import join_continuity
+    from course.geometry import arc_length
     from course.intersections import rational_bezier_pieces
     from course.plotting.geometry import span_samples
 

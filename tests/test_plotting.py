@@ -17,7 +17,8 @@ from scipy.interpolate import BSpline  # noqa: E402
 from scipy.spatial import ConvexHull  # noqa: E402
 
 from course import plotting  # noqa: E402
-from course.bezier import BezierCurve, BezierSurface  # noqa: E402
+from course.bezier import BezierCurve  # noqa: E402
+from course.bezier_surface import BezierSurface  # noqa: E402
 from course.bspline import BSplineCurve  # noqa: E402
 from course.curve import Curve  # noqa: E402
 from course.hermite import HermiteSpline, cardinal_tangents  # noqa: E402

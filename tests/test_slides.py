@@ -9,8 +9,9 @@ import pytest
 from nbformat import v4
 
 from course.__main__ import main
+from course._slide_fit import cell_source
 from course.slides import (CONTENT_WIDTH, MIN_FIGURE_HEIGHT, MIN_FIGURE_SCALE, OUTPUT_ONLY_TAG,
-                           SLIDE_BUDGET, SlidesError, _source, build_deck, cell_height,
+                           SLIDE_BUDGET, SlidesError, build_deck, cell_height,
                            check_reveal_prefix, count_slides, figure_scales, fit_slides, prepare,
                            slide_type)
 
@@ -174,8 +175,8 @@ def test_a_long_list_is_split_into_subslides_under_its_title():
     groups = slides_of(fitted)
     assert len(groups) >= 2
     assert all(estimated(group) <= SLIDE_BUDGET * 1.1 for group in groups)
-    assert _source(groups[1][0]) == "### The objectives (continued)"
-    text = "\n".join(_source(c) for c in fitted)
+    assert cell_source(groups[1][0]) == "### The objectives (continued)"
+    text = "\n".join(cell_source(c) for c in fitted)
     assert all(f"- item {i}:" in text for i in range(14)), "an item was lost in the split"
     assert text.index("item 3:") < text.index("item 11:")
 
@@ -195,7 +196,7 @@ def test_a_code_cell_longer_than_a_slide_is_cut_and_keeps_its_output_on_the_last
     codes = [c for c in fitted if c["cell_type"] == "code"]
     assert len(codes) >= 3
     pieces = [c for c in codes if OUTPUT_ONLY_TAG not in c["metadata"].get("tags", [])]
-    assert "\n".join(_source(c) for c in pieces).split("\n") == source.split("\n")
+    assert "\n".join(cell_source(c) for c in pieces).split("\n") == source.split("\n")
     assert all(not c["outputs"] for c in codes[:-1]) and codes[-1]["outputs"]
     # The last piece and the figure do not fit one slide: the figure goes on, readable.
     figure = codes[-1]["outputs"][0]["metadata"]["image/png"]
@@ -244,7 +245,7 @@ def test_a_long_printed_output_continues_on_the_next_slide_without_an_empty_inpu
 def test_a_heading_is_never_left_alone_at_the_bottom_of_a_slide():
     text = "## Title\n\n" + "A long paragraph that cannot be cut. " * 45
     fitted = fit_slides([cell("markdown", text, "slide")])
-    assert not any(_source(c).strip() == "## Title" for c in fitted)
+    assert not any(cell_source(c).strip() == "## Title" for c in fitted)
 
 
 def test_an_author_can_keep_a_cell_with_the_one_before():
@@ -283,7 +284,7 @@ def test_a_prediction_whose_figure_finds_no_room_shows_it_on_the_next_slide_read
     assert len(with_figure) == 1
     shown = [c for c in with_figure[0] if c["cell_type"] == "code"]
     assert all(OUTPUT_ONLY_TAG in c["metadata"].get("tags", []) for c in shown)
-    assert _source(with_figure[0][0]).endswith("(continued)")
+    assert cell_source(with_figure[0][0]).endswith("(continued)")
 
 
 def test_no_figure_is_given_a_size_below_its_readable_one():
@@ -315,7 +316,7 @@ def test_short_answers_stay_on_their_questions_slide():
     source = _questions(2)
     fitted = fit_slides([cell("markdown", source, "slide")])
     assert len(slides_of(fitted)) == 1
-    assert _source(fitted[0]) == source
+    assert cell_source(fitted[0]) == source
 
 
 def test_long_answers_split_the_questions_so_each_slide_fits_with_its_answers_open():
@@ -332,12 +333,12 @@ def test_long_answers_split_the_questions_so_each_slide_fits_with_its_answers_op
     groups = slides_of(fitted)
     assert len(groups) >= 2
     for group in groups:
-        text = "\n\n".join(_source(c) for c in group)
+        text = "\n\n".join(cell_source(c) for c in group)
         assert text.count("<details>") == text.count("</details>") >= 1  # never cut inside
-        opened = sum(cell_height(cell("markdown", _open_details(_source(c)), "slide"))[0]
+        opened = sum(cell_height(cell("markdown", _open_details(cell_source(c)), "slide"))[0]
                      for c in group)
         assert opened <= SLIDE_BUDGET * 1.05
-    every = "".join(_source(c) for c in fitted)
+    every = "".join(cell_source(c) for c in fitted)
     assert all(f"number {i}?" in every for i in range(1, 5))
 
 
@@ -346,7 +347,7 @@ def test_a_heading_and_the_sentence_that_opens_a_list_go_with_the_list():
     goals = "## Learning goals\n\nAfter this notebook you will be able to\n\n" + "\n".join(
         f"- do thing {i}, which is described in " + "several words " * 9 + ";" for i in range(6))
     fitted = fit_slides([cell("markdown", intro + "\n\n" + goals, "slide")])
-    texts = [_source(c) for c in fitted]
+    texts = [cell_source(c) for c in fitted]
     assert len(texts) == 2
     assert "Learning goals" not in texts[0] and "able to" not in texts[0]
     assert texts[1].startswith("## Learning goals\n\nAfter this notebook you will be able to\n\n- do thing 0")

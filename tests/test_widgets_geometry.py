@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from course.bspline import BSplineCurve
-from course.geometry import curvature, join_continuity
+from course.continuity import join_continuity
+from course.geometry import curvature
 from course.hermite import catmull_rom
 from course.natural import NaturalSpline
 from course.geometry import curvature_vectors

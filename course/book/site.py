@@ -27,7 +27,7 @@ import subprocess
 import sys
 import time
 
-from course.__main__ import ROOT
+from course._paths import ROOT
 from course.book import frames as _frames
 from course.book.pages import (BookError, check_published, glossary_markdown,
                                landing_markdown, prepare_exercise, prepare_lesson, source,

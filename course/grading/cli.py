@@ -25,12 +25,10 @@ import re
 import statistics
 import sys
 
-import course
+from course._paths import ROOT
 
 __all__ = ["format_report", "format_summary", "main_build_exercises", "main_grade"]
 
-#: The repository root (holds solutions/ and exercises/) for an editable install.
-ROOT = pathlib.Path(course.__file__).resolve().parent.parent
 
 
 def _points(value):

@@ -47,12 +47,11 @@ import types
 import warnings
 
 from course.grading.tripwires import (TRIPPED as _TRIPPED, LibraryCallDetected,
-                                      _resolve, find_library_references,  # noqa: F401
-                                      install_tripwires)
+                                      find_library_references, install_tripwires)
 from course.grading.wire import (MAX_ENCODED_SIZE, EncodingError, Opaque, _safe_repr,
                                  decode, encode, parse_srepr)
 
-__all__ = [  # _resolve stays importable from here for tests/test_exercises.py
+__all__ = [
     "DEFAULT_TIME_LIMIT",
     "EncodingError",
     "MAX_ENCODED_SIZE",

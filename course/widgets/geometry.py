@@ -109,7 +109,7 @@ class JoinExplorer(_CurveExplorer):
         self._finish()
 
     def _build_chain(self):
-        from course.geometry import join_continuity
+        from course.continuity import join_continuity
         from course.intersections import piecewise_from_bezier
 
         self.chain = piecewise_from_bezier([self.points[:4], self.points[3:]])
@@ -238,7 +238,7 @@ class CurvatureCombExplorer(_CurveExplorer):
 
     def _update_title(self):
         from course.curve import PiecewiseCurve
-        from course.geometry import join_continuity
+        from course.continuity import join_continuity
 
         self.joins = join_continuity(self.curve) if isinstance(self.curve, PiecewiseCurve) \
             else []

@@ -60,7 +60,7 @@ class BezierSurfaceExplorer(Explorer):
     def __init__(self, grid=None, example="hill", samples=(24, 24), backend=None):
         import ipywidgets as widgets
 
-        from course.bezier import BezierSurface
+        from course.bezier_surface import BezierSurface
         from course.plotting import plot_surface, style
         from course.plotting.axes import fit_3d_box
 
@@ -98,7 +98,7 @@ class BezierSurfaceExplorer(Explorer):
 
     def move_point(self, i, j, coordinates, redraw=True):
         """Move P_{i,j} to ``coordinates`` (x, y, z); the patch is redrawn around it."""
-        from course.bezier import BezierSurface
+        from course.bezier_surface import BezierSurface
         from course.plotting import set_line_points
 
         grid = self.grid.copy()

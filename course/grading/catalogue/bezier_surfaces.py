@@ -27,9 +27,9 @@ def _surface_cases(rng):
 NOTEBOOK.function(
     "surface-point", 3,
     name="surface_point",
-    reference=lambda grid, lam, gam: course.bezier.BezierSurface(grid)(lam, gam),
+    reference=lambda grid, lam, gam: course.bezier_surface.BezierSurface(grid)(lam, gam),
     cases=_surface_cases,
-    forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
+    forbidden=["course.bezier_surface:BezierSurface", "course.bezier:BezierCurve"],
     hints=[
         "A surface point blends all the grid points with products of two Bernstein weights",
         "P(λ, γ) = Σ_i Σ_j grid[i, j] B_{i,m}(λ) B_{j,n}(γ) (eq. 7.15); i goes with λ and "
@@ -75,7 +75,7 @@ def _weights():
 NOTEBOOK.value(
     "surface-weights", 2,
     expected=_weights,
-    forbidden=["course.bezier:BezierSurface"],
+    forbidden=["course.bezier_surface:BezierSurface"],
     hints=[
         "Each grid point's weight is a product of a weight in λ and a weight in γ",
         "Entry [i, j] is B_{i,2}(0.5) B_{j,3}(0.25): the outer product of the two rows of "
@@ -101,7 +101,7 @@ NOTEBOOK.function(
     name="isocurve_control_points",
     reference=_isocurve,
     cases=_isocurve_cases,
-    forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
+    forbidden=["course.bezier_surface:BezierSurface", "course.bezier:BezierCurve"],
     hints=[
         "Fixing γ turns each row i of the grid into one point Q_i",
         "Q_i = Σ_j grid[i, j] B_{j,n}(γ); the isocurve is the Bézier curve of Q_0 ... Q_m "

@@ -54,7 +54,7 @@ NOTEBOOK.function(
 
 
 def _classify(first, second):
-    from course.geometry import continuity
+    from course.continuity import continuity
 
     return continuity(_bezier(first), _bezier(second)).join_class
 
@@ -86,8 +86,7 @@ NOTEBOOK.function(
     name="classify_join",
     reference=_classify,
     cases=_join_cases,
-    forbidden=["course.geometry:continuity", "course.geometry:join_continuity",
-               "course.continuity:continuity"],
+    forbidden=["course.continuity:continuity", "course.continuity:join_continuity"],
     hints=[
         "Compare the end of the first piece with the start of the second: the points, "
         "then the end legs, then the second differences",

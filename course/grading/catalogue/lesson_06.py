@@ -25,7 +25,7 @@ def _weight_cases(rng):
     return cases
 
 
-LIBRARY = ["course.bezier:BezierSurface", "course.bezier:BezierCurve",
+LIBRARY = ["course.bezier_surface:BezierSurface", "course.bezier:BezierCurve",
            "course.bezier:bernstein"]
 
 NOTEBOOK.function(
@@ -51,7 +51,7 @@ def _patch_cases(rng):
 
 NOTEBOOK.function(
     "lesson06-patch-point", 3, name="patch_point",
-    reference=lambda grid, lam, gam: course.bezier.BezierSurface(grid)(lam, gam),
+    reference=lambda grid, lam, gam: course.bezier_surface.BezierSurface(grid)(lam, gam),
     cases=_patch_cases, forbidden=LIBRARY,
     hint="Eq. 7.15: sum P_(i,j) B_(i,m)(lam) B_(j,n)(gam) over the whole grid",
     covers=("7.8.7",),

@@ -17,7 +17,6 @@ NOTEBOOK = Notebook("09-joins-and-smoothness", kind="lesson")
 P = [[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5]]
 
 GEOMETRY = ["course.geometry:curvature", "course.geometry:frenet_frame",
-            "course.geometry:continuity", "course.geometry:join_continuity",
             "course.continuity:continuity", "course.continuity:join_continuity",
             "course.geometry:closest_point", "course.geometry:closest_point_newton_step"]
 
@@ -61,8 +60,8 @@ NOTEBOOK.function(
 
 
 def _join_orders(first, second):
-    c = course.geometry.continuity(course.bezier.BezierCurve(np.asarray(first, float)),
-                                   course.bezier.BezierCurve(np.asarray(second, float)))
+    c = course.continuity.continuity(course.bezier.BezierCurve(np.asarray(first, float)),
+                                     course.bezier.BezierCurve(np.asarray(second, float)))
     return (int(min(c.parametric, 2)), int(min(c.geometric, 1)))
 
 
