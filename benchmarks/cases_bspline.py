@@ -9,7 +9,7 @@ on a generic span + lambdify) takes under 0.5 s; a cached rebuild under 1 ms.
 
 The "first build" case clears, before every run, the two ``functools.lru_cache`` caches of
 ``course.bspline`` that hold the derivation (``span_basis_coefficients`` and
-``_span_basis_evaluator``) and SymPy's own expression cache
+``span_basis_evaluator``) and SymPy's own expression cache
 (``sympy.core.cache.clear_cache``), then builds a 10-point order-6 curve. The SymPy
 import itself is not part of it (it happens once per process, in the warm-up run).
 """
@@ -31,7 +31,7 @@ def _cold_build(points, order):
 
     def run():
         bspline.span_basis_coefficients.cache_clear()
-        bspline._span_basis_evaluator.cache_clear()
+        bspline.span_basis_evaluator.cache_clear()
         clear_cache()
         return bspline.BSplineCurve(points, order)
 

@@ -40,84 +40,11 @@ import numbers
 
 import numpy as np
 
-from course._symbols import lam_symbol, lambdify_into
-from course._validation import (
-    as_float_array,
-    as_int,
-    as_parameters,
-    as_points,
-    check_finite,
-    shape_result,
-)
 from course import bspline_algorithms
+from course._knots import KINDS, check_knot_sequence, check_order, resolve_knots
+from course._symbols import lam_symbol, lambdify_into
+from course._validation import as_int, as_parameters, as_points, shape_result
 from course.curve import Curve, PiecewiseCurve, read_only
-
-#: The knot-vector kinds that :func:`knot_vector` builds.
-KINDS = ("uniform", "open-uniform")
-
-_ORDER_RULE = "order d = degree + 1, 2 <= d <= n+1"
-
-
-# --------------------------------------------------------------------------- validation
-
-
-def _check_order(order, n_points, minimum=2):
-    """Return ``order`` as an int with ``minimum <= d <= n+1`` (eq. 7.16), or raise."""
-    order = as_int(order, "order", minimum=minimum, rule=_ORDER_RULE)
-    if order > n_points:
-        raise ValueError(
-            f"order d={order} needs at least {order} control points (2 <= d <= n+1); "
-            f"got n+1={n_points}"
-        )
-    return order
-
-
-def _check_knot_sequence(knots, name):
-    """Return an explicit knot vector as a 1-D float array: numeric, finite, non-decreasing."""
-    array = as_float_array(knots, name)
-    if array.ndim != 1:
-        raise ValueError(
-            f"{name} must be a 1-D sequence of knots λ_0 <= λ_1 <= ...; got shape {array.shape}"
-        )
-    check_finite(array, name)
-    drops = np.flatnonzero(np.diff(array) < 0)
-    if drops.size:
-        k = int(drops[0])
-        raise ValueError(
-            f"{name} must be non-decreasing (λ_i <= λ_{{i+1}}, section 7.5.1); "
-            f"got λ_{k} = {array[k]:g} > λ_{k + 1} = {array[k + 1]:g}"
-        )
-    return array
-
-
-def _resolve_knots(knots, n_points, order, name="knots"):
-    """Return the knot vector of a curve: built from a kind string, or checked if explicit."""
-    if isinstance(knots, str):
-        if knots == "uniform":
-            return np.arange(n_points + order, dtype=np.float64)
-        if knots == "open-uniform":
-            last = n_points - order + 1
-            return np.concatenate(
-                [np.zeros(order), np.arange(1.0, last), np.full(order, float(last))]
-            )
-        raise ValueError(
-            f"{name} must be one of {', '.join(map(repr, KINDS))} or an explicit non-decreasing "
-            f"sequence of n+1+d knots; got {knots!r}"
-        )
-    array = _check_knot_sequence(knots, name)
-    if array.size != n_points + order:
-        raise ValueError(
-            f"{name}: a B-spline of order d with n+1 control points needs n+1+d knots; order "
-            f"d={order} with n+1={n_points} control points needs {n_points + order}, "
-            f"got {array.size}"
-        )
-    if array[order - 1] == array[n_points]:
-        raise ValueError(
-            f"{name} give a domain of zero width: λ_{{d-1}} = λ_{{n+1}} = {array[n_points]:g}; "
-            "a B-spline needs λ_{d-1} < λ_{n+1} (at least one non-empty knot span)"
-        )
-    return array.copy()
-
 
 def knot_vector(n_control, order, kind="open-uniform"):
     """Return a knot vector λ_0 ... λ_{n+d} for n+1 control points and order d (section 7.5.1).
@@ -162,12 +89,12 @@ def knot_vector(n_control, order, kind="open-uniform"):
     [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
     """
     n_points = as_int(n_control, "n_control", minimum=2, rule="a B-spline has n+1 >= 2 control points")
-    order = _check_order(order, n_points)
+    order = check_order(order, n_points)
     if kind is None or isinstance(kind, numbers.Number):
         raise TypeError(
             f"kind must be one of {', '.join(map(repr, KINDS))} or a sequence of knots; got {kind!r}"
         )
-    return _resolve_knots(kind, n_points, order, name="kind")
+    return resolve_knots(kind, n_points, order, name="kind")
 
 
 # ---------------------------------------------------------------- eq. 7.17 on one span
@@ -269,7 +196,7 @@ def span_basis_coefficients(order):
 
 
 @functools.lru_cache(maxsize=None)
-def _span_basis_evaluator(order):
+def span_basis_evaluator(order):
     """Lambdify the recursion of eq. 7.17 on a span: offsets (2d-3, n_spans) -> (n_spans, d, d)."""
     import sympy
 
@@ -292,7 +219,7 @@ def _exact_knots(knots):
     """Return the knots as a hashable tuple of exact SymPy numbers (floats exactly)."""
     import sympy
 
-    array = _check_knot_sequence(knots, "knots")  # type, finiteness and order checks
+    array = check_knot_sequence(knots, "knots")  # type, finiteness and order checks
     values = knots.tolist() if isinstance(knots, np.ndarray) else list(knots)
     exact = []
     for value, number in zip(values, array):
@@ -509,8 +436,8 @@ class BSplineCurve(PiecewiseCurve):
     def __init__(self, control_points, order=4, knots="open-uniform"):
         points = as_points(control_points, "control_points", min_points=2,
                            rule="a B-spline has 2 <= d <= n+1, so at least 2 control points")
-        order = _check_order(order, len(points))
-        self._build(points, order, _resolve_knots(knots, len(points), order))
+        order = check_order(order, len(points))
+        self._build(points, order, resolve_knots(knots, len(points), order))
 
     @classmethod
     def _from_checked(cls, points, order, knots):
@@ -530,7 +457,7 @@ class BSplineCurve(PiecewiseCurve):
         rows = np.array([k for k in range(-(order - 2), order) if k], dtype=np.intp)
         offsets = knots[spans[None, :] + rows[:, None]] - knots[spans][None, :]
         # _basis[q, b, p]: coefficient of s**p in B_{spans[q]-d+1+b, d} on span q.
-        self._basis = _span_basis_evaluator(order)(offsets)
+        self._basis = span_basis_evaluator(order)(offsets)
         self._first = spans - (order - 1)  # index of the first control point of each span
         window = points[self._first[:, None] + np.arange(order)]  # (n_spans, d, dim)
         self._setup(np.append(knots[spans], knots[n_points]),

@@ -35,6 +35,7 @@ Oslo algorithm.
 
 import numpy as np
 
+from course._knots import domain_of
 from course._validation import DOMAIN_SLACK, as_float_array, as_int, check_finite
 
 # ------------------------------------------------------------------------------- checks
@@ -67,11 +68,6 @@ def check_spline(points, order, knots):
     if not knots[order - 1] < knots[n_points]:
         raise ValueError("knots give a domain of zero width: a B-spline needs λ_{d-1} < λ_{n+1}")
     return np.ascontiguousarray(points), order, knots
-
-
-def domain_of(order, knots):
-    """Return the domain ``(λ_{d-1}, λ_{n+1})`` of a spline of this order on these knots."""
-    return float(knots[order - 1]), float(knots[len(knots) - order])
 
 
 def find_spans(order, knots, lam):

@@ -30,7 +30,8 @@ import numpy as np
 
 from course._piecewise import SpanLocator
 from course._validation import as_float_array, as_int, as_points, check_finite
-from course.bspline import BSplineCurve, _check_knot_sequence, _span_basis_evaluator
+from course._knots import check_knot_sequence
+from course.bspline import BSplineCurve, span_basis_evaluator
 
 #: The parameter kinds of :func:`parameters`.
 PARAMETER_KINDS = ("chord", "centripetal", "uniform")
@@ -155,7 +156,7 @@ def collocation(order, knots, lam):
     spans = candidates[knots[candidates] < knots[candidates + 1]]
     rows = np.array([k for k in range(-(order - 2), order) if k], dtype=np.intp)
     offsets = knots[spans[None, :] + rows[:, None]] - knots[spans][None, :]
-    by_power = _span_basis_evaluator(order)(offsets).transpose(2, 0, 1).copy()  # (p, q, b)
+    by_power = span_basis_evaluator(order)(offsets).transpose(2, 0, 1).copy()  # (p, q, b)
     breaks = np.append(knots[spans], knots[n_points])
     index = SpanLocator(breaks)(lam)
     s = (lam - np.take(breaks, index))[:, None]
@@ -313,7 +314,7 @@ def solve_banded_spd(band, rhs):
 
 
 def _check_knots_for(knots, n_control, order, params, name="knots"):
-    knots = _check_knot_sequence(knots, name)
+    knots = check_knot_sequence(knots, name)
     if knots.size != n_control + order:
         raise ValueError(f"{name}: {n_control} control points of order d={order} need "
                          f"n+1+d = {n_control + order} knots; got {knots.size}")

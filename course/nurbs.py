@@ -39,7 +39,8 @@ import numpy as np
 from course import bspline_algorithms as algorithms
 from course._piecewise import CHUNK, PiecewisePolynomial
 from course._validation import as_float_array, as_points, check_finite
-from course.bspline import BSplineCurve, _check_order, _resolve_knots, _span_basis_evaluator
+from course._knots import check_order, domain_of, resolve_knots
+from course.bspline import BSplineCurve, span_basis_evaluator
 from course.curve import Curve, read_only
 
 
@@ -84,7 +85,7 @@ def span_power_coefficients(points, order, knots):
     spans = candidates[knots[candidates] < knots[candidates + 1]]
     rows = np.array([k for k in range(-(order - 2), order) if k], dtype=np.intp)
     offsets = knots[spans[None, :] + rows[:, None]] - knots[spans][None, :]
-    basis = _span_basis_evaluator(order)(offsets)
+    basis = span_basis_evaluator(order)(offsets)
     window = points[(spans - (order - 1))[:, None] + np.arange(order)]
     return np.append(knots[spans], knots[n_points]), np.einsum("qbp,qbk->qpk", basis, window)
 
@@ -143,8 +144,8 @@ class NURBSCurve(Curve):
         points = as_points(control_points, "control_points", min_points=2,
                            rule="a B-spline has 2 <= d <= n+1, so at least 2 control points")
         weights = check_weights(weights, len(points))
-        order = _check_order(order, len(points))
-        self._build(points, weights, order, _resolve_knots(knots, len(points), order))
+        order = check_order(order, len(points))
+        self._build(points, weights, order, resolve_knots(knots, len(points), order))
 
     @classmethod
     def _from_homogeneous(cls, homogeneous, order, knots):
@@ -154,7 +155,7 @@ class NURBSCurve(Curve):
         return curve
 
     def _build(self, points, weights, order, knots):
-        super().__init__(points.shape[1], algorithms.domain_of(order, knots), order - 1, points)
+        super().__init__(points.shape[1], domain_of(order, knots), order - 1, points)
         self.order = order
         self.knots = read_only(knots)
         self.weights = read_only(weights)

@@ -197,7 +197,7 @@ def test_span_derivation_equals_cox_de_boor_on_one_span(order):
             assert sympy.nsimplify(local.subs(s, x)) == piece.subs(LAM, knots[j] + x)
     # The lambdified evaluator gives the same numbers as the explicit matrix.
     offsets = np.array([[float(values[sym])] for sym in symbols]).reshape(len(symbols), 1)
-    numeric = bspline._span_basis_evaluator(order)(offsets)[0]
+    numeric = bspline.span_basis_evaluator(order)(offsets)[0]
     np.testing.assert_allclose(numeric, np.array(exact, dtype=float), rtol=1e-13, atol=1e-14)
 
 
@@ -488,13 +488,13 @@ def test_domain_slack_is_only_round_off():
 
 
 def test_the_derivation_is_built_once_per_order():
-    bspline._span_basis_evaluator.cache_clear()
+    bspline.span_basis_evaluator.cache_clear()
     bspline.span_basis_coefficients.cache_clear()
     BSplineCurve(GOOD, 5)
-    first = bspline._span_basis_evaluator.cache_info()
+    first = bspline.span_basis_evaluator.cache_info()
     assert (first.misses, first.hits) == (1, 0)
     BSplineCurve(GOOD[::-1], 5, "uniform")
-    second = bspline._span_basis_evaluator.cache_info()
+    second = bspline.span_basis_evaluator.cache_info()
     assert (second.misses, second.hits) == (1, 1)
     assert bspline.span_basis_coefficients(5) is bspline.span_basis_coefficients(5)
 
