@@ -136,6 +136,32 @@ def as_parameters(values, domain, name="lam"):
     return flat, array.shape
 
 
+def as_single_parameter(value, domain, name="lam", why="one construction at a time"):
+    """Check one parameter in the closed ``domain``; return it as a float.
+
+    The rule of every check here: a value that is not a number at all is a ``TypeError``;
+    a number that breaks a rule (an array where one number is due, NaN, a parameter
+    outside the domain) is a ``ValueError``.
+
+    Parameters
+    ----------
+    value : number
+    domain : tuple of float
+        ``(lo, hi)``; round-off outside it is clipped as in :func:`as_parameters`.
+    name : str
+        The argument's name, for the messages.
+    why : str
+        Why one number is needed, said in the message (de Casteljau's and de Boor's
+        constructions take one λ).
+    """
+    array = as_float_array(value, name)
+    if array.ndim != 0:
+        raise ValueError(f"{name} must be a single number in [{float(domain[0]):g}, "
+                         f"{float(domain[1]):g}] ({why}); got an array of shape {array.shape}")
+    flat, _ = as_parameters(array, domain, name)
+    return float(flat[0])
+
+
 def shape_result(values, shape):
     """Shape an evaluator's ``(m, dim)`` result for parameters of ``shape``.
 

@@ -70,7 +70,8 @@ from course._bernstein import (
 )
 from course._symbols import lambdify_into
 from course._piecewise import SMALL
-from course._validation import as_float_array, as_parameters, as_points, shape_result
+from course._validation import (as_parameters, as_points,
+                                as_single_parameter, shape_result)
 from course.curve import Curve
 
 __all__ = [
@@ -260,18 +261,6 @@ def _evaluate_one(weighted, x):
     return np.dot(weights, weighted)
 
 
-def _single_parameter(lam, name="lam"):
-    """Check a single parameter in [0, 1] (de Casteljau and splitting take one λ)."""
-    array = as_float_array(lam, name)
-    if array.ndim != 0:
-        raise ValueError(
-            f"{name} must be a single number in [0, 1] (one de Casteljau construction at a "
-            f"time); got an array of shape {array.shape}"
-        )
-    flat, _ = as_parameters(array, _UNIT_INTERVAL, name)
-    return float(flat[0])
-
-
 # ---------------------------------------------------------------------------------------
 # Curves
 # ---------------------------------------------------------------------------------------
@@ -455,7 +444,8 @@ class BezierCurve(Curve):
 
         Unrolled, the weights are the recursion of eq. 7.14 (:func:`bernstein_recursive`).
         """
-        lam = _single_parameter(lam, "lam")
+        lam = as_single_parameter(lam, _UNIT_INTERVAL, "lam",
+                                  "one de Casteljau construction at a time")
         levels = [self.control_points.copy()]
         while levels[-1].shape[0] > 1:
             previous = levels[-1]

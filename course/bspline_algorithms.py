@@ -36,7 +36,8 @@ Oslo algorithm.
 import numpy as np
 
 from course._knots import domain_of
-from course._validation import DOMAIN_SLACK, as_float_array, as_int, check_finite
+from course._validation import (DOMAIN_SLACK, as_float_array, as_int, as_single_parameter,
+                                check_finite)
 
 # ------------------------------------------------------------------------------- checks
 
@@ -171,22 +172,12 @@ def de_boor_levels(points, order, knots, lam):
         single point P(λ), shape (1, k).
     """
     points, order, knots = check_spline(points, order, knots)
-    lam = _single_parameter(lam, domain_of(order, knots))
+    lam = as_single_parameter(lam, domain_of(order, knots), "lam",
+                              "one de Boor construction at a time")
     span = find_spans(order, knots, np.array([lam]))
     _, levels = blossom(points, order, knots, span, np.full((1, order - 1), lam),
                         keep_levels=True)
     return int(span[0]), [level[0].copy() for level in levels]
-
-
-def _single_parameter(lam, domain):
-    from course._validation import as_parameters
-
-    array = as_float_array(lam, "lam")
-    if array.ndim != 0:
-        raise ValueError("lam must be a single number (one de Boor construction at a time); "
-                         f"got an array of shape {array.shape}")
-    flat, _ = as_parameters(array, domain, "lam")
-    return float(flat[0])
 
 
 def de_boor(curve, lam):

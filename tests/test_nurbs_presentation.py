@@ -42,8 +42,10 @@ def test_de_boor_figure_draws_every_level():
     assert "3.20" in artists.point.get_label()
     with pytest.raises(ValueError, match="domain"):
         artists.update(curve, 9.0)
-    with pytest.raises(TypeError, match="one number"):
+    with pytest.raises(ValueError, match="single number"):
         plot_de_boor(curve, [1.0, 2.0])
+    with pytest.raises(TypeError, match="numeric"):
+        plot_de_boor(curve, "1.0")
     with pytest.raises(TypeError, match="BSplineCurve"):
         plot_de_boor(BezierCurve(POINTS[:4]), 0.5)
 

@@ -535,7 +535,7 @@ def test_de_casteljau_of_degree_zero_is_just_the_point():
 
 
 @pytest.mark.parametrize("lam, error", [(-0.1, ValueError), (1.5, ValueError),
-                                        (np.nan, ValueError), ([0.2, 0.3], TypeError),
+                                        (np.nan, ValueError), ([0.2, 0.3], ValueError),
                                         ("half", TypeError)])
 def test_plot_de_casteljau_refuses_lam_outside_the_domain(lam, error):
     with pytest.raises(error, match="lam"):

@@ -75,3 +75,27 @@ def test_shape_result():
     values = np.arange(6.0).reshape(3, 2)
     assert v.shape_result(values[:1], ()).shape == (2,)
     assert v.shape_result(values, (3,)).shape == (3, 2)
+
+
+@pytest.mark.parametrize("value, error, words", [
+    ([0.2, 0.3], ValueError, "single number"),  # a number breaking the rule: ValueError
+    (np.array([[0.5]]), ValueError, "single number"),
+    (1.5, ValueError, "domain"),
+    (np.nan, ValueError, "finite"),
+    ("half", TypeError, "numeric"),  # not a number at all: TypeError
+    (None, TypeError, "numeric"),
+])
+def test_one_parameter_is_refused_by_one_rule_everywhere(value, error, words):
+    """de Casteljau, de Boor and both figures of them check their λ with the same rule."""
+    from course.bezier import BezierCurve
+    from course.bspline import BSplineCurve
+    from course.bspline_algorithms import de_boor
+    from course.plotting import plot_de_boor, plot_de_casteljau
+
+    bezier = BezierCurve([[0, 0], [1, 2], [3, 1]])
+    spline = BSplineCurve([[0, 0], [1, 2], [3, 1], [4, 0]], order=3)
+    scaled = value * 2 if isinstance(value, float) and value == 1.5 else value  # outside [0, 2]
+    for call in (lambda: bezier.de_casteljau(value), lambda: de_boor(spline, scaled),
+                 lambda: plot_de_casteljau(bezier, value), lambda: plot_de_boor(spline, scaled)):
+        with pytest.raises(error, match=words):
+            call()

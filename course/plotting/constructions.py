@@ -4,24 +4,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from course._validation import as_float_array, as_points, check_finite
+from course._validation import as_points, as_single_parameter
 from course.hull import convex_hull, convex_hull_3d
 from course.plotting.axes import (_axes_for, _geometry_axes, _is_3d, _legend, _move_labels, _pad3,
                                   _plot_points, _refresh_legend, _relabel_legend, _rescale,
                                   set_line_points)
 from course.plotting.curves import _as_samples, _control_points, _draw_control, _want_labels
 from course.plotting.styles import LEVEL_COLORS, _line_style, style
-
-
-def _check_lam(lam):
-    if isinstance(lam, (str, bytes)) or np.ndim(lam) != 0:
-        raise TypeError(f"lam must be one number in [0, 1]; got {lam!r}")
-    value = float(as_float_array(lam, "lam"))
-    check_finite(np.asarray(value), "lam")
-    if not 0.0 <= value <= 1.0:
-        raise ValueError(f"lam must lie in [0, 1], the domain of a Bézier curve (eq. 7.11); "
-                         f"got {value:g}")
-    return value
 
 
 def _casteljau_levels(curve, lam):
@@ -126,7 +115,7 @@ class DeCasteljauArtists(LevelPyramidArtists):
 
     def update(self, curve, lam):
         """Redraw the construction for ``curve`` at parameter ``lam`` (any degree)."""
-        lam = _check_lam(lam)
+        lam = as_single_parameter(lam, (0.0, 1.0), "lam", "the construction at one λ")
         levels = _casteljau_levels(curve, lam)
         if len(levels) - 1 != len(self.levels):  # the degree changed: new construction lines
             for line in set(self.levels) | {self.point}:
@@ -214,7 +203,7 @@ def plot_de_casteljau(curve, lam, ax=None, show_curve=True, labels=None, legend=
     if not isinstance(curve, BezierCurve):
         raise TypeError(f"curve must be a BezierCurve (with control_points); got "
                         f"{type(curve).__name__}")
-    lam = _check_lam(lam)
+    lam = as_single_parameter(lam, (0.0, 1.0), "lam", "the construction at one λ")
     samples = _as_samples(samples)
     levels = _casteljau_levels(curve, lam)
     ax = _axes_for(ax, levels[0].shape[1])

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course._validation import as_float_array, as_points, check_finite
+from course._validation import as_points, as_single_parameter
 from course.plotting.axes import (_axes_for, _geometry_axes, _legend,
                                   _plot_points, _relabel_legend, _tidy, _new_axes, _check_ax,
                                   set_line_points)
@@ -32,13 +32,7 @@ def _check_spline(curve, name="curve"):
 
 
 def _single_lam(curve, lam):
-    if isinstance(lam, (str, bytes)) or np.ndim(lam) != 0:
-        raise TypeError(f"lam must be one number in the curve's domain; got {lam!r}")
-    value = float(check_finite(as_float_array(lam, "lam"), "lam"))
-    lo, hi = curve_domain(curve)
-    if not lo <= value <= hi:
-        raise ValueError(f"lam must lie in the curve's domain [{lo:g}, {hi:g}]; got {value:g}")
-    return value
+    return as_single_parameter(lam, curve_domain(curve), "lam", "the construction at one λ")
 
 
 # --------------------------------------------------------------------------- de Boor
