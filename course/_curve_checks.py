@@ -6,10 +6,15 @@ from course.curve import Curve
 
 
 def check_curve(curve, name="curve"):
-    """Raise TypeError unless ``curve`` is a :class:`course.curve.Curve`."""
+    """Return ``curve`` if it is a :class:`course.curve.Curve`, else raise a clear TypeError.
+
+    The one test the course makes of what it was given as a curve: every kind of the
+    chapter and beyond, and any subclass of ``Curve`` written later, has the interface
+    (``curve(lam, nu)``, ``domain``, ``breaks``, ``dim``), and that is all anyone needs.
+    """
     if not isinstance(curve, Curve):
         raise TypeError(f"{name} must be a course curve (a course.curve.Curve: natural, "
-                        f"Hermite, Bézier, B-spline or PiecewiseCurve); got "
+                        f"Hermite, Bézier, B-spline, NURBS or any subclass of Curve); got "
                         f"{type(curve).__name__}")
     return curve
 

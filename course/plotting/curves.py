@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from course._curve_checks import check_curve
 from course._validation import as_float_array, as_int, as_points
 from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _is_3d, _legend,
                                   add_collection3d_fixed,
@@ -19,18 +20,11 @@ from course.plotting.styles import _line_style, style
 def as_curve(curve, name="curve"):
     """Return ``curve`` if it is a :class:`course.curve.Curve`, else raise a clear TypeError.
 
-    This is the only test the figures make of what they were given: every curve kind of the
-    chapter (NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve), and any subclass of
-    ``Curve`` written later, has a ``domain``, a ``dim`` and, where it has them,
-    ``control_points``; that is all a figure needs.
+    The only test the figures make of what they were given
+    (:func:`course._curve_checks.check_curve`): a ``domain``, a ``dim`` and, where it has
+    them, ``control_points`` are all a figure needs.
     """
-    from course.curve import Curve
-
-    if not isinstance(curve, Curve):
-        raise TypeError(f"{name} must be a curve of the course (a course.curve.Curve: "
-                        f"NaturalSpline, HermiteSpline, BezierCurve, BSplineCurve or any "
-                        f"subclass of Curve); got {type(curve).__name__}")
-    return curve
+    return check_curve(curve, name)
 
 
 def curve_domain(curve):
