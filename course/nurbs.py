@@ -37,7 +37,8 @@ import math
 import numpy as np
 
 from course import bspline_algorithms as algorithms
-from course._piecewise import CHUNK, PiecewisePolynomial
+from course._nurbs_kernel import projected_points
+from course._piecewise import PiecewisePolynomial
 from course._validation import as_float_array, as_points, check_finite
 from course._knots import check_order, domain_of, resolve_knots
 from course.bspline import BSplineCurve, span_basis_evaluator
@@ -166,7 +167,7 @@ class NURBSCurve(Curve):
         source = self.homogeneous if self._rational else points
         breaks, coefficients = span_power_coefficients(source, order, self.knots)
         self._pieces = [PiecewisePolynomial(breaks, coefficients)]
-        # One contiguous row per (coordinate, power), for the projected evaluation.
+        # One contiguous row per (coordinate, power), for the tuned projection.
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
 
     def _repr_fields(self):
@@ -180,70 +181,11 @@ class NURBSCurve(Curve):
             self._pieces.append(self._pieces[-1].derivative())
         return [self._pieces[k](lam).T for k in range(nu + 1)]
 
-    def _points(self, lam):
-        """P(λ) = A / W: W first, then each coordinate by Horner's rule, divided in cache.
-
-        Sorted parameters (``np.linspace``, the usual case) take a path without gathers:
-        the coefficients of each span are repeated for the run of parameters in it.
-        """
-        if lam.shape[0] > 1 and bool(np.all(lam[1:] >= lam[:-1])):
-            return self._sorted_points(lam)
-        pieces = self._pieces[0]
-        dim, top = self.dim, self.order - 1
-        result = np.empty((dim, lam.shape[0]))
-        for start in range(0, lam.shape[0], CHUNK):
-            xs = lam[start:start + CHUNK]
-            span = pieces.spans(xs)
-            s = xs - np.take(pieces.breaks, span, mode="wrap")
-            scratch = np.empty_like(s)
-            weight = np.empty_like(s)
-            for k, acc in [(dim, weight)] + [(k, result[k, start:start + CHUNK])
-                                              for k in range(dim)]:
-                rows = self._rows[k]
-                np.take(rows[top], span, out=acc, mode="wrap")
-                for p in range(top - 1, -1, -1):
-                    acc *= s
-                    np.take(rows[p], span, out=scratch, mode="wrap")
-                    acc += scratch
-                if k == dim:
-                    np.divide(1.0, weight, out=weight)
-                else:
-                    acc *= weight
-        return result.T
-
-    def _sorted_points(self, lam):
-        breaks = self._pieces[0].breaks
-        dim, top = self.dim, self.order - 1
-        count, n_spans = lam.shape[0], breaks.shape[0] - 1
-        # starts[j]: the first parameter of span j (half-open spans, the last one closed).
-        starts = np.empty(n_spans + 1, dtype=np.intp)
-        starts[0], starts[-1] = 0, count
-        starts[1:-1] = np.searchsorted(lam, breaks[1:-1], side="left")
-        result = np.empty((dim, count))
-        for a in range(0, count, CHUNK):
-            b = min(a + CHUNK, count)
-            first = int(np.searchsorted(starts, a, side="right")) - 1
-            last = int(np.searchsorted(starts, b - 1, side="right")) - 1
-            runs = (np.minimum(starts[first + 1:last + 2], b)
-                    - np.maximum(starts[first:last + 1], a))
-            s = lam[a:b] - np.repeat(breaks[first:last + 1], runs)
-            for k in [dim] + list(range(dim)):  # W first, then each coordinate over W
-                rows = self._rows[k][:, first:last + 1]
-                acc = np.repeat(rows[top], runs)
-                for p in range(top - 1, -1, -1):
-                    acc *= s
-                    acc += np.repeat(rows[p], runs)
-                if k == dim:
-                    weight = np.divide(1.0, acc, out=acc)
-                else:
-                    np.multiply(acc, weight, out=result[k, a:b])
-        return result.T
-
     def _evaluate(self, lam, nu):
         if not self._rational:
             return self._homogeneous_derivatives(lam, nu)[nu].T
-        if nu == 0:
-            return self._points(lam)
+        if nu == 0:  # A / W with the divisions fused in (the tuned kernel)
+            return projected_points(self._pieces[0], self._rows, self.dim, lam)
         dim = self.dim
         values = self._homogeneous_derivatives(lam, nu)
         weight = values[0][dim]

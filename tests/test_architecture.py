@@ -138,3 +138,161 @@ def test_layers_flow_one_way():
 def test_no_module_is_over_800_lines(path):
     lines = len(path.read_text(encoding="utf-8").splitlines())
     assert lines <= MAX_LINES, f"{path.relative_to(ROOT)} has {lines} lines"
+
+
+# ------------------------------------------------------------- the curve interface
+
+#: Private protocol of :class:`course.curve.Curve`: a subclass implements these, and only
+#: the class itself (``self``, ``super()``) calls them; everyone else goes through the
+#: public interface (``curve(lam, nu)``, ``curve.evaluate_checked(lam, nu)``).
+CURVE_PROTOCOL = {"_evaluate", "_evaluate_one"}
+
+
+def curve_kinds():
+    """Every subclass of Curve defined in the package (the package imported in full)."""
+    import importlib
+
+    from course.curve import Curve
+
+    for name in all_modules():
+        if part(name) in ("widgets", "gallery", "book", "grading", "__main__"):
+            continue  # presentation builds on the kinds; none defines one
+        importlib.import_module(name)
+    found, todo = set(), [Curve]
+    while todo:
+        for sub in todo.pop().__subclasses__():
+            if sub.__module__.startswith("course.") and sub not in found:
+                found.add(sub)
+                todo.append(sub)
+    return sorted(found, key=lambda c: f"{c.__module__}.{c.__qualname__}")
+
+
+def test_the_curve_kinds_are_found():
+    names = {kind.__name__ for kind in curve_kinds()}
+    assert {"BezierCurve", "BSplineCurve", "NaturalSpline", "HermiteSpline", "NURBSCurve",
+            "RationalBezierCurve", "PiecewiseCurve", "DerivativeCurve"} <= names
+
+
+@pytest.mark.parametrize("kind", curve_kinds(), ids=lambda k: k.__name__)
+def test_every_curve_kind_answers_breaks_as_a_property(kind):
+    import inspect
+
+    assert isinstance(inspect.getattr_static(kind, "breaks"), property), \
+        f"{kind.__name__}.breaks must be a property (where its pieces meet)"
+    assert not hasattr(kind, "span_breaks"), f"{kind.__name__} guesses breaks another way"
+    for method in ("evaluate_checked", "derivative", "bernstein_form"):
+        assert callable(getattr(kind, method, None)), f"{kind.__name__} has no {method}"
+
+
+def _protocol_calls(tree):
+    """``x._evaluate`` (and the rest of the protocol) where x is not self or super()."""
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and node.attr in CURVE_PROTOCOL:
+            owner = node.value
+            if isinstance(owner, ast.Name) and owner.id in ("self", "cls"):
+                continue
+            if isinstance(owner, ast.Call) and getattr(owner.func, "id", None) == "super":
+                continue
+            yield node.lineno, ast.unparse(node)
+
+
+def test_the_private_protocol_is_called_only_inside_its_class():
+    wrong = []
+    for path in sorted(PACKAGE.rglob("*.py")) + sorted((ROOT / "benchmarks").rglob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        wrong += [f"{path.relative_to(ROOT)}:{line}: {text}"
+                  for line, text in _protocol_calls(tree)]
+    assert not wrong, "use curve.evaluate_checked(lam, nu):\n" + "\n".join(wrong)
+
+
+def test_the_protocol_check_catches_a_call_from_outside():
+    tree = ast.parse("def f(curve, lam):\n    return curve._evaluate(lam, 0)\n"
+                     "class C:\n    def g(self, lam):\n        return self._evaluate(lam, 0)\n")
+    assert [text for _, text in _protocol_calls(tree)] == ["curve._evaluate"]
+
+
+# ------------------------------------------------------------- private names
+
+def folder(name, modules):
+    """The package folder a module lives in (a package's own name for its __init__)."""
+    path = modules.get(name)
+    if path is not None and path.name == "__init__.py":
+        return name
+    return name.rpartition(".")[0]
+
+
+def private_imports(path, name, modules):
+    """``(line, target, private name)`` for each private name imported from elsewhere.
+
+    A private name (``_x``) may be imported only between modules of one package folder
+    below ``course`` (``course.plotting.*`` among themselves, say). The top-level modules
+    of ``course`` are each their own home: they share public names only (a private
+    *module*, like ``course._validation``, is imported for its public names). Attribute
+    access on an imported module (``styles._line_style``) counts too.
+    """
+    home = folder(name, modules)
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+
+    def allowed(target):
+        there = folder(target, modules)
+        return home != "course" and (there == home or there.startswith(home + "."))
+
+    aliases, found = {}, []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")
+                anchor = anchor[:len(anchor) - (node.level - 1)]
+                base = ".".join(anchor + ([base] if base else []))
+            if not base.startswith("course"):
+                continue
+            for alias in node.names:
+                if f"{base}.{alias.name}" in modules:
+                    aliases[alias.asname or alias.name] = f"{base}.{alias.name}"
+                elif alias.name.startswith("_") and not alias.name.startswith("__") \
+                        and not allowed(base):
+                    found.append((node.lineno, base, alias.name))
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith("course") and alias.asname:
+                    aliases[alias.asname] = alias.name
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) \
+                and node.value.id in aliases and node.attr.startswith("_") \
+                and not node.attr.startswith("__") and not allowed(aliases[node.value.id]):
+            found.append((node.lineno, aliases[node.value.id], node.attr))
+    return found
+
+
+#: Imports of private names that another helper's open work still holds (the search
+#: machinery of course._polish, being reworked for touch clustering): each entry must
+#: still be needed, so that the list only shrinks.
+PENDING = {("course.intersections", "course._polish", name)
+           for name in ("_contacts", "_outside", "_polish", "_polish_any", "_polish_cubics")}
+
+
+def test_no_private_name_is_imported_from_another_home():
+    modules = all_modules()
+    found = {(name, target, private): line for name, path in modules.items()
+             for line, target, private in private_imports(path, name, modules)}
+    wrong = [f"{name}:{line} imports {private} from {target}"
+             for (name, target, private), line in sorted(found.items())
+             if (name, target, private) not in PENDING]
+    assert not wrong, "\n".join(wrong)
+    stale = PENDING - set(found)
+    assert not stale, f"no longer needed, remove from PENDING: {sorted(stale)}"
+
+
+def test_the_private_import_check_catches_one(tmp_path):
+    package = tmp_path / "course"
+    package.mkdir()
+    source = package / "nurbs.py"
+    source.write_text("from course.bspline import _check_order\n"
+                      "from course import styles as s\nx = s._line_style\n"
+                      "from course._validation import as_int\n")
+    modules = {"course.nurbs": source, "course.bspline": source, "course.styles": source,
+               "course._validation": source}
+    found = private_imports(source, "course.nurbs", modules)
+    assert sorted(private for _, _, private in found) == ["_check_order", "_line_style"]

@@ -20,6 +20,7 @@ from hypothesis.extra.numpy import arrays
 from scipy.interpolate import BPoly
 
 import course.bezier as bz
+from course import _bezier_kernel
 from course.bezier import BezierCurve, bernstein, bernstein_recursive, bezier_matrix
 from course.bezier_surface import BezierSurface
 
@@ -187,7 +188,7 @@ def test_bezier_matrix_reproduces_the_curve_numerically():
 @pytest.mark.parametrize("n", range(9))
 def test_nested_form_is_eq_7_11(n):
     # The fast evaluator's SymPy form, multiplied back by μ^n with t = λ/μ, is eq. 7.11.
-    t, a, c, nested = bz._nested_form(n)
+    t, a, c, nested = _bezier_kernel.nested_form(n)
     assert list(c) == [math.comb(n, i) for i in range(n + 1)]
     points = sympy.symbols(f"P0:{n + 1}")
     mu = 1 - LAM
@@ -255,19 +256,19 @@ def test_chunks_and_mixed_halves_match_de_casteljau(points, lam, chunk):
     lam = np.concatenate([lam, 1 - lam[::-1], [0.5, 0.0, 1.0]])
     curve = BezierCurve(points)
     expected = naive_curve(points, lam)
-    original = bz.CHUNK
-    bz.CHUNK = chunk
+    original = _bezier_kernel.CHUNK
+    _bezier_kernel.CHUNK = chunk
     try:
         ours = curve(lam)
     finally:
-        bz.CHUNK = original
+        _bezier_kernel.CHUNK = original
     assert_close(ours, expected, atol=1e-10 * scale(points))
 
 
 def test_large_unsorted_input_matches_vectorised_de_casteljau():
     rng = np.random.default_rng(7)
     points = rng.uniform(-1, 1, (13, 3))
-    lam = rng.random(3 * bz.CHUNK + 5)
+    lam = rng.random(3 * _bezier_kernel.CHUNK + 5)
     level = np.repeat(points[None], lam.size, axis=0)  # (m, n+1, dim)
     while level.shape[1] > 1:
         level = (1 - lam)[:, None, None] * level[:, :-1] + lam[:, None, None] * level[:, 1:]
