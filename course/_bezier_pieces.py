@@ -79,7 +79,7 @@ def rational_bezier_pieces(curve):
     Notes
     -----
     A NURBS span is the projection of a polynomial span in homogeneous coordinates
-    (w x, w y, w): its Bézier extraction (:func:`course.bspline_algorithms.bezier_pieces`)
+    (w x, w y, w): its Bézier extraction (:func:`course.bspline_algorithms.extract_bezier`)
     gives the points w_i P_i and weights w_i of a rational Bézier piece. With positive
     weights the piece lies in the convex hull of its points P_i, and its tangent in the
     cone of its polygon legs, which is all the search below needs.

@@ -32,7 +32,7 @@ def projected_points(pieces, rows, dim, lam):
     result = np.empty((dim, lam.shape[0]))
     for start in range(0, lam.shape[0], CHUNK):
         xs = lam[start:start + CHUNK]
-        span = pieces.spans(xs)
+        span = pieces.locate(xs)
         s = xs - np.take(pieces.breaks, span, mode="wrap")
         scratch = np.empty_like(s)
         weight = np.empty_like(s)

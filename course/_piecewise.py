@@ -104,7 +104,7 @@ class PiecewisePolynomial:
         ``coefficients[j, p]`` multiplies ``(λ - breaks[j])**p`` on span j.
     """
 
-    def __init__(self, breaks, coefficients, locator=None):
+    def __init__(self, breaks, coefficients, locate=None):
         breaks = np.ascontiguousarray(breaks, dtype=np.float64)
         coefficients = np.asarray(coefficients, dtype=np.float64)
         n_spans, n_coef, dim = coefficients.shape
@@ -115,7 +115,7 @@ class PiecewisePolynomial:
         self.dim, self.n_coef, self.n_spans = dim, n_coef, n_spans
         # One contiguous row per (coordinate, power): rows[k, p, j].
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
-        self.spans = locator if locator is not None else SpanLocator(breaks)
+        self.locate = locate if locate is not None else SpanLocator(breaks)
         # For the small-call path: the interior breaks (searchsorted on them is the span
         # index itself, the last span closed).
         self._inner = breaks[1:-1]
@@ -130,7 +130,7 @@ class PiecewisePolynomial:
         top = self.n_coef - 1
         for start in range(0, x.shape[0], CHUNK):
             xs = x[start:start + CHUNK]
-            span = self.spans(xs)
+            span = self.locate(xs)
             s = xs - np.take(self.breaks, span, mode="wrap")
             scratch = np.empty_like(s)
             for k in range(self.dim):
@@ -176,6 +176,6 @@ class PiecewisePolynomial:
     def derivative(self):
         """Return the derivative as a new PiecewisePolynomial (one degree lower)."""
         if self.n_coef == 1:
-            return PiecewisePolynomial(self.breaks, np.zeros_like(self.coefficients), self.spans)
+            return PiecewisePolynomial(self.breaks, np.zeros_like(self.coefficients), self.locate)
         powers = np.arange(1, self.n_coef, dtype=np.float64)[None, :, None]
-        return PiecewisePolynomial(self.breaks, self.coefficients[:, 1:, :] * powers, self.spans)
+        return PiecewisePolynomial(self.breaks, self.coefficients[:, 1:, :] * powers, self.locate)

@@ -489,7 +489,7 @@ class BSplineCurve(PiecewiseCurve):
             (partition of unity) and ``basis(lam) @ control_points == self(lam)``.
         """
         flat, shape = as_parameters(lam, self.domain, "lam")
-        index = self._pieces[0].spans(flat)
+        index = self._pieces[0].locate(flat)
         s = (flat - self.breaks[index])[:, None]
         top = self.order - 1
         values = np.take(self._basis_by_power[top], index, axis=0)
@@ -586,11 +586,11 @@ class BSplineCurve(PiecewiseCurve):
         list of BezierCurve
             Piece q, of degree d-1 (eq. 7.11), draws the curve on the span
             [breaks[q], breaks[q+1]], reparametrised to [0, 1]; see
-            :func:`course.bspline_algorithms.bezier_pieces`.
+            :func:`course.bspline_algorithms.extract_bezier`.
         """
         from course.bezier import BezierCurve
 
-        _, pieces = bspline_algorithms.bezier_pieces(self.control_points, self.order,
+        _, pieces = bspline_algorithms.extract_bezier(self.control_points, self.order,
                                                      self.knots)
         return [BezierCurve(piece) for piece in pieces]
 

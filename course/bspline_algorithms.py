@@ -21,7 +21,7 @@ identity says that the control point P_i of a spline on knots λ is b_μ(λ_{i+1
 * **de Boor** (:func:`de_boor_levels`) is the blossom at (λ, ..., λ), keeping every level;
 * **refinement** (:func:`refine_knots`, the Oslo algorithm in its blossom form) evaluates
   the blossom at the new knots τ_{j+1} ... τ_{j+p} for every new control point at once;
-* **Bézier extraction** (:func:`bezier_pieces`) is the blossom at (a, ..., a, b, ..., b)
+* **Bézier extraction** (:func:`extract_bezier`) is the blossom at (a, ..., a, b, ..., b)
   on each span [a, b];
 * **degree elevation** (:func:`elevate_degree`) averages the p+1 blossoms that leave out
   one of p+1 arguments.
@@ -418,7 +418,7 @@ def _blossom_at_knots(points, order, knots, tau, new_order):
 # ---------------------------------------------------------------- extraction, elevation
 
 
-def bezier_pieces(points, order, knots):
+def extract_bezier(points, order, knots):
     """Bézier extraction: the control points of the curve on each non-empty span.
 
     Parameters

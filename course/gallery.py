@@ -264,11 +264,11 @@ def _visual_language():
     markers = ["control_points", "point", "selection", "knots"]
     y = 0.0
     for role in lines:
-        ax.plot([0, 1], [y, y], **plotting._line_style(role))
+        ax.plot([0, 1], [y, y], **plotting.line_style(role))
         ax.text(1.15, y, role, va="center", fontsize=12)
         y -= 1
     for role in markers:
-        ax.plot([0.5], [y], **plotting._line_style(role, clip_on=True))
+        ax.plot([0.5], [y], **plotting.line_style(role, clip_on=True))
         ax.text(1.15, y, role, va="center", fontsize=12)
         y -= 1
     ax.add_patch(Rectangle((0, y - 0.3), 1, 0.6, **plotting.style("hull")))
@@ -278,7 +278,7 @@ def _visual_language():
         ax.text(4.55, -k, f"basis {k}", va="center", fontsize=12)
     for r, color in enumerate(plotting.LEVEL_COLORS, start=1):
         y_r = -len(plotting.BASIS_COLORS) - r
-        ax.plot([3.4, 4.4], [y_r, y_r], **plotting._line_style(
+        ax.plot([3.4, 4.4], [y_r, y_r], **plotting.line_style(
             "construction", color=color, linewidth=2.0 - 0.2 * (r - 1)))
         ax.text(4.55, y_r, f"de Casteljau level {r}", va="center", fontsize=12)
     for k, name in enumerate(plotting.COURSE_COLORMAPS):

@@ -62,7 +62,7 @@ _TWO_POINTS_RULE = "a Hermite segment joins two points P_k and P_{k+1}, eq. 7.7"
 # --------------------------------------------------------------------------- derivation
 
 
-def _power_row():
+def _power_basis_row():
     """Return the row ``[λ³, λ², λ, 1]`` of eq. 7.5 as a 1 x 4 SymPy matrix."""
     import sympy
 
@@ -99,7 +99,7 @@ def hermite_boundary_matrix():
     import sympy
 
     lam = lam_symbol()
-    row = _power_row()
+    row = _power_basis_row()
     slope = row.diff(lam)
     rows = [row.subs(lam, 0), row.subs(lam, 1), slope.subs(lam, 0), slope.subs(lam, 1)]
     return sympy.ImmutableMatrix(sympy.Matrix.vstack(*rows))
@@ -164,7 +164,7 @@ def hermite_blending():
     """
     import sympy
 
-    row = _power_row() * hermite_matrix()
+    row = _power_basis_row() * hermite_matrix()
     return tuple(sympy.expand(entry) for entry in row)
 
 

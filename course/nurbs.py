@@ -248,7 +248,7 @@ class NURBSCurve(Curve):
         list of RationalBezierCurve
             Piece q draws the curve on [breaks[q], breaks[q+1]], reparametrised to [0, 1].
         """
-        _, pieces = algorithms.bezier_pieces(*self._as_arrays())
+        _, pieces = algorithms.extract_bezier(*self._as_arrays())
         return [RationalBezierCurve(piece[:, :-1] / piece[:, -1:], piece[:, -1])
                 for piece in pieces]
 
@@ -258,7 +258,7 @@ class NURBSCurve(Curve):
         Returns the points P_i (shape (S, d, dim)) and weights w_i (shape (S, d)) of each
         span's piece; see :meth:`course.curve.Curve.bernstein_form`.
         """
-        _, pieces = algorithms.bezier_pieces(*self._as_arrays())
+        _, pieces = algorithms.extract_bezier(*self._as_arrays())
         weights = pieces[:, :, -1]
         return pieces[:, :, :-1] / weights[:, :, None], weights
 

@@ -256,7 +256,7 @@ def test_refine_errors():
 
 @pytest.mark.parametrize("curve", CURVES, ids=IDS)
 def test_bezier_pieces_draw_the_curve(curve):
-    breaks, pieces = alg.bezier_pieces(curve.control_points, curve.order, curve.knots)
+    breaks, pieces = alg.extract_bezier(curve.control_points, curve.order, curve.knots)
     spans = np.unique(curve.knots[curve.order - 1:len(curve.control_points) + 1])
     np.testing.assert_array_equal(breaks, spans)
     assert pieces.shape == (len(spans) - 1, curve.order, curve.control_points.shape[1])
@@ -270,7 +270,7 @@ def test_bezier_pieces_draw_the_curve(curve):
 
 def test_bezier_pieces_equal_insertion_to_multiplicity_d_minus_1():
     curve = CURVES[2]
-    breaks, pieces = alg.bezier_pieces(curve.control_points, 4, curve.knots)
+    breaks, pieces = alg.extract_bezier(curve.control_points, 4, curve.knots)
     inner = breaks[1:-1]
     extra = np.repeat(inner, [3 - alg.multiplicity(curve.knots, k) for k in inner])
     points, _ = alg.refine_knots(curve.control_points, 4, curve.knots, extra)
@@ -303,8 +303,8 @@ def test_elevate_degree(curve):
     for value in np.unique(old_knots):
         assert alg.multiplicity(knots, value) == alg.multiplicity(old_knots, value) + 1
     # the elevated Bézier pieces are the elevated pieces of the original
-    _, pieces = alg.bezier_pieces(curve.control_points, curve.order, curve.knots)
-    _, raised = alg.bezier_pieces(points, curve.order + 1, knots)
+    _, pieces = alg.extract_bezier(curve.control_points, curve.order, curve.knots)
+    _, raised = alg.extract_bezier(points, curve.order + 1, knots)
     for piece, up in zip(pieces, raised):
         np.testing.assert_allclose(BezierCurve(piece).elevate().control_points, up, atol=1e-12)
 

@@ -211,7 +211,7 @@ def test_matches_scipy_with_very_uneven_chords():
     x = np.concatenate([[0], np.cumsum(steps)])
     points = np.column_stack([x, x**2])
     spline = NaturalSpline(points, "chord")
-    assert spline._pieces[0].spans.most > spline._pieces[0].spans.MOST
+    assert spline._pieces[0].locate.most > spline._pieces[0].locate.MOST
     assert_matches_scipy(points, "chord")
 
 

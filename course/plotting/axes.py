@@ -47,11 +47,11 @@ def _axes_for(ax, dim, size=None):
         if dim == 3 and not _is_3d(ax):
             raise ValueError("ax is a 2-D axes but the points are 3-D; pass a 3-D axes "
                              "(fig.add_subplot(projection='3d')) or ax=None")
-    _tidy(ax)
+    tidy_axes(ax)
     return ax
 
 
-def _tidy(ax):
+def tidy_axes(ax):
     """The course's quiet axes: light grid, no top and right frame."""
     if _is_3d(ax):
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):

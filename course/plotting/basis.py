@@ -5,9 +5,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from course._validation import as_int
-from course.plotting.axes import _check_ax, _is_3d, _new_axes, _tidy
+from course.plotting.axes import _check_ax, _is_3d, _new_axes, tidy_axes
 from course.plotting.curves import _as_samples
-from course.plotting.styles import _SIZE_BASIS, NEUTRALS, ROLE_STYLES, _line_style, basis_style, style
+from course.plotting.styles import _SIZE_BASIS, NEUTRALS, ROLE_STYLES, line_style, basis_style, style
 
 def _basis_model(curve_or_basis, samples):
     """``(lam, values (m, k), labels, symbol, knots or None, kind, sums_to_one)`` for a basis.
@@ -135,7 +135,7 @@ class BasisArtists:
         if self.partition_of_unity and self.sums_to_one:
             label = rf"$\Sigma_i\, {self.symbol} = 1$"
             total = values.sum(axis=1)
-            self.sum = ax.plot(self.lam, total, **_line_style("sum", label=label))[0]
+            self.sum = ax.plot(self.lam, total, **line_style("sum", label=label))[0]
             if self.legend:
                 middle = len(self.lam) // 2
                 self.sum_name = ax.annotate(
@@ -209,7 +209,7 @@ def _draw_knots(ax, knots, lam):
     values, counts = np.unique(inside, return_counts=True)
     transform = ax.get_xaxis_transform()  # x in data, y in axes fraction
     ticks = ax.plot(inside, np.zeros_like(inside), transform=transform,
-                    **_line_style("knots", label=r"knots $\lambda_i$"))[0]
+                    **line_style("knots", label=r"knots $\lambda_i$"))[0]
     guides = LineCollection([[(v, 0.0), (v, 1.0)] for v in values], transform=transform,
                             **style("knot_guides"))
     ax.add_collection(guides, autolim=False)
@@ -273,7 +273,7 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
     _check_ax(ax)
     if _is_3d(ax):
         raise ValueError("ax must be a 2-D axes for blending functions; got a 3-D axes")
-    _tidy(ax)
+    tidy_axes(ax)
     lines = [_basis_line(ax, lam, values[:, i], i, labels[i]) for i in range(values.shape[1])]
     artists = BasisArtists(lines=lines, knots=None, guides=None, multiplicity=[], sum=None,
                            fill=None, lam=lam, kind=kind, ax=ax, symbol=symbol, highlight=highlight,

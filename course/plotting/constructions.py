@@ -10,7 +10,7 @@ from course.plotting.axes import (_axes_for, _geometry_axes, _is_3d, _legend, _m
                                   _plot_points, _refresh_legend, _relabel_legend, _rescale,
                                   set_line_points)
 from course.plotting.curves import _as_samples, _control_points, _draw_control, _want_labels
-from course.plotting.styles import LEVEL_COLORS, _line_style, style
+from course.plotting.styles import LEVEL_COLORS, line_style, style
 
 
 def _casteljau_levels(curve, lam):
@@ -90,9 +90,9 @@ def _draw_pyramid(ax, curve, levels, control, lam, domain, show_curve=True, labe
     if show_curve:
         lo, hi = domain
         whole = _plot_points(ax, np.asarray(curve(np.linspace(lo, hi, samples))),
-                             **_line_style("faded_curve", label=None))
+                             **line_style("faded_curve", label=None))
         traced = _plot_points(ax, np.asarray(curve(np.linspace(lo, lam, samples))),
-                              **_line_style("curve", label=r"$P(\lambda)$"))
+                              **line_style("curve", label=r"$P(\lambda)$"))
     control_artists = _draw_control(ax, control, _want_labels(labels, len(control)))
     extra = before_levels(ax) if before_levels is not None else None
     lines, point = _draw_levels(ax, levels, lam)
@@ -135,7 +135,7 @@ def _draw_levels(ax, levels, lam):
     lines = []
     for r, level in enumerate(levels[1:-1], start=1):
         lines.append(_plot_points(ax, level, **_level_style(r, n)))
-    point = _plot_points(ax, levels[-1], **_line_style("point", label=_point_legend(lam)))
+    point = _plot_points(ax, levels[-1], **line_style("point", label=_point_legend(lam)))
     if n >= 1:
         lines.append(point)
     return lines, point
@@ -145,9 +145,9 @@ def _level_style(r, n):
     """The style of construction level r of n: one hue per level, thinning; the last
     (tangent) level emphasised."""
     if r == n - 1:
-        return _line_style("tangent_segment", label=r"tangent at $P(\lambda)$")
+        return line_style("tangent_segment", label=r"tangent at $P(\lambda)$")
     weight = 2.0 - 0.8 * (r - 1) / max(n - 3, 1)
-    return _line_style("construction", color=LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)],
+    return line_style("construction", color=LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)],
                        linewidth=weight, label=f"level {r}")
 
 

@@ -15,7 +15,7 @@ from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _is_3
                                   add_collection3d_fixed,
                                   _move_labels, _pad3, _plot_points, _refresh_legend, _rescale,
                                   set_line_points)
-from course.plotting.styles import _line_style, style
+from course.plotting.styles import line_style, style
 
 def as_curve(curve, name="curve"):
     """Return ``curve`` if it is a :class:`course.curve.Curve`, else raise a clear TypeError.
@@ -110,9 +110,9 @@ class ControlGraphArtists:
 
 
 def _draw_control(ax, points, labels, legend_labels=True):
-    graph = _plot_points(ax, points, **_line_style(
+    graph = _plot_points(ax, points, **line_style(
         "control_graph", label="control graph" if legend_labels else None))
-    markers = _plot_points(ax, points, **_line_style(
+    markers = _plot_points(ax, points, **line_style(
         "control_points", label="control points $P_i$" if legend_labels else None))
     texts = _draw_labels(ax, points) if labels else []
     return ControlGraphArtists(points=markers, graph=graph, labels=texts, ax=ax)
@@ -237,7 +237,7 @@ def _draw_depth_cues(ax, points, control):
     tops = control if control is not None else points[[0, -1]]
     floor = float(min(points[:, 2].min(), tops[:, 2].min()))
     shadow = ax.plot(points[:, 0], points[:, 1], np.full(len(points), floor),
-                     **_line_style("shadow", label=None))[0]
+                     **line_style("shadow", label=None))[0]
     drops = Line3DCollection(_drop_segments(tops, floor), **style("drop_lines"))
     add_collection3d_fixed(ax, drops)
     return shadow, drops, floor
@@ -343,7 +343,7 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
     lam, points = _sample(curve, samples)
     dim = points.shape[1]
     ax = _axes_for(ax, dim)
-    kwargs = _line_style("curve", label=label if label is not None else r"$P(\lambda)$")
+    kwargs = line_style("curve", label=label if label is not None else r"$P(\lambda)$")
     kwargs.update(line_kwargs)
     line = _plot_points(ax, points, **kwargs)
 
@@ -351,11 +351,11 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
     marker = graph = None
     texts = []
     if control is not None:
-        graph = _plot_points(ax, control, **_line_style("control_graph", label="control graph"))
+        graph = _plot_points(ax, control, **line_style("control_graph", label="control graph"))
         graph.set_visible(bool(control_graph))
         if not control_graph:
             graph.set_label(None)
-        marker = _plot_points(ax, control, **_line_style("control_points",
+        marker = _plot_points(ax, control, **line_style("control_points",
                                                           label="control points $P_i$"))
         marker.set_visible(bool(control_points))
         if not control_points:
@@ -500,7 +500,7 @@ def plot_highlight(curve, spans, ax=None, samples=60, label="highlighted spans")
     bands = []
     for k, (a, b) in enumerate(intervals):
         points = np.asarray(curve(np.linspace(a, b, samples)), dtype=float)
-        bands.append(_plot_points(ax, points, **_line_style(
+        bands.append(_plot_points(ax, points, **line_style(
             "highlight", label=label if k == 0 else None)))
     _refresh_legend(ax)
     return HighlightArtists(bands=bands, intervals=intervals, ax=ax, samples=samples,

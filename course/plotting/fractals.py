@@ -13,7 +13,7 @@ from course.plotting._fractal_base import (_UPDATERS, FractalArtists, _add_fill,
                                            _fractal_axes)
 from course.plotting.axes import _legend, _rescale
 from course.plotting.heights import plot_height_field
-from course.plotting.styles import ROLE_STYLES, _line_style, colormap, style
+from course.plotting.styles import ROLE_STYLES, line_style, colormap, style
 
 def plot_fractal_points(points, ax=None, size=None, color=None):
     """Draw a fractal point set, e.g. the chaos game or the Barnsley fern (self-affine, 7.6.1).
@@ -35,7 +35,7 @@ def plot_fractal_points(points, ax=None, size=None, color=None):
     points = as_points(points, "points", dims=(2,))
     ax = _fractal_axes(ax)
     size = float(size) if size is not None else float(np.clip(60.0 / np.sqrt(len(points)), 0.3, 4))
-    kwargs = _line_style("fractal_points", markersize=size)
+    kwargs = line_style("fractal_points", markersize=size)
     if color is not None:
         kwargs["color"] = color
     line = ax.plot(points[:, 0], points[:, 1], rasterized=len(points) > 5000, **kwargs)[0]
@@ -73,7 +73,7 @@ def plot_fractal_polyline(points, ax=None, closed=False, fill=None, **line_kwarg
     points = as_points(points, "points", dims=(2,), min_points=2)
     ax = _fractal_axes(ax)
     drawn = np.vstack([points, points[:1]]) if closed else points
-    kwargs = _line_style("fractal_line")
+    kwargs = line_style("fractal_line")
     kwargs.update(line_kwargs)
     line = ax.plot(drawn[:, 0], drawn[:, 1], **kwargs)[0]
     patch = None
@@ -612,9 +612,9 @@ def plot_box_counting(result, counts=None, ax=None):
     x, y = np.log(1.0 / scales), np.log(counts)
     slope, intercept = np.polyfit(x, y, 1)
     ax = _fractal_axes(ax)
-    data = ax.plot(x, y, **_line_style("control_points", label=r"boxes $N(\varepsilon)$"))[0]
+    data = ax.plot(x, y, **line_style("control_points", label=r"boxes $N(\varepsilon)$"))[0]
     fit = ax.plot(x, intercept + slope * x,
-                  **_line_style("fit", label=f"slope $D \\approx {slope:.3f}$"))[0]
+                  **line_style("fit", label=f"slope $D \\approx {slope:.3f}$"))[0]
     ax.set_xlabel(r"$\log(1/\varepsilon)$")
     ax.set_ylabel(r"$\log N(\varepsilon)$")
     _legend(ax)

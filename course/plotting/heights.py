@@ -5,7 +5,7 @@ import numpy as np
 from course._validation import as_float_array, check_finite
 from course.plotting._fractal_base import _UPDATERS, FractalArtists, _add_fill, _fractal_axes
 from course.plotting.axes import _axes_for, _is_3d, _rescale
-from course.plotting.styles import _line_style, colormap, style
+from course.plotting.styles import line_style, colormap, style
 
 def _as_heights(heights):
     array = check_finite(as_float_array(heights, "heights"), "heights")
@@ -62,7 +62,7 @@ def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
         x = np.linspace(x0, x1, len(heights))
         floor = _profile_base(heights, base)
         ground = _add_fill(ax, _profile_fill_verts(x, heights, floor), "profile_fill")
-        line = ax.plot(x, heights, **_line_style("profile"))[0]
+        line = ax.plot(x, heights, **line_style("profile"))[0]
         ax.set_xlabel("$x$")
         ax.set_ylabel("height")
         _rescale(ax)

@@ -12,11 +12,11 @@ import numpy as np
 
 from course._validation import as_points, as_single_parameter
 from course.plotting.axes import (_axes_for, _geometry_axes, _legend,
-                                  _plot_points, _relabel_legend, _tidy, _new_axes, _check_ax,
+                                  _plot_points, _relabel_legend, tidy_axes, _new_axes, _check_ax,
                                   set_line_points)
 from course.plotting.constructions import LevelPyramidArtists, _draw_pyramid
 from course.plotting.curves import _as_samples, _draw_control, curve_domain
-from course.plotting.styles import BASIS_COLORS, _C, _line_style, style
+from course.plotting.styles import BASIS_COLORS, _C, line_style, style
 
 __all__ = ["BezierPiecesArtists", "DeBoorArtists", "FitArtists", "RefinementArtists",
            "WeightArtists", "plot_bezier_pieces", "plot_de_boor", "plot_fit", "plot_radius_error",
@@ -110,7 +110,7 @@ def plot_de_boor(curve, lam, ax=None, show_curve=True, labels=None, legend=True,
     ax = _axes_for(ax, points.shape[1])
 
     def acting(ax):
-        return _plot_points(ax, levels[0], **_line_style(
+        return _plot_points(ax, levels[0], **line_style(
             "construction", color=_C["orange"], linewidth=2.2, markersize=9,
             label=f"the d = {len(levels)} points acting on λ"))
 
@@ -186,12 +186,12 @@ def plot_refinement(curve, refined, ax=None, legend=True, samples=400):
     new = np.asarray(refined.control_points)
     ax = _axes_for(ax, old.shape[1])
     lo, hi = curve_domain(curve)
-    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **_line_style("curve"))
-    old_graph = _plot_points(ax, old, **_line_style("control_graph",
+    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **line_style("curve"))
+    old_graph = _plot_points(ax, old, **line_style("control_graph",
                                                     label=f"before: {len(old)} points"))
-    old_points = _plot_points(ax, old, **_line_style("control_points", color=_C["black"],
+    old_points = _plot_points(ax, old, **line_style("control_points", color=_C["black"],
                                                      markersize=6, label=None))
-    new_graph = _plot_points(ax, new, **_line_style(
+    new_graph = _plot_points(ax, new, **line_style(
         "construction", linewidth=1.8, markersize=7, label=f"after: {len(new)} points"))
     new_points = new_graph
     _geometry_axes(ax, old.shape[1])
@@ -242,13 +242,13 @@ def plot_bezier_pieces(curve, ax=None, legend=True, samples=80):
     for q, piece in enumerate(pieces):
         color = BASIS_COLORS[q % len(BASIS_COLORS)]
         points = np.asarray(piece.control_points)
-        graphs.append(_plot_points(ax, points, **_line_style(
+        graphs.append(_plot_points(ax, points, **line_style(
             "construction", color=color, linestyle=(0, (4, 2)), label=None)))
-        curves.append(_plot_points(ax, piece(s), **_line_style(
+        curves.append(_plot_points(ax, piece(s), **line_style(
             "curve", color=color, label=f"piece {q}" if q < 8 else None)))
     ends = np.array([np.asarray(p.control_points)[0] for p in pieces]
                     + [np.asarray(pieces[-1].control_points)[-1]])
-    joints = _plot_points(ax, ends, **_line_style("point", markersize=9,
+    joints = _plot_points(ax, ends, **line_style("point", markersize=9,
                                                   label="joints (the knots)"))
     _geometry_axes(ax, dim)
     if legend:
@@ -304,7 +304,7 @@ def plot_weights(curve, ax=None, legend=True, samples=400):
         raise ValueError("plot_weights draws 2-D curves (the weights are written in the plane)")
     ax = _axes_for(ax, 2)
     lo, hi = curve_domain(curve)
-    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **_line_style("curve"))
+    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **line_style("curve"))
     control = _draw_control(ax, points, False)
     texts = [ax.annotate(_weight_text(w), point, fontsize=8, color="0.25",
                          xytext=(4, 4), textcoords="offset points")
@@ -341,7 +341,7 @@ def plot_radius_error(curves, center, radius, labels=None, ax=None, samples=4000
         ax = _new_axes(2, size=(7.2, 3.6))
     else:
         _check_ax(ax)
-    _tidy(ax)
+    tidy_axes(ax)
     labels = labels or [type(c).__name__ for c in curves]
     lines = []
     for q, (curve, label) in enumerate(zip(curves, labels)):
@@ -419,10 +419,10 @@ def plot_fit(data, curve, ax=None, legend=True, samples=1000):
                         zorder=4, label=f"data ({len(data)} points)")
     lo, hi = curve_domain(curve)
     line = _plot_points(ax, curve(np.linspace(lo, hi, samples)),
-                        **_line_style("curve", label="fitted B-spline"))
+                        **line_style("curve", label="fitted B-spline"))
     points = np.asarray(curve.control_points)
-    graph = _plot_points(ax, points, **_line_style("control_graph", alpha=0.7, label=None))
-    markers = _plot_points(ax, points, **_line_style("control_points", markersize=5,
+    graph = _plot_points(ax, points, **line_style("control_graph", alpha=0.7, label=None))
+    markers = _plot_points(ax, points, **line_style("control_points", markersize=5,
                                                      label=_fit_label(len(points))))
     _geometry_axes(ax, data.shape[1])
     if legend:

@@ -218,7 +218,7 @@ def colormap(name):
     return matplotlib.colormaps[name]
 
 
-def _line_style(role, **overrides):
+def line_style(role, **overrides):
     """The role's style without the keys that ``Axes.plot`` does not take."""
     kwargs = style(role, **overrides)
     for key in ("cmap", "interior", "shade", "antialiased"):

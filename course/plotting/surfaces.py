@@ -7,7 +7,7 @@ import numpy as np
 from course.plotting.axes import (add_collection3d_fixed, _axes_for, _is_3d, _legend, _plot_points, fit_3d_box,
                                   set_line_points)
 from course.plotting.curves import _as_samples
-from course.plotting.styles import _line_style, style
+from course.plotting.styles import line_style, style
 
 def _surface_mesh(surface, samples):
     mesh = surface.mesh(*samples)
@@ -138,7 +138,7 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
         net = Line3DCollection(_net_segments(grid), label="control net",
                                **style("control_net"))
         add_collection3d_fixed(ax, net)  # the surface sets the limits
-        markers = _plot_points(ax, grid.reshape(-1, 3), **_line_style(
+        markers = _plot_points(ax, grid.reshape(-1, 3), **line_style(
             "control_points", markersize=6, label=r"control points $P_{i,j}$"))
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
