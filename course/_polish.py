@@ -55,15 +55,11 @@ def _polish(power_a, power_b, ua, ub):
             ab += da * db
             fa += f * da
             fb += f * db
-        det = aa * bb - ab * ab
-        touch = not det > 1e-6 * aa * bb  # nearly parallel tangents: a tangential touch
-        if not det > 1e-10 * aa * bb:  # parallel tangents (a touch): damp the step
-            damping = 1e-6 * (aa + bb)
-            aa, bb = aa + damping, bb + damping
-            det = aa * bb - ab * ab
-            if not det > 0.0:
-                break
-        step_a, step_b = (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det
+        step = _damped_step(aa, bb, ab, fa, fb)
+        if step is None:
+            touch = True
+            break
+        step_a, step_b, touch = step
         ua, ub = ua - step_a, ub - step_b
         if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
             return ua, ub, math.inf, False  # it left the pieces: a near miss
@@ -82,6 +78,25 @@ def _polish(power_a, power_b, ua, ub):
             vb = vb * ub + c
         residual += (va - vb) ** 2
     return ua, ub, math.sqrt(residual), touch
+
+
+def _damped_step(aa, bb, ab, fa, fb):
+    """One Gauss-Newton step for |A(u_a) - B(u_b)|², damped where the tangents are parallel.
+
+    ``aa, bb, ab`` are A'·A', B'·B', A'·B' and ``fa, fb`` are F·A', F·B' with F = A - B.
+    Returns ``(step_a, step_b, touch)``, touch True for nearly parallel tangents (a
+    tangential touch, where the undamped 2×2 system is singular); None if even the damped
+    system is (both tangents zero).
+    """
+    det = aa * bb - ab * ab
+    touch = not det > 1e-6 * aa * bb
+    if not det > 1e-10 * aa * bb:  # parallel tangents (a touch): damp the step
+        damping = 1e-6 * (aa + bb)
+        aa, bb = aa + damping, bb + damping
+        det = aa * bb - ab * ab
+        if not det > 0.0:
+            return None
+    return (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det, touch
 
 
 def _polish_cubics(power_a, power_b, ua, ub):
@@ -150,15 +165,11 @@ def _polish_any(a, span_a, b, span_b, ua, ub):
         f = [x - y for x, y in zip(pa, pb)]
         fa = sum(x * y for x, y in zip(f, da))
         fb = sum(x * y for x, y in zip(f, db))
-        det = aa * bb - ab * ab
-        touch = not det > 1e-6 * aa * bb
-        if not det > 1e-10 * aa * bb:
-            damping = 1e-6 * (aa + bb)
-            aa, bb = aa + damping, bb + damping
-            det = aa * bb - ab * ab
-            if not det > 0.0:
-                break
-        step_a, step_b = (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det
+        step = _damped_step(aa, bb, ab, fa, fb)
+        if step is None:
+            touch = True
+            break
+        step_a, step_b, touch = step
         ua, ub = ua - step_a, ub - step_b
         if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
             return ua, ub, math.inf, False

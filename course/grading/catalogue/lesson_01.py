@@ -20,10 +20,6 @@ NOTEBOOK.choice(
 )
 
 
-#: The kinds of joint, strongest first.
-JOINTS = ("C2", "C1", "G1", "C0", "none")
-
-
 def _join_reference(left, right, tol=1e-9):
     left, right = np.asarray(left, float), np.asarray(right, float)
     if not np.allclose(left[0], right[0], atol=tol):
