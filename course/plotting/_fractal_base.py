@@ -2,7 +2,7 @@
 
 from dataclasses import dataclass, field
 
-from course.plotting.axes import _axes_for, _rescale
+from course.plotting.axes import axes_for, rescale_axes
 from course.plotting.styles import style
 
 #: How ``FractalArtists.update`` redraws each kind; every drawing module adds its own kinds.
@@ -45,13 +45,13 @@ class FractalArtists:
 
 
 def _fractal_axes(ax, dim=2, size=None):
-    ax = _axes_for(ax, dim, size)
+    ax = axes_for(ax, dim, size)
     return ax
 
 
 def _finish_fractal_geometry(ax):
     ax.set_aspect("equal", adjustable="datalim")
-    _rescale(ax)
+    rescale_axes(ax)
 
 def _add_fill(ax, vertices, role):
     """A filled region as a PolyCollection (a Polygon patch with thousands of vertices makes

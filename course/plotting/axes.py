@@ -13,11 +13,11 @@ from course.plotting.styles import _SIZE_2D, _SIZE_3D, use_course_style
 MARGIN = 0.08
 
 
-def _is_3d(ax):
+def is_3d(ax):
     return getattr(ax, "name", "") == "3d"
 
 
-def _check_ax(ax):
+def check_ax(ax):
     from matplotlib.axes import Axes
 
     if not isinstance(ax, Axes):
@@ -26,7 +26,7 @@ def _check_ax(ax):
     return ax
 
 
-def _new_axes(dim=2, size=None):
+def new_axes(dim=2, size=None):
     import matplotlib.pyplot as plt
 
     use_course_style()
@@ -37,14 +37,14 @@ def _new_axes(dim=2, size=None):
     return ax
 
 
-def _axes_for(ax, dim, size=None):
+def axes_for(ax, dim, size=None):
     """Return an axes that can show ``dim``-dimensional geometry, creating one if needed."""
     if ax is None:
-        ax = _new_axes(dim, size)
+        ax = new_axes(dim, size)
     else:
-        _check_ax(ax)
+        check_ax(ax)
         use_course_style()
-        if dim == 3 and not _is_3d(ax):
+        if dim == 3 and not is_3d(ax):
             raise ValueError("ax is a 2-D axes but the points are 3-D; pass a 3-D axes "
                              "(fig.add_subplot(projection='3d')) or ax=None")
     tidy_axes(ax)
@@ -53,7 +53,7 @@ def _axes_for(ax, dim, size=None):
 
 def tidy_axes(ax):
     """The course's quiet axes: light grid, no top and right frame."""
-    if _is_3d(ax):
+    if is_3d(ax):
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
             axis.set_pane_color((0.96, 0.96, 0.96, 1.0))
             axis._axinfo["grid"].update(color=(0.85, 0.85, 0.85, 1.0), linewidth=0.6)
@@ -67,7 +67,7 @@ def tidy_axes(ax):
     ax.tick_params(colors="0.3")
 
 
-def _geometry_axes(ax, dim):
+def geometry_axes(ax, dim):
     """Equal aspect and x, y (, z) labels for a geometric figure.
 
     In 2-D the limits hug the data with a :data:`MARGIN` of 8 % and the axes box takes the
@@ -77,7 +77,7 @@ def _geometry_axes(ax, dim):
     """
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
-    if _is_3d(ax):
+    if is_3d(ax):
         ax.set_zlabel("$z$")
         fit_3d_box(ax)
     else:
@@ -135,10 +135,10 @@ def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=10):
     float
         The new height in inches.
     """
-    axes = [ax for ax in figure.axes if not _is_3d(ax) and ax.get_aspect() != "auto"
+    axes = [ax for ax in figure.axes if not is_3d(ax) and ax.get_aspect() != "auto"
             and ax.get_adjustable() == "box" and ax.get_visible()]
     width, height = figure.get_size_inches()
-    others = [ax for ax in figure.axes if _is_3d(ax) or ax.get_label() == "<colorbar>"]
+    others = [ax for ax in figure.axes if is_3d(ax) or ax.get_label() == "<colorbar>"]
     if not axes or others or figure.get_layout_engine() is None:
         return float(height)  # 3-D boxes and colour bars keep the size they were given
     max_height = max_height or 2.0 * height
@@ -169,17 +169,17 @@ def fit_figure_height(figure, min_height=2.4, max_height=None, rounds=10):
     return float(height)
 
 
-def _pad3(points, ax):
+def pad3(points, ax):
     """Points as an (m, 3) array when drawn on a 3-D axes (2-D points get z = 0)."""
-    if _is_3d(ax) and points.shape[1] == 2:
+    if is_3d(ax) and points.shape[1] == 2:
         return np.column_stack([points, np.zeros(len(points))])
     return points
 
 
-def _plot_points(ax, points, **kwargs):
+def plot_points(ax, points, **kwargs):
     """``ax.plot`` of a row array of points on a 2-D or 3-D axes; returns the Line."""
-    points = _pad3(points, ax)
-    if _is_3d(ax):
+    points = pad3(points, ax)
+    if is_3d(ax):
         (line,) = ax.plot(points[:, 0], points[:, 1], points[:, 2], **kwargs)
     else:
         (line,) = ax.plot(points[:, 0], points[:, 1], **kwargs)
@@ -210,7 +210,7 @@ def line_points(line):
     return np.column_stack(line.get_data())
 
 
-def _legend(ax, **kwargs):
+def add_legend(ax, **kwargs):
     """The course's legend: outside the axes on the right, so that it never hides data."""
     handles, labels = ax.get_legend_handles_labels()
     if handles:
@@ -220,7 +220,7 @@ def _legend(ax, **kwargs):
         ax.legend(**options)
 
 
-def _relabel_legend(ax, old, new):
+def relabel_legend(ax, old, new):
     """Change one entry's text in place: an existing legend does not follow set_label."""
     legend = ax.get_legend()
     if legend is None:
@@ -230,13 +230,13 @@ def _relabel_legend(ax, old, new):
             text.set_text(new)
 
 
-def _refresh_legend(ax):
+def refresh_legend(ax):
     """Rebuild an existing legend so that it lists artists added since."""
     if ax.get_legend() is not None:
-        _legend(ax)
+        add_legend(ax)
 
 
-def _rescale(ax):
+def rescale_axes(ax):
     ax.relim()
     ax.autoscale_view()
 
@@ -322,11 +322,11 @@ def _screen_offset(ax, dx=7.0, dy=6.0):
     return offset_copy(ax.transData, fig=ax.figure, x=dx, y=dy, units="points")
 
 
-def _draw_labels(ax, points, symbol="P"):
+def draw_labels(ax, points, symbol="P"):
     """Label every point P_0 ... P_n beside it, off the control graph's corner."""
     labels = []
-    points3 = _pad3(points, ax)
-    if _is_3d(ax):
+    points3 = pad3(points, ax)
+    if is_3d(ax):
         span = np.ptp(points3, axis=0).max() or 1.0
         for i, p in enumerate(points3):
             q = _label_3d_position(p, span)
@@ -346,14 +346,14 @@ def _draw_labels(ax, points, symbol="P"):
     return labels
 
 
-def _move_labels(ax, labels, points):
+def move_labels(ax, labels, points):
     """Move P_i labels to new points; returns the (possibly rebuilt) list."""
     if len(labels) != len(points):
         for text in labels:
             text.remove()
-        return _draw_labels(ax, points)
-    points3 = _pad3(points, ax)
-    if _is_3d(ax):
+        return draw_labels(ax, points)
+    points3 = pad3(points, ax)
+    if is_3d(ax):
         span = np.ptp(points3, axis=0).max() or 1.0
         for text, p in zip(labels, points3):
             q = _label_3d_position(p, span)

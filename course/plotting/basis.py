@@ -5,8 +5,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from course._validation import as_int
-from course.plotting.axes import _check_ax, _is_3d, _new_axes, tidy_axes
-from course.plotting.curves import _as_samples
+from course.plotting.axes import check_ax, is_3d, new_axes, tidy_axes
+from course.plotting.curves import as_samples
 from course.plotting.styles import _SIZE_BASIS, NEUTRALS, ROLE_STYLES, line_style, basis_style, style
 
 def _basis_model(curve_or_basis, samples):
@@ -263,15 +263,15 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
     Bernstein and B-spline bases the functions are non-negative and sum to 1, which is why
     the curve lies in the convex hull of its control points (7.4.2 d).
     """
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     lam, values, labels, symbol, knots, kind, sums = _basis_model(curve_or_basis, samples)
     if highlight is not None:
         as_int(highlight, "highlight", minimum=0, maximum=values.shape[1] - 1,
                rule="the index of a blending function")
     if ax is None:
-        ax = _new_axes(2, _SIZE_BASIS)
-    _check_ax(ax)
-    if _is_3d(ax):
+        ax = new_axes(2, _SIZE_BASIS)
+    check_ax(ax)
+    if is_3d(ax):
         raise ValueError("ax must be a 2-D axes for blending functions; got a 3-D axes")
     tidy_axes(ax)
     lines = [_basis_line(ax, lam, values[:, i], i, labels[i]) for i in range(values.shape[1])]

@@ -6,10 +6,10 @@ import numpy as np
 
 from course._validation import as_points, as_single_parameter
 from course.hull import convex_hull, convex_hull_3d
-from course.plotting.axes import (_axes_for, _geometry_axes, _is_3d, _legend, _move_labels, _pad3,
-                                  _plot_points, _refresh_legend, _relabel_legend, _rescale,
+from course.plotting.axes import (axes_for, geometry_axes, is_3d, add_legend, move_labels, pad3,
+                                  plot_points, refresh_legend, relabel_legend, rescale_axes,
                                   set_line_points)
-from course.plotting.curves import _as_samples, _control_points, _draw_control, _want_labels
+from course.plotting.curves import as_samples, control_points_of, draw_control, want_labels
 from course.plotting.styles import LEVEL_COLORS, line_style, style
 
 
@@ -65,14 +65,14 @@ class LevelPyramidArtists:
         set_line_points(self.points, control)
         set_line_points(self.graph, control)
         if self.labels:
-            self.labels = _move_labels(self.ax, self.labels, control)
+            self.labels = move_labels(self.ax, self.labels, control)
         if self.curve is not None:
             lo, hi = domain
             set_line_points(self.curve, curve(np.linspace(lo, hi, self.samples)))
             set_line_points(self.traced, curve(np.linspace(lo, lam, self.samples)))
         old, new = self.point.get_label(), _point_legend(lam)
         self.point.set_label(new)
-        _relabel_legend(self.ax, old, new)
+        relabel_legend(self.ax, old, new)
         return self
 
 
@@ -81,7 +81,7 @@ def _draw_pyramid(ax, curve, levels, control, lam, domain, show_curve=True, labe
     """Draw a construction's pyramid; return the keyword arguments of its artists' dataclass.
 
     The whole curve over ``domain`` faded and its part up to ``lam`` solid (with
-    ``show_curve``), the ``control`` points and graph (labelled as :func:`_want_labels`
+    ``show_curve``), the ``control`` points and graph (labelled as :func:`want_labels`
     decides), then ``before_levels(ax)`` if given (de Boor's acting points), then levels
     1 .. n (:func:`_draw_levels`), the axes and the legend.
     """
@@ -89,16 +89,16 @@ def _draw_pyramid(ax, curve, levels, control, lam, domain, show_curve=True, labe
     whole = traced = None
     if show_curve:
         lo, hi = domain
-        whole = _plot_points(ax, np.asarray(curve(np.linspace(lo, hi, samples))),
+        whole = plot_points(ax, np.asarray(curve(np.linspace(lo, hi, samples))),
                              **line_style("faded_curve", label=None))
-        traced = _plot_points(ax, np.asarray(curve(np.linspace(lo, lam, samples))),
+        traced = plot_points(ax, np.asarray(curve(np.linspace(lo, lam, samples))),
                               **line_style("curve", label=r"$P(\lambda)$"))
-    control_artists = _draw_control(ax, control, _want_labels(labels, len(control)))
+    control_artists = draw_control(ax, control, want_labels(labels, len(control)))
     extra = before_levels(ax) if before_levels is not None else None
     lines, point = _draw_levels(ax, levels, lam)
-    _geometry_axes(ax, dim)
+    geometry_axes(ax, dim)
     if legend:
-        _legend(ax)
+        add_legend(ax)
     drawn = dict(levels=lines, point=point, curve=whole, traced=traced,
                  points=control_artists.points, graph=control_artists.graph,
                  labels=control_artists.labels, lam=lam, ax=ax, samples=samples)
@@ -134,8 +134,8 @@ def _draw_levels(ax, levels, lam):
     n = len(levels) - 1
     lines = []
     for r, level in enumerate(levels[1:-1], start=1):
-        lines.append(_plot_points(ax, level, **_level_style(r, n)))
-    point = _plot_points(ax, levels[-1], **line_style("point", label=_point_legend(lam)))
+        lines.append(plot_points(ax, level, **_level_style(r, n)))
+    point = plot_points(ax, levels[-1], **line_style("point", label=_point_legend(lam)))
     if n >= 1:
         lines.append(point)
     return lines, point
@@ -204,9 +204,9 @@ def plot_de_casteljau(curve, lam, ax=None, show_curve=True, labels=None, legend=
         raise TypeError(f"curve must be a BezierCurve (with control_points); got "
                         f"{type(curve).__name__}")
     lam = as_single_parameter(lam, (0.0, 1.0), "lam", "the construction at one λ")
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     levels = _casteljau_levels(curve, lam)
-    ax = _axes_for(ax, levels[0].shape[1])
+    ax = axes_for(ax, levels[0].shape[1])
     drawn, _ = _draw_pyramid(ax, curve, levels, levels[0], lam, (0.0, 1.0), show_curve, labels,
                              legend, samples)
     return DeCasteljauArtists(**drawn)
@@ -236,9 +236,9 @@ class HullArtists:
     def update(self, points):
         """Reshape the hull for new ``points``."""
         points = _hull_points(points)
-        if _is_3d(self.ax):
+        if is_3d(self.ax):
             self.vertices = _hull_faces(points)
-            points3 = _pad3(points, self.ax)
+            points3 = pad3(points, self.ax)
             self.patch.set_verts([points3[face] for face in self.vertices])
         else:
             self.vertices = convex_hull(points)
@@ -251,7 +251,7 @@ def _hull_points(points):
     from course.curve import Curve
 
     if isinstance(points, Curve) or callable(points):
-        control = _control_points(points) if isinstance(points, Curve) else None
+        control = control_points_of(points) if isinstance(points, Curve) else None
         if control is None:
             raise TypeError(f"points must be an (N, dim) array or a curve with control points; "
                             f"got {type(points).__name__}")
@@ -298,13 +298,13 @@ def plot_convex_hull(points, ax=None, label="convex hull", **patch_kwargs):
     """
     points = _hull_points(points)
     dim = points.shape[1]
-    ax = _axes_for(ax, dim)
+    ax = axes_for(ax, dim)
     kwargs = style("hull", label=label)
     kwargs.update(patch_kwargs)
-    if dim == 3 or _is_3d(ax):
+    if dim == 3 or is_3d(ax):
         from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-        points3 = _pad3(points, ax)
+        points3 = pad3(points, ax)
         faces = _hull_faces(points)
         glass = style("hull_3d", label=label)  # see-through: what is inside stays visible
         glass.update(patch_kwargs)
@@ -318,7 +318,7 @@ def plot_convex_hull(points, ax=None, label="convex hull", **patch_kwargs):
         patch = Polygon(points[vertices], closed=True, **kwargs)
         ax.add_patch(patch)
     ax.update_datalim(points[:, :2])
-    _rescale(ax)
-    _geometry_axes(ax, dim)
-    _refresh_legend(ax)
+    rescale_axes(ax)
+    geometry_axes(ax, dim)
+    refresh_legend(ax)
     return HullArtists(patch=patch, vertices=vertices, ax=ax)

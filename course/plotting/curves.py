@@ -11,9 +11,9 @@ import numpy as np
 
 from course._curve_checks import check_curve
 from course._validation import as_float_array, as_int, as_points
-from course.plotting.axes import (_axes_for, _draw_labels, _geometry_axes, _is_3d, _legend,
+from course.plotting.axes import (axes_for, draw_labels, geometry_axes, is_3d, add_legend,
                                   add_collection3d_fixed,
-                                  _move_labels, _pad3, _plot_points, _refresh_legend, _rescale,
+                                  move_labels, pad3, plot_points, refresh_legend, rescale_axes,
                                   set_line_points)
 from course.plotting.styles import line_style, style
 
@@ -42,7 +42,7 @@ def curve_domain(curve):
     return float(lo), float(hi)
 
 
-def _control_points(curve):
+def control_points_of(curve):
     """The control points of a curve (for a natural or Hermite spline its data points, which
     it passes through), or None for a curve defined without points."""
     points = curve.control_points
@@ -74,7 +74,7 @@ def _sample(curve, samples):
     return lam, points
 
 
-def _as_samples(samples, minimum=2):
+def as_samples(samples, minimum=2):
     return as_int(samples, "samples", minimum=minimum,
                   rule="a curve is drawn as a polyline through its samples")
 
@@ -105,20 +105,20 @@ class ControlGraphArtists:
         set_line_points(self.points, points)
         set_line_points(self.graph, points)
         if self.labels:
-            self.labels = _move_labels(self.ax, self.labels, points)
+            self.labels = move_labels(self.ax, self.labels, points)
         return self
 
 
-def _draw_control(ax, points, labels, legend_labels=True):
-    graph = _plot_points(ax, points, **line_style(
+def draw_control(ax, points, labels, legend_labels=True):
+    graph = plot_points(ax, points, **line_style(
         "control_graph", label="control graph" if legend_labels else None))
-    markers = _plot_points(ax, points, **line_style(
+    markers = plot_points(ax, points, **line_style(
         "control_points", label="control points $P_i$" if legend_labels else None))
-    texts = _draw_labels(ax, points) if labels else []
+    texts = draw_labels(ax, points) if labels else []
     return ControlGraphArtists(points=markers, graph=graph, labels=texts, ax=ax)
 
 
-def _want_labels(labels, n_points):
+def want_labels(labels, n_points):
     return n_points <= 12 if labels is None else bool(labels)
 
 
@@ -154,11 +154,11 @@ def plot_control_graph(points, ax=None, labels=None, legend=True):
     designer the order in which the curve visits (or approaches) them.
     """
     points = as_points(points, "points")
-    ax = _axes_for(ax, points.shape[1])
-    artists = _draw_control(ax, points, _want_labels(labels, len(points)))
-    _geometry_axes(ax, points.shape[1])
+    ax = axes_for(ax, points.shape[1])
+    artists = draw_control(ax, points, want_labels(labels, len(points)))
+    geometry_axes(ax, points.shape[1])
     if legend:
-        _legend(ax)
+        add_legend(ax)
     return artists
 
 
@@ -209,12 +209,12 @@ class CurveArtists:
         lam, points = _sample(curve, len(self.lam))
         self.lam = lam
         set_line_points(self.curve, points)
-        control = _control_points(curve)
+        control = control_points_of(curve)
         if control is not None and self.points is not None:
             set_line_points(self.points, control)
             set_line_points(self.graph, control)
             if self.labels:
-                self.labels = _move_labels(self.ax, self.labels, control)
+                self.labels = move_labels(self.ax, self.labels, control)
         if self.tangents is not None:
             self.tangents = _update_tangents(self.ax, self.tangents, curve, self.tangent_scale)
         if self.shadow is not None:
@@ -222,7 +222,7 @@ class CurveArtists:
                              *(() if control is None else (float(control[:, 2].min()),)))
             _move_depth_cues(self, points, control)
         if rescale:
-            _rescale(self.ax)
+            rescale_axes(self.ax)
         return self
 
 
@@ -251,10 +251,10 @@ def _move_depth_cues(artists, points, control):
 
 
 def _draw_tangents(ax, points, tangents, scale):
-    points = _pad3(points, ax)
-    vectors = _pad3(tangents, ax) * scale
+    points = pad3(points, ax)
+    vectors = pad3(tangents, ax) * scale
     kwargs = style("tangent")
-    if _is_3d(ax):
+    if is_3d(ax):
         return ax.quiver(points[:, 0], points[:, 1], points[:, 2],
                          vectors[:, 0], vectors[:, 1], vectors[:, 2],
                          arrow_length_ratio=0.18, linewidth=1.8, **kwargs)
@@ -272,8 +272,8 @@ def _tangent_label(scale):
 
 
 def _update_tangents(ax, quiver, curve, scale):
-    points, tangents = _control_points(curve), _tangents(curve)
-    if _is_3d(ax) or len(quiver.get_offsets()) != len(points):
+    points, tangents = control_points_of(curve), _tangents(curve)
+    if is_3d(ax) or len(quiver.get_offsets()) != len(points):
         quiver.remove()
         return _draw_tangents(ax, points, tangents, scale)
     quiver.set_offsets(points[:, :2])
@@ -339,29 +339,29 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
     λ_j of the domain: [0, 1] for a Bézier curve (eq. 7.11), [λ_{d-1}, λ_{n+1}] for a
     B-spline (eq. 7.16), [0, n] for a Hermite or uniformly parametrized natural spline.
     """
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     lam, points = _sample(curve, samples)
     dim = points.shape[1]
-    ax = _axes_for(ax, dim)
+    ax = axes_for(ax, dim)
     kwargs = line_style("curve", label=label if label is not None else r"$P(\lambda)$")
     kwargs.update(line_kwargs)
-    line = _plot_points(ax, points, **kwargs)
+    line = plot_points(ax, points, **kwargs)
 
-    control = _control_points(curve) if (control_graph or control_points) else None
+    control = control_points_of(curve) if (control_graph or control_points) else None
     marker = graph = None
     texts = []
     if control is not None:
-        graph = _plot_points(ax, control, **line_style("control_graph", label="control graph"))
+        graph = plot_points(ax, control, **line_style("control_graph", label="control graph"))
         graph.set_visible(bool(control_graph))
         if not control_graph:
             graph.set_label(None)
-        marker = _plot_points(ax, control, **line_style("control_points",
+        marker = plot_points(ax, control, **line_style("control_points",
                                                           label="control points $P_i$"))
         marker.set_visible(bool(control_points))
         if not control_points:
             marker.set_label(None)
-        if control_points and _want_labels(labels, len(control)):
-            texts = _draw_labels(ax, control)
+        if control_points and want_labels(labels, len(control)):
+            texts = draw_labels(ax, control)
 
     arrows = None
     vectors = _tangents(curve)
@@ -369,17 +369,17 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
         if vectors is None:
             raise TypeError("tangents=True needs a curve with tangents DP_k at its points (a "
                             f"Hermite spline, 7.3.2); got {type(curve).__name__}")
-        arrows = _draw_tangents(ax, _control_points(curve), vectors, tangent_scale)
-        if not _is_3d(ax):  # the arrow tips are in view too (a quiver does not autoscale)
-            ax.update_datalim(_control_points(curve) + tangent_scale * vectors)
+        arrows = _draw_tangents(ax, control_points_of(curve), vectors, tangent_scale)
+        if not is_3d(ax):  # the arrow tips are in view too (a quiver does not autoscale)
+            ax.update_datalim(control_points_of(curve) + tangent_scale * vectors)
             ax.autoscale_view()
 
     shadow = drops = floor = None
     if dim == 3 and depth_cues:
-        shadow, drops, floor = _draw_depth_cues(ax, points, _control_points(curve))
-    _geometry_axes(ax, dim)
+        shadow, drops, floor = _draw_depth_cues(ax, points, control_points_of(curve))
+    geometry_axes(ax, dim)
     if legend:
-        _legend(ax)
+        add_legend(ax)
     return CurveArtists(curve=line, points=marker, graph=graph, labels=texts, tangents=arrows,
                         lam=lam, ax=ax, tangent_scale=tangent_scale, shadow=shadow,
                         drops=drops, floor=floor)
@@ -493,15 +493,15 @@ def plot_highlight(curve, spans, ax=None, samples=60, label="highlighted spans")
         If a span index is out of range or not an integer, a pair is not (lo, hi) with
         lo <= hi, or ``curve`` is not a curve.
     """
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     intervals = _as_intervals(curve, spans)
     dim = as_curve(curve).dim
-    ax = _axes_for(ax, dim)
+    ax = axes_for(ax, dim)
     bands = []
     for k, (a, b) in enumerate(intervals):
         points = np.asarray(curve(np.linspace(a, b, samples)), dtype=float)
-        bands.append(_plot_points(ax, points, **line_style(
+        bands.append(plot_points(ax, points, **line_style(
             "highlight", label=label if k == 0 else None)))
-    _refresh_legend(ax)
+    refresh_legend(ax)
     return HighlightArtists(bands=bands, intervals=intervals, ax=ax, samples=samples,
                             label=label)

@@ -11,7 +11,7 @@ import numpy as np
 from course._validation import as_float_array, as_int, as_points, check_finite
 from course.plotting._fractal_base import (_UPDATERS, FractalArtists, _add_fill, _finish_fractal_geometry,
                                            _fractal_axes)
-from course.plotting.axes import _legend, _rescale
+from course.plotting.axes import add_legend, rescale_axes
 from course.plotting.heights import plot_height_field
 from course.plotting.styles import ROLE_STYLES, line_style, colormap, style
 
@@ -46,7 +46,7 @@ def plot_fractal_points(points, ax=None, size=None, color=None):
 def _update_points(artists, data, options):
     points = as_points(data, "points", dims=(2,))
     artists.artist.set_data(points[:, 0], points[:, 1])
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def plot_fractal_polyline(points, ax=None, closed=False, fill=None, **line_kwargs):
@@ -92,7 +92,7 @@ def _update_polyline(artists, data, options):
     artists.artist.set_data(drawn[:, 0], drawn[:, 1])
     if artists.fill is not None:
         artists.fill.set_verts([points])
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def _as_segments(segments, name="segments"):
@@ -167,7 +167,7 @@ def _update_segments(artists, data, options):
     artists.artist.set_array(lengths)
     artists.artist.set_clim(0.0, 1.0)
     artists.ax.update_datalim(segments.reshape(-1, 2))
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def _as_triangles(triangles):
@@ -203,7 +203,7 @@ def _update_triangles(artists, data, options):
     triangles = _as_triangles(data)
     artists.artist.set_verts(triangles)
     artists.ax.update_datalim(triangles.reshape(-1, 2))
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def _as_interval_levels(intervals):
@@ -617,5 +617,5 @@ def plot_box_counting(result, counts=None, ax=None):
                   **line_style("fit", label=f"slope $D \\approx {slope:.3f}$"))[0]
     ax.set_xlabel(r"$\log(1/\varepsilon)$")
     ax.set_ylabel(r"$\log N(\varepsilon)$")
-    _legend(ax)
+    add_legend(ax)
     return data, fit

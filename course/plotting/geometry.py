@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from course.geometry import curvature_vectors
-from course.plotting.axes import _axes_for
+from course.plotting.axes import axes_for
 from course.plotting.styles import style
 
 __all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "equal_3d", "plot_crossings", "plot_curvature_comb", "plot_derivative",
@@ -107,7 +107,7 @@ def plot_curvature_comb(curve, ax=None, per_span=40, scale=None, label="curvatur
     """
     from matplotlib.collections import LineCollection
 
-    ax = _axes_for(ax, curve.dim)
+    ax = axes_for(ax, curve.dim)
     _, points, tips, scale = _comb_geometry(curve, per_span, scale)
     teeth_style = style("construction", linewidth=0.8, alpha=0.8)
     teeth_style.pop("marker", None)
@@ -216,7 +216,7 @@ def plot_tube(points, normals, binormals, ax=None, radius=0.2, sides=16,
         ``surface`` (Poly3DCollection) and ``stripe`` (the line points + 1.05 r N): where
         the frame twists, the stripe winds round the tube.
     """
-    ax = _axes_for(ax, 3)
+    ax = axes_for(ax, 3)
     mesh = _tube_mesh(np.asarray(points), np.asarray(normals), np.asarray(binormals),
                       radius, sides)
     hull = style("hull")
@@ -250,6 +250,6 @@ def plot_crossings(points, ax=None, label="crossings"):
     """Mark crossing points (rows) found by :func:`course.geometry.intersections`."""
     points = np.asarray(points, dtype=float).reshape(-1, np.shape(points)[-1] if
                                                      np.ndim(points) > 1 else 2)
-    ax = _axes_for(ax, points.shape[1])
+    ax = axes_for(ax, points.shape[1])
     marker = style("point", markersize=9, label=label, linestyle="none")
     return ax.plot(*points.T, **marker)[0]

@@ -4,7 +4,7 @@ import numpy as np
 
 from course._validation import as_float_array, check_finite
 from course.plotting._fractal_base import _UPDATERS, FractalArtists, _add_fill, _fractal_axes
-from course.plotting.axes import _axes_for, _is_3d, _rescale
+from course.plotting.axes import axes_for, is_3d, rescale_axes
 from course.plotting.styles import line_style, colormap, style
 
 def _as_heights(heights):
@@ -65,14 +65,14 @@ def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
         line = ax.plot(x, heights, **line_style("profile"))[0]
         ax.set_xlabel("$x$")
         ax.set_ylabel("height")
-        _rescale(ax)
+        rescale_axes(ax)
         ax.set_ylim(floor, None)
         ax.set_xlim(x0, x1)
         return FractalArtists(artist=line, kind="profile", ax=ax, fill=ground,
                               options=dict(extent=(x0, x1), base=base))
     x0, x1, y0, y1 = (0.0, 1.0, 0.0, 1.0) if extent is None else map(float, extent)
     if view is None:
-        view = "surface" if ax is None or _is_3d(ax) else "image"
+        view = "surface" if ax is None or is_3d(ax) else "image"
     if view not in ("surface", "image"):
         raise ValueError(f"view must be 'surface' or 'image'; got {view!r}")
     options = dict(extent=(x0, x1, y0, y1), view=view)
@@ -88,7 +88,7 @@ def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
         return FractalArtists(artist=image, kind="terrain", ax=ax, fill=relief, options=options)
-    ax = _axes_for(ax, 3)
+    ax = axes_for(ax, 3)
     surface = _terrain_surface(ax, heights, options["extent"])
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
@@ -154,7 +154,7 @@ def _update_heights(artists, data, options):
         # The lower limit pinned last time switched y autoscaling off; without this the top
         # of the axes would stay where the first profile put it.
         ax.set_autoscaley_on(True)
-        _rescale(ax)
+        rescale_axes(ax)
         ax.set_ylim(base, None)
         return
     if heights.ndim != 2:

@@ -11,11 +11,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from course._validation import as_points, as_single_parameter
-from course.plotting.axes import (_axes_for, _geometry_axes, _legend,
-                                  _plot_points, _relabel_legend, tidy_axes, _new_axes, _check_ax,
+from course.plotting.axes import (axes_for, geometry_axes, add_legend,
+                                  plot_points, relabel_legend, tidy_axes, new_axes, check_ax,
                                   set_line_points)
 from course.plotting.constructions import LevelPyramidArtists, _draw_pyramid
-from course.plotting.curves import _as_samples, _draw_control, curve_domain
+from course.plotting.curves import as_samples, draw_control, curve_domain
 from course.plotting.styles import BASIS_COLORS, _C, line_style, style
 
 __all__ = ["BezierPiecesArtists", "DeBoorArtists", "FitArtists", "RefinementArtists",
@@ -104,13 +104,13 @@ def plot_de_boor(curve, lam, ax=None, show_curve=True, labels=None, legend=True,
     """
     _check_spline(curve)
     lam = _single_lam(curve, lam)
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     levels = _de_boor_levels(curve, lam)
     points = np.asarray(curve.control_points)
-    ax = _axes_for(ax, points.shape[1])
+    ax = axes_for(ax, points.shape[1])
 
     def acting(ax):
-        return _plot_points(ax, levels[0], **line_style(
+        return plot_points(ax, levels[0], **line_style(
             "construction", color=_C["orange"], linewidth=2.2, markersize=9,
             label=f"the d = {len(levels)} points acting on λ"))
 
@@ -156,7 +156,7 @@ class RefinementArtists:
                                   (self.new_graph, "after", len(refined.control_points))):
             old, new = line.get_label(), f"{when}: {count} points"
             line.set_label(new)
-            _relabel_legend(self.ax, old, new)
+            relabel_legend(self.ax, old, new)
         return self
 
 
@@ -181,22 +181,22 @@ def plot_refinement(curve, refined, ax=None, legend=True, samples=400):
     """
     _check_spline(curve)
     _check_spline(refined, "refined")
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     old = np.asarray(curve.control_points)
     new = np.asarray(refined.control_points)
-    ax = _axes_for(ax, old.shape[1])
+    ax = axes_for(ax, old.shape[1])
     lo, hi = curve_domain(curve)
-    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **line_style("curve"))
-    old_graph = _plot_points(ax, old, **line_style("control_graph",
+    line = plot_points(ax, curve(np.linspace(lo, hi, samples)), **line_style("curve"))
+    old_graph = plot_points(ax, old, **line_style("control_graph",
                                                     label=f"before: {len(old)} points"))
-    old_points = _plot_points(ax, old, **line_style("control_points", color=_C["black"],
+    old_points = plot_points(ax, old, **line_style("control_points", color=_C["black"],
                                                      markersize=6, label=None))
-    new_graph = _plot_points(ax, new, **line_style(
+    new_graph = plot_points(ax, new, **line_style(
         "construction", linewidth=1.8, markersize=7, label=f"after: {len(new)} points"))
     new_points = new_graph
-    _geometry_axes(ax, old.shape[1])
+    geometry_axes(ax, old.shape[1])
     if legend:
-        _legend(ax)
+        add_legend(ax)
     return RefinementArtists(curve=line, old_points=old_points, old_graph=old_graph,
                              new_points=new_points, new_graph=new_graph, ax=ax, samples=samples)
 
@@ -234,25 +234,25 @@ def plot_bezier_pieces(curve, ax=None, legend=True, samples=80):
     if not pieces or not all(hasattr(p, "control_points") for p in pieces):
         raise TypeError("curve must be a B-spline or NURBS curve (with to_bezier) or a list of "
                         "Bézier curves")
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     dim = np.asarray(pieces[0].control_points).shape[1]
-    ax = _axes_for(ax, dim)
+    ax = axes_for(ax, dim)
     s = np.linspace(0.0, 1.0, samples)
     graphs, curves = [], []
     for q, piece in enumerate(pieces):
         color = BASIS_COLORS[q % len(BASIS_COLORS)]
         points = np.asarray(piece.control_points)
-        graphs.append(_plot_points(ax, points, **line_style(
+        graphs.append(plot_points(ax, points, **line_style(
             "construction", color=color, linestyle=(0, (4, 2)), label=None)))
-        curves.append(_plot_points(ax, piece(s), **line_style(
+        curves.append(plot_points(ax, piece(s), **line_style(
             "curve", color=color, label=f"piece {q}" if q < 8 else None)))
     ends = np.array([np.asarray(p.control_points)[0] for p in pieces]
                     + [np.asarray(pieces[-1].control_points)[-1]])
-    joints = _plot_points(ax, ends, **line_style("point", markersize=9,
+    joints = plot_points(ax, ends, **line_style("point", markersize=9,
                                                   label="joints (the knots)"))
-    _geometry_axes(ax, dim)
+    geometry_axes(ax, dim)
     if legend:
-        _legend(ax, fontsize=8)
+        add_legend(ax, fontsize=8)
     return BezierPiecesArtists(graphs=graphs, curves=curves, joints=joints, ax=ax)
 
 
@@ -298,20 +298,20 @@ def plot_weights(curve, ax=None, legend=True, samples=400):
     _check_spline(curve)
     if getattr(curve, "weights", None) is None:
         raise TypeError(f"curve must be a NURBSCurve (with weights); got {type(curve).__name__}")
-    samples = _as_samples(samples)
+    samples = as_samples(samples)
     points = np.asarray(curve.control_points)
     if points.shape[1] != 2:
         raise ValueError("plot_weights draws 2-D curves (the weights are written in the plane)")
-    ax = _axes_for(ax, 2)
+    ax = axes_for(ax, 2)
     lo, hi = curve_domain(curve)
-    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)), **line_style("curve"))
-    control = _draw_control(ax, points, False)
+    line = plot_points(ax, curve(np.linspace(lo, hi, samples)), **line_style("curve"))
+    control = draw_control(ax, points, False)
     texts = [ax.annotate(_weight_text(w), point, fontsize=8, color="0.25",
                          xytext=(4, 4), textcoords="offset points")
              for point, w in zip(points, curve.weights)]
-    _geometry_axes(ax, 2)
+    geometry_axes(ax, 2)
     if legend:
-        _legend(ax)
+        add_legend(ax)
     return WeightArtists(curve=line, points=control.points, graph=control.graph, texts=texts,
                          ax=ax, samples=samples)
 
@@ -338,9 +338,9 @@ def plot_radius_error(curves, center, radius, labels=None, ax=None, samples=4000
     """
     center = np.asarray(center, dtype=float)[:2]
     if ax is None:
-        ax = _new_axes(2, size=(7.2, 3.6))
+        ax = new_axes(2, size=(7.2, 3.6))
     else:
-        _check_ax(ax)
+        check_ax(ax)
     tidy_axes(ax)
     labels = labels or [type(c).__name__ for c in curves]
     lines = []
@@ -360,7 +360,7 @@ def plot_radius_error(curves, center, radius, labels=None, ax=None, samples=4000
     ax.set_ylabel("$|\\,|P(\\lambda) - c| - r\\,|$")
     ax.set_xlim(0, 360)
     ax.axhline(np.finfo(float).eps * radius, **style("knot_guides", label="machine ε · r"))
-    _legend(ax)
+    add_legend(ax)
     return lines
 
 
@@ -389,7 +389,7 @@ class FitArtists:
         old = self.points.get_label()
         new = _fit_label(len(points))
         self.points.set_label(new)
-        _relabel_legend(self.ax, old, new)
+        relabel_legend(self.ax, old, new)
         return self
 
 
@@ -413,19 +413,19 @@ def plot_fit(data, curve, ax=None, legend=True, samples=1000):
     """
     data = as_points(data, "data")
     _check_spline(curve)
-    samples = _as_samples(samples)
-    ax = _axes_for(ax, data.shape[1])
-    dots = _plot_points(ax, data, color="black", marker=".", markersize=3.5, linestyle="none",
+    samples = as_samples(samples)
+    ax = axes_for(ax, data.shape[1])
+    dots = plot_points(ax, data, color="black", marker=".", markersize=3.5, linestyle="none",
                         zorder=4, label=f"data ({len(data)} points)")
     lo, hi = curve_domain(curve)
-    line = _plot_points(ax, curve(np.linspace(lo, hi, samples)),
+    line = plot_points(ax, curve(np.linspace(lo, hi, samples)),
                         **line_style("curve", label="fitted B-spline"))
     points = np.asarray(curve.control_points)
-    graph = _plot_points(ax, points, **line_style("control_graph", alpha=0.7, label=None))
-    markers = _plot_points(ax, points, **line_style("control_points", markersize=5,
+    graph = plot_points(ax, points, **line_style("control_graph", alpha=0.7, label=None))
+    markers = plot_points(ax, points, **line_style("control_points", markersize=5,
                                                      label=_fit_label(len(points))))
-    _geometry_axes(ax, data.shape[1])
+    geometry_axes(ax, data.shape[1])
     if legend:
-        _legend(ax)
+        add_legend(ax)
     return FitArtists(data=dots, curve=line, points=markers, graph=graph, ax=ax,
                       samples=samples)

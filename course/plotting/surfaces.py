@@ -4,9 +4,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course.plotting.axes import (add_collection3d_fixed, _axes_for, _is_3d, _legend, _plot_points, fit_3d_box,
+from course.plotting.axes import (add_collection3d_fixed, axes_for, is_3d, add_legend, plot_points, fit_3d_box,
                                   set_line_points)
-from course.plotting.curves import _as_samples
+from course.plotting.curves import as_samples
 from course.plotting.styles import line_style, style
 
 def _surface_mesh(surface, samples):
@@ -120,10 +120,10 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
         nu, nv = samples
     except (TypeError, ValueError):
         raise ValueError(f"samples must be two integers (nu, nv); got {samples!r}") from None
-    samples = (_as_samples(nu), _as_samples(nv))
+    samples = (as_samples(nu), as_samples(nv))
     grid = _control_grid(surface)
-    ax = _axes_for(ax, 3)
-    if not _is_3d(ax):
+    ax = axes_for(ax, 3)
+    if not is_3d(ax):
         raise ValueError("ax must be a 3-D axes for a surface (projection='3d')")
     kwargs = style("surface")
     kwargs.update(surface_kwargs)
@@ -138,7 +138,7 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
         net = Line3DCollection(_net_segments(grid), label="control net",
                                **style("control_net"))
         add_collection3d_fixed(ax, net)  # the surface sets the limits
-        markers = _plot_points(ax, grid.reshape(-1, 3), **line_style(
+        markers = plot_points(ax, grid.reshape(-1, 3), **line_style(
             "control_points", markersize=6, label=r"control points $P_{i,j}$"))
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
@@ -146,6 +146,6 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
     everything = np.vstack([grid.reshape(-1, 3)] + [np.column_stack([m.ravel() for m in mesh])])
     fit_3d_box(ax, everything.min(axis=0), everything.max(axis=0))
     if legend and control_net:
-        _legend(ax)
+        add_legend(ax)
     return SurfaceArtists(surface=patch, net=net, points=markers, mesh=mesh, ax=ax,
                           samples=samples, surface_kwargs=kwargs)
