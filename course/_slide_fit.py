@@ -514,7 +514,8 @@ def fit_slides(cells):
         # type, a little smaller) absorbs the estimate's margin of about 12 %.
         nearly_empty = used < 0.3 * SLIDE_BUDGET and used + height + natural <= 1.1 * SLIDE_BUDGET
         # Nor is a slide left with a line of prose when its code fits: the figure goes on.
-        nearly_empty = nearly_empty or (used < 0.3 * SLIDE_BUDGET and figures and cell_source(cell).strip()
+        nearly_empty = nearly_empty or (used < 0.3 * SLIDE_BUDGET and figures
+                                        and cell_source(cell).strip()
                                         and used + height <= SLIDE_BUDGET - MIN_FIGURE_HEIGHT / 2)
         if used > 0 and used + height + natural > SLIDE_BUDGET and not keep and not fits_shrunk \
                 and not nearly_empty:

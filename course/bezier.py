@@ -184,7 +184,7 @@ class BezierCurve(Curve):
         return _bezier_kernel.evaluate_one(self._weighted_points(nu), lam)
 
     def _weighted_points(self, nu):
-        """The rows c_i P_i of the nu-th hodograph, for :func:`course._bezier_kernel.evaluate_few` (cached)."""
+        """The rows c_i P_i of the nu-th hodograph (cached), for the few-parameter kernel."""
         weighted = self._weighted.get(nu)
         if weighted is None:
             points = self._hodograph_points(nu)

@@ -7,7 +7,8 @@ import numpy as np
 from course._validation import as_int
 from course.plotting.axes import check_ax, is_3d, new_axes, tidy_axes
 from course.plotting.curves import as_samples
-from course.plotting.styles import _SIZE_BASIS, NEUTRALS, ROLE_STYLES, line_style, basis_style, style
+from course.plotting.styles import (_SIZE_BASIS, NEUTRALS, ROLE_STYLES, basis_style, line_style,
+                                    style)
 
 def _basis_model(curve_or_basis, samples):
     """``(lam, values (m, k), labels, symbol, knots or None, kind, sums_to_one)`` for a basis.

@@ -27,8 +27,8 @@ from course.geometry import curvature_vectors
 from course.plotting.axes import axes_for
 from course.plotting.styles import style
 
-__all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "equal_3d", "plot_crossings", "plot_curvature_comb", "plot_derivative",
-           "plot_tube", "span_samples"]
+__all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "equal_3d", "plot_crossings",
+           "plot_curvature_comb", "plot_derivative", "plot_tube", "span_samples"]
 
 
 def span_samples(curve, per_span):

@@ -14,7 +14,8 @@ from course.grading.items import Notebook, case
 NOTEBOOK = Notebook("10-bspline-algorithms-and-nurbs", kind="lesson")
 
 CLAMPED = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
-LIBRARY = ["course.bspline:BSplineCurve", "course.bspline:cox_de_boor", "course.bspline_algorithms:de_boor",
+LIBRARY = ["course.bspline:BSplineCurve", "course.bspline:cox_de_boor",
+           "course.bspline_algorithms:de_boor",
            "course.bspline_algorithms:de_boor_levels", "course.bspline_algorithms:blossom",
            "course.bspline_algorithms:insert_knot", "course.bspline_algorithms:refine_knots",
            "course.bspline_algorithms:derive_knot_insertion", "course.nurbs:arc",

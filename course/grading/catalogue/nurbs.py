@@ -18,7 +18,8 @@ HAND_POINTS = [[0.0, 0.0], [2.0, 4.0], [6.0, 4.0], [8.0, 0.0]]
 HAND_KNOTS = [0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0]
 HAND_KNOT = 1.5
 
-_SPLINE_ONLY = ["course.bspline:BSplineCurve", "course.bspline_algorithms:de_boor", "course.bspline_algorithms:de_boor_levels",
+_SPLINE_ONLY = ["course.bspline:BSplineCurve", "course.bspline_algorithms:de_boor",
+                "course.bspline_algorithms:de_boor_levels",
                 "course.bspline_algorithms:blossom", "course.nurbs:NURBSCurve",
                 "course.bspline:cox_de_boor"]
 
