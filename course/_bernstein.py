@@ -207,7 +207,7 @@ def _bezier_matrix(n):
 
 
 @functools.lru_cache(maxsize=None)
-def _homogeneous_coefficients(n):
+def homogeneous_coefficients(n):
     """The c_i with B_{i,n}(λ) = c_i λ^i μ^(n-i), μ = 1 - λ, read off :func:`bernstein`.
 
     Returns a tuple of SymPy Integers. The derivation checks that each B_{i,n} is a single
@@ -227,12 +227,12 @@ def _homogeneous_coefficients(n):
 
 
 @functools.lru_cache(maxsize=None)
-def _binomials(n):
-    """The c_i = nCi of :func:`_homogeneous_coefficients` as a float array (n+1,)."""
-    return np.array([float(c) for c in _homogeneous_coefficients(n)])
+def binomials(n):
+    """The c_i = nCi of :func:`homogeneous_coefficients` as a float array (n+1,)."""
+    return np.array([float(c) for c in homogeneous_coefficients(n)])
 
 
-def _bernstein_matrix(n, lam):
+def bernstein_matrix(n, lam):
     """The Bernstein basis (eq. 7.12) at the 1-D parameters ``lam``: shape (m, n+1).
 
     Row j holds B_{0,n}(λ_j) ... B_{n,n}(λ_j), built from running products of λ and
@@ -247,5 +247,42 @@ def _bernstein_matrix(n, lam):
         np.multiply(lam_powers[i - 1], lam, out=lam_powers[i])
         np.multiply(mu_powers[i - 1], mu, out=mu_powers[i])
     lam_powers *= mu_powers[::-1]
-    lam_powers *= _binomials(n)[:, None]
+    lam_powers *= binomials(n)[:, None]
     return lam_powers.T
+
+
+@functools.lru_cache(maxsize=None)
+def power_to_bernstein(n):
+    r"""The matrix M with b = M a: Bézier points b from power coefficients a on [0, 1].
+
+    .. math::
+
+        \sum_{p=0}^{n} a_p u^p = \sum_{i=0}^{n} b_i B_{i,n}(u), \qquad
+        b_i = \sum_{p=0}^{i} \frac{{}^iC_p}{{}^nC_p} a_p
+
+    (expand u^p = u^p (u + (1-u))^{n-p} in eq. 7.12's basis).
+    """
+    import math
+
+    m = np.zeros((n + 1, n + 1))
+    for i in range(n + 1):
+        for p in range(i + 1):
+            m[i, p] = math.comb(i, p) / math.comb(n, p)
+    m.setflags(write=False)
+    return m
+
+
+@functools.lru_cache(maxsize=None)
+def bernstein_to_power(n):
+    """The inverse of :func:`power_to_bernstein`: power coefficients a = M b on [0, 1]."""
+    m = np.linalg.inv(power_to_bernstein(n))
+    m.setflags(write=False)
+    return m
+
+
+
+def clear_caches():
+    """Forget every cached derivation of this module (for the first-build benchmark)."""
+    for cache in (_bernstein, _bernstein_recursive, _bezier_matrix, homogeneous_coefficients,
+                  binomials, power_to_bernstein, bernstein_to_power):
+        cache.cache_clear()

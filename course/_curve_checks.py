@@ -6,10 +6,15 @@ from course.curve import Curve
 
 
 def check_curve(curve, name="curve"):
-    """Raise TypeError unless ``curve`` is a :class:`course.curve.Curve`."""
+    """Return ``curve`` if it is a :class:`course.curve.Curve`, else raise a clear TypeError.
+
+    The one test the course makes of what it was given as a curve: every kind of the
+    chapter and beyond, and any subclass of ``Curve`` written later, has the interface
+    (``curve(lam, nu)``, ``domain``, ``breaks``, ``dim``), and that is all anyone needs.
+    """
     if not isinstance(curve, Curve):
         raise TypeError(f"{name} must be a course curve (a course.curve.Curve: natural, "
-                        f"Hermite, Bézier, B-spline or PiecewiseCurve); got "
+                        f"Hermite, Bézier, B-spline, NURBS or any subclass of Curve); got "
                         f"{type(curve).__name__}")
     return curve
 
@@ -21,23 +26,11 @@ def curve_size(curve):
     """
     points = curve.control_points
     if points is None or len(points) < 2:
-        breaks = span_breaks(curve)
+        breaks = curve.breaks
         lam = np.linspace(breaks[:-1], breaks[1:], 9).ravel()
         points = curve(lam)
     size = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
     return size if size > 0 else 1.0
-
-
-def span_breaks(curve):
-    """The span ends of a curve: ``curve.breaks`` for a piecewise curve,
-    ``curve.span_breaks()`` for a NURBS curve, else the domain."""
-    breaks = getattr(curve, "breaks", None)
-    if breaks is None:
-        method = getattr(curve, "span_breaks", None)
-        if callable(method):
-            return np.asarray(method(), dtype=float)
-        return np.array(curve.domain, dtype=float)
-    return np.asarray(breaks, dtype=float)
 
 
 def check_tol(tol):

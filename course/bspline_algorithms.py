@@ -21,7 +21,7 @@ identity says that the control point P_i of a spline on knots λ is b_μ(λ_{i+1
 * **de Boor** (:func:`de_boor_levels`) is the blossom at (λ, ..., λ), keeping every level;
 * **refinement** (:func:`refine_knots`, the Oslo algorithm in its blossom form) evaluates
   the blossom at the new knots τ_{j+1} ... τ_{j+p} for every new control point at once;
-* **Bézier extraction** (:func:`bezier_pieces`) is the blossom at (a, ..., a, b, ..., b)
+* **Bézier extraction** (:func:`extract_bezier`) is the blossom at (a, ..., a, b, ..., b)
   on each span [a, b];
 * **degree elevation** (:func:`elevate_degree`) averages the p+1 blossoms that leave out
   one of p+1 arguments.
@@ -35,7 +35,9 @@ Oslo algorithm.
 
 import numpy as np
 
-from course._validation import DOMAIN_SLACK, as_float_array, as_int, check_finite
+from course._knots import domain_of
+from course._validation import (DOMAIN_SLACK, as_float_array, as_int, as_single_parameter,
+                                check_finite)
 
 # ------------------------------------------------------------------------------- checks
 
@@ -67,11 +69,6 @@ def check_spline(points, order, knots):
     if not knots[order - 1] < knots[n_points]:
         raise ValueError("knots give a domain of zero width: a B-spline needs λ_{d-1} < λ_{n+1}")
     return np.ascontiguousarray(points), order, knots
-
-
-def domain_of(order, knots):
-    """Return the domain ``(λ_{d-1}, λ_{n+1})`` of a spline of this order on these knots."""
-    return float(knots[order - 1]), float(knots[len(knots) - order])
 
 
 def find_spans(order, knots, lam):
@@ -178,22 +175,12 @@ def de_boor_levels(points, order, knots, lam):
         single point P(λ), shape (1, k).
     """
     points, order, knots = check_spline(points, order, knots)
-    lam = _single_parameter(lam, domain_of(order, knots))
+    lam = as_single_parameter(lam, domain_of(order, knots), "lam",
+                              "one de Boor construction at a time")
     span = find_spans(order, knots, np.array([lam]))
     _, levels = blossom(points, order, knots, span, np.full((1, order - 1), lam),
                         keep_levels=True)
     return int(span[0]), [level[0].copy() for level in levels]
-
-
-def _single_parameter(lam, domain):
-    from course._validation import as_parameters
-
-    array = as_float_array(lam, "lam")
-    if array.ndim != 0:
-        raise ValueError("lam must be a single number (one de Boor construction at a time); "
-                         f"got an array of shape {array.shape}")
-    flat, _ = as_parameters(array, domain, "lam")
-    return float(flat[0])
 
 
 def de_boor(curve, lam):
@@ -434,7 +421,7 @@ def _blossom_at_knots(points, order, knots, tau, new_order):
 # ---------------------------------------------------------------- extraction, elevation
 
 
-def bezier_pieces(points, order, knots):
+def extract_bezier(points, order, knots):
     """Bézier extraction: the control points of the curve on each non-empty span.
 
     Parameters

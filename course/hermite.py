@@ -62,7 +62,7 @@ _TWO_POINTS_RULE = "a Hermite segment joins two points P_k and P_{k+1}, eq. 7.7"
 # --------------------------------------------------------------------------- derivation
 
 
-def _power_row():
+def _power_basis_row():
     """Return the row ``[λ³, λ², λ, 1]`` of eq. 7.5 as a 1 x 4 SymPy matrix."""
     import sympy
 
@@ -99,7 +99,7 @@ def hermite_boundary_matrix():
     import sympy
 
     lam = lam_symbol()
-    row = _power_row()
+    row = _power_basis_row()
     slope = row.diff(lam)
     rows = [row.subs(lam, 0), row.subs(lam, 1), slope.subs(lam, 0), slope.subs(lam, 1)]
     return sympy.ImmutableMatrix(sympy.Matrix.vstack(*rows))
@@ -164,7 +164,7 @@ def hermite_blending():
     """
     import sympy
 
-    row = _power_row() * hermite_matrix()
+    row = _power_basis_row() * hermite_matrix()
     return tuple(sympy.expand(entry) for entry in row)
 
 
@@ -260,6 +260,11 @@ class HermiteSpline(PiecewiseCurve):
     """
 
     section = "7.3.2"
+    basis_kind = "hermite"
+    #: H_0 + H_1 = 1, but the tangents' H_2, H_3 add to that: no partition of unity.
+    basis_sums_to_one = False
+    #: The four blending functions live on one segment, 0 <= λ <= 1 (eq. 7.10).
+    basis_domain = (0.0, 1.0)
 
     def __init__(self, points, tangents):
         points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
@@ -282,7 +287,13 @@ class HermiteSpline(PiecewiseCurve):
         return self.control_points
 
     @staticmethod
-    def blending(lam):
+    def basis_labels(count=4):
+        """The names H_0 ... H_3 of eq. 7.10's functions, each with what it weights."""
+        return "H_j", [r"$H_0(\lambda)$ of $P_k$", r"$H_1(\lambda)$ of $P_{k+1}$",
+                       r"$H_2(\lambda)$ of $DP_k$", r"$H_3(\lambda)$ of $DP_{k+1}$"][:count]
+
+    @staticmethod
+    def basis(lam):
         """Evaluate the four blending functions of eq. 7.10 at local parameters ``lam``.
 
         Parameters
@@ -299,7 +310,7 @@ class HermiteSpline(PiecewiseCurve):
         Notes
         -----
         These are the lambdified :func:`hermite_blending`; on segment k the spline equals
-        ``blending(lam - k) @ [P_k, P_{k+1}, DP_k, DP_{k+1}]``.
+        ``basis(lam - k) @ [P_k, P_{k+1}, DP_k, DP_{k+1}]``.
         """
         flat, shape = as_parameters(lam, (0.0, 1.0), name="lam")
         values = _blending_functions()(flat, out=np.empty((4, flat.shape[0])))

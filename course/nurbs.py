@@ -37,9 +37,11 @@ import math
 import numpy as np
 
 from course import bspline_algorithms as algorithms
-from course._piecewise import CHUNK, PiecewisePolynomial
+from course._nurbs_kernel import projected_points
+from course._piecewise import PiecewisePolynomial
 from course._validation import as_float_array, as_points, check_finite
-from course.bspline import BSplineCurve, _check_order, _resolve_knots, _span_basis_evaluator
+from course._knots import check_order, domain_of, resolve_knots
+from course.bspline import BSplineCurve, span_basis_evaluator
 from course.curve import Curve, read_only
 
 
@@ -85,7 +87,7 @@ def span_power_coefficients(points, order, knots):
     spans = candidates[knots[candidates] < knots[candidates + 1]]
     rows = np.array([k for k in range(-(order - 2), order) if k], dtype=np.intp)
     offsets = knots[spans[None, :] + rows[:, None]] - knots[spans][None, :]
-    basis = _span_basis_evaluator(order)(offsets)
+    basis = span_basis_evaluator(order)(offsets)
     window = points[(spans - (order - 1))[:, None] + np.arange(order)]
     return np.append(knots[spans], knots[n_points]), np.einsum("qbp,qbk->qpk", basis, window)
 
@@ -138,13 +140,14 @@ class NURBSCurve(Curve):
     """
 
     section = "beyond the chapter: NURBS"
+    basis_kind = "rational"
 
     def __init__(self, control_points, weights, order=4, knots="open-uniform"):
         points = as_points(control_points, "control_points", min_points=2,
                            rule="a B-spline has 2 <= d <= n+1, so at least 2 control points")
         weights = check_weights(weights, len(points))
-        order = _check_order(order, len(points))
-        self._build(points, weights, order, _resolve_knots(knots, len(points), order))
+        order = check_order(order, len(points))
+        self._build(points, weights, order, resolve_knots(knots, len(points), order))
 
     @classmethod
     def _from_homogeneous(cls, homogeneous, order, knots):
@@ -154,7 +157,7 @@ class NURBSCurve(Curve):
         return curve
 
     def _build(self, points, weights, order, knots):
-        super().__init__(points.shape[1], algorithms.domain_of(order, knots), order - 1, points)
+        super().__init__(points.shape[1], domain_of(order, knots), order - 1, points)
         self.order = order
         self.knots = read_only(knots)
         self.weights = read_only(weights)
@@ -165,7 +168,7 @@ class NURBSCurve(Curve):
         source = self.homogeneous if self._rational else points
         breaks, coefficients = span_power_coefficients(source, order, self.knots)
         self._pieces = [PiecewisePolynomial(breaks, coefficients)]
-        # One contiguous row per (coordinate, power), for the projected evaluation.
+        # One contiguous row per (coordinate, power), for the tuned projection.
         self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
 
     def _repr_fields(self):
@@ -179,70 +182,11 @@ class NURBSCurve(Curve):
             self._pieces.append(self._pieces[-1].derivative())
         return [self._pieces[k](lam).T for k in range(nu + 1)]
 
-    def _points(self, lam):
-        """P(λ) = A / W: W first, then each coordinate by Horner's rule, divided in cache.
-
-        Sorted parameters (``np.linspace``, the usual case) take a path without gathers:
-        the coefficients of each span are repeated for the run of parameters in it.
-        """
-        if lam.shape[0] > 1 and bool(np.all(lam[1:] >= lam[:-1])):
-            return self._sorted_points(lam)
-        pieces = self._pieces[0]
-        dim, top = self.dim, self.order - 1
-        result = np.empty((dim, lam.shape[0]))
-        for start in range(0, lam.shape[0], CHUNK):
-            xs = lam[start:start + CHUNK]
-            span = pieces.spans(xs)
-            s = xs - np.take(pieces.breaks, span, mode="wrap")
-            scratch = np.empty_like(s)
-            weight = np.empty_like(s)
-            for k, acc in [(dim, weight)] + [(k, result[k, start:start + CHUNK])
-                                              for k in range(dim)]:
-                rows = self._rows[k]
-                np.take(rows[top], span, out=acc, mode="wrap")
-                for p in range(top - 1, -1, -1):
-                    acc *= s
-                    np.take(rows[p], span, out=scratch, mode="wrap")
-                    acc += scratch
-                if k == dim:
-                    np.divide(1.0, weight, out=weight)
-                else:
-                    acc *= weight
-        return result.T
-
-    def _sorted_points(self, lam):
-        breaks = self._pieces[0].breaks
-        dim, top = self.dim, self.order - 1
-        count, n_spans = lam.shape[0], breaks.shape[0] - 1
-        # starts[j]: the first parameter of span j (half-open spans, the last one closed).
-        starts = np.empty(n_spans + 1, dtype=np.intp)
-        starts[0], starts[-1] = 0, count
-        starts[1:-1] = np.searchsorted(lam, breaks[1:-1], side="left")
-        result = np.empty((dim, count))
-        for a in range(0, count, CHUNK):
-            b = min(a + CHUNK, count)
-            first = int(np.searchsorted(starts, a, side="right")) - 1
-            last = int(np.searchsorted(starts, b - 1, side="right")) - 1
-            runs = (np.minimum(starts[first + 1:last + 2], b)
-                    - np.maximum(starts[first:last + 1], a))
-            s = lam[a:b] - np.repeat(breaks[first:last + 1], runs)
-            for k in [dim] + list(range(dim)):  # W first, then each coordinate over W
-                rows = self._rows[k][:, first:last + 1]
-                acc = np.repeat(rows[top], runs)
-                for p in range(top - 1, -1, -1):
-                    acc *= s
-                    acc += np.repeat(rows[p], runs)
-                if k == dim:
-                    weight = np.divide(1.0, acc, out=acc)
-                else:
-                    np.multiply(acc, weight, out=result[k, a:b])
-        return result.T
-
     def _evaluate(self, lam, nu):
         if not self._rational:
             return self._homogeneous_derivatives(lam, nu)[nu].T
-        if nu == 0:
-            return self._points(lam)
+        if nu == 0:  # A / W with the divisions fused in (the tuned kernel)
+            return projected_points(self._pieces[0], self._rows, self.dim, lam)
         dim = self.dim
         values = self._homogeneous_derivatives(lam, nu)
         weight = values[0][dim]
@@ -253,6 +197,11 @@ class NURBSCurve(Curve):
                 numerator -= math.comb(k, i) * values[i][dim] * derivatives[k - i]
             derivatives.append(numerator / weight)
         return derivatives[nu].T
+
+    def basis_labels(self, count):
+        """The names R_{i,d} of the rational blending functions of order d."""
+        d = self.order
+        return f"R_{{i,{d}}}", [f"$R_{{{i},{d}}}$" for i in range(count)]
 
     def basis(self, lam):
         """The rational blending functions R_{0,d} ... R_{n,d} at ``lam``.
@@ -300,13 +249,24 @@ class NURBSCurve(Curve):
         list of RationalBezierCurve
             Piece q draws the curve on [breaks[q], breaks[q+1]], reparametrised to [0, 1].
         """
-        _, pieces = algorithms.bezier_pieces(*self._as_arrays())
+        _, pieces = algorithms.extract_bezier(*self._as_arrays())
         return [RationalBezierCurve(piece[:, :-1] / piece[:, -1:], piece[:, -1])
                 for piece in pieces]
 
-    def span_breaks(self):
-        """The ends of the non-empty knot spans of the domain."""
-        return self._pieces[0].breaks.copy()
+    def bernstein_form(self):
+        """Bézier extraction on (w P, w): each span as a rational Bézier piece (eq. 7.11).
+
+        Returns the points P_i (shape (S, d, dim)) and weights w_i (shape (S, d)) of each
+        span's piece; see :meth:`course.curve.Curve.bernstein_form`.
+        """
+        _, pieces = algorithms.extract_bezier(*self._as_arrays())
+        weights = pieces[:, :, -1]
+        return pieces[:, :, :-1] / weights[:, :, None], weights
+
+    @property
+    def breaks(self):
+        """The ends of the non-empty knot spans of the domain (read-only): where pieces meet."""
+        return read_only(self._pieces[0].breaks)
 
 
 class RationalBezierCurve(NURBSCurve):

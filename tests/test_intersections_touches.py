@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from course.bezier import BezierCurve
-from course.geometry import intersections
+from course.intersections import intersections
 from course.nurbs import circle
 
 EPS = np.finfo(float).eps

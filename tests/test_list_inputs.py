@@ -28,12 +28,11 @@ MODULES = [*course.SECTION_MODULES, *course.BEYOND_MODULES, "bezier_surface", "h
 #: scalars, curves, strings or nothing), or are result records.
 EXCLUDED = {
     # Result records, built by the functions that return them.
-    "natural.NaturalSplineEquations", "fractals.BoxCounting", "geometry.Continuity",
-    "continuity.Continuity",
+    "natural.NaturalSplineEquations", "fractals.BoxCounting", "continuity.Continuity",
     # Integers, scalars or nothing.
     "hermite.hermite_blending", "hermite.hermite_boundary_matrix", "hermite.hermite_matrix",
     "bezier.bernstein", "bezier.bernstein_recursive", "bezier.bezier_matrix",
-    "bspline.knot_vector", "bspline.span_basis_coefficients",
+    "bspline.knot_vector", "bspline.span_basis_coefficients", "bspline.span_basis_evaluator",
     "fractals.apollonian_gasket", "fractals.apollonian_generators", "fractals.barnsley_fern",
     "fractals.cantor_set", "fractals.diamond_square", "fractals.fractal_tree",
     "fractals.fractional_brownian_motion", "fractals.koch_snowflake",
@@ -42,8 +41,7 @@ EXCLUDED = {
     "fitting.example_coastline",
     # Curves (and scalar parameters) only: their arrays are the curves' own.
     "curve.DerivativeCurve", "geometry.arc_length", "geometry.arc_length_parameters",
-    "geometry.continuity", "geometry.join_continuity", "geometry.intersections",
-    "geometry.self_intersections", "continuity.continuity", "continuity.join_continuity",
+    "continuity.continuity", "continuity.join_continuity",
     "intersections.intersections", "intersections.self_intersections",
     # Data, not functions.
     "bezier.MAX_DEGREE", "fractals.MEMORY_BUDGET", "fractals.BARNSLEY_FERN",
@@ -91,7 +89,6 @@ def _cases():
         "hermite.cardinal_tangents": ((POINTS,), {"tension": 0.25}),
         "hermite.catmull_rom": ((POINTS,), {}),
         "bezier.BezierCurve": ((POINTS[:4],), {}),
-        "bezier.BezierSurface": ((GRID3,), {}),
         "bezier_surface.BezierSurface": ((GRID3,), {}),
         "bspline.cox_de_boor": ((1, 3, A([0.0, 1.0, 2.0, 4.0, 5.0])), {}),
         "bspline.BSplineCurve": ((POINTS,), {"order": 4, "knots": KNOTS}),
@@ -117,12 +114,12 @@ def _cases():
         "geometry.closest_point": ((_bspline(), A([3.0, 1.0])), {}),
         "geometry.closest_point_newton_step": ((_bspline(), A([3.0, 1.0]), 1.5), {}),
         "geometry.curvature": ((_bspline(), LAMS), {}),
+        "geometry.curvature_vectors": ((_bspline(), LAMS), {}),
         "geometry.frenet_frame": ((course.bspline.BSplineCurve(POINTS3, 4, KNOTS), LAMS), {}),
         "geometry.torsion": ((course.bspline.BSplineCurve(POINTS3, 4, KNOTS), LAMS), {}),
         "geometry.rotation_minimizing_frames": (
             (course.bspline.BSplineCurve(POINTS3, 4, KNOTS), LAMS), {}),
         "bspline_algorithms.check_spline": ((POINTS, 4, KNOTS), {}),
-        "bspline_algorithms.domain_of": ((4, KNOTS), {}),
         "bspline_algorithms.find_spans": ((4, KNOTS, LAMS), {}),
         "bspline_algorithms.multiplicity": ((REPEATED, 5.0), {}),
         "bspline_algorithms.blossom": ((POINTS, 4, KNOTS, A([3, 4, 5]),
@@ -132,7 +129,7 @@ def _cases():
         "bspline_algorithms.de_boor": ((_bspline(), 1.7), {}),
         "bspline_algorithms.insert_knot": ((POINTS, 4, KNOTS, 2.5), {"times": 2}),
         "bspline_algorithms.refine_knots": ((POINTS, 4, KNOTS, A([0.5, 2.5, 3.0])), {}),
-        "bspline_algorithms.bezier_pieces": ((POINTS, 4, KNOTS), {}),
+        "bspline_algorithms.extract_bezier": ((POINTS, 4, KNOTS), {}),
         "bspline_algorithms.clamp": ((POINTS, 4, np.arange(10.0)), {}),
         "bspline_algorithms.elevate_degree": ((POINTS, 4, KNOTS), {}),
         "bspline_algorithms.derive_knot_insertion": ((A([0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0]),

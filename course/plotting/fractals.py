@@ -11,9 +11,9 @@ import numpy as np
 from course._validation import as_float_array, as_int, as_points, check_finite
 from course.plotting._fractal_base import (_UPDATERS, FractalArtists, _add_fill, _finish_fractal_geometry,
                                            _fractal_axes)
-from course.plotting.axes import _legend, _rescale
+from course.plotting.axes import add_legend, rescale_axes
 from course.plotting.heights import plot_height_field
-from course.plotting.styles import ROLE_STYLES, _line_style, colormap, style
+from course.plotting.styles import ROLE_STYLES, line_style, colormap, style
 
 def plot_fractal_points(points, ax=None, size=None, color=None):
     """Draw a fractal point set, e.g. the chaos game or the Barnsley fern (self-affine, 7.6.1).
@@ -35,7 +35,7 @@ def plot_fractal_points(points, ax=None, size=None, color=None):
     points = as_points(points, "points", dims=(2,))
     ax = _fractal_axes(ax)
     size = float(size) if size is not None else float(np.clip(60.0 / np.sqrt(len(points)), 0.3, 4))
-    kwargs = _line_style("fractal_points", markersize=size)
+    kwargs = line_style("fractal_points", markersize=size)
     if color is not None:
         kwargs["color"] = color
     line = ax.plot(points[:, 0], points[:, 1], rasterized=len(points) > 5000, **kwargs)[0]
@@ -46,7 +46,7 @@ def plot_fractal_points(points, ax=None, size=None, color=None):
 def _update_points(artists, data, options):
     points = as_points(data, "points", dims=(2,))
     artists.artist.set_data(points[:, 0], points[:, 1])
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def plot_fractal_polyline(points, ax=None, closed=False, fill=None, **line_kwargs):
@@ -73,7 +73,7 @@ def plot_fractal_polyline(points, ax=None, closed=False, fill=None, **line_kwarg
     points = as_points(points, "points", dims=(2,), min_points=2)
     ax = _fractal_axes(ax)
     drawn = np.vstack([points, points[:1]]) if closed else points
-    kwargs = _line_style("fractal_line")
+    kwargs = line_style("fractal_line")
     kwargs.update(line_kwargs)
     line = ax.plot(drawn[:, 0], drawn[:, 1], **kwargs)[0]
     patch = None
@@ -92,7 +92,7 @@ def _update_polyline(artists, data, options):
     artists.artist.set_data(drawn[:, 0], drawn[:, 1])
     if artists.fill is not None:
         artists.fill.set_verts([points])
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def _as_segments(segments, name="segments"):
@@ -167,7 +167,7 @@ def _update_segments(artists, data, options):
     artists.artist.set_array(lengths)
     artists.artist.set_clim(0.0, 1.0)
     artists.ax.update_datalim(segments.reshape(-1, 2))
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def _as_triangles(triangles):
@@ -203,7 +203,7 @@ def _update_triangles(artists, data, options):
     triangles = _as_triangles(data)
     artists.artist.set_verts(triangles)
     artists.ax.update_datalim(triangles.reshape(-1, 2))
-    _rescale(artists.ax)
+    rescale_axes(artists.ax)
 
 
 def _as_interval_levels(intervals):
@@ -612,10 +612,10 @@ def plot_box_counting(result, counts=None, ax=None):
     x, y = np.log(1.0 / scales), np.log(counts)
     slope, intercept = np.polyfit(x, y, 1)
     ax = _fractal_axes(ax)
-    data = ax.plot(x, y, **_line_style("control_points", label=r"boxes $N(\varepsilon)$"))[0]
+    data = ax.plot(x, y, **line_style("control_points", label=r"boxes $N(\varepsilon)$"))[0]
     fit = ax.plot(x, intercept + slope * x,
-                  **_line_style("fit", label=f"slope $D \\approx {slope:.3f}$"))[0]
+                  **line_style("fit", label=f"slope $D \\approx {slope:.3f}$"))[0]
     ax.set_xlabel(r"$\log(1/\varepsilon)$")
     ax.set_ylabel(r"$\log N(\varepsilon)$")
-    _legend(ax)
+    add_legend(ax)
     return data, fit

@@ -23,12 +23,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from course.plotting.axes import _axes_for
+from course.geometry import curvature_vectors
+from course.plotting.axes import axes_for
 from course.plotting.styles import style
 
-__all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "curvature_vectors",
-           "equal_3d", "plot_crossings", "plot_curvature_comb", "plot_derivative",
-           "plot_tube", "span_samples"]
+__all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "equal_3d", "plot_crossings",
+           "plot_curvature_comb", "plot_derivative", "plot_tube", "span_samples"]
 
 
 def span_samples(curve, per_span):
@@ -38,7 +38,7 @@ def span_samples(curve, per_span):
     inside it (``nextafter``), so that it is evaluated on that span's polynomial (the
     left limit at the break).
     """
-    breaks = np.asarray(getattr(curve, "breaks", curve.domain), dtype=float)
+    breaks = np.asarray(curve.breaks)
     pieces = []
     for j, (a, b) in enumerate(zip(breaks[:-1], breaks[1:])):
         lam = np.linspace(a, b, per_span)
@@ -46,17 +46,6 @@ def span_samples(curve, per_span):
             lam[-1] = np.nextafter(b, -np.inf)
         pieces.append(lam)
     return pieces
-
-
-def curvature_vectors(curve, lam):
-    """The curvature vector κN = (P'' - (P''·T) T) / |P'|² at ``lam``, shape (m, dim).
-
-    Unlike the Frenet normal it is defined at inflections (where it is zero).
-    """
-    d1, d2 = curve(lam, 1), curve(lam, 2)
-    speed2 = np.einsum("ij,ij->i", d1, d1)
-    along = np.einsum("ij,ij->i", d1, d2) / speed2
-    return (d2 - along[:, None] * d1) / speed2[:, None]
 
 
 def _comb_geometry(curve, per_span, scale):
@@ -86,11 +75,7 @@ class CombArtists:
 
 
 def _set_teeth(collection, points, tips):
-    segments = np.stack([points, tips], axis=1)
-    if hasattr(collection, "set_segments") and segments.shape[2] == 2:
-        collection.set_segments(segments)
-    else:
-        collection.set_segments(segments)
+    collection.set_segments(np.stack([points, tips], axis=1))
 
 
 def _set_line(line, points):
@@ -122,7 +107,7 @@ def plot_curvature_comb(curve, ax=None, per_span=40, scale=None, label="curvatur
     """
     from matplotlib.collections import LineCollection
 
-    ax = _axes_for(ax, curve.dim)
+    ax = axes_for(ax, curve.dim)
     _, points, tips, scale = _comb_geometry(curve, per_span, scale)
     teeth_style = style("construction", linewidth=0.8, alpha=0.8)
     teeth_style.pop("marker", None)
@@ -231,7 +216,7 @@ def plot_tube(points, normals, binormals, ax=None, radius=0.2, sides=16,
         ``surface`` (Poly3DCollection) and ``stripe`` (the line points + 1.05 r N): where
         the frame twists, the stripe winds round the tube.
     """
-    ax = _axes_for(ax, 3)
+    ax = axes_for(ax, 3)
     mesh = _tube_mesh(np.asarray(points), np.asarray(normals), np.asarray(binormals),
                       radius, sides)
     hull = style("hull")
@@ -265,6 +250,6 @@ def plot_crossings(points, ax=None, label="crossings"):
     """Mark crossing points (rows) found by :func:`course.geometry.intersections`."""
     points = np.asarray(points, dtype=float).reshape(-1, np.shape(points)[-1] if
                                                      np.ndim(points) > 1 else 2)
-    ax = _axes_for(ax, points.shape[1])
+    ax = axes_for(ax, points.shape[1])
     marker = style("point", markersize=9, label=label, linestyle="none")
     return ax.plot(*points.T, **marker)[0]
