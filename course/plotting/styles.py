@@ -4,21 +4,20 @@
 with overrides, so that widgets and notebooks draw extra artists in the same language.
 """
 
+import json
+import pathlib
+
+#: The course's colours, one file shared with the browser-drawn explorers
+#: (:mod:`course.widgets.browser`), so that SVG and matplotlib speak the same language.
+THEME_FILE = pathlib.Path(__file__).resolve().parent.parent / "data" / "theme.json"
+THEME = json.loads(THEME_FILE.read_text(encoding="utf-8"))
+
 #: The Okabe-Ito palette (Okabe & Ito, *Color Universal Design*, 2002): eight colours that
 #: stay distinct for deuteranopes, protanopes and tritanopes.
-OKABE_ITO = {
-    "black": "#000000",
-    "orange": "#E69F00",
-    "sky_blue": "#56B4E9",
-    "bluish_green": "#009E73",
-    "yellow": "#F0E442",
-    "blue": "#0072B2",
-    "vermillion": "#D55E00",
-    "reddish_purple": "#CC79A7",
-}
+OKABE_ITO = dict(THEME["okabe_ito"])
 
 _C = OKABE_ITO
-_GREY = "#6F6F6F"
+_GREY = THEME["grey"]
 
 
 def tint(color, share):
@@ -34,20 +33,16 @@ def tint(color, share):
 
 #: Neutral greys: for what is not the subject (a λ cursor, knots, the Σ = 1 line, curves
 #: that are not highlighted). Black is kept for outlines only.
-NEUTRALS = {"dark": "#3D3D3D", "mid": "#6F6F6F", "cursor": "#8C8C8C", "light": "#C4C4C4",
-            "faint": "#E3E3E3"}
+NEUTRALS = dict(THEME["neutrals"])
 
 #: Colours of the blending functions B_0, B_1, ... in order: the seven Okabe-Ito hues (no
 #: black, which is kept for outlines; their yellow darkened, as a thin yellow line on
 #: white is faint). Beyond seven functions the colours repeat with a dashed style.
-BASIS_COLORS = (
-    _C["blue"], _C["orange"], _C["bluish_green"], _C["vermillion"],
-    _C["reddish_purple"], _C["sky_blue"], "#B8A800",
-)
+BASIS_COLORS = tuple(THEME["basis_colors"])
 
 #: One hue per level of de Casteljau's construction (level 1, 2, ...); the last level, the
 #: segment tangent to the curve at P(λ), is drawn in the ``tangent`` role instead.
-LEVEL_COLORS = (_C["bluish_green"], _C["sky_blue"], _C["orange"], "#B8A800", _C["blue"])
+LEVEL_COLORS = tuple(THEME["level_colors"])
 
 #: The course's type and resolution: sizes a projector can show (13 pt base, 11 pt
 #: legends), 200 dpi saved figures. Applied by :func:`use_course_style`.
