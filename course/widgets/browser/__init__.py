@@ -1,0 +1,14 @@
+"""Explorers drawn in the browser (anywidget): the kernel sends matrices, the page drags.
+
+See :mod:`course.widgets.browser.explorers`; the drawing is ``explorer.js`` (shipped as
+package data), which the book also embeds so that its explorers drag with no kernel.
+"""
+
+from course.widgets.browser.explorers import (ESM, CurveExplorer, bezier_explorer,
+                                              bspline_explorer, catmull_rom_explorer,
+                                              hermite_explorer, natural_spline_explorer,
+                                              nurbs_explorer, svg_theme)
+
+__all__ = ["ESM", "CurveExplorer", "bezier_explorer", "bspline_explorer",
+           "catmull_rom_explorer", "hermite_explorer", "natural_spline_explorer",
+           "nurbs_explorer", "svg_theme"]

@@ -1,0 +1,411 @@
+// A curve explorer drawn in the browser: the curve is M·P, the kernel only sends M.
+//
+// The model (anywidget's, or the book's stand-in with the same get/set/on/save_changes)
+// holds the control points, a table of settings (each with the curve's matrix M, and
+// M', M'' and de Casteljau's level matrices where the explorer shows them), the current
+// setting, the view box and the theme (colours and widths from course/plotting/styles.py).
+// A drag moves a point here, redraws at once with no kernel round trip, and sends the points
+// back at most every 100 ms during the drag and once when it ends.
+
+const SVG = "http://www.w3.org/2000/svg";
+const SYNC_MS = 100;
+const WIDTH = 520;
+const HEIGHT = 390;
+const PAD = 14;
+
+function node(tag, attrs, parent) {
+  const element = document.createElementNS(SVG, tag);
+  for (const [key, value] of Object.entries(attrs || {})) element.setAttribute(key, value);
+  if (parent) parent.appendChild(element);
+  return element;
+}
+
+// rows (m × n) times points (n × 2), into out (m × 2) as a flat Float64Array.
+function multiply(rows, points, out) {
+  const m = rows.length;
+  const n = points.length;
+  for (let j = 0; j < m; j++) {
+    const row = rows[j];
+    let x = 0;
+    let y = 0;
+    for (let i = 0; i < n; i++) {
+      x += row[i] * points[i][0];
+      y += row[i] * points[i][1];
+    }
+    out[2 * j] = x;
+    out[2 * j + 1] = y;
+  }
+  return out;
+}
+
+function dashes(role, scale) {
+  return role.dash ? role.dash.map((d) => d * scale).join(" ") : "none";
+}
+
+function render({ model, el }) {
+  const theme = model.get("theme");
+  const roles = theme.roles;
+  const labels = model.get("labels");
+  const segments = model.get("segments");
+  let points = model.get("points").map((p) => [p[0], p[1]]);
+  let setting = model.get("setting");
+  let lamIndex = model.get("lam_index");
+  let dragging = -1;
+
+  const [x0, x1, y0, y1] = model.get("view");
+  const scale = Math.min((WIDTH - 2 * PAD) / (x1 - x0), (HEIGHT - 2 * PAD) / (y1 - y0));
+  const ox = (WIDTH - scale * (x1 - x0)) / 2;
+  const oy = (HEIGHT - scale * (y1 - y0)) / 2;
+  const sx = (x) => ox + scale * (x - x0);
+  const sy = (y) => HEIGHT - oy - scale * (y - y0);
+  const dataX = (px) => x0 + (px - ox) / scale;
+  const dataY = (py) => y0 + (HEIGHT - oy - py) / scale;
+
+  const root = document.createElement("div");
+  root.className = "course-svg-explorer";
+  root.style.fontFamily = "DejaVu Sans, Verdana, sans-serif";
+  root.style.maxWidth = WIDTH + "px";
+  const heading = document.createElement("div");
+  heading.className = "course-svg-title";
+  heading.textContent = model.get("title");
+  heading.style.fontWeight = "bold";
+  heading.style.margin = "4px 0";
+  root.appendChild(heading);
+
+  const descriptionId = "course-svg-" + Math.random().toString(36).slice(2);
+  const svg = node("svg", { viewBox: `0 0 ${WIDTH} ${HEIGHT}`, width: WIDTH, height: HEIGHT,
+    role: "group", "aria-describedby": descriptionId, "aria-label": model.get("title") });
+  svg.style.background = "white";
+  svg.style.touchAction = "none";
+  svg.style.border = "1px solid " + theme.neutrals.faint;
+  svg.style.maxWidth = "100%";
+  svg.style.height = "auto";
+  const description = node("desc", { id: descriptionId }, svg);
+  description.textContent = model.get("description");
+  root.appendChild(svg);
+
+  const polygon = node("path", { class: "course-polygon", fill: "none",
+    stroke: roles.control_graph.color, "stroke-width": roles.control_graph.width,
+    "stroke-dasharray": dashes(roles.control_graph, roles.control_graph.width) }, svg);
+  const comb = node("path", { class: "course-comb", fill: "none",
+    stroke: roles.comb.color, "stroke-width": roles.comb.width, opacity: 0.8 }, svg);
+  const combTips = node("path", { class: "course-comb-tips", fill: "none",
+    stroke: roles.comb_tips.color, "stroke-width": roles.comb_tips.width }, svg);
+  const curvePath = node("path", { class: "course-curve", fill: "none",
+    stroke: roles.curve.color, "stroke-width": roles.curve.width,
+    "stroke-linecap": "round", "stroke-linejoin": "round" }, svg);
+  const levelGroup = node("g", { class: "course-levels" }, svg);
+  const pointGroup = node("g", { class: "course-points" }, svg);
+
+  const pointRoles = model.get("point_roles");
+  const handles = points.map((_, i) => {
+    const look = roles[pointRoles[i]] || roles.control_points;
+    const circle = node("circle", { class: "course-point", r: Math.max(look.size, 5),
+      fill: look.color, stroke: look.edge, "stroke-width": look.edgewidth, tabindex: 0,
+      role: "button",
+      "aria-roledescription": "draggable point", "data-index": i }, pointGroup);
+    circle.style.cursor = "grab";
+    circle.style.outline = "none";
+    return circle;
+  });
+  const focusRing = node("circle", { class: "course-focus", fill: "none",
+    stroke: roles.selection.color, "stroke-width": roles.selection.width,
+    r: roles.selection.size, visibility: "hidden", "pointer-events": "none" }, svg);
+
+  const controls = document.createElement("div");
+  controls.className = "course-svg-controls";
+  root.appendChild(controls);
+  const readout = document.createElement("div");
+  readout.className = "course-svg-readout";
+  readout.setAttribute("aria-live", "polite");
+  readout.style.fontSize = "13px";
+  readout.style.color = theme.neutrals.dark;
+  root.appendChild(readout);
+
+  function slider(label, count, value, onInput) {
+    const wrap = document.createElement("label");
+    wrap.style.display = "block";
+    wrap.style.fontSize = "14px";
+    const text = document.createElement("span");
+    text.style.display = "inline-block";
+    text.style.minWidth = "14em";
+    const input = document.createElement("input");
+    input.type = "range";
+    input.min = 0;
+    input.max = count - 1;
+    input.step = 1;
+    input.value = value;
+    input.setAttribute("aria-label", label);
+    input.addEventListener("input", () => onInput(Number(input.value), text));
+    wrap.appendChild(text);
+    wrap.appendChild(input);
+    controls.appendChild(wrap);
+    return { input, text };
+  }
+
+  const names = model.get("setting_names");
+  let settingSlider = null;
+  if (names.length > 1) {
+    settingSlider = slider(model.get("setting_label"), names.length, names.indexOf(setting),
+      (k, text) => {
+        setting = names[k];
+        text.textContent = setting;
+        model.set("setting", setting);
+        model.save_changes();
+        draw();
+      });
+    settingSlider.text.textContent = setting;
+  }
+  const lamValues = model.get("lam_values");
+  let lamSlider = null;
+  if (lamValues.length) {
+    lamSlider = slider("λ", lamValues.length, lamIndex, (k, text) => {
+      lamIndex = k;
+      text.textContent = `λ = ${lamValues[k].toFixed(2)}`;
+      model.set("lam_index", lamIndex);
+      model.save_changes();
+      draw();
+    });
+    lamSlider.text.textContent = `λ = ${lamValues[lamIndex].toFixed(2)}`;
+  }
+
+  // What the browser computed last, in data coordinates (full float64), for tests and the
+  // book: el.courseExplorer.curve() is the polyline drawn, M·P.
+  let curveData = new Float64Array(0);
+  let combData = null;
+  const combScale = model.get("comb_scale");
+
+  function pathOf(flat, count) {
+    let d = "";
+    for (let j = 0; j < count; j++) {
+      d += (j ? "L" : "M") + sx(flat[2 * j]).toFixed(2) + "," + sy(flat[2 * j + 1]).toFixed(2);
+    }
+    return d;
+  }
+
+  function label(i) {
+    const [x, y] = points[i];
+    return `${labels[i]} at (${x.toFixed(2)}, ${y.toFixed(2)})`;
+  }
+
+  function drawPoints() {
+    for (let i = 0; i < points.length; i++) {
+      handles[i].setAttribute("cx", sx(points[i][0]).toFixed(2));
+      handles[i].setAttribute("cy", sy(points[i][1]).toFixed(2));
+      handles[i].setAttribute("aria-label", label(i));
+    }
+    let d = "";
+    for (const [a, b] of segments) {
+      d += `M${sx(points[a][0]).toFixed(2)},${sy(points[a][1]).toFixed(2)}` +
+        `L${sx(points[b][0]).toFixed(2)},${sy(points[b][1]).toFixed(2)}`;
+    }
+    polygon.setAttribute("d", d);
+    const focused = handles.indexOf(el.ownerDocument.activeElement);
+    if (focused >= 0) {
+      focusRing.setAttribute("cx", handles[focused].getAttribute("cx"));
+      focusRing.setAttribute("cy", handles[focused].getAttribute("cy"));
+    }
+  }
+
+  function drawComb(entry, count) {
+    if (!entry.d1 || !entry.d2) {
+      comb.setAttribute("d", "");
+      combTips.setAttribute("d", "");
+      combData = null;
+      return;
+    }
+    const d1 = multiply(entry.d1, points, new Float64Array(2 * count));
+    const d2 = multiply(entry.d2, points, new Float64Array(2 * count));
+    // Signed curvature κ = (x'y'' - y'x'') / |C'|^3 along the normal N = (-y', x') / |C'|:
+    // each tooth is C - s κ N, s chosen so the longest tooth has comb_scale of the view.
+    const teeth = new Float64Array(2 * count);
+    let longest = 0;
+    for (let j = 0; j < count; j++) {
+      const xp = d1[2 * j], yp = d1[2 * j + 1];
+      const speed = Math.hypot(xp, yp);
+      const kappa = speed > 0 ? (xp * d2[2 * j + 1] - yp * d2[2 * j]) / speed ** 3 : 0;
+      teeth[2 * j] = speed > 0 ? -kappa * -yp / speed : 0;
+      teeth[2 * j + 1] = speed > 0 ? -kappa * xp / speed : 0;
+      longest = Math.max(longest, Math.abs(kappa));
+    }
+    const s = longest > 0 ? combScale * Math.max(x1 - x0, y1 - y0) / longest : 0;
+    let d = "";
+    let tips = "";
+    for (let j = 0; j < count; j += 2) {
+      const cx = curveData[2 * j], cy = curveData[2 * j + 1];
+      const tx = cx + s * teeth[2 * j], ty = cy + s * teeth[2 * j + 1];
+      d += `M${sx(cx).toFixed(2)},${sy(cy).toFixed(2)}L${sx(tx).toFixed(2)},${sy(ty).toFixed(2)}`;
+      tips += (j ? "L" : "M") + sx(tx).toFixed(2) + "," + sy(ty).toFixed(2);
+    }
+    comb.setAttribute("d", d);
+    combTips.setAttribute("d", tips);
+    combData = teeth;
+  }
+
+  function drawLevels(entry) {
+    while (levelGroup.firstChild) levelGroup.removeChild(levelGroup.firstChild);
+    if (!entry.levels) return;
+    const levels = entry.levels[lamIndex];
+    // levels[0] is the control polygon itself (drawn already); the last is C(λ).
+    for (let r = 1; r < levels.length; r++) {
+      const flat = multiply(levels[r], points, new Float64Array(2 * levels[r].length));
+      const count = levels[r].length;
+      if (count === 1) {
+        node("circle", { class: "course-lam-point", cx: sx(flat[0]).toFixed(2),
+          cy: sy(flat[1]).toFixed(2), r: roles.point.size, fill: roles.point.color,
+          stroke: roles.point.edge, "stroke-width": roles.point.edgewidth }, levelGroup);
+        continue;
+      }
+      const role = count === 2 ? roles.tangent_segment : roles.construction;
+      const color = count === 2 ? role.color : theme.level_colors[(r - 1) % theme.level_colors.length];
+      node("path", { class: "course-level", d: pathOf(flat, count), fill: "none",
+        stroke: color, "stroke-width": role.width }, levelGroup);
+      for (let j = 0; j < count; j++) {
+        node("circle", { cx: sx(flat[2 * j]).toFixed(2), cy: sy(flat[2 * j + 1]).toFixed(2),
+          r: role.size, fill: color, stroke: role.edge, "stroke-width": role.edgewidth },
+          levelGroup);
+      }
+    }
+  }
+
+  function draw() {
+    const entry = model.get("settings")[setting];
+    const count = entry.curve.length;
+    if (curveData.length !== 2 * count) curveData = new Float64Array(2 * count);
+    multiply(entry.curve, points, curveData);
+    curvePath.setAttribute("d", pathOf(curveData, count));
+    drawComb(entry, count);
+    drawLevels(entry);
+    drawPoints();
+  }
+
+  // ---- sending the points to the kernel: at most every SYNC_MS, and at the end
+  let lastSent = -Infinity;
+  let timer = null;
+  function send() {
+    timer = null;
+    lastSent = performance.now();
+    model.set("points", points.map((p) => [p[0], p[1]]));
+    model.save_changes();
+  }
+  function sync(now) {
+    const since = performance.now() - lastSent;
+    if (now || since >= SYNC_MS) {
+      if (timer) clearTimeout(timer);
+      send();
+    } else if (!timer) {
+      timer = setTimeout(send, SYNC_MS - since);
+    }
+  }
+
+  function clamp(v, lo, hi) {
+    return Math.min(Math.max(v, lo), hi);
+  }
+
+  // ---- the mouse, pen or finger
+  let box = null;
+  function toData(event) {
+    const px = (event.clientX - box.left) * WIDTH / box.width;
+    const py = (event.clientY - box.top) * HEIGHT / box.height;
+    return [clamp(dataX(px), x0, x1), clamp(dataY(py), y0, y1)];
+  }
+  handles.forEach((circle, i) => {
+    circle.addEventListener("pointerdown", (event) => {
+      event.preventDefault();
+      dragging = i;
+      box = svg.getBoundingClientRect();
+      circle.setPointerCapture(event.pointerId);
+      circle.style.cursor = "grabbing";
+      circle.focus({ preventScroll: true });
+    });
+    circle.addEventListener("pointermove", (event) => {
+      if (dragging !== i) return;
+      points[i] = toData(event);
+      draw();
+      sync(false);
+    });
+    const end = (event) => {
+      if (dragging !== i) return;
+      if (event.type === "pointerup") points[i] = toData(event);
+      dragging = -1;
+      circle.style.cursor = "grab";
+      draw();
+      sync(true);
+    };
+    circle.addEventListener("pointerup", end);
+    circle.addEventListener("pointercancel", end);
+    // ---- the keyboard (WCAG 2.5.7): arrows move the point, Shift for larger steps
+    circle.addEventListener("keydown", (event) => {
+      const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      const move = moves[event.key];
+      if (!move) return;
+      event.preventDefault();
+      const step = model.get("step") * (event.shiftKey ? 10 : 1);
+      points[i] = [clamp(points[i][0] + move[0] * step, x0, x1),
+        clamp(points[i][1] + move[1] * step, y0, y1)];
+      draw();
+      readout.textContent = label(i);
+      sync(false);
+    });
+    circle.addEventListener("focus", () => {
+      focusRing.setAttribute("visibility", "visible");
+      focusRing.setAttribute("cx", circle.getAttribute("cx"));
+      focusRing.setAttribute("cy", circle.getAttribute("cy"));
+      readout.textContent = label(i) + ": arrow keys move it, Shift for larger steps";
+    });
+    circle.addEventListener("blur", () => {
+      focusRing.setAttribute("visibility", "hidden");
+      sync(true);
+    });
+  });
+
+  // ---- changes made in Python (explorer.points = ..., explorer.setting = ...)
+  const onPoints = () => {
+    if (dragging >= 0) return;
+    const incoming = model.get("points");
+    if (incoming.length !== points.length) return;
+    points = incoming.map((p) => [p[0], p[1]]);
+    draw();
+  };
+  const onSetting = () => {
+    setting = model.get("setting");
+    if (settingSlider) {
+      settingSlider.input.value = names.indexOf(setting);
+      settingSlider.text.textContent = setting;
+    }
+    draw();
+  };
+  const onLam = () => {
+    lamIndex = model.get("lam_index");
+    if (lamSlider) {
+      lamSlider.input.value = lamIndex;
+      lamSlider.text.textContent = `λ = ${lamValues[lamIndex].toFixed(2)}`;
+    }
+    draw();
+  };
+  model.on("change:points", onPoints);
+  model.on("change:setting", onSetting);
+  model.on("change:lam_index", onLam);
+  model.on("change:settings", draw);
+
+  root.courseExplorer = {
+    curve: () => Array.from(curveData),
+    points: () => points.map((p) => [p[0], p[1]]),
+    comb: () => (combData ? Array.from(combData) : null),
+    toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
+      sy(y) * svg.getBoundingClientRect().height / HEIGHT],
+    lastSent: () => lastSent,
+  };
+  el.appendChild(root);
+  draw();
+  readout.textContent = "Drag a point, or Tab to it and use the arrow keys (Shift: larger steps).";
+  return () => {
+    if (timer) clearTimeout(timer);
+    model.off("change:points", onPoints);
+    model.off("change:setting", onSetting);
+    model.off("change:lam_index", onLam);
+    model.off("change:settings", draw);
+  };
+}
+
+export default { render };

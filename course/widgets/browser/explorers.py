@@ -1,0 +1,399 @@
+"""Curve explorers drawn by the browser: the kernel sends matrices, the page multiplies.
+
+For fixed parameters every curve of the chapter is C = M P (:mod:`course.linear_maps`).
+:class:`CurveExplorer` computes M (and M′, M″ for a curvature comb, and de Casteljau's
+level matrices) once per setting, for every setting a slider offers (an order, a weight,
+a tension), and sends them with the points to ``explorer.js``. There a drag moves a point,
+and the curve, polygon and construction are redrawn as SVG in the same frame, with no
+kernel round trip; the points come back to :attr:`CurveExplorer.points` every 100 ms during
+a drag and when it ends, so Python always holds the current state.
+
+Every point is an SVG element a keyboard reaches (Tab) and moves (arrow keys, Shift for
+larger steps), named by its coordinates, e.g. ``P2 at (1.00, 2.00)``.
+
+The factories below make one explorer per curve kind of the chapter; each takes the points
+as rows ``(n+1, 2)``.
+"""
+
+import math
+import pathlib
+
+import anywidget
+import numpy as np
+import traitlets
+
+from course.bezier import BezierCurve
+from course.bspline import BSplineCurve
+from course.hermite import HermiteSpline, cardinal_tangents
+from course.linear_maps import construction_matrices, curve_matrices, sample_parameters
+from course.natural import NaturalSpline
+from course.nurbs import NURBSCurve
+from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
+
+__all__ = ["CurveExplorer", "bezier_explorer", "bspline_explorer", "catmull_rom_explorer",
+           "hermite_explorer", "natural_spline_explorer", "nurbs_explorer", "svg_theme"]
+
+ESM = pathlib.Path(__file__).resolve().parent / "explorer.js"
+
+#: SVG pixels per typographic point (CSS: 96 px per inch, 72 pt per inch).
+PX_PER_PT = 96 / 72
+#: The roles the SVG draws, and the name of the plotting role each one takes its look from.
+SVG_ROLES = {"curve": "curve", "control_points": "control_points",
+             "control_graph": "control_graph", "construction": "construction",
+             "point": "point", "tangent_segment": "tangent_segment", "selection": "selection",
+             "comb": "construction", "comb_tips": "highlight",
+             "tangent_handle": "tangent_segment"}
+
+
+def _dash(linestyle):
+    """A matplotlib line style as an SVG dash pattern in units of the line width."""
+    if isinstance(linestyle, tuple):
+        return list(linestyle[1])
+    return {"--": [3.7, 1.6], "-.": [6.4, 1.6, 1, 1.6], ":": [1, 1.65]}.get(linestyle)
+
+
+def svg_theme():
+    """The course's look for SVG, read from :mod:`course.plotting.styles` (one source).
+
+    Returns
+    -------
+    dict
+        ``roles[name]`` holds ``color``, ``width`` (px), ``dash`` (in widths or None),
+        ``size`` (marker radius, px), ``edge`` and ``edgewidth``; also ``level_colors`` and
+        ``neutrals``.
+    """
+    roles = {}
+    for name, source in SVG_ROLES.items():
+        kw = style(source)
+        color = kw.get("color")
+        if color in (None, "none"):
+            color = kw.get("markeredgecolor", NEUTRALS["dark"])
+        roles[name] = {
+            "color": color,
+            "width": round(kw.get("linewidth", kw.get("markeredgewidth", 1.0)) * PX_PER_PT, 2),
+            "dash": _dash(kw.get("linestyle", "-")),
+            "size": round(kw.get("markersize", 6.0) * PX_PER_PT / 2, 2),
+            "edge": kw.get("markeredgecolor", "white"),
+            "edgewidth": round(kw.get("markeredgewidth", 1.0) * PX_PER_PT, 2),
+        }
+    roles["comb"]["width"] = round(0.8 * PX_PER_PT, 2)
+    roles["comb_tips"]["width"] = round(1.6 * PX_PER_PT, 2)
+    return {"roles": roles, "level_colors": list(LEVEL_COLORS), "neutrals": dict(NEUTRALS)}
+
+
+def _as_rows(points, name="points", minimum=2):
+    try:
+        array = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be numbers, rows (x, y) of the control points; got "
+                        f"{type(points).__name__}") from None
+    if array.ndim != 2 or array.shape[1] != 2 or array.shape[0] < minimum:
+        raise ValueError(f"{name} must be rows (x, y), at least {minimum} of them (the "
+                         f"browser explorers are planar); got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite numbers (no NaN or infinity)")
+    return array
+
+
+def _rows(matrix):
+    return [[float(v) for v in row] for row in np.asarray(matrix)]
+
+
+class CurveExplorer(anywidget.AnyWidget):
+    """A curve that is M·P, drawn and dragged in the browser.
+
+    Parameters
+    ----------
+    builds : dict
+        Setting name -> a function making the curve from the points ``(n+1, 2)`` with that
+        setting's parameters fixed (``lambda P: BSplineCurve(P, order=3)``). The first is
+        shown first; with more than one, a slider switches between them.
+    points : array_like, shape (n+1, 2)
+        The starting points.
+    title, description : str
+        The heading, and the figure's text description (read by screen readers).
+    labels : list of str, optional
+        The accessible names of the points (default ``P0``, ``P1``, ...).
+    segments : list of (int, int), optional
+        Pairs of points joined by the dashed control graph (default: the control polygon).
+    setting_label : str, optional
+        The name of the slider over the settings.
+    samples : int, optional
+        Parameters λ_j per curve (rows of M).
+    comb : bool, optional
+        Draw the curvature comb (sends M′ and M″ too).
+    casteljau : bool, optional
+        Draw de Casteljau's construction at a λ slider (Bézier curves).
+    kind : str, optional
+        The curve kind, reported by :meth:`state`.
+    start : str, optional
+        The setting shown first (default the first of ``builds``).
+    handles : int, optional
+        How many of the last points are tangent handles (drawn in the tangent's colour).
+
+    Attributes
+    ----------
+    points : list of [x, y]
+        The current points; a drag in the browser updates them (at most every 100 ms and
+        at the end of the drag), and setting them moves the points in the browser.
+    setting : str
+        The current setting's name.
+    """
+
+    _esm = ESM
+
+    points = traitlets.List().tag(sync=True)
+    settings = traitlets.Dict().tag(sync=True)
+    setting = traitlets.Unicode().tag(sync=True)
+    setting_names = traitlets.List().tag(sync=True)
+    setting_label = traitlets.Unicode("setting").tag(sync=True)
+    lam_values = traitlets.List().tag(sync=True)
+    lam_index = traitlets.Int(0).tag(sync=True)
+    title = traitlets.Unicode().tag(sync=True)
+    description = traitlets.Unicode().tag(sync=True)
+    labels = traitlets.List().tag(sync=True)
+    segments = traitlets.List().tag(sync=True)
+    view = traitlets.List().tag(sync=True)
+    point_roles = traitlets.List().tag(sync=True)
+    step = traitlets.Float(0.05).tag(sync=True)
+    comb_scale = traitlets.Float(0.12).tag(sync=True)
+    theme = traitlets.Dict().tag(sync=True)
+
+    def __init__(self, builds, points, *, title, description, labels=None, segments=None,
+                 setting_label="setting", samples=200, comb=False, casteljau=False,
+                 kind="curve", start=None, handles=0, **kwargs):
+        points = _as_rows(points)
+        n_points = len(points)
+        if not builds:
+            raise ValueError("builds must name at least one setting")
+        self._builds = dict(builds)
+        self.kind = kind
+        settings, self._lams = {}, {}
+        nus = (0, 1, 2) if comb else (0,)
+        for name, build in self._builds.items():
+            self._lams[name], matrices = curve_matrices(build, n_points, samples=samples,
+                                                        nus=nus)
+            entry = {"curve": _rows(matrices[0])}
+            if comb:
+                entry["d1"], entry["d2"] = _rows(matrices[1]), _rows(matrices[2])
+            settings[name] = entry
+        lam_values = []
+        if casteljau:
+            lam_values = [float(v) for v in sample_parameters((0.0, 1.0), 51)]
+            for name, build in self._builds.items():
+                settings[name]["levels"] = [
+                    [_rows(level) for level in construction_matrices(
+                        lambda p, t=t, build=build: build(p).de_casteljau(t)[1], n_points)]
+                    for t in lam_values]
+        if segments is None:
+            segments = [[i, i + 1] for i in range(n_points - 1)]
+        super().__init__(
+            points=_rows(points), settings=settings,
+            setting=next(iter(settings)) if start is None else start,
+            point_roles=["control_points"] * (n_points - handles) + ["tangent_handle"] * handles,
+            setting_names=list(settings), setting_label=setting_label, title=title,
+            description=description, lam_values=lam_values,
+            lam_index=len(lam_values) // 2 if lam_values else 0,
+            labels=list(labels) if labels is not None else [f"P{i}" for i in range(n_points)],
+            segments=[[int(a), int(b)] for a, b in segments],
+            view=self._view(points, settings), theme=svg_theme(), **kwargs)
+        x0, x1, y0, y1 = self.view
+        self.step = _nice_step(max(x1 - x0, y1 - y0) / 100)
+
+    @staticmethod
+    def _view(points, settings):
+        """A view box holding the points and every setting's curve, with room to drag."""
+        boxes = [points] + [np.asarray(e["curve"]) @ points for e in settings.values()]
+        xy = np.concatenate(boxes)
+        lo, hi = xy.min(axis=0), xy.max(axis=0)
+        span = max(float(np.max(hi - lo)), 1e-9)
+        margin = 0.2 * span
+        return [float(lo[0] - margin), float(hi[0] + margin),
+                float(lo[1] - margin), float(hi[1] + margin)]
+
+    @traitlets.validate("points")
+    def _check_points(self, proposal):
+        value = _as_rows(proposal["value"])
+        if self.points and len(value) != len(self.points):
+            raise ValueError(f"points must keep their number, {len(self.points)} rows (x, y); "
+                             f"got {len(value)}")
+        return _rows(value)
+
+    @traitlets.validate("setting")
+    def _check_setting(self, proposal):
+        if self.settings and proposal["value"] not in self.settings:
+            raise ValueError(f"setting must be one of {list(self.settings)}; got "
+                             f"{proposal['value']!r}")
+        return proposal["value"]
+
+    @property
+    def lam(self):
+        """The parameters λ_j at which the current setting's curve is drawn (rows of M).
+
+        Each setting has its own, over its own domain (a uniform knot vector's is not an
+        open-uniform one's).
+        """
+        return self._lams[self.setting].copy()
+
+    def matrix(self, nu=0):
+        """The current setting's M (``nu=0``), M′ or M″ as an array ``(samples, n+1)``."""
+        key = {0: "curve", 1: "d1", 2: "d2"}.get(nu)
+        entry = self.settings[self.setting]
+        if key not in entry:
+            raise ValueError(f"nu must be one of the derivative orders sent to the browser "
+                             f"(0{', 1, 2' if 'd1' in entry else ''}); got {nu!r}")
+        return np.array(entry[key])
+
+    def curve(self):
+        """The current curve, built from the current points and setting."""
+        return self._builds[self.setting](np.array(self.points))
+
+    def path(self):
+        """The polyline the browser draws: M P, shape ``(samples, 2)``."""
+        return self.matrix() @ np.array(self.points)
+
+    def state(self):
+        """The explorer's state as plain data (for grading and saving).
+
+        Returns
+        -------
+        dict
+            ``kind``, ``setting``, ``points`` (list of [x, y] floats) and, for de Casteljau's
+            construction, ``lam``.
+        """
+        state = {"kind": self.kind, "setting": self.setting,
+                 "points": [[float(x), float(y)] for x, y in self.points]}
+        if self.lam_values:
+            state["lam"] = float(self.lam_values[self.lam_index])
+        return state
+
+
+def _nice_step(raw):
+    """The step of one arrow key: 1, 2 or 5 times a power of ten, near ``raw``."""
+    power = 10.0 ** math.floor(math.log10(raw))
+    return min((m * power for m in (1, 2, 5, 10)), key=lambda s: abs(s - raw))
+
+
+# --------------------------------------------------------------------------- factories
+
+_BEZIER_POINTS = [[0.0, 0.0], [1.0, 2.2], [3.0, 2.6], [4.2, 0.4], [5.4, 1.6]]
+_BSPLINE_POINTS = [[0.0, 0.0], [1.0, 2.0], [2.4, 2.4], [3.4, 0.4], [4.6, 0.2], [5.6, 2.0],
+                   [6.6, 2.2]]
+
+
+def bezier_explorer(points=None, comb=False):
+    """Bézier curve (7.4, eq. 7.11) with de Casteljau's construction at a λ slider.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, 2), optional
+        The control points; the degree is n.
+    comb : bool, optional
+        Draw the curvature comb.
+    """
+    points = _as_rows(_BEZIER_POINTS if points is None else points)
+    n = len(points) - 1
+    return CurveExplorer(
+        {f"degree {n}": BezierCurve}, points, kind="bezier", comb=comb, casteljau=True,
+        title=f"7.4 Bézier curve of degree {n}: de Casteljau's construction",
+        description=(f"A Bézier curve of degree {n} with its {n + 1} control points joined by "
+                     "a dashed control polygon. At the parameter λ the construction divides "
+                     "every leg in the ratio λ : 1-λ, level by level, down to the point on "
+                     "the curve. Drag a point or use the λ slider."))
+
+
+def bspline_explorer(points=None, orders=(2, 3, 4, 5), knots=("open-uniform", "uniform"),
+                     comb=False):
+    """B-spline curve (7.5, eq. 7.16-7.17): a slider over order d and knot vector.
+
+    Each (order, knots) setting has its own precomputed matrix, so the slider switches in
+    the browser without the kernel.
+    """
+    points = _as_rows(_BSPLINE_POINTS if points is None else points)
+    builds = {}
+    for kind in knots:
+        for order in orders:
+            builds[f"order d = {order}, {kind} knots"] = (
+                lambda p, order=order, kind=kind: BSplineCurve(p, order=order, knots=kind))
+    return CurveExplorer(
+        builds, points, kind="bspline", comb=comb, setting_label="order d and knots",
+        start=f"order d = {4 if 4 in orders else orders[0]}, {knots[0]} knots",
+        title="7.5 B-spline curve: order d and knots",
+        description=(f"A B-spline curve of {len(points)} control points joined by a dashed "
+                     "control polygon. A slider chooses the order d (degree d-1) and the knot "
+                     "vector; the curve follows the polygon more closely for low orders."))
+
+
+def nurbs_explorer(points=None, index=2, weights=(0.25, 0.5, 1.0, 2.0, 4.0), order=3,
+                   comb=False):
+    """NURBS curve with fixed weights: a slider over the weight w_index of one point."""
+    points = _as_rows(_BEZIER_POINTS if points is None else points)
+    if not 0 <= index < len(points):
+        raise ValueError(f"index must name a control point, 0 <= index <= {len(points) - 1}; "
+                         f"got {index}")
+    builds = {}
+    for w in weights:
+        all_weights = np.ones(len(points))
+        all_weights[index] = w
+        builds[f"w{index} = {w:g}"] = (
+            lambda p, ws=all_weights: NURBSCurve(p, ws, order=order))
+    return CurveExplorer(
+        builds, points, kind="nurbs", comb=comb, setting_label=f"weight w{index}",
+        start=f"w{index} = {1.0 if 1.0 in weights else weights[0]:g}",
+        title=f"NURBS curve of order {order}: the weight of P{index}",
+        description=(f"A rational B-spline curve of order {order}; the slider sets the weight "
+                     f"of P{index} (the others are 1). A larger weight pulls the curve towards "
+                     "that point."))
+
+
+def hermite_explorer(points=None, tangents=None, comb=False):
+    """Hermite spline (7.3.2, eq. 7.10) with draggable tangent handles.
+
+    The handle of P_k is T_k = P_k + DP_k / 3 (for a single segment, the Bézier point of
+    the same cubic), so the curve stays linear in all 2(n+1) points: DP_k = 3 (T_k - P_k).
+    """
+    points = _as_rows([[0.0, 0.0], [2.0, 1.5], [4.5, 0.5]] if points is None else points)
+    n1 = len(points)
+    tangents = (cardinal_tangents(points) if tangents is None
+                else _as_rows(tangents, "tangents", minimum=n1))
+    if len(tangents) != n1:
+        raise ValueError(f"tangents must have one row per point ({n1}); got {len(tangents)}")
+    handles = np.vstack([points, points + np.asarray(tangents) / 3.0])
+
+    def build(p):
+        return HermiteSpline(p[:n1], 3.0 * (p[n1:] - p[:n1]))
+
+    return CurveExplorer(
+        {"Hermite": build}, handles, kind="hermite", comb=comb, handles=n1,
+        labels=[f"P{k}" for k in range(n1)] + [f"T{k}" for k in range(n1)],
+        segments=[[k, n1 + k] for k in range(n1)],
+        title="7.3.2 Hermite spline: points and tangents",
+        description=(f"A Hermite spline through {n1} points. Each point P_k has a handle T_k "
+                     "on its tangent, joined to it by a dashed line: the tangent DP_k is "
+                     "three times T_k - P_k. Drag a point or a handle."))
+
+
+def catmull_rom_explorer(points=None, tensions=(0.0, 0.25, 0.5, 0.75), comb=False):
+    """Cardinal (Catmull–Rom at tension 0) spline: a slider over the tension."""
+    points = _as_rows([[0.0, 0.0], [1.0, 2.0], [2.6, 1.0], [4.0, 2.4], [5.0, 0.4]]
+                      if points is None else points)
+    builds = {f"tension {t:g}" + (" (Catmull–Rom)" if t == 0 else ""):
+              (lambda p, t=t: HermiteSpline(p, cardinal_tangents(p, tension=t)))
+              for t in tensions}
+    return CurveExplorer(
+        builds, points, kind="cardinal", comb=comb, setting_label="tension", segments=[],
+        title="Cardinal spline: Catmull–Rom and its tension",
+        description=(f"A cardinal spline through {len(points)} points, its tangents made from "
+                     "the neighbouring points. At tension 0 it is the Catmull–Rom spline; a "
+                     "larger tension shortens the tangents."))
+
+
+def natural_spline_explorer(points=None, comb=False):
+    """Natural cubic spline (7.3.1, eq. 7.1-7.2) through the points, uniform parameters."""
+    points = _as_rows([[0.0, 0.0], [1.0, 1.8], [2.5, 0.6], [3.6, 2.2], [5.0, 1.0]]
+                      if points is None else points)
+    return CurveExplorer(
+        {"uniform parameters": NaturalSpline}, points, kind="natural", comb=comb,
+        segments=[], title="7.3.1 Natural spline: move one point, the whole curve moves",
+        description=(f"A natural cubic spline through {len(points)} points, with zero second "
+                     "derivative at both ends. Moving one point changes every segment."))
