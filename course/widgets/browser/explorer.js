@@ -77,12 +77,18 @@ function render({ model, el }) {
     role: "group", "aria-describedby": descriptionId, "aria-label": model.get("title") });
   svg.style.background = "white";
   svg.style.touchAction = "none";
-  svg.style.border = "1px solid " + theme.neutrals.faint;
+  // The frame is the wrapper's, so that the SVG's box is exactly its view box (pointer
+  // positions map to data coordinates with no border to subtract).
+  svg.style.display = "block";
   svg.style.maxWidth = "100%";
   svg.style.height = "auto";
   const description = node("desc", { id: descriptionId }, svg);
   description.textContent = model.get("description");
-  root.appendChild(svg);
+  const frame = document.createElement("div");
+  frame.style.border = "1px solid " + theme.neutrals.faint;
+  frame.style.display = "inline-block";
+  frame.appendChild(svg);
+  root.appendChild(frame);
 
   const polygon = node("path", { class: "course-polygon", fill: "none",
     stroke: roles.control_graph.color, "stroke-width": roles.control_graph.width,
@@ -330,6 +336,7 @@ function render({ model, el }) {
       dragging = -1;
       circle.style.cursor = "grab";
       draw();
+      readout.textContent = label(i);
       sync(true);
     };
     circle.addEventListener("pointerup", end);
@@ -392,6 +399,7 @@ function render({ model, el }) {
     curve: () => Array.from(curveData),
     points: () => points.map((p) => [p[0], p[1]]),
     comb: () => (combData ? Array.from(combData) : null),
+    toViewBox: (x, y) => [sx(x), sy(y)],
     toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
       sy(y) * svg.getBoundingClientRect().height / HEIGHT],
     lastSent: () => lastSent,

@@ -70,14 +70,14 @@ def svg_theme():
             color = kw.get("markeredgecolor", NEUTRALS["dark"])
         roles[name] = {
             "color": color,
-            "width": round(kw.get("linewidth", kw.get("markeredgewidth", 1.0)) * PX_PER_PT, 2),
+            "width": kw.get("linewidth", kw.get("markeredgewidth", 1.0)) * PX_PER_PT,
             "dash": _dash(kw.get("linestyle", "-")),
-            "size": round(kw.get("markersize", 6.0) * PX_PER_PT / 2, 2),
+            "size": kw.get("markersize", 6.0) * PX_PER_PT / 2,
             "edge": kw.get("markeredgecolor", "white"),
-            "edgewidth": round(kw.get("markeredgewidth", 1.0) * PX_PER_PT, 2),
+            "edgewidth": kw.get("markeredgewidth", 1.0) * PX_PER_PT,
         }
-    roles["comb"]["width"] = round(0.8 * PX_PER_PT, 2)
-    roles["comb_tips"]["width"] = round(1.6 * PX_PER_PT, 2)
+    roles["comb"]["width"] = 0.8 * PX_PER_PT
+    roles["comb_tips"]["width"] = 1.6 * PX_PER_PT
     return {"roles": roles, "level_colors": list(LEVEL_COLORS), "neutrals": dict(NEUTRALS)}
 
 
@@ -97,6 +97,16 @@ def _as_rows(points, name="points", minimum=2):
 
 def _rows(matrix):
     return [[float(v) for v in row] for row in np.asarray(matrix)]
+
+
+class Points(traitlets.TraitType):
+    """A trait holding points as plain rows ``[[x, y], ...]``; lists, tuples and arrays in."""
+
+    default_value = []
+    info_text = "rows (x, y) of finite numbers"
+
+    def validate(self, obj, value):
+        return _rows(_as_rows(value))
 
 
 class CurveExplorer(anywidget.AnyWidget):
@@ -142,7 +152,7 @@ class CurveExplorer(anywidget.AnyWidget):
 
     _esm = ESM
 
-    points = traitlets.List().tag(sync=True)
+    points = Points().tag(sync=True)
     settings = traitlets.Dict().tag(sync=True)
     setting = traitlets.Unicode().tag(sync=True)
     setting_names = traitlets.List().tag(sync=True)
@@ -213,11 +223,11 @@ class CurveExplorer(anywidget.AnyWidget):
 
     @traitlets.validate("points")
     def _check_points(self, proposal):
-        value = _as_rows(proposal["value"])
+        value = proposal["value"]
         if self.points and len(value) != len(self.points):
             raise ValueError(f"points must keep their number, {len(self.points)} rows (x, y); "
                              f"got {len(value)}")
-        return _rows(value)
+        return value
 
     @traitlets.validate("setting")
     def _check_setting(self, proposal):

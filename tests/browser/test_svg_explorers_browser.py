@@ -1,0 +1,164 @@
+"""The browser-drawn explorers in Chromium, served by Voilà (``pages/svg-explorers.ipynb``).
+
+The page computes the curve as M·P itself (``course/widgets/browser/explorer.js``); the
+kernel only sent M. These tests drag a point with the mouse and move one with the
+keyboard, then read back three things and compare them:
+
+* the browser's own numbers (``el.courseExplorer``: the points and the polyline M·P in full
+  float64, not the SVG's rounded path strings);
+* M·P computed here from the matrices of the same explorer built in this process;
+* what the kernel holds after the drag (the hidden ``course-probe`` widget: each
+  explorer's state and ``curve(lam)`` evaluated by the curve itself).
+
+The browser's curve and ``curve(lam)`` must agree to 1e-12 (the issue's bound; both are
+sums of a few terms of size ≤ 10, so rounding is about 1e-15). Waits are bounded polls on
+elements that stay in the page (the explorer's root, the probe), never fixed sleeps.
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+from course.widgets.browser import bezier_explorer, bspline_explorer
+from tests.browser.conftest import FONT_AWESOME_CDN, is_blank
+from tests.browser.test_explorers_browser import Console, wait_until
+
+PAGE = "pages/svg-explorers.ipynb"
+LOAD_TIMEOUT_MS = 120_000
+AGREEMENT = 1e-12
+
+
+@pytest.fixture(scope="module")
+def page(browser, voila_url):
+    context = browser.new_context(viewport={"width": 1100, "height": 1000})
+    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
+        status=200, content_type="text/css", body="/* icons not needed by the tests */"))
+    page = context.new_page()
+    page.set_default_timeout(60_000)
+    console = Console(page, voila_url)
+    response = page.goto(f"{voila_url}/voila/render/{PAGE}", wait_until="load",
+                         timeout=LOAD_TIMEOUT_MS)
+    assert response.ok, f"Voilà answered {response.status} for {PAGE}"
+    page.locator(".course-svg-explorer").nth(5).wait_for(state="visible")
+    page.console = console
+    yield page
+    context.close()
+
+
+def explorer(page, title):
+    return page.locator(".course-svg-explorer").filter(has_text=title).first
+
+
+def browser_numbers(root):
+    """The browser's points and curve polyline, as NumPy arrays (full precision)."""
+    points, curve = root.evaluate("el => [el.courseExplorer.points(), el.courseExplorer.curve()]")
+    return np.array(points), np.array(curve).reshape(-1, 2)
+
+
+def kernel(page):
+    return json.loads(page.locator(".course-probe").text_content())
+
+
+def kernel_has(page, name, points):
+    """Wait until the kernel's points of explorer ``name`` are ``points``; its state."""
+    def probe():
+        state = kernel(page)[name]
+        return state if np.array_equal(state["state"]["points"], points) else None
+    return wait_until(page, probe, what=f"the kernel to hold the {name} explorer's points")
+
+
+def test_every_explorer_renders_accessible_points(page, screenshot_dir):
+    roots = page.locator(".course-svg-explorer")
+    assert roots.count() == 6
+    for k in range(6):
+        root = roots.nth(k)
+        shot = root.screenshot()
+        (screenshot_dir / f"svg-explorer-{k}.png").write_bytes(shot)
+        assert not is_blank(shot)
+        labels = root.locator("circle.course-point").evaluate_all(
+            "els => els.map(e => [e.getAttribute('role'), e.getAttribute('tabindex'), "
+            "e.getAttribute('aria-label')])")
+        assert labels and all(role == "button" and tab == "0" for role, tab, _ in labels)
+        for _, _, label in labels:
+            assert label.split(" at (")[0][0] in "PT" and label.endswith(")"), label
+        assert root.locator("svg desc").text_content().strip()
+    page.console.check()
+
+
+def test_a_drag_moves_the_curve_to_m_times_p(page, screenshot_dir):
+    root = explorer(page, "7.4 Bézier")
+    root.scroll_into_view_if_needed()
+    before_points, before_curve = browser_numbers(root)
+    handle = root.locator("circle.course-point").nth(2)
+    box = handle.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 60, y + 45, steps=30)
+    page.mouse.up()
+    points, curve = browser_numbers(root)
+    # only P2 moved, by the drag in data units (the SVG's scale: px per data unit)
+    moved = np.flatnonzero(np.any(points != before_points, axis=1))
+    assert moved.tolist() == [2]
+    scale = root.evaluate("el => { const [a] = el.courseExplorer.toScreen(0, 0); "
+                          "const [b] = el.courseExplorer.toScreen(1, 0); return b - a; }")
+    np.testing.assert_allclose(points[2] - before_points[2], [60 / scale, -45 / scale],
+                               atol=1.5 / scale)
+    # the curve the browser drew is M P with this process's M, and it moved
+    matrix = bezier_explorer().matrix()
+    np.testing.assert_allclose(curve, matrix @ points, rtol=0, atol=AGREEMENT)
+    assert np.max(np.abs(curve - before_curve)) > 0.1
+    path = root.locator("path.course-curve").get_attribute("d")
+    first = [float(v) for v in path[1:].split("L")[1].split(",")]
+    expected = root.evaluate("(el, p) => el.courseExplorer.toViewBox(p[0], p[1])",
+                             curve[1].tolist())
+    np.testing.assert_allclose(first, expected, atol=0.006)  # the path rounds to 0.01
+    # the kernel got the points at the end of the drag, and its curve(lam) agrees
+    state = kernel_has(page, "bezier", points)
+    np.testing.assert_allclose(curve, np.array(state["curve"]), rtol=0, atol=AGREEMENT)
+    (screenshot_dir / "svg-bezier-dragged.png").write_bytes(root.screenshot())
+    page.console.check()
+
+
+def test_the_keyboard_moves_a_point(page):
+    root = explorer(page, "7.3.1 Natural spline")
+    handles = root.locator("circle.course-point")
+    handles.nth(0).focus()
+    page.keyboard.press("Tab")  # the next point in the tab order
+    assert handles.nth(1).evaluate("el => el === document.activeElement")
+    before, _ = browser_numbers(root)
+    for _ in range(3):
+        page.keyboard.press("ArrowRight")
+    page.keyboard.press("Shift+ArrowUp")
+    after, curve = browser_numbers(root)
+    delta = after[1] - before[1]
+    step = delta[0] / 3
+    assert step > 0
+    np.testing.assert_allclose(delta, [3 * step, 10 * step], rtol=1e-9)
+    label = handles.nth(1).get_attribute("aria-label")
+    assert label == f"P1 at ({after[1][0]:.2f}, {after[1][1]:.2f})"
+    state = kernel_has(page, "natural", after)
+    np.testing.assert_allclose(curve, np.array(state["curve"]), rtol=0, atol=AGREEMENT)
+    assert "arrow keys" not in root.locator(".course-svg-readout").text_content()
+    page.console.check()
+
+
+def test_the_order_slider_switches_matrices_in_the_browser(page):
+    root = explorer(page, "7.5 B-spline")
+    slider = root.locator("input[type=range]")
+    slider.focus()
+    page.keyboard.press("ArrowRight")  # order 4 -> 5, open-uniform knots
+    points, curve = browser_numbers(root)
+    model = bspline_explorer()
+    model.setting = "order d = 5, open-uniform knots"
+    np.testing.assert_allclose(curve, model.matrix() @ points, rtol=0, atol=AGREEMENT)
+    assert root.locator(".course-svg-controls").text_content().startswith(
+        "order d = 5, open-uniform knots")
+
+    def kernel_setting():
+        state = kernel(page)["bspline"]
+        return state if state["state"]["setting"] == model.setting else None
+    state = wait_until(page, kernel_setting, what="the kernel to switch the setting")
+    np.testing.assert_allclose(curve, np.array(state["curve"]), rtol=0, atol=AGREEMENT)
+    page.console.check()
