@@ -22,6 +22,17 @@ What a student waits for, measured in Chromium with Voilà serving the notebooks
   per painted frame each way, the share of a core the kernel and Chromium used
   meanwhile, and the frames the kernel drew (the test page's probe).
 
+* **browser-drawn drag** (``pages/svg-explorers.ipynb``, the anywidget explorers of
+  ``course/widgets/browser``, 120 moves; ``--only svg``): the same hand at 60 Hz, as pointer
+  events dispatched on P_2 of the Bézier explorer at the start of each animation frame (where
+  Chromium delivers real moves). Reported: the median interval between frames in which the
+  curve's path changed (a ``requestAnimationFrame`` loop compares the path), the time from
+  each move's event to the end of the rendering of the frame it was dispatched in (a task
+  posted from the frame's ``requestAnimationFrame`` step runs once style, layout and paint
+  are done; the compositor's and the display's own delay are not included),
+  the messages sent to the kernel per second of drag (at most ten: the 100 ms sync), and
+  the same with ``--load N`` CPU-bound processes running beside it (two in the README).
+
 Timings come from ``performance.now()`` inside the page, so Playwright's own round trips
 are not counted. This is a measurement, not a test (the project has no timed tests); the
 medians go to ``benchmarks/README.md``, with the load average (start, end), since the
@@ -287,6 +298,87 @@ def drag_frames(browser, url, scale, moves=120):
         context.close()
 
 
+#: The browser-drawn drag: pointer events on one SVG point at the start of each animation
+#: frame; a rAF loop records the frames in which the curve's path changed, and for each move
+#: the end of the frame that painted it.
+SVG_DRAG = """async ([title, index, moves, dx, dy]) => {
+    const root = [...document.querySelectorAll('.course-svg-explorer')]
+        .find(el => el.textContent.includes(title));
+    const target = root.querySelectorAll('circle.course-point')[index];
+    const path = root.querySelector('path.course-curve');
+    const box = target.getBoundingClientRect();
+    const x0 = box.x + box.width / 2, y0 = box.y + box.height / 2;
+    const fire = (type, x, y, buttons) => target.dispatchEvent(new PointerEvent(type, {
+        clientX: x, clientY: y, button: 0, buttons, pointerId: 1, pointerType: 'mouse',
+        isPrimary: true, bubbles: true, cancelable: true, view: window}));
+    const frame = () => new Promise(resolve => requestAnimationFrame(resolve));
+    const frames = [], painted = [], events = [];
+    let running = true, last = path.getAttribute('d');
+    const watch = (t) => {
+        const d = path.getAttribute('d');
+        if (d !== last) { frames.push(t); last = d; }
+        if (running) requestAnimationFrame(watch);
+    };
+    await frame();
+    requestAnimationFrame(watch);
+    const sent = window.__sockets.sent;
+    const start = performance.now();
+    fire('pointerdown', x0, y0, 1);
+    for (let k = 1; k <= moves; k++) {
+        await frame();
+        const event = performance.now();
+        fire('pointermove', x0 + dx * k, y0 + dy * k, 1);
+        events.push(event);
+        // This runs inside the frame's requestAnimationFrame step, before its style, layout
+        // and paint; a task posted now runs once that rendering is done.
+        setTimeout(() => painted.push(performance.now() - event));
+    }
+    await frame();
+    const released = performance.now();
+    fire('pointerup', x0 + dx * moves, y0 + dy * moves, 0);
+    await frame(); await frame();
+    running = false;
+    return {frames, painted, start, released, sent: window.__sockets.sent - sent,
+            moveIntervals: events.slice(1).map((t, k) => t - events[k])};
+}"""
+
+
+def svg_drag(browser, url, scale, moves=120, load=0):
+    """The browser-drawn Bézier explorer dragged at 60 Hz, with ``load`` busy processes."""
+    import subprocess
+
+    context, page = open_page(browser, url, "pages/svg-explorers.ipynb", scale)
+    busy = []
+    try:
+        page.locator(".course-svg-explorer").nth(5).wait_for(state="visible")
+        page.locator(".course-svg-explorer").first.scroll_into_view_if_needed()
+        page.evaluate(SVG_DRAG, ["7.4 Bézier", 2, 20, 0.5, 0.3])  # warm-up
+        busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+                for _ in range(load)]
+        cpu = {m: descendant_cpu(m) for m in ("ipykernel", "chrom")}
+        wall = time.monotonic()
+        result = page.evaluate(SVG_DRAG, ["7.4 Bézier", 2, moves, 1.2, 0.7])
+        wall = time.monotonic() - wall
+        cpu = {m: (descendant_cpu(m) - cpu[m]) / wall for m in cpu}
+    finally:
+        for process in busy:
+            process.kill()
+            process.wait()
+        context.close()
+    frames = [t for t in result["frames"] if t <= result["released"] + 1]
+    intervals = [b - a for a, b in zip(frames, frames[1:])]
+    seconds = (result["released"] - result["start"]) / 1000.0
+    return {"frame_interval_ms": {"median": statistics.median(intervals), "n": len(intervals),
+                                  "p90": sorted(intervals)[int(0.9 * len(intervals))]},
+            "move_to_painted_ms": {"median": statistics.median(result["painted"]),
+                                   "p90": sorted(result["painted"])[
+                                       int(0.9 * len(result["painted"]))]},
+            "move_interval_ms": statistics.median(result["moveIntervals"]),
+            "frames_per_move": len(frames) / moves,
+            "messages_to_kernel_per_s": result["sent"] / seconds,
+            "cpu_share": cpu, "busy_processes": load}
+
+
 def main(argv=None):
     from playwright.sync_api import sync_playwright
 
@@ -295,7 +387,10 @@ def main(argv=None):
     parser.add_argument("--presses", type=int, default=30)
     parser.add_argument("--scale", type=float, default=1.0, help="device pixel ratio")
     parser.add_argument("--json", metavar="FILE")
-    parser.add_argument("--only", choices=("inline", "drag"), help="measure only one part")
+    parser.add_argument("--only", choices=("inline", "drag", "svg"),
+                        help="measure only one part")
+    parser.add_argument("--load", type=int, default=2,
+                        help="busy processes beside the browser-drawn drag's second run")
     args = parser.parse_args(argv)
     import os
 
@@ -310,20 +405,25 @@ def main(argv=None):
         work.mkdir()
         with voila(root, work) as url, sync_playwright() as playwright:
             browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
-            if args.only != "drag":
+            if args.only in (None, "inline"):
                 inline, arrivals, cpu = inline_latency(browser, url, args.presses, args.scale)
-            if args.only != "inline":
+            if args.only in (None, "drag"):
                 drag = drag_frames(browser, url, args.scale)
+            if args.only in (None, "svg"):
+                svg = {"idle": svg_drag(browser, url, args.scale),
+                       "loaded": svg_drag(browser, url, args.scale, load=args.load)}
             browser.close()
     result = {}
-    if args.only != "drag":
+    if args.only in (None, "svg"):
+        result["svg_drag"] = svg
+    if args.only in (None, "inline"):
         result.update({
             "inline_update_ms": {"median": statistics.median(inline), "min": min(inline),
                                  "max": max(inline), "n": len(inline)},
             "inline_picture_arrives_ms": {"median": statistics.median(arrivals)},
             "inline_cpu_per_update_ms": {"kernel": cpu["ipykernel"], "server": cpu["-m voila"],
                                          "in_process": in_process_cpu()}})
-    if args.only != "inline":
+    if args.only in (None, "drag"):
         result.update({
             "drag_frame_interval_ms": {"median": statistics.median(drag["intervals"])
                                        if drag["intervals"] else None,

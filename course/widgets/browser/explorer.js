@@ -320,7 +320,12 @@ function render({ model, el }) {
       event.preventDefault();
       dragging = i;
       box = svg.getBoundingClientRect();
-      circle.setPointerCapture(event.pointerId);
+      try {
+        circle.setPointerCapture(event.pointerId);
+      } catch (error) {
+        // a pointer the browser does not track (a synthetic event): moves still reach the
+        // point while the pointer stays on it
+      }
       circle.style.cursor = "grabbing";
       circle.focus({ preventScroll: true });
     });
