@@ -151,3 +151,20 @@ def test_the_module_is_shipped_and_keyboard_ready():
     for needle in ('tabindex: 0', 'role: "button"', '"aria-label"', "ArrowLeft", "shiftKey",
                    "SYNC_MS = 100"):
         assert needle in source, needle
+
+
+def test_the_book_embeds_the_module_and_every_setting():
+    import re
+
+    from course.book.frames import embedded_explorer
+
+    explorer = bspline_explorer()
+    page = embedded_explorer(explorer)
+    state = json.loads(re.search(r'<script type="application/json" id="[^"]+">(.*?)</script>',
+                                 page, re.S).group(1))
+    assert state["points"] == explorer.points
+    assert state["settings"] == explorer.settings  # every order's matrix, exactly
+    assert state["setting"] == explorer.setting
+    assert page.count("</script>") == 2  # nothing in the data or module closes a script
+    module = re.search(r'<script type="module">(.*)</script>', page, re.S).group(1)
+    assert "new Blob" in module and "http" not in module.replace("http://www.w3.org", "")

@@ -9,6 +9,11 @@ back where the lesson left it, and displays the frames as one output of the MIME
 :data:`MIME`. The builder (:mod:`course.book.site`) turns that output into an HTML slider
 over the images.
 
+A browser-drawn explorer (:mod:`course.widgets.browser`) needs no pictures: its output of
+type :data:`MIME` carries ``html``, the explorer itself (:func:`embedded_explorer`: the ES
+module and the matrices of every setting written into the page), which drags on the
+website as in a notebook, with no kernel and no request.
+
 Which control, per explorer (an explorer not listed gets its first slider):
 
 ======================================  ==============================================
@@ -34,7 +39,10 @@ knot insertion                          the number of knots inserted (0 to 6)
 """
 
 import base64
+import html
 import io
+import json
+import uuid
 
 import numpy as np
 
@@ -320,6 +328,65 @@ def _render(explorer, local_control, dpi, budget, slider_index):
                        for mime, data in frames]}
 
 
+#: Runs an embedded browser-drawn explorer: a stand-in for anywidget's model (get, set, on,
+#: off, save_changes over the state written into the page), and the ES module imported from
+#: a blob: URL made from its inlined source, so the page needs no kernel and no request.
+_EMBED_SCRIPT = """
+const root = document.getElementById(%(id)s);
+const state = JSON.parse(document.getElementById(%(state_id)s).textContent);
+const listeners = {};
+const model = {
+  get: (key) => state[key],
+  set: (key, value) => {
+    state[key] = value;
+    for (const listener of (listeners["change:" + key] || []).slice()) listener();
+  },
+  on: (event, listener) => { (listeners[event] = listeners[event] || []).push(listener); },
+  off: (event, listener) => {
+    listeners[event] = (listeners[event] || []).filter((other) => other !== listener);
+  },
+  save_changes: () => {},
+};
+const url = URL.createObjectURL(new Blob([%(source)s], {type: "text/javascript"}));
+const explorer = await import(url);
+URL.revokeObjectURL(url);
+explorer.default.render({model, el: root});
+"""
+
+
+def _script_json(value):
+    """JSON that is safe inside a ``<script>`` element (no ``</script>`` can appear)."""
+    return json.dumps(value, ensure_ascii=True).replace("<", "\\u003c")
+
+
+def embedded_explorer(explorer):
+    """The HTML of a browser-drawn explorer that runs with no kernel (the website's).
+
+    Parameters
+    ----------
+    explorer : course.widgets.browser.CurveExplorer
+        Its current state (points, every setting's matrices, theme) is written into the
+        page with the ES module ``explorer.js``; the slider over settings switches between
+        the precomputed matrices and the points drag as in a notebook, with no kernel.
+
+    Returns
+    -------
+    str
+        A ``<div>`` and two ``<script>`` elements (the state as JSON, and a module script).
+    """
+    from course.widgets.browser import ESM
+
+    state = {key: value for key, value in explorer.get_state().items()
+             if not key.startswith("_") and key not in ("layout", "tabbable", "tooltip")}
+    ident = "course-explorer-" + uuid.uuid4().hex[:12]
+    script = _EMBED_SCRIPT % {"id": json.dumps(ident), "state_id": json.dumps(ident + "-state"),
+                              "source": _script_json(ESM.read_text(encoding="utf-8"))}
+    return (f'<div class="course-embedded-explorer" id="{ident}" '
+            f'data-explorer="{html.escape(type(explorer).__name__)}"></div>\n'
+            f'<script type="application/json" id="{ident}-state">{_script_json(state)}'
+            f'</script>\n<script type="module">{script}</script>')
+
+
 def install(shell, local_control_cells=()):
     """Hook ``shell`` so that every cell whose value is an explorer also shows its frames.
 
@@ -332,12 +399,16 @@ def install(shell, local_control_cells=()):
     from IPython.display import display
 
     from course.widgets import Explorer
+    from course.widgets.browser import CurveExplorer
 
     local = set(local_control_cells)
 
     def after(result):
         value = getattr(result, "result", None)
-        if isinstance(value, Explorer):
+        if isinstance(value, CurveExplorer):
+            display({MIME: {"html": embedded_explorer(value), "title": value.title,
+                            "explorer": type(value).__name__}}, raw=True)
+        elif isinstance(value, Explorer):
             source = getattr(result.info, "raw_cell", "") or ""
             try:
                 payload = render(value, local_control=source in local)

@@ -257,6 +257,10 @@ def staticize(notebook, stem, static_dir, download):
             data = output.get("data", {})
             if _frames.MIME in data and "failed" in data[_frames.MIME]:
                 missing.append(f"cell {k}: {data[_frames.MIME]['failed']}")
+            elif _frames.MIME in data and "html" in data[_frames.MIME]:
+                count += 1  # a browser-drawn explorer, embedded whole (course.book.frames)
+                kept.append({"output_type": "display_data", "metadata": {},
+                             "data": {"text/html": data[_frames.MIME]["html"]}})
             elif _frames.MIME in data:
                 count += 1
                 markup = static_explorer_html(data[_frames.MIME], f"{stem}-{k}-{count}",

@@ -162,3 +162,77 @@ def test_the_order_slider_switches_matrices_in_the_browser(page):
     state = wait_until(page, kernel_setting, what="the kernel to switch the setting")
     np.testing.assert_allclose(curve, np.array(state["curve"]), rtol=0, atol=AGREEMENT)
     page.console.check()
+
+
+# --------------------------------------------------------------------------- the website
+
+@pytest.fixture(scope="module")
+def website(browser, tmp_path_factory):
+    """A static page with two embedded explorers (the book's markup), served from loopback
+    with no kernel anywhere; yields (page, requests that left the site, the models)."""
+    from course.book.frames import embedded_explorer
+    from tests.browser.conftest import serve
+
+    models = {"bezier": bezier_explorer(), "bspline": bspline_explorer()}
+    folder = tmp_path_factory.mktemp("website")
+    (folder / "index.html").write_text(
+        "<!doctype html>\n<html lang='en'><head><meta charset='utf-8'><title>Explorers</title>"
+        "</head><body><main>\n" + "\n".join(embedded_explorer(m) for m in models.values())
+        + "\n</main></body></html>", encoding="utf-8")
+    with serve(folder) as url:
+        context = browser.new_context(viewport={"width": 1000, "height": 1100})
+        page = context.new_page()
+        page.set_default_timeout(30_000)
+        remote, errors = [], []
+        page.on("request", lambda request: None if request.url.startswith((url, "blob:", "data:"))
+                else remote.append(request.url))
+        page.on("pageerror", lambda exc: errors.append(str(exc)))
+        page.goto(url + "/index.html", wait_until="load")
+        page.locator(".course-svg-explorer").nth(1).wait_for(state="visible")
+        yield page, remote, errors, models
+        context.close()
+
+
+def test_the_website_explorer_drags_with_no_kernel(website, screenshot_dir):
+    page, remote, errors, models = website
+    root = explorer(page, "7.4 Bézier")
+    before, _ = browser_numbers(root)
+    box = root.locator("circle.course-point").nth(1).bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 50, y - 30, steps=20)
+    page.mouse.up()
+    points, curve = browser_numbers(root)
+    assert np.flatnonzero(np.any(points != before, axis=1)).tolist() == [1]
+    np.testing.assert_allclose(curve, models["bezier"].matrix() @ points, rtol=0,
+                               atol=AGREEMENT)
+    # and the keyboard, and the λ slider of de Casteljau's construction, in the page alone
+    handle = root.locator("circle.course-point").nth(3)
+    handle.focus()
+    page.keyboard.press("ArrowLeft")
+    moved, _ = browser_numbers(root)
+    assert moved[3][0] < points[3][0] and moved[3][1] == points[3][1]
+    lam_point = root.locator("circle.course-lam-point")
+    start = lam_point.get_attribute("cx")
+    slider = root.locator("input[type=range]")
+    slider.focus()
+    page.keyboard.press("End")
+    assert lam_point.get_attribute("cx") != start
+    (screenshot_dir / "website-bezier.png").write_bytes(root.screenshot())
+    assert not errors, errors
+    assert not remote, f"the page reached beyond the site: {remote}"
+
+
+def test_the_website_slider_switches_precomputed_matrices(website):
+    page, remote, errors, models = website
+    root = explorer(page, "7.5 B-spline")
+    slider = root.locator("input[type=range]")
+    slider.focus()
+    page.keyboard.press("End")  # the last setting: order 5, uniform knots
+    points, curve = browser_numbers(root)
+    model = models["bspline"]
+    model.setting = model.setting_names[-1]
+    np.testing.assert_allclose(curve, model.matrix() @ points, rtol=0, atol=AGREEMENT)
+    np.testing.assert_allclose(curve, model.curve()(model.lam), rtol=0, atol=AGREEMENT)
+    assert not errors and not remote
