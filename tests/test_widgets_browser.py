@@ -15,13 +15,13 @@ import pytest
 from course.bezier import BezierCurve
 from course.plotting.styles import OKABE_ITO, ROLE_STYLES, THEME
 from course.widgets.browser import (ESM, CurveExplorer, bezier_explorer, bspline_explorer,
-                                    catmull_rom_explorer, hermite_explorer,
+                                    catmull_rom_explorer, hermite_explorer, join_explorer,
                                     natural_spline_explorer, nurbs_explorer, svg_theme)
 from tests.test_linear_maps import power_bound
 
 EPS = np.finfo(float).eps
 FACTORIES = [bezier_explorer, bspline_explorer, nurbs_explorer, hermite_explorer,
-             catmull_rom_explorer, natural_spline_explorer]
+             catmull_rom_explorer, natural_spline_explorer, join_explorer]
 
 
 @pytest.mark.parametrize("factory", FACTORIES, ids=lambda f: f.__name__)
@@ -168,3 +168,14 @@ def test_the_book_embeds_the_module_and_every_setting():
     assert page.count("</script>") == 2  # nothing in the data or module closes a script
     module = re.search(r'<script type="module">(.*)</script>', page, re.S).group(1)
     assert "new Blob" in module and "http" not in module.replace("http://www.w3.org", "")
+
+
+def test_the_join_explorer_reports_the_class_from_the_kernel():
+    explorer = join_explorer()
+    assert explorer.status.startswith("The join at P3 = Q0 is C0")
+    points = np.array(explorer.points)
+    points[4] = 2 * points[3] - points[2]  # Q1 - Q0 = P3 - P2: the first derivatives agree
+    explorer.points = points
+    assert explorer.status.startswith("The join at P3 = Q0 is C1")
+    with pytest.raises(ValueError, match="7 plane points"):
+        join_explorer(points=np.zeros((8, 2)))

@@ -378,6 +378,7 @@ def embedded_explorer(explorer):
 
     state = {key: value for key, value in explorer.get_state().items()
              if not key.startswith("_") and key not in ("layout", "tabbable", "tooltip")}
+    state["status"] = ""  # computed by a kernel, which the website does not have
     ident = "course-explorer-" + uuid.uuid4().hex[:12]
     script = _EMBED_SCRIPT % {"id": json.dumps(ident), "state_id": json.dumps(ident + "-state"),
                               "source": _script_json(ESM.read_text(encoding="utf-8"))}

@@ -16,6 +16,7 @@ elements that stay in the page (the explorer's root, the probe), never fixed sle
 """
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -40,7 +41,7 @@ def page(browser, voila_url):
     response = page.goto(f"{voila_url}/voila/render/{PAGE}", wait_until="load",
                          timeout=LOAD_TIMEOUT_MS)
     assert response.ok, f"Voilà answered {response.status} for {PAGE}"
-    page.locator(".course-svg-explorer").nth(5).wait_for(state="visible")
+    page.locator(".course-svg-explorer").nth(6).wait_for(state="visible")
     page.console = console
     yield page
     context.close()
@@ -70,8 +71,8 @@ def kernel_has(page, name, points):
 
 def test_every_explorer_renders_accessible_points(page, screenshot_dir):
     roots = page.locator(".course-svg-explorer")
-    assert roots.count() == 6
-    for k in range(6):
+    assert roots.count() == 7
+    for k in range(7):
         root = roots.nth(k)
         shot = root.screenshot()
         (screenshot_dir / f"svg-explorer-{k}.png").write_bytes(shot)
@@ -80,8 +81,10 @@ def test_every_explorer_renders_accessible_points(page, screenshot_dir):
             "els => els.map(e => [e.getAttribute('role'), e.getAttribute('tabindex'), "
             "e.getAttribute('aria-label')])")
         assert labels and all(role == "button" and tab == "0" for role, tab, _ in labels)
-        for _, _, label in labels:
-            assert label.split(" at (")[0][0] in "PT" and label.endswith(")"), label
+        points, _ = browser_numbers(root)
+        for (_, _, label), (x, y) in zip(labels, points, strict=True):
+            assert re.fullmatch(r"[PTQ]\d+( = Q0)? at \(-?\d+\.\d\d, -?\d+\.\d\d\)", label)
+            assert label.endswith(f" at ({x:.2f}, {y:.2f})"), label
         assert root.locator("svg desc").text_content().strip()
     page.console.check()
 
@@ -236,3 +239,28 @@ def test_the_website_slider_switches_precomputed_matrices(website):
     np.testing.assert_allclose(curve, model.matrix() @ points, rtol=0, atol=AGREEMENT)
     np.testing.assert_allclose(curve, model.curve()(model.lam), rtol=0, atol=AGREEMENT)
     assert not errors and not remote
+
+
+def test_the_kernel_answers_a_drag_with_the_class_of_the_join(page):
+    root = explorer(page, "the join of two cubic")
+    root.scroll_into_view_if_needed()
+    status = root.locator(".course-svg-status")
+    assert status.text_content().startswith("The join at P3 = Q0 is C0")
+    points, _ = browser_numbers(root)
+    target = 2 * points[3] - points[2]  # Q1 - Q0 = P3 - P2: the first derivatives agree
+    step = root.evaluate("el => el.courseExplorer.step()")
+    assert np.allclose((target - points[4]) / step, np.round((target - points[4]) / step))
+    root.locator("circle.course-point").nth(4).focus()
+    for axis, (minus, plus) in enumerate((("ArrowLeft", "ArrowRight"), ("ArrowDown", "ArrowUp"))):
+        count = int(round((target - points[4])[axis] / step))
+        key = plus if count > 0 else minus
+        for _ in range(abs(count) // 10):
+            page.keyboard.press("Shift+" + key)
+        for _ in range(abs(count) % 10):
+            page.keyboard.press(key)
+    moved, _ = browser_numbers(root)
+    np.testing.assert_allclose(moved[4], target, atol=1e-12)
+    kernel_has(page, "join", moved)
+    wait_until(page, lambda: status.text_content().startswith("The join at P3 = Q0 is C1"),
+               what="the kernel's new class of the join")
+    page.console.check()

@@ -6,9 +6,10 @@ package data), which the book also embeds so that its explorers drag with no ker
 
 from course.widgets.browser.explorers import (ESM, CurveExplorer, bezier_explorer,
                                               bspline_explorer, catmull_rom_explorer,
-                                              hermite_explorer, natural_spline_explorer,
+                                              hermite_explorer, join_explorer,
+                                              natural_spline_explorer,
                                               nurbs_explorer, svg_theme)
 
 __all__ = ["ESM", "CurveExplorer", "bezier_explorer", "bspline_explorer",
-           "catmull_rom_explorer", "hermite_explorer", "natural_spline_explorer",
+           "catmull_rom_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer",
            "nurbs_explorer", "svg_theme"]

@@ -127,6 +127,19 @@ function render({ model, el }) {
   readout.style.fontSize = "13px";
   readout.style.color = theme.neutrals.dark;
   root.appendChild(readout);
+  // A line the kernel computes (the class of a join); dimmed while it catches up.
+  const status = document.createElement("div");
+  status.className = "course-svg-status";
+  status.setAttribute("aria-live", "polite");
+  status.style.fontSize = "14px";
+  root.appendChild(status);
+  function showStatus() {
+    status.textContent = model.get("status") || "";
+    status.style.display = status.textContent ? "block" : "none";
+    status.style.opacity = 1;
+    status.removeAttribute("aria-busy");
+  }
+  showStatus();
 
   function slider(label, count, value, onInput) {
     const wrap = document.createElement("label");
@@ -290,6 +303,10 @@ function render({ model, el }) {
   let timer = null;
   function send() {
     timer = null;
+    if (status.textContent) {
+      status.style.opacity = 0.45;
+      status.setAttribute("aria-busy", "true");
+    }
     lastSent = performance.now();
     model.set("points", points.map((p) => [p[0], p[1]]));
     model.save_changes();
@@ -399,6 +416,7 @@ function render({ model, el }) {
   model.on("change:setting", onSetting);
   model.on("change:lam_index", onLam);
   model.on("change:settings", draw);
+  model.on("change:status", showStatus);
 
   root.courseExplorer = {
     curve: () => Array.from(curveData),
@@ -408,6 +426,7 @@ function render({ model, el }) {
     toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
       sy(y) * svg.getBoundingClientRect().height / HEIGHT],
     lastSent: () => lastSent,
+    step: () => model.get("step"),
   };
   el.appendChild(root);
   draw();
@@ -418,6 +437,7 @@ function render({ model, el }) {
     model.off("change:setting", onSetting);
     model.off("change:lam_index", onLam);
     model.off("change:settings", draw);
+    model.off("change:status", showStatus);
   };
 }
 

@@ -24,14 +24,17 @@ import traitlets
 
 from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
+from course.geometry import join_continuity
 from course.hermite import HermiteSpline, cardinal_tangents
+from course.intersections import piecewise_from_bezier
 from course.linear_maps import construction_matrices, curve_matrices, sample_parameters
 from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
 
 __all__ = ["CurveExplorer", "bezier_explorer", "bspline_explorer", "catmull_rom_explorer",
-           "hermite_explorer", "natural_spline_explorer", "nurbs_explorer", "svg_theme"]
+           "hermite_explorer", "join_explorer", "natural_spline_explorer", "nurbs_explorer",
+           "svg_theme"]
 
 ESM = pathlib.Path(__file__).resolve().parent / "explorer.js"
 
@@ -140,6 +143,9 @@ class CurveExplorer(anywidget.AnyWidget):
         The setting shown first (default the first of ``builds``).
     handles : int, optional
         How many of the last points are tangent handles (drawn in the tangent's colour).
+    status : callable, optional
+        ``status(curve) -> str``, a line the kernel computes for the current curve (the
+        class of a join, say) whenever the points or the setting change.
 
     Attributes
     ----------
@@ -165,13 +171,14 @@ class CurveExplorer(anywidget.AnyWidget):
     segments = traitlets.List().tag(sync=True)
     view = traitlets.List().tag(sync=True)
     point_roles = traitlets.List().tag(sync=True)
+    status = traitlets.Unicode("").tag(sync=True)
     step = traitlets.Float(0.05).tag(sync=True)
     comb_scale = traitlets.Float(0.12).tag(sync=True)
     theme = traitlets.Dict().tag(sync=True)
 
     def __init__(self, builds, points, *, title, description, labels=None, segments=None,
                  setting_label="setting", samples=200, comb=False, casteljau=False,
-                 kind="curve", start=None, handles=0, **kwargs):
+                 kind="curve", start=None, handles=0, status=None, **kwargs):
         points = _as_rows(points)
         n_points = len(points)
         if not builds:
@@ -209,6 +216,13 @@ class CurveExplorer(anywidget.AnyWidget):
             view=self._view(points, settings), theme=svg_theme(), **kwargs)
         x0, x1, y0, y1 = self.view
         self.step = _nice_step(max(x1 - x0, y1 - y0) / 100)
+        self._status = status
+        if status is not None:
+            self.observe(lambda change: self._update_status(), names=["points", "setting"])
+            self._update_status()
+
+    def _update_status(self):
+        self.status = self._status(self.curve())
 
     @staticmethod
     def _view(points, settings):
@@ -407,3 +421,33 @@ def natural_spline_explorer(points=None, comb=False):
         segments=[], title="7.3.1 Natural spline: move one point, the whole curve moves",
         description=(f"A natural cubic spline through {len(points)} points, with zero second "
                      "derivative at both ends. Moving one point changes every segment."))
+
+
+def join_explorer(points=None, comb=True):
+    """Two cubic Bézier pieces sharing P_3 = Q_0, the class of their join, a curvature comb.
+
+    The chain on [0, 2] (the second piece's parameter is λ - 1) is linear in the seven
+    points P_0 ... P_3, Q_1 ... Q_3. The comb shows what the class says: a jump in the
+    comb's height at the joint is a join that is not G2. The class (C0, G1, C1, C2) is
+    computed by the kernel (:func:`course.geometry.join_continuity`) when the points arrive.
+    """
+    points = _as_rows([[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5], [4.0, 1.5],
+                       [5.0, 1.0], [6.0, 0.0]] if points is None else points, minimum=7)
+    if len(points) != 7:
+        raise ValueError("points must be 7 plane points: P_0 ... P_3, then Q_1 ... Q_3 "
+                         f"(Q_0 = P_3 is shared); got {len(points)}")
+
+    def build(p):
+        return piecewise_from_bezier([p[:4], p[3:]])
+
+    def status(curve):
+        found = join_continuity(curve)[0]
+        return f"The join at P3 = Q0 is {found.join_class} ({found})."
+
+    return CurveExplorer(
+        {"two cubic pieces": build}, points, kind="join", comb=comb, status=status,
+        labels=["P0", "P1", "P2", "P3 = Q0", "Q1", "Q2", "Q3"],
+        title="Beyond the chapter: the join of two cubic Bézier pieces",
+        description=("Two cubic Bézier curves meet at the shared point P3 = Q0; their control "
+                     "polygons are dashed. The teeth of the curvature comb show the curvature "
+                     "along the chain: a step at the joint means the curvature jumps there."))
