@@ -15,8 +15,13 @@ import pytest
 from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
 from course.hermite import HermiteSpline, catmull_rom
-from course.linear_maps import (LinearityError, construction_matrices, curve_matrices,
-                                curve_matrix, linear_map)
+from course.linear_maps import (
+    LinearityError,
+    construction_matrices,
+    curve_matrices,
+    curve_matrix,
+    linear_map,
+)
 from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
 
@@ -97,7 +102,7 @@ def test_de_casteljau_levels():
         levels = construction_matrices(lambda p, t=lam: BezierCurve(p).de_casteljau(t)[1], 5)
         _, expected = BezierCurve(points).de_casteljau(lam)
         assert [m.shape for m in levels] == [(5 - r, 5) for r in range(5)]
-        for m, level in zip(levels, expected):
+        for m, level in zip(levels, expected, strict=True):
             np.testing.assert_allclose(m @ points, level, rtol=0,
                                        atol=8 * 5 * EPS * np.abs(points).max())
 

@@ -14,9 +14,18 @@ import pytest
 
 from course.bezier import BezierCurve
 from course.plotting.styles import OKABE_ITO, ROLE_STYLES, THEME
-from course.widgets.browser import (ESM, CurveExplorer, bezier_explorer, bspline_explorer,
-                                    catmull_rom_explorer, hermite_explorer, join_explorer,
-                                    natural_spline_explorer, nurbs_explorer, svg_theme)
+from course.widgets.browser import (
+    ESM,
+    CurveExplorer,
+    bezier_explorer,
+    bspline_explorer,
+    catmull_rom_explorer,
+    hermite_explorer,
+    join_explorer,
+    natural_spline_explorer,
+    nurbs_explorer,
+    svg_theme,
+)
 from tests.test_linear_maps import power_bound
 
 EPS = np.finfo(float).eps
@@ -51,7 +60,7 @@ def test_bezier_levels_are_de_casteljau():
     for index in (0, 10, 37, 50):
         lam = explorer.lam_values[index]
         point, expected = BezierCurve(points).de_casteljau(lam)
-        for matrix, level in zip(levels[index], expected):
+        for matrix, level in zip(levels[index], expected, strict=True):
             np.testing.assert_allclose(np.array(matrix) @ points, level, rtol=0,
                                        atol=8 * len(points) * EPS * np.abs(points).max())
         np.testing.assert_allclose(np.array(levels[index][-1]) @ points, [point], rtol=0,
@@ -111,7 +120,7 @@ def test_nurbs_weights_pull_the_curve():
     for name in explorer.setting_names:  # w2 = 0.25, 0.5, 1, 2, 4
         explorer.setting = name
         distances.append(np.min(np.linalg.norm(explorer.path() - target, axis=1)))
-    assert all(a > b for a, b in zip(distances, distances[1:]))
+    assert all(a > b for a, b in zip(distances, distances[1:], strict=False))
 
 
 def test_bad_input_is_refused():

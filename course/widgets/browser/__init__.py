@@ -4,11 +4,18 @@ See :mod:`course.widgets.browser.explorers`; the drawing is ``explorer.js`` (shi
 package data), which the book also embeds so that its explorers drag with no kernel.
 """
 
-from course.widgets.browser.explorers import (ESM, CurveExplorer, bezier_explorer,
-                                              bspline_explorer, catmull_rom_explorer,
-                                              hermite_explorer, join_explorer,
+from course.widgets.browser.explorers import (
+                                              ESM,
+                                              CurveExplorer,
+                                              bezier_explorer,
+                                              bspline_explorer,
+                                              catmull_rom_explorer,
+                                              hermite_explorer,
+                                              join_explorer,
                                               natural_spline_explorer,
-                                              nurbs_explorer, svg_theme)
+                                              nurbs_explorer,
+                                              svg_theme,
+)
 
 __all__ = ["ESM", "CurveExplorer", "bezier_explorer", "bspline_explorer",
            "catmull_rom_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer",
