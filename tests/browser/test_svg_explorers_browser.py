@@ -41,7 +41,7 @@ def page(browser, voila_url):
     response = page.goto(f"{voila_url}/voila/render/{PAGE}", wait_until="load",
                          timeout=LOAD_TIMEOUT_MS)
     assert response.ok, f"Voilà answered {response.status} for {PAGE}"
-    page.locator(".course-svg-explorer").nth(6).wait_for(state="visible")
+    page.locator(".course-svg-explorer").nth(7).wait_for(state="visible")
     page.console = console
     yield page
     context.close()
@@ -71,8 +71,8 @@ def kernel_has(page, name, points):
 
 def test_every_explorer_renders_accessible_points(page, screenshot_dir):
     roots = page.locator(".course-svg-explorer")
-    assert roots.count() == 7
-    for k in range(7):
+    assert roots.count() == 8
+    for k in range(8):
         root = roots.nth(k)
         shot = root.screenshot()
         (screenshot_dir / f"svg-explorer-{k}.png").write_bytes(shot)
@@ -263,4 +263,35 @@ def test_the_kernel_answers_a_drag_with_the_class_of_the_join(page):
     kernel_has(page, "join", moved)
     wait_until(page, lambda: status.text_content().startswith("The join at P3 = Q0 is C1"),
                what="the kernel's new class of the join")
+    page.console.check()
+
+
+def test_the_frenet_frame_follows_the_slider_and_agrees_with_geometry(page):
+    from course.bspline import BSplineCurve
+    from course.geometry import curvature
+
+    root = explorer(page, "the Frenet frame")
+    root.scroll_into_view_if_needed()
+    start = kernel(page)["frame"]["state"]["lam"]
+    before = root.evaluate("el => el.courseExplorer.frame()")
+    root.locator("input[type=range]").focus()
+    for _ in range(7):
+        page.keyboard.press("ArrowRight")
+    frame = root.evaluate("el => el.courseExplorer.frame()")
+    assert frame["point"] != before["point"]
+    assert frame["lam"] != start
+    state = wait_until(page, lambda: kernel(page)["frame"]["state"]["lam"] == frame["lam"]
+                       and kernel(page)["frame"]["state"],
+                       what="the kernel to hear of the frame's new λ")
+    curve = BSplineCurve(state["points"], order=4)
+    lam = state["lam"]
+    speed = np.linalg.norm(curve(lam, 1))
+    tangent = curve(lam, 1) / speed
+    # C, C' and C'' are sums of a few terms of size ≤ 10 (rounding about 1e-15); T and N
+    # divide by |C'|, which is of order 1 here
+    np.testing.assert_allclose(frame["point"], curve(lam), rtol=0, atol=AGREEMENT)
+    np.testing.assert_allclose(frame["tangent"], tangent, rtol=0, atol=AGREEMENT / speed)
+    np.testing.assert_allclose(frame["normal"], [-tangent[1], tangent[0]], rtol=0,
+                               atol=AGREEMENT / speed)
+    assert frame["curvature"] == pytest.approx(float(curvature(curve, lam)), rel=1e-9)
     page.console.check()

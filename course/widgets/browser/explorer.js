@@ -101,6 +101,7 @@ function render({ model, el }) {
     stroke: roles.curve.color, "stroke-width": roles.curve.width,
     "stroke-linecap": "round", "stroke-linejoin": "round" }, svg);
   const levelGroup = node("g", { class: "course-levels" }, svg);
+  const frameGroup = node("g", { class: "course-frame" }, svg);
   const pointGroup = node("g", { class: "course-points" }, svg);
 
   const pointRoles = model.get("point_roles");
@@ -188,6 +189,25 @@ function render({ model, el }) {
     lamSlider.text.textContent = `λ = ${lamValues[lamIndex].toFixed(2)}`;
   }
 
+  let frameIndex = model.get("frame_index");
+  let frameSlider = null;
+  let frameData = null;
+  const frameLabel = () => {
+    const lam = model.get("settings")[setting].lam;
+    return `λ = ${lam[frameIndex].toFixed(2)}`;
+  };
+  if (model.get("frame")) {
+    const count = model.get("settings")[setting].curve.length;
+    frameSlider = slider("λ of the frame", count, frameIndex, (k, text) => {
+      frameIndex = k;
+      text.textContent = frameLabel();
+      model.set("frame_index", frameIndex);
+      model.save_changes();
+      draw();
+    });
+    frameSlider.text.textContent = frameLabel();
+  }
+
   // What the browser computed last, in data coordinates (full float64), for tests and the
   // book: el.courseExplorer.curve() is the polyline drawn, M·P.
   let curveData = new Float64Array(0);
@@ -227,7 +247,7 @@ function render({ model, el }) {
   }
 
   function drawComb(entry, count) {
-    if (!entry.d1 || !entry.d2) {
+    if (!model.get("comb") || !entry.d1 || !entry.d2) {
       comb.setAttribute("d", "");
       combTips.setAttribute("d", "");
       combData = null;
@@ -287,6 +307,56 @@ function render({ model, el }) {
     }
   }
 
+  function arrow(x, y, dx, dy, color, width, name) {
+    const tipX = sx(x + dx), tipY = sy(y + dy);
+    const angle = Math.atan2(tipY - sy(y), tipX - sx(x));
+    const head = 4 * width;
+    const left = [tipX - head * Math.cos(angle - 0.45), tipY - head * Math.sin(angle - 0.45)];
+    const right = [tipX - head * Math.cos(angle + 0.45), tipY - head * Math.sin(angle + 0.45)];
+    node("path", { class: "course-arrow-" + name, fill: "none", stroke: color,
+      "stroke-width": width, "stroke-linecap": "round",
+      d: `M${sx(x).toFixed(2)},${sy(y).toFixed(2)}L${tipX.toFixed(2)},${tipY.toFixed(2)}` +
+        `M${left[0].toFixed(2)},${left[1].toFixed(2)}L${tipX.toFixed(2)},${tipY.toFixed(2)}` +
+        `L${right[0].toFixed(2)},${right[1].toFixed(2)}` }, frameGroup);
+    const text = node("text", { x: (tipX + 12 * Math.cos(angle)).toFixed(2),
+      y: (tipY + 12 * Math.sin(angle) + 5).toFixed(2), fill: color, "font-size": 15,
+      "font-style": "italic", "text-anchor": "middle" }, frameGroup);
+    text.textContent = name;
+  }
+
+  // The Frenet frame at sample j: T = C'/|C'|, N = T turned a quarter turn, and the
+  // osculating circle of radius 1/|κ| about C + N/κ, κ = (x'y'' - y'x'') / |C'|^3.
+  function drawFrame(entry) {
+    while (frameGroup.firstChild) frameGroup.removeChild(frameGroup.firstChild);
+    frameData = null;
+    if (!model.get("frame") || !entry.d1) return;
+    const j = Math.min(frameIndex, entry.curve.length - 1);
+    const one = (rows) => multiply([rows[j]], points, new Float64Array(2));
+    const c = [curveData[2 * j], curveData[2 * j + 1]];
+    const d1 = one(entry.d1), d2 = one(entry.d2);
+    const speed = Math.hypot(d1[0], d1[1]);
+    if (!(speed > 0)) return;
+    const t = [d1[0] / speed, d1[1] / speed];
+    const n = [-t[1], t[0]];
+    const kappa = (d1[0] * d2[1] - d1[1] * d2[0]) / speed ** 3;
+    frameData = { lam: entry.lam[j], point: c, tangent: t, normal: n, curvature: kappa };
+    const length = 0.12 * Math.max(x1 - x0, y1 - y0);
+    if (Math.abs(kappa) > 1e-9) {
+      const radius = 1 / Math.abs(kappa);
+      node("circle", { class: "course-osculating", cx: sx(c[0] + n[0] / kappa).toFixed(2),
+        cy: sy(c[1] + n[1] / kappa).toFixed(2), r: (scale * radius).toFixed(2), fill: "none",
+        stroke: roles.cursor.color, "stroke-width": roles.cursor.width,
+        "stroke-dasharray": dashes(roles.cursor, roles.cursor.width) }, frameGroup);
+    }
+    arrow(c[0], c[1], length * t[0], length * t[1], roles.tangent_segment.color,
+      roles.tangent_segment.width * 0.8, "T");
+    arrow(c[0], c[1], length * n[0], length * n[1], roles.construction.color,
+      roles.tangent_segment.width * 0.8, "N");
+    node("circle", { class: "course-lam-point", cx: sx(c[0]).toFixed(2),
+      cy: sy(c[1]).toFixed(2), r: roles.point.size, fill: roles.point.color,
+      stroke: roles.point.edge, "stroke-width": roles.point.edgewidth }, frameGroup);
+  }
+
   function draw() {
     const entry = model.get("settings")[setting];
     const count = entry.curve.length;
@@ -295,6 +365,7 @@ function render({ model, el }) {
     curvePath.setAttribute("d", pathOf(curveData, count));
     drawComb(entry, count);
     drawLevels(entry);
+    drawFrame(entry);
     drawPoints();
   }
 
@@ -417,11 +488,21 @@ function render({ model, el }) {
   model.on("change:lam_index", onLam);
   model.on("change:settings", draw);
   model.on("change:status", showStatus);
+  const onFrame = () => {
+    frameIndex = model.get("frame_index");
+    if (frameSlider) {
+      frameSlider.input.value = frameIndex;
+      frameSlider.text.textContent = frameLabel();
+    }
+    draw();
+  };
+  model.on("change:frame_index", onFrame);
 
   root.courseExplorer = {
     curve: () => Array.from(curveData),
     points: () => points.map((p) => [p[0], p[1]]),
     comb: () => (combData ? Array.from(combData) : null),
+    frame: () => frameData,
     toViewBox: (x, y) => [sx(x), sy(y)],
     toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
       sy(y) * svg.getBoundingClientRect().height / HEIGHT],
@@ -438,6 +519,7 @@ function render({ model, el }) {
     model.off("change:lam_index", onLam);
     model.off("change:settings", draw);
     model.off("change:status", showStatus);
+    model.off("change:frame_index", onFrame);
   };
 }
 

@@ -33,7 +33,7 @@ from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
 
 __all__ = ["CurveExplorer", "bezier_explorer", "bspline_explorer", "catmull_rom_explorer",
-           "hermite_explorer", "join_explorer", "natural_spline_explorer", "nurbs_explorer",
+           "frame_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer", "nurbs_explorer",
            "svg_theme"]
 
 ESM = pathlib.Path(__file__).resolve().parent / "explorer.js"
@@ -45,7 +45,7 @@ SVG_ROLES = {"curve": "curve", "control_points": "control_points",
              "control_graph": "control_graph", "construction": "construction",
              "point": "point", "tangent_segment": "tangent_segment", "selection": "selection",
              "comb": "construction", "comb_tips": "highlight",
-             "tangent_handle": "tangent_segment"}
+             "tangent_handle": "tangent_segment", "cursor": "cursor"}
 
 
 def _dash(linestyle):
@@ -143,6 +143,9 @@ class CurveExplorer(anywidget.AnyWidget):
         The setting shown first (default the first of ``builds``).
     handles : int, optional
         How many of the last points are tangent handles (drawn in the tangent's colour).
+    frame : bool, optional
+        Draw the Frenet frame (unit tangent T, unit normal N) and the osculating circle at
+        a λ slider (sends M′ and M″ and the λ_j too).
     status : callable, optional
         ``status(curve) -> str``, a line the kernel computes for the current curve (the
         class of a join, say) whenever the points or the setting change.
@@ -172,13 +175,16 @@ class CurveExplorer(anywidget.AnyWidget):
     view = traitlets.List().tag(sync=True)
     point_roles = traitlets.List().tag(sync=True)
     status = traitlets.Unicode("").tag(sync=True)
+    frame = traitlets.Bool(False).tag(sync=True)
+    comb = traitlets.Bool(False).tag(sync=True)
+    frame_index = traitlets.Int(0).tag(sync=True)
     step = traitlets.Float(0.05).tag(sync=True)
     comb_scale = traitlets.Float(0.12).tag(sync=True)
     theme = traitlets.Dict().tag(sync=True)
 
     def __init__(self, builds, points, *, title, description, labels=None, segments=None,
                  setting_label="setting", samples=200, comb=False, casteljau=False,
-                 kind="curve", start=None, handles=0, status=None, **kwargs):
+                 kind="curve", start=None, handles=0, status=None, frame=False, **kwargs):
         points = _as_rows(points)
         n_points = len(points)
         if not builds:
@@ -186,13 +192,15 @@ class CurveExplorer(anywidget.AnyWidget):
         self._builds = dict(builds)
         self.kind = kind
         settings, self._lams = {}, {}
-        nus = (0, 1, 2) if comb else (0,)
+        nus = (0, 1, 2) if comb or frame else (0,)
         for name, build in self._builds.items():
             self._lams[name], matrices = curve_matrices(build, n_points, samples=samples,
                                                         nus=nus)
             entry = {"curve": _rows(matrices[0])}
-            if comb:
+            if comb or frame:
                 entry["d1"], entry["d2"] = _rows(matrices[1]), _rows(matrices[2])
+            if frame:
+                entry["lam"] = [float(v) for v in self._lams[name]]
             settings[name] = entry
         lam_values = []
         if casteljau:
@@ -213,7 +221,8 @@ class CurveExplorer(anywidget.AnyWidget):
             lam_index=len(lam_values) // 2 if lam_values else 0,
             labels=list(labels) if labels is not None else [f"P{i}" for i in range(n_points)],
             segments=[[int(a), int(b)] for a, b in segments],
-            view=self._view(points, settings), theme=svg_theme(), **kwargs)
+            view=self._view(points, settings), theme=svg_theme(), frame=frame, comb=comb,
+            frame_index=samples // 3 if frame else 0, **kwargs)
         x0, x1, y0, y1 = self.view
         self.step = _nice_step(max(x1 - x0, y1 - y0) / 100)
         self._status = status
@@ -289,6 +298,8 @@ class CurveExplorer(anywidget.AnyWidget):
                  "points": [[float(x), float(y)] for x, y in self.points]}
         if self.lam_values:
             state["lam"] = float(self.lam_values[self.lam_index])
+        if self.frame:
+            state["lam"] = float(self.lam[self.frame_index])
         return state
 
 
@@ -451,3 +462,20 @@ def join_explorer(points=None, comb=True):
         description=("Two cubic Bézier curves meet at the shared point P3 = Q0; their control "
                      "polygons are dashed. The teeth of the curvature comb show the curvature "
                      "along the chain: a step at the joint means the curvature jumps there."))
+
+
+def frame_explorer(points=None, order=4):
+    """The Frenet frame of a plane B-spline curve at a λ slider, with its osculating circle.
+
+    At C(λ) the unit tangent is T = C′/|C′| and the unit normal N is T turned by a
+    quarter turn; the signed curvature is κ = (x′y″ - y′x″) / |C′|³ and the osculating
+    circle, of radius 1/|κ|, has its centre at C + N/κ. All three come from M, M′ and M″
+    in the browser, so they follow a dragged point in the same frame.
+    """
+    points = _as_rows(_BSPLINE_POINTS if points is None else points)
+    return CurveExplorer(
+        {f"order d = {order}": lambda p: BSplineCurve(p, order=order)}, points, kind="frame",
+        frame=True, title="Beyond the chapter: the Frenet frame and the osculating circle",
+        description=("A B-spline curve with, at the parameter λ chosen by the slider, its unit "
+                     "tangent T and unit normal N drawn as arrows from the point on the curve, "
+                     "and the osculating circle, whose radius is 1 over the curvature."))
