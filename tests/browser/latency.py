@@ -32,6 +32,8 @@ What a student waits for, measured in Chromium with Voilà serving the notebooks
   are done; the compositor's and the display's own delay are not included),
   the messages sent to the kernel per second of drag (at most ten: the 100 ms sync), and
   the same with ``--load N`` CPU-bound processes running beside it (two in the README).
+  ``--only front-ends`` measures the same drag in JupyterLab and Notebook 7 (one server)
+  and on a website page (the book's embedding, served from loopback, no kernel).
 
 Timings come from ``performance.now()`` inside the page, so Playwright's own round trips
 are not counted. This is a measurement, not a test (the project has no timed tests); the
@@ -343,18 +345,17 @@ SVG_DRAG = """async ([title, index, moves, dx, dy]) => {
 }"""
 
 
-def svg_drag(browser, url, scale, moves=120, load=0):
-    """The browser-drawn Bézier explorer dragged at 60 Hz, with ``load`` busy processes."""
+def _svg_measure(page, moves, load):
+    """Drag the page's Bézier explorer (warm-up, then ``moves`` moves with ``load`` busy
+    processes running); the summary of :data:`SVG_DRAG`'s result."""
     import subprocess
 
-    context, page = open_page(browser, url, "pages/svg-explorers.ipynb", scale)
-    busy = []
+    root = page.locator(".course-svg-explorer").first
+    root.wait_for(state="visible")
+    root.scroll_into_view_if_needed()
+    page.evaluate(SVG_DRAG, ["7.4 Bézier", 2, 20, 0.5, 0.3])  # warm-up
+    busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(load)]
     try:
-        page.locator(".course-svg-explorer").nth(5).wait_for(state="visible")
-        page.locator(".course-svg-explorer").first.scroll_into_view_if_needed()
-        page.evaluate(SVG_DRAG, ["7.4 Bézier", 2, 20, 0.5, 0.3])  # warm-up
-        busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
-                for _ in range(load)]
         cpu = {m: descendant_cpu(m) for m in ("ipykernel", "chrom")}
         wall = time.monotonic()
         result = page.evaluate(SVG_DRAG, ["7.4 Bézier", 2, moves, 1.2, 0.7])
@@ -364,9 +365,8 @@ def svg_drag(browser, url, scale, moves=120, load=0):
         for process in busy:
             process.kill()
             process.wait()
-        context.close()
     frames = [t for t in result["frames"] if t <= result["released"] + 1]
-    intervals = [b - a for a, b in zip(frames, frames[1:])]
+    intervals = [b - a for a, b in zip(frames, frames[1:], strict=False)]
     seconds = (result["released"] - result["start"]) / 1000.0
     return {"frame_interval_ms": {"median": statistics.median(intervals), "n": len(intervals),
                                   "p90": sorted(intervals)[int(0.9 * len(intervals))]},
@@ -379,6 +379,87 @@ def svg_drag(browser, url, scale, moves=120, load=0):
             "cpu_share": cpu, "busy_processes": load}
 
 
+def svg_drag(browser, url, scale, moves=120, load=0):
+    """The browser-drawn Bézier explorer under Voilà dragged at 60 Hz, ``load`` busy processes."""
+    context, page = open_page(browser, url, "pages/svg-explorers.ipynb", scale)
+    try:
+        page.locator(".course-svg-explorer").nth(5).wait_for(state="visible")
+        return _svg_measure(page, moves, load)
+    finally:
+        context.close()
+
+
+#: A notebook with the browser-drawn Bézier explorer, for JupyterLab and Notebook 7.
+LAB_NOTEBOOK = {
+    "cells": [{"cell_type": "code", "id": "explorer", "metadata": {}, "execution_count": None,
+               "outputs": [], "source": "from course.widgets.browser import bezier_explorer\n"
+                                        "bezier_explorer()"}],
+    "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3",
+                                "language": "python"}},
+    "nbformat": 4, "nbformat_minor": 5,
+}
+
+
+def svg_drag_front_ends(browser, scale, folder, load):
+    """The same drag in JupyterLab, in Notebook 7 (one server) and on a website page (the
+    book's embedding, served from loopback, no kernel)."""
+    from course.book.frames import embedded_explorer
+    from course.widgets.browser import bezier_explorer
+    from tests.browser.conftest import serve
+    from tests.browser.test_reopen_browser import jupyter_lab, poll
+
+    root = pathlib.Path(folder) / "lab-root"
+    root.mkdir()
+    for name in ("lab.ipynb", "notebook7.ipynb"):
+        (root / name).write_text(json.dumps(LAB_NOTEBOOK), encoding="utf-8")
+    work = pathlib.Path(folder) / "lab-work"
+    (work / "config").mkdir(parents=True)
+    (work / "config" / "jupyter_server_config.json").write_text(json.dumps(
+        {"JupyterNotebookApp": {"expose_app_in_browser": True}}), encoding="utf-8")
+    results = {}
+    with jupyter_lab(root, work) as (url, token, _):
+        for front_end, path in (("jupyterlab", "lab/tree/lab.ipynb"),
+                                ("notebook7", "notebooks/notebook7.ipynb")):
+            context = browser.new_context(viewport={"width": 1200, "height": 1000},
+                                          device_scale_factor=scale)
+            context.add_init_script(INIT_SCRIPT)
+            page = context.new_page()
+            try:
+                page.goto(f"{url}/{path}?token={token}", timeout=180_000)
+                app = "window.jupyterapp"
+                poll(lambda page=page: page.evaluate(
+                    f"() => !!({app} && {app}.shell.currentWidget && "
+                    f"{app}.shell.currentWidget.sessionContext && "
+                    f"{app}.shell.currentWidget.sessionContext.session && "
+                    f"{app}.shell.currentWidget.sessionContext.session.kernel && "
+                    f"{app}.shell.currentWidget.sessionContext.session.kernel.status === "
+                    "'idle')"), 120, "the kernel to be idle", page)
+                page.evaluate(f"() => {app}.commands.execute('notebook:run-all-cells')")
+                results[front_end] = {"idle": _svg_measure(page, 120, 0),
+                                      "loaded": _svg_measure(page, 120, load)}
+            finally:
+                context.close()
+    site = pathlib.Path(folder) / "site"
+    site.mkdir()
+    (site / "index.html").write_text(
+        "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>site</title>"
+        "</head><body>" + embedded_explorer(bezier_explorer()) + "</body></html>",
+        encoding="utf-8")
+    with serve(site) as url:
+        context = browser.new_context(viewport={"width": 1200, "height": 1000},
+                                      device_scale_factor=scale)
+        # the page has no WebSocket: count nothing, but keep the same probe script
+        context.add_init_script(INIT_SCRIPT)
+        page = context.new_page()
+        try:
+            page.goto(url + "/index.html")
+            results["website"] = {"idle": _svg_measure(page, 120, 0),
+                                  "loaded": _svg_measure(page, 120, load)}
+        finally:
+            context.close()
+    return results
+
+
 def main(argv=None):
     from playwright.sync_api import sync_playwright
 
@@ -387,7 +468,7 @@ def main(argv=None):
     parser.add_argument("--presses", type=int, default=30)
     parser.add_argument("--scale", type=float, default=1.0, help="device pixel ratio")
     parser.add_argument("--json", metavar="FILE")
-    parser.add_argument("--only", choices=("inline", "drag", "svg"),
+    parser.add_argument("--only", choices=("inline", "drag", "svg", "front-ends"),
                         help="measure only one part")
     parser.add_argument("--load", type=int, default=2,
                         help="busy processes beside the browser-drawn drag's second run")
@@ -412,10 +493,14 @@ def main(argv=None):
             if args.only in (None, "svg"):
                 svg = {"idle": svg_drag(browser, url, args.scale),
                        "loaded": svg_drag(browser, url, args.scale, load=args.load)}
+            if args.only in (None, "front-ends"):
+                front_ends = svg_drag_front_ends(browser, args.scale, folder, args.load)
             browser.close()
     result = {}
     if args.only in (None, "svg"):
         result["svg_drag"] = svg
+    if args.only in (None, "front-ends"):
+        result["svg_drag_front_ends"] = front_ends
     if args.only in (None, "inline"):
         result.update({
             "inline_update_ms": {"median": statistics.median(inline), "min": min(inline),

@@ -38,6 +38,35 @@ function multiply(rows, points, out) {
   return out;
 }
 
+// The elements of a group, made once and then only moved: a frame changes attributes and
+// never adds or removes nodes (front ends such as JupyterLab watch the notebook's nodes, and
+// a childList change per frame made their observers lay the page out every frame).
+function pool(group) {
+  const made = [];
+  let used = 0;
+  return {
+    begin() {
+      used = 0;
+    },
+    take(tag, attrs) {
+      let element = made[used];
+      if (!element || element.tagName !== tag) {
+        element = node(tag, {}, null);
+        if (made[used]) group.replaceChild(element, made[used]);
+        else group.appendChild(element);
+        made[used] = element;
+      }
+      used += 1;
+      for (const [key, value] of Object.entries(attrs)) element.setAttribute(key, value);
+      element.removeAttribute("display");
+      return element;
+    },
+    end() {
+      for (let k = used; k < made.length; k++) made[k].setAttribute("display", "none");
+    },
+  };
+}
+
 function dashes(role, scale) {
   return role.dash ? role.dash.map((d) => d * scale).join(" ") : "none";
 }
@@ -281,54 +310,64 @@ function render({ model, el }) {
     combData = teeth;
   }
 
+  const levelPool = pool(levelGroup);
   function drawLevels(entry) {
-    while (levelGroup.firstChild) levelGroup.removeChild(levelGroup.firstChild);
-    if (!entry.levels) return;
-    const levels = entry.levels[lamIndex];
-    // levels[0] is the control polygon itself (drawn already); the last is C(λ).
-    for (let r = 1; r < levels.length; r++) {
-      const flat = multiply(levels[r], points, new Float64Array(2 * levels[r].length));
-      const count = levels[r].length;
-      if (count === 1) {
-        node("circle", { class: "course-lam-point", cx: sx(flat[0]).toFixed(2),
-          cy: sy(flat[1]).toFixed(2), r: roles.point.size, fill: roles.point.color,
-          stroke: roles.point.edge, "stroke-width": roles.point.edgewidth }, levelGroup);
-        continue;
-      }
-      const role = count === 2 ? roles.tangent_segment : roles.construction;
-      const color = count === 2 ? role.color : theme.level_colors[(r - 1) % theme.level_colors.length];
-      node("path", { class: "course-level", d: pathOf(flat, count), fill: "none",
-        stroke: color, "stroke-width": role.width }, levelGroup);
-      for (let j = 0; j < count; j++) {
-        node("circle", { cx: sx(flat[2 * j]).toFixed(2), cy: sy(flat[2 * j + 1]).toFixed(2),
-          r: role.size, fill: color, stroke: role.edge, "stroke-width": role.edgewidth },
-          levelGroup);
+    levelPool.begin();
+    if (entry.levels) {
+      const levels = entry.levels[lamIndex];
+      // levels[0] is the control polygon itself (drawn already); the last is C(λ).
+      for (let r = 1; r < levels.length; r++) {
+        const count = levels[r].length;
+        const flat = multiply(levels[r], points, new Float64Array(2 * count));
+        if (count === 1) {
+          levelPool.take("circle", { class: "course-lam-point", cx: sx(flat[0]).toFixed(2),
+            cy: sy(flat[1]).toFixed(2), r: roles.point.size, fill: roles.point.color,
+            stroke: roles.point.edge, "stroke-width": roles.point.edgewidth });
+          continue;
+        }
+        const role = count === 2 ? roles.tangent_segment : roles.construction;
+        const color = count === 2 ? role.color
+          : theme.level_colors[(r - 1) % theme.level_colors.length];
+        levelPool.take("path", { class: "course-level", d: pathOf(flat, count), fill: "none",
+          stroke: color, "stroke-width": role.width });
+        for (let j = 0; j < count; j++) {
+          levelPool.take("circle", { class: "course-level-point",
+            cx: sx(flat[2 * j]).toFixed(2), cy: sy(flat[2 * j + 1]).toFixed(2), r: role.size,
+            fill: color, stroke: role.edge, "stroke-width": role.edgewidth });
+        }
       }
     }
+    levelPool.end();
   }
 
+  const framePool = pool(frameGroup);
   function arrow(x, y, dx, dy, color, width, name) {
     const tipX = sx(x + dx), tipY = sy(y + dy);
     const angle = Math.atan2(tipY - sy(y), tipX - sx(x));
     const head = 4 * width;
     const left = [tipX - head * Math.cos(angle - 0.45), tipY - head * Math.sin(angle - 0.45)];
     const right = [tipX - head * Math.cos(angle + 0.45), tipY - head * Math.sin(angle + 0.45)];
-    node("path", { class: "course-arrow-" + name, fill: "none", stroke: color,
+    framePool.take("path", { class: "course-arrow-" + name, fill: "none", stroke: color,
       "stroke-width": width, "stroke-linecap": "round",
       d: `M${sx(x).toFixed(2)},${sy(y).toFixed(2)}L${tipX.toFixed(2)},${tipY.toFixed(2)}` +
         `M${left[0].toFixed(2)},${left[1].toFixed(2)}L${tipX.toFixed(2)},${tipY.toFixed(2)}` +
-        `L${right[0].toFixed(2)},${right[1].toFixed(2)}` }, frameGroup);
-    const text = node("text", { x: (tipX + 12 * Math.cos(angle)).toFixed(2),
+        `L${right[0].toFixed(2)},${right[1].toFixed(2)}` });
+    const text = framePool.take("text", { x: (tipX + 12 * Math.cos(angle)).toFixed(2),
       y: (tipY + 12 * Math.sin(angle) + 5).toFixed(2), fill: color, "font-size": 15,
-      "font-style": "italic", "text-anchor": "middle" }, frameGroup);
-    text.textContent = name;
+      "font-style": "italic", "text-anchor": "middle" });
+    if (text.textContent !== name) text.textContent = name;
   }
 
   // The Frenet frame at sample j: T = C'/|C'|, N = T turned a quarter turn, and the
   // osculating circle of radius 1/|κ| about C + N/κ, κ = (x'y'' - y'x'') / |C'|^3.
   function drawFrame(entry) {
-    while (frameGroup.firstChild) frameGroup.removeChild(frameGroup.firstChild);
+    framePool.begin();
     frameData = null;
+    drawFrameParts(entry);
+    framePool.end();
+  }
+
+  function drawFrameParts(entry) {
     if (!model.get("frame") || !entry.d1) return;
     const j = Math.min(frameIndex, entry.curve.length - 1);
     const one = (rows) => multiply([rows[j]], points, new Float64Array(2));
@@ -343,18 +382,19 @@ function render({ model, el }) {
     const length = 0.12 * Math.max(x1 - x0, y1 - y0);
     if (Math.abs(kappa) > 1e-9) {
       const radius = 1 / Math.abs(kappa);
-      node("circle", { class: "course-osculating", cx: sx(c[0] + n[0] / kappa).toFixed(2),
-        cy: sy(c[1] + n[1] / kappa).toFixed(2), r: (scale * radius).toFixed(2), fill: "none",
-        stroke: roles.cursor.color, "stroke-width": roles.cursor.width,
-        "stroke-dasharray": dashes(roles.cursor, roles.cursor.width) }, frameGroup);
+      framePool.take("circle", { class: "course-osculating",
+        cx: sx(c[0] + n[0] / kappa).toFixed(2), cy: sy(c[1] + n[1] / kappa).toFixed(2),
+        r: (scale * radius).toFixed(2), fill: "none", stroke: roles.cursor.color,
+        "stroke-width": roles.cursor.width,
+        "stroke-dasharray": dashes(roles.cursor, roles.cursor.width) });
     }
     arrow(c[0], c[1], length * t[0], length * t[1], roles.tangent_segment.color,
       roles.tangent_segment.width * 0.8, "T");
     arrow(c[0], c[1], length * n[0], length * n[1], roles.construction.color,
       roles.tangent_segment.width * 0.8, "N");
-    node("circle", { class: "course-lam-point", cx: sx(c[0]).toFixed(2),
+    framePool.take("circle", { class: "course-lam-point", cx: sx(c[0]).toFixed(2),
       cy: sy(c[1]).toFixed(2), r: roles.point.size, fill: roles.point.color,
-      stroke: roles.point.edge, "stroke-width": roles.point.edgewidth }, frameGroup);
+      stroke: roles.point.edge, "stroke-width": roles.point.edgewidth });
   }
 
   function draw() {
