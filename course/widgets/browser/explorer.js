@@ -8,6 +8,7 @@
 // back at most every 100 ms during the drag and once when it ends.
 
 const SVG = "http://www.w3.org/2000/svg";
+// The shortest time between two messages to the kernel during a drag (model "sync_ms").
 const SYNC_MS = 100;
 const WIDTH = 520;
 const HEIGHT = 390;
@@ -410,6 +411,7 @@ function render({ model, el }) {
   }
 
   // ---- sending the points to the kernel: at most every SYNC_MS, and at the end
+  const syncMs = Math.max(model.get("sync_ms") || SYNC_MS, SYNC_MS);
   let lastSent = -Infinity;
   let timer = null;
   function send() {
@@ -424,11 +426,11 @@ function render({ model, el }) {
   }
   function sync(now) {
     const since = performance.now() - lastSent;
-    if (now || since >= SYNC_MS) {
+    if (now || since >= syncMs) {
       if (timer) clearTimeout(timer);
       send();
     } else if (!timer) {
-      timer = setTimeout(send, SYNC_MS - since);
+      timer = setTimeout(send, syncMs - since);
     }
   }
 

@@ -157,6 +157,13 @@ class CurveExplorer(anywidget.AnyWidget):
         at the end of the drag), and setting them moves the points in the browser.
     setting : str
         The current setting's name.
+    sync_ms : int
+        The shortest time between two messages to the kernel during a drag, in milliseconds
+        (100, the least the page allows; the end of a drag is always sent). Each message
+        costs JupyterLab and Notebook 7 a re-layout of their own toolbars, which on a slow
+        machine drops drag frames there (see benchmarks/README.md); a larger value trades
+        a staler ``points`` during the drag for smoother frames (set it before the explorer
+        is shown).
     """
 
     _esm = ESM
@@ -177,6 +184,7 @@ class CurveExplorer(anywidget.AnyWidget):
     status = traitlets.Unicode("").tag(sync=True)
     frame = traitlets.Bool(False).tag(sync=True)
     comb = traitlets.Bool(False).tag(sync=True)
+    sync_ms = traitlets.Int(100).tag(sync=True)
     frame_index = traitlets.Int(0).tag(sync=True)
     step = traitlets.Float(0.05).tag(sync=True)
     comb_scale = traitlets.Float(0.12).tag(sync=True)
