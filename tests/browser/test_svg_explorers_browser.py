@@ -147,6 +147,21 @@ def test_the_keyboard_moves_a_point(page):
     page.console.check()
 
 
+def test_points_set_in_python_move_in_the_page(page):
+    root = explorer(page, "7.3.1 Natural spline")
+    before = np.array(kernel(page)["natural"]["state"]["points"])
+    page.locator(".course-shift button, button.course-shift").first.click()
+    expected = before + [0.5, -0.25]
+    wait_until(page, lambda: np.allclose(browser_numbers(root)[0], expected, rtol=0,
+                                         atol=1e-12), what="the page to move the points")
+    points, curve = browser_numbers(root)
+    state = kernel_has(page, "natural", points)
+    np.testing.assert_allclose(curve, np.array(state["curve"]), rtol=0, atol=AGREEMENT)
+    label = root.locator("circle.course-point").nth(0).get_attribute("aria-label")
+    assert label == f"P0 at ({points[0][0]:.2f}, {points[0][1]:.2f})"
+    page.console.check()
+
+
 def test_the_order_slider_switches_matrices_in_the_browser(page):
     root = explorer(page, "7.5 B-spline")
     slider = root.locator("input[type=range]")
