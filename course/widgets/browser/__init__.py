@@ -19,5 +19,5 @@ from course.widgets.browser.explorers import (
 )
 
 __all__ = ["ESM", "CurveExplorer", "bezier_explorer", "bspline_explorer",
-           "catmull_rom_explorer", "frame_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer",
-           "nurbs_explorer", "svg_theme"]
+           "catmull_rom_explorer", "frame_explorer", "hermite_explorer", "join_explorer",
+           "natural_spline_explorer", "nurbs_explorer", "svg_theme"]

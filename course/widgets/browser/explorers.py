@@ -33,8 +33,8 @@ from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
 
 __all__ = ["CurveExplorer", "bezier_explorer", "bspline_explorer", "catmull_rom_explorer",
-           "frame_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer", "nurbs_explorer",
-           "svg_theme"]
+           "frame_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer",
+           "nurbs_explorer", "svg_theme"]
 
 ESM = pathlib.Path(__file__).resolve().parent / "explorer.js"
 
