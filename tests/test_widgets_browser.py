@@ -188,3 +188,36 @@ def test_the_join_explorer_reports_the_class_from_the_kernel():
     assert explorer.status.startswith("The join at P3 = Q0 is C1")
     with pytest.raises(ValueError, match="7 plane points"):
         join_explorer(points=np.zeros((8, 2)))
+
+
+def test_the_book_hook_shows_a_browser_explorer_whole(monkeypatch, tmp_path):
+    import types
+
+    import IPython.display
+
+    from course.book import frames, site
+    from course.book.pages import WIDGET_VIEW
+
+    shown = []
+    monkeypatch.setattr(IPython.display, "display", lambda value, raw=False: shown.append(value))
+    hooks = []
+    shell = types.SimpleNamespace(events=types.SimpleNamespace(
+        register=lambda event, hook: hooks.append((event, hook))))
+    frames.install(shell)
+    [(event, after)] = hooks
+    assert event == "post_run_cell"
+    explorer = natural_spline_explorer()
+    after(types.SimpleNamespace(result=explorer, info=types.SimpleNamespace(raw_cell="")))
+    [output] = shown
+    payload = output[frames.MIME]
+    assert payload["explorer"] == "CurveExplorer" and payload["title"] == explorer.title
+    assert 'class="course-embedded-explorer"' in payload["html"]
+    # the site keeps the explorer's markup and drops the live widget view beside it
+    notebook = {"cells": [{"cell_type": "code", "source": "natural_spline_explorer()",
+                           "outputs": [{"output_type": "display_data",
+                                        "data": {WIDGET_VIEW: {"model_id": "x"},
+                                                 "text/plain": "CurveExplorer(...)"}},
+                                       {"output_type": "display_data", "data": output}]}]}
+    assert site.staticize(notebook, "page", tmp_path, "page.ipynb") == 1
+    [kept] = notebook["cells"][0]["outputs"]
+    assert kept["data"] == {"text/html": payload["html"]}
