@@ -4,7 +4,8 @@ The ES module is the same in every front end; what differs is the widget manager
 it. In each front end: run a notebook with a Bézier explorer and a probe widget that shows
 the kernel's ``explorer.points``, drag P_2 with the mouse, and check that the browser drew
 M·P (its own float64 numbers, to 1e-12) and that the kernel received the points the
-browser holds. Bounded polls, never fixed sleeps.
+browser holds; then move a point with the arrow keys (which the notebook must not take for
+its own cell navigation). Bounded polls, never fixed sleeps.
 """
 
 import json
@@ -101,6 +102,18 @@ def test_a_drag_is_drawn_in_the_page_and_reaches_the_kernel(front_end, server, b
         probe = page.locator(".course-probe").first
         poll(lambda: np.array_equal(json.loads(probe.text_content()), points), PAGE_TIMEOUT,
              "the kernel to hold the dragged points", page)
+        # The arrow keys move the focused point, not the notebook's cell selection.
+        root.locator("circle.course-point").nth(0).focus()
+        step = root.evaluate("el => el.courseExplorer.step()")
+        for key in ("ArrowUp", "ArrowUp", "ArrowRight", "ArrowDown", "Shift+ArrowUp"):
+            page.keyboard.press(key)
+        moved, _ = root.evaluate("el => [el.courseExplorer.points(), el.courseExplorer.curve()]")
+        np.testing.assert_allclose(np.array(moved[0]) - points[0], [step, 11 * step],
+                                   rtol=1e-9)
+        assert root.locator("circle.course-point").nth(0).evaluate(
+            "el => el === document.activeElement")
+        poll(lambda: np.array_equal(json.loads(probe.text_content()), moved), PAGE_TIMEOUT,
+             "the kernel to hold the points moved with the keyboard", page)
         (screenshot_dir / f"svg-explorer-{front_end}.png").write_bytes(root.screenshot())
         # Notebook 7.7 with JupyterLab 4.7 raises one error of its own while loading its
         # settings ("reading 'schema'", thrown in /static/notebook/notebook_core.*.js); any

@@ -105,6 +105,9 @@ function render({ model, el }) {
   const descriptionId = "course-svg-" + Math.random().toString(36).slice(2);
   const svg = node("svg", { viewBox: `0 0 ${WIDTH} ${HEIGHT}`, width: WIDTH, height: HEIGHT,
     role: "group", "aria-describedby": descriptionId, "aria-label": model.get("title") });
+  // The arrow keys belong to the focused point, not to the notebook's own shortcuts
+  // (JupyterLab and Notebook 7 move between cells with them in command mode).
+  svg.setAttribute("data-lm-suppress-shortcuts", "true");
   svg.style.background = "white";
   svg.style.touchAction = "none";
   // The frame is the wrapper's, so that the SVG's box is exactly its view box (pointer
@@ -476,19 +479,6 @@ function render({ model, el }) {
     };
     circle.addEventListener("pointerup", end);
     circle.addEventListener("pointercancel", end);
-    // ---- the keyboard (WCAG 2.5.7): arrows move the point, Shift for larger steps
-    circle.addEventListener("keydown", (event) => {
-      const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-      const move = moves[event.key];
-      if (!move) return;
-      event.preventDefault();
-      const step = model.get("step") * (event.shiftKey ? 10 : 1);
-      points[i] = [clamp(points[i][0] + move[0] * step, x0, x1),
-        clamp(points[i][1] + move[1] * step, y0, y1)];
-      draw();
-      readout.textContent = label(i);
-      sync(false);
-    });
     circle.addEventListener("focus", () => {
       focusRing.setAttribute("visibility", "visible");
       focusRing.setAttribute("cx", circle.getAttribute("cx"));
@@ -500,6 +490,26 @@ function render({ model, el }) {
       sync(true);
     });
   });
+
+  // ---- the keyboard (WCAG 2.5.7): arrows move the focused point, Shift for larger steps.
+  // Heard on the window in the capture phase, before any front end's own handlers: the
+  // notebooks of JupyterLab and Notebook 7 take the arrow keys for moving between cells.
+  const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+  const onKey = (event) => {
+    const i = handles.indexOf(event.target);
+    const move = moves[event.key];
+    if (i < 0 || !move || event.altKey || event.ctrlKey || event.metaKey) return;
+    event.preventDefault();
+    event.stopImmediatePropagation();
+    const step = model.get("step") * (event.shiftKey ? 10 : 1);
+    points[i] = [clamp(points[i][0] + move[0] * step, x0, x1),
+      clamp(points[i][1] + move[1] * step, y0, y1)];
+    draw();
+    readout.textContent = label(i);
+    sync(false);
+  };
+  const view = el.ownerDocument.defaultView;
+  view.addEventListener("keydown", onKey, true);
 
   // ---- changes made in Python (explorer.points = ..., explorer.setting = ...)
   const onPoints = () => {
@@ -556,6 +566,7 @@ function render({ model, el }) {
   readout.textContent = "Drag a point, or Tab to it and use the arrow keys (Shift: larger steps).";
   return () => {
     if (timer) clearTimeout(timer);
+    view.removeEventListener("keydown", onKey, true);
     model.off("change:points", onPoints);
     model.off("change:setting", onSetting);
     model.off("change:lam_index", onLam);
