@@ -8,12 +8,18 @@ of the differenced grid (:meth:`BezierSurface.partial`).
 Conventions: λ is ``lam`` and γ is ``gam``, both on the closed interval [0, 1];
 ``control_grid[i, j]`` is P_{i,j}, the first index going with λ. ``BezierSurface`` is also
 importable from :mod:`course.bezier`.
+
+The patch is a :class:`course.surface.Surface`, like the B-spline and NURBS surfaces beyond
+the chapter: ``surface(lam, gam, nu=(a, b))`` gives a partial derivative,
+``surface.normal(lam, gam)`` the unit normal and ``surface(lam, gam, grid=True)`` every
+pair of the two parameter arrays.
 """
 
 import numpy as np
 
 from course._bernstein import MAX_DEGREE, _bernstein_matrix
-from course._validation import as_float_array, as_int, as_parameters, check_finite
+from course._validation import as_float_array, as_int, check_finite
+from course.surface import Surface, check_nu
 
 #: Parameters per chunk for scattered (λ, γ) pairs: 16k keeps the temporaries in cache.
 CHUNK = 1 << 14
@@ -21,7 +27,7 @@ CHUNK = 1 << 14
 _UNIT_INTERVAL = (0.0, 1.0)
 
 
-class BezierSurface:
+class BezierSurface(Surface):
     r"""A tensor-product Bézier surface (eq. 7.15).
 
     .. math::
@@ -39,7 +45,7 @@ class BezierSurface:
     Attributes
     ----------
     control_grid : numpy.ndarray, shape (m+1, n+1, dim)
-        A private copy.
+        A private copy (also ``control_points``, read-only, as for every surface).
     degree : tuple of int
         (m, n): the degree in λ and in γ.
     dim : int
@@ -93,11 +99,15 @@ class BezierSurface:
             )
         check_finite(grid, "control_grid")
         self.control_grid = np.array(grid, dtype=np.float64, order="C")
-        self.degree = (grid.shape[0] - 1, grid.shape[1] - 1)
-        self.dim = grid.shape[2]
+        super().__init__(grid.shape[2], (_UNIT_INTERVAL, _UNIT_INTERVAL),
+                         (grid.shape[0] - 1, grid.shape[1] - 1), self.control_grid)
+        self._partials = {(0, 0): self}
 
     #: The chapter section of the surface, named in ``repr``.
     section = "7.4.3"
+
+    #: The chapter's names of the two parameters.
+    parameter_names = ("lam", "gam")
 
     def __repr__(self):
         return f"BezierSurface(degree={self.degree}, dim={self.dim})  # section {self.section}"
@@ -150,41 +160,55 @@ class BezierSurface:
                 grid = (size - 1) * np.diff(grid, axis=axis)
         return BezierSurface(grid)
 
-    def __call__(self, lam, gam):
-        """Evaluate P(λ, γ) of eq. 7.15, broadcasting ``lam`` against ``gam`` like NumPy.
+    def __call__(self, lam, gam, nu=(0, 0), grid=False):
+        """Evaluate P(λ, γ) of eq. 7.15 (or a partial), broadcasting ``lam`` against ``gam``.
 
         Parameters
         ----------
         lam, gam : float or array_like
-            Parameters in [0, 1], of shapes that broadcast together.
+            Parameters in [0, 1], of shapes that broadcast together (or any shapes with
+            ``grid=True``).
+        nu : pair of int, optional
+            ``(a, b)`` gives ∂^(a+b) P / ∂λ^a ∂γ^b (:meth:`partial`); ``(0, 0)`` the point.
+        grid : bool, optional
+            Pair every ``lam`` with every ``gam``.
 
         Returns
         -------
         numpy.ndarray
-            Shape ``np.broadcast_shapes(lam.shape, gam.shape) + (dim,)``.
+            Shape ``np.broadcast_shapes(lam.shape, gam.shape) + (dim,)``, or
+            ``lam.shape + gam.shape + (dim,)`` with ``grid=True``.
 
         Raises
         ------
         TypeError
-            If ``lam`` or ``gam`` is not numeric.
+            If ``lam`` or ``gam`` is not numeric, or ``nu`` not a pair of whole numbers.
         ValueError
             If they do not broadcast, or a value is NaN, infinite or outside [0, 1].
         """
-        lam_flat, lam_shape = as_parameters(lam, _UNIT_INTERVAL, "lam")
-        gam_flat, gam_shape = as_parameters(gam, _UNIT_INTERVAL, "gam")
-        try:
-            shape = np.broadcast_shapes(lam_shape, gam_shape)
-        except ValueError:
-            raise ValueError(
-                f"lam and gam must broadcast together like NumPy arrays; got shapes "
-                f"{lam_shape} and {gam_shape}"
-            ) from None
-        grid_like = len(shape) == 2 and lam_shape == (shape[0], 1)
-        if grid_like and gam_shape in ((1, shape[1]), (shape[1],)):
-            return self._grid(lam_flat, gam_flat)
-        lam_all = np.broadcast_to(lam_flat.reshape(lam_shape), shape).reshape(-1)
-        gam_all = np.broadcast_to(gam_flat.reshape(gam_shape), shape).reshape(-1)
-        return self._scattered(lam_all, gam_all).reshape(shape + (self.dim,))
+        return Surface.__call__(self, lam, gam, nu=nu, grid=grid)
+
+    def derivative(self, nu=(1, 0)):
+        """The partial derivative ∂^(a+b) P / ∂λ^a ∂γ^b, ``nu = (a, b)``, as a Bézier surface.
+
+        The same as :meth:`partial` ``(a, b)``.
+        """
+        return self._partial(check_nu(nu))
+
+    def _partial(self, nu):
+        if nu not in self._partials:
+            self._partials[nu] = self.partial(*nu)
+        return self._partials[nu]
+
+    def _evaluate(self, lam, gam, nu):
+        if nu != (0, 0):
+            return self._partial(nu)._scattered(lam, gam)
+        return self._scattered(lam, gam)
+
+    def _evaluate_grid(self, lam, gam, nu):
+        if nu != (0, 0):
+            return self._partial(nu)._grid(lam, gam)
+        return self._grid(lam, gam)
 
     def _grid(self, lam, gam):
         """P(lam[a], gam[b]) for every pair: shape (len(lam), len(gam), dim)."""
@@ -231,5 +255,5 @@ class BezierSurface:
         """
         nu = as_int(nu, "nu", minimum=2, rule="a mesh needs both ends of λ in [0, 1]")
         nv = as_int(nv, "nv", minimum=2, rule="a mesh needs both ends of γ in [0, 1]")
-        points = self._grid(np.linspace(0.0, 1.0, nu), np.linspace(0.0, 1.0, nv))
+        points = self.sample_grid(nu, nv)
         return tuple(points[:, :, k] for k in range(self.dim))
