@@ -467,6 +467,33 @@ def _bezier_surface():
     return fig
 
 
+@register("shaded-surfaces", "Beyond the chapter: a shaded patch, an exact sphere and a torus")
+def _shaded_surfaces():
+    from course.bspline_surface import BSplineSurface
+    from course.plotting import plot_normals, plot_shaded_surface
+    from course.quadrics import sphere, torus
+
+    u, v = np.meshgrid(np.linspace(0.0, 4.0, 5), np.linspace(0.0, 4.0, 5), indexing="ij")
+    heights = np.array([[0.0, 0.4, 0.5, 0.4, 0.0],
+                        [0.4, 1.8, 1.2, 0.9, 0.3],
+                        [0.5, 1.0, 2.4, 1.1, 0.5],
+                        [0.3, 0.8, 1.0, 1.9, 0.4],
+                        [0.0, 0.3, 0.5, 0.3, 0.0]])
+    patch = BSplineSurface(np.stack([u, v, heights], axis=-1), 4, 4)
+    fig, axes = _figure("Lambert shading from the normals: a bicubic B-spline patch, an exact "
+                        "NURBS sphere and torus", ncols=3, size=(13.5, 4.8), projection="3d")
+    plot_shaded_surface(patch, ax=axes[0], samples=(50, 50))
+    plot_normals(patch, ax=axes[0], samples=(6, 6), length=0.6)
+    axes[0].set_title("B-spline patch with unit normals")
+    plot_shaded_surface(sphere([0.0, 0.0, 0.0], 1.0), ax=axes[1], samples=(60, 40))
+    axes[1].set_title("exact sphere (NURBS, 9 x 5 points)")
+    plot_shaded_surface(torus([0.0, 0.0, 0.0], 2.0, 0.7), ax=axes[2], samples=(80, 40))
+    axes[2].set_title("exact torus (NURBS, 9 x 9 points)")
+    for ax in axes:
+        ax.view_init(elev=30, azim=-60)
+    return fig
+
+
 # --------------------------------------------------------------------------- fractals
 
 @register("koch", "7.6.1 Self-similar: the Koch curve and snowflake")

@@ -59,7 +59,7 @@ Modules
 :mod:`~course.plotting.curves`  curves, control graphs, tangents, highlighted spans
 :mod:`~course.plotting.basis`   blending functions (Bernstein, B-spline, Hermite)
 ``constructions``               de Casteljau's construction and the convex hull
-:mod:`~course.plotting.surfaces`  Bézier surfaces and their control nets
+:mod:`~course.plotting.surfaces`  surfaces, control nets, normals and Lambert shading
 :mod:`~course.plotting.fractals`  points, polylines, segments, ..., escape-time images
 :mod:`~course.plotting.heights`   mountain profiles and terrains
 :mod:`~course.plotting.geometry`  curvature combs, derivatives by span, tubes, crossings
@@ -97,7 +97,8 @@ from course.plotting.axes import fit_figure_height
 from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, LEVEL_COLORS,
                                     OKABE_ITO, ROLE_STYLES, basis_style, colormap, style, tint,
                                     use_course_style)
-from course.plotting.surfaces import SurfaceArtists, plot_surface
+from course.plotting.surfaces import (SurfaceArtists, lambert, plot_normals, plot_shaded_surface,
+                                      plot_surface)
 
 __all__ = [
     "CombArtists",
@@ -142,6 +143,9 @@ __all__ = [
     "plot_height_field",
     "plot_highlight",
     "plot_surface",
+    "plot_shaded_surface",
+    "plot_normals",
+    "lambert",
     "line_points",
     "set_line_points",
     "style",

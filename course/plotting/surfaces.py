@@ -1,4 +1,9 @@
-"""Bézier surfaces (eq. 7.15) in 3-D with their control nets (7.4.3)."""
+"""Surfaces in 3-D with their control nets (7.4.3), shading by their normals, and normals.
+
+Everything here goes through :class:`course.surface.Surface`: ``surface.mesh`` for the
+points, ``surface.control_points`` for the net and ``surface.normal`` for the shading, so a
+Bézier patch (eq. 7.15), a B-spline or NURBS surface and an exact sphere draw the same way.
+"""
 
 from dataclasses import dataclass, field
 
@@ -7,7 +12,8 @@ import numpy as np
 from course.plotting.axes import (add_collection3d_fixed, _axes_for, _is_3d, _legend, _plot_points, fit_3d_box,
                                   set_line_points)
 from course.plotting.curves import _as_samples
-from course.plotting.styles import _line_style, style
+from course.plotting.styles import OKABE_ITO, _line_style, style
+from course.surface import Surface
 
 def _surface_mesh(surface, samples):
     mesh = surface.mesh(*samples)
@@ -61,14 +67,17 @@ class SurfaceArtists:
 
 
 def _control_grid(surface):
-    grid = getattr(surface, "control_grid", None)
-    if grid is None:
-        grid = getattr(surface, "control_points", None)
-    grid = np.asarray(grid, dtype=float)
+    grid = np.asarray(surface.control_points, dtype=float)
     if grid.ndim != 3 or grid.shape[2] != 3:
         raise ValueError(f"surface must have a 3-D control grid of shape (m+1, n+1, 3) to be "
                          f"drawn in space; got shape {grid.shape}")
     return grid
+
+
+def _check_surface(surface):
+    if not isinstance(surface, Surface):
+        raise TypeError(f"surface must be a course.surface.Surface (a BezierSurface, "
+                        f"BSplineSurface, NURBSSurface, ...); got {type(surface).__name__}")
 
 
 def _net_segments(grid):
@@ -77,12 +86,12 @@ def _net_segments(grid):
 
 def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=True,
                  **surface_kwargs):
-    """Draw a Bézier surface (eq. 7.15) in 3-D with its control net.
+    """Draw a surface (a Bézier patch, eq. 7.15, or any other) in 3-D with its control net.
 
     Parameters
     ----------
-    surface : BezierSurface
-        A surface with ``mesh(nu, nv)`` and ``control_grid`` of shape (m+1, n+1, 3).
+    surface : course.surface.Surface
+        A surface in 3-D with a control grid of shape (m+1, n+1, 3).
     ax : Axes3D, optional
         A 3-D axes; a new figure when None.
     control_net : bool
@@ -102,7 +111,7 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
     Raises
     ------
     TypeError
-        If ``surface`` has no ``mesh`` method, or ``ax`` is not an Axes.
+        If ``surface`` is not a :class:`course.surface.Surface`, or ``ax`` is not an Axes.
     ValueError
         If ``ax`` is a 2-D axes, ``samples`` are not two integers >= 2, or the surface is
         planar (dim 2).
@@ -113,9 +122,7 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
     themselves moving along Bézier curves in γ; the net shows these control points, and
     the patch lies in their convex hull, like a curve (7.4.3).
     """
-    if not hasattr(surface, "mesh"):
-        raise TypeError(f"surface must be a BezierSurface (with a mesh method); got "
-                        f"{type(surface).__name__}")
+    _check_surface(surface)
     try:
         nu, nv = samples
     except (TypeError, ValueError):
@@ -149,3 +156,124 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
         _legend(ax)
     return SurfaceArtists(surface=patch, net=net, points=markers, mesh=mesh, ax=ax,
                           samples=samples, surface_kwargs=kwargs)
+
+
+#: The light of :func:`plot_shaded_surface`: from the front right, above (towards it).
+LIGHT = (1.0, -1.0, 2.0)
+
+
+def lambert(normals, light=LIGHT, ambient=0.2):
+    """Lambert's law: brightness ``ambient + (1 - ambient) max(0, N · L)`` per unit normal.
+
+    Parameters
+    ----------
+    normals : array_like, shape (..., 3)
+        Unit normals N.
+    light : array_like, shape (3,)
+        The direction towards the light (normalised here).
+    ambient : float
+        The brightness of a surface turned away from the light, in [0, 1].
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        In [ambient, 1]: a surface facing the light is brightest, one edge-on or turned
+        away gets only the ambient part.
+    """
+    light = np.asarray(light, dtype=float)
+    light = light / np.linalg.norm(light)
+    facing = np.clip(np.asarray(normals, dtype=float) @ light, 0.0, 1.0)
+    return ambient + (1.0 - ambient) * facing
+
+
+def plot_shaded_surface(surface, ax=None, samples=(40, 40), light=LIGHT, ambient=0.2,
+                        color=OKABE_ITO["sky_blue"], two_sided=False):
+    """Draw a surface shaded by Lambert's law from its own normals.
+
+    Parameters
+    ----------
+    surface : course.surface.Surface
+        A surface in 3-D.
+    ax : Axes3D, optional
+        A 3-D axes; a new figure when None.
+    samples : (int, int)
+        Numbers of u and v values.
+    light : array_like, shape (3,)
+        The direction towards the light.
+    ambient : float
+        The brightness of faces turned away from the light.
+    color : color
+        The surface's colour at full light.
+    two_sided : bool
+        Light both sides alike (``|N · L|``), for an open patch seen from below.
+
+    Returns
+    -------
+    Poly3DCollection
+        The patch; its face colours are ``color`` times :func:`lambert` of the normal.
+
+    Notes
+    -----
+    The shading is the last step of lesson 00's rendering chain: each small piece of the
+    surface is as bright as the cosine of the angle between its normal and the light
+    (Lambert), so the picture needs the normal (P_u × P_v)/|P_u × P_v| everywhere.
+    """
+    from matplotlib.colors import to_rgb
+
+    _check_surface(surface)
+    nu, nv = (_as_samples(n) for n in samples)
+    ax = _axes_for(ax, 3)
+    if not _is_3d(ax):
+        raise ValueError("ax must be a 3-D axes for a surface (projection='3d')")
+    (u0, u1), (v0, v1) = surface.domain
+    u, v = np.linspace(u0, u1, nu), np.linspace(v0, v1, nv)
+    points = surface(u, v, grid=True)
+    normals = surface.normal(u, v, grid=True)
+    if two_sided:
+        toward = np.asarray(light, dtype=float)
+        normals = normals * np.sign(normals @ toward + 1e-300)[..., None]
+    brightness = lambert(np.nan_to_num(normals), light, ambient)
+    colors = np.concatenate([brightness[..., None] * np.array(to_rgb(color)),
+                             np.ones(brightness.shape + (1,))], axis=-1)
+    patch = ax.plot_surface(points[..., 0], points[..., 1], points[..., 2],
+                            facecolors=colors, rstride=1, cstride=1, shade=False,
+                            linewidth=0, antialiased=False)
+    flat = points.reshape(-1, 3)
+    fit_3d_box(ax, flat.min(axis=0), flat.max(axis=0))
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+    ax.set_zlabel("$z$")
+    return patch
+
+
+def plot_normals(surface, ax=None, samples=(7, 7), length=None):
+    """Draw unit normals as arrows from points on a grid of the surface.
+
+    Parameters
+    ----------
+    surface : course.surface.Surface
+        A surface in 3-D.
+    ax : Axes3D, optional
+    samples : (int, int)
+        Numbers of u and v values where a normal is drawn.
+    length : float, optional
+        The arrows' length; a tenth of the surface's extent when None.
+
+    Returns
+    -------
+    Line3DCollection
+        The arrows (``Axes3D.quiver``).
+    """
+    _check_surface(surface)
+    nu, nv = (_as_samples(n) for n in samples)
+    ax = _axes_for(ax, 3)
+    if not _is_3d(ax):
+        raise ValueError("ax must be a 3-D axes for normals (projection='3d')")
+    (u0, u1), (v0, v1) = surface.domain
+    u, v = np.linspace(u0, u1, nu), np.linspace(v0, v1, nv)
+    points = surface(u, v, grid=True).reshape(-1, 3)
+    normals = surface.normal(u, v, grid=True).reshape(-1, 3)
+    if length is None:
+        length = 0.1 * float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+    return ax.quiver(*points.T, *normals.T, length=length, color=OKABE_ITO["vermillion"],
+                     linewidth=1.0, arrow_length_ratio=0.25, label="unit normals")
