@@ -188,8 +188,8 @@ def to_obj(mesh, path):
         raise TypeError(f"mesh must be a course.surface_mesh.Mesh (from tessellate); got "
                         f"{type(mesh).__name__}")
     path = pathlib.Path(path)
-    lines = [f"# curves-course mesh: {len(mesh.vertices)} vertices, "
-             f"{len(mesh.triangles)} triangles"]
+    lines = [(f"# curves-course mesh: {len(mesh.vertices)} vertices, "
+              f"{len(mesh.triangles)} triangles")]
     lines += [f"v {x:.17g} {y:.17g} {z:.17g}" for x, y, z in mesh.vertices]
     lines += [f"vn {x:.17g} {y:.17g} {z:.17g}" for x, y, z in mesh.normals]
     lines += ["f " + " ".join(f"{k}//{k}" for k in face) for face in mesh.triangles + 1]

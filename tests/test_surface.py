@@ -185,10 +185,8 @@ def test_derivative_surface_of_a_plain_subclass():
     ],
 )
 def test_bad_parameters(kind, call, error, words):
-    surface = KINDS[kind]
-    (u0, u1), (v0, v1) = surface.domain
     with pytest.raises(error, match=words):
-        call(surface)
+        call(KINDS[kind])
 
 
 def test_the_error_names_the_parameter():
@@ -211,5 +209,5 @@ def test_normal_of_a_planar_surface_is_refused():
 
 def test_round_off_beyond_an_end_is_clipped():
     surface = KINDS["nurbs"]
-    (u0, u1), (v0, v1) = surface.domain
+    (_, u1), (v0, _) = surface.domain
     np.testing.assert_array_equal(surface(u1 * (1 + 1e-15), v0), surface(u1, v0))

@@ -13,9 +13,7 @@ order and differences neighbouring points, which is where the factors below come
 """
 
 import math
-import sys
 from fractions import Fraction
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -27,9 +25,7 @@ from scipy.interpolate import NdBSpline
 from course.bezier_surface import BezierSurface
 from course.bspline import cox_de_boor
 from course.bspline_surface import BSplineSurface, NURBSSurface
-
-sys.path.insert(0, str(Path(__file__).parent))
-import geomdl_surface_data as geomdl  # noqa: E402
+from tests import geomdl_surface_data as geomdl
 
 EPS = np.finfo(float).eps
 

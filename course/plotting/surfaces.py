@@ -9,11 +9,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course.plotting.axes import (add_collection3d_fixed, _axes_for, _is_3d, _legend, _plot_points, fit_3d_box,
-                                  set_line_points)
+from course.plotting.axes import (
+    _axes_for,
+    _is_3d,
+    _legend,
+    _plot_points,
+    add_collection3d_fixed,
+    fit_3d_box,
+    set_line_points,
+)
 from course.plotting.curves import _as_samples
 from course.plotting.styles import OKABE_ITO, _line_style, style
 from course.surface import Surface
+
 
 def _surface_mesh(surface, samples):
     mesh = surface.mesh(*samples)
