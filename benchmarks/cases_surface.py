@@ -43,7 +43,7 @@ def cases(quick):
     ring = torus([0.0, 0.0, 0.0], 3.0, 1.0)
     tol = 1e-2 if quick else 1e-3
     result.append(Case(
-        name=f"tessellate NURBS torus, tol={tol:g}, with normals",
+        name=f"surface mesh: tessellate NURBS torus, tol={tol:g}, with normals",
         course=lambda: tessellate(ring, tol),
         target_seconds=0.5,
     ))

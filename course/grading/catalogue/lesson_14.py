@@ -7,7 +7,6 @@ The references are :mod:`course.bspline_surface` and :mod:`course.plotting.surfa
 
 import numpy as np
 
-import course
 from course.grading.items import Notebook, case
 
 NOTEBOOK = Notebook("14-surfaces-bspline-nurbs", kind="lesson")
@@ -25,8 +24,9 @@ def _hill():
 
 
 def _surface_point(points, order_u, order_v, u, v):
-    return course.bspline_surface.BSplineSurface(np.asarray(points, float), order_u,
-                                                 order_v)(u, v)
+    from course.bspline_surface import BSplineSurface
+
+    return BSplineSurface(np.asarray(points, float), order_u, order_v)(u, v)
 
 
 def _point_cases(rng):
@@ -44,8 +44,8 @@ NOTEBOOK.function(
     reference=_surface_point, cases=_point_cases, forbidden=LIBRARY,
     hints=[
         "Row i of the grid, points[i], is a B-spline curve in v: evaluate every row at v",
-        "Those m+1 points are the control points of a curve in u (order_u, clamped knots): "
-        "evaluate it at u",
+        ("Those m+1 points are the control points of a curve in u (order_u, clamped "
+         "knots): evaluate it at u"),
     ],
 )
 
