@@ -5,14 +5,14 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-from matplotlib.colors import to_rgb  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from matplotlib.colors import to_rgb
 
-from course.bspline_surface import BSplineSurface, NURBSSurface  # noqa: E402
-from course.plotting import lambert, plot_normals, plot_shaded_surface, plot_surface  # noqa: E402
-from course.quadrics import sphere, torus  # noqa: E402
+from course.bspline_surface import BSplineSurface, NURBSSurface
+from course.plotting import lambert, plot_normals, plot_shaded_surface, plot_surface
+from course.quadrics import sphere, torus
 
 
 @pytest.fixture
