@@ -42,6 +42,7 @@ EXPECTED = [
     "11-fractals.ipynb",
     "12-fractal-dimension-and-zoom.ipynb",
     "13-review.ipynb",
+    "14-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (issue 28, surfaces)
 ]
 
 #: Every numbered section of the chapter's table of contents.
