@@ -8,6 +8,8 @@ Targets (the surfaces issue):
   control points, given the 10^6 pairs as one (10^6, 2) array (its only input form);
 * a NURBS torus tessellated to tol = 1e-3 (chord height at most 1e-3 of its size) takes
   under 0.5 s, normals included.
+
+Scattered (u, v) pairs have no target; their row shows what the pairwise path costs.
 """
 
 import numpy as np
@@ -40,6 +42,15 @@ def cases(quick):
         target=0.7,
         note="the reference is given the grid as pairs, built outside the timing",
     )]
+    scattered = np.random.default_rng(29).uniform(0.0, 7.0, (n_grid * 100, 2))
+    result.append(Case(
+        name=f"B-spline surface bicubic, 10x10 ctrl, 3D, {power_of_ten(n_grid * 100)} "
+             "scattered (u, v) pairs",
+        course=lambda: surface(scattered[:, 0], scattered[:, 1]),
+        reference=lambda: reference(scattered),
+        reference_name="scipy NdBSpline.__call__",
+        note="no target in the issue; shown so the pairwise path is measured too",
+    ))
     ring = torus([0.0, 0.0, 0.0], 3.0, 1.0)
     tol = 1e-2 if quick else 1e-3
     result.append(Case(

@@ -161,21 +161,44 @@ class _TensorProduct:
         return flat.reshape(u.shape[0], v.shape[0], k)
 
     def pairs(self, u, v, nu):
-        """The pairs (u[p], v[p]): shape (len(u), k)."""
+        """The pairs (u[p], v[p]): shape (len(u), k).
+
+        Only d_u x d_v control points act at a point (the local support of eq. 7.17), so
+        each pair gathers its own window of the grid; the cost per pair does not grow with
+        the size of the grid.
+        """
         parts = self.parts(nu)
         k = self._parts[(0, 0)][0].shape[2]
         result = np.zeros((u.shape[0], k))
         if parts is None:
             return result
         points, (order_u, order_v), (knots_u, knots_v) = parts
-        by_row = points.reshape(points.shape[0], -1)
+        columns = points.shape[1]
+        flat = points.reshape(-1, k)
+        # Offsets of the d_u x d_v window in the flattened grid, row-major.
+        offsets = (np.arange(order_u)[:, None] * columns + np.arange(order_v)).reshape(-1)
         for start in range(0, u.shape[0], CHUNK):
             stop = start + CHUNK
-            weighted = (_basis(order_u, knots_u, u[start:stop]) @ by_row).reshape(
-                -1, points.shape[1], k)
-            np.einsum("pj,pjk->pk", _basis(order_v, knots_v, v[start:stop]), weighted,
+            first_u, basis_u = _local_basis(order_u, knots_u, u[start:stop])
+            first_v, basis_v = _local_basis(order_v, knots_v, v[start:stop])
+            corner = first_u * columns + first_v
+            window = np.take(flat, corner[:, None] + offsets, axis=0).reshape(
+                -1, order_u, order_v, k)
+            np.einsum("pa,pb,pabk->pk", basis_u, basis_v, window, optimize=True,
                       out=result[start:stop])
         return result
+
+
+def _local_basis(order, knots, lam):
+    """The d blending functions that act at each parameter, and the index of the first.
+
+    Returns ``(first, values)`` with values[p, b] = B_{first[p]+b, d}(lam[p]): on the
+    span λ_j <= λ < λ_{j+1} only B_{j-d+1,d} ... B_{j,d} are non-zero (eq. 7.17).
+    """
+    spans = bspline_algorithms.find_spans(order, knots, lam)
+    first = spans - (order - 1)
+    columns = first[:, None] + np.arange(order)
+    return first, np.take_along_axis(_basis(order, knots, lam), columns, axis=1)
 
 
 def _breaks(order, knots):
