@@ -5,7 +5,7 @@ One module per section of the chapter:
 ========================  ===========================================================
 ``course.natural``        7.3, 7.3.1  natural cubic splines (eq. 7.1-7.2)
 ``course.hermite``        7.3.2       Hermite splines (eq. 7.3-7.10)
-``course.bezier``         7.4         Bézier curves (eq. 7.11-7.14); re-exports the surface
+``course.bezier``         7.4         Bézier curves (eq. 7.11-7.14)
 ``course.bezier_surface`` 7.4.3       Bézier surfaces (eq. 7.15)
 ``course.bspline``        7.5         B-spline curves (eq. 7.16-7.17)
 ``course.fractals``       7.6         fractals
@@ -20,6 +20,11 @@ Beyond the chapter, on the same curve interface:
 ``course.bspline_algorithms`` de Boor, knot insertion, refinement, Bézier extraction
 ``course.nurbs``              rational Bézier and NURBS curves, exact conics
 ``course.fitting``            interpolating and least-squares B-splines through data
+``course.linear_maps``        a curve as a matrix on its points, C = M P (the explorers)
+``course.surface``            the one surface interface (:class:`~course.surface.Surface`)
+``course.bspline_surface``    B-spline and NURBS tensor-product surfaces
+``course.quadrics``           exact spheres, cylinders, tori and surfaces of revolution
+``course.surface_mesh``       crack-free meshes with a chord-error bound; Wavefront OBJ
 ============================  ========================================================
 
 Every curve is a :class:`course.curve.Curve`: ``c(lam, nu=0)`` (the point or its nu-th
@@ -59,7 +64,8 @@ SECTION_MODULES = {
 
 #: Beyond the chapter: the geometry of curves, B-spline algorithms, NURBS and fitting.
 BEYOND_MODULES = ("curve", "geometry", "continuity", "intersections", "bspline_algorithms",
-                  "nurbs", "fitting")
+                  "nurbs", "fitting", "linear_maps", "surface", "bspline_surface", "quadrics",
+                  "surface_mesh")
 
 #: Modules of a section that has more than one: the surfaces of 7.4.3.
 PART_MODULES = ("bezier_surface",)

@@ -18,6 +18,7 @@ import pytest
 
 import course
 from course.curve import Curve
+from course.surface import Surface
 
 #: The mathematics: the chapter's sections and what lies beyond them on the same curves.
 #: (plotting, widgets and grading take axes, widgets and notebooks; the arrays they are
@@ -43,6 +44,13 @@ EXCLUDED = {
     "curve.DerivativeCurve", "geometry.arc_length", "geometry.arc_length_parameters",
     "continuity.continuity", "continuity.join_continuity",
     "intersections.intersections", "intersections.self_intersections",
+    "quadrics.revolve", "surface_mesh.surface_size", "surface_mesh.tessellate",
+    "surface_mesh.to_obj", "surface.DerivativeSurface",
+    # Functions of functions (a curve built from points) and point counts.
+    "linear_maps.construction_matrices", "linear_maps.curve_matrices",
+    "linear_maps.curve_matrix", "linear_maps.linear_map",
+    # The bare surface base, a result record and an exception.
+    "surface.Surface", "surface_mesh.Mesh", "linear_maps.LinearityError",
     # Data, not functions.
     "bezier.MAX_DEGREE", "fractals.MEMORY_BUDGET", "fractals.BARNSLEY_FERN",
 }
@@ -157,6 +165,17 @@ def _cases():
                                 {"params": np.linspace(0.0, 1.0, 9),
                                  "weights": np.linspace(1.0, 2.0, 9)}),
         "hull.convex_hull": ((POINTS,), {}),
+        "linear_maps.sample_parameters": ((A([0.0, 4.0]), 7), {}),
+        "bspline_surface.BSplineSurface": ((GRID3,), {"order_u": 3, "order_v": 2}),
+        "bspline_surface.NURBSSurface": ((GRID3, np.linspace(0.5, 2.0, GRID3[..., 0].size)
+                                          .reshape(GRID3.shape[:2])),
+                                         {"order_u": 3, "order_v": 2}),
+        "quadrics.sphere": ((A([1.0, 2.0, 3.0]), 2.0), {}),
+        "quadrics.cylinder": ((A([1.0, 2.0, 3.0]), 2.0, 1.5), {}),
+        "quadrics.torus": ((A([1.0, 2.0, 3.0]), 2.0, 0.5), {}),
+        "surface.check_control_grid": ((GRID3,), {}),
+        "surface.check_nu": ((A([1, 0]),), {}),
+        "surface.surface_parameters": ((A([0.25, 0.5]), A([0.0, 1.0]), "u"), {}),
         "hull.convex_hull_3d": ((np.concatenate([POINTS3, POINTS3[:2] + [0, 0, 2]]),), {}),
     }
 
@@ -200,6 +219,12 @@ def _same(x, y):
         for name in ("control_points", "knots", "weights"):
             if getattr(x, name, None) is not None:
                 np.testing.assert_array_equal(getattr(x, name), getattr(y, name))
+    elif isinstance(x, Surface):
+        assert type(x) is type(y) and x.domain == y.domain
+        np.testing.assert_array_equal(x.control_points, y.control_points)
+        u = np.linspace(*x.domain[0], 5)
+        v = np.linspace(*x.domain[1], 4)
+        np.testing.assert_array_equal(x(u, v, grid=True), y(u, v, grid=True))
     elif hasattr(x, "control_grid"):
         np.testing.assert_array_equal(x.control_grid, y.control_grid)
         u = np.linspace(0.0, 1.0, 5)
