@@ -22,11 +22,11 @@ import anywidget
 import numpy as np
 import traitlets
 
+from course._bezier_pieces import piecewise_from_bezier
 from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
-from course.geometry import join_continuity
+from course.continuity import join_continuity
 from course.hermite import HermiteSpline, cardinal_tangents
-from course.intersections import piecewise_from_bezier
 from course.linear_maps import construction_matrices, curve_matrices, sample_parameters
 from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
