@@ -319,36 +319,78 @@ def _cox(i, order, knots, lam, base="half-open"):
     return value
 
 
-def _cox_closed(i, order, knots, lam):            # the chapter's closed base case
-    return _cox(i, order, knots, lam, "closed")
+def _slope(i, order, knots, lam, base="half-open", factor=None, sign=1.0):
+    t = [float(k) for k in knots]
+    value = 0.0
+    if t[i + order - 1] > t[i]:
+        value += sign * _cox(i, order - 1, t, lam, base) / (t[i + order - 1] - t[i])
+    if t[i + order] > t[i + 1]:
+        value -= sign * _cox(i + 1, order - 1, t, lam, base) / (t[i + order] - t[i + 1])
+    return (order - 1 if factor is None else factor) * value
 
 
-def _cox_half_open_end(i, order, knots, lam):     # the domain's end gets 0
-    return _cox(i, order, knots, lam, "half-open-everywhere")
+def _slope_closed(i, order, knots, lam):          # the chapter's closed base case
+    return _slope(i, order, knots, lam, base="closed")
 
 
-def _cox_degree_as_order(i, order, knots, lam):   # takes d for the degree (SciPy's k)
-    return _cox(i, order + 1, knots, lam) if i + order + 1 < len(knots) else 0.0
+def _slope_order_factor(i, order, knots, lam):    # d in front instead of d-1
+    return _slope(i, order, knots, lam, factor=order)
 
 
-def _knots_short_ends(n_control, order):          # d-1 repeated ends (degree, not order)
-    if not 2 <= order <= n_control:
-        raise ValueError("order")
-    end = n_control - order + 1
-    return np.concatenate([np.zeros(order - 1), np.arange(1.0, end + 1),
-                           np.full(order - 1, float(end + 1))])
+def _slope_signs_swapped(i, order, knots, lam):   # B_{i+1} first
+    return _slope(i, order, knots, lam, sign=-1.0)
 
 
-def _knots_no_check(n_control, order):            # never raises
-    end = max(n_control - order + 1, 1)
-    return np.concatenate([np.zeros(order), np.arange(1.0, end), np.full(order, float(end))])
+def _clamped(breaks, order, ends, interior=1):
+    b = [float(x) for x in breaks]
+    if len(b) < 2 or any(x >= y for x, y in zip(b, b[1:])):
+        raise ValueError("breaks must increase")
+    return np.array([b[0]] * ends + [x for x in b[1:-1] for _ in range(interior)]
+                    + [b[-1]] * ends)
 
 
-def _knots_normalised(n_control, order):          # scaled to [0, 1]
-    if not 2 <= order <= n_control:
-        raise ValueError("order")
-    end = n_control - order + 1
-    return np.concatenate([np.zeros(order), np.arange(1.0, end), np.full(order, float(end))]) / end
+def _clamped_degree_ends(breaks, order):          # ends repeated d-1 times (the degree)
+    return _clamped(breaks, order, order - 1)
+
+
+def _clamped_extra_end(breaks, order):            # d+1 copies of each end
+    return _clamped(breaks, order, order + 1)
+
+
+def _clamped_double_inner(breaks, order):         # interior breaks twice
+    return _clamped(breaks, order, order, interior=2)
+
+
+def _clamped_unit(breaks, order):                 # rescaled to [0, 1]
+    b = [float(x) for x in breaks]
+    return (_clamped(b, order, order) - b[0]) / (b[-1] - b[0])
+
+
+def _closed_blend(points, order, lam, extra, knots_kind="uniform", shift=True):
+    p = _as_float(points)
+    wrapped = np.vstack([p, p[:extra]])
+    m = len(wrapped)
+    if knots_kind == "uniform":
+        t = [float(k) for k in range(m + order)]
+        x = lam + (order - 1 if shift else 0)
+    else:                                         # clamped on 0 ... m-d+1
+        end = m - order + 1
+        t = [0.0] * order + [float(k) for k in range(1, end)] + [float(end)] * order
+        x = lam * end / len(p)
+    return np.array([_cox(i, order, t, x, "half-open-everywhere" if knots_kind == "uniform"
+                          else "half-open") for i in range(m)]) @ wrapped
+
+
+def _closed_clamped_knots(points, order, lam):    # open-uniform knots pin the ends
+    return _closed_blend(points, order, lam, order - 1, knots_kind="open-uniform")
+
+
+def _closed_unwrapped(points, order, lam):        # P_n never blended with P_0
+    return _closed_blend(points, order, lam, 0)
+
+
+def _closed_no_shift(points, order, lam):         # λ not moved to the domain's start
+    return _closed_blend(points, order, lam, order - 1, shift=False)
 
 
 def _domain_off_by_one(knots, order):
@@ -358,21 +400,6 @@ def _domain_off_by_one(knots, order):
 
 def _domain_whole(knots, order):
     return (float(knots[0]), float(knots[-1]))
-
-
-def _point_closed(points, order, knots, lam):
-    p = _as_float(points)
-    return np.array([_cox_closed(i, order, knots, lam) for i in range(len(p))]) @ p
-
-
-def _point_degree(points, order, knots, lam):     # order - 1 used as the order
-    p = _as_float(points)
-    return np.array([_cox(i, order - 1, knots, lam) if order > 1 else 0.0
-                     for i in range(len(p))]) @ p
-
-
-def _point_control_average(points, order, knots, lam):
-    return _as_float(points).mean(axis=0)
 
 
 def _affected_all_spans(i, n_control, order):     # forgets the domain
@@ -634,13 +661,15 @@ WRONG = {
     "surface-isocurve": [_isocurve_wrong_axis, _isocurve_first_column,
                          _isocurve_reversed_weights],
     # 06-bsplines
-    "bspline-cox-de-boor": [_cox_closed, _cox_half_open_end, _cox_degree_as_order],
-    "bspline-knot-vector": [_knots_short_ends, _knots_no_check, _knots_normalised],
+    "bspline-basis-derivative": [_slope_closed, _slope_order_factor, _slope_signs_swapped],
+    "bspline-clamped-knots": [_clamped_degree_ends, _clamped_extra_end, _clamped_double_inner,
+                              _clamped_unit],
     "bspline-domain": [_domain_off_by_one, _domain_whole],
-    "bspline-curve-point": [_point_closed, _point_degree, _point_control_average],
-    "bspline-property-counts": [lambda: (4, 3, 7, 4, 4, 11),     # order taken for the degree
-                                lambda: (3, 2, 7, 4, 4, 10),     # n + d knots
-                                lambda: (3, 2, 7, 3, 3, 11)],
+    "bspline-closed-point": [_closed_clamped_knots, _closed_unwrapped, _closed_no_shift],
+    "bspline-property-counts": [lambda: (3, 1, 0, 5, 3, 2),      # order taken for the degree
+                                lambda: (2, 1, 1, 5, 3, 2),      # the double knot as simple
+                                lambda: (2, 1, 0, 6, 3, 2),      # the empty span counted
+                                lambda: (2, 1, 0, 5, 3, 3)],     # P_3 given d sections
     "bspline-sections-affected": [_affected_all_spans, _affected_one_short,
                                   _affected_centered],
     "bspline-bezier-case": [lambda: "the natural spline through the same points",

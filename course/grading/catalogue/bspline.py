@@ -4,6 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, teach
 
 NOTEBOOK = Notebook("06-bsplines")
 
@@ -16,59 +17,183 @@ def _curve(n_control, order, knots="open-uniform"):
     return course.bspline.BSplineCurve(np.zeros((n_control, 2)), order=order, knots=knots)
 
 
-def _basis_reference(i, order, knots, lam):
-    return float(_curve(len(knots) - order, order, knots).basis(lam)[i])
+def _unit_curve(i, order, knots):
+    """The curve whose control points are 0 except P_i = (1, 0): its x is B_{i,d}."""
+    n_control = len(knots) - order
+    points = np.zeros((n_control, 2))
+    points[i, 0] = 1.0
+    return course.bspline.BSplineCurve(points, order=order,
+                                       knots=np.asarray(knots, dtype=float))
 
 
-def _basis_cases(rng):
+def _derivative_reference(i, order, knots, lam):
+    return float(_unit_curve(i, order, knots)(lam, 1)[0])
+
+
+def _smooth_at(i, order, knots, lam):
+    """Whether dB_{i,d}/dλ is continuous at lam (so the value asked for is defined)."""
+    left = _derivative_reference(i, order, knots, lam - 1e-9)
+    right = _derivative_reference(i, order, knots, lam + 1e-9)
+    return abs(left - right) < 1e-6
+
+
+#: Uneven knots with a double interior knot: order 4 on [0, 5], 8 control points.
+UNEVEN = [0.0, 0.0, 0.0, 0.0, 0.7, 1.5, 1.5, 3.2, 5.0, 5.0, 5.0, 5.0]
+
+
+def _derivative_cases(rng):
     cases = [
-        case(0, 4, CLAMPED, 0.0),          # the domain's start: B_0 = 1
-        case(3, 4, CLAMPED, 1.0),          # an interior knot: the closed base case counts twice
-        case(6, 4, CLAMPED, 4.0),          # the domain's end: the last span is closed
-        case(2, 2, [0.0, 1.0, 2.0, 3.0, 4.0, 5.0], 2.5),
+        case(3, 4, CLAMPED, 1.0),          # an interior knot of the cubic: C² there
+        case(2, 3, [0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0], 1.0),   # quadratic, at a knot
+        case(1, 3, [0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0], 0.5),
+        case(0, 4, CLAMPED, 0.0),          # the start: B_0 falls with slope -3
+        case(2, 4, UNEVEN, 0.7),           # uneven spans, at a simple knot
+        case(4, 4, UNEVEN, 2.4),
     ]
-    for order in (3, 4, 5):
-        knots = np.concatenate([np.zeros(order), np.sort(rng.uniform(0, 5, 3)),
-                                np.full(order, 5.0)]).tolist()
+    while len(cases) < 10:
+        order = int(rng.integers(3, 6))
+        inner = np.sort(rng.uniform(0.2, 4.8, 4)).round(2)
+        knots = np.concatenate([np.zeros(order), inner, np.full(order, 5.0)]).tolist()
         i = int(rng.integers(0, len(knots) - order))
-        cases.append(case(i, order, knots, float(rng.uniform(0, 5))))
+        lam = float(rng.uniform(0, 5))
+        if _smooth_at(i, order, knots, lam):
+            cases.append(case(i, order, knots, lam))
     return cases
 
 
-NOTEBOOK.function(
-    "bspline-cox-de-boor", 3,
-    name="cox_de_boor_value",
-    reference=_basis_reference,
-    cases=_basis_cases,
+def _basis(i, order, t, lam, base_case="half-open"):
+    """B_{i,d}(lam) by eq. 7.17 (for the models of mistakes; the reference is the library)."""
+    if order == 1:
+        if base_case == "closed":
+            return 1.0 if t[i] <= lam <= t[i + 1] else 0.0
+        last = max(j for j in range(len(t) - 1) if t[j] < t[j + 1])
+        return 1.0 if t[i] <= lam < t[i + 1] or (i == last and lam == t[i + 1]) else 0.0
+    value = 0.0
+    if t[i + order - 1] > t[i]:
+        value += (lam - t[i]) / (t[i + order - 1] - t[i]) * _basis(i, order - 1, t, lam,
+                                                                   base_case)
+    if t[i + order] > t[i + 1]:
+        value += (t[i + order] - lam) / (t[i + order] - t[i + 1]) * _basis(
+            i + 1, order - 1, t, lam, base_case)
+    return value
+
+
+def _derivative_model(base_case="half-open", factor="degree", sign=1):
+    """dB_{i,d}/dλ with one mistake switched on (for the misconceptions below)."""
+    def basis(i, order, t, lam):
+        return _basis(i, order, t, lam, base_case)
+
+    def derivative(i, order, knots, lam):
+        t = [float(k) for k in knots]
+        scale = order - 1 if factor == "degree" else order
+        value = 0.0
+        if t[i + order - 1] > t[i]:
+            value += sign * basis(i, order - 1, t, lam) / (t[i + order - 1] - t[i])
+        if t[i + order] > t[i + 1]:
+            value -= sign * basis(i + 1, order - 1, t, lam) / (t[i + order] - t[i + 1])
+        return scale * value
+
+    return derivative
+
+
+teach(NOTEBOOK.function(
+    "bspline-basis-derivative", 3,
+    name="basis_derivative",
+    reference=_derivative_reference,
+    cases=_derivative_cases,
     forbidden=["course.bspline:cox_de_boor", "course.bspline:BSplineCurve"],
     hints=[
-        "The recursion starts from indicator functions of the knot spans; take care at the"
-        " right end of the domain",
-        "Order 1: 1 on λ_i <= λ < λ_{i+1}, and also at λ = the last knot for the last span"
-        " of positive width; a term whose denominator λ_{i+d-1} - λ_i (or λ_{i+d} - "
-        "λ_{i+1}) is 0 counts as 0 (eq. 7.17)",
+        "Differentiate the recursion once: the slope of an order-d function is made of the "
+        "two order-(d-1) functions it blends, each divided by the width of its own support",
+        "dB_{i,d}/dλ = (d-1) [B_{i,d-1} / (λ_{i+d-1} - λ_i) - B_{i+1,d-1} / (λ_{i+d} - "
+        "λ_{i+1})], a term with a zero width dropped; the B_{·,d-1} come from your own "
+        "Cox-de Boor recursion with the half-open base case",
     ],
     covers=("7.8.8", "7.8.3", "7.0.4"),
+),
+    Misconception(
+        "your order-1 functions use closed spans [λ_i, λ_{i+1}] (the chapter's printed "
+        "base case of eq. 7.17): at an interior knot two of them are 1, the order-(d-1) "
+        "functions sum to 2 there and the slope comes out wrong; make every span half-open"
+        " except the last one of positive width",
+        model=_derivative_model(base_case="closed")),
+    Misconception(
+        "the factor in front is the degree d-1, not the order d: the slope of a degree-(d-1)"
+        " piece carries d-1, as n(P_1 - P_0) does for a Bézier curve of degree n",
+        model=_derivative_model(factor="order")),
+    Misconception(
+        "the two terms have the wrong signs: B_{i,d} rises where B_{i,d-1} is non-zero "
+        "(first term +) and falls where B_{i+1,d-1} is (second term -)",
+        model=_derivative_model(sign=-1)),
 )
 
 
-def _knot_cases(rng):
-    return [case(2, 2), case(4, 4), case(7, 4), case(6, 3), case(5, 2), case(10, 5),
-            case(3, 5)]   # order d = 5 > n+1 = 3 breaks the rule 2 <= d <= n+1
+def _clamped_reference(breaks, order):
+    breaks = [float(b) for b in breaks]
+    if len(breaks) < 2 or any(b >= c for b, c in zip(breaks, breaks[1:])):
+        raise ValueError("breaks must be at least two strictly increasing numbers")
+    if order < 2:
+        raise ValueError("order d must be at least 2")
+    return np.array([breaks[0]] * (order - 1) + breaks + [breaks[-1]] * (order - 1))
 
 
-NOTEBOOK.function(
-    "bspline-knot-vector", 2,
-    name="open_uniform_knots",
-    reference=lambda n_control, order: course.bspline.knot_vector(n_control, order),
-    cases=_knot_cases,
+def _clamped_cases(rng):
+    cases = [case([0.0, 1.0], 2), case([0.0, 1.0, 2.0, 3.0], 4),
+             case([0.0, 0.4, 1.7, 2.0], 3), case([-1.0, 0.5, 0.75, 3.0, 10.0], 4),
+             case([2.0, 3.0, 5.5], 5)]
+    for order in (3, 4):
+        breaks = np.sort(rng.uniform(-3, 3, 5)).round(3).tolist()
+        cases.append(case(breaks, order))
+    cases += [case([0.0, 2.0, 1.0], 3),          # not increasing: no knot vector
+              case([1.0, 1.0, 2.0], 3)]          # a repeated break is not a break
+    return cases
+
+
+def _clamped_with(ends=None, interior=1, unit=False):
+    def knots(breaks, order):
+        b = [float(x) for x in breaks]
+        if len(b) < 2 or any(x >= y for x, y in zip(b, b[1:])):
+            raise ValueError("breaks")
+        repeat = order if ends is None else ends(order)
+        inner = [x for x in b[1:-1] for _ in range(interior)]
+        out = np.array([b[0]] * repeat + inner + [b[-1]] * repeat)
+        return (out - b[0]) / (b[-1] - b[0]) if unit else out
+    return knots
+
+
+teach(NOTEBOOK.function(
+    "bspline-clamped-knots", 2,
+    name="clamped_knots",
+    reference=_clamped_reference,
+    cases=_clamped_cases,
     forbidden=["course.bspline:knot_vector", "course.bspline:BSplineCurve"],
     hints=[
-        "An open-uniform knot vector repeats its end knots so that the curve reaches its "
-        "end points",
-        "n+1+d knots: d zeros, then 1, 2, ..., and d copies of the last value n - d + 2",
+        "The knots between the domain's ends are the breakpoints where the pieces meet; "
+        "only the two end knots are repeated, as often as it takes for one blending "
+        "function to be 1 at each end",
+        "The domain is λ_{d-1} ... λ_{n+1}: the first break appears d times (indices 0 ... "
+        "d-1), each interior break once, the last break d times; check the breaks first "
+        "and raise ValueError when they do not increase strictly",
     ],
     covers=("7.8.8", "7.0.4"),
+),
+    Misconception(
+        "the end breaks are repeated d-1 times (the degree) instead of d (the order): then "
+        "the domain λ_{d-1} ... λ_{n+1} starts on a knot that is not repeated enough and the"
+        " curve does not start at P_0",
+        model=_clamped_with(ends=lambda order: order - 1)),
+    Misconception(
+        "the end breaks are repeated d+1 times: one copy too many makes a blending function"
+        " identically 0 and the count n+1+d of knots is off",
+        model=_clamped_with(ends=lambda order: order + 1)),
+    Misconception(
+        "the interior breaks are doubled: an interior knot of multiplicity 2 lowers the "
+        "continuity there from C^{d-2} to C^{d-3}; a plain break appears once",
+        model=_clamped_with(interior=2)),
+    Misconception(
+        "the knots were rescaled to [0, 1]: the breaks are given in the curve's own "
+        "parameter, keep their values (uneven spacing included)",
+        model=_clamped_with(unit=True)),
 )
 
 
@@ -92,54 +217,114 @@ NOTEBOOK.function(
 )
 
 
-def _point_cases(rng):
-    square = np.array([[0.0, 0.0], [0.0, 2.0], [2.0, 2.0], [2.0, 0.0]])
-    cases = [case(square, 4, [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0], 0.5),
-             case(np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]]), 2,
-                  [0.0, 0.0, 1.0, 2.0, 2.0], 1.0),
-             case(np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 0.0], [2.0, 2.0, 1.0],
-                            [3.0, 0.0, 1.0], [4.0, 1.0, 0.0], [5.0, 0.0, 2.0],
-                            [6.0, 1.0, 1.0]]), 4, CLAMPED, 4.0)]
-    for n_points, order in ((6, 3), (8, 4), (9, 5)):
-        points = rng.uniform(-5, 5, size=(n_points, 3))
-        knots = course.bspline.knot_vector(n_points, order, "uniform").tolist()
-        low, high = knots[order - 1], knots[n_points]
-        cases.append(case(points, order, knots, float(rng.uniform(low, high))))
+def _closed_curve(points, order):
+    """The closed uniform B-spline: P_0 ... P_{d-2} repeated after P_n, uniform knots."""
+    points = np.asarray(points, dtype=float)
+    wrapped = np.vstack([points, points[:order - 1]])
+    return course.bspline.BSplineCurve(wrapped, order=order, knots="uniform")
+
+
+def _closed_reference(points, order, lam):
+    return _closed_curve(points, order)(lam + order - 1)
+
+
+def _closed_cases(rng):
+    square = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]
+    cases = [case(square, 3, 0.5), case(square, 3, 0.0), case(square, 3, 4.0),
+             case(square, 4, 1.5),
+             case([[0.0, 0.0, 0.0], [1.0, 0.0, 1.0], [1.0, 1.0, 0.0], [0.0, 1.0, 1.0],
+                   [0.5, 0.5, 2.0]], 4, 2.25)]
+    for n_points, order in ((6, 3), (7, 4), (9, 5)):
+        points = rng.uniform(-5, 5, size=(n_points, 3)).round(3)
+        cases.append(case(points, order, float(rng.uniform(0, n_points))))
     return cases
 
 
-NOTEBOOK.function(
-    "bspline-curve-point", 3,
-    name="bspline_point",
-    reference=lambda points, order, knots, lam: course.bspline.BSplineCurve(
-        points, order=order, knots=np.asarray(knots, dtype=float))(lam),
-    cases=_point_cases,
+def _closed_model(wrap=True, kind="uniform", shift=True):
+    def point(points, order, lam):
+        points = np.asarray(points, dtype=float)
+        wrapped = np.vstack([points, points[:order - 1]]) if wrap else points
+        m = len(wrapped)
+        if kind == "uniform":
+            t = [float(k) for k in range(m + order)]
+            x = lam + (order - 1 if shift else 0)
+        else:   # the clamped knots 0 ... m-d+1, stretched over 0 ... n+1
+            end = m - order + 1
+            t = [0.0] * order + [float(k) for k in range(1, end)] + [float(end)] * order
+            x = lam * end / len(points)
+        return np.array([_basis(i, order, t, x) for i in range(m)]) @ wrapped
+    return point
+
+
+teach(NOTEBOOK.function(
+    "bspline-closed-point", 3,
+    name="closed_bspline_point",
+    reference=_closed_reference,
+    cases=_closed_cases,
     forbidden=["course.bspline:BSplineCurve", "course.bspline:cox_de_boor"],
     hints=[
-        "A point is the blend of all control points with B-spline weights of one order "
-        "(eq. 7.16)",
-        "P(λ) = Σ_i P_i B_{i,d}(λ) with your Cox-de Boor values on the given knots; at the"
-        " domain's right end use the closed last span",
+        "A closed curve has no ends: no knot may be repeated, and the last sections must "
+        "blend the last control points with the first ones again",
+        "Append P_0 ... P_{d-2} after P_n (d-1 points), take uniform knots 0, 1, 2, ..., "
+        "and evaluate eq. 7.16 at λ + (d-1), since the domain of the wrapped curve starts "
+        "at λ_{d-1}",
     ],
     covers=("7.8.8", "7.0.4", "7.0.2"),
+),
+    Misconception(
+        "open-uniform (clamped) knots pin the curve to its first and last control point, "
+        "so it cannot close smoothly: a closed curve uses uniform knots with no repeats",
+        model=_closed_model(kind="open-uniform")),
+    Misconception(
+        "no control points were wrapped around: with P_0 ... P_n alone the curve has n-d+2 "
+        "sections and never blends P_n with P_0; append the first d-1 points after P_n",
+        model=_closed_model(wrap=False)),
+    Misconception(
+        "λ was used as the knot parameter directly: the wrapped curve's domain starts at "
+        "λ_{d-1} = d-1, so shift λ by d-1 before evaluating eq. 7.16",
+        model=_closed_model(shift=False)),
 )
+
+#: Section 7.5.2's counts on uneven knots: 8 control points, order 3, a double knot at 2.
+COUNT_KNOTS = [0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 3.0, 4.0, 5.0, 5.0, 5.0]
 
 
 def _counts():
-    curve = _curve(7, 4)
-    return (curve.degree, curve.order - 2, len(curve.control_points), curve.order,
-            max(len(curve.segments_affected_by(i)) for i in range(7)), len(curve.knots))
+    curve = _curve(8, 3, COUNT_KNOTS)
+    simple = curve.order - 2
+    double = curve.order - 1 - 2
+    sections = len(curve.breaks) - 1
+    return (curve.degree, simple, double, sections, curve.order,
+            len(curve.segments_affected_by(3)))
 
 
-NOTEBOOK.value(
+teach(NOTEBOOK.value(
     "bspline-property-counts", 3,
     expected=_counts,
     hints=[
-        "Read properties (a)-(d) of 7.5.2 for n+1 = 7 points and order d = 4",
-        "Degree d-1, continuity C^{d-2}, one blending function per control point, d points"
-        " per section, at most d sections per point, and n+1+d knots",
+        "Properties (a)-(d) of 7.5.2 assume simple knots: ask what changes where two knots "
+        "coincide (smoothness there, and the span between them)",
+        "Continuity at a knot of multiplicity m is C^{d-1-m}; a span of zero width is not "
+        "a section of the curve; a control point's function covers d knot spans, which may"
+        " include an empty one",
     ],
     covers=("7.8.8", "7.0.4"),
+),
+    Misconception(
+        "the degree was taken as the order d: the pieces have degree d-1",
+        when=lambda got: len(got) == 6 and got[0] == 3),
+    Misconception(
+        "the continuity at the double knot was taken as at a simple knot: a knot of "
+        "multiplicity m gives C^{d-1-m}, so a double knot loses one more derivative",
+        when=lambda got: len(got) == 6 and got[2] == got[1]),
+    Misconception(
+        "the span of zero width between the two copies of the double knot was counted as "
+        "a section: a section is a knot span of positive width inside the domain",
+        when=lambda got: len(got) == 6 and got[3] == 6),
+    Misconception(
+        "P_3 was given d sections as at simple knots: one of the d spans under B_{3,d} has "
+        "zero width here, so it is no section",
+        when=lambda got: len(got) == 6 and got[5] == 3),
 )
 
 

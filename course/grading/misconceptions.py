@@ -1,0 +1,144 @@
+"""Feedback that names the mistake: typical wrong answers recognised by an item.
+
+A generic "got X, expected Y" tells a student *that* an answer is wrong, not *why*. A
+:class:`Misconception` describes one typical mistake in the chapter's terms (the closed base
+case of eq. 7.17, the degree taken as the number of points, M_H transposed ...) together
+with a way to recognise it:
+
+* ``model``: the mistake itself, made on purpose. For a function item, a function with the
+  item's signature that makes the mistake; for a value or choice item, the wrong value (or a
+  function of no arguments returning it). An answer that agrees with the model, by the
+  item's own comparison and tolerances, has made that mistake.
+* ``when``: a predicate on the student's value (``when(got)``) for mistakes that a single
+  model cannot describe (a tuple whose third entry is off, whatever the others are).
+* ``raises``: the name of an exception (``"ZeroDivisionError"``) that the mistake causes.
+
+:func:`teach` attaches misconceptions to an item of :mod:`course.grading.items`: a wrong
+answer that matches one gets its message instead of the generic comparison. For a function
+item the message still names the input that fails, as a unit test would; for a value item
+it never contains the expected value. Everything else about the item (points, hints,
+statuses) is unchanged, and an answer that matches no misconception gets the generic
+message as before.
+"""
+
+import copy
+
+from course.grading.sandbox import decode
+
+__all__ = ["Misconception", "diagnosed_messages", "teach"]
+
+
+class Misconception:
+    """One typical wrong answer and what it shows about the student's reasoning.
+
+    Parameters
+    ----------
+    message : str
+        What the mistake is, in the chapter's terms (not the expected value).
+    model : callable or object, optional
+        The mistake made on purpose (see the module docstring).
+    when : callable, optional
+        ``when(got) -> bool`` for value items.
+    raises : str, optional
+        An exception name the mistake raises (function items).
+    """
+
+    def __init__(self, message, *, model=None, when=None, raises=None):
+        if not isinstance(message, str) or not message.strip():
+            raise TypeError("a misconception needs a message (what the mistake is)")
+        if model is None and when is None and raises is None:
+            raise ValueError(f"misconception {message[:40]!r}...: give a model, a when "
+                             "predicate or the exception it raises")
+        self.message = message
+        self.model = model
+        self.when = when
+        self.raises = raises
+
+    def __repr__(self):
+        return f"<Misconception {self.message[:50]!r}>"
+
+    def matches_value(self, compare, got):
+        """Whether a value answer ``got`` shows this mistake (``compare`` is the item's)."""
+        if self.when is not None:
+            try:
+                if self.when(got):
+                    return True
+            except Exception:   # a predicate that cannot read the answer does not match
+                pass
+        if self.model is None:
+            return False
+        wrong = self.model() if callable(self.model) else self.model
+        try:
+            return not compare(wrong, got)
+        except Exception:
+            return False
+
+    def matches_case(self, compare, case, entry):
+        """Whether one function call's entry shows this mistake on ``case``."""
+        if "error" in entry:
+            return self.raises is not None and entry["error"] == self.raises
+        if "value" not in entry or self.model is None:
+            return False
+        try:
+            wrong = self.model(*copy.deepcopy(case.args), **copy.deepcopy(case.kwargs))
+        except Exception:
+            return False
+        try:
+            return not compare(wrong, decode(entry["value"]))
+        except Exception:
+            return False
+
+
+def teach(item, *misconceptions):
+    """Let ``item`` recognise ``misconceptions`` in a wrong answer; return the item.
+
+    A value or choice item's comparison returns the message of the first misconception the
+    answer matches. A function item's first failing case carries it, after the input. The
+    misconceptions are kept in ``item.misconceptions``.
+    """
+    for m in misconceptions:
+        if not isinstance(m, Misconception):
+            raise TypeError(f"item {item.id!r}: teach() takes Misconception objects, got "
+                            f"{type(m).__name__}")
+    item.misconceptions = tuple(getattr(item, "misconceptions", ())) + tuple(misconceptions)
+    if item.kind == "function":
+        _teach_function(item)
+    else:
+        _teach_value(item)
+    return item
+
+
+def _teach_value(item):
+    base = type(item).compare.__get__(item)
+
+    def compare(expected, got):
+        hint = base(expected, got)
+        if not hint:
+            return hint
+        for m in item.misconceptions:
+            if m.matches_value(base, got):
+                return m.message
+        return hint
+
+    item.compare = compare
+
+
+def _teach_function(item):
+    judge_case = type(item)._judge_case.__get__(item)
+    base = type(item).compare.__get__(item)
+
+    def diagnosed(c, expected, entry, outcome, where):
+        verdict = judge_case(c, expected, entry, outcome, where)
+        if verdict is None or verdict.status != "failed":
+            return verdict
+        for m in item.misconceptions:
+            if m.matches_case(base, c, entry):
+                return item.wrong(f"{where}: {m.message}")
+        return verdict
+
+    item._judge_case = diagnosed
+
+
+def diagnosed_messages(item):
+    """The messages of ``item``'s misconceptions, in the order they are tried."""
+    return [m.message for m in getattr(item, "misconceptions", ())]
