@@ -112,6 +112,38 @@ def _natural_point_linear(points, u):             # linear interpolation instead
     return (1 - t) * p[i] + t * p[i + 1]
 
 
+def _clamped_system(points, start, end, diagonal=2.0, sign=1.0, natural=False):
+    p = _as_float(points)
+    n = len(p) - 1
+    a = 4 * np.eye(n + 1) + np.eye(n + 1, k=1) + np.eye(n + 1, k=-1)
+    r = np.zeros_like(p)
+    r[1:-1] = 6 * (p[2:] - 2 * p[1:-1] + p[:-2])
+    if natural:
+        a[0], a[-1] = np.eye(n + 1)[0], np.eye(n + 1)[-1]
+        return np.linalg.solve(a, r)
+    a[0, 0] = a[-1, -1] = diagonal
+    r[0] = 6 * sign * (p[1] - p[0] - _as_float(start))
+    r[-1] = 6 * (_as_float(end) - (p[-1] - p[-2]))
+    return np.linalg.solve(a, r)
+
+
+def _clamped_as_natural(points, start, end):      # M_0 = M_n = 0 kept
+    return _clamped_system(points, start, end, natural=True)
+
+
+def _clamped_zero_tangents(points, start, end):   # the tangents never used
+    zero = np.zeros(_as_float(points).shape[1])
+    return _clamped_system(points, zero, zero)
+
+
+def _clamped_end_diagonal_4(points, start, end):  # 4 on the end rows too
+    return _clamped_system(points, start, end, diagonal=4.0)
+
+
+def _clamped_start_sign(points, start, end):      # the start row's sign flipped
+    return _clamped_system(points, start, end, sign=-1.0)
+
+
 # ------------------------------------------------------------------ 03-hermite
 
 M_H = sympy.Matrix([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]])
@@ -159,6 +191,32 @@ def _tangents_forward(points):                    # one-sided differences everyw
     return t
 
 
+def _hermite_interval(p0, p1, t0, t1, s, scale, m_h=None):
+    m_h = HERMITE if m_h is None else m_h
+    weights = np.array([s**3, s**2, s, 1.0]) @ m_h
+    vectors = [_as_float(p0), _as_float(p1), scale * _as_float(t0), scale * _as_float(t1)]
+    return sum(w * v for w, v in zip(weights, vectors))
+
+
+HERMITE = np.array([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]], float)
+
+
+def _interval_unscaled(p0, p1, t0, t1, a, b, t):  # dP/dt used as dP/dλ
+    return _hermite_interval(p0, p1, t0, t1, (t - a) / (b - a), 1.0)
+
+
+def _interval_divided(p0, p1, t0, t1, a, b, t):   # tangents over the width
+    return _hermite_interval(p0, p1, t0, t1, (t - a) / (b - a), 1.0 / (b - a))
+
+
+def _interval_global_t(p0, p1, t0, t1, a, b, t):  # t put into eq. 7.10 as it is
+    return _hermite_interval(p0, p1, t0, t1, t, b - a)
+
+
+def _interval_transposed(p0, p1, t0, t1, a, b, t):  # M_H transposed
+    return _hermite_interval(p0, p1, t0, t1, (t - a) / (b - a), b - a, HERMITE.T)
+
+
 # ------------------------------------------------------------------ 04-bezier-curves
 
 
@@ -177,6 +235,45 @@ def _bernstein_no_binomial(i, n, lam):
 
 def _bernstein_reversed(i, n, lam):               # B_{i,n}(1-λ)
     return comb(n, i) * (1 - lam) ** i * lam ** (n - i)
+
+
+def _bernstein_plain(i, n, lam):
+    return comb(n, i) * lam**i * (1 - lam) ** (n - i) if 0 <= i <= n else 0.0
+
+
+def _slope_no_degree(i, n, lam):                  # forgets the chain rule's n
+    return _bernstein_plain(i - 1, n - 1, lam) - _bernstein_plain(i, n - 1, lam)
+
+
+def _slope_points_count(i, n, lam):               # n+1, the number of points
+    return (n + 1) * (_bernstein_plain(i - 1, n - 1, lam) - _bernstein_plain(i, n - 1, lam))
+
+
+def _slope_reversed(i, n, lam):                   # B_{i,n-1} - B_{i-1,n-1}
+    return n * (_bernstein_plain(i, n - 1, lam) - _bernstein_plain(i - 1, n - 1, lam))
+
+
+def _last_level(points, lam):
+    level = _as_float(points)
+    while len(level) > 2:
+        level = (1 - lam) * level[:-1] + lam * level[1:]
+    return level
+
+
+def _tangent_unscaled(points, lam):               # Q_1 - Q_0 without the degree
+    q = _last_level(points, lam)
+    return ((1 - lam) * q[0] + lam * q[1], q[1] - q[0])
+
+
+def _tangent_points_count(points, lam):           # len(points) as the degree
+    q = _last_level(points, lam)
+    return ((1 - lam) * q[0] + lam * q[1], len(points) * (q[1] - q[0]))
+
+
+def _tangent_end_formula(points, lam):            # the end tangent n(P_1 - P_0) everywhere
+    p = _as_float(points)
+    q = _last_level(p, lam)
+    return ((1 - lam) * q[0] + lam * q[1], (len(p) - 1) * (p[1] - p[0]))
 
 
 def _casteljau_reversed(points, lam):
@@ -293,6 +390,35 @@ def _isocurve_first_column(grid, gam):            # ignores γ
 def _isocurve_reversed_weights(grid, gam):        # B_j(1-γ)
     g = _as_float(grid)
     return np.einsum("j,ijk->ik", _bern(g.shape[1] - 1, 1 - gam), g)
+
+
+def _partial_derivatives(grid, lam, gam):
+    g = _as_float(grid)
+    m, n = g.shape[0] - 1, g.shape[1] - 1
+
+    def slope(k, x):
+        low = np.concatenate([[0.0], _bern(k - 1, x), [0.0]])
+        return k * (low[:-1] - low[1:])
+
+    return (np.einsum("i,j,ijk->k", slope(m, lam), _bern(n, gam), g),
+            np.einsum("i,j,ijk->k", _bern(m, lam), slope(n, gam), g))
+
+
+def _normal_flipped(grid, lam, gam):              # ∂P/∂γ × ∂P/∂λ
+    a, b = _partial_derivatives(grid, lam, gam)
+    v = np.cross(b, a)
+    return v / np.linalg.norm(v)
+
+
+def _normal_unnormalised(grid, lam, gam):         # the cross product as it is
+    a, b = _partial_derivatives(grid, lam, gam)
+    return np.cross(a, b)
+
+
+def _normal_of_the_net(grid, lam, gam):           # the control net's corner normal
+    g = _as_float(grid)
+    v = np.cross(g[1, 0] - g[0, 0], g[0, 1] - g[0, 0])
+    return v / np.linalg.norm(v)
 
 
 # ------------------------------------------------------------------ 06-bsplines
@@ -601,7 +727,8 @@ WRONG = {
         lambda: _natural_matrix([1, 3, 2, 0], clamp=True),
         lambda: _natural_matrix([1, 3, 2, 0])[:, ::-1],          # a_3 ... a_0
     ],
-    "natural-second-derivatives": [_moments_rhs_3, _moments_diag_2, _moments_interior_only],
+    "natural-clamped-moments": [_clamped_as_natural, _clamped_zero_tangents,
+                                _clamped_end_diagonal_4, _clamped_start_sign],
     "natural-spline-point": [_natural_point_swapped_a1, _natural_point_no_clamp,
                              _natural_point_linear],
     "natural-local-control": [lambda: "only segments 1 and 2", lambda: "segments 0 to 3"],
@@ -615,7 +742,8 @@ WRONG = {
                  LAM**3 - LAM**2, LAM**3 - 2 * LAM**2 + LAM),       # H_2, H_3 swapped
         lambda: tuple(sympy.Matrix([[LAM**3, LAM**2, LAM, 1]]) * M_H.T),
     ],
-    "hermite-segment": [_segment_swapped_tangents, _segment_sign_error, _segment_ascending],
+    "hermite-segment-interval": [_interval_unscaled, _interval_divided, _interval_global_t,
+                                 _interval_transposed],
     "hermite-catmull-rom": [_tangents_full_chord, _tangents_zero_ends, _tangents_forward],
     "hermite-local-control": [lambda: "only segment 2", lambda: "every segment",
                               lambda: "segments 1, 2 and 3"],
@@ -623,9 +751,8 @@ WRONG = {
     # 04-bezier-curves
     "bezier-bernstein-1-3": [lambda: 3 * LAM**2 * (1 - LAM), lambda: LAM * (1 - LAM) ** 2,
                              lambda: 3 * LAM * (1 - LAM)],
-    "bezier-bernstein-recursive": [_bernstein_swapped, _bernstein_no_binomial,
-                                   _bernstein_reversed],
-    "bezier-de-casteljau": [_casteljau_reversed, _casteljau_one_level, _casteljau_polyline],
+    "bezier-bernstein-derivative": [_slope_no_degree, _slope_points_count, _slope_reversed],
+    "bezier-point-tangent": [_tangent_unscaled, _tangent_points_count, _tangent_end_formula],
     "bezier-matrix": [lambda: BEZIER_NO_BINOMIAL, lambda: BEZIER_M[::-1, :], lambda: -BEZIER_M],
     "bezier-end-tangents": [_end_tangents_no_degree, _end_tangents_reversed,
                             _end_tangents_chord],
@@ -649,7 +776,7 @@ WRONG = {
     ],
     "bezier-split": [_split_right_not_reversed, _split_swapped, _split_as_array],
     # 05-bezier-surfaces
-    "surface-point": [_surface_swapped, _surface_sum_not_product, _surface_bilinear],
+    "surface-normal": [_normal_flipped, _normal_unnormalised, _normal_of_the_net],
     "surface-corners": [
         lambda: {"P_{0,0}", "P_{m,n}"},
         lambda: {"every control point on the border of the grid"},

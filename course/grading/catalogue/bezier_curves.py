@@ -1,9 +1,13 @@
 """Items of ``04-bezier-curves.ipynb`` (sections 7.4, 7.4.1, 7.4.2, eq. 7.11-7.14)."""
 
+from math import comb
+
 import numpy as np
 
 import course
+from course.grading import compare
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, teach
 
 NOTEBOOK = Notebook("04-bezier-curves")
 
@@ -19,58 +23,126 @@ NOTEBOOK.expression(
 )
 
 
-def _bernstein_value(i, n, lam):
-    return float(course.bezier.BezierCurve(np.zeros((n + 1, 2))).basis(lam)[i])
+def _bernstein_slope(i, n, lam):
+    """dB_{i,n}/dλ: the x of the hodograph of the curve whose only non-zero point is P_i."""
+    points = np.zeros((n + 1, 2))
+    points[i, 0] = 1.0
+    return float(course.bezier.BezierCurve(points)(lam, 1)[0])
 
 
 def _bernstein_cases(rng):
-    cases = [case(0, 0, 0.3), case(0, 3, 0.0), case(3, 3, 1.0), case(0, 3, 1.0),
+    cases = [case(0, 1, 0.3), case(0, 3, 0.0), case(3, 3, 1.0), case(1, 3, 0.0),
              case(1, 3, 0.5), case(2, 5, 0.7)]
     for n in (4, 7, 10):
         cases.append(case(int(rng.integers(0, n + 1)), n, float(rng.uniform(0, 1))))
     return cases
 
 
-NOTEBOOK.function(
-    "bezier-bernstein-recursive", 2,
-    name="bernstein_value",
-    reference=_bernstein_value,
+def _bernstein_lower(i, n, lam):
+    return comb(n, i) * lam**i * (1 - lam) ** (n - i) if 0 <= i <= n else 0.0
+
+
+def _slope_model(factor=lambda n: n, sign=1.0):
+    def slope(i, n, lam):
+        return sign * factor(n) * (_bernstein_lower(i - 1, n - 1, lam)
+                                   - _bernstein_lower(i, n - 1, lam))
+    return slope
+
+
+teach(NOTEBOOK.function(
+    "bezier-bernstein-derivative", 2,
+    name="bernstein_derivative",
+    reference=_bernstein_slope,
     cases=_bernstein_cases,
     forbidden=["course.bezier:bernstein", "course.bezier:bernstein_recursive",
                "course.bezier:BezierCurve"],
     hints=[
-        "Each Bernstein polynomial of degree n blends two of degree n-1 (eq. 7.14); stop "
-        "at the ends of the index range",
-        "B_{i,n} = (1-λ) B_{i,n-1} + λ B_{i-1,n-1}, with B_{0,0} = 1 and B_{i,n} = 0 for i"
-        " < 0 or i > n (so B_{n,n} = λ^n and B_{0,n} = (1-λ)^n)",
+        "Differentiate eq. 7.12 with the product rule and write both parts with Bernstein "
+        "polynomials of one degree less; mind the two ends of the index range",
+        "dB_{i,n}/dλ = n (B_{i-1,n-1}(λ) - B_{i,n-1}(λ)), where B_{-1,n-1} = B_{n,n-1} = 0 "
+        "(so the end functions have one term only)",
     ],
     covers=("7.8.6", "7.8.3", "7.0.3"),
+),
+    Misconception(
+        "the factor in front is missing: the slope of a degree-n Bernstein polynomial "
+        "carries the degree n, as the end tangent n(P_1 - P_0) does",
+        model=_slope_model(factor=lambda n: 1)),
+    Misconception(
+        "the factor is n+1, the number of control points: it is the degree n, one less",
+        model=_slope_model(factor=lambda n: n + 1)),
+    Misconception(
+        "the two terms are the wrong way round: B_{i,n} grows where B_{i-1,n-1} weighs "
+        "more, so it is n (B_{i-1,n-1} - B_{i,n-1}), not the reverse",
+        model=_slope_model(sign=-1.0)),
 )
+
+
+def _tangent_reference(points, lam):
+    curve = course.bezier.BezierCurve(points)
+    return (curve(lam), curve(lam, 1))
 
 
 def _de_casteljau_cases(rng):
     triangle = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]])
-    cases = [case(triangle, 0.0), case(triangle, 1.0), case(triangle, 0.5),
+    cases = [case(triangle, 0.5), case(triangle, 0.0), case(triangle, 1.0),
              case(np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]), 0.25)]
     for degree in (3, 5, 8):
-        points = rng.uniform(-5, 5, size=(degree + 1, int(rng.integers(2, 4))))
+        points = rng.uniform(-5, 5, size=(degree + 1, 3))
         cases.append(case(points, float(rng.uniform(0, 1))))
     return cases
 
 
-NOTEBOOK.function(
-    "bezier-de-casteljau", 3,
-    name="de_casteljau",
-    reference=lambda points, lam: course.bezier.BezierCurve(points)(lam),
+def _tangent_model(factor=lambda n: n, end_formula=False):
+    def point_and_tangent(points, lam):
+        level = np.asarray(points, dtype=float)
+        n = len(level) - 1
+        first = level
+        while len(level) > 2:
+            level = (1 - lam) * level[:-1] + lam * level[1:]
+        point = (1 - lam) * level[0] + lam * level[1]
+        if end_formula:
+            return (point, n * (first[1] - first[0]))
+        return (point, factor(n) * (level[1] - level[0]))
+    return point_and_tangent
+
+
+def _tangent_compare(expected, got):
+    if not isinstance(got, (tuple, list)) or len(got) != 2:
+        return "expected a tuple (point, tangent) of two arrays"
+    for name, e, g in zip(("point", "tangent"), expected, got):
+        hint = compare.compare_values(e, g, reveal=True)
+        if hint:
+            return f"the {name}: {hint}"
+    return None
+
+
+teach(NOTEBOOK.function(
+    "bezier-point-tangent", 3,
+    name="point_and_tangent",
+    reference=_tangent_reference,
     cases=_de_casteljau_cases,
+    compare=_tangent_compare,
     forbidden=["course.bezier:BezierCurve"],
     hints=[
-        "Repeat one operation, cutting every leg of the control graph at the same ratio, "
-        "until one point is left",
-        "Each level replaces the points Q_0 ... Q_k by (1-λ) Q_i + λ Q_{i+1}, i = 0 ... "
-        "k-1; after n levels the single point is P(λ)",
+        "De Casteljau's construction gives more than the point: the last two points before "
+        "the final cut already lie on the tangent line at P(λ)",
+        "Stop one level early, at Q_0 and Q_1 (level n-1): P(λ) = (1-λ) Q_0 + λ Q_1 and "
+        "P'(λ) = n (Q_1 - Q_0), n the degree",
     ],
     covers=("7.8.6", "7.0.3", "7.0.2"),
+),
+    Misconception(
+        "the tangent lacks the degree: Q_1 - Q_0 of the last level only gives its "
+        "direction; P'(λ) = n (Q_1 - Q_0)",
+        model=_tangent_model(factor=lambda n: 1)),
+    Misconception(
+        "the degree was taken as the number of points: the factor is n = len(points) - 1",
+        model=_tangent_model(factor=lambda n: n + 1)),
+    Misconception(
+        "n (P_1 - P_0) is the tangent at λ = 0 only (7.4.2); at other λ the tangent comes "
+        "from the last level of the construction",
+        model=_tangent_model(end_formula=True)),
 )
 
 NOTEBOOK.value(

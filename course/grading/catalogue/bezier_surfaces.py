@@ -4,6 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, teach
 
 NOTEBOOK = Notebook("05-bezier-surfaces")
 
@@ -15,27 +16,91 @@ GRID = np.array([
 ])
 
 
-def _surface_cases(rng):
-    cases = [case(GRID, 0.0, 0.0), case(GRID, 1.0, 0.0), case(GRID, 0.0, 1.0),
-             case(GRID, 0.5, 0.5), case(GRID, 0.25, 0.75)]
-    for shape in ((2, 2, 3), (4, 3, 3), (1, 3, 2), (5, 6, 3)):
-        cases.append(case(rng.uniform(-3, 3, size=shape), float(rng.uniform()),
-                          float(rng.uniform())))
+def _partials(grid, lam, gam):
+    """∂P/∂λ and ∂P/∂γ of eq. 7.15, from Bézier curves of the rows and columns."""
+    grid = np.asarray(grid, dtype=float)
+    columns = np.array([course.bezier.BezierCurve(row)(gam) for row in grid])
+    rows = np.array([course.bezier.BezierCurve(grid[:, j])(lam) for j in range(grid.shape[1])])
+    return (course.bezier.BezierCurve(columns)(lam, 1), course.bezier.BezierCurve(rows)(gam, 1))
+
+
+def _normal_reference(grid, lam, gam):
+    d_lam, d_gam = _partials(grid, lam, gam)
+    normal = np.cross(d_lam, d_gam)
+    return normal / np.linalg.norm(normal)
+
+
+def _normal_cases(rng):
+    cases = [case(GRID, 0.5, 0.5), case(GRID, 0.0, 0.0), case(GRID, 1.0, 1.0),
+             case(GRID, 0.25, 0.75),
+             case([[[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [[1.0, 0.0, 0.0], [1.0, 1.0, 1.0]]],
+                  0.5, 0.5)]
+    kept = 0
+    while kept < 4:
+        shape = ((2, 3, 3), (4, 3, 3), (3, 5, 3), (5, 6, 3))[kept]
+        base = np.stack(np.meshgrid(np.arange(shape[0]), np.arange(shape[1]),
+                                    indexing="ij"), axis=-1).astype(float)
+        grid = np.concatenate([base, np.zeros(shape[:2] + (1,))], axis=-1)
+        grid = grid + rng.uniform(-0.3, 0.3, size=shape)
+        lam, gam = (float(x) for x in rng.uniform(0, 1, 2))
+        if np.linalg.norm(np.cross(*_partials(grid, lam, gam))) > 0.1:
+            cases.append(case(grid, lam, gam))
+            kept += 1
     return cases
 
 
-NOTEBOOK.function(
-    "surface-point", 3,
-    name="surface_point",
-    reference=lambda grid, lam, gam: course.bezier.BezierSurface(grid)(lam, gam),
-    cases=_surface_cases,
+def _normal_model(order=1.0, unit=True, corner=False):
+    def normal(grid, lam, gam):
+        from math import comb
+
+        g = np.asarray(grid, dtype=float)
+        m, n = g.shape[0] - 1, g.shape[1] - 1
+        if corner:
+            v = np.cross(g[1, 0] - g[0, 0], g[0, 1] - g[0, 0])
+            return v / np.linalg.norm(v)
+
+        def bern(k, i, x):
+            return comb(k, i) * x**i * (1 - x) ** (k - i) if 0 <= i <= k else 0.0
+
+        def slope(k, i, x):
+            return k * (bern(k - 1, i - 1, x) - bern(k - 1, i, x))
+
+        d_lam = sum(slope(m, i, lam) * bern(n, j, gam) * g[i, j]
+                    for i in range(m + 1) for j in range(n + 1))
+        d_gam = sum(bern(m, i, lam) * slope(n, j, gam) * g[i, j]
+                    for i in range(m + 1) for j in range(n + 1))
+        v = order * np.cross(d_lam, d_gam)
+        return v / np.linalg.norm(v) if unit else v
+    return normal
+
+
+teach(NOTEBOOK.function(
+    "surface-normal", 3,
+    name="surface_normal",
+    reference=_normal_reference,
+    cases=_normal_cases,
     forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
     hints=[
-        "A surface point blends all the grid points with products of two Bernstein weights",
-        "P(λ, γ) = Σ_i Σ_j grid[i, j] B_{i,m}(λ) B_{j,n}(γ) (eq. 7.15); i goes with λ and "
-        "m = rows - 1, j with γ and n = columns - 1",
+        "The normal is perpendicular to the two curves through the point: the curve of "
+        "constant γ and the curve of constant λ (eq. 7.15 with one parameter fixed)",
+        "∂P/∂λ = Σ_i Σ_j P_{i,j} B'_{i,m}(λ) B_{j,n}(γ) and likewise ∂P/∂γ, with B'_{i,m} = "
+        "m (B_{i-1,m-1} - B_{i,m-1}); the normal is ∂P/∂λ × ∂P/∂γ, in that order, divided by "
+        "its length",
     ],
     covers=("7.8.7", "7.0.3"),
+),
+    Misconception(
+        "the normal points to the other side: take the cross product in the order ∂P/∂λ × "
+        "∂P/∂γ (λ goes with the first index i of the grid)",
+        model=_normal_model(order=-1.0)),
+    Misconception(
+        "the cross product was not divided by its length: a unit normal has length 1",
+        model=_normal_model(unit=False)),
+    Misconception(
+        "that is the normal of the control net at P_{0,0}, the same for every λ, γ: the "
+        "surface's normal changes from point to point and comes from its partial "
+        "derivatives there",
+        model=_normal_model(corner=True)),
 )
 
 CORNER_OPTIONS = ("P_{0,0}", "P_{0,n}", "P_{m,0}", "P_{m,n}", "P_{1,1}",

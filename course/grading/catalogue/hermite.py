@@ -4,6 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, teach
 
 NOTEBOOK = Notebook("03-hermite")
 
@@ -34,33 +35,69 @@ NOTEBOOK.expression(
 )
 
 
-def _segment_reference(p0, p1, t0, t1, lam):
-    spline = course.hermite.HermiteSpline(np.array([p0, p1]), np.array([t0, t1]))
-    return spline(lam)
+def _interval_reference(p0, p1, t0, t1, a, b, t):
+    width = b - a
+    spline = course.hermite.HermiteSpline(np.array([p0, p1]), width * np.array([t0, t1]))
+    return spline((t - a) / width)
 
 
-def _segment_cases(rng):
-    unit = ([0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [1.0, 0.0])
-    cases = [case(*unit, 0.0), case(*unit, 1.0), case([0.0, 0.0], [1.0, 1.0], [1.0, 0.0],
-                                                       [0.0, 1.0], 0.5)]
+def _interval_cases(rng):
+    cases = [case([0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [1.0, 0.0], 0.0, 1.0, 0.5),
+             case([0.0, 0.0], [2.0, 0.0], [1.0, 1.0], [1.0, -1.0], 0.0, 2.0, 0.5),
+             case([0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [1.0, 0.0, 2.0], [0.0, 1.0, 0.0],
+                  1.0, 4.0, 1.0),
+             case([1.0, 2.0], [3.0, -1.0], [0.5, 0.5], [2.0, 0.0], -1.0, 0.5, 0.5)]
     for dim in (2, 3, 3):
         p0, p1, t0, t1 = rng.uniform(-3, 3, size=(4, dim))
-        cases.append(case(p0, p1, t0, t1, float(rng.uniform(0, 1))))
+        a = float(rng.uniform(-2, 2))
+        b = a + float(rng.uniform(0.3, 4))
+        cases.append(case(p0, p1, t0, t1, a, b, float(rng.uniform(a, b))))
     return cases
 
 
-NOTEBOOK.function(
-    "hermite-segment", 3,
-    name="hermite_segment",
-    reference=_segment_reference,
-    cases=_segment_cases,
+def _interval_model(scale=lambda w: w, local=True, transposed=False):
+    def point(p0, p1, t0, t1, a, b, t):
+        s = (t - a) / (b - a) if local else t
+        row = np.array([s**3, s**2, s, 1.0])
+        m_h = np.array([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]], float)
+        weights = row @ (m_h.T if transposed else m_h)
+        w = scale(b - a)
+        vectors = [np.asarray(p0, float), np.asarray(p1, float), w * np.asarray(t0, float),
+                   w * np.asarray(t1, float)]
+        return sum(k * v for k, v in zip(weights, vectors))
+    return point
+
+
+teach(NOTEBOOK.function(
+    "hermite-segment-interval", 3,
+    name="hermite_on_interval",
+    reference=_interval_reference,
+    cases=_interval_cases,
     forbidden=["course.hermite:HermiteSpline", "course.hermite:hermite_blending"],
     hints=[
-        "A point of the segment is a weighted sum of the two points and the two tangents",
-        "P(λ) = H_0 p0 + H_1 p1 + H_2 t0 + H_3 t1 with H_0 = 2λ³ - 3λ² + 1, H_1 = -2λ³ + "
-        "3λ², H_2 = λ³ - 2λ² + λ, H_3 = λ³ - λ² (eq. 7.10)",
+        "Eq. 7.10 is written for λ from 0 to 1: map the interval onto it, and ask what the "
+        "change of parameter does to a tangent (a derivative with respect to t, not λ)",
+        "λ = (t - a)/(b - a); since dP/dλ = (b - a) dP/dt, the blending functions H_2, H_3 "
+        "take the tangents multiplied by (b - a)",
     ],
     covers=("7.8.5", "7.0.1"),
+),
+    Misconception(
+        "the tangents were not rescaled: they are derivatives with respect to t, and eq. "
+        "7.10 needs dP/dλ = (b - a) dP/dt",
+        model=_interval_model(scale=lambda w: 1.0)),
+    Misconception(
+        "the tangents were divided by (b - a): going from t to λ = (t - a)/(b - a) "
+        "multiplies a derivative by (b - a)",
+        model=_interval_model(scale=lambda w: 1.0 / w)),
+    Misconception(
+        "t was put into the blending functions as it is: eq. 7.10 holds for λ in [0, 1], "
+        "so use λ = (t - a)/(b - a)",
+        model=_interval_model(local=False)),
+    Misconception(
+        "M_H transposed: the weights are the row [λ³ λ² λ 1] times M_H, each column of M_H "
+        "belonging to one of P_k, P_{k+1}, DP_k, DP_{k+1}",
+        model=_interval_model(transposed=True)),
 )
 
 

@@ -4,6 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, teach
 
 NOTEBOOK = Notebook("02-natural-splines")
 
@@ -46,37 +47,110 @@ NOTEBOOK.value(
 )
 
 
-def _second_derivatives(points):
-    spline = course.natural.NaturalSpline(points)
-    inner = 2.0 * spline.coefficients[:, 2, :]        # a_2 = M_i / 2 at unit spacing
-    return np.vstack([inner, np.zeros((1, spline.dim))])   # M_n = 0 (natural end)
+def _clamped_coefficients(points, start, end):
+    """The 4n coefficients of the clamped cubic spline, from the conditions of 7.3.1.
+
+    Unknowns a_{i,0..3} of x_i(λ) = Σ a_{i,k} λ^k (eq. 7.1), one column per coordinate:
+    positions at both ends of each segment, first and second derivatives equal at each
+    interior point, and the first derivative given at P_0 and P_n (clamped ends).
+    """
+    points = np.asarray(points, dtype=float)
+    n = len(points) - 1
+    rows, rhs = [], []
+
+    def row(i, k_values):
+        r = np.zeros(4 * n)
+        r[4 * i:4 * i + 4] = k_values
+        return r
+
+    value = {0: [1, 0, 0, 0], 1: [1, 1, 1, 1]}
+    slope = {0: [0, 1, 0, 0], 1: [0, 1, 2, 3]}
+    bend = {0: [0, 0, 2, 0], 1: [0, 0, 2, 6]}
+    for i in range(n):
+        rows += [row(i, value[0]), row(i, value[1])]
+        rhs += [points[i], points[i + 1]]
+    for i in range(n - 1):
+        for kind in (slope, bend):
+            rows.append(row(i, kind[1]) - row(i + 1, kind[0]))
+            rhs.append(np.zeros(points.shape[1]))
+    rows += [row(0, slope[0]), row(n - 1, slope[1])]
+    rhs += [np.asarray(start, dtype=float), np.asarray(end, dtype=float)]
+    return np.linalg.solve(np.array(rows), np.array(rhs)).reshape(n, 4, -1)
 
 
-def _spline_cases(rng):
-    cases = [case(np.array([[0.0, 0.0], [1.0, 1.0]])),           # one segment: a line
-             case(np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])),
+def _clamped_moments(points, start, end):
+    a = _clamped_coefficients(points, start, end)
+    inner = 2.0 * a[:, 2, :]                                  # x_i''(0) = 2 a_2
+    last = 2.0 * a[-1, 2, :] + 6.0 * a[-1, 3, :]              # x_{n-1}''(1)
+    return np.vstack([inner, last[None, :]])
+
+
+def _clamped_cases(rng):
+    cases = [case(np.array([[0.0, 0.0], [1.0, 1.0]]), [1.0, 1.0], [1.0, 1.0]),   # a line
+             case(np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]), [0.0, 0.0], [0.0, 0.0]),
+             case(np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]), [1.0, 3.0], [1.0, -1.0]),
              case(np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 1.0], [3.0, 1.0, 2.0],
-                            [4.0, 0.0, 0.0]]))]
+                            [4.0, 0.0, 0.0]]), [1.0, 0.0, 0.0], [0.0, -1.0, 1.0])]
     for n_points, dim in ((5, 2), (7, 3), (12, 2)):
-        cases.append(case(rng.uniform(-5, 5, size=(n_points, dim))))
+        cases.append(case(rng.uniform(-5, 5, size=(n_points, dim)),
+                          rng.uniform(-3, 3, dim), rng.uniform(-3, 3, dim)))
     return cases
 
 
-NOTEBOOK.function(
-    "natural-second-derivatives", 3,
-    name="second_derivatives",
-    reference=_second_derivatives,
-    cases=_spline_cases,
+def _moments_model(ends="clamped", diagonal=2.0, start_sign=1.0, tangents=True):
+    """The tridiagonal moment system with one mistake switched on."""
+    def moments(points, start, end):
+        p = np.asarray(points, dtype=float)
+        n = len(p) - 1
+        t0 = np.asarray(start, dtype=float) * (1.0 if tangents else 0.0)
+        t1 = np.asarray(end, dtype=float) * (1.0 if tangents else 0.0)
+        system = 4 * np.eye(n + 1) + np.eye(n + 1, k=1) + np.eye(n + 1, k=-1)
+        rhs = np.zeros_like(p)
+        rhs[1:-1] = 6 * (p[2:] - 2 * p[1:-1] + p[:-2])
+        if ends == "natural":
+            system[0, :], system[-1, :] = 0, 0
+            system[0, 0] = system[-1, -1] = 1
+            return np.linalg.solve(system, rhs)
+        system[0, 0] = system[-1, -1] = diagonal
+        rhs[0] = 6 * start_sign * (p[1] - p[0] - t0)
+        rhs[-1] = 6 * (t1 - (p[-1] - p[-2]))
+        return np.linalg.solve(system, rhs)
+    return moments
+
+
+teach(NOTEBOOK.function(
+    "natural-clamped-moments", 3,
+    name="clamped_second_derivatives",
+    reference=_clamped_moments,
+    cases=_clamped_cases,
     forbidden=["course.natural:NaturalSpline",
                "course.natural:solve_natural_spline_symbolically"],
     hints=[
-        "Work with the second derivatives M_i at the points: the conditions of 7.3.1 link "
-        "each one to its two neighbours only, so the system is tridiagonal",
-        "M_0 = M_n = 0; for 0 < i < n, M_{i-1} + 4 M_i + M_{i+1} = 6 (P_{i+1} - 2 P_i + "
-        "P_{i-1}), one right-hand side column per coordinate; solve the (n-1) x (n-1) "
-        "system",
+        "Only the two end conditions change: the interior rows of the moment system stay "
+        "as for the natural spline; write the given end tangent with the moments of the "
+        "first (and the last) segment",
+        "x_0'(0) = P_1 - P_0 - (2 M_0 + M_1)/6 and x_{n-1}'(1) = P_n - P_{n-1} + (M_{n-1} + "
+        "2 M_n)/6: set them to the given tangents, which gives two more rows; solve the "
+        "(n+1) x (n+1) system",
     ],
     covers=("7.8.4", "7.0.1"),
+),
+    Misconception(
+        "these are the natural ends (M_0 = M_n = 0): clamped ends prescribe the tangent "
+        "at P_0 and P_n instead, so M_0 and M_n are unknowns of the system",
+        model=_moments_model(ends="natural")),
+    Misconception(
+        "the given end tangents were ignored (taken as 0): they enter the right-hand side "
+        "of the two end rows",
+        model=_moments_model(tangents=False)),
+    Misconception(
+        "an end row has 4 on its diagonal: the end point has a neighbour on one side only, "
+        "and its row reads 2 M_0 + M_1 (and M_{n-1} + 2 M_n)",
+        model=_moments_model(diagonal=4.0)),
+    Misconception(
+        "the start row has the wrong sign: at P_0 it is 2 M_0 + M_1 = 6 ((P_1 - P_0) - "
+        "T_0), the mirror image of the end row",
+        model=_moments_model(start_sign=-1.0)),
 )
 
 
