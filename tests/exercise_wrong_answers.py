@@ -37,6 +37,10 @@ def _length_end_to_end(points):                   # the chord, not the graph
 
 CLASSES = ("natural spline", "Hermite spline", "Bézier curve", "B-spline curve")
 
+#: The right classification of ``definitions-classify-curves``; each wrong answer changes one.
+CURVES = {"Catmull-Rom spline": "interpolating", "control graph": "interpolating",
+          "rational Bézier curve": "approximating", "closed B-spline curve": "approximating"}
+
 # ------------------------------------------------------------------ 02-natural-splines
 
 
@@ -578,6 +582,39 @@ def _midpoint_off_by_one_level(depth, roughness, seed):   # spread r**(k-1)
     return h
 
 
+FRACTAL_NAMES = ("Cantor set", "Heighway dragon curve",
+                 "Koch curve with each tent flipped up or down by a coin toss",
+                 "mountain profile by midpoint displacement",
+                 "attractor of maps that halve x and quarter y",
+                 "limit set of inversions in four touching circles")
+FRACTALS = dict(zip(FRACTAL_NAMES, ("self-similar", "self-similar", "statistically self-similar",
+                                    "statistically self-affine", "self-affine", "invariant")))
+
+
+def _power_orbit(z, c, power, max_iter, radius=2.0, first=0):
+    for k in range(first, max_iter + first):
+        if abs(z) > radius:
+            return k
+        z = z**power + c
+    return max_iter
+
+
+def _power_squares(z0, c, power, max_iter):               # always z*z
+    return _power_orbit(complex(z0), c, 2, max_iter)
+
+
+def _power_from_zero(z0, c, power, max_iter):             # the Mandelbrot start z = 0
+    return _power_orbit(0j, c, power, max_iter)
+
+
+def _power_one_based(z0, c, power, max_iter):             # counts from 1
+    return _power_orbit(complex(z0), c, power, max_iter, first=1)
+
+
+def _power_radius_one(z0, c, power, max_iter):            # the unit disc
+    return _power_orbit(complex(z0), c, power, max_iter, radius=1.0)
+
+
 def _escape_one_based(z0, c, max_iter):                 # counts from 1
     z = complex(z0)
     for k in range(1, max_iter + 1):
@@ -692,11 +729,10 @@ JOIN_P = np.array([[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5]])
 WRONG = {
     # 01-definitions
     "definitions-classify-curves": [
-        lambda: {"natural spline": "interpolating", "Hermite spline": "interpolating",
-                 "Bézier curve": "interpolating", "B-spline curve": "approximating"},
-        lambda: {name: "interpolating" for name in CLASSES},
-        lambda: {"natural spline": "approximating", "Hermite spline": "interpolating",
-                 "Bézier curve": "approximating", "B-spline curve": "approximating"},
+        lambda: dict(CURVES, **{"Catmull-Rom spline": "approximating"}),   # "spline" as B-spline
+        lambda: dict(CURVES, **{"control graph": "approximating"}),
+        lambda: dict(CURVES, **{"rational Bézier curve": "interpolating"}),  # weights pull it on
+        lambda: dict(CURVES, **{"closed B-spline curve": "interpolating"}),
     ],
     "definitions-spline-continuity": [
         lambda: {"the position", "the first derivative"},
@@ -812,18 +848,12 @@ WRONG = {
     "fractals-type-fern": [lambda: "self-similar", lambda: "statistically self-affine",
                            lambda: "invariant"],
     "fractals-classify": [
-        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-similar",
-                 "tree with randomly jittered branches": "self-similar",
-                 "fractional Brownian motion terrain": "statistically self-affine",
-                 "Julia set": "invariant", "Apollonian gasket": "invariant"},
-        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-affine",
-                 "tree with randomly jittered branches": "statistically self-similar",
-                 "fractional Brownian motion terrain": "statistically self-similar",
-                 "Julia set": "invariant", "Apollonian gasket": "invariant"},
-        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-similar",
-                 "tree with randomly jittered branches": "statistically self-similar",
-                 "fractional Brownian motion terrain": "statistically self-affine",
-                 "Julia set": "invariant", "Apollonian gasket": "self-similar"},
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[2]: "self-similar"}),      # randomness missed
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[3]: "statistically self-similar"}),
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[4]: "self-similar"}),      # affine as similar
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[5]: "self-similar"}),      # inversion as copies
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[1]: "self-affine"}),
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[0]: "statistically self-similar"}),
     ],
     "fractals-invariant-kind": [
         # the Mandelbrot set filed as an invariant self-squaring fractal (it is a set of
@@ -844,7 +874,8 @@ WRONG = {
     ],
     "fractals-midpoint": [_midpoint_fixed_spread, _midpoint_no_mean,
                           _midpoint_off_by_one_level],
-    "fractals-julia-escape": [_escape_one_based, _escape_radius_one, _escape_mandelbrot],
+    "fractals-power-escape": [_power_squares, _power_from_zero, _power_one_based,
+                              _power_radius_one],
     # 08-review
     "review-hermite-to-bezier": [_to_bezier_no_third, _to_bezier_sign, _to_bezier_geometry],
     "review-continuity": [
@@ -915,6 +946,20 @@ def _de_boor_average(points, order, knots, lam):         # the mean of the activ
     return points[j - order + 1:j + 1].mean(axis=0)
 
 
+def _rational_unweighted(points, weights, order, knots, lam):   # weights dropped
+    return _de_boor(points, order, knots, lam)
+
+
+def _rational_not_projected(points, weights, order, knots, lam):  # Σ N w P, undivided
+    w = _as_float(weights)
+    return _de_boor(_as_float(points) * w[:, None], order, knots, lam)
+
+
+def _rational_total_weight(points, weights, order, knots, lam):   # divided by Σ w_i
+    w = _as_float(weights)
+    return _de_boor(_as_float(points) * w[:, None], order, knots, lam) / w.sum()
+
+
 def _boehm(points, order, knots, knot, offset=0, start=0, keep_knots=False):
     points, knots = _as_float(points), np.asarray(knots, dtype=float)
     p = order - 1
@@ -977,7 +1022,8 @@ def _chord_uniform(points):                              # equal steps
 
 
 WRONG.update({
-    "nurbs-de-boor": [_de_boor_order_offset, _de_boor_swapped, _de_boor_average],
+    "nurbs-rational-de-boor": [_rational_unweighted, _rational_not_projected,
+                               _rational_total_weight],
     "nurbs-knot-insertion": [_boehm_order, _boehm_one_early, _boehm_old_knots],
     "nurbs-insertion-by-hand": [
         lambda: np.array([[0.0, 0.0], [1.0, 2.0], [4.0, 4.0], [7.0, 2.0], [8.0, 0.0]]),

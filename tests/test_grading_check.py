@@ -1,6 +1,7 @@
 """check(): one line per answer, the harness (time limit, library tripwires) and the wire format."""
 
 import importlib
+import pathlib
 import time
 
 import numpy as np
@@ -12,10 +13,20 @@ from course.grading import check
 from course.grading import sandbox
 from course.grading.feedback import evaluate
 from course.grading.items import Notebook
+from course.grading import registry
+from course.grading.items import case
 from course.grading.registry import get_item
 from course.grading.notebooks import nbgrader_metadata
 
 LAM = sympy.Symbol("lambda")
+FIXTURES = pathlib.Path(__file__).parent / "grading_fixtures"
+
+
+@pytest.fixture(autouse=True)
+def fixture_items(monkeypatch):
+    """The harness tests use the fixtures' de Casteljau item: a plain point evaluator whose
+    cases stay put while the exercise catalogue changes."""
+    monkeypatch.setenv(registry.EXTRA_CATALOGUES, str(FIXTURES / "fixture_items.py"))
 
 
 def de_casteljau(points, lam):
@@ -52,18 +63,18 @@ def test_not_attempted_for_none_ellipsis_and_the_stub(capsys):
         raise NotImplementedError()
 
     for answer in (None, ..., stub):
-        assert check("bezier-de-casteljau", answer).status == "not-attempted"
+        assert check("fixture-de-casteljau", answer).status == "not-attempted"
     assert check("hermite-matrix", stub).message == "not attempted yet"
     assert capsys.readouterr().out.count("not attempted yet") == 4
 
 
 def test_function_exercise_right_and_wrong(capsys):
-    assert check("bezier-de-casteljau", de_casteljau).passed
+    assert check("fixture-de-casteljau", de_casteljau).passed
 
     def reversed_weights(points, lam):
         return de_casteljau(points, 1 - lam)
 
-    result = check("bezier-de-casteljau", reversed_weights)
+    result = check("fixture-de-casteljau", reversed_weights)
     assert "on input de_casteljau([[0., 0.], [1., 2.], [3., 0.]], 0.0)" in result.message
     assert "got [3., 0.], expected [0., 0.]" in result.message
 
@@ -72,7 +83,7 @@ def test_function_that_raises_is_reported_with_its_input(capsys):
     def broken(points, lam):
         return points[len(points)]
 
-    result = check("bezier-de-casteljau", broken)
+    result = check("fixture-de-casteljau", broken)
     assert "your answer raised IndexError" in result.message and "on input" in result.message
 
 
@@ -89,7 +100,7 @@ def test_infinite_loop_is_stopped(capsys):
             pass
 
     started = time.monotonic()
-    result = check("bezier-de-casteljau", forever, time_limit=1)
+    result = check("fixture-de-casteljau", forever, time_limit=1)
     assert time.monotonic() - started < 5
     assert result.status == "timeout" and "stopped after 1 s" in result.message
 
@@ -108,7 +119,7 @@ def test_loop_that_swallows_interrupts_in_a_value_answer_is_stopped(capsys):
 def test_library_call_through_an_alias_is_detected(capsys):
     from course.bezier import BezierCurve as Curve
 
-    result = check("bezier-de-casteljau", lambda points, lam: Curve(points)(lam))
+    result = check("fixture-de-casteljau", lambda points, lam: Curve(points)(lam))
     assert result.status == "library" and "course.bezier.BezierCurve" in result.message
 
 
@@ -123,7 +134,7 @@ def test_library_call_through_a_helper_default_or_module_attribute(capsys):
         return _curve(points)(lam)
 
     for answer in (via_helper, via_default):
-        assert check("bezier-de-casteljau", answer).status == "library"
+        assert check("fixture-de-casteljau", answer).status == "library"
 
 
 def test_library_call_hidden_from_the_scan_trips_at_run_time(capsys):
@@ -134,7 +145,7 @@ def test_library_call_hidden_from_the_scan_trips_at_run_time(capsys):
         except BaseException:  # a tripwire cannot be swallowed
             return de_casteljau(points, lam)
 
-    result = check("bezier-de-casteljau", sneaky)
+    result = check("fixture-de-casteljau", sneaky)
     assert result.status == "library"
     # the tripwire lived in the child process only: the library still works here
     assert np.allclose(course.bezier.BezierCurve([[0, 0], [1, 1]])(0.5), [0.5, 0.5])
@@ -191,8 +202,8 @@ def test_notebook_rejects_duplicates_and_bad_ids():
 
 
 def test_every_catalogue_item_has_a_working_reference():
-    for item_id in ("hermite-matrix", "hermite-segment", "bezier-de-casteljau",
-                    "bspline-cox-de-boor", "bezier-bernstein-1-3"):
+    for item_id in ("hermite-matrix", "hermite-segment-interval", "bezier-point-tangent",
+                    "bspline-basis-derivative", "bezier-bernstein-1-3"):
         item = get_item(item_id)
         assert item.expected is not None
         if item.kind == "function":
@@ -212,7 +223,15 @@ def test_cox_de_boor_with_the_closed_base_case_fails_at_an_interior_knot(capsys)
                 closed_base_case(i + 1, order - 1, knots, lam)
         return left + right
 
-    result = check("bspline-cox-de-boor", closed_base_case)
+    clamped = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
+    item = Notebook("test-cox").function(
+        "test-cox-de-boor", 3, name="basis_value",
+        reference=lambda i, order, knots, lam: float(course.bspline.BSplineCurve(
+            np.zeros((len(knots) - order, 2)), order=order,
+            knots=np.asarray(knots)).basis(lam)[i]),
+        cases=lambda rng: [case(0, 4, clamped, 0.0), case(3, 4, clamped, 1.0),
+                           case(6, 4, clamped, 4.0)])
+    result = evaluate(item, closed_base_case)
     assert not result.passed and ", 1.0)" in result.message
 
 

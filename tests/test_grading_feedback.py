@@ -135,11 +135,12 @@ def test_a_single_string_is_not_a_list_of_hints():
 # --------------------------------------------------------------------------- accents
 
 
-@pytest.mark.parametrize("spelling", ["Bezier curve", "bezier curve", "BEZIER CURVE",
-                                      "Bézier curve", "bézier_curve", " Bezier  Curve "])
+@pytest.mark.parametrize("spelling", ["rational Bezier curve", "rational bezier curve",
+                                      "RATIONAL BEZIER CURVE", "rational Bézier curve",
+                                      "rational_bézier_curve", " Rational  Bezier  Curve "])
 def test_classification_accepts_spellings_without_accents_in_any_case(capsys, spelling):
-    answer = {"natural spline": "interpolating", "HERMITE SPLINE": "Interpolating",
-              spelling: "approximating", "b-spline curve": "APPROXIMATING"}
+    answer = {"catmull rom spline": "interpolating", "CONTROL GRAPH": "Interpolating",
+              spelling: "approximating", "closed b-spline curve": "APPROXIMATING"}
     assert check("definitions-classify-curves", lambda: answer).passed
 
 

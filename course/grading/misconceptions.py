@@ -22,10 +22,11 @@ message as before.
 """
 
 import copy
+import unicodedata
 
 from course.grading.sandbox import decode
 
-__all__ = ["Misconception", "diagnosed_messages", "teach"]
+__all__ = ["Misconception", "diagnosed_messages", "filed_as", "teach"]
 
 
 class Misconception:
@@ -87,6 +88,23 @@ class Misconception:
             return not compare(wrong, decode(entry["value"]))
         except Exception:
             return False
+
+
+def _fold(text):
+    """Case, accents, spaces, hyphens and underscores folded, as choice answers are."""
+    plain = "".join(ch for ch in unicodedata.normalize("NFKD", str(text))
+                    if not unicodedata.combining(ch))
+    return " ".join(plain.replace("_", " ").replace("-", " ").split()).casefold()
+
+
+def filed_as(thing, wrong_class):
+    """A ``when`` predicate: a classification dict that files ``thing`` as ``wrong_class``."""
+    def when(got):
+        if not isinstance(got, dict):
+            return False
+        folded = {_fold(k): _fold(v) for k, v in got.items() if isinstance(v, str)}
+        return folded.get(_fold(thing)) == _fold(wrong_class)
+    return when
 
 
 def teach(item, *misconceptions):

@@ -4,20 +4,44 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, filed_as, teach
 
 NOTEBOOK = Notebook("01-definitions")
 
-NOTEBOOK.choice(
+#: Curves the lessons do not sort, each described by how it is built.
+CLASSIFY = {"Catmull-Rom spline": "interpolating", "control graph": "interpolating",
+            "rational Bézier curve": "approximating", "closed B-spline curve": "approximating"}
+
+teach(NOTEBOOK.choice(
     "definitions-classify-curves", 2,
-    answer={"natural spline": "interpolating", "Hermite spline": "interpolating",
-            "Bézier curve": "approximating", "B-spline curve": "approximating"},
+    answer=CLASSIFY,
     options=("interpolating", "approximating"),
     hints=[
-        "Ask of each family: must the curve go through every control point?",
-        "Evaluate each family at its knots or ends: the natural and Hermite splines hit "
-        "every P_k; a Bézier or B-spline curve touches at most its end points",
+        "Ask of each construction, not of its name: must the curve go through every "
+        "control point, whatever the points are?",
+        "Follow each one back to a family of the chapter: Catmull-Rom is built of Hermite "
+        "segments; the control graph is the polyline of 7.2.1; a rational Bézier curve "
+        "weights eq. 7.11; a closed B-spline repeats no knot at all",
     ],
     covers=("7.8.2", "7.0.1", "7.0.2"),
+),
+    Misconception(
+        "a Catmull-Rom spline is a Hermite spline whose tangents are computed from the "
+        "neighbouring points: each of its segments still runs from one control point to "
+        "the next",
+        when=filed_as("Catmull-Rom spline", "approximating")),
+    Misconception(
+        "the control graph is the polyline joining the control points in their order "
+        "(7.2.1): it cannot miss one of them",
+        when=filed_as("control graph", "approximating")),
+    Misconception(
+        "weights pull a rational Bézier curve towards a point but do not put it on the "
+        "point: like eq. 7.11 it touches only its two end points",
+        when=filed_as("rational Bézier curve", "interpolating")),
+    Misconception(
+        "closing a B-spline (uniform knots, the first points wrapped around) takes away "
+        "even the end points an open-uniform B-spline passes through",
+        when=filed_as("closed B-spline curve", "interpolating")),
 )
 
 CONTINUITY_OPTIONS = ("the position", "the first derivative", "the second derivative",

@@ -2,6 +2,7 @@
 
 import course
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, filed_as, teach
 
 NOTEBOOK = Notebook("07-fractals")
 
@@ -67,24 +68,53 @@ NOTEBOOK.choice(
     covers=("7.8.11", "7.0.5"),
 )
 
-NOTEBOOK.choice(
+#: Fractals the lessons do not classify, each built from a rule the student can read off.
+CLASSIFY = {
+    "Cantor set": "self-similar",
+    "Heighway dragon curve": "self-similar",
+    "Koch curve with each tent flipped up or down by a coin toss": "statistically self-similar",
+    "mountain profile by midpoint displacement": "statistically self-affine",
+    "attractor of maps that halve x and quarter y": "self-affine",
+    "limit set of inversions in four touching circles": "invariant",
+}
+_NAMES = list(CLASSIFY)
+
+teach(NOTEBOOK.choice(
     "fractals-classify", 3,
-    answer={"Koch snowflake": "self-similar",
-            "Sierpinski triangle": "self-similar",
-            "tree with randomly jittered branches": "statistically self-similar",
-            "fractional Brownian motion terrain": "statistically self-affine",
-            "Julia set": "invariant",
-            "Apollonian gasket": "invariant"},
+    answer=CLASSIFY,
     options=FRACTAL_TYPES,
     hints=[
-        "Ask two questions: is there randomness, and is the scaling the same in every "
-        "direction (or is the map non-linear)?",
-        "Exact copies with one factor: self-similar; random copies with one factor: "
-        "statistically self-similar; heights scaled by 2^-H, widths by 1/2 with "
-        "randomness: statistically self-affine; z -> z² + c or circle inversions: "
-        "invariant",
+        "Read each rule, not the name: is there randomness, is the scaling the same in "
+        "every direction, and is the map linear at all?",
+        "Exact copies scaled alike: self-similar; random copies scaled alike: statistically "
+        "self-similar; different factors across and up: self-affine (with randomness: "
+        "statistically); a non-linear map (squaring, inversion in a circle): invariant",
     ],
     covers=("7.8.11", "7.0.5"),
+),
+    Misconception(
+        "the coin-toss Koch curve is not made of exact copies: a random choice at every "
+        "step makes its parts alike only in their statistics",
+        when=filed_as(_NAMES[2], "self-similar")),
+    Misconception(
+        "midpoint displacement moves heights by a factor r per level while widths halve: "
+        "two different factors, so it is not self-similar in either sense",
+        when=filed_as(_NAMES[3], "statistically self-similar")),
+    Misconception(
+        "maps that scale x and y by different factors are affine maps, not similarities: "
+        "the copies are squashed, not shrunk alike",
+        when=filed_as(_NAMES[4], "self-similar")),
+    Misconception(
+        "inversion in a circle is not linear: a set sent onto itself by such maps is one of"
+        " 7.6.1's invariant (self-inverse) fractals, not a union of scaled copies",
+        when=lambda got: any(filed_as(_NAMES[5], kind)(got) for kind in FRACTAL_TYPES[:4])),
+    Misconception(
+        "each of the dragon's two maps turns by 45° and scales by 1/√2 in every direction: "
+        "those are similarities, and there is no randomness",
+        when=lambda got: any(filed_as(_NAMES[1], kind)(got) for kind in FRACTAL_TYPES[1:])),
+    Misconception(
+        "nothing is random in the Cantor set: every piece loses its middle third, exactly",
+        when=filed_as(_NAMES[0], "statistically self-similar")),
 )
 
 #: The classes of ``fractals-invariant-kind``. Section 7.6.1 names self-squaring and
@@ -154,39 +184,81 @@ NOTEBOOK.function(
 )
 
 
-def _escape(z0, c, max_iter):
-    z0 = complex(z0)
-    counts = course.fractals.julia(c, (z0.real, z0.real + 1), (z0.imag, z0.imag + 1), 1, 1,
-                                   max_iter=max_iter)
-    return int(counts[0, 0])
+def _power(z, power):
+    w = z
+    for _ in range(power - 1):
+        w = w * z
+    return w
+
+
+def _escape_power(z0, c, power, max_iter, *, start=None, radius=2.0, first=0):
+    """The escape count of z0 under z -> z^power + c (the other keywords model mistakes)."""
+    z = complex(z0) if start is None else start
+    for count in range(first, max_iter + first):
+        if abs(z) > radius:
+            return count
+        z = _power(z, power) + c
+    return max_iter
+
+
+def _robust(z0, c, power, max_iter):
+    """True when the count does not hinge on rounding (z**p against repeated products)."""
+    def by_pow(z):
+        for count in range(max_iter):
+            if abs(z) > 2:
+                return count
+            z = z**power + c
+        return max_iter
+    count = _escape_power(z0, c, power, max_iter)
+    return all(count == other for other in (
+        by_pow(complex(z0)), _escape_power(z0 + 1e-9, c, power, max_iter),
+        _escape_power(z0 - 1e-9j, c, power, max_iter)))
 
 
 def _escape_cases(rng):
-    cases = [case(3 + 0j, 0j, 20), case(1.5 + 0j, 0j, 20), case(0j, 0j, 20),
-             case(0.5 + 0.5j, 0j, 20), case(1j, -1 + 0j, 30)]
+    cases = [case(3 + 0j, 0j, 3, 20), case(1.1 + 0j, 0j, 3, 20), case(1.2 + 0j, 0j, 2, 20),
+             case(0.5 + 0.5j, 0j, 4, 20), case(0.3 + 0.2j, 0.5 + 0j, 3, 30)]
     kept = 0
     while kept < 6:
-        z0 = complex(rng.uniform(-1.6, 1.6), rng.uniform(-1.6, 1.6))
-        c = complex(-0.8, 0.156)
-        # Keep only starting points whose count does not hinge on the last bit of rounding.
-        if _escape(z0, c, 40) == _escape(z0 + 1e-9, c, 40) == _escape(z0 - 1e-9j, c, 40):
-            cases.append(case(z0, c, 40))
+        power = int(rng.integers(2, 6))
+        z0 = complex(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5))
+        c = complex(rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8))
+        if _robust(z0, c, power, 40):
+            cases.append(case(z0, c, power, 40))
             kept += 1
     return cases
 
 
-NOTEBOOK.function(
-    "fractals-julia-escape", 3,
-    name="escape_count",
-    reference=_escape,
+teach(NOTEBOOK.function(
+    "fractals-power-escape", 3,
+    name="escape_count_power",
+    reference=_escape_power,
     cases=_escape_cases,
     forbidden=["course.fractals:julia", "course.fractals:mandelbrot"],
     hints=[
-        "Iterate z -> z² + c and count the steps before z leaves the disc of radius 2",
-        "Test |z| > 2 before each step; a point that starts outside counts 0, one that "
-        "never leaves counts max_iter",
+        "The escape-time idea does not depend on the square: iterate the given map from the"
+        " given start and count the steps the orbit stays in the disc of radius 2",
+        "z = z0; before each step test |z| > 2 and return the number of steps taken so far;"
+        " the step is z -> z**power + c; max_iter if the orbit never leaves",
     ],
     covers=("7.8.11", "7.0.5"),
+),
+    Misconception(
+        "the map always squares: the step is z -> z^power + c with the given power",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, 2, max_iter)),
+    Misconception(
+        "the orbit started at 0, as for the Mandelbrot set: a Julia-type picture iterates "
+        "from the point z0 itself, with c fixed",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, power, max_iter, start=0j)),
+    Misconception(
+        "the count is one too high: a point that starts outside the disc has count 0, so "
+        "count the steps taken before the test that fails",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, power, max_iter, first=1)),
+    Misconception(
+        "the escape radius is 2: an orbit that leaves |z| <= 2 runs off to infinity, but "
+        "one that only leaves |z| <= 1 may come back",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, power, max_iter,
+                                                           radius=1.0)),
 )
 
 NOTEBOOK.manual(

@@ -10,6 +10,7 @@ import course.bspline_algorithms
 import course.fitting
 import course.nurbs
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, teach
 
 NOTEBOOK = Notebook("10-bspline-algorithms-and-nurbs")
 
@@ -34,27 +35,65 @@ def _random_spline(rng, n_points, order, dim=2, clamped=True):
     return rng.uniform(-5, 5, (n_points, dim)).round(3), knots.tolist()
 
 
-def _de_boor_cases(rng):
-    points, knots = np.array(HAND_POINTS), HAND_KNOTS
-    cases = [case(points, 3, knots, 0.0), case(points, 3, knots, 1.0), case(points, 3, knots, 2.0),
-             case(points, 3, knots, 1.25)]
+def _rational_de_boor_cases(rng):
+    quarter = np.array([[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    cases = [case(quarter, [1.0, math.sqrt(0.5), 1.0], 3, [0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 0.5),
+             case(np.array(HAND_POINTS), [1.0, 2.0, 0.5, 1.0], 3, HAND_KNOTS, 1.25),
+             case(np.array(HAND_POINTS), [1.0, 2.0, 0.5, 1.0], 3, HAND_KNOTS, 1.0),
+             case(np.array(HAND_POINTS), [1.0, 1.0, 1.0, 1.0], 3, HAND_KNOTS, 0.5)]
     for order, n_points, dim, clamped in ((2, 5, 2, True), (4, 7, 3, True), (4, 8, 2, False),
                                           (5, 9, 3, True)):
         points, knots = _random_spline(rng, n_points, order, dim, clamped)
+        weights = rng.uniform(0.3, 3.0, n_points).round(3).tolist()
         lo, hi = knots[order - 1], knots[n_points]
-        cases.append(case(points, order, knots, float(rng.uniform(lo, hi))))
-        cases.append(case(points, order, knots, float(knots[order])))  # at a knot
+        cases.append(case(points, weights, order, knots, float(rng.uniform(lo, hi))))
+        cases.append(case(points, weights, order, knots, float(knots[order])))  # at a knot
     return cases
 
 
-NOTEBOOK.function(
-    "nurbs-de-boor", 3, name="de_boor_point",
-    reference=lambda points, order, knots, lam: course.bspline.BSplineCurve(
-        points, order=order, knots=np.asarray(knots, dtype=float))(lam),
-    cases=_de_boor_cases, forbidden=_SPLINE_ONLY,
-    hint="Find the span j with λ_j <= λ < λ_{j+1} (the last span closed), start from "
-         "P_{j-d+1} ... P_j, and use α = (λ - λ_i)/(λ_{i+d-r} - λ_i) at level r",
-    covers=("7.0.4", "7.0.2"),
+def _spline_point(points, order, knots, lam):
+    return course.bspline.BSplineCurve(np.asarray(points, dtype=float), order=order,
+                                       knots=np.asarray(knots, dtype=float))(lam)
+
+
+def _rational_model(use_weights=True, divide="blended"):
+    def point(points, weights, order, knots, lam):
+        p, w = np.asarray(points, dtype=float), np.asarray(weights, dtype=float)
+        if not use_weights:
+            return _spline_point(p, order, knots, lam)
+        top = _spline_point(p * w[:, None], order, knots, lam)
+        if divide == "none":
+            return top
+        return top / w.sum()
+    return point
+
+
+teach(NOTEBOOK.function(
+    "nurbs-rational-de-boor", 3, name="rational_de_boor_point",
+    reference=lambda points, weights, order, knots, lam: course.nurbs.NURBSCurve(
+        points, weights, order=order, knots=np.asarray(knots, dtype=float))(lam),
+    cases=_rational_de_boor_cases, forbidden=_SPLINE_ONLY,
+    hints=[
+        "A rational curve is an ordinary B-spline one dimension up: run the de Boor "
+        "recursion on points that carry their weight along, and come back down at the end",
+        "Lift each P_i to (w_i P_i, w_i), run de Boor's levels on these homogeneous rows "
+        "(same span, same α = (λ - λ_i)/(λ_{i+d-r} - λ_i)), then divide the first dim "
+        "entries of the result by its last one",
+    ],
+    covers=("7.0.4", "7.0.2", "7.0.3"),
+),
+    Misconception(
+        "the weights were left out: that is the plain B-spline of the same points; the "
+        "weights must ride along as the homogeneous coordinate (w_i P_i, w_i)",
+        model=_rational_model(use_weights=False)),
+    Misconception(
+        "the homogeneous point Σ N_i w_i P_i was returned without dividing by its weight "
+        "Σ N_i w_i: project back by dividing by the last coordinate",
+        model=_rational_model(divide="none")),
+    Misconception(
+        "the division is by the sum of all the weights: it must be by the blended weight "
+        "Σ N_i(λ) w_i at this λ, which de Boor gives as the last coordinate",
+        model=_rational_model(divide="all")),
 )
 
 
