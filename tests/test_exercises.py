@@ -129,10 +129,11 @@ def test_forbidden_library_objects_exist():
 
 def test_algorithm_exercises_forbid_the_library_and_catch_it():
     """A function item's own reference calls the library: answering with it is caught."""
-    # The library has no such function: no control-graph length, no clamped spline (the
-    # reference solves the 4n conditions of 7.3.1 itself), no escape time for z^p + c.
-    without_library = {"definitions-control-graph", "natural-clamped-moments",
-                       "fractals-power-escape"}
+    # The library has no such function: no control-graph length, no clamped knots on given
+    # breaks, no clamped spline (the reference solves the 4n conditions of 7.3.1 itself), no
+    # escape time for z^p + c.
+    without_library = {"definitions-control-graph", "bspline-clamped-knots",
+                       "natural-clamped-moments", "fractals-power-escape"}
     caught = 0
     for item in _auto_items():
         if item.kind != "function" or item.id in without_library:
