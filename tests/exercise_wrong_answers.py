@@ -751,12 +751,15 @@ WRONG = {
         lambda: {"Bernstein polynomials B_{i,n} (eq. 7.12)",
                  "Hermite blending functions H_0 ... H_3 (eq. 7.10)",
                  "B-spline blending functions B_{i,d} on the domain (eq. 7.17)"},
+        lambda: {"Bernstein polynomials B_{i,n} (eq. 7.12)", "the monomials 1, λ, λ², λ³ (eq. 7.5)",
+                 "B-spline blending functions B_{i,d} on the domain (eq. 7.17)"},
     ],
     # 02-natural-splines
     "natural-equation-count": [
         lambda: (6, 24, 20, 4),          # counts points, not segments
         lambda: (5, 20, 12, 8),          # three conditions per interior point
         lambda: (5, 20, 16),
+        lambda: (5, 20, 16, 2),          # the end positions forgotten
     ],
     "natural-coefficients": [
         lambda: _natural_matrix([1, 3, 2, 0]).T,
@@ -767,9 +770,11 @@ WRONG = {
                                 _clamped_end_diagonal_4, _clamped_start_sign],
     "natural-spline-point": [_natural_point_swapped_a1, _natural_point_no_clamp,
                              _natural_point_linear],
-    "natural-local-control": [lambda: "only segments 1 and 2", lambda: "segments 0 to 3"],
+    "natural-local-control": [lambda: "only segments 1 and 2", lambda: "segments 0 to 3",
+                              lambda: "only segment 2"],
     "natural-end-condition": [lambda: "the first derivative is 0 at P_0 and P_n",
-                              lambda: "the curve is closed (P_n joins P_0 smoothly)"],
+                              lambda: "the curve is closed (P_n joins P_0 smoothly)",
+                              lambda: "the third derivative is continuous at P_1 and P_{n-1}"],
     # 03-hermite
     "hermite-matrix": [lambda: M_H.T, lambda: BOUNDARY, lambda: M_H[::-1, :]],
     "hermite-blending": [

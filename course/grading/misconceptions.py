@@ -26,7 +26,8 @@ import unicodedata
 
 from course.grading.sandbox import decode
 
-__all__ = ["Misconception", "diagnosed_messages", "filed_as", "teach"]
+__all__ = ["Misconception", "chose", "diagnosed_messages", "entry", "filed_as", "includes",
+           "item_of", "lacks", "teach"]
 
 
 class Misconception:
@@ -105,6 +106,50 @@ def filed_as(thing, wrong_class):
         folded = {_fold(k): _fold(v) for k, v in got.items() if isinstance(v, str)}
         return folded.get(_fold(thing)) == _fold(wrong_class)
     return when
+
+
+def _choices(got):
+    if isinstance(got, str):
+        return {_fold(got)}
+    if isinstance(got, (set, frozenset, list, tuple)):
+        return {_fold(x) for x in got if isinstance(x, str)}
+    return None
+
+
+def includes(option):
+    """A ``when`` predicate: a choose-all-that-apply answer that picked ``option``."""
+    def when(got):
+        chosen = _choices(got)
+        return chosen is not None and _fold(option) in chosen
+    return when
+
+
+def lacks(option):
+    """A ``when`` predicate: a choose-all-that-apply answer that left ``option`` out."""
+    def when(got):
+        chosen = _choices(got)
+        return chosen is not None and _fold(option) not in chosen
+    return when
+
+
+def chose(option):
+    """A ``when`` predicate: a single-choice answer that is ``option``."""
+    return lambda got: isinstance(got, str) and _fold(got) == _fold(option)
+
+
+def entry(index, test):
+    """A ``when`` predicate on entry ``index`` of a tuple answer: ``test(value)``."""
+    def when(got):
+        return isinstance(got, (tuple, list)) and len(got) > index and bool(test(got[index]))
+    return when
+
+
+def item_of(notebook, item_id):
+    """The item ``item_id`` declared on ``notebook`` (to teach it after its declaration)."""
+    for item in notebook.items:
+        if item.id == item_id:
+            return item
+    raise KeyError(f"notebook {notebook.name!r} has no item {item_id!r}")
 
 
 def teach(item, *misconceptions):

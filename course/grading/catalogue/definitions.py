@@ -4,7 +4,8 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import Misconception, filed_as, teach
+from course.grading.misconceptions import (Misconception, filed_as, includes, item_of,
+                                           lacks, teach)
 
 NOTEBOOK = Notebook("01-definitions")
 
@@ -54,9 +55,10 @@ NOTEBOOK.choice(
     hints=[
         "Think of the pieces as one curve: what must hold where two of them meet for there"
         " to be no gap, no kink and no sudden jump in bending?",
-        "Three things agree at a joint: the pieces meet (the position, implied by 'joined'"
-        " in 7.2) and, in the strict definition of 7.2, the first and the second "
-        "derivatives",
+        "Go through the derivatives in turn: a gap is a jump in the position, a kink a jump"
+        " in the first derivative, a sudden change of bending a jump in the second; which "
+        "of these does the strict definition of 7.2 rule out, and would cubic pieces that "
+        "also agree in the third derivative still be different cubics?",
     ],
     covers=("7.8.1",),
 )
@@ -128,8 +130,10 @@ NOTEBOOK.choice(
     options=PARTITION_OPTIONS,
     hints=[
         "Sum each family at a parameter inside its domain and see whether you get 1",
-        "Try λ = 1/4: the Hermite functions sum to H_0 + H_1 + H_2 + H_3 = 1 + λ³ - λ² ..."
-        " and the monomials to 1 + λ + λ² + λ³; only two families give exactly 1",
+        "Add each family up as polynomials and evaluate at λ = 1/4: for the Bernstein "
+        "polynomials use the binomial theorem on ((1-λ) + λ)^n; for the Hermite functions "
+        "add the four cubics of eq. 7.10; for the B-spline functions sum your values on a "
+        "clamped knot vector at a point of the domain",
     ],
     covers=("7.8.3",),
 )
@@ -163,3 +167,68 @@ NOTEBOOK.manual(
     ],
     covers=("7.8.3",),
 )
+
+
+def _lengths(points, closed=False, squared=False, chord=False):
+    p = np.asarray(points, dtype=float)
+    if chord:
+        return float(np.linalg.norm(p[-1] - p[0]))
+    if closed:
+        p = np.vstack([p, p[:1]])
+    legs = np.linalg.norm(np.diff(p, axis=0), axis=1)
+    return float((legs**2).sum() if squared else legs.sum())
+
+
+teach(item_of(NOTEBOOK, "definitions-spline-continuity"),
+      Misconception("cubic pieces that also agree in the third derivative are one and the same"
+                    " cubic: a spline asks for continuity up to the second derivative only",
+                    when=includes(CONTINUITY_OPTIONS[3])),
+      Misconception("pieces that are joined share their end point: the position is the first "
+                    "thing that is continuous",
+                    when=lacks(CONTINUITY_OPTIONS[0])),
+      Misconception("the strict spline of 7.2 also keeps the second derivative continuous: no "
+                    "jump in the bending where two pieces meet",
+                    when=lacks(CONTINUITY_OPTIONS[2])),
+      Misconception("a corner where two pieces meet is a jump in the first derivative, which a "
+                    "spline does not allow",
+                    when=lacks(CONTINUITY_OPTIONS[1])))
+
+teach(item_of(NOTEBOOK, "definitions-control-graph"),
+      Misconception("the control graph is open: it does not join P_n back to P_0",
+                    model=lambda points: _lengths(points, closed=True)),
+      Misconception("each leg counts with its length |P_{k+1} - P_k|, not the square of it",
+                    model=lambda points: _lengths(points, squared=True)),
+      Misconception("that is the chord from P_0 to P_n: the control graph goes through every "
+                    "control point in order, leg by leg",
+                    model=lambda points: _lengths(points, chord=True)))
+
+
+def _weights(lam, binomial=True, count=4):
+    from math import comb
+
+    return np.array([(comb(3, i) if binomial else 1) * lam**i * (1 - lam) ** (3 - i)
+                     for i in range(count)])
+
+
+teach(item_of(NOTEBOOK, "definitions-blending-weights"),
+      Misconception("λ and 1-λ are exchanged: B_{i,3}(λ) = C(3, i) λ^i (1-λ)^(3-i), so P_0's "
+                    "weight has (1-λ)³",
+                    model=lambda: _weights(0.75)),
+      Misconception("the binomials C(3, i) of eq. 7.13 are missing: without them the weights "
+                    "do not add up to 1",
+                    model=lambda: _weights(0.25, binomial=False)),
+      Misconception("a cubic Bézier curve has four control points, i = 0 ... 3: the degree is "
+                    "one less than the number of points, and each point gets a weight",
+                    when=lambda got: np.ndim(got) == 1 and len(got) == 3))
+
+teach(item_of(NOTEBOOK, "definitions-blending-partition"),
+      Misconception("H_2 and H_3 weight the tangents, not points: the four Hermite functions "
+                    "do not add up to 1",
+                    when=includes(PARTITION_OPTIONS[1])),
+      Misconception("the monomials 1, λ, λ², λ³ add up to more than 1 for every λ > 0",
+                    when=includes(PARTITION_OPTIONS[3])),
+      Misconception("the B-spline functions of eq. 7.17 add up to 1 everywhere on the domain "
+                    "(with half-open spans), just as the Bernstein polynomials do",
+                    when=lacks(PARTITION_OPTIONS[2])),
+      Misconception("Σ B_{i,n}(λ) = ((1-λ) + λ)^n = 1 by the binomial theorem",
+                    when=lacks(PARTITION_OPTIONS[0])))

@@ -4,7 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import Misconception, teach
+from course.grading.misconceptions import Misconception, chose, entry, item_of, teach
 
 NOTEBOOK = Notebook("02-natural-splines")
 
@@ -24,9 +24,9 @@ NOTEBOOK.value(
     expected=_equation_count,
     hints=[
         "Count the segments first, then the coefficients of one cubic per segment",
-        "n+1 points give n segments and 4n unknowns; each of the n-1 interior points gives"
-        " four conditions (two positions, two derivatives), the two ends the remaining "
-        "ones",
+        "Count in this order: segments between consecutive points; coefficients per cubic "
+        "(eq. 7.1); at each interior point list the conditions (which positions, which "
+        "derivatives); what is left must come from the two ends",
     ],
     covers=("7.8.4", "7.0.1"),
 )
@@ -180,7 +180,8 @@ NOTEBOOK.function(
     covers=("7.8.4", "7.0.1"),
 )
 
-LOCAL_OPTIONS = ("only segments 1 and 2", "segments 0 to 3", "every segment")
+LOCAL_OPTIONS = ("only segments 1 and 2", "segments 0 to 3", "every segment",
+                 "only segment 2")
 
 NOTEBOOK.choice(
     "natural-local-control", 1,
@@ -188,7 +189,8 @@ NOTEBOOK.choice(
     options=LOCAL_OPTIONS,
     hints=[
         "The coefficients come from one linear system that couples all the points",
-        "Try it: move P_2 of a NaturalSpline and compare the coefficients of every segment",
+        "Try it: move P_2 of a NaturalSpline and compare each segment's coefficients before "
+        "and after",
     ],
     covers=("7.8.4",),
 )
@@ -225,3 +227,108 @@ NOTEBOOK.manual(
     ],
     covers=("7.8.4", "7.0.1"),
 )
+
+
+def _natural_matrix(values, ends="natural"):
+    """The n x 4 coefficients of 7.3.1 for one coordinate, solved by SymPy (for models)."""
+    import sympy
+
+    lam = sympy.Symbol("lambda")
+    n = len(values) - 1
+    a = sympy.symbols(f"a0:{4 * n}")
+    seg = [sum(a[4 * i + k] * lam**k for k in range(4)) for i in range(n)]
+    eqs = []
+    for i in range(n):
+        eqs += [seg[i].subs(lam, 0) - values[i], seg[i].subs(lam, 1) - values[i + 1]]
+    for i in range(n - 1):
+        for k in (1, 2):
+            eqs.append(sympy.diff(seg[i], lam, k).subs(lam, 1)
+                       - sympy.diff(seg[i + 1], lam, k).subs(lam, 0))
+    k = 1 if ends == "flat" else 2
+    eqs += [sympy.diff(seg[0], lam, k).subs(lam, 0), sympy.diff(seg[-1], lam, k).subs(lam, 1)]
+    solution = sympy.solve(eqs, a)
+    return sympy.Matrix(n, 4, [solution[s] for s in a])
+
+
+teach(item_of(NOTEBOOK, "natural-equation-count"),
+      Misconception("the points were counted as segments: n+1 points are joined by n "
+                    "segments, one cubic each",
+                    when=entry(0, lambda v: v == len(EXAMPLE_VALUES) + 2)),
+      Misconception("an interior point gives four conditions, not three: the position of the "
+                    "segment that ends there, the position of the one that starts there, and "
+                    "equal first and second derivatives",
+                    when=entry(2, lambda v: v == 3 * 4)),
+      Misconception("the ends give four conditions, not two: the two end positions as well as "
+                    "the second derivative 0 at P_0 and P_n",
+                    when=entry(3, lambda v: v == 2)),
+      Misconception("the tuple has four counts: segments, unknowns, interior conditions, end "
+                    "conditions (the end conditions are missing)",
+                    when=lambda got: isinstance(got, (tuple, list)) and len(got) == 3))
+
+teach(item_of(NOTEBOOK, "natural-coefficients"),
+      Misconception("rows and columns are exchanged: row i holds the four coefficients a_0 ... "
+                    "a_3 of segment i",
+                    when=lambda got: np.shape(got) == (4, len(EXAMPLE_VALUES) - 1)),
+      Misconception("a first derivative of 0 at the ends is a clamped spline with flat ends; "
+                    "the natural spline sets the second derivative to 0 there",
+                    model=lambda: _natural_matrix(list(EXAMPLE_VALUES), ends="flat")),
+      Misconception("the columns run from a_3 down to a_0: eq. 7.1 writes x_i(λ) = a_0 + a_1 λ "
+                    "+ a_2 λ² + a_3 λ³, increasing powers",
+                    model=lambda: _natural_matrix(list(EXAMPLE_VALUES))[:, ::-1]))
+
+
+def _natural_moments(points):
+    return _moments_model(ends="natural")(points, 0.0, 0.0)
+
+
+def _natural_point_model(mistake):
+    def point(points, u):
+        p = np.asarray(points, dtype=float)
+        n = len(p) - 1
+        i = min(int(np.floor(u)), n - 1)
+        t = u - i
+        if mistake == "linear":
+            return (1 - t) * p[i] + t * p[i + 1]
+        if mistake == "off-the-end" and int(np.floor(u)) >= n:
+            return np.zeros(p.shape[1])
+        m = _natural_moments(p)
+        a1 = p[i + 1] - p[i] - (2 * m[i] + m[i + 1]) / 6
+        if mistake == "a1":
+            a1 = p[i + 1] - p[i] - (m[i] + 2 * m[i + 1]) / 6
+        return p[i] + a1 * t + m[i] / 2 * t**2 + (m[i + 1] - m[i]) / 6 * t**3
+    return point
+
+
+teach(item_of(NOTEBOOK, "natural-spline-point"),
+      Misconception("the slope coefficient has its weights the wrong way round: a_1 = P_{i+1} - "
+                    "P_i - (2 M_i + M_{i+1})/6, the 2 going with the segment's own start",
+                    model=_natural_point_model("a1")),
+      Misconception("u = n fell off the end: it belongs to the last segment i = n-1 at λ = 1, "
+                    "not to a segment n that does not exist",
+                    model=_natural_point_model("off-the-end"), raises="IndexError"),
+      Misconception("that is linear interpolation, the control graph: each segment of the "
+                    "spline is a cubic whose a_2 and a_3 come from the moments M_i",
+                    model=_natural_point_model("linear")))
+
+teach(item_of(NOTEBOOK, "natural-local-control"),
+      Misconception("a Hermite-like view: moving P_2 changes the right-hand side of one "
+                    "system that couples all the moments, so its effect does not stop at the "
+                    "neighbouring segments",
+                    when=chose(LOCAL_OPTIONS[0])),
+      Misconception("that is the local control of a cubic B-spline (d sections per point); "
+                    "the natural spline has no such limit",
+                    when=chose(LOCAL_OPTIONS[1])),
+      Misconception("P_2 ends segment 1 as well as starting segment 2, and through the moment "
+                    "system it reaches further still",
+                    when=chose(LOCAL_OPTIONS[3])))
+
+teach(item_of(NOTEBOOK, "natural-end-condition"),
+      Misconception("a first derivative of 0 at the ends would be a clamped spline with flat "
+                    "tangents; 'natural' means no bending at the free ends",
+                    when=chose(END_OPTIONS[0])),
+      Misconception("a closed (periodic) spline has no ends at all; the natural spline is open"
+                    " and its two end conditions concern P_0 and P_n",
+                    when=chose(END_OPTIONS[2])),
+      Misconception("cubic pieces already fix the interior conditions; the two missing "
+                    "conditions belong at the ends, not at P_1 and P_{n-1}",
+                    when=chose(END_OPTIONS[3])))
