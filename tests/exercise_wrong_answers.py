@@ -788,7 +788,7 @@ WRONG = {
     "hermite-catmull-rom": [_tangents_full_chord, _tangents_zero_ends, _tangents_forward],
     "hermite-local-control": [lambda: "only segment 2", lambda: "every segment",
                               lambda: "segments 1, 2 and 3"],
-    "hermite-continuity": [lambda: "C2", lambda: "C0 only"],
+    "hermite-continuity": [lambda: "C2", lambda: "C0 only", lambda: "G1 but not C1"],
     # 04-bezier-curves
     "bezier-bernstein-1-3": [lambda: 3 * LAM**2 * (1 - LAM), lambda: LAM * (1 - LAM) ** 2,
                              lambda: 3 * LAM * (1 - LAM)],

@@ -9,8 +9,9 @@ with a way to recognise it:
   item's signature that makes the mistake; for a value or choice item, the wrong value (or a
   function of no arguments returning it). An answer that agrees with the model, by the
   item's own comparison and tolerances, has made that mistake.
-* ``when``: a predicate on the student's value (``when(got)``) for mistakes that a single
-  model cannot describe (a tuple whose third entry is off, whatever the others are).
+* ``when``: a predicate on the student's value (``when(got)``; for a function item, on one
+  call's result) for mistakes that a single model cannot describe (a tuple whose third
+  entry is off, whatever the others are; an array where a tuple was asked for).
 * ``raises``: the name of an exception (``"ZeroDivisionError"``) that the mistake causes.
 
 :func:`teach` attaches misconceptions to an item of :mod:`course.grading.items`: a wrong
@@ -79,7 +80,15 @@ class Misconception:
         """Whether one function call's entry shows this mistake on ``case``."""
         if "error" in entry:
             return self.raises is not None and entry["error"] == self.raises
-        if "value" not in entry or self.model is None:
+        if "value" not in entry:
+            return False
+        if self.when is not None:
+            try:
+                if self.when(decode(entry["value"])):
+                    return True
+            except Exception:
+                pass
+        if self.model is None:
             return False
         try:
             wrong = self.model(*copy.deepcopy(case.args), **copy.deepcopy(case.kwargs))

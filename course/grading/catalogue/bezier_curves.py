@@ -7,7 +7,7 @@ import numpy as np
 import course
 from course.grading import compare
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import Misconception, teach
+from course.grading.misconceptions import Misconception, includes, item_of, lacks, teach
 
 NOTEBOOK = Notebook("04-bezier-curves")
 
@@ -17,7 +17,8 @@ NOTEBOOK.expression(
     forbidden=["course.bezier:bernstein", "course.bezier:bernstein_recursive"],
     hints=[
         "B_{1,3} is one of the Bernstein polynomials of degree 3 (eq. 7.12)",
-        "B_{i,n}(λ) = C(n, i) λ^i (1-λ)^(n-i) with n = 3, i = 1: the binomial C(3, 1) = 3",
+        "Eq. 7.12 with n = 3 and i = 1: work out the binomial of eq. 7.13 and which power "
+        "goes with λ and which with 1-λ",
     ],
     covers=("7.8.6", "7.0.3"),
 )
@@ -181,8 +182,9 @@ NOTEBOOK.function(
     forbidden=["course.bezier:BezierCurve"],
     hints=[
         "The end tangents point along the first and the last leg of the control graph",
-        "Differentiate eq. 7.11: P'(0) = n (P_1 - P_0), P'(1) = n (P_n - P_{n-1}); the "
-        "degree n is the number of points minus one",
+        "Differentiate eq. 7.11 at λ = 0 and at λ = 1: only two Bernstein polynomials have "
+        "a non-zero slope at each end, and the factor in front is the degree (one less "
+        "than the number of points)",
     ],
     covers=("7.8.6", "7.0.3"),
 )
@@ -259,3 +261,115 @@ NOTEBOOK.manual(
     ],
     covers=("7.8.6", "7.0.3"),
 )
+
+
+def _no_binomial_matrix():
+    import sympy
+
+    lam = sympy.Symbol("lambda")
+    return sympy.Matrix(4, 4, lambda r, i: sympy.expand(
+        lam**i * (1 - lam) ** (3 - i)).coeff(lam, 3 - r))
+
+
+def _bernstein_expr(i, n, binomial=True):
+    import sympy
+
+    lam = sympy.Symbol("lambda")
+    return (comb(n, i) if binomial else 1) * lam**i * (1 - lam) ** (n - i)
+
+
+teach(item_of(NOTEBOOK, "bezier-bernstein-1-3"),
+      Misconception("the powers are the wrong way round: that is B_{2,3}; B_{i,n} has λ to the "
+                    "power i and (1-λ) to the power n-i",
+                    model=lambda: _bernstein_expr(2, 3)),
+      Misconception("the binomial C(3, 1) of eq. 7.13 is missing: without it the four cubics "
+                    "do not add up to 1",
+                    model=lambda: _bernstein_expr(1, 3, binomial=False)),
+      Misconception("the powers add up to 2, not 3: B_{1,3} belongs to a cubic, so λ^i and "
+                    "(1-λ)^(n-i) have n = 3 between them",
+                    when=lambda got: _degree(got) == 2))
+
+
+def _degree(expr):
+    import sympy
+
+    return sympy.Poly(sympy.expand(expr), sympy.Symbol("lambda")).degree()
+
+teach(item_of(NOTEBOOK, "bezier-matrix"),
+      Misconception("the binomials C(3, i) are missing: each column holds the expanded C(3, i) "
+                    "λ^i (1-λ)^(3-i), not λ^i (1-λ)^(3-i)",
+                    model=_no_binomial_matrix),
+      Misconception("the rows are in increasing powers: the matrix multiplies [λ³ λ² λ 1], so "
+                    "its first row holds the λ³ coefficients",
+                    model=lambda: course.bezier.bezier_matrix(3)[::-1, :]),
+      Misconception("every sign is flipped: expand (1-λ)^(3-i) carefully, (1-λ)³ = 1 - 3λ + "
+                    "3λ² - λ³",
+                    model=lambda: -course.bezier.bezier_matrix(3)))
+
+
+def _end_tangents_model(mistake):
+    def tangents(points):
+        p = np.asarray(points, dtype=float)
+        n = len(p) - 1
+        if mistake == "no-degree":
+            return np.array([p[1] - p[0], p[-1] - p[-2]])
+        if mistake == "reversed":
+            return np.array([n * (p[0] - p[1]), n * (p[-2] - p[-1])])
+        return np.array([p[-1] - p[0], p[-1] - p[0]])
+    return tangents
+
+
+teach(item_of(NOTEBOOK, "bezier-end-tangents"),
+      Misconception("the factor n is missing: the first leg P_1 - P_0 gives the direction, "
+                    "the derivative of eq. 7.11 is n times it",
+                    model=_end_tangents_model("no-degree")),
+      Misconception("the tangents point backwards: P'(0) points from P_0 towards P_1, and P'(1)"
+                    " from P_{n-1} towards P_n",
+                    model=_end_tangents_model("reversed")),
+      Misconception("the chord P_n - P_0 is not a tangent: the end tangents lie along the first"
+                    " and the last leg of the control graph",
+                    model=_end_tangents_model("chord")))
+
+teach(item_of(NOTEBOOK, "bezier-properties"),
+      Misconception("a Bézier curve is approximating: it touches its first and last control "
+                    "point only, not the inner ones",
+                    when=includes(PROPERTY_OPTIONS[2])),
+      Misconception("every Bernstein polynomial is non-zero on all of 0 < λ < 1: moving one "
+                    "control point moves the whole curve (no local control)",
+                    when=includes(PROPERTY_OPTIONS[5])),
+      Misconception("the Bernstein weights are ≥ 0 and sum to 1, so every point of the curve "
+                    "is a convex combination of the control points",
+                    when=lacks(PROPERTY_OPTIONS[4])),
+      Misconception("'for every Bézier curve' includes repeated control points: with P_0 = P_1"
+                    " the first leg has no direction, and points evenly on a line give a lower "
+                    "degree",
+                    when=lambda got: includes(PROPERTY_OPTIONS[0])(got)
+                    or includes(PROPERTY_OPTIONS[3])(got)),
+      Misconception("eq. 7.11 at λ = 0 and λ = 1 gives P_0 and P_n: those two it always "
+                    "passes through",
+                    when=lacks(PROPERTY_OPTIONS[1])))
+
+
+def _split_model(mistake):
+    def split(points, lam):
+        levels = [np.asarray(points, dtype=float)]
+        while len(levels[-1]) > 1:
+            levels.append((1 - lam) * levels[-1][:-1] + lam * levels[-1][1:])
+        left = np.array([level[0] for level in levels])
+        right = np.array([level[-1] for level in reversed(levels)])
+        if mistake == "not-reversed":
+            return (left, right[::-1])
+        return (right, left)
+    return split
+
+
+teach(item_of(NOTEBOOK, "bezier-split"),
+      Misconception("the right half's points run backwards: read the last point of every "
+                    "level from P(λ) up to P_n, so that the right curve starts at P(λ)",
+                    model=_split_model("not-reversed")),
+      Misconception("the halves are exchanged: the left curve runs over 0 ... λ and starts at "
+                    "P_0, the right one over λ ... 1 and ends at P_n",
+                    model=_split_model("swapped")),
+      Misconception("the two halves are two curves: return them as a tuple (left points, right"
+                    " points), each of shape (n+1, dim)",
+                    when=lambda got: isinstance(got, np.ndarray)))

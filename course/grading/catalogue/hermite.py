@@ -4,7 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import Misconception, teach
+from course.grading.misconceptions import Misconception, chose, item_of, teach
 
 NOTEBOOK = Notebook("03-hermite")
 
@@ -139,7 +139,7 @@ NOTEBOOK.choice(
     covers=("7.8.5",),
 )
 
-CONTINUITY_OPTIONS = ("C0 only", "C1, and in general not C2", "C2")
+CONTINUITY_OPTIONS = ("C0 only", "C1, and in general not C2", "C2", "G1 but not C1")
 
 NOTEBOOK.choice(
     "hermite-continuity", 1,
@@ -168,3 +168,93 @@ NOTEBOOK.manual(
     ],
     covers=("7.8.5", "7.0.1"),
 )
+
+
+def _boundary():
+    """The matrix of eq. 7.8: [λ³ λ² λ 1] at 0 and 1, its derivative at 0 and 1."""
+    import sympy
+
+    return sympy.Matrix([[0, 0, 0, 1], [1, 1, 1, 1], [0, 0, 1, 0], [3, 2, 1, 0]])
+
+
+def _blending(row="descending", transposed=False, swap_tangents=False):
+    import sympy
+
+    lam = sympy.Symbol("lambda")
+    powers = [lam**3, lam**2, lam, 1]
+    m_h = course.hermite.hermite_matrix()
+    m_h = m_h.T if transposed else m_h
+    weights = list(sympy.Matrix([powers if row == "descending" else powers[::-1]]) * m_h)
+    if swap_tangents:
+        weights[2], weights[3] = weights[3], weights[2]
+    return tuple(sympy.expand(w) for w in weights)
+
+
+teach(item_of(NOTEBOOK, "hermite-matrix"),
+      Misconception("M_H transposed: its columns belong to P_k, P_{k+1}, DP_k, DP_{k+1}, its "
+                    "rows to the powers λ³, λ², λ, 1",
+                    model=lambda: course.hermite.hermite_matrix().T),
+      Misconception("that is the matrix of the boundary conditions (eq. 7.8) itself: M_H is "
+                    "its inverse, the map from the boundary values back to the coefficients",
+                    model=_boundary),
+      Misconception("the rows are in increasing powers: eq. 7.9 orders the coefficients a_3, "
+                    "a_2, a_1, a_0, to match the row [λ³ λ² λ 1]",
+                    model=lambda: course.hermite.hermite_matrix()[::-1, :]))
+
+teach(item_of(NOTEBOOK, "hermite-blending"),
+      Misconception("the row of powers is [1 λ λ² λ³]: M_H is set up for [λ³ λ² λ 1] "
+                    "(eq. 7.10), highest power first",
+                    model=lambda: _blending(row="ascending")),
+      Misconception("H_2 and H_3 are exchanged: H_2 weights the tangent at the start (it is λ "
+                    "near λ = 0), H_3 the tangent at the end",
+                    model=lambda: _blending(swap_tangents=True)),
+      Misconception("M_H transposed: the blending functions are [λ³ λ² λ 1] M_H, whose "
+                    "columns belong to P_k, P_{k+1}, DP_k, DP_{k+1}",
+                    model=lambda: _blending(transposed=True)))
+
+
+def _tangents_model(mistake):
+    def tangents(points):
+        p = np.asarray(points, dtype=float)
+        t = np.empty_like(p)
+        if mistake == "forward":
+            t[:-1] = p[1:] - p[:-1]
+        else:
+            t[1:-1] = (1.0 if mistake == "chord" else 0.5) * (p[2:] - p[:-2])
+            t[0] = 0.0 if mistake == "zero-ends" else p[1] - p[0]
+        t[-1] = 0.0 if mistake == "zero-ends" else p[-1] - p[-2]
+        return t
+    return tangents
+
+
+teach(item_of(NOTEBOOK, "hermite-catmull-rom"),
+      Misconception("the chord P_{k+1} - P_{k-1} spans two parameter steps: halve it to get a "
+                    "tangent per step",
+                    model=_tangents_model("chord")),
+      Misconception("the end tangents were set to 0: with one neighbour only, the end tangent "
+                    "is the one-sided difference to it",
+                    model=_tangents_model("zero-ends")),
+      Misconception("one-sided differences P_{k+1} - P_k at interior points ignore the point "
+                    "before: Catmull-Rom centres the estimate on P_k",
+                    model=_tangents_model("forward")))
+
+teach(item_of(NOTEBOOK, "hermite-local-control"),
+      Misconception("P_2 is the end of segment 1 as well as the start of segment 2",
+                    when=chose(LOCAL_OPTIONS[0])),
+      Misconception("segment 3 joins P_3 and P_4 with their own tangents: P_2 is not among "
+                    "its data, given tangents do not pass influence on",
+                    when=chose(LOCAL_OPTIONS[2])),
+      Misconception("that is the natural spline, whose one linear system couples all points; "
+                    "a Hermite segment depends only on its own two points and tangents",
+                    when=chose(LOCAL_OPTIONS[3])))
+
+teach(item_of(NOTEBOOK, "hermite-continuity"),
+      Misconception("neighbouring segments share the tangent as well as the point, so the "
+                    "join is smoother than C0",
+                    when=chose(CONTINUITY_OPTIONS[0])),
+      Misconception("nothing in eq. 7.7 matches the second derivatives of two neighbouring "
+                    "segments: that is what the natural spline adds",
+                    when=chose(CONTINUITY_OPTIONS[2])),
+      Misconception("the tangent vectors are equal, length included, not only in direction: "
+                    "that is more than G1",
+                    when=chose(CONTINUITY_OPTIONS[3])))
