@@ -532,6 +532,11 @@ def _domain_whole(knots, order):
     return (float(knots[0]), float(knots[-1]))
 
 
+def _domain_ends_at_n(knots, order):             # λ_n instead of λ_{n+1}
+    n = len(knots) - order - 1
+    return (float(knots[order - 1]), float(knots[n]))
+
+
 def _affected_all_spans(i, n_control, order):     # forgets the domain
     return list(range(i, i + order))
 
@@ -832,7 +837,7 @@ WRONG = {
     "bspline-basis-derivative": [_slope_closed, _slope_order_factor, _slope_signs_swapped],
     "bspline-clamped-knots": [_clamped_degree_ends, _clamped_extra_end, _clamped_double_inner,
                               _clamped_unit],
-    "bspline-domain": [_domain_off_by_one, _domain_whole],
+    "bspline-domain": [_domain_off_by_one, _domain_whole, _domain_ends_at_n],
     "bspline-closed-point": [_closed_clamped_knots, _closed_unwrapped, _closed_no_shift],
     "bspline-property-counts": [lambda: (3, 1, 0, 5, 3, 2),      # order taken for the degree
                                 lambda: (2, 1, 1, 5, 3, 2),      # the double knot as simple
@@ -841,7 +846,7 @@ WRONG = {
     "bspline-sections-affected": [_affected_all_spans, _affected_one_short,
                                   _affected_centered],
     "bspline-bezier-case": [lambda: "the natural spline through the same points",
-                            lambda: "a curve of degree n+1"],
+                            lambda: "a curve of degree n+1", lambda: "the control graph itself"],
     "bspline-endpoints": [lambda: {"P_0", "P_1", "P_5", "P_6"}, lambda: "none of them",
                           lambda: {"all of them"}],
     # 07-fractals

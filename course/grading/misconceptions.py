@@ -16,12 +16,14 @@ with a way to recognise it:
 
 :func:`teach` attaches misconceptions to an item of :mod:`course.grading.items`: a wrong
 answer that matches one gets its message instead of the generic comparison. For a function
-item the message still names the input that fails, as a unit test would; for a value item
+item the misconception that explains most of the answer's results is named, at the first
+input that fails, as a unit test would; for a value item
 it never contains the expected value. Everything else about the item (points, hints,
 statuses) is unchanged, and an answer that matches no misconception gets the generic
 message as before.
 """
 
+import contextvars
 import copy
 import unicodedata
 
@@ -195,20 +197,43 @@ def _teach_value(item):
     item.compare = compare
 
 
+#: The misconceptions of the function answer being judged, best first (one judgement at a
+#: time per thread or task).
+_RANKED = contextvars.ContextVar("ranked_misconceptions", default=())
+
+
 def _teach_function(item):
+    judge = type(item)._judge.__get__(item)
     judge_case = type(item)._judge_case.__get__(item)
     base = type(item).compare.__get__(item)
 
-    def diagnosed(c, expected, entry, outcome, where):
+    def ranked(outcome):
+        """The misconceptions ordered by how many of the answer's calls they explain."""
+        entries = outcome.get("entries", []) if isinstance(outcome, dict) else []
+        scores = []
+        for order, m in enumerate(item.misconceptions):
+            hits = sum(m.matches_case(base, c, e) for c, e in zip(item.cases, entries))
+            scores.append((-hits, order, m))
+        return tuple(m for hits, _, m in sorted(scores, key=lambda s: s[:2]) if hits < 0)
+
+    def diagnosed_judge(outcome):
+        token = _RANKED.set(ranked(outcome))
+        try:
+            return judge(outcome)
+        finally:
+            _RANKED.reset(token)
+
+    def diagnosed_case(c, expected, entry, outcome, where):
         verdict = judge_case(c, expected, entry, outcome, where)
         if verdict is None or verdict.status != "failed":
             return verdict
-        for m in item.misconceptions:
+        for m in _RANKED.get():
             if m.matches_case(base, c, entry):
                 return item.wrong(f"{where}: {m.message}")
         return verdict
 
-    item._judge_case = diagnosed
+    item._judge = diagnosed_judge
+    item._judge_case = diagnosed_case
 
 
 def diagnosed_messages(item):

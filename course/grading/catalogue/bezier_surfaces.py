@@ -4,7 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import Misconception, teach
+from course.grading.misconceptions import Misconception, includes, item_of, lacks, teach
 
 NOTEBOOK = Notebook("05-bezier-surfaces")
 
@@ -124,8 +124,8 @@ NOTEBOOK.value(
     expected=lambda: GRID[:, 0].copy(),
     hints=[
         "Fix γ = 0 and ask which weights in γ survive",
-        "At γ = 0 only B_{0,n}(γ) = 1 is non-zero, so the border curve's control points "
-        "are grid[i, 0], one per row i",
+        "Set γ = 0 in eq. 7.15: which Bernstein polynomial in γ is 1 there, and which are "
+        "0? What is left is a Bézier curve in λ; read its control points off the grid",
     ],
     covers=("7.8.7", "7.0.3"),
 )
@@ -188,3 +188,70 @@ NOTEBOOK.manual(
     ],
     covers=("7.8.7",),
 )
+
+
+def _bern(n, t):
+    from math import comb
+
+    return np.array([comb(n, k) * t**k * (1 - t) ** (n - k) for k in range(n + 1)])
+
+
+teach(item_of(NOTEBOOK, "surface-corners"),
+      Misconception("an inner control point is not on the surface: B_{1,m}(λ) B_{1,n}(γ) is "
+                    "below 1 for every λ, γ",
+                    when=includes("P_{1,1}")),
+      Misconception("along a border the surface is a Bézier curve, which passes through its "
+                    "end points only, not through every border point",
+                    when=includes(CORNER_OPTIONS[5])),
+      Misconception("there are four corners: at (λ, γ) = (0, 1) and (1, 0) a single product "
+                    "B_{i,m} B_{j,n} is 1 as well",
+                    when=lambda got: lacks("P_{0,n}")(got) or lacks("P_{m,0}")(got)),
+      Misconception("at (λ, γ) = (0, 0) and (1, 1) one product B_{i,m} B_{j,n} is 1 and the "
+                    "surface meets a grid point",
+                    when=lambda got: lacks("P_{0,0}")(got) or lacks("P_{m,n}")(got)))
+
+teach(item_of(NOTEBOOK, "surface-boundary-curve"),
+      Misconception("that is the border λ = 0 (row 0 of the grid): γ goes with the second "
+                    "index j, so γ = 0 picks a column",
+                    model=lambda: GRID[0].copy()),
+      Misconception("that is the border γ = 1: at γ = 0 the weight B_{0,n}(0) = 1 belongs to "
+                    "j = 0",
+                    model=lambda: GRID[:, -1].copy()),
+      Misconception("the border curve has one control point per row i of the grid, all from "
+                    "the column that γ = 0 selects, not part of a row",
+                    model=lambda: GRID[0, :3].copy()))
+
+teach(item_of(NOTEBOOK, "surface-weights"),
+      Misconception("rows and columns are exchanged: entry [i, j] has i with λ (m+1 = 3 rows) "
+                    "and j with γ",
+                    when=lambda got: np.shape(got) == (4, 3)),
+      Misconception("λ and γ are exchanged: λ = 0.5 goes with the index i of degree m = 2, γ = "
+                    "0.25 with j",
+                    model=lambda: np.outer(_bern(2, 0.25), _bern(3, 0.5))),
+      Misconception("the weights of eq. 7.15 multiply, B_{i,m}(λ) B_{j,n}(γ); added, they do "
+                    "not sum to 1 over the grid",
+                    model=lambda: np.add.outer(_bern(2, 0.5), _bern(3, 0.25))))
+
+
+def _isocurve_model(mistake):
+    def isocurve(grid, gam):
+        g = np.asarray(grid, dtype=float)
+        m, n = g.shape[0] - 1, g.shape[1] - 1
+        if mistake == "axis":
+            return np.einsum("i,ijk->jk", _bern(m, gam), g)
+        if mistake == "first-column":
+            return g[:, 0]
+        return np.einsum("j,ijk->ik", _bern(n, 1 - gam), g)
+    return isocurve
+
+
+teach(item_of(NOTEBOOK, "surface-isocurve"),
+      Misconception("the wrong index was blended: γ goes with j, so fixing γ turns each row i "
+                    "into one point, not each column",
+                    model=_isocurve_model("axis")),
+      Misconception("that is the isocurve at γ = 0 only: blend each row with the weights "
+                    "B_{j,n}(γ) of the given γ",
+                    model=_isocurve_model("first-column")),
+      Misconception("the weights are B_{j,n}(γ), not B_{j,n}(1-γ): at γ = 0 the first column "
+                    "counts, at γ = 1 the last",
+                    model=_isocurve_model("reversed")))

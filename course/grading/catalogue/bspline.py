@@ -4,7 +4,7 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import Misconception, teach
+from course.grading.misconceptions import Misconception, chose, includes, item_of, teach
 
 NOTEBOOK = Notebook("06-bsplines")
 
@@ -393,3 +393,67 @@ NOTEBOOK.manual(
     ],
     covers=("7.8.8", "7.0.4"),
 )
+
+
+def _domain_model(start=0, end=1):
+    def domain(knots, order):
+        n_control = len(knots) - order
+        if start is None:
+            return (float(knots[0]), float(knots[-1]))
+        return (float(knots[order - 1 + start]), float(knots[n_control - 1 + end]))
+    return domain
+
+
+teach(item_of(NOTEBOOK, "bspline-domain"),
+      Misconception("the indices are one too high: knots count from λ_0, so the domain is "
+                    "λ_{d-1} ... λ_{n+1}, not λ_d ... λ_{n+2}",
+                    model=_domain_model(start=1, end=2)),
+      Misconception("the whole knot range is not the domain: near its ends fewer than d "
+                    "blending functions are non-zero and they do not sum to 1",
+                    model=_domain_model(start=None)),
+      Misconception("the domain ends at λ_{n+1}, one knot after λ_n: with n+1 control points "
+                    "the last full set of d functions ends there",
+                    model=_domain_model(start=0, end=0)))
+
+
+def _affected_model(mistake):
+    def affected(i, n_control, order):
+        n = n_control - 1
+        if mistake == "all":
+            return list(range(i, i + order))
+        if mistake == "short":
+            return [j for j in range(i, i + order - 1) if order - 1 <= j <= n]
+        return [j for j in range(i - order // 2, i + order // 2 + 1) if order - 1 <= j <= n]
+    return affected
+
+
+teach(item_of(NOTEBOOK, "bspline-sections-affected"),
+      Misconception("spans outside the domain are no sections: keep only j = d-1 ... n",
+                    model=_affected_model("all")),
+      Misconception("B_{i,d} is non-zero on d spans, λ_i ... λ_{i+d}: one span is missing",
+                    model=_affected_model("short")),
+      Misconception("the support of B_{i,d} starts at λ_i and runs to the right: the spans are"
+                    " j = i ... i+d-1, not spans centred on i",
+                    model=_affected_model("centred")))
+
+teach(item_of(NOTEBOOK, "bspline-bezier-case"),
+      Misconception("a B-spline curve is approximating at any order; the natural spline "
+                    "passes through its points",
+                    when=chose(SPECIAL_OPTIONS[1])),
+      Misconception("the control graph is the lowest case, order 2 (degree 1); d = n+1 is the "
+                    "highest order",
+                    when=chose(SPECIAL_OPTIONS[2])),
+      Misconception("order d means degree d-1: with d = n+1 the degree is n",
+                    when=chose(SPECIAL_OPTIONS[3])))
+
+teach(item_of(NOTEBOOK, "bspline-endpoints"),
+      Misconception("a B-spline is approximating: its inner control points pull the curve "
+                    "without lying on it (several blending functions, each below 1, are "
+                    "non-zero there)",
+                    when=includes("all of them")),
+      Misconception("P_1 and P_5 are approached, not met: open-uniform knots make only one "
+                    "blending function equal to 1, and only at the ends of the domain",
+                    when=lambda got: includes("P_1")(got) or includes("P_5")(got)),
+      Misconception("repeating the end knots d times makes one blending function equal to 1 at"
+                    " each end of the domain: which control points does that pin the curve to?",
+                    when=includes("none of them")))
