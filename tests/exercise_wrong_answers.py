@@ -852,9 +852,12 @@ WRONG = {
     # 07-fractals
     "fractals-why": [lambda: "fractals are smooth, so they are easier to shade than polygons",
                      lambda: "a fractal is the exact solution of the physical equations of "
-                             "clouds and rivers"],
+                             "clouds and rivers",
+                     lambda: "fractals replace the projection of 3D objects onto the 2D screen"],
     "fractals-properties": [lambda: {"self-similarity"},
-                            lambda: {"self-similarity", "infinite detail", "smoothness"}],
+                            lambda: {"self-similarity", "infinite detail", "smoothness"},
+                            lambda: {"self-similarity", "infinite detail",
+                                     "a closed-form equation"}],
     "fractals-type-fern": [lambda: "self-similar", lambda: "statistically self-affine",
                            lambda: "invariant"],
     "fractals-classify": [

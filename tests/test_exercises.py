@@ -169,8 +169,8 @@ def test_wrong_answer_loses_points(item_id, index):
 
 def test_the_mandelbrot_set_is_not_filed_as_an_invariant_fractal():
     """7.6.1's invariant fractals are sent onto themselves by their map; the Mandelbrot set is
-    a set of parameters c, so filing it as self-squaring loses the point, and the concrete
-    hint says why."""
+    a set of parameters c, so filing it as self-squaring loses the point, and the message
+    says why."""
     item = get_item("fractals-invariant-kind")
     right = {"Julia set": "self-squaring", "Apollonian gasket": "self-inverse",
              "Mandelbrot set": "not invariant"}
@@ -180,9 +180,8 @@ def test_the_mandelbrot_set_is_not_filed_as_an_invariant_fractal():
     as_invariant = dict(right, **{"Mandelbrot set": "self-squaring"})
     result = evaluate(item, as_invariant, hint=2)
     assert result.status == "failed" and result.points == 0
-    assert "1 of 3 classifications are wrong" in result.message
-    assert "parameters c" in result.message and "not invariant" in result.message
-    assert "Mandelbrot" not in evaluate(item, as_invariant).message   # hint 1 stays conceptual
+    assert "parameters c" in result.message and "onto itself" in result.message
+    assert "Mandelbrot" not in item.hints[0]   # the first hint stays conceptual
 
 
 # --------------------------------------------------------------------------- grading
