@@ -718,6 +718,26 @@ def _newton_parts(points, target, lam):
     return gap, first, second
 
 
+def _curvature_no_cross(points, lam):             # |P''| / |P'|², no cross product
+    first, second = _bezier_derivatives(points, lam)
+    return float(np.linalg.norm(second) / np.linalg.norm(first) ** 2)
+
+
+def _classify_weakest(first, second):             # G1 before checking equal legs
+    p, q = _as_float(first), _as_float(second)
+    if np.linalg.norm(q[0] - p[3]) > 1e-9:
+        return "gap"
+    a, b = p[3] - p[2], q[1] - q[0]
+    if abs(a[0] * b[1] - a[1] * b[0]) < 1e-9 and a @ b > 0:
+        return "G1"
+    return "C0"
+
+
+def _newton_correction(points, target, lam):     # returns the step, not the new λ
+    gap, first, second = _newton_parts(points, target, lam)
+    return float(gap @ first / (first @ first + gap @ second))
+
+
 def _newton_gauss(points, target, lam):           # drops the (P - Q)·P'' term
     gap, first, _ = _newton_parts(points, target, lam)
     return float(lam - gap @ first / (first @ first))
@@ -918,16 +938,20 @@ WRONG = {
                  "a 4n x 4n linear system fixes the coefficients": "B-spline curve"},
     ],
     # 09-joins-and-smoothness
-    "joins-curvature": [_curvature_squared_speed, _curvature_polygon],
-    "joins-classify": [_classify_no_g1, _classify_either_way],
+    "joins-curvature": [_curvature_squared_speed, _curvature_polygon, _curvature_no_cross],
+    "joins-classify": [_classify_no_g1, _classify_either_way, _classify_weakest],
     "joins-collinear-leg": [lambda: JOIN_P[3] + (JOIN_P[3] - JOIN_P[2]) / 2.0,   # 1/β
-                            lambda: JOIN_P[3] - 2.0 * (JOIN_P[3] - JOIN_P[2])],  # backwards
+                            lambda: JOIN_P[3] - 2.0 * (JOIN_P[3] - JOIN_P[2]),   # backwards
+                            lambda: 2 * JOIN_P[3] - JOIN_P[2]],                  # the C1 leg
     "joins-c2-point": [lambda: JOIN_P[1] - 2 * JOIN_P[2] + 2 * JOIN_P[3],       # Q_0 - 2Q_1 forgotten
-                       lambda: 2 * JOIN_P[3] - JOIN_P[1]],                      # a mirror of P_1
-    "joins-newton-step": [_newton_gauss, _newton_sign],
-    "joins-comb": [lambda: "the natural spline", lambda: "the cubic B-spline"],
+                       lambda: 2 * JOIN_P[3] - JOIN_P[1],                       # a mirror of P_1
+                       lambda: 3 * JOIN_P[3] - 2 * JOIN_P[2]],                  # straight on
+    "joins-newton-step": [_newton_gauss, _newton_sign, _newton_correction],
+    "joins-comb": [lambda: "the natural spline", lambda: "the cubic B-spline",
+                   lambda: "all three"],
     "joins-frames": [lambda: "neither normal changes",
-                     lambda: "the rotation-minimising normal flips to the other side"],
+                     lambda: "the rotation-minimising normal flips to the other side",
+                     lambda: "both normals flip to the other side"],
 }
 
 

@@ -8,6 +8,7 @@ pieces in 7.4) but never measures a join; these items do, with
 import numpy as np
 
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import Misconception, chose, item_of, teach
 
 NOTEBOOK = Notebook("09-joins-and-smoothness")
 
@@ -103,7 +104,8 @@ NOTEBOOK.value(
     expected=lambda: np.asarray(P[3]) + 2.0 * (np.asarray(P[3]) - np.asarray(P[2])),
     hints=[
         "Q_0 = P_3, and Q_1 must lie on the line through P_2 and P_3, beyond P_3",
-        "Q_1 = P_3 + β (P_3 - P_2) with β = 2",
+        "Write Q_1 = P_3 + β (P_3 - P_2): which sign of β puts Q_1 beyond P_3, and which "
+        "size gives the new leg the length the question asks for?",
     ],
     covers=("7.8.6",),
 )
@@ -153,7 +155,8 @@ NOTEBOOK.function(
     covers=("7.8.6",),
 )
 
-COMB_OPTIONS = ("the natural spline", "the Catmull-Rom spline", "the cubic B-spline")
+COMB_OPTIONS = ("the natural spline", "the Catmull-Rom spline", "the cubic B-spline",
+                "all three")
 
 NOTEBOOK.choice(
     "joins-comb", 1, answer="the Catmull-Rom spline", options=COMB_OPTIONS,
@@ -164,7 +167,8 @@ NOTEBOOK.choice(
 
 FRAME_OPTIONS = ("the Frenet normal flips to the other side",
                  "the rotation-minimising normal flips to the other side",
-                 "neither normal changes")
+                 "neither normal changes",
+                 "both normals flip to the other side")
 
 NOTEBOOK.choice(
     "joins-frames", 1, answer="the Frenet normal flips to the other side",
@@ -175,3 +179,142 @@ NOTEBOOK.choice(
 )
 
 NOTEBOOK.manual("joins-explain", 3, covers=("7.8.4", "7.8.6"))
+
+
+def _derivatives(points, lam):
+    p = np.asarray(points, dtype=float)
+    d1, d2 = 3 * np.diff(p, axis=0), 6 * np.diff(p, 2, axis=0)
+    first = (1 - lam) ** 2 * d1[0] + 2 * lam * (1 - lam) * d1[1] + lam**2 * d1[2]
+    return first, (1 - lam) * d2[0] + lam * d2[1]
+
+
+def _cross(a, b):
+    return abs(a[0] * b[1] - a[1] * b[0]) if len(a) == 2 else np.linalg.norm(np.cross(a, b))
+
+
+def _curvature_model(mistake):
+    def kappa(points, lam):
+        first, second = _derivatives(points, lam)
+        if mistake == "legs":
+            first, second = first / 3, second / 6
+        if mistake == "no-cross":
+            return float(np.linalg.norm(second) / np.linalg.norm(first) ** 2)
+        power = 2 if mistake == "squared" else 3
+        return float(_cross(first, second) / np.linalg.norm(first) ** power)
+    return kappa
+
+
+teach(item_of(NOTEBOOK, "joins-curvature"),
+      Misconception("the speed is squared, not cubed: κ = |P' x P''| / |P'|³, so the result "
+                    "does not depend on how fast λ runs",
+                    model=_curvature_model("squared")),
+      Misconception("the hodograph's factors are missing: P' has the points 3(P_{i+1} - P_i) "
+                    "and P'' the points 6(P_{i+2} - 2P_{i+1} + P_i), not the bare differences",
+                    model=_curvature_model("legs")),
+      Misconception("|P''| / |P'|² counts the part of P'' along the tangent, which only "
+                    "changes the speed: take the cross product P' x P'' to keep the bending",
+                    model=_curvature_model("no-cross")))
+
+
+def _classify_model(mistake):
+    def classify(first, second):
+        p, q = np.asarray(first, dtype=float), np.asarray(second, dtype=float)
+        if np.linalg.norm(q[0] - p[3]) > 1e-9:
+            return "gap"
+        a, b = p[3] - p[2], q[1] - q[0]
+        parallel = abs(a[0] * b[1] - a[1] * b[0]) < 1e-9 * np.linalg.norm(a) * np.linalg.norm(b)
+        same_way = parallel and a @ b > 0
+        if mistake == "weakest" and same_way:
+            return "G1"
+        if np.allclose(a, b):
+            c2 = np.allclose(p[1] - 2 * p[2] + p[3], q[0] - 2 * q[1] + q[2])
+            return "C2" if c2 else "C1"
+        if mistake == "no-g1":
+            return "C0"
+        if mistake == "either-way":
+            return "G1" if parallel else "C0"
+        return "G1" if same_way else "C0"
+    return classify
+
+
+teach(item_of(NOTEBOOK, "joins-classify"),
+      Misconception("legs that point the same way but differ in length make a G1 join: the "
+                    "tangent's direction is continuous, its length is not",
+                    model=_classify_model("no-g1")),
+      Misconception("a leg that turns back (β < 0) makes a cusp, not a G1 join: the tangent "
+                    "must keep its direction, Q_1 - Q_0 = β (P_3 - P_2) with β > 0",
+                    model=_classify_model("either-way")),
+      Misconception("answer the strongest class that holds: equal legs are C1 (and maybe C2), "
+                    "which is more than G1",
+                    model=_classify_model("weakest")))
+
+_P = np.asarray(P, dtype=float)
+
+teach(item_of(NOTEBOOK, "joins-collinear-leg"),
+      Misconception("β was inverted: the new leg Q_1 - Q_0 is β times the old leg P_3 - P_2, "
+                    "so a longer leg needs β > 1",
+                    model=lambda: _P[3] + (_P[3] - _P[2]) / 2.0),
+      Misconception("Q_1 went back towards P_2: a G1 join needs β > 0, the leg continuing "
+                    "beyond P_3 in the same direction",
+                    model=lambda: _P[3] - 2.0 * (_P[3] - _P[2])),
+      Misconception("that is the C1 leg (β = 1, the same length): the question asks for a leg "
+                    "of another length, in line",
+                    model=lambda: 2 * _P[3] - _P[2]))
+
+teach(item_of(NOTEBOOK, "joins-c2-point"),
+      Misconception("Q_1 was left out of the second difference: C1 first fixes Q_1 = 2P_3 - "
+                    "P_2, then Q_0 - 2Q_1 + Q_2 = P_1 - 2P_2 + P_3 gives Q_2",
+                    model=lambda: _P[1] - 2 * _P[2] + 2 * _P[3]),
+      Misconception("the second difference changed sign: at a C2 join both pieces bend the "
+                    "same way, Q_0 - 2Q_1 + Q_2 = P_1 - 2P_2 + P_3 (mirroring P_1 reverses it)",
+                    model=lambda: 2 * _P[3] - _P[1]),
+      Misconception("a straight continuation makes the second derivative 0 at the join, but C2"
+                    " needs it equal to the first piece's, which is not 0 here",
+                    model=lambda: 3 * _P[3] - 2 * _P[2]))
+
+
+def _newton_model(mistake):
+    def step(points, target, lam):
+        curve = _bezier(points)
+        gap = curve(lam) - np.asarray(target, dtype=float)
+        d1, d2 = curve(lam, 1), curve(lam, 2)
+        f, slope = gap @ d1, d1 @ d1 + (0 if mistake == "gauss" else gap @ d2)
+        if mistake == "sign":
+            return float(lam + f / slope)
+        if mistake == "correction":
+            return float(f / slope)
+        return float(lam - f / slope)
+    return step
+
+
+teach(item_of(NOTEBOOK, "joins-newton-step"),
+      Misconception("the (P - Q)·P'' term of f'(λ) is missing: that is a Gauss-Newton step, "
+                    "not Newton's, and it converges more slowly when the curve bends",
+                    model=_newton_model("gauss")),
+      Misconception("the step goes the wrong way: Newton's method moves to λ - f(λ)/f'(λ)",
+                    model=_newton_model("sign")),
+      Misconception("that is the correction f(λ)/f'(λ); the function returns the new "
+                    "parameter, λ minus the correction",
+                    model=_newton_model("correction")))
+
+teach(item_of(NOTEBOOK, "joins-comb"),
+      Misconception("the natural spline is C2 at its points (7.3.1), so its curvature is "
+                    "continuous there",
+                    when=chose(COMB_OPTIONS[0])),
+      Misconception("a cubic B-spline with simple knots is C^{d-2} = C2: its curvature does "
+                    "not jump",
+                    when=chose(COMB_OPTIONS[2])),
+      Misconception("C2 joins keep the second derivative, so the curvature of two of the three"
+                    " is continuous at their points",
+                    when=chose(COMB_OPTIONS[3])))
+
+teach(item_of(NOTEBOOK, "joins-frames"),
+      Misconception("the Frenet normal points to the centre of curvature, which changes sides "
+                    "at an inflection",
+                    when=chose(FRAME_OPTIONS[2])),
+      Misconception("the rotation-minimising frame turns as little as it can about the "
+                    "tangent: it has no reason to flip at an inflection",
+                    when=chose(FRAME_OPTIONS[1])),
+      Misconception("only the Frenet normal follows the centre of curvature; the rotation-"
+                    "minimising normal is carried along without turning",
+                    when=chose(FRAME_OPTIONS[3])))
