@@ -1072,6 +1072,7 @@ WRONG.update({
     "nurbs-insertion-by-hand": [
         lambda: np.array([[0.0, 0.0], [1.0, 2.0], [4.0, 4.0], [7.0, 2.0], [8.0, 0.0]]),
         lambda: np.array([[0.0, 0.0], [2.0, 4.0], [4.0, 4.0], [7.0, 2.0], [8.0, 0.0]]),
+        lambda: np.array([[0.0, 0.0], [2.0, 4.0], [5.0, 4.0], [8.0, 0.0]]),   # no point added
     ],
     "nurbs-arc-weights": [lambda: (1.0, -0.5, 1.0),                  # cos δ, not cos(δ/2)
                           lambda: (1.0, 2 ** -0.5, 1.0),             # the quarter circle's
@@ -1081,5 +1082,6 @@ WRONG.update({
     "nurbs-bezier-pieces": [lambda: (5, 20), lambda: (8, 16), lambda: (4, 13)],
     "nurbs-chord-parameters": [_chord_unscaled, _chord_squared, _chord_uniform],
     "nurbs-equal-weights": [lambda: "the B-spline with every control point multiplied by 3",
-                            lambda: "no curve: the weights must sum to 1"],
+                            lambda: "no curve: the weights must sum to 1",
+                            lambda: "a circle through the control points"],
 })

@@ -9,14 +9,11 @@ import pytest
 import sympy
 
 import course
-from course.grading import check
-from course.grading import sandbox
+from course.grading import check, registry, sandbox
 from course.grading.feedback import evaluate
-from course.grading.items import Notebook
-from course.grading import registry
-from course.grading.items import case
-from course.grading.registry import get_item
+from course.grading.items import Notebook, case
 from course.grading.notebooks import nbgrader_metadata
+from course.grading.registry import get_item
 
 LAM = sympy.Symbol("lambda")
 FIXTURES = pathlib.Path(__file__).parent / "grading_fixtures"

@@ -26,6 +26,9 @@ message as before.
 import contextvars
 import copy
 import unicodedata
+import warnings
+
+import numpy as np
 
 from course.grading.sandbox import decode
 
@@ -93,7 +96,11 @@ class Misconception:
         if self.model is None:
             return False
         try:
-            wrong = self.model(*copy.deepcopy(case.args), **copy.deepcopy(case.kwargs))
+            # a model of a mistake may divide by zero where the mistake does: that is its
+            # answer, not a warning for whoever runs the grader
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                wrong = self.model(*copy.deepcopy(case.args), **copy.deepcopy(case.kwargs))
         except Exception:
             return False
         try:

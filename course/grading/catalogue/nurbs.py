@@ -10,7 +10,7 @@ import course.bspline_algorithms
 import course.fitting
 import course.nurbs
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import Misconception, teach
+from course.grading.misconceptions import Misconception, chose, entry, item_of, teach
 
 NOTEBOOK = Notebook("10-bspline-algorithms-and-nurbs")
 
@@ -119,8 +119,11 @@ NOTEBOOK.function(
     reference=_insertion_reference, cases=_insertion_cases,
     forbidden=_SPLINE_ONLY + ["course.bspline_algorithms:insert_knot",
                               "course.bspline_algorithms:refine_knots"],
-    hint="Boehm: with λ_k <= u < λ_{k+1} and s the multiplicity of u, only Q_i for "
-         "k-p+1 <= i <= k-s are new; α_i = (u - λ_i)/(λ_{i+p} - λ_i)",
+    hints=["Inserting a knot keeps the curve and adds one control point: only the points "
+           "whose blending functions straddle the new knot change, each moving onto a leg "
+           "of the old control graph",
+           "Boehm: with λ_k <= u < λ_{k+1} and s the multiplicity of u, only Q_i for "
+           "k-p+1 <= i <= k-s are new; α_i = (u - λ_i)/(λ_{i+p} - λ_i), p = d-1"],
     covers=("7.0.4",),
 )
 
@@ -128,14 +131,20 @@ NOTEBOOK.value(
     "nurbs-insertion-by-hand", 2,
     expected=lambda: course.bspline_algorithms.insert_knot(HAND_POINTS, 3, HAND_KNOTS,
                                                           HAND_KNOT)[0],
-    hint="Two points change; each lies on a leg of the control graph",
+    hints=["Inserting a knot keeps the curve; the points far from the new knot stay where "
+           "they are, the others move onto the legs of the old control graph",
+           "With p = d-1 = 2 and u = 1.5 in the span [λ_3, λ_4), work out which Q_i are new "
+           "and the ratio α_i = (u - λ_i)/(λ_{i+p} - λ_i) on each leg"],
     covers=("7.0.4",),
 )
 
 NOTEBOOK.value(
     "nurbs-arc-weights", 2,
     expected=lambda: (1.0, math.cos(math.radians(120) / 2), 1.0),  # cos(δ/2), δ = 120°
-    hint="For a single rational quadratic piece of sweep δ the middle weight is cos(δ/2)",
+    hints=["A rational quadratic draws a circular arc when the end weights are equal and the "
+           "middle weight matches how far the arc turns",
+           "Work it out for the quarter circle first (its middle weight is in the lesson), "
+           "then ask how that weight depends on the sweep δ: it is a cosine of part of δ"],
     covers=("7.0.3",),
 )
 
@@ -158,8 +167,10 @@ NOTEBOOK.function(
     cases=_rational_cases,
     forbidden=["course.nurbs:RationalBezierCurve", "course.nurbs:NURBSCurve",
                "course.bezier:BezierCurve"],
-    hint="Σ w_i P_i B_{i,n}(λ) divided by Σ w_j B_{j,n}(λ), with the Bernstein B_{i,n} of "
-         "eq. 7.12",
+    hints=["A weight pulls the curve towards its point; the curve must still be a weighted "
+           "average of the points, so the weights of eq. 7.11 are normalised at each λ",
+           "Σ w_i P_i B_{i,n}(λ) divided by Σ w_j B_{j,n}(λ), with the Bernstein B_{i,n} of "
+           "eq. 7.12"],
     covers=("7.0.3",),
 )
 
@@ -173,7 +184,10 @@ def _pieces_counts():
 
 NOTEBOOK.value(
     "nurbs-bezier-pieces", 2, expected=_pieces_counts,
-    hint="One piece per non-empty span; neighbouring pieces share their end point",
+    hints=["Bézier extraction gives one cubic piece per section of the curve; think about "
+           "what two neighbouring pieces have in common",
+           "Count the knot spans of positive width inside the domain λ_{d-1} ... λ_{n+1}, "
+           "then the control points: d per piece, the shared end points once"],
     covers=("7.0.3", "7.0.4"),
 )
 
@@ -189,7 +203,10 @@ NOTEBOOK.function(
     "nurbs-chord-parameters", 2, name="chord_parameters",
     reference=lambda points: course.fitting.parameters(points, "chord"),
     cases=_chord_cases, forbidden=["course.fitting:parameters"],
-    hint="ū_0 = 0, ū_k - ū_{k-1} proportional to |D_k - D_{k-1}|, and ū_m = 1",
+    hints=["Give the parameter steps the proportions of the distances between the data "
+           "points, so that it runs from 0 to 1",
+           "ū_0 = 0, ū_k - ū_{k-1} proportional to |D_k - D_{k-1}| (the length, not its "
+           "square), and ū_m = 1"],
     covers=("7.0.1",),
 )
 
@@ -200,8 +217,151 @@ EQUAL_OPTIONS = ("the B-spline with the same control points and knots",
 
 NOTEBOOK.choice(
     "nurbs-equal-weights", 1, answer=EQUAL_OPTIONS[0], options=EQUAL_OPTIONS,
-    hint="Try it: NURBSCurve(P, np.full(len(P), 3.0)) against BSplineCurve(P)",
+    hints=["Every weight appears in the numerator and in the denominator of the NURBS "
+           "formula",
+           "Try it: NURBSCurve(P, np.full(len(P), 3.0)) against BSplineCurve(P)"],
     covers=("7.0.4",),
 )
 
 NOTEBOOK.manual("nurbs-explain", 3, covers=("7.0.2", "7.0.4"))
+
+
+def _boehm_model(offset=0, start=0, keep_knots=False):
+    def insert(points, order, knots, knot):
+        points, knots = np.asarray(points, dtype=float), np.asarray(knots, dtype=float)
+        p = order - 1
+        k = int(np.searchsorted(knots, knot, side="right")) - 1
+        s = int(np.count_nonzero(knots == knot))
+        new = []
+        for i in range(len(points) + 1):
+            if i <= k - p - start:
+                new.append(points[i])
+            elif i >= k - s + 1:
+                new.append(points[i - 1])
+            else:
+                a = (knot - knots[i]) / (knots[min(i + p + offset, len(knots) - 1)] - knots[i])
+                new.append(a * points[i] + (1 - a) * points[i - 1])
+        return np.array(new), (knots if keep_knots else np.insert(knots, k + 1, knot))
+    return insert
+
+
+teach(item_of(NOTEBOOK, "nurbs-knot-insertion"),
+      Misconception("α_i uses λ_{i+d}: Boehm's ratio is (u - λ_i)/(λ_{i+p} - λ_i) with the "
+                    "degree p = d-1, not the order",
+                    model=_boehm_model(offset=1)),
+      Misconception("one point too many was blended: only Q_{k-p+1} ... Q_{k-s} are new, the "
+                    "points before them are kept as they are",
+                    model=_boehm_model(start=1)),
+      Misconception("the knot vector was returned unchanged: the new knot u goes into it, so "
+                    "there is one knot more for the one control point more",
+                    model=_boehm_model(keep_knots=True)))
+
+_HAND = (np.array(HAND_POINTS), 3, HAND_KNOTS, HAND_KNOT)
+
+def _midpoints_everywhere():
+    """Every leg of the old control graph cut in half (uniform-knot thinking)."""
+    points = np.array(HAND_POINTS)
+    return np.vstack([points[:1], (points[:-1] + points[1:]) / 2, points[-1:]])
+
+
+def _ratio_from_next_knot():
+    """The new point on the leg P_1 P_2 with α measured from λ_3 instead of λ_2."""
+    points = _boehm_model()(*_HAND)[0]
+    alpha = (HAND_KNOT - HAND_KNOTS[3]) / (HAND_KNOTS[4] - HAND_KNOTS[3])
+    points[2] = alpha * np.array(HAND_POINTS[2]) + (1 - alpha) * np.array(HAND_POINTS[1])
+    return points
+
+
+teach(item_of(NOTEBOOK, "nurbs-insertion-by-hand"),
+      Misconception("every leg was cut at its midpoint, as if the knots were uniform, and one "
+                    "point too many moved: only the Q_i with k-p+1 <= i <= k-s are new, each "
+                    "at its own ratio α_i",
+                    model=_midpoints_everywhere),
+      Misconception("the ratio on the leg P_1 P_2 is measured from the wrong knot: α_i = (u - "
+                    "λ_i)/(λ_{i+p} - λ_i) starts at λ_i",
+                    model=_ratio_from_next_knot),
+      Misconception("the curve keeps n+1 control points only with the old knots: inserting a "
+                    "knot adds exactly one control point",
+                    when=lambda got: np.shape(got) == np.shape(HAND_POINTS)))
+
+teach(item_of(NOTEBOOK, "nurbs-arc-weights"),
+      Misconception("the middle weight was taken as cos δ: it depends on half the sweep, and "
+                    "it must stay positive for an arc",
+                    model=lambda: (1.0, math.cos(math.radians(120)), 1.0)),
+      Misconception("that is the quarter circle's weight: a different sweep needs a different "
+                    "middle weight",
+                    model=lambda: (1.0, math.sqrt(0.5), 1.0)),
+      Misconception("the two end weights must be equal (and may be 1): a circular arc is "
+                    "symmetric about its middle control point",
+                    when=lambda got: isinstance(got, (tuple, list)) and len(got) == 3
+                    and abs(float(got[0]) - float(got[2])) > 1e-9))
+
+
+def _rational_model(mistake):
+    def point(points, weights, lam):
+        from math import comb
+
+        p, w = np.asarray(points, dtype=float), np.asarray(weights, dtype=float)
+        n = len(p) - 1
+        w = w**2 if mistake == "squared" else w
+        blend = np.array([comb(n, i) * lam**i * (1 - lam) ** (n - i) for i in range(n + 1)])
+        top = (blend * w) @ p
+        if mistake == "undivided":
+            return top
+        return top / (w.sum() if mistake == "weight-sum" else (blend * w).sum())
+    return point
+
+
+teach(item_of(NOTEBOOK, "nurbs-rational-bezier-point"),
+      Misconception("the denominator is missing: Σ w_i P_i B_{i,n} must be divided by Σ w_j "
+                    "B_{j,n}(λ), or the curve leaves the convex hull",
+                    model=_rational_model("undivided")),
+      Misconception("the division is by Σ w_j, a constant: it must be by Σ w_j B_{j,n}(λ), "
+                    "which changes with λ",
+                    model=_rational_model("weight-sum")),
+      Misconception("each weight enters once, as w_i: squaring them changes the curve",
+                    model=_rational_model("squared")))
+
+teach(item_of(NOTEBOOK, "nurbs-bezier-pieces"),
+      Misconception("neighbouring pieces share their end point: count each shared point once",
+                    when=entry(1, lambda v: v == 20)),
+      Misconception("there is one Bézier piece per section (non-empty knot span in the "
+                    "domain), not one per control point",
+                    when=entry(0, lambda v: v == 8)),
+      Misconception("the number of sections is off by one: with open-uniform knots there are "
+                    "n-d+2 spans of positive width in the domain",
+                    when=entry(0, lambda v: v in (4, 6))))
+
+
+def _chord_model(mistake):
+    def parameters(points):
+        d = np.asarray(points, dtype=float)
+        if mistake == "uniform":
+            return np.linspace(0.0, 1.0, len(d))
+        steps = np.linalg.norm(np.diff(d, axis=0), axis=1)
+        steps = steps**2 if mistake == "squared" else steps
+        total = np.concatenate([[0.0], np.cumsum(steps)])
+        return total if mistake == "unscaled" else total / total[-1]
+    return parameters
+
+
+teach(item_of(NOTEBOOK, "nurbs-chord-parameters"),
+      Misconception("the parameters were not scaled: divide the running length by the total "
+                    "length so that ū_m = 1",
+                    model=_chord_model("unscaled")),
+      Misconception("the steps are the distances |D_k - D_{k-1}|, not their squares",
+                    model=_chord_model("squared")),
+      Misconception("equal steps are the uniform parameters; chord length makes each step "
+                    "proportional to the distance between neighbouring data points",
+                    model=_chord_model("uniform")))
+
+teach(item_of(NOTEBOOK, "nurbs-equal-weights"),
+      Misconception("a common factor cancels between numerator and denominator: it does not "
+                    "scale the control points",
+                    when=chose(EQUAL_OPTIONS[1])),
+      Misconception("a NURBS curve is approximating like the B-spline it generalises; equal "
+                    "weights make it exactly that B-spline, not a circle",
+                    when=chose(EQUAL_OPTIONS[2])),
+      Misconception("the weights need not sum to 1: the denominator Σ w_j B_{j,d}(λ) "
+                    "normalises them at every λ",
+                    when=chose(EQUAL_OPTIONS[3])))

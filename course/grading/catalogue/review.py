@@ -4,8 +4,15 @@ import numpy as np
 
 import course
 from course.grading.items import Notebook, case
-from course.grading.misconceptions import (Misconception, entry, filed_as, includes, item_of,
-                                           lacks, teach)
+from course.grading.misconceptions import (
+    Misconception,
+    entry,
+    filed_as,
+    includes,
+    item_of,
+    lacks,
+    teach,
+)
 
 NOTEBOOK = Notebook("08-review")
 
