@@ -147,6 +147,42 @@ def test_algorithm_exercises_forbid_the_library_and_catch_it():
     assert caught >= 15
 
 
+def test_every_written_item_shows_its_full_rubric_under_the_question():
+    """The rubric under each written question is the catalogue's (criterion, points and the
+    whole text), in the exercise students get as in the solution."""
+    from course.grading.notebooks import RUBRIC_BEGIN, rubric_markdown
+
+    for item in _course_items():
+        if item.auto:
+            continue
+        assert item.rubric, f"{item.id} has no rubric"
+        for folder in (SOLUTIONS, EXERCISES):
+            nb = nbformat.read(folder / f"{item.notebook}.ipynb", as_version=4)
+            ids = [c.metadata.get("nbgrader", {}).get("grade_id") for c in nb.cells]
+            question = nb.cells[ids.index(item.id) - 1].source
+            assert RUBRIC_BEGIN.format(id=item.id) in question, (folder.name, item.id)
+            assert rubric_markdown(item) in question, (folder.name, item.id)
+            for criterion in item.rubric:
+                assert " ".join(criterion.text.split()).replace("|", "\\|") in question
+
+
+def test_a_changed_rubric_is_drift_that_build_exercises_check_reports(tmp_path):
+    from course.grading.notebooks import build_exercises
+
+    solutions = tmp_path / "solutions"
+    solutions.mkdir()
+    shutil.copy(SOLUTIONS / "06-bsplines.ipynb", solutions)
+    path = solutions / "06-bsplines.ipynb"
+    path.write_text(path.read_text(encoding="utf-8").replace(
+        "the two Bézier drawbacks it removes", "some drawbacks"), encoding="utf-8")
+    report = dict(build_exercises(solutions, tmp_path / "exercises", check=True))
+    assert report[path] == "differs"
+    build_exercises(solutions, tmp_path / "exercises")
+    assert "the two Bézier drawbacks it removes" in path.read_text(encoding="utf-8")
+    assert dict(build_exercises(solutions, tmp_path / "exercises", check=True)).get(
+        path, "unchanged") == "unchanged"
+
+
 # --------------------------------------------------------------------------- wrong answers
 
 

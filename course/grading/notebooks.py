@@ -32,6 +32,8 @@ import copy
 import pathlib
 import re
 
+from course.grading.results import format_points
+
 __all__ = [
     "CODE_STUB",
     "TEXT_STUB",
@@ -163,6 +165,64 @@ def clear_solutions(nb):
     return nb
 
 
+#: The markers around a written question's rubric; the lines between them are written by
+#: :func:`sync_rubrics` from the item's :class:`~course.grading.items.Criterion` list.
+RUBRIC_BEGIN = "<!-- rubric of {id}: written by python -m course build-exercises -->"
+RUBRIC_END = "<!-- end of rubric -->"
+_RUBRIC_LINE = re.compile(r"^\*Rubric:\*.*$", re.M)
+
+
+def rubric_markdown(item):
+    """The rubric of a written item as markdown: every criterion's points and full text."""
+    def cell(text):
+        return " ".join(str(text).split()).replace("|", "\\|")
+
+    total = format_points(item.points)
+    lines = [RUBRIC_BEGIN.format(id=item.id),
+             f"*Rubric* ({total} points; your instructor marks each criterion):", "",
+             "| criterion | points | a full-marks answer |", "|:--|--:|:--|"]
+    lines += [f"| `{c.id}` | {format_points(c.points)} | {cell(c.text)} |" for c in item.rubric]
+    lines.append(RUBRIC_END)
+    return "\n".join(lines)
+
+
+def sync_rubrics(nb, notebook_name):
+    """Write each written item's rubric under its question, from the catalogue.
+
+    The question is the markdown cell just before the item's answer cell. Its rubric is
+    the region between :data:`RUBRIC_BEGIN` and :data:`RUBRIC_END`, or a line starting
+    with ``*Rubric:*`` that marks where the rubric goes; a question with neither is left
+    alone. Returns ``(notebook, changed)``; the input is not changed.
+    """
+    from course.grading.registry import items_for
+
+    manual = {item.id: item for item in items_for(notebook_name)
+              if not item.auto and getattr(item, "rubric", ())}
+    nb = copy.deepcopy(nb)
+    changed = False
+    for index, cell in enumerate(nb.cells):
+        meta = _nbgrader(cell) or {}
+        item = manual.get(meta.get("grade_id"))
+        if item is None or cell.cell_type != "markdown" or index == 0:
+            continue
+        question = nb.cells[index - 1]
+        if question.cell_type != "markdown":
+            continue
+        text, block = _source(question), rubric_markdown(item)
+        begin = RUBRIC_BEGIN.format(id=item.id)
+        if begin in text and RUBRIC_END in text:
+            head, rest = text.split(begin, 1)
+            new = head + block + rest.split(RUBRIC_END, 1)[1]
+        elif _RUBRIC_LINE.search(text):
+            new = _RUBRIC_LINE.sub(lambda match: block, text, count=1)
+        else:
+            continue
+        if new != text:
+            question.source = new
+            changed = True
+    return nb, changed
+
+
 def exercise_text(nb):
     """The exercise notebook for solution notebook ``nb``, as the text written to disk."""
     import nbformat
@@ -174,12 +234,17 @@ def exercise_text(nb):
 def build_exercises(solutions_dir, exercises_dir, *, check=False):
     """Write ``exercises/`` from ``solutions/`` (or, with ``check``, only compare).
 
+    The rubric under each written question is first brought up to date in the solution
+    notebook itself (:func:`sync_rubrics`), so that solutions, exercises and nbgrader's
+    release all show the catalogue's criteria.
+
     Returns
     -------
     list of (pathlib.Path, str)
         Each exercise path with ``written``, ``unchanged``, ``differs`` (check: the
         file is not what would be written), ``missing`` (check: not there) or
-        ``stale`` (an exercise without a solution; removed unless checking).
+        ``stale`` (an exercise without a solution; removed unless checking); and each
+        solution whose rubrics were refreshed, ``written`` (or ``differs`` with check).
     """
     import nbformat
 
@@ -191,6 +256,15 @@ def build_exercises(solutions_dir, exercises_dir, *, check=False):
         exercises_dir.mkdir(parents=True, exist_ok=True)
     for source in sources:
         nb = nbformat.read(source, as_version=4)
+        nb, refreshed = sync_rubrics(nb, source.stem)
+        if refreshed:   # the rubric under a written question is the catalogue's
+            if check:
+                report.append((source, "differs"))
+            else:
+                text = nbformat.writes(nb, version=4)
+                source.write_text(text if text.endswith("\n") else text + "\n",
+                                  encoding="utf-8")
+                report.append((source, "written"))
         try:
             text = exercise_text(nb)
         except ValueError as exc:

@@ -183,8 +183,8 @@ NOTEBOOK.manual(
          "and eq. 7.15 with products of Bernstein polynomials"),
         ("properties", 1,
          "two properties shared with curves, e.g. the four corners, the border curves, the"
-         " convex hull, or that fixing one parameter gives a Bézier curve (without calling"
-         " the two families of curves orthogonal)"),
+         " convex hull, or that fixing one parameter gives a Bézier curve (the chapter's "
+         "'two sets of orthogonal Bézier curves' is accepted: one family per parameter)"),
     ],
     covers=("7.8.7",),
 )

@@ -178,7 +178,21 @@ NOTEBOOK.choice(
     covers=("7.8.6",),
 )
 
-NOTEBOOK.manual("joins-explain", 3, covers=("7.8.4", "7.8.6"))
+NOTEBOOK.manual(
+    "joins-explain", 3,
+    rubric=[
+        ("speed", 1,
+         "the speed |P'(λ)| changes along a B-spline (control points spaced unevenly make it "
+         "fast or slow), so equal steps in λ cover unequal distances"),
+        ("arc-length", 1,
+         "the arc length s(λ) = ∫ |P'| dλ measures distance; reparametrising chooses λ_i with "
+         "s(λ_i) = i L / N, so that every frame moves the same distance"),
+        ("newton", 1,
+         "each λ_i solves s(λ) - s* = 0; Newton's method needs s'(λ), which is the speed "
+         "|P'(λ)| itself, with s(λ) computed by quadrature of |P'|"),
+    ],
+    covers=("7.8.4", "7.8.6"),
+)
 
 
 def _derivatives(points, lam):

@@ -223,7 +223,24 @@ NOTEBOOK.choice(
     covers=("7.0.4",),
 )
 
-NOTEBOOK.manual("nurbs-explain", 3, covers=("7.0.2", "7.0.4"))
+NOTEBOOK.manual(
+    "nurbs-explain", 3,
+    rubric=[
+        ("insertion", 1,
+         "a new knot only enlarges the space of piecewise polynomials of degree d-1 (one "
+         "continuity condition fewer there), so the old curve is still in it and can be "
+         "written in the new basis; Boehm's rule gives the new control points as convex "
+         "combinations of the old ones"),
+        ("circle", 1,
+         "x(λ)² + y(λ)² = 1 cannot hold for polynomials that are not constant (the leading "
+         "powers do not cancel), while a rational quadratic with weights 1, cos θ, 1 "
+         "satisfies it identically"),
+        ("weights", 1,
+         "raising w_i pulls the curve towards P_i, lowering it pushes the curve away, and "
+         "multiplying every weight by the same number changes nothing"),
+    ],
+    covers=("7.0.2", "7.0.4"),
+)
 
 
 def _boehm_model(offset=0, start=0, keep_knots=False):
