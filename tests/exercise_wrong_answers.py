@@ -1085,3 +1085,50 @@ WRONG.update({
                             lambda: "no curve: the weights must sum to 1",
                             lambda: "a circle through the control points"],
 })
+
+
+# ------------------------------------------------- answers given with an explorer
+
+_START = [[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0], [7.0, 3.0],
+          [8.5, 1.0], [10.0, 2.5]]
+_J = [[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5]]
+_LEG = np.subtract(_J[3], _J[2])
+_THROUGH = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0]])
+
+
+def _through_at(lam):
+    """Move P_2 so that the curve passes through (3, 3) at ``lam`` (not at ½)."""
+    p = _THROUGH.copy()
+    weights = np.array([comb(4, i) * lam**i * (1 - lam) ** (4 - i) for i in range(5)])
+    p[2] = (np.array([3.0, 3.0]) - (weights @ p - weights[2] * p[2])) / weights[2]
+    return p.tolist()
+
+
+WRONG.update({
+    "joins-g1-explorer": [
+        lambda: _J + [(_J[3] + _LEG).tolist(), [5.0, -1.0], [6.0, 0.0]],        # C1
+        lambda: _J + [(_J[3] - 2 * _LEG).tolist(), [5.0, -1.0], [6.0, 0.0]],    # a cusp
+        lambda: _J + [[4.0, 1.5], [5.0, 1.0], [6.0, 0.0]],                      # as it came
+    ],
+    "bezier-through-point-explorer": [
+        lambda: [[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.5], [6.0, 1.0]],   # P_2 on T
+        lambda: _through_at(0.7),                                              # T at λ = 0.7
+        lambda: [[3.0, 3.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0]],   # P_0 moved
+    ],
+    "bspline-start-explorer": [
+        lambda: {"points": _START, "order": 2, "knots": [float(k) for k in range(10)]},
+        lambda: [0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0],  # d-1 copies
+        lambda: [float(k) for k in range(12)],                                 # uniform kept
+    ],
+    "nurbs-quarter-circle-explorer": [
+        lambda: [1.0, 1.0, 1.0],
+        lambda: [1.0, 2.0, 1.0],
+        lambda: [1.0, 0.5, 1.0],                                               # cos² 45°
+    ],
+    "fractals-minibrot-explorer": [
+        lambda: {"center": [-0.6, 0.0], "zoom": 1.0},
+        lambda: {"center": [-0.1, 0.2], "zoom": 10.0},                         # main cardioid
+        lambda: {"center": [-1.7549, 0.0], "zoom": 1e4},                       # inside the copy
+        lambda: {"center": [-1.9408, 0.0], "zoom": 3.0},                       # copies too small
+    ],
+})

@@ -94,7 +94,7 @@ def test_at_least_forty_auto_graded_items_of_every_kind():
     autos = _auto_items()
     assert len(autos) >= 40
     kinds = {item.kind for item in autos}
-    assert kinds == {"value", "function", "choice"}
+    assert kinds == {"value", "function", "choice", "explorer"}
     assert any(item.symbols for item in autos if item.kind == "value")  # SymPy answers
 
 

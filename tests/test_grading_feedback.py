@@ -270,7 +270,9 @@ def test_items_json_lists_every_item_with_its_rubric(capsys):
         d = listed[item.id]
         assert d["notebook"] == item.notebook and d["points"] == item.points
         assert d["notebook_kind"] in ("lesson", "exercise")
-        assert d["kind"] == ("auto" if item.auto else "manual")
+        assert d["kind"] == ("explorer" if item.kind == "explorer" else
+                             "auto" if item.auto else "manual")
+        assert d["auto"] == item.auto
         assert set(d["sample_questions"]) | set(d["objectives"]) == set(item.covers)
         assert all(q.startswith("7.8.") for q in d["sample_questions"])
         assert all(o.startswith("7.0.") for o in d["objectives"])

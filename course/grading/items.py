@@ -44,6 +44,7 @@ from course.grading.sandbox import DEFAULT_TIME_LIMIT, decode, encode
 __all__ = [
     "ChoiceItem",
     "Criterion",
+    "ExplorerItem",
     "FunctionItem",
     "Item",
     "ManualItem",
@@ -337,6 +338,54 @@ class ChoiceItem(ValueItem):
         if isinstance(got, (list, tuple)) and isinstance(expected, (set, frozenset)):
             got = set(got)
         return compare.compare_choice(expected, got, self.options)
+
+
+class ExplorerItem(ValueItem):
+    """An answer given by *doing*: the state of an explorer the student has moved.
+
+    The answer is an explorer of :mod:`course.widgets` (or its ``state()``, plain data:
+    control points, weights, knots, a view). ``check(id, explorer)`` grades the live
+    explorer; the batch grader rebuilds it from the notebook's cells like any other answer,
+    so a saved widget state is never read. The state is judged by ``validate(state)``, a
+    property of the result (the join is G1, the arc is a quarter circle) computed in the
+    grader, never by trusting what the explorer reports about itself.
+
+    Parameters
+    ----------
+    validate : callable
+        ``validate(state) -> hint or None``; the state is the explorer's ``state()`` dict,
+        or the plain data the exercise asks for (the points, the knots, the weights).
+    """
+
+    kind = "explorer"
+
+    def __init__(self, item_id, points, notebook, *, validate, **kw):
+        super().__init__(item_id, points, notebook, expected=lambda: None, **kw)
+        self.validate = validate
+
+    def request(self):
+        return {"mode": "state", "forbidden": list(self.forbidden),
+                "time_limit": self.time_limit}
+
+    def compare(self, expected, got):
+        try:
+            return self.validate(got)
+        except (KeyError, TypeError, ValueError, IndexError) as exc:
+            return f"this explorer state cannot be graded here ({type(exc).__name__}: {exc})"
+
+    def _judge(self, outcome):
+        verdict = self._common(outcome)
+        if verdict is not None:
+            return verdict
+        entries = outcome.get("entries", [])
+        if not entries:
+            return self._lost(outcome)
+        problem = self._entry_problem(entries[0], outcome)
+        if problem is not None:
+            return problem
+        got = decode(entries[0]["value"])
+        hint = self.compare(None, got)
+        return self.wrong(hint) if hint else self.result("passed")
 
 
 class FunctionItem(Item):
@@ -700,6 +749,10 @@ class Notebook:
         """A multiple choice, or a classification when ``answer`` is a dict."""
         return self.add(ChoiceItem(item_id, points, self.name, answer=answer,
                                    options=options, **kw))
+
+    def explorer(self, item_id, points, *, validate, **kw):
+        """An answer read from an explorer's state; see :class:`ExplorerItem`."""
+        return self.add(ExplorerItem(item_id, points, self.name, validate=validate, **kw))
 
     def manual(self, item_id, points, **kw):
         """A free-text answer graded by the instructor; see :class:`ManualItem`."""

@@ -1,14 +1,16 @@
 """``python -m course items [--json] [--notebook NAME]``: every graded item, in one list.
 
 For each item: its id, its notebook and whether that is a lesson or an exercise, its
-points, whether it is graded automatically (``auto``) or by the instructor (``manual``),
+points, whether it is graded automatically (``auto``; ``explorer`` for an answer read from
+an explorer's state) or by the instructor (``manual``),
 the sample questions of 7.8 and the objectives of 7.0 it covers and, for a written
 answer, its rubric (the criteria the instructor marks with ``grade --manual``).
 
 The text form groups the items by notebook; ``--json`` writes one object::
 
     {"items": [{"id": ..., "notebook": ..., "notebook_kind": "exercise", "points": 2,
-                "kind": "manual", "type": "manual", "sample_questions": ["7.8.1"],
+                "kind": "manual", "type": "manual", "auto": false,
+                "sample_questions": ["7.8.1"],
                 "objectives": [], "hints": 0,
                 "rubric": [{"criterion": ..., "points": 1, "text": ...}, ...]}, ...],
      "notebooks": [{"name": ..., "kind": ..., "items": 8, "points": 15,
@@ -39,8 +41,10 @@ def describe_item(item):
         "notebook": item.notebook,
         "notebook_kind": item.notebook_kind,
         "points": item.points,
-        "kind": "auto" if item.auto else "manual",
+        # an answer read from an explorer's state is graded automatically too ("auto")
+        "kind": "explorer" if item.kind == "explorer" else ("auto" if item.auto else "manual"),
         "type": item.kind,
+        "auto": item.auto,
         "sample_questions": [t for t in item.covers if t in SAMPLE_QUESTIONS],
         "objectives": [t for t in item.covers if t in OBJECTIVES],
         "hints": len(item.hints),
@@ -61,7 +65,7 @@ def items_table(items=None):
             "auto_points": 0, "manual_points": 0})
         nb["items"] += 1
         nb["points"] += d["points"]
-        nb[d["kind"] + "_points"] += d["points"]
+        nb[("auto" if d["auto"] else "manual") + "_points"] += d["points"]
     return {"items": described, "notebooks": list(notebooks.values()),
             "total_points": sum(d["points"] for d in described)}
 

@@ -258,7 +258,8 @@ def run_request(answer, request):
         The student's answer: a value, a function, ``None``/``...``, or
         :data:`MISSING` when the grader could not find the answer's name.
     request : dict
-        ``mode`` (``"value"`` or ``"function"``), ``cases`` (for functions: a list of
+        ``mode`` (``"value"``, ``"function"``, or ``"state"``: the answer is an explorer
+        whose ``state()`` is taken as the value), ``cases`` (for functions: a list of
         ``{"args": encoded list, "kwargs": encoded dict}``), ``forbidden`` (library
         specs ``"module:qualname"``) and ``time_limit`` in seconds.
 
@@ -277,6 +278,16 @@ def run_request(answer, request):
         return {"status": "missing"}
     if answer is None or answer is Ellipsis:
         return {"status": "empty"}
+    if mode == "state":   # an explorer item: its state() is the value, plain data
+        mode = "value"
+        state = getattr(type(answer), "state", None)
+        if callable(state) and not isinstance(answer, dict):
+            try:
+                answer = answer.state()
+            except Exception as exc:
+                return {"status": "ran", "entries": [{"error": type(exc).__name__,
+                                                      "message": str(exc)[:200]}],
+                        "timed_out": False, "elapsed": 0.0, "library": []}
     callable_answer = _is_function(answer) or (mode == "function" and callable(answer))
     if mode == "value" and not callable_answer:
         try:

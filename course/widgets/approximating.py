@@ -142,6 +142,11 @@ class BezierExplorer(_CurveExplorer):
                              f"{len(self.points) - 1}; got {i}")
         self._set_points(np.delete(self.points, i, axis=0), i)
 
+    def state(self):
+        """The explorer's state as plain data: the control points and the marked λ."""
+        return {"explorer": "bezier", "points": self.points.tolist(),
+                "lam": float(self.lam.value)}
+
 
 def bezier_explorer(points=None, lam=0.5, samples=1000, hull=True, backend=None):
     """Explore 7.4: the de Casteljau construction at λ, the convex hull and the degree.
@@ -287,6 +292,12 @@ class BSplineExplorer(_CurveExplorer):
     def _on_kind(self, kind):
         self.knots.disabled = kind != "edited"
         self._rebuild()
+
+    def state(self):
+        """The explorer's state as plain data: control points, order and knot vector."""
+        return {"explorer": "bspline", "points": self.points.tolist(),
+                "order": int(self.curve.order),
+                "knots": [float(k) for k in self.curve.knots]}
 
 
 def bspline_explorer(points=None, order=4, knots="open-uniform", samples=1000, backend=None):

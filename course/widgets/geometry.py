@@ -142,6 +142,12 @@ class JoinExplorer(_CurveExplorer):
         self._update_derivatives()
         self.redraw()
 
+    def state(self):
+        """The explorer's state as plain data: the seven control points of the two cubic
+        pieces (P_0 ... P_3, then Q_1 ... Q_3 after the shared P_3 = Q_0) and the join's
+        class as shown."""
+        return {"explorer": "join", "points": self.points.tolist(), "join": self.label}
+
 
 def join_explorer(points=None, backend=None):
     """Explore a join: C0, G1, C1 or C2, from the control points next to the joint.

@@ -105,6 +105,13 @@ class NURBSExplorer(_CurveExplorer):
         with self.muted():
             self.weight.value = float(self.weights[i])
 
+    def state(self):
+        """The explorer's state as plain data: control points, weights, order and knots."""
+        return {"explorer": "nurbs", "points": self.points.tolist(),
+                "weights": [float(w) for w in self.weights],
+                "order": int(self.curve.order),
+                "knots": [float(k) for k in self.curve.knots]}
+
 
 def nurbs_explorer(points=None, weights=None, order=None, knots=None, samples=600,
                    backend=None):

@@ -373,3 +373,72 @@ teach(item_of(NOTEBOOK, "bezier-split"),
       Misconception("the two halves are two curves: return them as a tuple (left points, right"
                     " points), each of shape (n+1, dim)",
                     when=lambda got: isinstance(got, np.ndarray)))
+
+
+#: The Bézier explorer's task: a curve from P_0 to P_4 (kept fixed) through TARGET at λ = ½.
+THROUGH_START = [[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0]]
+TARGET = (3.0, 3.0)
+#: Within 0.05 of TARGET (under 1 % of the curve's size, a pixel or two on screen).
+TARGET_TOLERANCE = 0.05
+
+
+def _through_points(state):
+    points = np.asarray(state["points"] if isinstance(state, dict) else state, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 2 or len(points) < 2:
+        raise ValueError(f"expected control points as rows (x, y), got shape {points.shape}")
+    return points
+
+
+def _ends_kept(state):
+    points = _through_points(state)
+    return bool(np.allclose(points[0], THROUGH_START[0]) and
+                np.allclose(points[-1], THROUGH_START[-1]))
+
+
+def _miss(state):
+    points = _through_points(state)
+    return float(np.linalg.norm(course.bezier.BezierCurve(points)(0.5) - TARGET))
+
+
+def _validate_through(state):
+    if not _ends_kept(state):
+        return "P_0 and the last control point must stay where they started"
+    miss = _miss(state)
+    if miss > TARGET_TOLERANCE:
+        return f"P(½) is {miss:.2f} away from the target"
+    return None
+
+
+def _control_point_on_target(state):
+    points = _through_points(state)
+    return bool(np.any(np.linalg.norm(points[1:-1] - TARGET, axis=1) < TARGET_TOLERANCE))
+
+
+def _passes_elsewhere(state):
+    curve = course.bezier.BezierCurve(_through_points(state))
+    samples = curve(np.linspace(0.0, 1.0, 401))
+    return bool(np.min(np.linalg.norm(samples - TARGET, axis=1)) <= TARGET_TOLERANCE)
+
+
+teach(NOTEBOOK.explorer(
+    "bezier-through-point-explorer", 2,
+    validate=_validate_through,
+    hints=[
+        "P(½) is a weighted average of all the control points; the inner ones weigh most",
+        "At λ = ½ the weights are C(n, i)/2^n: moving P_i by a vector moves P(½) by C(n, i)/2^n "
+        "times that vector, so the middle point moves it most",
+    ],
+    covers=("7.8.6", "7.0.3"),
+),
+    Misconception("an inner control point was put on the target: a Bézier curve does not pass "
+                  "through its inner control points, it is only pulled towards them",
+                  when=lambda s: _ends_kept(s) and _control_point_on_target(s)
+                  and _miss(s) > TARGET_TOLERANCE),
+    Misconception("the curve passes through the target, but at another λ: the task asks for "
+                  "P(½) itself",
+                  when=lambda s: _ends_kept(s) and _passes_elsewhere(s)
+                  and _miss(s) > TARGET_TOLERANCE),
+    Misconception("an end point was moved: the curve must still start at P_0 and end at the "
+                  "last control point where they were, only the inner points may move",
+                  when=lambda s: not _ends_kept(s)),
+)

@@ -457,3 +457,64 @@ teach(item_of(NOTEBOOK, "bspline-endpoints"),
       Misconception("repeating the end knots d times makes one blending function equal to 1 at"
                     " each end of the domain: which control points does that pin the curve to?",
                     when=includes("none of them")))
+
+
+#: The B-spline explorer's task: 8 points, order 4, uniform knots to start with.
+START_POINTS = [[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0], [7.0, 3.0],
+                [8.5, 1.0], [10.0, 2.5]]
+START_ORDER = 4
+
+
+def _start_state(answer):
+    """The explorer's state, or a knot list (with the task's points and order)."""
+    if isinstance(answer, dict):
+        return answer
+    return {"points": START_POINTS, "order": START_ORDER, "knots": list(answer)}
+
+
+def _start_curve(state):
+    state = _start_state(state)
+    return course.bspline.BSplineCurve(np.asarray(state.get("points", START_POINTS), float),
+                                       order=int(state.get("order", START_ORDER)),
+                                       knots=np.asarray(state["knots"], dtype=float))
+
+
+def _validate_start(state):
+    state = _start_state(state)
+    if int(state.get("order", START_ORDER)) != START_ORDER:
+        return f"keep the order d = {START_ORDER}; change the knots"
+    if not np.allclose(np.asarray(state.get("points", START_POINTS), float), START_POINTS):
+        return "keep the control points where they are; change the knots"
+    curve = _start_curve(state)
+    start = curve(curve.domain[0])
+    gap = float(np.linalg.norm(start - np.asarray(START_POINTS[0])))
+    # rounding of one evaluation, relative to the curve's size (about 10)
+    return None if gap <= 1e-8 else "the curve does not start at P_0 yet"
+
+
+def _leading_copies(state):
+    knots = np.asarray(_start_state(state)["knots"], dtype=float)
+    return int(np.count_nonzero(knots == knots[0]))
+
+
+teach(NOTEBOOK.explorer(
+    "bspline-start-explorer", 2,
+    validate=_validate_start,
+    hints=[
+        "The curve starts where its domain starts, λ_{d-1}: make one blending function "
+        "equal to 1 there",
+        "B_{0,d}(λ_{d-1}) = 1 when the first knot is repeated often enough: how many copies"
+        " does order d need? Edit the knot text box, not the order",
+    ],
+    covers=("7.8.8", "7.0.4"),
+),
+    Misconception("the order was lowered: at order 2 the curve is the control graph, which "
+                  "starts at P_0 with any knots; keep d = 4 and change the knots",
+                  when=lambda s: int(_start_state(s).get("order", START_ORDER)) < START_ORDER),
+    Misconception("the first knot is repeated d-1 times (the degree): it takes d copies, the "
+                  "order, for B_{0,d} to be 1 where the domain starts",
+                  when=lambda s: _leading_copies(s) == START_ORDER - 1),
+    Misconception("with no repeated first knot the curve starts at a blend of P_0 ... P_{d-2}"
+                  ": repeat the first knot",
+                  when=lambda s: _leading_copies(s) == 1),
+)

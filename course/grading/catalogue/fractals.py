@@ -1,5 +1,7 @@
 """Items of ``07-fractals.ipynb`` (sections 7.6, 7.6.1)."""
 
+import functools
+
 import numpy as np
 
 import course
@@ -386,3 +388,106 @@ teach(item_of(NOTEBOOK, "fractals-midpoint"),
       Misconception("the levels are counted from 0: the first displacements have standard "
                     "deviation r^1, not r^0 = 1",
                     model=_midpoint_model("early")))
+
+
+#: Minibrots on the real axis: the period and a seed of each nucleus, left of the main
+#: cardioid's period-doubling cascade (the leftmost component of each period is primitive:
+#: a small copy of the whole set, not a bulb of a larger component).
+MINIBROT_SEEDS = ((3, -1.7549), (4, -1.9408), (5, -1.9854))
+#: The explorer's view is 440 x 360 pixels: its half-height is this part of its half-width.
+VIEW_ASPECT = 360 / 440
+
+
+def _nucleus(period, seed):
+    """The c with f_c^p(0) = 0 near ``seed``, by Newton's method on c."""
+    c = complex(seed)
+    for _ in range(60):
+        z, dz = 0j, 0j
+        for _ in range(period):
+            z, dz = z * z + c, 2 * z * dz + 1
+        step = z / dz
+        c -= step
+        if abs(step) < 1e-15:
+            break
+    return c
+
+
+def _size(period, c):
+    """A minibrot's size from its nucleus (the estimate of Heiland-Allen's atom domains)."""
+    z, slope, beta = 0j, 1 + 0j, 1 + 0j
+    for _ in range(1, period):
+        z = z * z + c
+        slope = 2 * z * slope
+        beta = beta + 1 / slope
+    return abs(1 / (beta * slope * slope))
+
+
+@functools.lru_cache(maxsize=1)
+def minibrots():
+    """(period, nucleus, size) of the minibrots a window may be zoomed onto."""
+    out = []
+    for period, seed in MINIBROT_SEEDS:
+        c = _nucleus(period, seed)
+        out.append((period, c, _size(period, c)))
+    return tuple(out)
+
+
+def _window(state):
+    if not isinstance(state, dict):
+        raise TypeError("expected the explorer, or a dict with 'center' and 'zoom'")
+    cx, cy = (float(v) for v in state["center"])
+    half = float(state.get("half_width", 1.5 / float(state["zoom"])))
+    return cx, cy, half
+
+
+def _in_window(state, c):
+    cx, cy, half = _window(state)
+    return abs(c.real - cx) <= half and abs(c.imag - cy) <= VIEW_ASPECT * half
+
+
+def _framed(state):
+    """The minibrots in the window, with how the window's half-width compares to each."""
+    return [(period, _window(state)[2] / size) for period, c, size in minibrots()
+            if _in_window(state, c)]
+
+
+def _validate_minibrot(state):
+    framed = _framed(state)
+    if not framed:
+        return "no minibrot's centre is in this window"
+    if all(ratio > 25 for _, ratio in framed):
+        return "a minibrot is in the window but too small to see: zoom in further"
+    if all(ratio < 0.5 for _, ratio in framed):
+        return "the window is inside the minibrot: zoom out until its outline shows"
+    return None
+
+
+def _in_main_body(state):
+    cx, cy, _ = _window(state)
+    c = complex(cx, cy)
+    return abs(1 - (1 - 4 * c) ** 0.5) <= 1 or abs(c + 1) <= 0.25
+
+
+teach(NOTEBOOK.explorer(
+    "fractals-minibrot-explorer", 2,
+    validate=_validate_minibrot,
+    hints=[
+        "Infinite detail includes small copies of the whole set; they sit in the filaments "
+        "and along the needle that runs left of the set on the real axis",
+        "Centre the view on the real axis left of -1.75 and zoom in by steps, keeping the "
+        "small black shape with a cardioid and a disc in view",
+    ],
+    covers=("7.8.10", "7.8.11", "7.0.5"),
+),
+    Misconception("the window shows the whole set: the minibrots are far too small to see at "
+                  "this zoom",
+                  when=lambda s: _window(s)[2] >= 0.75),
+    Misconception("the centre of the view is in the main body of the set (its cardioid or "
+                  "the disc of period 2), not on a separate small copy",
+                  when=lambda s: _window(s)[2] < 0.75 and _in_main_body(s)),
+    Misconception("the window is inside the minibrot's black body: zoom out until the whole "
+                  "copy, cardioid and bulbs, shows",
+                  when=lambda s: bool(_framed(s)) and all(r < 0.5 for _, r in _framed(s))),
+    Misconception("a minibrot is in the window but too small to see: zoom in on it",
+                  when=lambda s: bool(_framed(s)) and all(r > 25 for _, r in _framed(s))),
+)

@@ -332,3 +332,64 @@ teach(item_of(NOTEBOOK, "joins-frames"),
       Misconception("only the Frenet normal follows the centre of curvature; the rotation-"
                     "minimising normal is carried along without turning",
                     when=chose(FRAME_OPTIONS[3])))
+
+
+#: The join explorer's starting points: two cubic pieces sharing P_3 = Q_0 (a C0 join).
+JOIN_START = [[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5], [4.0, 1.5], [5.0, 1.0],
+              [6.0, 0.0]]
+
+#: A hand on the sliders or the mouse places a leg to within about a degree; legs within
+#: this angle count as in line. Lengths must differ by 5 % for the join not to be C1.
+ANGLE_TOLERANCE = np.radians(1.0)
+LENGTH_DIFFERENCE = 0.05
+
+
+def _join_state(answer):
+    return answer if isinstance(answer, dict) else {"points": answer}
+
+
+def _legs(state):
+    points = np.asarray(_join_state(state)["points"], dtype=float)
+    if points.shape != (7, 2):
+        raise ValueError(f"expected the seven points P_0 ... P_3 = Q_0, Q_1 ... Q_3, got an "
+                         f"array of shape {points.shape}")
+    before, after = points[3] - points[2], points[4] - points[3]
+    cos = before @ after / (np.linalg.norm(before) * np.linalg.norm(after))
+    return before, after, float(np.arccos(np.clip(cos, -1.0, 1.0)))
+
+
+def _validate_g1(state):
+    before, after, angle = _legs(state)
+    ratio = np.linalg.norm(after) / np.linalg.norm(before)
+    if angle > ANGLE_TOLERANCE:
+        return (f"the two legs at the join meet at {np.degrees(angle):.1f}°: the tangent "
+                "turns there")
+    if abs(ratio - 1) < LENGTH_DIFFERENCE:
+        return "the legs are equal: that join is C1"
+    return None
+
+
+def _in_line(state):
+    return _legs(state)[2] <= ANGLE_TOLERANCE
+
+
+teach(NOTEBOOK.explorer(
+    "joins-g1-explorer", 2,
+    validate=_validate_g1,
+    hints=[
+        "G1 keeps the direction of the tangent at the join but not its length",
+        "Keep P_2, P_3 and Q_1 on one line with P_3 between them, and make the leg Q_1 - "
+        "P_3 clearly longer or shorter than P_3 - P_2",
+    ],
+    covers=("7.8.6",),
+),
+    Misconception("the legs are equal and in line: that is C1 (the tangent vectors agree), "
+                  "more than G1 asks; make one leg longer or shorter",
+                  when=lambda s: _in_line(s) and _validate_g1(s) is not None),
+    Misconception("the second leg points back towards P_2: legs in line but opposite make a "
+                  "cusp, and G1 needs Q_1 - Q_0 = β (P_3 - P_2) with β > 0",
+                  when=lambda s: _legs(s)[2] >= np.pi - ANGLE_TOLERANCE),
+    Misconception("the legs at the join are not in line, so the tangent turns there (a C0 "
+                  "join): put P_2, P_3 and Q_1 on one straight line",
+                  when=lambda s: ANGLE_TOLERANCE < _legs(s)[2] < np.pi - ANGLE_TOLERANCE),
+)

@@ -382,3 +382,66 @@ teach(item_of(NOTEBOOK, "nurbs-equal-weights"),
       Misconception("the weights need not sum to 1: the denominator Σ w_j B_{j,d}(λ) "
                     "normalises them at every λ",
                     when=chose(EQUAL_OPTIONS[3])))
+
+
+#: The NURBS explorer's task: one quadratic piece over these points, weights 1, w, 1.
+QUARTER_POINTS = [[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+QUARTER_KNOTS = [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]
+#: A radius within 1e-3 of 1 everywhere: the middle weight right to about 0.3 %.
+RADIUS_TOLERANCE = 1e-3
+
+
+def _quarter_state(answer):
+    if isinstance(answer, dict):
+        return answer
+    return {"points": QUARTER_POINTS, "weights": list(answer), "order": 3,
+            "knots": QUARTER_KNOTS}
+
+
+def _radius_error(state):
+    state = _quarter_state(state)
+    curve = course.nurbs.NURBSCurve(np.asarray(state["points"], float), state["weights"],
+                                    order=int(state["order"]),
+                                    knots=np.asarray(state["knots"], float))
+    radius = np.linalg.norm(curve(np.linspace(*curve.domain, 201)), axis=1)
+    return float(np.max(np.abs(radius - 1.0)))
+
+
+def _middle_weight(state):
+    weights = _quarter_state(state)["weights"]
+    return float(weights[1]) / float(weights[0])
+
+
+def _validate_quarter(state):
+    state = _quarter_state(state)
+    if not np.allclose(np.asarray(state["points"], float), QUARTER_POINTS):
+        return "keep the three control points; only the middle weight changes"
+    weights = [float(w) for w in state["weights"]]
+    if len(weights) != 3 or abs(weights[0] - weights[2]) > 1e-12:
+        return "keep the two end weights equal (as they started, at 1)"
+    error = _radius_error(state)
+    return None if error <= RADIUS_TOLERANCE else (
+        f"the arc's distance from the centre is off by up to {error:.3f}")
+
+
+teach(NOTEBOOK.explorer(
+    "nurbs-quarter-circle-explorer", 2,
+    validate=_validate_quarter,
+    hints=[
+        "With all weights 1 the curve is a parabola that bulges outside the circle; the "
+        "middle weight controls how hard P_1 pulls",
+        "Watch the point at λ = ½: P(½) = (P_0 + 2w P_1 + P_2)/(2 + 2w) must lie at distance "
+        "1 from the origin; solve that for w and set the weight of P_1",
+    ],
+    covers=("7.0.3",),
+),
+    Misconception("all weights 1 is the plain quadratic Bézier curve, a parabola, which bulges"
+                  " outside the circle: lower the middle weight",
+                  when=lambda s: abs(_middle_weight(s) - 1.0) < 1e-6),
+    Misconception("the middle weight is too large: a larger weight pulls the curve towards "
+                  "P_1, further outside the circle",
+                  when=lambda s: _middle_weight(s) > 1.0 + 1e-6),
+    Misconception("0.5 is the middle weight of a 120° arc (the cosine of half of 120°): a "
+                  "quarter circle sweeps 90°",
+                  when=lambda s: abs(_middle_weight(s) - 0.5) < 1e-3),
+)
