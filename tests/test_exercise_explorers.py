@@ -89,6 +89,12 @@ def test_a_live_explorer_is_graded_from_its_state(item_id, capsys):
         explorer.close()
 
 
+def test_the_grader_reads_the_mandelbrot_view_as_the_explorer_draws_it():
+    from course.grading.catalogue import fractals
+
+    assert fractals.HALF_WIDTH == widgets.fractals.MandelbrotExplorer.HALF_WIDTH
+
+
 def test_an_explorer_that_fails_to_report_its_state_is_an_error_not_a_crash(capsys):
     class Broken:
         def state(self):

@@ -642,12 +642,9 @@ class MandelbrotExplorer(Explorer):
         super().close()
 
     def state(self):
-        """The explorer's state as plain data: the view's centre c, zoom and half-width."""
-        zoom = float(self.zoom.value)
-        return {"explorer": "mandelbrot",
-                "center": [float(self.center_x.value), float(self.center_y.value)],
-                "zoom": zoom, "half_width": self.HALF_WIDTH / zoom,
-                "max_iter": int(self.max_iter.value)}
+        """The view as plain data: its centre c, zoom and max_iter."""
+        return {"center": [float(self.center_x.value), float(self.center_y.value)],
+                "zoom": float(self.zoom.value), "max_iter": int(self.max_iter.value)}
 
 
 def mandelbrot_explorer(center=(-0.6, 0.0), zoom=1.0, max_iter=None, backend=None):

@@ -394,8 +394,10 @@ teach(item_of(NOTEBOOK, "fractals-midpoint"),
 #: cardioid's period-doubling cascade (the leftmost component of each period is primitive:
 #: a small copy of the whole set, not a bulb of a larger component).
 MINIBROT_SEEDS = ((3, -1.7549), (4, -1.9408), (5, -1.9854))
-#: The explorer's view is 440 x 360 pixels: its half-height is this part of its half-width.
+#: The explorer's view is 440 x 360 pixels: its half-height is this part of its half-width,
+#: which is HALF_WIDTH / zoom (``course.widgets.fractals.MandelbrotExplorer.HALF_WIDTH``).
 VIEW_ASPECT = 360 / 440
+HALF_WIDTH = 1.5
 
 
 def _nucleus(period, seed):
@@ -436,7 +438,7 @@ def _window(state):
     if not isinstance(state, dict):
         raise TypeError("expected the explorer, or a dict with 'center' and 'zoom'")
     cx, cy = (float(v) for v in state["center"])
-    half = float(state.get("half_width", 1.5 / float(state["zoom"])))
+    half = HALF_WIDTH / float(state["zoom"])
     return cx, cy, half
 
 
