@@ -72,18 +72,6 @@ def _moments(points, diagonal=4.0, scale=6.0):
     return m
 
 
-def _moments_rhs_3(points):                       # 3 instead of 6 on the right
-    return _moments(points, scale=3.0)
-
-
-def _moments_diag_2(points):                      # 2 instead of 4 on the diagonal
-    return _moments(points, diagonal=2.0)
-
-
-def _moments_interior_only(points):               # drops the two zero end rows
-    return _moments(points)[1:-1]
-
-
 def _natural_point(points, u, coefficient_error=None):
     p = _as_float(points)
     n = len(p) - 1
@@ -154,24 +142,6 @@ M_H = sympy.Matrix([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]])
 BOUNDARY = sympy.Matrix([[0, 0, 0, 1], [1, 1, 1, 1], [0, 0, 1, 0], [3, 2, 1, 0]])
 
 
-def _segment_swapped_tangents(p0, p1, t0, t1, lam):
-    h = (2 * lam**3 - 3 * lam**2 + 1, -2 * lam**3 + 3 * lam**2,
-         lam**3 - 2 * lam**2 + lam, lam**3 - lam**2)
-    return h[0] * _as_float(p0) + h[1] * _as_float(p1) + h[2] * _as_float(t1) + h[3] * _as_float(t0)
-
-
-def _segment_sign_error(p0, p1, t0, t1, lam):     # H_3 = λ² - λ³
-    h = (2 * lam**3 - 3 * lam**2 + 1, -2 * lam**3 + 3 * lam**2,
-         lam**3 - 2 * lam**2 + lam, lam**2 - lam**3)
-    return sum(w * _as_float(v) for w, v in zip(h, (p0, p1, t0, t1)))
-
-
-def _segment_ascending(p0, p1, t0, t1, lam):      # M_H applied to [1, λ, λ², λ³]
-    row = np.array([1, lam, lam**2, lam**3])
-    weights = row @ np.array(M_H.tolist(), dtype=float)
-    return sum(w * _as_float(v) for w, v in zip(weights, (p0, p1, t0, t1)))
-
-
 def _tangents_full_chord(points):                 # forgets the factor 1/2
     p = _as_float(points)
     t = np.empty_like(p)
@@ -224,23 +194,6 @@ def _interval_transposed(p0, p1, t0, t1, a, b, t):  # M_H transposed
 # ------------------------------------------------------------------ 04-bezier-curves
 
 
-def _bernstein_swapped(i, n, lam):                # (1-λ) and λ exchanged in eq. 7.14
-    if i == n:
-        return lam**n
-    if i == 0:
-        return (1 - lam) ** n
-    return (lam * _bernstein_swapped(i, n - 1, lam)
-            + (1 - lam) * _bernstein_swapped(i - 1, n - 1, lam))
-
-
-def _bernstein_no_binomial(i, n, lam):
-    return lam**i * (1 - lam) ** (n - i)
-
-
-def _bernstein_reversed(i, n, lam):               # B_{i,n}(1-λ)
-    return comb(n, i) * (1 - lam) ** i * lam ** (n - i)
-
-
 def _bernstein_plain(i, n, lam):
     return comb(n, i) * lam**i * (1 - lam) ** (n - i) if 0 <= i <= n else 0.0
 
@@ -278,27 +231,6 @@ def _tangent_end_formula(points, lam):            # the end tangent n(P_1 - P_0)
     p = _as_float(points)
     q = _last_level(p, lam)
     return ((1 - lam) * q[0] + lam * q[1], (len(p) - 1) * (p[1] - p[0]))
-
-
-def _casteljau_reversed(points, lam):
-    level = _as_float(points)
-    while len(level) > 1:
-        level = lam * level[:-1] + (1 - lam) * level[1:]
-    return level[0]
-
-
-def _casteljau_one_level(points, lam):            # stops after one level
-    level = _as_float(points)
-    level = (1 - lam) * level[:-1] + lam * level[1:]
-    return level.mean(axis=0)
-
-
-def _casteljau_polyline(points, lam):             # walks the control graph instead
-    p = _as_float(points)
-    n = len(p) - 1
-    s = lam * n
-    i = min(int(s), n - 1)
-    return (1 - (s - i)) * p[i] + (s - i) * p[i + 1]
 
 
 BEZIER_M = sympy.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]])
@@ -357,25 +289,6 @@ GRID = np.array([
 
 def _bern(n, t):
     return np.array([comb(n, k) * t**k * (1 - t) ** (n - k) for k in range(n + 1)])
-
-
-def _surface_swapped(grid, lam, gam):             # λ with j, γ with i
-    g = _as_float(grid)
-    m, n = g.shape[0] - 1, g.shape[1] - 1
-    return np.einsum("i,j,ijk->k", _bern(m, gam), _bern(n, lam), g)
-
-
-def _surface_sum_not_product(grid, lam, gam):     # B_i(λ) + B_j(γ), halved
-    g = _as_float(grid)
-    m, n = g.shape[0] - 1, g.shape[1] - 1
-    w = 0.5 * (_bern(m, lam)[:, None] / (n + 1) + _bern(n, gam)[None, :] / (m + 1))
-    return np.einsum("ij,ijk->k", w, g)
-
-
-def _surface_bilinear(grid, lam, gam):            # only the four corners
-    g = _as_float(grid)
-    return ((1 - lam) * (1 - gam) * g[0, 0] + (1 - lam) * gam * g[0, -1]
-            + lam * (1 - gam) * g[-1, 0] + lam * gam * g[-1, -1])
 
 
 WEIGHTS = np.outer(_bern(2, 0.5), _bern(3, 0.25))
@@ -618,33 +531,6 @@ def _power_one_based(z0, c, power, max_iter):             # counts from 1
 
 def _power_radius_one(z0, c, power, max_iter):            # the unit disc
     return _power_orbit(complex(z0), c, power, max_iter, radius=1.0)
-
-
-def _escape_one_based(z0, c, max_iter):                 # counts from 1
-    z = complex(z0)
-    for k in range(1, max_iter + 1):
-        if abs(z) > 2:
-            return k
-        z = z * z + c
-    return max_iter
-
-
-def _escape_radius_one(z0, c, max_iter):                # escape radius 1
-    z = complex(z0)
-    for k in range(max_iter):
-        if abs(z) > 1:
-            return k
-        z = z * z + c
-    return max_iter
-
-
-def _escape_mandelbrot(z0, c, max_iter):                # swaps the roles of z0 and c
-    z = 0j
-    for k in range(max_iter):
-        if abs(z) > 2:
-            return k
-        z = z * z + complex(z0)
-    return max_iter
 
 
 # ------------------------------------------------------------------ 08-review
@@ -974,20 +860,6 @@ def _de_boor(points, order, knots, lam, offset=0, swap=False):
             alphas = [1 - a for a in alphas]
         work = [(1 - a) * left + a * right for left, right, a in zip(work[:-1], work[1:], alphas)]
     return work[0]
-
-
-def _de_boor_order_offset(points, order, knots, lam):   # λ_{i+d} instead of λ_{i+d-r}
-    return _de_boor(points, order, knots, lam, offset=1)
-
-
-def _de_boor_swapped(points, order, knots, lam):         # α and 1-α exchanged
-    return _de_boor(points, order, knots, lam, swap=True)
-
-
-def _de_boor_average(points, order, knots, lam):         # the mean of the active points
-    points, knots = _as_float(points), [float(k) for k in knots]
-    j = _span(knots, order, len(points), lam)
-    return points[j - order + 1:j + 1].mean(axis=0)
 
 
 def _rational_unweighted(points, weights, order, knots, lam):   # weights dropped
