@@ -69,6 +69,43 @@ def test_each_wrong_answer_gets_its_own_message_naming_the_mistake(item_id):
         seen[named[0]] = index
 
 
+def test_teach_names_the_mistake_that_explains_most_of_a_function_answer():
+    from course.grading.items import Notebook, case
+    from course.grading.misconceptions import Misconception, teach
+
+    item = Notebook("test-misconceptions").function(
+        "test-misconceptions-double", 1, name="double", reference=lambda x: 2 * x,
+        cases=lambda rng: [case(0), case(1), case(2), case(3)])
+    teach(item,
+          Misconception("squared: the first failing input agrees, the others do not",
+                        model=lambda x: x * x),
+          Misconception("added one: it agrees wherever the answer is wrong",
+                        model=lambda x: 2 * x + 1),
+          Misconception("a type, not a value", raises="TypeError"))
+    assert evaluate(item, lambda x: 2 * x).passed                    # a right answer stays right
+    plus_one = evaluate(item, lambda x: 2 * x + 1)
+    assert "added one" in plus_one.message and "double(0)" in plus_one.message
+    # x*x is right at 0 and 2 and wrong at 1 and 3, where only the squared model agrees
+    squared = evaluate(item, lambda x: x * x)
+    assert "squared" in squared.message and "double(1)" in squared.message
+    assert "a type" in evaluate(item, lambda x: None + 1).message
+    assert "got" in evaluate(item, lambda x: 3 * x + 5).message      # no match: generic
+
+
+def test_teach_on_a_value_item_keeps_the_generic_hint_for_an_unknown_mistake():
+    from course.grading.items import Notebook
+    from course.grading.misconceptions import Misconception, entry, teach
+
+    item = teach(Notebook("test-misconceptions").value(
+        "test-misconceptions-pair", 1, expected=lambda: (3, 4)),
+        Misconception("the first count is the number of points", when=entry(0, lambda v: v == 4)),
+        Misconception("swapped", model=(4, 3)))
+    assert evaluate(item, (3, 4)).passed
+    assert evaluate(item, (4, 3)).message.startswith("the first count")   # the first that fits
+    assert evaluate(item, (4, 4)).message.startswith("the first count")
+    assert "not right" in evaluate(item, (3, 5)).message
+
+
 # --------------------------------------------------------------------------- no leaks
 
 

@@ -20,7 +20,11 @@ item the misconception that explains most of the answer's results is named, at t
 input that fails, as a unit test would; for a value item
 it never contains the expected value. Everything else about the item (points, hints,
 statuses) is unchanged, and an answer that matches no misconception gets the generic
-message as before.
+message as before. (``teach`` sets the comparison, and for a function item the per-case
+judgement, on the item object itself; the item classes are not changed.)
+
+The models run in the grader's process on the item's own inputs, only for an answer that
+is wrong, never in a student's process.
 """
 
 import contextvars
@@ -204,12 +208,13 @@ def _teach_value(item):
     item.compare = compare
 
 
-#: The misconceptions of the function answer being judged, best first (one judgement at a
-#: time per thread or task).
-_RANKED = contextvars.ContextVar("ranked_misconceptions", default=())
+#: The judgement of a function answer in progress (one at a time per thread or task): its
+#: outcome, and once a case fails, the misconceptions ranked for it.
+_JUDGING = contextvars.ContextVar("judging_function_answer", default=None)
 
 
 def _teach_function(item):
+    """Wrap the item's per-case judgement (on this item only, not its class)."""
     judge = type(item)._judge.__get__(item)
     judge_case = type(item)._judge_case.__get__(item)
     base = type(item).compare.__get__(item)
@@ -224,17 +229,20 @@ def _teach_function(item):
         return tuple(m for hits, _, m in sorted(scores, key=lambda s: s[:2]) if hits < 0)
 
     def diagnosed_judge(outcome):
-        token = _RANKED.set(ranked(outcome))
+        token = _JUDGING.set({"outcome": outcome, "ranked": None})
         try:
             return judge(outcome)
         finally:
-            _RANKED.reset(token)
+            _JUDGING.reset(token)
 
     def diagnosed_case(c, expected, entry, outcome, where):
         verdict = judge_case(c, expected, entry, outcome, where)
-        if verdict is None or verdict.status != "failed":
+        judging = _JUDGING.get()
+        if verdict is None or verdict.status != "failed" or judging is None:
             return verdict
-        for m in _RANKED.get():
+        if judging["ranked"] is None:   # only a wrong answer pays for running the models
+            judging["ranked"] = ranked(judging["outcome"])
+        for m in judging["ranked"]:
             if m.matches_case(base, c, entry):
                 return item.wrong(f"{where}: {m.message}")
         return verdict
