@@ -214,7 +214,7 @@ def sync_rubrics(nb, notebook_name):
             head, rest = text.split(begin, 1)
             new = head + block + rest.split(RUBRIC_END, 1)[1]
         elif _RUBRIC_LINE.search(text):
-            new = _RUBRIC_LINE.sub(lambda match: block, text, count=1)
+            new = _RUBRIC_LINE.sub(lambda match, block=block: block, text, count=1)
         else:
             continue
         if new != text:
