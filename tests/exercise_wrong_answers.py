@@ -997,6 +997,11 @@ WRONG.update({
         lambda: [1.0, 2.0, 1.0],
         lambda: [1.0, 0.5, 1.0],                                               # cos² 45°
     ],
+    "hermite-straight-explorer": [
+        lambda: [[0.0, 0.0], [0.0, 0.0]],                                      # at rest
+        lambda: [[8.0, 4.0], [8.0, 4.0]],                                      # twice as long
+        lambda: [[2.0, 2.0], [2.0, -2.0]],                                     # as it came
+    ],
     "fractals-minibrot-explorer": [
         lambda: {"center": [-0.6, 0.0], "zoom": 1.0},
         lambda: {"center": [-0.1, 0.2], "zoom": 10.0},                         # main cardioid

@@ -383,6 +383,11 @@ class HermiteExplorer(_CurveExplorer):
     def _pick(self, j):
         super()._pick(j % len(self.points))
 
+    def state(self):
+        """The explorer's state as plain data: the points P_k and the tangents DP_k."""
+        return {"explorer": "hermite", "points": self.points.tolist(),
+                "tangents": self.tangents.tolist()}
+
 
 def hermite_explorer(points=None, tangents=None, samples=1000, catmull_rom=True, backend=None):
     """Explore 7.3.2: a Hermite spline, its tangents DP_k and its blending functions.

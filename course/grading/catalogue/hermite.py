@@ -258,3 +258,79 @@ teach(item_of(NOTEBOOK, "hermite-continuity"),
       Misconception("the tangent vectors are equal, length included, not only in direction: "
                     "that is more than G1",
                     when=chose(CONTINUITY_OPTIONS[3])))
+
+
+#: The Hermite explorer's task: one segment from P_0 to P_1, tangents to be chosen.
+STRAIGHT_POINTS = [[0.0, 0.0], [4.0, 2.0]]
+STRAIGHT_START = [[2.0, 2.0], [2.0, -2.0]]
+#: Within 1 % of the segment's length of the uniform motion along it (a pixel or two).
+STRAIGHT_TOLERANCE = 0.01
+
+
+def _straight_state(answer):
+    if isinstance(answer, dict):
+        return answer
+    return {"points": STRAIGHT_POINTS, "tangents": answer}
+
+
+def _tangents_of(state):
+    tangents = np.asarray(_straight_state(state)["tangents"], dtype=float)
+    if tangents.shape != (2, 2):
+        raise ValueError(f"expected two tangents (x, y), got shape {tangents.shape}")
+    return tangents
+
+
+def _uniform_miss(state):
+    state = _straight_state(state)
+    points = np.asarray(state["points"], dtype=float)
+    spline = course.hermite.HermiteSpline(points, _tangents_of(state))
+    lam = np.linspace(0.0, 1.0, 201)
+    uniform = points[0] + lam[:, None] * (points[1] - points[0])
+    return float(np.max(np.linalg.norm(spline(lam) - uniform, axis=1)))
+
+
+def _chord():
+    return np.subtract(STRAIGHT_POINTS[1], STRAIGHT_POINTS[0])
+
+
+def _along_chord(state):
+    """Each tangent parallel to the segment (either way), to within a degree."""
+    chord = _chord()
+    tangents = _tangents_of(state)
+    cross = np.abs(tangents[:, 0] * chord[1] - tangents[:, 1] * chord[0])
+    return bool(np.all(cross <= np.radians(1.0) * np.linalg.norm(tangents, axis=1)
+                       * np.linalg.norm(chord)))
+
+
+def _validate_straight(state):
+    if not np.allclose(np.asarray(_straight_state(state)["points"], float), STRAIGHT_POINTS):
+        return "keep P_0 and P_1 where they are; change the tangents"
+    miss = _uniform_miss(state)
+    if miss > STRAIGHT_TOLERANCE * np.linalg.norm(_chord()):
+        return (f"the segment is up to {miss:.2f} away from a uniform motion along the "
+                "straight line")
+    return None
+
+
+teach(NOTEBOOK.explorer(
+    "hermite-straight-explorer", 2,
+    validate=_validate_straight,
+    hints=[
+        "A point that moves along the straight line at constant speed has the same velocity"
+        " at every λ, at the two ends too",
+        "The tangents DP_0 and DP_1 are the velocity dP/dλ at the ends; over λ from 0 to 1 "
+        "a uniform motion covers the whole segment P_1 - P_0",
+    ],
+    covers=("7.8.5", "7.0.1"),
+),
+    Misconception("with zero tangents the point starts and stops at rest: the path is straight"
+                  " but the speed is not constant (it eases in and out)",
+                  when=lambda s: bool(np.allclose(_tangents_of(s), 0.0))),
+    Misconception("the tangents lie along the segment, but their length (or sense) is not the "
+                  "velocity of a uniform motion over λ from 0 to 1",
+                  when=lambda s: not np.allclose(_tangents_of(s), 0.0) and _along_chord(s)),
+    Misconception("a tangent leaves the line through P_0 and P_1, which bends the segment: "
+                  "both must point along it",
+                  when=lambda s: not np.allclose(_tangents_of(s), 0.0)
+                  and not _along_chord(s)),
+)
