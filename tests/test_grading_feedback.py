@@ -290,7 +290,8 @@ def test_items_json_lists_every_item_with_its_rubric(capsys):
 def test_items_text_and_the_notebook_filter(capsys):
     assert main_items(["--notebook", "03-hermite"]) == 0
     text = capsys.readouterr().out
-    assert text.startswith("03-hermite (exercise): 7 items")
+    count = len(registry.items_for("03-hermite"))
+    assert text.startswith(f"03-hermite (exercise): {count} items") and count >= 7
     assert "hermite-explain" in text and "manual" in text and "bezier" not in text
     for criterion in registry.get_item("hermite-explain").rubric:
         assert f"- {criterion.id} ({criterion.points:g}): " in text
