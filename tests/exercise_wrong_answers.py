@@ -997,6 +997,11 @@ WRONG.update({
         lambda: [1.0, 2.0, 1.0],
         lambda: [1.0, 0.5, 1.0],                                               # cos² 45°
     ],
+    "natural-straight-explorer": [
+        lambda: [[0.0, 0.0], [1.0, 1.0], [2.5, 2.5], [3.0, 3.0]],              # on the line
+        lambda: [[0.0, 0.0], [1.0, 1.0], [2.5, 0.5], [3.0, 3.0]],              # as it came
+        lambda: [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 4.0]],              # P_3 moved
+    ],
     "hermite-straight-explorer": [
         lambda: [[0.0, 0.0], [0.0, 0.0]],                                      # at rest
         lambda: [[8.0, 4.0], [8.0, 4.0]],                                      # twice as long

@@ -23,7 +23,8 @@ from course.grading.feedback import evaluate
 from course.grading.registry import all_items, get_item
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-EXPLORER_ITEMS = {"hermite-straight-explorer": "03-hermite",
+EXPLORER_ITEMS = {"natural-straight-explorer": "02-natural-splines",
+                  "hermite-straight-explorer": "03-hermite",
                   "bezier-through-point-explorer": "04-bezier-curves",
                   "bspline-start-explorer": "06-bsplines",
                   "fractals-minibrot-explorer": "07-fractals",
@@ -38,6 +39,9 @@ def _explorer(item_id):
     """The explorer of the exercise, as the notebook builds it (before any dragging)."""
     if item_id == "joins-g1-explorer":
         return widgets.join_explorer(JOIN_START, backend="static")
+    if item_id == "natural-straight-explorer":
+        return widgets.natural_spline_explorer([[0.0, 0.0], [1.0, 1.0], [2.5, 0.5],
+                                                [3.0, 3.0]], backend="static")
     if item_id == "hermite-straight-explorer":
         return widgets.hermite_explorer([[0.0, 0.0], [4.0, 2.0]],
                                         tangents=[[2.0, 2.0], [2.0, -2.0]], backend="static")
@@ -59,6 +63,8 @@ def _do_the_task(item_id, explorer):
     if item_id == "joins-g1-explorer":
         p = np.array(JOIN_START)
         explorer.move_point(4, p[3] + 2 * (p[3] - p[2]))
+    elif item_id == "natural-straight-explorer":
+        explorer.move_point(2, [2.0, 2.0])
     elif item_id == "hermite-straight-explorer":
         explorer.set_tangent(0, [4.0, 2.0])
         explorer.set_tangent(1, [4.0, 2.0])

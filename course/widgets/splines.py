@@ -161,6 +161,11 @@ class NaturalSplineExplorer(_CurveExplorer):
         self._points_changed(self.index.value)
         self.redraw()
 
+    def state(self):
+        """The explorer's state as plain data: the points and the parametrization."""
+        return {"explorer": "natural", "points": self.points.tolist(),
+                "parametrization": self.parametrization.value}
+
 
 def natural_spline_explorer(points=None, samples=1000, parametrization="uniform", backend=None):
     """Explore 7.3.1: the natural spline has no local control.

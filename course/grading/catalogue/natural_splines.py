@@ -332,3 +332,71 @@ teach(item_of(NOTEBOOK, "natural-end-condition"),
       Misconception("cubic pieces already fix the interior conditions; the two missing "
                     "conditions belong at the ends, not at P_1 and P_{n-1}",
                     when=chose(END_OPTIONS[3])))
+
+
+#: The natural spline explorer's task: move P_2 only, so that the spline is the straight
+#: line from P_0 to P_3 run at constant speed (uniform parameters).
+LINE_START = [[0.0, 0.0], [1.0, 1.0], [2.5, 0.5], [3.0, 3.0]]
+#: Within 1 % of the line's length of the uniform motion along it (a pixel or two).
+LINE_TOLERANCE = 0.01
+
+
+def _line_points(answer):
+    points = answer["points"] if isinstance(answer, dict) else answer
+    points = np.asarray(points, dtype=float)
+    if points.shape != (4, 2):
+        raise ValueError(f"expected the four points P_0 ... P_3, got shape {points.shape}")
+    return points
+
+
+def _others_kept(state):
+    points = _line_points(state)
+    return bool(np.allclose(np.delete(points, 2, axis=0), np.delete(LINE_START, 2, axis=0)))
+
+
+def _line_miss(state):
+    points = _line_points(state)
+    u = np.linspace(0.0, 3.0, 301)
+    uniform = points[0] + (u / 3.0)[:, None] * (points[3] - points[0])
+    return float(np.max(np.linalg.norm(course.natural.NaturalSpline(points)(u) - uniform,
+                                       axis=1)))
+
+
+def _p2_on_line(state):
+    points = _line_points(state)
+    chord, offset = points[3] - points[0], points[2] - points[0]
+    return abs(chord[0] * offset[1] - chord[1] * offset[0]) <= 1e-3 * (chord @ chord)
+
+
+def _validate_line(state):
+    if isinstance(state, dict) and state.get("parametrization", "uniform") != "uniform":
+        return "keep the chapter's uniform parameters (one unit of u per segment)"
+    if not _others_kept(state):
+        return "move P_2 only; P_0, P_1 and P_3 stay where they are"
+    miss = _line_miss(state)
+    length = float(np.linalg.norm(np.subtract(LINE_START[3], LINE_START[0])))
+    if miss > LINE_TOLERANCE * length:
+        return f"the spline is up to {miss:.2f} away from the uniform motion along the line"
+    return None
+
+
+teach(NOTEBOOK.explorer(
+    "natural-straight-explorer", 2,
+    validate=_validate_line,
+    hints=[
+        "A motion along a line at constant speed has second derivative 0 everywhere: which "
+        "conditions of 7.3.1 does it meet, and so when is it the natural spline?",
+        "With uniform parameters each segment takes one unit of u: a constant speed covers "
+        "equal distances in equal steps of u",
+    ],
+    covers=("7.8.4", "7.0.1"),
+),
+    Misconception("P_2 is on the line but not where it should be: the path is straight, but "
+                  "with one unit of u per segment unequal spacing makes the speed change",
+                  when=lambda s: _others_kept(s) and _p2_on_line(s)),
+    Misconception("P_2 is off the line, and that bends every segment of the natural spline, "
+                  "not only the two next to P_2 (no local control)",
+                  when=lambda s: _others_kept(s) and not _p2_on_line(s)),
+    Misconception("other points were moved: only P_2 may move, P_0, P_1 and P_3 stay",
+                  when=lambda s: not _others_kept(s)),
+)
