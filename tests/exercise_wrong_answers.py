@@ -961,6 +961,15 @@ WRONG.update({
 
 # ------------------------------------------------- answers given with an explorer
 
+def _hill_with(change):
+    u, v = np.meshgrid(np.linspace(0.0, 3.0, 4), np.linspace(0.0, 3.0, 4), indexing="ij")
+    heights = np.array([[0.0, 0.5, 0.5, 0.0], [0.5, 2.5, 1.5, 0.5],
+                        [0.5, 1.0, 2.5, 0.5], [0.0, 0.5, 0.5, 0.0]])
+    grid = np.stack([u, v, heights], axis=-1)
+    change(grid)
+    return grid.tolist()
+
+
 _START = [[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0], [7.0, 3.0],
           [8.5, 1.0], [10.0, 2.5]]
 _J = [[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5]]
@@ -996,6 +1005,11 @@ WRONG.update({
         lambda: [1.0, 1.0, 1.0],
         lambda: [1.0, 2.0, 1.0],
         lambda: [1.0, 0.5, 1.0],                                               # cos² 45°
+    ],
+    "surface-centre-explorer": [
+        lambda: _hill_with(lambda g: g[1:3, 1:3, 2].fill(2.0)),               # inner at z = 2
+        lambda: _hill_with(lambda g: g[1, 1].__setitem__(slice(0, 3), [1.5, 1.5, 6.0])),
+        lambda: _hill_with(lambda g: g[0, :, 2].__iadd__(3.0)),                 # border raised
     ],
     "natural-straight-explorer": [
         lambda: [[0.0, 0.0], [1.0, 1.0], [2.5, 2.5], [3.0, 3.0]],              # on the line

@@ -24,6 +24,7 @@ from course.grading.registry import all_items, get_item
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 EXPLORER_ITEMS = {"natural-straight-explorer": "02-natural-splines",
+                  "surface-centre-explorer": "05-bezier-surfaces",
                   "hermite-straight-explorer": "03-hermite",
                   "bezier-through-point-explorer": "04-bezier-curves",
                   "bspline-start-explorer": "06-bsplines",
@@ -39,6 +40,8 @@ def _explorer(item_id):
     """The explorer of the exercise, as the notebook builds it (before any dragging)."""
     if item_id == "joins-g1-explorer":
         return widgets.join_explorer(JOIN_START, backend="static")
+    if item_id == "surface-centre-explorer":
+        return widgets.bezier_surface_explorer(example="hill", backend="static")
     if item_id == "natural-straight-explorer":
         return widgets.natural_spline_explorer([[0.0, 0.0], [1.0, 1.0], [2.5, 0.5],
                                                 [3.0, 3.0]], backend="static")
@@ -63,6 +66,11 @@ def _do_the_task(item_id, explorer):
     if item_id == "joins-g1-explorer":
         p = np.array(JOIN_START)
         explorer.move_point(4, p[3] + 2 * (p[3] - p[2]))
+    elif item_id == "surface-centre-explorer":
+        lift = (2.0 - explorer.surface(0.5, 0.5)[2]) / (0.75 * 0.75)
+        for i in (1, 2):
+            for j in (1, 2):
+                explorer.move_point(i, j, explorer.grid[i, j] + (0.0, 0.0, lift))
     elif item_id == "natural-straight-explorer":
         explorer.move_point(2, [2.0, 2.0])
     elif item_id == "hermite-straight-explorer":

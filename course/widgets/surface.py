@@ -96,6 +96,10 @@ class BezierSurfaceExplorer(Explorer):
         self.controls = [self.row, self.col, self.x, self.y, self.z]
         self._finish()
 
+    def state(self):
+        """The explorer's state as plain data: the control grid P_{i,j}, shape (m+1, n+1, 3)."""
+        return {"explorer": "bezier-surface", "grid": self.grid.tolist()}
+
     def move_point(self, i, j, coordinates, redraw=True):
         """Move P_{i,j} to ``coordinates`` (x, y, z); the patch is redrawn around it."""
         from course.bezier import BezierSurface

@@ -255,3 +255,73 @@ teach(item_of(NOTEBOOK, "surface-isocurve"),
       Misconception("the weights are B_{j,n}(γ), not B_{j,n}(1-γ): at γ = 0 the first column "
                     "counts, at γ = 1 the last",
                     model=_isocurve_model("reversed")))
+
+
+#: The surface explorer's task: the "hill" grid of the explorer, heights of the inner
+#: points only, so that the patch's centre P(½, ½) is at SURFACE_TARGET.
+SURFACE_TARGET = (1.5, 1.5, 2.0)
+#: Within 0.02 (under 1 % of the patch's size).
+SURFACE_TOLERANCE = 0.02
+
+
+def _hill():
+    u, v = np.meshgrid(np.linspace(0.0, 3.0, 4), np.linspace(0.0, 3.0, 4), indexing="ij")
+    heights = np.array([[0.0, 0.5, 0.5, 0.0], [0.5, 2.5, 1.5, 0.5],
+                        [0.5, 1.0, 2.5, 0.5], [0.0, 0.5, 0.5, 0.0]])
+    return np.stack([u, v, heights], axis=-1)
+
+
+def _grid_of(answer):
+    grid = np.asarray(answer["grid"] if isinstance(answer, dict) else answer, dtype=float)
+    if grid.shape != (4, 4, 3):
+        raise ValueError(f"expected the 4 x 4 grid of points (x, y, z), got shape {grid.shape}")
+    return grid
+
+
+def _border_kept(state):
+    grid, hill = _grid_of(state), _hill()
+    inner = np.zeros((4, 4), dtype=bool)
+    inner[1:3, 1:3] = True
+    return bool(np.allclose(grid[~inner], hill[~inner]))
+
+
+def _heights_only(state):
+    return bool(np.allclose(_grid_of(state)[..., :2], _hill()[..., :2]))
+
+
+def _centre_miss(state):
+    centre = course.bezier.BezierSurface(_grid_of(state))(0.5, 0.5)
+    return float(np.linalg.norm(centre - SURFACE_TARGET))
+
+
+def _validate_centre(state):
+    if not _border_kept(state):
+        return "keep the border points: only the four inner control points may move"
+    if not _heights_only(state):
+        return "change only the heights z of the inner points, not their x and y"
+    miss = _centre_miss(state)
+    return None if miss <= SURFACE_TOLERANCE else f"P(½, ½) is {miss:.2f} from the target"
+
+
+teach(NOTEBOOK.explorer(
+    "surface-centre-explorer", 2,
+    validate=_validate_centre,
+    hints=[
+        "P(½, ½) is a weighted average of all sixteen control points, each weighted by a "
+        "product of two Bernstein values at ½",
+        "At ½ the cubic weights are 1/8, 3/8, 3/8, 1/8: raising the four inner heights by δ "
+        "raises P(½, ½) by δ times the sum of their four weights",
+    ],
+    covers=("7.8.7", "7.0.3"),
+),
+    Misconception("the inner control points were put at the target height: the surface does "
+                  "not pass through its inner control points, they only pull it",
+                  when=lambda s: _border_kept(s) and _heights_only(s)
+                  and bool(np.allclose(_grid_of(s)[1:3, 1:3, 2], SURFACE_TARGET[2]))),
+    Misconception("an inner point moved sideways: only heights may change, and moving P_{i,j} "
+                  "in x or y moves P(½, ½) off (1.5, 1.5)",
+                  when=lambda s: _border_kept(s) and not _heights_only(s)),
+    Misconception("a border point was moved: the border curves belong to the border points, "
+                  "so change the inner ones",
+                  when=lambda s: not _border_kept(s)),
+)
