@@ -3,6 +3,7 @@
 import numpy as np
 
 import course
+import course.bezier_surface
 from course.grading.items import Notebook, case
 from course.grading.misconceptions import Misconception, includes, item_of, lacks, teach
 
@@ -79,7 +80,7 @@ teach(NOTEBOOK.function(
     name="surface_normal",
     reference=_normal_reference,
     cases=_normal_cases,
-    forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
+    forbidden=["course.bezier_surface:BezierSurface", "course.bezier:BezierCurve"],
     hints=[
         "The normal is perpendicular to the two curves through the point: the curve of "
         "constant γ and the curve of constant λ (eq. 7.15 with one parameter fixed)",
@@ -140,7 +141,7 @@ def _weights():
 NOTEBOOK.value(
     "surface-weights", 2,
     expected=_weights,
-    forbidden=["course.bezier:BezierSurface"],
+    forbidden=["course.bezier_surface:BezierSurface"],
     hints=[
         "Each grid point's weight is a product of a weight in λ and a weight in γ",
         "Entry [i, j] is B_{i,2}(0.5) B_{j,3}(0.25): the outer product of the two rows of "
@@ -166,7 +167,7 @@ NOTEBOOK.function(
     name="isocurve_control_points",
     reference=_isocurve,
     cases=_isocurve_cases,
-    forbidden=["course.bezier:BezierSurface", "course.bezier:BezierCurve"],
+    forbidden=["course.bezier_surface:BezierSurface", "course.bezier:BezierCurve"],
     hints=[
         "Fixing γ turns each row i of the grid into one point Q_i",
         "Q_i = Σ_j grid[i, j] B_{j,n}(γ); the isocurve is the Bézier curve of Q_0 ... Q_m "
@@ -290,7 +291,7 @@ def _heights_only(state):
 
 
 def _centre_miss(state):
-    centre = course.bezier.BezierSurface(_grid_of(state))(0.5, 0.5)
+    centre = course.bezier_surface.BezierSurface(_grid_of(state))(0.5, 0.5)
     return float(np.linalg.norm(centre - SURFACE_TARGET))
 
 
