@@ -37,6 +37,10 @@ def _length_end_to_end(points):                   # the chord, not the graph
 
 CLASSES = ("natural spline", "Hermite spline", "Bézier curve", "B-spline curve")
 
+#: The right classification of ``definitions-classify-curves``; each wrong answer changes one.
+CURVES = {"Catmull-Rom spline": "interpolating", "control graph": "interpolating",
+          "rational Bézier curve": "approximating", "closed B-spline curve": "approximating"}
+
 # ------------------------------------------------------------------ 02-natural-splines
 
 
@@ -66,18 +70,6 @@ def _moments(points, diagonal=4.0, scale=6.0):
         system = diagonal * np.eye(n - 1) + np.eye(n - 1, k=1) + np.eye(n - 1, k=-1)
         m[1:-1] = np.linalg.solve(system, scale * (p[2:] - 2 * p[1:-1] + p[:-2]))
     return m
-
-
-def _moments_rhs_3(points):                       # 3 instead of 6 on the right
-    return _moments(points, scale=3.0)
-
-
-def _moments_diag_2(points):                      # 2 instead of 4 on the diagonal
-    return _moments(points, diagonal=2.0)
-
-
-def _moments_interior_only(points):               # drops the two zero end rows
-    return _moments(points)[1:-1]
 
 
 def _natural_point(points, u, coefficient_error=None):
@@ -112,28 +104,42 @@ def _natural_point_linear(points, u):             # linear interpolation instead
     return (1 - t) * p[i] + t * p[i + 1]
 
 
+def _clamped_system(points, start, end, diagonal=2.0, sign=1.0, natural=False):
+    p = _as_float(points)
+    n = len(p) - 1
+    a = 4 * np.eye(n + 1) + np.eye(n + 1, k=1) + np.eye(n + 1, k=-1)
+    r = np.zeros_like(p)
+    r[1:-1] = 6 * (p[2:] - 2 * p[1:-1] + p[:-2])
+    if natural:
+        a[0], a[-1] = np.eye(n + 1)[0], np.eye(n + 1)[-1]
+        return np.linalg.solve(a, r)
+    a[0, 0] = a[-1, -1] = diagonal
+    r[0] = 6 * sign * (p[1] - p[0] - _as_float(start))
+    r[-1] = 6 * (_as_float(end) - (p[-1] - p[-2]))
+    return np.linalg.solve(a, r)
+
+
+def _clamped_as_natural(points, start, end):      # M_0 = M_n = 0 kept
+    return _clamped_system(points, start, end, natural=True)
+
+
+def _clamped_zero_tangents(points, start, end):   # the tangents never used
+    zero = np.zeros(_as_float(points).shape[1])
+    return _clamped_system(points, zero, zero)
+
+
+def _clamped_end_diagonal_4(points, start, end):  # 4 on the end rows too
+    return _clamped_system(points, start, end, diagonal=4.0)
+
+
+def _clamped_start_sign(points, start, end):      # the start row's sign flipped
+    return _clamped_system(points, start, end, sign=-1.0)
+
+
 # ------------------------------------------------------------------ 03-hermite
 
 M_H = sympy.Matrix([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]])
 BOUNDARY = sympy.Matrix([[0, 0, 0, 1], [1, 1, 1, 1], [0, 0, 1, 0], [3, 2, 1, 0]])
-
-
-def _segment_swapped_tangents(p0, p1, t0, t1, lam):
-    h = (2 * lam**3 - 3 * lam**2 + 1, -2 * lam**3 + 3 * lam**2,
-         lam**3 - 2 * lam**2 + lam, lam**3 - lam**2)
-    return h[0] * _as_float(p0) + h[1] * _as_float(p1) + h[2] * _as_float(t1) + h[3] * _as_float(t0)
-
-
-def _segment_sign_error(p0, p1, t0, t1, lam):     # H_3 = λ² - λ³
-    h = (2 * lam**3 - 3 * lam**2 + 1, -2 * lam**3 + 3 * lam**2,
-         lam**3 - 2 * lam**2 + lam, lam**2 - lam**3)
-    return sum(w * _as_float(v) for w, v in zip(h, (p0, p1, t0, t1)))
-
-
-def _segment_ascending(p0, p1, t0, t1, lam):      # M_H applied to [1, λ, λ², λ³]
-    row = np.array([1, lam, lam**2, lam**3])
-    weights = row @ np.array(M_H.tolist(), dtype=float)
-    return sum(w * _as_float(v) for w, v in zip(weights, (p0, p1, t0, t1)))
 
 
 def _tangents_full_chord(points):                 # forgets the factor 1/2
@@ -159,45 +165,72 @@ def _tangents_forward(points):                    # one-sided differences everyw
     return t
 
 
+def _hermite_interval(p0, p1, t0, t1, s, scale, m_h=None):
+    m_h = HERMITE if m_h is None else m_h
+    weights = np.array([s**3, s**2, s, 1.0]) @ m_h
+    vectors = [_as_float(p0), _as_float(p1), scale * _as_float(t0), scale * _as_float(t1)]
+    return sum(w * v for w, v in zip(weights, vectors))
+
+
+HERMITE = np.array([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]], float)
+
+
+def _interval_unscaled(p0, p1, t0, t1, a, b, t):  # dP/dt used as dP/dλ
+    return _hermite_interval(p0, p1, t0, t1, (t - a) / (b - a), 1.0)
+
+
+def _interval_divided(p0, p1, t0, t1, a, b, t):   # tangents over the width
+    return _hermite_interval(p0, p1, t0, t1, (t - a) / (b - a), 1.0 / (b - a))
+
+
+def _interval_global_t(p0, p1, t0, t1, a, b, t):  # t put into eq. 7.10 as it is
+    return _hermite_interval(p0, p1, t0, t1, t, b - a)
+
+
+def _interval_transposed(p0, p1, t0, t1, a, b, t):  # M_H transposed
+    return _hermite_interval(p0, p1, t0, t1, (t - a) / (b - a), b - a, HERMITE.T)
+
+
 # ------------------------------------------------------------------ 04-bezier-curves
 
 
-def _bernstein_swapped(i, n, lam):                # (1-λ) and λ exchanged in eq. 7.14
-    if i == n:
-        return lam**n
-    if i == 0:
-        return (1 - lam) ** n
-    return (lam * _bernstein_swapped(i, n - 1, lam)
-            + (1 - lam) * _bernstein_swapped(i - 1, n - 1, lam))
+def _bernstein_plain(i, n, lam):
+    return comb(n, i) * lam**i * (1 - lam) ** (n - i) if 0 <= i <= n else 0.0
 
 
-def _bernstein_no_binomial(i, n, lam):
-    return lam**i * (1 - lam) ** (n - i)
+def _slope_no_degree(i, n, lam):                  # forgets the chain rule's n
+    return _bernstein_plain(i - 1, n - 1, lam) - _bernstein_plain(i, n - 1, lam)
 
 
-def _bernstein_reversed(i, n, lam):               # B_{i,n}(1-λ)
-    return comb(n, i) * (1 - lam) ** i * lam ** (n - i)
+def _slope_points_count(i, n, lam):               # n+1, the number of points
+    return (n + 1) * (_bernstein_plain(i - 1, n - 1, lam) - _bernstein_plain(i, n - 1, lam))
 
 
-def _casteljau_reversed(points, lam):
+def _slope_reversed(i, n, lam):                   # B_{i,n-1} - B_{i-1,n-1}
+    return n * (_bernstein_plain(i, n - 1, lam) - _bernstein_plain(i - 1, n - 1, lam))
+
+
+def _last_level(points, lam):
     level = _as_float(points)
-    while len(level) > 1:
-        level = lam * level[:-1] + (1 - lam) * level[1:]
-    return level[0]
+    while len(level) > 2:
+        level = (1 - lam) * level[:-1] + lam * level[1:]
+    return level
 
 
-def _casteljau_one_level(points, lam):            # stops after one level
-    level = _as_float(points)
-    level = (1 - lam) * level[:-1] + lam * level[1:]
-    return level.mean(axis=0)
+def _tangent_unscaled(points, lam):               # Q_1 - Q_0 without the degree
+    q = _last_level(points, lam)
+    return ((1 - lam) * q[0] + lam * q[1], q[1] - q[0])
 
 
-def _casteljau_polyline(points, lam):             # walks the control graph instead
+def _tangent_points_count(points, lam):           # len(points) as the degree
+    q = _last_level(points, lam)
+    return ((1 - lam) * q[0] + lam * q[1], len(points) * (q[1] - q[0]))
+
+
+def _tangent_end_formula(points, lam):            # the end tangent n(P_1 - P_0) everywhere
     p = _as_float(points)
-    n = len(p) - 1
-    s = lam * n
-    i = min(int(s), n - 1)
-    return (1 - (s - i)) * p[i] + (s - i) * p[i + 1]
+    q = _last_level(p, lam)
+    return ((1 - lam) * q[0] + lam * q[1], (len(p) - 1) * (p[1] - p[0]))
 
 
 BEZIER_M = sympy.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]])
@@ -258,25 +291,6 @@ def _bern(n, t):
     return np.array([comb(n, k) * t**k * (1 - t) ** (n - k) for k in range(n + 1)])
 
 
-def _surface_swapped(grid, lam, gam):             # λ with j, γ with i
-    g = _as_float(grid)
-    m, n = g.shape[0] - 1, g.shape[1] - 1
-    return np.einsum("i,j,ijk->k", _bern(m, gam), _bern(n, lam), g)
-
-
-def _surface_sum_not_product(grid, lam, gam):     # B_i(λ) + B_j(γ), halved
-    g = _as_float(grid)
-    m, n = g.shape[0] - 1, g.shape[1] - 1
-    w = 0.5 * (_bern(m, lam)[:, None] / (n + 1) + _bern(n, gam)[None, :] / (m + 1))
-    return np.einsum("ij,ijk->k", w, g)
-
-
-def _surface_bilinear(grid, lam, gam):            # only the four corners
-    g = _as_float(grid)
-    return ((1 - lam) * (1 - gam) * g[0, 0] + (1 - lam) * gam * g[0, -1]
-            + lam * (1 - gam) * g[-1, 0] + lam * gam * g[-1, -1])
-
-
 WEIGHTS = np.outer(_bern(2, 0.5), _bern(3, 0.25))
 
 
@@ -293,6 +307,35 @@ def _isocurve_first_column(grid, gam):            # ignores γ
 def _isocurve_reversed_weights(grid, gam):        # B_j(1-γ)
     g = _as_float(grid)
     return np.einsum("j,ijk->ik", _bern(g.shape[1] - 1, 1 - gam), g)
+
+
+def _partial_derivatives(grid, lam, gam):
+    g = _as_float(grid)
+    m, n = g.shape[0] - 1, g.shape[1] - 1
+
+    def slope(k, x):
+        low = np.concatenate([[0.0], _bern(k - 1, x), [0.0]])
+        return k * (low[:-1] - low[1:])
+
+    return (np.einsum("i,j,ijk->k", slope(m, lam), _bern(n, gam), g),
+            np.einsum("i,j,ijk->k", _bern(m, lam), slope(n, gam), g))
+
+
+def _normal_flipped(grid, lam, gam):              # ∂P/∂γ × ∂P/∂λ
+    a, b = _partial_derivatives(grid, lam, gam)
+    v = np.cross(b, a)
+    return v / np.linalg.norm(v)
+
+
+def _normal_unnormalised(grid, lam, gam):         # the cross product as it is
+    a, b = _partial_derivatives(grid, lam, gam)
+    return np.cross(a, b)
+
+
+def _normal_of_the_net(grid, lam, gam):           # the control net's corner normal
+    g = _as_float(grid)
+    v = np.cross(g[1, 0] - g[0, 0], g[0, 1] - g[0, 0])
+    return v / np.linalg.norm(v)
 
 
 # ------------------------------------------------------------------ 06-bsplines
@@ -319,36 +362,78 @@ def _cox(i, order, knots, lam, base="half-open"):
     return value
 
 
-def _cox_closed(i, order, knots, lam):            # the chapter's closed base case
-    return _cox(i, order, knots, lam, "closed")
+def _slope(i, order, knots, lam, base="half-open", factor=None, sign=1.0):
+    t = [float(k) for k in knots]
+    value = 0.0
+    if t[i + order - 1] > t[i]:
+        value += sign * _cox(i, order - 1, t, lam, base) / (t[i + order - 1] - t[i])
+    if t[i + order] > t[i + 1]:
+        value -= sign * _cox(i + 1, order - 1, t, lam, base) / (t[i + order] - t[i + 1])
+    return (order - 1 if factor is None else factor) * value
 
 
-def _cox_half_open_end(i, order, knots, lam):     # the domain's end gets 0
-    return _cox(i, order, knots, lam, "half-open-everywhere")
+def _slope_closed(i, order, knots, lam):          # the chapter's closed base case
+    return _slope(i, order, knots, lam, base="closed")
 
 
-def _cox_degree_as_order(i, order, knots, lam):   # takes d for the degree (SciPy's k)
-    return _cox(i, order + 1, knots, lam) if i + order + 1 < len(knots) else 0.0
+def _slope_order_factor(i, order, knots, lam):    # d in front instead of d-1
+    return _slope(i, order, knots, lam, factor=order)
 
 
-def _knots_short_ends(n_control, order):          # d-1 repeated ends (degree, not order)
-    if not 2 <= order <= n_control:
-        raise ValueError("order")
-    end = n_control - order + 1
-    return np.concatenate([np.zeros(order - 1), np.arange(1.0, end + 1),
-                           np.full(order - 1, float(end + 1))])
+def _slope_signs_swapped(i, order, knots, lam):   # B_{i+1} first
+    return _slope(i, order, knots, lam, sign=-1.0)
 
 
-def _knots_no_check(n_control, order):            # never raises
-    end = max(n_control - order + 1, 1)
-    return np.concatenate([np.zeros(order), np.arange(1.0, end), np.full(order, float(end))])
+def _clamped(breaks, order, ends, interior=1):
+    b = [float(x) for x in breaks]
+    if len(b) < 2 or any(x >= y for x, y in zip(b, b[1:])):
+        raise ValueError("breaks must increase")
+    return np.array([b[0]] * ends + [x for x in b[1:-1] for _ in range(interior)]
+                    + [b[-1]] * ends)
 
 
-def _knots_normalised(n_control, order):          # scaled to [0, 1]
-    if not 2 <= order <= n_control:
-        raise ValueError("order")
-    end = n_control - order + 1
-    return np.concatenate([np.zeros(order), np.arange(1.0, end), np.full(order, float(end))]) / end
+def _clamped_degree_ends(breaks, order):          # ends repeated d-1 times (the degree)
+    return _clamped(breaks, order, order - 1)
+
+
+def _clamped_extra_end(breaks, order):            # d+1 copies of each end
+    return _clamped(breaks, order, order + 1)
+
+
+def _clamped_double_inner(breaks, order):         # interior breaks twice
+    return _clamped(breaks, order, order, interior=2)
+
+
+def _clamped_unit(breaks, order):                 # rescaled to [0, 1]
+    b = [float(x) for x in breaks]
+    return (_clamped(b, order, order) - b[0]) / (b[-1] - b[0])
+
+
+def _closed_blend(points, order, lam, extra, knots_kind="uniform", shift=True):
+    p = _as_float(points)
+    wrapped = np.vstack([p, p[:extra]])
+    m = len(wrapped)
+    if knots_kind == "uniform":
+        t = [float(k) for k in range(m + order)]
+        x = lam + (order - 1 if shift else 0)
+    else:                                         # clamped on 0 ... m-d+1
+        end = m - order + 1
+        t = [0.0] * order + [float(k) for k in range(1, end)] + [float(end)] * order
+        x = lam * end / len(p)
+    return np.array([_cox(i, order, t, x, "half-open-everywhere" if knots_kind == "uniform"
+                          else "half-open") for i in range(m)]) @ wrapped
+
+
+def _closed_clamped_knots(points, order, lam):    # open-uniform knots pin the ends
+    return _closed_blend(points, order, lam, order - 1, knots_kind="open-uniform")
+
+
+def _closed_unwrapped(points, order, lam):        # P_n never blended with P_0
+    return _closed_blend(points, order, lam, 0)
+
+
+def _closed_no_shift(points, order, lam):         # λ not moved to the domain's start
+    return _closed_blend(points, order, lam, order - 1, shift=False)
 
 
 def _domain_off_by_one(knots, order):
@@ -360,19 +445,9 @@ def _domain_whole(knots, order):
     return (float(knots[0]), float(knots[-1]))
 
 
-def _point_closed(points, order, knots, lam):
-    p = _as_float(points)
-    return np.array([_cox_closed(i, order, knots, lam) for i in range(len(p))]) @ p
-
-
-def _point_degree(points, order, knots, lam):     # order - 1 used as the order
-    p = _as_float(points)
-    return np.array([_cox(i, order - 1, knots, lam) if order > 1 else 0.0
-                     for i in range(len(p))]) @ p
-
-
-def _point_control_average(points, order, knots, lam):
-    return _as_float(points).mean(axis=0)
+def _domain_ends_at_n(knots, order):             # λ_n instead of λ_{n+1}
+    n = len(knots) - order - 1
+    return (float(knots[order - 1]), float(knots[n]))
 
 
 def _affected_all_spans(i, n_control, order):     # forgets the domain
@@ -425,31 +500,37 @@ def _midpoint_off_by_one_level(depth, roughness, seed):   # spread r**(k-1)
     return h
 
 
-def _escape_one_based(z0, c, max_iter):                 # counts from 1
-    z = complex(z0)
-    for k in range(1, max_iter + 1):
-        if abs(z) > 2:
+FRACTAL_NAMES = ("Cantor set", "Heighway dragon curve",
+                 "Koch curve with each tent flipped up or down by a coin toss",
+                 "mountain profile by midpoint displacement",
+                 "attractor of maps that halve x and quarter y",
+                 "limit set of inversions in four touching circles")
+FRACTALS = dict(zip(FRACTAL_NAMES, ("self-similar", "self-similar", "statistically self-similar",
+                                    "statistically self-affine", "self-affine", "invariant")))
+
+
+def _power_orbit(z, c, power, max_iter, radius=2.0, first=0):
+    for k in range(first, max_iter + first):
+        if abs(z) > radius:
             return k
-        z = z * z + c
+        z = z**power + c
     return max_iter
 
 
-def _escape_radius_one(z0, c, max_iter):                # escape radius 1
-    z = complex(z0)
-    for k in range(max_iter):
-        if abs(z) > 1:
-            return k
-        z = z * z + c
-    return max_iter
+def _power_squares(z0, c, power, max_iter):               # always z*z
+    return _power_orbit(complex(z0), c, 2, max_iter)
 
 
-def _escape_mandelbrot(z0, c, max_iter):                # swaps the roles of z0 and c
-    z = 0j
-    for k in range(max_iter):
-        if abs(z) > 2:
-            return k
-        z = z * z + complex(z0)
-    return max_iter
+def _power_from_zero(z0, c, power, max_iter):             # the Mandelbrot start z = 0
+    return _power_orbit(0j, c, power, max_iter)
+
+
+def _power_one_based(z0, c, power, max_iter):             # counts from 1
+    return _power_orbit(complex(z0), c, power, max_iter, first=1)
+
+
+def _power_radius_one(z0, c, power, max_iter):            # the unit disc
+    return _power_orbit(complex(z0), c, power, max_iter, radius=1.0)
 
 
 # ------------------------------------------------------------------ 08-review
@@ -523,6 +604,26 @@ def _newton_parts(points, target, lam):
     return gap, first, second
 
 
+def _curvature_no_cross(points, lam):             # |P''| / |P'|², no cross product
+    first, second = _bezier_derivatives(points, lam)
+    return float(np.linalg.norm(second) / np.linalg.norm(first) ** 2)
+
+
+def _classify_weakest(first, second):             # G1 before checking equal legs
+    p, q = _as_float(first), _as_float(second)
+    if np.linalg.norm(q[0] - p[3]) > 1e-9:
+        return "gap"
+    a, b = p[3] - p[2], q[1] - q[0]
+    if abs(a[0] * b[1] - a[1] * b[0]) < 1e-9 and a @ b > 0:
+        return "G1"
+    return "C0"
+
+
+def _newton_correction(points, target, lam):     # returns the step, not the new λ
+    gap, first, second = _newton_parts(points, target, lam)
+    return float(gap @ first / (first @ first + gap @ second))
+
+
 def _newton_gauss(points, target, lam):           # drops the (P - Q)·P'' term
     gap, first, _ = _newton_parts(points, target, lam)
     return float(lam - gap @ first / (first @ first))
@@ -539,11 +640,10 @@ JOIN_P = np.array([[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5]])
 WRONG = {
     # 01-definitions
     "definitions-classify-curves": [
-        lambda: {"natural spline": "interpolating", "Hermite spline": "interpolating",
-                 "Bézier curve": "interpolating", "B-spline curve": "approximating"},
-        lambda: {name: "interpolating" for name in CLASSES},
-        lambda: {"natural spline": "approximating", "Hermite spline": "interpolating",
-                 "Bézier curve": "approximating", "B-spline curve": "approximating"},
+        lambda: dict(CURVES, **{"Catmull-Rom spline": "approximating"}),   # "spline" as B-spline
+        lambda: dict(CURVES, **{"control graph": "approximating"}),
+        lambda: dict(CURVES, **{"rational Bézier curve": "interpolating"}),  # weights pull it on
+        lambda: dict(CURVES, **{"closed B-spline curve": "interpolating"}),
     ],
     "definitions-spline-continuity": [
         lambda: {"the position", "the first derivative"},
@@ -562,24 +662,30 @@ WRONG = {
         lambda: {"Bernstein polynomials B_{i,n} (eq. 7.12)",
                  "Hermite blending functions H_0 ... H_3 (eq. 7.10)",
                  "B-spline blending functions B_{i,d} on the domain (eq. 7.17)"},
+        lambda: {"Bernstein polynomials B_{i,n} (eq. 7.12)", "the monomials 1, λ, λ², λ³ (eq. 7.5)",
+                 "B-spline blending functions B_{i,d} on the domain (eq. 7.17)"},
     ],
     # 02-natural-splines
     "natural-equation-count": [
         lambda: (6, 24, 20, 4),          # counts points, not segments
         lambda: (5, 20, 12, 8),          # three conditions per interior point
         lambda: (5, 20, 16),
+        lambda: (5, 20, 16, 2),          # the end positions forgotten
     ],
     "natural-coefficients": [
         lambda: _natural_matrix([1, 3, 2, 0]).T,
         lambda: _natural_matrix([1, 3, 2, 0], clamp=True),
         lambda: _natural_matrix([1, 3, 2, 0])[:, ::-1],          # a_3 ... a_0
     ],
-    "natural-second-derivatives": [_moments_rhs_3, _moments_diag_2, _moments_interior_only],
+    "natural-clamped-moments": [_clamped_as_natural, _clamped_zero_tangents,
+                                _clamped_end_diagonal_4, _clamped_start_sign],
     "natural-spline-point": [_natural_point_swapped_a1, _natural_point_no_clamp,
                              _natural_point_linear],
-    "natural-local-control": [lambda: "only segments 1 and 2", lambda: "segments 0 to 3"],
+    "natural-local-control": [lambda: "only segments 1 and 2", lambda: "segments 0 to 3",
+                              lambda: "only segment 2"],
     "natural-end-condition": [lambda: "the first derivative is 0 at P_0 and P_n",
-                              lambda: "the curve is closed (P_n joins P_0 smoothly)"],
+                              lambda: "the curve is closed (P_n joins P_0 smoothly)",
+                              lambda: "the third derivative is continuous at P_1 and P_{n-1}"],
     # 03-hermite
     "hermite-matrix": [lambda: M_H.T, lambda: BOUNDARY, lambda: M_H[::-1, :]],
     "hermite-blending": [
@@ -588,17 +694,17 @@ WRONG = {
                  LAM**3 - LAM**2, LAM**3 - 2 * LAM**2 + LAM),       # H_2, H_3 swapped
         lambda: tuple(sympy.Matrix([[LAM**3, LAM**2, LAM, 1]]) * M_H.T),
     ],
-    "hermite-segment": [_segment_swapped_tangents, _segment_sign_error, _segment_ascending],
+    "hermite-segment-interval": [_interval_unscaled, _interval_divided, _interval_global_t,
+                                 _interval_transposed],
     "hermite-catmull-rom": [_tangents_full_chord, _tangents_zero_ends, _tangents_forward],
     "hermite-local-control": [lambda: "only segment 2", lambda: "every segment",
                               lambda: "segments 1, 2 and 3"],
-    "hermite-continuity": [lambda: "C2", lambda: "C0 only"],
+    "hermite-continuity": [lambda: "C2", lambda: "C0 only", lambda: "G1 but not C1"],
     # 04-bezier-curves
     "bezier-bernstein-1-3": [lambda: 3 * LAM**2 * (1 - LAM), lambda: LAM * (1 - LAM) ** 2,
                              lambda: 3 * LAM * (1 - LAM)],
-    "bezier-bernstein-recursive": [_bernstein_swapped, _bernstein_no_binomial,
-                                   _bernstein_reversed],
-    "bezier-de-casteljau": [_casteljau_reversed, _casteljau_one_level, _casteljau_polyline],
+    "bezier-bernstein-derivative": [_slope_no_degree, _slope_points_count, _slope_reversed],
+    "bezier-point-tangent": [_tangent_unscaled, _tangent_points_count, _tangent_end_formula],
     "bezier-matrix": [lambda: BEZIER_NO_BINOMIAL, lambda: BEZIER_M[::-1, :], lambda: -BEZIER_M],
     "bezier-end-tangents": [_end_tangents_no_degree, _end_tangents_reversed,
                             _end_tangents_chord],
@@ -622,7 +728,7 @@ WRONG = {
     ],
     "bezier-split": [_split_right_not_reversed, _split_swapped, _split_as_array],
     # 05-bezier-surfaces
-    "surface-point": [_surface_swapped, _surface_sum_not_product, _surface_bilinear],
+    "surface-normal": [_normal_flipped, _normal_unnormalised, _normal_of_the_net],
     "surface-corners": [
         lambda: {"P_{0,0}", "P_{m,n}"},
         lambda: {"every control point on the border of the grid"},
@@ -634,40 +740,39 @@ WRONG = {
     "surface-isocurve": [_isocurve_wrong_axis, _isocurve_first_column,
                          _isocurve_reversed_weights],
     # 06-bsplines
-    "bspline-cox-de-boor": [_cox_closed, _cox_half_open_end, _cox_degree_as_order],
-    "bspline-knot-vector": [_knots_short_ends, _knots_no_check, _knots_normalised],
-    "bspline-domain": [_domain_off_by_one, _domain_whole],
-    "bspline-curve-point": [_point_closed, _point_degree, _point_control_average],
-    "bspline-property-counts": [lambda: (4, 3, 7, 4, 4, 11),     # order taken for the degree
-                                lambda: (3, 2, 7, 4, 4, 10),     # n + d knots
-                                lambda: (3, 2, 7, 3, 3, 11)],
+    "bspline-basis-derivative": [_slope_closed, _slope_order_factor, _slope_signs_swapped],
+    "bspline-clamped-knots": [_clamped_degree_ends, _clamped_extra_end, _clamped_double_inner,
+                              _clamped_unit],
+    "bspline-domain": [_domain_off_by_one, _domain_whole, _domain_ends_at_n],
+    "bspline-closed-point": [_closed_clamped_knots, _closed_unwrapped, _closed_no_shift],
+    "bspline-property-counts": [lambda: (3, 1, 0, 5, 3, 2),      # order taken for the degree
+                                lambda: (2, 1, 1, 5, 3, 2),      # the double knot as simple
+                                lambda: (2, 1, 0, 6, 3, 2),      # the empty span counted
+                                lambda: (2, 1, 0, 5, 3, 3)],     # P_3 given d sections
     "bspline-sections-affected": [_affected_all_spans, _affected_one_short,
                                   _affected_centered],
     "bspline-bezier-case": [lambda: "the natural spline through the same points",
-                            lambda: "a curve of degree n+1"],
+                            lambda: "a curve of degree n+1", lambda: "the control graph itself"],
     "bspline-endpoints": [lambda: {"P_0", "P_1", "P_5", "P_6"}, lambda: "none of them",
                           lambda: {"all of them"}],
     # 07-fractals
     "fractals-why": [lambda: "fractals are smooth, so they are easier to shade than polygons",
                      lambda: "a fractal is the exact solution of the physical equations of "
-                             "clouds and rivers"],
+                             "clouds and rivers",
+                     lambda: "fractals replace the projection of 3D objects onto the 2D screen"],
     "fractals-properties": [lambda: {"self-similarity"},
-                            lambda: {"self-similarity", "infinite detail", "smoothness"}],
+                            lambda: {"self-similarity", "infinite detail", "smoothness"},
+                            lambda: {"self-similarity", "infinite detail",
+                                     "a closed-form equation"}],
     "fractals-type-fern": [lambda: "self-similar", lambda: "statistically self-affine",
                            lambda: "invariant"],
     "fractals-classify": [
-        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-similar",
-                 "tree with randomly jittered branches": "self-similar",
-                 "fractional Brownian motion terrain": "statistically self-affine",
-                 "Julia set": "invariant", "Apollonian gasket": "invariant"},
-        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-affine",
-                 "tree with randomly jittered branches": "statistically self-similar",
-                 "fractional Brownian motion terrain": "statistically self-similar",
-                 "Julia set": "invariant", "Apollonian gasket": "invariant"},
-        lambda: {"Koch snowflake": "self-similar", "Sierpinski triangle": "self-similar",
-                 "tree with randomly jittered branches": "statistically self-similar",
-                 "fractional Brownian motion terrain": "statistically self-affine",
-                 "Julia set": "invariant", "Apollonian gasket": "self-similar"},
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[2]: "self-similar"}),      # randomness missed
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[3]: "statistically self-similar"}),
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[4]: "self-similar"}),      # affine as similar
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[5]: "self-similar"}),      # inversion as copies
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[1]: "self-affine"}),
+        lambda: dict(FRACTALS, **{FRACTAL_NAMES[0]: "statistically self-similar"}),
     ],
     "fractals-invariant-kind": [
         # the Mandelbrot set filed as an invariant self-squaring fractal (it is a set of
@@ -688,7 +793,8 @@ WRONG = {
     ],
     "fractals-midpoint": [_midpoint_fixed_spread, _midpoint_no_mean,
                           _midpoint_off_by_one_level],
-    "fractals-julia-escape": [_escape_one_based, _escape_radius_one, _escape_mandelbrot],
+    "fractals-power-escape": [_power_squares, _power_from_zero, _power_one_based,
+                              _power_radius_one],
     # 08-review
     "review-hermite-to-bezier": [_to_bezier_no_third, _to_bezier_sign, _to_bezier_geometry],
     "review-continuity": [
@@ -698,9 +804,13 @@ WRONG = {
         lambda: {"natural spline": "C2", "Hermite spline with given tangents": "C1",
                  "cubic B-spline with simple knots": "C1",
                  "two cubic Bézier curves joined end to start": "C1"},
+        lambda: {"natural spline": "C2", "Hermite spline with given tangents": "C1",
+                 "cubic B-spline with simple knots": "C2",
+                 "two cubic Bézier curves joined end to start": "C1"},
     ],
     "review-local-control": [lambda: {"B-spline curve"},
-                             lambda: {"Hermite spline", "Bézier curve", "B-spline curve"}],
+                             lambda: {"Hermite spline", "Bézier curve", "B-spline curve"},
+                             lambda: {"natural spline", "Hermite spline", "B-spline curve"}],
     "review-degrees": [lambda: (6, 3, 3), lambda: (5, 3, 3), lambda: (5, 4, 2)],
     "review-blending-match": [
         lambda: {"nCi λ^i (1-λ)^(n-i)": "B-spline curve", "2λ³ - 3λ² + 1": "Hermite spline",
@@ -709,18 +819,25 @@ WRONG = {
         lambda: {"nCi λ^i (1-λ)^(n-i)": "Bézier curve", "2λ³ - 3λ² + 1": "natural spline",
                  "the Cox-de Boor recursion": "B-spline curve",
                  "a 4n x 4n linear system fixes the coefficients": "Hermite spline"},
+        lambda: {"nCi λ^i (1-λ)^(n-i)": "Bézier curve", "2λ³ - 3λ² + 1": "Hermite spline",
+                 "the Cox-de Boor recursion": "natural spline",
+                 "a 4n x 4n linear system fixes the coefficients": "B-spline curve"},
     ],
     # 09-joins-and-smoothness
-    "joins-curvature": [_curvature_squared_speed, _curvature_polygon],
-    "joins-classify": [_classify_no_g1, _classify_either_way],
+    "joins-curvature": [_curvature_squared_speed, _curvature_polygon, _curvature_no_cross],
+    "joins-classify": [_classify_no_g1, _classify_either_way, _classify_weakest],
     "joins-collinear-leg": [lambda: JOIN_P[3] + (JOIN_P[3] - JOIN_P[2]) / 2.0,   # 1/β
-                            lambda: JOIN_P[3] - 2.0 * (JOIN_P[3] - JOIN_P[2])],  # backwards
+                            lambda: JOIN_P[3] - 2.0 * (JOIN_P[3] - JOIN_P[2]),   # backwards
+                            lambda: 2 * JOIN_P[3] - JOIN_P[2]],                  # the C1 leg
     "joins-c2-point": [lambda: JOIN_P[1] - 2 * JOIN_P[2] + 2 * JOIN_P[3],       # Q_0 - 2Q_1 forgotten
-                       lambda: 2 * JOIN_P[3] - JOIN_P[1]],                      # a mirror of P_1
-    "joins-newton-step": [_newton_gauss, _newton_sign],
-    "joins-comb": [lambda: "the natural spline", lambda: "the cubic B-spline"],
+                       lambda: 2 * JOIN_P[3] - JOIN_P[1],                       # a mirror of P_1
+                       lambda: 3 * JOIN_P[3] - 2 * JOIN_P[2]],                  # straight on
+    "joins-newton-step": [_newton_gauss, _newton_sign, _newton_correction],
+    "joins-comb": [lambda: "the natural spline", lambda: "the cubic B-spline",
+                   lambda: "all three"],
     "joins-frames": [lambda: "neither normal changes",
-                     lambda: "the rotation-minimising normal flips to the other side"],
+                     lambda: "the rotation-minimising normal flips to the other side",
+                     lambda: "both normals flip to the other side"],
 }
 
 
@@ -745,18 +862,18 @@ def _de_boor(points, order, knots, lam, offset=0, swap=False):
     return work[0]
 
 
-def _de_boor_order_offset(points, order, knots, lam):   # λ_{i+d} instead of λ_{i+d-r}
-    return _de_boor(points, order, knots, lam, offset=1)
+def _rational_unweighted(points, weights, order, knots, lam):   # weights dropped
+    return _de_boor(points, order, knots, lam)
 
 
-def _de_boor_swapped(points, order, knots, lam):         # α and 1-α exchanged
-    return _de_boor(points, order, knots, lam, swap=True)
+def _rational_not_projected(points, weights, order, knots, lam):  # Σ N w P, undivided
+    w = _as_float(weights)
+    return _de_boor(_as_float(points) * w[:, None], order, knots, lam)
 
 
-def _de_boor_average(points, order, knots, lam):         # the mean of the active points
-    points, knots = _as_float(points), [float(k) for k in knots]
-    j = _span(knots, order, len(points), lam)
-    return points[j - order + 1:j + 1].mean(axis=0)
+def _rational_total_weight(points, weights, order, knots, lam):   # divided by Σ w_i
+    w = _as_float(weights)
+    return _de_boor(_as_float(points) * w[:, None], order, knots, lam) / w.sum()
 
 
 def _boehm(points, order, knots, knot, offset=0, start=0, keep_knots=False):
@@ -821,11 +938,13 @@ def _chord_uniform(points):                              # equal steps
 
 
 WRONG.update({
-    "nurbs-de-boor": [_de_boor_order_offset, _de_boor_swapped, _de_boor_average],
+    "nurbs-rational-de-boor": [_rational_unweighted, _rational_not_projected,
+                               _rational_total_weight],
     "nurbs-knot-insertion": [_boehm_order, _boehm_one_early, _boehm_old_knots],
     "nurbs-insertion-by-hand": [
         lambda: np.array([[0.0, 0.0], [1.0, 2.0], [4.0, 4.0], [7.0, 2.0], [8.0, 0.0]]),
         lambda: np.array([[0.0, 0.0], [2.0, 4.0], [4.0, 4.0], [7.0, 2.0], [8.0, 0.0]]),
+        lambda: np.array([[0.0, 0.0], [2.0, 4.0], [5.0, 4.0], [8.0, 0.0]]),   # no point added
     ],
     "nurbs-arc-weights": [lambda: (1.0, -0.5, 1.0),                  # cos δ, not cos(δ/2)
                           lambda: (1.0, 2 ** -0.5, 1.0),             # the quarter circle's
@@ -835,5 +954,77 @@ WRONG.update({
     "nurbs-bezier-pieces": [lambda: (5, 20), lambda: (8, 16), lambda: (4, 13)],
     "nurbs-chord-parameters": [_chord_unscaled, _chord_squared, _chord_uniform],
     "nurbs-equal-weights": [lambda: "the B-spline with every control point multiplied by 3",
-                            lambda: "no curve: the weights must sum to 1"],
+                            lambda: "no curve: the weights must sum to 1",
+                            lambda: "a circle through the control points"],
+})
+
+
+# ------------------------------------------------- answers given with an explorer
+
+def _hill_with(change):
+    u, v = np.meshgrid(np.linspace(0.0, 3.0, 4), np.linspace(0.0, 3.0, 4), indexing="ij")
+    heights = np.array([[0.0, 0.5, 0.5, 0.0], [0.5, 2.5, 1.5, 0.5],
+                        [0.5, 1.0, 2.5, 0.5], [0.0, 0.5, 0.5, 0.0]])
+    grid = np.stack([u, v, heights], axis=-1)
+    change(grid)
+    return grid.tolist()
+
+
+_START = [[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0], [7.0, 3.0],
+          [8.5, 1.0], [10.0, 2.5]]
+_J = [[0.0, 0.0], [1.0, 2.0], [2.5, 2.0], [3.0, 0.5]]
+_LEG = np.subtract(_J[3], _J[2])
+_THROUGH = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0]])
+
+
+def _through_at(lam):
+    """Move P_2 so that the curve passes through (3, 3) at ``lam`` (not at ½)."""
+    p = _THROUGH.copy()
+    weights = np.array([comb(4, i) * lam**i * (1 - lam) ** (4 - i) for i in range(5)])
+    p[2] = (np.array([3.0, 3.0]) - (weights @ p - weights[2] * p[2])) / weights[2]
+    return p.tolist()
+
+
+WRONG.update({
+    "joins-g1-explorer": [
+        lambda: _J + [(_J[3] + _LEG).tolist(), [5.0, -1.0], [6.0, 0.0]],        # C1
+        lambda: _J + [(_J[3] - 2 * _LEG).tolist(), [5.0, -1.0], [6.0, 0.0]],    # a cusp
+        lambda: _J + [[4.0, 1.5], [5.0, 1.0], [6.0, 0.0]],                      # as it came
+    ],
+    "bezier-through-point-explorer": [
+        lambda: [[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.5], [6.0, 1.0]],   # P_2 on T
+        lambda: _through_at(0.7),                                              # T at λ = 0.7
+        lambda: [[3.0, 3.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0]],   # P_0 moved
+    ],
+    "bspline-start-explorer": [
+        lambda: {"points": _START, "order": 2, "knots": [float(k) for k in range(10)]},
+        lambda: [0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0],  # d-1 copies
+        lambda: [float(k) for k in range(12)],                                 # uniform kept
+    ],
+    "nurbs-quarter-circle-explorer": [
+        lambda: [1.0, 1.0, 1.0],
+        lambda: [1.0, 2.0, 1.0],
+        lambda: [1.0, 0.5, 1.0],                                               # cos² 45°
+    ],
+    "surface-centre-explorer": [
+        lambda: _hill_with(lambda g: g[1:3, 1:3, 2].fill(2.0)),               # inner at z = 2
+        lambda: _hill_with(lambda g: g[1, 1].__setitem__(slice(0, 3), [1.5, 1.5, 6.0])),
+        lambda: _hill_with(lambda g: g[0, :, 2].__iadd__(3.0)),                 # border raised
+    ],
+    "natural-straight-explorer": [
+        lambda: [[0.0, 0.0], [1.0, 1.0], [2.5, 2.5], [3.0, 3.0]],              # on the line
+        lambda: [[0.0, 0.0], [1.0, 1.0], [2.5, 0.5], [3.0, 3.0]],              # as it came
+        lambda: [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 4.0]],              # P_3 moved
+    ],
+    "hermite-straight-explorer": [
+        lambda: [[0.0, 0.0], [0.0, 0.0]],                                      # at rest
+        lambda: [[8.0, 4.0], [8.0, 4.0]],                                      # twice as long
+        lambda: [[2.0, 2.0], [2.0, -2.0]],                                     # as it came
+    ],
+    "fractals-minibrot-explorer": [
+        lambda: {"center": [-0.6, 0.0], "zoom": 1.0},
+        lambda: {"center": [-0.1, 0.2], "zoom": 10.0},                         # main cardioid
+        lambda: {"center": [-1.7549, 0.0], "zoom": 1e4},                       # inside the copy
+        lambda: {"center": [-1.9408, 0.0], "zoom": 3.0},                       # copies too small
+    ],
 })

@@ -94,7 +94,7 @@ def test_at_least_forty_auto_graded_items_of_every_kind():
     autos = _auto_items()
     assert len(autos) >= 40
     kinds = {item.kind for item in autos}
-    assert kinds == {"value", "function", "choice"}
+    assert kinds == {"value", "function", "choice", "explorer"}
     assert any(item.symbols for item in autos if item.kind == "value")  # SymPy answers
 
 
@@ -129,7 +129,11 @@ def test_forbidden_library_objects_exist():
 
 def test_algorithm_exercises_forbid_the_library_and_catch_it():
     """A function item's own reference calls the library: answering with it is caught."""
-    without_library = {"definitions-control-graph"}  # the library has no such function
+    # The library has no such function: no control-graph length, no clamped knots on given
+    # breaks, no clamped spline (the reference solves the 4n conditions of 7.3.1 itself), no
+    # escape time for z^p + c.
+    without_library = {"definitions-control-graph", "bspline-clamped-knots",
+                       "natural-clamped-moments", "fractals-power-escape"}
     caught = 0
     for item in _auto_items():
         if item.kind != "function" or item.id in without_library:
@@ -141,6 +145,42 @@ def test_algorithm_exercises_forbid_the_library_and_catch_it():
         assert result.status == "library", (item.id, result.line)
         caught += 1
     assert caught >= 15
+
+
+def test_every_written_item_shows_its_full_rubric_under_the_question():
+    """The rubric under each written question is the catalogue's (criterion, points and the
+    whole text), in the exercise students get as in the solution."""
+    from course.grading.notebooks import RUBRIC_BEGIN, rubric_markdown
+
+    for item in _course_items():
+        if item.auto:
+            continue
+        assert item.rubric, f"{item.id} has no rubric"
+        for folder in (SOLUTIONS, EXERCISES):
+            nb = nbformat.read(folder / f"{item.notebook}.ipynb", as_version=4)
+            ids = [c.metadata.get("nbgrader", {}).get("grade_id") for c in nb.cells]
+            question = nb.cells[ids.index(item.id) - 1].source
+            assert RUBRIC_BEGIN.format(id=item.id) in question, (folder.name, item.id)
+            assert rubric_markdown(item) in question, (folder.name, item.id)
+            for criterion in item.rubric:
+                assert " ".join(criterion.text.split()).replace("|", "\\|") in question
+
+
+def test_a_changed_rubric_is_drift_that_build_exercises_check_reports(tmp_path):
+    from course.grading.notebooks import build_exercises
+
+    solutions = tmp_path / "solutions"
+    solutions.mkdir()
+    shutil.copy(SOLUTIONS / "06-bsplines.ipynb", solutions)
+    path = solutions / "06-bsplines.ipynb"
+    path.write_text(path.read_text(encoding="utf-8").replace(
+        "the two Bézier drawbacks it removes", "some drawbacks"), encoding="utf-8")
+    report = dict(build_exercises(solutions, tmp_path / "exercises", check=True))
+    assert report[path] == "differs"
+    build_exercises(solutions, tmp_path / "exercises")
+    assert "the two Bézier drawbacks it removes" in path.read_text(encoding="utf-8")
+    assert dict(build_exercises(solutions, tmp_path / "exercises", check=True)).get(
+        path, "unchanged") == "unchanged"
 
 
 # --------------------------------------------------------------------------- wrong answers
@@ -165,8 +205,8 @@ def test_wrong_answer_loses_points(item_id, index):
 
 def test_the_mandelbrot_set_is_not_filed_as_an_invariant_fractal():
     """7.6.1's invariant fractals are sent onto themselves by their map; the Mandelbrot set is
-    a set of parameters c, so filing it as self-squaring loses the point, and the concrete
-    hint says why."""
+    a set of parameters c, so filing it as self-squaring loses the point, and the message
+    says why."""
     item = get_item("fractals-invariant-kind")
     right = {"Julia set": "self-squaring", "Apollonian gasket": "self-inverse",
              "Mandelbrot set": "not invariant"}
@@ -176,9 +216,8 @@ def test_the_mandelbrot_set_is_not_filed_as_an_invariant_fractal():
     as_invariant = dict(right, **{"Mandelbrot set": "self-squaring"})
     result = evaluate(item, as_invariant, hint=2)
     assert result.status == "failed" and result.points == 0
-    assert "1 of 3 classifications are wrong" in result.message
-    assert "parameters c" in result.message and "not invariant" in result.message
-    assert "Mandelbrot" not in evaluate(item, as_invariant).message   # hint 1 stays conceptual
+    assert "parameters c" in result.message and "onto itself" in result.message
+    assert "Mandelbrot" not in item.hints[0]   # the first hint stays conceptual
 
 
 # --------------------------------------------------------------------------- grading

@@ -135,11 +135,12 @@ def test_a_single_string_is_not_a_list_of_hints():
 # --------------------------------------------------------------------------- accents
 
 
-@pytest.mark.parametrize("spelling", ["Bezier curve", "bezier curve", "BEZIER CURVE",
-                                      "Bézier curve", "bézier_curve", " Bezier  Curve "])
+@pytest.mark.parametrize("spelling", ["rational Bezier curve", "rational bezier curve",
+                                      "RATIONAL BEZIER CURVE", "rational Bézier curve",
+                                      "rational_bézier_curve", " Rational  Bezier  Curve "])
 def test_classification_accepts_spellings_without_accents_in_any_case(capsys, spelling):
-    answer = {"natural spline": "interpolating", "HERMITE SPLINE": "Interpolating",
-              spelling: "approximating", "b-spline curve": "APPROXIMATING"}
+    answer = {"catmull rom spline": "interpolating", "CONTROL GRAPH": "Interpolating",
+              spelling: "approximating", "closed b-spline curve": "APPROXIMATING"}
     assert check("definitions-classify-curves", lambda: answer).passed
 
 
@@ -269,7 +270,9 @@ def test_items_json_lists_every_item_with_its_rubric(capsys):
         d = listed[item.id]
         assert d["notebook"] == item.notebook and d["points"] == item.points
         assert d["notebook_kind"] in ("lesson", "exercise")
-        assert d["kind"] == ("auto" if item.auto else "manual")
+        assert d["kind"] == ("explorer" if item.kind == "explorer" else
+                             "auto" if item.auto else "manual")
+        assert d["auto"] == item.auto
         assert set(d["sample_questions"]) | set(d["objectives"]) == set(item.covers)
         assert all(q.startswith("7.8.") for q in d["sample_questions"])
         assert all(o.startswith("7.0.") for o in d["objectives"])
@@ -287,7 +290,8 @@ def test_items_json_lists_every_item_with_its_rubric(capsys):
 def test_items_text_and_the_notebook_filter(capsys):
     assert main_items(["--notebook", "03-hermite"]) == 0
     text = capsys.readouterr().out
-    assert text.startswith("03-hermite (exercise): 7 items")
+    count = len(registry.items_for("03-hermite"))
+    assert text.startswith(f"03-hermite (exercise): {count} items") and count >= 7
     assert "hermite-explain" in text and "manual" in text and "bezier" not in text
     for criterion in registry.get_item("hermite-explain").rubric:
         assert f"- {criterion.id} ({criterion.points:g}): " in text
@@ -316,6 +320,8 @@ def _solution(name):
 
 
 def test_each_written_question_shows_its_rubric():
+    from course.grading.notebooks import rubric_markdown
+
     for name in EXERCISE_NOTEBOOKS:
         cells = _solution(name).cells
         for index, cell in enumerate(cells):
@@ -323,8 +329,7 @@ def test_each_written_question_shows_its_rubric():
             if cell.cell_type == "markdown" and meta.get("grade"):
                 item = registry.get_item(meta["grade_id"])
                 question = cells[index - 1].source
-                listed = " · ".join(f"`{c.id}` {c.points:g}" for c in item.rubric)
-                assert f"*Rubric:* {listed} (points per criterion)." in question, item.id
+                assert rubric_markdown(item) in question, item.id   # every criterion in full
 
 
 # --------------------------------------------------------------------------- errors
@@ -355,9 +360,10 @@ def _takes_nu():
 def test_issue_13_error_5_no_orthogonal_bezier_curves_in_the_model_answer():
     for cell in _solution("05-bezier-surfaces").cells:
         text = " ".join(cell.source.split())
+        # the chapter's word is accepted (the rubric says so) and the model answer says
+        # why the two families do not cross at right angles in general
         if "orthogonal" in text:
-            assert "Note on the chapter" in text and "not in general cross at right angles" \
-                in text
+            assert "not at right angles in general" in text or "is accepted" in text
 
 
 def test_issue_13_error_7_the_continuity_hints_lead_to_the_position():

@@ -641,6 +641,11 @@ class MandelbrotExplorer(Explorer):
         self.figure.canvas.mpl_disconnect(self._cid)
         super().close()
 
+    def state(self):
+        """The view as plain data: its centre c, zoom and max_iter."""
+        return {"center": [float(self.center_x.value), float(self.center_y.value)],
+                "zoom": float(self.zoom.value), "max_iter": int(self.max_iter.value)}
+
 
 def mandelbrot_explorer(center=(-0.6, 0.0), zoom=1.0, max_iter=None, backend=None):
     """Explore the Mandelbrot set's infinite detail. Returns a :class:`MandelbrotExplorer`.

@@ -161,6 +161,11 @@ class NaturalSplineExplorer(_CurveExplorer):
         self._points_changed(self.index.value)
         self.redraw()
 
+    def state(self):
+        """The explorer's state as plain data: the points and the parametrization."""
+        return {"explorer": "natural", "points": self.points.tolist(),
+                "parametrization": self.parametrization.value}
+
 
 def natural_spline_explorer(points=None, samples=1000, parametrization="uniform", backend=None):
     """Explore 7.3.1: the natural spline has no local control.
@@ -382,6 +387,11 @@ class HermiteExplorer(_CurveExplorer):
 
     def _pick(self, j):
         super()._pick(j % len(self.points))
+
+    def state(self):
+        """The explorer's state as plain data: the points P_k and the tangents DP_k."""
+        return {"explorer": "hermite", "points": self.points.tolist(),
+                "tangents": self.tangents.tolist()}
 
 
 def hermite_explorer(points=None, tangents=None, samples=1000, catmull_rom=True, backend=None):

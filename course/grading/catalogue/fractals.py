@@ -1,7 +1,20 @@
 """Items of ``07-fractals.ipynb`` (sections 7.6, 7.6.1)."""
 
+import functools
+
+import numpy as np
+
 import course
 from course.grading.items import Notebook, case
+from course.grading.misconceptions import (
+    Misconception,
+    chose,
+    filed_as,
+    includes,
+    item_of,
+    lacks,
+    teach,
+)
 
 NOTEBOOK = Notebook("07-fractals")
 
@@ -67,24 +80,53 @@ NOTEBOOK.choice(
     covers=("7.8.11", "7.0.5"),
 )
 
-NOTEBOOK.choice(
+#: Fractals the lessons do not classify, each built from a rule the student can read off.
+CLASSIFY = {
+    "Cantor set": "self-similar",
+    "Heighway dragon curve": "self-similar",
+    "Koch curve with each tent flipped up or down by a coin toss": "statistically self-similar",
+    "mountain profile by midpoint displacement": "statistically self-affine",
+    "attractor of maps that halve x and quarter y": "self-affine",
+    "limit set of inversions in four touching circles": "invariant",
+}
+_NAMES = list(CLASSIFY)
+
+teach(NOTEBOOK.choice(
     "fractals-classify", 3,
-    answer={"Koch snowflake": "self-similar",
-            "Sierpinski triangle": "self-similar",
-            "tree with randomly jittered branches": "statistically self-similar",
-            "fractional Brownian motion terrain": "statistically self-affine",
-            "Julia set": "invariant",
-            "Apollonian gasket": "invariant"},
+    answer=CLASSIFY,
     options=FRACTAL_TYPES,
     hints=[
-        "Ask two questions: is there randomness, and is the scaling the same in every "
-        "direction (or is the map non-linear)?",
-        "Exact copies with one factor: self-similar; random copies with one factor: "
-        "statistically self-similar; heights scaled by 2^-H, widths by 1/2 with "
-        "randomness: statistically self-affine; z -> z² + c or circle inversions: "
-        "invariant",
+        "Read each rule, not the name: is there randomness, is the scaling the same in "
+        "every direction, and is the map linear at all?",
+        "Exact copies scaled alike: self-similar; random copies scaled alike: statistically "
+        "self-similar; different factors across and up: self-affine (with randomness: "
+        "statistically); a non-linear map (squaring, inversion in a circle): invariant",
     ],
     covers=("7.8.11", "7.0.5"),
+),
+    Misconception(
+        "the coin-toss Koch curve is not made of exact copies: a random choice at every "
+        "step makes its parts alike only in their statistics",
+        when=filed_as(_NAMES[2], "self-similar")),
+    Misconception(
+        "midpoint displacement moves heights by a factor r per level while widths halve: "
+        "two different factors, so it is not self-similar in either sense",
+        when=filed_as(_NAMES[3], "statistically self-similar")),
+    Misconception(
+        "maps that scale x and y by different factors are affine maps, not similarities: "
+        "the copies are squashed, not shrunk alike",
+        when=filed_as(_NAMES[4], "self-similar")),
+    Misconception(
+        "inversion in a circle is not linear: a set sent onto itself by such maps is one of"
+        " 7.6.1's invariant (self-inverse) fractals, not a union of scaled copies",
+        when=lambda got: any(filed_as(_NAMES[5], kind)(got) for kind in FRACTAL_TYPES[:4])),
+    Misconception(
+        "each of the dragon's two maps turns by 45° and scales by 1/√2 in every direction: "
+        "those are similarities, and there is no randomness",
+        when=lambda got: any(filed_as(_NAMES[1], kind)(got) for kind in FRACTAL_TYPES[1:])),
+    Misconception(
+        "nothing is random in the Cantor set: every piece loses its middle third, exactly",
+        when=filed_as(_NAMES[0], "statistically self-similar")),
 )
 
 #: The classes of ``fractals-invariant-kind``. Section 7.6.1 names self-squaring and
@@ -103,10 +145,10 @@ NOTEBOOK.choice(
         "For each set ask: is there one map that sends the set onto itself, and is it a "
         "squaring z -> z² + c or an inversion in circles? Are the set's points starting "
         "points z of a map, or parameters c?",
-        "A filled Julia set is invariant under its own z -> z² + c (self-squaring); the "
-        "Apollonian gasket is invariant under inversions in circles (self-inverse); the "
-        "Mandelbrot set is built from the same squaring maps but collects their parameters c "
-        "(those whose Julia set is connected), so it is not invariant",
+        "Take the sets one by one: which map sends a filled Julia set onto itself? What "
+        "kind of map is an inversion in a circle? The Mandelbrot set collects parameters c "
+        "(those whose Julia set is connected): can any one map z -> z² + c send that set "
+        "of parameters onto itself?",
     ],
     covers=("7.8.11", "7.0.5"),
 )
@@ -124,8 +166,8 @@ NOTEBOOK.value(
     hints=[
         "A self-similar shape made of N copies, each scaled by s, has a dimension that "
         "grows with N and shrinks with s",
-        "D = log N / log(1/s): Koch N = 4, s = 1/3; Sierpinski N = 3, s = 1/2; Cantor N = "
-        "2, s = 1/3",
+        "D = log N / log(1/s): for each shape count the copies N that one step of its "
+        "construction makes and read off the scale s of each copy",
     ],
     covers=("7.8.10", "7.0.5"),
 )
@@ -154,39 +196,81 @@ NOTEBOOK.function(
 )
 
 
-def _escape(z0, c, max_iter):
-    z0 = complex(z0)
-    counts = course.fractals.julia(c, (z0.real, z0.real + 1), (z0.imag, z0.imag + 1), 1, 1,
-                                   max_iter=max_iter)
-    return int(counts[0, 0])
+def _power(z, power):
+    w = z
+    for _ in range(power - 1):
+        w = w * z
+    return w
+
+
+def _escape_power(z0, c, power, max_iter, *, start=None, radius=2.0, first=0):
+    """The escape count of z0 under z -> z^power + c (the other keywords model mistakes)."""
+    z = complex(z0) if start is None else start
+    for count in range(first, max_iter + first):
+        if abs(z) > radius:
+            return count
+        z = _power(z, power) + c
+    return max_iter
+
+
+def _robust(z0, c, power, max_iter):
+    """True when the count does not hinge on rounding (z**p against repeated products)."""
+    def by_pow(z):
+        for count in range(max_iter):
+            if abs(z) > 2:
+                return count
+            z = z**power + c
+        return max_iter
+    count = _escape_power(z0, c, power, max_iter)
+    return all(count == other for other in (
+        by_pow(complex(z0)), _escape_power(z0 + 1e-9, c, power, max_iter),
+        _escape_power(z0 - 1e-9j, c, power, max_iter)))
 
 
 def _escape_cases(rng):
-    cases = [case(3 + 0j, 0j, 20), case(1.5 + 0j, 0j, 20), case(0j, 0j, 20),
-             case(0.5 + 0.5j, 0j, 20), case(1j, -1 + 0j, 30)]
+    cases = [case(3 + 0j, 0j, 3, 20), case(1.1 + 0j, 0j, 3, 20), case(1.2 + 0j, 0j, 2, 20),
+             case(0.5 + 0.5j, 0j, 4, 20), case(0.3 + 0.2j, 0.5 + 0j, 3, 30)]
     kept = 0
     while kept < 6:
-        z0 = complex(rng.uniform(-1.6, 1.6), rng.uniform(-1.6, 1.6))
-        c = complex(-0.8, 0.156)
-        # Keep only starting points whose count does not hinge on the last bit of rounding.
-        if _escape(z0, c, 40) == _escape(z0 + 1e-9, c, 40) == _escape(z0 - 1e-9j, c, 40):
-            cases.append(case(z0, c, 40))
+        power = int(rng.integers(2, 6))
+        z0 = complex(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5))
+        c = complex(rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8))
+        if _robust(z0, c, power, 40):
+            cases.append(case(z0, c, power, 40))
             kept += 1
     return cases
 
 
-NOTEBOOK.function(
-    "fractals-julia-escape", 3,
-    name="escape_count",
-    reference=_escape,
+teach(NOTEBOOK.function(
+    "fractals-power-escape", 3,
+    name="escape_count_power",
+    reference=_escape_power,
     cases=_escape_cases,
     forbidden=["course.fractals:julia", "course.fractals:mandelbrot"],
     hints=[
-        "Iterate z -> z² + c and count the steps before z leaves the disc of radius 2",
-        "Test |z| > 2 before each step; a point that starts outside counts 0, one that "
-        "never leaves counts max_iter",
+        "The escape-time idea does not depend on the square: iterate the given map from the"
+        " given start and count the steps the orbit stays in the disc of radius 2",
+        "z = z0; before each step test |z| > 2 and return the number of steps taken so far;"
+        " the step is z -> z**power + c; max_iter if the orbit never leaves",
     ],
     covers=("7.8.11", "7.0.5"),
+),
+    Misconception(
+        "the map always squares: the step is z -> z^power + c with the given power",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, 2, max_iter)),
+    Misconception(
+        "the orbit started at 0, as for the Mandelbrot set: a Julia-type picture iterates "
+        "from the point z0 itself, with c fixed",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, power, max_iter, start=0j)),
+    Misconception(
+        "the count is one too high: a point that starts outside the disc has count 0, so "
+        "count the steps taken before the test that fails",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, power, max_iter, first=1)),
+    Misconception(
+        "the escape radius is 2: an orbit that leaves |z| <= 2 runs off to infinity, but "
+        "one that only leaves |z| <= 1 may come back",
+        model=lambda z0, c, power, max_iter: _escape_power(z0, c, power, max_iter,
+                                                           radius=1.0)),
 )
 
 NOTEBOOK.manual(
@@ -204,3 +288,208 @@ NOTEBOOK.manual(
     covers=("7.8.11", "7.8.10", "7.0.5"),
 )
 
+
+
+teach(item_of(NOTEBOOK, "fractals-why"),
+      Misconception("fractals are rough at every scale, not smooth: that roughness is why "
+                    "smooth equations describe natural shapes poorly",
+                    when=chose(WHY_OPTIONS[1])),
+      Misconception("a fractal is generated by a procedure repeated at smaller scales, not "
+                    "solved from the physical equations of the object",
+                    when=chose(WHY_OPTIONS[2])),
+      Misconception("projecting 3-D objects onto the screen is a matter of viewing; fractals "
+                    "are about describing the shape itself",
+                    when=chose(WHY_OPTIONS[3])))
+
+teach(item_of(NOTEBOOK, "fractals-properties"),
+      Misconception("zooming into a fractal never runs out of detail: infinite detail is one "
+                    "of its two properties",
+                    when=lacks("infinite detail")),
+      Misconception("fractals are rough at every scale: a smooth curve looks straight when "
+                    "magnified, a fractal does not",
+                    when=includes("smoothness")),
+      Misconception("fractals are made by a procedure repeated without end, not by a closed-"
+                    "form equation",
+                    when=includes("a closed-form equation")),
+      Misconception("parts of a fractal resemble the whole (exactly or statistically): that is"
+                    " self-similarity",
+                    when=lacks("self-similarity")))
+
+teach(item_of(NOTEBOOK, "fractals-type-fern"),
+      Misconception("the fern's maps scale x and y by different factors and shear: affine "
+                    "maps, not similarities",
+                    when=chose("self-similar")),
+      Misconception("the fern's IFS has fixed maps, so its shape has no randomness (the chaos"
+                    " game only chooses the order in which points are drawn)",
+                    when=lambda got: chose("statistically self-affine")(got)
+                    or chose("statistically self-similar")(got)),
+      Misconception("the fern's maps are affine (linear plus a shift); the invariant fractals "
+                    "of 7.6.1 come from non-linear maps such as z -> z² + c",
+                    when=chose("invariant")))
+
+teach(item_of(NOTEBOOK, "fractals-invariant-kind"),
+      Misconception("the Apollonian gasket comes from inversions in circles, not from squaring"
+                    " complex numbers",
+                    when=filed_as("Apollonian gasket", "self-squaring")),
+      Misconception("a filled Julia set is sent onto itself by its own map z -> z² + c, a "
+                    "squaring, not an inversion",
+                    when=filed_as("Julia set", "self-inverse")),
+      Misconception("a filled Julia set is invariant: z -> z² + c sends the set onto itself",
+                    when=filed_as("Julia set", "not invariant")),
+      Misconception("the Mandelbrot set collects parameters c (those whose Julia set is "
+                    "connected); no single map z -> z² + c sends that set onto itself, so it "
+                    "is none of 7.6.1's invariant kinds",
+                    when=lambda got: filed_as("Mandelbrot set", "self-squaring")(got)
+                    or filed_as("Mandelbrot set", "self-inverse")(got)))
+
+
+def _dimension(n, s, inverted=False):
+    import math
+
+    return math.log(1 / s) / math.log(n) if inverted else math.log(n) / math.log(1 / s)
+
+
+teach(item_of(NOTEBOOK, "fractals-dimensions"),
+      Misconception("the logarithms are the wrong way up: D = log N / log(1/s), so more copies"
+                    " give a larger dimension",
+                    model=lambda: tuple(_dimension(n, s, True)
+                                        for n, s in ((4, 1 / 3), (3, 1 / 2), (2, 1 / 3)))),
+      Misconception("the dimension is a ratio of logarithms, not of the numbers themselves: N"
+                    " s^D = 1 gives D = log N / log(1/s)",
+                    model=lambda: (4 / 3, 3 / 2, 2 / 3)),
+      Misconception("three dimensions are asked, in order: the Koch curve, the Sierpinski "
+                    "triangle and the Cantor set",
+                    when=lambda got: isinstance(got, (tuple, list)) and len(got) != 3))
+
+
+def _midpoint_model(mistake):
+    def heights(depth, roughness, seed):
+        rng = np.random.default_rng(seed)
+        h = np.zeros(2)
+        for level in range(1, depth + 1):
+            spread = {"fixed": roughness, "early": roughness ** (level - 1)}.get(
+                mistake, roughness**level)
+            mean = 0.0 if mistake == "no-mean" else 0.5 * (h[:-1] + h[1:])
+            mid = mean + rng.normal(0.0, spread, h.size - 1)
+            out = np.empty(2 * h.size - 1)
+            out[0::2], out[1::2] = h, mid
+            h = out
+        return h
+    return heights
+
+
+teach(item_of(NOTEBOOK, "fractals-midpoint"),
+      Misconception("the spread never shrinks: at level k the displacements have standard "
+                    "deviation r^k, which is what makes the profile statistically self-affine",
+                    model=_midpoint_model("fixed")),
+      Misconception("a new midpoint starts from the mean of its two neighbours and is then "
+                    "displaced; starting from 0 loses the shape built so far",
+                    model=_midpoint_model("no-mean")),
+      Misconception("the levels are counted from 0: the first displacements have standard "
+                    "deviation r^1, not r^0 = 1",
+                    model=_midpoint_model("early")))
+
+
+#: Minibrots on the real axis: the period and a seed of each nucleus, left of the main
+#: cardioid's period-doubling cascade (the leftmost component of each period is primitive:
+#: a small copy of the whole set, not a bulb of a larger component).
+MINIBROT_SEEDS = ((3, -1.7549), (4, -1.9408), (5, -1.9854))
+#: The explorer's view is 440 x 360 pixels: its half-height is this part of its half-width,
+#: which is HALF_WIDTH / zoom (``course.widgets.fractals.MandelbrotExplorer.HALF_WIDTH``).
+VIEW_ASPECT = 360 / 440
+HALF_WIDTH = 1.5
+
+
+def _nucleus(period, seed):
+    """The c with f_c^p(0) = 0 near ``seed``, by Newton's method on c."""
+    c = complex(seed)
+    for _ in range(60):
+        z, dz = 0j, 0j
+        for _ in range(period):
+            z, dz = z * z + c, 2 * z * dz + 1
+        step = z / dz
+        c -= step
+        if abs(step) < 1e-15:
+            break
+    return c
+
+
+def _size(period, c):
+    """A minibrot's size from its nucleus (the estimate of Heiland-Allen's atom domains)."""
+    z, slope, beta = 0j, 1 + 0j, 1 + 0j
+    for _ in range(1, period):
+        z = z * z + c
+        slope = 2 * z * slope
+        beta = beta + 1 / slope
+    return abs(1 / (beta * slope * slope))
+
+
+@functools.lru_cache(maxsize=1)
+def minibrots():
+    """(period, nucleus, size) of the minibrots a window may be zoomed onto."""
+    out = []
+    for period, seed in MINIBROT_SEEDS:
+        c = _nucleus(period, seed)
+        out.append((period, c, _size(period, c)))
+    return tuple(out)
+
+
+def _window(state):
+    if not isinstance(state, dict):
+        raise TypeError("expected the explorer, or a dict with 'center' and 'zoom'")
+    cx, cy = (float(v) for v in state["center"])
+    half = HALF_WIDTH / float(state["zoom"])
+    return cx, cy, half
+
+
+def _in_window(state, c):
+    cx, cy, half = _window(state)
+    return abs(c.real - cx) <= half and abs(c.imag - cy) <= VIEW_ASPECT * half
+
+
+def _framed(state):
+    """The minibrots in the window, with how the window's half-width compares to each."""
+    return [(period, _window(state)[2] / size) for period, c, size in minibrots()
+            if _in_window(state, c)]
+
+
+def _validate_minibrot(state):
+    framed = _framed(state)
+    if not framed:
+        return "no minibrot's centre is in this window"
+    if all(ratio > 25 for _, ratio in framed):
+        return "a minibrot is in the window but too small to see: zoom in further"
+    if all(ratio < 0.5 for _, ratio in framed):
+        return "the window is inside the minibrot: zoom out until its outline shows"
+    return None
+
+
+def _in_main_body(state):
+    cx, cy, _ = _window(state)
+    c = complex(cx, cy)
+    return abs(1 - (1 - 4 * c) ** 0.5) <= 1 or abs(c + 1) <= 0.25
+
+
+teach(NOTEBOOK.explorer(
+    "fractals-minibrot-explorer", 2,
+    validate=_validate_minibrot,
+    hints=[
+        "Infinite detail includes small copies of the whole set; they sit in the filaments "
+        "and along the needle that runs left of the set on the real axis",
+        "Centre the view on the real axis left of -1.75 and zoom in by steps, keeping the "
+        "small black shape with a cardioid and a disc in view",
+    ],
+    covers=("7.8.10", "7.8.11", "7.0.5"),
+),
+    Misconception("the window shows the whole set: the minibrots are far too small to see at "
+                  "this zoom",
+                  when=lambda s: _window(s)[2] >= 0.75),
+    Misconception("the centre of the view is in the main body of the set (its cardioid or "
+                  "the disc of period 2), not on a separate small copy",
+                  when=lambda s: _window(s)[2] < 0.75 and _in_main_body(s)),
+    Misconception("the window is inside the minibrot's black body: zoom out until the whole "
+                  "copy, cardioid and bulbs, shows",
+                  when=lambda s: bool(_framed(s)) and all(r < 0.5 for _, r in _framed(s))),
+    Misconception("a minibrot is in the window but too small to see: zoom in on it",
+                  when=lambda s: bool(_framed(s)) and all(r > 25 for _, r in _framed(s))),
+)
