@@ -8,6 +8,8 @@ Stone-DeRose classes checked against a brute-force classification (cusp: P' vani
 loop: the sampled polyline crosses itself; otherwise the count of curvature sign changes).
 """
 
+import itertools
+
 import numpy as np
 import pytest
 import sympy
@@ -19,8 +21,15 @@ from course.bspline import BSplineCurve
 from course.curve import Curve
 from course.geometry import curvature
 from course.hermite import catmull_rom
-from course.interrogation import (bounding_box, canonical_point, canonical_regions,
-                                  classify_cubic, extrema, inflections, y_given_x)
+from course.interrogation import (
+    bounding_box,
+    canonical_point,
+    canonical_regions,
+    classify_cubic,
+    extrema,
+    inflections,
+    y_given_x,
+)
 from course.nurbs import NURBSCurve, circle
 from tests.geometry_curves import KINDS, every_kind
 
@@ -36,7 +45,7 @@ def points_strategy(n, dim=2):
 def sampled(curve, per_piece=2001):
     breaks = np.asarray(curve.breaks)
     lam = np.unique(np.concatenate([np.linspace(a, b, per_piece)
-                                    for a, b in zip(breaks[:-1], breaks[1:])]))
+                                    for a, b in itertools.pairwise(breaks)]))
     return lam, curve(lam)
 
 
