@@ -17,6 +17,7 @@ Beyond the chapter, built on the Hermite form of 7.3.2 (eq. 7.10):
 * :func:`extrapolate`: a curve's own polynomial continued past its domain, on request.
 """
 
+import itertools
 import numbers
 
 import numpy as np
@@ -371,8 +372,7 @@ def arc_cubic(center, radius, start, stop, tol=None):
         while radius * arc_cubic_error(abs(sweep) / count) > tol:
             count += 1
     cuts = np.linspace(start, stop, count + 1)
-    pieces = [_arc_piece(center, radius, a, b) for a, b in zip(cuts[:-1], cuts[1:],
-                                                                strict=True)]
+    pieces = [_arc_piece(center, radius, a, b) for a, b in itertools.pairwise(cuts)]
     if count == 1:
         return BezierCurve(pieces[0])
     return piecewise_from_bezier(pieces)
