@@ -56,7 +56,7 @@ def sign_changes(lam, values, breaks=()):
     keep = np.nonzero(values != 0)[0]
     flips = keep[:-1][np.sign(values[keep[:-1]]) != np.sign(values[keep[1:]])]
     ends = keep[1:][np.sign(values[keep[:-1]]) != np.sign(values[keep[1:]])]
-    brackets = [(lam[a], lam[b]) for a, b in zip(flips, ends)]
+    brackets = [(lam[a], lam[b]) for a, b in zip(flips, ends, strict=True)]
     return [(a, b) for a, b in brackets if not np.any(np.isclose(b, breaks, rtol=0, atol=0))]
 
 
@@ -189,7 +189,7 @@ def test_inflections_are_the_sampled_curvature_sign_changes(kind):
     lam, _ = sampled(curve)
     changes = sign_changes(lam, curvature(curve, lam))
     assert len(changes) == len(found), (kind, changes, found)
-    for (a, b), f in zip(changes, found):
+    for (a, b), f in zip(changes, found, strict=True):
         assert a - 1e-12 <= f <= b + 1e-12
 
 
@@ -215,7 +215,7 @@ def test_inflections_at_a_hermite_break_where_curvature_jumps_sign():
     lam, _ = sampled(spline)
     changes = sign_changes(lam, curvature(spline, lam))
     assert len(changes) == len(found)
-    for (a, b), f in zip(changes, found):
+    for (a, b), f in zip(changes, found, strict=True):
         assert a - 1e-12 <= f <= b + 1e-12
     # The sign flips across λ = 1 (the second derivative jumps there), found as a break.
     assert np.sign(curvature(spline, 1 - 1e-9)) != np.sign(curvature(spline, 1 + 1e-9)) \

@@ -143,7 +143,10 @@ def test_bezier_to_catmull_rom_round_trip():
 def test_arc_cubic_error_is_goldapps_bound(angle):
     curve = arc_cubic([1.0, -1.0], 2.0, 0.2, 0.2 + angle, tol=1.0)
     assert isinstance(curve, BezierCurve)
-    radius = lambda u: np.linalg.norm(curve(u) - [1.0, -1.0]) / 2.0
+
+    def radius(u):
+        return np.linalg.norm(curve(u) - [1.0, -1.0]) / 2.0
+
     worst = minimize_scalar(lambda u: -radius(u), bounds=(0, 0.5), method="bounded",
                             options={"xatol": 1e-12})
     measured = -worst.fun - 1
