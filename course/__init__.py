@@ -20,6 +20,12 @@ Beyond the chapter, on the same curve interface:
 ``course.bspline_algorithms`` de Boor, knot insertion, refinement, Bézier extraction
 ``course.nurbs``              rational Bézier and NURBS curves, exact conics
 ``course.fitting``            interpolating and least-squares B-splines through data
+``course.interrogation``      extrema, tight bounding boxes, inflections, cubic classes
+``course.flattening``         polylines within a distance of a curve
+``course.offsets``            offset curves as B-splines within a tolerance
+``course.splines_more``       uneven Hermite, α-Catmull-Rom, TCB, conversions, arcs
+``course.subdivision``        Chaikin, Lane-Riesenfeld, closed (periodic) B-splines
+``course.knot_removal``       knot removal, degree reduction, knot normalisation
 ============================  ========================================================
 
 Every curve is a :class:`course.curve.Curve`: ``c(lam, nu=0)`` (the point or its nu-th
@@ -59,7 +65,8 @@ SECTION_MODULES = {
 
 #: Beyond the chapter: the geometry of curves, B-spline algorithms, NURBS and fitting.
 BEYOND_MODULES = ("curve", "geometry", "continuity", "intersections", "bspline_algorithms",
-                  "nurbs", "fitting")
+                  "nurbs", "fitting", "interrogation", "flattening", "offsets", "splines_more",
+                  "subdivision", "knot_removal")
 
 #: Modules of a section that has more than one: the surfaces of 7.4.3.
 PART_MODULES = ("bezier_surface",)
