@@ -25,6 +25,7 @@ each sign change bisected to round-off.
 import numpy as np
 from numpy.polynomial import polynomial as P
 
+from course import _interrogation_kernel as kernel
 from course._bernstein import bernstein_to_power
 from course._curve_checks import check_curve, curve_size
 from course._validation import as_float_array, check_finite
@@ -103,6 +104,7 @@ def _unit_roots(c):
 
 
 def _to_global(breaks, j, u):
+    j = np.asarray(j)
     return breaks[j] + (breaks[j + 1] - breaks[j]) * np.asarray(u)
 
 
@@ -215,6 +217,18 @@ def extrema(curve):
     breaks, coef = _homogeneous_pieces(curve)
     if coef is None:
         return _numerical_roots(curve, breaks, lambda lam: curve.evaluate_checked(lam, 1))
+    # All pieces and coordinates at once (course._interrogation_kernel); the same
+    # computation piece by piece is _extrema_per_piece, which the tests compare with it.
+    numerators = kernel.derivative_numerators(coef)
+    dim = curve.dim
+    piece_scale = np.abs(numerators).max(axis=1).reshape(len(coef), dim).max(axis=1)
+    rows, roots = kernel.unit_roots(numerators, np.repeat(piece_scale, dim))
+    return _sorted_unique(_to_global(breaks, rows // dim, roots), curve)
+
+
+def _extrema_per_piece(curve):
+    """:func:`extrema` written piece by piece and coordinate by coordinate (readable)."""
+    breaks, coef = _homogeneous_pieces(curve)
     found = []
     for j, piece in enumerate(coef):
         numerators = _derivative_numerators(piece)

@@ -112,6 +112,24 @@ def test_extrema_of_a_curve_without_bernstein_form_are_searched_numerically():
     assert np.all(np.abs(d(found, 1)).min(axis=1) <= 1e-9)
 
 
+@pytest.mark.parametrize("kind", [*KINDS, "nurbs", "circle", "3d"])
+def test_the_tuned_extrema_are_the_readable_ones(kind):
+    from course.interrogation import _extrema_per_piece
+
+    if kind == "nurbs":
+        curve = NURBSCurve(RNG_POINTS, [1.0, 2.0, 0.5, 1.0, 3.0, 1.0, 0.7], order=4)
+    elif kind == "circle":
+        curve = circle([0.5, 0.0], 2.0)
+    elif kind == "3d":
+        curve = BSplineCurve(np.column_stack([RNG_POINTS, RNG_POINTS[::-1, 0]]), order=4)
+    else:
+        curve = every_kind(RNG_POINTS)[kind]
+    fast, readable = extrema(curve), _extrema_per_piece(curve)
+    assert fast.shape == readable.shape
+    # Both polish the same companion-matrix roots by Newton's method: round-off apart.
+    np.testing.assert_allclose(fast, readable, atol=1e-12 * np.ptp(curve.domain))
+
+
 def test_a_constant_coordinate_gives_no_extrema():
     flat = BezierCurve([[0.0, 1.0], [1.0, 1.0], [3.0, 1.0]])
     assert extrema(flat).size == 0
