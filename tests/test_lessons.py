@@ -42,6 +42,7 @@ EXPECTED = [
     "11-fractals.ipynb",
     "12-fractal-dimension-and-zoom.ipynb",
     "13-review.ipynb",
+    "15-interrogating-curves-and-more-splines.ipynb",  # beyond the chapter (issue 29)
 ]
 
 #: Every numbered section of the chapter's table of contents.

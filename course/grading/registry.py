@@ -81,6 +81,7 @@ CATALOGUES = (
     "course.grading.catalogue.lesson_11",
     "course.grading.catalogue.lesson_12",
     "course.grading.catalogue.lesson_13",
+    "course.grading.catalogue.lesson_15",
 )
 
 #: Environment variable naming extra catalogues (module names or ``.py`` files, separated
