@@ -30,8 +30,8 @@ from course._bernstein import bernstein_to_power
 from course._curve_checks import check_curve, curve_size
 from course._validation import as_float_array, check_finite
 
-__all__ = ["bounding_box", "canonical_point", "canonical_regions", "classify_cubic", "extrema",
-           "inflections", "y_given_x"]
+__all__ = ["bounding_box", "canonical_point", "canonical_regions", "classify_cubic",
+           "derive_cusp_curve", "extrema", "inflections", "y_given_x"]
 
 #: A polynomial coefficient smaller than this fraction of the largest is round-off.
 _NEGLIGIBLE = 1e-12
@@ -445,6 +445,36 @@ def canonical_regions(x, y):
         return "double inflection"
     loop = (-x * x + 3.0 * x) / 3.0 if x <= 0.0 else (np.sqrt(3.0 * (4.0 * x - x * x)) - x) / 2.0
     return "loop" if y >= loop else "arch"
+
+
+def derive_cusp_curve():
+    r"""Derive, in SymPy, where the canonical fourth point gives the cubic a cusp.
+
+    Returns
+    -------
+    sympy.Expr
+        y as a function of the symbol x (``sympy.Symbol("x", real=True)``): the cusp
+        parabola (-x² + 2x + 3)/4 of :func:`canonical_regions`.
+
+    Notes
+    -----
+    With P_0, P_1, P_2 = (0, 0), (0, 1), (1, 1) and P_3 = (x, y), eq. 7.14 gives
+
+    .. math::
+
+        \tfrac13 P'(u) = (1-u)^2 (0, 1) + 2u(1-u) (1, 0) + u^2 (x - 1, y - 1).
+
+    A cusp is a u with P'(u) = 0. The first coordinate, divided by u, is
+    2(1 - u) + u(x - 1); eliminating u between it and the second coordinate (their
+    resultant) leaves one equation in x and y, solved here for y.
+    """
+    import sympy as sp
+
+    x, y, u = sp.symbols("x y u", real=True)
+    first = 2 * (1 - u) + u * (x - 1)  # x-coordinate of P'(u)/3, divided by u
+    second = (1 - u) ** 2 + u ** 2 * (y - 1)
+    (solution,) = sp.solve(sp.resultant(first, second, u), y)
+    return sp.expand(solution)
 
 
 def classify_cubic(bezier):

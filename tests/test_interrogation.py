@@ -301,6 +301,20 @@ def test_canonical_regions_of_known_points(xy, expected):
         assert brute_class(np.array([[0, 0], [0, 1], [1, 1], xy], dtype=float)) == expected
 
 
+def test_the_cusp_parabola_is_derived_by_sympy():
+    from course.interrogation import derive_cusp_curve
+
+    x = sympy.Symbol("x", real=True)
+    assert sympy.simplify(derive_cusp_curve() - (-x**2 + 2 * x + 3) / 4) == 0
+    # and a point on it gives a cubic whose derivative vanishes somewhere in [0, 1]
+    for xv in (-2.0, -0.5, 0.5):
+        yv = float(derive_cusp_curve().subs(x, xv))
+        assert canonical_regions(xv, yv) == "cusp"
+        curve = BezierCurve([[0, 0], [0, 1], [1, 1], [xv, yv]])
+        u = 2 / (3 - xv)
+        np.testing.assert_allclose(curve(u, 1), 0.0, atol=1e-12)
+
+
 def test_classify_cubic_uses_the_reversed_curve_when_the_first_three_are_collinear():
     points = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 2.0]])
     assert classify_cubic(BezierCurve(points)) == brute_class(points)

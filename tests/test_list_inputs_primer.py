@@ -22,6 +22,7 @@ MODULES = ["interrogation", "flattening", "offsets", "splines_more", "subdivisio
 PRIMER_EXCLUDED = {
     "interrogation.bounding_box", "interrogation.classify_cubic", "interrogation.extrema",
     "interrogation.inflections", "interrogation.y_given_x", "interrogation.canonical_regions",
+    "interrogation.derive_cusp_curve",
     "flattening.flatten", "flattening.uniform_segments", "offsets.offset",
     "splines_more.arc_cubic_error", "knot_removal.normalize_knots",
     "knot_removal.reduce_degree", "knot_removal.remove_knot",
