@@ -514,7 +514,7 @@ def classify_cubic(bezier):
     >>> from course.bezier import BezierCurve
     >>> classify_cubic(BezierCurve([[0, 0], [0, 1], [1, 1], [1, 0]]))
     'arch'
-    >>> classify_cubic(BezierCurve([[0, 0], [2, 2], [0, 2], [2, 0]]))
+    >>> classify_cubic(BezierCurve([[0, 0], [3, 2], [-1, 2], [2, 0]]))
     'loop'
     """
     _check_plane(bezier, "classify_cubic")
