@@ -25,6 +25,12 @@ Beyond the chapter, on the same curve interface:
 ``course.bspline_surface``    B-spline and NURBS tensor-product surfaces
 ``course.quadrics``           exact spheres, cylinders, tori and surfaces of revolution
 ``course.surface_mesh``       crack-free meshes with a chord-error bound; Wavefront OBJ
+``course.interrogation``      extrema, tight bounding boxes, inflections, cubic classes
+``course.flattening``         polylines within a distance of a curve
+``course.offsets``            offset curves as B-splines within a tolerance
+``course.splines_more``       uneven Hermite, α-Catmull-Rom, TCB, conversions, arcs
+``course.subdivision``        Chaikin, Lane-Riesenfeld, closed (periodic) B-splines
+``course.knot_removal``       knot removal, degree reduction, knot normalisation
 ============================  ========================================================
 
 Every curve is a :class:`course.curve.Curve`: ``c(lam, nu=0)`` (the point or its nu-th
@@ -65,7 +71,8 @@ SECTION_MODULES = {
 #: Beyond the chapter: the geometry of curves, B-spline algorithms, NURBS and fitting.
 BEYOND_MODULES = ("curve", "geometry", "continuity", "intersections", "bspline_algorithms",
                   "nurbs", "fitting", "linear_maps", "surface", "bspline_surface", "quadrics",
-                  "surface_mesh")
+                  "surface_mesh", "interrogation", "flattening", "offsets", "splines_more",
+                  "subdivision", "knot_removal")
 
 #: Modules of a section that has more than one: the surfaces of 7.4.3.
 PART_MODULES = ("bezier_surface",)

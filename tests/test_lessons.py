@@ -42,7 +42,8 @@ EXPECTED = [
     "11-fractals.ipynb",
     "12-fractal-dimension-and-zoom.ipynb",
     "13-review.ipynb",
-    "14-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (issue 28, surfaces)
+    "14-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (surfaces)
+    "15-interrogating-curves-and-more-splines.ipynb",  # beyond the chapter (curve interrogation, more splines)
 ]
 
 #: Every numbered section of the chapter's table of contents.

@@ -51,6 +51,13 @@ EXCLUDED = {
     "linear_maps.curve_matrix", "linear_maps.linear_map",
     # The bare surface base, a result record and an exception.
     "surface.Surface", "surface_mesh.Mesh", "linear_maps.LinearityError",
+    # The primer's tools on curves and scalars only.
+    "interrogation.bounding_box", "interrogation.classify_cubic", "interrogation.extrema",
+    "interrogation.inflections", "interrogation.y_given_x", "interrogation.canonical_regions",
+    "interrogation.derive_cusp_curve",
+    "flattening.flatten", "flattening.uniform_segments", "offsets.offset",
+    "splines_more.arc_cubic_error", "knot_removal.normalize_knots",
+    "knot_removal.reduce_degree", "knot_removal.remove_knot",
     # Data, not functions.
     "bezier.MAX_DEGREE", "fractals.MEMORY_BUDGET", "fractals.BARNSLEY_FERN",
 }
@@ -67,6 +74,13 @@ GRID3 = np.concatenate([GRID, np.ones(GRID.shape[:2] + (1,))], axis=2)
 MAPS = A([[[0.5, 0.0, 0.0], [0.0, 0.5, 0.0]], [[0.5, 0.0, 0.5], [0.0, 0.5, 0.0]],
           [[0.5, 0.0, 0.25], [0.0, 0.5, 0.5]]])
 THIRDS = A([1 / 3, 1 / 3, 1 / 3])
+TANGENTS = A([[1.0, 1.0], [1.0, 0.0], [0.5, -1.0], [1.0, 0.5], [0.0, 1.0], [1.0, -1.0]])
+
+
+def _cubic():
+    from course.bezier import BezierCurve
+
+    return BezierCurve(POINTS[:4])
 
 
 def _bspline():
@@ -165,6 +179,24 @@ def _cases():
                                 {"params": np.linspace(0.0, 1.0, 9),
                                  "weights": np.linspace(1.0, 2.0, 9)}),
         "hull.convex_hull": ((POINTS,), {}),
+        "interrogation.canonical_point": ((POINTS[:4],), {}),
+        "flattening.chord_error": ((_cubic(), A([0.0, 0.25, 0.6, 1.0])), {}),
+        "offsets.offset_points": ((_cubic(), 0.1, A([0.0, 0.3, 0.9])), {}),
+        "splines_more.arc_cubic": ((A([1.0, -0.5]), 2.0, 0.2, 2.5), {"tol": 1e-4}),
+        "splines_more.bezier_to_catmull_rom": ((POINTS[:4],), {}),
+        "splines_more.catmull_rom": ((POINTS,), {"alpha": 0.5}),
+        "splines_more.catmull_rom_knots": ((POINTS,), {"alpha": 1.0}),
+        "splines_more.catmull_rom_to_bezier": ((POINTS,), {}),
+        "splines_more.extrapolate": ((_cubic(), A([-0.5, 0.5, 1.5])), {"nu": 1}),
+        "splines_more.hermite_spline": ((POINTS, TANGENTS, A([0.0, 0.5, 2.0, 2.5, 4.0, 5.0])),
+                                        {}),
+        "splines_more.kochanek_bartels": ((POINTS,), {"tension": 0.2, "continuity": -0.3,
+                                                      "bias": 0.1}),
+        "subdivision.chaikin": ((POINTS, 2), {"closed": True}),
+        "subdivision.lane_riesenfeld": ((POINTS, 3, 2), {}),
+        "subdivision.limit_bspline": ((POINTS, 3), {"closed": True}),
+        "subdivision.periodic_bspline": ((POINTS,), {"order": 3}),
+        "knot_removal.reduce_bezier": ((POINTS[:5],), {}),
         "linear_maps.sample_parameters": ((A([0.0, 4.0]), 7), {}),
         "bspline_surface.BSplineSurface": ((GRID3,), {"order_u": 3, "order_v": 2}),
         "bspline_surface.NURBSSurface": ((GRID3, np.linspace(0.5, 2.0, GRID3[..., 0].size)

@@ -82,6 +82,7 @@ CATALOGUES = (
     "course.grading.catalogue.lesson_12",
     "course.grading.catalogue.lesson_13",
     "course.grading.catalogue.lesson_14",
+    "course.grading.catalogue.lesson_15",
 )
 
 #: Environment variable naming extra catalogues (module names or ``.py`` files, separated
