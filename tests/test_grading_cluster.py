@@ -42,7 +42,8 @@ def _class(tmp):
 
 
 def _grade(args, env=None):
-    return subprocess.run([sys.executable, "-m", "course", "grade", *args],
+    return subprocess.run([sys.executable, "-m", "course", "grade", *args,
+                           "--assignment", "fixture"],
                           env=env or _env(), capture_output=True, text=True, timeout=900)
 
 
@@ -137,6 +138,7 @@ def _start(paths, tmp, env):
     with open(tmp / "stderr.txt", "w") as stderr:
         return subprocess.Popen([sys.executable, "-m", "course", "grade", *paths,
                                  "--cluster", "local:2", "--json", str(tmp / "grades.json"),
+                                 "--assignment", "fixture",
                                  "--timeout", "4", "--sandbox", "none"], env=env,
                                 stdout=subprocess.PIPE, stderr=stderr, text=True)
 

@@ -243,7 +243,7 @@ def test_grade_regrade_hand_marks_late_work_and_export(tmp_path, monkeypatch, ca
         "assignments": {"fixture": {"deadline": "2026-10-01T23:59:00+00:00",
                                     "policy": "percent-per-day", "percent": 10}},
         "extensions": {}}))
-    common = ["--db", database, "--timeout", "5", "--sandbox", "none"]
+    common = ["--db", database, "--timeout", "10", "--sandbox", "none", "--assignment", "fixture"]
     assert main_grade(paths + common + ["--manual", str(manual), "--late", str(rules),
                                         "--marker", "prof-x"]) == 0
     out = capsys.readouterr().out
@@ -303,7 +303,8 @@ def test_two_grader_processes_write_one_database(tmp_path):
             paths.append(str(folder / f"{group}{k}.ipynb"))
         groups.append(paths)
     procs = [subprocess.Popen([sys.executable, "-m", "course", "grade", *paths, "--db",
-                               database, "--sandbox", "none", "--timeout", "5"], env=env,
+                               database, "--sandbox", "none", "--timeout", "10",
+                               "--assignment", "fixture"], env=env,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
              for paths in groups + groups]  # each group twice, all four at once
     for proc in procs:

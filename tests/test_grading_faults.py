@@ -29,8 +29,10 @@ COURSE_DIR = pathlib.Path(course.__file__).resolve().parent
 
 
 def _outputs(tmp):
+    """The report files, and the exercise the students' files answer (their names are
+    the students' own, which never name an exercise)."""
     return ["--json", str(tmp / "grades.json"), "--csv", str(tmp / "grades.csv"),
-            "--db", str(tmp / "grades.db")]
+            "--db", str(tmp / "grades.db"), "--assignment", "fixture"]
 
 
 def _nothing_written(tmp):
@@ -154,7 +156,7 @@ def test_a_reference_that_cannot_be_computed(tmp_path, monkeypatch, capsys):
         check_catalogue(["broken"])
     shutil.copy(SOLUTION, tmp_path / "alice.ipynb")
     status = main_grade([str(tmp_path / "alice.ipynb"), *_outputs(tmp_path),
-                         "--sandbox", "none"])
+                         "--sandbox", "none", "--assignment", "broken"])
     assert status == 2
     assert "reference of item 'broken-value'" in capsys.readouterr().err
     assert _nothing_written(tmp_path)

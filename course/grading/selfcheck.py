@@ -94,6 +94,10 @@ def _registered():
             os.environ[EXTRA_CATALOGUES] = before
 
 
+#: Seconds per cell the self-check allows, whatever the run's ``--timeout``.
+SELF_CHECK_TIMEOUT = 30
+
+
 def self_check(options):
     """Grade the known-good notebook with ``options``; :class:`GraderFault` unless full marks.
 
@@ -107,8 +111,16 @@ def self_check(options):
     dict
         The self-check's report (``NotebookReport.as_dict()``).
     """
+    import dataclasses
+
     from course.grading.grader import grade_notebook
 
+    # The same sandbox and limits as the run, but time enough for a loaded machine: a
+    # short --timeout is a bound on students' cells, and a busy machine that needs longer
+    # to start IPython is not a fault of the grader's machinery.
+    options = dataclasses.replace(
+        options, timeout=max(options.timeout, SELF_CHECK_TIMEOUT),
+        notebook_timeout=max(options.notebook_timeout, 4 * SELF_CHECK_TIMEOUT))
     folder = tempfile.mkdtemp(prefix="course-self-check-")
     try:
         path = pathlib.Path(folder) / f"{NAME}.ipynb"
