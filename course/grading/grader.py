@@ -66,6 +66,9 @@ MAX_BYTES = 50_000_000
 KILL_GRACE = 2.0
 #: Seconds the grader spends comparing one answer with its reference.
 JUDGE_TIMEOUT = 60
+#: Times a notebook is graded again, from scratch, when the grader's own machinery failed
+#: on it (a runner or collector that did not start): a fault that persists stops the run.
+FAULT_RETRIES = 1
 #: Bytes the cell runner and the collector may send back.
 RUNNER_CHANNEL_LIMIT = 1 << 20
 COLLECTOR_CHANNEL_LIMIT = 256 << 20
@@ -600,16 +603,20 @@ def grade_notebook(path, *, timeout=CELL_TIMEOUT, manual=None, assignment=None,
         limits = Limits()
         options = GradingOptions(timeout=timeout, limits=limits,
                                  isolation=choose_isolation("auto", limits))
-    report = NotebookReport(safe_text.safe_text(str(path)), "error",
-                            isolation=options.isolation.note)
-    try:
-        _grade(report, pathlib.Path(path), options, manual or {}, assignment)
-    except GraderFault as exc:  # the grader's own machinery: never a mark
-        report.status, report.message, report.results = "fault", str(exc), []
-    except Exception as exc:  # the run must go on with the next notebook
-        report.status = "error"
-        report.message = clean_text(f"the grader failed on this notebook: "
-                                    f"{type(exc).__name__}: {exc}", 400)
+    for attempt in range(1 + FAULT_RETRIES):
+        report = NotebookReport(safe_text.safe_text(str(path)), "error",
+                                isolation=options.isolation.note)
+        try:
+            _grade(report, pathlib.Path(path), options, manual or {}, assignment)
+        except GraderFault as exc:  # the grader's own machinery: never a mark
+            report.status, report.message, report.results = "fault", str(exc), []
+            if attempt < FAULT_RETRIES:
+                continue  # a process that failed to start on a busy machine: once more
+        except Exception as exc:  # the run must go on with the next notebook
+            report.status = "error"
+            report.message = clean_text(f"the grader failed on this notebook: "
+                                        f"{type(exc).__name__}: {exc}", 400)
+        break
     report.elapsed = time.monotonic() - started
     return report
 

@@ -93,3 +93,35 @@ NOTEBOOK.function(
     hint="Lambert: the cosine of the angle between N and the direction to the light, "
          "N . L / |L|, and 0 when that is negative (the light is behind the surface)",
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson14-surface-point": """\
+from course.bspline import BSplineCurve
+
+def surface_point(points, order_u, order_v, u, v):
+    points = np.asarray(points, dtype=float)
+    rows = [BSplineCurve(row, order=order_v)(v) for row in points]
+    return BSplineCurve(np.array(rows), order=order_u)(u)
+""",
+    "lesson14-normal": """\
+def unit_normal(p_u, p_v):
+    cross = np.cross(p_u, p_v)
+    return cross / np.linalg.norm(cross)
+
+# Swapping the arguments turns the normal round: the cross product changes sign.
+""",
+    "lesson14-lambert": """\
+def brightness(normal, light):
+    light = np.asarray(light, dtype=float)
+    return max(0.0, float(np.dot(normal, light / np.linalg.norm(light))))
+
+# Turned away, the cosine is negative; the brightness is 0 (no light reaches that side),
+# never negative.
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)

@@ -91,3 +91,36 @@ NOTEBOOK.function(
          "Solve that for the handle length k",
     covers=("7.0.3",),
 )
+
+
+#: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
+#: prints one after a pass or after three failed tries (course.grading.feedback).
+MODEL_ANSWERS = {
+    "lesson15-turning-points": """\
+def turning_points(p0, p1, p2, p3):
+    d0, d1, d2 = 3 * (p1 - p0), 3 * (p2 - p1), 3 * (p3 - p2)
+    a, b, c = d0 - 2 * d1 + d2, 2 * (d1 - d0), d0
+    if abs(a) < 1e-12 * (abs(b) + abs(c) + 1e-300):
+        roots = [] if b == 0 else [-c / b]
+    else:
+        disc = b * b - 4 * a * c
+        roots = [] if disc < 0 else [(-b - np.sqrt(disc)) / (2 * a), (-b + np.sqrt(disc)) / (2 * a)]
+    return np.array(sorted(u for u in roots if 0 <= u <= 1))
+""",
+    "lesson15-arc-handle": """\
+def arc_handle(angle):
+    # x of the middle point: cos(t/2) + (3/4) k sin(t/2) = 1
+    return 4 / 3 * (1 - np.cos(angle / 2)) / np.sin(angle / 2)   # = 4/3 tan(t/4)
+""",
+    "lesson15-chaikin-step": """\
+def chaikin_step(points):
+    points = np.asarray(points, dtype=float)
+    a, b = points[:-1], points[1:]
+    new = np.empty((2 * len(a), points.shape[1]))
+    new[0::2], new[1::2] = 0.75 * a + 0.25 * b, 0.25 * a + 0.75 * b
+    return new
+""",
+}
+
+for _item in NOTEBOOK.items:
+    _item.model_answer = MODEL_ANSWERS.get(_item.id)
