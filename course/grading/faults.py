@@ -36,7 +36,7 @@ class GraderFault(Exception):
         ``clean`` makes its stderr safe to print (``course.grading.grader.clean_text``).
         """
         status = job.proc.returncode if job.proc is not None else None
-        tail = clean(job.stderr_text().strip()[-400:], 400) or "no error output"
+        tail = clean(job.stderr_text(wait=2.0).strip()[-400:], 400) or "no error output"
         return cls(f"{role} did not start (exit status {status}): {tail}")
 
 

@@ -480,7 +480,11 @@ class Jailed:
                 return True
         return False
 
-    def stderr_text(self):
+    def stderr_text(self, wait=0.0):
+        """What the process wrote to stderr (capped); ``wait`` seconds for the reader to
+        take in the last of it when the process has just ended."""
+        if wait and len(self._threads) > 1:
+            self._threads[1].join(wait)
         return bytes(self._stderr).decode("utf-8", "replace")
 
     def read_all(self, deadline, limit=1 << 20):
