@@ -146,6 +146,8 @@ class BezierCurve(Curve):
 
     section = "7.4"
     basis_kind = "bernstein"
+    #: One polynomial (eq. 7.11): it continues past [0, 1], as the ``bezier`` package's does.
+    extrapolation_refused = None
 
     def __init__(self, control_points):
         points = as_points(

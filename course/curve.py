@@ -9,7 +9,12 @@ the Bézier curve of 7.4 and the B-spline of 7.5), and every kind added beyond i
   gives ``s + (dim,)``;
 * ``c.derivative(nu=1)`` is that derivative as a curve of its own;
 * ``c.domain`` is the closed parameter interval ``(lam_min, lam_max)``; parameters outside
-  it are refused with a clear error (round-off at the ends is clipped);
+  it are refused with a clear error (round-off at the ends is clipped), unless the caller
+  opts in with ``c(lam, nu, extrapolate=True)`` (SciPy's option): then a kind made of
+  polynomial pieces continues its first and last piece, a closed (periodic) B-spline goes
+  round again, and a kind that cannot say how it continues (a rational curve, whose
+  weights may vanish past the domain) refuses, naming why
+  (:attr:`Curve.extrapolation_refused`);
 * ``c.breaks`` are the parameters where the curve's pieces meet, the domain's ends
   included: ``(lam_min, lam_max)`` for a curve of one piece (a Bézier curve), the span
   ends for a spline or a NURBS curve. Sampling span by span means sampling between them;
@@ -86,6 +91,10 @@ class Curve:
     #: the convex-hull property, 7.4.2 d).
     basis_sums_to_one = True
 
+    #: Why ``curve(lam, extrapolate=True)`` is refused for this kind; None for a kind that
+    #: continues itself past its domain (a polynomial's first and last pieces).
+    extrapolation_refused = "its kind does not say how it continues past its domain"
+
     def __init__(self, dim, domain, degree, control_points=None):
         self._dim = as_int(dim, "dim", minimum=2, maximum=3, rule="points have 2 or 3 coordinates")
         lo, hi = (float(v) for v in domain)
@@ -141,7 +150,7 @@ class Curve:
         """The defining points as read-only rows, shape ``(n+1, dim)``; None if there are none."""
         return self._control_points
 
-    def __call__(self, lam, nu=0):
+    def __call__(self, lam, nu=0, extrapolate=False):
         """Evaluate the nu-th derivative d^nu P / dλ^nu at ``lam``.
 
         Parameters
@@ -150,6 +159,13 @@ class Curve:
             Parameters in :attr:`domain`.
         nu : int, optional
             The order of the derivative, ``nu >= 0``; 0 (the default) gives the point.
+        extrapolate : bool, optional
+            False (the default) refuses parameters outside the domain. True accepts any
+            finite parameter: a curve of polynomial pieces continues its first piece
+            before the domain and its last piece after it (SciPy's ``extrapolate=True``;
+            what the ``bezier`` package gives outside [0, 1]), and a closed B-spline
+            wraps the parameter round its period. Kinds whose
+            :attr:`extrapolation_refused` gives a reason refuse.
 
         Returns
         -------
@@ -161,11 +177,15 @@ class Curve:
         ValueError
             If a parameter lies outside the domain by more than round-off, is NaN or
             infinite, or if ``nu`` is negative.
+            With ``extrapolate=True``, if the kind cannot extrapolate.
         TypeError
-            If ``lam`` is not numeric or ``nu`` is not an integer.
+            If ``lam`` is not numeric, ``nu`` is not an integer or ``extrapolate`` is not
+            True or False.
         """
         if nu.__class__ is not int or nu < 0:  # bool is not int here, so True is refused
             nu = self._check_nu(nu)
+        if extrapolate is not False:
+            return self._call_extrapolated(lam, nu, extrapolate)
         lo, hi = self._domain
         # Small calls skip the general checks when the cheap ones already pass: a float
         # (or a 1-D float64 array) inside the domain. NaN fails both comparisons, so it,
@@ -179,6 +199,29 @@ class Curve:
                 return self._evaluate(lam, nu)
         flat, shape = as_parameters(lam, self._domain, "lam")
         return shape_result(self._evaluate(flat, nu), shape)
+
+    def _call_extrapolated(self, lam, nu, extrapolate):
+        """``self(lam, nu, extrapolate=...)`` with the opt-in checked: any finite ``lam``."""
+        if not isinstance(extrapolate, (bool, np.bool_)):
+            raise TypeError(f"extrapolate must be True or False; got {extrapolate!r}")
+        if not extrapolate:
+            return self(lam, nu)
+        if self.extrapolation_refused is not None:
+            raise ValueError(f"extrapolate=True: a {type(self).__name__} cannot be evaluated "
+                             f"outside its domain, because {self.extrapolation_refused}")
+        array = check_finite(as_float_array(lam, "lam"), "lam")
+        flat = np.ascontiguousarray(array.reshape(-1), dtype=np.float64)
+        if not flat.size:
+            return shape_result(np.empty((0, self._dim)), array.shape)
+        return shape_result(self._extrapolate(flat, nu), array.shape)
+
+    def _extrapolate(self, lam, nu):
+        """The nu-th derivative at any finite parameters, shape ``(m, dim)``.
+
+        By default the kind's own evaluation, which for polynomial pieces continues the
+        first and last piece; a kind whose continuation is something else overrides this.
+        """
+        return self._evaluate(lam, nu)
 
     def evaluate_checked(self, lam, nu=0):
         """Return the nu-th derivative at parameters that are already checked, shape ``(m, dim)``.
@@ -297,8 +340,16 @@ class DerivativeCurve(Curve):
         """The breaks of the curve differentiated: its derivative jumps only there."""
         return self.curve.breaks
 
+    @property
+    def extrapolation_refused(self):
+        """The differentiated curve's answer: a derivative continues as its curve does."""
+        return self.curve.extrapolation_refused
+
     def _evaluate(self, lam, nu):
         return self.curve.evaluate_checked(lam, self.nu + nu)
+
+    def _extrapolate(self, lam, nu):
+        return self.curve(lam, self.nu + nu, extrapolate=True)
 
     def __repr__(self):
         return f"DerivativeCurve(nu={self.nu}, of {self.curve!r})"
@@ -331,6 +382,9 @@ class PiecewiseCurve(Curve):
     >>> bool(np.allclose(c(1.5), [1.5, 2.25])), bool(np.allclose(c(1.5, nu=1), [1, 3]))
     (True, True)
     """
+
+    #: The first and last pieces are polynomials: they continue past the domain.
+    extrapolation_refused = None
 
     def __init__(self, breaks, coefficients, control_points=None):
         breaks = check_finite(as_float_array(breaks, "breaks"), "breaks")

@@ -13,6 +13,13 @@ This module derives all three with SymPy (:func:`hermite_boundary_matrix`,
 remarks, :func:`cardinal_tangents` estimates them from the neighbouring points
 (Catmull-Rom at tension 0, :func:`catmull_rom`).
 
+Beyond the chapter, on the same Hermite form: a :class:`HermiteSpline` on uneven knots
+(``knots=``, SciPy's ``CubicHermiteSpline``), the uniform, centripetal and chordal
+Catmull-Rom splines (``catmull_rom(points, alpha)``, Yuksel, Schaefer and Keyser,
+"Parameterization and applications of Catmull-Rom curves", CAD 43(7), 2011) and the
+Kochanek-Bartels spline with tension, continuity and bias (:func:`kochanek_bartels`,
+SIGGRAPH 1984).
+
 Conventions
 -----------
 * Points and tangents are rows, shape ``(n+1, dim)`` with ``dim`` 2 or 3. An evaluator
@@ -23,7 +30,9 @@ Conventions
   is ``lam - k``. Because every segment has unit length, the derivatives with respect to
   the global and the local parameter agree, and the tangents DP_k are derivatives with
   respect to either. (This is also SciPy's
-  ``CubicHermiteSpline(np.arange(n+1), points, tangents)``.)
+  ``CubicHermiteSpline(np.arange(n+1), points, tangents)``.) Given ``knots``
+  λ_0 < ... < λ_n, segment k covers ``[λ_k, λ_{k+1}]`` instead, and the tangents are
+  derivatives with respect to the global λ.
 * Segments are half-open ``[k, k+1)`` and the last one is closed, so ``lam = n`` belongs
   to segment n-1.
 * The geometry vector is ordered ``[P_k, P_{k+1}, DP_k, DP_{k+1}]`` and the power row
@@ -43,16 +52,24 @@ from functools import lru_cache
 import numpy as np
 
 from course._symbols import lam_symbol, lambdify_into
-from course._validation import as_parameters, as_points, shape_result
+from course._validation import (
+    as_float_array,
+    as_parameters,
+    as_points,
+    check_finite,
+    shape_result,
+)
 from course.curve import Curve, PiecewiseCurve, read_only
 
 __all__ = [
     "HermiteSpline",
     "cardinal_tangents",
     "catmull_rom",
+    "catmull_rom_knots",
     "hermite_blending",
     "hermite_boundary_matrix",
     "hermite_matrix",
+    "kochanek_bartels",
 ]
 
 #: Why a Hermite spline needs two points: each segment joins P_k to P_{k+1} (eq. 7.7).
@@ -206,7 +223,16 @@ class HermiteSpline(PiecewiseCurve):
     points : array_like, shape (n+1, dim)
         The points P_0 ... P_n as rows, ``dim`` 2 or 3, at least two of them.
     tangents : array_like, shape (n+1, dim)
-        The tangent DP_k at each point, the derivative of the curve there.
+        The tangent DP_k at each point, the derivative dP/dλ of the curve there (the one
+        leaving P_k, where ``incoming`` is given).
+    knots : array_like, shape (n+1,), optional
+        Strictly increasing parameters λ_0 < ... < λ_n of the points (beyond the chapter:
+        uneven segments, SciPy's ``CubicHermiteSpline(knots, points, tangents)``). By
+        default 0, 1, ..., n, the chapter's unit segments.
+    incoming : array_like, shape (n+1, dim), optional
+        The tangent arriving at each point, where it differs from the one leaving it (a
+        corner, as a Kochanek-Bartels spline with continuity c != 0 makes). By default
+        the same as ``tangents``, which makes the spline C1.
 
     Attributes
     ----------
@@ -214,21 +240,27 @@ class HermiteSpline(PiecewiseCurve):
         The same read-only copy of the points.
     tangents : numpy.ndarray, shape (n+1, dim)
         A read-only copy of the tangents.
+    incoming : numpy.ndarray, shape (n+1, dim)
+        The tangents arriving at the points (read-only; ``tangents`` unless given).
+    knots : numpy.ndarray, shape (n+1,)
+        λ_0 ... λ_n, read-only; the same as :attr:`breaks`.
     n : int
         The number of segments (one fewer than the points).
     domain : tuple of float
-        ``(0.0, float(n))``.
+        ``(λ_0, λ_n)``: ``(0.0, float(n))`` by default.
     coefficients : numpy.ndarray, shape (n, 4, dim)
-        ``coefficients[k, p]`` multiplies ``s**p`` on segment k, ``s = lam - k``: that is
-        ``[a_0, a_1, a_2, a_3]`` of eq. 7.4, the reverse of the chapter's vector in eq. 7.5.
+        ``coefficients[k, p]`` multiplies ``s**p`` on segment k, ``s = lam - λ_k``: for unit
+        segments that is ``[a_0, a_1, a_2, a_3]`` of eq. 7.4, the reverse of the chapter's
+        vector in eq. 7.5.
 
     Raises
     ------
     ValueError
         If the shapes differ or are not ``(n+1, dim)`` with ``n >= 1`` and ``dim`` 2 or 3,
-        or if a coordinate is NaN or infinite.
+        if a coordinate is NaN or infinite, or if ``knots`` is not one strictly increasing
+        parameter per point.
     TypeError
-        If ``points`` or ``tangents`` is not numeric.
+        If ``points``, ``tangents``, ``knots`` or ``incoming`` is not numeric.
 
     Notes
     -----
@@ -240,9 +272,13 @@ class HermiteSpline(PiecewiseCurve):
         \\qquad k \\le λ \\le k + 1.
 
     Every segment has unit length in λ, so derivatives with respect to the global and the
-    local parameter agree. The coefficients ``M_H G_k`` (eq. 7.9) are computed once per
-    segment when the spline is built, with M_H derived by SymPy; evaluation is Horner's
-    rule on the segment each parameter falls in. Each segment depends on its own two
+    local parameter agree. On uneven knots, segment k has length h_k = λ_{k+1} - λ_k and
+    the local parameter is u = (λ - λ_k) / h_k; the chain rule gives dP/du = h_k dP/dλ,
+    so eq. 7.10 is used with the tangents h_k DP_k and h_k DP_{k+1}, and its coefficient
+    of u^p becomes that of s^p, s = λ - λ_k, on division by h_k^p. The coefficients
+    ``M_H G_k`` (eq. 7.9) are computed once per segment when the spline is built, with
+    M_H derived by SymPy; evaluation is Horner's rule on the segment each parameter
+    falls in. Each segment depends on its own two
     points and tangents only (local control): moving P_k or DP_k changes segments k-1
     and k and nothing else.
 
@@ -257,6 +293,12 @@ class HermiteSpline(PiecewiseCurve):
     True
     >>> bool(np.allclose(spline([0.0, 1.0, 2.0], nu=1), tangents))
     True
+
+    On uneven knots the points are reached at λ_k, with the tangents as dP/dλ there:
+
+    >>> uneven = HermiteSpline(points, tangents, knots=[0.0, 0.5, 2.0])
+    >>> uneven.domain, bool(np.allclose(uneven([0.5, 2.0], nu=1), tangents[1:]))
+    ((0.0, 2.0), True)
     """
 
     section = "7.3.2"
@@ -266,20 +308,29 @@ class HermiteSpline(PiecewiseCurve):
     #: The four blending functions live on one segment, 0 <= λ <= 1 (eq. 7.10).
     basis_domain = (0.0, 1.0)
 
-    def __init__(self, points, tangents):
+    def __init__(self, points, tangents, knots=None, incoming=None):
         points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
-        tangents = as_points(tangents, "tangents", min_points=1)
-        if tangents.shape != points.shape:
-            raise ValueError(
-                "tangents must have the same shape as points, one tangent DP_k per point P_k "
-                f"(eq. 7.7); got tangents {tangents.shape} for points {points.shape}"
-            )
+        tangents = _as_tangents(tangents, points, "tangents")
+        arriving = tangents if incoming is None else _as_tangents(incoming, points, "incoming")
         self.n = points.shape[0] - 1
         self.tangents = read_only(tangents)
-        # Geometry vectors G_k = [P_k, P_{k+1}, DP_k, DP_{k+1}] of every segment, (n, 4, dim).
-        geometry = np.stack([points[:-1], points[1:], tangents[:-1], tangents[1:]], axis=1)
-        self._setup(np.arange(self.n + 1, dtype=np.float64),
-                    _hermite_matrix_ascending() @ geometry, points)
+        self.incoming = self.tangents if incoming is None else read_only(arriving)
+        if knots is None:
+            knots, h = np.arange(self.n + 1, dtype=np.float64), None
+        else:
+            knots = _as_knots(knots, self.n + 1)
+            h = np.diff(knots)[:, None]
+        self.knots = read_only(knots)
+        # Geometry vectors G_k = [P_k, P_{k+1}, DP_k, DP_{k+1}] of every segment, (n, 4, dim),
+        # with the tangents as dP/du = h_k dP/dλ in the segment's own parameter u.
+        leaving, arriving = tangents[:-1], arriving[1:]
+        if h is not None:
+            leaving, arriving = h * leaving, h * arriving
+        geometry = np.stack([points[:-1], points[1:], leaving, arriving], axis=1)
+        coefficients = _hermite_matrix_ascending() @ geometry  # in powers of u
+        if h is not None:
+            coefficients /= h[:, :, None] ** np.arange(4)[None, :, None]  # u^p = s^p / h^p
+        self._setup(knots, coefficients, points)
 
     @property
     def points(self):
@@ -318,6 +369,29 @@ class HermiteSpline(PiecewiseCurve):
 
     def _repr_fields(self):
         return [f"n={self.n} segments"] + Curve._repr_fields(self)
+
+
+def _as_tangents(tangents, points, name):
+    """Check one tangent row per point (eq. 7.7)."""
+    tangents = as_points(tangents, name, min_points=1)
+    if tangents.shape != points.shape:
+        raise ValueError(
+            f"{name} must have the same shape as points, one tangent DP_k per point P_k "
+            f"(eq. 7.7); got {name} {tangents.shape} for points {points.shape}"
+        )
+    return tangents
+
+
+def _as_knots(knots, count):
+    """Check the parameters λ_0 < ... < λ_n of the points: one each, strictly increasing."""
+    knots = check_finite(as_float_array(knots, "knots"), "knots")
+    if knots.shape != (count,):
+        raise ValueError(f"knots must hold one parameter λ_k per point, shape ({count},); "
+                         f"got {knots.shape}")
+    if np.any(np.diff(knots) <= 0):
+        raise ValueError("knots must be strictly increasing (λ_k < λ_{k+1}): each segment "
+                         "needs a positive length in λ")
+    return knots
 
 
 # ----------------------------------------------------------------------------- tangents
@@ -396,24 +470,162 @@ def cardinal_tangents(points, tension=0.0):
     return tangents
 
 
-def catmull_rom(points):
-    """Return the Catmull-Rom spline through ``points``: a Hermite spline with tangents
-    ``cardinal_tangents(points, tension=0)``.
+def _as_alpha(alpha):
+    """Check the Catmull-Rom knot exponent: a real number in [0, 1]."""
+    if isinstance(alpha, bool) or not isinstance(alpha, numbers.Real):
+        raise TypeError(f"alpha must be a real number in [0, 1]; got {alpha!r}")
+    alpha = float(alpha)
+    if not 0.0 <= alpha <= 1.0:  # also refuses NaN
+        raise ValueError("alpha must lie in [0, 1]: 0 uniform, 0.5 centripetal, 1 chordal; "
+                         f"got {alpha!r}")
+    return alpha
+
+
+def catmull_rom_knots(points, alpha=0.0):
+    """The parameters λ_0 = 0, λ_{k+1} = λ_k + |P_{k+1} - P_k|^α of a Catmull-Rom spline.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, dim)
+        P_0 ... P_n, dim 2 or 3, at least two.
+    alpha : float, default 0
+        In [0, 1]: 0 gives the chapter's 0, 1, ..., n; 0.5 centripetal; 1 chord length.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n+1,)
+
+    Raises
+    ------
+    ValueError
+        If two consecutive points coincide and α > 0 (a segment of zero length), or for
+        the errors of ``points`` and ``alpha``.
+    """
+    points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
+    alpha = _as_alpha(alpha)
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    if alpha > 0 and np.any(steps == 0):
+        k = int(np.argmax(steps == 0))
+        raise ValueError(f"points: P_{k} and P_{k + 1} coincide, so the segment between them "
+                         f"has zero length and no parameter step (alpha = {alpha:g})")
+    return np.concatenate([[0.0], np.cumsum(steps ** alpha)])
+
+
+def catmull_rom(points, alpha=0.0):
+    r"""Return the Catmull-Rom spline through ``points`` with knot exponent ``alpha``.
 
     Parameters
     ----------
     points : array_like, shape (n+1, dim)
         The points P_0 ... P_n as rows, ``dim`` 2 or 3, at least two of them.
+    alpha : float, default 0
+        0: uniform, the chapter's unit segments, with the tangents
+        ``cardinal_tangents(points, tension=0)``; 0.5: centripetal; 1: chordal (beyond
+        the chapter). The knots are :func:`catmull_rom_knots`.
 
     Returns
     -------
     HermiteSpline
-        Through every point, C1, on the domain ``[0, n]``.
+        Through every point, C1, on the domain ``[0, n]`` for α = 0 and ``[0, λ_n]``
+        otherwise.
+
+    Raises
+    ------
+    ValueError
+        For fewer than two points, ``alpha`` outside [0, 1], or two consecutive equal
+        points with α > 0.
+    TypeError
+        If ``points`` or ``alpha`` is not numeric.
 
     Notes
     -----
-    On an interior segment this is the classical Catmull-Rom form
+    On an interior segment the uniform spline is the classical Catmull-Rom form
     ``P(s) = ½ [1 s s² s³] C [P_{k-1} P_k P_{k+1} P_{k+2}]^T`` with
     ``C = [[0, 2, 0, 0], [-1, 0, 1, 0], [2, -5, 4, -1], [-1, 3, -3, 1]]``.
+
+    Yuksel, Schaefer and Keyser (2011) show that α = ½ is the only choice for which no
+    segment has a cusp or crosses itself, and that it stays closer to the control
+    polygon. The tangent at an interior point is that of the Barry-Goldman pyramid, the
+    derivative at λ_k of the quadratic through the three points,
+
+    .. math::
+
+        T_k = \frac{P_k - P_{k-1}}{λ_k - λ_{k-1}} - \frac{P_{k+1} - P_{k-1}}{λ_{k+1} - λ_{k-1}}
+              + \frac{P_{k+1} - P_k}{λ_{k+1} - λ_k},
+
+    which for α = 0 is the chapter's (P_{k+1} - P_{k-1})/2. At the ends the one-sided
+    difference (P_1 - P_0)/(λ_1 - λ_0), as in :func:`cardinal_tangents`.
     """
-    return HermiteSpline(points, cardinal_tangents(points, tension=0.0))
+    points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
+    if _as_alpha(alpha) == 0.0:
+        return HermiteSpline(points, cardinal_tangents(points, tension=0.0))
+    knots = catmull_rom_knots(points, alpha)
+    h = np.diff(knots)[:, None]
+    slope = np.diff(points, axis=0) / h
+    tangents = np.empty_like(points)
+    tangents[0], tangents[-1] = slope[0], slope[-1]
+    if len(points) > 2:
+        tangents[1:-1] = (slope[:-1] + slope[1:]
+                          - (points[2:] - points[:-2]) / (knots[2:] - knots[:-2])[:, None])
+    return HermiteSpline(points, tangents, knots=knots)
+
+
+def _as_tcb(value, name):
+    """Check a Kochanek-Bartels parameter: a real number in [-1, 1]."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number in [-1, 1]; got {value!r}")
+    value = float(value)
+    if not -1.0 <= value <= 1.0:  # also refuses NaN
+        raise ValueError(f"{name} must lie in [-1, 1]; got {value!r}")
+    return value
+
+
+def kochanek_bartels(points, tension=0.0, continuity=0.0, bias=0.0):
+    r"""Return the Kochanek-Bartels (TCB) spline through ``points``.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, dim)
+        P_0 ... P_n, dim 2 or 3, at least two, at λ = 0, 1, ..., n.
+    tension, continuity, bias : float, default 0
+        Each in [-1, 1]. t: 1 tightens the curve to zero tangents, -1 slackens it;
+        c: 0 keeps the tangent continuous, ±1 makes corners; b: +1 leans the tangent
+        towards the incoming chord, -1 towards the outgoing one.
+
+    Returns
+    -------
+    HermiteSpline
+        On [0, n]; with c != 0 its ``incoming`` tangents differ from ``tangents``, so the
+        tangent jumps at the interior points.
+
+    Raises
+    ------
+    ValueError
+        For fewer than two points or a parameter outside [-1, 1].
+    TypeError
+        If ``points`` or a parameter is not numeric.
+
+    Notes
+    -----
+    Kochanek and Bartels (1984), with the chords d⁻ = P_k - P_{k-1} and d⁺ = P_{k+1} - P_k,
+    take the tangent leaving P_k and the one arriving at it as
+
+    .. math::
+
+        T^{out}_k = \frac{(1-t)(1+b)(1-c)}{2} d^- + \frac{(1-t)(1-b)(1+c)}{2} d^+, \qquad
+        T^{in}_k  = \frac{(1-t)(1+b)(1+c)}{2} d^- + \frac{(1-t)(1-b)(1-c)}{2} d^+.
+
+    With t = c = b = 0 both are (P_{k+1} - P_{k-1})/2, the Catmull-Rom tangent; the end
+    points use (1 - t) times their one chord, as :func:`cardinal_tangents`.
+    """
+    points = as_points(points, "points", min_points=2, rule=_TWO_POINTS_RULE)
+    t, c, b = (_as_tcb(tension, "tension"), _as_tcb(continuity, "continuity"),
+               _as_tcb(bias, "bias"))
+    chords = np.diff(points, axis=0)
+    leaving, arriving = np.empty_like(points), np.empty_like(points)
+    leaving[0] = arriving[0] = (1 - t) * chords[0]
+    leaving[-1] = arriving[-1] = (1 - t) * chords[-1]
+    before, after = chords[:-1], chords[1:]
+    leaving[1:-1] = (1 - t) / 2 * ((1 + b) * (1 - c) * before + (1 - b) * (1 + c) * after)
+    arriving[1:-1] = (1 - t) / 2 * ((1 + b) * (1 + c) * before + (1 - b) * (1 - c) * after)
+    return HermiteSpline(points, leaving, incoming=None if c == 0.0 else arriving)

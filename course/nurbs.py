@@ -141,6 +141,9 @@ class NURBSCurve(Curve):
 
     section = "beyond the chapter: NURBS"
     basis_kind = "rational"
+    #: Past the knots, the weight function Σ w_i B_i may reach zero: the curve has a pole.
+    extrapolation_refused = ("a rational curve's weight function Σ w_i B_i(λ) may reach 0 "
+                             "past its domain (a pole), so it has no continuation to offer")
 
     def __init__(self, control_points, weights, order=4, knots="open-uniform"):
         points = as_points(control_points, "control_points", min_points=2,
