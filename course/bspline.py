@@ -353,6 +353,40 @@ def _on_span(i, order, k, knots):
 # ------------------------------------------------------------------------- the curve
 
 
+def _periodic_parts(control_points, order, knots):
+    """The wrapped points, the order and the periodic knots of a closed B-spline.
+
+    With breaks τ_0 < ... < τ_{n+1} and period T = τ_{n+1} - τ_0, the knots are
+    λ_{d-1+i} = τ_i continued by the period on both sides (λ_{k-(n+1)} = λ_k - T), and the
+    control points P_0 ... P_n, P_0 ... P_{d-2}: on knots that repeat with the period
+    the blending functions do too, so the last d - 1 spans are the first ones again.
+    """
+    points = as_points(control_points, "control_points", min_points=3,
+                       rule="a closed (periodic) curve needs at least three control points")
+    order = as_int(order, "order", minimum=2, rule="order d = degree + 1, at least 2")
+    n_points = len(points)
+    if n_points < order - 1:
+        raise ValueError(f"control_points: a closed curve of order d={order} wraps d - 1 = "
+                         f"{order - 1} of its points round, so it needs at least that many; "
+                         f"got {n_points}")
+    if knots is None or (isinstance(knots, str) and knots == "uniform"):
+        breaks = np.arange(n_points + 1, dtype=np.float64)
+    elif isinstance(knots, str):
+        raise ValueError(f"knots of a periodic curve must be \"uniform\" or its n+2 breaks; "
+                         f"got {knots!r}")
+    else:
+        breaks = check_knot_sequence(knots, "knots")
+        if breaks.shape != (n_points + 1,) or np.any(np.diff(breaks) <= 0):
+            raise ValueError(f"knots of a periodic curve are the n+2 = {n_points + 1} strictly "
+                             f"increasing parameters where its n+1 spans meet; got "
+                             f"{breaks.shape[0]} values")
+    period = breaks[-1] - breaks[0]
+    extra = order - 1
+    full = np.concatenate([breaks[n_points - extra:n_points] - period, breaks,
+                           breaks[1:extra + 1] + period])
+    return np.concatenate([points, points[:extra]]), order, full
+
+
 class BSplineCurve(PiecewiseCurve):
     """A B-spline curve P(λ) = Σ P_i B_{i,d}(λ) of order d = degree + 1 (eq. 7.16).
 
@@ -367,20 +401,34 @@ class BSplineCurve(PiecewiseCurve):
         The control points P_0 ... P_n as rows, dim 2 or 3.
     order : int, default 4
         The order d = degree + 1, 2 <= d <= n+1 (4: cubic).
-    knots : {"open-uniform", "uniform"} or sequence of float, default "open-uniform"
+    knots : {"open-uniform", "uniform"} or sequence of float, optional
         A kind for :func:`knot_vector`, or an explicit non-decreasing sequence of n+1+d
-        knots λ_0 ... λ_{n+d}.
+        knots λ_0 ... λ_{n+d}; by default "open-uniform". For a periodic curve: "uniform"
+        (the default) or the n+2 strictly increasing parameters τ_0 < ... < τ_{n+1}
+        where its n+1 spans meet, τ_{n+1} - τ_0 being the period.
+    periodic : bool, default False
+        Beyond the chapter: a closed curve through the polygon P_0 ... P_n, P_0, as
+        smooth at the seam as at every other simple knot (C^{d-2}). It is built by
+        wrapping the first d - 1 control points round after P_n on knots that repeat with
+        the period (*The NURBS Book*, section 12.2); at least 3 control points and
+        n+1 >= d-1.
 
     Attributes
     ----------
     control_points : numpy.ndarray, shape (n+1, dim)
+        For a periodic curve, the n+1 points given followed by the first d - 1 of them
+        again (n+d rows): the points that pair with :attr:`knots` in eq. 7.16.
     order : int
         d.
     degree : int
         d - 1.
     knots : numpy.ndarray, shape (n+1+d,)
+        For a periodic curve, the n+2d knots that continue the period on both sides.
+    periodic : bool
+        Whether the curve is closed (``periodic=True``).
     domain : tuple of float
-        (λ_{d-1}, λ_{n+1}), where the curve is defined.
+        (λ_{d-1}, λ_{n+1}), where the curve is defined; for a periodic curve (τ_0,
+        τ_{n+1}), which is (0, n+1) on uniform knots: one span per control point.
     spans : numpy.ndarray of int
         The knot-span indices j of the non-empty spans [λ_j, λ_{j+1}) in the domain
         (d-1 <= j <= n), in order.
@@ -394,7 +442,8 @@ class BSplineCurve(PiecewiseCurve):
     ValueError, TypeError
         For wrong shapes, NaN/inf, too few control points or an order outside 2..n+1,
         a bad knot vector (unknown kind, decreasing, not n+1+d knots, or a domain of zero
-        width) and non-numeric arguments.
+        width) and non-numeric arguments; for a periodic curve, fewer than 3 or d-1
+        points, or knots that are not "uniform" or n+2 strictly increasing breaks.
 
     Notes
     -----
@@ -428,26 +477,43 @@ class BSplineCurve(PiecewiseCurve):
     ...           + 3 * (1 - lam) * lam**2 * points[2] + lam**3 * points[3])
     >>> bool(np.allclose(curve(lam), bezier))
     True
+
+    A closed cubic through a square's corners meets itself with equal first and second
+    derivatives:
+
+    >>> ring = BSplineCurve([[0, 0], [1, 0], [1, 1], [0, 1]], periodic=True)
+    >>> ring.domain
+    (0.0, 4.0)
+    >>> all(bool(np.allclose(ring(0.0, nu), ring(4.0, nu))) for nu in range(3))
+    True
     """
 
     section = "7.5"
     basis_kind = "bspline"
 
-    def __init__(self, control_points, order=4, knots="open-uniform"):
+    def __init__(self, control_points, order=4, knots=None, periodic=False):
+        if not isinstance(periodic, (bool, np.bool_)):
+            raise TypeError(f"periodic must be True or False; got {periodic!r}")
+        if periodic:
+            points, order, knots = _periodic_parts(control_points, order, knots)
+            self._build(points, order, knots, periodic=True)
+            return
         points = as_points(control_points, "control_points", min_points=2,
                            rule="a B-spline has 2 <= d <= n+1, so at least 2 control points")
         order = check_order(order, len(points))
-        self._build(points, order, resolve_knots(knots, len(points), order))
+        kind = "open-uniform" if knots is None else knots
+        self._build(points, order, resolve_knots(kind, len(points), order))
 
     @classmethod
-    def _from_checked(cls, points, order, knots):
+    def _from_checked(cls, points, order, knots, periodic=False):
         """Build from already-checked parts; allows order 1 (derivatives of order-2 curves)."""
         curve = cls.__new__(cls)
-        curve._build(points, order, knots)
+        curve._build(points, order, knots, periodic)
         return curve
 
-    def _build(self, points, order, knots):
+    def _build(self, points, order, knots, periodic=False):
         n_points = len(points)
+        self.periodic = periodic
         self.order = order
         self.knots = read_only(knots)
         candidates = np.arange(order - 1, n_points)
@@ -466,8 +532,17 @@ class BSplineCurve(PiecewiseCurve):
         self._basis_by_power = [np.ascontiguousarray(self._basis[:, :, p]) for p in range(order)]
 
     def _repr_fields(self):
+        closed = ["periodic"] if self.periodic else []
         return [f"{len(self.control_points)} control points", f"order={self.order}"] + \
-            Curve._repr_fields(self)
+            closed + Curve._repr_fields(self)
+
+    def _extrapolate(self, lam, nu):
+        """Past the domain: a closed curve goes round again; an open one continues its ends."""
+        if not self.periodic:
+            return self._evaluate(lam, nu)
+        lo, hi = self.domain
+        wrapped = lo + np.mod(lam - lo, hi - lo)
+        return self._evaluate(np.clip(wrapped, lo, hi), nu)  # mod may round up to hi
 
     def basis_labels(self, count):
         """The names B_{i,d} of the Cox-de Boor functions (eq. 7.17) of order d."""
@@ -547,7 +622,8 @@ class BSplineCurve(PiecewiseCurve):
         safe = np.where(width > 0, width, 1.0)
         steps = np.diff(self.control_points, axis=0) * ((d - 1) / safe)[:, None]
         steps[width == 0] = 0.0
-        return BSplineCurve._from_checked(steps, d - 1, self.knots[1:-1].copy())
+        # A closed curve's steps wrap as its points do: the derivative is closed too.
+        return BSplineCurve._from_checked(steps, d - 1, self.knots[1:-1].copy(), self.periodic)
 
     # ------------------------------------------------ beyond the chapter (issue 16)
 
@@ -623,4 +699,9 @@ class BSplineCurve(PiecewiseCurve):
         n_points = len(self.control_points)
         i = as_int(i, "i", minimum=0, maximum=n_points - 1,
                    rule="control points are P_0 ... P_n")
-        return [int(j) for j in self.spans if i <= j <= i + self.order - 1]
+        copies = [i]
+        if self.periodic:  # P_i of a closed curve is also the wrapped row i ± (n+1)
+            distinct = n_points - (self.order - 1)
+            copies = [k for k in (i - distinct, i, i + distinct) if 0 <= k < n_points]
+        return [int(j) for j in self.spans
+                if any(k <= j <= k + self.order - 1 for k in copies)]

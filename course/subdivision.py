@@ -1,4 +1,4 @@
-"""Subdivision curves and closed B-splines: Chaikin, Lane-Riesenfeld, periodic B-splines.
+"""Subdivision curves: Chaikin's and Lane-Riesenfeld's corner cutting, and their limits.
 
 Beyond the chapter. Cutting the corners of a polygon again and again gives a smooth
 curve in the limit, and that limit is a uniform B-spline (section 7.5):
@@ -11,8 +11,10 @@ curve in the limit, and that limit is a uniform B-spline (section 7.5):
   computer generation and display of piecewise polynomial surfaces", IEEE PAMI 2 (1980):
   double every point, then average neighbours ``degree`` times; the limit is the
   uniform B-spline of that degree, and one step is knot insertion at every span's middle;
-* :func:`periodic_bspline`: a closed uniform B-spline, continuous to order d - 2 at the
-  seam, made by wrapping d - 1 control points round (*The NURBS Book*, section 12.2).
+* :func:`limit_bspline`: that limit, open or closed.
+
+A closed polygon's limit is a closed (periodic) B-spline, which has its home with the
+other B-splines: ``course.bspline.BSplineCurve(points, order, periodic=True)``.
 """
 
 import numpy as np
@@ -20,7 +22,7 @@ import numpy as np
 from course._validation import as_int, as_points
 from course.bspline import BSplineCurve
 
-__all__ = ["chaikin", "lane_riesenfeld", "limit_bspline", "periodic_bspline"]
+__all__ = ["chaikin", "lane_riesenfeld", "limit_bspline"]
 
 
 def _check_closed(closed):
@@ -112,46 +114,11 @@ def limit_bspline(points, degree, closed=False):
     Returns
     -------
     course.bspline.BSplineCurve
-        ``BSplineCurve(points, order=degree + 1, knots="uniform")`` if open,
-        :func:`periodic_bspline` if closed.
+        ``BSplineCurve(points, order=degree + 1, knots="uniform")`` if open, and
+        ``BSplineCurve(points, order=degree + 1, periodic=True)`` if closed (on the
+        domain [0, n+1], one span per point of the polygon).
     """
     degree = as_int(degree, "degree", minimum=1, rule="the limit B-spline has degree >= 1")
     if _check_closed(closed):
-        return periodic_bspline(points, degree + 1)
+        return BSplineCurve(points, order=degree + 1, periodic=True)
     return BSplineCurve(points, order=degree + 1, knots="uniform")
-
-
-def periodic_bspline(points, order=4):
-    """The closed uniform B-spline of ``order`` on the polygon P_0, ..., P_n, P_0.
-
-    Parameters
-    ----------
-    points : array_like, shape (n+1, dim)
-        The control points, at least ``order - 1`` and three of them; do not repeat P_0.
-    order : int, default 4
-        d = degree + 1, at least 2.
-
-    Returns
-    -------
-    course.bspline.BSplineCurve
-        On uniform knots 0, 1, ..., n + 2d - 1 with the control points P_0 ... P_n,
-        P_0 ... P_{d-2}; the domain is [d - 1, n + d], one span per control point, and the
-        curve closes: its derivatives up to order d - 2 agree at the two ends.
-
-    Notes
-    -----
-    *The NURBS Book*, section 12.2 (closed curves by wrapping control points): on uniform
-    knots the blending functions are translates of one another, so a B-spline whose
-    last d - 1 control points repeat its first d - 1 is periodic: the first and last
-    spans are the same polynomial pieces shifted, and the curve joins itself with the
-    C^{d-2} continuity of every other knot.
-    """
-    points = as_points(points, "points", min_points=3,
-                       rule="a closed curve needs at least three control points")
-    order = as_int(order, "order", minimum=2, rule="the order d = degree + 1 is at least 2")
-    if len(points) < order - 1:
-        raise ValueError(f"points must hold at least d - 1 = {order - 1} control points for a "
-                         f"closed curve of order {order}; got {len(points)}")
-    wrapped = np.concatenate([points, points[:order - 1]])
-    knots = np.arange(len(wrapped) + order, dtype=float)
-    return BSplineCurve(wrapped, order=order, knots=knots)

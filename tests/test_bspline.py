@@ -442,7 +442,7 @@ GOOD = np.random.default_rng(2).random((5, 3))
         (lambda: BSplineCurve(GOOD, 2, [0, 1, 2, "x", 4, 5, 6]), TypeError, "knots"),
         (lambda: BSplineCurve(GOOD, 2, [[0, 1, 2, 3, 4, 5, 6]]), ValueError, "knots must be a 1-D"),
         (lambda: BSplineCurve(GOOD, 3, [0, 0, 1, 1, 1, 1, 1, 2]), ValueError, "knots give a domain of zero width"),
-        (lambda: BSplineCurve(GOOD, 2, None), TypeError, "knots"),
+        (lambda: BSplineCurve(GOOD, 2, object()), TypeError, "knots must be numeric"),
         (lambda: BSplineCurve(GOOD)(2.5), ValueError, "lam must lie in the curve's domain"),
         (lambda: BSplineCurve(GOOD)([0.5, -0.1]), ValueError, "lam must lie in the curve's domain"),
         (lambda: BSplineCurve(GOOD)(np.nan), ValueError, "lam must be finite"),

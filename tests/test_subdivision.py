@@ -1,17 +1,16 @@
-"""Tests of course.subdivision: Chaikin, Lane-Riesenfeld and periodic B-splines.
+"""Tests of course.subdivision: Chaikin, Lane-Riesenfeld and their limit B-splines.
 
 Oracles: the uniform B-spline of the matching degree (course.bspline, independent of the
 subdivision code): one refinement describes the same curve on knots half as far apart,
 and the refined polygons converge to it at the rate 4^-k of corner cutting; a hand
-computation of one Chaikin step; the periodic B-spline's seam, checked through its
-derivatives, and SciPy's periodic ``make_interp_spline`` basis via ``BSpline``.
+computation of one Chaikin step. The closed limit is ``BSplineCurve(..., periodic=True)``,
+tested in tests/test_bspline_periodic.py.
 """
 
 import numpy as np
 import pytest
-from scipy.interpolate import BSpline
 
-from course.subdivision import chaikin, lane_riesenfeld, limit_bspline, periodic_bspline
+from course.subdivision import chaikin, lane_riesenfeld, limit_bspline
 
 POINTS = np.random.default_rng(3).normal(size=(7, 2))
 
@@ -66,25 +65,6 @@ def test_open_polygon_sizes():
     assert np.array_equal(chaikin(POINTS, 0), POINTS)
 
 
-@pytest.mark.parametrize("order", [2, 3, 4, 5])
-def test_periodic_bspline_closes_with_continuity_to_order_d_minus_2(order):
-    curve = periodic_bspline(POINTS, order)
-    lo, hi = curve.domain
-    assert hi - lo == len(POINTS)
-    scale = np.abs(POINTS).max()
-    for nu in range(order - 1):
-        # Same polynomial pieces shifted: agreement to round-off of the nu-th derivative.
-        np.testing.assert_allclose(curve(lo, nu), curve(hi, nu), atol=1e-12 * scale * 4 ** nu)
-
-
-def test_periodic_bspline_matches_scipys_bspline_on_the_wrapped_points():
-    curve = periodic_bspline(POINTS, 4)
-    wrapped = np.concatenate([POINTS, POINTS[:3]])
-    reference = BSpline(np.arange(len(wrapped) + 4, dtype=float), wrapped, 3)
-    lam = np.linspace(*curve.domain, 301)
-    np.testing.assert_allclose(curve(lam), reference(lam), atol=1e-12)
-
-
 def test_bad_input_is_refused():
     with pytest.raises(ValueError, match="at least 3 points"):
         lane_riesenfeld([[0, 0], [1, 1]], 2, 1)
@@ -95,9 +75,7 @@ def test_bad_input_is_refused():
     with pytest.raises(TypeError, match="closed must be True or False"):
         chaikin(POINTS, 1, closed="yes")
     with pytest.raises(ValueError, match="at least three control points"):
-        periodic_bspline([[0, 0], [1, 1]])
-    with pytest.raises(ValueError, match="d - 1 = 4"):
-        periodic_bspline(POINTS[:3], 5)
+        limit_bspline([[0, 0], [1, 1]], 2, closed=True)
 
 
 def test_lists_and_arrays_are_the_same_input():
