@@ -27,10 +27,11 @@ identity says that the control point P_i of a spline on knots λ is b_μ(λ_{i+1
   one of p+1 arguments.
 
 Boehm's algorithm (:func:`insert_knot`), one knot at a time, is kept separately because
-it is the one a student does by hand. References: W. Boehm, "Inserting new knots into
-B-spline curves", CAD 12 (1980); L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed.,
-algorithms A2.1, A5.1, A5.4 and A5.6; E. Cohen, T. Lyche and R. Riesenfeld (1980) for the
-Oslo algorithm.
+it is the one a student does by hand. Its inverse, :func:`remove_knot` (A5.8), takes a
+curve and gives one back, refusing when the curve would move by more than a tolerance.
+References: W. Boehm, "Inserting new knots into B-spline curves", CAD 12 (1980); L. Piegl
+and W. Tiller, *The NURBS Book*, 2nd ed., algorithms A2.1, A5.1, A5.4, A5.6 and A5.8;
+E. Cohen, T. Lyche and R. Riesenfeld (1980) for the Oslo algorithm.
 """
 
 import numpy as np
@@ -335,6 +336,132 @@ def _boehm_once(points, order, knots, knot):
         alpha = ((knot - knots[i]) / (knots[i + degree] - knots[i]))[:, None]
         new[first:last + 1] = alpha * points[i] + (1 - alpha) * points[i - 1]
     return new, np.insert(knots, k + 1, knot)
+
+
+# ------------------------------------------------------------------------ knot removal
+
+
+def distance_tolerance(tol, points):
+    """Check how far an operation may move a curve; return it as a float.
+
+    Parameters
+    ----------
+    tol : float or None
+        A non-negative distance in the curve's units; ``float("inf")`` allows any change.
+        None means round-off: 1e-10 of the size of the control points' box, so that only
+        an operation that leaves the curve as it is goes through.
+    points : array_like, shape (n+1, k)
+        The control points that set that size.
+    """
+    if tol is None:
+        points = np.asarray(points, dtype=float)
+        size = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+        return 1e-10 * (size if size > 0 else 1.0)
+    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.integer, np.floating)):
+        raise TypeError(f"tol must be a distance (a number) or None; got {tol!r}")
+    tol = float(tol)
+    if np.isnan(tol) or tol < 0:
+        raise ValueError(f"tol must be a non-negative distance (inf removes regardless); "
+                         f"got {tol!r}")
+    return tol
+
+
+def _removal_matrix(order, knots, knot):
+    """The matrix A of inserting ``knot`` once into the spline on ``knots`` minus one copy.
+
+    Insertion is linear in the control points: Q = A R, found by inserting into the
+    identity (each column a control point's coordinates).
+    """
+    coarse = np.delete(knots, int(np.nonzero(knots == knot)[0][-1]))
+    matrix, _ = insert_knot(np.eye(len(coarse) - order), order, coarse, knot)
+    return matrix, coarse
+
+
+def remove_knot(curve, knot, times=1, tol=None):
+    r"""The B-spline with ``knot`` removed ``times`` times, if the curve moves at most ``tol``.
+
+    The inverse of :func:`insert_knot` (*The NURBS Book* A5.8), beyond the chapter.
+
+    Parameters
+    ----------
+    curve : course.bspline.BSplineCurve
+        A polynomial B-spline (a NURBS curve is refused: its weights would need removing
+        too).
+    knot : float
+        An interior knot of the curve (strictly inside its domain).
+    times : int, default 1
+        How many copies to remove, at most its multiplicity.
+    tol : float or None, default None
+        The largest distance the curve may move, in its units. None: 1e-10 of the control
+        points' size (remove only knots that are not needed); ``float("inf")``: remove
+        regardless, as geomdl's ``remove_knot`` does.
+
+    Returns
+    -------
+    course.bspline.BSplineCurve
+        Of the same kind as ``curve``, with ``times`` fewer control points and knots, and
+        ``max |new(λ) - curve(λ)| <= tol``. A closed (periodic) curve comes back as the
+        open B-spline on its wrapped points, which draws the same curve on the same
+        domain: one knot less breaks the period of its knots.
+
+    Raises
+    ------
+    ValueError
+        If ``knot`` is not an interior knot, ``times`` exceeds its multiplicity, or the
+        removal would move the curve by more than ``tol`` (the message says by how much).
+    TypeError
+        If ``curve`` is not a B-spline curve or an argument is not a number.
+
+    Notes
+    -----
+    A5.8 solves the insertion equations Q = A R backwards from both ends of the affected
+    window and checks that the two solutions meet. Here the same equations are solved at
+    once in the least-squares sense, R = argmin |A R - Q|, which is exact when the knot is
+    removable, and the curve's change is bounded by the convex-hull property (7.5.2): the
+    old curve is the refined one with points Q, the new one the refined one with points
+    A R, and two B-splines on the same knots differ by at most the largest distance
+    between corresponding control points, max_i |(A R)_i - Q_i|. Removals are done one
+    copy at a time and their bounds added.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from course.bspline import BSplineCurve
+    >>> c = BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], order=4)
+    >>> back = remove_knot(c.insert_knot(0.5), 0.5)
+    >>> bool(np.allclose(back.control_points, c.control_points))
+    True
+    """
+    if (getattr(curve, "knots", None) is None or getattr(curve, "order", None) is None
+            or getattr(curve, "homogeneous", None) is not None):
+        raise TypeError(f"curve must be a course.bspline.BSplineCurve (knots and control "
+                        f"points are what knot removal edits); got {type(curve).__name__}")
+    points, order, knots = check_spline(curve.control_points, curve.order, curve.knots)
+    value = as_float_array(knot, "knot")
+    if value.ndim != 0 or not np.isfinite(value):
+        raise ValueError(f"knot must be one finite number; got {knot!r}")
+    value = float(value)
+    times = as_int(times, "times", minimum=1, rule="remove the knot at least once")
+    tol = distance_tolerance(tol, points)
+    lo, hi = domain_of(order, knots)
+    near = np.abs(knots - value) <= 1e-12 * (hi - lo)
+    if not np.any(near) or not lo < value < hi:
+        raise ValueError(f"knot must be an interior knot of the curve, strictly inside its "
+                         f"domain [{lo:g}, {hi:g}]; {value:g} is not one")
+    value = float(knots[near][0])
+    present = multiplicity(knots, value)
+    if times > present:
+        raise ValueError(f"times must be at most the knot's multiplicity {present}; got {times}")
+    moved = 0.0
+    for _ in range(times):
+        matrix, knots = _removal_matrix(order, knots, value)
+        reduced, *_ = np.linalg.lstsq(matrix, points, rcond=None)
+        moved += float(np.linalg.norm(matrix @ reduced - points, axis=1).max())
+        points = reduced
+    if moved > tol:
+        raise ValueError(f"knot {value:g} cannot be removed {times} time(s) within tol = "
+                         f"{tol:g}: the curve would move by up to {moved:g}")
+    return type(curve)(points, order=order, knots=knots)
 
 
 def refine_knots(points, order, knots, new_knots):

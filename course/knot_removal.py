@@ -1,10 +1,11 @@
-"""Knot removal, B-spline degree reduction and knot-vector normalisation.
+"""B-spline degree reduction and knot-vector normalisation.
 
-Beyond the chapter; the inverses of :func:`course.bspline_algorithms.insert_knot` and
-:func:`course.bspline_algorithms.elevate_degree` (*The NURBS Book*, sections 5.4 and 5.6,
-algorithms A5.8 and A5.11). Insertion and elevation never change the curve; their
-inverses can only when the curve allows it, so each of them bounds how far the curve
-moves and refuses, with a clear error, when that is more than ``tol``.
+Beyond the chapter; the inverse of :func:`course.bspline_algorithms.elevate_degree`
+(*The NURBS Book*, section 5.6, algorithm A5.11). Elevation never changes the curve;
+reduction can only when the curve allows it, so it bounds how far the curve moves and
+refuses, with a clear error, when that is more than ``tol``. Its last step removes knots
+with :func:`course.bspline_algorithms.remove_knot` (A5.8), the inverse of knot insertion,
+whose home is with the other knot algorithms.
 
 The bound used throughout is the convex-hull one (7.5.2): two B-splines on the same knots
 differ, at every λ, by at most the largest distance between corresponding control points,
@@ -14,13 +15,16 @@ to one.
 
 import numpy as np
 
-from course._curve_checks import curve_size
-from course._validation import as_float_array, as_int
 from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
-from course.bspline_algorithms import extract_bezier, insert_knot, multiplicity
+from course.bspline_algorithms import (
+    distance_tolerance,
+    extract_bezier,
+    multiplicity,
+    remove_knot,
+)
 
-__all__ = ["normalize_knots", "reduce_bezier", "reduce_degree", "remove_knot"]
+__all__ = ["normalize_knots", "reduce_bezier", "reduce_degree"]
 
 
 def _check_bspline(curve, name="curve"):
@@ -28,111 +32,6 @@ def _check_bspline(curve, name="curve"):
         raise TypeError(f"{name} must be a course.bspline.BSplineCurve (knots and control "
                         f"points are what these algorithms edit); got {type(curve).__name__}")
     return curve
-
-
-def _check_tol(tol, curve):
-    if tol is None:
-        # Round-off of the control points' size: the curve is to stay the same.
-        return 1e-10 * curve_size(curve)
-    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.integer, np.floating)):
-        raise TypeError(f"tol must be a distance (a number) or None; got {tol!r}")
-    tol = float(tol)
-    if np.isnan(tol) or tol < 0:
-        raise ValueError(f"tol must be a non-negative distance (inf removes regardless); "
-                         f"got {tol!r}")
-    return tol
-
-
-def _removal_matrix(order, knots, knot):
-    """The matrix A of inserting ``knot`` once into the spline on ``knots`` minus one copy.
-
-    Insertion is linear in the control points: Q = A R, found by inserting into the
-    identity (each column a control point's coordinates).
-    """
-    coarse = np.delete(knots, int(np.nonzero(knots == knot)[0][-1]))
-    n = len(coarse) - order
-    matrix, refined = insert_knot(np.eye(n), order, coarse, knot)
-    return matrix, coarse, refined
-
-
-def remove_knot(curve, knot, times=1, tol=None):
-    r"""The B-spline with ``knot`` removed ``times`` times, if the curve moves at most ``tol``.
-
-    Parameters
-    ----------
-    curve : course.bspline.BSplineCurve
-    knot : float
-        An interior knot of the curve (strictly inside its domain).
-    times : int, default 1
-        How many copies to remove, at most its multiplicity.
-    tol : float or None, default None
-        The largest distance the curve may move, in its units. None: 1e-10 of the control
-        points' size (remove only knots that are not needed); ``float("inf")``: remove
-        regardless, as geomdl's ``remove_knot`` does.
-
-    Returns
-    -------
-    course.bspline.BSplineCurve
-        With ``times`` fewer control points and knots, and
-        ``max |new(λ) - curve(λ)| <= tol``.
-
-    Raises
-    ------
-    ValueError
-        If ``knot`` is not an interior knot, ``times`` exceeds its multiplicity, or the
-        removal would move the curve by more than ``tol`` (the message says by how much).
-    TypeError
-        If ``curve`` is not a B-spline curve or an argument is not a number.
-
-    Notes
-    -----
-    *The NURBS Book* A5.8 solves the insertion equations Q = A R backwards from both ends
-    of the affected window and checks the two solutions meet. Here the same equations are
-    solved at once in the least-squares sense, R = argmin |A R - Q|, which is exact when
-    the knot is removable, and the curve's change is bounded by the convex-hull
-    property: the old curve is the refined one with points Q, the new one the refined one
-    with points A R, so they differ by at most max_i |(A R)_i - Q_i|. Removals are done
-    one copy at a time and their bounds added.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from course.bspline import BSplineCurve
-    >>> c = BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], order=4)
-    >>> fine = c.insert_knot(0.5)
-    >>> back = remove_knot(fine, 0.5)
-    >>> bool(np.allclose(back.control_points, c.control_points))
-    True
-    """
-    _check_bspline(curve)
-    value = as_float_array(knot, "knot")
-    if value.ndim != 0 or not np.isfinite(value):
-        raise ValueError(f"knot must be one finite number; got {knot!r}")
-    value = float(value)
-    times = as_int(times, "times", minimum=1, rule="remove the knot at least once")
-    tol = _check_tol(tol, curve)
-    knots = np.asarray(curve.knots, dtype=float)
-    lo, hi = curve.domain
-    width = hi - lo
-    near = np.abs(knots - value) <= 1e-12 * width
-    if not np.any(near) or not lo < value < hi:
-        raise ValueError(f"knot must be an interior knot of the curve, strictly inside its "
-                         f"domain [{lo:g}, {hi:g}]; {value:g} is not one")
-    value = float(knots[near][0])
-    present = multiplicity(knots, value)
-    if times > present:
-        raise ValueError(f"times must be at most the knot's multiplicity {present}; got {times}")
-    points, order = np.asarray(curve.control_points, dtype=float), curve.order
-    moved = 0.0
-    for _ in range(times):
-        matrix, knots, _ = _removal_matrix(order, knots, value)
-        reduced, *_ = np.linalg.lstsq(matrix, points, rcond=None)
-        moved += float(np.linalg.norm(matrix @ reduced - points, axis=1).max())
-        points = reduced
-    if moved > tol:
-        raise ValueError(f"knot {value:g} cannot be removed {times} time(s) within tol = "
-                         f"{tol:g}: the curve would move by up to {moved:g}")
-    return BSplineCurve(points, order=order, knots=knots)
 
 
 def reduce_bezier(control):
@@ -206,10 +105,10 @@ def reduce_degree(curve, tol=None):
     The steps of *The NURBS Book* A5.11: extract the Bézier segments (A5.6), reduce each
     with its ends kept (:func:`reduce_bezier`), join them with interior knots of
     multiplicity p - 1 (C0), then remove each interior knot down to its old multiplicity
-    (:func:`remove_knot`, A5.8). The bounds of the two steps are added.
+    (:func:`course.bspline_algorithms.remove_knot`, A5.8). The bounds of the two steps are added.
     """
     _check_bspline(curve)
-    tol = _check_tol(tol, curve)
+    tol = distance_tolerance(tol, curve.control_points)
     order = curve.order
     if order < 3:
         raise ValueError(f"curve must have degree at least 2 to reduce it; got degree "

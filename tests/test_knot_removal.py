@@ -1,4 +1,5 @@
-"""Tests of course.knot_removal: knot removal (A5.8), degree reduction (A5.11), normalisation.
+"""Knot removal (course.bspline_algorithms.remove_knot, A5.8), degree reduction (A5.11) and
+knot normalisation (course.knot_removal).
 
 Oracles: knot insertion (removing an inserted knot gives back the original points);
 degree elevation (reducing an elevated curve gives back the original curve); dense
@@ -13,12 +14,8 @@ import pytest
 
 from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
-from course.knot_removal import (
-    normalize_knots,
-    reduce_bezier,
-    reduce_degree,
-    remove_knot,
-)
+from course.bspline_algorithms import remove_knot
+from course.knot_removal import normalize_knots, reduce_bezier, reduce_degree
 
 GEOMDL_POINTS = [[5.0, 5.0], [10.0, 10.0], [20.0, 15.0], [35.0, 15.0], [45.0, 10.0],
                  [50.0, 5.0]]
@@ -129,9 +126,35 @@ def test_reduce_bezier_bound_holds_and_keeps_the_ends():
     np.testing.assert_allclose(again, control[:4], atol=1e-12)
 
 
+def test_the_method_is_the_function(geomdl_curve):
+    fine = geomdl_curve.insert_knot(0.5, 2)
+    by_method = fine.remove_knot(0.5, times=2)
+    by_function = remove_knot(fine, 0.5, 2)
+    np.testing.assert_array_equal(by_method.control_points, by_function.control_points)
+    np.testing.assert_allclose(by_method.control_points, GEOMDL_POINTS, atol=1e-12)
+    with pytest.raises(ValueError, match="cannot be removed 1 time"):
+        geomdl_curve.remove_knot(0.66, tol=1e-3)
+
+
+def test_a_closed_curve_comes_back_open_and_the_same():
+    points = np.array([[0, 0], [2, 0], [3, 1], [2, 3], [0, 2], [-1, 1.0]])
+    ring = BSplineCurve(points, order=4, periodic=True)
+    fine = ring.insert_knot(2.5)
+    back = remove_knot(fine, 2.5)
+    assert not back.periodic and back.domain == ring.domain
+    np.testing.assert_allclose(back.control_points, ring.control_points, atol=1e-12)
+    assert dense_gap(back, ring) <= 1e-12
+    with pytest.raises(ValueError, match="cannot be removed"):
+        remove_knot(ring, 3.0)  # a simple knot of a curve that truly bends there
+
+
 def test_bad_input_is_refused(geomdl_curve):
+    from course.nurbs import NURBSCurve
+
     with pytest.raises(TypeError, match="BSplineCurve"):
         remove_knot(BezierCurve([[0, 0], [1, 1]]), 0.5)
+    with pytest.raises(TypeError, match="curve must be a course.bspline.BSplineCurve"):
+        remove_knot(NURBSCurve(GEOMDL_POINTS, [1, 2, 1, 1, 2, 1], knots=GEOMDL_KNOTS), 0.33)
     with pytest.raises(ValueError, match="interior knot"):
         remove_knot(geomdl_curve, 0.5)
     with pytest.raises(ValueError, match="interior knot"):
