@@ -17,7 +17,7 @@ Beyond the chapter, on the same curve interface:
 ``course.geometry``           curvature, torsion, frames, arc length, closest points
 ``course.continuity``         the C^k and G^k class of a join
 ``course.intersections``      where two curves cross
-``course.bspline_algorithms`` de Boor, knot insertion, refinement, Bézier extraction
+``course.bspline_algorithms`` de Boor, knot insertion/removal, refinement, extraction
 ``course.nurbs``              rational Bézier and NURBS curves, exact conics
 ``course.fitting``            interpolating and least-squares B-splines through data
 ``course.linear_maps``        a curve as a matrix on its points, C = M P (the explorers)
@@ -28,9 +28,9 @@ Beyond the chapter, on the same curve interface:
 ``course.interrogation``      extrema, tight bounding boxes, inflections, cubic classes
 ``course.flattening``         polylines within a distance of a curve
 ``course.offsets``            offset curves as B-splines within a tolerance
-``course.splines_more``       uneven Hermite, α-Catmull-Rom, TCB, conversions, arcs
-``course.subdivision``        Chaikin, Lane-Riesenfeld, closed (periodic) B-splines
-``course.knot_removal``       knot removal, degree reduction, knot normalisation
+``course.splines_more``       Catmull-Rom <-> Bézier conversions, arcs by cubics
+``course.subdivision``        Chaikin, Lane-Riesenfeld and their limit B-splines
+``course.knot_removal``       degree reduction, knot normalisation
 ============================  ========================================================
 
 Every curve is a :class:`course.curve.Curve`: ``c(lam, nu=0)`` (the point or its nu-th
