@@ -128,3 +128,23 @@ def test_the_open_default_is_unchanged():
 def test_bad_input_names_the_argument_and_the_rule(make, error, words):
     with pytest.raises(error, match=words):
         make()
+
+
+def test_lists_and_arrays_are_the_same_input_for_a_closed_curve():
+    by_array = BSplineCurve(POINTS, order=3, periodic=True, knots=BREAKS)
+    for kind in (list, tuple):
+        other = BSplineCurve(kind(map(kind, POINTS.tolist())), order=3, periodic=True,
+                             knots=kind(BREAKS.tolist()))
+        np.testing.assert_array_equal(other.knots, by_array.knots)
+        np.testing.assert_array_equal(other.control_points, by_array.control_points)
+
+
+def test_the_interrogation_tools_take_a_closed_curve():
+    from course.interrogation import bounding_box
+
+    curve = BSplineCurve(POINTS, order=4, periodic=True)
+    lower, upper = bounding_box(curve)
+    samples = curve(np.linspace(*curve.domain, 20001))
+    # The box is tight: the dense samples touch it to within the sampling step's effect.
+    np.testing.assert_allclose(lower, samples.min(axis=0), atol=1e-6)
+    np.testing.assert_allclose(upper, samples.max(axis=0), atol=1e-6)
