@@ -249,12 +249,13 @@ NOTEBOOK.manual(
     "bezier-explain", 3,
     rubric=[
         ("definition", 1,
-         "P(λ) = Σ P_i B_{i,n}(λ) over 0 ≤ λ ≤ 1 with the Bernstein polynomials and their "
+         "$P(\\lambda) = \\sum_i P_i \\, BZ_{i,n}(\\lambda)$ over $0 \\le \\lambda \\le 1$ with "
+         "the Bernstein polynomials and their "
          "binomial (eq. 7.11-7.13); an approximating curve"),
         ("properties", 1.5,
-         "the properties of 7.4.2, each with a reason or a use: degree n (at most n when "
-         "points repeat), the end points, the end tangents n(P_1 - P_0) and n(P_n - "
-         "P_{n-1}), the convex hull (weights ≥ 0 summing to 1)"),
+         "the properties of 7.4.2, each with a reason or a use: degree $n$ (at most $n$ when "
+         "points repeat), the end points, the end tangents $n(P_1 - P_0)$ and "
+         "$n(P_n - P_{n-1})$, the convex hull (weights ≥ 0 summing to 1)"),
         ("limits", 0.5,
          "a drawback: the degree grows with the number of points, or every point moves the"
          " whole curve"),

@@ -180,7 +180,8 @@ NOTEBOOK.manual(
     "surface-explain", 2,
     rubric=[
         ("definition", 1,
-         "a grid of (m+1) × (n+1) control points P_{i,j}, two parameters λ, γ ∈ [0, 1], "
+         "a grid of $(m + 1) \\times (n + 1)$ control points $P_{i,j}$, two parameters "
+         "$\\lambda, \\gamma \\in [0, 1]$, "
          "and eq. 7.15 with products of Bernstein polynomials"),
         ("properties", 1,
          "two properties shared with curves, e.g. the four corners, the border curves, the"

@@ -381,11 +381,12 @@ NOTEBOOK.manual(
     "bspline-explain", 3,
     rubric=[
         ("definition", 1,
-         "P(λ) = Σ P_i B_{i,d}(λ) on a non-decreasing knot vector, order d, the Cox-de "
-         "Boor recursion (eq. 7.16, 7.17) and the domain λ_{d-1} ... λ_{n+1}"),
+         "$P(\\lambda) = \\sum_i P_i \\, B_{i,d}(\\lambda)$ on a non-decreasing knot vector, "
+         "order $d$, the Cox-de Boor recursion (eq. 7.16, 7.17) and the domain "
+         "$\\lambda_{d-1} \\le \\lambda \\le \\lambda_{n+1}$"),
         ("properties", 1.5,
-         "the four properties of 7.5.2 (degree d-1 and C^{d-2}, one function per control "
-         "point, d points per section, at most d sections per point) with why each is "
+         "the four properties of 7.5.2 (degree $d - 1$ and $C^{d-2}$, one function per "
+         "control point, $d$ points per section, at most $d$ sections per point) with why each is "
          "useful"),
         ("bezier-drawbacks", 0.5,
          "the two Bézier drawbacks it removes: the degree tied to the number of points and"

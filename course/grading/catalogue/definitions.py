@@ -71,7 +71,7 @@ NOTEBOOK.manual(
          " second derivatives continuous"),
         ("example", 1,
          "gives a concrete spline and says what its pieces are and how they join (e.g. a "
-         "natural cubic spline through three named points: two cubics, C² at the middle "
+         "natural cubic spline through three named points: two cubics, $C^2$ at the middle "
          "point)"),
     ],
     covers=("7.8.1",),
@@ -158,7 +158,8 @@ NOTEBOOK.manual(
     rubric=[
         ("definition", 1,
          "blending functions are fixed functions of the parameter; the curve is their "
-         "weighted sum f(λ) = Σ a_i ψ_i(λ), the weights being control points (or "
+         "weighted sum $f(\\lambda) = \\sum_i a_i \\psi_i(\\lambda)$, the weights being "
+         "control points (or "
          "tangents)"),
         ("examples", 1,
          "names the blending functions of two families correctly (Bernstein polynomials, "

@@ -161,10 +161,11 @@ NOTEBOOK.manual(
          "7.4, 7.7)"),
         ("matrix", 1,
          "the four boundary conditions form the linear system of eq. 7.8; its inverse is "
-         "M_H (eq. 7.9), and [λ³ λ² λ 1] M_H gives the blending functions (eq. 7.10)"),
+         "$M_H$ (eq. 7.9), and $[\\lambda^3 \\; \\lambda^2 \\; \\lambda \\; 1] \\, M_H$ gives "
+         "the blending functions (eq. 7.10)"),
         ("pros-and-cons", 1,
          "one advantage (local control, or the tangents are controlled directly) and one "
-         "disadvantage (tangents must be supplied everywhere, or only C¹)"),
+         "disadvantage (tangents must be supplied everywhere, or only $C^1$)"),
     ],
     covers=("7.8.5", "7.0.1"),
 )

@@ -181,14 +181,17 @@ NOTEBOOK.manual(
     "joins-explain", 3,
     rubric=[
         ("speed", 1,
-         "the speed |P'(λ)| changes along a B-spline (control points spaced unevenly make it "
-         "fast or slow), so equal steps in λ cover unequal distances"),
+         "the speed $\\lvert P'(\\lambda) \\rvert$ changes along a B-spline (control points "
+         "spaced unevenly make it fast or slow), so equal steps in $\\lambda$ cover unequal "
+         "distances"),
         ("arc-length", 1,
-         "the arc length s(λ) = ∫ |P'| dλ measures distance; reparametrising chooses λ_i with "
-         "s(λ_i) = i L / N, so that every frame moves the same distance"),
+         "the arc length $s(\\lambda) = \\int \\lvert P' \\rvert \\, d\\lambda$ measures "
+         "distance; reparametrising chooses $\\lambda_i$ with $s(\\lambda_i) = i L / N$, so "
+         "that every frame moves the same distance"),
         ("newton", 1,
-         "each λ_i solves s(λ) - s* = 0; Newton's method needs s'(λ), which is the speed "
-         "|P'(λ)| itself, with s(λ) computed by quadrature of |P'|"),
+         "each $\\lambda_i$ solves $s(\\lambda) - s^* = 0$; Newton's method needs "
+         "$s'(\\lambda)$, which is the speed $\\lvert P'(\\lambda) \\rvert$ itself, with "
+         "$s(\\lambda)$ computed by quadrature of $\\lvert P' \\rvert$"),
     ],
     covers=("7.8.4", "7.8.6"),
 )

@@ -216,10 +216,11 @@ NOTEBOOK.manual(
     "natural-explain", 3,
     rubric=[
         ("idea", 1,
-         "spline interpolation joins low-degree pieces through all n+1 points instead of "
-         "one polynomial of degree n; each coordinate is handled separately"),
+         "spline interpolation joins low-degree pieces through all $n + 1$ points instead "
+         "of one polynomial of degree $n$; each coordinate is handled separately"),
         ("conditions", 1.5,
-         "each segment is a cubic in λ ∈ [0, 1] (4n unknowns per coordinate); 4(n-1) "
+         "each segment is a cubic in $\\lambda \\in [0, 1]$ ($4n$ unknowns per coordinate); "
+         "$4(n - 1)$ "
          "conditions at the interior points (positions, first and second derivatives) and "
          "4 at the ends (end positions, second derivative 0)"),
         ("drawback", 0.5,

@@ -232,11 +232,12 @@ NOTEBOOK.manual(
          "written in the new basis; Boehm's rule gives the new control points as convex "
          "combinations of the old ones"),
         ("circle", 1,
-         "x(λ)² + y(λ)² = 1 cannot hold for polynomials that are not constant (the leading "
-         "powers do not cancel), while a rational quadratic with weights 1, cos θ, 1 "
+         "$x(\\lambda)^2 + y(\\lambda)^2 = 1$ cannot hold for polynomials that are not "
+         "constant (the leading powers do not cancel), while a rational quadratic with "
+         "weights $1, \\cos\\theta, 1$ "
          "satisfies it identically"),
         ("weights", 1,
-         "raising w_i pulls the curve towards P_i, lowering it pushes the curve away, and "
+         "raising $w_i$ pulls the curve towards $P_i$, lowering it pushes the curve away, and "
          "multiplying every weight by the same number changes nothing"),
     ],
     covers=("7.0.2", "7.0.4"),

@@ -130,8 +130,8 @@ NOTEBOOK.manual(
          "one interpolating and one approximating family of the chapter, correctly "
          "described"),
         ("smoothness-and-control", 1,
-         "compares smoothness (C² natural, C¹ Hermite, C^{d-2} B-spline) and local control"
-         " (natural and Bézier: none; Hermite and B-spline: yes)"),
+         "compares smoothness ($C^2$ natural, $C^1$ Hermite, $C^{d-2}$ B-spline) and local "
+         "control (natural and Bézier: none; Hermite and B-spline: yes)"),
     ],
     covers=("7.0.1", "7.0.2", "7.8.2"),
 )
