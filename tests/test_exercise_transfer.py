@@ -2,8 +2,10 @@
 
 An exercise whose model answer is the code of a lesson's model answer (printed in the
 lesson right above the try) measures copying, not learning. Each function of every
-solution cell of ``solutions/`` is compared with each function of every model answer of
-``notebooks/`` (the ``<details><summary>Model answer</summary>`` blocks), after a
+solution cell of ``solutions/`` is compared with each function of every lesson try's
+model answer (``course.grading.feedback.model_answer`` of each lesson item of the registry,
+which the lesson catalogues keep in ``MODEL_ANSWERS``, and any
+``<details><summary>Model answer</summary>`` block still in ``notebooks/``), after a
 normalisation that ignores what a copy would change: identifiers are renamed to positional
 placeholders in the order they first appear, docstrings are dropped, and comments and
 layout never reach the syntax tree.
@@ -26,6 +28,9 @@ import pathlib
 import re
 
 import pytest
+
+from course.grading.feedback import model_answer
+from course.grading.registry import all_items
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 FENCE = re.compile(r"```python\n(.*?)```", re.S)
@@ -97,17 +102,25 @@ def _cells(path):
     return json.loads(path.read_text(encoding="utf-8"))["cells"]
 
 
+def _answer_functions(text):
+    """The functions of a model answer: its ```python blocks, or the whole text if none."""
+    return [f for block in (FENCE.findall(text) or [text]) for f in _functions(block)]
+
+
 def lesson_answers():
-    """(lesson, function name, normalised code) for every lesson model answer."""
+    """(lesson, function name, normalised code, shape) for every lesson model answer."""
     out = []
+    for item in all_items():
+        text = model_answer(item) if item.notebook_kind == "lesson" else None
+        if text is not None:
+            out += [(item.notebook, f.name, normalised(f), shape(f))
+                    for f in _answer_functions(text)]
     for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
         for cell in _cells(path):
             text = "".join(cell["source"])
-            if cell["cell_type"] != "markdown" or "Model answer" not in text:
-                continue
-            for block in FENCE.findall(text):
+            if cell["cell_type"] == "markdown" and "Model answer" in text:
                 out += [(path.stem, f.name, normalised(f), shape(f))
-                        for f in _functions(block)]
+                        for block in FENCE.findall(text) for f in _functions(block)]
     return out
 
 
@@ -127,6 +140,10 @@ def exercise_answers():
 def test_the_comparison_sees_the_lessons_and_the_exercises():
     lessons, exercises = lesson_answers(), exercise_answers()
     assert len({(nb, name) for nb, name, *_ in lessons}) >= 25
+    # Every lesson with tries shows at least one function among its model answers.
+    unseen = ({item.notebook for item in all_items() if item.notebook_kind == "lesson"}
+              - {nb for nb, *_ in lessons})
+    assert not unseen, f"no model answer of these lessons reaches the comparison: {unseen}"
     assert len({(nb, name) for nb, name, *_ in exercises}) >= 40
 
 
