@@ -1028,3 +1028,80 @@ WRONG.update({
         lambda: {"center": [-1.9408, 0.0], "zoom": 3.0},                       # copies too small
     ],
 })
+
+
+# ------------------------------------------------------------------ 11-surfaces
+
+def _dome():
+    from course.nurbs import NURBSCurve
+    from course.quadrics import revolve
+
+    profile = NURBSCurve([[3.0, 0.0], [3.0, 2.0], [0.0, 2.0]], [1.0, 0.6, 1.0], order=3)
+    return revolve(profile, ((1.0, 0.0, -1.0), (0.0, 1.0, 1.0)))
+
+
+def _pole_cross_product():                        # the formula at the pole itself
+    surface = _dome()
+    return tuple(np.cross(surface(0.3, 1.0, nu=(1, 0)), surface(0.3, 1.0, nu=(0, 1))))
+
+
+def _pole_inward():                               # the limit, turned inside out
+    surface = _dome()
+    n = np.cross(surface(0.3, 1.0 - 1e-7, nu=(1, 0)), surface(0.3, 1.0 - 1e-7, nu=(0, 1)))
+    return tuple(-n / np.linalg.norm(n))
+
+
+def _de_boor(control, order, knots, lam, closed_end=True):
+    control, t = np.asarray(control, dtype=float), np.asarray(knots, dtype=float)
+    n, p = len(control) - 1, order - 1
+    k = int(np.searchsorted(t, lam, side="right")) - 1
+    if k > n:
+        if not closed_end:                        # half-open last span: nothing there
+            return np.zeros(control.shape[1])
+        k = n
+    k = max(k, p)
+    d = [control[j].copy() for j in range(k - p, k + 1)]
+    for r in range(1, p + 1):
+        for j in range(p, r - 1, -1):
+            i = j + k - p
+            alpha = (lam - t[i]) / (t[i + p - r + 1] - t[i])
+            d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j]
+    return d[p]
+
+
+def _even(order, count, top):
+    inner = np.linspace(0.0, top, count - order + 2)[1:-1]
+    return np.concatenate([np.zeros(order), inner, np.full(order, top)])
+
+
+def _grid_point(points, order_u, order_v, knots_u, knots_v, u, v, closed_end=True):
+    grid = np.asarray(points, dtype=float)
+    rows = [_de_boor(grid[:, j], order_u, knots_u, u, closed_end) for j in range(grid.shape[1])]
+    return _de_boor(rows, order_v, knots_v, v, closed_end)
+
+
+def _grid_even_knots(points, order_u, order_v, knots_u, knots_v, u, v):
+    grid = np.asarray(points, dtype=float)
+    return _grid_point(grid, order_u, order_v, _even(order_u, grid.shape[0], knots_u[-1]),
+                       _even(order_v, grid.shape[1], knots_v[-1]), u, v)
+
+
+def _grid_swapped(points, order_u, order_v, knots_u, knots_v, u, v):
+    return _grid_point(points, order_u, order_v, knots_u, knots_v, v, u)
+
+
+def _grid_open_end(points, order_u, order_v, knots_u, knots_v, u, v):
+    return _grid_point(points, order_u, order_v, knots_u, knots_v, u, v, closed_end=False)
+
+
+WRONG.update({
+    "surfaces-pole-normal": [_pole_cross_product, _pole_inward,
+                             lambda: (0.0, 1.0, 1.0)],                  # the axis as written
+    "surfaces-de-boor-grid": [_grid_even_knots, _grid_swapped, _grid_open_end],
+    "surfaces-flat-facets": [lambda: 141,                               # cos(2π/n)
+                             lambda: 6284,                              # the chord's length
+                             lambda: 70],                               # rounded down
+    "surfaces-cylinder-lambert": [lambda: (45.0, 1.0),                  # faces the light
+                                  lambda: (45.0, float(np.sqrt(2.0 / 3.0))),  # no ambient
+                                  lambda: (225.0, 0.2 + 0.8 * float(np.sqrt(2.0 / 3.0)))],
+})

@@ -68,6 +68,7 @@ CATALOGUES = (
     "course.grading.catalogue.review",
     "course.grading.catalogue.joins",
     "course.grading.catalogue.nurbs",
+    "course.grading.catalogue.surfaces",
     "course.grading.catalogue.lesson_01",
     "course.grading.catalogue.lesson_02",
     "course.grading.catalogue.lesson_03",
