@@ -182,3 +182,17 @@ def test_the_exact_sphere_moves_like_any_nurbs_surface():
     _check_drawing(explorer, NURBSSurface(moved, exact.weights, order_u=exact.order_u,
                                           order_v=exact.order_v, knots_u=exact.knots_u,
                                           knots_v=exact.knots_v))
+
+
+def test_the_readout_says_what_the_moved_surface_shows():
+    make, grid = KINDS["bezier"]
+    explorer = surface_explorer(make(grid), backend="static")
+    moved = grid.copy()
+    moved[1, 2] = [1.0, 2.0, 4.0]
+    explorer.row.value, explorer.col.value = 1, 2
+    explorer.move_point(1, 2, moved[1, 2])
+    normal = make(moved).normal(0.5, 0.5)
+    assert "P_{1,2} = (1, 2, 4)" in explorer.readout.value
+    assert f"({', '.join(f'{c:.3f}' for c in normal)})" in explorer.readout.value
+    before = make(grid).normal(0.5, 0.5)
+    assert f"({', '.join(f'{c:.3f}' for c in before)})" not in explorer.readout.value

@@ -79,6 +79,10 @@ class SurfaceExplorer(Explorer):
     u, v : numpy.ndarray
         The parameter values the shaded surface is drawn at: its vertices are
         ``surface(u, v, grid=True)``.
+    readout : ipywidgets.HTML
+        The figure in words (for a screen reader, and for a student checking a number): the
+        selected point, the unit normal at the middle of the domain, the range of the
+        Lambert brightness.
     """
 
     title = "Move one control point P_{i,j}: the shading and the unit normals follow"
@@ -151,7 +155,9 @@ class SurfaceExplorer(Explorer):
             self._observe(slider, lambda change: self._on_select())
         for k, slider in enumerate((self.x, self.y, self.z)):
             self._observe(slider, lambda change, k=k: self._on_coordinate(k, change["new"]))
-        self.controls = [self.row, self.col, self.x, self.y, self.z]
+        self.readout = widgets.HTML(value="")
+        self._describe()
+        self.controls = [self.row, self.col, self.x, self.y, self.z, self.readout]
         self._finish()
 
     def _draw_surface(self):
@@ -174,6 +180,27 @@ class SurfaceExplorer(Explorer):
         self._box = np.stack([np.minimum(self._box[0], points.min(axis=0)),
                               np.maximum(self._box[1], points.max(axis=0))])
         fit_3d_box(self.ax, *self._box)
+
+    def _describe(self):
+        """Say in words what the figure shows (the readout under the sliders)."""
+        from course.plotting.surfaces import LIGHT, lambert
+
+        if not hasattr(self, "readout"):
+            return
+        i, j = self.row.value, self.col.value
+        (u0, u1), (v0, v1) = self.surface.domain
+        middle = self.surface.normal(0.5 * (u0 + u1), 0.5 * (v0 + v1))
+        normals = self.surface.normal(self.u, self.v, grid=True)
+        normals = np.nan_to_num(normals)
+        # both sides lit, as drawn (plot_shaded_surface's two_sided)
+        shade = lambert(normals * np.sign(normals @ np.asarray(LIGHT) + 1e-300)[..., None])
+        point = ", ".join(f"{c:.3g}" for c in self.grid[i, j])
+        self.readout.value = (
+            f"Shaded surface, {self.grid.shape[0]} x {self.grid.shape[1]} control points, "
+            f"{np.prod(self.normal_samples)} unit normals drawn. Selected P_{{{i},{j}}} = "
+            f"({point}). Unit normal at the middle of the domain: "
+            f"({', '.join(f'{c:.3f}' for c in middle)}). Lambert brightness from "
+            f"{shade.min():.2f} to {shade.max():.2f}.")
 
     def _check_index(self, i, j):
         m, n = self.grid.shape[0] - 1, self.grid.shape[1] - 1
@@ -230,6 +257,7 @@ class SurfaceExplorer(Explorer):
         from course.plotting import set_line_points
 
         self._draw_surface()
+        self._describe()
         self.artists.net.set_segments(_net_segments(self.grid))
         set_line_points(self.artists.points, self.grid.reshape(-1, 3))
         set_line_points(self.artists.selected, self.grid[self.row.value, self.col.value][None])
@@ -252,6 +280,7 @@ class SurfaceExplorer(Explorer):
 
         self._sync_sliders()
         set_line_points(self.artists.selected, self.grid[self.row.value, self.col.value][None])
+        self._describe()
         self.redraw()
 
 
