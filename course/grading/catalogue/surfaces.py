@@ -246,8 +246,8 @@ NOTEBOOK.manual(
         ("facets", 1,
          "a flat-shaded mesh gives every facet one normal, so the brightness jumps at the "
          "edges and the facets show even when every vertex lies on the surface; the chord "
-         "height r (1 - cos(π/n)) falls like 1/n², while the jump in normal falls only like "
-         "1/n, which is why smooth shading interpolates the normals"),
+         "height falls like 1/n², while the jump in normal between neighbouring facets falls "
+         "only like 1/n, which is why smooth shading interpolates the normals"),
         ("rational", 1,
          "a polynomial patch cannot be an exact sphere (the squared coordinates of "
          "polynomials cannot add up to a constant), the rational NURBS surface can; weights "
