@@ -240,14 +240,15 @@ NOTEBOOK.manual(
     rubric=[
         ("pole", 1,
          "at a pole one parameter line shrinks to a point, so a partial derivative vanishes "
-         "and P_u × P_v = 0: the formula fails although the surface is smooth there; the "
-         "normal is the limit of the unit normal (or follows from the tangent plane of "
+         "and so does their cross product: the formula fails although the surface is smooth "
+         "there; the normal is the limit of the unit normal (or follows from the tangent plane of "
          "the neighbouring points)"),
         ("facets", 1,
          "a flat-shaded mesh gives every facet one normal, so the brightness jumps at the "
          "edges and the facets show even when every vertex lies on the surface; the chord "
-         "height falls like 1/n², while the jump in normal between neighbouring facets falls "
-         "only like 1/n, which is why smooth shading interpolates the normals"),
+         "height falls like one over the square of the number of facets, while the jump in "
+         "normal between neighbouring facets falls only like one over that number, which is "
+         "why smooth shading interpolates the normals"),
         ("rational", 1,
          "a polynomial patch cannot be an exact sphere (the squared coordinates of "
          "polynomials cannot add up to a constant), the rational NURBS surface can; weights "
