@@ -23,6 +23,8 @@ module                 notebook                sections of the chapter
 curvature and closest points (:mod:`course.geometry`).
 ``nurbs`` grades ``10-bspline-algorithms-and-nurbs``, beyond the chapter (de Boor, knot
 insertion, rational curves, fitting).
+``surfaces`` grades ``11-surfaces``, beyond the chapter (normals at a pole, de Boor on a
+grid, flat-shaded facets, Lambert shading).
 
 The graded tries of the lessons live beside them, one module per lesson, ``lesson_01`` ...
 ``lesson_13``: each binds ``NOTEBOOK = Notebook("<lesson stem>", kind="lesson")`` (the
