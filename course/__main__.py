@@ -14,7 +14,6 @@ import sys
 import course
 from course._paths import ROOT
 
-
 #: Sub-commands added by later parts of the course: name -> (help, "module:function").
 COMMANDS = {
     "build-exercises": ("write exercises/ from solutions/ (--check: fail if they differ)",

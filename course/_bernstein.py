@@ -76,7 +76,7 @@ def bernstein(i, n):
     return _bernstein(*_check_index(i, n))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _bernstein(i, n):
     import sympy
 
@@ -135,7 +135,7 @@ def bernstein_recursive(i, n):
     return _bernstein_recursive(*_check_index(i, n))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _bernstein_recursive(i, n):
     lam = lam_symbol()
     if i == n:
@@ -193,7 +193,7 @@ def bezier_matrix(n):
     return _bezier_matrix(n)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _bezier_matrix(n):
     import sympy
 
@@ -206,7 +206,7 @@ def _bezier_matrix(n):
     return sympy.ImmutableMatrix(columns).T
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def homogeneous_coefficients(n):
     """The c_i with B_{i,n}(λ) = c_i λ^i μ^(n-i), μ = 1 - λ, read off :func:`bernstein`.
 
@@ -226,7 +226,7 @@ def homogeneous_coefficients(n):
     return tuple(coefficients)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def binomials(n):
     """The c_i = nCi of :func:`homogeneous_coefficients` as a float array (n+1,)."""
     return np.array([float(c) for c in homogeneous_coefficients(n)])
@@ -251,7 +251,7 @@ def bernstein_matrix(n, lam):
     return lam_powers.T
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def power_to_bernstein(n):
     r"""The matrix M with b = M a: Bézier points b from power coefficients a on [0, 1].
 
@@ -272,7 +272,7 @@ def power_to_bernstein(n):
     return m
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def bernstein_to_power(n):
     """The inverse of :func:`power_to_bernstein`: power coefficients a = M b on [0, 1]."""
     m = np.linalg.inv(power_to_bernstein(n))

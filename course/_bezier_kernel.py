@@ -53,7 +53,7 @@ COMPENSATE_FROM = 8
 # --------------------------------------------------- the nested form, derived from eq. 7.12
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def nested_form(n):
     """The curve divided by μ^n, as a nested (Horner) SymPy expression in t = λ/μ.
 
@@ -75,7 +75,7 @@ def nested_form(n):
     return t, a, homogeneous_coefficients(n), expression
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def nested_evaluator(n):
     """``f(t, a_0, ..., a_n, out=(1, dim, k), factor=...)``: the lambdified :func:`nested_form`.
 
@@ -161,7 +161,7 @@ def evaluate_curve(points, lam):
     return result
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _exponents(n):
     """The powers (0, 1, ..., n) and (n, ..., 1, 0) as floats, for :func:`evaluate_few`."""
     up = np.arange(n + 1, dtype=np.float64)

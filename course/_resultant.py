@@ -58,7 +58,7 @@ N_INTERVALS = 16
 MAX_DEGREE = 16
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def bezout_tensor(n):
     r"""T with M_ij = Σ_kl T[i, j, k, l] p_k q_l: the Bézout matrix of two degree-n polynomials.
 
@@ -97,7 +97,7 @@ def bezout_tensor(n):
     return tensor
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _setup(n, m):
     """Constant matrices for pieces of degrees (n, m), built once.
 
@@ -417,7 +417,7 @@ def _power_bezout(p, q, s, t):
     return sympy.Matrix(n, n, lambda i, j: quotient.coeff_monomial(s**i * t**j))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def cubic_resultant():
     r"""The resultant of two plane cubics in power form, derived once in SymPy.
 
@@ -483,7 +483,7 @@ def cubic_resultant():
             sympy.lambdify([*a, *b, x, y], list(matrix), modules="math"))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _power_map(degree):
     """Power coefficients (lowest first) of a polynomial on [0, 1] -> its Bernstein
     coefficients on each sub-interval (eq. 7.12's basis), stacked: (N_INTERVALS (d+1), d+1)."""
@@ -500,7 +500,7 @@ def _power_map(degree):
     return np.concatenate(blocks)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _ends():
     """The ends of the sub-intervals of [0, 1] (N_INTERVALS + 1 floats)."""
     ends = np.linspace(0.0, 1.0, N_INTERVALS + 1)

@@ -5,10 +5,10 @@ Bézier surface in eq. 7.15, is ``gam`` in code and ``sympy.Symbol('gamma')`` wh
 lesson or exercise works with it symbolically.)
 """
 
-from functools import lru_cache
+from functools import cache
 
 
-@lru_cache(maxsize=None)
+@cache
 def lam_symbol():
     """Return ``sympy.Symbol('lambda')``, the chapter's curve parameter λ."""
     import sympy

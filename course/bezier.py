@@ -51,8 +51,7 @@ from course._bernstein import (
     binomials,
 )
 from course._piecewise import SMALL
-from course._validation import (as_parameters, as_points,
-                                as_single_parameter, shape_result)
+from course._validation import as_parameters, as_points, as_single_parameter, shape_result
 from course.curve import Curve
 
 __all__ = [

@@ -46,6 +46,7 @@ from course._symbols import lam_symbol, lambdify_into
 from course._validation import as_int, as_parameters, as_points, shape_result
 from course.curve import Curve, PiecewiseCurve, read_only
 
+
 def knot_vector(n_control, order, kind="open-uniform"):
     """Return a knot vector λ_0 ... λ_{n+d} for n+1 control points and order d (section 7.5.1).
 
@@ -145,7 +146,7 @@ def _recursion_on_span(order, name_steps):
     return tuple(offset[k] for k in sorted(offset) if k), steps, basis
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def span_basis_coefficients(order):
     """Derive the d non-zero blending functions on a generic knot span (eq. 7.17, in SymPy).
 
@@ -195,10 +196,9 @@ def span_basis_coefficients(order):
     return offsets, sympy.Matrix(basis)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def span_basis_evaluator(order):
     """Lambdify the recursion of eq. 7.17 on a span: offsets (2d-3, n_spans) -> (n_spans, d, d)."""
-    import sympy
 
     offsets, steps, basis = _recursion_on_span(order, name_steps=True)
     entries = [c for row in basis for c in row]
@@ -303,11 +303,11 @@ def cox_de_boor(i, order, knots):
             f"got {len(exact)}"
         )
     i = as_int(i, "i", minimum=0, maximum=len(exact) - order - 1,
-               rule=f"B_{{i,d}} uses the knots λ_i ... λ_{{i+d}}, so i <= len(knots)-d-1")
+               rule="B_{i,d} uses the knots λ_i ... λ_{i+d}, so i <= len(knots)-d-1")
     return _cox_de_boor(i, order, exact)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _cox_de_boor(i, order, knots):
     """Cached body of :func:`cox_de_boor`; ``knots`` is a tuple of exact SymPy numbers."""
     import sympy
@@ -331,7 +331,7 @@ def _on_span(i, order, k, knots):
 
     lam = lam_symbol()
 
-    @functools.lru_cache(maxsize=None)
+    @functools.cache
     def basis(i, r):
         # On span k, B_{i,r} is non-zero only for k-r+1 <= i <= k (base case: i == k).
         if not k - r + 1 <= i <= k:

@@ -36,8 +36,13 @@ Oslo algorithm.
 import numpy as np
 
 from course._knots import domain_of
-from course._validation import (DOMAIN_SLACK, as_float_array, as_int, as_single_parameter,
-                                check_finite)
+from course._validation import (
+    DOMAIN_SLACK,
+    as_float_array,
+    as_int,
+    as_single_parameter,
+    check_finite,
+)
 
 # ------------------------------------------------------------------------------- checks
 

@@ -39,7 +39,6 @@ from course._bernstein import bernstein_matrix, power_to_bernstein
 from course._piecewise import SMALL, PiecewisePolynomial
 from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
 
-
 #: Parameter types whose in-domain check is a plain comparison (see :meth:`Curve.__call__`).
 _SCALARS = (float, int, np.float64)
 

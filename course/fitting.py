@@ -28,9 +28,9 @@ the course.
 
 import numpy as np
 
+from course._knots import check_knot_sequence
 from course._piecewise import SpanLocator
 from course._validation import as_float_array, as_int, as_points, check_finite
-from course._knots import check_knot_sequence
 from course.bspline import BSplineCurve, span_basis_evaluator
 
 #: The parameter kinds of :func:`parameters`.

@@ -24,8 +24,7 @@ Derivatives are with respect to λ (written P', P'', P'''), not arc length.
 import numpy as np
 
 from course._curve_checks import check_curve, check_tol, curve_size
-from course._validation import (as_float_array, as_int, as_parameters, check_finite,
-                                shape_result)
+from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
 
 __all__ = [
     "arc_length", "arc_length_parameters", "closest_point", "closest_point_newton_step",

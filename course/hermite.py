@@ -38,7 +38,7 @@ Notes on the chapter
 """
 
 import numbers
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -70,7 +70,7 @@ def _power_basis_row():
     return sympy.Matrix([[lam**3, lam**2, lam, 1]])
 
 
-@lru_cache(maxsize=None)
+@cache
 def hermite_boundary_matrix():
     """Return the 4 x 4 boundary matrix of eq. 7.8, derived from eq. 7.5-7.7.
 
@@ -105,7 +105,7 @@ def hermite_boundary_matrix():
     return sympy.ImmutableMatrix(sympy.Matrix.vstack(*rows))
 
 
-@lru_cache(maxsize=None)
+@cache
 def hermite_matrix():
     """Return the Hermite matrix M_H of eq. 7.9, the inverse of the boundary matrix.
 
@@ -133,7 +133,7 @@ def hermite_matrix():
     return hermite_boundary_matrix().inv()
 
 
-@lru_cache(maxsize=None)
+@cache
 def hermite_blending():
     """Return the four Hermite blending functions of eq. 7.10 as SymPy expressions in λ.
 
@@ -171,7 +171,7 @@ def hermite_blending():
 # ------------------------------------------------------------------------ numeric forms
 
 
-@lru_cache(maxsize=None)
+@cache
 def _hermite_matrix_ascending():
     """Return M_H as a read-only float array with its rows in ascending powers [a0..a3].
 
@@ -184,7 +184,7 @@ def _hermite_matrix_ascending():
     return matrix
 
 
-@lru_cache(maxsize=None)
+@cache
 def _blending_functions():
     """Return the lambdified blending functions of eq. 7.10: ``f(lam, out=(4, m))``."""
     return lambdify_into([lam_symbol()], hermite_blending())

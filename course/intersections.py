@@ -41,11 +41,20 @@ import weakref
 import numpy as np
 
 from course import _resultant
-from course._polish import (CONTACT, OVERLAP, _closest, _clusters, _contacts,  # noqa: F401
-                            _one_crossing, _outside, _polish, _polish_any, _polish_cubics)
 from course._bernstein import bernstein_to_power, power_to_bernstein  # noqa: F401
-from course._bezier_pieces import (bezier_pieces, piecewise_from_bezier,  # noqa: F401
-                                   rational_bezier_pieces)
+from course._bezier_pieces import bezier_pieces, piecewise_from_bezier, rational_bezier_pieces  # noqa: F401
+from course._polish import (  # noqa: F401
+    CONTACT,
+    OVERLAP,
+    _closest,
+    _clusters,
+    _contacts,
+    _one_crossing,
+    _outside,
+    _polish,
+    _polish_any,
+    _polish_cubics,
+)
 from course.curve import Curve
 
 #: A pair of pieces smaller than this share of the curves' size goes to Newton as it is.

@@ -37,10 +37,10 @@ import math
 import numpy as np
 
 from course import bspline_algorithms as algorithms
+from course._knots import check_order, domain_of, resolve_knots
 from course._nurbs_kernel import projected_points
 from course._piecewise import PiecewisePolynomial
 from course._validation import as_float_array, as_points, check_finite
-from course._knots import check_order, domain_of, resolve_knots
 from course.bspline import BSplineCurve, span_basis_evaluator
 from course.curve import Curve, read_only
 
@@ -472,8 +472,8 @@ def rational_basis(i, order, knots, weights):
     """
     import sympy
 
-    from course.bspline import cox_de_boor
     from course._symbols import lam_symbol
+    from course.bspline import cox_de_boor
 
     weights = [sympy.nsimplify(w) if not isinstance(w, sympy.Basic) else w for w in weights]
     n_points = len(weights)

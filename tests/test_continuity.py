@@ -8,13 +8,13 @@ and hypothesis properties.
 
 import math
 
-import pytest
 import numpy as np
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from course.curve import PiecewiseCurve
 from course.continuity import Continuity, continuity, join_continuity
+from course.curve import PiecewiseCurve
 from tests.geometry_curves import WAVE, bezier_piece, every_kind, natural_spline
 
 SETTINGS = settings(deadline=None, max_examples=30)

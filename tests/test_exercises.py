@@ -24,8 +24,8 @@ import pytest
 
 from course.grading.catalogue import OBJECTIVES, SAMPLE_QUESTIONS
 from course.grading.feedback import evaluate
-from course.grading.registry import all_items, get_item, items_for
 from course.grading.notebooks import validate_metadata
+from course.grading.registry import all_items, get_item, items_for
 from course.grading.tripwires import _resolve
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))

@@ -12,12 +12,12 @@ import math
 import numpy as np
 import pytest
 import sympy
-from scipy.interpolate import CubicSpline
 from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
+from scipy.interpolate import CubicSpline
 
-from course.curve import PiecewiseCurve
 from course.continuity import continuity, join_continuity
+from course.curve import PiecewiseCurve
 from course.geometry import (
     arc_length,
     arc_length_parameters,
@@ -28,12 +28,25 @@ from course.geometry import (
     rotation_minimizing_frames,
     torsion,
 )
-from course.intersections import intersections
-from course.intersections import bezier_pieces
-from tests.geometry_curves import (KINDS, LAM, WAVE, WAVE3, Circle, Helix, bezier_piece,
-                                   brute_closest, every_kind, exact_curvature, exact_torsion,
-                                   integer_curve, natural_spline, quad_length,
-                                   random_piecewise, sympy_curve)
+from course.intersections import bezier_pieces, intersections
+from tests.geometry_curves import (
+    KINDS,
+    LAM,
+    WAVE,
+    WAVE3,
+    Circle,
+    Helix,
+    bezier_piece,
+    brute_closest,
+    every_kind,
+    exact_curvature,
+    exact_torsion,
+    integer_curve,
+    natural_spline,
+    quad_length,
+    random_piecewise,
+    sympy_curve,
+)
 
 SETTINGS = settings(deadline=None, max_examples=30)
 

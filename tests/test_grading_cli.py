@@ -146,8 +146,8 @@ def test_tables_and_summary_are_printed(graded, capsys):
 
 
 def test_unknown_notebook_is_not_graded(tmp_path):
-    import nbformat.v4 as v4
     import nbformat
+    import nbformat.v4 as v4
 
     path = tmp_path / "random_notes.ipynb"
     nbformat.write(v4.new_notebook(cells=[v4.new_code_cell("x = 1")]), path)

@@ -8,9 +8,14 @@ import nbformat.v4 as v4
 import pytest
 
 from course.grading.cli import main_build_exercises
-from course.grading.notebooks import (CODE_STUB, TEXT_STUB, clear_solutions,
-                                      nbgrader_metadata, replace_solution_regions,
-                                      validate_metadata)
+from course.grading.notebooks import (
+    CODE_STUB,
+    TEXT_STUB,
+    clear_solutions,
+    nbgrader_metadata,
+    replace_solution_regions,
+    validate_metadata,
+)
 
 FIXTURES = pathlib.Path(__file__).parent / "grading_fixtures"
 SOLUTION = FIXTURES / "solutions" / "fixture.ipynb"

@@ -11,10 +11,23 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from course.curve import PiecewiseCurve
-from course.intersections import intersections, self_intersections
-from course.intersections import bezier_pieces, piecewise_from_bezier
-from tests.geometry_curves import (KINDS, WAVE, WAVE3, Circle, bezier_piece, every_kind,
-                                   natural_spline, polyline_crossings, random_piecewise)
+from course.intersections import (
+    bezier_pieces,
+    intersections,
+    piecewise_from_bezier,
+    self_intersections,
+)
+from tests.geometry_curves import (
+    KINDS,
+    WAVE,
+    WAVE3,
+    Circle,
+    bezier_piece,
+    every_kind,
+    natural_spline,
+    polyline_crossings,
+    random_piecewise,
+)
 
 SETTINGS = settings(deadline=None, max_examples=30)
 P = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.0]])

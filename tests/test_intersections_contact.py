@@ -15,8 +15,7 @@ import pytest
 
 from course.bezier import BezierCurve
 from course.curve import PiecewiseCurve
-from course.intersections import intersections, self_intersections
-from course.intersections import piecewise_from_bezier
+from course.intersections import intersections, piecewise_from_bezier, self_intersections
 from tests.test_intersections_resultant import _subdivided
 
 QUARTIC = [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]]  # y = 1/2 - 8 (u - 1/2)^4, x = 4 u

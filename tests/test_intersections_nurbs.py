@@ -11,11 +11,10 @@ import pytest
 from course import _resultant
 from course import intersections as module
 from course.bezier import BezierCurve
-from course.curve import PiecewiseCurve
 from course.continuity import join_continuity
+from course.curve import PiecewiseCurve
 from course.geometry import closest_point
-from course.intersections import intersections, self_intersections
-from course.intersections import rational_bezier_pieces
+from course.intersections import intersections, rational_bezier_pieces, self_intersections
 from course.nurbs import NURBSCurve, RationalBezierCurve, circle, ellipse
 from tests.geometry_curves import polyline_crossings
 

@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from scipy.interpolate import CubicSpline
 
+from course import natural
 from course.curve import PiecewiseCurve
 from course.natural import (
     PARAMETRIZATIONS,
@@ -15,7 +16,6 @@ from course.natural import (
     natural_spline_equations,
     solve_natural_spline_symbolically,
 )
-from course import natural
 
 SETTINGS = settings(max_examples=40, deadline=None)
 coordinate = st.floats(-100, 100, allow_nan=False, allow_infinity=False)

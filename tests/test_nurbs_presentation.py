@@ -16,10 +16,15 @@ from course.bspline import BSplineCurve  # noqa: E402
 from course.fitting import fit_bspline, parameters  # noqa: E402
 from course.nurbs import NURBSCurve, circle  # noqa: E402
 from course.plotting import line_points  # noqa: E402
-from course.plotting.nurbs import (plot_bezier_pieces, plot_de_boor, plot_fit,  # noqa: E402
-                                   plot_radius_error, plot_refinement, plot_weights)
-from course.widgets.nurbs import (fitting_explorer, knot_insertion_explorer,  # noqa: E402
-                                  nurbs_explorer)
+from course.plotting.nurbs import (  # noqa: E402
+    plot_bezier_pieces,
+    plot_de_boor,
+    plot_fit,
+    plot_radius_error,
+    plot_refinement,
+    plot_weights,
+)
+from course.widgets.nurbs import fitting_explorer, knot_insertion_explorer, nurbs_explorer  # noqa: E402
 
 POINTS = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1], [7, 3], [8.5, 1]], dtype=float)
 

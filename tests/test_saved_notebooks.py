@@ -13,8 +13,16 @@ import sys
 import pytest
 
 from course import saved_notebooks as saved
-from course.saved_notebooks import (HINT, WIDGET_MIME, freeze_explorers, install_server_config,
-                                    pre_save_hook, prune_snapshots, snapshot_path, write_snapshot)
+from course.saved_notebooks import (
+    HINT,
+    WIDGET_MIME,
+    freeze_explorers,
+    install_server_config,
+    pre_save_hook,
+    prune_snapshots,
+    snapshot_path,
+    write_snapshot,
+)
 
 PNG_A = b"\x89PNG\r\n\x1a\n" + b"A" * 20
 PNG_B = b"\x89PNG\r\n\x1a\n" + b"B" * 20

@@ -9,14 +9,19 @@ import pytest
 
 from course.bspline import BSplineCurve
 from course.continuity import join_continuity
-from course.geometry import curvature
+from course.geometry import curvature, curvature_vectors
 from course.hermite import catmull_rom
 from course.natural import NaturalSpline
-from course.geometry import curvature_vectors
 from course.plotting.geometry import plot_curvature_comb, plot_derivative, plot_tube, span_samples
-from course.widgets.geometry import (COMB_KINDS, JOIN_POINTS, comb_curve,
-                                     curvature_comb_explorer, frame_explorer, join_class,
-                                     join_explorer)
+from course.widgets.geometry import (
+    COMB_KINDS,
+    JOIN_POINTS,
+    comb_curve,
+    curvature_comb_explorer,
+    frame_explorer,
+    join_class,
+    join_explorer,
+)
 
 
 @pytest.fixture(autouse=True)

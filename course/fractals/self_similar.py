@@ -241,9 +241,9 @@ def chaos_game(n_points, seed=None, vertices=None, ratio=0.5, max_bytes=None):
     >>> bool((p[:, 1] >= 0).all() and (p[:, 1] <= np.sqrt(3) / 2).all())
     True
     """
+    from course._validation import as_points
     from course.fractals._checks import as_real
     from course.fractals.self_affine import ifs
-    from course._validation import as_points
 
     if vertices is None:
         vertices = [[0.0, 0.0], [1.0, 0.0], [0.5, np.sqrt(3.0) / 2.0]]

@@ -147,8 +147,14 @@ def _progress(done, total, data, stream):
 def main_grade(argv=None):
     """Entry point of ``python -m course grade``; returns the exit status."""
     from course.grading import course_scale, faults, gradebook, selfcheck
-    from course.grading.grader import (CELL_TIMEOUT, MAX_BYTES, MAX_CELLS,
-                                       NOTEBOOK_TIMEOUT, GradingOptions, NotebookReport)
+    from course.grading.grader import (
+        CELL_TIMEOUT,
+        MAX_BYTES,
+        MAX_CELLS,
+        NOTEBOOK_TIMEOUT,
+        GradingOptions,
+        NotebookReport,
+    )
     from course.grading.jail import SANDBOX_CHOICES, Limits, choose_isolation
 
     parser = argparse.ArgumentParser(

@@ -97,7 +97,6 @@ def _load(statements, timeout):
 
 def _child(statements, request, timeout, send_fd, hidden=()):
     from course.grading.sandbox import MISSING, run_request
-
     from course.grading.tripwires import forbidden_sources, hide_files, install_tripwires
 
     null = os.open(os.devnull, os.O_RDWR)

@@ -40,7 +40,6 @@ instructor's file (:mod:`course.grading.keys`); every report says which are in f
 import json
 import os
 import pathlib
-import re
 import tempfile
 import time
 from dataclasses import dataclass, field

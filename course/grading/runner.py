@@ -22,7 +22,6 @@ import sys
 
 from course.grading.jail import write_frame
 
-
 #: Windows has no SIGALRM: there the grader's wall clock alone stops a long cell.
 ALARM = hasattr(signal, "setitimer")
 

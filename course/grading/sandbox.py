@@ -46,10 +46,17 @@ import time
 import types
 import warnings
 
-from course.grading.tripwires import (TRIPPED as _TRIPPED, LibraryCallDetected,
-                                      find_library_references, install_tripwires)
-from course.grading.wire import (MAX_ENCODED_SIZE, EncodingError, Opaque, _safe_repr,
-                                 decode, encode, parse_srepr)
+from course.grading.tripwires import TRIPPED as _TRIPPED
+from course.grading.tripwires import LibraryCallDetected, find_library_references, install_tripwires
+from course.grading.wire import (
+    MAX_ENCODED_SIZE,
+    EncodingError,
+    Opaque,
+    _safe_repr,
+    decode,
+    encode,
+    parse_srepr,
+)
 
 __all__ = [
     "DEFAULT_TIME_LIMIT",

@@ -64,14 +64,6 @@ from course.widgets.approximating import (
     bspline_explorer,
     parse_knots,
 )
-from course.widgets.splines import (
-    HermiteExplorer,
-    InterpolatingVsApproximating,
-    NaturalSplineExplorer,
-    hermite_explorer,
-    interpolating_vs_approximating,
-    natural_spline_explorer,
-)
 from course.widgets.fractals import (
     ApollonianExplorer,
     FernExplorer,
@@ -92,12 +84,32 @@ from course.widgets.fractals import (
     terrain_explorer,
     tree_explorer,
 )
-from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
-from course.widgets.nurbs import (FittingExplorer, KnotInsertionExplorer, NURBSExplorer,
-                                  fitting_explorer, knot_insertion_explorer, nurbs_explorer)
-from course.widgets.geometry import (CurvatureCombExplorer, FrameExplorer, JoinExplorer,
-                                     curvature_comb_explorer, frame_explorer, join_explorer)
+from course.widgets.geometry import (
+    CurvatureCombExplorer,
+    FrameExplorer,
+    JoinExplorer,
+    curvature_comb_explorer,
+    frame_explorer,
+    join_explorer,
+)
+from course.widgets.nurbs import (
+    FittingExplorer,
+    KnotInsertionExplorer,
+    NURBSExplorer,
+    fitting_explorer,
+    knot_insertion_explorer,
+    nurbs_explorer,
+)
 from course.widgets.predict import Prediction, predict, predict_mode
+from course.widgets.splines import (
+    HermiteExplorer,
+    InterpolatingVsApproximating,
+    NaturalSplineExplorer,
+    hermite_explorer,
+    interpolating_vs_approximating,
+    natural_spline_explorer,
+)
+from course.widgets.surface import BezierSurfaceExplorer, bezier_surface_explorer, example_grid
 
 #: Every explorer factory, by name (:mod:`course.gallery` renders each in its starting state;
 #: this package never imports the gallery).

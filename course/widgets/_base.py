@@ -30,7 +30,6 @@ from types import SimpleNamespace
 
 import numpy as np
 
-
 __all__ = ["Explorer", "PointsExplorer", "SnapEchoes", "backend_mode", "new_figure"]
 
 _INLINE = ("module://matplotlib_inline.backend_inline", "inline")

@@ -9,8 +9,8 @@ figure shows. Control points are moved with the point selector ``index`` and the
 
 import numpy as np
 
-from course.widgets._base import Explorer
 from course.examples import EXAMPLE_POINTS, EXAMPLE_POINTS_BSPLINE
+from course.widgets._base import Explorer
 from course.widgets._curve_common import (
     _axes,
     _CurveExplorer,

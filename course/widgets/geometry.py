@@ -17,8 +17,7 @@ The figures they are made of are in :mod:`course.plotting.geometry`.
 import numpy as np
 
 from course.examples import EXAMPLE_POINTS
-from course.plotting.geometry import (equal_3d, plot_curvature_comb, plot_derivative,
-                                      plot_tube)
+from course.plotting.geometry import equal_3d, plot_curvature_comb, plot_derivative, plot_tube
 from course.widgets._base import Explorer
 from course.widgets._curve_common import _CurveExplorer, _editable, _Selection
 
@@ -243,8 +242,8 @@ class CurvatureCombExplorer(_CurveExplorer):
         self._finish()
 
     def _update_title(self):
-        from course.curve import PiecewiseCurve
         from course.continuity import join_continuity
+        from course.curve import PiecewiseCurve
 
         self.joins = join_continuity(self.curve) if isinstance(self.curve, PiecewiseCurve) \
             else []

@@ -22,7 +22,6 @@ slides is checked in about a second at each size.
 import argparse
 import json
 import pathlib
-import re
 import sys
 
 from course.slides import JS_GO_TO, open_deck

@@ -17,9 +17,13 @@ import sys
 import time
 import urllib.request
 
-import pytest
-
-from tests.browser.conftest import _answers, free_port, install_kernelspec, stop_process, unavailable
+from tests.browser.conftest import (
+    _answers,
+    free_port,
+    install_kernelspec,
+    stop_process,
+    unavailable,
+)
 
 #: Bounded waits (seconds).
 SERVER_TIMEOUT = 90.0

@@ -259,7 +259,7 @@ def test_no_slide_fits_only_by_shrinking_its_type_or_figures_much(lesson, site, 
 
 def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
     """The measuring itself: a deck built to break every rule is caught on every count."""
-    from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+    from nbformat.v4 import new_markdown_cell, new_notebook
 
     long_line = "x = [" + ", ".join(str(i) for i in range(60)) + "]"
     notebook = new_notebook(cells=[
