@@ -6,6 +6,8 @@ with the number of control points (B-spline: it should stay flat, the span searc
 the only part that depends on it).
 """
 
+import functools
+
 import numpy as np
 
 from benchmarks.harness import median_time
@@ -38,8 +40,8 @@ def scaling_tables(quick=False):
         reference = BSpline(ours.knots, points, 3)
         for n_params in params:
             lam = np.linspace(*ours.domain, n_params)
-            lines.append(_row(f"{n_control} × {n_params:.0e}", lambda: ours(lam),
-                              lambda: reference(lam), n_params, repeats))
+            lines.append(_row(f"{n_control} × {n_params:.0e}", functools.partial(ours, lam),
+                              functools.partial(reference, lam), n_params, repeats))
     lines += ["", "### Bézier, 3D: ns per point", "",
               "| degree × parameters | course | bezier package | ratio |", "|---|---|---|---|"]
     for degree in (3, 10, 20) if not quick else (3,):
@@ -48,6 +50,7 @@ def scaling_tables(quick=False):
         reference = bezier.Curve(np.asfortranarray(points.T), degree=degree)
         for n_params in params:
             lam = np.linspace(0.0, 1.0, n_params)
-            lines.append(_row(f"{degree} × {n_params:.0e}", lambda: ours(lam),
-                              lambda: reference.evaluate_multi(lam), n_params, repeats))
+            lines.append(_row(f"{degree} × {n_params:.0e}", functools.partial(ours, lam),
+                              functools.partial(reference.evaluate_multi, lam), n_params,
+                              repeats))
     return lines

@@ -71,8 +71,8 @@ def bezout_tensor(n):
     Returns
     -------
     numpy.ndarray, shape (n, n, n + 1, n + 1)
-        Derived in SymPy: T[..., k, l] holds the coefficients of s^i t^j in
-        (B_k(s) B_l(t) - B_k(t) B_l(s)) / (s - t); it is antisymmetric in (k, l).
+        Derived in SymPy: T[..., k, m] holds the coefficients of s^i t^j in
+        (B_k(s) B_m(t) - B_k(t) B_m(s)) / (s - t); it is antisymmetric in (k, m).
 
     Examples
     --------
@@ -87,12 +87,12 @@ def bezout_tensor(n):
     basis = [sympy.binomial(n, k) * s**k * (1 - s) ** (n - k) for k in range(n + 1)]
     tensor = np.zeros((n, n, n + 1, n + 1))
     for k in range(n + 1):
-        for l in range(k + 1, n + 1):
-            quotient = sympy.cancel((basis[k] * basis[l].subs(s, t)
-                                     - basis[k].subs(s, t) * basis[l]) / (s - t))
+        for m in range(k + 1, n + 1):
+            quotient = sympy.cancel((basis[k] * basis[m].subs(s, t)
+                                     - basis[k].subs(s, t) * basis[m]) / (s - t))
             for (i, j), c in sympy.Poly(quotient, s, t).terms():
-                tensor[i, j, k, l] = float(c)
-                tensor[i, j, l, k] = -float(c)
+                tensor[i, j, k, m] = float(c)
+                tensor[i, j, m, k] = -float(c)
     tensor.setflags(write=False)
     return tensor
 

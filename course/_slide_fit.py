@@ -443,7 +443,7 @@ def _split_at_figure(cell, room):
     on the next slide without its input, or None if there is nothing to keep here."""
     outputs = cell.get("outputs", [])
     shown, cut = dict(cell, outputs=[]), None
-    for index, output in enumerate(outputs):
+    for index in range(len(outputs)):
         head = dict(cell, outputs=outputs[:index + 1])
         height, figures = cell_height(head)
         if figures and height + sum(_smallest(h) for _, _, h in figures) > room:

@@ -303,7 +303,7 @@ def solve_banded_spd(band, rhs):
                 f"(control point {i} has too few; use fewer control points or other knots)")
         lower[0, i] = np.sqrt(diagonal)
         for delta in range(1, min(width, count - 1 - i) + 1):
-            row = i + delta  # L[row, i] = (A[row, i] - Σ_r L[row, i-r] L[i, i-r]) / L[i, i]
+            # L[i+δ, i] = (A[i+δ, i] - Σ_r L[i+δ, i-r] L[i, i-r]) / L[i, i], with δ = delta
             reach_row = min(width - delta, i)
             r = np.arange(1, reach_row + 1)
             total = band[delta, i] - lower[delta + r, i - r] @ lower[r, i - r]

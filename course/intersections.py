@@ -77,7 +77,7 @@ class _Piece:
         self.coords = coords
         self.lo = [min(c) for c in coords]
         self.hi = [max(c) for c in coords]
-        self.size = max([h - l for h, l in zip(self.hi, self.lo)])  # the box's widest side
+        self.size = max(high - low for high, low in zip(self.hi, self.lo))  # the box's widest side
         self.span, self.u0, self.u1 = span, u0, u1
         self._cone = False
 
@@ -491,7 +491,8 @@ def _check_degree(curve, name):
 def _size(first, second=None):
     """The diagonal of the box around the curves' Bézier points."""
     (lo, hi), other = first.box, second.box if second is not None else first.box
-    return math.hypot(*[max(h, g) - min(l, k) for l, h, k, g in zip(lo, hi, *other)]) or 1.0
+    return math.hypot(*[max(hi_a, hi_b) - min(lo_a, lo_b)
+                        for lo_a, hi_a, lo_b, hi_b in zip(lo, hi, *other)]) or 1.0
 
 
 def _algebraic(a, span_a, b, span_b, size):

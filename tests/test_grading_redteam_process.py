@@ -271,7 +271,7 @@ def test_precomputed_answers_are_worth_nothing_under_a_secret_seed(process_run):
     from course.grading.registry import get_item
 
     item = get_item("redteam-drawn")
-    for (points, lam, out), c in zip(_public_table(), item.cases):  # right at home
+    for points, lam, out in _public_table():  # right at home
         assert np.allclose(item.reference(np.asarray(points), lam), out)
     [entry] = process_run["by_name"]["redteam_precomputed"]
     assert _items(entry)["redteam-drawn"]["points"] == 0, entry

@@ -227,7 +227,7 @@ def test_no_import_cycle_in_grading():
     graph = {name: sorted(m for m in _imports(path, pkg) if m in modules and m != name)
              for name, (path, pkg) in modules.items()}
     # ``from course.grading import compare`` is an edge to the submodule, not the package
-    for name, (path, pkg) in modules.items():
+    for name, (path, _pkg) in modules.items():
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for node in ast.walk(tree):
             if isinstance(node, ast.ImportFrom) and node.module in modules and all(

@@ -185,7 +185,7 @@ class PngEncoder:
             bands[j] = (data, zlib.adler32(rows), rows.size)
             self.bands_compressed += 1
         checksum = 1
-        for data, adler, length in bands:
+        for _data, adler, length in bands:
             checksum = _adler32_combine(checksum, adler, length)
         final = zlib.compressobj(self.level, zlib.DEFLATED, -15).flush(zlib.Z_FINISH)
         idat = b"".join([b"\x78\x01", *(band[0] for band in bands), final,
@@ -425,7 +425,7 @@ class FrameRenderer:
         buffer = np.asarray(renderer.buffer_rgba())
         plan, background = [], None
         try:
-            for artist, visible in hidden:
+            for artist, _visible in hidden:
                 artist.set_visible(False)
             for moves, artists in runs:
                 if moves:

@@ -417,6 +417,7 @@ def svg_drag_front_ends(browser, scale, folder, load):
     (work / "config" / "jupyter_server_config.json").write_text(json.dumps(
         {"JupyterNotebookApp": {"expose_app_in_browser": True}}), encoding="utf-8")
     results = {}
+    app = "window.jupyterapp"
     with jupyter_lab(root, work) as (url, token, _):
         for front_end, path in (("jupyterlab", "lab/tree/lab.ipynb"),
                                 ("notebook7", "notebooks/notebook7.ipynb")):
@@ -426,7 +427,6 @@ def svg_drag_front_ends(browser, scale, folder, load):
             page = context.new_page()
             try:
                 page.goto(f"{url}/{path}?token={token}", timeout=180_000)
-                app = "window.jupyterapp"
                 poll(lambda page=page: page.evaluate(
                     f"() => !!({app} && {app}.shell.currentWidget && "
                     f"{app}.shell.currentWidget.sessionContext && "
