@@ -206,7 +206,8 @@ def test_cox_de_boor_accepts_lists_tuples_arrays_and_floats_alike():
     assert cox_de_boor(2, 3, (0, 0.5, 1, 1.5, 2, 2.5)) == from_list
     assert cox_de_boor(2, 3, np.array([0, 0.5, 1, 1.5, 2, 2.5])) == from_list
     assert cox_de_boor(2, 3, [0, sympy.Rational(1, 2), 1, Fraction(3, 2), 2, 2.5]) == from_list
-    assert from_list.subs(LAM, sympy.Rational(3, 2)) == sympy.Rational(1, 2)  # uniform quadratic at a knot
+    # uniform quadratic at a knot
+    assert from_list.subs(LAM, sympy.Rational(3, 2)) == sympy.Rational(1, 2)
 
 
 # ---------------------------------------------------------------- SciPy as the oracle
@@ -237,7 +238,8 @@ def test_second_derivative_matches_scipy(case):
     # nu=2 in __call__: BSpline.derivative(2) refuses a knot of multiplicity d-1 (C^0).
     reference = BSpline(knots, points, order - 1)(scipy_sites(lam, knots, len(points)), nu=2)
     scale = max(1.0, np.abs(reference).max())
-    np.testing.assert_allclose(curve.derivative().derivative()(lam), reference, rtol=0, atol=1e-9 * scale)
+    np.testing.assert_allclose(curve.derivative().derivative()(lam), reference, rtol=0,
+                               atol=1e-9 * scale)
 
 
 @pytest.mark.parametrize("n_points", [10, 1000])
@@ -254,7 +256,8 @@ def test_order_2_derivative_is_piecewise_constant_and_then_zero():
     slope = curve.derivative()
     assert isinstance(slope, BSplineCurve) and slope.order == 1 and slope.degree == 0
     lam = sample(curve)
-    np.testing.assert_allclose(slope(lam), BSpline(curve.knots, points, 1).derivative()(lam), atol=1e-12)
+    np.testing.assert_allclose(slope(lam), BSpline(curve.knots, points, 1).derivative()(lam),
+                               atol=1e-12)
     np.testing.assert_allclose(slope(1.5), points[1] - points[0])
     # Between the knots a piecewise constant curve has derivative 0; beyond the degree the
     # derivative is the zero piecewise curve (as SciPy's BSpline(x, nu) gives).
@@ -272,7 +275,8 @@ def test_shapes_of_results():
     assert curve.basis(0.5).shape == (6,)
     assert curve.basis([0.1, 0.5, 0.9]).shape == (3, 6)
     lo, hi = curve.domain
-    np.testing.assert_allclose(curve([lo - 1e-15, hi + 1e-15]), curve([lo, hi]))  # round-off clipped
+    # round-off clipped
+    np.testing.assert_allclose(curve([lo - 1e-15, hi + 1e-15]), curve([lo, hi]))
 
 
 # ------------------------------------------------------------- knot vectors
@@ -371,7 +375,8 @@ def test_local_control(case, data):
     curve, points, knots, order = case
     i = data.draw(st.integers(0, len(points) - 1))
     moved = points.copy()
-    moved[i] += np.array(data.draw(st.sampled_from([[1.0, -2.0, 0.5], [0.0, 0.0, 3.0]])))[:points.shape[1]]
+    step = data.draw(st.sampled_from([[1.0, -2.0, 0.5], [0.0, 0.0, 3.0]]))
+    moved[i] += np.array(step)[:points.shape[1]]
     assume(np.any(moved[i] != points[i]))
     other = BSplineCurve(moved, order, knots)
     affected = curve.segments_affected_by(i)
@@ -381,7 +386,8 @@ def test_local_control(case, data):
     inside = np.zeros(changed.shape, bool)
     for j in affected:
         inside |= (knots[j] <= changed) & (changed <= knots[j + 1])
-        assert np.abs(other((knots[j] + knots[j + 1]) / 2) - curve((knots[j] + knots[j + 1]) / 2)).max() > 0
+        middle = (knots[j] + knots[j + 1]) / 2
+        assert np.abs(other(middle) - curve(middle)).max() > 0
     assert inside.all()
 
 
@@ -425,23 +431,30 @@ GOOD = np.random.default_rng(2).random((5, 3))
 @pytest.mark.parametrize(
     "call, error, words",
     [
-        (lambda: BSplineCurve(GOOD, order=6), ValueError, "order d=6 needs at least 6 control points"),
+        (lambda: BSplineCurve(GOOD, order=6), ValueError,
+         "order d=6 needs at least 6 control points"),
         (lambda: BSplineCurve(GOOD, order=1), ValueError, "order must be at least 2"),
         (lambda: BSplineCurve(GOOD, order=2.5), TypeError, "order"),
         (lambda: BSplineCurve(GOOD, order="4"), TypeError, "order"),
         (lambda: BSplineCurve(GOOD[:1], order=2), ValueError, "control_points needs at least 2"),
         (lambda: BSplineCurve(np.zeros((5, 4))), ValueError, "control_points"),
         (lambda: BSplineCurve(np.zeros(5)), ValueError, "control_points"),
-        (lambda: BSplineCurve([[0, 0], [1, np.nan], [2, 0], [3, 1]]), ValueError, "control_points must be finite"),
-        (lambda: BSplineCurve([[0, 0], [1, np.inf], [2, 0], [3, 1]]), ValueError, "control_points must be finite"),
+        (lambda: BSplineCurve([[0, 0], [1, np.nan], [2, 0], [3, 1]]), ValueError,
+         "control_points must be finite"),
+        (lambda: BSplineCurve([[0, 0], [1, np.inf], [2, 0], [3, 1]]), ValueError,
+         "control_points must be finite"),
         (lambda: BSplineCurve("abcd"), TypeError, "control_points"),
-        (lambda: BSplineCurve(GOOD, 2, [0, 1, 3, 2, 4, 5, 6]), ValueError, "knots must be non-decreasing"),
-        (lambda: BSplineCurve(GOOD, 2, [0, 1, 2, 3, 4, 5]), ValueError, "knots: a B-spline of order d with n+1 control points needs n+1+d knots"),
+        (lambda: BSplineCurve(GOOD, 2, [0, 1, 3, 2, 4, 5, 6]), ValueError,
+         "knots must be non-decreasing"),
+        (lambda: BSplineCurve(GOOD, 2, [0, 1, 2, 3, 4, 5]), ValueError,
+         "knots: a B-spline of order d with n+1 control points needs n+1+d knots"),
         (lambda: BSplineCurve(GOOD, 2, "clamped"), ValueError, "knots must be one of"),
-        (lambda: BSplineCurve(GOOD, 2, [0, 1, 2, np.nan, 4, 5, 6]), ValueError, "knots must be finite"),
+        (lambda: BSplineCurve(GOOD, 2, [0, 1, 2, np.nan, 4, 5, 6]), ValueError,
+         "knots must be finite"),
         (lambda: BSplineCurve(GOOD, 2, [0, 1, 2, "x", 4, 5, 6]), TypeError, "knots"),
         (lambda: BSplineCurve(GOOD, 2, [[0, 1, 2, 3, 4, 5, 6]]), ValueError, "knots must be a 1-D"),
-        (lambda: BSplineCurve(GOOD, 3, [0, 0, 1, 1, 1, 1, 1, 2]), ValueError, "knots give a domain of zero width"),
+        (lambda: BSplineCurve(GOOD, 3, [0, 0, 1, 1, 1, 1, 1, 2]), ValueError,
+         "knots give a domain of zero width"),
         (lambda: BSplineCurve(GOOD, 2, None), TypeError, "knots"),
         (lambda: BSplineCurve(GOOD)(2.5), ValueError, "lam must lie in the curve's domain"),
         (lambda: BSplineCurve(GOOD)([0.5, -0.1]), ValueError, "lam must lie in the curve's domain"),
@@ -463,7 +476,8 @@ GOOD = np.random.default_rng(2).random((5, 3))
         (lambda: cox_de_boor(-1, 3, [0, 1, 2, 3, 4, 5]), ValueError, "i must be at least 0"),
         (lambda: cox_de_boor("0", 3, [0, 1, 2, 3, 4, 5]), TypeError, "i must be an integer"),
         (lambda: cox_de_boor(0, 0, [0, 1, 2, 3]), ValueError, "order must be at least 1"),
-        (lambda: cox_de_boor(0, 4, [0, 1, 2]), ValueError, "knots: B_{i,d} of order d=4 needs at least"),
+        (lambda: cox_de_boor(0, 4, [0, 1, 2]), ValueError,
+         "knots: B_{i,d} of order d=4 needs at least"),
         (lambda: cox_de_boor(0, 2, [0, 2, 1, 3]), ValueError, "knots must be non-decreasing"),
         (lambda: cox_de_boor(0, 2, [0, 1, np.inf, 3]), ValueError, "knots must be finite"),
         (lambda: cox_de_boor(0, 2, ["a", "b", "c"]), TypeError, "knots"),
