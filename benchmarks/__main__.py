@@ -66,7 +66,8 @@ def machine():
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m benchmarks",
+                                     description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small inputs only (for CI)")
     parser.add_argument("--json", metavar="FILE", help="also write the table as JSON")
     parser.add_argument("--only", metavar="TEXT", help="run only cases whose name contains TEXT")
@@ -92,7 +93,8 @@ def main(argv=None):
             rows.append(row)
             print(f"  {row['case']}: {format_seconds(row['course_s'])}"
                   f" vs {format_seconds(row['reference_s'])}", file=sys.stderr, flush=True)
-    print(f"Machine: {machine()}" + (" (--quick: small inputs, timings not meaningful)" if args.quick else ""))
+    print(f"Machine: {machine()}"
+          + (" (--quick: small inputs, timings not meaningful)" if args.quick else ""))
     print(format_table(rows))
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps({"machine": machine(), "quick": args.quick,

@@ -31,7 +31,8 @@ def scaling_tables(quick=False):
     repeats = 3 if quick else 5
     rng = np.random.default_rng(3)
     lines = ["### B-spline, order 4, open-uniform, 3D: ns per point",
-             "", "| control points × parameters | course | SciPy BSpline | ratio |", "|---|---|---|---|"]
+             "", "| control points × parameters | course | SciPy BSpline | ratio |",
+             "|---|---|---|---|"]
     controls = (10, 1000) if quick else (10, 100, 1000, 10_000, 100_000)
     params = (10**3, 10**4) if quick else (10**4, 10**5, 10**6, 10**7)
     for n_control in controls:

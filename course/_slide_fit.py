@@ -75,8 +75,9 @@ def _text_height(text, chars=TEXT_CHARS):
     for line in text.splitlines():
         if not line.strip():
             continue
-        starts = not logical or _ITEM.match(line) or line.lstrip().startswith("\u25b6") \
-            or logical[-1].endswith(("  ", "\\", "<br>")) or logical[-1].lstrip().startswith("\u25b6")
+        starts = (not logical or _ITEM.match(line) or line.lstrip().startswith("\u25b6")
+                  or logical[-1].endswith(("  ", "\\", "<br>"))
+                  or logical[-1].lstrip().startswith("\u25b6"))
         if starts:
             logical.append(line)
         else:

@@ -90,7 +90,8 @@ def as_points(points, name="points", min_points=1, dims=(2, 3), rule=None):
 def as_int(value, name, minimum=None, maximum=None, rule=None):
     """Return ``value`` as an int, refusing bools, floats with a fraction and non-numbers."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        if isinstance(value, numbers.Real) and not isinstance(value, bool) and float(value).is_integer():
+        if (isinstance(value, numbers.Real) and not isinstance(value, bool)
+                and float(value).is_integer()):
             value = int(value)
         else:
             raise TypeError(f"{name} must be an integer, got {value!r}")

@@ -89,7 +89,8 @@ def knot_vector(n_control, order, kind="open-uniform"):
     >>> knot_vector(4, 2, "uniform").tolist()
     [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
     """
-    n_points = as_int(n_control, "n_control", minimum=2, rule="a B-spline has n+1 >= 2 control points")
+    n_points = as_int(n_control, "n_control", minimum=2,
+                      rule="a B-spline has n+1 >= 2 control points")
     order = check_order(order, n_points)
     if kind is None or isinstance(kind, numbers.Number):
         raise TypeError(
@@ -137,11 +138,14 @@ def _recursion_on_span(order, name_steps):
             poly = [sympy.Integer(0)] * r
             if b >= 1:  # B_{i,r-1} is non-zero on the span
                 scale = bind(1 / (offset[i + r - 1] - offset[i]), f"u_{r}_{b}")
-                poly = [a + c for a, c in zip(poly, times_linear(basis[b - 1], offset[i], scale, 1))]
+                poly = [a + c
+                        for a, c in zip(poly, times_linear(basis[b - 1], offset[i], scale, 1))]
             if b <= r - 2:  # B_{i+1,r-1} is non-zero on the span
                 scale = bind(1 / (offset[i + r] - offset[i + 1]), f"v_{r}_{b}")
-                poly = [a + c for a, c in zip(poly, times_linear(basis[b], offset[i + r], scale, -1))]
-            grown.append([bind(c, f"c_{r}_{b}_{p}") if r < order else c for p, c in enumerate(poly)])
+                poly = [a + c
+                        for a, c in zip(poly, times_linear(basis[b], offset[i + r], scale, -1))]
+            grown.append([bind(c, f"c_{r}_{b}_{p}") if r < order else c
+                          for p, c in enumerate(poly)])
         basis = grown
     return tuple(offset[k] for k in sorted(offset) if k), steps, basis
 

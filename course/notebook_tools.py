@@ -23,7 +23,8 @@ def is_checked(cell):
     source = cell.get("source", "")
     source = "".join(source) if isinstance(source, list) else source
     tags = cell.get("metadata", {}).get("tags", [])
-    return cell.get("cell_type") == "code" and (CHECK_MARKER in source or "nbval-check-output" in tags)
+    return cell.get("cell_type") == "code" and (CHECK_MARKER in source
+                                                or "nbval-check-output" in tags)
 
 
 def strip_outputs(notebook):

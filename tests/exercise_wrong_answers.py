@@ -829,9 +829,9 @@ WRONG = {
     "joins-collinear-leg": [lambda: JOIN_P[3] + (JOIN_P[3] - JOIN_P[2]) / 2.0,   # 1/β
                             lambda: JOIN_P[3] - 2.0 * (JOIN_P[3] - JOIN_P[2]),   # backwards
                             lambda: 2 * JOIN_P[3] - JOIN_P[2]],                  # the C1 leg
-    "joins-c2-point": [lambda: JOIN_P[1] - 2 * JOIN_P[2] + 2 * JOIN_P[3],       # Q_0 - 2Q_1 forgotten
-                       lambda: 2 * JOIN_P[3] - JOIN_P[1],                       # a mirror of P_1
-                       lambda: 3 * JOIN_P[3] - 2 * JOIN_P[2]],                  # straight on
+    "joins-c2-point": [lambda: JOIN_P[1] - 2 * JOIN_P[2] + 2 * JOIN_P[3],  # Q_0 - 2Q_1 forgotten
+                       lambda: 2 * JOIN_P[3] - JOIN_P[1],                  # a mirror of P_1
+                       lambda: 3 * JOIN_P[3] - 2 * JOIN_P[2]],             # straight on
     "joins-newton-step": [_newton_gauss, _newton_sign, _newton_correction],
     "joins-comb": [lambda: "the natural spline", lambda: "the cubic B-spline",
                    lambda: "all three"],

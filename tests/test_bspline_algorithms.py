@@ -138,7 +138,8 @@ def test_insert_knot_same_curve_and_fitpack(curve):
         for times in range(1, curve.order - present + 1):
             points, knots = alg.insert_knot(curve.control_points, curve.order, curve.knots,
                                             knot, times)
-            assert points.shape == (len(curve.control_points) + times, curve.control_points.shape[1])
+            assert points.shape == (len(curve.control_points) + times,
+                                    curve.control_points.shape[1])
             assert alg.multiplicity(knots, knot) == present + times
             new = BSplineCurve(points, curve.order, knots)
             assert new.domain == curve.domain

@@ -43,7 +43,8 @@ EXPECTED = [
     "12-fractal-dimension-and-zoom.ipynb",
     "13-review.ipynb",
     "14-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (surfaces)
-    "15-interrogating-curves-and-more-splines.ipynb",  # beyond the chapter (curve interrogation, more splines)
+    # beyond the chapter (curve interrogation, more splines)
+    "15-interrogating-curves-and-more-splines.ipynb",
 ]
 
 #: Every numbered section of the chapter's table of contents.
@@ -356,7 +357,8 @@ def _library_algorithms():
                 continue
             names = [attr]
             if inspect.isclass(obj):
-                names += [m for m in vars(obj) if not m.startswith("_") and callable(getattr(obj, m))]
+                names += [m for m in vars(obj) if not m.startswith("_")
+                          and callable(getattr(obj, m))]
             for name in names:
                 key = frozenset(w for w in _snake(name).split("_") if len(w) >= 4) - _GENERIC
                 if key:

@@ -38,14 +38,16 @@ def test_unknown_command_is_an_error():
 def test_import_course_does_not_import_heavy_packages():
     code = ("import sys, course; heavy = [m for m in ('sympy', 'matplotlib', 'ipywidgets', 'scipy')"
             " if m in sys.modules]; print(heavy)")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True)
     assert result.stdout.strip() == "[]"
 
 
 def test_section_modules_load_lazily_without_heavy_imports():
     code = ("import sys, course; from course import bspline, bezier, natural, hermite, fractals; "
             "print([m for m in ('sympy', 'matplotlib', 'ipywidgets', 'scipy') if m in sys.modules])")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True)
     assert result.stdout.strip() == "[]"
 
 
@@ -61,7 +63,8 @@ def test_a_missing_optional_package_is_named(monkeypatch, capsys):
     else:
         raise AssertionError("a missing course module must not be reported as a missing extra")
     # ... while a missing third-party package is named with the install command.
-    monkeypatch.setitem(entry.COMMANDS, "needs-missing", ("test", "nbclient_not_installed_xyz:main"))
+    monkeypatch.setitem(entry.COMMANDS, "needs-missing",
+                        ("test", "nbclient_not_installed_xyz:main"))
     assert entry.main(["needs-missing"]) == 2
     assert "nbclient_not_installed_xyz" in capsys.readouterr().err
 

@@ -81,7 +81,8 @@ def test_sympy_solve_equals_numeric_coefficients(n):
     for component in range(3):
         data = dict(zip(system.data, points[:, component]))
         exact = np.array(
-            [[float(solution[0][a].subs(data)) for a in unknowns[4 * i:4 * i + 4]] for i in range(n)]
+            [[float(solution[0][a].subs(data)) for a in unknowns[4 * i:4 * i + 4]]
+             for i in range(n)]
         )
         np.testing.assert_allclose(exact, spline.coefficients[:, :, component], atol=1e-12)
 
@@ -139,7 +140,8 @@ def test_segments_are_eq_7_1():
     lam = system.lam
     assert lam == sympy.Symbol("lambda")
     a = system.unknowns[4:8]
-    assert sympy.expand(system.segments[1] - (a[0] + a[1] * lam + a[2] * lam**2 + a[3] * lam**3)) == 0
+    assert sympy.expand(system.segments[1]
+                        - (a[0] + a[1] * lam + a[2] * lam**2 + a[3] * lam**3)) == 0
 
 
 def test_equations_are_cached():
@@ -398,7 +400,8 @@ def test_bad_points(points, error, words):
 
 
 def test_too_few_points_message_says_why():
-    with pytest.raises(ValueError, match=r"natural spline needs at least 2 points \(n >= 1 segment\)"):
+    with pytest.raises(ValueError,
+                       match=r"natural spline needs at least 2 points \(n >= 1 segment\)"):
         NaturalSpline([[1.0, 2.0, 3.0]])
 
 
@@ -416,10 +419,12 @@ def test_huge_coordinates_with_chord_lengths():
 
 
 @pytest.mark.parametrize(
-    "parametrization, error", [("arc", ValueError), ("Uniform", ValueError), (None, TypeError), (1, TypeError)]
+    "parametrization, error",
+    [("arc", ValueError), ("Uniform", ValueError), (None, TypeError), (1, TypeError)]
 )
 def test_bad_parametrization(parametrization, error):
-    with pytest.raises(error, match="parametrization must be one of 'uniform', 'chord', 'centripetal'"):
+    with pytest.raises(error,
+                       match="parametrization must be one of 'uniform', 'chord', 'centripetal'"):
         NaturalSpline([[0, 0], [1, 1]], parametrization)
 
 

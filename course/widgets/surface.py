@@ -85,7 +85,8 @@ class BezierSurfaceExplorer(Explorer):
         pad = np.maximum(0.5 * (hi - lo), 0.5)
         self.x, self.y, self.z = (
             widgets.FloatSlider(value=float(self.grid[0, 0, k]), min=float(lo[k] - pad[k]),
-                                max=float(hi[k] + pad[k]), step=float((hi[k] - lo[k] + 2 * pad[k]) / 300),
+                                max=float(hi[k] + pad[k]),
+                                step=float((hi[k] - lo[k] + 2 * pad[k]) / 300),
                                 description=f"{name} of P_ij", readout_format=".3g")
             for k, name in enumerate("xyz"))
         fit_3d_box(self.ax, lo, hi)  # hug the net (8 %), a box in its proportions

@@ -183,7 +183,8 @@ def main(argv=None):
     from tests.browser.conftest import CHROMIUM, CHROMIUM_FLAGS, serve
 
     parser = argparse.ArgumentParser(prog="python -m tests.browser.slide_checks")
-    parser.add_argument("folder", help="a folder of *.slides.html decks (node_modules beside or above)")
+    parser.add_argument("folder",
+                        help="a folder of *.slides.html decks (node_modules beside or above)")
     parser.add_argument("--root", help="the folder to serve (default: the parent of FOLDER)")
     parser.add_argument("--size", action="append", help="WxH (default 1280x800 and 1024x768)")
     parser.add_argument("--verbose", "-v", action="store_true")

@@ -63,8 +63,9 @@ def main(argv=None):
     try:
         for run in range(1, args.runs + 1):
             started = time.monotonic()
-            code = subprocess.call([sys.executable, "-m", "pytest", "-q", "-n", "0", "-p", "no:cacheprovider",
-                                    args.suite, *args.pytest_args], cwd=ROOT, env=env)
+            code = subprocess.call([sys.executable, "-m", "pytest", "-q", "-n", "0",
+                                    "-p", "no:cacheprovider", args.suite, *args.pytest_args],
+                                   cwd=ROOT, env=env)
             results.append(code)
             print(f"stress run {run}/{args.runs} with {args.burners} busy processes: "
                   f"{'passed' if code == 0 else f'FAILED (pytest exit code {code})'} "

@@ -285,7 +285,8 @@ def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
                   body, flags=re.S)
     body = body.replace('"fast-preview": {disabled: true},', "").replace(
         "menuSettings: {CHTMLpreview: false},", "")
-    (root / "broken.slides.html").write_text(body.replace("</section>", f"<pre>{long_line * 3}</pre></section>", 1))
+    broken = body.replace("</section>", f"<pre>{long_line * 3}</pre></section>", 1)
+    (root / "broken.slides.html").write_text(broken)
     page = browser.new_page(viewport={"width": 1024, "height": 768})
     try:
         with serve(root) as url:
