@@ -31,7 +31,8 @@ COMMANDS = {
               "(--json)", "course.grading.listing:main_items"),
     "strip-outputs": ("clear outputs except # NBVAL_CHECK_OUTPUT cells (--execute first)",
                       "course.notebook_tools:main_strip_outputs"),
-    "slides": ("reveal.js decks from the lessons ([NOTEBOOK...] --out --execute --reveal-prefix --contact-sheet)",
+    "slides": ("reveal.js decks from the lessons ([NOTEBOOK...] --out --execute --reveal-prefix "
+               "--contact-sheet)",
                "course.slides:main_slides"),
     "gallery": ("render every figure and explorer to PNG (--out DIR)",
                 "course.gallery:main_gallery"),

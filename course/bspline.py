@@ -94,7 +94,8 @@ def knot_vector(n_control, order, kind="open-uniform"):
     order = check_order(order, n_points)
     if kind is None or isinstance(kind, numbers.Number):
         raise TypeError(
-            f"kind must be one of {', '.join(map(repr, KINDS))} or a sequence of knots; got {kind!r}"
+            f"kind must be one of {', '.join(map(repr, KINDS))} or a sequence of knots; "
+            f"got {kind!r}"
         )
     return resolve_knots(kind, n_points, order, name="kind")
 

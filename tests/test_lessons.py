@@ -637,7 +637,8 @@ def test_plain_symbol_detector_leaves_english_code_and_latex_alone():
     assert not plain_symbols("A B-spline is a curve, and I think a spline's x-axis is fine.")
     assert not plain_symbols("Properties (a)–(e) and (iv) hold, e.g. here, i.e. always.")
     assert not plain_symbols("W. Boehm and C. de Boor wrote in the 1960s; a tolerance of 1e-9.")
-    assert not plain_symbols("$n+1$ points, $$B_{i,d}(\\lambda)$$, `lam`, `(n+1, dim)`, <code>d</code>")
+    assert not plain_symbols("$n+1$ points, $$B_{i,d}(\\lambda)$$, `lam`, `(n+1, dim)`, "
+                             "<code>d</code>")
     assert not plain_symbols("```python\nd = 4\n```\nsee [lesson 7](./07-b-splines.ipynb#d)")
     assert not plain_symbols("a 3D curve, 10 points, 3 × 4 grid, in [0, 1]")
 

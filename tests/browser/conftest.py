@@ -60,7 +60,8 @@ def reveal_dir():
     from course.slides import REVEAL_FILES
 
     if not all((REVEAL_DIR / name).is_file() for name in REVEAL_FILES):
-        unavailable(f"no local reveal.js at {REVEAL_DIR} (npm install --prefix build/vendor reveal.js@4)")
+        unavailable(f"no local reveal.js at {REVEAL_DIR} "
+                    "(npm install --prefix build/vendor reveal.js@4)")
     return REVEAL_DIR
 
 
