@@ -1,4 +1,4 @@
-"""``python -m benchmarks [--quick] [--json FILE] [--only TEXT]``: one table, course beside reference.
+"""``python -m benchmarks [--quick] [--json FILE] [--only TEXT]``: course beside reference.
 
 Every ``benchmarks/cases_*.py`` module contributes ``cases(quick)``. Each case runs the
 course's code and the reference library on the same inputs, in this process, and the
@@ -62,7 +62,8 @@ def format_table(rows):
 
 def machine():
     """Describe the machine the run is on."""
-    return f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, {platform.platform()}"
+    return (f"{platform.machine()}, {os.cpu_count()} cores, "
+            f"Python {platform.python_version()}, {platform.platform()}")
 
 
 def main(argv=None):

@@ -1,11 +1,12 @@
 """Benchmarks of the B-spline curve (section 7.5) against SciPy's ``BSpline.__call__``.
 
-Targets (issue 7): an order-4 (cubic) curve with open-uniform knots in 3-D, at 10 / 100 /
-1000 / 10000 control points and 1e6 parameters (``np.linspace`` over the domain), takes at
-most 0.7 times as long as ``BSpline(t=knots, c=points, k=3)`` on the same inputs, at
-every size. A small call (100 parameters, or one float) takes at most twice as long as
-SciPy's on the same inputs (issue 12). The first build of the evaluator for an order (SymPy derivation of eq. 7.17
-on a generic span + lambdify) takes under 0.5 s; a cached rebuild under 1 ms.
+Targets: an order-4 (cubic) curve with open-uniform knots in 3-D, at 10 / 100 / 1000 /
+10000 control points and 1e6 parameters (``np.linspace`` over the domain), takes at most
+0.7 times as long as ``BSpline(t=knots, c=points, k=3)`` on the same inputs, at every
+size. A small call (100 parameters, or one float) takes at most twice as long as SciPy's
+on the same inputs, since lessons and explorers make many of them. The first build of the
+evaluator for an order (SymPy derivation of eq. 7.17 on a generic span + lambdify) takes
+under 0.5 s; a cached rebuild under 1 ms.
 
 The "first build" case clears, before every run, the two ``functools.lru_cache`` caches of
 ``course.bspline`` that hold the derivation (``span_basis_coefficients`` and

@@ -22,7 +22,8 @@ def cases(quick):
     ours = HermiteSpline(points, tangents)
     reference = CubicHermiteSpline(np.arange(n_segments + 1), points, tangents)
     u = np.linspace(0.0, n_segments, n_params)
-    name = f"Hermite spline, 3D, {power_of_ten(n_segments)} segments, {power_of_ten(n_params)} evaluations"
+    name = (f"Hermite spline, 3D, {power_of_ten(n_segments)} segments, "
+            f"{power_of_ten(n_params)} evaluations")
     return [
         Case(
             name=name,

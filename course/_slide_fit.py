@@ -590,7 +590,8 @@ def _grow_figures(cells):
         scale = min(MAX_FIGURE_SCALE, CONTENT_WIDTH / widest, (SLIDE_BUDGET - used + tall) / tall)
         if scale > 1.0:
             for meta in shown:
-                meta["width"], meta["height"] = int(meta["width"] * scale), int(meta["height"] * scale)
+                meta["width"] = int(meta["width"] * scale)
+                meta["height"] = int(meta["height"] * scale)
 
 
 

@@ -361,7 +361,7 @@ class BezierCurve(Curve):
         return BezierCurve(np.vstack([points[:1], interior, points[-1:]]))
 
     def reduce(self):
-        r"""The nearest curve of one degree less, in the least-squares sense (undoes :meth:`elevate`).
+        r"""The nearest curve of one degree less, in the least squares (undoes :meth:`elevate`).
 
         Returns
         -------

@@ -294,8 +294,9 @@ def cox_de_boor(i, order, knots):
 
     Examples
     --------
-    >>> cox_de_boor(0, 2, [0, 1, 2])
-    Piecewise((lambda, (lambda >= 0) & (lambda < 1)), (2 - lambda, (lambda >= 1) & (lambda <= 2)), (0, True))
+    >>> cox_de_boor(0, 2, [0, 1, 2])  # doctest: +NORMALIZE_WHITESPACE
+    Piecewise((lambda, (lambda >= 0) & (lambda < 1)),
+              (2 - lambda, (lambda >= 1) & (lambda <= 2)), (0, True))
     >>> knots = [0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4]
     >>> sum(cox_de_boor(i, 4, knots).subs("lambda", 1) for i in range(7))
     1

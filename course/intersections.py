@@ -30,8 +30,8 @@ little more than a repeated one. Wherever that route cannot decide safely (overl
 pieces, tangential touches, double points) the pair is subdivided as above, so the
 answer is never worse than subdivision's. Where pieces lie on each other to within
 rounding (a touch of high contact order, or a shared stretch), halving cannot separate
-them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS pieces are rational Bézier pieces: both routes work
-on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
+them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS
+pieces are rational Bézier pieces: both routes work on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
 convex-hull and tangent-cone properties the subdivision needs.
 """
 
@@ -41,9 +41,9 @@ import weakref
 import numpy as np
 
 from course import _resultant
-from course._bernstein import bernstein_to_power, power_to_bernstein  # noqa: F401
-from course._bezier_pieces import bezier_pieces, piecewise_from_bezier, rational_bezier_pieces  # noqa: F401
-from course._polish import (  # noqa: F401
+from course._bernstein import bernstein_to_power, power_to_bernstein
+from course._bezier_pieces import bezier_pieces, piecewise_from_bezier, rational_bezier_pieces
+from course._polish import (
     CONTACT,
     OVERLAP,
     _closest,
@@ -56,6 +56,11 @@ from course._polish import (  # noqa: F401
     _polish_cubics,
 )
 from course.curve import Curve
+
+# The Bézier-piece helpers and the Bernstein-to-power change of basis live in private
+# modules; this is their public home, where lessons, explorers and tests import them from.
+__all__ = ["intersections", "self_intersections", "bezier_pieces", "piecewise_from_bezier",
+           "rational_bezier_pieces", "power_to_bernstein"]
 
 #: A pair of pieces smaller than this share of the curves' size goes to Newton as it is.
 TINY = 1e-7

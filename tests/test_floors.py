@@ -16,8 +16,8 @@ README_EXTRAS = {"test", "bench"}
 
 # A floor may come with a ceiling for a major version that is another program
 # (jupyter-book 2 is not Jupyter Book 1): "name>=floor,<major".
-_REQUIREMENT = re.compile(r"^\s*([A-Za-z0-9_.-]+)\s*>=\s*([0-9][0-9A-Za-z.]*)\s*(?:,\s*<\s*[0-9]+\s*)?"
-                          r"(?:;(.*))?$")
+_REQUIREMENT = re.compile(r"^\s*([A-Za-z0-9_.-]+)\s*>=\s*([0-9][0-9A-Za-z.]*)\s*"
+                          r"(?:,\s*<\s*[0-9]+\s*)?(?:;(.*))?$")
 _EXTRA = re.compile(r"""extra\s*==\s*["']([^"']+)["']""")
 
 
@@ -76,7 +76,8 @@ def test_every_declared_minimum_is_pinned_in_the_floor_constraints():
     for name, minimum in declared.items():
         # The pin may spell the same release more fully (>=1.12 is pinned as 1.12.0).
         padded = _release(minimum) + (0,) * (len(_release(pinned[name])) - len(_release(minimum)))
-        assert padded == _release(pinned[name]), f"{name}: declared >={minimum}, pinned {pinned[name]}"
+        assert padded == _release(pinned[name]), (
+            f"{name}: declared >={minimum}, pinned {pinned[name]}")
 
 
 def test_matplotlib_floor_is_the_release_the_explorers_need():

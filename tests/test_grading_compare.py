@@ -1,4 +1,5 @@
-"""Comparisons and their hints (course.grading.compare): right answers pass, wrong ones get a hint."""
+"""Comparisons and their hints (course.grading.compare): right answers pass, wrong ones get
+a hint."""
 
 import numpy as np
 import pytest

@@ -31,7 +31,8 @@ def _fixture_catalogue(monkeypatch):
 
 
 def test_regions_become_indented_stubs():
-    source = "def f(x):\n    '''doc'''\n    ### BEGIN SOLUTION\n    return x\n    ### END SOLUTION\n"
+    source = ("def f(x):\n    '''doc'''\n"
+              "    ### BEGIN SOLUTION\n    return x\n    ### END SOLUTION\n")
     new, replaced = replace_solution_regions(source, CODE_STUB)
     assert replaced
     assert new == ("def f(x):\n    '''doc'''\n    # YOUR CODE HERE\n"

@@ -45,7 +45,8 @@ def test_import_course_does_not_import_heavy_packages():
 
 def test_section_modules_load_lazily_without_heavy_imports():
     code = ("import sys, course; from course import bspline, bezier, natural, hermite, fractals; "
-            "print([m for m in ('sympy', 'matplotlib', 'ipywidgets', 'scipy') if m in sys.modules])")
+            "print([m for m in ('sympy', 'matplotlib', 'ipywidgets', 'scipy') "
+            "if m in sys.modules])")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True)
     assert result.stdout.strip() == "[]"

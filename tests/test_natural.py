@@ -92,7 +92,8 @@ def chapter_residuals(n, coefficients, data, steps):
 
     def at(i, lam, order):
         a = coefficients[i]
-        polynomial = np.polynomial.Polynomial(a).deriv(order) if order else np.polynomial.Polynomial(a)
+        polynomial = np.polynomial.Polynomial(a)
+        polynomial = polynomial.deriv(order) if order else polynomial
         return polynomial(lam) / steps[i] ** order
 
     rows = []
@@ -410,7 +411,8 @@ def test_repeated_points_with_chord_lengths(parametrization):
     with pytest.raises(ValueError, match="points") as info:
         NaturalSpline([[0, 0], [1, 1], [1, 1], [2, 0]], parametrization)
     message = str(info.value)
-    assert "P_1 and P_2" in message and "zero-length chord" in message and "not strictly increasing" in message
+    assert ("P_1 and P_2" in message and "zero-length chord" in message
+            and "not strictly increasing" in message)
 
 
 def test_huge_coordinates_with_chord_lengths():

@@ -1,4 +1,5 @@
-"""The shared argument checks: every rule answered with a ValueError/TypeError naming the argument."""
+"""The shared argument checks: every rule answered with a ValueError/TypeError naming the
+argument."""
 
 import numpy as np
 import pytest

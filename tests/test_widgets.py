@@ -670,7 +670,8 @@ def test_mandelbrot_zoom_recomputes_exactly_once_per_change(monkeypatch):
         assert np.allclose(explorer.ax.get_xlim(), xlim)
         counts = explorer.counts
         # Infinite detail: at every zoom the view holds both the set and escaping points.
-        assert np.any(counts >= explorer.max_iter.value) and np.any(counts < explorer.max_iter.value)
+        assert (np.any(counts >= explorer.max_iter.value)
+                and np.any(counts < explorer.max_iter.value))
     explorer.zoom_in.click()
     assert len(calls) == 5 and np.isclose(explorer.zoom.value, 4e6)
     explorer.pan["left"].click()

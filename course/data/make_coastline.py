@@ -15,7 +15,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 
 
 def coastline(count=240, seed=2026):
-    """Return at most ``count`` points, shape ``(m, 2)``, of the synthetic coastline, in kilometres."""
+    """Return at most ``count`` points, shape ``(m, 2)``, of the synthetic coastline (km)."""
     rng = np.random.default_rng(seed)
     t = np.sort(rng.uniform(0.0, 1.0, count))
     t[0], t[-1] = 0.0, 1.0

@@ -11,8 +11,9 @@ The steps, and what each one does not trust:
 2. **Identify** the exercise notebook from ``--assignment``, else the file's name,
    else its folder's (nbgrader's ``submitted/<student>/<exercise>/``); never from the
    notebook's text, which the student writes. The list of items to score comes from the
-   catalogue, not from the notebook, so a deleted cell costs its points instead of shrinking the total. No checksums: an
-   edited or copied cell is graded by what its answers do.
+   catalogue, not from the notebook, so a deleted cell costs its points instead of
+   shrinking the total. No checksums: an edited or copied cell is graded by what its
+   answers do.
 3. **Run** every code cell, in file order, in the cell runner
    (:mod:`course.grading.runner`: IPython, a per-cell time limit, carrying on past
    errors) inside the sandbox and limits of :mod:`course.grading.jail`, with a copy of

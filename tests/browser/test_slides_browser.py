@@ -128,7 +128,8 @@ def survey(site, browser):
                 if text.strip():
                     notes.append(text)
                 if shots:
-                    page.screenshot(path=str(shots / f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}.png"))
+                    shot = f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}.png"
+                    page.screenshot(path=str(shots / shot))
                 if open_answers(page):
                     # The lecturer clicks every answer open: the deck refits the slide.
                     opened = f"{name} answers open"
@@ -136,7 +137,8 @@ def survey(site, browser):
                     result["fit"][opened] = page.evaluate(JS_FIT)
                     result["opened"] = result.get("opened", 0) + 1
                     if shots:
-                        page.screenshot(path=str(shots / f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}-open.png"))
+                        shot = f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}-open.png"
+                        page.screenshot(path=str(shots / shot))
             result["notes"] = notes
             result["blank"] = is_blank(page.screenshot()) if size == SIZES[0] else False
             for key in ("errors", "failed", "remote"):

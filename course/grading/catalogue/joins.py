@@ -1,4 +1,5 @@
-"""Items of ``09-joins-and-smoothness.ipynb`` (beyond the chapter: joins, curvature, closest points).
+"""Items of ``09-joins-and-smoothness.ipynb`` (beyond the chapter: joins, curvature, closest
+points).
 
 The chapter joins curve pieces (7.3.1's C2 conditions, 7.3.2's shared tangents, Bézier
 pieces in 7.4) but never measures a join; these items do, with

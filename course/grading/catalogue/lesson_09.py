@@ -3,8 +3,8 @@
 The student writes the arc length of a Bézier curve by Gauss-Legendre quadrature of its
 speed, a classifier of the join of two cubic Bézier pieces (its C^k and G^k classes), one step
 of the double-reflection method for rotation-minimising frames, one Newton step towards the
-crossing of two curves and one Newton step of the closest-point search. The references are :mod:`course.geometry` and
-:mod:`course.continuity`.
+crossing of two curves and one Newton step of the closest-point search. The references are
+:mod:`course.geometry` and :mod:`course.continuity`.
 """
 
 import numpy as np
