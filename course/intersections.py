@@ -31,8 +31,9 @@ pieces, tangential touches, double points) the pair is subdivided as above, so t
 answer is never worse than subdivision's. Where pieces lie on each other to within
 rounding (a touch of high contact order, or a shared stretch), halving cannot separate
 them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS
-pieces are rational Bézier pieces: both routes work on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
-convex-hull and tangent-cone properties the subdivision needs.
+pieces are rational Bézier pieces: both routes work on their homogeneous points
+(w x, w y, w), and with positive weights a piece keeps the convex-hull and tangent-cone
+properties the subdivision needs.
 """
 
 import math

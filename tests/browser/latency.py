@@ -69,7 +69,10 @@ CanvasRenderingContext2D.prototype.putImageData = function (...args) {
 document.addEventListener('mousemove', () => window.__moves.push(performance.now()), true);
 window.__sockets = {sent: 0, received: 0};
 const send = WebSocket.prototype.send;
-WebSocket.prototype.send = function (data) { window.__sockets.sent += 1; return send.call(this, data); };
+WebSocket.prototype.send = function (data) {
+    window.__sockets.sent += 1;
+    return send.call(this, data);
+};
 const socketOpen = Object.getOwnPropertyDescriptor(WebSocket.prototype, 'onmessage');
 Object.defineProperty(WebSocket.prototype, 'onmessage', {configurable: true,
     get() { return socketOpen.get.call(this); },
@@ -94,7 +97,8 @@ WATCH_PICTURE = """box => {
                 continue;
             }
             for (const node of mutation.addedNodes) {
-                const img = node.tagName === 'IMG' ? node : node.querySelector && node.querySelector('img');
+                const img = node.tagName === 'IMG' ? node
+                    : node.querySelector && node.querySelector('img');
                 if (img) seen(img);
             }
         }

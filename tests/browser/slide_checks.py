@@ -45,20 +45,24 @@ CHECK = r"""([slack, centreTol]) => {
     // What a closed <details> holds is not shown (Chromium still lays it out).
     const closed = el => { const d = el.closest('details:not([open])');
                            return d && d !== el && !el.closest('summary'); };
-    const skip = el => el.closest('aside.notes, script, style, .MJX_Assistive_MathML') || closed(el);
+    const skip = el => (el.closest('aside.notes, script, style, .MJX_Assistive_MathML')
+                        || closed(el));
     const label = el => {
         let s = el.tagName.toLowerCase();
-        if (el.className && typeof el.className === 'string') s += '.' + el.className.trim().split(/\s+/).slice(0, 2).join('.');
+        if (el.className && typeof el.className === 'string')
+            s += '.' + el.className.trim().split(/\s+/).slice(0, 2).join('.');
         const text = (el.textContent || '').trim().replace(/\s+/g, ' ').slice(0, 50);
         return text ? `${s} "${text}"` : s;
     };
     const overflow = [], hscroll = [], vscroll = [];
     let worst = 0;
     // Code tokens are checked through their <pre> (thousands of spans otherwise).
-    for (const el of slide.querySelectorAll('*:not(pre *):not(mjx-container *):not(.MathJax_CHTML *)')) {
+    const outsideCode = '*:not(pre *):not(mjx-container *):not(.MathJax_CHTML *)';
+    for (const el of slide.querySelectorAll(outsideCode)) {
         if (skip(el)) continue;
         const style = getComputedStyle(el);
-        if (style.display === 'none' || style.visibility === 'hidden' && !el.closest('.fragment')) continue;
+        if (style.display === 'none' || style.visibility === 'hidden' && !el.closest('.fragment'))
+            continue;
         const r = el.getBoundingClientRect();
         if (r.width < 1 || r.height < 1) continue;
         const past = Math.max(r.right - Math.min(frame.right, view.right),
@@ -68,7 +72,8 @@ CHECK = r"""([slack, centreTol]) => {
         if (past > slack) {
             worst = Math.max(worst, past);
             // report the innermost offenders only
-            if (![...el.children].some(c => c.getBoundingClientRect().bottom > frame.bottom + slack))
+            const below = c => c.getBoundingClientRect().bottom > frame.bottom + slack;
+            if (![...el.children].some(below))
                 overflow.push(`${label(el)} by ${Math.round(past)} px`);
         }
         if (el.closest('mjx-container, .MathJax_CHTML, .MathJax_Display')) continue;
@@ -83,16 +88,19 @@ CHECK = r"""([slack, centreTol]) => {
     }
     // Raw TeX and plain-text subscripts in the rendered prose.
     const tex = [];
-    for (const md of slide.querySelectorAll('.jp-RenderedMarkdown, .jp-RenderedHTML, .jp-RenderedText')) {
+    const subRe = /(?<![\w\/.-])[A-Za-z\u0370-\u03ff]{1,3}_[A-Za-z0-9\u0370-\u03ff]+(?![\w\/.])/g;
+    const prose = '.jp-RenderedMarkdown, .jp-RenderedHTML, .jp-RenderedText';
+    for (const md of slide.querySelectorAll(prose)) {
         if (skip(md)) continue;
         const copy = md.cloneNode(true);
-        copy.querySelectorAll('script, style, code, pre, .MathJax, .MathJax_Display, .MathJax_CHTML, ' +
-            '.MathJax_Preview, .MJX_Assistive_MathML, mjx-container, a.anchor-link').forEach(n => n.remove());
+        copy.querySelectorAll('script, style, code, pre, .MathJax, .MathJax_Display, ' +
+            '.MathJax_CHTML, .MathJax_Preview, .MJX_Assistive_MathML, mjx-container, ' +
+            'a.anchor-link').forEach(n => n.remove());
         if (md.classList.contains('jp-RenderedText')) continue;  // printed output is code
         const text = copy.textContent;
         for (const m of text.matchAll(/\$[^$]*\$?|\\[A-Za-z]+|\\[()[\]]|[\^_]\{[^}]*\}?/g))
             tex.push(`raw TeX ${JSON.stringify(m[0].slice(0, 30))}`);
-        for (const m of text.matchAll(/(?<![\w\/.-])[A-Za-z\u0370-\u03ff]{1,3}_[A-Za-z0-9\u0370-\u03ff]+(?![\w\/.])/g))
+        for (const m of text.matchAll(subRe))
             tex.push(`plain-text subscript ${JSON.stringify(m[0])}`);
     }
     // MathJax: finished, no preview, no errors.
@@ -101,7 +109,8 @@ CHECK = r"""([slack, centreTol]) => {
         const cfg = MathJax.Hub.config;
         const previewOn = !(cfg['fast-preview'] && cfg['fast-preview'].disabled) &&
                           !(cfg.menuSettings && cfg.menuSettings.CHTMLpreview === false);
-        if (previewOn) mathjax.push('MathJax fast preview is enabled (formulas show twice while typesetting)');
+        if (previewOn)
+            mathjax.push('MathJax fast preview is enabled (formulas show twice while typesetting)');
         for (const script of slide.querySelectorAll('script[type^="math/tex"]')) {
             if (!document.getElementById(script.id + '-Frame'))
                 mathjax.push(`formula not typeset: ${script.textContent.slice(0, 40)}`);
@@ -121,15 +130,18 @@ CHECK = r"""([slack, centreTol]) => {
     const offcentre = [];
     let content = null;
     if (parts.length) {
-        content = {left: Math.min(...parts.map(r => r.left)), right: Math.max(...parts.map(r => r.right)),
-                   top: Math.min(...parts.map(r => r.top)), bottom: Math.max(...parts.map(r => r.bottom))};
+        content = {left: Math.min(...parts.map(r => r.left)),
+                   right: Math.max(...parts.map(r => r.right)),
+                   top: Math.min(...parts.map(r => r.top)),
+                   bottom: Math.max(...parts.map(r => r.bottom))};
         const gapL = content.left - frame.left, gapR = frame.right - content.right;
         if (Math.abs(gapL - gapR) > centreTol * w)
-            offcentre.push(`left margin ${Math.round(gapL)} px, right margin ${Math.round(gapR)} px`);
+            offcentre.push(`left margin ${Math.round(gapL)} px, ` +
+                           `right margin ${Math.round(gapR)} px`);
     }
     return {overflow: overflow.slice(0, 8), worst: Math.round(worst), hscroll: hscroll.slice(0, 8),
-            vscroll: vscroll.slice(0, 8), tex: [...new Set(tex)].slice(0, 8), mathjax: mathjax.slice(0, 8),
-            offcentre, frame, content};
+            vscroll: vscroll.slice(0, 8), tex: [...new Set(tex)].slice(0, 8),
+            mathjax: mathjax.slice(0, 8), offcentre, frame, content};
 }"""
 
 PROBLEMS = ("overflow", "hscroll", "vscroll", "tex", "mathjax", "offcentre")
@@ -162,7 +174,8 @@ def survey(browser, base_url, decks, sizes, screenshot_dir=None):
                     findings = check_slide(page, h, v)
                     results[(deck, f"{width}x{height}", h, v)] = findings
                     if screenshot_dir is not None:
-                        name = f"{pathlib.Path(deck).name.split('.')[0]}-{width}x{height}-{h:02d}-{v:02d}.png"
+                        stem = pathlib.Path(deck).name.split('.')[0]
+                        name = f"{stem}-{width}x{height}-{h:02d}-{v:02d}.png"
                         page.screenshot(path=str(pathlib.Path(screenshot_dir) / name))
         finally:
             page.close()

@@ -31,7 +31,8 @@ RAW_TEX = re.compile(r"\$\$|\\\(|\\\)|\\\[|\\\]|\\(?:frac|lambda|gamma|sum|mathb
 VISIBLE_TEXT = """() => {
   const copy = document.querySelector('main, article, body').cloneNode(true);
   copy.querySelectorAll('pre, code, script, style, mjx-container, .highlight, textarea, '
-                        + '.cell_input, .output.text_plain, .output.stream').forEach(n => n.remove());
+                        + '.cell_input, .output.text_plain, .output.stream')
+      .forEach(n => n.remove());
   return copy.innerText;
 }"""
 
@@ -81,7 +82,8 @@ def wait_typeset(page):
                            timeout=TYPESET_TIMEOUT)
     page.evaluate("() => MathJax.startup.promise.then(() => true)")
     page.wait_for_function(
-        "() => [...document.querySelectorAll('.math')].every(m => m.querySelector('mjx-container'))",
+        "() => [...document.querySelectorAll('.math')]"
+        ".every(m => m.querySelector('mjx-container'))",
         timeout=TYPESET_TIMEOUT)
 
 
