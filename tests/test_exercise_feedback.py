@@ -25,7 +25,7 @@ from course.grading.misconceptions import diagnosed_messages
 from course.grading.registry import all_items, get_item
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))
-from exercise_wrong_answers import WRONG  # noqa: E402
+from exercise_wrong_answers import WRONG
 
 NOTEBOOKS = ["01-definitions", "02-natural-splines", "03-hermite", "04-bezier-curves",
              "05-bezier-surfaces", "06-bsplines", "07-fractals", "08-review",

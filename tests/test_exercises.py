@@ -29,7 +29,7 @@ from course.grading.registry import all_items, get_item, items_for
 from course.grading.tripwires import _resolve
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))
-from exercise_wrong_answers import WRONG  # noqa: E402
+from exercise_wrong_answers import WRONG
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"

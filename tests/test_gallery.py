@@ -4,13 +4,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.image as mpimg  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.image as mpimg
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-from course import gallery  # noqa: E402
-from course.gallery import GALLERY, GalleryError, main_gallery, register, render_gallery  # noqa: E402
+from course import gallery
+from course.gallery import GALLERY, GalleryError, main_gallery, register, render_gallery
 
 
 @pytest.fixture

@@ -7,16 +7,16 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-from course.bezier import BezierCurve  # noqa: E402
-from course.bspline import BSplineCurve  # noqa: E402
-from course.fitting import fit_bspline, parameters  # noqa: E402
-from course.nurbs import NURBSCurve, circle  # noqa: E402
-from course.plotting import line_points  # noqa: E402
-from course.plotting.nurbs import (  # noqa: E402
+from course.bezier import BezierCurve
+from course.bspline import BSplineCurve
+from course.fitting import fit_bspline, parameters
+from course.nurbs import NURBSCurve, circle
+from course.plotting import line_points
+from course.plotting.nurbs import (
     plot_bezier_pieces,
     plot_de_boor,
     plot_fit,
@@ -24,7 +24,7 @@ from course.plotting.nurbs import (  # noqa: E402
     plot_refinement,
     plot_weights,
 )
-from course.widgets.nurbs import fitting_explorer, knot_insertion_explorer, nurbs_explorer  # noqa: E402
+from course.widgets.nurbs import fitting_explorer, knot_insertion_explorer, nurbs_explorer
 
 POINTS = np.array([[0, 0], [1, 2], [3, 2.5], [4, 0.5], [6, 1], [7, 3], [8.5, 1]], dtype=float)
 

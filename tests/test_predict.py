@@ -4,11 +4,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.pyplot as plt
+import pytest
 
-from course.widgets import predict, predict_mode  # noqa: E402
-from course.widgets.predict import MODE_VARIABLE  # noqa: E402
+from course.widgets import predict, predict_mode
+from course.widgets.predict import MODE_VARIABLE
 
 OPTIONS = ["it passes through P_2", "it moves towards P_2 but misses it", "it does not move"]
 

@@ -10,25 +10,25 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import base64  # noqa: E402
-import io  # noqa: E402
-import subprocess  # noqa: E402
-import sys  # noqa: E402
-from math import comb  # noqa: E402
+import base64
+import io
+import subprocess
+import sys
+from math import comb
 
-import matplotlib.figure  # noqa: E402
-import matplotlib.image as mpimg  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-from scipy.interpolate import BSpline, CubicHermiteSpline, CubicSpline  # noqa: E402
-from scipy.spatial import ConvexHull  # noqa: E402
+import matplotlib.figure
+import matplotlib.image as mpimg
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from scipy.interpolate import BSpline, CubicHermiteSpline, CubicSpline
+from scipy.spatial import ConvexHull
 
-import course.fractals  # noqa: E402
-from course import widgets  # noqa: E402
-from course.examples import EXAMPLE_POINTS_3D  # noqa: E402
-from course.plotting import line_points  # noqa: E402
-from course.widgets import (  # noqa: E402
+import course.fractals
+from course import widgets
+from course.examples import EXAMPLE_POINTS_3D
+from course.plotting import line_points
+from course.widgets import (
     EXPLORERS,
     apollonian_explorer,
     backend_mode,

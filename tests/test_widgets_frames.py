@@ -12,18 +12,18 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-from PIL import Image  # noqa: E402
+import numpy as np
+import pytest
+from PIL import Image
 
-from course.widgets import (  # noqa: E402
+from course.widgets import (
     EXPLORERS,
     basis_explorer,
     bezier_explorer,
     bezier_surface_explorer,
     bspline_explorer,
 )
-from course.widgets._frames import (  # noqa: E402
+from course.widgets._frames import (
     BAND_ROWS,
     FrameRenderer,
     PngEncoder,
