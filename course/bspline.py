@@ -555,7 +555,7 @@ class BSplineCurve(PiecewiseCurve):
         steps[width == 0] = 0.0
         return BSplineCurve._from_checked(steps, d - 1, self.knots[1:-1].copy())
 
-    # ------------------------------------------------ beyond the chapter (issue 16)
+    # ------------------------------------------------ beyond the chapter
 
     def insert_knot(self, knot, times=1):
         """Return the same curve with ``knot`` inserted ``times`` times (Boehm's algorithm).

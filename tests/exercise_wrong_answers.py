@@ -719,7 +719,7 @@ WRONG = {
                  "it lies inside the convex hull of its control points",
                  "moving one control point changes only a part of the curve near that point"},
         lambda: {"it passes through the first and the last control point"},
-        # the list of 7.4.2 taken for every curve (issue 13, error 4): degree and end
+        # the list of 7.4.2 taken for every curve: degree and end
         # tangents fail for repeated control points
         lambda: {"its degree is one less than the number of control points",
                  "it passes through the first and the last control point",

@@ -697,7 +697,7 @@ def test_importing_fractals_stays_light():
     assert out.stdout.strip() == "[]"
 
 
-# ------------------------------------------------------------------ escape time, zoomed (issue 14)
+# ------------------------------------------------------------------ escape time, zoomed
 
 SEAHORSE = (-0.745, 0.113)
 
@@ -735,7 +735,7 @@ def test_the_zoomed_explorer_view_has_almost_no_interior_specks(zoom):
     max_iter = escape_time.zoom_max_iter(zoom)
     counts = F.mandelbrot(xlim, ylim, 440, 360, max_iter=max_iter, smooth=True, supersample=2)
     assert isolated_interior(counts, max_iter) <= 0.0005
-    # ... where the fixed budget of 256 leaves them everywhere (issue 14 measured 2.0 % / 1.1 %).
+    # ... where the fixed budget of 256 leaves them everywhere (about 2 % and 1 % of pixels).
     fixed = F.mandelbrot(xlim, ylim, 440, 360, max_iter=256, smooth=True)
     assert isolated_interior(fixed, 256) > 0.001
 

@@ -1,4 +1,4 @@
-"""Escape-time counts judged by a high-precision oracle (issue 14, section 7.6.1).
+"""Escape-time counts judged by a high-precision oracle (section 7.6.1).
 
 Deep in a zoom the orbits of z -> z**2 + c are chaotic: a difference in the last binary
 digit grows until two double-precision routes end at different counts. The C loop

@@ -1,6 +1,6 @@
-"""Hostile notebooks against ``python -m course grade`` (issue 17): each attack is contained.
+"""Hostile notebooks against ``python -m course grade``: each attack is contained.
 
-Every attack of the issue is a notebook built here from the grading fixture: the
+Every attack is a notebook built here from the grading fixture: the
 exercise's untouched stubs (which earn nothing) plus the attack's cells. One run grades
 all of them under ``--sandbox auto`` with honest classmates (the fixture's solution:
 4 automatic points of 6, the written answer waiting for the instructor) between and

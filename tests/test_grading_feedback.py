@@ -1,4 +1,4 @@
-"""Better exercises (issue 13): credit per case, escalating hints, accent-free choices,
+"""Exercises that teach: credit per case, escalating hints, accent-free choices,
 rubrics marked criterion by criterion, and ``python -m course items``."""
 
 import json

@@ -1,4 +1,4 @@
-"""The grader against the second red team (issue 33), the data half: what a student's
+"""Attacks on the grader through data: what a student's
 process sends back, what a notebook's file holds, and what the grader prints and writes.
 
 * the wire format is data only: SymPy text is parsed against a whitelist, never run;

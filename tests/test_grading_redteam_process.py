@@ -1,4 +1,4 @@
-"""The second red team against the grader's processes (issue 33, items 4-7 and 12-15).
+"""Attacks on the grader's processes: what a student's code can do to the run around it.
 
 Hostile notebooks answer the fixture notebook ``redteam``
 (``grading_fixtures/redteam_process/redteam_items.py``: a choice that is the course's own

@@ -116,7 +116,8 @@ def _error_twice(call):
 
 
 def test_missing_module_gives_the_same_error_every_time(fresh):
-    """The issue's case: the second get_item used to return the other items quietly."""
+    """A missing catalogue module must not let a second get_item return the other items
+    quietly."""
     fresh.setenv(registry.EXTRA_CATALOGUES, "no_such_module")
     message = _error_twice(lambda: registry.get_item("hermite-matrix"))
     assert "'no_such_module'" in message and registry.EXTRA_CATALOGUES in message

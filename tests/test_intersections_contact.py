@@ -87,7 +87,7 @@ def _sine(a, b, lam_a, lam_b):
 
 
 def test_a_quartic_touching_its_tangent_line(monkeypatch):
-    """The case of issue 15: fourth-order contact at (2, 1/2), u = 1/2."""
+    """Fourth-order contact at (2, 1/2), u = 1/2: the hardest touch to tell from a miss."""
     quartic = BezierCurve(QUARTIC)
     line = BezierCurve([[-1, 0.5], [5, 0.5]])  # (2, 1/2) at λ = 1/2
     _check_touch(quartic, line, [[0.5, 0.5]], 4, monkeypatch)

@@ -1,4 +1,4 @@
-"""The lessons' mathematical claims, recomputed (issue 26's list of errors).
+"""The lessons' mathematical claims, recomputed, so that a lesson cannot state a false one.
 
 Each test states one claim a lesson makes, computes it from the library or from first
 principles, and where the lesson states a number or an answer, reads it from the notebook so

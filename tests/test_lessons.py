@@ -1,4 +1,4 @@
-"""The lesson notebooks (issue 5) as a set: sections, key words, structure, outputs, links.
+"""The lesson notebooks as a set: sections, key words, structure, outputs, links.
 
 These tests read the committed ``notebooks/*.ipynb`` files; they do not run them (nbval does,
 through ``pytest notebooks/``). They check what the issue asks of the set as a whole:
@@ -26,7 +26,7 @@ from course.notebook_tools import is_checked, unstripped_cells
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
 
-#: The lessons, in reading order (issue 5's table).
+#: The lessons, in reading order.
 EXPECTED = [
     "00-start-here.ipynb",
     "01-splines-and-definitions.ipynb",
@@ -37,8 +37,8 @@ EXPECTED = [
     "06-bezier-surfaces.ipynb",
     "07-b-splines.ipynb",
     "08-b-spline-properties.ipynb",
-    "09-joins-and-smoothness.ipynb",           # beyond the chapter (issue 13, "joins")
-    "10-bspline-algorithms-and-nurbs.ipynb",  # beyond the chapter (issue 16)
+    "09-joins-and-smoothness.ipynb",           # beyond the chapter (joins)
+    "10-bspline-algorithms-and-nurbs.ipynb",  # beyond the chapter
     "11-fractals.ipynb",
     "12-fractal-dimension-and-zoom.ipynb",
     "13-review.ipynb",
@@ -423,9 +423,9 @@ def test_rewritten_algorithms_are_compared_with_course(name):
                            f"compared with course nearby (function, like): {unchecked}")
 
 
-# ------------------------------------------------- learn by doing (issue 13)
+# ------------------------------------------------- learn by doing
 
-#: At most this many cells in a lesson (issue 13: lesson 09 had 64 and was split).
+#: At most this many cells in a lesson: a longer one is split, so that a sitting ends.
 MAX_CELLS = 60
 
 _CHECK_CALL = re.compile(r"""\bcheck\(\s*["'](lesson\d\d-[a-z0-9-]+)["']\s*,\s*(\w+)""")
@@ -521,7 +521,7 @@ def test_no_model_answer_in_sight(name):
         assert not shown, f"{item_id}: its model answer is printed below its try: {shown}"
 
 
-#: Predictions per lesson, at the claims students get wrong (issue 26).
+#: Predictions per lesson, at the claims students get wrong.
 MIN_PREDICTIONS = 3
 
 
@@ -644,7 +644,7 @@ def test_plain_symbol_detector_leaves_english_code_and_latex_alone():
 
 
 #: Markdown scanned for typography: the lessons, the graded exercise sources and the
-#: exercises generated from them (issue 13).
+#: exercises generated from them.
 TYPOGRAPHY_FOLDERS = ["notebooks", "solutions", "exercises"]
 
 
@@ -674,7 +674,7 @@ def test_symbols_in_prose_are_latex(path):
 
 
 def test_escape_time_pictures_in_lessons_and_solutions_use_smooth_counts():
-    """Issue 14: whole-number counts draw iteration bands; every escape-time picture a
+    """Whole-number counts draw iteration bands; every escape-time picture a
     student sees uses the smooth (continuous) count."""
     calls = re.compile(r"plot_escape_time\(\s*(?:mandelbrot|julia)\(([^)]*)\)")
     found = []
@@ -687,7 +687,7 @@ def test_escape_time_pictures_in_lessons_and_solutions_use_smooth_counts():
     assert not banded, f"escape-time pictures without smooth=True: {banded}"
 
 
-# ------------------------------------------------------- one notation (issue 26)
+# ------------------------------------------------------- one notation
 
 #: What lesson 00's notation page must define, as it is written there.
 NOTATION_ENTRIES = [r"\lambda", "BZ_{i,n}", "B_{i,d}", "n + 1", "order", "G^2", r"\kappa",

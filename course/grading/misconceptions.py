@@ -19,8 +19,8 @@ answer that matches one gets its message instead of the generic comparison. For 
 item the misconception that explains most of the answer's results is named, at the first
 input that fails, as a unit test would; for a value item
 it never contains the expected value. Everything else about the item (points, hints,
-statuses) is unchanged, and an answer that matches no misconception gets the generic
-message as before. (``teach`` sets the comparison, and for a function item the per-case
+statuses) is unchanged, and an answer that matches no misconception gets the item's
+generic message. (``teach`` sets the comparison, and for a function item the per-case
 judgement, on the item object itself; the item classes are not changed.)
 
 The models run in the grader's process on the item's own inputs, only for an answer that

@@ -540,7 +540,7 @@ class PointsExplorer(Explorer):
 
     def _answer_draw_requests(self):
         """Under ipympl, answer the browser's draw requests with a drag's frames
-        (:class:`course.widgets._drag.DrawRequests`), else with the full draw as before.
+        (:class:`course.widgets._drag.DrawRequests`), else with ipympl's own full draw.
         Returns False (no blitting) for a canvas without ipympl's draw requests."""
         from course.widgets._drag import DrawRequests
 

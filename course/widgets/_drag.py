@@ -234,7 +234,7 @@ class DrawRequests:
     picture's way out, and the request's round trip overlaps the next motion. A held
     request is always answered: by the next motion, by any other ``draw_idle`` (a frame of
     the current state) or by the release (a full draw). Outside a drag every request gets
-    ipympl's own full draw, as before.
+    ipympl's own full draw.
 
     The toolbar's mouse read-out (sent on every motion) is not sent while the canvas's
     footer, which shows it, is hidden.

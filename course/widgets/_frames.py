@@ -29,7 +29,7 @@ When the still part is drawn again
 Retina
     The figures of inline explorers are made at ``SCALE`` times the nominal 100 dpi and
     shown at their nominal size (:func:`display_metadata`), so that they are sharp on a
-    high-density screen and the same size as before everywhere.
+    high-density screen and take the same room on every screen.
 
 A figure this cannot split (a 3-D axes, whose artists are sorted by depth as it draws;
 subfigures; inset axes) is drawn in full each time, still through the same fast encoder.
