@@ -39,11 +39,12 @@ EXCLUDED = {
     "fractals.fractional_brownian_motion", "fractals.koch_snowflake",
     "fractals.midpoint_displacement", "fractals.sierpinski_triangle",
     "fractals.similarity_dimension", "nurbs.circular_arc_symbolic",
-    "fitting.example_coastline",
+    "fitting.example_coastline", "intersections.power_to_bernstein",
     # Curves (and scalar parameters) only: their arrays are the curves' own.
     "curve.DerivativeCurve", "geometry.arc_length", "geometry.arc_length_parameters",
     "continuity.continuity", "continuity.join_continuity",
     "intersections.intersections", "intersections.self_intersections",
+    "intersections.bezier_pieces", "intersections.rational_bezier_pieces",
     "quadrics.revolve", "surface_mesh.surface_size", "surface_mesh.tessellate",
     "surface_mesh.to_obj", "surface.DerivativeSurface",
     # Functions of functions (a curve built from points) and point counts.
@@ -111,6 +112,8 @@ def _cases():
         "hermite.cardinal_tangents": ((POINTS,), {"tension": 0.25}),
         "hermite.catmull_rom": ((POINTS,), {}),
         "bezier.BezierCurve": ((POINTS[:4],), {}),
+        "intersections.piecewise_from_bezier": ((A([POINTS[:4], POINTS[2:]]), A([0.0, 1.0, 3.0])),
+                                                {}),
         "bezier_surface.BezierSurface": ((GRID3,), {}),
         "bspline.cox_de_boor": ((1, 3, A([0.0, 1.0, 2.0, 4.0, 5.0])), {}),
         "bspline.BSplineCurve": ((POINTS,), {"order": 4, "knots": KNOTS}),
