@@ -58,7 +58,7 @@ N_INTERVALS = 16
 MAX_DEGREE = 16
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def bezout_tensor(n):
     r"""T with M_ij = Σ_kl T[i, j, k, l] p_k q_l: the Bézout matrix of two degree-n polynomials.
 
@@ -71,8 +71,8 @@ def bezout_tensor(n):
     Returns
     -------
     numpy.ndarray, shape (n, n, n + 1, n + 1)
-        Derived in SymPy: T[..., k, l] holds the coefficients of s^i t^j in
-        (B_k(s) B_l(t) - B_k(t) B_l(s)) / (s - t); it is antisymmetric in (k, l).
+        Derived in SymPy: T[..., k, m] holds the coefficients of s^i t^j in
+        (B_k(s) B_m(t) - B_k(t) B_m(s)) / (s - t); it is antisymmetric in (k, m).
 
     Examples
     --------
@@ -87,17 +87,17 @@ def bezout_tensor(n):
     basis = [sympy.binomial(n, k) * s**k * (1 - s) ** (n - k) for k in range(n + 1)]
     tensor = np.zeros((n, n, n + 1, n + 1))
     for k in range(n + 1):
-        for l in range(k + 1, n + 1):
-            quotient = sympy.cancel((basis[k] * basis[l].subs(s, t)
-                                     - basis[k].subs(s, t) * basis[l]) / (s - t))
+        for m in range(k + 1, n + 1):
+            quotient = sympy.cancel((basis[k] * basis[m].subs(s, t)
+                                     - basis[k].subs(s, t) * basis[m]) / (s - t))
             for (i, j), c in sympy.Poly(quotient, s, t).terms():
-                tensor[i, j, k, l] = float(c)
-                tensor[i, j, l, k] = -float(c)
+                tensor[i, j, k, m] = float(c)
+                tensor[i, j, m, k] = -float(c)
     tensor.setflags(write=False)
     return tensor
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _setup(n, m):
     """Constant matrices for pieces of degrees (n, m), built once.
 
@@ -417,7 +417,7 @@ def _power_bezout(p, q, s, t):
     return sympy.Matrix(n, n, lambda i, j: quotient.coeff_monomial(s**i * t**j))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def cubic_resultant():
     r"""The resultant of two plane cubics in power form, derived once in SymPy.
 
@@ -483,7 +483,7 @@ def cubic_resultant():
             sympy.lambdify([*a, *b, x, y], list(matrix), modules="math"))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _power_map(degree):
     """Power coefficients (lowest first) of a polynomial on [0, 1] -> its Bernstein
     coefficients on each sub-interval (eq. 7.12's basis), stacked: (N_INTERVALS (d+1), d+1)."""
@@ -500,7 +500,7 @@ def _power_map(degree):
     return np.concatenate(blocks)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _ends():
     """The ends of the sub-intervals of [0, 1] (N_INTERVALS + 1 floats)."""
     ends = np.linspace(0.0, 1.0, N_INTERVALS + 1)

@@ -75,8 +75,9 @@ def _text_height(text, chars=TEXT_CHARS):
     for line in text.splitlines():
         if not line.strip():
             continue
-        starts = not logical or _ITEM.match(line) or line.lstrip().startswith("\u25b6") \
-            or logical[-1].endswith(("  ", "\\", "<br>")) or logical[-1].lstrip().startswith("\u25b6")
+        starts = (not logical or _ITEM.match(line) or line.lstrip().startswith("\u25b6")
+                  or logical[-1].endswith(("  ", "\\", "<br>"))
+                  or logical[-1].lstrip().startswith("\u25b6"))
         if starts:
             logical.append(line)
         else:
@@ -443,7 +444,7 @@ def _split_at_figure(cell, room):
     on the next slide without its input, or None if there is nothing to keep here."""
     outputs = cell.get("outputs", [])
     shown, cut = dict(cell, outputs=[]), None
-    for index, output in enumerate(outputs):
+    for index in range(len(outputs)):
         head = dict(cell, outputs=outputs[:index + 1])
         height, figures = cell_height(head)
         if figures and height + sum(_smallest(h) for _, _, h in figures) > room:
@@ -589,7 +590,8 @@ def _grow_figures(cells):
         scale = min(MAX_FIGURE_SCALE, CONTENT_WIDTH / widest, (SLIDE_BUDGET - used + tall) / tall)
         if scale > 1.0:
             for meta in shown:
-                meta["width"], meta["height"] = int(meta["width"] * scale), int(meta["height"] * scale)
+                meta["width"] = int(meta["width"] * scale)
+                meta["height"] = int(meta["height"] * scale)
 
 
 

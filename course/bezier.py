@@ -51,8 +51,7 @@ from course._bernstein import (
     binomials,
 )
 from course._piecewise import SMALL
-from course._validation import (as_parameters, as_points,
-                                as_single_parameter, shape_result)
+from course._validation import as_parameters, as_points, as_single_parameter, shape_result
 from course.curve import Curve
 
 __all__ = [
@@ -364,7 +363,7 @@ class BezierCurve(Curve):
         return BezierCurve(np.vstack([points[:1], interior, points[-1:]]))
 
     def reduce(self):
-        r"""The nearest curve of one degree less, in the least-squares sense (undoes :meth:`elevate`).
+        r"""The nearest curve of one degree less, in the least squares (undoes :meth:`elevate`).
 
         Returns
         -------

@@ -46,6 +46,7 @@ from course._symbols import lam_symbol, lambdify_into
 from course._validation import as_int, as_parameters, as_points, shape_result
 from course.curve import Curve, PiecewiseCurve, read_only
 
+
 def knot_vector(n_control, order, kind="open-uniform"):
     """Return a knot vector λ_0 ... λ_{n+d} for n+1 control points and order d (section 7.5.1).
 
@@ -88,11 +89,13 @@ def knot_vector(n_control, order, kind="open-uniform"):
     >>> knot_vector(4, 2, "uniform").tolist()
     [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
     """
-    n_points = as_int(n_control, "n_control", minimum=2, rule="a B-spline has n+1 >= 2 control points")
+    n_points = as_int(n_control, "n_control", minimum=2,
+                      rule="a B-spline has n+1 >= 2 control points")
     order = check_order(order, n_points)
     if kind is None or isinstance(kind, numbers.Number):
         raise TypeError(
-            f"kind must be one of {', '.join(map(repr, KINDS))} or a sequence of knots; got {kind!r}"
+            f"kind must be one of {', '.join(map(repr, KINDS))} or a sequence of knots; "
+            f"got {kind!r}"
         )
     return resolve_knots(kind, n_points, order, name="kind")
 
@@ -136,16 +139,19 @@ def _recursion_on_span(order, name_steps):
             poly = [sympy.Integer(0)] * r
             if b >= 1:  # B_{i,r-1} is non-zero on the span
                 scale = bind(1 / (offset[i + r - 1] - offset[i]), f"u_{r}_{b}")
-                poly = [a + c for a, c in zip(poly, times_linear(basis[b - 1], offset[i], scale, 1))]
+                poly = [a + c
+                        for a, c in zip(poly, times_linear(basis[b - 1], offset[i], scale, 1))]
             if b <= r - 2:  # B_{i+1,r-1} is non-zero on the span
                 scale = bind(1 / (offset[i + r] - offset[i + 1]), f"v_{r}_{b}")
-                poly = [a + c for a, c in zip(poly, times_linear(basis[b], offset[i + r], scale, -1))]
-            grown.append([bind(c, f"c_{r}_{b}_{p}") if r < order else c for p, c in enumerate(poly)])
+                poly = [a + c
+                        for a, c in zip(poly, times_linear(basis[b], offset[i + r], scale, -1))]
+            grown.append([bind(c, f"c_{r}_{b}_{p}") if r < order else c
+                          for p, c in enumerate(poly)])
         basis = grown
     return tuple(offset[k] for k in sorted(offset) if k), steps, basis
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def span_basis_coefficients(order):
     """Derive the d non-zero blending functions on a generic knot span (eq. 7.17, in SymPy).
 
@@ -195,10 +201,9 @@ def span_basis_coefficients(order):
     return offsets, sympy.Matrix(basis)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def span_basis_evaluator(order):
     """Lambdify the recursion of eq. 7.17 on a span: offsets (2d-3, n_spans) -> (n_spans, d, d)."""
-    import sympy
 
     offsets, steps, basis = _recursion_on_span(order, name_steps=True)
     entries = [c for row in basis for c in row]
@@ -289,8 +294,9 @@ def cox_de_boor(i, order, knots):
 
     Examples
     --------
-    >>> cox_de_boor(0, 2, [0, 1, 2])
-    Piecewise((lambda, (lambda >= 0) & (lambda < 1)), (2 - lambda, (lambda >= 1) & (lambda <= 2)), (0, True))
+    >>> cox_de_boor(0, 2, [0, 1, 2])  # doctest: +NORMALIZE_WHITESPACE
+    Piecewise((lambda, (lambda >= 0) & (lambda < 1)),
+              (2 - lambda, (lambda >= 1) & (lambda <= 2)), (0, True))
     >>> knots = [0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4]
     >>> sum(cox_de_boor(i, 4, knots).subs("lambda", 1) for i in range(7))
     1
@@ -303,11 +309,11 @@ def cox_de_boor(i, order, knots):
             f"got {len(exact)}"
         )
     i = as_int(i, "i", minimum=0, maximum=len(exact) - order - 1,
-               rule=f"B_{{i,d}} uses the knots λ_i ... λ_{{i+d}}, so i <= len(knots)-d-1")
+               rule="B_{i,d} uses the knots λ_i ... λ_{i+d}, so i <= len(knots)-d-1")
     return _cox_de_boor(i, order, exact)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _cox_de_boor(i, order, knots):
     """Cached body of :func:`cox_de_boor`; ``knots`` is a tuple of exact SymPy numbers."""
     import sympy
@@ -331,7 +337,7 @@ def _on_span(i, order, k, knots):
 
     lam = lam_symbol()
 
-    @functools.lru_cache(maxsize=None)
+    @functools.cache
     def basis(i, r):
         # On span k, B_{i,r} is non-zero only for k-r+1 <= i <= k (base case: i == k).
         if not k - r + 1 <= i <= k:
@@ -625,7 +631,7 @@ class BSplineCurve(PiecewiseCurve):
         # A closed curve's steps wrap as its points do: the derivative is closed too.
         return BSplineCurve._from_checked(steps, d - 1, self.knots[1:-1].copy(), self.periodic)
 
-    # ------------------------------------------------ beyond the chapter (issue 16)
+    # ------------------------------------------------ beyond the chapter
 
     def insert_knot(self, knot, times=1):
         """Return the same curve with ``knot`` inserted ``times`` times (Boehm's algorithm).

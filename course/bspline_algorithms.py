@@ -37,8 +37,13 @@ E. Cohen, T. Lyche and R. Riesenfeld (1980) for the Oslo algorithm.
 import numpy as np
 
 from course._knots import domain_of
-from course._validation import (DOMAIN_SLACK, as_float_array, as_int, as_single_parameter,
-                                check_finite)
+from course._validation import (
+    DOMAIN_SLACK,
+    as_float_array,
+    as_int,
+    as_single_parameter,
+    check_finite,
+)
 
 # ------------------------------------------------------------------------------- checks
 

@@ -30,9 +30,10 @@ little more than a repeated one. Wherever that route cannot decide safely (overl
 pieces, tangential touches, double points) the pair is subdivided as above, so the
 answer is never worse than subdivision's. Where pieces lie on each other to within
 rounding (a touch of high contact order, or a shared stretch), halving cannot separate
-them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS pieces are rational Bézier pieces: both routes work
-on their homogeneous points (w x, w y, w), and with positive weights a piece keeps the
-convex-hull and tangent-cone properties the subdivision needs.
+them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS
+pieces are rational Bézier pieces: both routes work on their homogeneous points
+(w x, w y, w), and with positive weights a piece keeps the convex-hull and tangent-cone
+properties the subdivision needs.
 """
 
 import math
@@ -41,12 +42,26 @@ import weakref
 import numpy as np
 
 from course import _resultant
-from course._polish import (CONTACT, OVERLAP, _closest, _clusters, _contacts,  # noqa: F401
-                            _one_crossing, _outside, _polish, _polish_any, _polish_cubics)
-from course._bernstein import bernstein_to_power, power_to_bernstein  # noqa: F401
-from course._bezier_pieces import (bezier_pieces, piecewise_from_bezier,  # noqa: F401
-                                   rational_bezier_pieces)
+from course._bernstein import bernstein_to_power, power_to_bernstein
+from course._bezier_pieces import bezier_pieces, piecewise_from_bezier, rational_bezier_pieces
+from course._polish import (
+    CONTACT,
+    OVERLAP,
+    _closest,
+    _clusters,
+    _contacts,
+    _one_crossing,
+    _outside,
+    _polish,
+    _polish_any,
+    _polish_cubics,
+)
 from course.curve import Curve
+
+# The Bézier-piece helpers and the Bernstein-to-power change of basis live in private
+# modules; this is their public home, where lessons, explorers and tests import them from.
+__all__ = ["intersections", "self_intersections", "bezier_pieces", "piecewise_from_bezier",
+           "rational_bezier_pieces", "power_to_bernstein"]
 
 #: A pair of pieces smaller than this share of the curves' size goes to Newton as it is.
 TINY = 1e-7
@@ -68,7 +83,7 @@ class _Piece:
         self.coords = coords
         self.lo = [min(c) for c in coords]
         self.hi = [max(c) for c in coords]
-        self.size = max([h - l for h, l in zip(self.hi, self.lo)])  # the box's widest side
+        self.size = max(high - low for high, low in zip(self.hi, self.lo))  # the box's widest side
         self.span, self.u0, self.u1 = span, u0, u1
         self._cone = False
 
@@ -482,7 +497,8 @@ def _check_degree(curve, name):
 def _size(first, second=None):
     """The diagonal of the box around the curves' Bézier points."""
     (lo, hi), other = first.box, second.box if second is not None else first.box
-    return math.hypot(*[max(h, g) - min(l, k) for l, h, k, g in zip(lo, hi, *other)]) or 1.0
+    return math.hypot(*[max(hi_a, hi_b) - min(lo_a, lo_b)
+                        for lo_a, hi_a, lo_b, hi_b in zip(lo, hi, *other)]) or 1.0
 
 
 def _algebraic(a, span_a, b, span_b, size):

@@ -4,13 +4,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.image as mpimg  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.image as mpimg
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-from course import gallery  # noqa: E402
-from course.gallery import GALLERY, GalleryError, main_gallery, register, render_gallery  # noqa: E402
+from course import gallery
+from course.gallery import GALLERY, GalleryError, main_gallery, register, render_gallery
 
 
 @pytest.fixture
@@ -134,7 +134,7 @@ def test_a_fresh_gallery_lists_every_explorer_without_importing_widgets_first():
 
 def test_a_frozen_explorer_layout_moves_with_the_gallery_height(tmp_path):
     """fit_figure_height shrinks the knot-insertion explorer (an equal-aspect curve panel over
-    a basis panel); with the explorer's frozen layout the panels used to overlap."""
+    a basis panel); the explorer's frozen layout would make the panels overlap."""
     render_gallery(tmp_path, names=["explorer-knot-insertion"], dpi=60)
     from course.plotting.axes import fit_figure_height
     from course.widgets import knot_insertion_explorer

@@ -8,9 +8,14 @@ import nbformat.v4 as v4
 import pytest
 
 from course.grading.cli import main_build_exercises
-from course.grading.notebooks import (CODE_STUB, TEXT_STUB, clear_solutions,
-                                      nbgrader_metadata, replace_solution_regions,
-                                      validate_metadata)
+from course.grading.notebooks import (
+    CODE_STUB,
+    TEXT_STUB,
+    clear_solutions,
+    nbgrader_metadata,
+    replace_solution_regions,
+    validate_metadata,
+)
 
 FIXTURES = pathlib.Path(__file__).parent / "grading_fixtures"
 SOLUTION = FIXTURES / "solutions" / "fixture.ipynb"
@@ -26,7 +31,8 @@ def _fixture_catalogue(monkeypatch):
 
 
 def test_regions_become_indented_stubs():
-    source = "def f(x):\n    '''doc'''\n    ### BEGIN SOLUTION\n    return x\n    ### END SOLUTION\n"
+    source = ("def f(x):\n    '''doc'''\n"
+              "    ### BEGIN SOLUTION\n    return x\n    ### END SOLUTION\n")
     new, replaced = replace_solution_regions(source, CODE_STUB)
     assert replaced
     assert new == ("def f(x):\n    '''doc'''\n    # YOUR CODE HERE\n"

@@ -116,7 +116,8 @@ def _error_twice(call):
 
 
 def test_missing_module_gives_the_same_error_every_time(fresh):
-    """The issue's case: the second get_item used to return the other items quietly."""
+    """A missing catalogue module must not let a second get_item return the other items
+    quietly."""
     fresh.setenv(registry.EXTRA_CATALOGUES, "no_such_module")
     message = _error_twice(lambda: registry.get_item("hermite-matrix"))
     assert "'no_such_module'" in message and registry.EXTRA_CATALOGUES in message
@@ -227,7 +228,7 @@ def test_no_import_cycle_in_grading():
     graph = {name: sorted(m for m in _imports(path, pkg) if m in modules and m != name)
              for name, (path, pkg) in modules.items()}
     # ``from course.grading import compare`` is an edge to the submodule, not the package
-    for name, (path, pkg) in modules.items():
+    for name, (path, _pkg) in modules.items():
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for node in ast.walk(tree):
             if isinstance(node, ast.ImportFrom) and node.module in modules and all(

@@ -1,4 +1,4 @@
-"""The lesson notebooks (issue 5) as a set: sections, key words, structure, outputs, links.
+"""The lesson notebooks as a set: sections, key words, structure, outputs, links.
 
 These tests read the committed ``notebooks/*.ipynb`` files; they do not run them (nbval does,
 through ``pytest notebooks/``). They check what the issue asks of the set as a whole:
@@ -26,7 +26,7 @@ from course.notebook_tools import is_checked, unstripped_cells
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
 
-#: The lessons, in reading order (issue 5's table).
+#: The lessons, in reading order.
 EXPECTED = [
     "00-start-here.ipynb",
     "01-splines-and-definitions.ipynb",
@@ -37,13 +37,14 @@ EXPECTED = [
     "06-bezier-surfaces.ipynb",
     "07-b-splines.ipynb",
     "08-b-spline-properties.ipynb",
-    "09-joins-and-smoothness.ipynb",           # beyond the chapter (issue 13, "joins")
-    "10-bspline-algorithms-and-nurbs.ipynb",  # beyond the chapter (issue 16)
+    "09-joins-and-smoothness.ipynb",           # beyond the chapter (joins)
+    "10-bspline-algorithms-and-nurbs.ipynb",  # beyond the chapter
     "11-fractals.ipynb",
     "12-fractal-dimension-and-zoom.ipynb",
     "13-review.ipynb",
     "14-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (surfaces)
-    "15-interrogating-curves-and-more-splines.ipynb",  # beyond the chapter (curve interrogation, more splines)
+    # beyond the chapter (curve interrogation, more splines)
+    "15-interrogating-curves-and-more-splines.ipynb",
 ]
 
 #: Every numbered section of the chapter's table of contents.
@@ -356,7 +357,8 @@ def _library_algorithms():
                 continue
             names = [attr]
             if inspect.isclass(obj):
-                names += [m for m in vars(obj) if not m.startswith("_") and callable(getattr(obj, m))]
+                names += [m for m in vars(obj) if not m.startswith("_")
+                          and callable(getattr(obj, m))]
             for name in names:
                 key = frozenset(w for w in _snake(name).split("_") if len(w) >= 4) - _GENERIC
                 if key:
@@ -421,9 +423,9 @@ def test_rewritten_algorithms_are_compared_with_course(name):
                            f"compared with course nearby (function, like): {unchecked}")
 
 
-# ------------------------------------------------- learn by doing (issue 13)
+# ------------------------------------------------- learn by doing
 
-#: At most this many cells in a lesson (issue 13: lesson 09 had 64 and was split).
+#: At most this many cells in a lesson: a longer one is split, so that a sitting ends.
 MAX_CELLS = 60
 
 _CHECK_CALL = re.compile(r"""\bcheck\(\s*["'](lesson\d\d-[a-z0-9-]+)["']\s*,\s*(\w+)""")
@@ -519,7 +521,7 @@ def test_no_model_answer_in_sight(name):
         assert not shown, f"{item_id}: its model answer is printed below its try: {shown}"
 
 
-#: Predictions per lesson, at the claims students get wrong (issue 26).
+#: Predictions per lesson, at the claims students get wrong.
 MIN_PREDICTIONS = 3
 
 
@@ -635,13 +637,14 @@ def test_plain_symbol_detector_leaves_english_code_and_latex_alone():
     assert not plain_symbols("A B-spline is a curve, and I think a spline's x-axis is fine.")
     assert not plain_symbols("Properties (a)–(e) and (iv) hold, e.g. here, i.e. always.")
     assert not plain_symbols("W. Boehm and C. de Boor wrote in the 1960s; a tolerance of 1e-9.")
-    assert not plain_symbols("$n+1$ points, $$B_{i,d}(\\lambda)$$, `lam`, `(n+1, dim)`, <code>d</code>")
+    assert not plain_symbols("$n+1$ points, $$B_{i,d}(\\lambda)$$, `lam`, `(n+1, dim)`, "
+                             "<code>d</code>")
     assert not plain_symbols("```python\nd = 4\n```\nsee [lesson 7](./07-b-splines.ipynb#d)")
     assert not plain_symbols("a 3D curve, 10 points, 3 × 4 grid, in [0, 1]")
 
 
 #: Markdown scanned for typography: the lessons, the graded exercise sources and the
-#: exercises generated from them (issue 13).
+#: exercises generated from them.
 TYPOGRAPHY_FOLDERS = ["notebooks", "solutions", "exercises"]
 
 
@@ -671,7 +674,7 @@ def test_symbols_in_prose_are_latex(path):
 
 
 def test_escape_time_pictures_in_lessons_and_solutions_use_smooth_counts():
-    """Issue 14: whole-number counts draw iteration bands; every escape-time picture a
+    """Whole-number counts draw iteration bands; every escape-time picture a
     student sees uses the smooth (continuous) count."""
     calls = re.compile(r"plot_escape_time\(\s*(?:mandelbrot|julia)\(([^)]*)\)")
     found = []
@@ -684,7 +687,7 @@ def test_escape_time_pictures_in_lessons_and_solutions_use_smooth_counts():
     assert not banded, f"escape-time pictures without smooth=True: {banded}"
 
 
-# ------------------------------------------------------- one notation (issue 26)
+# ------------------------------------------------------- one notation
 
 #: What lesson 00's notation page must define, as it is written there.
 NOTATION_ENTRIES = [r"\lambda", "BZ_{i,n}", "B_{i,d}", "n + 1", "order", "G^2", r"\kappa",

@@ -30,7 +30,6 @@ from types import SimpleNamespace
 
 import numpy as np
 
-
 __all__ = ["Explorer", "PointsExplorer", "SnapEchoes", "backend_mode", "new_figure"]
 
 _INLINE = ("module://matplotlib_inline.backend_inline", "inline")
@@ -541,7 +540,7 @@ class PointsExplorer(Explorer):
 
     def _answer_draw_requests(self):
         """Under ipympl, answer the browser's draw requests with a drag's frames
-        (:class:`course.widgets._drag.DrawRequests`), else with the full draw as before.
+        (:class:`course.widgets._drag.DrawRequests`), else with ipympl's own full draw.
         Returns False (no blitting) for a canvas without ipympl's draw requests."""
         from course.widgets._drag import DrawRequests
 

@@ -69,7 +69,10 @@ CanvasRenderingContext2D.prototype.putImageData = function (...args) {
 document.addEventListener('mousemove', () => window.__moves.push(performance.now()), true);
 window.__sockets = {sent: 0, received: 0};
 const send = WebSocket.prototype.send;
-WebSocket.prototype.send = function (data) { window.__sockets.sent += 1; return send.call(this, data); };
+WebSocket.prototype.send = function (data) {
+    window.__sockets.sent += 1;
+    return send.call(this, data);
+};
 const socketOpen = Object.getOwnPropertyDescriptor(WebSocket.prototype, 'onmessage');
 Object.defineProperty(WebSocket.prototype, 'onmessage', {configurable: true,
     get() { return socketOpen.get.call(this); },
@@ -94,7 +97,8 @@ WATCH_PICTURE = """box => {
                 continue;
             }
             for (const node of mutation.addedNodes) {
-                const img = node.tagName === 'IMG' ? node : node.querySelector && node.querySelector('img');
+                const img = node.tagName === 'IMG' ? node
+                    : node.querySelector && node.querySelector('img');
                 if (img) seen(img);
             }
         }
@@ -417,6 +421,7 @@ def svg_drag_front_ends(browser, scale, folder, load):
     (work / "config" / "jupyter_server_config.json").write_text(json.dumps(
         {"JupyterNotebookApp": {"expose_app_in_browser": True}}), encoding="utf-8")
     results = {}
+    app = "window.jupyterapp"
     with jupyter_lab(root, work) as (url, token, _):
         for front_end, path in (("jupyterlab", "lab/tree/lab.ipynb"),
                                 ("notebook7", "notebooks/notebook7.ipynb")):
@@ -426,7 +431,6 @@ def svg_drag_front_ends(browser, scale, folder, load):
             page = context.new_page()
             try:
                 page.goto(f"{url}/{path}?token={token}", timeout=180_000)
-                app = "window.jupyterapp"
                 poll(lambda page=page: page.evaluate(
                     f"() => !!({app} && {app}.shell.currentWidget && "
                     f"{app}.shell.currentWidget.sessionContext && "

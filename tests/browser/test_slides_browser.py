@@ -128,7 +128,8 @@ def survey(site, browser):
                 if text.strip():
                     notes.append(text)
                 if shots:
-                    page.screenshot(path=str(shots / f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}.png"))
+                    shot = f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}.png"
+                    page.screenshot(path=str(shots / shot))
                 if open_answers(page):
                     # The lecturer clicks every answer open: the deck refits the slide.
                     opened = f"{name} answers open"
@@ -136,7 +137,8 @@ def survey(site, browser):
                     result["fit"][opened] = page.evaluate(JS_FIT)
                     result["opened"] = result.get("opened", 0) + 1
                     if shots:
-                        page.screenshot(path=str(shots / f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}-open.png"))
+                        shot = f"{stem}-{size[0]}x{size[1]}-{h:02d}-{v:02d}-open.png"
+                        page.screenshot(path=str(shots / shot))
             result["notes"] = notes
             result["blank"] = is_blank(page.screenshot()) if size == SIZES[0] else False
             for key in ("errors", "failed", "remote"):
@@ -259,7 +261,7 @@ def test_no_slide_fits_only_by_shrinking_its_type_or_figures_much(lesson, site, 
 
 def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
     """The measuring itself: a deck built to break every rule is caught on every count."""
-    from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+    from nbformat.v4 import new_markdown_cell, new_notebook
 
     long_line = "x = [" + ", ".join(str(i) for i in range(60)) + "]"
     notebook = new_notebook(cells=[
@@ -285,7 +287,8 @@ def test_the_checks_catch_what_they_look_for(browser, tmp_path, reveal_dir):
                   body, flags=re.S)
     body = body.replace('"fast-preview": {disabled: true},', "").replace(
         "menuSettings: {CHTMLpreview: false},", "")
-    (root / "broken.slides.html").write_text(body.replace("</section>", f"<pre>{long_line * 3}</pre></section>", 1))
+    broken = body.replace("</section>", f"<pre>{long_line * 3}</pre></section>", 1)
+    (root / "broken.slides.html").write_text(broken)
     page = browser.new_page(viewport={"width": 1024, "height": 768})
     try:
         with serve(root) as url:
