@@ -54,6 +54,7 @@ when ``ax`` is None. 2-D data drawn on a 3-D axes lies in the plane z = 0.
 Modules
 -------
 ==============================  ==============================================================
+:mod:`~course.plotting.describe`  what each figure shows, in words (its alternative text)
 :mod:`~course.plotting.styles`  the palette, :data:`ROLE_STYLES`, :func:`style`
 :mod:`~course.plotting.axes`    creating and tidying axes, lines, legends, point labels
 :mod:`~course.plotting.curves`  curves, control graphs, tangents, highlighted spans
@@ -75,6 +76,7 @@ matplotlib is imported inside the functions that draw.
 """
 
 from course.plotting.axes import line_points, set_line_points
+from course.plotting.describe import describe, description, descriptions, install_alt_text
 from course.plotting.basis import BasisArtists, plot_basis
 from course.plotting.constructions import (DeCasteljauArtists, HullArtists, plot_convex_hull,
                                            plot_de_casteljau)
@@ -99,7 +101,14 @@ from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, L
                                     use_course_style)
 from course.plotting.surfaces import SurfaceArtists, plot_surface
 
+# In a notebook every figure shown carries its description as alternative text.
+install_alt_text()
+
 __all__ = [
+    "describe",
+    "description",
+    "descriptions",
+    "install_alt_text",
     "CombArtists",
     "DerivativeArtists",
     "TubeArtists",

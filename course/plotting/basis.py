@@ -7,6 +7,7 @@ import numpy as np
 from course._validation import as_int
 from course.plotting.axes import check_ax, is_3d, new_axes, tidy_axes
 from course.plotting.curves import as_samples
+from course.plotting.describe import describe
 from course.plotting.styles import (_SIZE_BASIS, NEUTRALS, ROLE_STYLES, basis_style, line_style,
                                     style)
 
@@ -110,6 +111,7 @@ class BasisArtists:
         ax.set_xlim(lam[0], lam[-1])
         if self.legend:
             self._name_functions(values, labels)
+        describe(ax, basis_words(self, values, knots), key=("basis", id(ax)))
         return self
 
     def _name_functions(self, values, labels):
@@ -288,4 +290,27 @@ def plot_basis(curve_or_basis, ax=None, samples=400, partition_of_unity=True, hi
     ax.set_ylabel(_basis_ylabel(symbol))
     if legend:
         artists._name_functions(values, labels)
+    describe(ax, basis_words(artists, values, knots), key=("basis", id(ax)))
     return artists
+
+
+#: How each family of blending functions is named in a figure's description.
+BASIS_NAMES = {"bernstein": "Bernstein polynomials", "bspline": "B-spline blending functions",
+               "hermite": "Hermite blending functions", "rational": "rational blending functions"}
+
+
+def basis_words(artists, values, knots):
+    """The description of a plot of blending functions: which, how many, over what."""
+    count = values.shape[1]
+    name = BASIS_NAMES.get(artists.kind, "blending functions")
+    lam = artists.lam
+    text = (f"{count} {name} {artists.symbol.replace('$', '')} plotted against λ from "
+            f"{lam[0]:.3g} to {lam[-1]:.3g}, each in its own colour and named on its curve")
+    if knots is not None:
+        text += f"; ticks mark the {len(knots)} knots"
+    if artists.highlight is not None:
+        text += f"; function {artists.highlight} is highlighted and the others are grey"
+    if artists.sum is not None:
+        text += ("; a dashed line shows their sum, 1 everywhere" if artists.sums_to_one
+                 else "; a dashed line shows their sum")
+    return text

@@ -10,6 +10,7 @@ from course.plotting.axes import (axes_for, geometry_axes, is_3d, add_legend, mo
                                   plot_points, refresh_legend, relabel_legend, rescale_axes,
                                   set_line_points)
 from course.plotting.curves import as_samples, control_points_of, draw_control, want_labels
+from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import LEVEL_COLORS, line_style, style
 
 
@@ -55,6 +56,8 @@ class LevelPyramidArtists:
     lam: float
     ax: object
     samples: int = 300
+    #: The construction's name in the figure's description.
+    construction = "de Casteljau's construction"
 
     def _move(self, curve, levels, control, domain, lam):
         """Move every artist to ``levels`` (as many as drawn), ``control`` and ``lam``."""
@@ -73,11 +76,26 @@ class LevelPyramidArtists:
         old, new = self.point.get_label(), _point_legend(lam)
         self.point.set_label(new)
         relabel_legend(self.ax, old, new)
+        describe(self.ax, pyramid_words(curve, levels, lam, self.construction,
+                                        self.curve is not None), key=("construction", id(self.ax)))
         return self
 
 
+def pyramid_words(curve, levels, lam, construction, show_curve=True):
+    """The description of a construction's figure: the curve, its levels and P(λ)."""
+    control = np.asarray(levels[0])
+    text = (f"{curve_words(curve)} with its {count_words(len(control), 'control point')} "
+            f"and control graph, and {construction} at λ = {lam:.2f}: "
+            f"{count_words(len(levels) - 1, 'level')} of intermediate points joined by "
+            "construction lines, down to the point P(λ), which is marked")
+    if show_curve:
+        text += "; the curve is drawn solid from its start up to P(λ) and faded after it"
+    return text
+
+
 def _draw_pyramid(ax, curve, levels, control, lam, domain, show_curve=True, labels=None,
-                  legend=True, samples=300, before_levels=None):
+                  legend=True, samples=300, before_levels=None,
+                  construction="de Casteljau's construction"):
     """Draw a construction's pyramid; return the keyword arguments of its artists' dataclass.
 
     The whole curve over ``domain`` faded and its part up to ``lam`` solid (with
@@ -102,6 +120,8 @@ def _draw_pyramid(ax, curve, levels, control, lam, domain, show_curve=True, labe
     drawn = dict(levels=lines, point=point, curve=whole, traced=traced,
                  points=control_artists.points, graph=control_artists.graph,
                  labels=control_artists.labels, lam=lam, ax=ax, samples=samples)
+    describe(ax, pyramid_words(curve, levels, lam, construction, show_curve),
+             key=("construction", id(ax)))
     return drawn, extra
 
 
@@ -243,6 +263,7 @@ class HullArtists:
         else:
             self.vertices = convex_hull(points)
             self.patch.set_xy(points[self.vertices])
+        describe(self.ax, hull_words(points, self.vertices), key=("hull", id(self.patch)))
         return self
 
 
@@ -321,4 +342,14 @@ def plot_convex_hull(points, ax=None, label="convex hull", **patch_kwargs):
     rescale_axes(ax)
     geometry_axes(ax, dim)
     refresh_legend(ax)
+    describe(ax, hull_words(points, vertices), key=("hull", id(patch)))
     return HullArtists(patch=patch, vertices=vertices, ax=ax)
+
+
+def hull_words(points, vertices):
+    """The description of a convex hull: shaded, of how many points, with how many corners."""
+    if np.shape(points)[1] == 3:
+        return (f"the convex hull of {count_words(len(points), 'point')}, a see-through solid "
+                f"with {count_words(len(vertices), 'triangular face')}")
+    return (f"the convex hull of {count_words(len(points), 'point')}, shaded: a convex polygon "
+            f"with {count_words(len(vertices), 'corner')}")

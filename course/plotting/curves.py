@@ -15,6 +15,7 @@ from course.plotting.axes import (axes_for, draw_labels, geometry_axes, is_3d, a
                                   add_collection3d_fixed,
                                   move_labels, pad3, plot_points, refresh_legend, rescale_axes,
                                   set_line_points)
+from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import line_style, style
 
 def as_curve(curve, name="curve"):
@@ -106,6 +107,7 @@ class ControlGraphArtists:
         set_line_points(self.graph, points)
         if self.labels:
             self.labels = move_labels(self.ax, self.labels, points)
+        describe(self.ax, control_graph_words(points), key=("control graph", id(self)))
         return self
 
 
@@ -159,7 +161,34 @@ def plot_control_graph(points, ax=None, labels=None, legend=True):
     geometry_axes(ax, points.shape[1])
     if legend:
         add_legend(ax)
+    describe(ax, control_graph_words(points), key=("control graph", id(artists)))
     return artists
+
+
+def control_graph_words(points):
+    """"4 control points P_0 ... P_3 joined by their control graph", in the plane or space."""
+    count = len(points)
+    where = "in space" if np.shape(points)[1] == 3 else "in the plane"
+    return (f"{count_words(count, 'control point')} P_0 … P_{count - 1} {where}, joined in "
+            "order by their control graph")
+
+
+def curve_phrase(curve, control=True, graph=True, tangents=False):
+    """"a cubic Bézier curve with its 4 control points and control graph"."""
+    text = curve_words(curve)
+    points = control_points_of(curve)
+    shown = []
+    if points is not None and control:
+        shown.append(f"its {count_words(len(points), 'control point')}")
+    if points is not None and graph:
+        shown.append("control graph")
+    if tangents:
+        shown.append("tangent arrows")
+    if shown:
+        text += " with " + (", ".join(shown[:-1]) + " and " + shown[-1] if len(shown) > 1
+                            else shown[0])
+    lo, hi = curve.domain
+    return text + f", drawn for λ from {lo:.3g} to {hi:.3g}"
 
 
 @dataclass
@@ -223,6 +252,11 @@ class CurveArtists:
             _move_depth_cues(self, points, control)
         if rescale:
             rescale_axes(self.ax)
+        describe(self.ax, curve_phrase(curve, control=self.points is not None
+                                       and self.points.get_visible(),
+                                       graph=self.graph is not None and self.graph.get_visible(),
+                                       tangents=self.tangents is not None),
+                 key=("curve", id(self.curve)))
         return self
 
 
@@ -380,6 +414,11 @@ def plot_curve(curve, ax=None, samples=400, control_graph=True, control_points=T
     geometry_axes(ax, dim)
     if legend:
         add_legend(ax)
+    describe(ax, curve_phrase(curve, control=control is not None and bool(control_points),
+                              graph=control is not None and bool(control_graph),
+                              tangents=arrows is not None)
+             + ("; its shadow on the floor and drop lines show heights" if shadow is not None
+                else ""), key=("curve", id(line)))
     return CurveArtists(curve=line, points=marker, graph=graph, labels=texts, tangents=arrows,
                         lam=lam, ax=ax, tangent_scale=tangent_scale, shadow=shadow,
                         drops=drops, floor=floor)
@@ -418,6 +457,7 @@ class HighlightArtists:
             for band, (a, b) in zip(self.bands, pairs):
                 set_line_points(band, np.asarray(curve(np.linspace(a, b, self.samples)), dtype=float))
             self.intervals = pairs
+            describe(self.ax, _highlight_words(pairs), key=("highlight", id(self.ax)))
             return self
         for band in self.bands:
             band.remove()
@@ -464,6 +504,11 @@ def _as_intervals(curve, spans):
     return intervals
 
 
+def _highlight_words(intervals):
+    spans = ", ".join(f"[{a:.3g}, {b:.3g}]" for a, b in intervals)
+    return f"{count_words(len(intervals), 'highlighted span')} of the curve: λ in {spans}"
+
+
 def plot_highlight(curve, spans, ax=None, samples=60, label="highlighted spans"):
     """Highlight pieces of a curve, e.g. the knot spans one control point moves (7.5.2 d).
 
@@ -503,5 +548,6 @@ def plot_highlight(curve, spans, ax=None, samples=60, label="highlighted spans")
         bands.append(plot_points(ax, points, **line_style(
             "highlight", label=label if k == 0 else None)))
     refresh_legend(ax)
+    describe(ax, _highlight_words(intervals), key=("highlight", id(ax)))
     return HighlightArtists(bands=bands, intervals=intervals, ax=ax, samples=samples,
                             label=label)

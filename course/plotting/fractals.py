@@ -12,6 +12,7 @@ from course._validation import as_float_array, as_int, as_points, check_finite
 from course.plotting._fractal_base import (_UPDATERS, FractalArtists, _add_fill, _finish_fractal_geometry,
                                            _fractal_axes)
 from course.plotting.axes import add_legend, rescale_axes
+from course.plotting.describe import describe
 from course.plotting.heights import plot_height_field
 from course.plotting.styles import ROLE_STYLES, line_style, colormap, style
 
@@ -40,7 +41,7 @@ def plot_fractal_points(points, ax=None, size=None, color=None):
         kwargs["color"] = color
     line = ax.plot(points[:, 0], points[:, 1], rasterized=len(points) > 5000, **kwargs)[0]
     _finish_fractal_geometry(ax)
-    return FractalArtists(artist=line, kind="points", ax=ax)
+    return FractalArtists(artist=line, kind="points", ax=ax).described(points)
 
 
 def _update_points(artists, data, options):
@@ -82,7 +83,7 @@ def plot_fractal_polyline(points, ax=None, closed=False, fill=None, **line_kwarg
         patch = _add_fill(ax, points, "fractal_fill")
     _finish_fractal_geometry(ax)
     return FractalArtists(artist=line, kind="polyline", ax=ax, fill=patch,
-                          options=dict(closed=closed))
+                          options=dict(closed=closed)).described(points)
 
 
 
@@ -156,7 +157,7 @@ def plot_fractal_segments(segments, ax=None, max_width=5.0, cmap=None):
     ax.add_collection(collection)
     _finish_fractal_geometry(ax)
     return FractalArtists(artist=collection, kind="segments", ax=ax,
-                          options=dict(max_width=max_width))
+                          options=dict(max_width=max_width)).described(segments)
 
 
 def _update_segments(artists, data, options):
@@ -196,7 +197,7 @@ def plot_fractal_triangles(triangles, ax=None, **patch_kwargs):
     ax.add_collection(collection)
     ax.update_datalim(triangles.reshape(-1, 2))
     _finish_fractal_geometry(ax)
-    return FractalArtists(artist=collection, kind="triangles", ax=ax)
+    return FractalArtists(artist=collection, kind="triangles", ax=ax).described(triangles)
 
 
 def _update_triangles(artists, data, options):
@@ -250,7 +251,7 @@ def plot_fractal_intervals(intervals, ax=None, linewidth=9.0):
                                 colors=ROLE_STYLES["fractal_line"]["color"], capstyle="butt")
     ax.add_collection(collection)
     _interval_axes(ax, levels)
-    return FractalArtists(artist=collection, kind="intervals", ax=ax)
+    return FractalArtists(artist=collection, kind="intervals", ax=ax).described(levels)
 
 
 def _interval_axes(ax, levels):
@@ -300,7 +301,7 @@ def plot_fractal_circles(circles, ax=None, **kwargs):
                                    **options)
     ax.add_collection(collection)
     _circle_limits(ax, circles)
-    return FractalArtists(artist=collection, kind="circles", ax=ax)
+    return FractalArtists(artist=collection, kind="circles", ax=ax).described(circles)
 
 
 def _circle_limits(ax, circles):
@@ -440,7 +441,8 @@ def plot_escape_time(counts, xlim=(-2.0, 0.6), ylim=(-1.3, 1.3), ax=None, max_it
     ax.set_xlim(window[:2])
     ax.set_ylim(window[2:])
     return FractalArtists(artist=image, kind="escape", ax=ax, fill=shade,
-                          options=dict(xlim=window[:2], ylim=window[2:], max_iter=max_iter))
+                          options=dict(xlim=window[:2], ylim=window[2:],
+                                       max_iter=max_iter)).described(image_data)
 
 
 def _distance_shade(distance, image_data, window, pixels=2.0):
@@ -618,4 +620,7 @@ def plot_box_counting(result, counts=None, ax=None):
     ax.set_xlabel(r"$\log(1/\varepsilon)$")
     ax.set_ylabel(r"$\log N(\varepsilon)$")
     add_legend(ax)
+    describe(ax, f"a log-log plot of {len(x)} box counts, log N(ε) against log(1/ε), and the "
+             f"least-squares line through them, of slope D ≈ {slope:.3f} (the box-counting "
+             "dimension)")
     return data, fit

@@ -25,6 +25,7 @@ import numpy as np
 
 from course.geometry import curvature_vectors
 from course.plotting.axes import axes_for
+from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import style
 
 __all__ = ["CombArtists", "DerivativeArtists", "TubeArtists", "equal_3d", "plot_crossings",
@@ -72,6 +73,13 @@ class CombArtists:
         _, points, tips, _ = _comb_geometry(curve, self.per_span, self.scale)
         _set_teeth(self.teeth, points, tips)
         _set_line(self.tips, tips)
+        describe(self.tips.axes, _comb_words(curve, len(points)), key=("comb", id(self.tips)))
+        return self
+
+
+def _comb_words(curve, teeth):
+    return (f"the curvature comb of {curve_words(curve)}: {teeth} teeth along the curve, each "
+            "as long as the curvature there, their tips joined by a line")
 
 
 def _set_teeth(collection, points, tips):
@@ -126,6 +134,7 @@ def plot_curvature_comb(curve, ax=None, per_span=40, scale=None, label="curvatur
     tip_style.pop("solid_capstyle", None)
     tips_line = ax.plot(*tips.T, **tip_style)[0]
     ax.autoscale_view()
+    describe(ax, _comb_words(curve, len(points)), key=("comb", id(tips_line)))
     return CombArtists(teeth, tips_line, scale, per_span)
 
 
@@ -177,6 +186,9 @@ def plot_derivative(curve, nu=1, coordinate=0, ax=None, per_span=60, label=None,
             line_style, label=label if j == 0 else None))[0])
     ax.set_xlabel(r"$\lambda$")
     ax.set_ylabel(label)
+    of = f"derivative {nu} of " if nu else ""
+    describe(ax, f"the {'xyz'[coordinate]} coordinate of {of}{curve_words(curve)} plotted "
+             f"against λ, one line per span ({count_words(len(lines), 'span')})")
     return DerivativeArtists(lines, nu, coordinate, per_span)
 
 
@@ -225,6 +237,9 @@ def plot_tube(points, normals, binormals, ax=None, radius=0.2, sides=16,
                               linewidth=0, shade=True)
     stripe_points = np.asarray(points) + 1.05 * radius * np.asarray(normals)
     stripe = ax.plot(*stripe_points.T, **style("tangent", linewidth=3.0, label=label))[0]
+    describe(ax, f"a see-through tube of radius {radius:.3g} around a 3-D curve of "
+             f"{len(stripe_points)} points, with a stripe along its first normal that shows "
+             "how the frame twists")
     return TubeArtists(surface, stripe)
 
 
@@ -252,4 +267,5 @@ def plot_crossings(points, ax=None, label="crossings"):
                                                      np.ndim(points) > 1 else 2)
     ax = axes_for(ax, points.shape[1])
     marker = style("point", markersize=9, label=label, linestyle="none")
+    describe(ax, f"{count_words(len(points), 'crossing point')} marked as yellow dots")
     return ax.plot(*points.T, **marker)[0]

@@ -69,7 +69,7 @@ def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
         ax.set_ylim(floor, None)
         ax.set_xlim(x0, x1)
         return FractalArtists(artist=line, kind="profile", ax=ax, fill=ground,
-                              options=dict(extent=(x0, x1), base=base))
+                              options=dict(extent=(x0, x1), base=base)).described(heights)
     x0, x1, y0, y1 = (0.0, 1.0, 0.0, 1.0) if extent is None else map(float, extent)
     if view is None:
         view = "surface" if ax is None or is_3d(ax) else "image"
@@ -87,7 +87,8 @@ def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
         ax.grid(False)
         ax.set_xlabel("$x$")
         ax.set_ylabel("$y$")
-        return FractalArtists(artist=image, kind="terrain", ax=ax, fill=relief, options=options)
+        return FractalArtists(artist=image, kind="terrain", ax=ax, fill=relief,
+                              options=options).described(heights)
     ax = axes_for(ax, 3)
     surface = _terrain_surface(ax, heights, options["extent"])
     ax.set_xlabel("$x$")
@@ -97,7 +98,7 @@ def plot_height_field(heights, ax=None, extent=None, view=None, base=None):
     from matplotlib.ticker import MaxNLocator
 
     ax.zaxis.set_major_locator(MaxNLocator(4, steps=[1, 2, 5, 10]))
-    return FractalArtists(artist=surface, kind="terrain", ax=ax, options=options)
+    return FractalArtists(artist=surface, kind="terrain", ax=ax, options=options).described(heights)
 
 
 def _light():

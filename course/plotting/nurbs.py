@@ -12,10 +12,11 @@ import numpy as np
 
 from course._validation import as_points, as_single_parameter
 from course.plotting.axes import (axes_for, geometry_axes, add_legend,
-                                  plot_points, relabel_legend, tidy_axes, new_axes, check_ax,
-                                  set_line_points)
+                                  line_points, plot_points, relabel_legend, tidy_axes, new_axes,
+                                  check_ax, set_line_points)
 from course.plotting.constructions import LevelPyramidArtists, _draw_pyramid
 from course.plotting.curves import as_samples, draw_control, curve_domain
+from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import BASIS_COLORS, _C, line_style, style
 
 __all__ = ["BezierPiecesArtists", "DeBoorArtists", "FitArtists", "RefinementArtists",
@@ -60,6 +61,7 @@ class DeBoorArtists(LevelPyramidArtists):
     """
 
     active: object = None
+    construction = "de Boor's algorithm"
 
     def update(self, curve, lam):
         """Redraw the pyramid for ``curve`` at ``lam`` (the same order)."""
@@ -115,7 +117,8 @@ def plot_de_boor(curve, lam, ax=None, show_curve=True, labels=None, legend=True,
             label=f"the d = {len(levels)} points acting on λ"))
 
     drawn, active = _draw_pyramid(ax, curve, levels, points, lam, curve_domain(curve),
-                                  show_curve, labels, legend, samples, before_levels=acting)
+                                  show_curve, labels, legend, samples, before_levels=acting,
+                                  construction="de Boor's algorithm")
     return DeBoorArtists(active=active, **drawn)
 
 
@@ -157,7 +160,14 @@ class RefinementArtists:
             old, new = line.get_label(), f"{when}: {count} points"
             line.set_label(new)
             relabel_legend(self.ax, old, new)
+        describe(self.ax, _refinement_words(curve, refined), key=("refinement", id(self.ax)))
         return self
+
+
+def _refinement_words(curve, refined):
+    return (f"{curve_words(curve)} with its control graph before knot insertion "
+            f"({count_words(len(curve.control_points), 'point')}, grey dashed) and after it "
+            f"({count_words(len(refined.control_points), 'point')}, green, closer to the curve)")
 
 
 def plot_refinement(curve, refined, ax=None, legend=True, samples=400):
@@ -197,6 +207,7 @@ def plot_refinement(curve, refined, ax=None, legend=True, samples=400):
     geometry_axes(ax, old.shape[1])
     if legend:
         add_legend(ax)
+    describe(ax, _refinement_words(curve, refined), key=("refinement", id(ax)))
     return RefinementArtists(curve=line, old_points=old_points, old_graph=old_graph,
                              new_points=new_points, new_graph=new_graph, ax=ax, samples=samples)
 
@@ -253,6 +264,10 @@ def plot_bezier_pieces(curve, ax=None, legend=True, samples=80):
     geometry_axes(ax, dim)
     if legend:
         add_legend(ax, fontsize=8)
+    describe(ax, f"{count_words(len(pieces), 'Bézier piece')} of "
+             + (curve_words(curve) if hasattr(curve, "to_bezier") else "a piecewise curve")
+             + ", each piece and its control graph in its own colour, with the "
+             f"{count_words(len(ends), 'joint')} between pieces marked")
     return BezierPiecesArtists(graphs=graphs, curves=curves, joints=joints, ax=ax)
 
 
@@ -280,7 +295,14 @@ class WeightArtists:
         for text, point, w in zip(self.texts, points, curve.weights):
             text.set_position(point[:2])
             text.set_text(_weight_text(w))
+        describe(self.ax, _weight_words(curve), key=("weights", id(self.ax)))
         return self
+
+
+def _weight_words(curve):
+    weights = ", ".join(f"{w:.3g}" for w in curve.weights)
+    return (f"{curve_words(curve)} with its {count_words(len(curve.weights), 'control point')} "
+            f"and control graph, each point labelled with its weight w (weights {weights})")
 
 
 def _weight_text(w):
@@ -312,6 +334,7 @@ def plot_weights(curve, ax=None, legend=True, samples=400):
     geometry_axes(ax, 2)
     if legend:
         add_legend(ax)
+    describe(ax, _weight_words(curve), key=("weights", id(ax)))
     return WeightArtists(curve=line, points=control.points, graph=control.graph, texts=texts,
                          ax=ax, samples=samples)
 
@@ -361,6 +384,9 @@ def plot_radius_error(curves, center, radius, labels=None, ax=None, samples=4000
     ax.set_xlim(0, 360)
     ax.axhline(np.finfo(float).eps * radius, **style("knot_guides", label="machine ε · r"))
     add_legend(ax)
+    describe(ax, "a log-scale plot of how far each curve strays from the circle of radius "
+             f"{radius:.3g}, the largest | |P(λ) − c| − r | in each degree of angle from 0 to "
+             f"360°, for {', '.join(labels)}; a grey line marks machine ε · r")
     return lines
 
 
@@ -390,7 +416,14 @@ class FitArtists:
         new = _fit_label(len(points))
         self.points.set_label(new)
         relabel_legend(self.ax, old, new)
+        describe(self.ax, _fit_words(len(line_points(self.data)), curve), key=("fit", id(self.ax)))
         return self
+
+
+def _fit_words(count, curve):
+    return (f"{count_words(count, 'data point')} as black dots and {curve_words(curve)} fitted "
+            f"to them, with its {count_words(len(curve.control_points), 'control point')} and "
+            "control graph")
 
 
 def _fit_label(count):
@@ -427,5 +460,6 @@ def plot_fit(data, curve, ax=None, legend=True, samples=1000):
     geometry_axes(ax, data.shape[1])
     if legend:
         add_legend(ax)
+    describe(ax, _fit_words(len(data), curve), key=("fit", id(ax)))
     return FitArtists(data=dots, curve=line, points=markers, graph=graph, ax=ax,
                       samples=samples)

@@ -202,6 +202,10 @@ def _retina_inline():
 
         set_matplotlib_formats("retina")
         shell._course_retina = True
+        # The retina printer replaced the one that adds each figure's description.
+        from course.plotting.describe import install_alt_text
+
+        install_alt_text(shell)
     except Exception:  # noqa: BLE001 - a front end without the inline backend: nothing to do
         return
 

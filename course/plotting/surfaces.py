@@ -7,6 +7,7 @@ import numpy as np
 from course.plotting.axes import (add_collection3d_fixed, axes_for, is_3d, add_legend, plot_points, fit_3d_box,
                                   set_line_points)
 from course.plotting.curves import as_samples
+from course.plotting.describe import describe, surface_words
 from course.plotting.styles import line_style, style
 
 def _surface_mesh(surface, samples):
@@ -147,5 +148,6 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
     fit_3d_box(ax, everything.min(axis=0), everything.max(axis=0))
     if legend and control_net:
         add_legend(ax)
+    describe(ax, surface_words(surface, control_net), key=("surface", id(ax)))
     return SurfaceArtists(surface=patch, net=net, points=markers, mesh=mesh, ax=ax,
                           samples=samples, surface_kwargs=kwargs)
