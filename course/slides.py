@@ -38,15 +38,18 @@ of their full size, with every answer closed and again with every answer opened)
 An author can force a break with the usual ``slideshow.slide_type`` ("subslide"), or keep
 a cell with the one before it with the tag ``keep-with-previous``.
 
-Offline lecture halls: ``--reveal-prefix DIR`` makes the decks load reveal.js (and the
-speaker-notes plugin) from a local copy, the ``reveal.js`` package of the npm registry.
-nbconvert's template also loads require.js (without which reveal.js never starts), jQuery
-and MathJax (for the lessons' formulas) from a CDN; the decks take them from the same
-``node_modules`` folder as reveal.js, so nothing is fetched from the network::
+Offline by default. ``python -m course slides`` copies what the decks load (reveal.js and
+its speaker-notes plugin, require.js, jQuery and the parts of MathJax 2 the formulas need)
+into ``OUT/vendor/`` from a local copy of the npm packages, so the output folder works with
+no network at build or view time, from a USB stick too. The copy is looked for in
+``$COURSE_REVEAL_DIR``, then ``build/vendor/node_modules/reveal.js``; without one the
+command stops and prints the npm command that makes it (it never falls back to a CDN)::
 
     npm install --prefix build/vendor reveal.js@4 requirejs@2 jquery@2 mathjax@2
-    python -m course slides --execute --reveal-prefix build/vendor/node_modules/reveal.js
+    python -m course slides --execute
 
+``--reveal-prefix DIR`` refers the decks to another local copy (by a relative path, without
+copying), and ``--reveal-prefix https://...`` to a CDN, for those who want one.
 nbconvert's template is written for reveal.js 4 and MathJax 2, hence the versions.
 """
 
@@ -85,8 +88,16 @@ NPM_COMMAND = "npm install --prefix build/vendor reveal.js@4 requirejs@2 jquery@
 #: The course's deck template (nbconvert's reveal template without the MermaidJS import).
 TEMPLATES = pathlib.Path(__file__).resolve().parent / "templates"
 
-#: Where reveal.js comes from without --reveal-prefix (nbconvert's own default).
+#: Where reveal.js comes from for ``build_deck(reveal_prefix=None)`` (nbconvert's default).
 REVEAL_CDN = "https://unpkg.com/reveal.js@4.0.2"
+
+#: What is copied into ``OUT/vendor`` (paths inside node_modules): the deck's scripts, its
+#: theme and fonts, and the parts of MathJax 2 that CommonHTML output of TeX loads.
+VENDORED = ("reveal.js/dist", "reveal.js/plugin/notes", "requirejs/require.js",
+            "jquery/dist/jquery.min.js", "mathjax/MathJax.js",
+            "mathjax/config/TeX-AMS_CHTML-full.js", "mathjax/extensions",
+            "mathjax/jax/input/TeX", "mathjax/jax/output/CommonHTML", "mathjax/jax/element",
+            "mathjax/localization/en", "mathjax/fonts/HTML-CSS/TeX/woff")
 
 _REMOVED_TAGS = {"solution", "setup", "remove-cell"}
 
@@ -171,6 +182,46 @@ def check_reveal_prefix(directory):
     return path
 
 
+def find_reveal(directory=None):
+    """The local reveal.js copy to vendor: ``directory``, ``$COURSE_REVEAL_DIR`` or the default.
+
+    Raises SlidesError, naming the npm command that makes one, when there is none.
+    """
+    default = ROOT / "build" / "vendor" / "node_modules" / "reveal.js"
+    candidates = [directory] if directory is not None else [
+        os.environ.get("COURSE_REVEAL_DIR"), default]
+    for candidate in candidates:
+        if candidate and (pathlib.Path(candidate) / REVEAL_FILES[0]).is_file():
+            return check_reveal_prefix(candidate)
+    raise SlidesError(
+        "no local reveal.js to copy into the decks' folder (looked in $COURSE_REVEAL_DIR and "
+        f"{default}). The decks must work offline; get a local copy once with "
+        f"`{NPM_COMMAND}` (or pass --reveal-prefix https://... to load reveal.js from a CDN)")
+
+
+def vendor_reveal(reveal_dir, out_dir):
+    """Copy what the decks load from ``reveal_dir``'s node_modules into ``out_dir/vendor``.
+
+    Returns the vendored reveal.js folder, for :func:`build_deck`'s ``reveal_prefix``.
+    """
+    import shutil
+
+    modules = pathlib.Path(os.path.abspath(check_reveal_prefix(reveal_dir))).parent
+    vendor = pathlib.Path(out_dir) / "vendor"
+    for part in VENDORED:
+        origin, target = modules / part, vendor / part
+        if origin.is_dir():
+            shutil.copytree(origin, target, dirs_exist_ok=True)
+        elif origin.is_file():
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(origin, target)
+    return vendor / "reveal.js"
+
+
+def _is_url(prefix):
+    return isinstance(prefix, str) and prefix.startswith(("http://", "https://"))
+
+
 def _exporter(reveal_prefix, out_dir):
     from nbconvert import SlidesExporter
 
@@ -182,8 +233,9 @@ def _exporter(reveal_prefix, out_dir):
     config.TagRemovePreprocessor.remove_input_tags = {OUTPUT_ONLY_TAG}
     exporter = SlidesExporter(config=config, extra_template_basedirs=[str(TEMPLATES)],
                               template_name="course_reveal", reveal_theme="white")
-    if reveal_prefix is None:
-        exporter.reveal_url_prefix = REVEAL_CDN
+    if reveal_prefix is None or _is_url(reveal_prefix):
+        exporter.reveal_url_prefix = (REVEAL_CDN if reveal_prefix is None
+                                      else reveal_prefix.rstrip("/"))
         return exporter
     # abspath, not resolve(): a linked node_modules folder must stay where it is linked.
     prefix = os.path.abspath(check_reveal_prefix(reveal_prefix))
@@ -205,8 +257,10 @@ def build_deck(path, out_dir, execute=False, reveal_prefix=None, timeout=180, no
         The folder for ``<name>.slides.html`` (created if needed).
     execute : bool
         Run the notebook in a fresh kernel first, so figures are in the slides.
-    reveal_prefix : path-like, optional
-        A local reveal.js copy; the deck refers to it by a path relative to ``out_dir``.
+    reveal_prefix : path-like or str, optional
+        A local reveal.js copy, which the deck refers to by a path relative to ``out_dir``,
+        or an ``https://`` URL; None loads it from nbconvert's CDN (the command line
+        vendors a local copy instead, :func:`vendor_reveal`).
     notebook : nbformat.NotebookNode, optional
         The notebook's content, if already read (and perhaps executed).
     """
@@ -220,9 +274,18 @@ def build_deck(path, out_dir, execute=False, reveal_prefix=None, timeout=180, no
     if notebook is None:
         notebook = nbformat.read(path, as_version=4)
     if execute:
+        import nbformat.v4
+
         from course.notebook_tools import execute as run
 
-        run(notebook, path, timeout=timeout)
+        # Every figure the lesson shows then carries its description as its alt text.
+        notebook.cells.insert(0, nbformat.v4.new_code_cell(
+            "import course.plotting as _course_plotting\n"
+            "_course_plotting.install_alt_text(get_ipython())\ndel _course_plotting"))
+        try:
+            run(notebook, path, timeout=timeout)
+        finally:
+            del notebook.cells[0]
     exporter = _exporter(reveal_prefix, out_dir)
     body, _ = exporter.from_notebook_node(nbformat.from_dict(prepare(notebook)))
     target = out_dir / f"{path.stem}.slides.html"
@@ -234,7 +297,7 @@ def build_decks(paths, out_dir, execute=False, reveal_prefix=None, timeout=180, 
     """Build several decks, running up to ``jobs`` notebooks at once; return their paths."""
     from concurrent.futures import ThreadPoolExecutor
 
-    if reveal_prefix is not None:
+    if reveal_prefix is not None and not _is_url(reveal_prefix):
         check_reveal_prefix(reveal_prefix)
     with ThreadPoolExecutor(max(1, int(jobs))) as pool:
         return list(pool.map(lambda name: build_deck(name, out_dir, execute=execute,
@@ -372,8 +435,10 @@ def main_slides(argv=None):
                         help="folder for the decks (default build/slides)")
     parser.add_argument("--execute", action="store_true",
                         help="run each notebook first so its figures are in the slides")
-    parser.add_argument("--reveal-prefix", metavar="DIR",
-                        help="a local reveal.js copy (npm package reveal.js@4) for offline use")
+    parser.add_argument("--reveal-prefix", metavar="DIR|URL",
+                        help="refer the decks to this reveal.js (a local copy, or an https:// "
+                             "CDN) instead of copying build/vendor/node_modules/reveal.js "
+                             "into DIR/vendor (the default, which works offline)")
     parser.add_argument("--contact-sheet", action="store_true",
                         help="also write <DIR>/<deck>.contact.png: every slide as a thumbnail "
                              "(needs Chromium, Playwright and --reveal-prefix, or the copy in "
@@ -388,25 +453,33 @@ def main_slides(argv=None):
     if args.jobs < 1:
         parser.error("--jobs must be at least 1")
     reveal_prefix = args.reveal_prefix
-    default_copy = ROOT / "build" / "vendor" / "node_modules" / "reveal.js"
-    if args.contact_sheet and reveal_prefix is None and (default_copy / REVEAL_FILES[0]).is_file():
-        reveal_prefix = default_copy
     try:
+        if reveal_prefix is None:
+            reveal_prefix = find_reveal()
+            vendored = True
+        else:
+            vendored = False
         if args.contact_sheet:
-            if reveal_prefix is None:
-                raise SlidesError("--contact-sheet renders the decks offline: pass --reveal-prefix "
-                                  f"(get a copy with `{NPM_COMMAND}`)")
+            if _is_url(reveal_prefix):
+                raise SlidesError("--contact-sheet renders the decks offline: leave out "
+                                  f"--reveal-prefix (get a copy with `{NPM_COMMAND}`)")
             chromium_path()
         missing = [name for name in notebooks if not pathlib.Path(name).is_file()]
         if missing:
             raise SlidesError(f"NOTEBOOK {missing[0]}: no such notebook")
+        if vendored:
+            reveal_prefix = vendor_reveal(reveal_prefix, args.out)
         decks = build_decks(notebooks, args.out, execute=args.execute,
                             reveal_prefix=reveal_prefix, jobs=args.jobs)
         for target in decks:
-            print(f"wrote {target}")
+            print(f"wrote {pathlib.Path(target).resolve()}")
         if args.contact_sheet:
             for sheet in contact_sheets(decks, args.out):
-                print(f"wrote {sheet}")
+                print(f"wrote {pathlib.Path(sheet).resolve()}")
+        where = pathlib.Path(args.out).resolve()
+        print(f"{len(decks)} deck(s) in {where}"
+              + (f" (reveal.js, MathJax and the theme copied into {where / 'vendor'}; the "
+                 "folder works offline)" if vendored else f" (reveal.js from {reveal_prefix})"))
     except SlidesError as exc:
         print(f"python -m course slides: {exc}", file=sys.stderr)
         return 2

@@ -370,5 +370,60 @@ def test_contact_sheet_needs_a_local_reveal(tmp_path, capsys, monkeypatch):
 
     monkeypatch.setattr(slides, "ROOT", tmp_path)  # no build/vendor copy there
     lesson = LESSONS[0]
+    monkeypatch.delenv("COURSE_REVEAL_DIR", raising=False)
     assert main(["slides", str(lesson), "--out", str(tmp_path), "--contact-sheet"]) == 2
-    assert "--reveal-prefix" in capsys.readouterr().err
+    assert "npm install" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------------ offline by default
+
+
+def test_slides_without_a_prefix_vendor_a_local_copy_into_the_output(tmp_path, monkeypatch,
+                                                                      capsys):
+    import course.slides as slides
+
+    modules = tmp_path / "node_modules"
+    fake_reveal(modules)
+    monkeypatch.setenv("COURSE_REVEAL_DIR", str(modules / "reveal.js"))
+    monkeypatch.setattr(slides, "ROOT", tmp_path / "elsewhere")
+    out = tmp_path / "decks"
+    assert main(["slides", str(LESSONS[0]), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    deck = out / f"{LESSONS[0].stem}.slides.html"
+    assert str(deck.resolve()) in printed and "works offline" in printed
+    text = deck.read_text()
+    assert '"vendor/reveal.js/dist/reveal.js"' in text and 'src="vendor/requirejs/require.js"' in text
+    assert not re.findall(r'(?:src|href)="https?://', text)
+    for name in ("reveal.js/dist/reveal.js", "reveal.js/plugin/notes/notes.js",
+                 "requirejs/require.js", "jquery/dist/jquery.min.js", "mathjax/MathJax.js"):
+        assert (out / "vendor" / name).is_file(), name
+
+
+def test_slides_without_any_local_copy_stop_and_say_how_to_get_one(tmp_path, monkeypatch,
+                                                                   capsys):
+    import course.slides as slides
+
+    monkeypatch.delenv("COURSE_REVEAL_DIR", raising=False)
+    monkeypatch.setattr(slides, "ROOT", tmp_path)
+    assert main(["slides", str(LESSONS[0]), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "npm install --prefix build/vendor reveal.js@4" in err and "offline" in err
+    assert not (tmp_path / "o" / f"{LESSONS[0].stem}.slides.html").exists()
+
+
+def test_a_cdn_prefix_is_still_possible(teaching_notebook, tmp_path):
+    deck = build_deck(teaching_notebook, tmp_path, reveal_prefix="https://cdn.example/reveal.js@4/")
+    assert '"https://cdn.example/reveal.js@4/dist/reveal.js"' in deck.read_text()
+
+
+def test_every_figure_of_a_deck_has_its_description_as_alt(tmp_path):
+    lesson = ROOT / "notebooks" / "04-bezier-curves.ipynb"
+    deck = build_deck(lesson, tmp_path, execute=True).read_text()
+    images = re.findall(r"<img\b[^>]*>", deck)
+    assert images, "the executed lesson shows figures"
+    for tag in images:
+        alt = re.search(r'\balt="([^"]*)"', tag)
+        assert alt, f"an image without alt: {tag[:120]}"
+        text = html.unescape(alt[1]).strip()
+        assert len(text) > 20 and not re.search(r"\.(png|jpe?g|svg)$|^[0-9a-f]{16,}", text), text
+    assert any("control point" in html.unescape(tag) for tag in images)
