@@ -34,6 +34,8 @@ from course.book.pages import (BookError, check_published, glossary_markdown,
                                title, with_download_box, WIDGET_VIEW)
 
 TEMPLATE = pathlib.Path(__file__).resolve().parent.parent / "templates" / "book"
+#: The course's versions of theme templates (Sphinx ``templates_path``): accessible buttons.
+THEME_TEMPLATES = TEMPLATE.parent / "book_templates"
 #: Where the MathJax 3 copy comes from: the npm package ``mathjax@3`` installed under the
 #: alias ``mathjax3`` (the slides keep ``mathjax@2`` under its own name in the same folder).
 MATHJAX_DIR = ROOT / "build" / "vendor" / "node_modules" / "mathjax3"
@@ -100,7 +102,10 @@ def execute_lesson(path, timeout=300):
     hook = nbformat.v4.new_code_cell(
         "from course.book.frames import install as _course_book_install\n"
         f"_course_book_install(get_ipython(), {_local_control_sources(notebook)!r})\n"
-        "del _course_book_install")
+        "del _course_book_install\n"
+        # Every figure then carries its description as the PNG's alt metadata.
+        "import course.plotting as _course_plotting\n"
+        "_course_plotting.install_alt_text(get_ipython())\ndel _course_plotting")
     notebook.cells.insert(0, hook)
     env = {"MPLBACKEND": os.environ.pop("MPLBACKEND", None)}
     try:
@@ -279,6 +284,62 @@ def staticize(notebook, stem, static_dir, download):
     return count
 
 
+# --------------------------------------------------------------------------- figures
+
+#: matplotlib's own text/plain of a figure, which says nothing about what it shows.
+_BARE_FIGURE = re.compile(r"<Figure size [^>]*>")
+
+#: The alternative text of a figure that came without a description (counted and logged).
+NO_DESCRIPTION = "A figure drawn by the code above (no description was recorded)"
+
+
+def figure_alt(output, mime):
+    """The alternative text of an image output: its ``alt`` metadata, else its text/plain.
+
+    Returns None when neither says anything (matplotlib's bare ``<Figure size ...>``).
+    """
+    alt = (output.get("metadata", {}).get(mime) or {}).get("alt")
+    if not alt:
+        text = output.get("data", {}).get("text/plain", "")
+        text = "".join(text) if isinstance(text, list) else text
+        alt = None if not text.strip() or _BARE_FIGURE.fullmatch(text.strip()) else text
+    return " ".join(alt.split()) if alt else None
+
+
+def describe_images(notebook, stem, static_dir):
+    """Write each image output as a file and show it as ``<img alt=...>``; return the count
+    of images that had no description.
+
+    MyST-NB names an image output's file by its hash and writes that as the ``alt`` of the
+    ``<img>``; here the description the plotting functions recorded becomes the ``alt``.
+    """
+    static_dir.mkdir(parents=True, exist_ok=True)
+    undescribed = 0
+    for cell in notebook["cells"]:
+        for k, output in enumerate(cell.get("outputs", [])):
+            data = output.get("data", {})
+            mime = next((m for m in ("image/png", "image/jpeg") if m in data), None)
+            if mime is None or "text/html" in data:
+                continue
+            raw = data[mime]
+            raw = "".join(raw) if isinstance(raw, list) else raw
+            content = base64.b64decode(raw)
+            name = f"{stem}-{hashlib.sha256(content).hexdigest()[:16]}." + mime.split("/")[1]
+            (static_dir / name).write_bytes(content)
+            alt = figure_alt(output, mime)
+            if alt is None:
+                undescribed += 1
+                alt = NO_DESCRIPTION
+            size = output.get("metadata", {}).get(mime) or {}
+            width = f' width="{int(size["width"])}"' if "width" in size else ""
+            cell["outputs"][k] = {
+                "output_type": "display_data", "metadata": {},
+                "data": {"text/html": f'<figure class="course-figure"><img '
+                                      f'src="../_static/figures/{name}"{width} '
+                                      f'alt="{html.escape(alt, quote=True)}"></figure>'}}
+    return undescribed
+
+
 # --------------------------------------------------------------------------- the book
 
 def _config(mathjax):
@@ -287,7 +348,7 @@ def _config(mathjax):
         "author": "curves-course",
         "copyright": "the curves-course authors",
         "only_build_toc_files": True,
-        "exclude_patterns": ["_build", "_extra", STATIC, "**.ipynb_checkpoints"],
+        "exclude_patterns": ["_build", "_extra", "_templates", STATIC, "**.ipynb_checkpoints"],
         "execute": {"execute_notebooks": "off"},
         "parse": {"myst_enable_extensions": ["colon_fence", "dollarmath", "amsmath",
                                              "substitution", "tasklist", "html_image"],
@@ -314,6 +375,7 @@ def _config(mathjax):
             # Not "_static": Jupyter Book would add every .js file there (all of MathJax's
             # components) to every page.
             "html_static_path": [STATIC],
+            "templates_path": ["_templates"],
             "html_extra_path": ["_extra"],
             "html_context": {"default_mode": "light"},
             "html_favicon": f"{STATIC}/favicon.svg",
@@ -349,7 +411,10 @@ def _yaml(data):
 
 
 def write_source(src, lessons, exercises, mathjax, executed=None):
-    """Write the Jupyter Book source folder; return {stem: static explorers on its page}."""
+    """Write the Jupyter Book source folder.
+
+    Returns ``({stem: static explorers on its page}, {stem: figures without a description})``.
+    """
     import nbformat
 
     src = pathlib.Path(src)
@@ -358,6 +423,7 @@ def write_source(src, lessons, exercises, mathjax, executed=None):
     (src / "notebooks").mkdir(parents=True)
     (src / "exercises").mkdir()
     shutil.copytree(TEMPLATE, src / STATIC)
+    shutil.copytree(THEME_TEMPLATES, src / "_templates")
     vendor = src / STATIC / "mathjax"
     for part in MATHJAX_PARTS:
         origin = mathjax / part
@@ -370,11 +436,12 @@ def write_source(src, lessons, exercises, mathjax, executed=None):
         (src / "_extra" / "files" / kind).mkdir(parents=True)
         for path in paths:
             shutil.copy2(path, src / "_extra" / "files" / kind / path.name)
-    counts, loaded = {}, []
+    counts, loaded, undescribed = {}, [], {}
     for path in lessons:
         notebook = (executed or {}).get(path) or json.loads(path.read_text(encoding="utf-8"))
         page = prepare_lesson(notebook)
         counts[path.stem] = staticize(page, path.stem, src / STATIC / "explorers", path.name)
+        undescribed[path.stem] = describe_images(page, path.stem, src / STATIC / "figures")
         page = with_download_box(page, "notebooks", path.name)
         check_published(page, f"notebooks/{path.name}")
         nbformat.write(nbformat.from_dict(page), src / "notebooks" / path.name)
@@ -383,13 +450,27 @@ def write_source(src, lessons, exercises, mathjax, executed=None):
     for path in exercises:
         page = with_download_box(prepare_exercise(json.loads(path.read_text("utf-8"))),
                                  "exercises", path.name)
+        undescribed[path.stem] = describe_images(page, path.stem, src / STATIC / "figures")
         nbformat.write(nbformat.from_dict(page), src / "exercises" / path.name)
         exercise_pages.append((path.stem, page))
     (src / "index.md").write_text(landing_markdown(loaded, exercise_pages), encoding="utf-8")
     (src / "glossary.md").write_text(glossary_markdown(loaded), encoding="utf-8")
     (src / "_config.yml").write_text(_yaml(_config("mathjax")), encoding="utf-8")
     (src / "_toc.yml").write_text(_yaml(_toc(lessons, exercises)), encoding="utf-8")
-    return counts
+    return counts, {stem: n for stem, n in undescribed.items() if n}
+
+
+#: MyST-NB's folded code cells: a <summary> named "Toggle hidden content" that shows
+#: "Show code cell source". The name must hold the visible text (WCAG 2.5.3), so the
+#: summary is named by what it shows.
+_TOGGLE_SUMMARY = '<summary aria-label="Toggle hidden content">'
+
+
+def accessible_names(page):
+    """Name MyST-NB's folded cells by their visible text in the built ``page`` (in place)."""
+    text = page.read_text(encoding="utf-8")
+    if _TOGGLE_SUMMARY in text:
+        page.write_text(text.replace(_TOGGLE_SUMMARY, "<summary>"), encoding="utf-8")
 
 
 def build(out="build/book", execute=False, root=ROOT, mathjax=None, cache_dir=CACHE_DIR,
@@ -417,7 +498,9 @@ def build(out="build/book", execute=False, root=ROOT, mathjax=None, cache_dir=CA
         raise BookError(f"no lessons: {root / 'notebooks'} holds no .ipynb")
     executed = executed_lessons(lessons, cache_dir, jobs, log) if execute else None
     work = out.parent / (out.name + ".work")
-    counts = write_source(work / "src", lessons, exercises, mathjax, executed)
+    counts, undescribed = write_source(work / "src", lessons, exercises, mathjax, executed)
+    for stem, count in undescribed.items():
+        log(f"{stem}: {count} figure(s) without a description (alt: {NO_DESCRIPTION!r})")
     command = [sys.executable, "-c", "import sys; from jupyter_book.cli.main import main; "
                "sys.argv[0] = 'jupyter-book'; sys.exit(main())", "build", str(work / "src"),
                "--path-output", str(work), "--builder", "html", "--all", "-q"]
@@ -437,7 +520,10 @@ def build(out="build/book", execute=False, root=ROOT, mathjax=None, cache_dir=CA
             path.unlink()
     for source_map in out.rglob("*.map"):  # the theme's source maps, for its developers
         source_map.unlink()
+    for page in out.rglob("*.html"):
+        accessible_names(page)
     size = sum(p.stat().st_size for p in out.rglob("*") if p.is_file())
     return {"out": out, "lessons": [p.stem for p in lessons],
             "exercises": [p.stem for p in exercises], "explorers": counts, "bytes": size,
+            "undescribed": undescribed,
             "seconds": time.monotonic() - started, "warnings": result.stderr.strip()}

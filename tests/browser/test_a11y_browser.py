@@ -1,0 +1,219 @@
+"""Accessibility in Chromium: axe-core's WCAG 2.1 A/AA rules on every page and every slide,
+and a real description as the alternative text of every image.
+
+A small site (a Bézier lesson, the fractals lesson, the glossary, the landing page, search
+and one exercise page; ``COURSE_A11Y_ALL_LESSONS=1`` takes every lesson) is built with
+``execute=True`` (lessons come from ``build/book-cache`` when unchanged), and the same
+executed lessons are turned into decks by ``python -m course slides``, which copies
+reveal.js into the decks' folder. axe-core comes from the npm registry
+(``build/vendor/node_modules/axe-core``, beside reveal.js). Without Chromium, Playwright,
+the ``book`` extra, MathJax 3, reveal.js or axe-core the tests skip with the reason;
+``COURSE_REQUIRE_BROWSER=1`` (CI) makes that a failure.
+"""
+
+import html
+import os
+import re
+
+import pytest
+
+from tests.browser.conftest import REVEAL_DIR, ROOT, serve, unavailable
+
+AXE = REVEAL_DIR.parent / "axe-core" / "axe.min.js"
+LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+SMALL = ("04-bezier-curves", "11-fractals")
+LOAD_TIMEOUT = 30_000
+TYPESET_TIMEOUT = 30_000
+
+#: The WCAG 2.1 A and AA rules, as the issue asks.
+AXE_RUN = """async (context) => {
+    const result = await axe.run(context || document, {
+        runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']},
+        resultTypes: ['violations']});
+    return result.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
+        nodes: v.nodes.slice(0, 4).map(n => n.target.join(' ') + ' :: ' + n.html.slice(0, 140)),
+        count: v.nodes.length}));
+}"""
+
+#: Every <img>'s alt (null when there is none) and source.
+IMAGES = """() => [...document.querySelectorAll('img')].map(i => ({
+    alt: i.getAttribute('alt'), src: (i.getAttribute('src') || '').slice(0, 80)}))"""
+
+#: An alternative text that is a file name, a path, a hash or a placeholder.
+NOT_A_DESCRIPTION = re.compile(
+    r"(?:^|/)[\w.-]+\.(?:png|jpe?g|gif|svg|webp)$|^[0-9a-f]{12,}|^\.\./|^_images|"
+    r"^(?:image|figure|img|no description.*)$", re.IGNORECASE)
+
+
+def bad_alt(alt):
+    """Why ``alt`` is not a description of a figure, or None when it is one."""
+    if alt is None:
+        return "no alt attribute"
+    text = " ".join(html.unescape(alt).split())
+    if not text:
+        return "an empty alt"
+    if NOT_A_DESCRIPTION.search(text):
+        return f"a file name or placeholder: {text[:80]!r}"
+    if len(text.split()) < 4:
+        return f"too short to describe a figure: {text!r}"
+    return None
+
+
+def test_bad_alt_tells_a_file_name_from_a_description():
+    assert bad_alt("../_images/3fd7a9c2b1e0f4d5.png")
+    assert bad_alt("3fd7a9c2b1e0f4d5a6b7.png")
+    assert bad_alt("") and bad_alt(None) and bad_alt("Figure")
+    assert bad_alt("No description has been provided for this image")
+    assert bad_alt(None if False else "plot.png")
+    assert bad_alt("A cubic Bézier curve with its 4 control points and control graph.") is None
+
+
+def _axe_ready(browser):
+    if not AXE.is_file():
+        unavailable(f"no axe-core at {AXE} (npm install --prefix build/vendor axe-core)")
+    return AXE.read_text(encoding="utf-8")
+
+
+@pytest.fixture(scope="module")
+def axe_source(browser):
+    return _axe_ready(browser)
+
+
+@pytest.fixture(scope="module")
+def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
+    """(site URL, site folder, decks URL, deck names) for the small course."""
+    try:
+        import jupyter_book  # noqa: F401
+    except ImportError:
+        unavailable("Jupyter Book is not installed (python -m pip install -e '.[book]')")
+    import shutil
+
+    from course.book.pages import BookError
+    from course.book.site import CACHE_DIR, build, executed_lessons, find_mathjax
+    from course.slides import build_deck, vendor_reveal
+
+    try:
+        mathjax = find_mathjax(os.environ.get("COURSE_MATHJAX_DIR"))
+    except BookError as exc:
+        unavailable(str(exc))
+    base = tmp_path_factory.mktemp("a11y")
+    root = base / "course"
+    (root / "notebooks").mkdir(parents=True)
+    (root / "exercises").mkdir()
+    chosen = LESSONS if os.environ.get("COURSE_A11Y_ALL_LESSONS") == "1" else [
+        p for p in LESSONS if p.stem in SMALL]
+    for path in chosen:
+        shutil.copy2(path, root / "notebooks" / path.name)
+    exercise = sorted((ROOT / "exercises").glob("*.ipynb"))[0]
+    shutil.copy2(exercise, root / "exercises" / exercise.name)
+    summary = build(base / "site", execute=True, root=root, mathjax=mathjax,
+                    cache_dir=CACHE_DIR, jobs=1, log=lambda text: None)
+    executed = executed_lessons(sorted((root / "notebooks").glob("*.ipynb")), CACHE_DIR,
+                                log=lambda text: None)
+    decks = base / "slides"
+    prefix = vendor_reveal(reveal_dir, decks)
+    import nbformat
+
+    names = [build_deck(path, decks, reveal_prefix=prefix,
+                        notebook=nbformat.from_dict(notebook)).name
+             for path, notebook in executed.items()]
+    with serve(summary["out"]) as site_url, serve(decks) as decks_url:
+        yield site_url, summary["out"], decks_url, names
+
+
+def _pages(site):
+    return sorted(str(p.relative_to(site)) for p in site.rglob("*.html")
+                  if p.name not in ("genindex.html",) and "_static" not in p.parts)
+
+
+def _open(browser, url):
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.goto(url, wait_until="load", timeout=LOAD_TIMEOUT)
+    return page
+
+
+def _wait_typeset(page):
+    if page.locator(".math").count():
+        page.wait_for_function(
+            "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+            timeout=TYPESET_TIMEOUT)
+        page.evaluate("() => MathJax.startup.promise.then(() => true)")
+
+
+def _report(where, violations):
+    return "\n".join(f"{where}: {v['id']} ({v['impact']}, {v['count']} elements): {v['help']}\n"
+                     + "\n".join(f"    {node}" for node in v["nodes"]) for v in violations)
+
+
+def test_every_page_of_the_site_has_no_axe_violation(small_build, browser, axe_source,
+                                                     screenshot_dir):
+    site_url, site, _, _ = small_build
+    pages = _pages(site)
+    assert len(pages) >= 5, pages
+    found = []
+    for name in pages:
+        page = _open(browser, f"{site_url}/{name}")
+        try:
+            _wait_typeset(page)
+            page.add_script_tag(content=axe_source)
+            violations = page.evaluate(AXE_RUN, None)
+            if violations:
+                found.append(_report(name, violations))
+            if name.startswith("notebooks/") and screenshot_dir:
+                page.screenshot(path=str(screenshot_dir / f"a11y-{name.replace('/', '-')}.png"))
+        finally:
+            page.close()
+    assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
+
+
+def test_every_image_of_the_site_has_a_description(small_build, browser):
+    site_url, site, _, _ = small_build
+    problems, images = [], 0
+    for name in _pages(site):
+        page = _open(browser, f"{site_url}/{name}")
+        try:
+            for image in page.evaluate(IMAGES):
+                images += 1
+                why = bad_alt(image["alt"])
+                if why:
+                    problems.append(f"{name}: {image['src']}: {why}")
+        finally:
+            page.close()
+    assert images >= 5, "the executed lessons show figures"
+    assert not problems, "\n".join(problems[:20])
+
+
+def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
+        small_build, browser, axe_source, screenshot_dir):
+    from course.slides import JS_GO_TO, open_deck
+
+    _, _, decks_url, names = small_build
+    found, problems, slides_seen = [], [], 0
+    for name in names:
+        page = browser.new_page(viewport={"width": 1280, "height": 800})
+        try:
+            slides = open_deck(page, f"{decks_url}/{name}", timeout_ms=LOAD_TIMEOUT)
+            page.add_script_tag(content=axe_source)
+            seen = set()
+            for h, v in slides:
+                page.evaluate(JS_GO_TO, [h, v])
+                page.wait_for_function(
+                    "([h, v]) => { const i = window.__R.getIndices(); return i.h === h && "
+                    "(i.v || 0) === v; }", arg=[h, v], timeout=LOAD_TIMEOUT)
+                slides_seen += 1
+                for violation in page.evaluate(AXE_RUN, ".reveal .slides section.present"):
+                    key = (violation["id"], tuple(violation["nodes"]))
+                    if key not in seen:
+                        seen.add(key)
+                        found.append(_report(f"{name} slide {h}.{v}", [violation]))
+            for image in page.evaluate(IMAGES):
+                why = bad_alt(image["alt"])
+                if why:
+                    problems.append(f"{name}: {why}")
+            if screenshot_dir:
+                page.screenshot(path=str(screenshot_dir / f"a11y-{name}.png"))
+        finally:
+            page.close()
+    assert slides_seen >= len(names) * 3
+    assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
+    assert not problems, "\n".join(problems[:20])
