@@ -17,6 +17,9 @@ cell shows is swept over its most telling control (see
 that the live explorer is in the notebook. Executed lessons are cached (``build/book-cache``)
 under a key of the notebook and the ``course`` package, so a rebuild runs only what changed.
 
+*In print.* ``--pdf`` also writes ``OUT/course.pdf``, printed from the built pages by
+Chromium (:mod:`course.book.printing`).
+
 *Which cells are shown* (the slide metadata decides): see :mod:`course.book.pages`.
 
 Layering: the presentation layer. It uses :mod:`course.widgets` (in the kernel) and nothing
@@ -42,6 +45,10 @@ def main_book(argv=None):
                         help="a local MathJax 3 (default build/vendor/node_modules/mathjax3)")
     parser.add_argument("--jobs", type=int, default=2, metavar="N",
                         help="lessons run at the same time (default 2)")
+    parser.add_argument("--pdf", action="store_true",
+                        help="also print the whole course to DIR/course.pdf with Chromium "
+                             "(lessons, exercises without solutions, glossary; best with "
+                             "--execute)")
     args = parser.parse_args(argv)
     from course.book.pages import BookError
     from course.book.site import build
@@ -55,9 +62,18 @@ def main_book(argv=None):
         print(f"python -m course book: {exc}", file=sys.stderr)
         return 2
     explorers = sum(summary["explorers"].values())
-    print(f"wrote {summary['out']}/index.html: {len(summary['lessons'])} lessons, "
+    print(f"wrote {summary['out'] / 'index.html'}: {len(summary['lessons'])} lessons, "
           f"{len(summary['exercises'])} exercise notebooks, {explorers} static explorers, "
           f"{summary['bytes'] / 1e6:.1f} MB, {summary['seconds']:.0f} s")
+    if args.pdf:
+        from course.book.printing import PrintError, print_pdf
+
+        try:
+            pdf = print_pdf(summary["out"], summary["lessons"], summary["exercises"])
+        except PrintError as exc:
+            print(f"python -m course book --pdf: {exc}", file=sys.stderr)
+            return 2
+        print(f"wrote {pdf}: the whole course in print ({pdf.stat().st_size / 1e6:.1f} MB)")
     if not args.execute:
         print("(without --execute the pages show no outputs; add --execute for figures "
               "and static explorers)")

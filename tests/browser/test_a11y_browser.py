@@ -112,10 +112,12 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
                                 log=lambda text: None)
     decks = base / "slides"
     prefix = vendor_reveal(reveal_dir, decks)
+    import json
+
     import nbformat
 
     names = [build_deck(path, decks, reveal_prefix=prefix,
-                        notebook=nbformat.from_dict(notebook)).name
+                        notebook=nbformat.reads(json.dumps(notebook), as_version=4)).name
              for path, notebook in executed.items()]
     with serve(summary["out"]) as site_url, serve(decks) as decks_url:
         yield site_url, summary["out"], decks_url, names
@@ -217,3 +219,40 @@ def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
     assert slides_seen >= len(names) * 3
     assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
     assert not problems, "\n".join(problems[:20])
+
+
+# ----------------------------------------------------------------------------- in print
+
+
+def _squeeze(text):
+    """Text without spaces or soft hyphens: PDF text and outlines join wrapped lines."""
+    return re.sub(r"[\s\u00ad]+", "", text)
+
+
+def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, tmp_path):
+    import json
+
+    try:
+        import pypdf
+    except ImportError:
+        unavailable("pypdf is not installed (python -m pip install pypdf), needed to read "
+                    "the PDF back")
+    from course.book.pages import title
+    from course.book.printing import page_order, print_pdf
+
+    _, site, _, _ = small_build
+    lessons = sorted(p.stem for p in (site / "notebooks").glob("*.html"))
+    exercises = sorted(p.stem for p in (site / "exercises").glob("*.html"))
+    pdf = print_pdf(site, lessons, exercises, target=tmp_path / "course.pdf")
+    reader = pypdf.PdfReader(str(pdf))
+    pages = page_order(site, lessons, exercises)
+    assert len(reader.pages) >= len(pages) + 2 * len(lessons), "a page or more per lesson"
+    top = [item.title for item in reader.outline if not isinstance(item, list)]
+    assert len(top) == len(pages), top
+    text = _squeeze("".join(page.extract_text() for page in reader.pages))
+    for stem in lessons:
+        notebook = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text("utf-8"))
+        heading = title(notebook, stem)
+        assert _squeeze(heading) in text, f"{heading!r} is not in the PDF's text"
+        assert any(_squeeze(heading) == _squeeze(entry) for entry in top), (heading, top)
+    assert "BEGINSOLUTION" not in text
