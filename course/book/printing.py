@@ -111,8 +111,11 @@ _READY = """() => {
 }"""
 
 
-def print_pdf(site, lessons, exercises, target=None, timeout_ms=120_000):
+def print_pdf(site, lessons, exercises, target=None, timeout_ms=120_000, browser=None):
     """Print the built site as one PDF (``site/course.pdf`` by default); return its path.
+
+    ``browser``: a Playwright Chromium browser to print with (default: launch Debian's
+    Chromium, or ``$COURSE_CHROMIUM``, for this call).
 
     Raises
     ------
@@ -126,8 +129,11 @@ def print_pdf(site, lessons, exercises, target=None, timeout_ms=120_000):
     site = pathlib.Path(site).resolve()
     target = pathlib.Path(target) if target is not None else site / "course.pdf"
     page_file = print_page(site, lessons, exercises)
+    if browser is not None:
+        _print(browser, page_file, target, timeout_ms)
+        return target
     try:
-        from playwright.sync_api import Error, sync_playwright
+        from playwright.sync_api import sync_playwright
     except ImportError as exc:
         raise PrintError("--pdf needs Playwright (python -m pip install -e '.[book]' "
                          "playwright)") from exc
@@ -141,25 +147,34 @@ def print_pdf(site, lessons, exercises, target=None, timeout_ms=120_000):
             "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
             "--allow-file-access-from-files", "--disable-background-networking"])
         try:
-            page = browser.new_page()
-            page.emulate_media(media="print")
-            page.goto(page_file.as_uri(), wait_until="load", timeout=timeout_ms)
-            try:
-                page.wait_for_function(_READY, timeout=timeout_ms)
-                page.evaluate("() => window.MathJax && MathJax.startup ? "
-                              "MathJax.startup.promise.then(() => true) : true")
-            except Error as exc:
-                raise PrintError(f"{page_file}: the formulas or pictures did not finish "
-                                 f"loading within {timeout_ms / 1000:.0f} s") from exc
-            target.parent.mkdir(parents=True, exist_ok=True)
-            page.pdf(path=str(target), format="A4", print_background=True, outline=True,
-                     tagged=True, display_header_footer=True,
-                     header_template="<span></span>",
-                     footer_template='<div style="font-size:8pt;width:100%;text-align:center;'
-                                     'color:#444"><span class="pageNumber"></span> / '
-                                     '<span class="totalPages"></span></div>',
-                     margin={"top": "16mm", "bottom": "18mm", "left": "14mm",
-                             "right": "14mm"})
+            _print(browser, page_file, target, timeout_ms)
         finally:
             browser.close()
     return target
+
+
+def _print(browser, page_file, target, timeout_ms):
+    from playwright.sync_api import Error
+
+    page = browser.new_page()
+    try:
+        page.emulate_media(media="print")
+        page.goto(page_file.as_uri(), wait_until="load", timeout=timeout_ms)
+        try:
+            page.wait_for_function(_READY, timeout=timeout_ms)
+            page.evaluate("() => window.MathJax && MathJax.startup ? "
+                          "MathJax.startup.promise.then(() => true) : true")
+        except Error as exc:
+            raise PrintError(f"{page_file}: the formulas or pictures did not finish "
+                             f"loading within {timeout_ms / 1000:.0f} s") from exc
+        target.parent.mkdir(parents=True, exist_ok=True)
+        page.pdf(path=str(target), format="A4", print_background=True, outline=True,
+                 tagged=True, display_header_footer=True,
+                 header_template="<span></span>",
+                 footer_template='<div style="font-size:8pt;width:100%;text-align:center;'
+                                 'color:#444"><span class="pageNumber"></span> / '
+                                 '<span class="totalPages"></span></div>',
+                 margin={"top": "16mm", "bottom": "18mm", "left": "14mm",
+                         "right": "14mm"})
+    finally:
+        page.close()

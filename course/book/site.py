@@ -117,15 +117,50 @@ def execute_lesson(path, timeout=300):
     return json.loads(nbformat.writes(notebook))
 
 
+#: What a kernel prints that tells a student nothing (the loopback TCP transport the
+#: notebook runner uses is private to this machine).
+_KERNEL_NOISE = re.compile(r"Kernel is running over TCP without encryption|"
+                           r"Use IPC transport or launch with kernel manager-provisioned|"
+                           r"^\s*$")
+
+
+class quiet_kernels:
+    """Within the block, the kernels' own warnings (written to the inherited stderr) are
+    held back; whatever else they wrote is passed on at the end."""
+
+    def __enter__(self):
+        import tempfile
+
+        sys.stderr.flush()
+        self._held = tempfile.TemporaryFile()
+        self._saved = os.dup(2)
+        os.dup2(self._held.fileno(), 2)
+        return self
+
+    def __exit__(self, *exc):
+        sys.stderr.flush()
+        os.dup2(self._saved, 2)
+        os.close(self._saved)
+        self._held.seek(0)
+        text = self._held.read().decode("utf-8", "replace")
+        self._held.close()
+        for line in text.splitlines():
+            if not _KERNEL_NOISE.search(line):
+                print(line, file=sys.stderr)
+        return False
+
+
 def _execute_to(args):
     path, target = args
-    notebook = execute_lesson(path)
+    started = time.monotonic()
+    with quiet_kernels():
+        notebook = execute_lesson(path)
     target = pathlib.Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     partial = target.with_suffix(".partial")
     partial.write_text(json.dumps(notebook), encoding="utf-8")
     partial.replace(target)
-    return str(path)
+    return str(path), time.monotonic() - started
 
 
 #: A cache entry's file name: ``<lesson stem>-<cache_key>.ipynb``, or ``.partial`` while it
@@ -180,19 +215,30 @@ def executed_lessons(paths, cache_dir=CACHE_DIR, jobs=2, log=print):
     cache_dir = pathlib.Path(cache_dir)
     targets = {path: cache_dir / f"{path.stem}-{cache_key(path)}.ipynb" for path in paths}
     todo = [(str(p), str(t)) for p, t in targets.items() if not t.is_file()]
+    total = len(targets)
+    order = {str(p): k for k, p in enumerate(targets, 1)}
+    for path, target in targets.items():
+        if target.is_file():
+            log(f"[{order[str(path)]}/{total}] {path.stem} (cached)")
     if todo:
         log(f"running {len(todo)} lesson(s) ({len(paths) - len(todo)} from the cache), "
             f"{jobs} at a time")
+
+        def progress(done):
+            name, seconds = done
+            log(f"[{order[name]}/{total}] {pathlib.Path(name).stem} {seconds:.0f} s")
+
         if jobs > 1 and len(todo) > 1:
             import multiprocessing
 
             context = multiprocessing.get_context("spawn")
             with concurrent.futures.ProcessPoolExecutor(jobs, mp_context=context) as pool:
-                for done in pool.map(_execute_to, todo):
-                    log(f"  ran {pathlib.Path(done).name}")
+                for future in concurrent.futures.as_completed(
+                        [pool.submit(_execute_to, item) for item in todo]):
+                    progress(future.result())
         else:
             for item in todo:
-                log(f"  ran {pathlib.Path(_execute_to(item)).name}")
+                progress(_execute_to(item))
     executed = {path: json.loads(target.read_text(encoding="utf-8"))
                 for path, target in targets.items()}
     removed = prune_cache(cache_dir, targets.values())

@@ -229,7 +229,8 @@ def _squeeze(text):
     return re.sub(r"[\s\u00ad]+", "", text)
 
 
-def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, tmp_path):
+def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, browser,
+                                                                 tmp_path):
     import json
 
     try:
@@ -243,7 +244,8 @@ def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, tmp_
     _, site, _, _ = small_build
     lessons = sorted(p.stem for p in (site / "notebooks").glob("*.html"))
     exercises = sorted(p.stem for p in (site / "exercises").glob("*.html"))
-    pdf = print_pdf(site, lessons, exercises, target=tmp_path / "course.pdf")
+    pdf = print_pdf(site, lessons, exercises, target=tmp_path / "course.pdf",
+                    browser=browser)
     reader = pypdf.PdfReader(str(pdf))
     pages = page_order(site, lessons, exercises)
     assert len(reader.pages) >= len(pages) + 2 * len(lessons), "a page or more per lesson"
