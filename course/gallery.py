@@ -144,7 +144,8 @@ def render_gallery(out_dir, names=None, dpi=200):
     Returns
     -------
     list of pathlib.Path
-        The files written, in registry order.
+        The files written, in registry order. Each PNG's ``Description`` text chunk holds
+        the figure's description (:func:`course.plotting.describe.description`).
 
     Raises
     ------
@@ -163,6 +164,7 @@ def render_gallery(out_dir, names=None, dpi=200):
     import matplotlib.pyplot as plt
 
     from course.plotting.axes import fit_figure_height
+    from course.plotting.describe import description
 
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -183,7 +185,9 @@ def render_gallery(out_dir, names=None, dpi=200):
             _thaw_layout(figure)
             fit_figure_height(figure)  # equal-aspect panels: the height of their data
             path = out / f"{entry.name}.png"
-            figure.savefig(path, dpi=dpi, facecolor="white", bbox_inches="tight")
+            # The PNG carries what it shows (its tEXt "Description"), for alt text elsewhere.
+            figure.savefig(path, dpi=dpi, facecolor="white", bbox_inches="tight",
+                           metadata={"Title": entry.title, "Description": description(figure)})
             paths.append(path)
         except Exception as error:  # noqa: BLE001 - reported together below
             failures.append((entry.name, error))
@@ -228,7 +232,7 @@ def main_gallery(argv=None):
         return 1
     for path in paths:
         print(path)
-    print(f"{len(paths)} figures written to {pathlib.Path(args.out)}", file=sys.stderr)
+    print(f"{len(paths)} figures written to {pathlib.Path(args.out).resolve()}", file=sys.stderr)
     return 0
 
 

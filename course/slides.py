@@ -293,16 +293,35 @@ def build_deck(path, out_dir, execute=False, reveal_prefix=None, timeout=180, no
     return target
 
 
-def build_decks(paths, out_dir, execute=False, reveal_prefix=None, timeout=180, jobs=2):
-    """Build several decks, running up to ``jobs`` notebooks at once; return their paths."""
-    from concurrent.futures import ThreadPoolExecutor
+def build_decks(paths, out_dir, execute=False, reveal_prefix=None, timeout=180, jobs=2,
+                log=None):
+    """Build several decks, running up to ``jobs`` notebooks at once; return their paths.
+
+    ``log``, if given, receives one line per deck as it is written:
+    ``[3/14] 02-natural-splines 14 s``.
+    """
+    import time
+    from concurrent.futures import ThreadPoolExecutor, as_completed
 
     if reveal_prefix is not None and not _is_url(reveal_prefix):
         check_reveal_prefix(reveal_prefix)
+    paths = list(paths)
+
+    def one(name):
+        started = time.monotonic()
+        deck = build_deck(name, out_dir, execute=execute, reveal_prefix=reveal_prefix,
+                          timeout=timeout)
+        return deck, time.monotonic() - started
+
     with ThreadPoolExecutor(max(1, int(jobs))) as pool:
-        return list(pool.map(lambda name: build_deck(name, out_dir, execute=execute,
-                                                     reveal_prefix=reveal_prefix,
-                                                     timeout=timeout), paths))
+        futures = {pool.submit(one, name): k for k, name in enumerate(paths)}
+        decks = [None] * len(paths)
+        for future in as_completed(futures):
+            k = futures[future]
+            decks[k], seconds = future.result()
+            if log is not None:
+                log(f"[{k + 1}/{len(paths)}] {pathlib.Path(paths[k]).stem} {seconds:.0f} s")
+        return decks
 
 
 # ----------------------------------------------------------------- stepping through a deck
@@ -470,7 +489,8 @@ def main_slides(argv=None):
         if vendored:
             reveal_prefix = vendor_reveal(reveal_prefix, args.out)
         decks = build_decks(notebooks, args.out, execute=args.execute,
-                            reveal_prefix=reveal_prefix, jobs=args.jobs)
+                            reveal_prefix=reveal_prefix, jobs=args.jobs,
+                            log=lambda line: print(line, file=sys.stderr, flush=True))
         for target in decks:
             print(f"wrote {pathlib.Path(target).resolve()}")
         if args.contact_sheet:

@@ -164,3 +164,29 @@ def test_ipython_shows_each_figure_with_its_description_as_alt():
     shell.events.trigger("pre_run_cell", None)
     _, metadata = shell.display_formatter.format(artists.ax.figure)
     assert "alt" in metadata["image/png"]
+
+
+def test_an_explorers_figure_describes_its_current_state():
+    from course.widgets import bezier_explorer
+
+    explorer = bezier_explorer(lam=0.5)
+    try:
+        assert "λ = 0.50" in description(explorer.figure)
+        explorer.lam.value = 0.3
+        text = description(explorer.figure)
+        assert "λ = 0.30" in text and "λ = 0.50" not in text
+        assert "convex hull" in text
+    finally:
+        plt.close(explorer.figure)
+
+
+def test_gallery_pngs_carry_their_description(tmp_path):
+    from PIL import Image
+
+    from course.gallery import GALLERY, render_gallery
+
+    name = GALLERY[0].name
+    (path,) = render_gallery(tmp_path, names=[name], dpi=40)
+    text = Image.open(path).text
+    assert text["Title"] == GALLERY[0].title
+    assert len(text["Description"].split()) >= 4 and "$" not in text["Description"]
