@@ -5,7 +5,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from course.plotting.axes import axes_for, rescale_axes
-from course.plotting.describe import describe
+from course.plotting.describe import count_words, describe
 from course.plotting.styles import style
 
 #: How ``FractalArtists.update`` redraws each kind; every drawing module adds its own kinds.
@@ -70,7 +70,7 @@ def fractal_words(kind, data, options=None, filled=False):
                 f"{_count(data)} depths from the top down")
     size = _count(data)
     words = {
-        "points": f"a fractal point set of {size} points",
+        "points": f"a fractal point set of {count_words(size, 'point')}",
         "polyline": f"a fractal polyline of {size} vertices"
                     + (", closed and shaded inside" if filled else ""),
         "segments": f"a branching fractal of {size} line segments, the longer ones thicker "

@@ -19,7 +19,7 @@ Layering: part of the presentation layer; it imports matplotlib only inside func
 import sys
 import weakref
 
-#: figure -> {key: sentence}, in drawing order (dicts keep insertion order).
+#: figure -> {key: (axes or None, sentence)}, in drawing order (dicts keep insertion order).
 _REGISTRY = weakref.WeakKeyDictionary()
 
 #: Names of polynomial degrees, for "a cubic Bézier curve".
@@ -67,16 +67,39 @@ def describe(target, text, key=None):
     figure = _figure_of(target)
     entries = _REGISTRY.setdefault(figure, {})
     axes = target if target is not figure and hasattr(target, "get_title") else None
-    title = axes.get_title().strip() if axes is not None else ""
-    if title and len(figure.axes) > 1:
-        text = f"{text} (panel “{title.replace('$', '')}”)"
-    entries[key if key is not None else ("entry", len(entries))] = text
+    entries[key if key is not None else ("entry", len(entries))] = (axes, text)
     return text
 
 
 def descriptions(figure):
     """The sentences recorded for ``figure`` (a Figure or Axes), in drawing order."""
-    return list(_REGISTRY.get(_figure_of(figure), {}).values())
+    return [text for _, text in _REGISTRY.get(_figure_of(figure), {}).values()]
+
+
+def _panels(figure):
+    """The recorded sentences grouped by panel, in the figure's panel order.
+
+    One panel: its sentences. Several: each group starts with the panel's title (or its
+    number), so that three profiles side by side do not read as one sentence three times.
+    """
+    entries = list(_REGISTRY.get(figure, {}).values())
+    if not entries:
+        return []
+    by_axes = {}
+    for axes, text in entries:
+        sentences = by_axes.setdefault(id(axes), (axes, []))[1]
+        if text not in sentences:
+            sentences.append(text)
+    if len(by_axes) == 1:
+        return next(iter(by_axes.values()))[1]
+    order = {id(ax): k for k, ax in enumerate(figure.axes)}
+    groups = sorted(by_axes.values(), key=lambda item: order.get(id(item[0]), len(order)))
+    parts = []
+    for number, (axes, sentences) in enumerate(groups, 1):
+        title = axes.get_title().strip() if axes is not None else ""
+        label = f"panel {number}" + (f", “{title}”" if title else "")
+        parts.append(f"{label}: " + "; ".join(sentences))
+    return [f"{len(groups)} panels. " + ". ".join(p[0].upper() + p[1:] for p in parts)]
 
 
 def fallback_description(figure):
@@ -109,7 +132,7 @@ def description(figure):
     TeX dollar signs are removed (a screen reader reads ``\\lambda`` better than
     ``$\\lambda$``, and λ best; the course's functions write Greek letters as such).
     """
-    recorded = descriptions(figure)
+    recorded = _panels(_figure_of(figure))
     text = "; ".join(recorded) if recorded else fallback_description(figure)
     text = plain_text(text)
     text = text[0].upper() + text[1:]
