@@ -240,23 +240,37 @@ def _with_alt(printer):
     return print_with_alt
 
 
-def surface_words(surface, control_net=True):
-    """A description of a surface patch: "a bicubic Bézier surface with its 4 × 4 control net".
+def surface_words(surface, control_net=True, shown="drawn as a shaded mesh"):
+    """A description of a surface patch: "a bicubic Bézier surface ... 4 × 4 control points".
 
-    Made from the surface's class name and its ``control_grid`` (shape (m+1, n+1, 3)).
+    Made from the surface's class name, its ``degree`` (a pair, or one number for both
+    directions) and its control grid (``control_grid`` or ``control_points`` of shape
+    (m+1, n+1, 3)), so a surface kind added later is named without a change here.
     """
+    import numpy as np
+
     grid = getattr(surface, "control_grid", None)
-    name = curve_words(surface).split(" ", 1)[1].replace(" curve", "")
+    if grid is None:
+        grid = getattr(surface, "control_points", None)
+    grid = None if grid is None or np.ndim(grid) != 3 else np.asarray(grid)
+    name = curve_words(surface).split(" ", 1)[1].replace(" curve", "").replace("3-D ", "")
+    name = " ".join(word for word in name.split() if word not in DEGREE_WORDS.values()
+                    and not word.startswith("degree-"))
     if "surface" not in name:
         name += " surface"
-    if grid is None:
-        return f"a {name} drawn as a shaded mesh"
-    rows, cols = grid.shape[:2]
-    degrees = (f"degree {rows - 1} × {cols - 1}" if rows != cols
-               else f"bi{degree_words(rows - 1)}" if rows - 1 in DEGREE_WORDS else
-               f"degree {rows - 1} × {cols - 1}")
-    name = name.replace("3-D ", "")
-    text = f"a {degrees} {name} drawn as a shaded mesh"
-    if control_net:
+    degree = getattr(surface, "degree", None)
+    if isinstance(degree, (int, np.integer)):
+        degree = (int(degree), int(degree))
+    if degree is None and grid is not None:
+        degree = (grid.shape[0] - 1, grid.shape[1] - 1)
+    if degree is not None and degree[0] == degree[1] and degree[0] in DEGREE_WORDS:
+        lead = f"bi{degree_words(degree[0])} "
+    elif degree is not None:
+        lead = f"degree {degree[0]} × {degree[1]} "
+    else:
+        lead = ""
+    text = f"a {lead}{name} {shown}"
+    if control_net and grid is not None:
+        rows, cols = grid.shape[:2]
         text += f", with its {rows} × {cols} control points P_i,j joined by the control net"
     return text
