@@ -34,6 +34,9 @@ figure, img, .cell_output img, .static-explorer, mjx-container[display="true"],
   break-inside: avoid; page-break-inside: avoid;
 }
 h1, h2, h3, h4 { break-after: avoid; page-break-after: avoid; }
+/* Chromium drops the space where a heading wraps from the bookmark it makes of it
+   ("what thechapter"); a preserved space survives the line break. */
+h1, h2, h3 { white-space: pre-wrap; }
 img { max-width: 100% !important; height: auto !important; }
 .static-explorer-control, .static-explorer-note, .headerlink, .copybtn,
 .toggle-details__summary + *:not(details) { display: none !important; }

@@ -256,5 +256,6 @@ def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, brow
         notebook = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text("utf-8"))
         heading = title(notebook, stem)
         assert _squeeze(heading) in text, f"{heading!r} is not in the PDF's text"
-        assert any(_squeeze(heading) == _squeeze(entry) for entry in top), (heading, top)
+        assert " ".join(heading.split()) in [" ".join(entry.split()) for entry in top], \
+            (heading, top)
     assert "BEGINSOLUTION" not in text
