@@ -473,6 +473,9 @@ def main_slides(argv=None):
         parser.error("--jobs must be at least 1")
     reveal_prefix = args.reveal_prefix
     try:
+        missing = [name for name in notebooks if not pathlib.Path(name).is_file()]
+        if missing:
+            raise SlidesError(f"NOTEBOOK {missing[0]}: no such notebook")
         if reveal_prefix is None:
             reveal_prefix = find_reveal()
             vendored = True
@@ -483,9 +486,6 @@ def main_slides(argv=None):
                 raise SlidesError("--contact-sheet renders the decks offline: leave out "
                                   f"--reveal-prefix (get a copy with `{NPM_COMMAND}`)")
             chromium_path()
-        missing = [name for name in notebooks if not pathlib.Path(name).is_file()]
-        if missing:
-            raise SlidesError(f"NOTEBOOK {missing[0]}: no such notebook")
         if vendored:
             reveal_prefix = vendor_reveal(reveal_prefix, args.out)
         decks = build_decks(notebooks, args.out, execute=args.execute,
