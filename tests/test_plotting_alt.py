@@ -13,8 +13,6 @@ from course.bezier import BezierCurve  # noqa: E402
 from course.bezier_surface import BezierSurface  # noqa: E402
 from course.bspline import BSplineCurve  # noqa: E402
 from course.fitting import fit_bspline  # noqa: E402
-from course.hermite import HermiteSpline, cardinal_tangents  # noqa: E402
-from course.natural import NaturalSpline  # noqa: E402
 from course.nurbs import NURBSCurve, circle  # noqa: E402
 from course.plotting.describe import description, install_alt_text  # noqa: E402
 
@@ -148,7 +146,6 @@ def test_describe_refuses_empty_text_and_non_axes():
 
 def test_ipython_shows_each_figure_with_its_description_as_alt():
     from IPython.core.interactiveshell import InteractiveShell
-
     from IPython.core.pylabtools import select_figure_formats
 
     shell = InteractiveShell.instance()
@@ -157,7 +154,8 @@ def test_ipython_shows_each_figure_with_its_description_as_alt():
     artists = plotting.plot_de_casteljau(CUBIC, 0.4)
     data, metadata = shell.display_formatter.format(artists.ax.figure)
     assert data["image/png"], metadata
-    assert "de Casteljau's construction at λ = 0.40" in metadata["image/png"].get("alt", ""), metadata
+    alt = metadata["image/png"].get("alt", "")
+    assert "de Casteljau's construction at λ = 0.40" in alt, metadata
     assert data["text/plain"] == metadata["image/png"]["alt"]
     # %matplotlib inline registers its printer again: the next cell wraps it again.
     select_figure_formats(shell, {"png"})

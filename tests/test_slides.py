@@ -392,7 +392,8 @@ def test_slides_without_a_prefix_vendor_a_local_copy_into_the_output(tmp_path, m
     deck = out / f"{LESSONS[0].stem}.slides.html"
     assert str(deck.resolve()) in printed and "works offline" in printed
     text = deck.read_text()
-    assert '"vendor/reveal.js/dist/reveal.js"' in text and 'src="vendor/requirejs/require.js"' in text
+    assert '"vendor/reveal.js/dist/reveal.js"' in text
+    assert 'src="vendor/requirejs/require.js"' in text
     assert not re.findall(r'(?:src|href)="https?://', text)
     for name in ("reveal.js/dist/reveal.js", "reveal.js/plugin/notes/notes.js",
                  "requirejs/require.js", "jquery/dist/jquery.min.js", "mathjax/MathJax.js"):
