@@ -46,8 +46,10 @@ BASIS_COLORS = (
 )
 
 #: One hue per level of de Casteljau's construction (level 1, 2, ...); the last level, the
-#: segment tangent to the curve at P(λ), is drawn in the ``tangent`` role instead.
-LEVEL_COLORS = (_C["bluish_green"], _C["sky_blue"], _C["orange"], "#B8A800", _C["blue"])
+#: segment tangent to the curve at P(λ), is drawn in the ``tangent`` role instead. Levels
+#: 4 and 5 are a dark purple and a dark brown: the olive and the curve's blue they replace
+#: matched level 3's orange under protanopia, and the curve (tests/test_colour_vision.py).
+LEVEL_COLORS = (_C["bluish_green"], _C["sky_blue"], _C["orange"], "#40004B", "#543005")
 
 #: The course's type and resolution: sizes a projector can show (13 pt base, 11 pt
 #: legends), 200 dpi saved figures. Applied by :func:`use_course_style`.
