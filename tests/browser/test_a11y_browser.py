@@ -259,3 +259,51 @@ def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, brow
         assert " ".join(heading.split()) in [" ".join(entry.split()) for entry in top], \
             (heading, top)
     assert "BEGINSOLUTION" not in text
+
+
+# ----------------------------------------------------------------------------- keyboard
+
+#: The focused element: whether it shows a focus ring, and marks it as reached.
+FOCUSED = """() => {
+    const e = document.activeElement;
+    if (!e || e === document.body) return null;
+    const first = !e.dataset.courseReached;
+    e.dataset.courseReached = '1';
+    const s = getComputedStyle(e);
+    const ring = (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2)
+        || (s.boxShadow !== 'none' && !/^rgba\\(0, 0, 0, 0\\)/.test(s.boxShadow));
+    return {first, ring, what: e.tagName + ' ' + (e.getAttribute('aria-label')
+        || e.innerText || e.getAttribute('href') || '').trim().slice(0, 40)};
+}"""
+
+#: Visible elements the keyboard should reach that it did not.
+UNREACHED = """() => [...document.querySelectorAll(
+        'a[href], button, input, select, textarea, summary, [tabindex]:not([tabindex="-1"])')]
+    .filter(e => !e.disabled && e.getClientRects().length && getComputedStyle(e).visibility
+        !== 'hidden' && !e.closest('[inert], [aria-hidden="true"], dialog:not([open])'))
+    .filter(e => !e.dataset.courseReached)
+    .map(e => e.tagName + ' ' + (e.getAttribute('aria-label') || e.innerText
+        || e.getAttribute('href') || '').trim().slice(0, 40))"""
+
+MAX_TABS = 600
+
+
+def test_every_control_of_every_page_is_reached_by_tab_with_a_visible_focus(small_build,
+                                                                           browser):
+    site_url, site, _, _ = small_build
+    problems = []
+    for name in _pages(site):
+        page = _open(browser, f"{site_url}/{name}")
+        try:
+            for _ in range(MAX_TABS):
+                page.keyboard.press("Tab")
+                focused = page.evaluate(FOCUSED)
+                if focused is None or not focused["first"]:
+                    break  # back at the start: every stop has been visited
+                if not focused["ring"]:
+                    problems.append(f"{name}: no visible focus on {focused['what']!r}")
+            missed = page.evaluate(UNREACHED)
+            problems += [f"{name}: the keyboard never reaches {what!r}" for what in missed]
+        finally:
+            page.close()
+    assert not problems, "\n".join(problems[:30])
