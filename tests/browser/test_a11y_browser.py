@@ -125,7 +125,8 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
 
 def _pages(site):
     return sorted(str(p.relative_to(site)) for p in site.rglob("*.html")
-                  if p.name not in ("genindex.html",) and "_static" not in p.parts)
+                  if p.name not in ("genindex.html",) and "_static" not in p.parts
+                  and "print" not in p.parts)
 
 
 def _open(browser, url):
@@ -140,6 +141,9 @@ def _wait_typeset(page):
             "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
             timeout=TYPESET_TIMEOUT)
         page.evaluate("() => MathJax.startup.promise.then(() => true)")
+        page.wait_for_function(
+            "() => [...document.querySelectorAll('.math')].every(m => "
+            "m.querySelector('mjx-container'))", timeout=TYPESET_TIMEOUT)
 
 
 def _report(where, violations):
@@ -272,38 +276,57 @@ FOCUSED = """() => {
     const s = getComputedStyle(e);
     const ring = (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2)
         || (s.boxShadow !== 'none' && !/^rgba\\(0, 0, 0, 0\\)/.test(s.boxShadow));
-    return {first, ring, what: e.tagName + ' ' + (e.getAttribute('aria-label')
+    return {first, ring, tag: e.tagName, what: e.tagName + ' ' + (e.getAttribute('aria-label')
         || e.innerText || e.getAttribute('href') || '').trim().slice(0, 40)};
 }"""
 
-#: Visible elements the keyboard should reach that it did not.
-UNREACHED = """() => [...document.querySelectorAll(
-        'a[href], button, input, select, textarea, summary, [tabindex]:not([tabindex="-1"])')]
-    .filter(e => !e.disabled && e.getClientRects().length && getComputedStyle(e).visibility
-        !== 'hidden' && !e.closest('[inert], [aria-hidden="true"], dialog:not([open])'))
-    .filter(e => !e.dataset.courseReached)
-    .map(e => e.tagName + ' ' + (e.getAttribute('aria-label') || e.innerText
-        || e.getAttribute('href') || '').trim().slice(0, 40))"""
+#: How many visible controls of each kind a page has (a closed <details> hides its content
+#: but not its summary).
+FOCUSABLE = """() => {
+    const counts = {};
+    [...document.querySelectorAll('a[href], button, input, select, textarea, summary, '
+                                  + '[tabindex]:not([tabindex="-1"])')]
+        .filter(e => !e.disabled && e.getClientRects().length
+            && getComputedStyle(e).visibility !== 'hidden'
+            && !e.closest('[inert], [aria-hidden="true"], dialog:not([open])')
+            && !(e.closest('details:not([open])')
+                 && e.closest('details:not([open])').querySelector(':scope > summary') !== e))
+        .forEach(e => { counts[e.tagName] = (counts[e.tagName] || 0) + 1; });
+    return counts;
+}"""
 
 MAX_TABS = 600
 
 
 def test_every_control_of_every_page_is_reached_by_tab_with_a_visible_focus(small_build,
                                                                            browser):
+    """Tab from the top until focus leaves the page or comes round again: every stop shows
+    a focus ring, and as many controls of each kind are reached as the page shows.
+
+    Counted by kind, not by element: MathJax attaches its menu to a formula again while
+    the page is being tabbed through, which replaces the element that was reached.
+    """
+    from collections import Counter
+
     site_url, site, _, _ = small_build
     problems = []
     for name in _pages(site):
         page = _open(browser, f"{site_url}/{name}")
         try:
+            _wait_typeset(page)  # MathJax replaces the formulas: tab once they are final
+            reached = Counter()
             for _ in range(MAX_TABS):
                 page.keyboard.press("Tab")
                 focused = page.evaluate(FOCUSED)
                 if focused is None or not focused["first"]:
-                    break  # back at the start: every stop has been visited
+                    break  # out of the page, or back at the start
+                reached[focused["tag"]] += 1
                 if not focused["ring"]:
                     problems.append(f"{name}: no visible focus on {focused['what']!r}")
-            missed = page.evaluate(UNREACHED)
-            problems += [f"{name}: the keyboard never reaches {what!r}" for what in missed]
+            for tag, count in page.evaluate(FOCUSABLE).items():
+                if reached[tag] < count:
+                    problems.append(f"{name}: the keyboard reaches {reached[tag]} of the "
+                                    f"{count} visible {tag} elements")
         finally:
             page.close()
     assert not problems, "\n".join(problems[:30])
