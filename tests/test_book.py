@@ -13,7 +13,6 @@ import base64
 import io
 import json
 import os
-import pathlib
 import re
 
 import nbformat
@@ -22,9 +21,17 @@ import pytest
 
 from course.__main__ import COMMAND_EXTRAS, COMMANDS, ROOT
 from course.book import frames
-from course.book.pages import (KEY_WORDS, BookError, check_published, clear_answers,
-                               glossary_markdown, landing_markdown, prepare_exercise,
-                               prepare_lesson, source)
+from course.book.pages import (
+    KEY_WORDS,
+    BookError,
+    check_published,
+    clear_answers,
+    glossary_markdown,
+    landing_markdown,
+    prepare_exercise,
+    prepare_lesson,
+    source,
+)
 
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 EXERCISES = sorted((ROOT / "exercises").glob("*.ipynb"))
@@ -291,15 +298,18 @@ def test_executed_lessons_prunes_old_keys_after_a_build_from_the_cache(tmp_path)
     assert not any(p.exists() for p in stale)
     assert sorted(p.name for p in cache.iterdir()) == sorted(
         f"{p.stem}-{cache_key(p)}.ipynb" for p in lessons)
-    assert logs == [f"pruned 2 old cache entries from {cache}"]
+    assert logs == ["[1/2] 01-a (cached)", "[2/2] 02-b (cached)",
+                    f"pruned 2 old cache entries from {cache}"]
 
 
 # --------------------------------------------------------------------------- a small real site
 
 def _require_book():
-    strict = "1" in (os.environ.get("COURSE_REQUIRE_BOOK"), os.environ.get("COURSE_REQUIRE_BROWSER"))
+    strict = "1" in (os.environ.get("COURSE_REQUIRE_BOOK"),
+                     os.environ.get("COURSE_REQUIRE_BROWSER"))
     try:
         import jupyter_book  # noqa: F401
+
         from course.book.site import find_mathjax
 
         return find_mathjax(os.environ.get("COURSE_MATHJAX_DIR"))
@@ -311,10 +321,12 @@ def _require_book():
 
 
 SMALL_LESSON = [
-    ("markdown", "# 98 A small lesson\n\nThe curve $P(\\lambda)$ and\n\n$$B_{1,3}(\\lambda) = 3\\lambda(1-\\lambda)^2$$"),
+    ("markdown", "# 98 A small lesson\n\nThe curve $P(\\lambda)$ and\n\n"
+                 "$$B_{1,3}(\\lambda) = 3\\lambda(1-\\lambda)^2$$"),
     ("code", "%matplotlib inline\nimport numpy as np"),
     ("markdown", "## Explore"),
-    ("code", "from course.widgets import koch_explorer\nexplorer = koch_explorer(depth=2)\nexplorer"),
+    ("code", "from course.widgets import koch_explorer\n"
+             "explorer = koch_explorer(depth=2)\nexplorer"),
     ("code", "explorer.depth.value"),
 ]
 
@@ -369,7 +381,8 @@ def test_a_missing_mathjax_is_a_clear_error(tmp_path):
 def test_details_on_one_line_are_opened_so_their_formulas_are_markdown():
     from course.book.pages import open_details
 
-    text = "1. How many?\n   <details><summary>Answer</summary>$n + 1$ knots,\n   so $d$.</details>\n2. Next"
+    text = ("1. How many?\n   <details><summary>Answer</summary>$n + 1$ knots,\n"
+            "   so $d$.</details>\n2. Next")
     assert open_details(text) == ("1. How many?\n   <details><summary>Answer</summary>\n\n"
                                   "   $n + 1$ knots,\n   so $d$.\n\n   </details>\n2. Next")
     spaced = "<details><summary>Model answer</summary>\n\n```python\nx = 1\n```\n\n</details>"

@@ -22,8 +22,8 @@ from course.bezier_surface import BezierSurface  # noqa: E402
 from course.bspline import BSplineCurve  # noqa: E402
 from course.curve import Curve  # noqa: E402
 from course.hermite import HermiteSpline, cardinal_tangents  # noqa: E402
-from course.natural import NaturalSpline  # noqa: E402
 from course.hull import convex_hull, convex_hull_3d  # noqa: E402
+from course.natural import NaturalSpline  # noqa: E402
 from course.plotting import (  # noqa: E402
     plot_basis,
     plot_box_counting,
@@ -986,7 +986,8 @@ def test_de_casteljau_levels_have_their_own_hue_thinning_and_the_tangent_stands_
     h = 1e-6
     velocity = (curve(lam + h) - curve(lam - h)) / (2 * h)
     direction = (b - a) / np.linalg.norm(b - a)
-    assert abs(direction[0] * velocity[1] - direction[1] * velocity[0]) < 1e-6 * np.linalg.norm(velocity)
+    cross = direction[0] * velocity[1] - direction[1] * velocity[0]
+    assert abs(cross) < 1e-6 * np.linalg.norm(velocity)
     np.testing.assert_allclose(a + lam * (b - a), curve(lam), atol=1e-12)
     assert artists.curve.get_alpha() in (None, 1.0)  # the untraced part: a tint, not alpha
 

@@ -10,10 +10,22 @@ from nbformat import v4
 
 from course.__main__ import main
 from course._slide_fit import cell_source
-from course.slides import (CONTENT_WIDTH, MIN_FIGURE_HEIGHT, MIN_FIGURE_SCALE, OUTPUT_ONLY_TAG,
-                           SLIDE_BUDGET, SlidesError, build_deck, cell_height,
-                           check_reveal_prefix, count_slides, figure_scales, fit_slides, prepare,
-                           slide_type)
+from course.slides import (
+    CONTENT_WIDTH,
+    MIN_FIGURE_HEIGHT,
+    MIN_FIGURE_SCALE,
+    OUTPUT_ONLY_TAG,
+    SLIDE_BUDGET,
+    SlidesError,
+    build_deck,
+    cell_height,
+    check_reveal_prefix,
+    count_slides,
+    figure_scales,
+    fit_slides,
+    prepare,
+    slide_type,
+)
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
@@ -41,7 +53,8 @@ def teaching_notebook(tmp_path):
         cell("markdown", "# Title slide", "slide"),
         cell("code", "import secret_setup_module", "skip"),
         cell("markdown", "## Second slide", "slide"),
-        cell("code", "answer = 42  # model answer", "-", nbgrader={"solution": True, "grade_id": "a"}),
+        cell("code", "answer = 42  # model answer", "-",
+             nbgrader={"solution": True, "grade_id": "a"}),
         cell("code", "x = 1\n### BEGIN SOLUTION\nhidden_region = 1\n### END SOLUTION", "-"),
         cell("markdown", "tagged answer text", "-", tags=["solution"]),
         cell("markdown", "### A vertical slide", "subslide"),
@@ -86,7 +99,8 @@ def test_reveal_prefix_needs_the_companion_libraries(tmp_path):
 
 def test_local_reveal_is_referenced_relative_to_the_deck(teaching_notebook, tmp_path):
     reveal = fake_reveal(tmp_path / "vendor")
-    deck = build_deck(teaching_notebook, tmp_path / "build" / "slides", reveal_prefix=reveal).read_text()
+    deck = build_deck(teaching_notebook, tmp_path / "build" / "slides",
+                      reveal_prefix=reveal).read_text()
     assert '"../../vendor/reveal.js/dist/reveal.js"' in deck
     assert "../../vendor/reveal.js/plugin/notes/notes.js" in deck
     assert 'src="../../vendor/requirejs/require.js"' in deck
@@ -233,7 +247,8 @@ def test_a_figure_that_would_be_squeezed_moves_to_the_next_slide_with_its_code()
 def test_a_long_printed_output_continues_on_the_next_slide_without_an_empty_input():
     printed = cell("code", "print(report)", "slide")
     printed.outputs = [v4.new_output("stream", name="stdout",
-                                     text="".join(f"line {i} " + "x" * 150 + "\n" for i in range(40)))]
+                                     text="".join(f"line {i} " + "x" * 150 + "\n"
+                                                  for i in range(40)))]
     fitted = fit_slides([printed])
     assert len(slides_of(fitted)) >= 2
     continued = [c for c in fitted if OUTPUT_ONLY_TAG in c["metadata"].get("tags", [])]
@@ -269,7 +284,8 @@ def test_a_prediction_whose_figure_finds_no_room_shows_it_on_the_next_slide_read
     """Code and prompt, then the figure and the answer: never the figure squeezed to a
     strip between them (it was shown at 25 % of its size in lesson 00)."""
     heading = cell("markdown", "## Projection in one picture\n\n" + "Some prose. " * 40, "slide")
-    code = cell("code", "\n".join(f"predict_line_{i} = {i}  # " + "words " * 8 for i in range(9)), "-")
+    code = cell("code", "\n".join(f"predict_line_{i} = {i}  # " + "words " * 8
+                                   for i in range(9)), "-")
     code.outputs = [printed("Predict: which one?\n  (a) this\n  (b) that\n  (c) the other\n"),
                     retina_figure(1029, 354), printed("Answer: (c), because.\n")]
     fitted = fit_slides([heading, code])
@@ -350,7 +366,8 @@ def test_a_heading_and_the_sentence_that_opens_a_list_go_with_the_list():
     texts = [cell_source(c) for c in fitted]
     assert len(texts) == 2
     assert "Learning goals" not in texts[0] and "able to" not in texts[0]
-    assert texts[1].startswith("## Learning goals\n\nAfter this notebook you will be able to\n\n- do thing 0")
+    assert texts[1].startswith(
+        "## Learning goals\n\nAfter this notebook you will be able to\n\n- do thing 0")
 
 
 def test_the_deck_uses_the_course_theme_hides_prompts_and_turns_off_the_mathjax_preview(
@@ -370,5 +387,61 @@ def test_contact_sheet_needs_a_local_reveal(tmp_path, capsys, monkeypatch):
 
     monkeypatch.setattr(slides, "ROOT", tmp_path)  # no build/vendor copy there
     lesson = LESSONS[0]
+    monkeypatch.delenv("COURSE_REVEAL_DIR", raising=False)
     assert main(["slides", str(lesson), "--out", str(tmp_path), "--contact-sheet"]) == 2
-    assert "--reveal-prefix" in capsys.readouterr().err
+    assert "npm install" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------------ offline by default
+
+
+def test_slides_without_a_prefix_vendor_a_local_copy_into_the_output(tmp_path, monkeypatch,
+                                                                      capsys):
+    import course.slides as slides
+
+    modules = tmp_path / "node_modules"
+    fake_reveal(modules)
+    monkeypatch.setenv("COURSE_REVEAL_DIR", str(modules / "reveal.js"))
+    monkeypatch.setattr(slides, "ROOT", tmp_path / "elsewhere")
+    out = tmp_path / "decks"
+    assert main(["slides", str(LESSONS[0]), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    deck = out / f"{LESSONS[0].stem}.slides.html"
+    assert str(deck.resolve()) in printed and "works offline" in printed
+    text = deck.read_text()
+    assert '"vendor/reveal.js/dist/reveal.js"' in text
+    assert 'src="vendor/requirejs/require.js"' in text
+    assert not re.findall(r'(?:src|href)="https?://', text)
+    for name in ("reveal.js/dist/reveal.js", "reveal.js/plugin/notes/notes.js",
+                 "requirejs/require.js", "jquery/dist/jquery.min.js", "mathjax/MathJax.js"):
+        assert (out / "vendor" / name).is_file(), name
+
+
+def test_slides_without_any_local_copy_stop_and_say_how_to_get_one(tmp_path, monkeypatch,
+                                                                   capsys):
+    import course.slides as slides
+
+    monkeypatch.delenv("COURSE_REVEAL_DIR", raising=False)
+    monkeypatch.setattr(slides, "ROOT", tmp_path)
+    assert main(["slides", str(LESSONS[0]), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "npm install --prefix build/vendor reveal.js@4" in err and "offline" in err
+    assert not (tmp_path / "o" / f"{LESSONS[0].stem}.slides.html").exists()
+
+
+def test_a_cdn_prefix_is_still_possible(teaching_notebook, tmp_path):
+    deck = build_deck(teaching_notebook, tmp_path, reveal_prefix="https://cdn.example/reveal.js@4/")
+    assert '"https://cdn.example/reveal.js@4/dist/reveal.js"' in deck.read_text()
+
+
+def test_every_figure_of_a_deck_has_its_description_as_alt(tmp_path):
+    lesson = ROOT / "notebooks" / "04-bezier-curves.ipynb"
+    deck = build_deck(lesson, tmp_path, execute=True).read_text()
+    images = re.findall(r"<img\b[^>]*>", deck)
+    assert images, "the executed lesson shows figures"
+    for tag in images:
+        alt = re.search(r'\balt="([^"]*)"', tag)
+        assert alt, f"an image without alt: {tag[:120]}"
+        text = html.unescape(alt[1]).strip()
+        assert len(text) > 20 and not re.search(r"\.(png|jpe?g|svg)$|^[0-9a-f]{16,}", text), text
+    assert any("control point" in html.unescape(tag) for tag in images)

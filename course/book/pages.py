@@ -100,7 +100,8 @@ def clear_answers(cell):
     return True
 
 
-_SUMMARY = re.compile(r"^(?P<indent>[ \t]*)(?P<open><details>\s*<summary>.*?</summary>)[ \t]*(?=\S)",
+_SUMMARY = re.compile(r"^(?P<indent>[ \t]*)(?P<open><details>\s*<summary>.*?</summary>)"
+                      r"[ \t]*(?=\S)",
                       re.M)
 _CLOSE = re.compile(r"(?<=\S)[ \t]*</details>")
 

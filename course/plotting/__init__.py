@@ -54,6 +54,7 @@ when ``ax`` is None. 2-D data drawn on a 3-D axes lies in the plane z = 0.
 Modules
 -------
 ==============================  ==============================================================
+:mod:`~course.plotting.describe`  what each figure shows, in words (its alternative text)
 :mod:`~course.plotting.styles`  the palette, :data:`ROLE_STYLES`, :func:`style`
 :mod:`~course.plotting.axes`    creating and tidying axes, lines, legends, point labels
 :mod:`~course.plotting.curves`  curves, control graphs, tangents, highlighted spans
@@ -74,33 +75,90 @@ themselves are computed by :mod:`course.hull`, and the example point sets live i
 matplotlib is imported inside the functions that draw.
 """
 
-from course.plotting.axes import line_points, set_line_points
+from course.plotting.axes import fit_figure_height, line_points, set_line_points
 from course.plotting.basis import BasisArtists, plot_basis
-from course.plotting.constructions import (DeCasteljauArtists, HullArtists, plot_convex_hull,
-                                           plot_de_casteljau)
-from course.plotting.curves import (ControlGraphArtists, CurveArtists, HighlightArtists,
-                                    curve_domain, plot_control_graph, plot_curve,
-                                    plot_highlight)
-from course.plotting.fractals import (FRACTAL_KINDS, FractalArtists, plot_box_counting, plot_escape_time,
-                                      plot_fractal, plot_fractal_circles, plot_fractal_intervals,
-                                      plot_fractal_points, plot_fractal_polyline,
-                                      plot_fractal_segments, plot_fractal_triangles)
-from course.plotting.geometry import (CombArtists, DerivativeArtists, TubeArtists, equal_3d,
-                                      plot_crossings, plot_curvature_comb, plot_derivative,
-                                      plot_tube)
+from course.plotting.constructions import (
+                                           DeCasteljauArtists,
+                                           HullArtists,
+                                           plot_convex_hull,
+                                           plot_de_casteljau,
+)
+from course.plotting.curves import (
+                                           ControlGraphArtists,
+                                           CurveArtists,
+                                           HighlightArtists,
+                                           curve_domain,
+                                           plot_control_graph,
+                                           plot_curve,
+                                           plot_highlight,
+)
+from course.plotting.describe import describe, description, descriptions, install_alt_text
+from course.plotting.fractals import (
+                                           FRACTAL_KINDS,
+                                           FractalArtists,
+                                           plot_box_counting,
+                                           plot_escape_time,
+                                           plot_fractal,
+                                           plot_fractal_circles,
+                                           plot_fractal_intervals,
+                                           plot_fractal_points,
+                                           plot_fractal_polyline,
+                                           plot_fractal_segments,
+                                           plot_fractal_triangles,
+)
+from course.plotting.geometry import (
+                                           CombArtists,
+                                           DerivativeArtists,
+                                           TubeArtists,
+                                           equal_3d,
+                                           plot_crossings,
+                                           plot_curvature_comb,
+                                           plot_derivative,
+                                           plot_tube,
+)
 from course.plotting.heights import plot_height_field
-from course.plotting.nurbs import (BezierPiecesArtists, DeBoorArtists, FitArtists,
-                                   RefinementArtists, WeightArtists, plot_bezier_pieces,
-                                   plot_de_boor, plot_fit, plot_radius_error, plot_refinement,
-                                   plot_weights)
-from course.plotting.axes import fit_figure_height
-from course.plotting.styles import (BASIS_COLORS, COURSE_COLORMAPS, COURSE_RC, LEVEL_COLORS,
-                                    OKABE_ITO, ROLE_STYLES, basis_style, colormap, style, tint,
-                                    use_course_style)
-from course.plotting.surfaces import (SurfaceArtists, lambert, plot_normals, plot_shaded_surface,
-                                      plot_surface)
+from course.plotting.nurbs import (
+                                           BezierPiecesArtists,
+                                           DeBoorArtists,
+                                           FitArtists,
+                                           RefinementArtists,
+                                           WeightArtists,
+                                           plot_bezier_pieces,
+                                           plot_de_boor,
+                                           plot_fit,
+                                           plot_radius_error,
+                                           plot_refinement,
+                                           plot_weights,
+)
+from course.plotting.styles import (
+                                           BASIS_COLORS,
+                                           COURSE_COLORMAPS,
+                                           COURSE_RC,
+                                           LEVEL_COLORS,
+                                           OKABE_ITO,
+                                           ROLE_STYLES,
+                                           basis_style,
+                                           colormap,
+                                           style,
+                                           tint,
+                                           use_course_style,
+)
+from course.plotting.surfaces import (
+                                           SurfaceArtists,
+                                           lambert,
+                                           plot_normals,
+                                           plot_shaded_surface,
+                                           plot_surface,
+)
+
+# In a notebook every figure shown carries its description as alternative text.
+install_alt_text()
 
 __all__ = [
+    "describe",
+    "description",
+    "descriptions",
+    "install_alt_text",
     "CombArtists",
     "DerivativeArtists",
     "TubeArtists",

@@ -41,7 +41,10 @@ NEUTRALS = dict(THEME["neutrals"])
 BASIS_COLORS = tuple(THEME["basis_colors"])
 
 #: One hue per level of de Casteljau's construction (level 1, 2, ...); the last level, the
-#: segment tangent to the curve at P(λ), is drawn in the ``tangent`` role instead.
+#: segment tangent to the curve at P(λ), is drawn in the ``tangent`` role instead. Levels
+#: 4 and 5 are a dark purple and a dark brown (course/data/theme.json): an olive and the
+#: curve's blue there matched level 3's orange under protanopia, and the curve
+#: (tests/test_colour_vision.py).
 LEVEL_COLORS = tuple(THEME["level_colors"])
 
 #: The course's type and resolution: sizes a projector can show (13 pt base, 11 pt
@@ -94,7 +97,8 @@ ROLE_STYLES = {
                       markeredgewidth=2.0, zorder=7),
     # Solid tints (orange and sky blue mixed with white), not alpha: what lies beneath keeps
     # its own colour, and the colour stays one of the palette's.
-    "highlight": dict(color=tint(_C["orange"], 0.45), linewidth=9.0, linestyle="-", solid_capstyle="round",
+    "highlight": dict(color=tint(_C["orange"], 0.45), linewidth=9.0, linestyle="-",
+                      solid_capstyle="round",
                       zorder=2.5),
     "hull": dict(facecolor=tint(_C["sky_blue"], 0.16), edgecolor=tint(_C["sky_blue"], 0.55),
                  linewidth=1.5, zorder=1),
@@ -105,7 +109,8 @@ ROLE_STYLES = {
     "tangent_segment": dict(color=_C["reddish_purple"], linewidth=3.2, linestyle="-",
                             marker="o", markersize=6, markeredgecolor="white",
                             markeredgewidth=0.9, solid_capstyle="round", zorder=4.6),
-    "faded_curve": dict(color=tint(_C["blue"], 0.3), linewidth=2.2, linestyle="-", solid_capstyle="round",
+    "faded_curve": dict(color=tint(_C["blue"], 0.3), linewidth=2.2, linestyle="-",
+                        solid_capstyle="round",
                         zorder=2.8),
     "cursor": dict(color=NEUTRALS["cursor"], linewidth=1.5, linestyle=(0, (4, 2)), zorder=2),
     "knots": dict(color=NEUTRALS["dark"], marker="|", markersize=13, markeredgewidth=1.8,
@@ -197,6 +202,10 @@ def _retina_inline():
 
         set_matplotlib_formats("retina")
         shell._course_retina = True
+        # The retina printer replaced the one that adds each figure's description.
+        from course.plotting.describe import install_alt_text
+
+        install_alt_text(shell)
     except Exception:  # noqa: BLE001 - a front end without the inline backend: nothing to do
         return
 

@@ -9,9 +9,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course.plotting.axes import (add_collection3d_fixed, add_legend, axes_for, fit_3d_box,
-                                  is_3d, plot_points, set_line_points)
+from course.plotting.axes import (
+    add_collection3d_fixed,
+    add_legend,
+    axes_for,
+    fit_3d_box,
+    is_3d,
+    plot_points,
+    set_line_points,
+)
 from course.plotting.curves import as_samples
+from course.plotting.describe import describe, surface_words
 from course.plotting.styles import OKABE_ITO, line_style, style
 from course.surface import Surface
 
@@ -155,6 +163,7 @@ def plot_surface(surface, ax=None, control_net=True, samples=(30, 30), legend=Tr
     fit_3d_box(ax, everything.min(axis=0), everything.max(axis=0))
     if legend and control_net:
         add_legend(ax)
+    describe(ax, surface_words(surface, control_net), key=("surface", id(ax)))
     return SurfaceArtists(surface=patch, net=net, points=markers, mesh=mesh, ax=ax,
                           samples=samples, surface_kwargs=kwargs)
 
@@ -244,6 +253,7 @@ def plot_shaded_surface(surface, ax=None, samples=(40, 40), light=LIGHT, ambient
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     ax.set_zlabel("$z$")
+    describe(ax, surface_words(surface, False, "shaded by Lambert's law from its normals"))
     return patch
 
 
@@ -276,5 +286,7 @@ def plot_normals(surface, ax=None, samples=(7, 7), length=None):
     normals = surface.normal(u, v, grid=True).reshape(-1, 3)
     if length is None:
         length = 0.1 * float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
-    return ax.quiver(*points.T, *normals.T, length=length, color=OKABE_ITO["vermillion"],
-                     linewidth=1.0, arrow_length_ratio=0.25, label="unit normals")
+    arrows = ax.quiver(*points.T, *normals.T, length=length, color=OKABE_ITO["vermillion"],
+                       linewidth=1.0, arrow_length_ratio=0.25, label="unit normals")
+    describe(ax, f"{nu * nv} unit normals drawn as arrows on a {nu} × {nv} grid of the surface")
+    return arrows
