@@ -21,15 +21,16 @@ UNCOMPARED_OUTPUTS = ("text/latex", "text/html")
 #: Test modules whose tests start processes (kernels, the sandboxed grader, Chromium,
 #: builds) or draw figures and explorers.
 SLOW_MODULES = {
-    "test_benchmarks", "test_book", "test_drag", "test_exercises", "test_gallery",
+    "test_benchmarks", "test_book", "test_drag", "test_exercise_explorers",
+    "test_exercise_feedback", "test_exercise_transfer", "test_exercises", "test_gallery",
     "test_grading_attacks", "test_grading_attacks_parts", "test_grading_check",
     "test_grading_cli", "test_grading_cluster", "test_grading_db", "test_grading_faults",
     "test_grading_feedback", "test_grading_notebooks", "test_grading_redteam_data",
     "test_grading_redteam_process", "test_grading_similarity", "test_lesson_claims",
     "test_lessons", "test_main", "test_notebook_tools", "test_nurbs_presentation",
-    "test_plotting", "test_predict", "test_saved_notebooks", "test_slides",
+    "test_plotting", "test_plotting_alt", "test_predict", "test_saved_notebooks", "test_slides",
     "test_surface_plotting", "test_widgets", "test_widgets_browser", "test_widgets_frames",
-    "test_widgets_geometry",
+    "test_widgets_geometry", "test_widgets_interrogation", "test_widgets_surface",
 }
 
 
