@@ -94,6 +94,9 @@ SWEEPS = {
     "MountainExplorer": ("roughness", "roughness", _linspace(10)),
     "TerrainExplorer": ("roughness", "roughness", _linspace(8)),
     "JuliaExplorer": ("c_re", "Re c", _linspace(9)),
+    "SurfaceExplorer": ("z", "height of the chosen P_ij", _linspace(9)),
+    "CanonicalExplorer": ("y", "y of P3", _linspace(9)),
+    "OffsetExplorer": ("distance", "offset distance d", _linspace(9)),
 }
 
 #: Explorers whose telling control is a moved control point.
