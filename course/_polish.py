@@ -303,22 +303,7 @@ def _middle(data, other, lo, hi, members, side, size):
         best = min(range(65), key=values.__getitem__)
         got = _project(data, other, grid[best], members, side)
         return got[0], got[1], got[2]
-    ends = []
-    for i, step in ((inside[0], -1), (inside[-1], 1)):
-        j = i + step
-        if not 0 <= j <= 64:
-            ends.append(grid[i])
-            continue
-        near, far = grid[i], grid[j]  # distance(near) <= level < distance(far)
-        for _ in range(60):
-            mid = 0.5 * (near + far)
-            if mid in (near, far):
-                break
-            if distance(mid) <= level:
-                near = mid
-            else:
-                far = mid
-        ends.append(near)
+    ends = _stretch_ends(distance, level, grid, inside)
     got = _project(data, other, 0.5 * (ends[0] + ends[1]), members, side)
     return got[0], got[1], got[2]
 
@@ -432,6 +417,29 @@ def _clusters(found, a, b, size):
     return list(groups.values())
 
 
+def _stretch_ends(distance, level, grid, inside):
+    """The two ends of the stretch where ``distance(lam) <= level``: from the first and
+    last grid points inside it, bisected outwards against their outside neighbours (a
+    grid end inside the stretch is its own end)."""
+    ends = []
+    for i, step in ((inside[0], -1), (inside[-1], 1)):
+        j = i + step
+        if not 0 <= j < len(grid):
+            ends.append(grid[i])
+            continue
+        near, far = grid[i], grid[j]  # distance(near) <= level < distance(far)
+        for _ in range(60):
+            mid = 0.5 * (near + far)
+            if mid in (near, far):
+                break
+            if distance(mid) <= level:
+                near = mid
+            else:
+                far = mid
+        ends.append(near)
+    return ends
+
+
 def _closest(a, b, members, size):
     """(λ_a, λ_b) of the point of closest contact of one touch's candidates.
 
@@ -489,22 +497,7 @@ def _closest(a, b, members, size):
         lo, hi = grid[max(best - 1, 0)], grid[min(best + 1, 32)]
     else:
         return None
-    bounds = []
-    for i, step in ((inside[0], -1), (inside[-1], 1)):
-        j = i + step
-        if not 0 <= j <= 32:
-            bounds.append(grid[i])
-            continue
-        near, far = grid[i], grid[j]  # distance(near) <= level < distance(far)
-        for _ in range(60):
-            mid = 0.5 * (near + far)
-            if mid in (near, far):
-                break
-            if distance(mid) <= level:
-                near = mid
-            else:
-                far = mid
-        bounds.append(near)
+    bounds = _stretch_ends(distance, level, grid, inside)
     lam = 0.5 * (bounds[0] + bounds[1])
     lam_other = _nearest(other, guess(lam), _point(data, lam))[1]
     return (lam, lam_other) if side == 0 else (lam_other, lam)

@@ -306,17 +306,24 @@ class ValueItem(Item):
         return compare.compare_values(expected, got, rtol=self.rtol, atol=self.atol,
                                       symbols=symbols)
 
-    def _judge(self, outcome):
+    def _answer(self, outcome):
+        """``(verdict, None)`` when the outcome holds no value to judge (the student's
+        error, a lost outcome), else ``(None, value)``, the one value decoded."""
         verdict = self._common(outcome)
         if verdict is not None:
-            return verdict
+            return verdict, None
         entries = outcome.get("entries", [])
         if not entries:
-            return self._lost(outcome)
+            return self._lost(outcome), None
         problem = self._entry_problem(entries[0], outcome)
         if problem is not None:
-            return problem
-        got = decode(entries[0]["value"])
+            return problem, None
+        return None, decode(entries[0]["value"])
+
+    def _judge(self, outcome):
+        verdict, got = self._answer(outcome)
+        if verdict is not None:
+            return verdict
         if got is None or got is Ellipsis:
             return self.result("not-attempted", NOT_ATTEMPTED)
         hint = self.compare(self.expected, got)
@@ -389,16 +396,9 @@ class ExplorerItem(ValueItem):
             return f"this explorer state cannot be graded here ({type(exc).__name__}: {exc})"
 
     def _judge(self, outcome):
-        verdict = self._common(outcome)
+        verdict, got = self._answer(outcome)
         if verdict is not None:
             return verdict
-        entries = outcome.get("entries", [])
-        if not entries:
-            return self._lost(outcome)
-        problem = self._entry_problem(entries[0], outcome)
-        if problem is not None:
-            return problem
-        got = decode(entries[0]["value"])
         hint = self.compare(None, got)
         return self.wrong(hint) if hint else self.result("passed")
 
