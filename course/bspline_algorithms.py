@@ -371,21 +371,94 @@ def distance_tolerance(tol, points):
     return tol
 
 
-def _removal_matrix(order, knots, knot):
-    """The matrix A of inserting ``knot`` once into the spline on ``knots`` minus one copy.
+def remove_knot_once(points, order, knots, knot):
+    r"""One step of *The NURBS Book*'s A5.8: remove one copy of ``knot`` and say how far it moves.
 
-    Insertion is linear in the control points: Q = A R, found by inserting into the
-    identity (each column a control point's coordinates).
+    Parameters
+    ----------
+    points : array_like, shape (n+1, k)
+    order : int
+        d = p + 1.
+    knots : array_like, shape (n+1+d,)
+    knot : float
+        An interior knot u, exactly a value of ``knots``, of multiplicity s >= 1.
+
+    Returns
+    -------
+    points : numpy.ndarray, shape (n, k)
+    knots : numpy.ndarray, shape (n+d,)
+        ``knots`` with one copy of u deleted.
+    bound : float
+        The removal test's distance (A5.8): an upper bound of max_λ |new(λ) - old(λ)|.
+
+    Notes
+    -----
+    Let r be the last index of u (λ_r = u) and first = r - p, last = r - s. Inserting u
+    into the spline R on the knots without one copy gives back P when (:func:`insert_knot`)
+
+    .. math::
+
+        P_i = α_i R_i + (1 - α_i) R_{i-1}, \qquad
+        α_i = \frac{u - λ_i}{λ_{i+p+1} - λ_i}, \qquad first \le i \le last,
+
+    with R_i = P_i before the window and R_i = P_{i+1} after it (for s = d, where the
+    window is empty, the only relation is R_{first-1} = P_{first-1} = P_first, which
+    the test below checks as a distance). These are p - s + 1
+    equations for the p - s unknowns R_first ... R_{last-1}, and 0 < α_i < 1 for all of
+    them. A5.8 solves them from both ends at once (eq. 5.28):
+
+    .. math::
+
+        R_i = \frac{P_i - (1 - α_i) R_{i-1}}{α_i} \ (i = first, first+1, \dots), \qquad
+        R_{j-1} = \frac{P_j - α_j R_j}{1 - α_j} \ (j = last, last-1, \dots),
+
+    until the two sweeps meet, and then tests the one relation left over:
+
+    * p - s even: one equation i is unused; its residual e = P_i - (α_i R_i + (1 - α_i)
+      R_{i-1}) is the distance tested.
+    * p - s odd: both sweeps computed the middle point, L from the left and M from the
+      right; the distance tested is |L - M|. M is kept (A5.8's "first control point out"
+      is L), which leaves the residual α_c (M - L) in one equation.
+
+    Either way, inserting u back into R gives P except at one index k, where it is off by
+    at most the tested distance. So old - new = (P_k - Q_k) N_k(λ) on the old knots, and
+    with 0 <= N_k <= 1 (7.5.2) the curve moves by at most that distance. For a curve with
+    weights, A5.8 tests the homogeneous points against TOL = d w_min / (1 + |P|_max) (eq.
+    5.30); for a polynomial curve the distance is already the bound d.
     """
-    coarse = np.delete(knots, int(np.nonzero(knots == knot)[0][-1]))
-    matrix, _ = insert_knot(np.eye(len(coarse) - order), order, coarse, knot)
-    return matrix, coarse
+    points, order, knots = check_spline(points, order, knots)
+    degree = order - 1
+    r = int(np.nonzero(knots == knot)[0][-1])
+    s = multiplicity(knots, knot)
+    first, last = r - degree, r - s
+
+    def alpha(i):
+        return (knot - knots[i]) / (knots[i + degree + 1] - knots[i])
+
+    left = {first - 1: points[first - 1]}   # R_i found from the left
+    right = {last: points[last + 1]}        # R_i found from the right
+    i, j = first, last
+    while j - i > 0:                        # A5.8's while (j - i > t), one copy at a time
+        left[i] = (points[i] - (1 - alpha(i)) * left[i - 1]) / alpha(i)
+        right[j - 1] = (points[j] - alpha(j) * right[j]) / (1 - alpha(j))
+        i, j = i + 1, j - 1
+    if j < i:                               # the sweeps crossed: both computed R_j
+        bound = float(np.linalg.norm(left[j] - right[j]))
+    else:                                   # equation i is the one left over
+        residual = points[i] - (alpha(i) * right[i] + (1 - alpha(i)) * left[i - 1])
+        bound = float(np.linalg.norm(residual))
+    # R_{first-1} ... R_last, from the left before j and from the right from j on (for
+    # s = d the two ends name the same R_{first-1}, and the right one is kept).
+    window = [left[k] if k < j else right[k] for k in range(first - 1, last + 1)]
+    new = np.concatenate([points[:first - 1], window, points[last + 2:]])
+    return new, np.delete(knots, r), bound
 
 
-def remove_knot(curve, knot, times=1, tol=None):
+def remove_knot(curve, knot, times=1, tol=None, *, partial=False):
     r"""The B-spline with ``knot`` removed ``times`` times, if the curve moves at most ``tol``.
 
-    The inverse of :func:`insert_knot` (*The NURBS Book* A5.8), beyond the chapter.
+    The inverse of :func:`insert_knot`: *The NURBS Book*, algorithm A5.8 (eq. 5.28 and
+    its removal test), beyond the chapter.
 
     Parameters
     ----------
@@ -398,35 +471,40 @@ def remove_knot(curve, knot, times=1, tol=None):
         How many copies to remove, at most its multiplicity.
     tol : float or None, default None
         The largest distance the curve may move, in its units. None: 1e-10 of the control
-        points' size (remove only knots that are not needed); ``float("inf")``: remove
-        regardless, as geomdl's ``remove_knot`` does.
+        points' size (remove only copies the curve does not need); ``float("inf")``:
+        remove regardless, as geomdl's ``remove_knot`` does.
+    partial : bool, default False
+        Remove as many copies as stay within ``tol``, up to ``times``, instead of refusing
+        when fewer than ``times`` can go (A5.8 returns that count t; here it is
+        ``multiplicity(curve.knots, knot) - multiplicity(new.knots, knot)``).
 
     Returns
     -------
     course.bspline.BSplineCurve
-        Of the same kind as ``curve``, with ``times`` fewer control points and knots, and
-        ``max |new(λ) - curve(λ)| <= tol``. A closed (periodic) curve comes back as the
-        open B-spline on its wrapped points, which draws the same curve on the same
-        domain: one knot less breaks the period of its knots.
+        Of the same kind as ``curve``, with ``times`` fewer control points and knots (or
+        fewer, with ``partial``), and ``max |new(λ) - curve(λ)| <= tol``. A closed
+        (periodic) curve comes back as the open B-spline on its wrapped points, which
+        draws the same curve on the same domain: one knot less breaks the period of its
+        knots.
 
     Raises
     ------
     ValueError
-        If ``knot`` is not an interior knot, ``times`` exceeds its multiplicity, or the
-        removal would move the curve by more than ``tol`` (the message says by how much).
+        If ``knot`` is not an interior knot, ``times`` exceeds its multiplicity, or
+        removing ``times`` copies would move the curve by more than ``tol`` (the message
+        says by how much, and how many copies fit).
     TypeError
         If ``curve`` is not a B-spline curve or an argument is not a number.
 
     Notes
     -----
-    A5.8 solves the insertion equations Q = A R backwards from both ends of the affected
-    window and checks that the two solutions meet. Here the same equations are solved at
-    once in the least-squares sense, R = argmin |A R - Q|, which is exact when the knot is
-    removable, and the curve's change is bounded by the convex-hull property (7.5.2): the
-    old curve is the refined one with points Q, the new one the refined one with points
-    A R, and two B-splines on the same knots differ by at most the largest distance
-    between corresponding control points, max_i |(A R)_i - Q_i|. Removals are done one
-    copy at a time and their bounds added.
+    Each copy is removed by :func:`remove_knot_once`, A5.8's loop body: two sweeps of
+    eq. 5.28 from the ends of the affected window and the removal test where they meet,
+    whose distance bounds how far that copy's removal moves the curve. A5.8 keeps the
+    knot vector fixed and shifts indices by t (its α use λ_{i+p+1+t} and λ_{j-t}); here
+    the knot vector loses the copy after each step, which is the same arithmetic. A5.8
+    compares each step with TOL on its own; the steps' moves add up (triangle
+    inequality), so here the sum of their distances is what must stay within ``tol``.
 
     Examples
     --------
@@ -441,6 +519,8 @@ def remove_knot(curve, knot, times=1, tol=None):
             or getattr(curve, "homogeneous", None) is not None):
         raise TypeError(f"curve must be a course.bspline.BSplineCurve (knots and control "
                         f"points are what knot removal edits); got {type(curve).__name__}")
+    if not isinstance(partial, (bool, np.bool_)):
+        raise TypeError(f"partial must be True or False; got {partial!r}")
     points, order, knots = check_spline(curve.control_points, curve.order, curve.knots)
     value = as_float_array(knot, "knot")
     if value.ndim != 0 or not np.isfinite(value):
@@ -457,15 +537,17 @@ def remove_knot(curve, knot, times=1, tol=None):
     present = multiplicity(knots, value)
     if times > present:
         raise ValueError(f"times must be at most the knot's multiplicity {present}; got {times}")
-    moved = 0.0
+    moved, removed = 0.0, 0
     for _ in range(times):
-        matrix, knots = _removal_matrix(order, knots, value)
-        reduced, *_ = np.linalg.lstsq(matrix, points, rcond=None)
-        moved += float(np.linalg.norm(matrix @ reduced - points, axis=1).max())
-        points = reduced
-    if moved > tol:
-        raise ValueError(f"knot {value:g} cannot be removed {times} time(s) within tol = "
-                         f"{tol:g}: the curve would move by up to {moved:g}")
+        fewer, coarser, bound = remove_knot_once(points, order, knots, value)
+        if moved + bound > tol:
+            if partial:
+                break
+            fits = (f"only {removed} of them fit" if removed else "not even one fits")
+            raise ValueError(f"knot {value:g} cannot be removed {times} time(s) within tol = "
+                             f"{tol:g}: the curve would move by up to {moved + bound:g} "
+                             f"({fits}; partial=True removes those that do)")
+        points, knots, moved, removed = fewer, coarser, moved + bound, removed + 1
     return type(curve)(points, order=order, knots=knots)
 
 
