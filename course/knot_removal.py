@@ -15,6 +15,7 @@ to one.
 
 import numpy as np
 
+from course._validation import as_float_array, as_int, check_finite
 from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
 from course.bspline_algorithms import (
@@ -24,7 +25,7 @@ from course.bspline_algorithms import (
     remove_knot,
 )
 
-__all__ = ["normalize_knots", "reduce_bezier", "reduce_degree"]
+__all__ = ["normalize_knot_vector", "normalize_knots", "reduce_bezier", "reduce_degree"]
 
 
 def _check_bspline(curve, name="curve"):
@@ -152,6 +153,52 @@ def _removal_bound(before, after):
     return float(np.linalg.norm(refined - before.control_points, axis=1).max())
 
 
+def normalize_knot_vector(knots, order=None):
+    """A knot vector mapped linearly onto [0, 1].
+
+    Parameters
+    ----------
+    knots : array_like, shape (m+1,)
+        Non-decreasing, finite.
+    order : int, optional
+        d. Given, the curve's domain [λ_{d-1}, λ_{n+1}] goes to [0, 1] (as
+        :func:`normalize_knots` does, so knots outside it fall below 0 or above 1);
+        without it the whole vector, λ_0 to λ_m, does (geomdl's ``knotvector.normalize``).
+        The two agree on a clamped vector.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m+1,)
+        (λ_i - a) / (b - a) for the interval [a, b] that is mapped; every span keeps its
+        share of the whole, so a curve on the new knots is the old one reparametrised by
+        λ = a + u (b - a).
+
+    Raises
+    ------
+    ValueError
+        If the knots decrease somewhere, are not finite, or the interval mapped has zero
+        width; if ``order`` leaves fewer than two knots on each side of the domain.
+    TypeError
+        If ``knots`` is not numeric or ``order`` not an integer.
+    """
+    knots = check_finite(as_float_array(knots, "knots"), "knots")
+    if knots.ndim != 1 or knots.size < 2:
+        raise ValueError(f"knots must be a 1-D knot vector λ_0 ... λ_m with at least two "
+                         f"knots; got shape {knots.shape}")
+    if np.any(np.diff(knots) < 0):
+        raise ValueError("knots must be non-decreasing (λ_i <= λ_{i+1}, section 7.5.1)")
+    if order is None:
+        lo, hi = knots[0], knots[-1]
+    else:
+        order = as_int(order, "order", minimum=1, maximum=knots.size // 2,
+                       rule="order d with at least 2d knots (n+1 >= d control points)")
+        lo, hi = knots[order - 1], knots[knots.size - order]
+    if not lo < hi:
+        raise ValueError(f"knots span an interval of zero width [{lo:g}, {hi:g}]: there is "
+                         f"nothing to map onto [0, 1]")
+    return (knots - lo) / (hi - lo)
+
+
 def normalize_knots(curve):
     """The same curve on knots mapped linearly so that its domain is [0, 1].
 
@@ -166,6 +213,5 @@ def normalize_knots(curve):
         (λ_hi - λ_lo)), and derivatives scaled by (λ_hi - λ_lo)^nu.
     """
     _check_bspline(curve)
-    lo, hi = curve.domain
-    knots = (np.asarray(curve.knots, dtype=float) - lo) / (hi - lo)
+    knots = normalize_knot_vector(curve.knots, curve.order)
     return BSplineCurve(curve.control_points, order=curve.order, knots=knots)

@@ -197,6 +197,8 @@ def _cases():
         "subdivision.lane_riesenfeld": ((POINTS, 3, 2), {}),
         "subdivision.limit_bspline": ((POINTS, 3), {"closed": True}),
         "knot_removal.reduce_bezier": ((POINTS[:5],), {}),
+        "knot_removal.normalize_knot_vector": ((REPEATED,), {"order": 3}),
+        "bspline_algorithms.remove_knot_once": ((POINTS, 4, KNOTS, 2.5), {}),
         "linear_maps.sample_parameters": ((A([0.0, 4.0]), 7), {}),
         "bspline_surface.BSplineSurface": ((GRID3,), {"order_u": 3, "order_v": 2}),
         "bspline_surface.NURBSSurface": ((GRID3, np.linspace(0.5, 2.0, GRID3[..., 0].size)
