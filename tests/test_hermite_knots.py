@@ -45,7 +45,7 @@ def test_unit_knots_are_the_chapters_spline():
 
 
 def test_scipys_own_uneven_case():
-    # scipy/interpolate/tests/test_interpolate.py, test_CubicHermiteSpline_correctness:
+    # scipy/scipy, scipy/interpolate/tests/test_polyint.py, test_CubicHermiteSpline_correctness:
     # x = [0, 2, 7], y = [-1, 2, 3], dydx = [0, 3, 7], checked at the knots to rtol 1e-15.
     # As a plane curve: (y(x), 0) with tangents (dydx, 0).
     x, y, dydx = [0, 2, 7], [-1, 2, 3], [0, 3, 7]
