@@ -22,6 +22,7 @@ from course.bspline_algorithms import (
     distance_tolerance,
     extract_bezier,
     multiplicity,
+    refine_knots,
     remove_knot,
 )
 
@@ -55,8 +56,12 @@ def reduce_bezier(control):
     Notes
     -----
     The elevation matrix E of :meth:`course.bezier.BezierCurve.elevate`; keeping the ends
-    fixed lets reduced pieces of a B-spline still join (*The NURBS Book* section 5.6
-    reduces each Bézier segment with the ends kept and bounds the error in the same way).
+    fixed lets reduced pieces of a B-spline still join. *The NURBS Book* (section 5.6, eqs.
+    5.41-5.46) keeps the ends too, but finds the inner points by two sweeps from the ends
+    and bounds the error by the gap where the sweeps meet; here they are the least-squares
+    fit of E R = P, and the bound is the convex-hull one of the difference E R - P, a
+    Bézier curve of degree n (7.4): both bound the true distance from above, and both are
+    0 exactly when P is an elevated curve.
     """
     points = BezierCurve(control).control_points
     n = len(points) - 1
@@ -76,7 +81,7 @@ def reduce_bezier(control):
     return reduced, bound
 
 
-def reduce_degree(curve, tol=None):
+def reduce_degree(curve, tol=None, *, with_bound=False):
     """The B-spline of one degree less within ``tol`` of ``curve``, with its interior knots.
 
     Parameters
@@ -86,12 +91,17 @@ def reduce_degree(curve, tol=None):
     tol : float or None, default None
         The largest distance allowed between the two curves (None: round-off, so only a
         curve that truly is of degree p - 1 is reduced; inf: reduce regardless).
+    with_bound : bool, default False
+        Also return the error bound.
 
     Returns
     -------
     course.bspline.BSplineCurve
         Of order d - 1, on the same domain, each interior knot with its old multiplicity
         (so the continuity at it drops by one, as degree reduction must).
+    bound : float
+        Only with ``with_bound``: an upper bound of max_λ |new(λ) - curve(λ)|, the sum of
+        the Bézier pieces' largest bound and the knot removals' bounds (below).
 
     Raises
     ------
@@ -109,6 +119,8 @@ def reduce_degree(curve, tol=None):
     (:func:`course.bspline_algorithms.remove_knot`, A5.8). The bounds of the two steps are added.
     """
     _check_bspline(curve)
+    if not isinstance(with_bound, (bool, np.bool_)):
+        raise TypeError(f"with_bound must be True or False; got {with_bound!r}")
     tol = distance_tolerance(tol, curve.control_points)
     order = curve.order
     if order < 3:
@@ -138,13 +150,11 @@ def reduce_degree(curve, tol=None):
     if moved > tol:
         raise ValueError(f"curve cannot be reduced to degree {degree} within tol = {tol:g}: "
                          f"it would move by up to {moved:g}")
-    return joined
+    return (joined, moved) if with_bound else joined
 
 
 def _removal_bound(before, after):
     """The convex-hull bound of the change made by removing knots (refine ``after`` back)."""
-    from course.bspline_algorithms import refine_knots
-
     missing = []
     old = list(after.knots)
     for value in np.unique(before.knots):

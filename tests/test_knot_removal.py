@@ -324,6 +324,29 @@ def test_reduce_degree_stays_within_tol(geomdl_curve):
         reduce_degree(geomdl_curve, tol=0.01)
 
 
+def test_reduce_degree_reports_a_bound_that_holds(geomdl_curve):
+    reduced, bound = reduce_degree(geomdl_curve, tol=np.inf, with_bound=True)
+    assert 0 < dense_gap(reduced, geomdl_curve) <= bound
+    same = reduce_degree(geomdl_curve, tol=bound, with_bound=True)
+    np.testing.assert_array_equal(same[0].control_points, reduced.control_points)
+    with pytest.raises(ValueError, match=rf"move by up to {bound:.4g}"):
+        reduce_degree(geomdl_curve, tol=bound * (1 - 1e-9))
+    quadratic = BSplineCurve(GEOMDL_POINTS[:4], order=3, knots=[0, 0, 0, 0.5, 1, 1, 1])
+    _, zero = reduce_degree(quadratic.elevate(), with_bound=True)
+    assert zero <= 1e-12 * 50  # round-off of points of size 50
+    with pytest.raises(TypeError, match="with_bound must be True or False"):
+        reduce_degree(geomdl_curve, with_bound="yes")
+
+
+def test_one_piece_reduces_as_its_bezier_curve():
+    control = np.array([[0, 0], [1, 3], [3, -1], [4, 2], [5, 0]], dtype=float)
+    curve = BSplineCurve(control, order=5)  # no interior knot: one Bézier piece
+    reduced, bound = reduce_degree(curve, tol=np.inf, with_bound=True)
+    points, piece_bound = reduce_bezier(control)
+    np.testing.assert_allclose(reduced.control_points, points, atol=1e-13)
+    assert bound == pytest.approx(piece_bound, rel=1e-12)
+
+
 def test_reduce_bezier_bound_holds_and_keeps_the_ends():
     control = np.array([[0, 0], [1, 3], [3, -1], [4, 2], [5, 0]], dtype=float)
     reduced, bound = reduce_bezier(control)
