@@ -97,6 +97,9 @@ def main(argv=None):
     print(f"Machine: {machine()}"
           + (" (--quick: small inputs, timings not meaningful)" if args.quick else ""))
     print(format_table(rows))
+    for row in rows:
+        if row["note"]:  # what a case measures besides time (e.g. a count and its target)
+            print(f"* {row['case']}: {row['note']}")
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps({"machine": machine(), "quick": args.quick,
                                                        "rows": rows}, indent=2))

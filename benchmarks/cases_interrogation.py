@@ -42,7 +42,8 @@ def cases(quick):
             reference=lambda: uniform_segments(wiggly, tol),
             reference_name="fewest uniform steps at the same error",
             note=f"segments: {adaptive} adaptive vs {uniform} uniform "
-                 f"(ratio {adaptive / uniform:.2f}, target <= 0.5)",
+                 f"(ratio {adaptive / uniform:.2f}, target <= 0.5 "
+                 f"{'met' if adaptive <= 0.5 * uniform else 'MISSED'})",
             repeats=3,
         )
     )
