@@ -401,11 +401,9 @@ def remove_knot_once(points, order, knots, knot):
         P_i = α_i R_i + (1 - α_i) R_{i-1}, \qquad
         α_i = \frac{u - λ_i}{λ_{i+p+1} - λ_i}, \qquad first \le i \le last,
 
-    with R_i = P_i before the window and R_i = P_{i+1} after it (for s = d, where the
-    window is empty, the only relation is R_{first-1} = P_{first-1} = P_first, which
-    the test below checks as a distance). These are p - s + 1
-    equations for the p - s unknowns R_first ... R_{last-1}, and 0 < α_i < 1 for all of
-    them. A5.8 solves them from both ends at once (eq. 5.28):
+    with R_i = P_i before the window and R_i = P_{i+1} after it: p - s + 1 equations for
+    the p - s unknowns R_first ... R_{last-1}, all with 0 < α_i < 1 (for s = d the only
+    relation is P_{first-1} = P_first). A5.8 solves them from both ends (eq. 5.28):
 
     .. math::
 
@@ -420,11 +418,10 @@ def remove_knot_once(points, order, knots, knot):
       right; the distance tested is |L - M|. M is kept (A5.8's "first control point out"
       is L), which leaves the residual α_c (M - L) in one equation.
 
-    Either way, inserting u back into R gives P except at one index k, where it is off by
-    at most the tested distance. So old - new = (P_k - Q_k) N_k(λ) on the old knots, and
-    with 0 <= N_k <= 1 (7.5.2) the curve moves by at most that distance. For a curve with
-    weights, A5.8 tests the homogeneous points against TOL = d w_min / (1 + |P|_max) (eq.
-    5.30); for a polynomial curve the distance is already the bound d.
+    Either way, inserting u back into R gives P except at one index k, off by at most the
+    tested distance; old - new = (P_k - Q_k) N_k(λ) with 0 <= N_k <= 1 (7.5.2) moves the
+    curve by at most that. (With weights, A5.8 tests against TOL = d w_min / (1 +
+    |P|_max), eq. 5.30; for a polynomial curve the distance is the bound d itself.)
     """
     points, order, knots = check_spline(points, order, knots)
     degree = order - 1
@@ -435,8 +432,7 @@ def remove_knot_once(points, order, knots, knot):
     def alpha(i):
         return (knot - knots[i]) / (knots[i + degree + 1] - knots[i])
 
-    left = {first - 1: points[first - 1]}   # R_i found from the left
-    right = {last: points[last + 1]}        # R_i found from the right
+    left, right = {first - 1: points[first - 1]}, {last: points[last + 1]}  # R_i by sweep
     i, j = first, last
     while j - i > 0:                        # A5.8's while (j - i > t), one copy at a time
         left[i] = (points[i] - (1 - alpha(i)) * left[i - 1]) / alpha(i)
@@ -447,8 +443,7 @@ def remove_knot_once(points, order, knots, knot):
     else:                                   # equation i is the one left over
         residual = points[i] - (alpha(i) * right[i] + (1 - alpha(i)) * left[i - 1])
         bound = float(np.linalg.norm(residual))
-    # R_{first-1} ... R_last, from the left before j and from the right from j on (for
-    # s = d the two ends name the same R_{first-1}, and the right one is kept).
+    # R_{first-1} ... R_last: from the left before j, from the right from j on.
     window = [left[k] if k < j else right[k] for k in range(first - 1, last + 1)]
     new = np.concatenate([points[:first - 1], window, points[last + 2:]])
     return new, np.delete(knots, r), bound
@@ -457,14 +452,12 @@ def remove_knot_once(points, order, knots, knot):
 def remove_knot(curve, knot, times=1, tol=None, *, partial=False):
     r"""The B-spline with ``knot`` removed ``times`` times, if the curve moves at most ``tol``.
 
-    The inverse of :func:`insert_knot`: *The NURBS Book*, algorithm A5.8 (eq. 5.28 and
-    its removal test), beyond the chapter.
+    The inverse of :func:`insert_knot`, beyond the chapter: *The NURBS Book*, A5.8.
 
     Parameters
     ----------
     curve : course.bspline.BSplineCurve
-        A polynomial B-spline (a NURBS curve is refused: its weights would need removing
-        too).
+        A polynomial B-spline (a NURBS curve is refused: its weights would change too).
     knot : float
         An interior knot of the curve (strictly inside its domain).
     times : int, default 1
@@ -481,11 +474,9 @@ def remove_knot(curve, knot, times=1, tol=None, *, partial=False):
     Returns
     -------
     course.bspline.BSplineCurve
-        Of the same kind as ``curve``, with ``times`` fewer control points and knots (or
-        fewer, with ``partial``), and ``max |new(λ) - curve(λ)| <= tol``. A closed
-        (periodic) curve comes back as the open B-spline on its wrapped points, which
-        draws the same curve on the same domain: one knot less breaks the period of its
-        knots.
+        With ``times`` fewer control points and knots (or fewer, with ``partial``), and
+        ``max |new(λ) - curve(λ)| <= tol``. A closed (periodic) curve comes back as the
+        open B-spline on its wrapped points (one knot less breaks the knots' period).
 
     Raises
     ------
@@ -498,13 +489,11 @@ def remove_knot(curve, knot, times=1, tol=None, *, partial=False):
 
     Notes
     -----
-    Each copy is removed by :func:`remove_knot_once`, A5.8's loop body: two sweeps of
-    eq. 5.28 from the ends of the affected window and the removal test where they meet,
-    whose distance bounds how far that copy's removal moves the curve. A5.8 keeps the
-    knot vector fixed and shifts indices by t (its α use λ_{i+p+1+t} and λ_{j-t}); here
-    the knot vector loses the copy after each step, which is the same arithmetic. A5.8
-    compares each step with TOL on its own; the steps' moves add up (triangle
-    inequality), so here the sum of their distances is what must stay within ``tol``.
+    Each copy goes by :func:`remove_knot_once`, A5.8's loop body, whose tested distance
+    bounds that copy's move. A5.8 keeps the knot vector and shifts indices by t (its α use
+    λ_{i+p+1+t} and λ_{j-t}); dropping the copy after each step is the same arithmetic.
+    A5.8 compares each step with TOL alone; moves add up (triangle inequality), so here
+    the sum of the distances must stay within ``tol``.
 
     Examples
     --------
