@@ -40,6 +40,7 @@ GEOMDL_POINTS = [[5.0, 5.0], [10.0, 10.0], [20.0, 15.0], [35.0, 15.0], [45.0, 10
                  [50.0, 5.0]]
 GEOMDL_KNOTS = [0.0, 0.0, 0.0, 0.0, 0.33, 0.66, 1.0, 1.0, 1.0, 1.0]
 GEOMDL_DELTA = 0.001  # the peers' own tolerance for values printed to three decimals
+EPS = np.finfo(float).eps
 
 
 @pytest.fixture
@@ -144,9 +145,10 @@ def test_surface_removal_is_bounded_like_the_curves():
     surface = geomdl_surface5()
     finer = surface.insert_knot("v", 0.5, 2)
     back = remove_in_surface(finer, "v", 0.5, 2, tol=None)
-    scale = np.abs(surface.control_points).max()
+    growth = (sweep_growth(4, np.sort(GEOMDL_KNOTS + [0.5, 0.5]), 0.5)
+              * sweep_growth(4, np.sort(GEOMDL_KNOTS + [0.5]), 0.5))
     np.testing.assert_allclose(back.control_points, surface.control_points,
-                               atol=1e-13 * scale)
+                               atol=64 * EPS * np.abs(surface.control_points).max() * growth)
     columns = np.asarray(surface.control_points)  # columns[i] is a curve in v
     bound = max(remove_knot_once(columns[i], 4, GEOMDL_KNOTS, 0.33)[2] for i in range(6))
     moved = remove_in_surface(surface, "v", 0.33, 1, tol=np.inf)
@@ -156,6 +158,18 @@ def test_surface_removal_is_bounded_like_the_curves():
 
 
 # ------------------------------------------------------------------------ A5.8 itself
+
+
+def sweep_growth(order, knots, knot):
+    """How much A5.8's sweeps can magnify rounding: each step divides by α_i (from the left)
+    or 1 - α_i (from the right), α_i = (u - λ_i) / (λ_{i+p+1} - λ_i) over the window
+    r-p ... r-s, so an error grows by at most the product of 1 / min(α_i, 1 - α_i)."""
+    knots = np.asarray(knots, float)
+    r = int(np.flatnonzero(knots == knot)[-1])
+    s = int(np.count_nonzero(knots == knot))
+    i = np.arange(r - (order - 1), r - s + 1)
+    alpha = (knot - knots[i]) / (knots[i + order] - knots[i])
+    return float(np.prod(1 / np.minimum(alpha, 1 - alpha)))
 
 
 def insertion_matrix(order, coarse, knot):
@@ -177,10 +191,10 @@ def test_a58_solves_every_insertion_equation_but_one(order, s):
     residual = np.linalg.norm(matrix @ new - points, axis=1)
     r = int(np.flatnonzero(knots == 0.5)[-1])
     out = (2 * r - s - (order - 1)) // 2  # A5.8's "first control point out"
-    scale = np.abs(points).max() / min(np.diff(np.unique(knots)).min(), 1.0)
-    # Every other equation holds to round-off of the sweeps (each divides by an α or 1 - α
-    # of at least the smallest span over the window, hence the scale).
-    assert np.delete(residual, out).max() <= 1e-12 * scale
+    # Every other equation holds to round-off of the sweeps: a few ulps of the points,
+    # magnified by the sweeps' divisions.
+    scale = np.abs(points).max() * sweep_growth(order, knots, 0.5)
+    assert np.delete(residual, out).max() <= 64 * EPS * scale
     # The one left over is off by at most the tested distance (equal to it for p - s even).
     assert residual[out] <= bound * (1 + 1e-12)
     if (order - 1 - s) % 2 == 0:
@@ -197,9 +211,13 @@ def test_removing_an_inserted_knot_gives_the_curve_back(order, times):
     curve = BSplineCurve(points, order=order)
     knot = 0.37 * curve.domain[1]
     fine = curve.insert_knot(knot, times)
+    growth = 1.0
+    for copy in range(times):  # the sweeps of each copy, on the knots it is removed from
+        growth *= sweep_growth(order, np.sort(np.append(curve.knots, [knot] * (times - copy))),
+                               knot)
     back = remove_knot(fine, knot, times)
-    # Each sweep step divides by an α or 1 - α no smaller than about 0.1 here: round-off.
-    np.testing.assert_allclose(back.control_points, points, atol=1e-12)
+    np.testing.assert_allclose(back.control_points, points,
+                               atol=64 * EPS * np.abs(points).max() * growth)
     np.testing.assert_allclose(back.knots, curve.knots, atol=1e-15)
 
 
