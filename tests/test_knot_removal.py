@@ -195,10 +195,11 @@ def test_a58_solves_every_insertion_equation_but_one(order, s):
     # magnified by the sweeps' divisions.
     scale = np.abs(points).max() * sweep_growth(order, knots, 0.5)
     assert np.delete(residual, out).max() <= 64 * EPS * scale
-    # The one left over is off by at most the tested distance (equal to it for p - s even).
-    assert residual[out] <= bound * (1 + 1e-12)
+    # The one left over is off by at most the tested distance (equal to it for p - s even),
+    # up to the same round-off.
+    assert residual[out] <= bound + 64 * EPS * scale
     if (order - 1 - s) % 2 == 0:
-        assert residual[out] == pytest.approx(bound, rel=1e-12)
+        assert abs(residual[out] - bound) <= 64 * EPS * scale
     # And the curve moves by at most that (dense sampling can only see less).
     assert dense_gap(BSplineCurve(new, order, coarse), BSplineCurve(points, order, knots)) \
         <= bound * (1 + 1e-12)
@@ -260,7 +261,7 @@ def test_a_full_multiplicity_knot_is_removable_where_the_pieces_meet():
     joined = BSplineCurve(met, 3, knots)
     back = remove_knot(joined, 1.0)
     assert multiplicity(back.knots, 1.0) == 2 and len(back.control_points) == 5
-    assert dense_gap(back, joined) <= 1e-12
+    assert dense_gap(back, joined) <= 64 * EPS * 5  # round-off of points of size 5
 
 
 def test_the_method_is_the_function(geomdl_curve):
@@ -361,7 +362,8 @@ def test_one_piece_reduces_as_its_bezier_curve():
     curve = BSplineCurve(control, order=5)  # no interior knot: one Bézier piece
     reduced, bound = reduce_degree(curve, tol=np.inf, with_bound=True)
     points, piece_bound = reduce_bezier(control)
-    np.testing.assert_allclose(reduced.control_points, points, atol=1e-13)
+    # Extraction of the one piece gives its points back to round-off (blossoms at 0 and 1).
+    np.testing.assert_allclose(reduced.control_points, points, atol=64 * EPS * 5)
     assert bound == pytest.approx(piece_bound, rel=1e-12)
 
 
