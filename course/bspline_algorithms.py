@@ -385,9 +385,8 @@ def remove_knot_once(points, order, knots, knot):
 
     Returns
     -------
-    points : numpy.ndarray, shape (n, k)
-    knots : numpy.ndarray, shape (n+d,)
-        ``knots`` with one copy of u deleted.
+    points, knots : numpy.ndarray, shapes (n, k) and (n+d,)
+        The spline with one copy of u less.
     bound : float
         The removal test's distance (A5.8): an upper bound of max_λ |new(λ) - old(λ)|.
 
@@ -418,12 +417,15 @@ def remove_knot_once(points, order, knots, knot):
       right; the distance tested is |L - M|. M is kept (A5.8's "first control point out"
       is L), which leaves the residual α_c (M - L) in one equation.
 
-    Either way, inserting u back into R gives P except at one index k, off by at most the
-    tested distance; old - new = (P_k - Q_k) N_k(λ) with 0 <= N_k <= 1 (7.5.2) moves the
-    curve by at most that. (With weights, A5.8 tests against TOL = d w_min / (1 +
-    |P|_max), eq. 5.30; for a polynomial curve the distance is the bound d itself.)
+    Either way, inserting u back into R gives P but at one index k, off by at most that
+    distance, so old - new = (P_k - Q_k) N_k(λ), 0 <= N_k <= 1 (7.5.2), is no larger (with
+    weights, A5.8's TOL is d w_min / (1 + |P|_max), eq. 5.30; here TOL = d).
     """
     points, order, knots = check_spline(points, order, knots)
+    lo, hi = domain_of(order, knots)
+    if not (np.any(knots == knot) and lo < knot < hi):
+        raise ValueError(f"knot must be one of the knots, strictly inside the domain "
+                         f"[{lo:g}, {hi:g}]; got {knot!r}")
     degree = order - 1
     r = int(np.nonzero(knots == knot)[0][-1])
     s = multiplicity(knots, knot)
@@ -431,7 +433,6 @@ def remove_knot_once(points, order, knots, knot):
 
     def alpha(i):
         return (knot - knots[i]) / (knots[i + degree + 1] - knots[i])
-
     left, right = {first - 1: points[first - 1]}, {last: points[last + 1]}  # R_i by sweep
     i, j = first, last
     while j - i > 0:                        # A5.8's while (j - i > t), one copy at a time

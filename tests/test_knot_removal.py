@@ -307,6 +307,11 @@ def test_bad_input_is_refused(geomdl_curve):
         remove_knot(geomdl_curve, 0.33, partial="yes")
     with pytest.raises(TypeError, match="times must be an integer"):
         remove_knot(geomdl_curve, 0.33, times=1.5)
+    for knot in (0.5, 0.0, 1.0):
+        with pytest.raises(ValueError, match="knot must be one of the knots, strictly inside"):
+            remove_knot_once(GEOMDL_POINTS, 4, GEOMDL_KNOTS, knot)
+    with pytest.raises(ValueError, match="knots"):
+        remove_knot_once(GEOMDL_POINTS, 4, GEOMDL_KNOTS[:-1], 0.33)
 
 
 # ------------------------------------------------------------------- degree reduction
