@@ -14,9 +14,11 @@ Oracles:
 
 geomdl's conventions differ in two ways, both stated where its cases are used. Its
 ``remove_knot`` (geomdl/helpers.py, ``knot_removal``) runs A5.8's removal test with a fixed
-tolerance of 10e-4 but removes the knot whether or not the test passes (keeping the old
-control points when it fails), so its cases only count knots and points: here that is
-``tol=inf``, and the default (round-off) refuses the same removals. Its degree reduction
+absolute tolerance, ``10e-4`` (that is 1e-3), but removes the knot whether or not the test
+passes: when it fails, the old control points stay and the one at A5.8's "first control
+point out" is dropped. Its cases therefore only count knots and points; here that is
+``tol=inf`` (which keeps A5.8's new points), and the default (round-off) refuses the same
+removals. Its degree reduction
 (``degree_reduction``, eqs. 5.41-5.42 of *The NURBS Book*) computes no error bound (eqs.
 5.45-5.46), which here is ``tol=inf`` again.
 """
