@@ -39,6 +39,7 @@ import functools
 import numpy as np
 
 from course._bernstein import binomials, homogeneous_coefficients
+from course._piecewise import SMALL
 from course._symbols import lambdify_into
 
 #: Parameters per chunk. 16k doubles (128 KiB) per temporary keep the work in the L2
@@ -204,6 +205,41 @@ def evaluate_one(weighted, x):
         rho = ((1.0 - mu) - x) / max(mu, 0.5)
         weights = [w * (1.0 + rho * (n - i)) for i, w in enumerate(weights)]
     return np.dot(weights, weighted)
+
+
+class Evaluator:
+    """The tuned evaluation of one Bézier curve, for ``BezierCurve``'s interface.
+
+    Parameters
+    ----------
+    points : numpy.ndarray, shape (n+1, dim)
+        The control points (of the curve, or of one of its hodographs).
+
+    Calling it on checked 1-D parameters in [0, 1] gives ``(m, dim)``: up to
+    :data:`course._piecewise.SMALL` of them through :func:`evaluate_few`, more through
+    :func:`evaluate_curve`; :meth:`one` takes one float (:func:`evaluate_one`).
+    """
+
+    __slots__ = ("points", "_weighted")
+
+    def __init__(self, points):
+        self.points = points
+        self._weighted = None
+
+    @property
+    def weighted(self):
+        """The rows c_i P_i (c_i = nCi) of the few-parameter kernels, made on first use."""
+        if self._weighted is None:
+            self._weighted = binomials(self.points.shape[0] - 1)[:, None] * self.points
+        return self._weighted
+
+    def __call__(self, lam):
+        if lam.shape[0] <= SMALL:
+            return evaluate_few(self.weighted, lam)
+        return evaluate_curve(self.points, lam).T
+
+    def one(self, lam):
+        return evaluate_one(self.weighted, lam)
 
 
 def clear_caches():

@@ -14,18 +14,18 @@ import numpy as np
 from course._piecewise import CHUNK
 
 
-def projected_points(pieces, rows, dim, lam):
+def projected_points(pieces, dim, lam):
     """P(λ) = A(λ) / W(λ) at the checked 1-D parameters ``lam``; shape ``(m, dim)``.
 
     Parameters
     ----------
     pieces : course._piecewise.PiecewisePolynomial
-        The homogeneous spline (A, W): ``dim + 1`` coordinates, W last.
-    rows : numpy.ndarray, shape (dim + 1, k + 1, n_spans)
-        Its coefficients as one contiguous row per (coordinate, power).
+        The homogeneous spline (A, W): ``dim + 1`` coordinates, W last (its ``rows``,
+        shape (dim + 1, k + 1, n_spans), one contiguous row per coordinate and power).
     dim : int
     lam : numpy.ndarray, shape (m,)
     """
+    rows = pieces.rows
     if lam.shape[0] > 1 and bool(np.all(lam[1:] >= lam[:-1])):
         return _sorted_points(pieces.breaks, rows, dim, lam)
     top = rows.shape[1] - 1

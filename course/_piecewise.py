@@ -113,8 +113,9 @@ class PiecewisePolynomial:
         self.breaks = breaks
         self.coefficients = coefficients
         self.dim, self.n_coef, self.n_spans = dim, n_coef, n_spans
-        # One contiguous row per (coordinate, power): rows[k, p, j].
-        self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
+        #: The coefficients as one contiguous row per (coordinate, power): rows[k, p, j]
+        #: (for the Horner passes here and in :mod:`course._nurbs_kernel`).
+        self.rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
         self.locate = locate if locate is not None else SpanLocator(breaks)
         # For the small-call path: the interior breaks (searchsorted on them is the span
         # index itself, the last span closed).
@@ -122,10 +123,19 @@ class PiecewisePolynomial:
         self._lists = None  # (interior breaks, breaks) as lists, made by the first at()
 
     def __call__(self, x):
-        """Evaluate at the 1-D float array ``x``; return shape ``(len(x), dim)``."""
-        x = np.asarray(x, dtype=np.float64).reshape(-1)
-        if x.shape[0] <= SMALL:
-            return self._small(x)
+        """Evaluate at the float array ``x`` (flattened); return shape ``(x.size, dim)``."""
+        return self.evaluate(np.asarray(x, dtype=np.float64).reshape(-1))
+
+    def evaluate(self, x):
+        """Evaluate at the 1-D float64 array ``x``; return shape ``(len(x), dim)``.
+
+        Up to :data:`SMALL` parameters take :meth:`_small`; longer arrays the chunked
+        Horner passes of :meth:`_many`. Both give the same values to rounding.
+        """
+        return self._small(x) if x.shape[0] <= SMALL else self._many(x)
+
+    def _many(self, x):
+        """The values at a long 1-D float64 array: spans located, Horner per coordinate."""
         result = np.empty((self.dim, x.shape[0]))
         top = self.n_coef - 1
         for start in range(0, x.shape[0], CHUNK):
@@ -134,7 +144,7 @@ class PiecewisePolynomial:
             s = xs - np.take(self.breaks, span, mode="wrap")
             scratch = np.empty_like(s)
             for k in range(self.dim):
-                rows = self._rows[k]
+                rows = self.rows[k]
                 acc = result[k, start:start + CHUNK]
                 np.take(rows[top], span, out=acc, mode="wrap")
                 for p in range(top - 1, -1, -1):

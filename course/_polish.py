@@ -2,12 +2,12 @@
 
 Beyond the chapter; the polishing step of :mod:`course.intersections`. Every start that
 the subdivision or the resultant finds is polished here by Newton's method on
-A(u) - B(v) = 0 (:func:`_polish`, written out for two plane cubics in
-:func:`_polish_cubics`, through homogeneous points for NURBS pieces in :func:`_polish_any`).
+A(u) - B(v) = 0 (:func:`polish`, written out for two plane cubics in
+:func:`polish_cubics`, through homogeneous points for NURBS pieces in :func:`polish_any`).
 
 Where two pieces lie on each other to within ``CONTACT`` of the curves' size, halving
 them again cannot tell a touch of high contact order from a stretch the curves share.
-:func:`_contacts` decides, on the clusters of such pairs: two polynomial (or rational)
+:func:`resolve_contacts` decides, on the clusters of such pairs: two polynomial (or rational)
 pieces that share an open stretch lie on one irreducible algebraic curve and go on sharing
 it until one of them ends, so a shared stretch is bounded by ends of spans that lie on the
 other curve; anything else is one isolated touch, put at the middle of where the curves
@@ -18,7 +18,7 @@ import bisect
 import math
 
 #: Pieces that lie on each other to within this share of the size are in contact: a
-#: touch (of any order) or a shared stretch, told apart by :func:`_contacts`.
+#: touch (of any order) or a shared stretch, told apart by :func:`resolve_contacts`.
 CONTACT = 1e-9
 #: Where the curves of a contact cluster are closer than this share of the size, the
 #: middle is taken as the touch point (just above the rounding of the distance).
@@ -27,18 +27,43 @@ OVERLAP = ("the curves overlap along a stretch (they share a piece of curve), so
            "intersections are not isolated points")
 
 
-def _polish(power_a, power_b, ua, ub):
+def _gauss_newton(normal_equations, ua, ub):
+    """Damped Gauss-Newton iterations on |A(u_a) - B(u_b)|², from (u_a, u_b).
+
+    ``normal_equations(ua, ub)`` returns A'·A', B'·B', A'·B', F·A', F·B' with F = A - B
+    at the iterate (:func:`_damped_step` takes them). Returns ``(ua, ub, touch, left)``:
+    touch True where the tangents end up parallel (Newton then converges only linearly),
+    left True where an iterate left the pieces (a near miss, not a crossing).
+    """
+    touch = False
+    for _ in range(40):
+        step = _damped_step(*normal_equations(ua, ub))
+        if step is None:
+            return ua, ub, True, False
+        step_a, step_b, touch = step
+        ua, ub = ua - step_a, ub - step_b
+        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
+            return ua, ub, False, True
+        if abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15:
+            break
+        if not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9:
+            # Newton squares the error, so the error left is about C * 1e-18 (C the
+            # ratio of second to first derivatives): below the rounding of the points.
+            break
+    return ua, ub, touch, False
+
+
+def polish(power_a, power_b, ua, ub):
     """Gauss-Newton on A(u) - B(v) = 0 (Newton for plane curves).
 
     Returns (u, v, residual, touch): touch is True where the tangents are parallel at
     the solution, which Newton then reaches only linearly. The residual is |A - B| at
     the last iterate (a start that wanders to a small step far from any crossing is
-    caught here).
+    caught here); it is infinite where an iterate left the pieces.
 
     ``power_a`` holds, per coordinate, the power coefficients highest first.
     """
-    touch = False
-    for _ in range(40):
+    def normal_equations(ua, ub):
         aa = bb = ab = fa = fb = 0.0
         for ca, cb in zip(power_a, power_b):
             va, da = ca[0], 0.0
@@ -55,20 +80,11 @@ def _polish(power_a, power_b, ua, ub):
             ab += da * db
             fa += f * da
             fb += f * db
-        step = _damped_step(aa, bb, ab, fa, fb)
-        if step is None:
-            touch = True
-            break
-        step_a, step_b, touch = step
-        ua, ub = ua - step_a, ub - step_b
-        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
-            return ua, ub, math.inf, False  # it left the pieces: a near miss
-        if abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15:
-            break
-        if not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9:
-            # Newton squares the error, so the error left is about C * 1e-18 (C the
-            # ratio of second to first derivatives): below the rounding of the points.
-            break
+        return aa, bb, ab, fa, fb
+
+    ua, ub, touch, left = _gauss_newton(normal_equations, ua, ub)
+    if left:
+        return ua, ub, math.inf, False
     residual = 0.0
     for ca, cb in zip(power_a, power_b):
         va, vb = ca[0], cb[0]
@@ -99,8 +115,8 @@ def _damped_step(aa, bb, ab, fa, fb):
     return (fa * bb - fb * ab) / det, (fa * ab - fb * aa) / det, touch
 
 
-def _polish_cubics(power_a, power_b, ua, ub):
-    """:func:`_polish` written out for two plane cubic pieces (the common case)."""
+def polish_cubics(power_a, power_b, ua, ub):
+    """:func:`polish` written out for two plane cubic pieces (the common case)."""
     (a0, a1, a2, a3), (b0, b1, b2, b3) = power_a
     (c0, c1, c2, c3), (d0, d1, d2, d3) = power_b
     touch = False
@@ -117,15 +133,15 @@ def _polish_cubics(power_a, power_b, ua, ub):
         # Newton on (x, y): [A' -B'] (δa, δb) = F, by Cramer's rule.
         det = dxb * dya - dxa * dyb
         scale = (dxa * dxa + dya * dya) * (dxb * dxb + dyb * dyb)
-        if not det * det > 1e-6 * scale:  # nearly parallel tangents: let _polish damp
-            return _polish(power_a, power_b, ua, ub)
+        if not det * det > 1e-6 * scale:  # nearly parallel tangents: let polish damp
+            return polish(power_a, power_b, ua, ub)
         step_a = (dxb * fy - dyb * fx) / det
         step_b = (dxa * fy - dya * fx) / det
         ua, ub = ua - step_a, ub - step_b
         if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
             return ua, ub, math.inf, False  # it left the pieces: a near miss
         if abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9:
-            break  # as in _polish: the error left is far below rounding
+            break  # as in polish: the error left is far below rounding
     xa = ((a0 * ua + a1) * ua + a2) * ua + a3
     ya = ((b0 * ua + b1) * ua + b2) * ua + b3
     xb = ((c0 * ub + c1) * ub + c2) * ub + c3
@@ -150,32 +166,23 @@ def _values(power, u, rational):
     return values, slopes
 
 
-def _polish_any(a, span_a, b, span_b, ua, ub):
-    """:func:`_polish` for pieces of any kind (rational ones through :func:`_values`)."""
+def polish_any(a, span_a, b, span_b, ua, ub):
+    """:func:`polish` for pieces of any kind (rational ones through :func:`_values`)."""
     if not (a.rational or b.rational):
-        return _polish(a.power[span_a], b.power[span_b], ua, ub)
+        return polish(a.power[span_a], b.power[span_b], ua, ub)
     power_a, power_b = a.power[span_a], b.power[span_b]
-    touch = False
-    for _ in range(40):
+
+    def normal_equations(ua, ub):
         pa, da = _values(power_a, ua, a.rational)
         pb, db = _values(power_b, ub, b.rational)
-        aa = sum(x * x for x in da)
-        bb = sum(x * x for x in db)
-        ab = sum(x * y for x, y in zip(da, db))
         f = [x - y for x, y in zip(pa, pb)]
-        fa = sum(x * y for x, y in zip(f, da))
-        fb = sum(x * y for x, y in zip(f, db))
-        step = _damped_step(aa, bb, ab, fa, fb)
-        if step is None:
-            touch = True
-            break
-        step_a, step_b, touch = step
-        ua, ub = ua - step_a, ub - step_b
-        if not (-1.0 < ua < 2.0 and -1.0 < ub < 2.0):
-            return ua, ub, math.inf, False
-        if (abs(step_a) <= 1e-15 and abs(step_b) <= 1e-15) or \
-                (not touch and abs(step_a) <= 1e-9 and abs(step_b) <= 1e-9):
-            break  # as in _polish
+        return (sum(x * x for x in da), sum(x * x for x in db),
+                sum(x * y for x, y in zip(da, db)),
+                sum(x * y for x, y in zip(f, da)), sum(x * y for x, y in zip(f, db)))
+
+    ua, ub, touch, left = _gauss_newton(normal_equations, ua, ub)
+    if left:
+        return ua, ub, math.inf, False
     pa, _ = _values(power_a, ua, a.rational)
     pb, _ = _values(power_b, ub, b.rational)
     return ua, ub, math.dist(pa, pb), touch
@@ -205,7 +212,7 @@ def _foot(data, span, u, point):
     return u, value, math.dist(value, point)
 
 
-def _contacts(a, b, contacts, size):
+def resolve_contacts(a, b, contacts, size):
     """The touches among the contact pairs, as (residual, (λ_a, λ_b), True), and the
     stretches they cover; the overlap error where the curves share a stretch.
 
@@ -271,7 +278,7 @@ def _contacts(a, b, contacts, size):
             # than the middle, whose distance is already rounding there).
             span_a, u = _span_of(a, lam_a)
             span_b, v = _span_of(b, lam_b)
-            u, v, residual, _ = _polish_any(a, span_a, b, span_b, u, v)
+            u, v, residual, _ = polish_any(a, span_a, b, span_b, u, v)
             if residual < 1e-3 * distance and -1e-9 <= u <= 1 + 1e-9 and \
                     -1e-9 <= v <= 1 + 1e-9:
                 distance = residual
@@ -377,7 +384,7 @@ def _together(a, b, first, second, tol):
     return True
 
 
-def _one_crossing(a, b, first, second, size):
+def one_crossing(a, b, first, second, size):
     """True if two candidates (residual, (λ_a, λ_b), touch) are one crossing or touch:
     the curves stay within rounding (``LEVEL`` of the size), or within twice the larger
     residual, of each other between them (:func:`_together`).
@@ -393,9 +400,9 @@ def _one_crossing(a, b, first, second, size):
     return _together(a, b, p1, p2, 2.0 * max(r1, r2) + LEVEL * size)
 
 
-def _clusters(found, a, b, size):
+def cluster_candidates(found, a, b, size):
     """The candidates (residual, (λ_a, λ_b), touch) grouped by the curves' geometry
-    (:func:`_one_crossing`), each compared with its neighbours in the order of λ_a and in
+    (:func:`one_crossing`), each compared with its neighbours in the order of λ_a and in
     the order of λ_b."""
     parent = list(range(len(found)))
 
@@ -409,7 +416,7 @@ def _clusters(found, a, b, size):
         order = sorted(range(len(found)), key=lambda i: found[i][1][key])
         for i, j in zip(order, order[1:]):
             first, second = root(i), root(j)
-            if first != second and _one_crossing(a, b, found[i], found[j], size):
+            if first != second and one_crossing(a, b, found[i], found[j], size):
                 parent[first] = second
     groups = {}
     for i, entry in enumerate(found):
@@ -440,7 +447,7 @@ def _stretch_ends(distance, level, grid, inside):
     return ends
 
 
-def _closest(a, b, members, size):
+def closest_contact(a, b, members, size):
     """(λ_a, λ_b) of the point of closest contact of one touch's candidates.
 
     Near a touch of contact order k the distance between the curves is c |Δλ|^k plus
@@ -503,10 +510,10 @@ def _closest(a, b, members, size):
     return (lam, lam_other) if side == 0 else (lam_other, lam)
 
 
-def _outside(found, stretches):
+def outside_stretches(found, stretches):
     """The polished crossings that are not inside (within their own width) a contact
     stretch: a start polished into a touch is that touch, reported once by
-    :func:`_contacts`."""
+    :func:`resolve_contacts`."""
     if not stretches:
         return found
     kept = []

@@ -48,9 +48,7 @@ from course._bernstein import (
     bernstein_matrix,
     bernstein_recursive,
     bezier_matrix,
-    binomials,
 )
-from course._piecewise import SMALL
 from course._validation import as_parameters, as_points, as_single_parameter, shape_result
 from course.curve import Curve
 
@@ -165,7 +163,7 @@ class BezierCurve(Curve):
         super().__init__(points.shape[1], _UNIT_INTERVAL, points.shape[0] - 1, points)
         # _hodographs[nu]: the control points of the nu-th derivative (eq. 7.11 differenced).
         self._hodographs = [self.control_points]
-        self._weighted = {}
+        self._kernels = {}  # the tuned evaluator of each hodograph, made on first use
 
     def _hodograph_points(self, nu):
         while len(self._hodographs) <= nu:
@@ -177,21 +175,17 @@ class BezierCurve(Curve):
         return self._hodographs[nu]
 
     def _evaluate(self, lam, nu):
-        if lam.shape[0] <= SMALL:
-            return _bezier_kernel.evaluate_few(self._weighted_points(nu), lam)
-        return _bezier_kernel.evaluate_curve(self._hodograph_points(nu), lam).T
+        return self._kernel(nu)(lam)
 
     def _evaluate_one(self, lam, nu):
-        return _bezier_kernel.evaluate_one(self._weighted_points(nu), lam)
+        return self._kernel(nu).one(lam)
 
-    def _weighted_points(self, nu):
-        """The rows c_i P_i of the nu-th hodograph (cached), for the few-parameter kernel."""
-        weighted = self._weighted.get(nu)
-        if weighted is None:
-            points = self._hodograph_points(nu)
-            weighted = binomials(points.shape[0] - 1)[:, None] * points
-            self._weighted[nu] = weighted
-        return weighted
+    def _kernel(self, nu):
+        """The tuned evaluator of the nu-th hodograph (:mod:`course._bezier_kernel`)."""
+        kernel = self._kernels.get(nu)
+        if kernel is None:
+            kernel = self._kernels[nu] = _bezier_kernel.Evaluator(self._hodograph_points(nu))
+        return kernel
 
     def basis_labels(self, count):
         """The Bernstein polynomials' names BZ_{i,n} (eq. 7.12), n = count - 1."""

@@ -300,16 +300,9 @@ def insert_knot(points, order, knots, knot, times=1):
 
 
 def _check_knot(knot, order, knots, name):
-    value = as_float_array(knot, name)
-    if value.ndim != 0:
-        raise ValueError(f"{name} must be a single number; got shape {value.shape}")
-    value = float(value)
-    if not np.isfinite(value):
-        raise ValueError(f"{name} must be finite; got {value}")
+    """One new knot in the domain [λ_{d-1}, λ_{n+1}], moved onto a knot within round-off."""
     lo, hi = domain_of(order, knots)
-    if not lo <= value <= hi:
-        raise ValueError(f"{name} must lie in the curve's domain [λ_{{d-1}}, λ_{{n+1}}] = "
-                         f"[{lo:g}, {hi:g}]; got {value:g}")
+    value = as_single_parameter(knot, (lo, hi), name, "one knot at a time")
     return float(_snap(np.array([value]), knots, lo, hi)[0])
 
 

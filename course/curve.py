@@ -26,10 +26,10 @@ the Bézier curve of 7.4 and the B-spline of 7.5), and every kind added beyond i
 
 Parameter checking and result shaping are written once, here; a subclass only says how to
 evaluate checked, flat parameters (:meth:`Curve._evaluate`, reached from outside the class
-only through :meth:`Curve.evaluate_checked`). Calls on few parameters are
-cheap: a float or a 1-D float64 array inside the domain is checked with two comparisons,
-and the evaluators switch to a few-NumPy-calls path for up to
-:data:`course._piecewise.SMALL` parameters.
+only through :meth:`Curve.evaluate_checked`). Calls on few parameters are kept cheap
+apart from this lesson: :mod:`course._curve_kernel` lets a float or a 1-D float64 array
+that two comparisons show to be inside the domain skip the checks, and the evaluators'
+kernels switch to a few-NumPy-calls path for few parameters.
 
 :class:`PiecewiseCurve` is a curve given span by span by power coefficients in the local
 variable ``s = λ - λ_j``; the natural, Hermite and B-spline curves are piecewise curves.
@@ -41,14 +41,9 @@ the end of the domain belongs to the last span.
 import numpy as np
 
 from course._bernstein import bernstein_matrix, power_to_bernstein
-from course._piecewise import SMALL, PiecewisePolynomial
+from course._curve_kernel import shortcut
+from course._piecewise import PiecewisePolynomial
 from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
-
-#: Parameter types whose in-domain check is a plain comparison (see :meth:`Curve.__call__`).
-_SCALARS = (float, int, np.float64)
-
-# The reductions themselves, without the method wrappers (which cost as much again).
-_smallest, _largest = np.minimum.reduce, np.maximum.reduce
 
 
 def read_only(array):
@@ -149,6 +144,7 @@ class Curve:
         """The defining points as read-only rows, shape ``(n+1, dim)``; None if there are none."""
         return self._control_points
 
+    @shortcut
     def __call__(self, lam, nu=0, extrapolate=False):
         """Evaluate the nu-th derivative d^nu P / dλ^nu at ``lam``.
 
@@ -181,21 +177,9 @@ class Curve:
             If ``lam`` is not numeric, ``nu`` is not an integer or ``extrapolate`` is not
             True or False.
         """
-        if nu.__class__ is not int or nu < 0:  # bool is not int here, so True is refused
-            nu = self._check_nu(nu)
+        nu = self._check_nu(nu)
         if extrapolate is not False:
             return self._call_extrapolated(lam, nu, extrapolate)
-        lo, hi = self._domain
-        # Small calls skip the general checks when the cheap ones already pass: a float
-        # (or a 1-D float64 array) inside the domain. NaN fails both comparisons, so it,
-        # and everything else, takes the checked path with its clear errors.
-        kind = lam.__class__
-        if kind in _SCALARS:
-            if lo <= lam <= hi:
-                return self._evaluate_one(float(lam), nu)
-        elif kind is np.ndarray and lam.ndim == 1 and lam.dtype == np.float64 and lam.size:
-            if lo <= _smallest(lam) and _largest(lam) <= hi:
-                return self._evaluate(lam, nu)
         flat, shape = as_parameters(lam, self._domain, "lam")
         return shape_result(self._evaluate(flat, nu), shape)
 
@@ -439,8 +423,7 @@ class PiecewiseCurve(Curve):
         return self._pieces[nu]
 
     def _evaluate(self, lam, nu):
-        pieces = self._pieces[nu] if nu < len(self._pieces) else self._derivative_pieces(nu)
-        return pieces._small(lam) if lam.shape[0] <= SMALL else pieces(lam)
+        return self._derivative_pieces(nu).evaluate(lam)
 
     def _evaluate_one(self, lam, nu):
         return self._derivative_pieces(nu).at(lam)

@@ -44,19 +44,19 @@ import numpy as np
 from course import _resultant
 from course._bernstein import bernstein_to_power, power_to_bernstein
 from course._bezier_pieces import bezier_pieces, piecewise_from_bezier, rational_bezier_pieces
+from course._curve_checks import check_curve
 from course._polish import (
     CONTACT,
     OVERLAP,
-    _closest,
-    _clusters,
-    _contacts,
-    _one_crossing,
-    _outside,
-    _polish,
-    _polish_any,
-    _polish_cubics,
+    closest_contact,
+    cluster_candidates,
+    one_crossing,
+    outside_stretches,
+    polish,
+    polish_any,
+    polish_cubics,
+    resolve_contacts,
 )
-from course.curve import Curve
 
 # The Bézier-piece helpers and the Bernstein-to-power change of basis live in private
 # modules; this is their public home, where lessons, explorers and tests import them from.
@@ -232,7 +232,7 @@ def _coincident(a, b, band, tiny):
     are smaller than ``tiny``, one piece's extent along that line must lie within the
     other's (a piece that sticks out beyond the other is halved again, so that a contact
     pair only covers where the curves are together). Halving a contact pair again could
-    not tell a touch from a shared stretch; :func:`_contacts` decides which it is.
+    not tell a touch from a shared stretch; :func:`resolve_contacts` decides which it is.
     """
     longer = a if a.size >= b.size else b
     start = [c[0] for c in longer.coords]
@@ -267,7 +267,7 @@ def _search(pairs, size, adjacent=None, contacts=None):
     pairs but more arithmetic per pair, and was slower in Python on cubic pieces.)
     Pairs that lie on each other to within ``CONTACT`` of the size (:func:`_coincident`)
     are not halved further but appended to ``contacts`` (if given), for
-    :func:`_contacts`.
+    :func:`resolve_contacts`.
     """
     slack, tiny, band = 1e-12 * size, TINY * size, CONTACT * size
     starts, splits = [], 0
@@ -350,11 +350,6 @@ class _Curve:
         return self._homogeneous
 
     @property
-    def spans(self):
-        """One (n + 1, dim + 1) homogeneous array per span."""
-        return list(self.homogeneous)
-
-    @property
     def pieces(self):
         """One search piece per span (built on first use)."""
         if self._pieces is None:
@@ -396,7 +391,7 @@ def _polished(a, b, starts, size, accept=None):
     found = []
     slack = 1e-9
     for span_a, ua, span_b, ub in starts:
-        ua, ub, residual, touch = _polish_any(a, span_a, b, span_b, ua, ub)
+        ua, ub, residual, touch = polish_any(a, span_a, b, span_b, ua, ub)
         if residual <= 1e-9 * size and -slack <= ua <= 1 + slack and -slack <= ub <= 1 + slack:
             pair = (a.lam(span_a, min(max(ua, 0.0), 1.0)), b.lam(span_b, min(max(ub, 0.0), 1.0)))
             if accept is None or accept(pair):
@@ -408,31 +403,32 @@ def _merge(found, a, b, size):
     """Sorted pairs, one per crossing or touch: (k, 2) of λ.
 
     ``found`` holds (residual, (λ_a, λ_b), touch). Candidates are grouped by where the
-    curves stay within rounding of each other between them (:func:`course._polish._clusters`),
+    curves stay within rounding of each other between them
+    (:func:`course._polish.cluster_candidates`),
     not by a distance in the parameters: at a touch of contact order k the candidates
     spread over about (ε / c)^(1/k). A group of transversal candidates is one crossing,
     reported by its smallest residual; a group with a touch is reported at its point of
-    closest contact (:func:`course._polish._closest`).
+    closest contact (:func:`course._polish.closest_contact`).
     """
     if not found:
         return np.empty((0, 2))
-    if not any(entry[2] for entry in found):  # crossings only: _one_crossing, written out
+    if not any(entry[2] for entry in found):  # crossings only: one_crossing, written out
         near_a, near_b = 1e-7 * (a.lams[-1] - a.lams[0]), 1e-7 * (b.lams[-1] - b.lams[0])
         kept = []
         for entry in sorted(found):
             lam_a, lam_b = entry[1]
             for other in kept:
                 if abs(lam_a - other[1][0]) <= near_a and abs(lam_b - other[1][1]) <= near_b \
-                        and _one_crossing(a, b, entry, other, size):
+                        and one_crossing(a, b, entry, other, size):
                     break
             else:
                 kept.append(entry)
         return np.array(sorted(entry[1] for entry in kept))
     rows = []
-    for members in _clusters(found, a, b, size):
+    for members in cluster_candidates(found, a, b, size):
         best = min(members)[1]
         if len(members) > 1 and any(m[2] for m in members):
-            best = _closest(a, b, members, size) or best
+            best = closest_contact(a, b, members, size) or best
         rows.append(best)
     rows.sort()
     return np.array(rows)
@@ -478,10 +474,8 @@ def _box_pairs(first, second, candidates=None):
 
 
 def _check_pair(a, b):
-    for name, curve in (("a", a), ("b", b)):
-        if not isinstance(curve, Curve):
-            raise TypeError(f"{name} must be a course curve (course.curve.Curve); got "
-                            f"{type(curve).__name__}")
+    check_curve(a, "a")
+    check_curve(b, "b")
     if a.dim != b.dim:
         raise ValueError(f"a and b must have the same dimension; got {a.dim} and {b.dim}")
     for name, curve in (("a", a), ("b", b)):
@@ -524,12 +518,12 @@ def _algebraic(a, span_a, b, span_b, size):
     slack, tol = 1e-9, 1e-9 * size
     a_lo, b_lo = a.lams[span_a], b.lams[span_b]
     a_h, b_h = a.lams[span_a + 1] - a_lo, b.lams[span_b + 1] - b_lo
-    polish = _polish_cubics if cubics else _polish
+    newton = polish_cubics if cubics else polish
     for s, t, lo, hi in starts:
         if not -1.0 < s < 2.0:  # (an s the resultant found at the refined root)
             continue  # B meets A's algebraic curve far beyond the piece
-        u, v, residual, touch = polish(a.power[span_a], b.power[span_b], s, t) if plain \
-            else _polish_any(a, span_a, b, span_b, s, t)
+        u, v, residual, touch = newton(a.power[span_a], b.power[span_b], s, t) if plain \
+            else polish_any(a, span_a, b, span_b, s, t)
         margin = 1e-6 * (hi - lo)
         if not (residual <= tol and lo - margin <= v <= hi + margin):
             return None  # Newton went elsewhere: let subdivision decide
@@ -576,7 +570,7 @@ def intersections(a, b):
         If the dimensions differ, or the curves overlap along a stretch (infinitely many
         common points): a stretch where they lie within ``CONTACT`` (1e-9) of their size
         of each other and which ends, at both ends, in an end of a span of a or b lying
-        on the other curve (see :func:`course._polish._contacts`). A touch never raises.
+        on the other curve (see :func:`course._polish.resolve_contacts`). A touch never raises.
 
     Notes
     -----
@@ -626,8 +620,8 @@ def intersections(a, b):
     if rest:
         contacts = []
         starts = _search(rest, size, contacts=contacts)
-        touches, stretches = _contacts(first, second, contacts, size)
-        found.extend(_outside(_polished(first, second, starts, size), stretches))
+        touches, stretches = resolve_contacts(first, second, contacts, size)
+        found.extend(outside_stretches(_polished(first, second, starts, size), stretches))
         found.extend(touches)
     return _merge(found, first, second, size)
 
@@ -676,9 +670,7 @@ def self_intersections(curve):
     >>> hits.shape, bool(np.allclose(loop(hits[0, 0]), loop(hits[0, 1])))
     ((1, 2), True)
     """
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a course curve (course.curve.Curve); got "
-                        f"{type(curve).__name__}")
+    check_curve(curve)
     _check_degree(curve, "curve")
     whole = _curve_data(curve)
     size = _size(whole)
@@ -711,8 +703,8 @@ def self_intersections(curve):
 
     contacts = []
     starts = _search(pairs, size, adjacent, contacts)
-    touches, stretches = _contacts(whole, whole, contacts, size)
-    found = _outside(_polished(whole, whole, starts, size, accept), stretches)
+    touches, stretches = resolve_contacts(whole, whole, contacts, size)
+    found = outside_stretches(_polished(whole, whole, starts, size, accept), stretches)
     found += [entry for entry in touches if accept(entry[1])]
     found = _merge(found, whole, whole, size)
     return _merge([(0.0, tuple(sorted(row)), False) for row in found.tolist()],

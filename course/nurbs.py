@@ -171,8 +171,6 @@ class NURBSCurve(Curve):
         source = self.homogeneous if self._rational else points
         breaks, coefficients = span_power_coefficients(source, order, self.knots)
         self._pieces = [PiecewisePolynomial(breaks, coefficients)]
-        # One contiguous row per (coordinate, power), for the tuned projection.
-        self._rows = np.ascontiguousarray(coefficients.transpose(2, 1, 0))
 
     def _repr_fields(self):
         return [f"{len(self.control_points)} control points", f"order={self.order}"] + \
@@ -189,7 +187,7 @@ class NURBSCurve(Curve):
         if not self._rational:
             return self._homogeneous_derivatives(lam, nu)[nu].T
         if nu == 0:  # A / W with the divisions fused in (the tuned kernel)
-            return projected_points(self._pieces[0], self._rows, self.dim, lam)
+            return projected_points(self._pieces[0], self.dim, lam)
         dim = self.dim
         values = self._homogeneous_derivatives(lam, nu)
         weight = values[0][dim]

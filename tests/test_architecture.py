@@ -266,24 +266,13 @@ def private_imports(path, name, modules):
     return found
 
 
-#: Imports of private names that another helper's open work still holds (the search
-#: machinery of course._polish, being reworked for touch clustering): each entry must
-#: still be needed, so that the list only shrinks.
-PENDING = {("course.intersections", "course._polish", name)
-           for name in ("_closest", "_clusters", "_contacts", "_one_crossing", "_outside",
-                        "_polish", "_polish_any", "_polish_cubics")}
-
-
 def test_no_private_name_is_imported_from_another_home():
     modules = all_modules()
     found = {(name, target, private): line for name, path in modules.items()
              for line, target, private in private_imports(path, name, modules)}
     wrong = [f"{name}:{line} imports {private} from {target}"
-             for (name, target, private), line in sorted(found.items())
-             if (name, target, private) not in PENDING]
+             for (name, target, private), line in sorted(found.items())]
     assert not wrong, "\n".join(wrong)
-    stale = PENDING - set(found)
-    assert not stale, f"no longer needed, remove from PENDING: {sorted(stale)}"
 
 
 def test_the_private_import_check_catches_one(tmp_path):
