@@ -137,12 +137,46 @@ def as_parameters(values, domain, name="lam"):
     return flat, array.shape
 
 
+def as_single_number(value, name, why="one number"):
+    """Check that ``value`` is one finite real number; return it as a float.
+
+    The rule of every check here: a value that is not a number at all is a ``TypeError``;
+    a number that breaks a rule (an array where one number is due, NaN, an infinity) is a
+    ``ValueError``.
+
+    Parameters
+    ----------
+    value : number
+    name : str
+        The argument's name, for the messages.
+    why : str
+        What the one number is, said in the message.
+    """
+    array = as_float_array(value, name)
+    if array.ndim != 0:
+        raise ValueError(f"{name} must be a single number ({why}); got an array of shape "
+                         f"{array.shape}")
+    number = float(array)
+    if not np.isfinite(number):
+        raise ValueError(f"{name} must be finite ({why}); got {number}")
+    return number
+
+
+def as_positive_number(value, name, why="a length"):
+    """One finite number > 0 as a float (a radius, a semi-axis); errors as in
+    :func:`as_single_number`."""
+    number = as_single_number(value, name, why)
+    if not number > 0:
+        raise ValueError(f"{name} must be a single positive finite number ({why}); got "
+                         f"{number:g}")
+    return number
+
+
 def as_single_parameter(value, domain, name="lam", why="one construction at a time"):
     """Check one parameter in the closed ``domain``; return it as a float.
 
-    The rule of every check here: a value that is not a number at all is a ``TypeError``;
-    a number that breaks a rule (an array where one number is due, NaN, a parameter
-    outside the domain) is a ``ValueError``.
+    Errors as in :func:`as_single_number`; a parameter outside the domain by more than
+    round-off is a ``ValueError`` too.
 
     Parameters
     ----------

@@ -163,7 +163,7 @@ def render_gallery(out_dir, names=None, dpi=200):
     """
     import matplotlib.pyplot as plt
 
-    from course.plotting.axes import fit_figure_height
+    from course.plotting import fit_figure_height
     from course.plotting.describe import description
 
     out = pathlib.Path(out_dir)

@@ -24,7 +24,14 @@ Derivatives are with respect to λ (written P', P'', P'''), not arc length.
 import numpy as np
 
 from course._curve_checks import check_curve, check_tol, curve_size
-from course._validation import as_float_array, as_int, as_parameters, check_finite, shape_result
+from course._validation import (
+    as_float_array,
+    as_int,
+    as_parameters,
+    as_single_parameter,
+    check_finite,
+    shape_result,
+)
 
 __all__ = [
     "arc_length", "arc_length_parameters", "closest_point", "closest_point_newton_step",
@@ -466,11 +473,7 @@ def _length_pieces(curve, lo, hi, tol):
 def _bound(curve, value, default, name):
     if value is None:
         return default
-    array = as_float_array(value, name)
-    if array.ndim != 0:
-        raise ValueError(f"{name} must be a single parameter; got shape {array.shape}")
-    flat, _ = as_parameters(array, curve.domain, name)
-    return float(flat[0])
+    return as_single_parameter(value, curve.domain, name, "one end of the stretch measured")
 
 
 def arc_length(curve, start=None, stop=None, tol=1e-12):

@@ -605,13 +605,13 @@ def intersections(a, b):
     size = _size(first, second)
     algebraic = first.dim == 2 and first.degree * second.degree <= _resultant.MAX_DEGREE
     if len(first.lams) == 2 and len(second.lams) == 2:
-        spans = [(0, 0)]
+        span_pairs = [(0, 0)]
     else:
-        spans = [(i, j) for i in range(len(first.lams) - 1)
-                 for j in range(len(second.lams) - 1)
-                 if _boxes_meet(first, i, second, j, 1e-12 * size)]
+        span_pairs = [(i, j) for i in range(len(first.lams) - 1)
+                      for j in range(len(second.lams) - 1)
+                      if _boxes_meet(first, i, second, j, 1e-12 * size)]
     found, rest = [], []
-    for i, j in spans:
+    for i, j in span_pairs:
         got = _algebraic(first, i, second, j, size) if algebraic else None
         if got is None:
             rest.append((first.pieces[i], second.pieces[j]))

@@ -40,7 +40,7 @@ from course import bspline_algorithms as algorithms
 from course._knots import check_order, domain_of, resolve_knots
 from course._nurbs_kernel import projected_points
 from course._piecewise import PiecewisePolynomial
-from course._validation import as_float_array, as_points, check_finite
+from course._validation import as_float_array, as_points, as_positive_number, check_finite
 from course.bspline import BSplineCurve, span_basis_evaluator
 from course.curve import Curve, read_only
 
@@ -320,13 +320,6 @@ def _check_center(center):
     return center
 
 
-def _check_positive(value, name):
-    value = as_float_array(value, name)
-    if value.ndim != 0 or not np.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be a single positive finite number; got {value!r}")
-    return float(value)
-
-
 def _in_plane(center, xy):
     """Place 2-D offsets ``xy`` around ``center`` (in the plane z = center z for 3-D)."""
     if center.shape[0] == 3:
@@ -360,7 +353,7 @@ def circle(center, radius):
     True
     """
     center = _check_center(center)
-    radius = _check_positive(radius, "radius")
+    radius = as_positive_number(radius, "radius", "the radius")
     corners = np.array([[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1],
                         [1, -1], [1, 0]], dtype=np.float64)
     corner_weight = math.sqrt(0.5)
@@ -395,7 +388,7 @@ def arc(center, radius, start, stop):
         is zero or more than a full turn.
     """
     center = _check_center(center)
-    radius = _check_positive(radius, "radius")
+    radius = as_positive_number(radius, "radius", "the radius")
     start, stop = (float(check_finite(as_float_array(v, name), name))
                    for v, name in ((start, "start"), (stop, "stop")))
     sweep = stop - start
@@ -438,7 +431,7 @@ def ellipse(center, a, b, rotation=0.0):
         weights are kept, so the image is exact.
     """
     center = _check_center(center)
-    a, b = _check_positive(a, "a"), _check_positive(b, "b")
+    a, b = as_positive_number(a, "a", "a semi-axis"), as_positive_number(b, "b", "a semi-axis")
     rotation = float(check_finite(as_float_array(rotation, "rotation"), "rotation"))
     unit = circle([0.0, 0.0], 1.0)
     cos, sin = math.cos(rotation), math.sin(rotation)

@@ -20,7 +20,7 @@ their axis, and their normals P_u × P_v point outwards.
 
 import numpy as np
 
-from course._validation import as_float_array, check_finite
+from course._validation import as_float_array, as_positive_number, check_finite
 from course.bspline_surface import NURBSSurface
 from course.nurbs import NURBSCurve, arc, circle
 
@@ -32,13 +32,6 @@ def _check_point(value, name):
     if point.shape != (3,):
         raise ValueError(f"{name} must be one point in 3-D, shape (3,); got shape {point.shape}")
     return point
-
-
-def _check_positive(value, name):
-    number = as_float_array(value, name)
-    if number.ndim != 0 or not np.isfinite(number) or number <= 0:
-        raise ValueError(f"{name} must be a single positive finite number; got {value!r}")
-    return float(number)
 
 
 def _check_axis(axis):
@@ -155,7 +148,7 @@ def sphere(center, radius):
     True
     """
     center = _check_point(center, "center")
-    radius = _check_positive(radius, "radius")
+    radius = as_positive_number(radius, "radius", "the radius")
     meridian = arc([0.0, 0.0], radius, -np.pi / 2, np.pi / 2)
     return revolve(_in_xz(center, meridian), (center, (0.0, 0.0, 1.0)))
 
@@ -176,8 +169,8 @@ def cylinder(center, radius, height):
         Order (3, 2): a vertical segment turned about the z axis through ``center``.
     """
     center = _check_point(center, "center")
-    radius = _check_positive(radius, "radius")
-    height = _check_positive(height, "height")
+    radius = as_positive_number(radius, "radius", "the radius")
+    height = as_positive_number(height, "height", "the height")
     wall = NURBSCurve([[radius, -height / 2], [radius, height / 2]], [1.0, 1.0], order=2)
     return revolve(_in_xz(center, wall), (center, (0.0, 0.0, 1.0)))
 
@@ -200,8 +193,8 @@ def torus(center, major_radius, minor_radius):
         turned about the z axis through ``center``: a 9 x 9 grid on [0, 1] x [0, 1].
     """
     center = _check_point(center, "center")
-    major = _check_positive(major_radius, "major_radius")
-    minor = _check_positive(minor_radius, "minor_radius")
+    major = as_positive_number(major_radius, "major_radius", "a radius")
+    minor = as_positive_number(minor_radius, "minor_radius", "a radius")
     if not minor < major:
         raise ValueError(f"minor_radius must be less than major_radius for a ring torus "
                          f"(0 < r < R); got r = {minor:g}, R = {major:g}")

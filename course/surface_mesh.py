@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from course._validation import as_float_array
+from course._validation import as_single_number
 from course.surface import Surface
 
 #: Midpoint errors are kept below this fraction of the tolerance: for a quadratic piece the
@@ -58,11 +58,11 @@ def surface_size(surface):
 
 
 def _check_tol(tol):
-    value = as_float_array(tol, "tol")
-    if value.ndim != 0 or not np.isfinite(value) or not 0 < value < 1:
+    value = as_single_number(tol, "tol", "a fraction of the surface's size")
+    if not 0 < value < 1:
         raise ValueError(f"tol must be one number with 0 < tol < 1 (a fraction of the "
                          f"surface's size); got {tol!r}")
-    return float(value)
+    return value
 
 
 def _starting_lines(breaks):

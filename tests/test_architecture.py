@@ -286,3 +286,316 @@ def test_the_private_import_check_catches_one(tmp_path):
                "course._validation": source}
     found = private_imports(source, "course.nurbs", modules)
     assert sorted(private for _, _, private in found) == ["_check_order", "_line_style"]
+
+
+# ------------------------------------------------------------- one home for each check
+
+def _functions(tree):
+    """Every function of a module, with the nodes of its own body (nested ones apart)."""
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            yield node
+
+
+def _kind_names(test):
+    """The class names a kind test names: ``isinstance(x, A)``, ``(A, B)``, ``type(x) is A``."""
+    if isinstance(test, ast.Call) and getattr(test.func, "id", None) == "isinstance" \
+            and len(test.args) == 2:
+        target = test.args[1]
+        items = target.elts if isinstance(target, ast.Tuple) else [target]
+        return {item.id if isinstance(item, ast.Name) else getattr(item, "attr", None)
+                for item in items} - {None}
+    if isinstance(test, ast.Compare) and isinstance(test.left, ast.Call) \
+            and getattr(test.left.func, "id", None) == "type" \
+            and all(isinstance(op, (ast.Is, ast.Eq, ast.IsNot, ast.NotEq)) for op in test.ops):
+        return {c.id if isinstance(c, ast.Name) else getattr(c, "attr", None)
+                for c in test.comparators} - {None}
+    return set()
+
+
+def kind_ladders(tree, kinds):
+    """``(line, function, kinds)`` for each function that tests two or more curve kinds.
+
+    A function that asks "is it a Bézier curve? a B-spline? a NURBS curve?" and does
+    something different for each is a ladder on the kind of curve: the interface
+    (``breaks``, ``bernstein_form()``, ``basis(lam)``, ...) should answer instead. One
+    kind named alone is a requirement ("this construction needs a B-spline"), not a ladder.
+    """
+    found = []
+    for function in _functions(tree):
+        named = set()
+        for node in ast.walk(function):
+            named |= _kind_names(node) & kinds
+        if len(named) >= 2:
+            found.append((function.lineno, function.name, sorted(named)))
+    return found
+
+
+def _course_sources():
+    for path in sorted(PACKAGE.rglob("*.py")):
+        yield module_name(path), path, ast.parse(path.read_text(encoding="utf-8"))
+
+
+def test_no_function_ladders_on_the_kind_of_curve():
+    kinds = {kind.__name__ for kind in curve_kinds()} | {"Curve"}
+    wrong = [f"{name}:{line} {function} tests {', '.join(named)}"
+             for name, _, tree in _course_sources()
+             for line, function, named in kind_ladders(tree, kinds)]
+    assert not wrong, "ask the curve interface instead:\n" + "\n".join(wrong)
+
+
+def test_the_ladder_check_catches_one():
+    tree = ast.parse("def f(curve):\n    if isinstance(curve, BezierCurve):\n        return 1\n"
+                     "    elif type(curve) is NURBSCurve:\n        return 2\n"
+                     "def g(curve):\n    if not isinstance(curve, BSplineCurve):\n"
+                     "        raise TypeError('needs a B-spline')\n")
+    kinds = {"BezierCurve", "NURBSCurve", "BSplineCurve"}
+    assert kind_ladders(tree, kinds) == [(1, "f", ["BezierCurve", "NURBSCurve"])]
+
+
+def own_curve_checks(tree):
+    """Lines that check "is this a course curve" without :func:`check_curve`.
+
+    ``if not isinstance(x, Curve): raise ...`` written out, or the message itself.
+    """
+    found = []
+    for node in ast.walk(tree):
+        negated = isinstance(node, ast.If) and isinstance(node.test, ast.UnaryOp) \
+            and isinstance(node.test.op, ast.Not)
+        if negated and "Curve" in _kind_names(node.test.operand) \
+                and any(isinstance(n, ast.Raise) for n in ast.walk(node)):
+            found.append(node.lineno)
+        elif isinstance(node, ast.Constant) and isinstance(node.value, str) \
+                and "must be a course curve" in node.value:
+            found.append(node.lineno)
+    return sorted(set(found))
+
+
+def test_every_course_curve_check_goes_through_check_curve():
+    wrong = [f"{name}:{line}" for name, _, tree in _course_sources()
+             if name != "course._curve_checks" for line in own_curve_checks(tree)]
+    assert not wrong, "use course._curve_checks.check_curve:\n" + "\n".join(wrong)
+
+
+def test_the_curve_check_check_catches_one():
+    tree = ast.parse("def f(a):\n    if not isinstance(a, Curve):\n"
+                     "        raise TypeError('a must be a curve')\n"
+                     "def g(b):\n    raise TypeError(f'{b} must be a course curve')\n"
+                     "def h(c):\n    return check_curve(c)\n")
+    assert own_curve_checks(tree) == [2, 5]
+
+
+def single_number_checks(tree):
+    """``(line, function)`` where a function tests ``x.ndim != 0`` (or ``np.ndim(x) != 0``)
+    itself: the check that one number was given, which lives in ``course._validation``."""
+    found = []
+    for function in _functions(tree):
+        for node in ast.walk(function):
+            if isinstance(node, ast.Compare) and len(node.ops) == 1 \
+                    and isinstance(node.ops[0], ast.NotEq) \
+                    and isinstance(node.comparators[0], ast.Constant) \
+                    and node.comparators[0].value == 0:
+                left = node.left
+                if (isinstance(left, ast.Attribute) and left.attr == "ndim") or \
+                        (isinstance(left, ast.Call) and getattr(left.func, "attr", None) == "ndim"):
+                    found.append((node.lineno, function.name))
+    return found
+
+
+#: Checks that other work in progress owns (knot removal is being reworked): each entry
+#: must still be needed, so that the set only shrinks.
+SINGLE_NUMBER_ELSEWHERE = {("course.bspline_algorithms", "remove_knot")}
+
+
+def test_single_number_checks_live_in_validation():
+    found = {(name, function): line for name, _, tree in _course_sources()
+             if name != "course._validation" for line, function in single_number_checks(tree)}
+    wrong = [f"{name}:{line} {function}" for (name, function), line in sorted(found.items())
+             if (name, function) not in SINGLE_NUMBER_ELSEWHERE]
+    assert not wrong, ("use course._validation.as_single_number, as_positive_number or "
+                       "as_single_parameter:\n" + "\n".join(wrong))
+    stale = SINGLE_NUMBER_ELSEWHERE - set(found)
+    assert not stale, f"no longer needed, remove: {sorted(stale)}"
+
+
+def test_the_single_number_check_catches_one():
+    tree = ast.parse("def f(x):\n    if x.ndim != 0:\n        raise ValueError('one')\n"
+                     "def g(x):\n    return np.ndim(x) != 0\n"
+                     "def h(x):\n    return x.ndim == 0\n")
+    assert single_number_checks(tree) == [(2, "f"), (5, "g")]
+
+
+def root_definitions(tree, depth):
+    """Lines that derive the repository root from a file's path.
+
+    ``depth`` is how many folders up the module's own file is from the root
+    (``course/x.py``: 2). ``Path(__file__).parent`` climbs one, ``.parents[k]`` k + 1,
+    ``os.path.dirname`` one; ``course.__file__`` starts at ``course/__init__.py``.
+    """
+    def climb(node):
+        if isinstance(node, ast.Name) and node.id == "__file__":
+            return 0, depth
+        if isinstance(node, ast.Attribute) and node.attr == "__file__":
+            return 0, ast.unparse(node.value).count(".") + 2
+        if isinstance(node, ast.Attribute) and node.attr == "parent":
+            inner = climb(node.value)
+            return inner and (inner[0] + 1, inner[1])
+        if isinstance(node, ast.Subscript) and getattr(node.value, "attr", None) == "parents" \
+                and isinstance(node.slice, ast.Constant):
+            inner = climb(node.value.value)
+            return inner and (inner[0] + node.slice.value + 1, inner[1])
+        if isinstance(node, ast.Call):
+            name = ast.unparse(node.func)
+            if name.endswith("dirname") and node.args:
+                inner = climb(node.args[0])
+                return inner and (inner[0] + 1, inner[1])
+            if name.endswith(("resolve", "absolute")) and isinstance(node.func, ast.Attribute):
+                return climb(node.func.value)
+            if name.endswith(("Path", "abspath", "realpath")) and node.args:
+                return climb(node.args[0])
+        return None
+
+    found = set()
+    for node in ast.walk(tree):
+        got = climb(node)
+        if got and got[0] >= got[1]:
+            found.add(node.lineno)
+    return sorted(found)
+
+
+#: Other work in progress owns grading; each entry must still be needed.
+ROOT_ELSEWHERE = {"course.grading.similarity"}
+
+
+def test_the_repository_root_is_defined_once():
+    found = {}
+    for name, path, tree in _course_sources():
+        depth = len(path.relative_to(ROOT).parts)
+        for line in root_definitions(tree, depth):
+            found.setdefault(name, line)
+    assert list(found).count("course._paths") == 1
+    wrong = [f"{name}:{line}" for name, line in sorted(found.items())
+             if name != "course._paths" and name not in ROOT_ELSEWHERE]
+    assert not wrong, "import ROOT from course._paths:\n" + "\n".join(wrong)
+    stale = ROOT_ELSEWHERE - set(found)
+    assert not stale, f"no longer needed, remove: {sorted(stale)}"
+
+
+def test_the_root_check_catches_one():
+    tree = ast.parse("import pathlib, os, course\n"
+                     "A = pathlib.Path(__file__).resolve().parent.parent\n"
+                     "B = pathlib.Path(__file__).resolve().parent / 'templates'\n"
+                     "C = pathlib.Path(course.__file__).parents[1]\n"
+                     "D = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))\n")
+    assert root_definitions(tree, 2) == [2, 4, 5]
+
+
+# ------------------------------------------------------------- re-export chains
+
+def chained_imports(name, path, tree, modules):
+    """``(line, imported name, home)``: a class or function imported from a course module
+    that is not its home, where the home is a public module (a package's ``__init__``
+    and a private module's public face are homes for what they gather)."""
+    import importlib
+    import inspect
+
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = []
+    for node in ast.walk(tree):
+        if not isinstance(node, ast.ImportFrom):
+            continue
+        base = node.module or ""
+        if node.level:
+            anchor = package.split(".")
+            anchor = anchor[:len(anchor) - (node.level - 1)]
+            base = ".".join(anchor + ([base] if base else []))
+        source = modules.get(base)
+        if source is None or source.name == "__init__.py":
+            continue
+        module = importlib.import_module(base)
+        for alias in node.names:
+            value = getattr(module, alias.name, None)
+            home = getattr(value, "__module__", None) or ""
+            if (inspect.isclass(value) or inspect.isfunction(value)) and home != base \
+                    and home.startswith("course.") \
+                    and not home.rpartition(".")[2].startswith("_"):
+                found.append((node.lineno, alias.name, home))
+    return found
+
+
+def test_names_are_imported_from_their_home():
+    """A public name comes from the module that defines it, not through another one.
+
+    Grading is left out: its item and sandbox modules still pass on the wire types and
+    the result record, for tests that import them there (issue 25 lists them).
+    """
+    modules = all_modules()
+    wrong = [f"{name}:{line} imports {imported} through a module that is not {home}"
+             for name, path, tree in _course_sources() if part(name) != GRADING
+             for line, imported, home in chained_imports(name, path, tree, modules)]
+    assert not wrong, "\n".join(wrong)
+
+
+def test_the_chain_check_catches_one(tmp_path):
+    source = tmp_path / "geometry.py"
+    source.write_text("from course.bezier import BezierCurve\n"
+                      "from course.geometry import curvature\n"
+                      "from course.intersections import bezier_pieces\n")
+    modules = {"course.bezier": PACKAGE / "bezier.py", "course.geometry": PACKAGE / "geometry.py",
+               "course.intersections": PACKAGE / "intersections.py"}
+    tree = ast.parse(source.read_text())
+    assert chained_imports("course.other", source, tree, modules) == []
+    source.write_text("from course.bezier import BezierSurface\n")
+    import course.bezier
+
+    course.bezier.BezierSurface = __import__("course.bezier_surface").bezier_surface.BezierSurface
+    try:
+        found = chained_imports("course.other", source, ast.parse(source.read_text()), modules)
+    finally:
+        del course.bezier.BezierSurface
+    assert found == [(1, "BezierSurface", "course.bezier_surface")]
+
+
+# ------------------------------------------------------------- hygiene
+
+def comment_faults(text):
+    """``(line, why)`` for a ``# noqa`` that names no rule, and a comment that says when.
+
+    A comment says why; "(issue 16)", "as before" or "used to" say when, and go stale.
+    """
+    import io
+    import re
+    import tokenize
+
+    found = []
+    for token in tokenize.generate_tokens(io.StringIO(text).readline):
+        if token.type != tokenize.COMMENT:
+            continue
+        comment = token.string
+        if re.search(r"#\s*noqa(?!:\s*[A-Z]+[0-9]+)", comment, re.IGNORECASE):
+            found.append((token.start[0], "noqa without a rule"))
+        if re.search(r"\(issue \d+\)|\bas before\b|\bused to\b|\bno longer\b", comment,
+                     re.IGNORECASE):
+            found.append((token.start[0], "says when"))
+    return found
+
+
+@pytest.mark.parametrize("folder", ["course", "benchmarks", "tests"])
+def test_comments_name_their_rule_and_say_why(folder):
+    wrong = []
+    for path in sorted((ROOT / folder).rglob("*.py")):
+        if "grading_fixtures" in path.parts:
+            continue  # the grader's adversarial notebooks are data
+        text = path.read_text(encoding="utf-8")
+        faults = comment_faults(text)
+        if folder == "tests":  # tests may say "no longer" of what they check
+            faults = [f for f in faults if f[1] == "noqa without a rule"]
+        wrong += [f"{path.relative_to(ROOT)}:{line}: {why}" for line, why in faults]
+    assert not wrong, "\n".join(wrong)
+
+
+def test_the_comment_check_catches_both():
+    text = ("x = 1  # noqa\ny = 2  # noqa: E731 - a lambda reads better here\n"
+            "z = 3  # as before, the slow path (issue 16)\nw = 4  # why: the span is closed\n"
+            "s = '# noqa'\n")
+    assert comment_faults(text) == [(1, "noqa without a rule"), (3, "says when")]

@@ -136,7 +136,7 @@ def test_a_frozen_explorer_layout_moves_with_the_gallery_height(tmp_path):
     """fit_figure_height shrinks the knot-insertion explorer (an equal-aspect curve panel over
     a basis panel); the explorer's frozen layout would make the panels overlap."""
     render_gallery(tmp_path, names=["explorer-knot-insertion"], dpi=60)
-    from course.plotting.axes import fit_figure_height
+    from course.plotting import fit_figure_height
     from course.widgets import knot_insertion_explorer
 
     explorer = knot_insertion_explorer(backend="static")

@@ -1079,7 +1079,7 @@ def test_course_type_sizes_and_saved_resolution():
 
 
 def test_figure_height_follows_the_data_aspect():
-    from course.plotting.axes import fit_figure_height
+    from course.plotting import fit_figure_height
 
     fig = plt.figure(figsize=(7.0, 6.0), layout="constrained")  # the wave is 7 wide, 3 tall
     ax = fig.add_subplot()

@@ -40,7 +40,7 @@ is grey. Blending functions take their colours, in order, from :data:`BASIS_COLO
 black) and are named on the curves, not in a legend. Surfaces and escape-time images use
 perceptually uniform colour maps; trees and terrains the course's own ``course_bark`` and
 ``course_earth`` (:data:`COURSE_COLORMAPS`). Geometry is drawn with equal aspect and an
-8 % margin; :func:`~course.plotting.axes.fit_figure_height` gives a figure the height of
+8 % margin; :func:`fit_figure_height` gives a figure the height of
 its data. Type follows :data:`COURSE_RC` (13 pt, 11 pt legends, 200 dpi when saved),
 applied by :func:`use_course_style`. Axes and labels use the chapter's symbols (λ, P_i,
 B_{i,d}, BZ_{i,n}).
@@ -56,7 +56,7 @@ Modules
 ==============================  ==============================================================
 :mod:`~course.plotting.describe`  what each figure shows, in words (its alternative text)
 :mod:`~course.plotting.styles`  the palette, :data:`ROLE_STYLES`, :func:`style`
-:mod:`~course.plotting.axes`    creating and tidying axes, lines, legends, point labels
+``_shared``                      (package-internal) axes, lines, legends, labels, samples
 :mod:`~course.plotting.curves`  curves, control graphs, tangents, highlighted spans
 :mod:`~course.plotting.basis`   blending functions (Bernstein, B-spline, Hermite)
 ``constructions``               de Casteljau's construction and the convex hull
@@ -75,7 +75,7 @@ themselves are computed by :mod:`course.hull`, and the example point sets live i
 matplotlib is imported inside the functions that draw.
 """
 
-from course.plotting.axes import fit_figure_height, line_points, set_line_points
+from course.plotting._shared import curve_domain, fit_figure_height, line_points, set_line_points
 from course.plotting.basis import BasisArtists, plot_basis
 from course.plotting.constructions import (
                                            DeCasteljauArtists,
@@ -87,7 +87,6 @@ from course.plotting.curves import (
                                            ControlGraphArtists,
                                            CurveArtists,
                                            HighlightArtists,
-                                           curve_domain,
                                            plot_control_graph,
                                            plot_curve,
                                            plot_highlight,

@@ -4,7 +4,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course.plotting.axes import axes_for, rescale_axes
+from course.plotting._shared import axes_for, rescale_axes
 from course.plotting.describe import count_words, describe
 from course.plotting.styles import style
 

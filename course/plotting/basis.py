@@ -5,8 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from course._validation import as_int
-from course.plotting.axes import check_ax, is_3d, new_axes, tidy_axes
-from course.plotting.curves import as_samples
+from course.plotting._shared import as_samples, check_ax, is_3d, new_axes, tidy_axes
 from course.plotting.describe import describe
 from course.plotting.styles import (
     _SIZE_BASIS,

@@ -6,9 +6,11 @@ import numpy as np
 
 from course._validation import as_points, as_single_parameter
 from course.hull import convex_hull, convex_hull_3d
-from course.plotting.axes import (
+from course.plotting._shared import (
     add_legend,
+    as_samples,
     axes_for,
+    control_points_of,
     geometry_axes,
     is_3d,
     move_labels,
@@ -18,8 +20,9 @@ from course.plotting.axes import (
     relabel_legend,
     rescale_axes,
     set_line_points,
+    want_labels,
 )
-from course.plotting.curves import as_samples, control_points_of, draw_control, want_labels
+from course.plotting.curves import draw_control
 from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import LEVEL_COLORS, line_style, style
 

@@ -9,12 +9,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from course._curve_checks import check_curve
 from course._validation import as_float_array, as_int, as_points
-from course.plotting.axes import (
+from course.plotting._shared import (
     add_collection3d_fixed,
     add_legend,
+    as_curve,
+    as_samples,
     axes_for,
+    control_points_of,
+    curve_domain,
     draw_labels,
     geometry_axes,
     is_3d,
@@ -24,41 +27,10 @@ from course.plotting.axes import (
     refresh_legend,
     rescale_axes,
     set_line_points,
+    want_labels,
 )
 from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import line_style, style
-
-
-def as_curve(curve, name="curve"):
-    """Return ``curve`` if it is a :class:`course.curve.Curve`, else raise a clear TypeError.
-
-    The only test the figures make of what they were given
-    (:func:`course._curve_checks.check_curve`): a ``domain``, a ``dim`` and, where it has
-    them, ``control_points`` are all a figure needs.
-    """
-    return check_curve(curve, name)
-
-
-def curve_domain(curve):
-    """Return the parameter interval ``(lo, hi)`` of a curve: its :attr:`Curve.domain`.
-
-    [0, 1] for a Bézier curve (eq. 7.11), ``(λ_{d-1}, λ_{n+1})`` for a B-spline (eq. 7.16),
-    the knots' ends for a natural spline, [0, n] for a Hermite spline.
-
-    Raises
-    ------
-    TypeError
-        If ``curve`` is not a :class:`course.curve.Curve`.
-    """
-    lo, hi = as_curve(curve).domain
-    return float(lo), float(hi)
-
-
-def control_points_of(curve):
-    """The control points of a curve (for a natural or Hermite spline its data points, which
-    it passes through), or None for a curve defined without points."""
-    points = curve.control_points
-    return None if points is None else np.asarray(points, dtype=float)
 
 
 def _tangents(curve):
@@ -84,11 +56,6 @@ def _sample(curve, samples):
         raise ValueError(f"curve must return points as rows, shape (m, 2) or (m, 3) for m "
                          f"parameters; got shape {points.shape} for m={samples}")
     return lam, points
-
-
-def as_samples(samples, minimum=2):
-    return as_int(samples, "samples", minimum=minimum,
-                  rule="a curve is drawn as a polyline through its samples")
 
 
 @dataclass
@@ -129,10 +96,6 @@ def draw_control(ax, points, labels, legend_labels=True):
         "control_points", label="control points $P_i$" if legend_labels else None))
     texts = draw_labels(ax, points) if labels else []
     return ControlGraphArtists(points=markers, graph=graph, labels=texts, ax=ax)
-
-
-def want_labels(labels, n_points):
-    return n_points <= 12 if labels is None else bool(labels)
 
 
 def plot_control_graph(points, ax=None, labels=None, legend=True):

@@ -16,7 +16,7 @@ from course.plotting._fractal_base import (
     _finish_fractal_geometry,
     _fractal_axes,
 )
-from course.plotting.axes import add_legend, rescale_axes
+from course.plotting._shared import add_legend, rescale_axes
 from course.plotting.describe import describe
 from course.plotting.heights import plot_height_field
 from course.plotting.styles import ROLE_STYLES, colormap, line_style, style

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from course.geometry import curvature_vectors
-from course.plotting.axes import axes_for
+from course.plotting._shared import axes_for
 from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import style
 

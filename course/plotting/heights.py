@@ -4,7 +4,7 @@ import numpy as np
 
 from course._validation import as_float_array, check_finite
 from course.plotting._fractal_base import _UPDATERS, FractalArtists, _add_fill, _fractal_axes
-from course.plotting.axes import axes_for, is_3d, rescale_axes
+from course.plotting._shared import axes_for, is_3d, rescale_axes
 from course.plotting.styles import colormap, line_style, style
 
 

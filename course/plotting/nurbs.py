@@ -11,10 +11,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from course._validation import as_points, as_single_parameter
-from course.plotting.axes import (
+from course.plotting._shared import (
     add_legend,
+    as_samples,
     axes_for,
     check_ax,
+    curve_domain,
     geometry_axes,
     line_points,
     new_axes,
@@ -24,7 +26,7 @@ from course.plotting.axes import (
     tidy_axes,
 )
 from course.plotting.constructions import LevelPyramidArtists, _draw_pyramid
-from course.plotting.curves import as_samples, curve_domain, draw_control
+from course.plotting.curves import draw_control
 from course.plotting.describe import count_words, curve_words, describe
 from course.plotting.styles import _C, BASIS_COLORS, line_style, style
 

@@ -9,16 +9,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from course.plotting.axes import (
+from course.plotting._shared import (
     add_collection3d_fixed,
     add_legend,
+    as_samples,
     axes_for,
     fit_3d_box,
     is_3d,
     plot_points,
     set_line_points,
 )
-from course.plotting.curves import as_samples
 from course.plotting.describe import describe, surface_words
 from course.plotting.styles import OKABE_ITO, line_style, style
 from course.surface import Surface

@@ -72,7 +72,7 @@ class _CurveExplorer(PointsExplorer):
         return np.vstack([np.asarray(p, dtype=float)[:, :dim] for p in parts])
 
     def _fit_view(self, ax, grow_only):
-        from course.plotting.axes import MARGIN, fit_3d_box
+        from course.plotting._shared import MARGIN, fit_3d_box
 
         points = self._view_points(ax)
         lo, hi = points.min(axis=0), points.max(axis=0)
@@ -98,7 +98,7 @@ class _CurveExplorer(PointsExplorer):
         ax.set_ylim(lo[1] - pad, hi[1] + pad)
 
     def _finish(self):
-        from course.plotting.axes import fit_figure_height
+        from course.plotting import fit_figure_height
 
         fit_figure_height(self.figure, min_height=3.0)
         super()._finish()

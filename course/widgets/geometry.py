@@ -92,7 +92,7 @@ class JoinExplorer(_CurveExplorer):
                                            description="coordinate")
         self.artists.first = plot_derivative(self.chain, 1, 0, ax=self.derivative_axes[0])
         self.artists.second = plot_derivative(self.chain, 2, 0, ax=self.derivative_axes[1])
-        from course.plotting.axes import tidy_axes as _tidy
+        from course.plotting._shared import tidy_axes as _tidy
 
         for ax in self.derivative_axes:
             _tidy(ax)  # the course's quiet axes, as in the curve panel above

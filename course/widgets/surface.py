@@ -62,7 +62,7 @@ class BezierSurfaceExplorer(Explorer):
 
         from course.bezier_surface import BezierSurface
         from course.plotting import plot_surface, style
-        from course.plotting.axes import fit_3d_box
+        from course.plotting._shared import fit_3d_box
 
         super().__init__(figsize=(7.0, 5.8), backend=backend)
         ready_made = grid is None

@@ -92,8 +92,7 @@ class SurfaceExplorer(Explorer):
         from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
         from course.plotting import style
-        from course.plotting.axes import add_collection3d_fixed, plot_points
-        from course.plotting.curves import as_samples
+        from course.plotting._shared import add_collection3d_fixed, as_samples, plot_points
         from course.plotting.styles import line_style
         from course.surface import Surface
 
@@ -163,7 +162,7 @@ class SurfaceExplorer(Explorer):
     def _draw_surface(self):
         """Draw the shading and the normals of ``self.surface`` anew, the view kept."""
         from course.plotting import plot_normals, plot_shaded_surface
-        from course.plotting.axes import fit_3d_box
+        from course.plotting._shared import fit_3d_box
 
         for name in ("shaded", "normals"):
             artist = getattr(self.artists, name)

@@ -1,11 +1,17 @@
-"""Axes of the course's figures: creating and tidying them, lines, legends, point labels.
+"""The helpers every figure module of :mod:`course.plotting` shares (package-internal).
 
-Shared by every drawing module of :mod:`course.plotting`; matplotlib is imported inside the
-functions.
+Axes (creating, checking and tidying them, equal scales, figure heights), lines (points
+on 2-D and 3-D axes, moving them), legends, the P_i labels, and what a figure asks of a
+curve (that it is a course curve, its domain, its control points, a number of samples).
+A figure module draws with these; only :func:`fit_figure_height`, :func:`line_points`,
+:func:`set_line_points` and :func:`curve_domain` are public, from :mod:`course.plotting`.
+matplotlib is imported inside the functions.
 """
 
 import numpy as np
 
+from course._curve_checks import check_curve
+from course._validation import as_int
 from course.plotting.styles import _SIZE_2D, _SIZE_3D, use_course_style
 
 #: The margin around the data, as a share of its extent on each axis: tight, with room for
@@ -381,3 +387,47 @@ def add_collection3d_fixed(ax, collection):
     if "autolim" in inspect.signature(ax.add_collection3d).parameters:
         return ax.add_collection3d(collection, autolim=False)
     return ax.add_collection3d(collection)
+
+
+# ------------------------------------------------------------------ what a figure asks of a curve
+
+
+def as_curve(curve, name="curve"):
+    """Return ``curve`` if it is a :class:`course.curve.Curve`, else raise a clear TypeError.
+
+    The only test the figures make of what they were given
+    (:func:`course._curve_checks.check_curve`): a ``domain``, a ``dim`` and, where it has
+    them, ``control_points`` are all a figure needs.
+    """
+    return check_curve(curve, name)
+
+
+def curve_domain(curve):
+    """Return the parameter interval ``(lo, hi)`` of a curve: its :attr:`Curve.domain`.
+
+    [0, 1] for a Bézier curve (eq. 7.11), ``(λ_{d-1}, λ_{n+1})`` for a B-spline (eq. 7.16),
+    the knots' ends for a natural spline, [0, n] for a Hermite spline.
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a :class:`course.curve.Curve`.
+    """
+    lo, hi = as_curve(curve).domain
+    return float(lo), float(hi)
+
+
+def control_points_of(curve):
+    """The control points of a curve (for a natural or Hermite spline its data points, which
+    it passes through), or None for a curve defined without points."""
+    points = curve.control_points
+    return None if points is None else np.asarray(points, dtype=float)
+
+
+def as_samples(samples, minimum=2):
+    return as_int(samples, "samples", minimum=minimum,
+                  rule="a curve is drawn as a polyline through its samples")
+
+
+def want_labels(labels, n_points):
+    return n_points <= 12 if labels is None else bool(labels)
