@@ -7,6 +7,12 @@ Layers, lowest first: the mathematics (every module that is not presentation or
 grading), then ``course.plotting``, then ``course.widgets``, then what is built from the
 widgets (gallery, book). Grading sits beside plotting and widgets: it may use the
 mathematics, never the presentation.
+
+Then the curve interface (``breaks`` on every kind, the private protocol called only
+inside its class), one home for each helper (no private name from another home, no
+re-export chain, every curve check through ``check_curve``, single-number checks in
+``_validation``, the repository root once), teaching modules without tuning, and comment
+hygiene. Each rule's checker is tested on a planted violation, so that it can fail.
 """
 
 import ast
@@ -599,3 +605,43 @@ def test_the_comment_check_catches_both():
             "z = 3  # as before, the slow path (issue 16)\nw = 4  # why: the span is closed\n"
             "s = '# noqa'\n")
     assert comment_faults(text) == [(1, "noqa without a rule"), (3, "says when")]
+
+
+# ------------------------------------------------------------- teaching code first
+
+#: The modules a student opens to read an algorithm of the lesson.
+TEACHING = ("course.curve", "course.bezier", "course.bspline", "course.nurbs")
+#: What tuning looks like: the kernels' size thresholds and span tables, and exact type
+#: tests (``x.__class__ is int``) that skip a check.
+TUNING_NAMES = {"SMALL", "CHUNK", "SpanLocator"}
+
+
+def tuning_in(tree):
+    """``(line, what)`` for each piece of tuning in a teaching module."""
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            found += [(node.lineno, alias.name) for alias in node.names
+                      if alias.name in TUNING_NAMES]
+        elif isinstance(node, ast.Attribute) and node.attr in TUNING_NAMES:
+            found.append((node.lineno, ast.unparse(node)))
+        elif isinstance(node, ast.Compare) and isinstance(node.left, ast.Attribute) \
+                and node.left.attr == "__class__":
+            found.append((node.lineno, ast.unparse(node)))
+    return found
+
+
+@pytest.mark.parametrize("name", TEACHING)
+def test_teaching_modules_leave_the_tuning_to_their_kernels(name):
+    path = all_modules()[name]
+    wrong = [f"{name}:{line}: {what}"
+             for line, what in tuning_in(ast.parse(path.read_text(encoding="utf-8")))]
+    assert not wrong, "move it to a private kernel module:\n" + "\n".join(wrong)
+
+
+def test_the_tuning_check_catches_one():
+    tree = ast.parse("from course._piecewise import SMALL, PiecewisePolynomial\n"
+                     "def f(self, lam, nu):\n    if nu.__class__ is int and lam.size < SMALL:\n"
+                     "        return _piecewise.CHUNK\n")
+    assert tuning_in(tree) == [(1, "SMALL"), (3, "nu.__class__ is int"),
+                               (4, "_piecewise.CHUNK")]
