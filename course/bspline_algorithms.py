@@ -41,6 +41,7 @@ from course._validation import (
     DOMAIN_SLACK,
     as_float_array,
     as_int,
+    as_single_number,
     as_single_parameter,
     check_finite,
 )
@@ -505,10 +506,7 @@ def remove_knot(curve, knot, times=1, tol=None, *, partial=False):
     if not isinstance(partial, (bool, np.bool_)):
         raise TypeError(f"partial must be True or False; got {partial!r}")
     points, order, knots = check_spline(curve.control_points, curve.order, curve.knots)
-    value = as_float_array(knot, "knot")
-    if value.ndim != 0 or not np.isfinite(value):
-        raise ValueError(f"knot must be one finite number; got {knot!r}")
-    value = float(value)
+    value = as_single_number(knot, "knot", "one knot value")
     times = as_int(times, "times", minimum=1, rule="remove the knot at least once")
     tol = distance_tolerance(tol, points)
     lo, hi = domain_of(order, knots)

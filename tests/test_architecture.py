@@ -410,7 +410,7 @@ def single_number_checks(tree):
 
 #: Checks that other work in progress owns (knot removal is being reworked): each entry
 #: must still be needed, so that the set only shrinks.
-SINGLE_NUMBER_ELSEWHERE = {("course.bspline_algorithms", "remove_knot")}
+SINGLE_NUMBER_ELSEWHERE = set()
 
 
 def test_single_number_checks_live_in_validation():
@@ -470,7 +470,7 @@ def root_definitions(tree, depth):
 
 
 #: Other work in progress owns grading; each entry must still be needed.
-ROOT_ELSEWHERE = {"course.grading.similarity"}
+ROOT_ELSEWHERE = set()
 
 
 def test_the_repository_root_is_defined_once():

@@ -144,10 +144,8 @@ def report_html(pairs, submissions, threshold, skipped=()):
 
 def _exercise_cells(nbs, exercise):
     """The given code cells: from ``--exercise`` or the generated exercise notebook."""
-    import course
+    from course._paths import ROOT as root
     from course.grading.grader import detect_assignment
-
-    root = pathlib.Path(course.__file__).resolve().parent.parent
 
     if exercise:
         return _code_cells(exercise)[1]
