@@ -45,6 +45,7 @@ EXPECTED = [
     "14-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (surfaces)
     # beyond the chapter (curve interrogation, more splines)
     "15-interrogating-curves-and-more-splines.ipynb",
+    "18-subdivision-and-more-splines.ipynb",  # beyond the chapter (subdivision, more splines)
 ]
 
 #: Every numbered section of the chapter's table of contents.

@@ -84,6 +84,7 @@ CATALOGUES = (
     "course.grading.catalogue.lesson_13",
     "course.grading.catalogue.lesson_14",
     "course.grading.catalogue.lesson_15",
+    "course.grading.catalogue.lesson_18",
 )
 
 #: Environment variable naming extra catalogues (module names or ``.py`` files, separated

@@ -1,10 +1,11 @@
 """Graded tries of lesson ``15-interrogating-curves-and-more-splines`` (beyond the chapter).
 
 The student derives where one coordinate of a cubic Bézier curve turns round (the roots
-of its derivative, a quadratic in Bernstein form, eq. 7.11-7.14), writes one round of
-Chaikin's corner cutting, and derives the handle length of the cubic that approximates a
-circular arc. The references are :mod:`course.interrogation`, :mod:`course.subdivision`
-and :mod:`course.splines_more`.
+of its derivative, a quadratic in Bernstein form, eq. 7.11-7.14), the distance at which
+the offset of a quadratic Bézier curve cusps (its smallest radius of curvature, signed by
+the side it bends to), and the handle length of the cubic that approximates a circular
+arc. The references are :mod:`course.interrogation`, :mod:`course.bezier` and
+:mod:`course.splines_more`.
 """
 
 import numpy as np
@@ -15,7 +16,7 @@ from course.grading.items import Notebook, case
 NOTEBOOK = Notebook("15-interrogating-curves-and-more-splines", kind="lesson")
 
 LIBRARY = ["course.interrogation:extrema", "course.interrogation:bounding_box",
-           "course.subdivision:chaikin", "course.subdivision:lane_riesenfeld",
+           "course.offsets:offset", "course.offsets:offset_points",
            "course.splines_more:arc_cubic"]
 
 
@@ -57,23 +58,51 @@ NOTEBOOK.function(
 )
 
 
-def _chaikin(points):
-    return course.subdivision.chaikin(np.asarray(points, dtype=float), 1)
+def _cusp_distance(p0, p1, p2):
+    """The signed smallest radius of curvature of a quadratic Bézier curve on [0, 1].
+
+    The hodograph P' is the linear Bézier curve (2a, 2b) with a = P_1 - P_0, b = P_2 - P_1
+    (eq. 7.14), so |P'|^2 is a quadratic in λ whose smallest value on [0, 1] is at the
+    projection of 0 on that segment; there the curvature is largest. The radius is taken
+    from the curve's own derivatives at that λ, signed by the way it bends.
+    """
+    curve = course.bezier.BezierCurve(np.array([p0, p1, p2], dtype=float))
+    hodograph = curve.derivative(1).control_points
+    e = hodograph[1] - hodograph[0]
+    lam = float(np.clip(-(hodograph[0] @ e) / (e @ e), 0.0, 1.0)) if e @ e > 0 else 0.0
+    d1, d2 = curve(lam, 1), curve(lam, 2)
+    cross = d1[0] * d2[1] - d1[1] * d2[0]
+    return float(np.linalg.norm(d1) ** 3 / cross)
 
 
-def _chaikin_cases(rng):
-    return [case([[0.0, 0.0], [4.0, 0.0], [4.0, 4.0]]),
-            case([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]]),
-            case([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [2.0, 0.0, 2.0]]),
-            case(rng.uniform(-2, 2, (6, 2)).tolist())]
+def _cusp_cases(rng):
+    cases = [case([-1.0, 1.0], [0.0, -1.0], [1.0, 1.0]),    # y = x^2: radius 1/2 at the vertex
+             case([1.0, 1.0], [0.0, -1.0], [-1.0, 1.0]),    # the same, run the other way
+             case([0.0, 0.0], [2.0, 0.0], [3.0, 1.0]),      # tightest at the end λ = 1
+             case([0.0, 0.0], [1.0, 3.0], [3.0, 3.5]),      # tightest at λ = 0
+             case([0.0, 0.0], [4.0, 1.0], [1.0, 2.0])]
+    while len(cases) < 8:
+        p = rng.uniform(-2, 2, (3, 2)).round(2)
+        a, b = p[1] - p[0], p[2] - p[1]
+        # keep curves that bend clearly, so that the answer does not hinge on rounding
+        if abs(a[0] * b[1] - a[1] * b[0]) > 0.5:
+            cases.append(case(*p.tolist()))
+    return cases
 
 
 NOTEBOOK.function(
-    "lesson15-chaikin-step", 2, name="chaikin_step",
-    reference=_chaikin, cases=_chaikin_cases, forbidden=LIBRARY,
-    hint="Each leg P_i P_(i+1) gives two points, 3/4 P_i + 1/4 P_(i+1) and "
-         "1/4 P_i + 3/4 P_(i+1), in order; an open polygon of m points gives 2(m - 1)",
-    covers=("7.0.4",),
+    "lesson15-cusp-distance", 3, name="cusp_distance",
+    reference=_cusp_distance, cases=_cusp_cases, forbidden=LIBRARY,
+    hints=[
+        "The offset at distance d cusps where d κ = 1, so the first cusp comes at the "
+        "smallest radius of curvature 1/κ on the side the curve bends to; for a quadratic "
+        "P' × P'' = 4 (a × b) for every λ, so κ = 4 (a × b) / |P'|^3 is largest where the "
+        "speed is smallest",
+        "P'(λ) = 2 (a + λ (b - a)); the λ in [0, 1] nearest to making it zero is "
+        "-(a · (b - a)) / |b - a|^2, clipped to [0, 1]. The signed answer is "
+        "|P'(λ)|^3 / (4 (a × b))",
+    ],
+    covers=("7.0.3",),
 )
 
 
@@ -112,13 +141,14 @@ def arc_handle(angle):
     # x of the middle point: cos(t/2) + (3/4) k sin(t/2) = 1
     return 4 / 3 * (1 - np.cos(angle / 2)) / np.sin(angle / 2)   # = 4/3 tan(t/4)
 """,
-    "lesson15-chaikin-step": """\
-def chaikin_step(points):
-    points = np.asarray(points, dtype=float)
-    a, b = points[:-1], points[1:]
-    new = np.empty((2 * len(a), points.shape[1]))
-    new[0::2], new[1::2] = 0.75 * a + 0.25 * b, 0.25 * a + 0.75 * b
-    return new
+    "lesson15-cusp-distance": """\
+def cusp_distance(p0, p1, p2):
+    a, b = np.subtract(p1, p0), np.subtract(p2, p1)
+    cross = a[0] * b[1] - a[1] * b[0]          # P' x P'' = 4 (a x b), the same for every lambda
+    e = b - a                                   # P'(lam) = 2 (a + lam e)
+    lam = 0.0 if e @ e == 0 else min(max(-(a @ e) / (e @ e), 0.0), 1.0)
+    speed = 2 * np.linalg.norm(a + lam * e)     # the smallest speed on [0, 1]
+    return speed**3 / (4 * cross)               # 1 / kappa there, signed by the bend
 """,
 }
 
