@@ -1105,3 +1105,64 @@ WRONG.update({
                                   lambda: (45.0, float(np.sqrt(2.0 / 3.0))),  # no ambient
                                   lambda: (225.0, 0.2 + 0.8 * float(np.sqrt(2.0 / 3.0)))],
 })
+
+
+# ------------------------------------------------------------------ 12-interrogation-and-more-splines
+
+def _box_of_control_points(points):                # the convex-hull box, not the tight one
+    p = _as_float(points)
+    return p.min(axis=0), p.max(axis=0)
+
+
+def _box_of_ends(points):                          # forgets the turning points
+    p = _as_float(points)[[0, -1]]
+    return p.min(axis=0), p.max(axis=0)
+
+
+def _box_unclipped(points):                        # keeps roots outside [0, 1]
+    p0, p1, p2 = _as_float(points)
+    found = [p0, p2]
+    bend = p0 - 2 * p1 + p2
+    for k in range(len(p0)):
+        if bend[k] != 0:
+            lam = (p0[k] - p1[k]) / bend[k]
+            found.append((1 - lam) ** 2 * p0 + 2 * lam * (1 - lam) * p1 + lam ** 2 * p2)
+    found = np.array(found)
+    return found.min(axis=0), found.max(axis=0)
+
+
+def _cusp_kappa(sign):
+    from course.bezier import BezierCurve
+
+    curve = BezierCurve([[0.0, 0.0], [2.0, 2.0], [4.0, -1.0], [5.0, 1.5]])
+    lam = np.linspace(0.0, 1.0, 100001)
+    d1, d2 = curve(lam, 1), curve(lam, 2)
+    kappa = (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / np.linalg.norm(d1, axis=1) ** 3
+    return float((sign * kappa).max())
+
+
+def _catmull_factor(factor):
+    def answer(b0, b1, b2, b3):
+        b0, b1, b2, b3 = (_as_float(b) for b in (b0, b1, b2, b3))
+        return np.array([b3 - factor * (b1 - b0), b0, b3, b0 + factor * (b3 - b2)])
+    return answer
+
+
+def _catmull_one_sided(b0, b1, b2, b3):            # P_0 from P_1, not from P_2
+    b0, b1, b2, b3 = (_as_float(b) for b in (b0, b1, b2, b3))
+    return np.array([b0 - 6 * (b1 - b0), b0, b3, b3 + 6 * (b3 - b2)])
+
+
+_RIGHT_CLASSES = {"A": "loop", "B": "double inflection", "C": "single inflection", "D": "arch"}
+
+WRONG.update({
+    "interrogation-quadratic-box": [_box_of_control_points, _box_of_ends, _box_unclipped],
+    "interrogation-cubic-cusp": [lambda: _cusp_kappa(1.0),                 # κ, not 1/κ
+                                 lambda: 1.0 / _cusp_kappa(-1.0),          # the other side
+                                 lambda: -1.0 / _cusp_kappa(1.0)],         # a negative length
+    "interrogation-cubic-classes": [lambda: dict(_RIGHT_CLASSES, A="double inflection"),
+                                    lambda: dict(_RIGHT_CLASSES, D="loop"),
+                                    lambda: dict(_RIGHT_CLASSES, C="double inflection")],
+    "interrogation-bezier-to-catmull": [_catmull_factor(3.0), _catmull_factor(2.0),
+                                        _catmull_one_sided],
+})

@@ -29,7 +29,8 @@ from exercise_wrong_answers import WRONG
 
 NOTEBOOKS = ["01-definitions", "02-natural-splines", "03-hermite", "04-bezier-curves",
              "05-bezier-surfaces", "06-bsplines", "07-fractals", "08-review",
-             "09-joins-and-smoothness", "10-bspline-algorithms-and-nurbs", "11-surfaces"]
+             "09-joins-and-smoothness", "10-bspline-algorithms-and-nurbs", "11-surfaces",
+             "12-interrogation-and-more-splines"]
 
 
 def _auto_items():

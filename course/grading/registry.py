@@ -69,6 +69,7 @@ CATALOGUES = (
     "course.grading.catalogue.joins",
     "course.grading.catalogue.nurbs",
     "course.grading.catalogue.surfaces",
+    "course.grading.catalogue.interrogation",
     "course.grading.catalogue.lesson_01",
     "course.grading.catalogue.lesson_02",
     "course.grading.catalogue.lesson_03",

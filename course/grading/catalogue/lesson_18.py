@@ -2,22 +2,23 @@
 
 The student writes one round of Chaikin's corner cutting, derives the rules of one round of
 cubic subdivision on a closed polygon from Lane and Riesenfeld's "double, then average
-three times", and derives the Bézier points of a uniform Catmull-Rom segment from the
-Hermite form (eq. 7.10) and the Bézier end tangents (eq. 7.14). The references are
-:mod:`course.subdivision` and :mod:`course.hermite`.
+three times", and derives the quadratic nearest to a cubic with the same ends (degree
+reduction, the least-squares inverse of degree elevation). The references are
+:mod:`course.subdivision` and :mod:`course.knot_removal`.
 """
 
 import numpy as np
 
 import course
+import course.knot_removal
+import course.subdivision
 from course.grading.items import Notebook, case
 
 NOTEBOOK = Notebook("18-subdivision-and-more-splines", kind="lesson")
 
 LIBRARY = ["course.subdivision:chaikin", "course.subdivision:lane_riesenfeld",
-           "course.subdivision:limit_bspline", "course.splines_more:catmull_rom_to_bezier",
-           "course.splines_more:bezier_to_catmull_rom", "course.hermite:catmull_rom",
-           "course.hermite:cardinal_tangents"]
+           "course.subdivision:limit_bspline", "course.knot_removal:reduce_bezier",
+           "course.knot_removal:reduce_degree"]
 
 
 def _chaikin(points):
@@ -71,29 +72,31 @@ NOTEBOOK.function(
 )
 
 
-def _catmull_bezier(p0, p1, p2, p3):
-    points = np.array([p0, p1, p2, p3], dtype=float)
-    return course.splines_more.catmull_rom_to_bezier(points)[1]
+def _reduce_cubic(b0, b1, b2, b3):
+    points = np.array([b0, b1, b2, b3], dtype=float)
+    return course.knot_removal.reduce_bezier(points)[0]
 
 
-def _catmull_cases(rng):
-    return [case([0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.0]),
-            case([0.0, 0.0], [0.0, 0.0], [1.0, 2.0], [3.0, 2.0]),
+def _reduce_cases(rng):
+    return [case([0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]),
+            case([0.0, 0.0], [1.0, 4.0 / 3.0], [7.0 / 3.0, 4.0 / 3.0], [3.0, 0.0]),  # elevated
+            case([0.0, 0.0], [2.0, 1.0], [0.0, 3.0], [2.0, 4.0]),
             case([0.0, 0.0, 0.0], [1.0, 0.0, 1.0], [1.0, 1.0, 2.0], [0.0, 2.0, 2.0]),
             case(*rng.uniform(-3, 3, (4, 2)).round(2).tolist())]
 
 
 NOTEBOOK.function(
-    "lesson18-catmull-bezier", 3, name="catmull_rom_bezier",
-    reference=_catmull_bezier, cases=_catmull_cases, forbidden=LIBRARY,
+    "lesson18-reduce-cubic", 3, name="reduce_cubic",
+    reference=_reduce_cubic, cases=_reduce_cases, forbidden=LIBRARY,
     hints=[
-        "The segment from P_1 to P_2 is a Hermite segment whose tangents are the "
-        "Catmull-Rom ones, DP_1 = (P_2 - P_0)/2 and DP_2 = (P_3 - P_1)/2 (lesson 03); a "
-        "cubic Bézier curve has the end tangents 3(B_1 - B_0) and 3(B_3 - B_2) (eq. 7.14)",
-        "Match the two: B_0 = P_1, B_1 = P_1 + DP_1/3, B_2 = P_2 - DP_2/3, B_3 = P_2; "
-        "return the four rows as an array of shape (4, dim)",
+        "Degree elevation gives B_1 = (Q_0 + 2 Q_1)/3 and B_2 = (2 Q_1 + Q_2)/3; with "
+        "Q_0 = B_0 and Q_2 = B_3 each of the two equations alone fixes Q_1, and for a true "
+        "cubic the two values differ",
+        "Least squares over the two equations (2/3) Q_1 = B_1 - B_0/3 and (2/3) Q_1 = "
+        "B_2 - B_3/3 picks the mean of the two values, Q_1 = (3 (B_1 + B_2) - B_0 - B_3)/4; "
+        "return the rows B_0, Q_1, B_3",
     ],
-    covers=("7.0.3",),
+    covers=("7.0.4",),
 )
 
 
@@ -117,11 +120,12 @@ def cubic_round(points):
     new[1::2] = (points + after) / 2                  # the point on the edge P_i P_(i+1)
     return new
 """,
-    "lesson18-catmull-bezier": """\
-def catmull_rom_bezier(p0, p1, p2, p3):
-    p0, p1, p2, p3 = (np.asarray(p, dtype=float) for p in (p0, p1, p2, p3))
-    dp1, dp2 = (p2 - p0) / 2, (p3 - p1) / 2           # the Catmull-Rom tangents
-    return np.array([p1, p1 + dp1 / 3, p2 - dp2 / 3, p2])
+    "lesson18-reduce-cubic": """\
+def reduce_cubic(b0, b1, b2, b3):
+    b0, b1, b2, b3 = (np.asarray(b, dtype=float) for b in (b0, b1, b2, b3))
+    from_start = (3 * b1 - b0) / 2                    # B1 = (Q0 + 2 Q1) / 3 with Q0 = B0
+    from_end = (3 * b2 - b3) / 2                      # B2 = (2 Q1 + Q2) / 3 with Q2 = B3
+    return np.array([b0, (from_start + from_end) / 2, b3])   # least squares: their mean
 """,
 }
 
