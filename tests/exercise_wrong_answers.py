@@ -1107,7 +1107,7 @@ WRONG.update({
 })
 
 
-# ------------------------------------------------------------------ 12-interrogation-and-more-splines
+# ------------------------------------------------------- 12-interrogation-and-more-splines
 
 def _box_of_control_points(points):                # the convex-hull box, not the tight one
     p = _as_float(points)
