@@ -11,7 +11,9 @@ explorer                             what the student sees
                                      back, with cusps) drawn in red and counted
 ===================================  ========================================================
 
-Both are driven by sliders (keyboard: Tab to a slider, arrow keys to move it).
+Both are driven by sliders (keyboard: Tab to a slider, arrow keys to move it); the website
+shows them as frames of their telling slider. The draggable versions, drawn by the browser,
+are in :mod:`course.widgets.browser.canonical`.
 """
 
 import numpy as np
@@ -93,7 +95,7 @@ class CanonicalExplorer(Explorer):
         self.artists.curve.set_data(*curve(np.linspace(0, 1, 300)).T)
         self.artists.polygon.set_data(*points.T)
         found = ", ".join(f"{u:.3f}" for u in inflections(curve)) or "none"
-        self.readout.value = (f"class: <b>{self.cubic_class()}</b>; inflections at u = "
+        self.readout.value = (f"class: <b>{self.cubic_class()}</b>; inflections at λ = "
                               f"{found}")
         if draw:
             self.redraw()
