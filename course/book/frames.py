@@ -367,10 +367,11 @@ def embedded_explorer(explorer):
 
     Parameters
     ----------
-    explorer : course.widgets.browser.CurveExplorer
+    explorer : CurveExplorer or CubicExplorer (of course.widgets.browser)
         Its current state (points, every setting's matrices, theme) is written into the
-        page with the ES module ``explorer.js``; the slider over settings switches between
-        the precomputed matrices and the points drag as in a notebook, with no kernel.
+        page with its ES module (``explorer.js``, or ``canonical.js``); the slider over
+        settings switches between the precomputed matrices and the points drag as in a
+        notebook, with no kernel.
 
     Returns
     -------
@@ -378,13 +379,16 @@ def embedded_explorer(explorer):
         A ``<div>`` and two ``<script>`` elements (the state as JSON, and a module script).
     """
     from course.widgets.browser import ESM
+    from course.widgets.browser.canonical import ESM as CUBIC_ESM
+    from course.widgets.browser.canonical import CubicExplorer
 
+    module = CUBIC_ESM if isinstance(explorer, CubicExplorer) else ESM
     state = {key: value for key, value in explorer.get_state().items()
              if not key.startswith("_") and key not in ("layout", "tabbable", "tooltip")}
     state["status"] = ""  # computed by a kernel, which the website does not have
     ident = "course-explorer-" + uuid.uuid4().hex[:12]
     script = _EMBED_SCRIPT % {"id": json.dumps(ident), "state_id": json.dumps(ident + "-state"),
-                              "source": _script_json(ESM.read_text(encoding="utf-8"))}
+                              "source": _script_json(module.read_text(encoding="utf-8"))}
     return (f'<div class="course-embedded-explorer" id="{ident}" '
             f'data-explorer="{html.escape(type(explorer).__name__)}"></div>\n'
             f'<script type="application/json" id="{ident}-state">{_script_json(state)}'
@@ -404,12 +408,13 @@ def install(shell, local_control_cells=()):
 
     from course.widgets import Explorer
     from course.widgets.browser import CurveExplorer
+    from course.widgets.browser.canonical import CubicExplorer
 
     local = set(local_control_cells)
 
     def after(result):
         value = getattr(result, "result", None)
-        if isinstance(value, CurveExplorer):
+        if isinstance(value, (CurveExplorer, CubicExplorer)):
             display({MIME: {"html": embedded_explorer(value), "title": value.title,
                             "explorer": type(value).__name__}}, raw=True)
         elif isinstance(value, Explorer):

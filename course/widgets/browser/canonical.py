@@ -33,8 +33,8 @@ from course.linear_maps import curve_matrices
 from course.plotting.styles import OKABE_ITO
 from course.widgets.browser.explorers import Points, svg_theme
 
-__all__ = ["CanonicalMapExplorer", "OffsetDragExplorer", "canonical_map_explorer",
-           "canonical_polygons", "offset_drag_explorer"]
+__all__ = ["CanonicalMapExplorer", "CubicExplorer", "OffsetDragExplorer",
+           "canonical_map_explorer", "canonical_polygons", "offset_drag_explorer"]
 
 ESM = pathlib.Path(__file__).resolve().parent / "canonical.js"
 
@@ -110,8 +110,13 @@ def _check_cubic_points(points):
     return array
 
 
-class _CubicExplorer(anywidget.AnyWidget):
-    """What both explorers share: four dragged points, M (and M′, M″), a view, a status."""
+class CubicExplorer(anywidget.AnyWidget):
+    """A plane cubic Bézier curve dragged in the browser: what both explorers share.
+
+    Four points, the matrices M, M′ and M″ at fixed parameters (the page computes the
+    curve and its derivatives as M P), a view box, the theme, and a :attr:`status` line
+    that a subclass computes from the curve whenever the points change.
+    """
 
     _esm = ESM
 
@@ -153,7 +158,7 @@ class _CubicExplorer(anywidget.AnyWidget):
         raise NotImplementedError
 
 
-class CanonicalMapExplorer(_CubicExplorer):
+class CanonicalMapExplorer(CubicExplorer):
     """A cubic over the canonical-form map drawn in the frame of its first three points.
 
     Attributes
@@ -216,7 +221,7 @@ class CanonicalMapExplorer(_CubicExplorer):
                 "class": self.cubic_class()}
 
 
-class OffsetDragExplorer(_CubicExplorer):
+class OffsetDragExplorer(CubicExplorer):
     """A cubic and its exact offset at a distance set in the browser, cusps marked.
 
     Attributes
