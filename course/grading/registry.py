@@ -69,6 +69,7 @@ CATALOGUES = (
     "course.grading.catalogue.joins",
     "course.grading.catalogue.nurbs",
     "course.grading.catalogue.surfaces",
+    "course.grading.catalogue.interrogation",
     "course.grading.catalogue.lesson_01",
     "course.grading.catalogue.lesson_02",
     "course.grading.catalogue.lesson_03",
@@ -84,6 +85,7 @@ CATALOGUES = (
     "course.grading.catalogue.lesson_13",
     "course.grading.catalogue.lesson_14",
     "course.grading.catalogue.lesson_15",
+    "course.grading.catalogue.lesson_18",
 )
 
 #: Environment variable naming extra catalogues (module names or ``.py`` files, separated
