@@ -1,8 +1,9 @@
-"""Graded tries of lesson ``11-fractals`` (sections 7.6, 7.6.1: the types of fractals).
+"""Graded tries of lesson ``10-bspline-algorithms-and-nurbs`` (beyond the chapter: eq. 7.16-7.17).
 
-The student writes the procedures: one Koch step, one Sierpinski step, the chaos game, one
-rewriting step of the L-system that grows the trees, and sorts examples into the types of
-7.6.1.
+The student writes de Boor's algorithm for one point of a B-spline, the ratios of Boehm's
+single knot insertion and the control points and weights of a circular arc as a rational
+quadratic. The references are :mod:`course.bspline`, :mod:`course.bspline_algorithms` and
+:mod:`course.nurbs`.
 """
 
 import numpy as np
@@ -10,213 +11,145 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("11-fractals", kind="lesson")
+NOTEBOOK = Notebook("10-bspline-algorithms-and-nurbs", kind="lesson")
+
+CLAMPED = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
+LIBRARY = ["course.bspline:BSplineCurve", "course.bspline:cox_de_boor",
+           "course.bspline_algorithms:de_boor",
+           "course.bspline_algorithms:de_boor_levels", "course.bspline_algorithms:blossom",
+           "course.bspline_algorithms:insert_knot", "course.bspline_algorithms:refine_knots",
+           "course.bspline_algorithms:derive_knot_insertion", "course.nurbs:arc",
+           "course.nurbs:circle", "course.nurbs:NURBSCurve",
+           "course.nurbs:RationalBezierCurve", "course.nurbs:circular_arc_symbolic"]
+
+P7 = [[0.0, 0.0], [1.0, 2.0], [2.0, 2.0], [3.0, 0.0], [4.0, 1.0], [5.0, 0.0], [6.0, 1.0]]
 
 
-def _koch_step(polyline):
-    p = np.asarray(polyline, float)
-    a, b = p[:-1], p[1:]
-    leg = b - a
-    normal = np.column_stack([-leg[:, 1], leg[:, 0]])          # the leg turned to the left
-    peak = a + leg / 2 + normal * (np.sqrt(3.0) / 6.0)
-    out = np.empty((4 * len(a) + 1, 2))
-    out[0:-1:4], out[1::4], out[2::4], out[3::4] = a, a + leg / 3, peak, a + 2 * leg / 3
-    out[-1] = p[-1]
-    return out
+def _point(points, order, knots, lam):
+    return course.bspline.BSplineCurve(np.asarray(points, float), order=order,
+                                       knots=np.asarray(knots, float))(lam)
 
 
-def _koch_cases(rng):
-    cases = [case(np.array([[0.0, 0.0], [1.0, 0.0]])),
-             case(np.array([[1.0, 0.0], [0.0, 0.0]])),           # reversed: bump downwards
-             case(course.fractals.koch_curve(1)),
-             case(course.fractals.koch_curve(2, start=(0, 0), end=(0, 3))),
-             case(course.fractals.koch_snowflake(1))]
-    cases.append(case(rng.uniform(-2, 2, (5, 2))))
+def _point_cases(rng):
+    cases = [case(P7, 4, CLAMPED, 1.5), case(P7, 4, CLAMPED, 0.0),
+             case(P7, 4, CLAMPED, 4.0),                                   # the domain's end
+             case(P7, 4, CLAMPED, 2.0),                                   # on a knot
+             case(P7[:3], 3, [0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 0.25),       # a Bézier curve
+             case(P7[:5], 2, [0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0], 2.5)]   # a polygon
+    points = rng.uniform(-4, 4, (6, 3)).tolist()
+    cases.append(case(points, 3, [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0],
+                      float(rng.uniform(2, 6))))                          # uniform, in 3-D
     return cases
 
 
-FORBIDDEN = ["course.fractals:koch_curve", "course.fractals:koch_snowflake",
-             "course.fractals:sierpinski_triangle", "course.fractals:chaos_game",
-             "course.fractals:ifs"]
-
 NOTEBOOK.function(
-    "lesson11-koch-step", 3, name="koch_step",
-    reference=_koch_step, cases=_koch_cases, forbidden=FORBIDDEN,
-    hint="Each leg a -> b becomes a, a + (b-a)/3, the tip, a + 2(b-a)/3; the tip is the "
-         "middle of the leg plus the leg turned left by 90 degrees times sqrt(3)/6",
-    covers=("7.8.10", "7.8.11", "7.0.5"),
+    "lesson10-de-boor", 3, name="de_boor_point",
+    reference=_point, cases=_point_cases, forbidden=LIBRARY,
+    hints=[
+        "Find the span j with lambda_j <= lambda < lambda_(j+1) (the last span of the domain "
+        "also holds its right end); only P_(j-d+1) ... P_j act there. Then d-1 levels of "
+        "convex combinations of neighbours leave one point",
+        "Level r: P_i = (1 - a) P_(i-1) + a P_i with a = (lam - lambda_i) / "
+        "(lambda_(i+d-r) - lambda_i), for i from j down to j-d+1+r (right to left, in place)",
+    ],
+    covers=("7.8.8", "7.0.4"),
 )
 
 
-def _sierpinski_step(triangles):
-    t = np.asarray(triangles, float)
-    mid = (t + np.roll(t, -1, axis=1)) / 2                       # midpoints of the 3 sides
-    corner = [np.stack([t[:, k], mid[:, k], mid[:, k - 1]], axis=1) for k in range(3)]
-    return np.stack(corner, axis=1).reshape(-1, 3, 2)
+def _insert(points, order, knots, u):
+    new_points, new_knots = course.bspline_algorithms.insert_knot(points, order, knots, u)
+    return new_points, new_knots
 
 
-def _as_triangle_set(triangles):
-    t = np.round(np.asarray(triangles, float), 9).reshape(-1, 3, 2)
-    return sorted(tuple(sorted(map(tuple, tri))) for tri in t)
-
-
-def _compare_triangles(expected, got):
-    got = np.asarray(got, dtype=float) if not isinstance(got, np.ndarray) else got
-    if got.ndim != 3 or got.shape[1:] != (3, 2):
-        return f"expected an array of shape (k, 3, 2), got shape {got.shape}"
-    if got.shape[0] != expected.shape[0]:
-        return f"expected {expected.shape[0]} triangles, got {got.shape[0]}"
-    if _as_triangle_set(got) != _as_triangle_set(expected):
-        return "the triangles are not the three half-size corner triangles of each input"
-    return None
-
-
-def _sierpinski_cases(rng):
-    unit = np.array([[[0.0, 0.0], [1.0, 0.0], [0.5, np.sqrt(3.0) / 2]]])
-    return [case(unit), case(course.fractals.sierpinski_triangle(1)),
-            case(rng.uniform(-2, 2, (4, 3, 2)))]
+def _insert_cases(rng):
+    segment = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
+    single = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    seven = rng.uniform(-3, 3, (7, 2))
+    cases = [case(segment, 4, single, 0.5),                             # the lesson's by hand
+             case(seven, 4, CLAMPED, 1.5), case(seven, 4, CLAMPED, 0.25),
+             case(seven, 4, CLAMPED, 2.0),                              # an existing knot
+             case(seven[:4], 3, [0.0, 0.0, 0.0, 1.0, 3.0, 3.0, 3.0], 2.0),  # unequal spans
+             case(seven[:3], 2, [0.0, 0.0, 1.0, 2.0, 2.0], 1.5)]        # a polygon: p = 1
+    knots = np.concatenate([np.zeros(4), np.sort(rng.uniform(0.5, 4.5, 3)), np.full(4, 5.0)])
+    cases.append(case(rng.uniform(-3, 3, (7, 3)), 4, knots.tolist(),
+                      float(rng.uniform(0.1, 4.9))))
+    return cases
 
 
 NOTEBOOK.function(
-    "lesson11-sierpinski-step", 2, name="sierpinski_step",
-    reference=_sierpinski_step, cases=_sierpinski_cases, compare=_compare_triangles,
-    forbidden=FORBIDDEN,
-    hint="Each triangle keeps its three corner triangles, made of a vertex and the midpoints "
-         "of the two sides through it",
-    covers=("7.8.11", "7.0.5"),
+    "lesson10-insert-knot", 3, name="insert_knot_points",
+    reference=_insert, cases=_insert_cases, forbidden=LIBRARY,
+    hints=[
+        "The new curve has one more control point and one more knot. Find the span k of u "
+        "first; far from it the old points are kept, next to it p = d-1 points are new",
+        "k with lambda_k <= u < lambda_(k+1); Q_i = P_i for i <= k-p, Q_i = P_(i-1) for "
+        "i >= k+1, and Q_i = a_i P_i + (1 - a_i) P_(i-1) with a_i = (u - lambda_i) / "
+        "(lambda_(i+p) - lambda_i) in between; the new knots are the old ones with u sorted "
+        "in",
+    ],
+    covers=("7.8.8", "7.0.4"),
 )
 
-TRIANGLE = np.array([[0.0, 0.0], [1.0, 0.0], [0.5, np.sqrt(3.0) / 2]])
 
-
-def _validate_chaos(c, got):
-    vertices, n_points = np.asarray(c.args[0], float), c.args[1]
-    got = np.asarray(got, dtype=float) if not isinstance(got, np.ndarray) else got
-    if got.shape != (n_points, 2):
-        return f"expected {n_points} points of shape ({n_points}, 2), got shape {got.shape}"
-    if not np.isfinite(got).all():
-        return "some points are not finite"
-    # each point is halfway from the one before to a vertex: 2 p_(k+1) - p_k is a vertex
-    targets = 2 * got[1:] - got[:-1]
-    distance = np.linalg.norm(targets[:, None, :] - vertices[None], axis=2)
-    chosen = distance.argmin(axis=1)
-    bad = np.flatnonzero(distance.min(axis=1) > 1e-6)
-    if bad.size:
-        return (f"point {bad[0] + 1} is not halfway between point {bad[0]} and a vertex")
-    counts = np.bincount(chosen, minlength=len(vertices))
-    if n_points > 60 and counts.min() < 0.15 * (n_points - 1):
-        return (f"the vertices were chosen {counts.tolist()} times: pick each with equal "
-                "probability")
-    return None
+def _arc(radius, angle):
+    curve = course.nurbs.arc([0.0, 0.0], radius, 0.0, angle)
+    return curve.control_points, curve.weights
 
 
 NOTEBOOK.function(
-    "lesson11-chaos-game", 3, name="chaos_game_points",
-    validate=_validate_chaos,
-    cases=lambda rng: [case(TRIANGLE, 2, 0), case(TRIANGLE, 500, 1),
-                       case(np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]), 400, 7)],
-    forbidden=FORBIDDEN,
-    hint="Start anywhere; then, n_points - 1 times, pick a vertex at random with "
-         "numpy.random.default_rng(seed) and move halfway towards it",
-    covers=("7.8.10", "7.8.11", "7.0.5"),
-)
-
-TYPES = ("self-similar", "statistically self-similar", "self-affine",
-         "statistically self-affine", "invariant")
-
-NOTEBOOK.choice(
-    "lesson11-types", 2,
-    answer={"Sierpinski triangle": "self-similar",
-            "tree with randomly jittered branches": "statistically self-similar",
-            "Barnsley fern": "self-affine",
-            "midpoint-displacement ridge with r = 0.7": "statistically self-affine",
-            "filled Julia set of c = -1": "invariant"},
-    options=TYPES,
-    hint="Is there randomness? Are heights and widths scaled by the same factor? Is the "
-         "map non-linear?",
-    covers=("7.8.11", "7.0.5"),
-)
-
-
-def _rewrite(word, rules):
-    """One parallel rewriting step of an L-system: every symbol at once."""
-    return "".join(rules.get(symbol, symbol) for symbol in word)
-
-
-PLANT = {"F": "F[+F]F[-F]F"}
-
-
-def _rewrite_cases(rng):
-    return [case("F", PLANT), case("F+F", PLANT), case("[+F]-", PLANT),
-            case("AB", {"A": "AB", "B": "A"}),                   # str.replace one by one fails
-            case("X", {"X": "F[+X][-X]FX", "F": "FF"}),          # the rules feed each other
-            case("FX", {"X": "F[+X][-X]FX", "F": "FF"}),
-            case("", PLANT),
-            case("".join(rng.choice(list("AB+-"), 12)), {"A": "B-A-B", "B": "A+B+A"})]
-
-
-NOTEBOOK.function(
-    "lesson11-lsystem", 2, name="rewrite",
-    reference=_rewrite, cases=_rewrite_cases,
-    hints=["Every symbol of the old word is rewritten once, by the rules of the old word, and "
-           "the results are joined in order; a symbol without a rule stays as it is",
-           "Build the new word symbol by symbol: rules.get(symbol, symbol) for each symbol of "
-           "word, joined with ''. Repeated str.replace rewrites the new symbols again"],
-    covers=("7.8.9", "7.8.11", "7.0.5"),
+    "lesson10-arc", 3, name="arc_quadratic",
+    reference=_arc,
+    cases=lambda rng: [case(1.0, np.pi / 2), case(2.0, np.pi / 3), case(1.0, np.pi / 6),
+                       case(0.5, 1.0), case(3.0, 0.1)],
+    forbidden=LIBRARY,
+    hints=[
+        "Three control points: the two ends of the arc and the corner where the tangents "
+        "at the ends meet. The middle weight is what makes it round",
+        "From (r, 0) to (r cos t, r sin t): the corner is at distance r / cos(t/2) on the "
+        "bisector, angle t/2; the weights are 1, cos(t/2), 1",
+    ],
+    covers=("7.0.2", "7.0.4"),
 )
 
 
 #: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
 #: prints one after a pass or after three failed tries (course.grading.feedback).
 MODEL_ANSWERS = {
-    "lesson11-koch-step": """\
-def koch_step(polyline):
-    p = np.asarray(polyline, dtype=float)
-    out = [p[0]]
-    for a, b in zip(p[:-1], p[1:]):
-        leg = b - a
-        left = np.array([-leg[1], leg[0]])                 # the leg turned by 90 degrees
-        tip = a + leg / 2 + left * np.sqrt(3) / 6
-        out += [a + leg / 3, tip, a + 2 * leg / 3, b]
-    return np.array(out)
+    "lesson10-de-boor": """\
+def de_boor_point(points, order, knots, lam):
+    points, knots = np.asarray(points, dtype=float), np.asarray(knots, dtype=float)
+    j = min(np.searchsorted(knots, lam, side="right") - 1, len(points) - 1)
+    work = [points[i] for i in range(j - order + 1, j + 1)]
+    for r in range(1, order):
+        for i in range(j, j - order + r, -1):  # right to left, in place
+            a = (lam - knots[i]) / (knots[i + order - r] - knots[i])
+            k = i - (j - order + 1)
+            work[k] = (1 - a) * work[k - 1] + a * work[k]
+    return work[-1]
 """,
-    "lesson11-sierpinski-step": """\
-def sierpinski_step(triangles):
-    out = []
-    for a, b, c in np.asarray(triangles, dtype=float):
-        ab, bc, ca = (a + b) / 2, (b + c) / 2, (c + a) / 2
-        out += [[a, ab, ca], [ab, b, bc], [ca, bc, c]]
-    return np.array(out)
+    "lesson10-insert-knot": """\
+def insert_knot_points(points, order, knots, u):
+    P = np.asarray(points, dtype=float)
+    knots = np.asarray(knots, dtype=float)
+    p = order - 1
+    k = int(np.searchsorted(knots, u, side="right")) - 1     # lambda_k <= u < lambda_(k+1)
+    k = min(k, len(P) - 1)                                   # u at the domain's right end
+    Q = [P[i] for i in range(k - p + 1)]                     # unchanged before the span
+    for i in range(k - p + 1, k + 1):                        # the p new points
+        alpha = (u - knots[i]) / (knots[i + p] - knots[i])
+        Q.append(alpha * P[i] + (1 - alpha) * P[i - 1])
+    Q.extend(P[k:])                                          # unchanged after it
+    return np.array(Q), np.insert(knots, k + 1, u)
 """,
-    "lesson11-chaos-game": """\
-def chaos_game_points(vertices, n_points, seed):
-    vertices = np.asarray(vertices, dtype=float)
-    rng = np.random.default_rng(seed)
-    points = np.empty((n_points, 2))
-    points[0] = vertices.mean(axis=0)                      # start anywhere
-    for k in range(1, n_points):
-        corner = vertices[rng.integers(len(vertices))]
-        points[k] = (points[k - 1] + corner) / 2           # halfway to the corner
-    return points
-""",
-    "lesson11-types": """\
-answer_types = {"Sierpinski triangle": "self-similar",
-                "tree with randomly jittered branches": "statistically self-similar",
-                "Barnsley fern": "self-affine",
-                "midpoint-displacement ridge with r = 0.7": "statistically self-affine",
-                "filled Julia set of c = -1": "invariant"}
-
-# Two questions decide: is there randomness, and is the scaling the same in every
-# direction? The Julia set is made by a non-linear map (lesson 12).
-""",
-    "lesson11-lsystem": """\
-def rewrite(word, rules):
-    return "".join(rules.get(symbol, symbol) for symbol in word)   # all symbols at once
-
-# Sequential str.replace would rewrite the symbols that an earlier rule just produced.
+    "lesson10-arc": """\
+def arc_quadratic(radius, angle):
+    half = angle / 2
+    points = np.array([[radius, 0.0],
+                       [radius, radius * np.tan(half)],        # the tangents meet here
+                       [radius * np.cos(angle), radius * np.sin(angle)]])
+    return points, np.array([1.0, np.cos(half), 1.0])
 """,
 }
 
 for _item in NOTEBOOK.items:
     _item.model_answer = MODEL_ANSWERS.get(_item.id)
-

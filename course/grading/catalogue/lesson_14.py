@@ -1,125 +1,137 @@
-"""Graded tries of lesson ``14-surfaces-bspline-nurbs`` (beyond the chapter: after 7.4.3, 7.5).
+"""Graded tries of lesson ``12-fractal-dimension-and-zoom`` (section 7.6: dimension,
+invariant fractals, infinite detail).
 
-The student writes a point of a B-spline surface from two rounds of curve evaluation, the
-unit normal from the two partial derivatives, and Lambert's brightness from the normal.
-The references are :mod:`course.bspline_surface` and :mod:`course.plotting.surfaces`.
+The student writes the escape-time iteration, counts boxes, fits a box-counting dimension,
+and says which sets z -> z² + c maps onto themselves.
 """
 
 import numpy as np
 
+import course
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("14-surfaces-bspline-nurbs", kind="lesson")
-
-LIBRARY = ["course.bspline_surface:BSplineSurface", "course.bspline_surface:NURBSSurface",
-           "course.bezier:BezierSurface", "course.bezier_surface:BezierSurface",
-           "course.plotting:lambert", "course.plotting.surfaces:lambert"]
+NOTEBOOK = Notebook("12-fractal-dimension-and-zoom", kind="lesson")
 
 
-def _hill():
-    x, y = np.meshgrid(np.linspace(0, 4, 5), np.linspace(0, 3, 4), indexing="ij")
-    heights = np.array([[0.0, 0.4, 0.4, 0.0], [0.4, 1.6, 1.2, 0.3], [0.5, 1.1, 2.2, 0.4],
-                        [0.3, 0.8, 1.0, 0.3], [0.0, 0.3, 0.4, 0.0]])
-    return np.stack([x, y, heights], axis=-1)
+def _escape(c, max_iter):
+    c = complex(c)
+    counts = course.fractals.mandelbrot((c.real, c.real + 1), (c.imag, c.imag + 1), 1, 1,
+                                        max_iter=max_iter)
+    return int(counts[0, 0])
 
 
-def _surface_point(points, order_u, order_v, u, v):
-    from course.bspline_surface import BSplineSurface
-
-    return BSplineSurface(np.asarray(points, float), order_u, order_v)(u, v)
-
-
-def _point_cases(rng):
-    hill = _hill()
-    cases = [case(hill, 3, 3, 1.5, 1.0), case(hill, 3, 3, 0.0, 0.0),
-             case(hill, 3, 3, 3.0, 2.0),                      # the far corner
-             case(hill, 4, 2, 0.5, 2.5), case(hill[:3, :3], 3, 3, 0.25, 0.75)]
-    cases.append(case(rng.uniform(-2, 2, (5, 6, 3)), 4, 3, float(rng.uniform(0, 2)),
-                      float(rng.uniform(0, 4))))
+def _escape_cases(rng):
+    cases = [case(0j, 20), case(1 + 0j, 20), case(3 + 0j, 20), case(-2 + 0j, 20),
+             case(0.26 + 0j, 50), case(-1 + 0.3j, 50)]
+    kept = 0
+    while kept < 5:
+        c = complex(rng.uniform(-2, 0.6), rng.uniform(-1.2, 1.2))
+        # keep only parameters whose count does not hinge on the last bit of rounding
+        if _escape(c, 60) == _escape(c + 1e-9, 60) == _escape(c - 1e-9j, 60):
+            cases.append(case(c, 60))
+            kept += 1
     return cases
 
 
 NOTEBOOK.function(
-    "lesson14-surface-point", 3, name="surface_point",
-    reference=_surface_point, cases=_point_cases, forbidden=LIBRARY,
-    hints=[
-        "Row i of the grid, points[i], is a B-spline curve in v: evaluate every row at v",
-        ("Those m+1 points are the control points of a curve in u (order_u, clamped "
-         "knots): evaluate it at u"),
-    ],
+    "lesson12-escape-time", 3, name="escape_count",
+    reference=_escape, cases=_escape_cases,
+    forbidden=["course.fractals:mandelbrot", "course.fractals:julia"],
+    hint="Start from z = 0; before each step z -> z*z + c test |z| > 2 and return the number "
+         "of steps taken; max_iter if it never leaves",
+    covers=("7.8.11", "7.0.5"),
 )
 
 
-def _normal(p_u, p_v):
-    cross = np.cross(np.asarray(p_u, float), np.asarray(p_v, float))
-    return cross / np.linalg.norm(cross)
+def _box_count(points, eps):
+    points = np.asarray(points, float)
+    return int(len(np.unique(np.floor(points / eps).astype(np.int64), axis=0)))
 
 
-def _normal_cases(rng):
-    cases = [case([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),             # the z axis
-             case([0.0, 1.0, 0.0], [1.0, 0.0, 0.0]),             # order matters: -z
-             case([2.0, 0.0, 1.0], [0.0, 3.0, 0.5]),
-             case([1e-3, 0.0, 0.0], [0.0, 1e-3, 1e-3])]          # short tangents
-    cases.append(case(rng.standard_normal(3), rng.standard_normal(3)))
+def _box_cases(rng):
+    cases = [case(np.array([[0.1, 0.1]]), 0.5),
+             case(np.array([[0.1, 0.1], [0.2, 0.3], [0.7, 0.1]]), 0.5),
+             case(np.array([[0.1, 0.1], [0.2, 0.3], [0.7, 0.1]]), 0.1),
+             case(np.column_stack([np.linspace(0.01, 0.99, 500), np.full(500, 0.33)]), 0.125)]
+    points = course.fractals.chaos_game(2000, seed=3)
+    for eps in (0.25, 0.07, 0.013):
+        cases.append(case(points, eps))
     return cases
 
 
 NOTEBOOK.function(
-    "lesson14-normal", 2, name="unit_normal",
-    reference=_normal, cases=_normal_cases, forbidden=LIBRARY,
-    hint="N = (P_u x P_v) / |P_u x P_v|: np.cross, then divide by the length",
+    "lesson12-box-count", 2, name="box_count",
+    reference=_box_count, cases=_box_cases,
+    forbidden=["course.fractals:box_counting_dimension"],
+    hint="The box of a point p is floor(p / eps), one integer per coordinate; count the "
+         "distinct boxes",
+    covers=("7.8.10", "7.0.5"),
 )
 
 
-def _brightness(normal, light):
-    light = np.asarray(light, float)
-    return max(0.0, float(np.dot(normal, light / np.linalg.norm(light))))
+def _fit(eps, counts):
+    eps, counts = np.asarray(eps, float), np.asarray(counts, float)
+    return float(np.polyfit(np.log(1 / eps), np.log(counts), 1)[0])
 
 
-def _brightness_cases(rng):
-    up = [0.0, 0.0, 1.0]
-    cases = [case(up, [0.0, 0.0, 5.0]),                          # facing the light: 1
-             case(up, [1.0, 0.0, 1.0]),                          # 45 degrees
-             case(up, [1.0, 0.0, 0.0]),                          # edge-on: 0
-             case(up, [0.0, 0.0, -2.0])]                         # turned away: 0, not -1
-    normal = rng.standard_normal(3)
-    cases.append(case(normal / np.linalg.norm(normal), rng.standard_normal(3)))
-    return cases
+def _fit_cases(rng):
+    eps = 2.0 ** -np.arange(1, 7)
+    return [case(eps, 4.0 ** np.arange(1, 7)),               # a filled square: 2
+            case(eps, 2.0 ** np.arange(1, 7)),               # a line: 1
+            case(3.0 ** -np.arange(1, 6), 4.0 ** np.arange(1, 6)),   # Koch: 1.2619
+            case(eps, np.round(3.0 ** np.arange(1, 7) * rng.uniform(0.9, 1.1, 6)))]
 
 
 NOTEBOOK.function(
-    "lesson14-lambert", 2, name="brightness",
-    reference=_brightness, cases=_brightness_cases, forbidden=LIBRARY,
-    hint="Lambert: the cosine of the angle between N and the direction to the light, "
-         "N . L / |L|, and 0 when that is negative (the light is behind the surface)",
+    "lesson12-dimension-fit", 2, name="fit_dimension",
+    reference=_fit, cases=_fit_cases,
+    forbidden=["course.fractals:box_counting_dimension"],
+    hint="The slope of log N(eps) against log(1/eps), by least squares (numpy.polyfit)",
+    covers=("7.8.10", "7.0.5"),
+)
+
+INVARIANT_OPTIONS = ("the filled Julia set of c", "the Julia set of c",
+                     "the Mandelbrot set", "the unit disc, for every c")
+
+NOTEBOOK.choice(
+    "lesson12-invariant", 1,
+    answer={"the filled Julia set of c", "the Julia set of c"},
+    options=INVARIANT_OPTIONS,
+    hint="Invariant means: z is in the set exactly when z² + c is. The Mandelbrot set is "
+         "listed as self-squaring by convention, but it is a set of parameters c, not of "
+         "points z, and no one map sends it onto itself",
+    covers=("7.8.11", "7.0.5"),
 )
 
 
 #: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
 #: prints one after a pass or after three failed tries (course.grading.feedback).
 MODEL_ANSWERS = {
-    "lesson14-surface-point": """\
-from course.bspline import BSplineCurve
-
-def surface_point(points, order_u, order_v, u, v):
-    points = np.asarray(points, dtype=float)
-    rows = [BSplineCurve(row, order=order_v)(v) for row in points]
-    return BSplineCurve(np.array(rows), order=order_u)(u)
+    "lesson12-escape-time": """\
+def escape_count(c, max_iter):
+    z = 0j
+    for k in range(max_iter):
+        if abs(z) > 2:
+            return k                         # left the disc |z| <= 2 after k steps
+        z = z * z + c
+    return max_iter
 """,
-    "lesson14-normal": """\
-def unit_normal(p_u, p_v):
-    cross = np.cross(p_u, p_v)
-    return cross / np.linalg.norm(cross)
+    "lesson12-invariant": """\
+answer_invariant = {"the filled Julia set of c", "the Julia set of c"}
 
-# Swapping the arguments turns the normal round: the cross product changes sign.
+# A point is in the filled Julia set exactly when its image is, and the boundary of an
+# invariant set is invariant too. The Mandelbrot set collects parameters $c$, not
+# points $z$; the unit disc is the filled Julia set only for $c = 0$.
 """,
-    "lesson14-lambert": """\
-def brightness(normal, light):
-    light = np.asarray(light, dtype=float)
-    return max(0.0, float(np.dot(normal, light / np.linalg.norm(light))))
-
-# Turned away, the cosine is negative; the brightness is 0 (no light reaches that side),
-# never negative.
+    "lesson12-box-count": """\
+def box_count(points, eps):
+    boxes = np.floor(np.asarray(points, dtype=float) / eps).astype(int)
+    return len(np.unique(boxes, axis=0))     # distinct boxes touched
+""",
+    "lesson12-dimension-fit": """\
+def fit_dimension(eps, counts):
+    x = np.log(1 / np.asarray(eps, dtype=float))
+    return np.polyfit(x, np.log(counts), 1)[0]   # the slope of the log-log line
 """,
 }
 
