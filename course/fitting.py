@@ -441,7 +441,7 @@ def fit_bspline(points, n_control, order=4, params="chord", knots=None, weights=
 
 
 def example_coastline():
-    """The synthetic digitised coastline of lesson 10, shape (m, 2) with m <= 240, in km.
+    """The synthetic digitised coastline of lesson 11, shape (m, 2) with m <= 240, in km.
 
     Generated (not traced from any map) by ``course/data/make_coastline.py`` with a fixed
     seed: a smooth bay and headland plus fractal-like wiggles, sampled unevenly and

@@ -67,13 +67,13 @@ def _crossings(polyline):
     return list(zip(i, j, strict=True))
 
 
-# ------------------------------------------------ 13: closest to the control graph
+# ------------------------------------------------ 15: closest to the control graph
 
 REVIEW_POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [2.5, 2.5], [3.5, 0.5], [5.0, 0.0],
                           [6.0, 2.0]])
 
 
-def test_catmull_rom_strays_least_from_the_control_graph_in_lesson_13():
+def test_catmull_rom_strays_least_from_the_control_graph_in_lesson_15():
     P = REVIEW_POINTS
     stray = {"the natural spline": _stray(NaturalSpline(P), P),
              "the Catmull–Rom spline": _stray(catmull_rom(P), P),
@@ -84,13 +84,13 @@ def test_catmull_rom_strays_least_from_the_control_graph_in_lesson_13():
                                             "the cubic B-spline", "the Bézier curve"]
     assert stray["the Catmull–Rom spline"] == pytest.approx(0.24, abs=0.01)
     assert stray["the Bézier curve"] == pytest.approx(0.77, abs=0.01)
-    source = next(c.source for c in _cells("13-review")
+    source = next(c.source for c in _cells("15-review")
                   if c.cell_type == "code" and "closest to the control graph" in c.source)
     answer = re.search(r'answer="([^"]+)"', source).group(1)
     assert answer == min(stray, key=stray.get)
 
 
-# ---------------------------------------- 04, 05, 01, 13: the Bézier curve's points
+# ---------------------------------------- 04, 05, 01, 15: the Bézier curve's points
 
 def test_bezier_curve_may_pass_through_inner_points_and_has_nominal_degree():
     on_a_line = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [3.0, 3.0]])
@@ -101,7 +101,7 @@ def test_bezier_curve_may_pass_through_inner_points_and_has_nominal_degree():
     x = sum(p[0] * sympy.binomial(3, i) * lam**i * (1 - lam)**(3 - i)
             for i, p in enumerate(on_a_line))
     assert sympy.Poly(sympy.expand(x), lam).degree() == 1 < curve.degree == 3
-    for stem in ("01-splines-and-definitions", "04-bezier-curves", "13-review"):
+    for stem in ("01-splines-and-definitions", "04-bezier-curves", "15-review"):
         assert not re.search(r"touches only", _text(stem)), stem
 
 
@@ -217,7 +217,7 @@ def test_collinear_legs_in_one_ratio_leave_no_crease(ratio):
     assert not seam(a, b)
 
 
-# -------------------------------------------------- 10: what a weight makes
+# -------------------------------------------------- 12: what a weight makes
 
 def _conic_discriminant(curve):
     """B^2 - 4AC of the conic A x^2 + B xy + C y^2 + D x + E y + F = 0 through the curve."""
@@ -240,11 +240,11 @@ def test_any_weight_below_one_gives_an_ellipse(weight, kind):
     # the discriminant of normalised (A, B, C) is O(1) away from zero except at w = 1
     assert {"ellipse": disc < -1e-6, "parabola": abs(disc) < 1e-6,
             "hyperbola": disc > 1e-6}[kind]
-    text = _markdown("10-bspline-algorithms-and-nurbs")
+    text = _markdown("12-nurbs-and-conics")
     assert "(smaller weight)" not in text and "any** $0 < w < 1$" in text
 
 
-# ----------------------------------------------------- 12: the Mandelbrot set
+# ----------------------------------------------------- 14: the Mandelbrot set
 
 def _bounded(c, steps=200):
     z = 0j
@@ -269,10 +269,10 @@ def test_every_figure_and_lesson_says_the_same_about_the_mandelbrot_set():
     from course import gallery
 
     entry = next(e for e in gallery.GALLERY if e.name == "mandelbrot")
-    for text in (entry.title, _markdown("12-fractal-dimension-and-zoom"),
-                 _markdown("11-fractals")):
+    for text in (entry.title, _markdown("14-fractal-dimension-and-zoom"),
+                 _markdown("13-fractals")):
         assert "self-squaring" in text and "not invariant" in text
-    assert "convention" in _markdown("12-fractal-dimension-and-zoom")
+    assert "convention" in _markdown("14-fractal-dimension-and-zoom")
 
 
 # ------------------------------------------------- the corrected wordings stay gone
@@ -280,12 +280,14 @@ def test_every_figure_and_lesson_says_the_same_about_the_mandelbrot_set():
 RETIRED = [
     ("01-splines-and-definitions", r"through the first and the last only"),
     ("04-bezier-curves", r"touches only the first"),
-    ("10-bspline-algorithms-and-nurbs", r"cannot be refined and cannot be fitted"),
-    ("10-bspline-algorithms-and-nurbs", r"de Casteljau's construction for Bézier curves\s*"
+    ("11-bspline-algorithms", r"cannot be refined and cannot be fitted"),
+    ("12-nurbs-and-conics", r"cannot be refined and cannot be fitted"),
+    ("11-bspline-algorithms", r"de Casteljau's construction for Bézier curves\s*"
                                         r"\(lesson \[05\]"),
     ("09-joins-and-smoothness", r"eq\. 7\.1's conditions"),
-    ("11-fractals", r"\(an IFS\)"),
-    ("12-fractal-dimension-and-zoom", r"more than a set of\s+points"),
+    ("10-arc-length-frames-and-intersections", r"eq\. 7\.1's conditions"),
+    ("13-fractals", r"\(an IFS\)"),
+    ("14-fractal-dimension-and-zoom", r"more than a set of\s+points"),
 ]
 
 
@@ -301,7 +303,7 @@ def test_de_casteljau_is_sent_to_lesson_04():
             assert match.group(1) == "04", f"{path.name}: {match.group(0)!r}"
 
 
-# ----------------------------------------- 09: the double-reflection step of the lesson try
+# ----------------------------------------- 10: the double-reflection step of the lesson try
 
 def test_rmf_step_reference_reproduces_the_library_frames():
     from course.geometry import rotation_minimizing_frames

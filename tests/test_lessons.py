@@ -37,14 +37,17 @@ EXPECTED = [
     "06-bezier-surfaces.ipynb",
     "07-b-splines.ipynb",
     "08-b-spline-properties.ipynb",
-    "09-joins-and-smoothness.ipynb",           # beyond the chapter (joins)
-    "10-bspline-algorithms-and-nurbs.ipynb",  # beyond the chapter
-    "11-fractals.ipynb",
-    "12-fractal-dimension-and-zoom.ipynb",
-    "13-review.ipynb",
-    "14-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (surfaces)
+    "09-joins-and-smoothness.ipynb",           # beyond the chapter (joins, curvature)
+    # beyond the chapter (arc length, frames, crossings)
+    "10-arc-length-frames-and-intersections.ipynb",
+    "11-bspline-algorithms.ipynb",            # beyond the chapter
+    "12-nurbs-and-conics.ipynb",              # beyond the chapter
+    "13-fractals.ipynb",
+    "14-fractal-dimension-and-zoom.ipynb",
+    "15-review.ipynb",
+    "16-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (surfaces)
     # beyond the chapter (curve interrogation, more splines)
-    "15-interrogating-curves-and-more-splines.ipynb",
+    "17-interrogating-curves-and-more-splines.ipynb",
     "18-subdivision-and-more-splines.ipynb",  # beyond the chapter (subdivision, more splines)
 ]
 
@@ -275,7 +278,7 @@ def test_the_set_has_checked_cells_for_the_printed_results():
     # the matrix of 7.8 / M_H, the Bernstein polynomials, a Cox-de Boor basis, a dimension
     counts = {name: sum(is_checked(c) for c in _read(name).cells) for name in _present()}
     assert sum(counts.values()) >= 4, f"checked cells per lesson: {counts}"
-    for name in ("07-b-splines.ipynb", "12-fractal-dimension-and-zoom.ipynb"):
+    for name in ("07-b-splines.ipynb", "14-fractal-dimension-and-zoom.ipynb"):
         if name in counts:
             assert counts[name] >= 1, f"{name} must check its printed result"
 
@@ -315,19 +318,19 @@ def test_relative_links_resolve(name):
 
 
 def test_review_links_every_key_word_to_a_lesson():
-    notebook = _require("13-review.ipynb")
+    notebook = _require("15-review.ipynb")
     rows = [line for line in _markdown(notebook).splitlines() if line.startswith("|")]
     for word in KEY_WORDS:
         row = [r for r in rows if _normalise(word) in _normalise(r.split("|")[1])]
-        assert row, f"13-review has no glossary row for {word!r}"
+        assert row, f"15-review has no glossary row for {word!r}"
         assert re.search(r"\]\(\./\d\d-[^)]+\.ipynb\)", row[0]), (
             f"the glossary row of {word!r} links to no lesson")
 
 
 def test_review_lists_every_sample_question():
-    text = _markdown(_require("13-review.ipynb"))
+    text = _markdown(_require("15-review.ipynb"))
     missing = [f"7.8.{k}" for k in range(1, 12) if not _mentions_section(text, f"7.8.{k}")]
-    assert not missing, f"13-review does not list the sample questions {missing}"
+    assert not missing, f"15-review does not list the sample questions {missing}"
 
 
 # ------------------------------------------- notebooks import, never re-define

@@ -1,5 +1,5 @@
-"""The figures and explorers of lesson 10 (beyond the chapter): what they draw is the model's
-own geometry, updates move the artists, and bad input is refused or shown."""
+"""The figures and explorers of lessons 11 and 12 (beyond the chapter): what they draw is the
+model's own geometry, updates move the artists, and bad input is refused or shown."""
 
 from types import SimpleNamespace
 

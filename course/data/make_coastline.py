@@ -31,7 +31,7 @@ def coastline(count=240, seed=2026):
 
 
 def main():
-    header = ("synthetic coastline for lesson 10 (generated, public domain): "
+    header = ("synthetic coastline for lesson 11 (generated, public domain): "
               "python course/data/make_coastline.py; seed 2026; columns x,y in km")
     np.savetxt(HERE / "coastline.csv", coastline(), delimiter=",", fmt="%.3f",
                header=header + "\nx,y")

@@ -85,6 +85,8 @@ CATALOGUES = (
     "course.grading.catalogue.lesson_13",
     "course.grading.catalogue.lesson_14",
     "course.grading.catalogue.lesson_15",
+    "course.grading.catalogue.lesson_16",
+    "course.grading.catalogue.lesson_17",
     "course.grading.catalogue.lesson_18",
 )
 

@@ -21,7 +21,7 @@ from tests.browser.conftest import REVEAL_DIR, ROOT, serve, unavailable
 
 AXE = REVEAL_DIR.parent / "axe-core" / "axe.min.js"
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-SMALL = ("04-bezier-curves", "11-fractals")
+SMALL = ("04-bezier-curves", "13-fractals")
 LOAD_TIMEOUT = 30_000
 TYPESET_TIMEOUT = 30_000
 

@@ -27,8 +27,13 @@ insertion, rational curves, fitting).
 grid, flat-shaded facets, Lambert shading).
 
 The graded tries of the lessons live beside them, one module per lesson, ``lesson_01`` ...
-``lesson_13``: each binds ``NOTEBOOK = Notebook("<lesson stem>", kind="lesson")`` (the
-stem of ``notebooks/<stem>.ipynb``), and their ids start with ``lessonNN-``.
+``lesson_17``: each binds ``NOTEBOOK = Notebook("<lesson stem>", kind="lesson")`` (the
+stem of ``notebooks/<stem>.ipynb``), and their ids start with ``lessonNN-``, where ``NN``
+is the lesson the item was written for. An id names an item, not a place in the course: when
+lessons were renumbered and lessons 09 and 10 split into 09-12, the ids stayed, so marks
+stored under them and lessons saved with them keep matching (the tries of lesson 10 are
+``lesson09-...``, those of 11 and 12 ``lesson10-...``, those of 13 to 17 ``lesson11-...`` to
+``lesson15-...``).
 
 Every item names the sample questions (``"7.8.5"``) and objectives (``"7.0.3"``, the
 five bullets of section 7.0 in order) it covers in ``covers=``.

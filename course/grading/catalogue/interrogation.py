@@ -1,7 +1,7 @@
 """Items of ``12-interrogation-and-more-splines.ipynb`` (beyond the chapter): questions the
-tries of lessons 15 and 18 do not ask.
+tries of lessons 17 and 18 do not ask.
 
-Lesson 15's tries find the turning points of one cubic coordinate and the cusp distance of
+Lesson 17's tries find the turning points of one cubic coordinate and the cusp distance of
 a quadratic by a formula; here the student boxes a quadratic in 2D or 3D (the turning
 points clipped to the domain, and the ends), finds a cubic's cusp distance where no formula
 gives it, and classifies cubics that are not in the canonical frame. Lesson 18 converts
@@ -188,7 +188,7 @@ teach(NOTEBOOK.choice(
     hints=[
         "An affine map keeps inflections, loops and cusps, so each cubic has the class of "
         "its canonical form: send P_0, P_1, P_2 to (0, 0), (0, 1), (1, 1) and see where P_3 "
-        "lands on the map of lesson 15",
+        "lands on the map of lesson 17",
         "Solve for the matrix that sends P_1 - P_0 to (0, 1) and P_2 - P_0 to (1, 1), apply "
         "it to P_3 - P_0, then read the region: above y = 1 one inflection; right of x = 1 "
         "an arch; above the cusp parabola y = (-x² + 2x + 3)/4 two inflections; below it a "

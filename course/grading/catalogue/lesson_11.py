@@ -1,9 +1,13 @@
-"""Graded tries of lesson ``10-bspline-algorithms-and-nurbs`` (beyond the chapter: eq. 7.16-7.17).
+"""Graded tries of lesson ``11-bspline-algorithms`` (beyond the chapter: eq. 7.16-7.17).
 
-The student writes de Boor's algorithm for one point of a B-spline, the ratios of Boehm's
-single knot insertion and the control points and weights of a circular arc as a rational
-quadratic. The references are :mod:`course.bspline`, :mod:`course.bspline_algorithms` and
-:mod:`course.nurbs`.
+The student writes de Boor's algorithm for one point of a B-spline, Boehm's single knot
+insertion (the new control points and knots) and the least-squares control points of a fit
+by the normal equations. The references are :mod:`course.bspline`,
+:mod:`course.bspline_algorithms` and :mod:`course.fitting`.
+
+The item ids keep the ``lesson10-`` prefix of the lesson they were written for (lesson 10,
+before it was split into lessons 11 and 12): an id names an item, not a place in the course,
+so marks stored under it and lessons saved with it keep matching.
 """
 
 import numpy as np
@@ -11,7 +15,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("10-bspline-algorithms-and-nurbs", kind="lesson")
+NOTEBOOK = Notebook("11-bspline-algorithms", kind="lesson")
 
 CLAMPED = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
 LIBRARY = ["course.bspline:BSplineCurve", "course.bspline:cox_de_boor",
@@ -91,26 +95,58 @@ NOTEBOOK.function(
 )
 
 
-def _arc(radius, angle):
-    curve = course.nurbs.arc([0.0, 0.0], radius, 0.0, angle)
-    return curve.control_points, curve.weights
+def _least_squares(data, u, order, knots):
+    """The control points minimising sum_k |P(u_k) - D_k|^2, by an orthogonal solver."""
+    data, u, knots = (np.asarray(v, dtype=float) for v in (data, u, knots))
+    n_control = len(knots) - order
+    first, values = course.fitting.collocation(order, knots, u)
+    matrix = np.zeros((len(u), n_control))
+    for row, (start, value) in enumerate(zip(first, values)):
+        matrix[row, start:start + order] = value
+    return np.linalg.lstsq(matrix, data, rcond=None)[0]
+
+
+def _least_squares_cases(rng):
+    def clamped(inner):
+        return [0.0] * 4 + list(inner) + [1.0] * 4
+
+    line = np.linspace(0, 1, 9)
+    cases = [
+        # data on a cubic B-spline: the fit gives its control points back
+        case(course.bspline.BSplineCurve(np.array([[0, 0], [1, 2], [2, -1], [3, 1], [4, 0]],
+                                                  float), order=4,
+                                         knots=clamped([0.5]))(line).tolist(),
+             line.tolist(), 4, clamped([0.5])),
+        # as many control points as data points: the interpolant
+        case([[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]], [0.0, 0.2, 0.5, 0.8, 1.0], 4,
+             clamped([0.5])),
+        # order 2 on a noisy line, in 3-D
+        case(np.column_stack([line, 2 * line, np.sin(7 * line) / 10]).tolist(),
+             line.tolist(), 2, [0.0, 0.0, 0.25, 0.5, 0.75, 1.0, 1.0]),
+    ]
+    u = np.sort(np.concatenate([[0.0, 1.0], rng.uniform(0, 1, 28)]))
+    data = np.column_stack([u, np.sin(5 * u)]) + rng.normal(scale=0.02, size=(30, 2))
+    cases.append(case(data.tolist(), u.tolist(), 4, clamped([0.3, 0.6])))
+    return cases
 
 
 NOTEBOOK.function(
-    "lesson10-arc", 3, name="arc_quadratic",
-    reference=_arc,
-    cases=lambda rng: [case(1.0, np.pi / 2), case(2.0, np.pi / 3), case(1.0, np.pi / 6),
-                       case(0.5, 1.0), case(3.0, 0.1)],
-    forbidden=LIBRARY,
+    "lesson10-least-squares", 3, name="least_squares_points",
+    reference=_least_squares, cases=_least_squares_cases,
+    # The normal equations square the condition number of the collocation matrix (below
+    # 10 for these cases): about 1e2 eps = 2e-14 apart from lstsq, inside the default rtol.
+    forbidden=["course.fitting:fit_bspline", "course.fitting:interpolate_bspline",
+               "course.fitting:normal_equations", "course.fitting:solve_banded_spd",
+               "course.fitting:solve_banded_collocation"],
     hints=[
-        "Three control points: the two ends of the arc and the corner where the tangents "
-        "at the ends meet. The middle weight is what makes it round",
-        "From (r, 0) to (r cos t, r sin t): the corner is at distance r / cos(t/2) on the "
-        "bisector, angle t/2; the weights are 1, cos(t/2), 1",
+        "Stack the equations P(u_k) = sum_i B_i(u_k) P_i into N P = D, with N[k, i] = "
+        "B_i(u_k); the sum of squares |N P - D|^2 is smallest where its gradient is 0",
+        "N^T N P = N^T D (the normal equations): solve them with np.linalg.solve. Column i "
+        "of N is the x coordinate of the B-spline whose control points are all (0, 0) but "
+        "P_i = (1, 0)",
     ],
-    covers=("7.0.2", "7.0.4"),
+    covers=("7.8.8", "7.0.4"),
 )
-
 
 #: Model answers, out of sight in the lesson: ``check(id, answer, show_answer=True)``
 #: prints one after a pass or after three failed tries (course.grading.feedback).
@@ -141,13 +177,19 @@ def insert_knot_points(points, order, knots, u):
     Q.extend(P[k:])                                          # unchanged after it
     return np.array(Q), np.insert(knots, k + 1, u)
 """,
-    "lesson10-arc": """\
-def arc_quadratic(radius, angle):
-    half = angle / 2
-    points = np.array([[radius, 0.0],
-                       [radius, radius * np.tan(half)],        # the tangents meet here
-                       [radius * np.cos(angle), radius * np.sin(angle)]])
-    return points, np.array([1.0, np.cos(half), 1.0])
+    "lesson10-least-squares": """\
+from course.bspline import BSplineCurve
+
+
+def least_squares_points(data, u, order, knots):
+    data, u = np.asarray(data, dtype=float), np.asarray(u, dtype=float)
+    n_control = len(knots) - order
+    N = np.zeros((len(u), n_control))
+    for i in range(n_control):             # column i: the blending function B_i at every u_k
+        unit = np.zeros((n_control, 2))
+        unit[i, 0] = 1.0
+        N[:, i] = BSplineCurve(unit, order=order, knots=knots)(u)[:, 0]
+    return np.linalg.solve(N.T @ N, N.T @ data)    # the normal equations
 """,
 }
 

@@ -1,4 +1,4 @@
-"""Graded tries of lesson ``11-fractals`` (sections 7.6, 7.6.1: the types of fractals).
+"""Graded tries of lesson ``13-fractals`` (sections 7.6, 7.6.1: the types of fractals).
 
 The student writes the procedures: one Koch step, one Sierpinski step, the chaos game, one
 rewriting step of the L-system that grows the trees, and sorts examples into the types of
@@ -10,7 +10,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("11-fractals", kind="lesson")
+NOTEBOOK = Notebook("13-fractals", kind="lesson")
 
 
 def _koch_step(polyline):

@@ -1,4 +1,4 @@
-"""Graded tries of lesson ``12-fractal-dimension-and-zoom`` (section 7.6: dimension,
+"""Graded tries of lesson ``14-fractal-dimension-and-zoom`` (section 7.6: dimension,
 invariant fractals, infinite detail).
 
 The student writes the escape-time iteration, counts boxes, fits a box-counting dimension,
@@ -10,7 +10,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("12-fractal-dimension-and-zoom", kind="lesson")
+NOTEBOOK = Notebook("14-fractal-dimension-and-zoom", kind="lesson")
 
 
 def _escape(c, max_iter):

@@ -1,11 +1,11 @@
-"""Graded tries of lesson ``13-review`` (the whole chapter, sections 7.7 and 7.8)."""
+"""Graded tries of lesson ``15-review`` (the whole chapter, sections 7.7 and 7.8)."""
 
 import numpy as np
 
 import course
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("13-review", kind="lesson")
+NOTEBOOK = Notebook("15-review", kind="lesson")
 
 FAMILIES = ("natural spline", "Hermite spline", "Bézier curve", "B-spline curve")
 

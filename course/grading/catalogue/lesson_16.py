@@ -1,4 +1,4 @@
-"""Graded tries of lesson ``14-surfaces-bspline-nurbs`` (beyond the chapter: after 7.4.3, 7.5).
+"""Graded tries of lesson ``16-surfaces-bspline-nurbs`` (beyond the chapter: after 7.4.3, 7.5).
 
 The student writes a point of a B-spline surface from two rounds of curve evaluation, the
 unit normal from the two partial derivatives, and Lambert's brightness from the normal.
@@ -9,7 +9,7 @@ import numpy as np
 
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("14-surfaces-bspline-nurbs", kind="lesson")
+NOTEBOOK = Notebook("16-surfaces-bspline-nurbs", kind="lesson")
 
 LIBRARY = ["course.bspline_surface:BSplineSurface", "course.bspline_surface:NURBSSurface",
            "course.bezier:BezierSurface", "course.bezier_surface:BezierSurface",

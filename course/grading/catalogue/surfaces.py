@@ -1,5 +1,5 @@
 """Items of ``11-surfaces.ipynb`` (beyond the chapter: B-spline and NURBS surfaces, normals
-at a pole, flat-shaded meshes and Lambert's law), questions lesson 14's tries do not ask."""
+at a pole, flat-shaded meshes and Lambert's law), questions lesson 16's tries do not ask."""
 
 import math
 
