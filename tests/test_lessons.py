@@ -47,7 +47,7 @@ EXPECTED = [
     "15-review.ipynb",
     "16-surfaces-bspline-nurbs.ipynb",        # beyond the chapter (surfaces)
     # beyond the chapter (curve interrogation, more splines)
-    "17-interrogating-curves-and-more-splines.ipynb",
+    "17-interrogating-a-curve.ipynb",
     "18-subdivision-and-more-splines.ipynb",  # beyond the chapter (subdivision, more splines)
 ]
 

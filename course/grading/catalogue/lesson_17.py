@@ -1,4 +1,4 @@
-"""Graded tries of lesson ``17-interrogating-curves-and-more-splines`` (beyond the chapter).
+"""Graded tries of lesson ``17-interrogating-a-curve`` (beyond the chapter).
 
 The student derives where one coordinate of a cubic Bézier curve turns round (the roots
 of its derivative, a quadratic in Bernstein form, eq. 7.11-7.14), the distance at which
@@ -13,7 +13,7 @@ import numpy as np
 import course
 from course.grading.items import Notebook, case
 
-NOTEBOOK = Notebook("17-interrogating-curves-and-more-splines", kind="lesson")
+NOTEBOOK = Notebook("17-interrogating-a-curve", kind="lesson")
 
 LIBRARY = ["course.interrogation:extrema", "course.interrogation:bounding_box",
            "course.offsets:offset", "course.offsets:offset_points",
