@@ -5,7 +5,9 @@ package data), which the book also embeds so that its explorers drag with no ker
 """
 
 from course.widgets.browser.explorers import (
-                                              ESM,
+    ESM,
+    BezierExplorer,
+    BSplineExplorer,
                                               CurveExplorer,
                                               bezier_explorer,
                                               bspline_explorer,
@@ -18,6 +20,7 @@ from course.widgets.browser.explorers import (
                                               svg_theme,
 )
 
-__all__ = ["ESM", "CurveExplorer", "bezier_explorer", "bspline_explorer",
+__all__ = ["ESM", "BSplineExplorer", "BezierExplorer", "CurveExplorer", "bezier_explorer",
+           "bspline_explorer",
            "catmull_rom_explorer", "frame_explorer", "hermite_explorer", "join_explorer",
            "natural_spline_explorer", "nurbs_explorer", "svg_theme"]

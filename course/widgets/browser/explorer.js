@@ -72,7 +72,7 @@ function dashes(role, scale) {
   return role.dash ? role.dash.map((d) => d * scale).join(" ") : "none";
 }
 
-function render({ model, el }) {
+function build(model, el) {
   const theme = model.get("theme");
   const roles = theme.roles;
   const labels = model.get("labels");
@@ -103,8 +103,10 @@ function render({ model, el }) {
   root.appendChild(heading);
 
   const descriptionId = "course-svg-" + Math.random().toString(36).slice(2);
+  const captionId = descriptionId + "-state";
   const svg = node("svg", { viewBox: `0 0 ${WIDTH} ${HEIGHT}`, width: WIDTH, height: HEIGHT,
-    role: "group", "aria-describedby": descriptionId, "aria-label": model.get("title") });
+    role: "group", "aria-describedby": `${descriptionId} ${captionId}`,
+    "aria-label": model.get("title") });
   // The arrow keys belong to the focused point, not to the notebook's own shortcuts
   // (JupyterLab and Notebook 7 move between cells with them in command mode).
   svg.setAttribute("data-lm-suppress-shortcuts", "true");
@@ -123,6 +125,14 @@ function render({ model, el }) {
   frame.appendChild(svg);
   root.appendChild(frame);
 
+  // The curve before the last move made from Python (model "ghost"), faint and dashed.
+  const ghost = node("path", { class: "course-ghost", fill: "none",
+    stroke: roles.curve.color, "stroke-width": roles.curve.width * 0.7, opacity: 0.35,
+    "stroke-dasharray": dashes(roles.control_graph, roles.curve.width) }, svg);
+  // The stretch of curve the focused point moves (model "local_control"): the samples
+  // whose row of M has a non-zero weight in that point's column.
+  const span = node("path", { class: "course-span", fill: "none", stroke: roles.span.color,
+    "stroke-width": roles.span.width, "stroke-linecap": "round", opacity: 0.9 }, svg);
   const polygon = node("path", { class: "course-polygon", fill: "none",
     stroke: roles.control_graph.color, "stroke-width": roles.control_graph.width,
     "stroke-dasharray": dashes(roles.control_graph, roles.control_graph.width) }, svg);
@@ -174,6 +184,15 @@ function render({ model, el }) {
     status.removeAttribute("aria-busy");
   }
   showStatus();
+  // What the figure shows now, in words: the accessible description of the SVG (with the
+  // static <desc>), and a visible caption; redrawn with every frame.
+  const caption = document.createElement("div");
+  caption.className = "course-svg-caption";
+  caption.id = captionId;
+  caption.style.fontSize = "13px";
+  caption.style.color = theme.neutrals.dark;
+  caption.style.margin = "4px 0";
+  root.appendChild(caption);
 
   function slider(label, count, value, onInput) {
     const wrap = document.createElement("label");
@@ -196,6 +215,23 @@ function render({ model, el }) {
     return { input, text };
   }
 
+  // Adding or removing a point changes the matrices, which only a kernel can make: the
+  // buttons ask it (model.send); the website's stand-in model has no send, and no buttons.
+  if (model.get("resizable") && typeof model.send === "function") {
+    const row = document.createElement("div");
+    for (const [text, action] of [["add a point", "add_point"], ["remove the focused point",
+      "remove_point"]]) {
+      const button = document.createElement("button");
+      button.type = "button";
+      button.className = "course-svg-" + action.replace("_", "-");
+      button.textContent = text;
+      button.style.marginRight = "8px";
+      button.addEventListener("click", () => model.send({ action, index: lastFocused }));
+      row.appendChild(button);
+    }
+    controls.appendChild(row);
+  }
+  let lastFocused = -1;
   const names = model.get("setting_names");
   let settingSlider = null;
   if (names.length > 1) {
@@ -401,16 +437,61 @@ function render({ model, el }) {
       stroke: roles.point.edge, "stroke-width": roles.point.edgewidth });
   }
 
+  const fmt = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
+  // The same sentence as CurveExplorer.describe() in Python (tests hold them equal).
+  function describe(entry) {
+    const parts = [];
+    if (names.length > 1) parts.push(`${model.get("setting_label")}: ${setting}.`);
+    parts.push(points.map((p, i) => `${labels[i]} at (${fmt(p[0])}, ${fmt(p[1])})`)
+      .join(", ") + ".");
+    if (entry.levels) {
+      const last = entry.levels[lamIndex][entry.levels[lamIndex].length - 1];
+      const c = multiply(last, points, new Float64Array(2));
+      parts.push(`At λ = ${lamValues[lamIndex].toFixed(2)} the construction ends at ` +
+        `(${fmt(c[0])}, ${fmt(c[1])}).`);
+    }
+    if (frameData) {
+      parts.push(`At λ = ${frameData.lam.toFixed(2)} the curve is at ` +
+        `(${fmt(frameData.point[0])}, ${fmt(frameData.point[1])}) with curvature ` +
+        `${fmt(frameData.curvature)}.`);
+    }
+    return parts.join(" ");
+  }
+
+  let spanIndex = -1;
+  function drawSpan(entry, count) {
+    if (!model.get("local_control") || spanIndex < 0) {
+      span.setAttribute("d", "");
+      return;
+    }
+    let d = "";
+    let open = false;
+    for (let j = 0; j < count; j++) {
+      const on = Math.abs(entry.curve[j][spanIndex]) > 1e-12;
+      if (on) {
+        d += (open ? "L" : "M") + sx(curveData[2 * j]).toFixed(2) + "," +
+          sy(curveData[2 * j + 1]).toFixed(2);
+      }
+      open = on;
+    }
+    span.setAttribute("d", d);
+  }
+
   function draw() {
     const entry = model.get("settings")[setting];
     const count = entry.curve.length;
+    // a change of the number of points arrives as several keys; the rebuild follows
+    if (entry.curve[0].length !== points.length) return;
     if (curveData.length !== 2 * count) curveData = new Float64Array(2 * count);
     multiply(entry.curve, points, curveData);
     curvePath.setAttribute("d", pathOf(curveData, count));
+    curvePath.setAttribute("data-curve", curveData.join(" "));
+    drawSpan(entry, count);
     drawComb(entry, count);
     drawLevels(entry);
     drawFrame(entry);
     drawPoints();
+    caption.textContent = describe(entry);
   }
 
   // ---- sending the points to the kernel: at most every SYNC_MS, and at the end
@@ -480,12 +561,17 @@ function render({ model, el }) {
     circle.addEventListener("pointerup", end);
     circle.addEventListener("pointercancel", end);
     circle.addEventListener("focus", () => {
+      spanIndex = i;
+      lastFocused = i;
+      draw();
       focusRing.setAttribute("visibility", "visible");
       focusRing.setAttribute("cx", circle.getAttribute("cx"));
       focusRing.setAttribute("cy", circle.getAttribute("cy"));
       readout.textContent = label(i) + ": arrow keys move it, Shift for larger steps";
     });
     circle.addEventListener("blur", () => {
+      spanIndex = -1;
+      draw();
       focusRing.setAttribute("visibility", "hidden");
       sync(true);
     });
@@ -516,6 +602,7 @@ function render({ model, el }) {
     if (dragging >= 0) return;
     const incoming = model.get("points");
     if (incoming.length !== points.length) return;
+    if (model.get("ghost")) ghost.setAttribute("d", curvePath.getAttribute("d"));
     points = incoming.map((p) => [p[0], p[1]]);
     draw();
   };
@@ -573,6 +660,22 @@ function render({ model, el }) {
     model.off("change:settings", draw);
     model.off("change:status", showStatus);
     model.off("change:frame_index", onFrame);
+  };
+}
+
+// A new number of points (a point added or removed in the kernel) arrives with new labels:
+// the explorer is built again from the model, since its points' elements are made once.
+function render({ model, el }) {
+  let cleanup = build(model, el);
+  const rebuild = () => {
+    cleanup();
+    el.replaceChildren();
+    cleanup = build(model, el);
+  };
+  model.on("change:labels", rebuild);
+  return () => {
+    model.off("change:labels", rebuild);
+    cleanup();
   };
 }
 

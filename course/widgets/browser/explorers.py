@@ -32,7 +32,8 @@ from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
 
-__all__ = ["CurveExplorer", "bezier_explorer", "bspline_explorer", "catmull_rom_explorer",
+__all__ = ["BSplineExplorer", "BezierExplorer", "CurveExplorer", "bezier_explorer",
+           "bspline_explorer", "catmull_rom_explorer",
            "frame_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer",
            "nurbs_explorer", "svg_theme"]
 
@@ -45,7 +46,7 @@ SVG_ROLES = {"curve": "curve", "control_points": "control_points",
              "control_graph": "control_graph", "construction": "construction",
              "point": "point", "tangent_segment": "tangent_segment", "selection": "selection",
              "comb": "construction", "comb_tips": "highlight",
-             "tangent_handle": "tangent_segment", "cursor": "cursor"}
+             "tangent_handle": "tangent_segment", "cursor": "cursor", "span": "highlight"}
 
 
 def _dash(linestyle):
@@ -149,6 +150,19 @@ class CurveExplorer(anywidget.AnyWidget):
     status : callable, optional
         ``status(curve) -> str``, a line the kernel computes for the current curve (the
         class of a join, say) whenever the points or the setting change.
+    parameters : callable, optional
+        ``parameters(curve, points) -> dict``, what :meth:`state` reports besides the
+        points (a B-spline's order and knots, a Hermite spline's tangents), read from the
+        curve, so that a grader judges the curve and not the explorer.
+    lam : float, optional
+        Where de Casteljau's construction starts (the nearest of λ = 0, 0.01, ..., 1).
+    ghost : bool, optional
+        Keep the curve from before a move made in Python, faint and dashed.
+    local_control : bool, optional
+        Highlight the stretch of curve the focused point moves (its non-zero column of M).
+    resizable : bool, optional
+        Offer buttons (and :meth:`add_point`, :meth:`remove_point`) that change the number
+        of points; the kernel makes the new matrices.
 
     Attributes
     ----------
@@ -167,6 +181,7 @@ class CurveExplorer(anywidget.AnyWidget):
     """
 
     _esm = ESM
+    _resizing = False
 
     points = Points().tag(sync=True)
     settings = traitlets.Dict().tag(sync=True)
@@ -189,45 +204,36 @@ class CurveExplorer(anywidget.AnyWidget):
     step = traitlets.Float(0.05).tag(sync=True)
     comb_scale = traitlets.Float(0.12).tag(sync=True)
     theme = traitlets.Dict().tag(sync=True)
+    ghost = traitlets.Bool(False).tag(sync=True)
+    local_control = traitlets.Bool(False).tag(sync=True)
+    resizable = traitlets.Bool(False).tag(sync=True)
 
     def __init__(self, builds, points, *, title, description, labels=None, segments=None,
                  setting_label="setting", samples=200, comb=False, casteljau=False,
-                 kind="curve", start=None, handles=0, status=None, frame=False, **kwargs):
+                 kind="curve", start=None, handles=0, status=None, frame=False,
+                 parameters=None, lam=0.5, **kwargs):
         points = _as_rows(points)
         n_points = len(points)
         if not builds:
             raise ValueError("builds must name at least one setting")
         self._builds = dict(builds)
         self.kind = kind
-        settings, self._lams = {}, {}
-        nus = (0, 1, 2) if comb or frame else (0,)
-        for name, build in self._builds.items():
-            self._lams[name], matrices = curve_matrices(build, n_points, samples=samples,
-                                                        nus=nus)
-            entry = {"curve": _rows(matrices[0])}
-            if comb or frame:
-                entry["d1"], entry["d2"] = _rows(matrices[1]), _rows(matrices[2])
-            if frame:
-                entry["lam"] = [float(v) for v in self._lams[name]]
-            settings[name] = entry
-        lam_values = []
-        if casteljau:
-            lam_values = [float(v) for v in sample_parameters((0.0, 1.0), 51)]
-            for name, build in self._builds.items():
-                settings[name]["levels"] = [
-                    [_rows(level) for level in construction_matrices(
-                        lambda p, t=t, build=build: build(p).de_casteljau(t)[1], n_points)]
-                    for t in lam_values]
+        self._samples, self._casteljau = samples, casteljau
+        self._nus = (0, 1, 2) if comb or frame else (0,)
+        self._parameters = parameters
+        settings = self._make_settings(n_points)
+        lam_values = ([float(v) for v in sample_parameters((0.0, 1.0), LAM_COUNT)]
+                      if casteljau else [])
         if segments is None:
-            segments = [[i, i + 1] for i in range(n_points - 1)]
+            segments = _polygon(n_points)
         super().__init__(
             points=_rows(points), settings=settings,
             setting=next(iter(settings)) if start is None else start,
             point_roles=["control_points"] * (n_points - handles) + ["tangent_handle"] * handles,
             setting_names=list(settings), setting_label=setting_label, title=title,
             description=description, lam_values=lam_values,
-            lam_index=len(lam_values) // 2 if lam_values else 0,
-            labels=list(labels) if labels is not None else [f"P{i}" for i in range(n_points)],
+            lam_index=_nearest(lam_values, lam) if lam_values else 0,
+            labels=list(labels) if labels is not None else _names(n_points),
             segments=[[int(a), int(b)] for a, b in segments],
             view=self._view(points, settings), theme=svg_theme(), frame=frame, comb=comb,
             frame_index=samples // 3 if frame else 0, **kwargs)
@@ -237,6 +243,26 @@ class CurveExplorer(anywidget.AnyWidget):
         if status is not None:
             self.observe(lambda change: self._update_status(), names=["points", "setting"])
             self._update_status()
+        self.on_msg(self._on_message)
+
+    def _make_settings(self, n_points):
+        """Every setting's matrices for ``n_points`` points: M (M′, M″), λ_j, the levels."""
+        settings, self._lams = {}, {}
+        for name, build in self._builds.items():
+            self._lams[name], matrices = curve_matrices(build, n_points,
+                                                        samples=self._samples, nus=self._nus)
+            entry = {"curve": _rows(matrices[0])}
+            if len(self._nus) > 1:
+                entry["d1"], entry["d2"] = _rows(matrices[1]), _rows(matrices[2])
+            if len(self._nus) > 1:
+                entry["lam"] = [float(v) for v in self._lams[name]]
+            if self._casteljau:
+                entry["levels"] = [
+                    [_rows(level) for level in construction_matrices(
+                        lambda p, t=t, build=build: build(p).de_casteljau(t)[1], n_points)]
+                    for t in sample_parameters((0.0, 1.0), LAM_COUNT)]
+            settings[name] = entry
+        return settings
 
     def _update_status(self):
         self.status = self._status(self.curve())
@@ -255,7 +281,7 @@ class CurveExplorer(anywidget.AnyWidget):
     @traitlets.validate("points")
     def _check_points(self, proposal):
         value = proposal["value"]
-        if self.points and len(value) != len(self.points):
+        if self.points and len(value) != len(self.points) and not self._resizing:
             raise ValueError(f"points must keep their number, {len(self.points)} rows (x, y); "
                              f"got {len(value)}")
         return value
@@ -308,7 +334,157 @@ class CurveExplorer(anywidget.AnyWidget):
             state["lam"] = float(self.lam_values[self.lam_index])
         if self.frame:
             state["lam"] = float(self.lam[self.frame_index])
+        if self._parameters is not None:
+            state.update(self._parameters(self.curve(), np.array(self.points)))
         return state
+
+    def describe(self):
+        """What the explorer shows now, in words: the sentence the browser's caption shows.
+
+        The setting (when a slider offers several), every point's name and coordinates,
+        the end point of de Casteljau's construction, the frame's point and curvature.
+        """
+        parts = []
+        if len(self.setting_names) > 1:
+            parts.append(f"{self.setting_label}: {self.setting}.")
+        parts.append(", ".join(f"{name} at ({_fmt(x)}, {_fmt(y)})"
+                               for name, (x, y) in zip(self.labels, self.points, strict=True))
+                     + ".")
+        points = np.array(self.points)
+        if self.lam_values:
+            last = np.array(self.settings[self.setting]["levels"][self.lam_index][-1]) @ points
+            parts.append(f"At λ = {self.lam_values[self.lam_index]:.2f} the construction ends "
+                         f"at ({_fmt(last[0, 0])}, {_fmt(last[0, 1])}).")
+        if self.frame:
+            j = self.frame_index
+            c, d1, d2 = (self.matrix(nu)[j] @ points for nu in (0, 1, 2))
+            speed = float(np.hypot(*d1))
+            if speed > 0:
+                kappa = float(d1[0] * d2[1] - d1[1] * d2[0]) / speed ** 3
+                parts.append(f"At λ = {self.lam[j]:.2f} the curve is at ({_fmt(c[0])}, "
+                             f"{_fmt(c[1])}) with curvature {_fmt(kappa)}.")
+        return " ".join(parts)
+
+    @property
+    def cursor(self):
+        """The λ of de Casteljau's construction; set it to any λ in [0, 1] (to 0.01)."""
+        if not self.lam_values:
+            raise AttributeError("this explorer draws no construction at a λ (casteljau=False)")
+        return float(self.lam_values[self.lam_index])
+
+    @cursor.setter
+    def cursor(self, value):
+        if not self.lam_values:
+            raise AttributeError("this explorer draws no construction at a λ (casteljau=False)")
+        if not isinstance(value, (int, float, np.floating, np.integer)) or not 0 <= value <= 1:
+            raise ValueError(f"the construction's λ must be a number in [0, 1]; got {value!r}")
+        self.lam_index = _nearest(self.lam_values, value)
+
+    @property
+    def degree(self):
+        """The number of points less one: a Bézier curve's degree n."""
+        return len(self.points) - 1
+
+    def add_point(self, coordinates=None):
+        """Append a point (default: continuing the last leg by 0.6 of it); new matrices."""
+        if not self.resizable:
+            raise ValueError("this explorer's number of points is fixed (resizable=False)")
+        points = np.array(self.points)
+        if coordinates is None:
+            x0, x1, y0, y1 = self.view
+            coordinates = np.clip(points[-1] + 0.6 * (points[-1] - points[-2]),
+                                  [x0, y0], [x1, y1])
+        point = _as_rows(np.reshape(np.asarray(coordinates, dtype=float), (1, -1))
+                         if np.size(coordinates) == 2 else coordinates, "coordinates", 1)
+        self._resize(np.vstack([points, point[:1]]))
+
+    def remove_point(self, index=None):
+        """Remove point ``index`` (default the last); at least two points stay."""
+        if not self.resizable:
+            raise ValueError("this explorer's number of points is fixed (resizable=False)")
+        n_points = len(self.points)
+        index = n_points - 1 if index is None or index < 0 else index
+        if n_points <= 2:
+            raise ValueError("a curve here needs at least 2 points (degree n >= 1); add one "
+                             "before removing")
+        if not isinstance(index, (int, np.integer)) or not 0 <= index < n_points:
+            raise ValueError(f"index must name a point, 0 <= index <= {n_points - 1}; got "
+                             f"{index!r}")
+        self._resize(np.delete(np.array(self.points), index, axis=0))
+
+    def _resize(self, points):
+        n_points = len(points)
+        settings = self._make_settings(n_points)
+        with self.hold_sync():
+            self._resizing = True
+            try:
+                self.settings = settings
+                self.points = _rows(points)
+            finally:
+                self._resizing = False
+            self.segments = _polygon(n_points)
+            self.point_roles = ["control_points"] * n_points
+            self.view = self._view(points, settings)
+            self._retitle()
+            self.labels = _names(n_points)  # last: the page rebuilds on a change of labels
+
+    def _retitle(self):
+        """A hook for explorers whose title counts the points (the Bézier curve's degree)."""
+
+    def _on_message(self, widget, content, buffers):
+        action = content.get("action") if isinstance(content, dict) else None
+        if action == "add_point":
+            self.add_point()
+        elif action == "remove_point" and len(self.points) > 2:
+            index = content.get("index", -1)
+            self.remove_point(index if isinstance(index, int) and index >= 0 else None)
+
+    @property
+    def figure(self):
+        """A matplotlib picture of the current state (for slides, the gallery and print)."""
+        from course.widgets.browser.static import static_figure
+
+        return static_figure(self)
+
+    def _repr_mimebundle_(self, **kwargs):
+        """The live view, with a PNG of the current state and its description beside it.
+
+        A front end with a widget manager shows the live SVG; a static copy (a slide
+        deck, nbconvert's HTML, a viewer) shows the picture, whose ``alt`` is
+        :meth:`describe`.
+        """
+        from course.widgets.browser.static import png_bundle
+
+        bundle = super()._repr_mimebundle_(**kwargs)
+        data, metadata = (bundle if isinstance(bundle, tuple) else (bundle, {}))
+        data, metadata = dict(data), dict(metadata or {})
+        picture, picture_metadata = png_bundle(self)
+        data["image/png"] = picture
+        data["text/plain"] = f"{self.title}. {self.description} Now: {self.describe()}"
+        metadata["image/png"] = picture_metadata
+        return data, metadata
+
+
+#: How many λ de Casteljau's construction offers: 0, 0.01, ..., 1.
+LAM_COUNT = 101
+
+
+def _nearest(values, value):
+    return int(np.argmin(np.abs(np.asarray(values) - float(value))))
+
+
+def _polygon(n_points):
+    return [[i, i + 1] for i in range(n_points - 1)]
+
+
+def _names(n_points):
+    return [f"P{i}" for i in range(n_points)]
+
+
+def _fmt(value):
+    """Two decimals, with no "-0.00" (the browser writes the same)."""
+    value = float(value)
+    return f"{0.0 if abs(value) < 0.005 else value:.2f}"
 
 
 def _nice_step(raw):
@@ -324,47 +500,114 @@ _BSPLINE_POINTS = [[0.0, 0.0], [1.0, 2.0], [2.4, 2.4], [3.4, 0.4], [4.6, 0.2], [
                    [6.6, 2.2]]
 
 
-def bezier_explorer(points=None, comb=False):
+def bezier_explorer(points=None, lam=0.5, comb=False):
     """Bézier curve (7.4, eq. 7.11) with de Casteljau's construction at a λ slider.
 
     Parameters
     ----------
     points : array_like, shape (n+1, 2), optional
-        The control points; the degree is n.
+        The control points; the degree is n. Points can be added and removed
+        (:meth:`CurveExplorer.add_point`, buttons in the page), which changes the degree.
+    lam : float, optional
+        Where the construction starts (:attr:`CurveExplorer.cursor`).
     comb : bool, optional
         Draw the curvature comb.
     """
     points = _as_rows(_BEZIER_POINTS if points is None else points)
-    n = len(points) - 1
-    return CurveExplorer(
-        {f"degree {n}": BezierCurve}, points, kind="bezier", comb=comb, casteljau=True,
-        title=f"7.4 Bézier curve of degree {n}: de Casteljau's construction",
-        description=(f"A Bézier curve of degree {n} with its {n + 1} control points joined by "
-                     "a dashed control polygon. At the parameter λ the construction divides "
-                     "every leg in the ratio λ : 1-λ, level by level, down to the point on "
-                     "the curve. Drag a point or use the λ slider."))
+    return BezierExplorer(
+        {"Bézier": BezierCurve}, points, kind="bezier", comb=comb, casteljau=True, lam=lam,
+        resizable=True, title=BezierExplorer.heading(len(points) - 1),
+        description=("A Bézier curve with its control points joined by a dashed control "
+                     "polygon. At the parameter λ the construction divides every leg in the "
+                     "ratio λ : 1-λ, level by level, down to the point on the curve. Drag a "
+                     "point or use the λ slider; add or remove points to change the degree."))
+
+
+class BezierExplorer(CurveExplorer):
+    """The Bézier explorer: its title says the degree, which adding a point changes."""
+
+    @staticmethod
+    def heading(degree):
+        return f"7.4 Bézier curve of degree {degree}: de Casteljau's construction"
+
+    def _retitle(self):
+        self.title = self.heading(self.degree)
+
+
+def _bspline_parameters(curve, points):
+    return {"order": int(curve.order), "knots": [float(v) for v in curve.knots]}
 
 
 def bspline_explorer(points=None, orders=(2, 3, 4, 5), knots=("open-uniform", "uniform"),
-                     comb=False):
+                     comb=False, order=None):
     """B-spline curve (7.5, eq. 7.16-7.17): a slider over order d and knot vector.
 
     Each (order, knots) setting has its own precomputed matrix, so the slider switches in
-    the browser without the kernel.
+    the browser without the kernel; :meth:`BSplineExplorer.set_knots` adds a knot vector
+    of one's own. The focused point's stretch of curve (its d spans at most) is
+    highlighted.
+
+    Parameters
+    ----------
+    points : array_like, shape (n+1, 2), optional
+    orders : sequence of int
+        The orders d the slider offers.
+    knots : str or sequence of str
+        The knot vectors ("open-uniform", "uniform") the slider offers; the first is shown.
+    order : int, optional
+        The order shown first (default 4 if offered).
     """
     points = _as_rows(_BSPLINE_POINTS if points is None else points)
+    knots = (knots,) if isinstance(knots, str) else tuple(knots)
+    orders = tuple(orders) if order is None or order in orders else (*orders, order)
+    first = order if order is not None else (4 if 4 in orders else orders[0])
     builds = {}
     for kind in knots:
-        for order in orders:
-            builds[f"order d = {order}, {kind} knots"] = (
-                lambda p, order=order, kind=kind: BSplineCurve(p, order=order, knots=kind))
-    return CurveExplorer(
+        for d in orders:
+            builds[_bspline_name(d, kind)] = (
+                lambda p, d=d, kind=kind: BSplineCurve(p, order=d, knots=kind))
+    return BSplineExplorer(
         builds, points, kind="bspline", comb=comb, setting_label="order d and knots",
-        start=f"order d = {4 if 4 in orders else orders[0]}, {knots[0]} knots",
-        title="7.5 B-spline curve: order d and knots",
+        start=_bspline_name(first, knots[0]), parameters=_bspline_parameters,
+        local_control=True, title="7.5 B-spline curve: order d and knots",
         description=(f"A B-spline curve of {len(points)} control points joined by a dashed "
                      "control polygon. A slider chooses the order d (degree d-1) and the knot "
-                     "vector; the curve follows the polygon more closely for low orders."))
+                     "vector; the curve follows the polygon more closely for low orders. The "
+                     "stretch of curve the focused point moves is highlighted."))
+
+
+def _bspline_name(order, kind):
+    return f"order d = {order}, {kind} knots"
+
+
+class BSplineExplorer(CurveExplorer):
+    """The B-spline explorer, which also takes a knot vector of one's own."""
+
+    def set_knots(self, knots):
+        """Add the setting of these knots (n + d + 1 of them fix the order d) and show it.
+
+        Parameters
+        ----------
+        knots : array_like
+            A non-decreasing knot vector (eq. 7.16); its length less the number of points
+            is the order d.
+        """
+        try:
+            values = np.asarray(knots, dtype=float)
+        except (TypeError, ValueError):
+            raise TypeError("knots must be numbers, a non-decreasing knot vector") from None
+        order = values.size - len(self.points)
+        if values.ndim != 1 or order < 2:
+            raise ValueError(f"knots must be one row of n + d + 1 numbers with d >= 2; with "
+                             f"{len(self.points)} points that is at least "
+                             f"{len(self.points) + 2}; got shape {values.shape}")
+        curve = BSplineCurve(np.array(self.points), order=order, knots=values)  # checks them
+        name = f"order d = {order}, knots ({', '.join(f'{v:g}' for v in curve.knots)})"
+        self._builds[name] = lambda p: BSplineCurve(p, order=order, knots=values)
+        with self.hold_sync():
+            self.settings = self._make_settings(len(self.points))
+            self.setting_names = list(self.settings)
+            self.setting = name
 
 
 def nurbs_explorer(points=None, index=2, weights=(0.25, 0.5, 1.0, 2.0, 4.0), order=3,
@@ -406,8 +649,13 @@ def hermite_explorer(points=None, tangents=None, comb=False):
     def build(p):
         return HermiteSpline(p[:n1], 3.0 * (p[n1:] - p[:n1]))
 
+    def parameters(curve, p):
+        return {"points": _rows(p[:n1]), "tangents": _rows(3.0 * (p[n1:] - p[:n1])),
+                "handles": _rows(p)}
+
     return CurveExplorer(
         {"Hermite": build}, handles, kind="hermite", comb=comb, handles=n1,
+        parameters=parameters,
         labels=[f"P{k}" for k in range(n1)] + [f"T{k}" for k in range(n1)],
         segments=[[k, n1 + k] for k in range(n1)],
         title="7.3.2 Hermite spline: points and tangents",
@@ -437,7 +685,8 @@ def natural_spline_explorer(points=None, comb=False):
                       if points is None else points)
     return CurveExplorer(
         {"uniform parameters": NaturalSpline}, points, kind="natural", comb=comb,
-        segments=[], title="7.3.1 Natural spline: move one point, the whole curve moves",
+        segments=[], ghost=True, parameters=lambda curve, p: {"parametrization": "uniform"},
+        title="7.3.1 Natural spline: move one point, the whole curve moves",
         description=(f"A natural cubic spline through {len(points)} points, with zero second "
                      "derivative at both ends. Moving one point changes every segment."))
 
