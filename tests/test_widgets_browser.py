@@ -95,10 +95,10 @@ def test_points_are_plain_lists_and_checked():
 def test_state_is_plain_data():
     explorer = bezier_explorer()
     explorer.points = [[0, 0], [1, 1], [2, 3], [3, 1], [4, 0]]
-    explorer.lam_index = 10
+    explorer.cursor = 0.2
     state = explorer.state()
     assert json.loads(json.dumps(state)) == state
-    assert state == {"kind": "bezier", "setting": "degree 4",
+    assert state == {"kind": "bezier", "setting": "Bézier",
                      "points": [[0.0, 0.0], [1.0, 1.0], [2.0, 3.0], [3.0, 1.0], [4.0, 0.0]],
                      "lam": 0.2}
 
