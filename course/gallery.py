@@ -702,13 +702,19 @@ def _box_counting():
 # --------------------------------------------------------------------------- explorers
 
 def _register_explorers():
-    """Add every explorer of :mod:`course.widgets`, in its starting state (static backend)."""
-    from course.widgets import EXPLORERS, bezier_surface_explorer
+    """Add every explorer of :mod:`course.widgets`, in its starting state (static backend),
+    and every browser-drawn one (:data:`course.widgets.BROWSER_EXPLORERS`) as its picture."""
+    from course.widgets import BROWSER_EXPLORERS, EXPLORERS, bezier_surface_explorer
 
     for name, factory in EXPLORERS.items():
         slug = "explorer-" + name.replace("_explorer", "").replace("_", "-")
         title = (factory.__doc__ or name).strip().splitlines()[0]
         register(slug, title)(lambda factory=factory: factory(backend="static"))
+    # A browser-drawn explorer's .figure is a picture of its state (what a deck shows).
+    for name, factory in BROWSER_EXPLORERS.items():
+        slug = "explorer-svg-" + name.replace("_explorer", "").replace("_", "-")
+        title = (factory.__doc__ or name).strip().splitlines()[0]
+        register(slug, title)(factory)
     register("explorer-bezier-surface-vase", "7.4.3 Bézier surface explorer: a quarter vase")(
         lambda: bezier_surface_explorer(example="vase", backend="static"))
 

@@ -33,6 +33,12 @@ explorer                             what the student sees
                                      frames along a 3-D curve
 ===================================  ========================================================
 
+The curve explorers the lessons drag are drawn by the browser (:mod:`course.widgets.browser`,
+:data:`BROWSER_EXPLORERS`): the kernel sends the curve's matrix M once, the page draws
+M·P at every move with no round trip, and every point is reached and moved from the
+keyboard too. The matplotlib explorers of the same names above remain for what the page
+does not draw (blending functions, surfaces, fractals, 3-D frames).
+
 :func:`predict` (:mod:`course.widgets.predict`) is not an explorer: it asks a question,
 waits for the student's guess, and only then shows the figure or number that answers it.
 
@@ -64,6 +70,7 @@ from course.widgets.approximating import (
     bspline_explorer,
     parse_knots,
 )
+from course.widgets.browser import EXPLORERS as BROWSER_EXPLORERS
 from course.widgets.fractals import (
     ApollonianExplorer,
     FernExplorer,
@@ -139,7 +146,8 @@ EXPLORERS = {
 }
 
 __all__ = [
-    "EXPLORERS", "Explorer", "PointsExplorer", "PointDragger", "backend_mode", "example_grid",
+    "BROWSER_EXPLORERS", "EXPLORERS", "Explorer", "PointsExplorer", "PointDragger",
+    "backend_mode", "example_grid",
     "nearest_point", "parse_knots", "to_display", "Prediction", "predict", "predict_mode",
     "ApollonianExplorer", "BasisExplorer", "BezierExplorer", "BezierSurfaceExplorer",
     "BSplineExplorer", "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating",

@@ -310,3 +310,149 @@ def test_the_frenet_frame_follows_the_slider_and_agrees_with_geometry(page):
                                atol=AGREEMENT / speed)
     assert frame["curvature"] == pytest.approx(float(curvature(curve, lam)), rel=1e-9)
     page.console.check()
+
+
+# --------------------------------------------------------------------------- the lessons' needs
+
+def drawn_curve(root):
+    """The polyline the page drew, from the path's own ``data-curve`` (shortest round-trip
+    decimal of each float64, so it is the browser's number exactly)."""
+    text = root.locator("path.course-curve").get_attribute("data-curve")
+    return np.array([float(v) for v in text.split()]).reshape(-1, 2)
+
+
+def caption(root):
+    return root.locator(".course-svg-caption").text_content()
+
+
+def test_the_drawn_path_is_the_curve_at_its_parameters(page):
+    # Every explorer's path numbers against curve(lam) of the same kind built here from the
+    # browser's points: sums of a few terms of size <= 10, so 1e-12 is rounding's bound.
+    from course.widgets.browser import EXPLORERS
+
+    names = {"bezier": "bezier_explorer", "bspline": "bspline_explorer",
+             "natural": "natural_spline_explorer", "frame": "frame_explorer"}
+    for kind, factory in names.items():
+        state = kernel(page)[kind]["state"]
+        root = page.locator(".course-svg-explorer").nth(list(kernel(page)).index(kind))
+        points, _ = browser_numbers(root)
+        here = EXPLORERS[factory](points)
+        here.setting = state["setting"]
+        np.testing.assert_allclose(drawn_curve(root), here.curve()(here.lam), rtol=0,
+                                   atol=AGREEMENT, err_msg=kind)
+
+
+def test_the_caption_describes_the_state_as_python_does(page):
+    from course.widgets.browser import bspline_explorer as make
+
+    root = explorer(page, "7.5 B-spline")
+    root.locator("circle.course-point").nth(3).focus()
+    page.keyboard.press("Shift+ArrowDown")
+    points, _ = browser_numbers(root)
+    here = make(points)
+    here.setting = kernel_has(page, "bspline", points)["state"]["setting"]
+    assert caption(root) == here.describe()
+    # the SVG names both its static description and the caption as its description
+    ids = root.locator("svg").get_attribute("aria-describedby").split()
+    assert root.locator(f"#{ids[1]}").text_content() == caption(root)
+    assert root.locator("svg desc").get_attribute("id") == ids[0]
+
+
+def test_the_focused_point_highlights_the_spans_it_moves(page, screenshot_dir):
+    root = explorer(page, "7.5 B-spline")
+    root.scroll_into_view_if_needed()
+    handle = root.locator("circle.course-point").nth(3)
+    handle.focus()
+    span = root.locator("path.course-span")
+    wait_until(page, lambda: span.get_attribute("d"), what="the highlighted spans")
+    # the highlight runs over the samples whose row of M weighs P3: d spans of the curve
+    state = kernel(page)["bspline"]["state"]
+    points, curve = browser_numbers(root)
+    here = bspline_explorer(points)
+    here.setting = state["setting"]
+    weighed = np.abs(here.matrix()[:, 3]) > 1e-12
+    drawn = np.array([[float(v) for v in pair.split(",")]
+                      for pair in re.split("[ML]", span.get_attribute("d"))[1:]])
+    expected = np.array([root.evaluate("(el, p) => el.courseExplorer.toViewBox(p[0], p[1])",
+                                       xy.tolist()) for xy in curve[weighed]])
+    np.testing.assert_allclose(drawn, expected, atol=0.006)
+    assert 0 < weighed.sum() < len(weighed)
+    (screenshot_dir / "svg-bspline-span.png").write_bytes(root.screenshot())
+    handle.evaluate("el => el.blur()")
+    wait_until(page, lambda: not span.get_attribute("d"), what="the highlight to go")
+
+
+def test_adding_and_removing_a_point_rebuilds_the_explorer(page):
+    root = explorer(page, "7.4 Bézier")
+    root.scroll_into_view_if_needed()
+    count = root.locator("circle.course-point").count()
+    root.locator("button.course-svg-add-point").click()
+    wait_until(page, lambda: root.locator("circle.course-point").count() == count + 1,
+               what="the page to draw the added point")
+    assert f"degree {count}" in root.locator(".course-svg-title").text_content()
+    points, curve = browser_numbers(root)
+    state = kernel_has(page, "bezier", points)
+    np.testing.assert_allclose(curve, np.array(state["curve"]), rtol=0, atol=AGREEMENT)
+    np.testing.assert_allclose(curve, bezier_explorer(points).matrix() @ points, rtol=0,
+                               atol=AGREEMENT)
+    # the new point is a keyboard stop with its name, like every other
+    label = root.locator("circle.course-point").nth(count).get_attribute("aria-label")
+    assert label.startswith(f"P{count} at (")
+    root.locator("circle.course-point").nth(count).focus()
+    root.locator("button.course-svg-remove-point").click()
+    wait_until(page, lambda: root.locator("circle.course-point").count() == count,
+               what="the page to drop the focused point")
+    kernel_has(page, "bezier", browser_numbers(root)[0])
+    page.console.check()
+
+
+def test_a_move_from_python_leaves_the_old_curve_as_a_ghost(page):
+    root = explorer(page, "7.3.1 Natural spline")
+    before = root.locator("path.course-curve").get_attribute("d")
+    page.locator("button.course-shift").click()
+    wait_until(page, lambda: root.locator("path.course-curve").get_attribute("d") != before,
+               what="the natural spline to move")
+    assert root.locator("path.course-ghost").get_attribute("d") == before
+
+
+LESSON = "lessons/04-bezier-curves.ipynb"
+
+
+def test_the_keyboard_path_in_the_bezier_lesson(browser, voila_url, screenshot_dir):
+    # Lesson 04 as a student opens it under Voilà: Tab reaches the points, arrows move one,
+    # Shift moves ten steps, and the name, the caption and the path follow.
+    context = browser.new_context(viewport={"width": 1100, "height": 1000})
+    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
+        status=200, content_type="text/css", body="/* icons not needed by the tests */"))
+    lesson = context.new_page()
+    lesson.set_default_timeout(60_000)
+    try:
+        response = lesson.goto(f"{voila_url}/voila/render/{LESSON}", wait_until="load",
+                               timeout=4 * LOAD_TIMEOUT_MS)
+        assert response.ok
+        root = lesson.locator(".course-svg-explorer").first
+        root.wait_for(state="visible", timeout=4 * LOAD_TIMEOUT_MS)
+        handles = root.locator("circle.course-point")
+        # the lesson's cell added a sixth point: degree 5, and λ moved to 0.75
+        wait_until(lesson, lambda: handles.count() == 6, what="the lesson's sixth point")
+        handles.nth(0).focus()
+        lesson.keyboard.press("Tab")
+        assert handles.nth(1).evaluate("el => el === document.activeElement")
+        before, _ = browser_numbers(root)
+        step = root.evaluate("el => el.courseExplorer.step()")
+        for _ in range(3):
+            lesson.keyboard.press("ArrowRight")
+        lesson.keyboard.press("Shift+ArrowUp")
+        points, _ = browser_numbers(root)
+        np.testing.assert_allclose(points[1] - before[1], [3 * step, 10 * step], atol=1e-12)
+        np.testing.assert_array_equal(np.delete(points, 1, 0), np.delete(before, 1, 0))
+        x, y = points[1]
+        assert handles.nth(1).get_attribute("aria-label") == f"P1 at ({x:.2f}, {y:.2f})"
+        here = bezier_explorer(points, lam=0.75)
+        assert caption(root) == here.describe()
+        assert "At λ = 0.75" in caption(root)
+        np.testing.assert_allclose(drawn_curve(root), here.curve()(here.lam), rtol=0,
+                                   atol=AGREEMENT)
+        (screenshot_dir / "svg-lesson-04-keyboard.png").write_bytes(root.screenshot())
+    finally:
+        context.close()

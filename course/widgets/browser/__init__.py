@@ -20,7 +20,19 @@ from course.widgets.browser.explorers import (
                                               svg_theme,
 )
 
-__all__ = ["ESM", "BSplineExplorer", "BezierExplorer", "CurveExplorer", "bezier_explorer",
-           "bspline_explorer",
+#: Every browser-drawn explorer factory, by name (the gallery draws each one's picture).
+EXPLORERS = {
+    "bezier_explorer": bezier_explorer,
+    "bspline_explorer": bspline_explorer,
+    "nurbs_explorer": nurbs_explorer,
+    "hermite_explorer": hermite_explorer,
+    "catmull_rom_explorer": catmull_rom_explorer,
+    "natural_spline_explorer": natural_spline_explorer,
+    "join_explorer": join_explorer,
+    "frame_explorer": frame_explorer,
+}
+
+__all__ = ["ESM", "EXPLORERS", "BSplineExplorer", "BezierExplorer", "CurveExplorer",
+           "bezier_explorer", "bspline_explorer",
            "catmull_rom_explorer", "frame_explorer", "hermite_explorer", "join_explorer",
            "natural_spline_explorer", "nurbs_explorer", "svg_theme"]
