@@ -272,7 +272,7 @@ canvas.send_event = lambda kind, **kw: (asked.append(kind), send_event(kind, **k
 draw = canvas.draw
 canvas.draw = lambda: (full_draws.append(1), draw())
 height = canvas.get_renderer().height
-requests = canvas._course_requests
+requests = _drag.DrawRequests.install(canvas, [])  # the one the explorer installed
 
 
 def message(kind, **content):

@@ -202,28 +202,22 @@ def install_alt_text(shell=None):
     if shell is None or not hasattr(shell, "display_formatter"):
         return False
     _wrap_printers(shell)
-    if not getattr(shell, "_course_alt_text", False):
+    from course.frontends import first_time
+
+    if first_time("install_alt_text", shell):
         shell.events.register("pre_run_cell", lambda *_: _wrap_printers(shell))
-        shell._course_alt_text = True
     return True
 
 
 def _wrap_printers(shell):
     from matplotlib.figure import Figure
 
-    formatters = shell.display_formatter.formatters
-    for mime in ("image/png", "image/jpeg"):
-        formatter = formatters.get(mime)
-        if formatter is None:
-            continue
-        try:
-            current = formatter.lookup_by_type(Figure)
-        except KeyError:
-            continue
-        if getattr(current, "course_alt_text", False):
-            continue
-        formatter.for_type(Figure, _with_alt(current))
-    formatters["text/plain"].for_type(Figure, lambda fig, p, cycle: p.text(description(fig)))
+    from course.frontends import wrap_figure_printers
+
+    wrap_figure_printers(shell, _with_alt)
+    plain = shell.display_formatter.formatters.get("text/plain")
+    if plain is not None:
+        plain.for_type(Figure, lambda fig, p, cycle: p.text(description(fig)))
 
 
 def _with_alt(printer):

@@ -192,22 +192,13 @@ def _retina_inline():
 
     if "IPython" not in sys.modules:
         return
-    try:
-        from IPython import get_ipython
+    from IPython import get_ipython
 
-        shell = get_ipython()
-        if shell is None or getattr(shell, "_course_retina", False):
-            return
-        from matplotlib_inline.backend_inline import set_matplotlib_formats
+    from course.frontends import retina_inline
+    from course.plotting.describe import install_alt_text
 
-        set_matplotlib_formats("retina")
-        shell._course_retina = True
-        # The retina printer replaced the one that adds each figure's description.
-        from course.plotting.describe import install_alt_text
-
-        install_alt_text(shell)
-    except Exception:  # noqa: BLE001 - a front end without the inline backend: nothing to do
-        return
+    # The retina printer replaces the one that adds each figure's description.
+    retina_inline(get_ipython(), after=install_alt_text)
 
 
 def colormap(name):

@@ -23,8 +23,11 @@ sliders instead, and the dragger simply stays idle.
 """
 
 import time
+import weakref
 
 import numpy as np
+
+from course.frontends import intercept_draws, quiet_toolbar_message
 
 __all__ = ["DrawRequests", "PointDragger", "nearest_point", "to_display"]
 
@@ -217,6 +220,10 @@ class PointDragger:
 PROMPT_TIMEOUT = 2.0
 
 
+#: canvas -> its DrawRequests (weakly: a closed figure takes its entry with it).
+_INSTALLED = weakref.WeakKeyDictionary()
+
+
 class DrawRequests:
     """Answer the draw requests of ipympl's browser side with the frames of a drag.
 
@@ -260,33 +267,27 @@ class DrawRequests:
         self.draggers = draggers
         self.on_error = on_error
         self.held = 0
-        self._full = canvas.handle_draw
-        self._send_draw = canvas.draw_idle
         self._request = None  # the request held, if any
         self._prompted = None  # when the browser was asked for its next request
         self._busy = False
-        canvas.handle_draw = self.handle_draw
-        canvas.draw_idle = self.draw_idle
-        toolbar = getattr(canvas, "toolbar", None)
-        if toolbar is not None and hasattr(toolbar, "set_message"):
-            show = toolbar.set_message
-
-            def set_message(message):
-                if getattr(canvas, "footer_visible", True):
-                    show(message)
-
-            toolbar.set_message = set_message
+        originals = intercept_draws(canvas, self.handle_draw, self.draw_idle)
+        if originals is None:
+            raise TypeError("canvas must be ipympl's (with handle_draw, draw_idle and "
+                            f"send_event); got {type(canvas).__name__}")
+        self._full, self._send_draw, _ = originals
+        quiet_toolbar_message(canvas)
 
     @classmethod
     def install(cls, canvas, draggers, on_error=None):
         """The canvas's :class:`DrawRequests` (made once); None if it is not ipympl's."""
-        if not all(hasattr(canvas, name) for name in ("handle_draw", "draw_idle",
-                                                       "send_event")):
-            return None
-        existing = getattr(canvas, "_course_requests", None)
-        if existing is None:
-            existing = canvas._course_requests = cls(canvas, draggers, on_error)
-        return existing
+        if canvas in _INSTALLED:
+            return _INSTALLED[canvas]
+        try:
+            requests = cls(canvas, draggers, on_error)
+        except TypeError:
+            return None  # another canvas (or an ipympl whose internals changed): plain
+        _INSTALLED[canvas] = requests
+        return requests
 
     def _dragging(self):
         return any(dragger.dragging is not None for dragger in self.draggers)

@@ -198,41 +198,15 @@ class PngEncoder:
 def fast_diff_images(canvas):
     """Let a web canvas (ipympl's) encode the frames it sends with a fast PNG encoder.
 
-    ``FigureCanvasWebAggCore.get_diff_image`` sends either the whole picture or only the
-    pixels that changed (the others transparent), as a PNG made by Pillow at zlib level
-    6, which is most of the CPU of a drag frame at a device pixel ratio of 2. This gives
-    the canvas the same method with the fast encoder (a :class:`PngEncoder`: bands that
-    stay transparent from one frame to the next are not compressed again). A canvas
-    without the attributes
-    that method relies on (another matplotlib) is left as it is; returns whether the
-    method was replaced.
+    ipympl's own encoder (Pillow at zlib level 6) is most of the CPU of a drag frame at a
+    device pixel ratio of 2; a :class:`PngEncoder` (bands that stay transparent from one
+    frame to the next are not compressed again) is several times faster. The method is
+    replaced by :func:`course.frontends.replace_diff_image`, which leaves a canvas it does
+    not know as it is; returns whether it was replaced.
     """
-    import types
+    from course.frontends import replace_diff_image
 
-    needed = ("_png_is_old", "_force_full", "_last_buff", "set_image_mode", "get_diff_image")
-    if not all(hasattr(canvas, name) for name in needed):
-        return False
-    encoder = PngEncoder()  # the diff images are transparent where nothing changed
-
-    def get_diff_image(self):
-        if not self._png_is_old:
-            return None
-        pixels = np.asarray(self.get_renderer().buffer_rgba())
-        buff = pixels.view(np.uint32).squeeze(2)
-        if (self._force_full or buff.shape != self._last_buff.shape
-                or (pixels[:, :, 3] != 255).any()):
-            self.set_image_mode("full")
-            output = buff
-        else:
-            self.set_image_mode("diff")
-            output = np.where(buff != self._last_buff, buff, 0)
-        self._last_buff = buff.copy()
-        self._force_full = False
-        self._png_is_old = False
-        return encoder.encode(output.view(dtype=np.uint8).reshape((*output.shape, 4)))
-
-    canvas.get_diff_image = types.MethodType(get_diff_image, canvas)
-    return True
+    return replace_diff_image(canvas, PngEncoder().encode)
 
 
 def display_metadata(figure):
