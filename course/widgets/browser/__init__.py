@@ -8,20 +8,22 @@ from course.widgets.browser.explorers import (
     ESM,
     BezierExplorer,
     BSplineExplorer,
-                                              CurveExplorer,
-                                              bezier_explorer,
-                                              bspline_explorer,
-                                              catmull_rom_explorer,
+    CurveExplorer,
+    bezier_explorer,
+    bspline_explorer,
+    catmull_rom_explorer,
     frame_explorer,
-                                              hermite_explorer,
-                                              join_explorer,
-                                              natural_spline_explorer,
-                                              nurbs_explorer,
-                                              svg_theme,
+    hermite_explorer,
+    interpolating_vs_approximating,
+    join_explorer,
+    natural_spline_explorer,
+    nurbs_explorer,
+    svg_theme,
 )
 
 #: Every browser-drawn explorer factory, by name (the gallery draws each one's picture).
 EXPLORERS = {
+    "interpolating_vs_approximating": interpolating_vs_approximating,
     "bezier_explorer": bezier_explorer,
     "bspline_explorer": bspline_explorer,
     "nurbs_explorer": nurbs_explorer,
@@ -33,6 +35,6 @@ EXPLORERS = {
 }
 
 __all__ = ["ESM", "EXPLORERS", "BSplineExplorer", "BezierExplorer", "CurveExplorer",
-           "bezier_explorer", "bspline_explorer",
-           "catmull_rom_explorer", "frame_explorer", "hermite_explorer", "join_explorer",
+           "bezier_explorer", "bspline_explorer", "catmull_rom_explorer", "frame_explorer",
+           "hermite_explorer", "interpolating_vs_approximating", "join_explorer",
            "natural_spline_explorer", "nurbs_explorer", "svg_theme"]

@@ -143,6 +143,11 @@ function build(model, el) {
   const curvePath = node("path", { class: "course-curve", fill: "none",
     stroke: roles.curve.color, "stroke-width": roles.curve.width,
     "stroke-linecap": "round", "stroke-linejoin": "round" }, svg);
+  // A second curve of the same points (model setting's "companion" matrix).
+  const companionPath = node("path", { class: "course-companion", fill: "none",
+    stroke: roles.construction.color, "stroke-width": roles.curve.width * 0.8,
+    "stroke-linecap": "round", "stroke-linejoin": "round" }, svg);
+  let companionData = null;
   const levelGroup = node("g", { class: "course-levels" }, svg);
   const frameGroup = node("g", { class: "course-frame" }, svg);
   const pointGroup = node("g", { class: "course-points" }, svg);
@@ -486,6 +491,13 @@ function build(model, el) {
     multiply(entry.curve, points, curveData);
     curvePath.setAttribute("d", pathOf(curveData, count));
     curvePath.setAttribute("data-curve", curveData.join(" "));
+    if (entry.companion) {
+      const m = entry.companion.length;
+      if (!companionData || companionData.length !== 2 * m) companionData = new Float64Array(2 * m);
+      multiply(entry.companion, points, companionData);
+      companionPath.setAttribute("d", pathOf(companionData, m));
+      companionPath.setAttribute("data-curve", companionData.join(" "));
+    }
     drawSpan(entry, count);
     drawComb(entry, count);
     drawLevels(entry);
@@ -639,6 +651,7 @@ function build(model, el) {
 
   root.courseExplorer = {
     curve: () => Array.from(curveData),
+    companion: () => (companionData ? Array.from(companionData) : null),
     points: () => points.map((p) => [p[0], p[1]]),
     comb: () => (combData ? Array.from(combData) : null),
     frame: () => frameData,

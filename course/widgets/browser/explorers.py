@@ -33,8 +33,8 @@ from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
 
 __all__ = ["BSplineExplorer", "BezierExplorer", "CurveExplorer", "bezier_explorer",
-           "bspline_explorer", "catmull_rom_explorer",
-           "frame_explorer", "hermite_explorer", "join_explorer", "natural_spline_explorer",
+           "bspline_explorer", "catmull_rom_explorer", "frame_explorer", "hermite_explorer",
+           "interpolating_vs_approximating", "join_explorer", "natural_spline_explorer",
            "nurbs_explorer", "svg_theme"]
 
 ESM = pathlib.Path(__file__).resolve().parent / "explorer.js"
@@ -154,6 +154,10 @@ class CurveExplorer(anywidget.AnyWidget):
         ``parameters(curve, points) -> dict``, what :meth:`state` reports besides the
         points (a B-spline's order and knots, a Hermite spline's tangents), read from the
         curve, so that a grader judges the curve and not the explorer.
+    companion : callable, optional
+        A second curve of the same points, drawn with the first in the colour of the
+        construction (an approximating curve beside an interpolating one); its matrix is
+        sent with each setting's.
     lam : float, optional
         Where de Casteljau's construction starts (the nearest of λ = 0, 0.01, ..., 1).
     ghost : bool, optional
@@ -211,7 +215,7 @@ class CurveExplorer(anywidget.AnyWidget):
     def __init__(self, builds, points, *, title, description, labels=None, segments=None,
                  setting_label="setting", samples=200, comb=False, casteljau=False,
                  kind="curve", start=None, handles=0, status=None, frame=False,
-                 parameters=None, lam=0.5, **kwargs):
+                 parameters=None, lam=0.5, companion=None, **kwargs):
         points = _as_rows(points)
         n_points = len(points)
         if not builds:
@@ -221,6 +225,7 @@ class CurveExplorer(anywidget.AnyWidget):
         self._samples, self._casteljau = samples, casteljau
         self._nus = (0, 1, 2) if comb or frame else (0,)
         self._parameters = parameters
+        self._companion = companion
         settings = self._make_settings(n_points)
         lam_values = ([float(v) for v in sample_parameters((0.0, 1.0), LAM_COUNT)]
                       if casteljau else [])
@@ -252,6 +257,9 @@ class CurveExplorer(anywidget.AnyWidget):
             self._lams[name], matrices = curve_matrices(build, n_points,
                                                         samples=self._samples, nus=self._nus)
             entry = {"curve": _rows(matrices[0])}
+            if self._companion is not None:
+                entry["companion"] = _rows(curve_matrices(self._companion, n_points,
+                                                          samples=self._samples)[1][0])
             if len(self._nus) > 1:
                 entry["d1"], entry["d2"] = _rows(matrices[1]), _rows(matrices[2])
             if len(self._nus) > 1:
@@ -270,7 +278,8 @@ class CurveExplorer(anywidget.AnyWidget):
     @staticmethod
     def _view(points, settings):
         """A view box holding the points and every setting's curve, with room to drag."""
-        boxes = [points] + [np.asarray(e["curve"]) @ points for e in settings.values()]
+        boxes = [points] + [np.asarray(e[key]) @ points for e in settings.values()
+                            for key in ("curve", "companion") if key in e]
         xy = np.concatenate(boxes)
         lo, hi = xy.min(axis=0), xy.max(axis=0)
         span = max(float(np.max(hi - lo)), 1e-9)
@@ -318,6 +327,12 @@ class CurveExplorer(anywidget.AnyWidget):
     def path(self):
         """The polyline the browser draws: M P, shape ``(samples, 2)``."""
         return self.matrix() @ np.array(self.points)
+
+    def companion_path(self):
+        """The companion curve's polyline, or None without one."""
+        entry = self.settings[self.setting]
+        return np.array(entry["companion"]) @ np.array(self.points) \
+            if "companion" in entry else None
 
     def state(self):
         """The explorer's state as plain data (for grading and saving).
@@ -689,6 +704,20 @@ def natural_spline_explorer(points=None, comb=False):
         title="7.3.1 Natural spline: move one point, the whole curve moves",
         description=(f"A natural cubic spline through {len(points)} points, with zero second "
                      "derivative at both ends. Moving one point changes every segment."))
+
+
+def interpolating_vs_approximating(points=None):
+    """7.2.1: the same points, a natural spline through them and a Bézier curve near them."""
+    points = _as_rows([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.5, 0.5], [6.0, 1.5]]
+                      if points is None else points)
+    return CurveExplorer(
+        {"natural spline and Bézier curve": NaturalSpline}, points, kind="interpolating",
+        companion=BezierCurve,
+        title="7.2.1 Interpolating (natural spline) and approximating (Bézier) curves",
+        description=(f"Two curves of the same {len(points)} points, joined by a dashed control "
+                     "graph: the natural spline (blue) passes through every point, the Bézier "
+                     "curve (green) only through the first and the last, and leans towards "
+                     "the others."))
 
 
 def join_explorer(points=None, comb=True):

@@ -102,6 +102,10 @@ def static_figure(explorer):
     points = np.array(explorer.points)
     curve = explorer.path()
     ax.plot(*curve.T, **style("curve"))
+    companion = explorer.companion_path()
+    if companion is not None:
+        ax.plot(*companion.T, **style("curve", color=style("construction")["color"],
+                                      linewidth=0.8 * style("curve")["linewidth"]))
     for a, b in explorer.segments:
         ax.plot(*points[[a, b]].T, **style("control_graph"))
     if explorer.lam_values:
