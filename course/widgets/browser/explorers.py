@@ -9,7 +9,19 @@ kernel round trip; the points come back to :attr:`CurveExplorer.points` every 10
 a drag and when it ends, so Python always holds the current state.
 
 Every point is an SVG element a keyboard reaches (Tab) and moves (arrow keys, Shift for
-larger steps), named by its coordinates, e.g. ``P2 at (1.00, 2.00)``.
+larger steps), named by its coordinates, e.g. ``P2 at (1.00, 2.00)``. A caption under the
+figure says what it shows now (every point, where the construction ends, the frame's
+curvature), and is the SVG's accessible description with its static ``<desc>``;
+:meth:`CurveExplorer.describe` makes the same sentence in Python.
+
+What the lessons drive from code: :attr:`CurveExplorer.points` (read and set),
+:attr:`CurveExplorer.cursor` (the λ of de Casteljau's construction),
+:meth:`CurveExplorer.add_point` and :meth:`CurveExplorer.remove_point` (new matrices from
+the kernel; the page builds itself again), :meth:`BSplineExplorer.set_knots`, and
+:meth:`CurveExplorer.state`, which a grader reads (with each kind's parameters: a
+B-spline's order and knots, a Hermite spline's tangents). Where no browser runs (a deck,
+the gallery, a printed page) :attr:`CurveExplorer.figure` is a matplotlib picture of the
+current state (:mod:`course.widgets.browser.static`), shown beside the live view.
 
 The factories below make one explorer per curve kind of the chapter; each takes the points
 as rows ``(n+1, 2)``.
@@ -652,6 +664,8 @@ def hermite_explorer(points=None, tangents=None, comb=False):
 
     The handle of P_k is T_k = P_k + DP_k / 3 (for a single segment, the Bézier point of
     the same cubic), so the curve stays linear in all 2(n+1) points: DP_k = 3 (T_k - P_k).
+    ``explorer.points`` holds P_0 ... P_n, then T_0 ... T_n; :meth:`~CurveExplorer.state`
+    reports ``points`` (the P_k only), ``tangents`` (the DP_k) and ``handles`` (all).
     """
     points = _as_rows([[0.0, 0.0], [2.0, 1.5], [4.5, 0.5]] if points is None else points)
     n1 = len(points)
