@@ -220,7 +220,7 @@ def lesson_calling(name):
 
 @pytest.fixture(scope="module")
 def bezier_lesson(open_notebook, screenshot_dir):
-    page, console = open_notebook(lesson_calling("bezier_explorer"))
+    page, console = open_notebook("pages/bezier-inline.ipynb")
     box = explorer_box(page, "7.4 Bézier curve: de Casteljau")
     image = inline_figure(box)
     page.screenshot(path=str(screenshot_dir / "bezier-inline-lesson.png"), full_page=True)
