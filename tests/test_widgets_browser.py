@@ -106,7 +106,7 @@ def test_state_is_plain_data():
 def test_hermite_handles_are_a_third_of_the_tangent():
     tangents = np.array([[3.0, 0.0], [0.0, 3.0]])
     explorer = hermite_explorer(points=[[0, 0], [2, 1]], tangents=tangents)
-    assert explorer.labels == ["P0", "P1", "T0", "T1"]
+    assert explorer.labels == ["P0", "P1", "P0 + DP0/3", "P1 + DP1/3"]
     assert explorer.segments == [[0, 2], [1, 3]]
     np.testing.assert_allclose(explorer.points[2:], [[1.0, 0.0], [2.0, 2.0]])
     np.testing.assert_allclose(explorer.curve().tangents, tangents, rtol=0, atol=4 * EPS * 3)

@@ -83,7 +83,7 @@ def test_every_explorer_renders_accessible_points(page, screenshot_dir):
         assert labels and all(role == "button" and tab == "0" for role, tab, _ in labels)
         points, _ = browser_numbers(root)
         for (_, _, label), (x, y) in zip(labels, points, strict=True):
-            assert re.fullmatch(r"[PTQ]\d+( = Q0)? at \(-?\d+\.\d\d, -?\d+\.\d\d\)", label)
+            assert re.fullmatch(r"[PQ]\d+( \+ DP\d+/3)?( = Q0)? at \(-?\d+\.\d\d, -?\d+\.\d\d\)", label)
             assert label.endswith(f" at ({x:.2f}, {y:.2f})"), label
         assert root.locator("svg desc").text_content().strip()
     page.console.check()

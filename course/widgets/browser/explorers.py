@@ -662,9 +662,10 @@ def nurbs_explorer(points=None, index=2, weights=(0.25, 0.5, 1.0, 2.0, 4.0), ord
 def hermite_explorer(points=None, tangents=None, comb=False):
     """Hermite spline (7.3.2, eq. 7.10) with draggable tangent handles.
 
-    The handle of P_k is T_k = P_k + DP_k / 3 (for a single segment, the Bézier point of
-    the same cubic), so the curve stays linear in all 2(n+1) points: DP_k = 3 (T_k - P_k).
-    ``explorer.points`` holds P_0 ... P_n, then T_0 ... T_n; :meth:`~CurveExplorer.state`
+    The handle of P_k sits at P_k + DP_k / 3 (for a single segment, the Bézier point of
+    the same cubic) and is named so, so the curve stays linear in all 2(n+1) points: DP_k
+    is three times the handle's offset from P_k. ``explorer.points`` holds P_0 ... P_n,
+    then the n+1 handles; :meth:`~CurveExplorer.state`
     reports ``points`` (the P_k only), ``tangents`` (the DP_k) and ``handles`` (all).
     """
     points = _as_rows([[0.0, 0.0], [2.0, 1.5], [4.5, 0.5]] if points is None else points)
@@ -685,12 +686,13 @@ def hermite_explorer(points=None, tangents=None, comb=False):
     return CurveExplorer(
         {"Hermite": build}, handles, kind="hermite", comb=comb, handles=n1,
         parameters=parameters,
-        labels=[f"P{k}" for k in range(n1)] + [f"T{k}" for k in range(n1)],
+        labels=[f"P{k}" for k in range(n1)] + [f"P{k} + DP{k}/3" for k in range(n1)],
         segments=[[k, n1 + k] for k in range(n1)],
         title="7.3.2 Hermite spline: points and tangents",
-        description=(f"A Hermite spline through {n1} points. Each point P_k has a handle T_k "
-                     "on its tangent, joined to it by a dashed line: the tangent DP_k is "
-                     "three times T_k - P_k. Drag a point or a handle."))
+        description=(f"A Hermite spline through {n1} points. Each point P_k has a handle at "
+                     "P_k + DP_k/3 on its tangent, joined to it by a dashed line: the tangent "
+                     "DP_k is three times the handle's offset from P_k. Drag a point or a "
+                     "handle."))
 
 
 def catmull_rom_explorer(points=None, tensions=(0.0, 0.25, 0.5, 0.75), comb=False):
