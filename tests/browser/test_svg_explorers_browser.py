@@ -28,6 +28,9 @@ from tests.browser.test_explorers_browser import Console, wait_until
 PAGE = "pages/svg-explorers.ipynb"
 LOAD_TIMEOUT_MS = 120_000
 AGREEMENT = 1e-12
+#: A point's accessible name: its label (P2, Q1, P3 = Q0, a Hermite handle P0 + DP0/3), then
+#: its coordinates to two decimals.
+NAME = r"[PQ]\d+( \+ DP\d+/3)?( = Q0)? at \(-?\d+\.\d\d, -?\d+\.\d\d\)"
 
 
 @pytest.fixture(scope="module")
@@ -83,7 +86,7 @@ def test_every_explorer_renders_accessible_points(page, screenshot_dir):
         assert labels and all(role == "button" and tab == "0" for role, tab, _ in labels)
         points, _ = browser_numbers(root)
         for (_, _, label), (x, y) in zip(labels, points, strict=True):
-            assert re.fullmatch(r"[PQ]\d+( \+ DP\d+/3)?( = Q0)? at \(-?\d+\.\d\d, -?\d+\.\d\d\)", label)
+            assert re.fullmatch(NAME, label), label
             assert label.endswith(f" at ({x:.2f}, {y:.2f})"), label
         assert root.locator("svg desc").text_content().strip()
     page.console.check()
