@@ -459,3 +459,30 @@ def test_the_keyboard_path_in_the_bezier_lesson(browser, voila_url, screenshot_d
         (screenshot_dir / "svg-lesson-04-keyboard.png").write_bytes(root.screenshot())
     finally:
         context.close()
+
+
+def test_a_printed_page_shows_each_explorer_with_its_description(browser, tmp_path):
+    # The book prints its pages from Chromium once they have loaded: by then the module has
+    # drawn every embedded explorer, whose caption (the state in words) is in the PDF's text.
+    pypdf = pytest.importorskip("pypdf")
+    from course.book.frames import embedded_explorer
+    from course.widgets.browser import hermite_explorer
+
+    models = [bezier_explorer(), hermite_explorer()]
+    page_file = tmp_path / "page.html"
+    page_file.write_text("<!doctype html>\n<html lang='en'><head><meta charset='utf-8'>"
+                         "<title>Print</title></head><body><main>\n"
+                         + "\n".join(embedded_explorer(m) for m in models)
+                         + "\n</main></body></html>", encoding="utf-8")
+    page = browser.new_page()
+    try:
+        page.goto(page_file.as_uri(), wait_until="load")
+        assert page.locator(".course-svg-explorer svg").count() == len(models)
+        page.pdf(path=str(tmp_path / "page.pdf"), format="A4")
+    finally:
+        page.close()
+    text = " ".join(p.extract_text() for p in pypdf.PdfReader(tmp_path / "page.pdf").pages)
+    words = " ".join(text.split())
+    for model in models:
+        assert model.title in words
+        assert " ".join(model.describe().split()) in words
