@@ -14,7 +14,7 @@ the installed packages, and the floor job runs it at the versions of
 ==================  ==========================  =========================================
 package             versions                    what is used
 ==================  ==========================  =========================================
-IPython             9.19                        a shell's ``display_formatter`` printers
+IPython             8.39 - 9.19                 a shell's ``display_formatter`` printers
 matplotlib-inline   0.2.2                       ``set_matplotlib_formats("retina")``
 ipympl, on          0.9.3 - 0.10.0, on          the canvas's ``get_diff_image`` and the
 matplotlib's        matplotlib 3.9.0 - 3.11.2   private ``_png_is_old``, ``_force_full``,
@@ -23,8 +23,8 @@ web canvas                                      ``_last_buff`` it reads; ``handl
                                                 ``toolbar.set_message``
 ==================  ==========================  =========================================
 
-(ipympl 0.9.3 and matplotlib 3.9.0 are the floors; IPython and matplotlib-inline have no
-floor of their own, the floor job takes what ipykernel's floor brings.)
+(The lower ends are the floors, ipympl 0.9.3 and matplotlib 3.9.0, with the IPython 8.39
+that ipykernel's floor brings; IPython and matplotlib-inline have no floor of their own.)
 
 Which shells and canvases have been adapted is kept here (weak references), never as
 attributes written onto IPython's or ipympl's objects.
@@ -37,7 +37,7 @@ __all__ = ["TESTED_WITH", "adapted", "first_time", "intercept_draws", "quiet_too
            "replace_diff_image", "retina_inline", "wrap_figure_printers"]
 
 #: The versions each adapter was written against and tested with (inclusive ranges).
-TESTED_WITH = {"IPython": ("9.19", "9.19"), "matplotlib-inline": ("0.2.2", "0.2.2"),
+TESTED_WITH = {"IPython": ("8.39", "9.19"), "matplotlib-inline": ("0.2.2", "0.2.2"),
                "ipympl": ("0.9.3", "0.10.0"), "matplotlib": ("3.9.0", "3.11.2")}
 
 #: The private attributes of ipympl's canvas that :func:`replace_diff_image` reads.

@@ -117,7 +117,7 @@ def test_retina_and_printers_on_a_real_shell_and_none_without_one():
         data, shown = printer(figure)  # retina: the PNG and the size it is shown at
         import base64, struct
         data = base64.b64decode(data) if isinstance(data, str) else data
-        print(struct.unpack(">I", data[16:20])[0] == 2 * shown["width"])
+        print(abs(struct.unpack(">I", data[16:20])[0] - 2 * shown["width"]) <= 1)  # halved
         wrap = lambda p: (lambda fig: p(fig))
         print(frontends.wrap_figure_printers(shell, wrap),
               frontends.wrap_figure_printers(shell, wrap))
