@@ -5,19 +5,36 @@ package data), which the book also embeds so that its explorers drag with no ker
 """
 
 from course.widgets.browser.explorers import (
-                                              ESM,
-                                              CurveExplorer,
-                                              bezier_explorer,
-                                              bspline_explorer,
-                                              catmull_rom_explorer,
+    ESM,
+    BezierExplorer,
+    BSplineExplorer,
+    CurveExplorer,
+    bezier_explorer,
+    bspline_explorer,
+    catmull_rom_explorer,
     frame_explorer,
-                                              hermite_explorer,
-                                              join_explorer,
-                                              natural_spline_explorer,
-                                              nurbs_explorer,
-                                              svg_theme,
+    hermite_explorer,
+    interpolating_vs_approximating,
+    join_explorer,
+    natural_spline_explorer,
+    nurbs_explorer,
+    svg_theme,
 )
 
-__all__ = ["ESM", "CurveExplorer", "bezier_explorer", "bspline_explorer",
-           "catmull_rom_explorer", "frame_explorer", "hermite_explorer", "join_explorer",
+#: Every browser-drawn explorer factory, by name (the gallery draws each one's picture).
+EXPLORERS = {
+    "interpolating_vs_approximating": interpolating_vs_approximating,
+    "bezier_explorer": bezier_explorer,
+    "bspline_explorer": bspline_explorer,
+    "nurbs_explorer": nurbs_explorer,
+    "hermite_explorer": hermite_explorer,
+    "catmull_rom_explorer": catmull_rom_explorer,
+    "natural_spline_explorer": natural_spline_explorer,
+    "join_explorer": join_explorer,
+    "frame_explorer": frame_explorer,
+}
+
+__all__ = ["ESM", "EXPLORERS", "BSplineExplorer", "BezierExplorer", "CurveExplorer",
+           "bezier_explorer", "bspline_explorer", "catmull_rom_explorer", "frame_explorer",
+           "hermite_explorer", "interpolating_vs_approximating", "join_explorer",
            "natural_spline_explorer", "nurbs_explorer", "svg_theme"]
