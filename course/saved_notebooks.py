@@ -40,13 +40,28 @@ import sys
 import tempfile
 import time
 
+from course import _saved_state as _state
 from course._paths import ROOT
 
 #: The widget view's MIME type (ipywidgets).
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
 
+#: The saved widget state's MIME type, in a notebook's metadata (ipywidgets).
+WIDGET_STATE_MIME = "application/vnd.jupyter.widget-state+json"
+
 #: What the saved picture says, above it.
 HINT = "*A saved picture: run the cell to make the explorer live again (Shift+Enter).*"
+
+#: What a widget's saved text says, above it.
+HINT_LIVE = "*Saved as it was first shown: run the cell to make it live again (Shift+Enter).*"
+
+#: An output's metadata key saying that the data beside its widget view is the course's own
+#: stand-in for it (a prediction's question), to keep when the widget cannot be.
+FALLBACK_KEY = "curves-course-fallback"
+
+#: The JupyterLab (and Notebook 7) setting that saves the widgets' state with the notebook,
+#: so that the save hook sees what the page showed: the course's default for it.
+LAB_SETTINGS = {"@jupyter-widgets/jupyterlab-manager:plugin": {"saveState": True}}
 
 #: Snapshots older than this (seconds) are removed when a new one is written.
 SNAPSHOT_MAX_AGE = 7 * 24 * 3600
@@ -140,11 +155,105 @@ def _latest_picture(data, folder):
     return picture if isinstance(picture, str) and picture else None
 
 
-def freeze_explorers(notebook, folder=None):
-    """Turn every widget output that carries a picture into a hint and its latest picture.
+def widget_states(notebook):
+    """The widget models' saved state in ``notebook``, by model id (empty if none).
 
-    A widget output without a picture (a plain widget the student made) and every other
-    output are left exactly as they are.
+    JupyterLab and Notebook 7 write it into the notebook's metadata when their widget
+    setting *Save widget state automatically* is on (:func:`install_server_config` turns
+    it on): ``metadata.widgets["application/vnd.jupyter.widget-state+json"].state``.
+    """
+    metadata = notebook.get("metadata") if isinstance(notebook, dict) else None
+    widgets = metadata.get("widgets") if isinstance(metadata, dict) else None
+    saved = widgets.get(WIDGET_STATE_MIME) if isinstance(widgets, dict) else None
+    states = saved.get("state") if isinstance(saved, dict) else None
+    return {key: value for key, value in states.items()
+            if isinstance(key, str) and isinstance(value, dict)} if isinstance(
+        states, dict) else {}
+
+
+def freeze_output(output, states=None, folder=None, nested=False):
+    """The outputs that replace one widget output in the saved file, or None to keep it.
+
+    In this order, the first that applies:
+
+    1. the saved state of its model is a browser-drawn explorer's: a hint, an SVG picture
+       of its last curve and its text (:func:`course._saved_state.explorer_outputs`);
+    2. it is a prediction's: a hint, its question with the choice and verdict, and what
+       the reveal showed, itself frozen (:func:`course._saved_state.prediction_outputs`);
+    3. it carries a picture (a matplotlib explorer): a hint and its latest picture (the
+       snapshot file the kernel keeps, else the picture it was shown with);
+    4. it carries a text the course put beside the view (output metadata
+       :data:`FALLBACK_KEY`): a hint and that text.
+
+    A widget output none of these fit is kept as it is at the top of a cell (a plain widget
+    the student made); inside a prediction's reveal (``nested``) its widget view is left out
+    and whatever else it carries is kept.
+    """
+    data = output.get("data") if isinstance(output, dict) else None
+    if not isinstance(data, dict) or WIDGET_MIME not in data:
+        return None if not nested else [output]
+    states = states or {}
+    view = data.get(WIDGET_MIME)
+    model_id = view.get("model_id") if isinstance(view, dict) else None
+    entry = states.get(model_id) if isinstance(model_id, str) else None
+    state = entry.get("state") if isinstance(entry, dict) else None
+    if _state.is_explorer_state(state):
+        try:
+            return _state.explorer_outputs(state)
+        except ValueError:
+            pass
+    if _state.is_prediction_state(state):
+        return _state.prediction_outputs(
+            state, states, lambda inner: freeze_output(inner, states, folder, nested=True))
+    picture = _latest_picture(data, folder)
+    if picture is not None:
+        shown = (output.get("metadata") or {}).get("image/png")
+        return _frozen_outputs(picture, shown)
+    rest = {key: value for key, value in data.items() if key != WIDGET_MIME}
+    if (output.get("metadata") or {}).get(FALLBACK_KEY) and rest:
+        hint = {"text/markdown": HINT_LIVE, "text/plain": HINT_LIVE}
+        return [{"output_type": "display_data", "metadata": {}, "data": hint},
+                {"output_type": "display_data", "metadata": {}, "data": rest}]
+    if nested:
+        return [{"output_type": "display_data", "metadata": {}, "data": rest}] if [
+            key for key in rest if key != "text/plain"] else []
+    return None
+
+
+def _prune_widget_states(notebook):
+    """Keep in the saved widget state only the models a widget output still shows (and the
+    models they refer to); drop the widget state when none is left."""
+    metadata = notebook.get("metadata")
+    widgets = metadata.get("widgets") if isinstance(metadata, dict) else None
+    saved = widgets.get(WIDGET_STATE_MIME) if isinstance(widgets, dict) else None
+    states = saved.get("state") if isinstance(saved, dict) else None
+    if not isinstance(states, dict):
+        return
+    wanted = set()
+    for cell in notebook.get("cells", []) or []:
+        if isinstance(cell, dict):
+            wanted |= _state.references(cell.get("outputs") or [])
+    keep, stack = set(), list(wanted)
+    while stack:
+        model_id = stack.pop()
+        if model_id in keep or model_id not in states:
+            continue
+        keep.add(model_id)
+        stack.extend(_state.references(states[model_id]))
+    if keep:
+        saved["state"] = {key: value for key, value in states.items() if key in keep}
+    else:
+        del widgets[WIDGET_STATE_MIME]
+        if not widgets:
+            del metadata["widgets"]
+
+
+def freeze_explorers(notebook, folder=None):
+    """Turn every explorer's and prediction's widget output into its last state.
+
+    Each widget output is replaced as :func:`freeze_output` says; every other output, and
+    a widget output it does not know (a plain widget the student made), is left exactly as
+    it is. Then the saved widget state keeps only the models an output still shows.
 
     Parameters
     ----------
@@ -159,23 +268,23 @@ def freeze_explorers(notebook, folder=None):
     int
         How many outputs were frozen.
     """
+    states = widget_states(notebook)
     frozen = 0
     for cell in notebook.get("cells", []) or []:
         if not isinstance(cell, dict) or cell.get("cell_type") != "code":
             continue
         kept = []
         for output in cell.get("outputs") or []:
-            data = output.get("data") if isinstance(output, dict) else None
-            picture = (_latest_picture(data, folder)
-                       if isinstance(data, dict) and WIDGET_MIME in data else None)
-            if picture is None:
+            replaced = freeze_output(output, states, folder)
+            if replaced is None:
                 kept.append(output)
             else:
-                shown = (output.get("metadata") or {}).get("image/png")
-                kept.extend(_frozen_outputs(picture, shown))
+                kept.extend(replaced)
                 frozen += 1
         if "outputs" in cell:
             cell["outputs"] = kept
+    if states:
+        _prune_widget_states(notebook)
     return frozen
 
 
@@ -219,10 +328,34 @@ def server_config_path(prefix=None):
     return root / "etc" / "jupyter" / "jupyter_server_config.d" / "curves-course.json"
 
 
+def lab_settings_path(prefix=None):
+    """Where :func:`install_server_config` writes the course's JupyterLab setting defaults
+    (read by JupyterLab and Notebook 7 alike), under ``prefix`` (default ``sys.prefix``)."""
+    root = pathlib.Path(sys.prefix if prefix is None else prefix)
+    return (root / "share" / "jupyter" / "lab" / "settings" / "overrides.d"
+            / "curves-course.json")
+
+
+def _write_if_changed(path, text):
+    try:
+        if path.read_text(encoding="utf-8") == text:
+            return False
+    except OSError:
+        pass
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text, encoding="utf-8")
+    return True
+
+
 def install_server_config(prefix=None):
     """Enable the server extension that freezes explorers on save, in this environment.
 
-    Returns the path written, or None if it already held this configuration.
+    Writes the server configuration (:func:`server_config_path`) and the JupyterLab
+    default that saves the widgets' state with a notebook (:func:`lab_settings_path`,
+    :data:`LAB_SETTINGS`; a student's own setting still wins), from which the hook draws
+    the browser explorers and the predictions as they were left.
+
+    Returns the server configuration's path if anything was written, else None.
 
     Raises
     ------
@@ -231,15 +364,10 @@ def install_server_config(prefix=None):
         environment, as the README says.
     """
     path = server_config_path(prefix)
-    text = json.dumps(SERVER_CONFIG, indent=2) + "\n"
-    try:
-        if path.read_text(encoding="utf-8") == text:
-            return None
-    except OSError:
-        pass
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text, encoding="utf-8")
-    return path
+    wrote = _write_if_changed(path, json.dumps(SERVER_CONFIG, indent=2) + "\n")
+    wrote = _write_if_changed(lab_settings_path(prefix),
+                              json.dumps(LAB_SETTINGS, indent=2) + "\n") or wrote
+    return path if wrote else None
 
 
 def main_lab(argv=None):

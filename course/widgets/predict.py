@@ -35,6 +35,7 @@ the course.
 
 import html
 import os
+import re
 
 __all__ = ["Prediction", "predict", "predict_mode"]
 
@@ -42,6 +43,14 @@ __all__ = ["Prediction", "predict", "predict_mode"]
 MODE_VARIABLE = "COURSE_PREDICT"
 
 _MODES = ("ask", "reveal")
+
+#: The CSS class of the box predict() shows (its parts add ``-question``, ``-choice``,
+#: ``-output``, ``-verdict``): how course.saved_notebooks knows a prediction's saved state.
+SAVED_CLASS = "course-predict"
+
+#: The output metadata key that marks the text beside the widget as its stand-in
+#: (course.saved_notebooks.FALLBACK_KEY).
+FALLBACK_KEY = "curves-course-fallback"
 
 
 def predict_mode():
@@ -179,6 +188,15 @@ class Prediction:
         # predict() has already shown the question; showing the object again would repeat it.
         pass
 
+    def _show(self):
+        try:
+            from IPython.display import display
+        except ImportError:
+            print(self._text())
+            return
+        data, metadata = self._repr_mimebundle_()
+        display(data, metadata=metadata, raw=True)
+
     # -- reveal mode -------------------------------------------------------------------
 
     def _show_directly(self):
@@ -213,8 +231,37 @@ class Prediction:
         prompt = widgets.HTML(f"<b>Predict:</b> {html.escape(self.question)}")
         self.choice.observe(self._on_choice, names="value")
         self.button.on_click(lambda _button: self.commit())
+        # The classes name each part in the widget state a saved notebook keeps, from which
+        # course.saved_notebooks writes the question, the choice and the verdict as text.
+        for part, name in ((prompt, "question"), (self.choice, "choice"),
+                           (self.output, "output"), (self.verdict_html, "verdict")):
+            part.add_class(f"{SAVED_CLASS}-{name}")
         self.widget = widgets.VBox([prompt, self.choice, self.button, self.output,
                                     self.verdict_html])
+        self.widget.add_class(SAVED_CLASS)
+
+    def _text(self):
+        """The question and its options as Markdown: what a copy of the notebook without a
+        widget manager (an export, a notebook saved without widget state) shows."""
+        lines = [f"**Predict:** {_markdown_escape(self.question)}", ""]
+        lines += [f"- ({letter}) {_markdown_escape(option)}"
+                  for letter, option in zip("abcdefghij", self.options, strict=False)]
+        lines += ["", "*Run the cell to commit to a guess and see the answer.*"]
+        return "\n".join(lines) + "\n"
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        """The live widget, with the question and its options as Markdown beside it.
+
+        A front end with a widget manager shows the widget; anything else (nbconvert, a
+        notebook viewer, a saved notebook the save hook could not draw from the widget
+        state) shows the text. The output's metadata marks the text as the course's
+        stand-in, so that :mod:`course.saved_notebooks` keeps it when the widget is gone.
+        """
+        bundle = self.widget._repr_mimebundle_(include=include, exclude=exclude)
+        data = dict(bundle[0] if isinstance(bundle, tuple) else bundle)
+        data["text/markdown"] = self._text()
+        data["text/plain"] = self._text()
+        return data, {FALLBACK_KEY: True}
 
     def _on_choice(self, change):
         if not self.revealed:
@@ -272,6 +319,10 @@ class Prediction:
             self._run_reveal()
             print(self.verdict, flush=True)
         return right
+
+
+def _markdown_escape(text):
+    return re.sub(r"([\\`*_{}\[\]<>#|~])", r"\\\1", str(text))
 
 
 def _as_text(value, name):
@@ -336,5 +387,5 @@ def predict(question, options, reveal, *, answer, why=""):
         prediction._show_directly()
     else:
         prediction._build_widget()
-        _display(prediction.widget)
+        prediction._show()
     return prediction
