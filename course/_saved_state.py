@@ -342,8 +342,9 @@ def prediction_markdown(state, states):
     index = choice.get("index")
     chosen = index if isinstance(index, int) and 0 <= index < len(labels) else None
     verdict = _text_of((parts.get("verdict") or {}).get("value", ""))
-    lines = [_markdown_escape(question if question.lower().startswith("predict")
-                              else f"Predict: {question}"), ""]
+    if question.lower().startswith("predict:"):
+        question = question[len("predict:"):].strip()
+    lines = [f"**Predict:** {_markdown_escape(question)}", ""]
     for i, label in enumerate(labels):
         mark = "◉" if i == chosen else "○"
         note = ""

@@ -228,3 +228,199 @@ def test_a_reopened_lesson_shows_the_explorers_picture_not_a_missing_widget(
         (screenshot_dir / "reopened-lesson-notebook7.png").write_bytes(
             page.locator(".jp-Notebook").screenshot())
         context.close()
+
+
+#: A prediction whose reveal draws a figure, and a browser-drawn explorer.
+STATE_NOTEBOOK = {
+    "cells": [
+        {"cell_type": "markdown", "id": "intro", "metadata": {},
+         "source": "# Reopened\n\nA prediction and a browser-drawn explorer."},
+        {"cell_type": "code", "id": "predict", "metadata": {}, "execution_count": None,
+         "outputs": [],
+         "source": ("import os\n\nimport matplotlib.pyplot as plt\n\n"
+                    "from course.widgets import predict\n\n"
+                    "os.environ['COURSE_PREDICT'] = 'ask'  # the server was started by pytest\n\n"
+                    "def draw():\n    figure, axes = plt.subplots(figsize=(3, 2))\n"
+                    "    axes.plot([0, 1, 2], [0, 1, 0])\n"
+                    "    axes.set_title('the revealed figure')\n\n"
+                    "predict('Does the Bézier curve pass through its middle control point?',\n"
+                    "        ['it passes through it', 'it only passes near it'], reveal=draw,\n"
+                    "        answer='it only passes near it',\n"
+                    "        why='A Bézier curve meets only its first and last point.');")},
+        {"cell_type": "code", "id": "explorer", "metadata": {}, "execution_count": None,
+         "outputs": [],
+         "source": "from course.widgets.browser import bezier_explorer\n\nbezier_explorer()"},
+    ],
+    "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3",
+                                "language": "python"}},
+    "nbformat": 4, "nbformat_minor": 5,
+}
+
+#: Each front end's page for a notebook, and the CSS of its notebook panel.
+PAGES = {"jupyterlab": "lab/tree/{name}", "notebook7": "notebooks/{name}"}
+#: The same, opened again: JupyterLab without the tabs of the last visit (``reset``).
+REOPEN = {"jupyterlab": "lab/tree/{name}?reset&", "notebook7": "notebooks/{name}?"}
+
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+WIDGET_STATE_MIME = "application/vnd.jupyter.widget-state+json"
+
+
+def _wait_for_idle_kernel(page):
+    app = "window.jupyterapp"
+    poll(lambda: page.evaluate(
+        f"() => !!({app} && {app}.shell.currentWidget && "
+        f"{app}.shell.currentWidget.sessionContext && "
+        f"{app}.shell.currentWidget.sessionContext.session && "
+        f"{app}.shell.currentWidget.sessionContext.session.kernel && "
+        f"{app}.shell.currentWidget.sessionContext.session.kernel.status === 'idle')"),
+         PAGE_TIMEOUT, "the notebook's kernel to be idle", page)
+
+
+def _saved_state(path):
+    """The saved file's outputs of the prediction and of the explorer, and its metadata."""
+    try:
+        saved = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    cells = saved.get("cells", [])
+    return cells[1].get("outputs", []), cells[2].get("outputs", []), saved.get("metadata", {})
+
+
+def _texts(outputs, mime):
+    """Each output's ``mime`` data as one string (a saved file splits text into lines)."""
+    return ["".join(out["data"][mime]) if isinstance(out["data"][mime], list)
+            else out["data"][mime] for out in outputs if mime in out.get("data", {})]
+
+
+def test_a_reopened_notebook_shows_the_last_prediction_and_explorer(
+        browser, tmp_path, screenshot_dir):
+    """Run a prediction and a browser-drawn explorer, commit a guess, move a point, save,
+    shut the kernel down and open the file again, in JupyterLab and in Notebook 7: the saved
+    file and both front ends show the question, the guess, the verdict, the revealed
+    figure, the explorer's last curve and the point's new coordinates, and never a missing
+    widget model."""
+    try:
+        import jupyterlab  # noqa: F401
+        import notebook  # noqa: F401  (Notebook 7)
+    except ImportError:
+        unavailable("JupyterLab or Notebook 7 is not installed (python -m pip install -e "
+                    "'.[lab]')")
+    from course.saved_notebooks import install_server_config
+
+    install_server_config()  # what `python -m course lab` does first
+    root = tmp_path / "root"
+    root.mkdir()
+    for front_end in PAGES:
+        (root / f"{front_end}.ipynb").write_text(json.dumps(STATE_NOTEBOOK), encoding="utf-8")
+    work = tmp_path / "work"
+    (work / "config").mkdir(parents=True)
+    (work / "config" / "jupyter_server_config.json").write_text(json.dumps(
+        {"JupyterNotebookApp": {"expose_app_in_browser": True}}), encoding="utf-8")
+    app = "window.jupyterapp"
+
+    with jupyter_lab(root, work) as (url, token, _log):
+        for front_end, page_path in PAGES.items():
+            name = f"{front_end}.ipynb"
+            notebook_path = root / name
+            context = browser.new_context(viewport={"width": 1280, "height": 1000})
+            page = context.new_page()
+            page.goto(f"{url}/{page_path.format(name=name)}?token={token}",
+                      timeout=PAGE_TIMEOUT * 1000)
+            _wait_for_idle_kernel(page)
+            page.evaluate(f"() => {app}.commands.execute('notebook:run-all-cells')")
+
+            # The prediction: choose, commit, and the revealed figure appears.
+            choice = page.locator(".course-predict-choice label",
+                                  has_text="it only passes near it").first
+            choice.wait_for(state="visible", timeout=PAGE_TIMEOUT * 1000)
+            choice.click()
+            page.locator(".course-predict button", has_text="Commit").first.click()
+            verdict = page.locator(".course-predict-verdict").first
+            poll(lambda verdict=verdict: "Right" in verdict.inner_text(), PAGE_TIMEOUT,
+                 "the verdict", page)
+            page.locator(".course-predict-output img").first.wait_for(
+                state="visible", timeout=PAGE_TIMEOUT * 1000)
+
+            # The explorer: move P0 with the keyboard, where the page alone draws it.
+            explorer = page.locator(".course-svg-explorer").first
+            explorer.wait_for(state="visible", timeout=PAGE_TIMEOUT * 1000)
+            explorer.locator("circle.course-point").nth(0).focus()
+            for key in ("Shift+ArrowUp", "Shift+ArrowRight"):
+                page.keyboard.press(key)
+            moved = explorer.evaluate("el => el.courseExplorer.points()")
+            assert moved[0] != [0.0, 0.0], moved
+            where = f"P0 at ({moved[0][0]:.2f}, {moved[0][1]:.2f})"
+
+            def saved(where=where, notebook_path=notebook_path, page=page):
+                page.evaluate(f"() => {app}.commands.execute('docmanager:save')")
+                page.wait_for_timeout(500)
+                state = _saved_state(notebook_path)
+                if not state:
+                    return None
+                explorer_outputs = state[1]
+                return state if any(where in text for text in _texts(
+                    explorer_outputs, "text/markdown")) else None
+
+            predicted, explored, metadata = poll(saved, PAGE_TIMEOUT,
+                                                 f"{where} in the saved file", page)
+            for outputs in (predicted, explored):
+                assert not any(WIDGET_MIME in out.get("data", {}) for out in outputs), outputs
+            prediction = "\n".join(_texts(predicted, "text/markdown"))
+            assert "Does the Bézier curve pass through its middle control point?" in prediction
+            assert "◉ it only passes near it — *your guess*" in prediction, prediction
+            assert "○ it passes through it" in prediction, prediction
+            assert "✔ Right: it only passes near it." in prediction, prediction
+            assert _texts(predicted, "image/png"), "the revealed figure is not in the file"
+            svg = _texts(explored, "image/svg+xml")
+            assert len(svg) == 1 and 'class="course-curve"' in svg[0], explored
+            assert WIDGET_STATE_MIME not in (metadata.get("widgets") or {}), metadata.keys()
+
+            # Leave, and shut the kernel down: its widget models are gone for good.
+            page.close()
+            for session in _api(url, token, "/api/sessions"):
+                _api(url, token, f"/api/sessions/{session['id']}", method="DELETE")
+            poll(lambda: not _api(url, token, "/api/kernels"), SERVER_TIMEOUT,
+                 "the kernel to shut down")
+
+            # Open the file again, in this front end and in the other.
+            for reader, reader_path in REOPEN.items():
+                page = context.new_page()
+                console = []
+                page.on("console", lambda message, console=console: console.append(
+                    message.text))
+                page.goto(f"{url}/{reader_path.format(name=name)}token={token}",
+                          timeout=PAGE_TIMEOUT * 1000)
+                shown_notebook = page.locator(
+                    ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook").first
+                cells = shown_notebook.locator(".jp-Cell")
+                predict_cell, explorer_cell = cells.nth(1), cells.nth(2)
+                poll(lambda cell=predict_cell: "your guess" in cell.inner_text(),
+                     PAGE_TIMEOUT, f"the saved guess in {reader}", page)
+                text = predict_cell.inner_text()
+                assert "✔ Right: it only passes near it." in text, text
+                assert "Does the Bézier curve pass through its middle control point?" in text
+                predict_cell.locator(".jp-RenderedImage img").first.wait_for(
+                    state="visible", timeout=PAGE_TIMEOUT * 1000)
+                picture = explorer_cell.locator(".jp-RenderedSVG img, .jp-RenderedSVG svg")
+                picture.first.wait_for(state="visible", timeout=PAGE_TIMEOUT * 1000)
+                width = picture.first.evaluate(
+                    "el => el.naturalWidth || el.getBoundingClientRect().width")
+                assert width > 200, f"the saved explorer picture is {width} pixels wide"
+                poll(lambda cell=explorer_cell, where=where: where in cell.inner_text(),
+                     PAGE_TIMEOUT, f"the moved point's coordinates in {reader}", page)
+                poll(lambda page=page: page.evaluate(
+                    f"() => !!({app} && {app}.shell.currentWidget && "
+                    f"{app}.shell.currentWidget.sessionContext.session)"),
+                     PAGE_TIMEOUT, "the reopened notebook's session", page)
+                shown = page.locator("body").inner_text()
+                assert "model not found" not in shown and "Error displaying widget" not in shown
+                assert not [line for line in console if "model not found" in line.lower()], (
+                    console)
+                for cell, part in ((predict_cell, "prediction"), (explorer_cell, "explorer")):
+                    cell.scroll_into_view_if_needed()
+                    (screenshot_dir / f"reopened-{part}-{front_end}-in-{reader}.png"
+                     ).write_bytes(cell.screenshot())
+                page.close()
+                for session in _api(url, token, "/api/sessions"):
+                    _api(url, token, f"/api/sessions/{session['id']}", method="DELETE")
+            context.close()
