@@ -46,6 +46,7 @@ import argparse
 import json
 import pathlib
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -349,20 +350,24 @@ SVG_DRAG = """async ([title, index, moves, dx, dy]) => {
 }"""
 
 
-def _svg_measure(page, moves, load):
-    """Drag the page's Bézier explorer (warm-up, then ``moves`` moves with ``load`` busy
-    processes running); the summary of :data:`SVG_DRAG`'s result."""
-    import subprocess
+#: The browser-drawn explorers dragged: the title they are found by, the point dragged.
+EXPLORERS = {"bezier": ("7.4 Bézier", 2), "bspline": ("7.5 B-spline", 3)}
 
-    root = page.locator(".course-svg-explorer").first
+
+def _svg_measure(page, moves, load, explorer="bezier"):
+    """Drag one of the page's browser-drawn explorers (:data:`EXPLORERS`; warm-up, then
+    ``moves`` moves with ``load`` busy processes running); the summary of
+    :data:`SVG_DRAG`'s result."""
+    title, index = EXPLORERS[explorer]
+    root = page.locator(".course-svg-explorer", has_text=title).first
     root.wait_for(state="visible")
     root.scroll_into_view_if_needed()
-    page.evaluate(SVG_DRAG, ["7.4 Bézier", 2, 20, 0.5, 0.3])  # warm-up
+    page.evaluate(SVG_DRAG, [title, index, 20, 0.5, 0.3])  # warm-up
     busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(load)]
     try:
         cpu = {m: descendant_cpu(m) for m in ("ipykernel", "chrom")}
         wall = time.monotonic()
-        result = page.evaluate(SVG_DRAG, ["7.4 Bézier", 2, moves, 1.2, 0.7])
+        result = page.evaluate(SVG_DRAG, [title, index, moves, 1.2, 0.7])
         wall = time.monotonic() - wall
         cpu = {m: (descendant_cpu(m) - cpu[m]) / wall for m in cpu}
     finally:
@@ -383,21 +388,31 @@ def _svg_measure(page, moves, load):
             "cpu_share": cpu, "busy_processes": load}
 
 
-def svg_drag(browser, url, scale, moves=120, load=0):
-    """The browser-drawn Bézier explorer under Voilà dragged at 60 Hz, ``load`` busy processes."""
+def svg_drag(browser, url, scale, moves=120, load=0, explorer="bezier"):
+    """A browser-drawn explorer under Voilà dragged at 60 Hz, ``load`` busy processes."""
     context, page = open_page(browser, url, "pages/svg-explorers.ipynb", scale)
     try:
         page.locator(".course-svg-explorer").nth(5).wait_for(state="visible")
-        return _svg_measure(page, moves, load)
+        return _svg_measure(page, moves, load, explorer)
     finally:
         context.close()
+
+
+def _measure_explorers(page, load):
+    """Every explorer of :data:`EXPLORERS` on ``page``, alone and beside ``load`` busy
+    processes."""
+    return {name: {"idle": _svg_measure(page, 120, 0, name),
+                   "loaded": _svg_measure(page, 120, load, name)} for name in EXPLORERS}
 
 
 #: A notebook with the browser-drawn Bézier explorer, for JupyterLab and Notebook 7.
 LAB_NOTEBOOK = {
     "cells": [{"cell_type": "code", "id": "explorer", "metadata": {}, "execution_count": None,
                "outputs": [], "source": "from course.widgets.browser import bezier_explorer\n"
-                                        "bezier_explorer()"}],
+                                        "bezier_explorer()"},
+              {"cell_type": "code", "id": "bspline", "metadata": {}, "execution_count": None,
+               "outputs": [], "source": "from course.widgets.browser import bspline_explorer\n"
+                                        "bspline_explorer()"}],
     "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3",
                                 "language": "python"}},
     "nbformat": 4, "nbformat_minor": 5,
@@ -408,7 +423,7 @@ def svg_drag_front_ends(browser, scale, folder, load):
     """The same drag in JupyterLab, in Notebook 7 (one server) and on a website page (the
     book's embedding, served from loopback, no kernel)."""
     from course.book.frames import embedded_explorer
-    from course.widgets.browser import bezier_explorer
+    from course.widgets.browser import bezier_explorer, bspline_explorer
     from tests.browser.conftest import serve
     from tests.browser.test_reopen_browser import jupyter_lab, poll
 
@@ -439,15 +454,17 @@ def svg_drag_front_ends(browser, scale, folder, load):
                     f"{app}.shell.currentWidget.sessionContext.session.kernel.status === "
                     "'idle')"), 120, "the kernel to be idle", page)
                 page.evaluate(f"() => {app}.commands.execute('notebook:run-all-cells')")
-                results[front_end] = {"idle": _svg_measure(page, 120, 0),
-                                      "loaded": _svg_measure(page, 120, load)}
+                page.locator(".course-svg-explorer").nth(len(EXPLORERS) - 1).wait_for(
+                    state="visible", timeout=180_000)
+                results[front_end] = _measure_explorers(page, load)
             finally:
                 context.close()
     site = pathlib.Path(folder) / "site"
     site.mkdir()
     (site / "index.html").write_text(
         "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>site</title>"
-        "</head><body>" + embedded_explorer(bezier_explorer()) + "</body></html>",
+        "</head><body>" + embedded_explorer(bezier_explorer())
+        + embedded_explorer(bspline_explorer()) + "</body></html>",
         encoding="utf-8")
     with serve(site) as url:
         context = browser.new_context(viewport={"width": 1200, "height": 1000},
@@ -457,11 +474,66 @@ def svg_drag_front_ends(browser, scale, folder, load):
         page = context.new_page()
         try:
             page.goto(url + "/index.html")
-            results["website"] = {"idle": _svg_measure(page, 120, 0),
-                                  "loaded": _svg_measure(page, 120, load)}
+            results["website"] = _measure_explorers(page, load)
         finally:
             context.close()
     return results
+
+
+def _uptime():
+    try:
+        return subprocess.run(["uptime"], capture_output=True, text=True,
+                              timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def browser_explorers(browser, url, scale, folder, load, run=0):
+    """One run of every browser-drawn drag: Voilà (``url``), JupyterLab, Notebook 7 and the
+    website page, each explorer of :data:`EXPLORERS` alone and beside ``load`` busy
+    processes; with the load average and ``uptime`` at its start and end."""
+    import os
+
+    start = {"load_average": [round(v, 2) for v in os.getloadavg()], "uptime": _uptime(),
+             "utc": time.strftime("%H:%M:%S", time.gmtime())}
+    context, page = open_page(browser, url, "pages/svg-explorers.ipynb", scale)
+    try:
+        page.locator(".course-svg-explorer").nth(5).wait_for(state="visible")
+        measured = {"voila": _measure_explorers(page, load)}
+    finally:
+        context.close()
+    run_folder = pathlib.Path(folder) / f"run-{run}"
+    run_folder.mkdir()
+    measured.update(svg_drag_front_ends(browser, scale, run_folder, load))
+    end = {"load_average": [round(v, 2) for v in os.getloadavg()], "uptime": _uptime(),
+           "utc": time.strftime("%H:%M:%S", time.gmtime())}
+    return {"start": start, "end": end, "busy_processes": load, "front_ends": measured}
+
+
+def summary_table(runs):
+    """The runs of :func:`browser_explorers` as Markdown table rows, for the README."""
+    rows = ["| run (UTC, load average 1 min start → end) | front end | explorer | frame "
+            "interval, median (p90) | move to painted, median | with busy processes: frame "
+            "interval | move to painted | messages to kernel |",
+            "|---|---|---|---|---|---|---|---|"]
+    for k, run in enumerate(runs, start=1):
+        when = (f"{k} ({run['start']['utc']}, {run['start']['load_average'][0]:.1f} → "
+                f"{run['end']['load_average'][0]:.1f})")
+        for front_end, explorers in run["front_ends"].items():
+            for name, both in explorers.items():
+                idle, loaded = both["idle"], both["loaded"]
+                sent = (f"{idle['messages_to_kernel_per_s']:.1f}-"
+                        f"{loaded['messages_to_kernel_per_s']:.1f} / s"
+                        if front_end != "website" else "none")
+                rows.append(
+                    f"| {when} | {front_end} | {name} | "
+                    f"{idle['frame_interval_ms']['median']:.1f} ms "
+                    f"({idle['frame_interval_ms']['p90']:.1f}) | "
+                    f"{idle['move_to_painted_ms']['median']:.1f} ms | "
+                    f"{loaded['frame_interval_ms']['median']:.1f} ms "
+                    f"({loaded['frame_interval_ms']['p90']:.1f}) | "
+                    f"{loaded['move_to_painted_ms']['median']:.1f} ms | {sent} |")
+    return "\n".join(rows)
 
 
 def main(argv=None):
@@ -472,8 +544,12 @@ def main(argv=None):
     parser.add_argument("--presses", type=int, default=30)
     parser.add_argument("--scale", type=float, default=1.0, help="device pixel ratio")
     parser.add_argument("--json", metavar="FILE")
-    parser.add_argument("--only", choices=("inline", "drag", "svg", "front-ends"),
-                        help="measure only one part")
+    parser.add_argument("--only", choices=("inline", "drag", "svg", "front-ends",
+                                           "browser-explorers"),
+                        help="measure only one part (browser-explorers: the browser-drawn "
+                             "drags in Voilà, JupyterLab, Notebook 7 and on a website page)")
+    parser.add_argument("--runs", type=int, default=1,
+                        help="how many times --only browser-explorers measures everything")
     parser.add_argument("--load", type=int, default=2,
                         help="busy processes beside the browser-drawn drag's second run")
     args = parser.parse_args(argv)
@@ -499,8 +575,14 @@ def main(argv=None):
                        "loaded": svg_drag(browser, url, args.scale, load=args.load)}
             if args.only in (None, "front-ends"):
                 front_ends = svg_drag_front_ends(browser, args.scale, folder, args.load)
+            if args.only == "browser-explorers":
+                runs = [browser_explorers(browser, url, args.scale, folder, args.load, k)
+                        for k in range(args.runs)]
             browser.close()
     result = {}
+    if args.only == "browser-explorers":
+        result["browser_explorers"] = runs
+        print(summary_table(runs), file=sys.stderr)
     if args.only in (None, "svg"):
         result["svg_drag"] = svg
     if args.only in (None, "front-ends"):
