@@ -305,7 +305,7 @@ def _reference(value):
 
 def _classes(state):
     classes = state.get("_dom_classes") if isinstance(state, dict) else None
-    return classes if isinstance(classes, list) else []
+    return list(classes) if isinstance(classes, (list, tuple)) else []
 
 
 def is_prediction_state(state):
