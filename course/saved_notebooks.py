@@ -13,6 +13,17 @@ not touched): each output that holds both a widget view and a picture becomes a 
 hint and the latest picture. Opened again, the lesson shows the last figure; running the
 cell makes the explorer live again.
 
+The explorers drawn in the browser (:mod:`course.widgets.browser`) and the predictions
+(:func:`course.widgets.predict`) keep their state in the page: a dragged point, a chosen
+option, a committed guess and what its reveal showed. For them the hook reads the widget
+state that JupyterLab and Notebook 7 put into the notebook they save (their setting *Save
+widget state automatically*, which :func:`install_server_config` makes the default) and
+draws each one's last state as plain outputs (:mod:`course._saved_state`): an SVG picture of
+the explorer's curve with the coordinates of its points in words, and the prediction's
+question, options, guess, verdict and revealed figures. It then drops from the saved widget
+state every model no output shows any more. A prediction saved without widget state keeps
+the question it shows beside its widget (marked by :data:`FALLBACK_KEY`).
+
 The picture cannot travel through the notebook itself: JupyterLab only lets a cell's
 output change in answer to that cell's own execution, and an explorer redraws in answer
 to a slider, long after its cell ran. The kernel and the Jupyter server share the runtime

@@ -34,6 +34,10 @@ What a student waits for, measured in Chromium with Voilà serving the notebooks
   the same with ``--load N`` CPU-bound processes running beside it (two in the README).
   ``--only front-ends`` measures the same drag in JupyterLab and Notebook 7 (one server)
   and on a website page (the book's embedding, served from loopback, no kernel).
+  ``--only browser-explorers --runs 3`` measures the Bézier explorer (P_2) and the B-spline
+  explorer (P_3, order 4) in all four: Voilà, JupyterLab, Notebook 7 and the website page,
+  each alone and beside ``--load`` busy processes, ``--runs`` times, with the load average
+  and ``uptime`` at each run's start and end, and prints the rows of the README's table.
 
 Timings come from ``performance.now()`` inside the page, so Playwright's own round trips
 are not counted. This is a measurement, not a test (the project has no timed tests); the
