@@ -18,7 +18,7 @@ The explorers drawn in the browser (:mod:`course.widgets.browser`) and the predi
 option, a committed guess and what its reveal showed. For them the hook reads the widget
 state that JupyterLab and Notebook 7 put into the notebook they save (their setting *Save
 widget state automatically*, which :func:`install_server_config` makes the default) and
-draws each one's last state as plain outputs (:mod:`course._saved_state`): an SVG picture of
+draws each one's last state as plain outputs (:mod:`course.saved_state`): an SVG picture of
 the explorer's curve with the coordinates of its points in words, and the prediction's
 question, options, guess, verdict and revealed figures. It then drops from the saved widget
 state every model no output shows any more. A prediction saved without widget state keeps
@@ -51,7 +51,7 @@ import sys
 import tempfile
 import time
 
-from course import _saved_state as _state
+from course import saved_state as _state
 from course._paths import ROOT
 
 #: The widget view's MIME type (ipywidgets).
@@ -188,9 +188,9 @@ def freeze_output(output, states=None, folder=None, nested=False):
     In this order, the first that applies:
 
     1. the saved state of its model is a browser-drawn explorer's: a hint, an SVG picture
-       of its last curve and its text (:func:`course._saved_state.explorer_outputs`);
+       of its last curve and its text (:func:`course.saved_state.explorer_outputs`);
     2. it is a prediction's: a hint, its question with the choice and verdict, and what
-       the reveal showed, itself frozen (:func:`course._saved_state.prediction_outputs`);
+       the reveal showed, itself frozen (:func:`course.saved_state.prediction_outputs`);
     3. it carries a picture (a matplotlib explorer): a hint and its latest picture (the
        snapshot file the kernel keeps, else the picture it was shown with);
     4. it carries a text the course put beside the view (output metadata

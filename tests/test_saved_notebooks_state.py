@@ -2,7 +2,7 @@
 
 The save hook (:mod:`course.saved_notebooks`) reads the widget state JupyterLab and
 Notebook 7 put into a notebook they save, and turns each explorer's and prediction's widget
-output into plain outputs (:mod:`course._saved_state`). These tests build that widget state
+output into plain outputs (:mod:`course.saved_state`). These tests build that widget state
 from real explorers and predictions (their models' ``get_state()``, which is what the page
 holds and saves) and check the outputs against the curve computed independently; the real
 front ends are in ``tests/browser/test_reopen_browser.py``.
@@ -15,8 +15,8 @@ import sys
 import numpy as np
 import pytest
 
-from course import _saved_state as saved_state
 from course import saved_notebooks as saved
+from course import saved_state
 from course.bezier import BezierCurve
 from course.saved_notebooks import (
     FALLBACK_KEY,
