@@ -423,9 +423,12 @@ LAB_NOTEBOOK = {
 }
 
 
-def svg_drag_front_ends(browser, scale, folder, load):
+def svg_drag_front_ends(browser, scale, folder, load, save_state=True):
     """The same drag in JupyterLab, in Notebook 7 (one server) and on a website page (the
-    book's embedding, served from loopback, no kernel)."""
+    book's embedding, served from loopback, no kernel).
+
+    ``save_state=False`` switches off, as a student's own setting, the saving of the widget
+    state that ``python -m course lab`` makes the default (to compare the two)."""
     from course.book.frames import embedded_explorer
     from course.widgets.browser import bezier_explorer, bspline_explorer
     from tests.browser.conftest import serve
@@ -439,6 +442,12 @@ def svg_drag_front_ends(browser, scale, folder, load):
     (work / "config").mkdir(parents=True)
     (work / "config" / "jupyter_server_config.json").write_text(json.dumps(
         {"JupyterNotebookApp": {"expose_app_in_browser": True}}), encoding="utf-8")
+    if not save_state:
+        user = work / "config" / "lab" / "user-settings" / "@jupyter-widgets" / (
+            "jupyterlab-manager")
+        user.mkdir(parents=True)
+        (user / "plugin.jupyterlab-settings").write_text(json.dumps({"saveState": False}),
+                                                         encoding="utf-8")
     results = {}
     app = "window.jupyterapp"
     with jupyter_lab(root, work) as (url, token, _):
@@ -492,7 +501,7 @@ def _uptime():
         return ""
 
 
-def browser_explorers(browser, url, scale, folder, load, run=0):
+def browser_explorers(browser, url, scale, folder, load, run=0, save_state=True):
     """One run of every browser-drawn drag: Voilà (``url``), JupyterLab, Notebook 7 and the
     website page, each explorer of :data:`EXPLORERS` alone and beside ``load`` busy
     processes; with the load average and ``uptime`` at its start and end."""
@@ -508,10 +517,11 @@ def browser_explorers(browser, url, scale, folder, load, run=0):
         context.close()
     run_folder = pathlib.Path(folder) / f"run-{run}"
     run_folder.mkdir()
-    measured.update(svg_drag_front_ends(browser, scale, run_folder, load))
+    measured.update(svg_drag_front_ends(browser, scale, run_folder, load, save_state))
     end = {"load_average": [round(v, 2) for v in os.getloadavg()], "uptime": _uptime(),
            "utc": time.strftime("%H:%M:%S", time.gmtime())}
-    return {"start": start, "end": end, "busy_processes": load, "front_ends": measured}
+    return {"start": start, "end": end, "busy_processes": load, "save_widget_state": save_state,
+            "front_ends": measured}
 
 
 def summary_table(runs):
@@ -522,7 +532,8 @@ def summary_table(runs):
             "|---|---|---|---|---|---|---|---|"]
     for k, run in enumerate(runs, start=1):
         when = (f"{k} ({run['start']['utc']}, {run['start']['load_average'][0]:.1f} → "
-                f"{run['end']['load_average'][0]:.1f})")
+                f"{run['end']['load_average'][0]:.1f})"
+                + ("" if run.get("save_widget_state", True) else ", widget state not saved"))
         for front_end, explorers in run["front_ends"].items():
             for name, both in explorers.items():
                 idle, loaded = both["idle"], both["loaded"]
@@ -554,6 +565,9 @@ def main(argv=None):
                              "drags in Voilà, JupyterLab, Notebook 7 and on a website page)")
     parser.add_argument("--runs", type=int, default=1,
                         help="how many times --only browser-explorers measures everything")
+    parser.add_argument("--alternate-save-state", action="store_true",
+                        help="with --only browser-explorers: every second run has JupyterLab's "
+                             "'save widget state' switched off, to compare")
     parser.add_argument("--load", type=int, default=2,
                         help="busy processes beside the browser-drawn drag's second run")
     args = parser.parse_args(argv)
@@ -580,7 +594,8 @@ def main(argv=None):
             if args.only in (None, "front-ends"):
                 front_ends = svg_drag_front_ends(browser, args.scale, folder, args.load)
             if args.only == "browser-explorers":
-                runs = [browser_explorers(browser, url, args.scale, folder, args.load, k)
+                runs = [browser_explorers(browser, url, args.scale, folder, args.load, k,
+                                          save_state=not (args.alternate_save_state and k % 2))
                         for k in range(args.runs)]
             browser.close()
     result = {}
