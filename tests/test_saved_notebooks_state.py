@@ -262,3 +262,25 @@ def test_predict_marks_its_parts_as_the_hook_reads_them():
     assert classes == {part: (css,) for part, css in saved_state.PREDICT_PARTS.items()}
     assert saved.FALLBACK_KEY == __import__("course.widgets.predict",
                                             fromlist=["FALLBACK_KEY"]).FALLBACK_KEY
+
+
+@pytest.mark.parametrize("states", [
+    {"m": "not a model"},
+    {"m": {"state": {"_dom_classes": ["course-predict"], "children": "IPY_MODEL_m"}}},
+    {"m": {"state": {"_dom_classes": ["course-predict"], "children": ["IPY_MODEL_x", 3]}},
+     "x": {"state": {"_dom_classes": ["course-predict-output"], "outputs": "none"}}},
+    {"m": {"state": {"_dom_classes": ["course-predict"], "children": ["IPY_MODEL_c"]}},
+     "c": {"state": {"_dom_classes": ["course-predict-choice"], "index": 7,
+                     "_options_labels": ["a"]}}},
+    {"m": {"state": {"points": [[0, 0], [1, 1]], "settings": {"s": {"curve": "M"}},
+                     "setting": "s", "view": "wide"}}},
+])
+def test_a_malformed_widget_state_never_breaks_a_save(states):
+    output = {"output_type": "display_data", "metadata": {},
+              "data": {WIDGET_MIME: {"model_id": "m"}, "text/plain": "Box()"}}
+    notebook = {"cells": [{"cell_type": "code", "source": "", "metadata": {},
+                           "outputs": [output]}],
+                "metadata": {"widgets": {WIDGET_STATE_MIME: {"state": states}}}}
+    freeze_explorers(notebook)
+    outputs = notebook["cells"][0]["outputs"]
+    assert outputs == [output] or not any(WIDGET_MIME in o.get("data", {}) for o in outputs)
