@@ -193,8 +193,9 @@ def freeze_output(output, states=None, folder=None, nested=False):
        the reveal showed, itself frozen (:func:`course.saved_state.prediction_outputs`);
     3. it carries a picture (a matplotlib explorer): a hint and its latest picture (the
        snapshot file the kernel keeps, else the picture it was shown with);
-    4. it carries a text the course put beside the view (output metadata
-       :data:`FALLBACK_KEY`): a hint and that text.
+    4. it carries a stand-in the course put beside the view (output metadata
+       :data:`FALLBACK_KEY`: a prediction's question, or an explorer's picture from
+       :func:`course.saved_state.explorer_mimebundle`): a hint and that stand-in.
 
     A widget output none of these fit is kept as it is at the top of a cell (a plain widget
     the student made); inside a prediction's reveal (``nested``) its widget view is left out

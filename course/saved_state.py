@@ -397,3 +397,25 @@ def references(value):
             if target:
                 found.add(target)
     return found
+
+
+def explorer_mimebundle(bundle, state, fallback_key="curves-course-fallback"):
+    """A browser-drawn explorer's display data with its picture beside the widget view.
+
+    For an explorer's own ``_repr_mimebundle_``: ``bundle`` is what the widget returns
+    (``anywidget.AnyWidget._repr_mimebundle_``), ``state`` its ``get_state()``. A front end
+    with a widget manager still shows the live view; an export, or a notebook saved without
+    widget state, shows the SVG picture of the curve as it was displayed, and the save hook
+    keeps it (the output's metadata ``fallback_key``,
+    :data:`course.saved_notebooks.FALLBACK_KEY`).
+
+    Returns
+    -------
+    tuple of dict
+        ``(data, metadata)``.
+    """
+    data, metadata = bundle if isinstance(bundle, tuple) else (bundle, {})
+    data = dict(data or {})
+    data["image/svg+xml"] = explorer_svg(state)
+    data["text/plain"] = explorer_text(state, markdown=False)
+    return data, {**(metadata or {}), fallback_key: True}

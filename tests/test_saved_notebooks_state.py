@@ -284,3 +284,21 @@ def test_a_malformed_widget_state_never_breaks_a_save(states):
     freeze_explorers(notebook)
     outputs = notebook["cells"][0]["outputs"]
     assert outputs == [output] or not any(WIDGET_MIME in o.get("data", {}) for o in outputs)
+
+
+def test_an_explorer_shown_with_its_picture_keeps_it_without_widget_state():
+    """What CurveExplorer._repr_mimebundle_ could return (saved_state.explorer_mimebundle):
+    saved without widget state, the notebook keeps the picture of the curve as shown."""
+    explorer = bezier_explorer()
+    data, metadata = saved_state.explorer_mimebundle(explorer._repr_mimebundle_(),
+                                                     explorer.get_state())
+    assert WIDGET_MIME in data and metadata[FALLBACK_KEY] is True
+    notebook = {"cells": [{"cell_type": "code", "source": "", "metadata": {}, "outputs": [
+        {"output_type": "display_data", "metadata": metadata, "data": data}]}],
+        "metadata": {}}
+    assert freeze_explorers(notebook) == 1
+    hint, kept = notebook["cells"][0]["outputs"]
+    assert WIDGET_MIME not in kept["data"]
+    drawn = _path_points(kept["data"]["image/svg+xml"], "course-curve")
+    expected = _to_pixels(BezierCurve(np.array(explorer.points))(explorer.lam), explorer.view)
+    np.testing.assert_allclose(drawn, expected, rtol=0, atol=0.0051)
