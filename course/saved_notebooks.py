@@ -394,8 +394,8 @@ def main_lab(argv=None):
     args, rest = parser.parse_known_args(argv)
     written = install_server_config()
     if written is not None:
-        print(f"wrote {written}: saved lessons keep their explorers' pictures",
-              file=sys.stderr)
+        print(f"wrote {written} and {lab_settings_path()}: saved lessons keep their "
+              "explorers' and predictions' last state", file=sys.stderr)
     if args.install_only:
         return 0
     if not rest:
