@@ -289,9 +289,12 @@ def test_a_malformed_widget_state_never_breaks_a_save(states):
 def test_an_explorer_shown_with_its_picture_keeps_it_without_widget_state():
     """What CurveExplorer._repr_mimebundle_ could return (saved_state.explorer_mimebundle):
     saved without widget state, the notebook keeps the picture of the curve as shown."""
+    import anywidget
+
     explorer = bezier_explorer()
-    data, metadata = saved_state.explorer_mimebundle(explorer._repr_mimebundle_(),
-                                                     explorer.get_state())
+    # The widget's own bundle (the view alone), whatever the explorer adds to it itself.
+    data, metadata = saved_state.explorer_mimebundle(
+        anywidget.AnyWidget._repr_mimebundle_(explorer), explorer.get_state())
     assert WIDGET_MIME in data and metadata[FALLBACK_KEY] is True
     notebook = {"cells": [{"cell_type": "code", "source": "", "metadata": {}, "outputs": [
         {"output_type": "display_data", "metadata": metadata, "data": data}]}],
