@@ -129,7 +129,7 @@ def _thaw_layout(figure):
             pass
 
 
-def render_gallery(out_dir, names=None, dpi=200):
+def render_gallery(out_dir, names=None, dpi=200, log=None):
     """Render every registered figure to ``out_dir/<name>.png``.
 
     Parameters
@@ -140,6 +140,9 @@ def render_gallery(out_dir, names=None, dpi=200):
         Render only these entries (default: all of :data:`GALLERY`).
     dpi : int
         Resolution of the PNGs.
+    log : callable, optional
+        Receives one line per figure as it is written or fails
+        (:class:`course.notebook_tools.Progress`): ``[3/40] bezier-explorer 1 s``.
 
     Returns
     -------
@@ -161,8 +164,11 @@ def render_gallery(out_dir, names=None, dpi=200):
     figures; the backend is left as it is (use Agg for a headless run, as
     :func:`main_gallery` does).
     """
+    import time
+
     import matplotlib.pyplot as plt
 
+    from course.notebook_tools import Progress
     from course.plotting.axes import fit_figure_height
     from course.plotting.describe import description
 
@@ -178,8 +184,10 @@ def render_gallery(out_dir, names=None, dpi=200):
                              f"(known: {sorted(known)})")
         entries = [entry for entry in entries if entry.name in wanted]
     paths, failures = [], []
+    progress = Progress(len(entries), log or (lambda line: None))
     for entry in entries:
         before = set(plt.get_fignums())
+        started = time.monotonic()
         try:
             figure = _figure_of(entry.function(), entry.name)
             _thaw_layout(figure)
@@ -189,8 +197,10 @@ def render_gallery(out_dir, names=None, dpi=200):
             figure.savefig(path, dpi=dpi, facecolor="white", bbox_inches="tight",
                            metadata={"Title": entry.title, "Description": description(figure)})
             paths.append(path)
+            progress.done(entry.name, time.monotonic() - started)
         except Exception as error:  # noqa: BLE001 - reported together below
             failures.append((entry.name, error))
+            progress.failed(entry.name, error)
         finally:
             for number in set(plt.get_fignums()) - before:
                 plt.close(number)
@@ -222,7 +232,8 @@ def main_gallery(argv=None):
             print(f"{entry.name:<28} {entry.title}")
         return 0
     try:
-        paths = render_gallery(args.out, names=args.only, dpi=args.dpi)
+        paths = render_gallery(args.out, names=args.only, dpi=args.dpi,
+                               log=lambda line: print(line, file=sys.stderr, flush=True))
     except ValueError as error:
         parser.error(str(error))
     except GalleryError as error:

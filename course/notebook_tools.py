@@ -8,11 +8,19 @@ stored output (and the execution count nbval needs to treat them as run), so tha
 ``python -m course strip-outputs [--execute] NOTEBOOK...`` applies this to files;
 ``--execute`` first runs each notebook in a fresh kernel (nbclient) so the checked cells'
 outputs are fresh.
+
+The long builds (the book, the slides, the gallery) share two things from here:
+:func:`execute`, which keeps a kernel's own warnings out of the terminal, and
+:class:`Progress`, which says where a build is, one line per lesson or figure.
 """
 
 import argparse
+import os
 import pathlib
+import re
 import sys
+import tempfile
+import threading
 
 #: The marker nbval looks for (``--nbval-lax`` checks only these cells).
 CHECK_MARKER = "# NBVAL_CHECK_OUTPUT"
@@ -55,27 +63,98 @@ def unstripped_cells(notebook):
     ]
 
 
-def execute(notebook, path, timeout=120):
+#: What a kernel writes to its own stderr that tells the person running a build nothing:
+#: ipykernel's warning that it talks over TCP without encryption (nbclient's transport, on
+#: the loopback interface of this machine) and debugpy's about frozen modules (no debugger
+#: is attached to a build).
+KERNEL_NOISE = re.compile(
+    r"Kernel is running over TCP without encryption"
+    r"|^\s*(?:\d+\.\d+s - )?(?:Debugger warning:|make the debugger miss breakpoints|"
+    r"to python to disable frozen modules|Note: Debugging will proceed)"
+    r"|^\s*$")
+
+
+def kernel_messages(text):
+    """The lines of a kernel's stderr worth showing: all but :data:`KERNEL_NOISE`."""
+    return [line for line in text.splitlines() if not KERNEL_NOISE.search(line)]
+
+
+def _to_stderr(line):
+    print(line, file=sys.stderr, flush=True)
+
+
+def execute(notebook, path, timeout=120, log=None):
     """Run ``notebook`` top to bottom in a fresh kernel of this Python, in its folder.
 
     Nobody can click in a notebook run this way, so the kernel gets ``COURSE_PREDICT=reveal``
     (unless it is set already): every ``course.widgets.predict`` shows its answer at once,
     and the figures it reveals reach the slides and pages made from the run.
-    """
-    import os
 
+    The kernel's own stderr (its log, not the cells' output, which stays in the notebook) is
+    held back; once the kernel has stopped, its lines that are not :data:`KERNEL_NOISE` are
+    passed to ``log`` (default: this process's stderr) as ``<notebook>: kernel: <line>``.
+    A cell that raises still raises here (nbclient's ``CellExecutionError``).
+    """
     from nbclient import NotebookClient
 
+    path = pathlib.Path(path)
     client = NotebookClient(notebook, timeout=timeout, kernel_name="python3",
-                            resources={"metadata": {"path": str(pathlib.Path(path).parent)}})
-    before = os.environ.get("COURSE_PREDICT")
-    os.environ.setdefault("COURSE_PREDICT", "reveal")     # inherited by the kernel
-    try:
-        client.execute()
-    finally:
-        if before is None:
-            os.environ.pop("COURSE_PREDICT", None)
+                            resources={"metadata": {"path": str(path.parent)}})
+    env = dict(os.environ, PYDEVD_DISABLE_FILE_VALIDATION="1")
+    env.setdefault("COURSE_PREDICT", "reveal")
+    with tempfile.TemporaryFile() as held:
+        try:
+            client.execute(env=env, stderr=held)
+        finally:
+            held.seek(0)
+            for line in kernel_messages(held.read().decode("utf-8", "replace")):
+                (log or _to_stderr)(f"{path.stem}: kernel: {line}")
     return notebook
+
+
+class Progress:
+    """Say where a long build is, one line per lesson or figure.
+
+    ``[3/14] 02-natural-splines 14 s`` when an item has been built, ``[3/14]
+    02-natural-splines cached`` when it came from a cache, ``[3/14] name failed: why`` when
+    it could not be built. Items are counted as they finish, so the first number says how
+    far the build has got whatever order parallel jobs finish in. Safe to call from several
+    threads.
+
+    Parameters
+    ----------
+    total : int
+        How many items the build has.
+    log : callable, optional
+        Receives each line (default: printed to stderr at once).
+    """
+
+    def __init__(self, total, log=None):
+        if isinstance(total, bool) or not isinstance(total, int) or total < 0:
+            raise ValueError(f"total must be a whole number of items, at least 0; got {total!r}")
+        self.total = total
+        self.count = 0
+        self._log = log or _to_stderr
+        self._lock = threading.Lock()
+
+    def _line(self, name, what):
+        with self._lock:
+            self.count += 1
+            line = f"[{self.count}/{self.total}] {name} {what}"
+            self._log(line)
+        return line
+
+    def done(self, name, seconds):
+        """Report ``name`` built in ``seconds``; return the line."""
+        return self._line(name, f"{seconds:.0f} s")
+
+    def cached(self, name):
+        """Report ``name`` taken from a cache; return the line."""
+        return self._line(name, "cached")
+
+    def failed(self, name, error):
+        """Report ``name`` not built because of ``error``; return the line."""
+        return self._line(name, f"failed: {type(error).__name__}: {error}")
 
 
 def main_strip_outputs(argv=None):

@@ -308,15 +308,18 @@ def build_decks(paths, out_dir, execute=False, reveal_prefix=None, timeout=180, 
                 log=None):
     """Build several decks, running up to ``jobs`` notebooks at once; return their paths.
 
-    ``log``, if given, receives one line per deck as it is written:
-    ``[3/14] 02-natural-splines 14 s``.
+    ``log``, if given, receives one line per deck as it is written
+    (:class:`course.notebook_tools.Progress`): ``[3/14] 02-natural-splines 14 s``.
     """
     import time
     from concurrent.futures import ThreadPoolExecutor, as_completed
 
+    from course.notebook_tools import Progress
+
     if reveal_prefix is not None and not _is_url(reveal_prefix):
         check_reveal_prefix(reveal_prefix)
     paths = list(paths)
+    progress = Progress(len(paths), log or (lambda line: None))
 
     def one(name):
         started = time.monotonic()
@@ -330,8 +333,7 @@ def build_decks(paths, out_dir, execute=False, reveal_prefix=None, timeout=180, 
         for future in as_completed(futures):
             k = futures[future]
             decks[k], seconds = future.result()
-            if log is not None:
-                log(f"[{k + 1}/{len(paths)}] {pathlib.Path(paths[k]).stem} {seconds:.0f} s")
+            progress.done(pathlib.Path(paths[k]).stem, seconds)
         return decks
 
 

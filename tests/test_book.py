@@ -298,7 +298,7 @@ def test_executed_lessons_prunes_old_keys_after_a_build_from_the_cache(tmp_path)
     assert not any(p.exists() for p in stale)
     assert sorted(p.name for p in cache.iterdir()) == sorted(
         f"{p.stem}-{cache_key(p)}.ipynb" for p in lessons)
-    assert logs == ["[1/2] 01-a (cached)", "[2/2] 02-b (cached)",
+    assert logs == ["[1/2] 01-a cached", "[2/2] 02-b cached",
                     f"pruned 2 old cache entries from {cache}"]
 
 

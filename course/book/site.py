@@ -125,44 +125,10 @@ def execute_lesson(path, timeout=300):
     return json.loads(nbformat.writes(notebook))
 
 
-#: What a kernel prints that tells a student nothing (the loopback TCP transport the
-#: notebook runner uses is private to this machine).
-_KERNEL_NOISE = re.compile(r"Kernel is running over TCP without encryption|"
-                           r"Use IPC transport or launch with kernel manager-provisioned|"
-                           r"^\s*$")
-
-
-class quiet_kernels:
-    """Within the block, the kernels' own warnings (written to the inherited stderr) are
-    held back; whatever else they wrote is passed on at the end."""
-
-    def __enter__(self):
-        import tempfile
-
-        sys.stderr.flush()
-        self._held = tempfile.TemporaryFile()
-        self._saved = os.dup(2)
-        os.dup2(self._held.fileno(), 2)
-        return self
-
-    def __exit__(self, *exc):
-        sys.stderr.flush()
-        os.dup2(self._saved, 2)
-        os.close(self._saved)
-        self._held.seek(0)
-        text = self._held.read().decode("utf-8", "replace")
-        self._held.close()
-        for line in text.splitlines():
-            if not _KERNEL_NOISE.search(line):
-                print(line, file=sys.stderr)
-        return False
-
-
 def _execute_to(args):
     path, target = args
     started = time.monotonic()
-    with quiet_kernels():
-        notebook = execute_lesson(path)
+    notebook = execute_lesson(path)
     target = pathlib.Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     partial = target.with_suffix(".partial")
@@ -220,21 +186,22 @@ def executed_lessons(paths, cache_dir=CACHE_DIR, jobs=2, log=print):
     Once every lesson's entry is in the cache, the lessons' stale entries are pruned
     (:func:`prune_cache`).
     """
+    from course.notebook_tools import Progress
+
     cache_dir = pathlib.Path(cache_dir)
     targets = {path: cache_dir / f"{path.stem}-{cache_key(path)}.ipynb" for path in paths}
     todo = [(str(p), str(t)) for p, t in targets.items() if not t.is_file()]
-    total = len(targets)
-    order = {str(p): k for k, p in enumerate(targets, 1)}
+    progress = Progress(len(targets), log)
     for path, target in targets.items():
         if target.is_file():
-            log(f"[{order[str(path)]}/{total}] {path.stem} (cached)")
+            progress.cached(path.stem)
     if todo:
         log(f"running {len(todo)} lesson(s) ({len(paths) - len(todo)} from the cache), "
             f"{jobs} at a time")
 
-        def progress(done):
+        def report(done):
             name, seconds = done
-            log(f"[{order[name]}/{total}] {pathlib.Path(name).stem} {seconds:.0f} s")
+            progress.done(pathlib.Path(name).stem, seconds)
 
         if jobs > 1 and len(todo) > 1:
             import multiprocessing
@@ -243,10 +210,10 @@ def executed_lessons(paths, cache_dir=CACHE_DIR, jobs=2, log=print):
             with concurrent.futures.ProcessPoolExecutor(jobs, mp_context=context) as pool:
                 for future in concurrent.futures.as_completed(
                         [pool.submit(_execute_to, item) for item in todo]):
-                    progress(future.result())
+                    report(future.result())
         else:
             for item in todo:
-                progress(_execute_to(item))
+                report(_execute_to(item))
     executed = {path: json.loads(target.read_text(encoding="utf-8"))
                 for path, target in targets.items()}
     removed = prune_cache(cache_dir, targets.values())
