@@ -387,3 +387,49 @@ def test_details_on_one_line_are_opened_so_their_formulas_are_markdown():
                                   "   $n + 1$ knots,\n   so $d$.\n\n   </details>\n2. Next")
     spaced = "<details><summary>Model answer</summary>\n\n```python\nx = 1\n```\n\n</details>"
     assert open_details(spaced) == spaced
+
+
+# --------------------------------------------------------------------------- the print page
+
+def _built_page(path, body, head='<link rel="stylesheet" href="_static/book.css">'):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"<html><head><title>x</title>{head}</head><body>"
+                    f'<article class="bd-article" role="main">{body}</article></body></html>',
+                    encoding="utf-8")
+
+
+def test_the_print_page_joins_every_page_in_order_and_keeps_figures_whole(tmp_path):
+    from course.book.printing import PRINT_CSS, PrintError, page_order, print_page
+
+    site = tmp_path / "site"
+    _built_page(site / "index.html", '<h1>The course</h1><img src="_static/logo.png" alt="x">')
+    for kind, stem in (("notebooks", "01-a"), ("notebooks", "02-b"), ("exercises", "01-e")):
+        _built_page(site / kind / f"{stem}.html",
+                    f'<h1>{stem}<a class="headerlink" href="#t">#</a></h1>'
+                    f'<figure class="course-figure"><img src="../_static/figures/{stem}.png" '
+                    f'alt="a curve"></figure>', head='<link href="../_static/book.css">')
+    _built_page(site / "glossary.html", "<h1>Glossary</h1>")
+    assert page_order(site, ["02-b", "01-a", "03-missing"], ["01-e"]) == [
+        "index.html", "notebooks/02-b.html", "notebooks/01-a.html", "exercises/01-e.html",
+        "glossary.html"]
+    printed = print_page(site, ["01-a", "02-b"], ["01-e"]).read_text(encoding="utf-8")
+    assert re.findall(r'data-page="([^"]+)"', printed) == [
+        "index.html", "notebooks/01-a.html", "notebooks/02-b.html", "exercises/01-e.html",
+        "glossary.html"]
+    assert 'class="headerlink"' not in printed
+    assert 'src="../_static/logo.png"' in printed                    # from the site's root
+    assert 'src="../_static/figures/01-a.png"' in printed            # already one level down
+    # Each page starts a sheet; figures, pictures and static explorers are never split,
+    # and no picture is taller than a sheet (it would be split whatever the rule says).
+    rules = {}
+    for selectors, body in re.findall(r"([^{}]+)\{([^}]*)\}",
+                                      re.sub(r"/\*.*?\*/", "", PRINT_CSS, flags=re.S)):
+        for selector in selectors.split(","):
+            rules[selector.strip()] = rules.get(selector.strip(), "") + body
+    for selector in ("figure", "img", ".static-explorer", 'mjx-container[display="true"]'):
+        assert "break-inside: avoid" in rules[selector], selector
+    assert "break-before: page" in rules[".print-page"]
+    assert re.search(r"max-height:\s*2[0-4]\dmm", PRINT_CSS)  # under A4's 297 mm less margins
+    assert '<style media="print">' in printed
+    with pytest.raises(PrintError, match="no built pages to print"):
+        print_page(tmp_path / "empty", ["01-a"], [])

@@ -38,6 +38,8 @@ h1, h2, h3, h4 { break-after: avoid; page-break-after: avoid; }
    ("what thechapter"); a preserved space survives the line break. */
 h1, h2, h3 { white-space: pre-wrap; }
 img { max-width: 100% !important; height: auto !important; }
+/* A picture taller than a sheet would be split whatever break-inside says. */
+img { max-height: 230mm; object-fit: contain; }
 .static-explorer-control, .static-explorer-note, .headerlink, .copybtn,
 .toggle-details__summary + *:not(details) { display: none !important; }
 a { color: inherit; text-decoration: underline; }

@@ -172,10 +172,15 @@ def test_every_page_of_the_site_has_no_axe_violation(small_build, browser, axe_s
     assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
 
 
-def test_every_image_of_the_site_has_a_description(small_build, browser):
+def test_every_image_of_the_site_and_of_its_print_has_a_description(small_build, browser):
+    from course.book.printing import print_page
+
     site_url, site, _, _ = small_build
+    lessons = sorted(p.stem for p in (site / "notebooks").glob("*.html"))
+    exercises = sorted(p.stem for p in (site / "exercises").glob("*.html"))
+    printed = print_page(site, lessons, exercises).relative_to(site).as_posix()
     problems, images = [], 0
-    for name in _pages(site):
+    for name in [*_pages(site), printed]:
         page = _open(browser, f"{site_url}/{name}")
         try:
             for image in page.evaluate(IMAGES):
@@ -185,7 +190,7 @@ def test_every_image_of_the_site_has_a_description(small_build, browser):
                     problems.append(f"{name}: {image['src']}: {why}")
         finally:
             page.close()
-    assert images >= 5, "the executed lessons show figures"
+    assert images >= 10, "the executed lessons show figures, on their pages and in print"
     assert not problems, "\n".join(problems[:20])
 
 
@@ -233,8 +238,36 @@ def _squeeze(text):
     return re.sub(r"[\s\u00ad]+", "", text)
 
 
+#: Every element of the print page that is a figure or holds one, with its computed
+#: ``break-inside`` under print media (the rule that keeps a page break out of it).
+FIGURE_BREAKS = """() => [...document.querySelectorAll(
+        'figure, img, .static-explorer, mjx-container[display="true"]')]
+    .map(e => ({what: e.tagName + '.' + [...e.classList].join('.'),
+                breakInside: getComputedStyle(e).breakInside}))"""
+
+
+def _solution_lines(stem):
+    """Squeezed lines of the solution code of exercise ``stem`` that its exercise lacks."""
+    import json
+
+    solution = ROOT / "solutions" / f"{stem}.ipynb"
+    exercise = _squeeze((ROOT / "exercises" / f"{stem}.ipynb").read_text("utf-8"))
+    lines, inside = [], False
+    for cell in json.loads(solution.read_text("utf-8"))["cells"]:
+        text = cell["source"]
+        for line in ("".join(text) if isinstance(text, list) else text).splitlines():
+            if "BEGIN SOLUTION" in line or "END SOLUTION" in line:
+                inside = "BEGIN" in line
+            elif inside and len(_squeeze(line)) >= 24 and _squeeze(line) not in exercise:
+                lines.append(_squeeze(line))
+    return lines
+
+
 def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, browser,
                                                                  tmp_path):
+    """Page count, outline, every lesson's and exercise's title, the glossary, no solution
+    and no figure split by a page break, in the PDF ``python -m course book --pdf`` writes."""
+    import hashlib
     import json
 
     try:
@@ -248,21 +281,68 @@ def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, brow
     _, site, _, _ = small_build
     lessons = sorted(p.stem for p in (site / "notebooks").glob("*.html"))
     exercises = sorted(p.stem for p in (site / "exercises").glob("*.html"))
+    assert lessons == sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb")
+                             if p.stem in lessons) and exercises, (lessons, exercises)
     pdf = print_pdf(site, lessons, exercises, target=tmp_path / "course.pdf",
                     browser=browser)
     reader = pypdf.PdfReader(str(pdf))
     pages = page_order(site, lessons, exercises)
-    assert len(reader.pages) >= len(pages) + 2 * len(lessons), "a page or more per lesson"
-    top = [item.title for item in reader.outline if not isinstance(item, list)]
-    assert len(top) == len(pages), top
-    text = _squeeze("".join(page.extract_text() for page in reader.pages))
-    for stem in lessons:
-        notebook = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text("utf-8"))
-        heading = title(notebook, stem)
-        assert _squeeze(heading) in text, f"{heading!r} is not in the PDF's text"
-        assert " ".join(heading.split()) in [" ".join(entry.split()) for entry in top], \
-            (heading, top)
-    assert "BEGINSOLUTION" not in text
+    assert pages[-1] == "glossary.html" and len(pages) == 2 + len(lessons) + len(exercises)
+
+    # The outline: one top-level bookmark per page of the book, each on a new sheet.
+    top = [item for item in reader.outline if not isinstance(item, list)]
+    assert len(top) == len(pages), [item.title for item in top]
+    starts = [reader.get_destination_page_number(item) for item in top]
+    assert starts[0] == 0 and starts == sorted(set(starts)), starts
+    assert len(reader.pages) > starts[-1]
+    sheets = dict(zip(pages, (b - a for a, b in zip(starts, starts[1:] + [len(reader.pages)]))))
+    assert all(sheets[f"notebooks/{stem}.html"] >= 2 for stem in lessons), sheets
+    texts = [_squeeze(page.extract_text()) for page in reader.pages]
+    text = "".join(texts)
+    titles = [" ".join(item.title.split()) for item in top]
+
+    def section(name):
+        k = pages.index(name)
+        return "".join(texts[starts[k]:starts[k] + sheets[name]])
+
+    for kind, stems in (("notebooks", lessons), ("exercises", exercises)):
+        for stem in stems:
+            notebook = json.loads((ROOT / kind / f"{stem}.ipynb").read_text("utf-8"))
+            heading = title(notebook, stem)
+            assert _squeeze(heading) in section(f"{kind}/{stem}.html"), \
+                f"{heading!r} is not on the pages of {kind}/{stem}"
+            assert " ".join(heading.split()) in titles, (heading, titles)
+    assert titles[-1].startswith("Glossary") and len(section("glossary.html")) > 500
+
+    # The exercises come without their solutions.
+    assert "BEGINSOLUTION" not in text and "ENDSOLUTION" not in text
+    for stem in exercises:
+        shown = section(f"exercises/{stem}.html")
+        leaked = [line for line in _solution_lines(stem) if line in shown]
+        assert not leaked, f"exercises/{stem}: solution code in the PDF: {leaked[:3]}"
+
+    # No page break splits a figure: the print style keeps each whole, and no picture is
+    # drawn on two sheets in a row (the two halves of a split one).
+    page = browser.new_page()
+    try:
+        page.emulate_media(media="print")
+        page.goto((site / "print" / "index.html").as_uri(), wait_until="load",
+                  timeout=LOAD_TIMEOUT)
+        _wait_typeset(page)
+        figures = page.evaluate(FIGURE_BREAKS)
+    finally:
+        page.close()
+    assert sum(f["what"].startswith("IMG") for f in figures) >= 5, figures
+    split = sorted({f["what"] for f in figures if f["breakInside"] != "avoid"})
+    assert not split, f"a page break may split {split}"
+    seen = {}
+    for k, sheet in enumerate(reader.pages):
+        for image in sheet.images:
+            digest = hashlib.sha256(image.data).hexdigest()
+            if seen.get(digest) == k - 1:
+                raise AssertionError(f"a picture ({image.name}) runs from sheet {k} to {k + 1}")
+            seen[digest] = k
+    assert seen, "the PDF shows the executed lessons' figures"
 
 
 # ----------------------------------------------------------------------------- keyboard
