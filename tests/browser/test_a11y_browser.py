@@ -124,9 +124,10 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
 
 
 def _pages(site):
+    """Every page of the website (the index of terms too; not the page the PDF is printed
+    from, which the image test reads on its own)."""
     return sorted(str(p.relative_to(site)) for p in site.rglob("*.html")
-                  if p.name not in ("genindex.html",) and "_static" not in p.parts
-                  and "print" not in p.parts)
+                  if "_static" not in p.parts and "print" not in p.parts)
 
 
 def _open(browser, url):
@@ -234,8 +235,11 @@ def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
 
 
 def _squeeze(text):
-    """Text without spaces or soft hyphens: PDF text and outlines join wrapped lines."""
-    return re.sub(r"[\s\u00ad]+", "", text)
+    """Text without spaces or soft hyphens, ligatures spelt out (NFKC: the PDF's "ﬁ" is
+    "fi"): PDF text and outlines join wrapped lines."""
+    import unicodedata
+
+    return re.sub(r"[\s\u00ad]+", "", unicodedata.normalize("NFKC", text))
 
 
 #: Every element of the print page that is a figure or holds one, with its computed
@@ -250,12 +254,15 @@ def _solution_lines(stem):
     """Squeezed lines of the solution code of exercise ``stem`` that its exercise lacks."""
     import json
 
-    solution = ROOT / "solutions" / f"{stem}.ipynb"
-    exercise = _squeeze((ROOT / "exercises" / f"{stem}.ipynb").read_text("utf-8"))
+    def sources(kind):
+        cells = json.loads((ROOT / kind / f"{stem}.ipynb").read_text("utf-8"))["cells"]
+        return ["".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+                for c in cells]
+
+    exercise = _squeeze("".join(sources("exercises")))
     lines, inside = [], False
-    for cell in json.loads(solution.read_text("utf-8"))["cells"]:
-        text = cell["source"]
-        for line in ("".join(text) if isinstance(text, list) else text).splitlines():
+    for text in sources("solutions"):
+        for line in text.splitlines():
             if "BEGIN SOLUTION" in line or "END SOLUTION" in line:
                 inside = "BEGIN" in line
             elif inside and len(_squeeze(line)) >= 24 and _squeeze(line) not in exercise:
