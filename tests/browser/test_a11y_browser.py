@@ -1,13 +1,16 @@
 """Accessibility in Chromium: axe-core's WCAG 2.1 A/AA rules on every page and every slide,
 and a real description as the alternative text of every image.
 
-A small site (a Bézier lesson, the fractals lesson, the glossary, the landing page, search
-and one exercise page; ``COURSE_A11Y_ALL_LESSONS=1`` takes every lesson) is built with
-``execute=True`` (lessons come from ``build/book-cache`` when unchanged), and the same
-executed lessons are turned into decks by ``python -m course slides``, which copies
-reveal.js into the decks' folder. axe-core comes from the npm registry
-(``build/vendor/node_modules/axe-core``, beside reveal.js). Without Chromium, Playwright,
-the ``book`` extra, MathJax 3, reveal.js or axe-core the tests skip with the reason;
+A small site with one page of each kind (a Bézier lesson, the fractals lesson, one
+exercise page, the landing page, the glossary, search and the index of terms;
+``COURSE_A11Y_ALL_LESSONS=1`` takes every lesson) is built with ``execute=True`` (lessons
+come from ``build/book-cache`` when unchanged), and the same executed lessons are turned
+into decks by ``python -m course slides``, which copies reveal.js into the decks' folder.
+axe checks each slide of each deck in turn, with all its fragments shown; the image test
+reads the website, the decks and the page the PDF is printed from. axe-core comes from the
+npm registry (``build/vendor/node_modules/axe-core``, beside reveal.js). Without Chromium,
+Playwright, the ``book`` extra, MathJax 3, reveal.js or axe-core the tests skip with the
+reason;
 ``COURSE_REQUIRE_BROWSER=1`` (CI) makes that a failure.
 """
 
@@ -21,7 +24,8 @@ from tests.browser.conftest import REVEAL_DIR, ROOT, serve, unavailable
 
 AXE = REVEAL_DIR.parent / "axe-core" / "axe.min.js"
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-SMALL = ("04-bezier-curves", "11-fractals")
+#: The small site's lessons, by name without their number (lessons get renumbered).
+SMALL = ("bezier-curves", "fractals")
 LOAD_TIMEOUT = 30_000
 TYPESET_TIMEOUT = 30_000
 
@@ -101,7 +105,8 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
     (root / "notebooks").mkdir(parents=True)
     (root / "exercises").mkdir()
     chosen = LESSONS if os.environ.get("COURSE_A11Y_ALL_LESSONS") == "1" else [
-        p for p in LESSONS if p.stem in SMALL]
+        p for p in LESSONS if p.stem.split("-", 1)[-1] in SMALL]
+    assert len(chosen) >= len(SMALL), f"no lesson named {SMALL} in {ROOT / 'notebooks'}"
     for path in chosen:
         shutil.copy2(path, root / "notebooks" / path.name)
     exercise = sorted((ROOT / "exercises").glob("*.ipynb"))[0]
