@@ -10,8 +10,7 @@ axe checks each slide of each deck in turn, with all its fragments shown; the im
 reads the website, the decks and the page the PDF is printed from. axe-core comes from the
 npm registry (``build/vendor/node_modules/axe-core``, beside reveal.js). Without Chromium,
 Playwright, the ``book`` extra, MathJax 3, reveal.js or axe-core the tests skip with the
-reason;
-``COURSE_REQUIRE_BROWSER=1`` (CI) makes that a failure.
+reason; ``COURSE_REQUIRE_BROWSER=1`` (CI) makes that a failure.
 """
 
 import html
