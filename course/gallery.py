@@ -24,12 +24,14 @@ import argparse
 import pathlib
 import re
 import sys
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from course.examples import EXAMPLE_POINTS, EXAMPLE_POINTS_3D, EXAMPLE_POINTS_BSPLINE
+from course.notebook_tools import Progress
 
 __all__ = ["GALLERY", "GalleryEntry", "GalleryError", "main_gallery", "register",
            "render_gallery"]
@@ -164,11 +166,8 @@ def render_gallery(out_dir, names=None, dpi=200, log=None):
     figures; the backend is left as it is (use Agg for a headless run, as
     :func:`main_gallery` does).
     """
-    import time
-
     import matplotlib.pyplot as plt
 
-    from course.notebook_tools import Progress
     from course.plotting.axes import fit_figure_height
     from course.plotting.describe import description
 
