@@ -23,8 +23,7 @@ from tests.browser.conftest import REVEAL_DIR, ROOT, serve, unavailable
 
 AXE = REVEAL_DIR.parent / "axe-core" / "axe.min.js"
 LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-#: The small site's lessons, by name without their number (lessons get renumbered).
-SMALL = ("bezier-curves", "fractals")
+SMALL = ("04-bezier-curves", "11-fractals")
 LOAD_TIMEOUT = 30_000
 TYPESET_TIMEOUT = 30_000
 
@@ -103,9 +102,12 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
     root = base / "course"
     (root / "notebooks").mkdir(parents=True)
     (root / "exercises").mkdir()
+    # The small site's lessons are found by name without their number (lessons get
+    # renumbered); one not found is a failure, not a smaller site.
+    small = {stem.split("-", 1)[-1] for stem in SMALL}
     chosen = LESSONS if os.environ.get("COURSE_A11Y_ALL_LESSONS") == "1" else [
-        p for p in LESSONS if p.stem.split("-", 1)[-1] in SMALL]
-    assert len(chosen) >= len(SMALL), f"no lesson named {SMALL} in {ROOT / 'notebooks'}"
+        p for p in LESSONS if p.stem.split("-", 1)[-1] in small]
+    assert len(chosen) >= len(small), f"no lesson named {sorted(small)} in {ROOT / 'notebooks'}"
     for path in chosen:
         shutil.copy2(path, root / "notebooks" / path.name)
     exercise = sorted((ROOT / "exercises").glob("*.ipynb"))[0]
