@@ -1,14 +1,16 @@
 """Accessibility in Chromium: axe-core's WCAG 2.1 A/AA rules on every page and every slide,
 and a real description as the alternative text of every image.
 
-A small site (a Bézier lesson, the fractals lesson, the glossary, the landing page, search
-and one exercise page; ``COURSE_A11Y_ALL_LESSONS=1`` takes every lesson) is built with
-``execute=True`` (lessons come from ``build/book-cache`` when unchanged), and the same
-executed lessons are turned into decks by ``python -m course slides``, which copies
-reveal.js into the decks' folder. axe-core comes from the npm registry
-(``build/vendor/node_modules/axe-core``, beside reveal.js). Without Chromium, Playwright,
-the ``book`` extra, MathJax 3, reveal.js or axe-core the tests skip with the reason;
-``COURSE_REQUIRE_BROWSER=1`` (CI) makes that a failure.
+A small site with one page of each kind (a Bézier lesson, the fractals lesson, one
+exercise page, the landing page, the glossary, search and the index of terms;
+``COURSE_A11Y_ALL_LESSONS=1`` takes every lesson) is built with ``execute=True`` (lessons
+come from ``build/book-cache`` when unchanged), and the same executed lessons are turned
+into decks by ``python -m course slides``, which copies reveal.js into the decks' folder.
+axe checks each slide of each deck in turn, with all its fragments shown; the image test
+reads the website, the decks and the page the PDF is printed from. axe-core comes from the
+npm registry (``build/vendor/node_modules/axe-core``, beside reveal.js). Without Chromium,
+Playwright, the ``book`` extra, MathJax 3, reveal.js or axe-core the tests skip with the
+reason; ``COURSE_REQUIRE_BROWSER=1`` (CI) makes that a failure.
 """
 
 import html
@@ -100,8 +102,12 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
     root = base / "course"
     (root / "notebooks").mkdir(parents=True)
     (root / "exercises").mkdir()
+    # The small site's lessons are found by name without their number (lessons get
+    # renumbered); one not found is a failure, not a smaller site.
+    small = {stem.split("-", 1)[-1] for stem in SMALL}
     chosen = LESSONS if os.environ.get("COURSE_A11Y_ALL_LESSONS") == "1" else [
-        p for p in LESSONS if p.stem in SMALL]
+        p for p in LESSONS if p.stem.split("-", 1)[-1] in small]
+    assert len(chosen) >= len(small), f"no lesson named {sorted(small)} in {ROOT / 'notebooks'}"
     for path in chosen:
         shutil.copy2(path, root / "notebooks" / path.name)
     exercise = sorted((ROOT / "exercises").glob("*.ipynb"))[0]
@@ -124,9 +130,10 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
 
 
 def _pages(site):
+    """Every page of the website (the index of terms too; not the page the PDF is printed
+    from, which the image test reads on its own)."""
     return sorted(str(p.relative_to(site)) for p in site.rglob("*.html")
-                  if p.name not in ("genindex.html",) and "_static" not in p.parts
-                  and "print" not in p.parts)
+                  if "_static" not in p.parts and "print" not in p.parts)
 
 
 def _open(browser, url):
@@ -172,10 +179,15 @@ def test_every_page_of_the_site_has_no_axe_violation(small_build, browser, axe_s
     assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
 
 
-def test_every_image_of_the_site_has_a_description(small_build, browser):
+def test_every_image_of_the_site_and_of_its_print_has_a_description(small_build, browser):
+    from course.book.printing import print_page
+
     site_url, site, _, _ = small_build
+    lessons = sorted(p.stem for p in (site / "notebooks").glob("*.html"))
+    exercises = sorted(p.stem for p in (site / "exercises").glob("*.html"))
+    printed = print_page(site, lessons, exercises).relative_to(site).as_posix()
     problems, images = [], 0
-    for name in _pages(site):
+    for name in [*_pages(site), printed]:
         page = _open(browser, f"{site_url}/{name}")
         try:
             for image in page.evaluate(IMAGES):
@@ -185,7 +197,7 @@ def test_every_image_of_the_site_has_a_description(small_build, browser):
                     problems.append(f"{name}: {image['src']}: {why}")
         finally:
             page.close()
-    assert images >= 5, "the executed lessons show figures"
+    assert images >= 10, "the executed lessons show figures, on their pages and in print"
     assert not problems, "\n".join(problems[:20])
 
 
@@ -229,12 +241,46 @@ def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
 
 
 def _squeeze(text):
-    """Text without spaces or soft hyphens: PDF text and outlines join wrapped lines."""
-    return re.sub(r"[\s\u00ad]+", "", text)
+    """Text without spaces or soft hyphens, ligatures spelt out (NFKC: the PDF's "ﬁ" is
+    "fi"): PDF text and outlines join wrapped lines."""
+    import unicodedata
+
+    return re.sub(r"[\s\u00ad]+", "", unicodedata.normalize("NFKC", text))
+
+
+#: Every element of the print page that is a figure or holds one, with its computed
+#: ``break-inside`` under print media (the rule that keeps a page break out of it).
+FIGURE_BREAKS = """() => [...document.querySelectorAll(
+        'figure, img, .static-explorer, mjx-container[display="true"]')]
+    .map(e => ({what: e.tagName + '.' + [...e.classList].join('.'),
+                breakInside: getComputedStyle(e).breakInside}))"""
+
+
+def _solution_lines(stem):
+    """Squeezed lines of the solution code of exercise ``stem`` that its exercise lacks."""
+    import json
+
+    def sources(kind):
+        cells = json.loads((ROOT / kind / f"{stem}.ipynb").read_text("utf-8"))["cells"]
+        return ["".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+                for c in cells]
+
+    exercise = _squeeze("".join(sources("exercises")))
+    lines, inside = [], False
+    for text in sources("solutions"):
+        for line in text.splitlines():
+            if "BEGIN SOLUTION" in line or "END SOLUTION" in line:
+                inside = "BEGIN" in line
+            elif inside and len(_squeeze(line)) >= 24 and _squeeze(line) not in exercise:
+                lines.append(_squeeze(line))
+    return lines
 
 
 def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, browser,
                                                                  tmp_path):
+    """Page count, outline, every lesson's and exercise's title, the glossary, no solution
+    and no figure split by a page break, in the PDF ``python -m course book --pdf`` writes."""
+    import hashlib
     import json
 
     try:
@@ -248,21 +294,68 @@ def test_the_course_prints_to_one_pdf_with_a_bookmark_per_page(small_build, brow
     _, site, _, _ = small_build
     lessons = sorted(p.stem for p in (site / "notebooks").glob("*.html"))
     exercises = sorted(p.stem for p in (site / "exercises").glob("*.html"))
+    assert lessons == sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb")
+                             if p.stem in lessons) and exercises, (lessons, exercises)
     pdf = print_pdf(site, lessons, exercises, target=tmp_path / "course.pdf",
                     browser=browser)
     reader = pypdf.PdfReader(str(pdf))
     pages = page_order(site, lessons, exercises)
-    assert len(reader.pages) >= len(pages) + 2 * len(lessons), "a page or more per lesson"
-    top = [item.title for item in reader.outline if not isinstance(item, list)]
-    assert len(top) == len(pages), top
-    text = _squeeze("".join(page.extract_text() for page in reader.pages))
-    for stem in lessons:
-        notebook = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text("utf-8"))
-        heading = title(notebook, stem)
-        assert _squeeze(heading) in text, f"{heading!r} is not in the PDF's text"
-        assert " ".join(heading.split()) in [" ".join(entry.split()) for entry in top], \
-            (heading, top)
-    assert "BEGINSOLUTION" not in text
+    assert pages[-1] == "glossary.html" and len(pages) == 2 + len(lessons) + len(exercises)
+
+    # The outline: one top-level bookmark per page of the book, each on a new sheet.
+    top = [item for item in reader.outline if not isinstance(item, list)]
+    assert len(top) == len(pages), [item.title for item in top]
+    starts = [reader.get_destination_page_number(item) for item in top]
+    assert starts[0] == 0 and starts == sorted(set(starts)), starts
+    assert len(reader.pages) > starts[-1]
+    sheets = dict(zip(pages, (b - a for a, b in zip(starts, starts[1:] + [len(reader.pages)]))))
+    assert all(sheets[f"notebooks/{stem}.html"] >= 2 for stem in lessons), sheets
+    texts = [_squeeze(page.extract_text()) for page in reader.pages]
+    text = "".join(texts)
+    titles = [" ".join(item.title.split()) for item in top]
+
+    def section(name):
+        k = pages.index(name)
+        return "".join(texts[starts[k]:starts[k] + sheets[name]])
+
+    for kind, stems in (("notebooks", lessons), ("exercises", exercises)):
+        for stem in stems:
+            notebook = json.loads((ROOT / kind / f"{stem}.ipynb").read_text("utf-8"))
+            heading = title(notebook, stem)
+            assert _squeeze(heading) in section(f"{kind}/{stem}.html"), \
+                f"{heading!r} is not on the pages of {kind}/{stem}"
+            assert " ".join(heading.split()) in titles, (heading, titles)
+    assert titles[-1].startswith("Glossary") and len(section("glossary.html")) > 500
+
+    # The exercises come without their solutions.
+    assert "BEGINSOLUTION" not in text and "ENDSOLUTION" not in text
+    for stem in exercises:
+        shown = section(f"exercises/{stem}.html")
+        leaked = [line for line in _solution_lines(stem) if line in shown]
+        assert not leaked, f"exercises/{stem}: solution code in the PDF: {leaked[:3]}"
+
+    # No page break splits a figure: the print style keeps each whole, and no picture is
+    # drawn on two sheets in a row (the two halves of a split one).
+    page = browser.new_page()
+    try:
+        page.emulate_media(media="print")
+        page.goto((site / "print" / "index.html").as_uri(), wait_until="load",
+                  timeout=LOAD_TIMEOUT)
+        _wait_typeset(page)
+        figures = page.evaluate(FIGURE_BREAKS)
+    finally:
+        page.close()
+    assert sum(f["what"].startswith("IMG") for f in figures) >= 5, figures
+    split = sorted({f["what"] for f in figures if f["breakInside"] != "avoid"})
+    assert not split, f"a page break may split {split}"
+    seen = {}
+    for k, sheet in enumerate(reader.pages):
+        for image in sheet.images:
+            digest = hashlib.sha256(image.data).hexdigest()
+            if seen.get(digest) == k - 1:
+                raise AssertionError(f"a picture ({image.name}) runs from sheet {k} to {k + 1}")
+            seen[digest] = k
+    assert seen, "the PDF shows the executed lessons' figures"
 
 
 # ----------------------------------------------------------------------------- keyboard
