@@ -20,6 +20,12 @@ from course.widgets.browser.explorers import (
     nurbs_explorer,
     svg_theme,
 )
+from course.widgets.browser.rational import (
+    KnotInsertionExplorer,
+    NURBSWeightsExplorer,
+    knot_insertion_explorer,
+    nurbs_weights_explorer,
+)
 
 #: Every browser-drawn explorer factory, by name (the gallery draws each one's picture).
 EXPLORERS = {
@@ -32,9 +38,12 @@ EXPLORERS = {
     "natural_spline_explorer": natural_spline_explorer,
     "join_explorer": join_explorer,
     "frame_explorer": frame_explorer,
+    "knot_insertion_explorer": knot_insertion_explorer,
 }
 
 __all__ = ["ESM", "EXPLORERS", "BSplineExplorer", "BezierExplorer", "CurveExplorer",
-           "bezier_explorer", "bspline_explorer", "catmull_rom_explorer", "frame_explorer",
+           "KnotInsertionExplorer", "NURBSWeightsExplorer", "bezier_explorer",
+           "bspline_explorer", "catmull_rom_explorer", "frame_explorer",
            "hermite_explorer", "interpolating_vs_approximating", "join_explorer",
-           "natural_spline_explorer", "nurbs_explorer", "svg_theme"]
+           "knot_insertion_explorer", "natural_spline_explorer", "nurbs_explorer",
+           "nurbs_weights_explorer", "svg_theme"]

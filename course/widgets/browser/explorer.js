@@ -148,6 +148,14 @@ function build(model, el) {
     stroke: roles.construction.color, "stroke-width": roles.curve.width * 0.8,
     "stroke-linecap": "round", "stroke-linejoin": "round" }, svg);
   let companionData = null;
+  // Points made from the control points by a matrix (model setting's "derived"): the refined
+  // control polygon of knot insertion, dashed, with a small square at each point.
+  const derivedPath = node("path", { class: "course-derived", fill: "none",
+    stroke: roles.construction.color, "stroke-width": roles.control_graph.width,
+    "stroke-dasharray": dashes(roles.control_graph, roles.control_graph.width) }, svg);
+  const derivedMarks = node("path", { class: "course-derived-points",
+    fill: roles.construction.color, stroke: "none" }, svg);
+  let derivedData = null;
   const levelGroup = node("g", { class: "course-levels" }, svg);
   const frameGroup = node("g", { class: "course-frame" }, svg);
   const pointGroup = node("g", { class: "course-points" }, svg);
@@ -455,6 +463,11 @@ function build(model, el) {
       parts.push(`At λ = ${lamValues[lamIndex].toFixed(2)} the construction ends at ` +
         `(${fmt(c[0])}, ${fmt(c[1])}).`);
     }
+    if (entry.derived) {
+      const q = multiply(entry.derived, points, new Float64Array(2 * entry.derived.length));
+      parts.push(`${model.get("derived_label")}: ` + entry.derived.map((_, j) =>
+        `Q${j} at (${fmt(q[2 * j])}, ${fmt(q[2 * j + 1])})`).join(", ") + ".");
+    }
     if (frameData) {
       parts.push(`At λ = ${frameData.lam.toFixed(2)} the curve is at ` +
         `(${fmt(frameData.point[0])}, ${fmt(frameData.point[1])}) with curvature ` +
@@ -482,6 +495,26 @@ function build(model, el) {
     span.setAttribute("d", d);
   }
 
+  function drawDerived(entry) {
+    if (!entry.derived) {
+      derivedPath.setAttribute("d", "");
+      derivedMarks.setAttribute("d", "");
+      derivedData = null;
+      return;
+    }
+    const m = entry.derived.length;
+    if (!derivedData || derivedData.length !== 2 * m) derivedData = new Float64Array(2 * m);
+    multiply(entry.derived, points, derivedData);
+    derivedPath.setAttribute("d", pathOf(derivedData, m));
+    derivedPath.setAttribute("data-points", derivedData.join(" "));
+    let d = "";
+    for (let j = 0; j < m; j++) {
+      d += `M${(sx(derivedData[2 * j]) - 3).toFixed(2)},${(sy(derivedData[2 * j + 1]) - 3)
+        .toFixed(2)}h6v6h-6z`;
+    }
+    derivedMarks.setAttribute("d", d);
+  }
+
   function draw() {
     const entry = model.get("settings")[setting];
     const count = entry.curve.length;
@@ -498,6 +531,7 @@ function build(model, el) {
       companionPath.setAttribute("d", pathOf(companionData, m));
       companionPath.setAttribute("data-curve", companionData.join(" "));
     }
+    drawDerived(entry);
     drawSpan(entry, count);
     drawComb(entry, count);
     drawLevels(entry);
@@ -652,6 +686,7 @@ function build(model, el) {
   root.courseExplorer = {
     curve: () => Array.from(curveData),
     companion: () => (companionData ? Array.from(companionData) : null),
+    derived: () => (derivedData ? Array.from(derivedData) : null),
     points: () => points.map((p) => [p[0], p[1]]),
     comb: () => (combData ? Array.from(combData) : null),
     frame: () => frameData,

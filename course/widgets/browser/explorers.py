@@ -39,7 +39,12 @@ from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
 from course.continuity import join_continuity
 from course.hermite import HermiteSpline, cardinal_tangents
-from course.linear_maps import construction_matrices, curve_matrices, sample_parameters
+from course.linear_maps import (
+    construction_matrices,
+    curve_matrices,
+    linear_map,
+    sample_parameters,
+)
 from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
@@ -170,6 +175,12 @@ class CurveExplorer(anywidget.AnyWidget):
         A second curve of the same points, drawn with the first in the colour of the
         construction (an approximating curve beside an interpolating one); its matrix is
         sent with each setting's.
+    derived : dict, optional
+        Setting name -> a function of the points ``(n+1, 2)`` returning other points that
+        are linear in them (knot insertion's refined control points Q = A P); the matrix A
+        is sent with that setting's and the page draws A P as a dashed polygon.
+    derived_label : str, optional
+        What the derived points are, for the caption ("refined control points").
     lam : float, optional
         Where de Casteljau's construction starts (the nearest of λ = 0, 0.01, ..., 1).
     ghost : bool, optional
@@ -223,11 +234,12 @@ class CurveExplorer(anywidget.AnyWidget):
     ghost = traitlets.Bool(False).tag(sync=True)
     local_control = traitlets.Bool(False).tag(sync=True)
     resizable = traitlets.Bool(False).tag(sync=True)
+    derived_label = traitlets.Unicode("derived points").tag(sync=True)
 
     def __init__(self, builds, points, *, title, description, labels=None, segments=None,
                  setting_label="setting", samples=200, comb=False, casteljau=False,
                  kind="curve", start=None, handles=0, status=None, frame=False,
-                 parameters=None, lam=0.5, companion=None, **kwargs):
+                 parameters=None, lam=0.5, companion=None, derived=None, **kwargs):
         points = _as_rows(points)
         n_points = len(points)
         if not builds:
@@ -238,6 +250,7 @@ class CurveExplorer(anywidget.AnyWidget):
         self._nus = (0, 1, 2) if comb or frame else (0,)
         self._parameters = parameters
         self._companion = companion
+        self._derived = dict(derived or {})
         settings = self._make_settings(n_points)
         lam_values = ([float(v) for v in sample_parameters((0.0, 1.0), LAM_COUNT)]
                       if casteljau else [])
@@ -272,6 +285,8 @@ class CurveExplorer(anywidget.AnyWidget):
             if self._companion is not None:
                 entry["companion"] = _rows(curve_matrices(self._companion, n_points,
                                                           samples=self._samples)[1][0])
+            if name in self._derived:
+                entry["derived"] = _rows(linear_map(self._derived[name], n_points))
             if len(self._nus) > 1:
                 entry["d1"], entry["d2"] = _rows(matrices[1]), _rows(matrices[2])
             if len(self._nus) > 1:
@@ -291,7 +306,7 @@ class CurveExplorer(anywidget.AnyWidget):
     def _view(points, settings):
         """A view box holding the points and every setting's curve, with room to drag."""
         boxes = [points] + [np.asarray(e[key]) @ points for e in settings.values()
-                            for key in ("curve", "companion") if key in e]
+                            for key in ("curve", "companion", "derived") if key in e]
         xy = np.concatenate(boxes)
         lo, hi = xy.min(axis=0), xy.max(axis=0)
         span = max(float(np.max(hi - lo)), 1e-9)
@@ -346,6 +361,12 @@ class CurveExplorer(anywidget.AnyWidget):
         return np.array(entry["companion"]) @ np.array(self.points) \
             if "companion" in entry else None
 
+    def derived_points(self):
+        """The derived points A P of the current setting (shape ``(k, 2)``), or None."""
+        entry = self.settings[self.setting]
+        return np.array(entry["derived"]) @ np.array(self.points) \
+            if "derived" in entry else None
+
     def state(self):
         """The explorer's state as plain data (for grading and saving).
 
@@ -382,6 +403,10 @@ class CurveExplorer(anywidget.AnyWidget):
             last = np.array(self.settings[self.setting]["levels"][self.lam_index][-1]) @ points
             parts.append(f"At λ = {self.lam_values[self.lam_index]:.2f} the construction ends "
                          f"at ({_fmt(last[0, 0])}, {_fmt(last[0, 1])}).")
+        derived = self.derived_points()
+        if derived is not None:
+            parts.append(f"{self.derived_label}: " + ", ".join(
+                f"Q{j} at ({_fmt(x)}, {_fmt(y)})" for j, (x, y) in enumerate(derived)) + ".")
         if self.frame:
             j = self.frame_index
             c, d1, d2 = (self.matrix(nu)[j] @ points for nu in (0, 1, 2))

@@ -106,6 +106,10 @@ def static_figure(explorer):
     if companion is not None:
         ax.plot(*companion.T, **style("curve", color=style("construction")["color"],
                                       linewidth=0.8 * style("curve")["linewidth"]))
+    derived = explorer.derived_points()
+    if derived is not None:
+        ax.plot(*derived.T, **style("control_graph", color=style("construction")["color"]))
+        ax.plot(*derived.T, "s", color=style("construction")["color"], markersize=4)
     for a, b in explorer.segments:
         ax.plot(*points[[a, b]].T, **style("control_graph"))
     if explorer.lam_values:
