@@ -1,11 +1,11 @@
-"""The one place where the course reaches into IPython's, matplotlib-inline's and ipympl's
+"""The one place where the course reaches into IPython's and matplotlib-inline's
 internals; everything else in ``course`` uses their public interfaces.
 
 Each adapter below checks that what it relies on is there before it touches it, and
 otherwise does nothing and returns ``False``: the front end then behaves as it does
-without the course (a full PNG per ipympl frame, standard-resolution inline figures, a
-figure's alt text missing), which is slower or plainer but never broken. A student who
-upgrades one of these packages loses a speed-up, not a lesson.
+without the course (standard-resolution inline figures, a figure's alt text missing),
+which is plainer but never broken. A student who upgrades one of these packages loses a
+nicety, not a lesson.
 
 Tested with (:data:`TESTED_WITH`; ``tests/test_frontends.py`` runs each adapter against
 the installed packages, and the floor job runs it at the versions of
@@ -16,35 +16,23 @@ package             versions                    what is used
 ==================  ==========================  =========================================
 IPython             8.39 - 9.19                 a shell's ``display_formatter`` printers
 matplotlib-inline   0.2.2                       ``set_matplotlib_formats("retina")``
-ipympl, on          0.9.3 - 0.10.0, on          the canvas's ``get_diff_image`` and the
-matplotlib's        matplotlib 3.9.0 - 3.11.2   private ``_png_is_old``, ``_force_full``,
-web canvas                                      ``_last_buff`` it reads; ``handle_draw``,
-                                                ``draw_idle``, ``send_event``;
-                                                ``toolbar.set_message``
 ==================  ==========================  =========================================
 
-(The lower ends are the floors, ipympl 0.9.3 and matplotlib 3.9.0, with the IPython 8.39
-that ipykernel's floor brings; IPython and matplotlib-inline have no floor of their own.)
+(The lower end is the IPython 8.39 that ipykernel's floor brings; IPython and
+matplotlib-inline have no floor of their own.) ipympl's canvas is used only through its
+public interface: the curve explorers that drag are drawn by the browser
+(:mod:`course.widgets.browser`).
 
-Which shells and canvases have been adapted is kept here (weak references), never as
-attributes written onto IPython's or ipympl's objects.
+Which shells have been adapted is kept here (weak references), never as attributes written
+onto IPython's objects.
 """
 
-import types
 import weakref
 
-__all__ = ["TESTED_WITH", "adapted", "first_time", "intercept_draws", "quiet_toolbar_message",
-           "replace_diff_image", "retina_inline", "wrap_figure_printers"]
+__all__ = ["TESTED_WITH", "adapted", "first_time", "retina_inline", "wrap_figure_printers"]
 
 #: The versions each adapter was written against and tested with (inclusive ranges).
-TESTED_WITH = {"IPython": ("8.39", "9.19"), "matplotlib-inline": ("0.2.2", "0.2.2"),
-               "ipympl": ("0.9.3", "0.10.0"), "matplotlib": ("3.9.0", "3.11.2")}
-
-#: The private attributes of ipympl's canvas that :func:`replace_diff_image` reads.
-DIFF_IMAGE_NEEDS = ("_png_is_old", "_force_full", "_last_buff", "set_image_mode",
-                    "get_diff_image", "get_renderer")
-#: The methods of ipympl's canvas that :func:`intercept_draws` replaces or calls.
-DRAW_NEEDS = ("handle_draw", "draw_idle", "send_event")
+TESTED_WITH = {"IPython": ("8.39", "9.19"), "matplotlib-inline": ("0.2.2", "0.2.2")}
 
 _DONE = {}  # adapter name -> weak set of the objects it adapted
 
@@ -129,87 +117,3 @@ def wrap_figure_printers(shell, wrap, mimes=("image/png", "image/jpeg")):
         formatter.for_type(Figure, wrapped)
         count += 1
     return count
-
-
-def replace_diff_image(canvas, encode):
-    """Let ipympl's canvas encode the pictures it sends with ``encode(rgba) -> png bytes``.
-
-    ipympl's ``get_diff_image`` sends either the whole picture or only the pixels that
-    changed (the others transparent), as a PNG made by Pillow at zlib level 6. This gives
-    the canvas the same method with another encoder. A canvas without every attribute of
-    :data:`DIFF_IMAGE_NEEDS` is left as it is.
-
-    Returns
-    -------
-    bool
-        Whether the method was replaced.
-    """
-    import numpy as np
-
-    if not all(hasattr(canvas, name) for name in DIFF_IMAGE_NEEDS):
-        return False
-
-    def get_diff_image(self):
-        if not self._png_is_old:
-            return None
-        pixels = np.asarray(self.get_renderer().buffer_rgba())
-        buff = pixels.view(np.uint32).squeeze(2)
-        if (self._force_full or buff.shape != self._last_buff.shape
-                or (pixels[:, :, 3] != 255).any()):
-            self.set_image_mode("full")
-            output = buff
-        else:
-            self.set_image_mode("diff")
-            output = np.where(buff != self._last_buff, buff, 0)
-        self._last_buff = buff.copy()
-        self._force_full = False
-        self._png_is_old = False
-        return encode(output.view(dtype=np.uint8).reshape((*output.shape, 4)))
-
-    canvas.get_diff_image = types.MethodType(get_diff_image, canvas)
-    first_time("replace_diff_image", canvas)
-    return True
-
-
-def intercept_draws(canvas, handle_draw, draw_idle):
-    """Route ipympl's draw requests through the given functions; the originals returned.
-
-    Parameters
-    ----------
-    canvas : ipympl Canvas
-    handle_draw, draw_idle : callable
-        Called instead of the canvas's ``handle_draw(event)`` (the browser asks for a
-        picture) and ``draw_idle()`` (the kernel has something new to show).
-
-    Returns
-    -------
-    tuple or None
-        ``(handle_draw, draw_idle, send_event)``, the canvas's own methods, or None (and
-        nothing replaced) for a canvas without every method of :data:`DRAW_NEEDS`.
-    """
-    if not all(callable(getattr(canvas, name, None)) for name in DRAW_NEEDS):
-        return None
-    originals = canvas.handle_draw, canvas.draw_idle, canvas.send_event
-    canvas.handle_draw = handle_draw
-    canvas.draw_idle = draw_idle
-    first_time("intercept_draws", canvas)
-    return originals
-
-
-def quiet_toolbar_message(canvas):
-    """Send the toolbar's mouse read-out only while the footer that shows it is visible.
-
-    Returns whether the toolbar's ``set_message`` was wrapped (False without one).
-    """
-    toolbar = getattr(canvas, "toolbar", None)
-    show = getattr(toolbar, "set_message", None)
-    if not callable(show) or adapted("quiet_toolbar_message", canvas):
-        return False
-
-    def set_message(message):
-        if getattr(canvas, "footer_visible", True):
-            show(message)
-
-    toolbar.set_message = set_message
-    first_time("quiet_toolbar_message", canvas)
-    return True

@@ -1,7 +1,6 @@
 """The figures and explorers of lessons 11 and 12 (beyond the chapter): what they draw is the
 model's own geometry, updates move the artists, and bad input is refused or shown."""
 
-from types import SimpleNamespace
 
 import matplotlib
 
@@ -151,13 +150,6 @@ def test_knot_insertion_explorer():
     for _ in range(4):  # 1.5 is a knot once already: three more are allowed, not four
         explorer._run(explorer.insert_at, 1.5)
     assert "past the order" in explorer.error
-    explorer.figure.canvas.draw()
-    x, y = explorer.ax.transData.transform(explorer.original(3.3)[None])[0]
-    explorer._on_click(SimpleNamespace(inaxes=explorer.ax, button=1, x=x, y=y))
-    assert explorer.error is None
-    assert np.any(np.abs(explorer.curve.knots - 3.3) < 0.01)
-    explorer._on_click(SimpleNamespace(inaxes=explorer.ax, button=1, x=x, y=y + 200))
-    assert "click on the curve" in explorer.error
     explorer.reset.click()
     assert len(explorer.curve.control_points) == 7
 

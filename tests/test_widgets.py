@@ -181,7 +181,7 @@ def test_natural_spline_parametrizations_match_scipy(parametrization):
 
 def test_natural_spline_in_3d_is_edited_with_three_sliders():
     explorer = natural_spline_explorer(EXAMPLE_POINTS_3D, samples=SAMPLES, backend="static")
-    assert explorer.z is not None and explorer.draggers == []
+    assert explorer.z is not None
     explorer.index.value = 2
     for z in sweep(explorer.z):
         explorer.z.value = z
@@ -766,7 +766,6 @@ def test_ipympl_backend_embeds_the_canvas_widget():
         "before = plt.get_fignums()\n"
         "e.order.value = 3; e.x.value = 1.0\n"
         "assert plt.get_fignums() == before == [e.figure.number]\n"
-        "assert e.draggers and e.draggers[0].cids\n"
         "print('ok')\n"
     )
     result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
@@ -845,13 +844,13 @@ def test_a_slider_echo_on_display_does_not_move_the_selected_point():
     assert np.array_equal(explorer.points[1:], before[1:])
 
 
-def test_late_echoes_of_a_drag_do_not_pull_the_point_back():
+def test_late_echoes_of_moves_do_not_pull_the_point_back():
     explorer = bezier_explorer(samples=SAMPLES, backend="static")
     explorer.index.value = 2
     path = explorer.points[2] + np.linspace(0.1, 1.3, 7)[:, None] * [1.0, 0.6]
     sent = []
-    for xy in path:  # what the mouse does; the kernel sends each position to the sliders
-        explorer._drag_to(2, xy)
+    for xy in path:  # moves made in code; the kernel sends each position to the sliders
+        explorer.move_point(2, xy, redraw=False)
         sent.append((explorer.x.value, explorer.y.value))
     for x, y in sent:  # the browser's echoes arrive afterwards, in order
         echo(explorer.x, x)
@@ -871,45 +870,18 @@ def test_an_echo_of_a_tangent_angle_keeps_catmull_rom_on():
     assert explorer.catmull_rom.value and np.array_equal(explorer.tangents, tangents)
 
 
-def test_a_drag_ends_where_the_button_is_released():
+def test_a_mouse_drag_on_a_matplotlib_explorer_moves_nothing():
+    """The matplotlib explorers move points with sliders only; the browser ones drag."""
     from matplotlib.backend_bases import MouseEvent
 
     explorer = bezier_explorer(samples=SAMPLES, backend="static")
-    ax, dragger = explorer.ax, explorer.draggers[0]
-
-    def mouse(name, xy):
+    ax, canvas = explorer.ax, explorer.figure.canvas
+    before = explorer.points.copy()
+    for name, xy in (("button_press_event", before[1]), ("motion_notify_event", before[1] + 0.5),
+                     ("button_release_event", before[1] + 0.8)):
         x, y = ax.transData.transform(xy)
-        explorer.figure.canvas.callbacks.process(name, MouseEvent(name, explorer.figure.canvas,
-                                                                  x, y, button=1))
-
-    start = explorer.points[1].copy()
-    # A click a few pixels beside a point selects it and leaves it where it was.
-    x, y = ax.transData.transform(start) + [4.0, -3.0]
-    for name in ("button_press_event", "button_release_event"):
-        explorer.figure.canvas.callbacks.process(name, MouseEvent(name, explorer.figure.canvas,
-                                                                  x, y, button=1))
-    assert explorer.index.value == 1 and np.array_equal(explorer.points[1], start)
-    assert dragger.moves == 0
-    mouse("button_press_event", start)
-    mouse("motion_notify_event", start + [0.3, 0.2])
-    # ipympl throttles motion events: the last motion before the release can be lost.
-    mouse("button_release_event", start + [0.8, 0.5])
-    assert np.allclose(explorer.points[1], start + [0.8, 0.5])
-    assert dragger.moves == 2 and dragger.dragging is None
-    assert np.isclose(explorer.x.value, start[0] + 0.8)
-    # A release where the last motion was moves nothing more.
-    mouse("button_press_event", explorer.points[1])
-    mouse("motion_notify_event", start + [1.0, 0.5])
-    mouse("button_release_event", start + [1.0, 0.5])
-    assert dragger.moves == 3 and np.allclose(explorer.points[1], start + [1.0, 0.5])
-    # A release outside the axes leaves the point at the last motion inside.
-    mouse("button_press_event", explorer.points[1])
-    mouse("motion_notify_event", start + [1.1, 0.4])
-    x_out, y_out = ax.transAxes.transform((1.2, 0.5))
-    explorer.figure.canvas.callbacks.process(
-        "button_release_event", MouseEvent("button_release_event", explorer.figure.canvas,
-                                           x_out, y_out, button=1))
-    assert np.allclose(explorer.points[1], start + [1.1, 0.4]) and dragger.dragging is None
+        canvas.callbacks.process(name, MouseEvent(name, canvas, x, y, button=1))
+    assert np.array_equal(explorer.points, before) and explorer.index.value == 0
 
 
 def test_mandelbrot_explorer_max_iter_follows_the_zoom_until_set_by_hand():

@@ -24,10 +24,7 @@ from course.widgets import (
     bspline_explorer,
 )
 from course.widgets._frames import (
-    BAND_ROWS,
     FrameRenderer,
-    PngEncoder,
-    _adler32_combine,
     display_metadata,
     encode_png,
 )
@@ -82,47 +79,6 @@ def test_encode_png_refuses_what_is_not_rgba_bytes(bad):
         encode_png(bad)
 
 
-def test_adler32_of_joined_bands_is_zlibs_adler32_of_the_whole():
-    import zlib
-
-    rng = np.random.default_rng(3)
-    for first, second in [(0, 0), (1, 0), (0, 7), (5000, 70000), (65521, 65522)]:
-        a = rng.integers(0, 256, first, dtype=np.uint8).tobytes()
-        b = rng.integers(0, 256, second, dtype=np.uint8).tobytes()
-        assert _adler32_combine(zlib.adler32(a), zlib.adler32(b), len(b)) == \
-            zlib.adler32(a + b)
-
-
-def test_png_encoder_decodes_to_every_frame_and_reuses_the_bands_that_did_not_change():
-    rng = np.random.default_rng(2)
-    encoder = PngEncoder()
-    rgba = np.full((5 * BAND_ROWS + 3, 37, 4), 255, dtype=np.uint8)
-    for k in range(24):
-        rgba = rgba.copy()
-        height, width = rgba.shape[:2]
-        y = int(rng.integers(0, height))
-        rgba[y:y + 5, :, :3] = rng.integers(0, 256, (min(5, height - y), width, 3))
-        if k == 7:  # one transparent pixel: the whole image becomes RGBA
-            rgba[3, 3, 3] = 10
-        if k == 9:  # and opaque again
-            rgba[3, 3, 3] = 255
-        if k == 12:  # a new size: nothing to reuse
-            rgba = np.full((4 * BAND_ROWS, 41, 4), 255, dtype=np.uint8)
-            rgba[..., :3] = 200
-        before = encoder.bands_reused
-        image = Image.open(io.BytesIO(encoder.encode(rgba, dpi=200)))
-        assert image.mode == ("RGBA" if k in (7, 8) else "RGB"), (k, image.mode)
-        assert np.array_equal(np.asarray(image.convert("RGBA")), rgba), k
-        if k not in (0, 7, 9, 12):  # a change of size or opacity compresses every band
-            assert encoder.bands_reused > before, f"frame {k} reused no band"
-    assert round(image.info["dpi"][0]) == 200
-
-
-def test_png_encoder_refuses_what_is_not_rgba_bytes():
-    with pytest.raises(ValueError, match="rgba must be an"):
-        PngEncoder().encode(np.zeros((4, 4, 3), np.uint8))
-
-
 # --------------------------------------------------------------------------- retina
 
 
@@ -140,7 +96,7 @@ def test_inline_picture_has_twice_the_pixels_it_is_shown_at():
     assert abs(image.shape[0] - 2 * shown["height"]) <= 1
 
 
-def test_static_and_ipympl_figures_keep_their_resolution():
+def test_static_figures_keep_their_resolution():
     assert bezier_explorer(samples=SAMPLES, backend="static").figure.dpi == 100
     assert bezier_explorer(samples=SAMPLES, backend="static").frame_renderer is None
 
@@ -254,124 +210,3 @@ def test_every_inline_explorer_draws_what_a_full_draw_draws(name):
         control.value = type(value)(target)
         assert explorer.error is None, explorer.error
         assert_same_picture(*frame_and_full(explorer))
-
-
-# --------------------------------------------------------------------------- ipympl drag
-
-DRAG_SCRIPT = r"""
-import matplotlib; matplotlib.use("module://ipympl.backend_nbagg")
-import numpy as np
-from course.widgets import _drag, bezier_explorer
-
-explorer = bezier_explorer(samples=200)
-canvas = explorer.figure.canvas
-sent, asked, full_draws = [], [], []
-canvas.send_binary = lambda data: sent.append(bytes(data))
-send_event = canvas.send_event
-canvas.send_event = lambda kind, **kw: (asked.append(kind), send_event(kind, **kw))
-draw = canvas.draw
-canvas.draw = lambda: (full_draws.append(1), draw())
-height = canvas.get_renderer().height
-requests = _drag.DrawRequests.install(canvas, [])  # the one the explorer installed
-
-
-def message(kind, **content):
-    canvas._handle_message(canvas, dict(type=kind, **content), [])
-
-
-def mouse(kind, x, y):
-    message(kind, x=x, y=height - y, button=0, buttons=1, step=0, modifiers=[], guiEvent={})
-
-
-def data(x, y):
-    return explorer.ax.transData.inverted().transform((x, y))
-
-
-def same_as_full_draw():
-    frame = np.asarray(canvas.get_renderer().buffer_rgba()).copy()
-    full = explorer.frame_renderer.full_render()
-    return np.abs(frame.astype(int) - full.astype(int)).max() <= 3
-
-
-message("initialized")
-message("draw")
-dragger = explorer.draggers[0]
-assert dragger.draw_frame is not None, "no blitting under ipympl"
-x0, y0 = explorer.ax.transData.transform(explorer.points[2])
-draws = len(full_draws)
-mouse("button_press", x0, y0)
-assert dragger.dragging == 2
-assert explorer.frame_renderer is not None and explorer.frame_renderer.backgrounds == 1, \
-    "the still part was not prepared at the press"
-assert asked[-1] == "draw", asked  # the new selection asks the browser to ask for it
-pictures = len(sent)
-message("draw")  # the browser asks for the picture of the selection: a frame, not a full draw
-assert len(full_draws) == draws and len(sent) == pictures + 1 and dragger.frames == 1
-assert asked[-1] == "draw", "no prompt for the next request after a frame"
-assert same_as_full_draw(), "the selection's frame differs from a full draw"
-
-# Six motions while that prompt is on its way: nothing sent, nothing moved yet.
-start, before = explorer.points.copy(), len(asked)
-message_before = canvas._message
-for k in range(1, 7):
-    mouse("motion_notify", x0 + 3 * k, y0 + 2 * k)
-assert len(asked) == before, f"motions sent {asked[before:]} while a request was coming"
-assert canvas._message == message_before, "the hidden footer's read-out was sent"
-assert np.array_equal(explorer.points, start) and dragger.frames == 1
-message("draw")  # the request: one frame, at the latest motion
-assert dragger.frames == 2 and len(full_draws) == draws, "a drag frame was a full draw"
-assert np.allclose(explorer.points[2], data(x0 + 18, y0 + 12))
-assert sent[-1].startswith(b"\x89PNG") and asked[-1] == "draw"
-assert same_as_full_draw(), "frame != full draw"
-
-# A request with no motion waiting is held; the next motion answers it at once.
-pictures = len(sent)
-message("draw")
-assert len(sent) == pictures and requests.held == 1, "a request without a motion was answered"
-mouse("motion_notify", x0 + 21, y0 + 14)
-assert len(sent) == pictures + 1 and dragger.frames == 3 and len(full_draws) == draws
-assert np.allclose(explorer.points[2], data(x0 + 21, y0 + 14))
-
-# The release answers a held request with a full draw, the point where it was let go.
-message("draw")
-assert requests.held == 2
-mouse("button_release", x0 + 30, y0 + 20)
-assert dragger.dragging is None and np.allclose(explorer.points[2], data(x0 + 30, y0 + 20))
-assert len(full_draws) == draws + 1 and dragger.frames == 3, "the release was not drawn in full"
-assert same_as_full_draw()
-
-# Outside a drag: ipympl's own protocol.
-before = len(asked)
-explorer.redraw()
-assert asked[before:] == ["draw"], asked[before:]
-message("draw")
-assert len(full_draws) == draws + 2
-
-# A prompt whose request never comes (the page went away) stops blocking draw_idle.
-mouse("button_press", *explorer.ax.transData.transform(explorer.points[2]))
-message("draw")  # answered by a frame, with a prompt
-before = len(asked)
-_drag.PROMPT_TIMEOUT = 0.0
-explorer.redraw()
-assert asked[before:] == ["draw"], asked[before:]
-mouse("button_release", *explorer.ax.transData.transform(explorer.points[2]))
-
-# A frame that fails is reported, and the browser still gets a picture.
-message("draw")
-explorer.draggers[0].draw_frame = lambda: 1 / 0
-mouse("button_press", *explorer.ax.transData.transform(explorer.points[2]))
-pictures = len(sent)
-message("draw")
-assert len(sent) == pictures + 1 and explorer.error.startswith("ZeroDivisionError"), explorer.error
-print("ok")
-"""
-
-
-def test_ipympl_drag_frames_answer_draw_requests_pipelined_and_the_release_in_full():
-    import subprocess
-    import sys
-
-    result = subprocess.run([sys.executable, "-c", DRAG_SCRIPT], capture_output=True,
-                            text=True, timeout=300)
-    assert result.returncode == 0 and result.stdout.strip().endswith("ok"), \
-        result.stdout + result.stderr

@@ -48,11 +48,10 @@ Every explorer is an object holding its widgets and its figure as attributes::
     explorer.order.value = 3            # the callbacks run at once
     explorer.artists.basis.lines        # now the order-3 basis
 
-Show it by ending a cell with it (or ``display(explorer.widget)``). Under
-``%matplotlib widget`` (ipympl) control points can be dragged with the mouse; under the
-inline backend the same explorer works with its sliders. The figure is built once and then
-only its artists move (see :mod:`course.widgets._base`); errors raised while handling a
-change are shown in ``explorer.status``.
+Show it by ending a cell with it (or ``display(explorer.widget)``). Inline or under
+``%matplotlib widget`` (ipympl) it works with its sliders and the keyboard. The figure is
+built once and then only its artists move (see :mod:`course.widgets._base`); errors raised
+while handling a change are shown in ``explorer.status``.
 
 Layering: this package uses :mod:`course.plotting` and the mathematics, never the
 grading or the gallery; nothing below it imports it, and :mod:`course.gallery` (the layer
@@ -60,7 +59,6 @@ above) imports it to render every explorer.
 """
 
 from course.widgets._base import Explorer, PointsExplorer, backend_mode
-from course.widgets._drag import PointDragger, nearest_point, to_display
 from course.widgets.approximating import (
     BasisExplorer,
     BezierExplorer,
@@ -146,9 +144,8 @@ EXPLORERS = {
 }
 
 __all__ = [
-    "BROWSER_EXPLORERS", "EXPLORERS", "Explorer", "PointsExplorer", "PointDragger",
-    "backend_mode", "example_grid",
-    "nearest_point", "parse_knots", "to_display", "Prediction", "predict", "predict_mode",
+    "BROWSER_EXPLORERS", "EXPLORERS", "Explorer", "PointsExplorer",
+    "backend_mode", "example_grid", "parse_knots", "Prediction", "predict", "predict_mode",
     "ApollonianExplorer", "BasisExplorer", "BezierExplorer", "BezierSurfaceExplorer",
     "BSplineExplorer", "FernExplorer", "HermiteExplorer", "InterpolatingVsApproximating",
     "JuliaExplorer", "KochExplorer", "MandelbrotExplorer", "MountainExplorer",

@@ -6,7 +6,8 @@ on matplotlib's backend (:func:`backend_mode`):
 
 * ``"ipympl"`` (``%matplotlib widget``): the figure is made inside ``plt.ioff()`` (so it is
   not shown twice) and its canvas, itself a widget, sits in the layout; updates call
-  ``canvas.draw_idle()`` and control points can be dragged with the mouse.
+  ``canvas.draw_idle()``. Points move with the sliders and the keyboard, as inline: the
+  curve explorers that drag are drawn by the browser (:mod:`course.widgets.browser`).
 * ``"inline"``: the figure is a plain :class:`~matplotlib.figure.Figure` (never registered
   with pyplot, so the inline backend does not print it again at the end of the cell) shown
   as a PNG in an ``Output`` widget; every update replaces that image in one step (no
@@ -78,9 +79,6 @@ def new_figure(mode, figsize):
                             ("resizable", False)):
             if hasattr(canvas, name):
                 setattr(canvas, name, value)
-        from course.widgets._frames import fast_diff_images
-
-        fast_diff_images(canvas)  # its frames encoded several times faster
         return figure
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -138,8 +136,8 @@ class Explorer:
     redraws : int
         How many times the figure was redrawn.
     frame_renderer : course.widgets._frames.FrameRenderer or None
-        Inline, what draws the pictures (its ``backgrounds`` counts the full draws); under
-        ipympl, what draws the frames of a mouse drag (made at the first drag); else None.
+        Inline, what draws the pictures (its ``backgrounds`` counts the full draws); else
+        None.
     controls : list of ipywidgets.Widget
         The controls, in layout order.
     """
@@ -156,7 +154,6 @@ class Explorer:
         self.error = None
         self.artists = SimpleNamespace()
         self.controls = []
-        self.draggers = []
         self.redraws = 0
         self.frame_renderer = None
         self._png = None  # inline: the PNG of the last frame
@@ -190,21 +187,6 @@ class Explorer:
         from course.widgets._frames import display_metadata
 
         return display_metadata(self.figure)
-
-    def _drag_frame(self):
-        """A frame of a mouse drag under ipympl: the moving artists over the still part,
-        sent as it is (``canvas.blit()``); the release draws the figure in full."""
-        self._prepare_drag_frame()
-        self.figure.canvas.blit()
-
-    def _prepare_drag_frame(self):
-        """Draw the current state into the canvas's buffer the way drag frames do (the
-        still part first, if it is not ready)."""
-        if self.frame_renderer is None:
-            from course.widgets._frames import FrameRenderer
-
-            self.frame_renderer = FrameRenderer(self.figure)
-        self.frame_renderer.render()
 
     def _schedule_snapshot(self):
         """Refresh the snapshot once the figure has been still for SNAPSHOT_INTERVAL."""
@@ -296,9 +278,7 @@ class Explorer:
         self._refresh_snapshot(png)
 
     def close(self):
-        """Disconnect the mouse and release the figure."""
-        for dragger in self.draggers:
-            dragger.disconnect()
+        """Release the figure."""
         if self.mode == "ipympl":
             import matplotlib.pyplot as plt
 
@@ -515,36 +495,6 @@ class PointsExplorer(Explorer):
             self._sync_sliders()
         if redraw:
             self.redraw()
-
-    def _drag_to(self, i, xy):
-        """The dragger's callback: move point i, errors shown in the status line."""
-        self._run(self.move_point, i, xy, False)
-
-    def _pick(self, i):
-        if i < len(self.points) and self.index.value != i:
-            self.index.value = i
-
-    def _enable_dragging(self, ax, get_points=None, on_move=None):
-        """Connect a :class:`PointDragger` on a 2-D axes (no-op for 3-D points)."""
-        from course.widgets._drag import PointDragger
-
-        if getattr(ax, "name", "") == "3d":
-            return None
-        blit = self.mode == "ipympl" and self._answer_draw_requests()
-        dragger = PointDragger(ax, get_points or (lambda: self.points),
-                               on_move or self._drag_to, on_pick=self._pick,
-                               draw_frame=self._drag_frame if blit else None,
-                               prepare_frame=self._prepare_drag_frame if blit else None)
-        self.draggers.append(dragger)
-        return dragger
-
-    def _answer_draw_requests(self):
-        """Under ipympl, answer the browser's draw requests with a drag's frames
-        (:class:`course.widgets._drag.DrawRequests`), else with ipympl's own full draw.
-        Returns False (no blitting) for a canvas without ipympl's draw requests."""
-        from course.widgets._drag import DrawRequests
-
-        return DrawRequests.install(self.figure.canvas, self.draggers, self._fail) is not None
 
     def _fix_limits(self, ax):
         """Axes limits that hold everything the sliders can reach, so views do not jump."""

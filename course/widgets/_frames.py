@@ -6,8 +6,7 @@ never moves: the axes, their ticks and labels, the titles and legends. :class:`F
 draws that still part once, keeps its pixels, and for every frame copies them back (the
 "blitting" of matplotlib's animation guide, done on the Agg buffer), draws only the
 artists that move (lines, patches, collections, images, the texts inside the axes) and
-encodes the buffer as a PNG with a fast zlib level, compressing again only the bands of
-rows that changed since the previous frame (:class:`PngEncoder`).
+encodes the buffer as a PNG with a fast zlib level (:func:`encode_png`).
 
 Exactly as a full draw would
     A figure is drawn in z-order, and some still artists lie above moving ones (a legend
@@ -40,8 +39,7 @@ import zlib
 
 import numpy as np
 
-__all__ = ["CSS_DPI", "SCALE", "FrameRenderer", "PngEncoder", "display_metadata",
-           "encode_png", "fast_diff_images"]
+__all__ = ["CSS_DPI", "SCALE", "FrameRenderer", "display_metadata", "encode_png"]
 
 #: Device pixels per CSS pixel of an inline explorer's picture (2: retina).
 SCALE = 2
@@ -109,104 +107,6 @@ def encode_png(rgba, dpi=None, level=COMPRESS_LEVEL):
     channels = 3 if opaque else 4
     idat = zlib.compress(_filtered_rows(rgba, channels), level)
     return _png(width, height, channels, idat, dpi)
-
-
-#: Rows per band of :class:`PngEncoder`.
-BAND_ROWS = 16
-_ADLER = 65521
-
-
-def _adler32_combine(first, second, length):
-    """The Adler-32 of ``a + b`` from those of ``a`` and ``b`` (``length`` = len(b))."""
-    a1, b1 = first & 0xFFFF, first >> 16
-    a2, b2 = second & 0xFFFF, second >> 16
-    a = (a1 + a2 - 1) % _ADLER
-    b = (b1 + b2 + length * (a1 - 1)) % _ADLER
-    return (b << 16) | a
-
-
-class PngEncoder:
-    """:func:`encode_png` for a sequence of frames: what did not change is not compressed again.
-
-    The image's rows are cut into bands of ``BAND_ROWS``; each band is deflated on its own
-    (a raw deflate stream ended by a sync flush, so the bands can be joined into one zlib
-    stream) and kept with its pixels. A band whose pixels equal the previous frame's keeps
-    its compressed bytes and checksum. A frame of an explorer changes only where its
-    moving artists were and are (an ipympl diff image is transparent almost everywhere),
-    so most bands are reused. The PNG decodes to exactly the image given.
-
-    Parameters
-    ----------
-    level : int
-        zlib's compression level, 0-9.
-
-    Attributes
-    ----------
-    bands_compressed, bands_reused : int
-        How many bands were compressed, and how many kept from the previous frame.
-    """
-
-    def __init__(self, level=COMPRESS_LEVEL):
-        self.level = level
-        self.bands_compressed = 0
-        self.bands_reused = 0
-        self._previous = None
-        self._bands = None  # per band: (compressed bytes, adler32, uncompressed length)
-        self._opaque = None  # per band: are all its pixels opaque?
-        self._channels = None
-
-    def encode(self, rgba, dpi=None):
-        """The bytes of a PNG of ``rgba`` (as :func:`encode_png`)."""
-        rgba = _check_rgba(rgba)
-        height, width = rgba.shape[:2]
-        if height == 0 or width == 0:
-            return encode_png(rgba, dpi, self.level)
-        starts = range(0, height, BAND_ROWS)
-        previous = self._previous
-        fresh = previous is None or previous.shape != rgba.shape
-        changed = [fresh or not np.array_equal(rgba[y:y + BAND_ROWS], previous[y:y + BAND_ROWS])
-                   for y in starts]
-        if fresh:
-            self._opaque = [None] * len(changed)
-        for j, y in enumerate(starts):
-            if changed[j]:
-                self._opaque[j] = bool(rgba[y:y + BAND_ROWS, :, 3].min() == 255)
-        channels = 3 if all(self._opaque) else 4
-        if channels != self._channels:
-            changed = [True] * len(changed)
-        bands = [None] * len(changed) if fresh or self._bands is None else list(self._bands)
-        for j, y in enumerate(starts):
-            if not changed[j]:
-                self.bands_reused += 1
-                continue
-            rows = _filtered_rows(rgba[y:y + BAND_ROWS], channels)
-            compressor = zlib.compressobj(self.level, zlib.DEFLATED, -15)
-            data = compressor.compress(rows) + compressor.flush(zlib.Z_SYNC_FLUSH)
-            bands[j] = (data, zlib.adler32(rows), rows.size)
-            self.bands_compressed += 1
-        checksum = 1
-        for _data, adler, length in bands:
-            checksum = _adler32_combine(checksum, adler, length)
-        final = zlib.compressobj(self.level, zlib.DEFLATED, -15).flush(zlib.Z_FINISH)
-        idat = b"".join([b"\x78\x01", *(band[0] for band in bands), final,
-                         struct.pack(">I", checksum)])
-        self._previous = rgba.copy()
-        self._bands, self._channels = bands, channels
-        return _png(width, height, channels, idat, dpi)
-
-
-def fast_diff_images(canvas):
-    """Let a web canvas (ipympl's) encode the frames it sends with a fast PNG encoder.
-
-    ipympl's own encoder (Pillow at zlib level 6) is most of the CPU of a drag frame at a
-    device pixel ratio of 2; a :class:`PngEncoder` (bands that stay transparent from one
-    frame to the next are not compressed again) is several times faster. The method is
-    replaced by :func:`course.frontends.replace_diff_image`, which leaves a canvas it does
-    not know as it is; returns whether it was replaced.
-    """
-    from course.frontends import replace_diff_image
-
-    return replace_diff_image(canvas, PngEncoder().encode)
 
 
 def display_metadata(figure):
@@ -343,7 +243,6 @@ class FrameRenderer:
         self._volatile = set()
         self._plan = None
         self._background = None
-        self._encoder = None
 
     def invalidate(self):
         """Draw the still part again at the next frame (its decorations changed)."""
@@ -458,9 +357,7 @@ class FrameRenderer:
 
     def png(self):
         """The figure as it is now, as the bytes of a PNG (device pixels)."""
-        if self._encoder is None:
-            self._encoder = PngEncoder()
-        return self._encoder.encode(self.render(), dpi=self.figure.dpi)
+        return encode_png(self.render(), dpi=self.figure.dpi)
 
     def full_render(self):
         """A full draw of the figure (for comparison): a copy of its RGBA pixels."""

@@ -3,8 +3,8 @@
 Each function returns an explorer object whose widgets and figure are attributes, so a
 notebook cell (or a test) can write ``explorer.order.value = 3`` and then read what the
 figure shows. Control points are moved with the point selector ``index`` and the sliders
-``x``, ``y`` (and ``z`` for 3-D points), or dragged with the mouse under
-``%matplotlib widget``.
+``x``, ``y`` (and ``z`` for 3-D points), from the mouse or the keyboard. (The explorers that
+drag points with the mouse are drawn by the browser: :mod:`course.widgets.browser`.)
 """
 
 import numpy as np
@@ -77,7 +77,6 @@ class BezierExplorer(_CurveExplorer):
         self._selection = _Selection(self, [self.ax])
         self._show_degree()
         self._fix_limits(self.ax)
-        self._enable_dragging(self.ax)
         self._finish()
 
     def _points_changed(self, i):
@@ -251,7 +250,6 @@ class BSplineExplorer(_CurveExplorer):
         self.controls = self._point_controls() + [self.order, self.kind, self.knots]
         self._selection = _Selection(self, [self.ax])
         self._fix_limits(self.ax)
-        self._enable_dragging(self.ax)
         self._finish()
 
     def _knot_spec(self):

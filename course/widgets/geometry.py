@@ -104,7 +104,6 @@ class JoinExplorer(_CurveExplorer):
         self._selection = _Selection(self, [self.ax])
         self._sync_sliders()
         self._fix_limits(self.ax)
-        self._enable_dragging(self.ax)
         self._finish()
 
     def _build_chain(self):
@@ -237,7 +236,6 @@ class CurvatureCombExplorer(_CurveExplorer):
         self.controls = self._point_controls() + [self.kind, self.length]
         self._selection = _Selection(self, [self.ax])
         self._fix_limits(self.ax)
-        self._enable_dragging(self.ax)
         self._update_title()
         self._finish()
 

@@ -5,8 +5,8 @@ explorer                             what the student sees
 ===================================  ========================================================
 :func:`nurbs_explorer`               a rational curve (by default the exact circle): move
                                      P_i, change its weight w_i, watch the curve follow
-:func:`knot_insertion_explorer`      insert knots (slider and button, or a click on the
-                                     curve): the curve stays, the control graph closes in,
+:func:`knot_insertion_explorer`      insert knots (slider and button): the curve
+                                     stays, the control graph closes in,
                                      the basis below gains a function
 :func:`fitting_explorer`             a least-squares B-spline through digitised data: the
                                      number of control points and the parameters
@@ -73,7 +73,6 @@ class NURBSExplorer(_CurveExplorer):
         self.controls = self._point_controls() + [self.weight]
         self._selection = _Selection(self, [self.ax])
         self._fix_limits(self.ax)
-        self._enable_dragging(self.ax)
         self._finish()
 
     def _model(self, weights=None):
@@ -115,7 +114,8 @@ class NURBSExplorer(_CurveExplorer):
 
 def nurbs_explorer(points=None, weights=None, order=None, knots=None, samples=600,
                    backend=None):
-    """Explore a NURBS curve: drag P_i, set its weight w_i.
+    """Explore a NURBS curve: move P_i, set its weight w_i (sliders; the browser-drawn
+    one that drags is :func:`course.widgets.browser.nurbs_weights_explorer`).
 
     Parameters
     ----------
@@ -152,8 +152,8 @@ class KnotInsertionExplorer(Explorer):
 
     Notes
     -----
-    Under ``%matplotlib widget`` a click near the curve inserts a knot at the parameter of
-    the nearest sample (:meth:`insert_at_display`).
+    The browser-drawn :func:`course.widgets.browser.knot_insertion_explorer` draws the
+    same refinement and lets the control points be dragged.
     """
 
     title = "Knot insertion (Boehm): the curve stays, the control graph closes in"
@@ -189,8 +189,6 @@ class KnotInsertionExplorer(Explorer):
         self.insert.on_click(lambda button: self._run(self.insert_at, self.knot.value))
         self.reset.on_click(lambda button: self._run(self.start_again))
         self.controls = [self.knot, widgets.HBox([self.insert, self.reset]), self.summary]
-        self._samples = np.linspace(lo, hi, samples)
-        self._click = self.figure.canvas.mpl_connect("button_press_event", self._on_click)
         self._show_summary()
         self._finish()
 
@@ -215,24 +213,6 @@ class KnotInsertionExplorer(Explorer):
         self.curve = self.original
         self._show()
 
-    def insert_at_display(self, x, y):
-        """Insert a knot at the parameter of the curve sample nearest the pixel (x, y)."""
-        from course.widgets._drag import nearest_point, to_display
-
-        index = nearest_point(to_display(self.ax, self.original(self._samples)), (x, y),
-                              tolerance=15.0)
-        if index is None:
-            raise ValueError("click on the curve itself to insert a knot there")
-        self.insert_at(float(self._samples[index]))
-
-    def _on_click(self, event):
-        if event.inaxes is not self.ax or event.button != 1:
-            return
-        self._run(self.insert_at_display, event.x, event.y)
-
-    def close(self):
-        self.figure.canvas.mpl_disconnect(self._click)
-        super().close()
 
 
 def knot_insertion_explorer(curve=None, samples=800, backend=None):

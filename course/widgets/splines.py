@@ -3,7 +3,8 @@
 Each function returns an explorer object whose widgets and figure are attributes, so a
 notebook cell (or a test) can write ``explorer.x.value = 2`` and then read what the figure
 shows. Control points are moved with the point selector ``index`` and the sliders ``x``,
-``y`` (and ``z`` for 3-D points), or dragged with the mouse under ``%matplotlib widget``.
+``y`` (and ``z`` for 3-D points), from the mouse or the keyboard. (The explorers that drag
+points with the mouse are drawn by the browser: :mod:`course.widgets.browser`.)
 """
 
 import numpy as np
@@ -66,7 +67,6 @@ class InterpolatingVsApproximating(_CurveExplorer):
         self._selection = _Selection(self, self.axes)
         for ax in self.axes:
             self._fix_limits(ax)
-            self._enable_dragging(ax)
         self._finish()
 
     @property
@@ -98,7 +98,7 @@ def interpolating_vs_approximating(points=None, samples=1000, backend=None):
     Returns
     -------
     InterpolatingVsApproximating
-        Move a point (``explorer.x.value = ...``, or drag it): the natural spline still
+        Move a point (``explorer.x.value = ...``): the natural spline still
         passes through it, the Bézier curve only leans towards it.
     """
     return InterpolatingVsApproximating(points, samples=samples, backend=backend)
@@ -145,7 +145,6 @@ class NaturalSplineExplorer(_CurveExplorer):
         self.controls = self._point_controls() + [self.parametrization]
         self._selection = _Selection(self, [self.ax])
         self._fix_limits(self.ax)
-        self._enable_dragging(self.ax)
         self._finish()
 
     def _points_changed(self, i):
@@ -285,7 +284,6 @@ class HermiteExplorer(_CurveExplorer):
         self._sync_sliders()
         self._show_u()
         self._fix_limits(self.ax)
-        self._enable_dragging(self.ax, get_points=self._handles, on_move=self._drag_handle)
         self._finish()
 
     def _tangent_sliders(self):
@@ -370,23 +368,11 @@ class HermiteExplorer(_CurveExplorer):
         self.readout.value = (f"segment k = {k}, λ = u − k = {lam:.3f}: "
                               f"P(u) = {terms}")
 
-    # the mouse: points, and the tips of the tangent arrows
+    # the view holds the points and the tips of the tangent arrows
 
     def _handles(self):
         scale = self.artists.curve.tangent_scale
         return np.vstack([self.points, self.points + scale * self.tangents])
-
-    def _drag_handle(self, j, xy):
-        count = len(self.points)
-        if j < count:
-            self._drag_to(j, xy)
-            return
-        k = j - count
-        scale = self.artists.curve.tangent_scale
-        self._run(self.set_tangent, k, (np.asarray(xy) - self.points[k, :2]) / scale, False)
-
-    def _pick(self, j):
-        super()._pick(j % len(self.points))
 
     def state(self):
         """The explorer's state as plain data: the points P_k and the tangents DP_k."""
@@ -410,7 +396,7 @@ def hermite_explorer(points=None, tangents=None, samples=1000, catmull_rom=True,
     Returns
     -------
     HermiteExplorer
-        Change ``angle``/``length`` (or drag an arrow's tip) and only the two segments
+        Change ``angle``/``length`` and only the two segments
         that meet at P_i move: each segment depends on its own two points and tangents.
     """
     return HermiteExplorer(points, tangents, samples=samples, catmull_rom=catmull_rom,

@@ -39,12 +39,7 @@ from course.bezier import BezierCurve
 from course.bspline import BSplineCurve
 from course.continuity import join_continuity
 from course.hermite import HermiteSpline, cardinal_tangents
-from course.linear_maps import (
-    construction_matrices,
-    curve_matrices,
-    linear_map,
-    sample_parameters,
-)
+from course.linear_maps import construction_matrices, curve_matrices, linear_map, sample_parameters
 from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
@@ -176,9 +171,8 @@ class CurveExplorer(anywidget.AnyWidget):
         construction (an approximating curve beside an interpolating one); its matrix is
         sent with each setting's.
     derived : dict, optional
-        Setting name -> a function of the points ``(n+1, 2)`` returning other points that
-        are linear in them (knot insertion's refined control points Q = A P); the matrix A
-        is sent with that setting's and the page draws A P as a dashed polygon.
+        Setting name -> a linear function of the points (knot insertion's Q = A P); A is
+        sent with that setting and the page draws A P as a dashed polygon.
     derived_label : str, optional
         What the derived points are, for the caption ("refined control points").
     lam : float, optional
@@ -289,7 +283,6 @@ class CurveExplorer(anywidget.AnyWidget):
                 entry["derived"] = _rows(linear_map(self._derived[name], n_points))
             if len(self._nus) > 1:
                 entry["d1"], entry["d2"] = _rows(matrices[1]), _rows(matrices[2])
-            if len(self._nus) > 1:
                 entry["lam"] = [float(v) for v in self._lams[name]]
             if self._casteljau:
                 entry["levels"] = [
@@ -364,8 +357,7 @@ class CurveExplorer(anywidget.AnyWidget):
     def derived_points(self):
         """The derived points A P of the current setting (shape ``(k, 2)``), or None."""
         entry = self.settings[self.setting]
-        return np.array(entry["derived"]) @ np.array(self.points) \
-            if "derived" in entry else None
+        return np.array(entry["derived"]) @ np.array(self.points) if "derived" in entry else None
 
     def state(self):
         """The explorer's state as plain data (for grading and saving).
