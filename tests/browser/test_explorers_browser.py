@@ -2,15 +2,12 @@
 
 Setting ``.value`` in Python proves the callbacks; it cannot prove that the front end
 renders the widgets, re-renders the figure, or passes the mouse on. These tests do what a
-student does (keys on a slider handle, a mouse drag on the canvas, a slider dragged with
-many small moves) and read the answer back through the page: the picture the browser
-shows, the slider readouts, the explorer's own readout, and, on the test page made for
-the drag (``notebooks/bezier-ipympl-drag.ipynb``), a hidden widget in which the kernel
-reports the control points.
+student does (keys on a slider handle, a zoom dragged on the canvas, a slider dragged
+with many small moves) and read the answer back through the page: the picture the browser
+shows, the slider readouts and the explorer's own readout. (Dragging control points is
+the browser-drawn explorers', ``test_svg_explorers_browser.py``.)
 
 * the first lesson that calls ``bezier_explorer(`` (today 04): inline backend;
-* ``pages/bezier-ipympl-drag.ipynb``: the same explorer under ``%matplotlib widget``,
-  in a browser with a device pixel ratio of 2 (the figure is drawn at twice its dpi);
 * the lesson that calls ``mandelbrot_explorer(``: the Mandelbrot explorer.
 
 Lessons are found by what they contain, not by their number, so renumbering the course
@@ -28,9 +25,7 @@ Screenshots go to ``COURSE_SCREENSHOT_DIR`` (see ``conftest.py``).
 """
 
 import io
-import json
 import re
-import sys
 import time
 
 import numpy as np
@@ -287,74 +282,6 @@ def test_bezier_control_point_sliders_move_the_curve(bezier_lesson, screenshot_d
         (screenshot_dir / f"bezier-inline-{label}.png").write_bytes(shot_after)
         assert changed_pixels(shot_before, shot_after) > 30, \
             f"{label} moved the point but the figure looks the same"
-    console.check()
-
-
-# --------------------------------------------------------------------------- Bézier, ipympl
-
-
-def probe_state(page):
-    text = page.locator(".course-probe").text_content()
-    return json.loads(text) if text else None
-
-
-def test_ipympl_drag_leaves_the_control_point_where_the_mouse_was_released(
-        open_notebook, screenshot_dir):
-    page, console = open_notebook("pages/bezier-ipympl-drag.ipynb", device_scale_factor=2)
-    canvas = page.locator(".jupyter-matplotlib-canvas-div")
-    canvas.wait_for(state="visible", timeout=RENDER_TIMEOUT_MS)
-    start = wait_until(page, lambda: probe_state(page), what="the kernel's report")
-    assert start["mode"] == "ipympl"
-    assert start["prefix"] == sys.prefix, "the kernel does not run the environment under test"
-    canvas.scroll_into_view_if_needed()
-    before = settled_screenshot(page, canvas)
-    (screenshot_dir / "bezier-ipympl-before-drag.png").write_bytes(before)
-    assert not is_blank(before), "the ipympl canvas rendered blank"
-
-    # Where P_2 is on the page: the kernel gives fractions of the figure, the browser the
-    # canvas's box in CSS pixels (the figure is drawn at dpi x device pixel ratio).
-    rect = canvas.bounding_box()
-    i = 2
-    fx, fy = start["fractions"][i]
-    x0, y0 = rect["x"] + fx * rect["width"], rect["y"] + fy * rect["height"]
-    x1, y1 = x0 + 60.0, y0 + 45.0
-    left, top, right, bottom = start["axes"]
-    tx, ty = (x1 - rect["x"]) / rect["width"], (y1 - rect["y"]) / rect["height"]
-    assert left + 0.02 < tx < right - 0.02 and top + 0.02 < ty < bottom - 0.02, \
-        "the drag's target must lie inside the axes"
-
-    # The last few pixels quickly, as a hand does: ipympl passes on at most one motion
-    # per 33 ms, so the motion to (x1, y1) arrives after the release, or not at all.
-    page.mouse.move(x0, y0)
-    page.mouse.down()
-    page.mouse.move(x1 - 6.0, y1 - 4.5, steps=20)
-    page.mouse.move(x1, y1)
-    page.mouse.up()
-    end = wait_until(page, lambda: (s := probe_state(page)) and s["releases"] >= 1 and s,
-                     what="the kernel to see the mouse released")
-
-    assert end["error"] is None, end["error"]
-    assert end["index"] == i, "pressing on P_2 did not select it"
-    assert end["moves"] >= 2, "the point jumped instead of following the mouse"
-    # In pixels: the point is where the mouse was released (1.5 px: event rounding).
-    gx, gy = end["fractions"][i]
-    assert abs(gx - tx) * rect["width"] <= 1.5 and abs(gy - ty) * rect["height"] <= 1.5, \
-        f"P_2 is at {gx * rect['width']:.1f}, {gy * rect['height']:.1f} px, the mouse was " \
-        f"released at {tx * rect['width']:.1f}, {ty * rect['height']:.1f} px"
-    # In data coordinates, through the axes' own scale (a linear map on each axis).
-    (ox, oy), (ux, uy) = start["origin"], start["unit"]
-    expected = [(tx - ox) / (ux - ox), (ty - oy) / (uy - oy)]
-    tolerance = [1.5 / rect["width"] / abs(ux - ox), 1.5 / rect["height"] / abs(uy - oy)]
-    moved = np.asarray(end["points"][i])
-    assert np.all(np.abs(moved - expected) <= tolerance), (moved, expected)
-    others = np.delete(np.asarray(end["points"]), i, axis=0)
-    assert np.array_equal(others, np.delete(np.asarray(start["points"]), i, axis=0)), \
-        "the drag moved other control points"
-
-    page.mouse.move(0, 0)  # away, so that ipympl's toolbar fades out of the picture
-    after = settled_screenshot(page, canvas)
-    (screenshot_dir / "bezier-ipympl-after-drag.png").write_bytes(after)
-    assert changed_pixels(before, after) > 100, "P_2 moved but the canvas looks the same"
     console.check()
 
 
