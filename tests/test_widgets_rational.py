@@ -61,7 +61,7 @@ def test_insert_at_adds_a_setting_and_refuses_a_knot_outside_the_domain():
     assert explorer.setting == "λ = 1.25, 1.25" and len(explorer.derived_points()) == 10
     state = explorer.state()
     assert state["inserted"] == [1.25, 1.25] and state["refined_knots"].count(1.25) == 2
-    assert "refined control points: Q0 at (0.00, 0.00)" in explorer.describe()
+    assert "Refined control points: Q0 at (0.00, 0.00)" in explorer.describe()
     with pytest.raises(ValueError, match="domain"):
         explorer.insert_at(9.0)
     with pytest.raises(TypeError, match="knot must be a number"):
@@ -77,7 +77,7 @@ def test_knot_insertion_is_registered_and_its_picture_is_described():
     explorer = knot_insertion_explorer()
     explorer.setting = explorer.setting_names[1]
     figure = explorer.figure
-    assert "refined control points: Q0 at (0.00, 0.00)" in description(figure)
+    assert "Refined control points: Q0 at (0.00, 0.00)" in description(figure)
     squares = [line for line in figure.axes[0].lines if line.get_marker() == "s"]
     (drawn,) = squares
     np.testing.assert_allclose(np.column_stack(drawn.get_data()), explorer.derived_points())

@@ -124,7 +124,7 @@ def knot_insertion_explorer(points=None, order=4, knots=None,
     explorer = KnotInsertionExplorer(
         {_insertion_name(s): build for s in steps}, points, kind="knot-insertion",
         derived={_insertion_name(s): _refiner(order, knots, s) for s in steps},
-        derived_label="refined control points", setting_label="knots inserted",
+        derived_label="Refined control points", setting_label="knots inserted",
         title="Knot insertion (Boehm): the curve stays, the control polygon closes in",
         description=(f"A B-spline curve of order {order} with its {len(points)} control points "
                      "joined by a grey dashed polygon, and the control points after inserting "

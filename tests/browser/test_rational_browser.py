@@ -1,0 +1,132 @@
+"""Knot insertion and NURBS weights, browser-drawn, in Chromium (``pages/svg-rational.ipynb``).
+
+Knot insertion: the page draws the refined control points Q = A P from the matrix A the
+kernel sent; a drag of P_i must move them to A P at once, and the kernel's Boehm points
+(``refine_knots`` run on the points it received) must agree. NURBS weights: the weight
+slider (keyboard) makes the kernel send a new matrix, and the curve the page then draws
+must be the kernel's ``curve(lam)``. Agreement to 1e-12: every entry is a convex
+combination of a few numbers of size ≤ 10 (rounding about 1e-15).
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+from course.widgets.browser import knot_insertion_explorer
+from tests.browser.conftest import FONT_AWESOME_CDN
+from tests.browser.test_explorers_browser import Console, press, slider, wait_until
+
+PAGE = "pages/svg-rational.ipynb"
+AGREEMENT = 1e-12
+
+
+@pytest.fixture(scope="module")
+def page(browser, voila_url):
+    context = browser.new_context(viewport={"width": 1100, "height": 1000})
+    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
+        status=200, content_type="text/css", body="/* icons not needed by the tests */"))
+    page = context.new_page()
+    page.set_default_timeout(60_000)
+    console = Console(page, voila_url)
+    response = page.goto(f"{voila_url}/voila/render/{PAGE}", wait_until="load",
+                         timeout=120_000)
+    assert response.ok, f"Voilà answered {response.status} for {PAGE}"
+    page.locator(".course-svg-explorer").nth(1).wait_for(state="visible")
+    page.console = console
+    yield page
+    context.close()
+
+
+def kernel(page):
+    return json.loads(page.locator(".course-probe").text_content())
+
+
+def numbers(root):
+    points, curve, derived = root.evaluate(
+        "el => [el.courseExplorer.points(), el.courseExplorer.curve(), "
+        "el.courseExplorer.derived()]")
+    return (np.array(points), np.array(curve).reshape(-1, 2),
+            None if derived is None else np.array(derived).reshape(-1, 2))
+
+
+def test_a_drag_moves_the_refined_points_to_a_times_p(page, screenshot_dir):
+    root = page.locator(".course-svg-explorer").filter(has_text="Knot insertion").first
+    root.scroll_into_view_if_needed()
+    before, curve_before, derived_before = numbers(root)
+    reference = knot_insertion_explorer()
+    reference.setting = reference.setting_names[3]
+    matrix = np.array(reference.settings[reference.setting]["derived"])
+    np.testing.assert_allclose(derived_before, matrix @ before, rtol=0, atol=AGREEMENT)
+    marks = root.locator("path.course-derived-points").get_attribute("d")
+    assert marks.count("M") == len(derived_before) == len(before) + 3
+
+    handle = root.locator("circle.course-point").nth(3)
+    box = handle.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 40, y - 50, steps=25)
+    page.mouse.up()
+    points, curve, derived = numbers(root)
+    assert np.flatnonzero(np.any(points != before, axis=1)).tolist() == [3]
+    np.testing.assert_allclose(derived, matrix @ points, rtol=0, atol=AGREEMENT)
+    assert np.max(np.abs(derived - derived_before)) > 0.1
+    assert np.max(np.abs(curve - curve_before)) > 0.1
+
+    def kernel_points():
+        state = kernel(page)["refine"]
+        return state if np.array_equal(state["state"]["points"], points) else None
+
+    state = wait_until(page, kernel_points, what="the kernel to hold the dragged points")
+    np.testing.assert_allclose(derived, state["state"]["refined_points"], rtol=0,
+                               atol=AGREEMENT)
+    np.testing.assert_allclose(curve, state["curve"], rtol=0, atol=AGREEMENT)
+    (screenshot_dir / "svg-knot-insertion-dragged.png").write_bytes(root.screenshot())
+    page.console.check()
+
+
+def test_the_keyboard_moves_a_point_and_its_refined_neighbours(page):
+    root = page.locator(".course-svg-explorer").filter(has_text="Knot insertion").first
+    handles = root.locator("circle.course-point")
+    handles.nth(5).focus()
+    before, _, derived_before = numbers(root)
+    page.keyboard.press("Shift+ArrowDown")
+    points, _, derived = numbers(root)
+    assert points[5][1] < before[5][1] and np.array_equal(points[5][0], before[5][0])
+    moved = np.flatnonzero(np.any(derived != derived_before, axis=1))
+    assert 0 < len(moved) < len(derived)  # local: only the refined points that mix P_5
+    label = handles.nth(5).get_attribute("aria-label")
+    assert label == f"P5 at ({points[5][0]:.2f}, {points[5][1]:.2f})"
+    page.console.check()
+
+
+def test_the_weight_slider_sends_a_new_rational_matrix(page, screenshot_dir):
+    root = page.locator(".course-svg-explorer").filter(has_text="NURBS curve").first
+    controls = page.locator(".widget-hbox").filter(has=page.locator(".widget-label",
+                                                                    has_text="w_i")).first
+    root.scroll_into_view_if_needed()
+    _, curve_before, _ = numbers(root)
+    press(page, slider(controls, "i (P_i)"), "ArrowRight", 1)
+    wait_until(page, lambda: slider(controls, "i (P_i)").locator(".widget-readout")
+               .text_content().strip() == "1", what="i to become 1")
+    press(page, slider(controls, "w_i"), "ArrowLeft", 15)  # 10^(-0.15): near cos 45°
+
+    def new_weight():
+        state = kernel(page)["quarter"]
+        return state if abs(state["state"]["weights"][1] - 10 ** -0.15) < 1e-9 else None
+
+    state = wait_until(page, new_weight, what="the kernel to take the new weight w_1")
+    assert state["state"]["weights"][0] == state["state"]["weights"][2] == 1.0
+
+    def drawn_is_kernels():
+        _, curve, _ = numbers(root)
+        close = np.allclose(curve, state["curve"], rtol=0, atol=AGREEMENT)
+        return curve.tolist() if close else None
+
+    curve = np.array(wait_until(page, drawn_is_kernels, what="the page to draw the new matrix"))
+    assert np.max(np.abs(curve - curve_before)) > 0.01
+    radius = np.linalg.norm(curve, axis=1)
+    assert np.max(np.abs(radius - 1.0)) < 1e-3  # the quarter circle, to the item's bound
+    (screenshot_dir / "svg-nurbs-weights.png").write_bytes(root.screenshot())
+    page.console.check()
