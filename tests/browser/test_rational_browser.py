@@ -4,8 +4,9 @@ Knot insertion: the page draws the refined control points Q = A P from the matri
 kernel sent; a drag of P_i must move them to A P at once, and the kernel's Boehm points
 (``refine_knots`` run on the points it received) must agree. NURBS weights: the weight
 slider (keyboard) makes the kernel send a new matrix, and the curve the page then draws
-must be the kernel's ``curve(lam)``. Agreement to 1e-12: every entry is a convex
-combination of a few numbers of size ≤ 10 (rounding about 1e-15).
+must be the kernel's ``curve(lam)``. On a page made from the book's markup, with no kernel,
+the insertions are switched and a point dragged in the page alone. Agreement to 1e-12:
+every entry is a convex combination of a few numbers of size ≤ 10 (rounding about 1e-15).
 """
 
 import json
@@ -130,3 +131,55 @@ def test_the_weight_slider_sends_a_new_rational_matrix(page, screenshot_dir):
     assert np.max(np.abs(radius - 1.0)) < 1e-3  # the quarter circle, to the item's bound
     (screenshot_dir / "svg-nurbs-weights.png").write_bytes(root.screenshot())
     page.console.check()
+
+
+@pytest.fixture(scope="module")
+def website(browser, tmp_path_factory):
+    """The book's markup of the knot insertion explorer, served from loopback, no kernel."""
+    from course.book.frames import embedded_explorer
+    from tests.browser.conftest import serve
+
+    model = knot_insertion_explorer()
+    folder = tmp_path_factory.mktemp("website")
+    (folder / "index.html").write_text(
+        "<!doctype html>\n<html lang='en'><head><meta charset='utf-8'><title>Knots</title>"
+        "</head><body><main>\n" + embedded_explorer(model) + "\n</main></body></html>",
+        encoding="utf-8")
+    with serve(folder) as url:
+        context = browser.new_context(viewport={"width": 1000, "height": 900})
+        page = context.new_page()
+        page.set_default_timeout(30_000)
+        remote, errors = [], []
+        page.on("request", lambda request: None if request.url.startswith((url, "blob:", "data:"))
+                else remote.append(request.url))
+        page.on("pageerror", lambda exc: errors.append(str(exc)))
+        page.goto(url + "/index.html", wait_until="load")
+        page.locator(".course-svg-explorer").first.wait_for(state="visible")
+        yield page, remote, errors, model
+        context.close()
+
+
+def test_the_website_inserts_knots_and_drags_with_no_kernel(website):
+    page, remote, errors, model = website
+    root = page.locator(".course-svg-explorer").first
+    points, _, derived = numbers(root)
+    np.testing.assert_allclose(derived, points, rtol=0, atol=0)  # no knot inserted yet
+    slider = root.locator("input[type=range]")
+    slider.focus()
+    page.keyboard.press("End")  # every insertion: precomputed, switched in the page
+    model.setting = model.setting_names[-1]
+    matrix = np.array(model.settings[model.setting]["derived"])
+    _, _, derived = numbers(root)
+    assert len(derived) == len(points) + len(model.setting_names) - 1
+    np.testing.assert_allclose(derived, matrix @ points, rtol=0, atol=AGREEMENT)
+    box = root.locator("circle.course-point").nth(4).bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x - 30, y + 40, steps=15)
+    page.mouse.up()
+    moved, _, derived = numbers(root)
+    assert np.flatnonzero(np.any(moved != points, axis=1)).tolist() == [4]
+    np.testing.assert_allclose(derived, matrix @ moved, rtol=0, atol=AGREEMENT)
+    assert not errors, errors
+    assert not remote, f"the page reached beyond the site: {remote}"
