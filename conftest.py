@@ -30,7 +30,7 @@ SLOW_MODULES = {
     "test_lessons", "test_main", "test_notebook_tools", "test_nurbs_presentation",
     "test_plotting", "test_plotting_alt", "test_predict", "test_saved_notebooks", "test_slides",
     "test_surface_plotting", "test_widgets", "test_widgets_browser", "test_widgets_frames",
-    "test_widgets_geometry", "test_widgets_interrogation", "test_widgets_surface",
+    "test_widgets_geometry", "test_widgets_surface",
 }
 
 

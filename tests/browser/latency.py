@@ -2,7 +2,8 @@
 
 What a student waits for, measured in Chromium with Voilà serving the notebooks:
 
-* **inline update** (the Bézier lesson, inline back-end, 1000 samples): from the
+* **inline update** (``pages/bezier-inline.ipynb``: the matplotlib Bézier explorer, inline
+  back-end, 1000 samples): from the
   ``keydown`` of an arrow key on the λ slider's handle until the new PNG of the explorer
   is decoded and a frame has been painted with it (a ``MutationObserver`` on the
   explorer's box: a new ``<img>``, or a new ``src``; ``img.decode()``, then two
@@ -10,18 +11,6 @@ What a student waits for, measured in Chromium with Voilà serving the notebooks
   arrived. Also reported: the CPU time per update of the kernel and of the Voilà server
   (read from ``/proc`` for this script's child processes), and of the same update in
   this process (the kernel's own work: model, drawing, PNG; no messaging).
-* **ipympl drag** (``pages/bezier-ipympl-drag.ipynb``, ``%matplotlib widget``, 1000
-  samples): a control point dragged with 120 mouse moves, one per animation frame of the
-  page (a hand at 60 Hz: Chromium itself delivers mouse moves once per frame). The
-  moves are dispatched inside the page (``MouseEvent`` on ipympl's canvas), because
-  Playwright's ``mouse.move`` is a round trip per move: under load it managed one move
-  per 50-60 ms, and the frames could then come no faster than that. Every ``drawImage``
-  on a canvas is timestamped. Reported: the median interval between two painted frames
-  during the drag, the mouse moves' own median interval, the frames painted per mouse
-  move, the lag of the last frame after the mouse was released, the WebSocket messages
-  per painted frame each way, the share of a core the kernel and Chromium used
-  meanwhile, and the frames the kernel drew (the test page's probe).
-
 * **browser-drawn drag** (``pages/svg-explorers.ipynb``, the anywidget explorers of
   ``course/widgets/browser``, 120 moves; ``--only svg``): the same hand at 60 Hz, as pointer
   events dispatched on P_2 of the Bézier explorer at the start of each animation frame (where
@@ -178,16 +167,6 @@ def wait_for(page, expression, timeout=30.0, what="the page"):
     raise RuntimeError(f"timed out after {timeout:.0f} s waiting for {what}")
 
 
-def lesson_calling(name):
-    import nbformat
-
-    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        if any(c.cell_type == "code" and f"{name}(" in c.source
-               for c in nbformat.read(path, as_version=4).cells):
-            return f"lessons/{path.name}"
-    raise RuntimeError(f"no lesson calls {name}()")
-
-
 def open_page(browser, url, path, scale):
     context = browser.new_context(viewport={"width": 1280, "height": 1000},
                                   device_scale_factor=scale)
@@ -202,7 +181,7 @@ def open_page(browser, url, path, scale):
 
 def inline_latency(browser, url, presses, scale):
     """Milliseconds from each key press on λ to the painted new picture."""
-    context, page = open_page(browser, url, lesson_calling("bezier_explorer"), scale)
+    context, page = open_page(browser, url, "pages/bezier-inline.ipynb", scale)
     try:
         box = page.locator(".widget-vbox").filter(has=page.get_by_text("7.4 Bézier curve")).first
         box.wait_for(state="visible")
@@ -226,85 +205,6 @@ def inline_latency(browser, url, presses, scale):
             page.wait_for_timeout(50)  # let the kernel go idle between presses
         cpu = {m: 1000.0 * (descendant_cpu(m) - cpu[m]) / presses for m in cpu}
         return times, arrivals, cpu
-    finally:
-        context.close()
-
-
-#: A drag as a hand at 60 Hz makes it: press, one move per animation frame, release, all
-#: dispatched on the element under the mouse (ipympl's canvas) in the page's own clock.
-DRAG = """async ([x0, y0, moves, dx, dy]) => {
-    const target = document.elementFromPoint(x0, y0);
-    const fire = (type, x, y, buttons) => target.dispatchEvent(new MouseEvent(type, {
-        clientX: x, clientY: y, screenX: x, screenY: y, button: 0, buttons,
-        bubbles: true, cancelable: true, view: window}));
-    const frame = () => new Promise(resolve => requestAnimationFrame(resolve));
-    await frame();
-    const start = performance.now();
-    window.__moves = [];
-    const sockets = {...window.__sockets};
-    fire('mousedown', x0, y0, 1);
-    for (let k = 1; k <= moves; k++) {
-        await frame();
-        fire('mousemove', x0 + dx * k, y0 + dy * k, 1);
-    }
-    await frame();
-    const released = performance.now();
-    fire('mouseup', x0 + dx * moves, y0 + dy * moves, 0);
-    return [start, released, sockets, target.tagName];
-}"""
-
-
-def drag_frames(browser, url, scale, moves=120):
-    """Frame intervals (ms) while dragging P_2 under ipympl, frames per move, release lag."""
-    context, page = open_page(browser, url, "pages/bezier-ipympl-drag.ipynb", scale)
-    try:
-        canvas = page.locator(".jupyter-matplotlib-canvas-div")
-        canvas.wait_for(state="visible")
-        state = json.loads(wait_for(page, "document.querySelector('.course-probe') && "
-                                          "document.querySelector('.course-probe').textContent",
-                                    what="the kernel's report"))
-        canvas.scroll_into_view_if_needed()
-        rect = canvas.bounding_box()
-        fx, fy = state["fractions"][2]
-        x0, y0 = rect["x"] + fx * rect["width"], rect["y"] + fy * rect["height"]
-        page.mouse.move(x0, y0)
-        page.wait_for_timeout(300)
-        cpu = {m: descendant_cpu(m) for m in ("ipykernel", "chrom")}
-        wall = time.monotonic()
-        start, released, sockets, element = page.evaluate(DRAG, [x0, y0, moves, 1.5, 0.8])
-        if element != "CANVAS":
-            raise RuntimeError(f"the drag began on a {element}, not on ipympl's canvas")
-        # until no new frame for 600 ms (bounded)
-        deadline, last = time.monotonic() + 20, -1
-        while time.monotonic() < deadline:
-            count = page.evaluate("window.__draws.length")
-            if count == last:
-                break
-            last = count
-            page.wait_for_timeout(600)
-        wall = time.monotonic() - wall - 0.6  # the last 600 ms were quiet
-        end = json.loads(page.locator(".course-probe").text_content())
-        cpu = {m: descendant_cpu(m) - cpu[m] for m in cpu}
-        draws = []
-        for t in page.evaluate("window.__draws"):  # one frame may paint several layers
-            if t >= start and (not draws or t - draws[-1] > 4.0):
-                draws.append(t)
-        during = [t for t in draws if t <= released + 1]
-        intervals = [b - a for a, b in zip(during, during[1:])]
-        mouse = page.evaluate("window.__moves")
-        after = page.evaluate("window.__sockets")
-        frames = max(len(draws), 1)
-        return {"intervals": intervals, "frames": len(draws), "moves": moves,
-                "mouse_interval": statistics.median([b - a for a, b in zip(mouse, mouse[1:])]),
-                "release_lag": (draws[-1] - released) if draws else None,
-                "messages_per_frame": {"to_kernel": (after["sent"] - sockets["sent"]) / frames,
-                                       "from_kernel": (after["received"]
-                                                       - sockets["received"]) / frames},
-                "cpu_share": {"kernel": cpu["ipykernel"] / wall, "browser": cpu["chrom"] / wall},
-                "cpu_per_frame": {"kernel": 1000.0 * cpu["ipykernel"] / frames,
-                                  "browser": 1000.0 * cpu["chrom"] / frames},
-                "duration_s": wall, "kernel_frames": end.get("frames"),
-                "kernel_moves": end.get("moves")}
     finally:
         context.close()
 
@@ -559,7 +459,7 @@ def main(argv=None):
     parser.add_argument("--presses", type=int, default=30)
     parser.add_argument("--scale", type=float, default=1.0, help="device pixel ratio")
     parser.add_argument("--json", metavar="FILE")
-    parser.add_argument("--only", choices=("inline", "drag", "svg", "front-ends",
+    parser.add_argument("--only", choices=("inline", "svg", "front-ends",
                                            "browser-explorers"),
                         help="measure only one part (browser-explorers: the browser-drawn "
                              "drags in Voilà, JupyterLab, Notebook 7 and on a website page)")
@@ -586,8 +486,6 @@ def main(argv=None):
             browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
             if args.only in (None, "inline"):
                 inline, arrivals, cpu = inline_latency(browser, url, args.presses, args.scale)
-            if args.only in (None, "drag"):
-                drag = drag_frames(browser, url, args.scale)
             if args.only in (None, "svg"):
                 svg = {"idle": svg_drag(browser, url, args.scale),
                        "loaded": svg_drag(browser, url, args.scale, load=args.load)}
@@ -613,19 +511,6 @@ def main(argv=None):
             "inline_picture_arrives_ms": {"median": statistics.median(arrivals)},
             "inline_cpu_per_update_ms": {"kernel": cpu["ipykernel"], "server": cpu["-m voila"],
                                          "in_process": in_process_cpu()}})
-    if args.only in (None, "drag"):
-        result.update({
-            "drag_frame_interval_ms": {"median": statistics.median(drag["intervals"])
-                                       if drag["intervals"] else None,
-                                       "n": len(drag["intervals"])},
-            "drag_mouse_interval_ms": drag["mouse_interval"],
-            "drag_frames_per_move": drag["frames"] / drag["moves"],
-            "drag_messages_per_frame": drag["messages_per_frame"],
-            "drag_release_lag_ms": drag["release_lag"],
-            "drag_cpu_share": drag["cpu_share"], "drag_duration_s": drag["duration_s"],
-            "drag_cpu_per_frame_ms": drag["cpu_per_frame"],
-            "drag_kernel_frames": drag["kernel_frames"],
-            "drag_kernel_moves": drag["kernel_moves"]})
     result.update({"device_pixel_ratio": args.scale,
                    "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)]})
     print(json.dumps(result, indent=2))

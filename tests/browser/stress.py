@@ -1,6 +1,6 @@
 """The explorer browser tests under CPU load: ``python -m tests.browser.stress``.
 
-A CI machine is rarely idle. This runs ``tests/browser/test_explorers_browser.py`` several
+A CI machine is rarely idle. This runs the explorer suites (:data:`SUITE`) several
 times in a row (three by default) while CPU-bound processes (two by default, one per core
 of a small CI machine) keep the processor busy, and fails unless every run passes. Run it
 before submitting a change to the browser tests or to the explorers::
@@ -20,7 +20,9 @@ import sys
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SUITE = "tests/browser/test_explorers_browser.py"
+#: The explorers a student drags or slides: matplotlib (inline) and browser-drawn (SVG).
+SUITE = ["tests/browser/test_explorers_browser.py", "tests/browser/test_svg_explorers_browser.py",
+         "tests/browser/test_rational_browser.py", "tests/browser/test_canonical_browser.py"]
 #: A busy loop in a fresh interpreter: pure CPU, no memory, no I/O.
 BURN = "while True: pass"
 
@@ -51,7 +53,8 @@ def main(argv=None):
     parser.add_argument("--runs", type=int, default=3, help="runs in a row (default 3)")
     parser.add_argument("--burners", type=int, default=2,
                         help="CPU-bound processes during the runs (default 2)")
-    parser.add_argument("--suite", default=SUITE, help=f"test file or folder (default {SUITE})")
+    parser.add_argument("--suite", nargs="+", default=SUITE,
+                        help=f"test files or folders (default {' '.join(SUITE)})")
     parser.add_argument("pytest_args", nargs="*", help="passed on to pytest (after --)")
     args = parser.parse_args(argv)
     if args.runs < 1 or args.burners < 0:
@@ -64,7 +67,7 @@ def main(argv=None):
         for run in range(1, args.runs + 1):
             started = time.monotonic()
             code = subprocess.call([sys.executable, "-m", "pytest", "-q", "-n", "0",
-                                    "-p", "no:cacheprovider", args.suite, *args.pytest_args],
+                                    "-p", "no:cacheprovider", *args.suite, *args.pytest_args],
                                    cwd=ROOT, env=env)
             results.append(code)
             print(f"stress run {run}/{args.runs} with {args.burners} busy processes: "
