@@ -76,8 +76,9 @@ def table_of_contents(root=ROOT):
         paths = sorted((root / folder).glob("*.ipynb")) if (root / folder).is_dir() else []
         if not paths:
             lines.append("  (none yet)")
+        width = max((len(path.name) for path in paths), default=0)
         for path in paths:
-            lines.append(f"  {path.name:<36} {notebook_title(path)}")
+            lines.append(f"  {path.name:<{width}}  {notebook_title(path)}")
     return lines
 
 

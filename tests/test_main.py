@@ -28,6 +28,18 @@ def test_table_of_contents_reads_notebook_titles(tmp_path):
     assert any("04-bezier-curves.ipynb" in line and "7.4 Bézier curves" in line for line in lines)
 
 
+def test_titles_start_in_one_column_however_long_the_file_names(tmp_path):
+    (tmp_path / "notebooks").mkdir()
+    names = ["04-bezier-curves.ipynb", "10-arc-length-frames-and-intersections-and-more.ipynb"]
+    for name in names:
+        notebook = {"cells": [{"cell_type": "markdown", "source": ["# Title of " + name]}]}
+        (tmp_path / "notebooks" / name).write_text(json.dumps(notebook))
+    rows = [line for line in table_of_contents(tmp_path) if "Title of" in line]
+    assert len(rows) == 2
+    assert len({row.index("Title of") for row in rows}) == 1, rows
+    assert all(f"{name}  " in row for name, row in zip(names, rows, strict=True))
+
+
 def test_unknown_command_is_an_error():
     result = subprocess.run([sys.executable, "-m", "course", "no-such-command"],
                             capture_output=True, text=True)
