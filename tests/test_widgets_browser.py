@@ -155,8 +155,10 @@ def test_theme_comes_from_the_shared_file():
 
 
 def test_the_module_is_shipped_and_keyboard_ready():
-    source = ESM.read_text(encoding="utf-8")
-    assert ESM.name == "explorer.js" and "export default" in source
+    # one module: the shared handles.js first, then explorer.js, which alone exports
+    source = ESM
+    assert source.count("export default") == 1
+    assert source.index("function attachHandles(") < source.index("function build(")
     for needle in ('tabindex: 0', 'role: "button"', '"aria-label"', "ArrowLeft", "shiftKey",
                    "SYNC_MS = 100"):
         assert needle in source, needle

@@ -388,7 +388,7 @@ def embedded_explorer(explorer):
     state["status"] = ""  # computed by a kernel, which the website does not have
     ident = "course-explorer-" + uuid.uuid4().hex[:12]
     script = _EMBED_SCRIPT % {"id": json.dumps(ident), "state_id": json.dumps(ident + "-state"),
-                              "source": _script_json(module.read_text(encoding="utf-8"))}
+                              "source": _script_json(module)}
     return (f'<div class="course-embedded-explorer" id="{ident}" '
             f'data-explorer="{html.escape(type(explorer).__name__)}"></div>\n'
             f'<script type="application/json" id="{ident}-state">{_script_json(state)}'

@@ -51,7 +51,7 @@ module.default.render({model, el: document.getElementById("root")});
 def _page_html(explorer):
     state = {key: value for key, value in explorer.get_state().items()
              if not key.startswith("_") and key not in ("layout", "tabbable", "tooltip")}
-    script = STAND_IN.replace("SOURCE", json.dumps(ESM.read_text(encoding="utf-8")))
+    script = STAND_IN.replace("SOURCE", json.dumps(ESM))
     return ("<!doctype html><html lang='en'><head><meta charset='utf-8'><title>cubic</title>"
             "</head><body><div id='root'></div><script type='application/json' id='state'>"
             + json.dumps(state).replace("<", "\\u003c") + "</script><script type='module'>"

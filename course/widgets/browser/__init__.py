@@ -1,7 +1,9 @@
 """Explorers drawn in the browser (anywidget): the kernel sends matrices, the page drags.
 
 See :mod:`course.widgets.browser.explorers`; the drawing is ``explorer.js`` (shipped as
-package data), which the book also embeds so that its explorers drag with no kernel.
+package data, after the point handles of ``handles.js`` that it shares with ``canonical.js``:
+:mod:`course.widgets.browser.esm`), which the book also embeds so that its explorers drag
+with no kernel.
 """
 
 from course.widgets.browser.explorers import (

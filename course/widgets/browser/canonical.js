@@ -10,18 +10,11 @@
 // mode "offset": the exact offset C + d N (N = (-y', x') / |C'|) at the distance of a
 //   slider, with the samples where d kappa >= 1 (the offset has turned back) marked.
 
-const SVG = "http://www.w3.org/2000/svg";
+// The shared parts (node, viewMap, throttle, attachHandles, ...) are handles.js's.
+
 const WIDTH = 520;
 const HEIGHT = 420;
-const PAD = 14;
 const NAMES = ["P0", "P1", "P2", "P3"];
-
-function node(tag, attrs, parent) {
-  const element = document.createElementNS(SVG, tag);
-  for (const [key, value] of Object.entries(attrs || {})) element.setAttribute(key, value);
-  if (parent) parent.appendChild(element);
-  return element;
-}
 
 function multiply(rows, points) {
   return rows.map((row) => {
@@ -81,16 +74,9 @@ function render({ model, el }) {
   const M2 = model.get("d2_matrix");
   let points = model.get("points").map((p) => [p[0], p[1]]);
   let distance = mode === "offset" ? model.get("distance") : 0;
-  let dragging = -1;
 
-  const [x0, x1, y0, y1] = model.get("view");
-  const scale = Math.min((WIDTH - 2 * PAD) / (x1 - x0), (HEIGHT - 2 * PAD) / (y1 - y0));
-  const ox = (WIDTH - scale * (x1 - x0)) / 2;
-  const oy = (HEIGHT - scale * (y1 - y0)) / 2;
-  const sx = (x) => ox + scale * (x - x0);
-  const sy = (y) => HEIGHT - oy - scale * (y - y0);
-  const dataX = (px) => x0 + (px - ox) / scale;
-  const dataY = (py) => y0 + (HEIGHT - oy - py) / scale;
+  const map = viewMap(model.get("view"), WIDTH, HEIGHT);
+  const { sx, sy } = map;
   const pathOf = (xy) => xy.map((p, j) => `${j ? "L" : "M"}${sx(p[0]).toFixed(2)},` +
     `${sy(p[1]).toFixed(2)}`).join("");
 
@@ -154,24 +140,14 @@ function render({ model, el }) {
   const cuspGroup = node("g", { class: "course-cusped" }, svg);
   const cuspDots = [];
   const pointGroup = node("g", { class: "course-points" }, svg);
-  const handles = points.map((_, i) => {
-    const look = roles.control_points;
-    const circle = node("circle", { class: "course-point", r: Math.max(look.size, 5),
-      fill: look.color, stroke: look.edge, "stroke-width": look.edgewidth, tabindex: 0,
-      role: "button", "aria-roledescription": "draggable point", "data-index": i }, pointGroup);
-    circle.style.cursor = "grab";
-    circle.style.outline = "none";
-    return circle;
-  });
+  const handles = points.map((_, i) => pointHandle(roles.control_points, i, pointGroup));
   const nameTags = points.map((_, i) => {
     const text = node("text", { class: "course-point-name", "font-size": 12,
       fill: theme.neutrals.dark, "pointer-events": "none", "aria-hidden": "true" }, pointGroup);
     text.textContent = NAMES[i];
     return text;
   });
-  const focusRing = node("circle", { class: "course-focus", fill: "none",
-    stroke: roles.selection.color, "stroke-width": roles.selection.width,
-    r: roles.selection.size, visibility: "hidden", "pointer-events": "none" }, svg);
+  const ring = focusRing(roles.selection, svg);
 
   let slider = null;
   if (mode === "offset") {
@@ -212,7 +188,6 @@ function render({ model, el }) {
   hint.style.color = theme.neutrals.mid;
   root.appendChild(hint);
 
-  const label = (i) => `${NAMES[i]} at (${points[i][0].toFixed(2)}, ${points[i][1].toFixed(2)})`;
   let report = {};
 
   function drawMap() {
@@ -299,106 +274,31 @@ function render({ model, el }) {
     handles.forEach((circle, i) => {
       circle.setAttribute("cx", sx(points[i][0]).toFixed(2));
       circle.setAttribute("cy", sy(points[i][1]).toFixed(2));
-      circle.setAttribute("aria-label", label(i));
+      circle.setAttribute("aria-label", pointName(NAMES[i], points[i]));
       nameTags[i].setAttribute("x", (sx(points[i][0]) + 8).toFixed(2));
       nameTags[i].setAttribute("y", (sy(points[i][1]) - 8).toFixed(2));
       if (document.activeElement === circle) {
-        focusRing.setAttribute("cx", circle.getAttribute("cx"));
-        focusRing.setAttribute("cy", circle.getAttribute("cy"));
+        ring.setAttribute("cx", circle.getAttribute("cx"));
+        ring.setAttribute("cy", circle.getAttribute("cy"));
       }
     });
   }
 
-  // ---- sending the points to the kernel: at most every sync_ms, and at the end
-  const syncMs = Math.max(model.get("sync_ms") || 100, 100);
-  let lastSent = -Infinity;
-  let timer = null;
-  function send() {
-    timer = null;
-    lastSent = performance.now();
+  // ---- sending the points to the kernel: at most every sync_ms, and at the end; the
+  // mouse, pen or finger, and the arrow keys (Shift: ten steps)
+  const { sync, lastSent, cancel } = throttle(() => {
     model.set("points", points.map((p) => [p[0], p[1]]));
     model.save_changes();
-  }
-  function sync(now) {
-    const since = performance.now() - lastSent;
-    if (now || since >= syncMs) {
-      if (timer) clearTimeout(timer);
-      send();
-    } else if (!timer) {
-      timer = setTimeout(send, syncMs - since);
-    }
-  }
-  const clamp = (v, lo, hi) => Math.min(Math.max(v, lo), hi);
-
-  let box = null;
-  function toData(event) {
-    const px = (event.clientX - box.left) * WIDTH / box.width;
-    const py = (event.clientY - box.top) * HEIGHT / box.height;
-    return [clamp(dataX(px), x0, x1), clamp(dataY(py), y0, y1)];
-  }
-  handles.forEach((circle, i) => {
-    circle.addEventListener("pointerdown", (event) => {
-      event.preventDefault();
-      dragging = i;
-      box = svg.getBoundingClientRect();
-      try {
-        circle.setPointerCapture(event.pointerId);
-      } catch (error) {
-        // a synthetic pointer the browser does not track: moves still reach the point
-      }
-      circle.style.cursor = "grabbing";
-      circle.focus({ preventScroll: true });
-    });
-    circle.addEventListener("pointermove", (event) => {
-      if (dragging !== i) return;
-      points[i] = toData(event);
-      draw();
-      sync(false);
-    });
-    const end = (event) => {
-      if (dragging !== i) return;
-      if (event.type === "pointerup") points[i] = toData(event);
-      dragging = -1;
-      circle.style.cursor = "grab";
-      draw();
-      hint.textContent = label(i);
-      sync(true);
-    };
-    circle.addEventListener("pointerup", end);
-    circle.addEventListener("pointercancel", end);
-    circle.addEventListener("focus", () => {
-      focusRing.setAttribute("visibility", "visible");
-      focusRing.setAttribute("cx", circle.getAttribute("cx"));
-      focusRing.setAttribute("cy", circle.getAttribute("cy"));
-      hint.textContent = label(i) + ": arrow keys move it, Shift for larger steps";
-    });
-    circle.addEventListener("blur", () => {
-      focusRing.setAttribute("visibility", "hidden");
-      sync(true);
-    });
-  });
-
-  // Arrows move the focused point (Shift: ten steps), heard on the window in the capture
-  // phase, before a notebook front end takes them for moving between cells.
-  const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-  const onKey = (event) => {
-    const i = handles.indexOf(event.target);
-    const move = moves[event.key];
-    if (i < 0 || !move || event.altKey || event.ctrlKey || event.metaKey) return;
-    event.preventDefault();
-    event.stopImmediatePropagation();
-    const step = model.get("step") * (event.shiftKey ? 10 : 1);
-    points[i] = [clamp(points[i][0] + move[0] * step, x0, x1),
-      clamp(points[i][1] + move[1] * step, y0, y1)];
-    draw();
-    hint.textContent = label(i);
-    sync(false);
-  };
-  const view = el.ownerDocument.defaultView;
-  view.addEventListener("keydown", onKey, true);
+  }, Math.max(model.get("sync_ms") || SYNC_MS, SYNC_MS));
+  const pointer = attachHandles(svg, handles, { map, points: () => points, draw, sync,
+    say: (text) => {
+      hint.textContent = text;
+    },
+    name: (i) => NAMES[i], step: () => model.get("step"), ring,
+    win: el.ownerDocument.defaultView });
 
   const onPoints = () => {
-    if (dragging >= 0) return;
+    if (pointer.dragging() >= 0) return;
     const incoming = model.get("points");
     if (incoming.length !== points.length) return;
     points = incoming.map((p) => [p[0], p[1]]);
@@ -421,15 +321,15 @@ function render({ model, el }) {
     offset: () => report.offset ?? null,
     toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
       sy(y) * svg.getBoundingClientRect().height / HEIGHT],
-    lastSent: () => lastSent,
+    lastSent,
     step: () => model.get("step"),
   };
   el.appendChild(root);
   draw();
-  hint.textContent = "Drag a point, or Tab to it and use the arrow keys (Shift: larger steps).";
+  hint.textContent = HINT;
   return () => {
-    if (timer) clearTimeout(timer);
-    view.removeEventListener("keydown", onKey, true);
+    cancel();
+    pointer.detach();
     model.off("change:points", onPoints);
     model.off("change:distance", onDistance);
   };

@@ -21,7 +21,6 @@ the points (:attr:`points`), and computes the :attr:`status` line from the curve
 """
 
 import math
-import pathlib
 
 import anywidget
 import numpy as np
@@ -31,12 +30,13 @@ from course.bezier import BezierCurve
 from course.interrogation import canonical_point, classify_cubic
 from course.linear_maps import curve_matrices
 from course.plotting.styles import OKABE_ITO
+from course.widgets.browser.esm import module_source
 from course.widgets.browser.explorers import Points, svg_theme
 
 __all__ = ["CanonicalMapExplorer", "CubicExplorer", "OffsetDragExplorer",
            "canonical_map_explorer", "canonical_polygons", "offset_drag_explorer"]
 
-ESM = pathlib.Path(__file__).resolve().parent / "canonical.js"
+ESM = module_source("canonical.js")
 
 #: The part of the canonical plane the map covers (x from, x to, y from, y to).
 MAP_BOX = (-3.0, 2.0, -2.5, 2.0)

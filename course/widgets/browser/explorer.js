@@ -7,19 +7,10 @@
 // A drag moves a point here, redraws at once with no kernel round trip, and sends the points
 // back at most every 100 ms during the drag and once when it ends.
 
-const SVG = "http://www.w3.org/2000/svg";
-// The shortest time between two messages to the kernel during a drag (model "sync_ms").
-const SYNC_MS = 100;
+// The shared parts (node, viewMap, throttle, attachHandles, ...) are handles.js's.
+
 const WIDTH = 520;
 const HEIGHT = 390;
-const PAD = 14;
-
-function node(tag, attrs, parent) {
-  const element = document.createElementNS(SVG, tag);
-  for (const [key, value] of Object.entries(attrs || {})) element.setAttribute(key, value);
-  if (parent) parent.appendChild(element);
-  return element;
-}
 
 // rows (m × n) times points (n × 2), into out (m × 2) as a flat Float64Array.
 function multiply(rows, points, out) {
@@ -80,16 +71,9 @@ function build(model, el) {
   let points = model.get("points").map((p) => [p[0], p[1]]);
   let setting = model.get("setting");
   let lamIndex = model.get("lam_index");
-  let dragging = -1;
 
-  const [x0, x1, y0, y1] = model.get("view");
-  const scale = Math.min((WIDTH - 2 * PAD) / (x1 - x0), (HEIGHT - 2 * PAD) / (y1 - y0));
-  const ox = (WIDTH - scale * (x1 - x0)) / 2;
-  const oy = (HEIGHT - scale * (y1 - y0)) / 2;
-  const sx = (x) => ox + scale * (x - x0);
-  const sy = (y) => HEIGHT - oy - scale * (y - y0);
-  const dataX = (px) => x0 + (px - ox) / scale;
-  const dataY = (py) => y0 + (HEIGHT - oy - py) / scale;
+  const map = viewMap(model.get("view"), WIDTH, HEIGHT);
+  const { x0, x1, y0, y1, scale, sx, sy } = map;
 
   const root = document.createElement("div");
   root.className = "course-svg-explorer";
@@ -161,19 +145,9 @@ function build(model, el) {
   const pointGroup = node("g", { class: "course-points" }, svg);
 
   const pointRoles = model.get("point_roles");
-  const handles = points.map((_, i) => {
-    const look = roles[pointRoles[i]] || roles.control_points;
-    const circle = node("circle", { class: "course-point", r: Math.max(look.size, 5),
-      fill: look.color, stroke: look.edge, "stroke-width": look.edgewidth, tabindex: 0,
-      role: "button",
-      "aria-roledescription": "draggable point", "data-index": i }, pointGroup);
-    circle.style.cursor = "grab";
-    circle.style.outline = "none";
-    return circle;
-  });
-  const focusRing = node("circle", { class: "course-focus", fill: "none",
-    stroke: roles.selection.color, "stroke-width": roles.selection.width,
-    r: roles.selection.size, visibility: "hidden", "pointer-events": "none" }, svg);
+  const handles = points.map((_, i) => pointHandle(roles[pointRoles[i]] || roles.control_points,
+    i, pointGroup));
+  const ring = focusRing(roles.selection, svg);
 
   const controls = document.createElement("div");
   controls.className = "course-svg-controls";
@@ -304,16 +278,11 @@ function build(model, el) {
     return d;
   }
 
-  function label(i) {
-    const [x, y] = points[i];
-    return `${labels[i]} at (${x.toFixed(2)}, ${y.toFixed(2)})`;
-  }
-
   function drawPoints() {
     for (let i = 0; i < points.length; i++) {
       handles[i].setAttribute("cx", sx(points[i][0]).toFixed(2));
       handles[i].setAttribute("cy", sy(points[i][1]).toFixed(2));
-      handles[i].setAttribute("aria-label", label(i));
+      handles[i].setAttribute("aria-label", pointName(labels[i], points[i]));
     }
     let d = "";
     for (const [a, b] of segments) {
@@ -323,8 +292,8 @@ function build(model, el) {
     polygon.setAttribute("d", d);
     const focused = handles.indexOf(el.ownerDocument.activeElement);
     if (focused >= 0) {
-      focusRing.setAttribute("cx", handles[focused].getAttribute("cx"));
-      focusRing.setAttribute("cy", handles[focused].getAttribute("cy"));
+      ring.setAttribute("cx", handles[focused].getAttribute("cx"));
+      ring.setAttribute("cy", handles[focused].getAttribute("cy"));
     }
   }
 
@@ -541,111 +510,35 @@ function build(model, el) {
   }
 
   // ---- sending the points to the kernel: at most every SYNC_MS, and at the end
-  const syncMs = Math.max(model.get("sync_ms") || SYNC_MS, SYNC_MS);
-  let lastSent = -Infinity;
-  let timer = null;
-  function send() {
-    timer = null;
+  const { sync, lastSent, cancel } = throttle(() => {
     if (status.textContent) {
       status.style.opacity = 0.45;
       status.setAttribute("aria-busy", "true");
     }
-    lastSent = performance.now();
     model.set("points", points.map((p) => [p[0], p[1]]));
     model.save_changes();
-  }
-  function sync(now) {
-    const since = performance.now() - lastSent;
-    if (now || since >= syncMs) {
-      if (timer) clearTimeout(timer);
-      send();
-    } else if (!timer) {
-      timer = setTimeout(send, syncMs - since);
-    }
-  }
+  }, Math.max(model.get("sync_ms") || SYNC_MS, SYNC_MS));
 
-  function clamp(v, lo, hi) {
-    return Math.min(Math.max(v, lo), hi);
-  }
-
-  // ---- the mouse, pen or finger
-  let box = null;
-  function toData(event) {
-    const px = (event.clientX - box.left) * WIDTH / box.width;
-    const py = (event.clientY - box.top) * HEIGHT / box.height;
-    return [clamp(dataX(px), x0, x1), clamp(dataY(py), y0, y1)];
-  }
-  handles.forEach((circle, i) => {
-    circle.addEventListener("pointerdown", (event) => {
-      event.preventDefault();
-      dragging = i;
-      box = svg.getBoundingClientRect();
-      try {
-        circle.setPointerCapture(event.pointerId);
-      } catch (error) {
-        // a pointer the browser does not track (a synthetic event): moves still reach the
-        // point while the pointer stays on it
-      }
-      circle.style.cursor = "grabbing";
-      circle.focus({ preventScroll: true });
-    });
-    circle.addEventListener("pointermove", (event) => {
-      if (dragging !== i) return;
-      points[i] = toData(event);
-      draw();
-      sync(false);
-    });
-    const end = (event) => {
-      if (dragging !== i) return;
-      if (event.type === "pointerup") points[i] = toData(event);
-      dragging = -1;
-      circle.style.cursor = "grab";
-      draw();
-      readout.textContent = label(i);
-      sync(true);
-    };
-    circle.addEventListener("pointerup", end);
-    circle.addEventListener("pointercancel", end);
-    circle.addEventListener("focus", () => {
+  // ---- the mouse, pen or finger, and the keyboard
+  const pointer = attachHandles(svg, handles, { map, points: () => points, draw, sync,
+    say: (text) => {
+      readout.textContent = text;
+    },
+    name: (i) => labels[i], step: () => model.get("step"), ring,
+    win: el.ownerDocument.defaultView,
+    focus: (i) => {
       spanIndex = i;
       lastFocused = i;
       draw();
-      focusRing.setAttribute("visibility", "visible");
-      focusRing.setAttribute("cx", circle.getAttribute("cx"));
-      focusRing.setAttribute("cy", circle.getAttribute("cy"));
-      readout.textContent = label(i) + ": arrow keys move it, Shift for larger steps";
-    });
-    circle.addEventListener("blur", () => {
+    },
+    blur: () => {
       spanIndex = -1;
       draw();
-      focusRing.setAttribute("visibility", "hidden");
-      sync(true);
-    });
-  });
-
-  // ---- the keyboard (WCAG 2.5.7): arrows move the focused point, Shift for larger steps.
-  // Heard on the window in the capture phase, before any front end's own handlers: the
-  // notebooks of JupyterLab and Notebook 7 take the arrow keys for moving between cells.
-  const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-  const onKey = (event) => {
-    const i = handles.indexOf(event.target);
-    const move = moves[event.key];
-    if (i < 0 || !move || event.altKey || event.ctrlKey || event.metaKey) return;
-    event.preventDefault();
-    event.stopImmediatePropagation();
-    const step = model.get("step") * (event.shiftKey ? 10 : 1);
-    points[i] = [clamp(points[i][0] + move[0] * step, x0, x1),
-      clamp(points[i][1] + move[1] * step, y0, y1)];
-    draw();
-    readout.textContent = label(i);
-    sync(false);
-  };
-  const view = el.ownerDocument.defaultView;
-  view.addEventListener("keydown", onKey, true);
+    } });
 
   // ---- changes made in Python (explorer.points = ..., explorer.setting = ...)
   const onPoints = () => {
-    if (dragging >= 0) return;
+    if (pointer.dragging() >= 0) return;
     const incoming = model.get("points");
     if (incoming.length !== points.length) return;
     if (model.get("ghost")) ghost.setAttribute("d", curvePath.getAttribute("d"));
@@ -693,15 +586,15 @@ function build(model, el) {
     toViewBox: (x, y) => [sx(x), sy(y)],
     toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
       sy(y) * svg.getBoundingClientRect().height / HEIGHT],
-    lastSent: () => lastSent,
+    lastSent,
     step: () => model.get("step"),
   };
   el.appendChild(root);
   draw();
-  readout.textContent = "Drag a point, or Tab to it and use the arrow keys (Shift: larger steps).";
+  readout.textContent = HINT;
   return () => {
-    if (timer) clearTimeout(timer);
-    view.removeEventListener("keydown", onKey, true);
+    cancel();
+    pointer.detach();
     model.off("change:points", onPoints);
     model.off("change:setting", onSetting);
     model.off("change:lam_index", onLam);

@@ -28,7 +28,6 @@ as rows ``(n+1, 2)``.
 """
 
 import math
-import pathlib
 
 import anywidget
 import numpy as np
@@ -43,13 +42,14 @@ from course.linear_maps import construction_matrices, curve_matrices, linear_map
 from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
+from course.widgets.browser.esm import module_source
 
 __all__ = ["BSplineExplorer", "BezierExplorer", "CurveExplorer", "bezier_explorer",
            "bspline_explorer", "catmull_rom_explorer", "frame_explorer", "hermite_explorer",
            "interpolating_vs_approximating", "join_explorer", "natural_spline_explorer",
            "nurbs_explorer", "svg_theme"]
 
-ESM = pathlib.Path(__file__).resolve().parent / "explorer.js"
+ESM = module_source("explorer.js")
 
 #: SVG pixels per typographic point (CSS: 96 px per inch, 72 pt per inch).
 PX_PER_PT = 96 / 72
