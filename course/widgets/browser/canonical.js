@@ -80,32 +80,9 @@ function render({ model, el }) {
   const pathOf = (xy) => xy.map((p, j) => `${j ? "L" : "M"}${sx(p[0]).toFixed(2)},` +
     `${sy(p[1]).toFixed(2)}`).join("");
 
-  const root = document.createElement("div");
-  root.className = "course-svg-explorer course-cubic-explorer";
-  root.style.fontFamily = "DejaVu Sans, Verdana, sans-serif";
-  root.style.maxWidth = WIDTH + "px";
-  const heading = document.createElement("div");
-  heading.className = "course-svg-title";
-  heading.textContent = model.get("title");
-  heading.style.fontWeight = "bold";
-  heading.style.margin = "4px 0";
-  root.appendChild(heading);
-
-  const descriptionId = "course-cubic-" + Math.random().toString(36).slice(2);
-  const svg = node("svg", { viewBox: `0 0 ${WIDTH} ${HEIGHT}`, width: WIDTH, height: HEIGHT,
-    role: "group", "aria-describedby": descriptionId, "aria-label": model.get("title") });
-  svg.setAttribute("data-lm-suppress-shortcuts", "true");
-  svg.style.background = "white";
-  svg.style.touchAction = "none";
-  svg.style.display = "block";
-  svg.style.maxWidth = "100%";
-  svg.style.height = "auto";
-  node("desc", { id: descriptionId }, svg).textContent = model.get("description");
-  const frame = document.createElement("div");
-  frame.style.border = "1px solid " + theme.neutrals.faint;
-  frame.style.display = "inline-block";
-  frame.appendChild(svg);
-  root.appendChild(frame);
+  const { root, svg } = explorerRoot(model, {
+    className: "course-svg-explorer course-cubic-explorer", idPrefix: "course-cubic-",
+    width: WIDTH, height: HEIGHT });
 
   // ---- the map (canonical mode): one path per region, and the cusp parabola
   const regions = mode === "canonical" ? model.get("regions") : [];
@@ -313,16 +290,13 @@ function render({ model, el }) {
   model.on("change:distance", onDistance);
 
   root.courseCubic = {
-    points: () => points.map((p) => [p[0], p[1]]),
+    ...pointer.probe,
     region: () => report.region ?? null,
     canonical: () => report.canonical ?? null,
     cusped: () => report.cusped ?? null,
     curve: () => report.curve,
     offset: () => report.offset ?? null,
-    toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
-      sy(y) * svg.getBoundingClientRect().height / HEIGHT],
     lastSent,
-    step: () => model.get("step"),
   };
   el.appendChild(root);
   draw();

@@ -75,39 +75,8 @@ function build(model, el) {
   const map = viewMap(model.get("view"), WIDTH, HEIGHT);
   const { x0, x1, y0, y1, scale, sx, sy } = map;
 
-  const root = document.createElement("div");
-  root.className = "course-svg-explorer";
-  root.style.fontFamily = "DejaVu Sans, Verdana, sans-serif";
-  root.style.maxWidth = WIDTH + "px";
-  const heading = document.createElement("div");
-  heading.className = "course-svg-title";
-  heading.textContent = model.get("title");
-  heading.style.fontWeight = "bold";
-  heading.style.margin = "4px 0";
-  root.appendChild(heading);
-
-  const descriptionId = "course-svg-" + Math.random().toString(36).slice(2);
-  const captionId = descriptionId + "-state";
-  const svg = node("svg", { viewBox: `0 0 ${WIDTH} ${HEIGHT}`, width: WIDTH, height: HEIGHT,
-    role: "group", "aria-describedby": `${descriptionId} ${captionId}`,
-    "aria-label": model.get("title") });
-  // The arrow keys belong to the focused point, not to the notebook's own shortcuts
-  // (JupyterLab and Notebook 7 move between cells with them in command mode).
-  svg.setAttribute("data-lm-suppress-shortcuts", "true");
-  svg.style.background = "white";
-  svg.style.touchAction = "none";
-  // The frame is the wrapper's, so that the SVG's box is exactly its view box (pointer
-  // positions map to data coordinates with no border to subtract).
-  svg.style.display = "block";
-  svg.style.maxWidth = "100%";
-  svg.style.height = "auto";
-  const description = node("desc", { id: descriptionId }, svg);
-  description.textContent = model.get("description");
-  const frame = document.createElement("div");
-  frame.style.border = "1px solid " + theme.neutrals.faint;
-  frame.style.display = "inline-block";
-  frame.appendChild(svg);
-  root.appendChild(frame);
+  const { root, svg, captionId } = explorerRoot(model, { className: "course-svg-explorer",
+    idPrefix: "course-svg-", width: WIDTH, height: HEIGHT, caption: true });
 
   // The curve before the last move made from Python (model "ghost"), faint and dashed.
   const ghost = node("path", { class: "course-ghost", fill: "none",
@@ -580,14 +549,11 @@ function build(model, el) {
     curve: () => Array.from(curveData),
     companion: () => (companionData ? Array.from(companionData) : null),
     derived: () => (derivedData ? Array.from(derivedData) : null),
-    points: () => points.map((p) => [p[0], p[1]]),
+    ...pointer.probe,
     comb: () => (combData ? Array.from(combData) : null),
     frame: () => frameData,
     toViewBox: (x, y) => [sx(x), sy(y)],
-    toScreen: (x, y) => [sx(x) * svg.getBoundingClientRect().width / WIDTH,
-      sy(y) * svg.getBoundingClientRect().height / HEIGHT],
     lastSent,
-    step: () => model.get("step"),
   };
   el.appendChild(root);
   draw();

@@ -151,6 +151,13 @@ function attachHandles(svg, handles, { map, points, draw, sync, say, name, step,
   win.addEventListener("keydown", onKey, true);
   return {
     dragging: () => dragging,
+    // for tests and the book: the points, where a data point is on screen, the key step
+    probe: {
+      points: () => points().map((p) => [p[0], p[1]]),
+      toScreen: (x, y) => [map.sx(x) * svg.getBoundingClientRect().width / map.width,
+        map.sy(y) * svg.getBoundingClientRect().height / map.height],
+      step,
+    },
     detach: () => win.removeEventListener("keydown", onKey, true),
   };
 }
@@ -170,4 +177,43 @@ function focusRing(selection, svg) {
   return node("circle", { class: "course-focus", fill: "none", stroke: selection.color,
     "stroke-width": selection.width, r: selection.size, visibility: "hidden",
     "pointer-events": "none" }, svg);
+}
+
+// The explorer's root (class className): the model's title, then a width × height SVG in a
+// thin frame, named by the title and described by the model's description (a <desc> with
+// an id from idPrefix) and, with caption, by the element of id captionId as well.
+function explorerRoot(model, { className, idPrefix, width, height, caption }) {
+  const root = document.createElement("div");
+  root.className = className;
+  root.style.fontFamily = "DejaVu Sans, Verdana, sans-serif";
+  root.style.maxWidth = width + "px";
+  const heading = document.createElement("div");
+  heading.className = "course-svg-title";
+  heading.textContent = model.get("title");
+  heading.style.fontWeight = "bold";
+  heading.style.margin = "4px 0";
+  root.appendChild(heading);
+
+  const descriptionId = idPrefix + Math.random().toString(36).slice(2);
+  const captionId = descriptionId + "-state";
+  const svg = node("svg", { viewBox: `0 0 ${width} ${height}`, width, height, role: "group",
+    "aria-describedby": caption ? `${descriptionId} ${captionId}` : descriptionId,
+    "aria-label": model.get("title") });
+  // The arrow keys belong to the focused point, not to the notebook's own shortcuts
+  // (JupyterLab and Notebook 7 move between cells with them in command mode).
+  svg.setAttribute("data-lm-suppress-shortcuts", "true");
+  svg.style.background = "white";
+  svg.style.touchAction = "none";
+  // The frame is the wrapper's, so that the SVG's box is exactly its view box (pointer
+  // positions map to data coordinates with no border to subtract).
+  svg.style.display = "block";
+  svg.style.maxWidth = "100%";
+  svg.style.height = "auto";
+  node("desc", { id: descriptionId }, svg).textContent = model.get("description");
+  const frame = document.createElement("div");
+  frame.style.border = "1px solid " + model.get("theme").neutrals.faint;
+  frame.style.display = "inline-block";
+  frame.appendChild(svg);
+  root.appendChild(frame);
+  return { root, svg, captionId };
 }
