@@ -164,6 +164,20 @@ def test_the_module_is_shipped_and_keyboard_ready():
         assert needle in source, needle
 
 
+def test_each_module_is_the_shared_handles_then_its_own_text():
+    from course.widgets.browser.canonical import ESM as CUBIC_ESM
+    from course.widgets.browser.esm import HERE, module_source
+
+    shared = (HERE / "handles.js").read_text(encoding="utf-8")
+    assert "export" not in shared  # the explorer's own module alone exports
+    for source, own in ((ESM, "explorer.js"), (CUBIC_ESM, "canonical.js")):
+        assert source.startswith(shared)
+        assert source.endswith((HERE / own).read_text(encoding="utf-8"))
+    for name in ("handles.js", "missing.js", "esm.py"):
+        with pytest.raises(ValueError, match="not an explorer's module"):
+            module_source(name)
+
+
 def test_the_book_embeds_the_module_and_every_setting():
     import re
 
