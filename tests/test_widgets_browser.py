@@ -155,11 +155,27 @@ def test_theme_comes_from_the_shared_file():
 
 
 def test_the_module_is_shipped_and_keyboard_ready():
-    source = ESM.read_text(encoding="utf-8")
-    assert ESM.name == "explorer.js" and "export default" in source
+    # one module: the shared handles.js first, then explorer.js, which alone exports
+    source = ESM
+    assert source.count("export default") == 1
+    assert source.index("function attachHandles(") < source.index("function build(")
     for needle in ('tabindex: 0', 'role: "button"', '"aria-label"', "ArrowLeft", "shiftKey",
                    "SYNC_MS = 100"):
         assert needle in source, needle
+
+
+def test_each_module_is_the_shared_handles_then_its_own_text():
+    from course.widgets.browser.canonical import ESM as CUBIC_ESM
+    from course.widgets.browser.esm import HERE, module_source
+
+    shared = (HERE / "handles.js").read_text(encoding="utf-8")
+    assert "export" not in shared  # the explorer's own module alone exports
+    for source, own in ((ESM, "explorer.js"), (CUBIC_ESM, "canonical.js")):
+        assert source.startswith(shared)
+        assert source.endswith((HERE / own).read_text(encoding="utf-8"))
+    for name in ("handles.js", "missing.js", "esm.py"):
+        with pytest.raises(ValueError, match="not an explorer's module"):
+            module_source(name)
 
 
 def test_the_book_embeds_the_module_and_every_setting():
