@@ -68,7 +68,8 @@ def open_page(browser, url, site_url):
     page.on("pageerror", lambda exc: errors.append(str(exc)))
     page.on("console", lambda message: errors.append(message.text)
             if message.type == "error" else None)
-    page.on("request", lambda request: None if request.url.startswith((site_url, "data:"))
+    # A blob: URL is made in the page (the embedded explorer's module), never fetched.
+    page.on("request", lambda request: None if request.url.startswith((site_url, "data:", "blob:"))
             else remote.append(request.url))
     page.goto(url, wait_until="load", timeout=LOAD_TIMEOUT)
     return page, errors, remote
@@ -154,7 +155,7 @@ def _explorer_pages(summary):
 def test_every_kind_of_static_explorer_moves_with_the_keyboard(book, browser, screenshot_dir):
     url, summary, _ = book
     kinds = _explorer_pages(summary)
-    for name in ("BezierExplorer", "BSplineExplorer", "KochExplorer", "MandelbrotExplorer"):
+    for name in ("BasisExplorer", "FittingExplorer", "KochExplorer", "MandelbrotExplorer"):
         assert name in kinds, f"no static {name} on any page"
     for name, stem in kinds.items():
         page, errors, remote = open_page(browser, f"{url}/notebooks/{stem}.html", url)
@@ -179,7 +180,7 @@ def test_every_kind_of_static_explorer_moves_with_the_keyboard(book, browser, sc
             labels = json.loads(slider.get_attribute("data-labels"))
             assert readout == labels[int(slider.input_value())]
             assert "live explorer" in figure.inner_text()
-            if name == "BezierExplorer":
+            if name == "BasisExplorer":
                 (pathlib.Path(screenshot_dir) / "book-static-explorer.png").write_bytes(
                     figure.screenshot())
             assert not remote and not errors, (remote, errors)

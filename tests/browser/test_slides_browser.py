@@ -33,7 +33,11 @@ from course.slides import build_deck, count_slides, figure_scales, open_deck, pr
 from tests.browser.conftest import ROOT, is_blank, serve
 from tests.browser.slide_checks import check_slide
 
-LESSONS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+#: ``COURSE_SLIDES_ONLY="09 18"`` surveys only the decks whose names start so (a quick look
+#: at the decks one is changing; CI surveys every deck).
+ONLY = tuple(os.environ.get("COURSE_SLIDES_ONLY", "").split())
+LESSONS = [path for path in sorted((ROOT / "notebooks").glob("*.ipynb"))
+           if not ONLY or path.stem.startswith(ONLY)]
 SIZES = ((1280, 800), (1024, 768))
 #: The deck's fit may shrink a slide's type to 70 %; on a projector the course's decks may
 #: only ever need a modest shrink.
