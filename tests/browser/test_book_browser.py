@@ -103,18 +103,20 @@ def check_page(page, errors, remote):
 
 def _expected_figures(notebook):
     """Pictures a lesson page must show: its image outputs (widget views excepted) and
-    its static explorers."""
+    its static explorers; and how many browser-drawn explorers it embeds (drawn as SVG)."""
     from course.book.frames import MIME
     from course.book.pages import WIDGET_VIEW
 
-    count = 0
+    count = embedded = 0
     for cell in notebook["cells"]:
         for output in cell.get("outputs", []):
             data = output.get("data", {})
-            if MIME in data or (WIDGET_VIEW not in data and
-                                any(key.startswith("image/") for key in data)):
+            if MIME in data and "html" in data[MIME]:
+                embedded += 1
+            elif MIME in data or (WIDGET_VIEW not in data and
+                                  any(key.startswith("image/") for key in data)):
                 count += 1
-    return count
+    return count, embedded
 
 
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
@@ -124,14 +126,19 @@ def test_lesson_page_is_offline_typeset_and_has_its_figures(lesson, book, browse
     page, errors, remote = open_page(browser, f"{url}/notebooks/{lesson.stem}.html", url)
     try:
         check_page(page, errors, remote)
-        expected = _expected_figures(executed[lesson])
-        assert expected >= 1, f"{lesson.name} ran without making a single figure"
+        expected, embedded = _expected_figures(executed[lesson])
+        assert expected + embedded >= 1, f"{lesson.name} ran without making a single figure"
         shown = page.evaluate(
             "() => [...document.querySelectorAll('article img, main img')].filter("
             "i => i.complete && i.naturalWidth > 0 && i.closest('.cell_output, .output, figure'))"
             ".length")
         assert shown >= expected, f"{shown} figures shown, {expected} expected"
-        assert page.locator("figure.static-explorer").count() == summary["explorers"][lesson.stem]
+        page.wait_for_function(
+            "n => [...document.querySelectorAll('.course-embedded-explorer')].filter("
+            "e => e.querySelector('svg path')).length >= n", arg=embedded, timeout=LOAD_TIMEOUT)
+        assert (page.locator("figure.static-explorer").count()
+                + page.locator(".course-embedded-explorer").count()
+                == summary["explorers"][lesson.stem])
         assert page.get_by_text("Download this notebook").count() >= 1
         assert page.get_by_text("python -m course lab").count() >= 1
         if lesson == LESSONS[min(4, len(LESSONS) - 1)]:
@@ -242,7 +249,7 @@ def test_search_finds_cox(book, browser):
 def test_a_lesson_opened_from_the_folder_works_without_a_server(book, browser):
     """file:// (a USB stick): the formulas are typeset and the slider works."""
     _, summary, _ = book
-    stem = next(s for s, n in summary["explorers"].items() if n)
+    stem = next(iter(_explorer_pages(summary).values()))  # a page with a static explorer
     target = (summary["out"] / "notebooks" / f"{stem}.html").as_uri()
     page, errors, remote = open_page(browser, target, "file://")
     try:
