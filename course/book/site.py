@@ -207,6 +207,10 @@ def executed_lessons(paths, cache_dir=CACHE_DIR, jobs=2, log=print):
             import multiprocessing
 
             context = multiprocessing.get_context("spawn")
+            # The workers import the kernel's packages, and with them debugpy, whose warning
+            # about frozen modules (no debugger is attached to a build) would reach the
+            # terminal from each worker; the workers inherit this environment.
+            os.environ.setdefault("PYDEVD_DISABLE_FILE_VALIDATION", "1")
             with concurrent.futures.ProcessPoolExecutor(jobs, mp_context=context) as pool:
                 for future in concurrent.futures.as_completed(
                         [pool.submit(_execute_to, item) for item in todo]):
