@@ -21,7 +21,7 @@ UNCOMPARED_OUTPUTS = ("text/latex", "text/html")
 #: Test modules whose tests start processes (kernels, the sandboxed grader, Chromium,
 #: builds) or draw figures and explorers.
 SLOW_MODULES = {
-    "test_benchmarks", "test_book", "test_drag", "test_exercise_explorers",
+    "test_benchmarks", "test_book", "test_build_progress", "test_drag", "test_exercise_explorers",
     "test_exercise_feedback", "test_exercise_transfer", "test_exercises", "test_gallery",
     "test_grading_attacks", "test_grading_attacks_parts", "test_grading_check",
     "test_grading_cli", "test_grading_cluster", "test_grading_db", "test_grading_faults",
@@ -39,6 +39,19 @@ def _is_slow(item, notebook_type):
         return True
     path = pathlib.Path(str(item.fspath))
     return path.stem in SLOW_MODULES or "browser" in path.parts
+
+
+def pytest_ignore_collect(collection_path, config):
+    """Under ``-m "not slow"``, test modules and notebooks that hold only slow tests are not
+    collected at all: importing them (matplotlib, kernel clients) and parsing every
+    notebook took longer than running most of the selection."""
+    if config.getoption("markexpr", "") != "not slow":
+        return None
+    path = pathlib.Path(str(collection_path))
+    if path.suffix == ".ipynb" or path.name == "browser" or \
+            (path.suffix == ".py" and path.stem in SLOW_MODULES):
+        return True
+    return None
 
 
 def pytest_collection_modifyitems(items):

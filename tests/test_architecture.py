@@ -16,6 +16,7 @@ hygiene. Each rule's checker is tested on a planted violation, so that it can fa
 """
 
 import ast
+import functools
 import pathlib
 
 import pytest
@@ -27,6 +28,19 @@ MAX_LINES = 800
 #: Layer of each top-level part of ``course``; a module may import its own layer or lower.
 PRESENTATION = {"plotting": 1, "widgets": 2, "gallery": 3, "book": 3}
 GRADING = "grading"
+
+
+@functools.cache
+def _tree(path):
+    return ast.parse(path.read_text(encoding="utf-8"))
+
+
+def parse(path):
+    """The syntax tree of ``path``; the repository's files are parsed once per process
+    (the rules below read every module many times over), planted ones each time."""
+    if ROOT in path.parents:
+        return _tree(path)
+    return ast.parse(path.read_text(encoding="utf-8"))
 
 
 def module_name(path):
@@ -44,7 +58,7 @@ def imported(path, name, modules):
     """The course modules that ``path`` (module ``name``) imports, anywhere in its body."""
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     found = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+    for node in ast.walk(parse(path)):
         if isinstance(node, ast.Import):
             targets = [alias.name for alias in node.names]
         elif isinstance(node, ast.ImportFrom):
@@ -205,7 +219,7 @@ def _protocol_calls(tree):
 def test_the_private_protocol_is_called_only_inside_its_class():
     wrong = []
     for path in sorted(PACKAGE.rglob("*.py")) + sorted((ROOT / "benchmarks").rglob("*.py")):
-        tree = ast.parse(path.read_text(encoding="utf-8"))
+        tree = parse(path)
         wrong += [f"{path.relative_to(ROOT)}:{line}: {text}"
                   for line, text in _protocol_calls(tree)]
     assert not wrong, "use curve.evaluate_checked(lam, nu):\n" + "\n".join(wrong)
@@ -237,7 +251,7 @@ def private_imports(path, name, modules):
     access on an imported module (``styles._line_style``) counts too.
     """
     home = folder(name, modules)
-    tree = ast.parse(path.read_text(encoding="utf-8"))
+    tree = parse(path)
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
 
     def allowed(target):
@@ -339,7 +353,7 @@ def kind_ladders(tree, kinds):
 
 def _course_sources():
     for path in sorted(PACKAGE.rglob("*.py")):
-        yield module_name(path), path, ast.parse(path.read_text(encoding="utf-8"))
+        yield module_name(path), path, parse(path)
 
 
 def test_no_function_ladders_on_the_kind_of_curve():
@@ -635,7 +649,7 @@ def tuning_in(tree):
 def test_teaching_modules_leave_the_tuning_to_their_kernels(name):
     path = all_modules()[name]
     wrong = [f"{name}:{line}: {what}"
-             for line, what in tuning_in(ast.parse(path.read_text(encoding="utf-8")))]
+             for line, what in tuning_in(parse(path))]
     assert not wrong, "move it to a private kernel module:\n" + "\n".join(wrong)
 
 

@@ -247,18 +247,8 @@ def brute_class(points):
     """Classify a cubic by sampling: cusp, loop, or the number of curvature sign changes."""
     curve = BezierCurve(points)
     lam = np.linspace(0, 1, 4001)
-    xy = curve(lam)
-    a, b = xy[:-1], xy[1:]
-    for i in range(len(a) - 2):
-        p, r = a[i], b[i] - a[i]
-        q, s = a[i + 2:], b[i + 2:] - a[i + 2:]
-        denom = r[0] * s[:, 1] - r[1] * s[:, 0]
-        ok = np.abs(denom) > 0
-        qp = q - p
-        t = np.where(ok, (qp[:, 0] * s[:, 1] - qp[:, 1] * s[:, 0]) / np.where(ok, denom, 1), -1)
-        w = np.where(ok, (qp[:, 0] * r[1] - qp[:, 1] * r[0]) / np.where(ok, denom, 1), -1)
-        if np.any(ok & (t >= 0) & (t <= 1) & (w >= 0) & (w <= 1)):
-            return "loop"
+    if polyline_crosses_itself(curve(lam)):
+        return "loop"
     speed = np.linalg.norm(curve(lam, 1), axis=1)
     if speed.min() < 1e-3 * speed.max():
         return "cusp"
@@ -267,6 +257,46 @@ def brute_class(points):
     sign = np.sign(cross[np.abs(cross) > 1e-9 * np.abs(cross).max()])
     changes = int(np.count_nonzero(sign[:-1] != sign[1:]))
     return ["arch", "single inflection", "double inflection"][changes]
+
+
+def polyline_crosses_itself(xy, block=100):
+    """Whether two segments of the polyline ``xy`` that share no end point cross.
+
+    The segments are taken a block at a time; only pairs of blocks whose bounding boxes
+    overlap are tested, every segment of one against every segment of the other.
+    """
+    a, b = xy[:-1], xy[1:]
+    blocks = [slice(start, start + block) for start in range(0, len(a), block)]
+    boxes = [(np.minimum(a[s], b[s]).min(axis=0), np.maximum(a[s], b[s]).max(axis=0))
+             for s in blocks]
+    for i, first in enumerate(blocks):
+        for j in range(i, len(blocks)):
+            second = blocks[j]
+            if np.any(boxes[i][1] < boxes[j][0]) or np.any(boxes[j][1] < boxes[i][0]):
+                continue
+            index = np.arange(len(a))
+            k, m = np.meshgrid(index[first], index[second], indexing="ij")
+            keep = m >= k + 2  # neighbours share an end point
+            k, m = k[keep], m[keep]
+            p, r = a[k], b[k] - a[k]
+            q, s = a[m], b[m] - a[m]
+            denom = r[:, 0] * s[:, 1] - r[:, 1] * s[:, 0]
+            ok = np.abs(denom) > 0
+            safe = np.where(ok, denom, 1)
+            qp = q - p
+            t = (qp[:, 0] * s[:, 1] - qp[:, 1] * s[:, 0]) / safe
+            w = (qp[:, 0] * r[:, 1] - qp[:, 1] * r[:, 0]) / safe
+            if np.any(ok & (t >= 0) & (t <= 1) & (w >= 0) & (w <= 1)):
+                return True
+    return False
+
+
+def test_the_crossing_oracle_sees_a_figure_eight_and_not_a_circle():
+    angle = np.linspace(0, 2 * np.pi, 801)
+    eight = np.column_stack([np.sin(angle), np.sin(2 * angle)])[:-1]  # not closed
+    circle = np.column_stack([np.cos(angle), np.sin(angle)])[:-1]
+    assert polyline_crosses_itself(eight)
+    assert not polyline_crosses_itself(circle)
 
 
 def near_a_boundary(x, y):
