@@ -14,7 +14,9 @@ What a student waits for, measured in Chromium with Voilà serving the notebooks
 * **browser-drawn drag** (``pages/svg-explorers.ipynb``, the anywidget explorers of
   ``course/widgets/browser``, 120 moves; ``--only svg``): the same hand at 60 Hz, as pointer
   events dispatched on P_2 of the Bézier explorer at the start of each animation frame (where
-  Chromium delivers real moves). Reported: the median interval between frames in which the
+  Chromium delivers real moves), once round a circle of 40 px through the point's place (so
+  each drag ends where it began, and no drag pushes the point against the drawing's edge,
+  where the curve would stop changing). Reported: the median interval between frames in which the
   curve's path changed (a ``requestAnimationFrame`` loop compares the path), the time from
   each move's event to the end of the rendering of the frame it was dispatched in (a task
   posted from the frame's ``requestAnimationFrame`` step runs once style, layout and paint
@@ -212,7 +214,7 @@ def inline_latency(browser, url, presses, scale):
 #: The browser-drawn drag: pointer events on one SVG point at the start of each animation
 #: frame; a rAF loop records the frames in which the curve's path changed, and for each move
 #: the end of the frame that painted it.
-SVG_DRAG = """async ([title, index, moves, dx, dy]) => {
+SVG_DRAG = """async ([title, index, moves, radius]) => {
     const root = [...document.querySelectorAll('.course-svg-explorer')]
         .find(el => el.textContent.includes(title));
     const target = root.querySelectorAll('circle.course-point')[index];
@@ -238,7 +240,11 @@ SVG_DRAG = """async ([title, index, moves, dx, dy]) => {
     for (let k = 1; k <= moves; k++) {
         await frame();
         const event = performance.now();
-        fire('pointermove', x0 + dx * k, y0 + dy * k, 1);
+        // Once round a circle through the start: every move changes the curve, and the
+        // point never reaches the edge of the drawing (where it would stop, and the frames
+        // with it), however many drags the page has had.
+        const angle = 2 * Math.PI * k / moves;
+        fire('pointermove', x0 + radius * Math.sin(angle), y0 + radius * (1 - Math.cos(angle)), 1);
         events.push(event);
         // This runs inside the frame's requestAnimationFrame step, before its style, layout
         // and paint; a task posted now runs once that rendering is done.
@@ -246,7 +252,7 @@ SVG_DRAG = """async ([title, index, moves, dx, dy]) => {
     }
     await frame();
     const released = performance.now();
-    fire('pointerup', x0 + dx * moves, y0 + dy * moves, 0);
+    fire('pointerup', x0, y0, 0);
     await frame(); await frame();
     running = false;
     return {frames, painted, start, released, sent: window.__sockets.sent - sent,
@@ -266,12 +272,12 @@ def _svg_measure(page, moves, load, explorer="bezier"):
     root = page.locator(".course-svg-explorer", has_text=title).first
     root.wait_for(state="visible")
     root.scroll_into_view_if_needed()
-    page.evaluate(SVG_DRAG, [title, index, 20, 0.5, 0.3])  # warm-up
+    page.evaluate(SVG_DRAG, [title, index, 20, 20])  # warm-up
     busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(load)]
     try:
         cpu = {m: descendant_cpu(m) for m in ("ipykernel", "chrom")}
         wall = time.monotonic()
-        result = page.evaluate(SVG_DRAG, [title, index, moves, 1.2, 0.7])
+        result = page.evaluate(SVG_DRAG, [title, index, moves, 40])
         wall = time.monotonic() - wall
         cpu = {m: (descendant_cpu(m) - cpu[m]) / wall for m in cpu}
     finally:

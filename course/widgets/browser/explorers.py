@@ -194,11 +194,11 @@ class CurveExplorer(anywidget.AnyWidget):
         The current setting's name.
     sync_ms : int
         The shortest time between two messages to the kernel during a drag, in milliseconds
-        (100, the least the page allows; the end of a drag is always sent). Each message
-        costs JupyterLab and Notebook 7 a re-layout of their own toolbars, which on a slow
-        machine drops drag frames there (see benchmarks/README.md); a larger value trades
-        a staler ``points`` during the drag for smoother frames (set it before the explorer
-        is shown).
+        (100, the least the page allows; the end of a drag is always sent at once). Each
+        message costs JupyterLab and Notebook 7 work on the page's thread, so a page whose
+        frames come late waits longer, up to 1 s (``nextWait`` in ``handles.js``; see
+        benchmarks/README.md); a larger value of one's own is kept as it is (set it before
+        the explorer is shown).
     """
 
     _esm = ESM

@@ -43,28 +43,67 @@ function viewMap(view, width, height) {
   };
 }
 
+// One display frame at 60 Hz, and the longest wait between two messages during a move.
+const FRAME_MS = 1000 / 60;
+const MAX_SYNC_MS = 1000;
+
+// The wait between two messages during a move, after a frame that came delta ms after the
+// one before: doubled (up to MAX_SYNC_MS, or ms if that is longer) when the frame was late, and brought back
+// towards ms (5 % a frame) when it was on time. Each message costs a notebook front end
+// work on the page's own thread (it lays out its toolbars for the kernel's busy and idle),
+// which on a busy machine takes the frames of the drag; a page that drops frames tells
+// the kernel less often, so that what the student drags keeps up with the hand.
+function nextWait(wait, delta, ms) {
+  if (delta > 1.5 * FRAME_MS) return Math.min(2 * wait, Math.max(MAX_SYNC_MS, ms));
+  return Math.max(ms, 0.95 * wait);
+}
+
 // send() at most every ms milliseconds: sync(false) during a move (a late call is put off
-// to the end of the interval), sync(true) at once when the move ends.
+// to the end of the interval), sync(true) at once when the move ends. While moves come,
+// the page's frames are watched and the interval follows nextWait.
 function throttle(send, ms) {
   let lastSent = -Infinity;
   let timer = null;
+  let wait = ms;
+  let lastMove = -Infinity;
+  let lastFrame = null;
+  let watching = false;
   function fire() {
     timer = null;
     lastSent = performance.now();
     send();
   }
+  function watch(t) {
+    if (lastFrame !== null) wait = nextWait(wait, t - lastFrame, ms);
+    lastFrame = t;
+    // a second without moves ends the watch (the hand rests, or the point lost focus)
+    if (watching && performance.now() - lastMove < 1000) {
+      requestAnimationFrame(watch);
+    } else {
+      watching = false;
+      lastFrame = null;
+    }
+  }
   return {
     sync(now) {
+      lastMove = performance.now();
+      if (!now && !watching) {
+        watching = true;
+        requestAnimationFrame(watch);
+      }
+      if (now) watching = false;
       const since = performance.now() - lastSent;
-      if (now || since >= ms) {
+      if (now || since >= wait) {
         if (timer) clearTimeout(timer);
         fire();
       } else if (!timer) {
-        timer = setTimeout(fire, ms - since);
+        timer = setTimeout(fire, wait - since);
       }
     },
     lastSent: () => lastSent,
+    wait: () => wait,
     cancel() {
+      watching = false;
       if (timer) clearTimeout(timer);
     },
   };
