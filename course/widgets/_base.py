@@ -413,6 +413,25 @@ def _fit_range(slider, value):
         slider.max = value
 
 
+class GridPointSliders:
+    """The x, y and z sliders of the chosen point (``row``, ``col``) of a net of control
+    points ``grid``, for the surface explorers: a slider moves the point
+    (``move_point(i, j, point)``), and choosing another point sets the sliders to it."""
+
+    def _on_coordinate(self, k, value):
+        i, j = self.row.value, self.col.value
+        point = self.grid[i, j].copy()
+        point[k] = value
+        self.move_point(i, j, point)
+
+    def _sync_sliders(self):
+        point = self.grid[self.row.value, self.col.value]
+        with self.muted():
+            for slider, value in zip((self.x, self.y, self.z), point):
+                _fit_range(slider, value)
+                slider.value = float(value)
+
+
 class PointsExplorer(Explorer):
     """An explorer of control points: a point selector, coordinate sliders and dragging.
 

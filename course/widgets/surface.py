@@ -3,7 +3,7 @@
 import numpy as np
 
 from course._validation import as_float_array
-from course.widgets._base import Explorer, _fit_range
+from course.widgets._base import Explorer, GridPointSliders
 
 __all__ = ["BezierSurfaceExplorer", "bezier_surface_explorer", "example_grid"]
 
@@ -38,7 +38,7 @@ def example_grid(name="hill"):
     raise ValueError(f"name must be 'hill' or 'vase'; got {name!r}")
 
 
-class BezierSurfaceExplorer(Explorer):
+class BezierSurfaceExplorer(GridPointSliders, Explorer):
     """A Bézier surface P(λ, γ) (eq. 7.15) with its control net; move one P_{i,j}.
 
     Attributes
@@ -116,19 +116,6 @@ class BezierSurfaceExplorer(Explorer):
             self._sync_sliders()
         if redraw:
             self.redraw()
-
-    def _on_coordinate(self, k, value):
-        i, j = self.row.value, self.col.value
-        point = self.grid[i, j].copy()
-        point[k] = value
-        self.move_point(i, j, point)
-
-    def _sync_sliders(self):
-        point = self.grid[self.row.value, self.col.value]
-        with self.muted():
-            for slider, value in zip((self.x, self.y, self.z), point):
-                _fit_range(slider, value)
-                slider.value = float(value)
 
     def _on_select(self):
         from course.plotting import set_line_points

@@ -12,7 +12,7 @@ import inspect
 import numpy as np
 
 from course._validation import as_float_array
-from course.widgets._base import Explorer, _fit_range
+from course.widgets._base import Explorer, GridPointSliders
 
 __all__ = ["SurfaceExplorer", "rebuild_surface", "surface_explorer"]
 
@@ -59,7 +59,7 @@ def _net_segments(grid):
     return list(grid) + [grid[:, j] for j in range(grid.shape[1])]
 
 
-class SurfaceExplorer(Explorer):
+class SurfaceExplorer(GridPointSliders, Explorer):
     """A surface shaded by Lambert's law, its unit normals and its control net; move one P_{i,j}.
 
     Attributes
@@ -260,19 +260,6 @@ class SurfaceExplorer(Explorer):
         self.artists.net.set_segments(_net_segments(self.grid))
         set_line_points(self.artists.points, self.grid.reshape(-1, 3))
         set_line_points(self.artists.selected, self.grid[self.row.value, self.col.value][None])
-
-    def _on_coordinate(self, k, value):
-        i, j = self.row.value, self.col.value
-        point = self.grid[i, j].copy()
-        point[k] = value
-        self.move_point(i, j, point)
-
-    def _sync_sliders(self):
-        point = self.grid[self.row.value, self.col.value]
-        with self.muted():
-            for slider, value in zip((self.x, self.y, self.z), point):
-                _fit_range(slider, value)
-                slider.value = float(value)
 
     def _on_select(self):
         from course.plotting import set_line_points
