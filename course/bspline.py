@@ -650,11 +650,12 @@ class BSplineCurve(PiecewiseCurve):
                                                        self.knots, knot, times)
         return BSplineCurve(points, self.order, knots)
 
-    def remove_knot(self, knot, times=1, tol=None):
+    def remove_knot(self, knot, times=1, tol=None, *, partial=False):
         """Return the curve with ``knot`` removed ``times`` times, if it moves at most ``tol``.
 
         See :func:`course.bspline_algorithms.remove_knot` (A5.8), the inverse of
-        :meth:`insert_knot`; ``tol=None`` removes only a knot the curve does not need.
+        :meth:`insert_knot`; ``tol=None`` removes only a knot the curve does not need, and
+        ``partial=True`` removes as many of the ``times`` copies as stay within ``tol``.
 
         Raises
         ------
@@ -662,7 +663,7 @@ class BSplineCurve(PiecewiseCurve):
             If ``knot`` is not an interior knot, ``times`` exceeds its multiplicity, or
             the curve would move by more than ``tol``.
         """
-        return bspline_algorithms.remove_knot(self, knot, times, tol)
+        return bspline_algorithms.remove_knot(self, knot, times, tol, partial=partial)
 
     def refine(self, knots):
         """Return the same curve with every knot of ``knots`` inserted (the Oslo algorithm).

@@ -243,6 +243,11 @@ def test_removal_stops_at_the_copies_that_fit():
     partial = remove_knot(triple, 0.5, 3, partial=True)
     np.testing.assert_allclose(partial.control_points, base.control_points, atol=1e-12)
     assert multiplicity(partial.knots, 0.5) == 1
+    # The curve's own method offers the same.
+    method = triple.remove_knot(0.5, 3, partial=True)
+    np.testing.assert_array_equal(method.control_points, partial.control_points)
+    with pytest.raises(ValueError, match="only 2 of them fit"):
+        triple.remove_knot(0.5, 3)
     same = remove_knot(base, 0.5, partial=True)  # none fits: the curve as it was
     np.testing.assert_array_equal(same.control_points, base.control_points)
     # The moves of successive copies add up against tol.
