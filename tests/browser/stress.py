@@ -22,7 +22,8 @@ import time
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 #: The explorers a student drags or slides: matplotlib (inline) and browser-drawn (SVG).
 SUITE = ["tests/browser/test_explorers_browser.py", "tests/browser/test_svg_explorers_browser.py",
-         "tests/browser/test_rational_browser.py", "tests/browser/test_canonical_browser.py"]
+         "tests/browser/test_rational_browser.py", "tests/browser/test_canonical_browser.py",
+         "tests/browser/test_handles_browser.py"]
 #: A busy loop in a fresh interpreter: pure CPU, no memory, no I/O.
 BURN = "while True: pass"
 
