@@ -188,6 +188,222 @@ def polish_any(a, span_a, b, span_b, ua, ub):
     return ua, ub, math.dist(pa, pb), touch
 
 
+# --------------------------------------------------------------------------- contact pairs
+
+
+def power_row(points):
+    """Power coefficients (highest first) of one coordinate of a Bézier piece on [0, 1].
+
+    The inverse of :func:`course._bernstein.power_to_bernstein`: a_p = C(n, p) Σ_{i<=p}
+    (-1)^{p-i} C(p, i) b_i (eq. 7.12's basis multiplied out); the cubic written out.
+    """
+    if len(points) == 4:
+        p0, p1, p2, p3 = points
+        return [p3 - p0 + 3.0 * (p1 - p2), 3.0 * (p0 + p2) - 6.0 * p1, 3.0 * (p1 - p0), p0]
+    n = len(points) - 1
+    return [math.comb(n, p) * sum((-1) ** (p - i) * math.comb(p, i) * points[i]
+                                  for i in range(p + 1)) for p in range(n, -1, -1)]
+
+
+def contact_pair(a, b, band, tiny):
+    """Where two search pieces lie on each other to within ``band``: a contact pair.
+
+    Returns ``((piece of a, piece of b), rest)``, or None where the pair must be halved
+    again. The contact pair covers only where the curves are together, and ``rest``
+    holds the pairs of what is left of a and b that could still meet elsewhere.
+
+    * Flat pieces: every control point of both lies within ``band`` of one line (the
+      chord of the larger piece), so by the convex-hull property both pieces do. If one
+      piece's extent along that line lies within the other's (or both pieces are smaller
+      than ``tiny``), the pair is the contact; if the extents only partly overlap and
+      both pieces move steadily along the line, both are cut to the common extent
+      (:func:`_common_extent`).
+    * Curved pieces (each with a tangent cone, so that neither turns back): the ends of
+      the stretch they share are ends of a or b lying on the other piece, and there one
+      piece is the other's sub-piece under a linear change of parameter, its control
+      points within ``band`` of the other's (:func:`_shared_part`).
+
+    Halving a contact pair again could not tell a touch from a shared stretch;
+    :func:`resolve_contacts` decides which it is.
+    """
+    longer = a if a.size >= b.size else b
+    start = [c[0] for c in longer.coords]
+    chord = [c[-1] - c[0] for c in longer.coords]
+    norm2 = sum(x * x for x in chord)
+    if not norm2 > 0.0:
+        return None
+    limit = band * band
+    alongs = []
+    for piece in (a, b):
+        values = []
+        for point in zip(*piece.coords):
+            d = [p - s for p, s in zip(point, start)]
+            along = sum(x * y for x, y in zip(d, chord)) / norm2
+            # The perpendicular part itself (not |d|² - along²: that cancels).
+            if sum((x - along * y) ** 2 for x, y in zip(d, chord)) > limit:
+                return _shared_part(a, b, band)
+            values.append(along)
+        alongs.append(values)
+    if a.size < tiny and b.size < tiny:
+        return (a, b), []
+    (lo_a, hi_a), (lo_b, hi_b) = [(min(v), max(v)) for v in alongs]
+    margin = band / math.sqrt(norm2)
+    if (lo_b - margin <= lo_a and hi_a <= hi_b + margin) or \
+            (lo_a - margin <= lo_b and hi_b <= hi_a + margin):
+        return (a, b), []
+    return _common_extent(a, b, alongs, margin)
+
+
+def _common_extent(a, b, alongs, margin):
+    """Flat pieces cut to their common extent along the line: ((a part, b part), []).
+
+    ``alongs`` holds each piece's control points' positions along the line: the Bézier
+    coefficients of its position there. Where they rise (or fall) steadily, so does the
+    position, and the piece lies along the line in order: the parts outside the common
+    extent lie beyond the other piece and meet it at most at the ends of that extent.
+    None if a piece turns back, or the common extent is no longer than ``margin``.
+    """
+    if a.rational or b.rational:
+        return None
+    for values in alongs:
+        steps = [y - x for x, y in zip(values, values[1:])]
+        if not (all(s >= 0.0 for s in steps) or all(s <= 0.0 for s in steps)) or \
+                values[0] == values[-1]:
+            return None
+    lo = max(min(v[0], v[-1]) for v in alongs)
+    hi = min(max(v[0], v[-1]) for v in alongs)
+    if not hi - lo > margin:
+        return None
+    parts = []
+    for piece, values in zip((a, b), alongs):
+        t0, t1 = sorted((_along_root(values, lo), _along_root(values, hi)))
+        parts.append(piece.part(t0, t1))
+    return tuple(parts), []
+
+
+def _along_root(values, target):
+    """The t in [0, 1] where the Bézier polynomial with (monotone) coefficients ``values``
+    equals ``target``: Newton's method, kept inside a shrinking bracket."""
+    if target == values[0]:
+        return 0.0
+    if target == values[-1]:
+        return 1.0
+    rising = values[-1] > values[0]
+    power = power_row(values)
+    lo, hi = 0.0, 1.0
+    t = (target - values[0]) / (values[-1] - values[0])
+    for _ in range(60):
+        value, slope = power[0], 0.0
+        for c in power[1:]:
+            slope = slope * t + value
+            value = value * t + c
+        if (value < target) == rising:
+            lo = t
+        else:
+            hi = t
+        new = t - (value - target) / slope if slope else -1.0
+        if not lo < new < hi:
+            new = 0.5 * (lo + hi)
+        if abs(new - t) <= 1e-16:
+            return new
+        t = new
+    return t
+
+
+def _shared_part(a, b, band):
+    """Curved pieces that share a stretch: ((a part, b part), rest), or None.
+
+    A shared stretch of two pieces ends, at each end, in an end of a or of b lying on
+    the other piece (its foot there within ``band``, :func:`_piece_foot`). Between the
+    two such ends, the part of b must be the part of a under the linear change of
+    parameter that matches their ends: their control points (the lower degree raised,
+    :func:`_elevated`) within ``band`` of each other, so that by the convex-hull
+    property the parts are within ``band`` at every parameter. Both pieces need tangent
+    cones: then neither comes back near the shared part, and of what is left only an
+    end of a and an end of b beyond opposite ends of the stretch can still meet (``rest``).
+    """
+    if a.rational or b.rational or a.cone() is None or b.cone() is None:
+        return None
+    ends = []  # (t on a, t on b) of the ends lying on the other piece
+    for t in (0.0, 1.0):
+        got = _piece_foot(b, [c[-1] if t else c[0] for c in a.coords], band)
+        if got is not None:
+            ends.append((t, got))
+        got = _piece_foot(a, [c[-1] if t else c[0] for c in b.coords], band)
+        if got is not None:
+            ends.append((got, t))
+    if len(ends) < 2:
+        return None
+    (ta0, tb0), (ta1, tb1) = min(ends), max(ends)
+    if not (ta1 - ta0 > 1e-9 and abs(tb1 - tb0) > 1e-9):
+        return None
+    tb_lo, tb_hi = min(tb0, tb1), max(tb0, tb1)
+    part_a, part_b = a.part(ta0, ta1), b.part(tb_lo, tb_hi)
+    rows_a, rows_b = part_a.coords, part_b.coords
+    if tb1 < tb0:
+        rows_b = [c[::-1] for c in rows_b]
+    degree = max(len(rows_a[0]), len(rows_b[0])) - 1
+    rows_a, rows_b = _elevated(rows_a, degree), _elevated(rows_b, degree)
+    limit = band * band
+    for p, q in zip(zip(*rows_a), zip(*rows_b)):
+        if sum((x - y) ** 2 for x, y in zip(p, q)) > limit:
+            return None
+    left_a = [a.part(0.0, ta0)] if ta0 > 0.0 else []
+    left_a += [a.part(ta1, 1.0)] if ta1 < 1.0 else []
+    left_b = [b.part(0.0, tb_lo)] if tb_lo > 0.0 else []
+    left_b += [b.part(tb_hi, 1.0)] if tb_hi < 1.0 else []
+    return (part_a, part_b), [(x, y) for x in left_a for y in left_b]
+
+
+def _elevated(rows, degree):
+    """Each coordinate row of Bézier points raised to ``degree``: the same curve with one
+    more point at a time, b'_i = (i / (n + 1)) b_(i-1) + (1 - i / (n + 1)) b_i (degree
+    elevation, beyond the chapter: multiply eq. 7.12's sum by (1 - λ) + λ = 1)."""
+    while len(rows[0]) - 1 < degree:
+        m = len(rows[0])
+        rows = [[c[0]] + [(i * c[i - 1] + (m - i) * c[i]) / m for i in range(1, m)] + [c[-1]]
+                for c in rows]
+    return rows
+
+
+def _piece_foot(piece, point, band):
+    """The local t in [0, 1] of the foot of ``point`` on a polynomial search piece, if
+    it lies within ``band`` of the piece (else None): Newton on (P(t) - X) · P'(t) = 0,
+    started where the point projects onto the chord, t kept in [0, 1]."""
+    if any(x < lo - band or x > hi + band for x, lo, hi in zip(point, piece.lo, piece.hi)):
+        return None
+    coords = piece.coords
+    chord = [c[-1] - c[0] for c in coords]
+    norm2 = sum(x * x for x in chord)
+    t = sum((x - c[0]) * y for x, c, y in zip(point, coords, chord)) / norm2 if norm2 else 0.5
+    t = min(max(t, 0.0), 1.0)
+    power = [power_row(c) for c in coords]
+    for _ in range(30):
+        f = fp = 0.0
+        for c, x in zip(power, point):
+            value, slope, half = c[0], 0.0, 0.0
+            for k in c[1:]:  # Horner's rule for the value and two derivatives together
+                half = half * t + slope
+                slope = slope * t + value
+                value = value * t + k
+            f += (value - x) * slope
+            fp += slope * slope + 2.0 * (value - x) * half
+        if not fp > 0.0:
+            break
+        new = min(max(t - f / fp, 0.0), 1.0)
+        if abs(new - t) <= 1e-15:
+            t = new
+            break
+        t = new
+    distance2 = 0.0
+    for c, x in zip(power, point):
+        value = c[0]
+        for k in c[1:]:
+            value = value * t + k
+        distance2 += (value - x) ** 2
+    return t if distance2 <= band * band else None
+
+
 # --------------------------------------------------------------------------- contacts
 
 
@@ -216,7 +432,7 @@ def resolve_contacts(a, b, contacts, size):
     """The touches among the contact pairs, as (residual, (λ_a, λ_b), True), and the
     stretches they cover; the overlap error where the curves share a stretch.
 
-    Contact pairs (:func:`_coincident`) whose parameter ranges meet on both curves form
+    Contact pairs (:func:`contact_pair`) whose parameter ranges meet on both curves form
     a cluster: a stretch where the curves stay within ``CONTACT`` of the size of each
     other. Two polynomial (or rational) pieces that share an open stretch lie on one
     irreducible algebraic curve, so they go on sharing it until one of them ends: a

@@ -50,11 +50,13 @@ from course._polish import (
     OVERLAP,
     closest_contact,
     cluster_candidates,
+    contact_pair,
     one_crossing,
     outside_stretches,
     polish,
     polish_any,
     polish_cubics,
+    power_row,
     resolve_contacts,
 )
 
@@ -78,6 +80,7 @@ class _Piece:
     """A sub-piece of span ``span``, local u in [u0, u1]: coordinate lists and its box."""
 
     __slots__ = ("coords", "lo", "hi", "size", "span", "u0", "u1", "_cone")
+    rational = False
 
     def __init__(self, coords, span, u0, u1):
         self.coords = coords
@@ -109,6 +112,39 @@ class _Piece:
             self._cone = _cone(self.coords)
         return self._cone
 
+    def part(self, t0, t1):
+        """The sub-piece on [t0, t1] of the local parameter (0 <= t0 < t1 <= 1)."""
+        if t0 == 0.0 and t1 == 1.0:
+            return self
+        return type(self)(_part_rows(self._rows(), t0, t1), self.span,
+                          self.u0 + t0 * (self.u1 - self.u0) if t0 > 0.0 else self.u0,
+                          self.u0 + t1 * (self.u1 - self.u0) if t1 < 1.0 else self.u1)
+
+    def _rows(self):
+        return self.coords
+
+
+def _part_rows(rows, t0, t1):
+    """The rows of the sub-piece on [t0, t1]: de Casteljau's construction (eq. 7.14's
+    recursion, at λ = t1) keeps the left part, then again at t0 / t1 on that part."""
+    if t1 < 1.0:
+        rows = [_split_row(c, t1)[0] for c in rows]
+    if t0 > 0.0:
+        rows = [_split_row(c, t0 / t1)[1] for c in rows]
+    return rows
+
+
+def _split_row(c, t):
+    """de Casteljau at t on one coordinate row: the rows of the left and right parts."""
+    left, right = [c[0]], [c[-1]]
+    s = 1.0 - t
+    for _ in range(len(c) - 1):
+        c = [s * x + t * y for x, y in zip(c, c[1:])]
+        left.append(c[0])
+        right.append(c[-1])
+    right.reverse()
+    return left, right
+
 
 def _halve_rows(rows):
     """de Casteljau at the middle (eq. 7.14 with λ = 1/2) of each coordinate row: the rows
@@ -131,6 +167,7 @@ class _RationalPiece(_Piece):
     cone from the points themselves (both hold for positive weights)."""
 
     __slots__ = ("homogeneous",)
+    rational = True
 
     def __init__(self, homogeneous, span, u0, u1):
         self.homogeneous = homogeneous
@@ -143,6 +180,9 @@ class _RationalPiece(_Piece):
         lefts, rights = _halve_rows(self.homogeneous)
         return (_RationalPiece(lefts, self.span, self.u0, mid),
                 _RationalPiece(rights, self.span, mid, self.u1))
+
+    def _rows(self):
+        return self.homogeneous
 
 
 def _cone(coords, more=()):
@@ -210,6 +250,35 @@ def _overlap(a, b, slack):
     return True
 
 
+def _apart(a, b, slack):
+    """True if a direction across the larger piece's chord separates the two polygons
+    by more than ``slack`` (so their hulls, and the pieces, do too).
+
+    The boxes only look along the coordinate axes; two curves that run close together
+    at a slant (near a touch) have boxes that overlap long after the pieces are apart.
+    The direction is the chord's normal in the plane, and in space the part of the line
+    between the chords' middles that is normal to the chord.
+    """
+    p, q = (a, b) if a.size >= b.size else (b, a)
+    chord = [c[-1] - c[0] for c in p.coords]
+    if len(chord) == 2:
+        normal = [-chord[1], chord[0]]
+    else:
+        gap = [e[0] + e[-1] - c[0] - c[-1] for c, e in zip(p.coords, q.coords)]
+        norm2 = sum(x * x for x in chord)
+        if not norm2 > 0.0:
+            return False
+        f = sum(x * y for x, y in zip(gap, chord)) / norm2
+        normal = [g - f * x for g, x in zip(gap, chord)]
+    length = math.hypot(*normal)
+    if not length > 0.0:
+        return False
+    ps = [sum(x * n for x, n in zip(point, normal)) for point in zip(*p.coords)]
+    qs = [sum(x * n for x, n in zip(point, normal)) for point in zip(*q.coords)]
+    margin = slack * length
+    return min(qs) > max(ps) + margin or min(ps) > max(qs) + margin
+
+
 def _chord_start(a, b):
     """Where the chords of two pieces come closest, as span-local (u_a, u_b)."""
     da = [c[-1] - c[0] for c in a.coords]
@@ -224,56 +293,23 @@ def _chord_start(a, b):
     return a.u0 + s * (a.u1 - a.u0), b.u0 + t * (b.u1 - b.u0)
 
 
-def _coincident(a, b, band, tiny):
-    """True if the pieces lie on each other to within ``band``: a contact pair.
-
-    Every control point of both must lie within ``band`` of one line (the chord of the
-    larger piece), so that by the convex-hull property both pieces do; and, unless both
-    are smaller than ``tiny``, one piece's extent along that line must lie within the
-    other's (a piece that sticks out beyond the other is halved again, so that a contact
-    pair only covers where the curves are together). Halving a contact pair again could
-    not tell a touch from a shared stretch; :func:`resolve_contacts` decides which it is.
-    """
-    longer = a if a.size >= b.size else b
-    start = [c[0] for c in longer.coords]
-    chord = [c[-1] - c[0] for c in longer.coords]
-    norm2 = sum(x * x for x in chord)
-    if not norm2 > 0.0:
-        return False
-    limit = band * band
-    extents = []
-    for piece in (a, b):
-        lo, hi = math.inf, -math.inf
-        for point in zip(*piece.coords):
-            d = [p - s for p, s in zip(point, start)]
-            along = sum(x * y for x, y in zip(d, chord)) / norm2
-            # The perpendicular part itself (not |d|² - along²: that cancels).
-            if sum((x - along * y) ** 2 for x, y in zip(d, chord)) > limit:
-                return False
-            lo, hi = min(lo, along), max(hi, along)
-        extents.append((lo, hi))
-    if a.size < tiny and b.size < tiny:
-        return True
-    (lo_a, hi_a), (lo_b, hi_b) = extents
-    margin = band / math.sqrt(norm2)
-    return (lo_b - margin <= lo_a and hi_a <= hi_b + margin) or \
-        (lo_a - margin <= lo_b and hi_b <= hi_a + margin)
-
-
 def _search(pairs, size, adjacent=None, contacts=None):
     """Halve overlapping pairs until each meets at most once; return Newton starts.
 
     Each start is (span_a, u_a, span_b, u_b). (Bézier clipping, tried here, needed fewer
     pairs but more arithmetic per pair, and was slower in Python on cubic pieces.)
-    Pairs that lie on each other to within ``CONTACT`` of the size (:func:`_coincident`)
-    are not halved further but appended to ``contacts`` (if given), for
-    :func:`resolve_contacts`.
+    Pairs whose boxes are apart, or whose hulls are more than ``CONTACT`` of the size
+    apart (:func:`_apart`), are dropped. Where pieces lie on each other to within
+    ``CONTACT`` of the size (:func:`course._polish.contact_pair`), the part where they
+    do is not halved further but appended to ``contacts`` (if given), for
+    :func:`resolve_contacts`, and what is left of them goes on being searched.
     """
     slack, tiny, band = 1e-12 * size, TINY * size, CONTACT * size
     starts, splits = [], 0
     while pairs:
         a, b = pairs.pop()
-        if not _overlap(a, b, slack):
+        # (Hulls closer than the band are kept: such a near miss is a touch.)
+        if not _overlap(a, b, slack) or _apart(a, b, band):
             continue
         if adjacent is not None and not adjacent(a, b):
             continue
@@ -281,9 +317,12 @@ def _search(pairs, size, adjacent=None, contacts=None):
             ua, ub = _chord_start(a, b)
             starts.append((a.span, ua, b.span, ub))
             continue
-        if contacts is not None and _coincident(a, b, band, tiny):
-            contacts.append((a, b))
-            continue
+        if contacts is not None:
+            found = contact_pair(a, b, band, tiny)
+            if found is not None:
+                contacts.append(found[0])
+                pairs.extend(found[1])
+                continue
         if a.size < tiny and b.size < tiny:
             ua, ub = _chord_start(a, b)
             starts.append((a.span, ua, b.span, ub))
@@ -316,7 +355,7 @@ class _Curve:
             columns = control[0].T.tolist()
             self.lams = self.breaks = list(curve.domain)
             self.degree, self.dim, self.rational = len(columns[0]) - 1, len(columns), False
-            self.power = [[_power_row(c) for c in columns]]
+            self.power = [[power_row(c) for c in columns]]
             self.lo, self.hi = [[min(c) for c in columns]], [[max(c) for c in columns]]
             self.box = self.lo[0], self.hi[0]
             self._control, self._weights = control[0], None
@@ -370,20 +409,6 @@ class _Curve:
     def lam(self, span, u):
         lo, hi = self.lams[span], self.lams[span + 1]
         return lo + u * (hi - lo)
-
-
-def _power_row(points):
-    """Power coefficients (highest first) of one coordinate of a Bézier piece on [0, 1].
-
-    The inverse of :func:`power_to_bernstein`: a_p = C(n, p) Σ_{i<=p} (-1)^{p-i} C(p, i) b_i
-    (eq. 7.12's basis multiplied out); the cubic written out.
-    """
-    if len(points) == 4:
-        p0, p1, p2, p3 = points
-        return [p3 - p0 + 3.0 * (p1 - p2), 3.0 * (p0 + p2) - 6.0 * p1, 3.0 * (p1 - p0), p0]
-    n = len(points) - 1
-    return [math.comb(n, p) * sum((-1) ** (p - i) * math.comb(p, i) * points[i]
-                                  for i in range(p + 1)) for p in range(n, -1, -1)]
 
 
 def _polished(a, b, starts, size, accept=None):
