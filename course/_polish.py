@@ -7,6 +7,9 @@ A(u) - B(v) = 0 (:func:`polish`, written out for two plane cubics in
 
 Where two pieces lie on each other to within ``CONTACT`` of the curves' size, halving
 them again cannot tell a touch of high contact order from a stretch the curves share.
+:func:`contact_pair` recognises such a pair (flat pieces along one line, or curved ones
+that are parts of one another) and keeps only the part where the pieces are together,
+so that the search need not halve its way along the stretch.
 :func:`resolve_contacts` decides, on the clusters of such pairs: two polynomial (or rational)
 pieces that share an open stretch lie on one irreducible algebraic curve and go on sharing
 it until one of them ends, so a shared stretch is bounded by ends of spans that lie on the
@@ -23,6 +26,11 @@ CONTACT = 1e-9
 #: Where the curves of a contact cluster are closer than this share of the size, the
 #: middle is taken as the touch point (just above the rounding of the distance).
 LEVEL = 1e-13
+#: Curved pieces are compared as parts of one another (:func:`_shared_part`) once each
+#: is at most this share of its span (three halvings on): a stretch the curves share
+#: keeps its pairs from separating however often they are halved, while the pairs of an
+#: ordinary crossing mostly separate before and are spared the comparison.
+SHARED_AFTER = 0.125
 OVERLAP = ("the curves overlap along a stretch (they share a piece of curve), so their "
            "intersections are not isolated points")
 
@@ -284,19 +292,13 @@ def _common_extent(a, b, alongs, margin):
 def _along_root(values, target):
     """The t in [0, 1] where the Bézier polynomial with (monotone) coefficients ``values``
     equals ``target``: Newton's method, kept inside a shrinking bracket."""
-    if target == values[0]:
-        return 0.0
-    if target == values[-1]:
-        return 1.0
-    rising = values[-1] > values[0]
-    power = power_row(values)
+    if target in (values[0], values[-1]):
+        return 0.0 if target == values[0] else 1.0
+    rising, power = values[-1] > values[0], [power_row(values)]
     lo, hi = 0.0, 1.0
     t = (target - values[0]) / (values[-1] - values[0])
     for _ in range(60):
-        value, slope = power[0], 0.0
-        for c in power[1:]:
-            slope = slope * t + value
-            value = value * t + c
+        (value,), (slope,) = _values(power, t, False)
         if (value < target) == rising:
             lo = t
         else:
@@ -305,16 +307,16 @@ def _along_root(values, target):
         if not lo < new < hi:
             new = 0.5 * (lo + hi)
         if abs(new - t) <= 1e-16:
-            return new
+            break
         t = new
-    return t
+    return new
 
 
 def _shared_part(a, b, band):
     """Curved pieces that share a stretch: ((a part, b part), rest), or None.
 
     A shared stretch of two pieces ends, at each end, in an end of a or of b lying on
-    the other piece (its foot there within ``band``, :func:`_piece_foot`). Between the
+    the other piece (its foot there within ``band``, :func:`_foot_finder`). Between the
     two such ends, the part of b must be the part of a under the linear change of
     parameter that matches their ends: their control points (the lower degree raised,
     :func:`_elevated`) within ``band`` of each other, so that by the convex-hull
@@ -322,18 +324,29 @@ def _shared_part(a, b, band):
     cones: then neither comes back near the shared part, and of what is left only an
     end of a and an end of b beyond opposite ends of the stretch can still meet (``rest``).
     """
-    if a.rational or b.rational or a.cone() is None or b.cone() is None:
+    if a.rational or b.rational or a.u1 - a.u0 > SHARED_AFTER or \
+            b.u1 - b.u0 > SHARED_AFTER or a.cone() is None or b.cone() is None:
         return None
     ends = []  # (t on a, t on b) of the ends lying on the other piece
-    for t in (0.0, 1.0):
-        got = _piece_foot(b, [c[-1] if t else c[0] for c in a.coords], band)
+    a_ends = [[c[0] for c in a.coords], [c[-1] for c in a.coords]]
+    on_b = _foot_finder(b, band)
+    for t, point in zip((0.0, 1.0), a_ends):
+        got = on_b(point)
         if got is not None:
             ends.append((t, got))
-        got = _piece_foot(a, [c[-1] if t else c[0] for c in b.coords], band)
-        if got is not None:
-            ends.append((got, t))
-    if len(ends) < 2:
-        return None
+    if len(ends) < 2:  # then an end of b lies on a too (both, if no end of a is on b)
+        on_a = _foot_finder(a, band)
+        for t in (0.0, 1.0):
+            point = [c[-1] if t else c[0] for c in b.coords]
+            if point in a_ends:
+                continue  # an end they share, found above
+            got = on_a(point)
+            if got is not None:
+                ends.append((got, t))
+            elif not ends:
+                return None
+        if len(ends) < 2:
+            return None
     (ta0, tb0), (ta1, tb1) = min(ends), max(ends)
     if not (ta1 - ta0 > 1e-9 and abs(tb1 - tb0) > 1e-9):
         return None
@@ -366,42 +379,57 @@ def _elevated(rows, degree):
     return rows
 
 
-def _piece_foot(piece, point, band):
-    """The local t in [0, 1] of the foot of ``point`` on a polynomial search piece, if
-    it lies within ``band`` of the piece (else None): Newton on (P(t) - X) · P'(t) = 0,
-    started where the point projects onto the chord, t kept in [0, 1]."""
-    if any(x < lo - band or x > hi + band for x, lo, hi in zip(point, piece.lo, piece.hi)):
-        return None
+def _foot_finder(piece, band):
+    """The feet on a polynomial search piece: a function of a point that gives the local
+    t in [0, 1] of its foot on the piece, or None if the point is farther than ``band``.
+
+    A point farther than ``band`` from the extent of the piece's control points along
+    its chord and across it (the signed distance from the chord's line in the plane, the
+    distance from it in space) is turned away at once; otherwise Newton's method solves
+    (P(t) - X) · P'(t) = 0 from where the point projects onto the chord, t kept in [0, 1].
+    """
     coords = piece.coords
     chord = [c[-1] - c[0] for c in coords]
     norm2 = sum(x * x for x in chord)
-    t = sum((x - c[0]) * y for x, c, y in zip(point, coords, chord)) / norm2 if norm2 else 0.5
-    t = min(max(t, 0.0), 1.0)
+    if not norm2 > 0.0:
+        return lambda point: None
+    length, plane = math.sqrt(norm2), len(coords) == 2
+
+    def frame(p):  # (t along the chord, distance across it)
+        d = [x - c[0] for x, c in zip(p, coords)]
+        t = sum(x * y for x, y in zip(d, chord)) / norm2
+        if plane:
+            return t, (d[1] * chord[0] - d[0] * chord[1]) / length
+        # The perpendicular part itself (not |d|² - along²: that cancels).
+        return t, math.sqrt(sum((x - t * y) ** 2 for x, y in zip(d, chord)))
+
+    ts, across = zip(*[frame(p) for p in zip(*coords)])
+    lo_t, hi_t = min(ts) - band / length, max(ts) + band / length
+    lo_x, hi_x = min(across) - band if plane else -math.inf, max(across) + band
     power = [power_row(c) for c in coords]
-    for _ in range(30):
-        f = fp = 0.0
-        for c, x in zip(power, point):
-            value, slope, half = c[0], 0.0, 0.0
-            for k in c[1:]:  # Horner's rule for the value and two derivatives together
-                half = half * t + slope
-                slope = slope * t + value
-                value = value * t + k
-            f += (value - x) * slope
-            fp += slope * slope + 2.0 * (value - x) * half
-        if not fp > 0.0:
-            break
-        new = min(max(t - f / fp, 0.0), 1.0)
-        if abs(new - t) <= 1e-15:
+
+    def foot(point):
+        t, off = frame(point)
+        if not (lo_t <= t <= hi_t and lo_x <= off <= hi_x):
+            return None
+        t = min(max(t, 0.0), 1.0)
+        for _ in range(30):
+            f = fp = 0.0
+            for c, x in zip(power, point):
+                value, slope, half = c[0], 0.0, 0.0
+                for k in c[1:]:  # Horner's rule for the value and two derivatives together
+                    half = half * t + slope
+                    slope = slope * t + value
+                    value = value * t + k
+                f += (value - x) * slope
+                fp += slope * slope + 2.0 * (value - x) * half
+            new = min(max(t - f / fp, 0.0), 1.0) if fp > 0.0 else t
+            if abs(new - t) <= 1e-15:
+                break
             t = new
-            break
-        t = new
-    distance2 = 0.0
-    for c, x in zip(power, point):
-        value = c[0]
-        for k in c[1:]:
-            value = value * t + k
-        distance2 += (value - x) ** 2
-    return t if distance2 <= band * band else None
+        return new if math.dist(_values(power, new, False)[0], point) <= band else None
+
+    return foot
 
 
 # --------------------------------------------------------------------------- contacts

@@ -5,8 +5,9 @@ polynomial span is a Bézier curve (section 7.4) once its power coefficients are
 in the Bernstein basis (:func:`bezier_pieces`). Bézier curves have the two properties the
 search needs:
 
-* the convex-hull property (7.4.2 f): a piece lies inside the hull of its control points,
-  so two pieces whose bounding boxes do not overlap cannot meet;
+* the convex-hull property (7.4.2 d): a piece lies inside the hull of its control points,
+  so two pieces whose bounding boxes do not overlap cannot meet, nor two whose control
+  points lie on either side of a strip;
 * splitting (de Casteljau at λ = 1/2) gives two Bézier pieces whose polygons hug the
   curve ever more closely.
 
@@ -30,7 +31,8 @@ little more than a repeated one. Wherever that route cannot decide safely (overl
 pieces, tangential touches, double points) the pair is subdivided as above, so the
 answer is never worse than subdivision's. Where pieces lie on each other to within
 rounding (a touch of high contact order, or a shared stretch), halving cannot separate
-them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS
+them; :mod:`course._polish` keeps of such a pair only the part where the pieces are
+together, and tells the two apart (only a shared stretch raises). NURBS
 pieces are rational Bézier pieces: both routes work on their homogeneous points
 (w x, w y, w), and with positive weights a piece keeps the convex-hull and tangent-cone
 properties the subdivision needs.
@@ -260,16 +262,22 @@ def _apart(a, b, slack):
     between the chords' middles that is normal to the chord.
     """
     p, q = (a, b) if a.size >= b.size else (b, a)
-    chord = [c[-1] - c[0] for c in p.coords]
-    if len(chord) == 2:
-        normal = [-chord[1], chord[0]]
-    else:
-        gap = [e[0] + e[-1] - c[0] - c[-1] for c, e in zip(p.coords, q.coords)]
-        norm2 = sum(x * x for x in chord)
-        if not norm2 > 0.0:
+    if len(p.coords) == 2:  # the plane, written out
+        (xs, ys), (us, vs) = p.coords, q.coords
+        nx, ny = ys[0] - ys[-1], xs[-1] - xs[0]
+        margin = slack * math.hypot(nx, ny)
+        if not margin > 0.0:
             return False
-        f = sum(x * y for x, y in zip(gap, chord)) / norm2
-        normal = [g - f * x for g, x in zip(gap, chord)]
+        ps = [nx * x + ny * y for x, y in zip(xs, ys)]
+        qs = [nx * x + ny * y for x, y in zip(us, vs)]
+        return min(qs) > max(ps) + margin or min(ps) > max(qs) + margin
+    chord = [c[-1] - c[0] for c in p.coords]
+    gap = [e[0] + e[-1] - c[0] - c[-1] for c, e in zip(p.coords, q.coords)]
+    norm2 = sum(x * x for x in chord)
+    if not norm2 > 0.0:
+        return False
+    f = sum(x * y for x, y in zip(gap, chord)) / norm2
+    normal = [g - f * x for g, x in zip(gap, chord)]
     length = math.hypot(*normal)
     if not length > 0.0:
         return False
@@ -308,10 +316,11 @@ def _search(pairs, size, adjacent=None, contacts=None):
     starts, splits = [], 0
     while pairs:
         a, b = pairs.pop()
-        # (Hulls closer than the band are kept: such a near miss is a touch.)
-        if not _overlap(a, b, slack) or _apart(a, b, band):
+        if not _overlap(a, b, slack):
             continue
         if adjacent is not None and not adjacent(a, b):
+            continue
+        if _apart(a, b, band):  # (not the slack: a near miss within the band is a touch)
             continue
         if _separated(a, b):
             ua, ub = _chord_start(a, b)
@@ -601,15 +610,18 @@ def intersections(a, b):
     -----
     1. Each span of each curve becomes a Bézier piece (:func:`bezier_pieces`).
     2. Pairs of pieces whose bounding boxes (which contain the convex hulls) do not
-       overlap are dropped.
+       overlap are dropped, and so are pairs whose control polygons lie more than
+       ``CONTACT`` of the size apart across the larger piece's chord.
     3. A pair whose tangent cones are disjoint (the directions of one piece's polygon
        legs never parallel to the other's) meets at most once: it goes to Newton, started
        where the chords cross. Any other pair is halved by de Casteljau and its four
-       sub-pairs go back to step 2. A pair whose pieces lie on each other to within
-       ``CONTACT`` of the size (all control points near one line, one piece's extent
-       within the other's) is a contact: a touch or a shared stretch, decided on the
-       clusters of such pairs. A pair smaller than ``TINY`` of the size goes to Newton
-       as it is.
+       sub-pairs go back to step 2. Where a pair's pieces lie on each other to within
+       ``CONTACT`` of the size (all control points near one line; or, for curved pieces,
+       one piece's part between the ends they share is the other's part under a linear
+       change of parameter, control points within ``CONTACT``), that part is a contact:
+       a touch or a shared stretch, decided on the clusters of such pairs
+       (:func:`course._polish.contact_pair`). A pair smaller than ``TINY`` of the size
+       goes to Newton as it is.
     4. Gauss-Newton on A(u) - B(v) = 0 (exact Newton for plane curves); a start whose
        residual stays above 1e-9 of the size is a near miss and is dropped (in 3-D most
        pairs of curves pass each other by). Duplicates from neighbouring pieces merge.

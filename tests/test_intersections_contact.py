@@ -5,9 +5,10 @@ Curves that only touch (with contact of any order) must get their touch points, 
 
 Oracles: touches built on purpose where the exact touch point is known (the quartic
 y = 1/2 - 8 (u - 1/2)^4 and its tangent line, y = x^4 and y = x^6 against the x-axis, a
-cubic against its inflection tangent, two curves with third-order contact), the curves'
-own values (a(λ_a) = b(λ_b)), and overlaps built on purpose (a sub-piece of a curve by de
-Casteljau, collinear segments sharing a stretch).
+cubic against its inflection tangent, two curves with third-order contact, random curves
+and a bump of order 4 or 5 added across them), the curves' own values (a(λ_a) = b(λ_b)),
+and overlaps built on purpose (a sub-piece of a curve by de Casteljau, also across the
+spans of a spline, collinear segments sharing a stretch).
 """
 
 import numpy as np
@@ -146,6 +147,59 @@ def test_two_curves_with_third_order_contact(monkeypatch):
     up3 = _power_curve((-0.8, 0.9), [0, 1], [0, 0, 1, 1], [0, 1])
     down3 = _power_curve((-1.0, 0.7), [0, 1], [0, 0, 1, -1], [0, 1])
     _check_touch(up3, down3, [[0.0, 0.0]], 3)
+
+
+def _bumped(seed, order, dim):
+    """A gently curved graph a(λ) = (λ, f(λ)[, g(λ)]) on [0, 1], turned by a random
+    rotation, and b = a + n (λ - λ_0)^order / 2 with n a unit vector normal to the first
+    axis (turned with it): the first coordinate before the turn is λ on both, so they
+    meet only at λ_0, and there with contact of order ``order`` (a crossing if odd)."""
+    from numpy.polynomial import Polynomial
+
+    rng = np.random.default_rng(seed)
+    lam0 = rng.uniform(0.3, 0.7)
+    graph = [np.array([0.0, 1.0] + [0.0] * (order - 1))]
+    graph += [np.concatenate([rng.uniform(-0.3, 0.3, 4), np.zeros(order - 3)])
+              for _ in range(dim - 1)]
+    normal = np.concatenate([[0.0], rng.normal(size=dim - 1)])
+    normal /= np.linalg.norm(normal)
+    bump = Polynomial.fromroots([lam0] * order).coef / 2
+    turn = np.linalg.qr(rng.normal(size=(dim, dim)))[0]
+    a = _power_curve((0.0, 1.0), *(turn @ graph))
+    b = _power_curve((0.0, 1.0), *(turn @ [g + n * bump for g, n in zip(graph, normal)]))
+    return lam0, a, b
+
+
+@pytest.mark.parametrize("order, dim, seed", [(4, 2, 0), (5, 2, 1), (4, 3, 2), (5, 3, 3)])
+def test_touches_of_order_four_and_five_between_random_curves(order, dim, seed,
+                                                              monkeypatch):
+    """Curves this close keep their pairs from separating through many halvings (the
+    distance grows only like |Δλ|^5); it is still one touch (a crossing for order 5),
+    never the overlap error."""
+    lam0, a, b = _bumped(seed, order, dim)
+    _check_touch(a, b, [[lam0, lam0]], order, monkeypatch if dim == 2 else None)
+
+
+def test_a_stretch_shared_across_spans_overlaps():
+    """A spline and a piece of it running over parts of three of its spans, with spans
+    of its own (its breaks fall inside the spline's spans), either way round, in the
+    plane and in space: still the overlap error."""
+    rng = np.random.default_rng(7)
+    for dim in (2, 3):
+        points = rng.uniform(-1, 1, (3, 4, dim))
+        points[1:, 0] = points[:-1, -1]  # the spans join
+        spline = piecewise_from_bezier(points)  # spans [0, 1], [1, 2], [2, 3]
+        first = _split(points[0], 0.6)[1]  # λ in [0.6, 1]
+        middle_a, middle_b = _split(points[1], 0.45)  # [1, 1.45], [1.45, 2]
+        last = _split(points[2], 0.3)[0]  # [2, 2.3]
+        spans = [first, middle_a, middle_b, last]
+        stretch = piecewise_from_bezier(spans, [0.0, 0.4, 0.85, 1.4, 1.7])
+        backwards = piecewise_from_bezier([s[::-1] for s in spans[::-1]])
+        for piece, ends in ((stretch, (0.6, 2.3)), (backwards, (2.3, 0.6))):
+            np.testing.assert_allclose(piece(list(piece.domain)), spline(list(ends)), atol=1e-14)
+            for a, b in ((spline, piece), (piece, spline)):
+                with pytest.raises(ValueError, match="overlap along a stretch"):
+                    intersections(a, b)
 
 
 def test_a_quartic_touching_a_copy_of_itself_turned_over(monkeypatch):
