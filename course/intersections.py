@@ -265,9 +265,9 @@ def _apart(a, b, slack):
     if len(p.coords) == 2:  # the plane, written out
         (xs, ys), (us, vs) = p.coords, q.coords
         nx, ny = ys[0] - ys[-1], xs[-1] - xs[0]
-        margin = slack * math.hypot(nx, ny)
-        if not margin > 0.0:
+        if not (nx or ny):
             return False
+        margin = slack * math.hypot(nx, ny)
         ps = [nx * x + ny * y for x, y in zip(xs, ys)]
         qs = [nx * x + ny * y for x, y in zip(us, vs)]
         return min(qs) > max(ps) + margin or min(ps) > max(qs) + margin
