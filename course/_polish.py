@@ -18,6 +18,7 @@ are closer than ``LEVEL`` of the size.
 """
 
 import bisect
+import functools
 import math
 
 #: Pieces that lie on each other to within this share of the size are in contact: a
@@ -383,10 +384,11 @@ def _foot_finder(piece, band):
     """The feet on a polynomial search piece: a function of a point that gives the local
     t in [0, 1] of its foot on the piece, or None if the point is farther than ``band``.
 
-    A point farther than ``band`` from the extent of the piece's control points along
-    its chord and across it (the signed distance from the chord's line in the plane, the
-    distance from it in space) is turned away at once; otherwise Newton's method solves
-    (P(t) - X) · P'(t) = 0 from where the point projects onto the chord, t kept in [0, 1].
+    A point farther than ``band`` from the piece's box, or from the extent of its control
+    points along its chord and across it (the signed distance from the chord's line in
+    the plane, the distance from it in space), is turned away at once; otherwise Newton's
+    method solves (P(t) - X) · P'(t) = 0 from where the point projects onto the chord,
+    t kept in [0, 1].
     """
     coords = piece.coords
     chord = [c[-1] - c[0] for c in coords]
@@ -403,12 +405,17 @@ def _foot_finder(piece, band):
         # The perpendicular part itself (not |d|² - along²: that cancels).
         return t, math.sqrt(sum((x - t * y) ** 2 for x, y in zip(d, chord)))
 
-    ts, across = zip(*[frame(p) for p in zip(*coords)])
-    lo_t, hi_t = min(ts) - band / length, max(ts) + band / length
-    lo_x, hi_x = min(across) - band if plane else -math.inf, max(across) + band
-    power = [power_row(c) for c in coords]
+    @functools.cache
+    def hull():  # the extent of the control points, and the power form, once needed
+        ts, across = zip(*[frame(p) for p in zip(*coords)])
+        return (min(ts) - band / length, max(ts) + band / length,
+                min(across) - band if plane else -math.inf, max(across) + band,
+                [power_row(c) for c in coords])
 
     def foot(point):
+        if any(x < lo - band or x > hi + band for x, lo, hi in zip(point, piece.lo, piece.hi)):
+            return None
+        lo_t, hi_t, lo_x, hi_x, power = hull()
         t, off = frame(point)
         if not (lo_t <= t <= hi_t and lo_x <= off <= hi_x):
             return None
