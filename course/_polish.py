@@ -320,13 +320,14 @@ def _shared_part(a, b, band):
     the other piece (its foot there within ``band``, :func:`_foot_finder`). Between the
     two such ends, the part of b must be the part of a under the linear change of
     parameter that matches their ends: their control points (the lower degree raised,
-    :func:`_elevated`) within ``band`` of each other, so that by the convex-hull
-    property the parts are within ``band`` at every parameter. Both pieces need tangent
+    :func:`_elevated`) within ``band`` of each other, and for rational pieces their
+    weights too (scaled to a first weight of 1), so that by the convex-hull property the
+    parts are within ``band`` at every parameter. Both pieces need tangent
     cones: then neither comes back near the shared part, and of what is left only an
     end of a and an end of b beyond opposite ends of the stretch can still meet (``rest``).
     """
-    if a.rational or b.rational or a.u1 - a.u0 > SHARED_AFTER or \
-            b.u1 - b.u0 > SHARED_AFTER or a.cone() is None or b.cone() is None:
+    if a.u1 - a.u0 > SHARED_AFTER or b.u1 - b.u0 > SHARED_AFTER or \
+            a.cone() is None or b.cone() is None:
         return None
     ends = []  # (t on a, t on b) of the ends lying on the other piece
     a_ends = [[c[0] for c in a.coords], [c[-1] for c in a.coords]]
@@ -353,20 +354,33 @@ def _shared_part(a, b, band):
         return None
     tb_lo, tb_hi = min(tb0, tb1), max(tb0, tb1)
     part_a, part_b = a.part(ta0, ta1), b.part(tb_lo, tb_hi)
-    rows_a, rows_b = part_a.coords, part_b.coords
+    rows_a, rows_b = _weighted(part_a), _weighted(part_b)
     if tb1 < tb0:
         rows_b = [c[::-1] for c in rows_b]
     degree = max(len(rows_a[0]), len(rows_b[0])) - 1
     rows_a, rows_b = _elevated(rows_a, degree), _elevated(rows_b, degree)
-    limit = band * band
+    # Points within d and weights within a share r of each other keep the parts within
+    # d + 2 r times the polygons' diameter (two averages of the points, weights apart).
+    points, weights = 0.0, 0.0
     for p, q in zip(zip(*rows_a), zip(*rows_b)):
-        if sum((x - y) ** 2 for x, y in zip(p, q)) > limit:
-            return None
+        points = max(points, math.dist([x / p[-1] for x in p[:-1]], [y / q[-1] for y in q[:-1]]))
+        weights = max(weights, abs(q[-1] - p[-1]) / p[-1])
+    reach = math.sqrt(len(a.coords)) * max(part_a.size, part_b.size)
+    if points + 2.0 * weights * reach > band:
+        return None
     left_a = [a.part(0.0, ta0)] if ta0 > 0.0 else []
     left_a += [a.part(ta1, 1.0)] if ta1 < 1.0 else []
     left_b = [b.part(0.0, tb_lo)] if tb_lo > 0.0 else []
     left_b += [b.part(tb_hi, 1.0)] if tb_hi < 1.0 else []
     return (part_a, part_b), [(x, y) for x in left_a for y in left_b]
+
+
+def _weighted(piece):
+    """The homogeneous rows (w x, ..., w) of a piece, scaled to a first weight of 1."""
+    if not piece.rational:
+        return piece.coords + [[1.0] * len(piece.coords[0])]
+    rows = piece.rows()
+    return [[x / rows[-1][0] for x in c] for c in rows]
 
 
 def _elevated(rows, degree):
@@ -381,14 +395,14 @@ def _elevated(rows, degree):
 
 
 def _foot_finder(piece, band):
-    """The feet on a polynomial search piece: a function of a point that gives the local
+    """The feet on a search piece: a function of a point that gives the local
     t in [0, 1] of its foot on the piece, or None if the point is farther than ``band``.
 
     A point farther than ``band`` from the piece's box, or from the extent of its control
     points along its chord and across it (the signed distance from the chord's line in
-    the plane, the distance from it in space), is turned away at once; otherwise Newton's
-    method solves (P(t) - X) · P'(t) = 0 from where the point projects onto the chord,
-    t kept in [0, 1].
+    the plane, the distance from it in space), is turned away at once; otherwise
+    Gauss-Newton steps on |P(t) - X|² (rational pieces through :func:`_values`) go from
+    where the point projects onto the chord, t kept in [0, 1].
     """
     coords = piece.coords
     chord = [c[-1] - c[0] for c in coords]
@@ -410,7 +424,7 @@ def _foot_finder(piece, band):
         ts, across = zip(*[frame(p) for p in zip(*coords)])
         return (min(ts) - band / length, max(ts) + band / length,
                 min(across) - band if plane else -math.inf, max(across) + band,
-                [power_row(c) for c in coords])
+                [power_row(c) for c in piece.rows()])
 
     def foot(point):
         if any(x < lo - band or x > hi + band for x, lo, hi in zip(point, piece.lo, piece.hi)):
@@ -421,20 +435,17 @@ def _foot_finder(piece, band):
             return None
         t = min(max(t, 0.0), 1.0)
         for _ in range(30):
-            f = fp = 0.0
-            for c, x in zip(power, point):
-                value, slope, half = c[0], 0.0, 0.0
-                for k in c[1:]:  # Horner's rule for the value and two derivatives together
-                    half = half * t + slope
-                    slope = slope * t + value
-                    value = value * t + k
-                f += (value - x) * slope
-                fp += slope * slope + 2.0 * (value - x) * half
-            new = min(max(t - f / fp, 0.0), 1.0) if fp > 0.0 else t
+            value, slope = _values(power, t, piece.rational)
+            speed = sum(d * d for d in slope)
+            if not speed > 0.0:
+                break
+            step = sum((x - v) * d for x, v, d in zip(point, value, slope)) / speed
+            new = min(max(t + step, 0.0), 1.0)
             if abs(new - t) <= 1e-15:
+                t = new
                 break
             t = new
-        return new if math.dist(_values(power, new, False)[0], point) <= band else None
+        return t if math.dist(_values(power, t, piece.rational)[0], point) <= band else None
 
     return foot
 

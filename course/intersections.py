@@ -118,11 +118,12 @@ class _Piece:
         """The sub-piece on [t0, t1] of the local parameter (0 <= t0 < t1 <= 1)."""
         if t0 == 0.0 and t1 == 1.0:
             return self
-        return type(self)(_part_rows(self._rows(), t0, t1), self.span,
+        return type(self)(_part_rows(self.rows(), t0, t1), self.span,
                           self.u0 + t0 * (self.u1 - self.u0) if t0 > 0.0 else self.u0,
                           self.u0 + t1 * (self.u1 - self.u0) if t1 < 1.0 else self.u1)
 
-    def _rows(self):
+    def rows(self):
+        """The rows de Casteljau works on: the coordinates (homogeneous ones if rational)."""
         return self.coords
 
 
@@ -183,7 +184,7 @@ class _RationalPiece(_Piece):
         return (_RationalPiece(lefts, self.span, self.u0, mid),
                 _RationalPiece(rights, self.span, mid, self.u1))
 
-    def _rows(self):
+    def rows(self):
         return self.homogeneous
 
 

@@ -16,7 +16,13 @@ import pytest
 
 from course.bezier import BezierCurve
 from course.curve import PiecewiseCurve
-from course.intersections import intersections, piecewise_from_bezier, self_intersections
+from course.intersections import (
+    intersections,
+    piecewise_from_bezier,
+    rational_bezier_pieces,
+    self_intersections,
+)
+from course.nurbs import RationalBezierCurve, circle
 from tests.test_intersections_resultant import _subdivided
 
 QUARTIC = [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]]  # y = 1/2 - 8 (u - 1/2)^4, x = 4 u
@@ -272,9 +278,24 @@ def test_collinear_segments_sharing_a_stretch_overlap():
 
 def test_a_curve_against_itself_overlaps():
     for curve in (BezierCurve(QUARTIC), BezierCurve([[0, 0], [1, 2], [2, -1], [3, 1]]),
-                  BezierCurve([[0, 0], [4, 0]])):
+                  BezierCurve([[0, 0], [4, 0]]), circle([0, 0], 1.0)):
         with pytest.raises(ValueError, match="overlap along a stretch"):
             intersections(curve, curve)
+
+
+def test_a_rational_arc_of_a_circle_overlaps_it():
+    """The arc of the NURBS circle's first span on [0.3, 0.8], by de Casteljau on its
+    homogeneous points (w x, w y, w): the overlap error, either way round."""
+    round_ = circle([1.0, -0.5], 2.0)
+    breaks, control, weights = rational_bezier_pieces(round_)
+    homogeneous = np.column_stack([control[0] * weights[0][:, None], weights[0]])
+    part = _split(_split(homogeneous, 0.8)[0], 0.3 / 0.8)[1]
+    arc = RationalBezierCurve(part[:, :2] / part[:, 2:], part[:, 2])
+    np.testing.assert_allclose(arc([0.0, 1.0]), round_(breaks[0] + (breaks[1] - breaks[0])
+                                                       * np.array([0.3, 0.8])), atol=1e-14)
+    for a, b in ((round_, arc), (arc, round_)):
+        with pytest.raises(ValueError, match="overlap along a stretch"):
+            intersections(a, b)
 
 
 def test_a_curve_running_back_over_itself_overlaps():

@@ -157,6 +157,28 @@ def test_a_sub_piece_is_a_contact_with_its_part_of_the_piece():
         assert (right.u0, right.u1) == (shared.u1, 0.125)
 
 
+def test_a_rational_sub_piece_is_a_contact_and_other_weights_are_not():
+    """A rational piece of an eighth of a span and its part on [0.2, 0.9] (homogeneous
+    de Casteljau, its weights scaled by 3: the same curve): a contact. The same part with
+    its middle weight changed by a thousandth (the same points, another curve): none."""
+    rng = np.random.default_rng(8)
+    band, tiny = 1e-9, 1e-7
+    for _ in range(10):
+        points, weights = _gentle(rng, 2, degree=2), rng.uniform(0.5, 2.0, 3)
+        homogeneous = np.column_stack([points * weights[:, None], weights])
+        piece = _RationalPiece(homogeneous.T.tolist(), 0, 0.0, 0.125)
+        part = 3.0 * _split(_split(homogeneous, 0.9)[0], 0.2 / 0.9)[1]
+        found = contact_pair(piece, _RationalPiece(part.T.tolist(), 0, 0.0, 0.125), band, tiny)
+        assert found is not None
+        (shared, whole), rest = found
+        np.testing.assert_allclose([shared.u0, shared.u1], [0.2 / 8, 0.9 / 8], atol=1e-9 / 8)
+        assert (whole.u0, whole.u1) == (0.0, 0.125)
+        part[1] *= [1.0, 1.0, 1.001]  # the middle weight, its point kept
+        part[1, :2] *= 1.001
+        other = _RationalPiece(part.T.tolist(), 0, 0.0, 0.125)
+        assert contact_pair(piece, other, band, tiny) is None
+
+
 def test_collinear_segments_are_cut_to_their_common_stretch():
     """(0, 0)-(2, 1) and (1, 0.5)-(3, 1.5) share the middle half of each; collinear
     segments that only meet end to end share no stretch."""
