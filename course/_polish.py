@@ -270,7 +270,8 @@ def _common_extent(a, b, alongs, margin):
     coefficients of its position there. Where they rise (or fall) steadily, so does the
     position, and the piece lies along the line in order: the parts outside the common
     extent lie beyond the other piece and meet it at most at the ends of that extent.
-    None if a piece turns back, or the common extent is no longer than ``margin``.
+    None if a piece is rational or turns back, or the common extent is no longer than
+    ``margin``.
     """
     if a.rational or b.rational:
         return None
