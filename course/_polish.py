@@ -7,6 +7,9 @@ A(u) - B(v) = 0 (:func:`polish`, written out for two plane cubics in
 
 Where two pieces lie on each other to within ``CONTACT`` of the curves' size, halving
 them again cannot tell a touch of high contact order from a stretch the curves share.
+:func:`contact_pair` recognises such a pair (flat pieces along one line, or curved ones
+that are parts of one another) and keeps only the part where the pieces are together,
+so that the search need not halve its way along the stretch.
 :func:`resolve_contacts` decides, on the clusters of such pairs: two polynomial (or rational)
 pieces that share an open stretch lie on one irreducible algebraic curve and go on sharing
 it until one of them ends, so a shared stretch is bounded by ends of spans that lie on the
@@ -15,6 +18,7 @@ are closer than ``LEVEL`` of the size.
 """
 
 import bisect
+import functools
 import math
 
 #: Pieces that lie on each other to within this share of the size are in contact: a
@@ -23,6 +27,11 @@ CONTACT = 1e-9
 #: Where the curves of a contact cluster are closer than this share of the size, the
 #: middle is taken as the touch point (just above the rounding of the distance).
 LEVEL = 1e-13
+#: Curved pieces are compared as parts of one another (:func:`_shared_part`) once each
+#: is at most this share of its span (three halvings on): a stretch the curves share
+#: keeps its pairs from separating however often they are halved, while the pairs of an
+#: ordinary crossing mostly separate before and are spared the comparison.
+SHARED_AFTER = 0.125
 OVERLAP = ("the curves overlap along a stretch (they share a piece of curve), so their "
            "intersections are not isolated points")
 
@@ -188,6 +197,260 @@ def polish_any(a, span_a, b, span_b, ua, ub):
     return ua, ub, math.dist(pa, pb), touch
 
 
+# --------------------------------------------------------------------------- contact pairs
+
+
+def power_row(points):
+    """Power coefficients (highest first) of one coordinate of a Bézier piece on [0, 1].
+
+    The inverse of :func:`course._bernstein.power_to_bernstein`: a_p = C(n, p) Σ_{i<=p}
+    (-1)^{p-i} C(p, i) b_i (eq. 7.12's basis multiplied out); the cubic written out.
+    """
+    if len(points) == 4:
+        p0, p1, p2, p3 = points
+        return [p3 - p0 + 3.0 * (p1 - p2), 3.0 * (p0 + p2) - 6.0 * p1, 3.0 * (p1 - p0), p0]
+    n = len(points) - 1
+    return [math.comb(n, p) * sum((-1) ** (p - i) * math.comb(p, i) * points[i]
+                                  for i in range(p + 1)) for p in range(n, -1, -1)]
+
+
+def contact_pair(a, b, band, tiny):
+    """Where two search pieces lie on each other to within ``band``: a contact pair.
+
+    Returns ``((piece of a, piece of b), rest)``, or None where the pair must be halved
+    again. The contact pair covers only where the curves are together, and ``rest``
+    holds the pairs of what is left of a and b that could still meet elsewhere.
+
+    * Flat pieces: every control point of both lies within ``band`` of one line (the
+      chord of the larger piece), so by the convex-hull property both pieces do. If one
+      piece's extent along that line lies within the other's (or both pieces are smaller
+      than ``tiny``), the pair is the contact; if the extents only partly overlap and
+      both pieces move steadily along the line, both are cut to the common extent
+      (:func:`_common_extent`).
+    * Curved pieces (each with a tangent cone, so that neither turns back): the ends of
+      the stretch they share are ends of a or b lying on the other piece, and there one
+      piece is the other's sub-piece under a linear change of parameter, its control
+      points within ``band`` of the other's (:func:`_shared_part`).
+
+    Halving a contact pair again could not tell a touch from a shared stretch;
+    :func:`resolve_contacts` decides which it is.
+    """
+    longer = a if a.size >= b.size else b
+    start = [c[0] for c in longer.coords]
+    chord = [c[-1] - c[0] for c in longer.coords]
+    norm2 = sum(x * x for x in chord)
+    if not norm2 > 0.0:
+        return None
+    limit = band * band
+    alongs = []
+    for piece in (a, b):
+        values = []
+        for point in zip(*piece.coords):
+            d = [p - s for p, s in zip(point, start)]
+            along = sum(x * y for x, y in zip(d, chord)) / norm2
+            # The perpendicular part itself (not |d|² - along²: that cancels).
+            if sum((x - along * y) ** 2 for x, y in zip(d, chord)) > limit:
+                return _shared_part(a, b, band)
+            values.append(along)
+        alongs.append(values)
+    if a.size < tiny and b.size < tiny:
+        return (a, b), []
+    (lo_a, hi_a), (lo_b, hi_b) = [(min(v), max(v)) for v in alongs]
+    margin = band / math.sqrt(norm2)
+    if (lo_b - margin <= lo_a and hi_a <= hi_b + margin) or \
+            (lo_a - margin <= lo_b and hi_b <= hi_a + margin):
+        return (a, b), []
+    return _common_extent(a, b, alongs, margin)
+
+
+def _common_extent(a, b, alongs, margin):
+    """Flat pieces cut to their common extent along the line: ((a part, b part), []).
+
+    ``alongs`` holds each piece's control points' positions along the line: the Bézier
+    coefficients of its position there. Where they rise (or fall) steadily, so does the
+    position, and the piece lies along the line in order: the parts outside the common
+    extent lie beyond the other piece and meet it at most at the ends of that extent.
+    None if a piece is rational or turns back, or the common extent is no longer than
+    ``margin``.
+    """
+    if a.rational or b.rational:
+        return None
+    for values in alongs:
+        steps = [y - x for x, y in zip(values, values[1:])]
+        if not (all(s >= 0.0 for s in steps) or all(s <= 0.0 for s in steps)) or \
+                values[0] == values[-1]:
+            return None
+    lo = max(min(v[0], v[-1]) for v in alongs)
+    hi = min(max(v[0], v[-1]) for v in alongs)
+    if not hi - lo > margin:
+        return None
+    parts = []
+    for piece, values in zip((a, b), alongs):
+        t0, t1 = sorted((_along_root(values, lo), _along_root(values, hi)))
+        parts.append(piece.part(t0, t1))
+    return tuple(parts), []
+
+
+def _along_root(values, target):
+    """The t in [0, 1] where the Bézier polynomial with (monotone) coefficients ``values``
+    equals ``target``: Newton's method, kept inside a shrinking bracket."""
+    if target in (values[0], values[-1]):
+        return 0.0 if target == values[0] else 1.0
+    rising, power = values[-1] > values[0], [power_row(values)]
+    lo, hi = 0.0, 1.0
+    t = (target - values[0]) / (values[-1] - values[0])
+    for _ in range(60):
+        (value,), (slope,) = _values(power, t, False)
+        if (value < target) == rising:
+            lo = t
+        else:
+            hi = t
+        new = t - (value - target) / slope if slope else -1.0
+        if not lo < new < hi:
+            new = 0.5 * (lo + hi)
+        if abs(new - t) <= 1e-16:
+            break
+        t = new
+    return new
+
+
+def _shared_part(a, b, band):
+    """Curved pieces that share a stretch: ((a part, b part), rest), or None.
+
+    A shared stretch of two pieces ends, at each end, in an end of a or of b lying on
+    the other piece (its foot there within ``band``, :func:`_foot_finder`). Between the
+    two such ends, the part of b must be the part of a under the linear change of
+    parameter that matches their ends: their control points (the lower degree raised,
+    :func:`_elevated`) within ``band`` of each other, and for rational pieces their
+    weights too (scaled to a first weight of 1), so that by the convex-hull property the
+    parts are within ``band`` at every parameter. Both pieces need tangent
+    cones: then neither comes back near the shared part, and of what is left only an
+    end of a and an end of b beyond opposite ends of the stretch can still meet (``rest``).
+    """
+    if a.u1 - a.u0 > SHARED_AFTER or b.u1 - b.u0 > SHARED_AFTER or \
+            a.cone() is None or b.cone() is None:
+        return None
+    ends = []  # (t on a, t on b) of the ends lying on the other piece
+    a_ends = [[c[0] for c in a.coords], [c[-1] for c in a.coords]]
+    on_b = _foot_finder(b, band)
+    for t, point in zip((0.0, 1.0), a_ends):
+        got = on_b(point)
+        if got is not None:
+            ends.append((t, got))
+    if len(ends) < 2:  # then an end of b lies on a too (both, if no end of a is on b)
+        on_a = _foot_finder(a, band)
+        for t in (0.0, 1.0):
+            point = [c[-1] if t else c[0] for c in b.coords]
+            if point in a_ends:
+                continue  # an end they share, found above
+            got = on_a(point)
+            if got is not None:
+                ends.append((got, t))
+            elif not ends:
+                return None
+        if len(ends) < 2:
+            return None
+    (ta0, tb0), (ta1, tb1) = min(ends), max(ends)
+    if not (ta1 - ta0 > 1e-9 and abs(tb1 - tb0) > 1e-9):
+        return None
+    tb_lo, tb_hi = min(tb0, tb1), max(tb0, tb1)
+    part_a, part_b = a.part(ta0, ta1), b.part(tb_lo, tb_hi)
+    rows_a, rows_b = _weighted(part_a), _weighted(part_b)
+    if tb1 < tb0:
+        rows_b = [c[::-1] for c in rows_b]
+    degree = max(len(rows_a[0]), len(rows_b[0])) - 1
+    rows_a, rows_b = _elevated(rows_a, degree), _elevated(rows_b, degree)
+    # Points within d and weights within a share r of each other keep the parts within
+    # d + 2 r times the polygons' diameter (two averages of the points, weights apart).
+    points, weights = 0.0, 0.0
+    for p, q in zip(zip(*rows_a), zip(*rows_b)):
+        points = max(points, math.dist([x / p[-1] for x in p[:-1]], [y / q[-1] for y in q[:-1]]))
+        weights = max(weights, abs(q[-1] - p[-1]) / p[-1])
+    reach = math.sqrt(len(a.coords)) * max(part_a.size, part_b.size)
+    if points + 2.0 * weights * reach > band:
+        return None
+    left_a = [a.part(0.0, ta0)] if ta0 > 0.0 else []
+    left_a += [a.part(ta1, 1.0)] if ta1 < 1.0 else []
+    left_b = [b.part(0.0, tb_lo)] if tb_lo > 0.0 else []
+    left_b += [b.part(tb_hi, 1.0)] if tb_hi < 1.0 else []
+    return (part_a, part_b), [(x, y) for x in left_a for y in left_b]
+
+
+def _weighted(piece):
+    """The homogeneous rows (w x, ..., w) of a piece, scaled to a first weight of 1."""
+    if not piece.rational:
+        return piece.coords + [[1.0] * len(piece.coords[0])]
+    rows = piece.rows()
+    return [[x / rows[-1][0] for x in c] for c in rows]
+
+
+def _elevated(rows, degree):
+    """Each coordinate row of Bézier points raised to ``degree``: the same curve with one
+    more point at a time, b'_i = (i / (n + 1)) b_(i-1) + (1 - i / (n + 1)) b_i (degree
+    elevation, beyond the chapter: multiply eq. 7.12's sum by (1 - λ) + λ = 1)."""
+    while len(rows[0]) - 1 < degree:
+        m = len(rows[0])
+        rows = [[c[0]] + [(i * c[i - 1] + (m - i) * c[i]) / m for i in range(1, m)] + [c[-1]]
+                for c in rows]
+    return rows
+
+
+def _foot_finder(piece, band):
+    """The feet on a search piece: a function of a point that gives the local
+    t in [0, 1] of its foot on the piece, or None if the point is farther than ``band``.
+
+    A point farther than ``band`` from the piece's box, or from the extent of its control
+    points along its chord and across it (the signed distance from the chord's line in
+    the plane, the distance from it in space), is turned away at once; otherwise
+    Gauss-Newton steps on |P(t) - X|² (rational pieces through :func:`_values`) go from
+    where the point projects onto the chord, t kept in [0, 1].
+    """
+    coords = piece.coords
+    chord = [c[-1] - c[0] for c in coords]
+    norm2 = sum(x * x for x in chord)
+    if not norm2 > 0.0:
+        return lambda point: None
+    length, plane = math.sqrt(norm2), len(coords) == 2
+
+    def frame(p):  # (t along the chord, distance across it)
+        d = [x - c[0] for x, c in zip(p, coords)]
+        t = sum(x * y for x, y in zip(d, chord)) / norm2
+        if plane:
+            return t, (d[1] * chord[0] - d[0] * chord[1]) / length
+        # The perpendicular part itself (not |d|² - along²: that cancels).
+        return t, math.sqrt(sum((x - t * y) ** 2 for x, y in zip(d, chord)))
+
+    @functools.cache
+    def hull():  # the extent of the control points, and the power form, once needed
+        ts, across = zip(*[frame(p) for p in zip(*coords)])
+        return (min(ts) - band / length, max(ts) + band / length,
+                min(across) - band if plane else -math.inf, max(across) + band,
+                [power_row(c) for c in piece.rows()])
+
+    def foot(point):
+        if any(x < lo - band or x > hi + band for x, lo, hi in zip(point, piece.lo, piece.hi)):
+            return None
+        lo_t, hi_t, lo_x, hi_x, power = hull()
+        t, off = frame(point)
+        if not (lo_t <= t <= hi_t and lo_x <= off <= hi_x):
+            return None
+        t = min(max(t, 0.0), 1.0)
+        for _ in range(30):
+            value, slope = _values(power, t, piece.rational)
+            speed = sum(d * d for d in slope)
+            if not speed > 0.0:
+                break
+            step = sum((x - v) * d for x, v, d in zip(point, value, slope)) / speed
+            new = min(max(t + step, 0.0), 1.0)
+            if abs(new - t) <= 1e-15:
+                t = new
+                break
+            t = new
+        return t if math.dist(_values(power, t, piece.rational)[0], point) <= band else None
+
+    return foot
+
+
 # --------------------------------------------------------------------------- contacts
 
 
@@ -216,7 +479,7 @@ def resolve_contacts(a, b, contacts, size):
     """The touches among the contact pairs, as (residual, (λ_a, λ_b), True), and the
     stretches they cover; the overlap error where the curves share a stretch.
 
-    Contact pairs (:func:`_coincident`) whose parameter ranges meet on both curves form
+    Contact pairs (:func:`contact_pair`) whose parameter ranges meet on both curves form
     a cluster: a stretch where the curves stay within ``CONTACT`` of the size of each
     other. Two polynomial (or rational) pieces that share an open stretch lie on one
     irreducible algebraic curve, so they go on sharing it until one of them ends: a

@@ -5,8 +5,9 @@ polynomial span is a Bézier curve (section 7.4) once its power coefficients are
 in the Bernstein basis (:func:`bezier_pieces`). Bézier curves have the two properties the
 search needs:
 
-* the convex-hull property (7.4.2 f): a piece lies inside the hull of its control points,
-  so two pieces whose bounding boxes do not overlap cannot meet;
+* the convex-hull property (7.4.2 d): a piece lies inside the hull of its control points,
+  so two pieces whose bounding boxes do not overlap cannot meet, nor two whose control
+  points lie on either side of a strip;
 * splitting (de Casteljau at λ = 1/2) gives two Bézier pieces whose polygons hug the
   curve ever more closely.
 
@@ -30,7 +31,8 @@ little more than a repeated one. Wherever that route cannot decide safely (overl
 pieces, tangential touches, double points) the pair is subdivided as above, so the
 answer is never worse than subdivision's. Where pieces lie on each other to within
 rounding (a touch of high contact order, or a shared stretch), halving cannot separate
-them; :mod:`course._polish` tells the two apart (only a shared stretch raises). NURBS
+them; :mod:`course._polish` keeps of such a pair only the part where the pieces are
+together, and tells the two apart (only a shared stretch raises). NURBS
 pieces are rational Bézier pieces: both routes work on their homogeneous points
 (w x, w y, w), and with positive weights a piece keeps the convex-hull and tangent-cone
 properties the subdivision needs.
@@ -50,11 +52,13 @@ from course._polish import (
     OVERLAP,
     closest_contact,
     cluster_candidates,
+    contact_pair,
     one_crossing,
     outside_stretches,
     polish,
     polish_any,
     polish_cubics,
+    power_row,
     resolve_contacts,
 )
 
@@ -78,6 +82,7 @@ class _Piece:
     """A sub-piece of span ``span``, local u in [u0, u1]: coordinate lists and its box."""
 
     __slots__ = ("coords", "lo", "hi", "size", "span", "u0", "u1", "_cone")
+    rational = False
 
     def __init__(self, coords, span, u0, u1):
         self.coords = coords
@@ -109,6 +114,40 @@ class _Piece:
             self._cone = _cone(self.coords)
         return self._cone
 
+    def part(self, t0, t1):
+        """The sub-piece on [t0, t1] of the local parameter (0 <= t0 < t1 <= 1)."""
+        if t0 == 0.0 and t1 == 1.0:
+            return self
+        return type(self)(_part_rows(self.rows(), t0, t1), self.span,
+                          self.u0 + t0 * (self.u1 - self.u0) if t0 > 0.0 else self.u0,
+                          self.u0 + t1 * (self.u1 - self.u0) if t1 < 1.0 else self.u1)
+
+    def rows(self):
+        """The rows de Casteljau works on: the coordinates (homogeneous ones if rational)."""
+        return self.coords
+
+
+def _part_rows(rows, t0, t1):
+    """The rows of the sub-piece on [t0, t1]: de Casteljau's construction (eq. 7.14's
+    recursion, at λ = t1) keeps the left part, then again at t0 / t1 on that part."""
+    if t1 < 1.0:
+        rows = [_split_row(c, t1)[0] for c in rows]
+    if t0 > 0.0:
+        rows = [_split_row(c, t0 / t1)[1] for c in rows]
+    return rows
+
+
+def _split_row(c, t):
+    """de Casteljau at t on one coordinate row: the rows of the left and right parts."""
+    left, right = [c[0]], [c[-1]]
+    s = 1.0 - t
+    for _ in range(len(c) - 1):
+        c = [s * x + t * y for x, y in zip(c, c[1:])]
+        left.append(c[0])
+        right.append(c[-1])
+    right.reverse()
+    return left, right
+
 
 def _halve_rows(rows):
     """de Casteljau at the middle (eq. 7.14 with λ = 1/2) of each coordinate row: the rows
@@ -131,6 +170,7 @@ class _RationalPiece(_Piece):
     cone from the points themselves (both hold for positive weights)."""
 
     __slots__ = ("homogeneous",)
+    rational = True
 
     def __init__(self, homogeneous, span, u0, u1):
         self.homogeneous = homogeneous
@@ -143,6 +183,9 @@ class _RationalPiece(_Piece):
         lefts, rights = _halve_rows(self.homogeneous)
         return (_RationalPiece(lefts, self.span, self.u0, mid),
                 _RationalPiece(rights, self.span, mid, self.u1))
+
+    def rows(self):
+        return self.homogeneous
 
 
 def _cone(coords, more=()):
@@ -210,6 +253,41 @@ def _overlap(a, b, slack):
     return True
 
 
+def _apart(a, b, slack):
+    """True if a direction across the larger piece's chord separates the two polygons
+    by more than ``slack`` (so their hulls, and the pieces, do too).
+
+    The boxes only look along the coordinate axes; two curves that run close together
+    at a slant (near a touch) have boxes that overlap long after the pieces are apart.
+    The direction is the chord's normal in the plane, and in space the part of the line
+    between the chords' middles that is normal to the chord.
+    """
+    p, q = (a, b) if a.size >= b.size else (b, a)
+    if len(p.coords) == 2:  # the plane, written out
+        (xs, ys), (us, vs) = p.coords, q.coords
+        nx, ny = ys[0] - ys[-1], xs[-1] - xs[0]
+        if not (nx or ny):
+            return False
+        margin = slack * math.hypot(nx, ny)
+        ps = [nx * x + ny * y for x, y in zip(xs, ys)]
+        qs = [nx * x + ny * y for x, y in zip(us, vs)]
+        return min(qs) > max(ps) + margin or min(ps) > max(qs) + margin
+    chord = [c[-1] - c[0] for c in p.coords]
+    gap = [e[0] + e[-1] - c[0] - c[-1] for c, e in zip(p.coords, q.coords)]
+    norm2 = sum(x * x for x in chord)
+    if not norm2 > 0.0:
+        return False
+    f = sum(x * y for x, y in zip(gap, chord)) / norm2
+    normal = [g - f * x for g, x in zip(gap, chord)]
+    length = math.hypot(*normal)
+    if not length > 0.0:
+        return False
+    ps = [sum(x * n for x, n in zip(point, normal)) for point in zip(*p.coords)]
+    qs = [sum(x * n for x, n in zip(point, normal)) for point in zip(*q.coords)]
+    margin = slack * length
+    return min(qs) > max(ps) + margin or min(ps) > max(qs) + margin
+
+
 def _chord_start(a, b):
     """Where the chords of two pieces come closest, as span-local (u_a, u_b)."""
     da = [c[-1] - c[0] for c in a.coords]
@@ -224,50 +302,16 @@ def _chord_start(a, b):
     return a.u0 + s * (a.u1 - a.u0), b.u0 + t * (b.u1 - b.u0)
 
 
-def _coincident(a, b, band, tiny):
-    """True if the pieces lie on each other to within ``band``: a contact pair.
-
-    Every control point of both must lie within ``band`` of one line (the chord of the
-    larger piece), so that by the convex-hull property both pieces do; and, unless both
-    are smaller than ``tiny``, one piece's extent along that line must lie within the
-    other's (a piece that sticks out beyond the other is halved again, so that a contact
-    pair only covers where the curves are together). Halving a contact pair again could
-    not tell a touch from a shared stretch; :func:`resolve_contacts` decides which it is.
-    """
-    longer = a if a.size >= b.size else b
-    start = [c[0] for c in longer.coords]
-    chord = [c[-1] - c[0] for c in longer.coords]
-    norm2 = sum(x * x for x in chord)
-    if not norm2 > 0.0:
-        return False
-    limit = band * band
-    extents = []
-    for piece in (a, b):
-        lo, hi = math.inf, -math.inf
-        for point in zip(*piece.coords):
-            d = [p - s for p, s in zip(point, start)]
-            along = sum(x * y for x, y in zip(d, chord)) / norm2
-            # The perpendicular part itself (not |d|² - along²: that cancels).
-            if sum((x - along * y) ** 2 for x, y in zip(d, chord)) > limit:
-                return False
-            lo, hi = min(lo, along), max(hi, along)
-        extents.append((lo, hi))
-    if a.size < tiny and b.size < tiny:
-        return True
-    (lo_a, hi_a), (lo_b, hi_b) = extents
-    margin = band / math.sqrt(norm2)
-    return (lo_b - margin <= lo_a and hi_a <= hi_b + margin) or \
-        (lo_a - margin <= lo_b and hi_b <= hi_a + margin)
-
-
 def _search(pairs, size, adjacent=None, contacts=None):
     """Halve overlapping pairs until each meets at most once; return Newton starts.
 
     Each start is (span_a, u_a, span_b, u_b). (Bézier clipping, tried here, needed fewer
     pairs but more arithmetic per pair, and was slower in Python on cubic pieces.)
-    Pairs that lie on each other to within ``CONTACT`` of the size (:func:`_coincident`)
-    are not halved further but appended to ``contacts`` (if given), for
-    :func:`resolve_contacts`.
+    Pairs whose boxes are apart, or whose hulls are more than ``CONTACT`` of the size
+    apart (:func:`_apart`), are dropped. Where pieces lie on each other to within
+    ``CONTACT`` of the size (:func:`course._polish.contact_pair`), the part where they
+    do is not halved further but appended to ``contacts`` (if given), for
+    :func:`resolve_contacts`, and what is left of them goes on being searched.
     """
     slack, tiny, band = 1e-12 * size, TINY * size, CONTACT * size
     starts, splits = [], 0
@@ -277,13 +321,18 @@ def _search(pairs, size, adjacent=None, contacts=None):
             continue
         if adjacent is not None and not adjacent(a, b):
             continue
+        if _apart(a, b, band):  # (not the slack: a near miss within the band is a touch)
+            continue
         if _separated(a, b):
             ua, ub = _chord_start(a, b)
             starts.append((a.span, ua, b.span, ub))
             continue
-        if contacts is not None and _coincident(a, b, band, tiny):
-            contacts.append((a, b))
-            continue
+        if contacts is not None:
+            found = contact_pair(a, b, band, tiny)
+            if found is not None:
+                contacts.append(found[0])
+                pairs.extend(found[1])
+                continue
         if a.size < tiny and b.size < tiny:
             ua, ub = _chord_start(a, b)
             starts.append((a.span, ua, b.span, ub))
@@ -316,7 +365,7 @@ class _Curve:
             columns = control[0].T.tolist()
             self.lams = self.breaks = list(curve.domain)
             self.degree, self.dim, self.rational = len(columns[0]) - 1, len(columns), False
-            self.power = [[_power_row(c) for c in columns]]
+            self.power = [[power_row(c) for c in columns]]
             self.lo, self.hi = [[min(c) for c in columns]], [[max(c) for c in columns]]
             self.box = self.lo[0], self.hi[0]
             self._control, self._weights = control[0], None
@@ -370,20 +419,6 @@ class _Curve:
     def lam(self, span, u):
         lo, hi = self.lams[span], self.lams[span + 1]
         return lo + u * (hi - lo)
-
-
-def _power_row(points):
-    """Power coefficients (highest first) of one coordinate of a Bézier piece on [0, 1].
-
-    The inverse of :func:`power_to_bernstein`: a_p = C(n, p) Σ_{i<=p} (-1)^{p-i} C(p, i) b_i
-    (eq. 7.12's basis multiplied out); the cubic written out.
-    """
-    if len(points) == 4:
-        p0, p1, p2, p3 = points
-        return [p3 - p0 + 3.0 * (p1 - p2), 3.0 * (p0 + p2) - 6.0 * p1, 3.0 * (p1 - p0), p0]
-    n = len(points) - 1
-    return [math.comb(n, p) * sum((-1) ** (p - i) * math.comb(p, i) * points[i]
-                                  for i in range(p + 1)) for p in range(n, -1, -1)]
 
 
 def _polished(a, b, starts, size, accept=None):
@@ -576,15 +611,18 @@ def intersections(a, b):
     -----
     1. Each span of each curve becomes a Bézier piece (:func:`bezier_pieces`).
     2. Pairs of pieces whose bounding boxes (which contain the convex hulls) do not
-       overlap are dropped.
+       overlap are dropped, and so are pairs whose control polygons lie more than
+       ``CONTACT`` of the size apart across the larger piece's chord.
     3. A pair whose tangent cones are disjoint (the directions of one piece's polygon
        legs never parallel to the other's) meets at most once: it goes to Newton, started
        where the chords cross. Any other pair is halved by de Casteljau and its four
-       sub-pairs go back to step 2. A pair whose pieces lie on each other to within
-       ``CONTACT`` of the size (all control points near one line, one piece's extent
-       within the other's) is a contact: a touch or a shared stretch, decided on the
-       clusters of such pairs. A pair smaller than ``TINY`` of the size goes to Newton
-       as it is.
+       sub-pairs go back to step 2. Where a pair's pieces lie on each other to within
+       ``CONTACT`` of the size (all control points near one line; or, for curved pieces,
+       one piece's part between the ends they share is the other's part under a linear
+       change of parameter, control points within ``CONTACT``), that part is a contact:
+       a touch or a shared stretch, decided on the clusters of such pairs
+       (:func:`course._polish.contact_pair`). A pair smaller than ``TINY`` of the size
+       goes to Newton as it is.
     4. Gauss-Newton on A(u) - B(v) = 0 (exact Newton for plane curves); a start whose
        residual stays above 1e-9 of the size is a near miss and is dropped (in 3-D most
        pairs of curves pass each other by). Duplicates from neighbouring pieces merge.
