@@ -247,7 +247,9 @@ def test_a_sub_piece_of_a_curve_still_overlaps_it():
 
 
 def _split(points, u):
-    """de Casteljau at u: the control points of the two halves."""
+    """de Casteljau at u (eq. 7.14's recursion; u > 1 extends the piece): the control
+    points of the two halves."""
+    points = np.asarray(points, dtype=float)
     left, right, row = [points[0]], [points[-1]], points
     while len(row) > 1:
         row = (1 - u) * row[:-1] + u * row[1:]

@@ -13,6 +13,7 @@ import pytest
 
 from course._polish import CONTACT, _foot_finder, contact_pair
 from course.intersections import _apart, _Piece, _RationalPiece
+from tests.test_intersections_contact import _split
 
 
 def _bernstein(points, t):
@@ -192,12 +193,3 @@ def test_collinear_segments_are_cut_to_their_common_stretch():
     assert contact_pair(first, _piece([[2, 1], [3, 1.5]]), CONTACT, 1e-7) is None
 
 
-def _split(points, u):
-    """de Casteljau at u (eq. 7.14's recursion; u > 1 extends the piece)."""
-    points = np.asarray(points, dtype=float)
-    left, right, row = [points[0]], [points[-1]], points
-    while len(row) > 1:
-        row = (1 - u) * row[:-1] + u * row[1:]
-        left.append(row[0])
-        right.append(row[-1])
-    return np.array(left), np.array(right[::-1])
