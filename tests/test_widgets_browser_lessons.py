@@ -93,6 +93,19 @@ def test_the_description_names_every_point_and_the_construction():
     assert "P0 at (0.00, 0.00)" in explorer.describe()  # never "-0.00"
 
 
+def test_the_description_opens_by_naming_what_is_drawn():
+    explorer = bezier_explorer(P[:4], lam=0.5)
+    assert explorer.describe().startswith(
+        "A cubic Bézier curve with 4 control points; de Casteljau's construction at "
+        "λ = 0.50. P0 at (0.00, 0.00), ")
+    explorer.add_point()
+    explorer.cursor = 0.25
+    assert explorer.describe().startswith("A quartic Bézier curve with 5 control points; "
+                                          "de Casteljau's construction at λ = 0.25. P0 at (")
+    assert natural_spline_explorer(P).describe().startswith(
+        "A natural cubic spline through 5 points. P0 at (")
+
+
 def test_a_knot_vector_of_ones_own_becomes_a_setting():
     explorer = bspline_explorer(P, order=4, knots="uniform")
     assert explorer.state()["order"] == 4

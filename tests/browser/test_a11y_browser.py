@@ -105,9 +105,19 @@ def small_build(tmp_path_factory, browser, axe_source, reveal_dir):
     # The small site's lessons are found by name without their number (lessons get
     # renumbered); one not found is a failure, not a smaller site.
     small = {stem.split("-", 1)[-1] for stem in SMALL}
-    chosen = LESSONS if os.environ.get("COURSE_A11Y_ALL_LESSONS") == "1" else [
-        p for p in LESSONS if p.stem.split("-", 1)[-1] in small]
-    assert len(chosen) >= len(small), f"no lesson named {sorted(small)} in {ROOT / 'notebooks'}"
+    # ``COURSE_A11Y_LESSONS=10,12`` takes the lessons whose file names start with those
+    # numbers, to re-check a few after a fix.
+    wanted = [w.strip() for w in os.environ.get("COURSE_A11Y_LESSONS", "").split(",")
+              if w.strip()]
+    if os.environ.get("COURSE_A11Y_ALL_LESSONS") == "1":
+        chosen = LESSONS
+    elif wanted:
+        chosen = [p for p in LESSONS if any(p.stem.startswith(f"{w}-") for w in wanted)]
+        assert len(chosen) == len(wanted), f"COURSE_A11Y_LESSONS={wanted}: found {chosen}"
+    else:
+        chosen = [p for p in LESSONS if p.stem.split("-", 1)[-1] in small]
+        assert len(chosen) >= len(small), \
+            f"no lesson named {sorted(small)} in {ROOT / 'notebooks'}"
     for path in chosen:
         shutil.copy2(path, root / "notebooks" / path.name)
     exercise = sorted((ROOT / "exercises").glob("*.ipynb"))[0]
@@ -176,6 +186,7 @@ def test_every_page_of_the_site_has_no_axe_violation(small_build, browser, axe_s
                 page.screenshot(path=str(screenshot_dir / f"a11y-{name.replace('/', '-')}.png"))
         finally:
             page.close()
+    print(f"axe checked {len(pages)} pages of the website")
     assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
 
 
@@ -197,6 +208,8 @@ def test_every_image_of_the_site_and_of_its_print_has_a_description(small_build,
                     problems.append(f"{name}: {image['src']}: {why}")
         finally:
             page.close()
+    print(f"{images} images on {len(_pages(site)) + 1} pages, {len(problems)} without a "
+          "description")
     assert images >= 10, "the executed lessons show figures, on their pages and in print"
     assert not problems, "\n".join(problems[:20])
 
@@ -232,6 +245,7 @@ def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
                 page.screenshot(path=str(screenshot_dir / f"a11y-{name}.png"))
         finally:
             page.close()
+    print(f"axe checked {slides_seen} slides of {len(names)} decks")
     assert slides_seen >= len(names) * 3
     assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
     assert not problems, "\n".join(problems[:20])

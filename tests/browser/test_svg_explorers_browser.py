@@ -355,10 +355,27 @@ def test_the_caption_describes_the_state_as_python_does(page):
     here = make(points)
     here.setting = kernel_has(page, "bspline", points)["state"]["setting"]
     assert caption(root) == here.describe()
+    # the caption first says what is drawn, then where the points are
+    assert caption(root).startswith("A B-spline curve with 7 control points. order d and "
+                                    "knots: order d = 4, open-uniform knots. P0 at (")
     # the SVG names both its static description and the caption as its description
     ids = root.locator("svg").get_attribute("aria-describedby").split()
     assert root.locator(f"#{ids[1]}").text_content() == caption(root)
     assert root.locator("svg desc").get_attribute("id") == ids[0]
+
+
+def test_the_frames_caption_names_the_frame_at_its_lam_as_python_does(page):
+    from course.widgets.browser import frame_explorer
+
+    root = explorer(page, "Frenet frame")
+    points, _ = browser_numbers(root)
+    lam = kernel(page)["frame"]["state"]["lam"]
+    here = frame_explorer(points)
+    here.frame_index = int(np.argmin(np.abs(here.lam - lam)))
+    assert caption(root) == here.describe()
+    opening = ("A B-spline curve of order 4 with 7 control points; its unit tangent, unit "
+               f"normal and osculating circle at λ = {lam:.2f}. P0 at (")
+    assert caption(root).startswith(opening), caption(root)
 
 
 def test_the_focused_point_highlights_the_spans_it_moves(page, screenshot_dir):

@@ -389,9 +389,23 @@ function build(model, el) {
   }
 
   const fmt = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
+  // What is drawn, and at which λ: captions.opening() in Python.
+  function opening(entry) {
+    let text = model.get("subject") || model.get("title").replace(/^[\d.]+\s+/, "");
+    if (model.get("comb")) text += ", with a curvature comb";
+    if (lamValues.length) {
+      text += `; de Casteljau's construction at λ = ${lamValues[lamIndex].toFixed(2)}`;
+    }
+    if (model.get("frame")) {
+      text += "; its unit tangent, unit normal and osculating circle at " +
+        `λ = ${entry.lam[frameIndex].toFixed(2)}`;
+    }
+    return text + ".";
+  }
+
   // The same sentence as CurveExplorer.describe() in Python (tests hold them equal).
   function describe(entry) {
-    const parts = [];
+    const parts = [opening(entry)];
     if (names.length > 1) parts.push(`${model.get("setting_label")}: ${setting}.`);
     parts.push(points.map((p, i) => `${labels[i]} at (${fmt(p[0])}, ${fmt(p[1])})`)
       .join(", ") + ".");

@@ -10,8 +10,8 @@ a drag and when it ends, so Python always holds the current state.
 
 Every point is an SVG element a keyboard reaches (Tab) and moves (arrow keys, Shift for
 larger steps), named by its coordinates, e.g. ``P2 at (1.00, 2.00)``. A caption under the
-figure says what it shows now (every point, where the construction ends, the frame's
-curvature), and is the SVG's accessible description with its static ``<desc>``;
+figure says what it draws and what it shows now (every point, where the construction
+ends, the frame's curvature), and is the SVG's accessible description with its static ``<desc>``;
 :meth:`CurveExplorer.describe` makes the same sentence in Python.
 
 What the lessons drive from code: :attr:`CurveExplorer.points` (read and set),
@@ -42,6 +42,7 @@ from course.linear_maps import construction_matrices, curve_matrices, linear_map
 from course.natural import NaturalSpline
 from course.nurbs import NURBSCurve
 from course.plotting.styles import LEVEL_COLORS, NEUTRALS, style
+from course.widgets.browser import captions
 from course.widgets.browser.esm import module_source
 
 __all__ = ["BSplineExplorer", "BezierExplorer", "CurveExplorer", "bezier_explorer",
@@ -138,6 +139,9 @@ class CurveExplorer(anywidget.AnyWidget):
         The starting points.
     title, description : str
         The heading, and the figure's text description (read by screen readers).
+    subject : str, optional
+        What is drawn, the opening of the caption ("A natural cubic spline through 5
+        points"); by default the title without its section number.
     labels : list of str, optional
         The accessible names of the points (default ``P0``, ``P1``, ...).
     segments : list of (int, int), optional
@@ -229,6 +233,7 @@ class CurveExplorer(anywidget.AnyWidget):
     local_control = traitlets.Bool(False).tag(sync=True)
     resizable = traitlets.Bool(False).tag(sync=True)
     derived_label = traitlets.Unicode("derived points").tag(sync=True)
+    subject = traitlets.Unicode("").tag(sync=True)
 
     def __init__(self, builds, points, *, title, description, labels=None, segments=None,
                  setting_label="setting", samples=200, comb=False, casteljau=False,
@@ -381,33 +386,11 @@ class CurveExplorer(anywidget.AnyWidget):
     def describe(self):
         """What the explorer shows now, in words: the sentence the browser's caption shows.
 
-        The setting (when a slider offers several), every point's name and coordinates,
-        the end point of de Casteljau's construction, the frame's point and curvature.
+        What is drawn (:attr:`subject`, and the construction or frame at its λ), the
+        setting, every point, where the construction ends, the frame's point and
+        curvature (:func:`course.widgets.browser.captions.describe`).
         """
-        parts = []
-        if len(self.setting_names) > 1:
-            parts.append(f"{self.setting_label}: {self.setting}.")
-        parts.append(", ".join(f"{name} at ({_fmt(x)}, {_fmt(y)})"
-                               for name, (x, y) in zip(self.labels, self.points, strict=True))
-                     + ".")
-        points = np.array(self.points)
-        if self.lam_values:
-            last = np.array(self.settings[self.setting]["levels"][self.lam_index][-1]) @ points
-            parts.append(f"At λ = {self.lam_values[self.lam_index]:.2f} the construction ends "
-                         f"at ({_fmt(last[0, 0])}, {_fmt(last[0, 1])}).")
-        derived = self.derived_points()
-        if derived is not None:
-            parts.append(f"{self.derived_label}: " + ", ".join(
-                f"Q{j} at ({_fmt(x)}, {_fmt(y)})" for j, (x, y) in enumerate(derived)) + ".")
-        if self.frame:
-            j = self.frame_index
-            c, d1, d2 = (self.matrix(nu)[j] @ points for nu in (0, 1, 2))
-            speed = float(np.hypot(*d1))
-            if speed > 0:
-                kappa = float(d1[0] * d2[1] - d1[1] * d2[0]) / speed ** 3
-                parts.append(f"At λ = {self.lam[j]:.2f} the curve is at ({_fmt(c[0])}, "
-                             f"{_fmt(c[1])}) with curvature {_fmt(kappa)}.")
-        return " ".join(parts)
+        return captions.describe(self)
 
     @property
     def cursor(self):
@@ -525,12 +508,6 @@ def _names(n_points):
     return [f"P{i}" for i in range(n_points)]
 
 
-def _fmt(value):
-    """Two decimals, with no "-0.00" (the browser writes the same)."""
-    value = float(value)
-    return f"{0.0 if abs(value) < 0.005 else value:.2f}"
-
-
 def _nice_step(raw):
     """The step of one arrow key: 1, 2 or 5 times a power of ten, near ``raw``."""
     power = 10.0 ** math.floor(math.log10(raw))
@@ -561,6 +538,7 @@ def bezier_explorer(points=None, lam=0.5, comb=False):
     return BezierExplorer(
         {"Bézier": BezierCurve}, points, kind="bezier", comb=comb, casteljau=True, lam=lam,
         resizable=True, title=BezierExplorer.heading(len(points) - 1),
+        subject=captions.bezier_subject(len(points) - 1),
         description=("A Bézier curve with its control points joined by a dashed control "
                      "polygon. At the parameter λ the construction divides every leg in the "
                      "ratio λ : 1-λ, level by level, down to the point on the curve. Drag a "
@@ -576,6 +554,7 @@ class BezierExplorer(CurveExplorer):
 
     def _retitle(self):
         self.title = self.heading(self.degree)
+        self.subject = captions.bezier_subject(self.degree)
 
 
 def _bspline_parameters(curve, points):
@@ -614,6 +593,7 @@ def bspline_explorer(points=None, orders=(2, 3, 4, 5), knots=("open-uniform", "u
         builds, points, kind="bspline", comb=comb, setting_label="order d and knots",
         start=_bspline_name(first, knots[0]), parameters=_bspline_parameters,
         local_control=True, title="7.5 B-spline curve: order d and knots",
+        subject=f"A B-spline curve with {len(points)} control points",
         description=(f"A B-spline curve of {len(points)} control points joined by a dashed "
                      "control polygon. A slider chooses the order d (degree d-1) and the knot "
                      "vector; the curve follows the polygon more closely for low orders. The "
@@ -671,6 +651,7 @@ def nurbs_explorer(points=None, index=2, weights=(0.25, 0.5, 1.0, 2.0, 4.0), ord
         builds, points, kind="nurbs", comb=comb, setting_label=f"weight w{index}",
         start=f"w{index} = {1.0 if 1.0 in weights else weights[0]:g}",
         title=f"NURBS curve of order {order}: the weight of P{index}",
+        subject=f"A NURBS curve of order {order} with {len(points)} control points",
         description=(f"A rational B-spline curve of order {order}; the slider sets the weight "
                      f"of P{index} (the others are 1). A larger weight pulls the curve towards "
                      "that point."))
@@ -706,6 +687,7 @@ def hermite_explorer(points=None, tangents=None, comb=False):
         labels=[f"P{k}" for k in range(n1)] + [f"P{k} + DP{k}/3" for k in range(n1)],
         segments=[[k, n1 + k] for k in range(n1)],
         title="7.3.2 Hermite spline: points and tangents",
+        subject=f"A Hermite spline through {n1} points, each with a tangent handle",
         description=(f"A Hermite spline through {n1} points. Each point P_k has a handle at "
                      "P_k + DP_k/3 on its tangent, joined to it by a dashed line: the tangent "
                      "DP_k is three times the handle's offset from P_k. Drag a point or a "
@@ -722,6 +704,7 @@ def catmull_rom_explorer(points=None, tensions=(0.0, 0.25, 0.5, 0.75), comb=Fals
     return CurveExplorer(
         builds, points, kind="cardinal", comb=comb, setting_label="tension", segments=[],
         title="Cardinal spline: Catmull–Rom and its tension",
+        subject=f"A cardinal spline through {len(points)} points",
         description=(f"A cardinal spline through {len(points)} points, its tangents made from "
                      "the neighbouring points. At tension 0 it is the Catmull–Rom spline; a "
                      "larger tension shortens the tangents."))
@@ -735,6 +718,7 @@ def natural_spline_explorer(points=None, comb=False):
         {"uniform parameters": NaturalSpline}, points, kind="natural", comb=comb,
         segments=[], ghost=True, parameters=lambda curve, p: {"parametrization": "uniform"},
         title="7.3.1 Natural spline: move one point, the whole curve moves",
+        subject=f"A natural cubic spline through {len(points)} points",
         description=(f"A natural cubic spline through {len(points)} points, with zero second "
                      "derivative at both ends. Moving one point changes every segment."))
 
@@ -747,6 +731,8 @@ def interpolating_vs_approximating(points=None):
         {"natural spline and Bézier curve": NaturalSpline}, points, kind="interpolating",
         companion=BezierCurve,
         title="7.2.1 Interpolating (natural spline) and approximating (Bézier) curves",
+        subject=(f"A natural spline through {len(points)} points and the Bézier curve of "
+                 "the same points"),
         description=(f"Two curves of the same {len(points)} points, joined by a dashed control "
                      "graph: the natural spline (blue) passes through every point, the Bézier "
                      "curve (green) only through the first and the last, and leans towards "
@@ -778,6 +764,7 @@ def join_explorer(points=None, comb=True):
         {"two cubic pieces": build}, points, kind="join", comb=comb, status=status,
         labels=["P0", "P1", "P2", "P3 = Q0", "Q1", "Q2", "Q3"],
         title="Beyond the chapter: the join of two cubic Bézier pieces",
+        subject="Two cubic Bézier pieces joined at P3 = Q0",
         description=("Two cubic Bézier curves meet at the shared point P3 = Q0; their control "
                      "polygons are dashed. The teeth of the curvature comb show the curvature "
                      "along the chain: a step at the joint means the curvature jumps there."))
@@ -795,6 +782,7 @@ def frame_explorer(points=None, order=4):
     return CurveExplorer(
         {f"order d = {order}": lambda p: BSplineCurve(p, order=order)}, points, kind="frame",
         frame=True, title="Beyond the chapter: the Frenet frame and the osculating circle",
+        subject=f"A B-spline curve of order {order} with {len(points)} control points",
         description=("A B-spline curve with, at the parameter λ chosen by the slider, its unit "
                      "tangent T and unit normal N drawn as arrows from the point on the curve, "
                      "and the osculating circle, whose radius is 1 over the curvature."))

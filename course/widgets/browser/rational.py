@@ -126,6 +126,8 @@ def knot_insertion_explorer(points=None, order=4, knots=None,
         derived={_insertion_name(s): _refiner(order, knots, s) for s in steps},
         derived_label="Refined control points", setting_label="knots inserted",
         title="Knot insertion (Boehm): the curve stays, the control polygon closes in",
+        subject=(f"A B-spline curve of order {order} with {len(points)} control points, and "
+                 "its control points after knot insertion"),
         description=(f"A B-spline curve of order {order} with its {len(points)} control points "
                      "joined by a grey dashed polygon, and the control points after inserting "
                      "knots (small squares, joined by a coloured dashed polygon). The slider "
@@ -248,6 +250,8 @@ def nurbs_weights_explorer(points, weights=None, order=3, knots=None):
     explorer = NURBSWeightsExplorer(
         {f"order d = {order}": _nurbs_build(weights, order, knots)}, points, kind="nurbs",
         parameters=_nurbs_parameters, title=f"NURBS curve of order {order}: move P_i, "
-        "set its weight w_i", description=_weights_description(weights))
+        "set its weight w_i",
+        subject=f"A NURBS curve of order {order} with {len(points)} weighted control points",
+        description=_weights_description(weights))
     explorer._setup(weights, order, knots)
     return explorer
