@@ -85,12 +85,14 @@ def _local_control_sources(notebook):
 def cache_key(path):
     """A key for an executed lesson: its file, the course package and the frame settings.
 
-    The builder's own modules are left out (they do not change what the kernel computes),
-    except :mod:`course.book.frames`, which renders the static explorers.
+    The package's ES modules count too: an executed lesson holds the source of the
+    browser-drawn explorers it embeds (``explorer.js``). The builder's own modules are left
+    out (they do not change what the kernel computes), except :mod:`course.book.frames`,
+    which renders the static explorers.
     """
     digest = hashlib.sha256(pathlib.Path(path).read_bytes())
     package = pathlib.Path(__file__).resolve().parents[1]
-    for name in sorted(package.rglob("*.py")):
+    for name in sorted([*package.rglob("*.py"), *package.rglob("*.js")]):
         if name.parent.name == "book" and name.name != "frames.py":
             continue
         digest.update(name.relative_to(package).as_posix().encode())
