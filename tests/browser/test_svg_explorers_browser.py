@@ -357,7 +357,7 @@ def test_the_caption_describes_the_state_as_python_does(page):
     assert caption(root) == here.describe()
     # the caption first says what is drawn, then where the points are
     assert caption(root).startswith("A B-spline curve with 7 control points. order d and "
-                                    "knots: order d = 4, open-uniform knots. P0 at (")
+                                    f"knots: {here.setting}. P0 at (")
     # the SVG names both its static description and the caption as its description
     ids = root.locator("svg").get_attribute("aria-describedby").split()
     assert root.locator(f"#{ids[1]}").text_content() == caption(root)
