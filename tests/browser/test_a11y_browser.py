@@ -219,7 +219,7 @@ def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
     from course.slides import JS_GO_TO, open_deck
 
     _, _, decks_url, names = small_build
-    found, problems, slides_seen = [], [], 0
+    found, problems, slides_seen, images = [], [], 0, 0
     for name in names:
         page = browser.new_page(viewport={"width": 1280, "height": 800})
         try:
@@ -238,6 +238,7 @@ def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
                         seen.add(key)
                         found.append(_report(f"{name} slide {h}.{v}", [violation]))
             for image in page.evaluate(IMAGES):
+                images += 1
                 why = bad_alt(image["alt"])
                 if why:
                     problems.append(f"{name}: {why}")
@@ -245,7 +246,8 @@ def test_every_slide_of_every_deck_has_no_axe_violation_and_described_images(
                 page.screenshot(path=str(screenshot_dir / f"a11y-{name}.png"))
         finally:
             page.close()
-    print(f"axe checked {slides_seen} slides of {len(names)} decks")
+    print(f"axe checked {slides_seen} slides of {len(names)} decks; {images} images, "
+          f"{len(problems)} without a description")
     assert slides_seen >= len(names) * 3
     assert not found, "axe-core found WCAG 2.1 A/AA violations:\n" + "\n".join(found)
     assert not problems, "\n".join(problems[:20])
