@@ -356,7 +356,7 @@ def test_the_caption_describes_the_state_as_python_does(page):
     here.setting = kernel_has(page, "bspline", points)["state"]["setting"]
     assert caption(root) == here.describe()
     # the caption first says what is drawn, then where the points are
-    assert caption(root).startswith("A B-spline curve with 7 control points. order d and "
+    assert caption(root).startswith("A B-spline curve with 7 control points. Order d and "
                                     f"knots: {here.setting}. P0 at (")
     # the SVG names both its static description and the caption as its description
     ids = root.locator("svg").get_attribute("aria-describedby").split()

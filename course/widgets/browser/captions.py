@@ -62,7 +62,8 @@ def describe(explorer):
     """
     parts = [opening(explorer)]
     if len(explorer.setting_names) > 1:
-        parts.append(f"{explorer.setting_label}: {explorer.setting}.")
+        label = explorer.setting_label
+        parts.append(f"{label[:1].upper()}{label[1:]}: {explorer.setting}.")
     parts.append(", ".join(f"{name} at ({_fmt(x)}, {_fmt(y)})" for name, (x, y)
                            in zip(explorer.labels, explorer.points, strict=True)) + ".")
     points = np.array(explorer.points)

@@ -406,7 +406,10 @@ function build(model, el) {
   // The same sentence as CurveExplorer.describe() in Python (tests hold them equal).
   function describe(entry) {
     const parts = [opening(entry)];
-    if (names.length > 1) parts.push(`${model.get("setting_label")}: ${setting}.`);
+    if (names.length > 1) {
+      const label = model.get("setting_label");
+      parts.push(`${label.charAt(0).toUpperCase()}${label.slice(1)}: ${setting}.`);
+    }
     parts.push(points.map((p, i) => `${labels[i]} at (${fmt(p[0])}, ${fmt(p[1])})`)
       .join(", ") + ".");
     if (entry.levels) {
