@@ -434,18 +434,7 @@ def _foot_finder(piece, band):
         t, off = frame(point)
         if not (lo_t <= t <= hi_t and lo_x <= off <= hi_x):
             return None
-        t = min(max(t, 0.0), 1.0)
-        for _ in range(30):
-            value, slope = _values(power, t, piece.rational)
-            speed = sum(d * d for d in slope)
-            if not speed > 0.0:
-                break
-            step = sum((x - v) * d for x, v, d in zip(point, value, slope)) / speed
-            new = min(max(t + step, 0.0), 1.0)
-            if abs(new - t) <= 1e-15:
-                t = new
-                break
-            t = new
+        t = _closest_parameter(power, piece.rational, min(max(t, 0.0), 1.0), point, 30)
         return t if math.dist(_values(power, t, piece.rational)[0], point) <= band else None
 
     return foot
@@ -454,13 +443,9 @@ def _foot_finder(piece, band):
 # --------------------------------------------------------------------------- contacts
 
 
-def _foot(data, span, u, point):
-    """The closest point to ``point`` on span ``span`` of a curve, from the local u.
-
-    Gauss-Newton on |C(u) - point|², u kept in [0, 1]: (u, C(u), distance).
-    """
-    power, rational = data.power[span], data.rational
-    for _ in range(50):
+def _closest_parameter(power, rational, u, point, steps):
+    """Gauss-Newton on |C(u) - point|² from u, kept in [0, 1], at most ``steps`` steps: u."""
+    for _ in range(steps):
         value, slope = _values(power, u, rational)
         speed = sum(x * x for x in slope)
         if not speed > 0.0:
@@ -468,9 +453,18 @@ def _foot(data, span, u, point):
         step = sum((p - v) * d for p, v, d in zip(point, value, slope)) / speed
         new = min(max(u + step, 0.0), 1.0)
         if abs(new - u) <= 1e-15:
-            u = new
-            break
+            return new
         u = new
+    return u
+
+
+def _foot(data, span, u, point):
+    """The closest point to ``point`` on span ``span`` of a curve, from the local u.
+
+    Gauss-Newton on |C(u) - point|², u kept in [0, 1]: (u, C(u), distance).
+    """
+    power, rational = data.power[span], data.rational
+    u = _closest_parameter(power, rational, u, point, 50)
     value, _ = _values(power, u, rational)
     return u, value, math.dist(value, point)
 
