@@ -113,23 +113,30 @@ class Console:
         assert not self.remote, f"the page reached for the network: {self.remote}"
 
 
+def open_voila(browser, voila_url, path, *, width=1280, timeout_ms=RENDER_TIMEOUT_MS,
+               load_timeout_ms=LOAD_TIMEOUT_MS, **options):
+    """Open ``path`` rendered by Voilà in a new context: (context, page, console)."""
+    context = browser.new_context(viewport={"width": width, "height": 1000}, **options)
+    # Voilà's template links Font Awesome from a CDN; answer with an empty stylesheet.
+    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
+        status=200, content_type="text/css", body="/* icons not needed by the tests */"))
+    page = context.new_page()
+    page.set_default_timeout(timeout_ms)
+    console = Console(page, voila_url)
+    response = page.goto(f"{voila_url}/voila/render/{path}", wait_until="load",
+                         timeout=load_timeout_ms)
+    assert response.ok, f"Voilà answered {response.status} for {path}"
+    return context, page, console
+
+
 @pytest.fixture(scope="module")
 def open_notebook(browser, voila_url):
     """``open_notebook(path, **context_options)`` -> (page, console), closed at the end."""
     contexts = []
 
     def open_(path, **options):
-        context = browser.new_context(viewport={"width": 1280, "height": 1000}, **options)
+        context, page, console = open_voila(browser, voila_url, path, **options)
         contexts.append(context)
-        # Voilà's template links Font Awesome from a CDN; answer with an empty stylesheet.
-        context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
-            status=200, content_type="text/css", body="/* icons not needed by the tests */"))
-        page = context.new_page()
-        page.set_default_timeout(RENDER_TIMEOUT_MS)
-        console = Console(page, voila_url)
-        response = page.goto(f"{voila_url}/voila/render/{path}", wait_until="load",
-                             timeout=LOAD_TIMEOUT_MS)
-        assert response.ok, f"Voilà answered {response.status} for {path}"
         return page, console
 
     yield open_

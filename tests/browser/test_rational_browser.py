@@ -15,8 +15,7 @@ import numpy as np
 import pytest
 
 from course.widgets.browser import knot_insertion_explorer
-from tests.browser.conftest import FONT_AWESOME_CDN
-from tests.browser.test_explorers_browser import Console, press, slider, wait_until
+from tests.browser.test_explorers_browser import open_voila, press, slider, wait_until
 
 PAGE = "pages/svg-rational.ipynb"
 AGREEMENT = 1e-12
@@ -24,15 +23,8 @@ AGREEMENT = 1e-12
 
 @pytest.fixture(scope="module")
 def page(browser, voila_url):
-    context = browser.new_context(viewport={"width": 1100, "height": 1000})
-    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
-        status=200, content_type="text/css", body="/* icons not needed by the tests */"))
-    page = context.new_page()
-    page.set_default_timeout(60_000)
-    console = Console(page, voila_url)
-    response = page.goto(f"{voila_url}/voila/render/{PAGE}", wait_until="load",
-                         timeout=120_000)
-    assert response.ok, f"Voilà answered {response.status} for {PAGE}"
+    context, page, console = open_voila(browser, voila_url, PAGE, width=1100, timeout_ms=60_000,
+                                        load_timeout_ms=120_000)
     page.locator(".course-svg-explorer").nth(1).wait_for(state="visible")
     page.console = console
     yield page

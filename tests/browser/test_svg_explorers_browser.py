@@ -22,8 +22,8 @@ import numpy as np
 import pytest
 
 from course.widgets.browser import bezier_explorer, bspline_explorer
-from tests.browser.conftest import FONT_AWESOME_CDN, is_blank
-from tests.browser.test_explorers_browser import Console, wait_until
+from tests.browser.conftest import is_blank
+from tests.browser.test_explorers_browser import open_voila, wait_until
 
 PAGE = "pages/svg-explorers.ipynb"
 LOAD_TIMEOUT_MS = 120_000
@@ -35,15 +35,8 @@ NAME = r"[PQ]\d+( \+ DP\d+/3)?( = Q0)? at \(-?\d+\.\d\d, -?\d+\.\d\d\)"
 
 @pytest.fixture(scope="module")
 def page(browser, voila_url):
-    context = browser.new_context(viewport={"width": 1100, "height": 1000})
-    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
-        status=200, content_type="text/css", body="/* icons not needed by the tests */"))
-    page = context.new_page()
-    page.set_default_timeout(60_000)
-    console = Console(page, voila_url)
-    response = page.goto(f"{voila_url}/voila/render/{PAGE}", wait_until="load",
-                         timeout=LOAD_TIMEOUT_MS)
-    assert response.ok, f"Voilà answered {response.status} for {PAGE}"
+    context, page, console = open_voila(browser, voila_url, PAGE, width=1100, timeout_ms=60_000,
+                                        load_timeout_ms=LOAD_TIMEOUT_MS)
     page.locator(".course-svg-explorer").nth(7).wait_for(state="visible")
     page.console = console
     yield page
@@ -441,15 +434,9 @@ LESSON = "lessons/04-bezier-curves.ipynb"
 def test_the_keyboard_path_in_the_bezier_lesson(browser, voila_url, screenshot_dir):
     # Lesson 04 as a student opens it under Voilà: Tab reaches the points, arrows move one,
     # Shift moves ten steps, and the name, the caption and the path follow.
-    context = browser.new_context(viewport={"width": 1100, "height": 1000})
-    context.route(FONT_AWESOME_CDN + "**", lambda route: route.fulfill(
-        status=200, content_type="text/css", body="/* icons not needed by the tests */"))
-    lesson = context.new_page()
-    lesson.set_default_timeout(60_000)
+    context, lesson, _ = open_voila(browser, voila_url, LESSON, width=1100, timeout_ms=60_000,
+                                    load_timeout_ms=4 * LOAD_TIMEOUT_MS)
     try:
-        response = lesson.goto(f"{voila_url}/voila/render/{LESSON}", wait_until="load",
-                               timeout=4 * LOAD_TIMEOUT_MS)
-        assert response.ok
         root = lesson.locator(".course-svg-explorer").first
         root.wait_for(state="visible", timeout=4 * LOAD_TIMEOUT_MS)
         handles = root.locator("circle.course-point")
