@@ -48,8 +48,8 @@ const FRAME_MS = 1000 / 60;
 const MAX_SYNC_MS = 1000;
 
 // The wait between two messages during a move, after a frame that came delta ms after the
-// one before: doubled (up to MAX_SYNC_MS, or ms if that is longer) when the frame was late, and brought back
-// towards ms (5 % a frame) when it was on time. Each message costs a notebook front end
+// one before: doubled (up to MAX_SYNC_MS, or ms if that is longer) when the frame was
+// late, and brought back towards ms (5 % a frame) when it was on time. Each message costs a notebook front end
 // work on the page's own thread (it lays out its toolbars for the kernel's busy and idle),
 // which on a busy machine takes the frames of the drag; a page that drops frames tells
 // the kernel less often, so that what the student drags keeps up with the hand.
@@ -68,16 +68,19 @@ function throttle(send, ms) {
   let lastMove = -Infinity;
   let lastFrame = null;
   let watching = false;
+  let pending = false; // a frame of the watch is requested: never two watches at once
   function fire() {
     timer = null;
     lastSent = performance.now();
     send();
   }
   function watch(t) {
+    pending = false;
     if (lastFrame !== null) wait = nextWait(wait, t - lastFrame, ms);
     lastFrame = t;
     // a second without moves ends the watch (the hand rests, or the point lost focus)
     if (watching && performance.now() - lastMove < 1000) {
+      pending = true;
       requestAnimationFrame(watch);
     } else {
       watching = false;
@@ -87,9 +90,12 @@ function throttle(send, ms) {
   return {
     sync(now) {
       lastMove = performance.now();
-      if (!now && !watching) {
+      if (!now) {
         watching = true;
-        requestAnimationFrame(watch);
+        if (!pending) {
+          pending = true;
+          requestAnimationFrame(watch);
+        }
       }
       if (now) watching = false;
       const since = performance.now() - lastSent;
